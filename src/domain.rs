@@ -1,0 +1,1 @@
+//! Mapping realized networks into translational, rotational and electrical domains (layer 8).

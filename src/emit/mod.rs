@@ -1,0 +1,1 @@
+//! Emitters: text, JSON, SPICE, DOT and SVG schematics (layer 9).

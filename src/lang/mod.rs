@@ -1,0 +1,1 @@
+//! The `.bg` language: grammar, syntax tree with spans, diagnostics (layer 3). Knows nothing of polynomials.

@@ -1,0 +1,1 @@
+//! Exact positive-real tests with certificates (layer 5).

@@ -1,0 +1,1 @@
+//! Built-in plants: hydrodynamic control surface, ocean spectra (layer 10).

@@ -1,0 +1,1 @@
+//! Polynomials and rational functions in `s`, exact and floating (layer 1).

@@ -1,0 +1,1 @@
+//! Networks realizing positive-real impedances: Foster, Cauer, ladder, Brune, Bott-Duffin (layer 7).

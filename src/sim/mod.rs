@@ -1,0 +1,1 @@
+//! The 6-DOF submarine model, integrator, maneuvers and actuator requirements.

@@ -1,0 +1,1 @@
+//! Multivariate rational functions in `s` and named parameters, for symbolic derivations.

@@ -1,0 +1,1 @@
+//! Synthesis of the unknown impedance from a desired response (layer 5).
