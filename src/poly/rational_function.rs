@@ -1,0 +1,413 @@
+//! Rational functions $F(s) = N(s)/D(s)$.
+//!
+//! Normal form: the denominator is monic; exact functions are in lowest terms (the GCD of
+//! numerator and denominator is cancelled exactly), so two exact functions are equal exactly when
+//! their coefficients are. Floating-point functions are only made monic: cancelling an
+//! approximate common factor is a modelling decision, left to [`RationalFunction::cancel_approx`].
+
+use super::{roots, Poly, PolyError};
+use crate::number::{Rational, Scalar};
+use num_complex::Complex64;
+use std::fmt;
+use std::ops::{Add, Div, Mul, Neg, Sub};
+
+/// The value of a function at `s = 0` or `s = inf`.
+#[derive(Clone, Debug, PartialEq)]
+pub enum Limit<T> {
+    /// A finite value.
+    Finite(T),
+    /// A pole there.
+    Infinite,
+}
+
+/// A rational function of `s` in normal form.
+#[derive(Clone, Debug, PartialEq)]
+pub struct RationalFunction<T: Scalar> {
+    num: Poly<T>,
+    den: Poly<T>,
+}
+
+impl<T: Scalar> RationalFunction<T> {
+    /// `num/den` in normal form; a zero denominator is an error.
+    pub fn new(num: Poly<T>, den: Poly<T>) -> Result<Self, PolyError> {
+        if den.is_zero() {
+            return Err(PolyError::ZeroDenominator);
+        }
+        Ok(Self::normalized(num, den))
+    }
+
+    fn normalized(num: Poly<T>, den: Poly<T>) -> Self {
+        if num.is_zero() {
+            return RationalFunction {
+                num,
+                den: Poly::one(),
+            };
+        }
+        let (num, den) = if T::EXACT {
+            let g = num.gcd(&den);
+            if g.degree_or_zero() > 0 {
+                (
+                    num.div_rem(&g).expect("gcd is non-zero").0,
+                    den.div_rem(&g).expect("gcd is non-zero").0,
+                )
+            } else {
+                (num, den)
+            }
+        } else {
+            (num, den)
+        };
+        let lead = den.leading();
+        RationalFunction {
+            num: num.scale(&(T::one() / lead.clone())),
+            den: den.monic(),
+        }
+    }
+
+    /// The polynomial `p` as `p/1`.
+    pub fn from_poly(p: Poly<T>) -> Self {
+        RationalFunction {
+            num: p,
+            den: Poly::one(),
+        }
+    }
+
+    /// A constant function.
+    pub fn constant(c: T) -> Self {
+        Self::from_poly(Poly::constant(c))
+    }
+
+    /// The identity function `s`.
+    pub fn s() -> Self {
+        Self::from_poly(Poly::s())
+    }
+
+    /// The zero function.
+    pub fn zero() -> Self {
+        Self::from_poly(Poly::zero())
+    }
+
+    /// The constant function 1.
+    pub fn one() -> Self {
+        Self::from_poly(Poly::one())
+    }
+
+    /// The numerator.
+    pub fn num(&self) -> &Poly<T> {
+        &self.num
+    }
+
+    /// The (monic) denominator.
+    pub fn den(&self) -> &Poly<T> {
+        &self.den
+    }
+
+    /// Whether the function is identically zero.
+    pub fn is_zero(&self) -> bool {
+        self.num.is_zero()
+    }
+
+    /// Whether the function is a polynomial (denominator 1).
+    pub fn is_polynomial(&self) -> bool {
+        self.den.degree() == Some(0)
+    }
+
+    /// Evaluates at a complex point.
+    pub fn eval_complex(&self, z: Complex64) -> Complex64 {
+        self.num.eval_complex(z) / self.den.eval_complex(z)
+    }
+
+    /// Evaluates on the imaginary axis, `F(j w)`.
+    pub fn eval_jw(&self, w: f64) -> Complex64 {
+        self.eval_complex(Complex64::new(0.0, w))
+    }
+
+    /// `deg D - deg N` (so a proper function has a non-negative relative degree). The zero
+    /// function has relative degree `i64::MAX`.
+    pub fn relative_degree(&self) -> i64 {
+        match self.num.degree() {
+            None => i64::MAX,
+            Some(n) => self.den.degree_or_zero() as i64 - n as i64,
+        }
+    }
+
+    /// Whether `deg N <= deg D`.
+    pub fn is_proper(&self) -> bool {
+        self.relative_degree() >= 0
+    }
+
+    /// Whether `deg N < deg D`.
+    pub fn is_strictly_proper(&self) -> bool {
+        self.relative_degree() > 0
+    }
+
+    /// The value at `s = 0`.
+    pub fn at_zero(&self) -> Limit<T> {
+        let zn = self.num.trailing_zeros();
+        let zd = self.den.trailing_zeros();
+        if self.num.is_zero() || zn > zd {
+            Limit::Finite(T::zero())
+        } else if zn < zd {
+            Limit::Infinite
+        } else {
+            Limit::Finite(self.num.coeff(zn) / self.den.coeff(zd))
+        }
+    }
+
+    /// The value at `s = inf`.
+    pub fn at_infinity(&self) -> Limit<T> {
+        match self.relative_degree() {
+            d if d > 0 => Limit::Finite(T::zero()),
+            0 => Limit::Finite(self.num.leading() / self.den.leading()),
+            _ => Limit::Infinite,
+        }
+    }
+
+    /// The poles (roots of the denominator), numerically.
+    pub fn poles(&self) -> Vec<Complex64> {
+        roots(&self.den.map_f64())
+    }
+
+    /// The finite zeros (roots of the numerator), numerically.
+    pub fn zeros(&self) -> Vec<Complex64> {
+        roots(&self.num.map_f64())
+    }
+
+    /// `1/F`; an error for the zero function.
+    pub fn inv(&self) -> Result<Self, PolyError> {
+        Self::new(self.den.clone(), self.num.clone())
+    }
+
+    /// `F^n` for any integer `n`.
+    pub fn pow(&self, n: i32) -> Result<Self, PolyError> {
+        if n < 0 {
+            if self.is_zero() {
+                return Err(PolyError::ZeroToNegativePower);
+            }
+            return self.inv()?.pow(-n);
+        }
+        let n = n as u32;
+        Ok(Self::normalized(self.num.pow(n), self.den.pow(n)))
+    }
+
+    /// `F / G`, an error when `G` is identically zero.
+    pub fn checked_div(&self, g: &Self) -> Result<Self, PolyError> {
+        if g.is_zero() {
+            return Err(PolyError::DivisionByZero);
+        }
+        Ok(Self::normalized(&self.num * &g.den, &self.den * &g.num))
+    }
+
+    /// Multiplies by a scalar.
+    pub fn scale(&self, c: &T) -> Self {
+        Self::normalized(self.num.scale(c), self.den.clone())
+    }
+
+    /// The same function with `f64` coefficients.
+    pub fn map_f64(&self) -> RationalFunction<f64> {
+        RationalFunction::normalized(self.num.map_f64(), self.den.map_f64())
+    }
+
+    /// Substitutes `s -> -s`.
+    pub fn reflect(&self) -> Self {
+        Self::normalized(self.num.reflect(), self.den.reflect())
+    }
+
+    /// The polynomial part and the strictly proper remainder: `F = P + R/D`.
+    pub fn polynomial_part(&self) -> (Poly<T>, Self) {
+        let (q, r) = self
+            .num
+            .div_rem(&self.den)
+            .expect("denominator is non-zero");
+        (q, Self::normalized(r, self.den.clone()))
+    }
+
+    /// The derivative `dF/ds`.
+    pub fn derivative(&self) -> Self {
+        let n = &(&self.num.derivative() * &self.den) - &(&self.num * &self.den.derivative());
+        Self::normalized(n, &self.den * &self.den)
+    }
+}
+
+impl RationalFunction<f64> {
+    /// Cancels numerator and denominator roots closer than `tol` (relative) to each other, a
+    /// numerical simplification for floating-point input.
+    pub fn cancel_approx(&self, tol: f64) -> Self {
+        let g = self.num.gcd(&self.den);
+        if g.degree_or_zero() == 0 {
+            return self.clone();
+        }
+        let (n, rn) = self.num.div_rem(&g).expect("gcd non-zero");
+        let (d, rd) = self.den.div_rem(&g).expect("gcd non-zero");
+        if rn.norm_inf() > tol * self.num.norm_inf() || rd.norm_inf() > tol * self.den.norm_inf() {
+            return self.clone();
+        }
+        RationalFunction::normalized(n, d)
+    }
+}
+
+impl RationalFunction<Rational> {
+    /// The exact function with the value of each `f64` coefficient.
+    pub fn from_f64_exact(f: &RationalFunction<f64>) -> Result<Self, crate::number::NumberError> {
+        let n = Poly::from_f64_exact(f.num())?;
+        let d = Poly::from_f64_exact(f.den())?;
+        Ok(Self::normalized(n, d))
+    }
+}
+
+impl<T: Scalar> Add for &RationalFunction<T> {
+    type Output = RationalFunction<T>;
+    fn add(self, g: &RationalFunction<T>) -> RationalFunction<T> {
+        if self.den == g.den {
+            return RationalFunction::normalized(&self.num + &g.num, self.den.clone());
+        }
+        RationalFunction::normalized(
+            &(&self.num * &g.den) + &(&g.num * &self.den),
+            &self.den * &g.den,
+        )
+    }
+}
+
+impl<T: Scalar> Sub for &RationalFunction<T> {
+    type Output = RationalFunction<T>;
+    fn sub(self, g: &RationalFunction<T>) -> RationalFunction<T> {
+        self + &(-g)
+    }
+}
+
+impl<T: Scalar> Mul for &RationalFunction<T> {
+    type Output = RationalFunction<T>;
+    fn mul(self, g: &RationalFunction<T>) -> RationalFunction<T> {
+        RationalFunction::normalized(&self.num * &g.num, &self.den * &g.den)
+    }
+}
+
+impl<T: Scalar> Div for &RationalFunction<T> {
+    type Output = RationalFunction<T>;
+    /// Panics when `g` is identically zero; use [`RationalFunction::checked_div`] on user data.
+    fn div(self, g: &RationalFunction<T>) -> RationalFunction<T> {
+        self.checked_div(g).expect("division by the zero function")
+    }
+}
+
+impl<T: Scalar> Neg for &RationalFunction<T> {
+    type Output = RationalFunction<T>;
+    fn neg(self) -> RationalFunction<T> {
+        RationalFunction {
+            num: -&self.num,
+            den: self.den.clone(),
+        }
+    }
+}
+
+macro_rules! forward_owned {
+    ($tr:ident, $m:ident) => {
+        impl<T: Scalar> $tr for RationalFunction<T> {
+            type Output = RationalFunction<T>;
+            fn $m(self, rhs: RationalFunction<T>) -> RationalFunction<T> {
+                (&self).$m(&rhs)
+            }
+        }
+    };
+}
+forward_owned!(Add, add);
+forward_owned!(Sub, sub);
+forward_owned!(Mul, mul);
+forward_owned!(Div, div);
+
+impl<T: Scalar> Neg for RationalFunction<T> {
+    type Output = RationalFunction<T>;
+    fn neg(self) -> RationalFunction<T> {
+        -&self
+    }
+}
+
+impl<T: Scalar> fmt::Display for RationalFunction<T> {
+    /// Prints `(N)/(D)`, or just `N` for a polynomial.
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        if self.is_polynomial() {
+            write!(f, "{}", self.num)
+        } else {
+            write!(f, "({})/({})", self.num, self.den)
+        }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::number::{rat, ratio};
+    use proptest::prelude::*;
+
+    fn p(c: &[i64]) -> Poly<Rational> {
+        Poly::from_descending(c.iter().map(|&x| rat(x)).collect())
+    }
+
+    fn rf(n: &[i64], d: &[i64]) -> RationalFunction<Rational> {
+        RationalFunction::new(p(n), p(d)).unwrap()
+    }
+
+    #[test]
+    fn lowest_terms_and_monic() {
+        // (2s^2 - 2)/(4s + 4) = (s - 1)/2
+        let f = rf(&[2, 0, -2], &[4, 4]);
+        assert_eq!(f.num().descending(), vec![ratio(1, 2), ratio(-1, 2)]);
+        assert_eq!(f.den().descending(), vec![rat(1)]);
+        assert!(f.is_polynomial());
+        assert!(RationalFunction::new(p(&[1]), Poly::zero()).is_err());
+    }
+
+    #[test]
+    fn limits_and_degrees() {
+        let z = rf(&[1, 0, 1], &[1, 0]); // (s^2+1)/s: LC
+        assert_eq!(z.at_zero(), Limit::Infinite);
+        assert_eq!(z.at_infinity(), Limit::Infinite);
+        assert_eq!(z.relative_degree(), -1);
+        assert!(!z.is_proper());
+        let y = z.inv().unwrap();
+        assert_eq!(y.at_zero(), Limit::Finite(rat(0)));
+        assert!(y.is_strictly_proper());
+        let c = rf(&[3, 1], &[1, 2]);
+        assert_eq!(c.at_zero(), Limit::Finite(ratio(1, 2)));
+        assert_eq!(c.at_infinity(), Limit::Finite(rat(3)));
+    }
+
+    #[test]
+    fn evaluation_and_poles() {
+        let f = rf(&[1], &[1, 3, 2]);
+        let v = f.eval_jw(1.0);
+        let expect = Complex64::new(1.0, 0.0) / Complex64::new(1.0, 3.0);
+        assert!((v - expect).norm() < 1e-15);
+        let mut poles: Vec<f64> = f.poles().iter().map(|z| z.re).collect();
+        poles.sort_by(|a, b| a.partial_cmp(b).unwrap());
+        assert!((poles[0] + 2.0).abs() < 1e-12 && (poles[1] + 1.0).abs() < 1e-12);
+    }
+
+    #[test]
+    fn exact_cancellation_of_the_flagship_kind() {
+        // Zp (1/BR - 1) with a factor s cancelling exactly.
+        let zp = rf(&[2, 1, 3], &[1, 0]);
+        let k = rf(&[1, 0], &[1, 5]);
+        let prod = &zp * &k;
+        assert_eq!(prod.den().descending(), vec![rat(1), rat(5)]);
+    }
+
+    fn arb_rf() -> impl Strategy<Value = RationalFunction<Rational>> {
+        let poly = proptest::collection::vec(-9i64..9, 1..4);
+        (poly.clone(), poly).prop_filter_map("zero denominator", |(n, d)| {
+            RationalFunction::new(p(&n), p(&d)).ok()
+        })
+    }
+
+    proptest! {
+        #![proptest_config(ProptestConfig::with_cases(48))]
+        #[test]
+        fn field_laws(a in arb_rf(), b in arb_rf(), c in arb_rf()) {
+            prop_assert_eq!(&a + &b, &b + &a);
+            prop_assert_eq!(&(&a * &b) * &c, &a * &(&b * &c));
+            prop_assert_eq!(&a * &(&b + &c), &(&a * &b) + &(&a * &c));
+            if !b.is_zero() {
+                prop_assert_eq!(&(&a / &b) * &b, a.clone());
+            }
+        }
+    }
+}

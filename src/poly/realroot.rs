@@ -1,0 +1,1 @@
+//! Exact real-root isolation (written by the passivity engineer).
