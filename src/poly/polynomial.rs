@@ -619,7 +619,8 @@ mod tests {
 
         #[test]
         fn gcd_divides_both(a in arb_poly(), b in arb_poly(), c in arb_poly()) {
-            prop_assume!(!c.is_zero() && !(a.is_zero() && b.is_zero()));
+            prop_assume!(!c.is_zero());
+            prop_assume!(!a.is_zero() || !b.is_zero());
             let ac = &a * &c;
             let bc = &b * &c;
             let g = ac.gcd(&bc);
