@@ -268,7 +268,10 @@ pub fn rational_to_f64(r: &Rational) -> f64 {
     } else {
         (n.abs() >> ((-shift) as usize)) / d
     };
-    let mag = q.to_f64().unwrap_or(f64::INFINITY) * (2f64).powi(-(shift as i32));
+    // Scale in two steps so that neither factor underflows or overflows on its own.
+    let half = (-shift / 2) as i32;
+    let rest = (-shift) as i32 - half;
+    let mag = q.to_f64().unwrap_or(f64::INFINITY) * 2f64.powi(half) * 2f64.powi(rest);
     if n.is_negative() {
         -mag
     } else {
