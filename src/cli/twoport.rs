@@ -1,0 +1,180 @@
+//! `cauer twoport SECTION...`: the matrix of a chain of sections in any canonical form.
+
+use super::common::{complex_json, complex_text, function_from_text, print_json, CliError};
+use super::tf::function_json;
+use crate::lang::{self, ExprKind};
+use crate::number::{format_f64, Rational};
+use crate::poly::Limit;
+use crate::twoport::{Form, TwoPort};
+use clap::{Args, ValueEnum};
+use serde_json::json;
+
+/// The canonical forms as command-line values.
+#[derive(Clone, Copy, Debug, ValueEnum)]
+pub enum FormArg {
+    /// Transmission (chain) matrix.
+    Abcd,
+    /// Impedance matrix.
+    Z,
+    /// Admittance matrix.
+    Y,
+    /// Hybrid matrix.
+    H,
+    /// Inverse hybrid matrix.
+    G,
+}
+
+impl From<FormArg> for Form {
+    fn from(f: FormArg) -> Form {
+        match f {
+            FormArg::Abcd => Form::Abcd,
+            FormArg::Z => Form::Z,
+            FormArg::Y => Form::Y,
+            FormArg::H => Form::H,
+            FormArg::G => Form::G,
+        }
+    }
+}
+
+/// Arguments of `cauer twoport`.
+#[derive(Args, Debug)]
+#[command(
+    after_help = "Sections, from port 1 to port 2: series(Z) shunt(Y) transformer(N) gyrator(R).\n\
+Example: cauer twoport \"series(2*s)\" \"shunt(1/(3*s))\" --form z --at 1\n\
+Conventions: ABCD maps (V2, I2) to (V1, I1) with I2 leaving port 2; Z, Y, H, G take both port\n\
+currents entering their ports."
+)]
+pub struct TwoportArgs {
+    /// The sections in order from port 1 to port 2.
+    #[arg(required = true, value_name = "SECTION")]
+    pub sections: Vec<String>,
+    /// The canonical form to print.
+    #[arg(long, value_enum, default_value = "abcd")]
+    pub form: FormArg,
+    /// Evaluate at s = jW (rad/s) instead of printing symbolically in s; repeatable.
+    #[arg(long = "at", value_name = "W", allow_negative_numbers = true)]
+    pub at: Vec<f64>,
+    /// Print one JSON document instead of text.
+    #[arg(long)]
+    pub json: bool,
+}
+
+/// Reads one section such as `series(2*s)`.
+fn section(text: &str, index: usize) -> anyhow::Result<TwoPort<Rational>> {
+    let origin = format!("<section {}>", index + 1);
+    let expr = lang::parse_expr(text).map_err(|d| {
+        CliError(
+            d.iter()
+                .map(|d| d.render(&origin, text))
+                .collect::<String>(),
+        )
+    })?;
+    let usage = || {
+        CliError(format!(
+            "error: section {} `{text}` must be series(Z), shunt(Y), transformer(N) or gyrator(R)",
+            index + 1
+        ))
+    };
+    let ExprKind::Call { callee, args } = &expr.kind else {
+        return Err(usage().into());
+    };
+    let [arg] = args.as_slice() else {
+        return Err(usage().into());
+    };
+    let inner = &text[arg.value.span.start..arg.value.span.end];
+    let value = function_from_text(inner, &origin)?;
+    let constant = |what: &str| -> anyhow::Result<Rational> {
+        match (value.is_polynomial(), value.at_zero()) {
+            (true, Limit::Finite(v)) if value.num().degree_or_zero() == 0 => Ok(v),
+            _ => Err(CliError(format!(
+                "error: the {what} of section {} must be a constant, not `{value}`",
+                index + 1
+            ))
+            .into()),
+        }
+    };
+    Ok(match callee.dotted().as_str() {
+        "series" => TwoPort::series(value),
+        "shunt" => TwoPort::shunt(value),
+        "transformer" => TwoPort::transformer(constant("ratio")?)?,
+        "gyrator" => TwoPort::gyrator(constant("modulus")?)?,
+        _ => return Err(usage().into()),
+    })
+}
+
+/// Runs `cauer twoport`.
+pub fn run(args: &TwoportArgs) -> anyhow::Result<()> {
+    let sections = args
+        .sections
+        .iter()
+        .enumerate()
+        .map(|(i, t)| section(t, i))
+        .collect::<anyhow::Result<Vec<_>>>()?;
+    let form: Form = args.form.into();
+    let m = TwoPort::chain(&sections)?.to_form(form)?;
+    let names = entry_names(form);
+    if args.json {
+        let mut doc = json!({
+            "form": form.name(),
+            "reciprocal": m.is_reciprocal()?,
+            "symmetric": m.is_symmetric()?,
+        });
+        if args.at.is_empty() {
+            let mut entries = serde_json::Map::new();
+            for (i, j, name) in names {
+                entries.insert(name.to_string(), function_json(m.entry(i, j)));
+            }
+            doc["entries"] = entries.into();
+        } else {
+            doc["at"] = args
+                .at
+                .iter()
+                .map(|&w| {
+                    let v = m.eval_jw(w);
+                    json!({
+                        "w": w,
+                        "matrix": [[complex_json(v[0][0]), complex_json(v[0][1])],
+                                   [complex_json(v[1][0]), complex_json(v[1][1])]],
+                    })
+                })
+                .collect::<Vec<_>>()
+                .into();
+        }
+        return print_json(&doc);
+    }
+    println!(
+        "{} matrix of {} section(s):",
+        form.name().to_uppercase(),
+        sections.len()
+    );
+    if args.at.is_empty() {
+        for (i, j, name) in names {
+            println!("  {name} = {}", m.entry(i, j));
+        }
+    } else {
+        for &w in &args.at {
+            let v = m.eval_jw(w);
+            println!("  at s = j{}:", format_f64(w, 6));
+            for (i, j, name) in names {
+                println!("    {name} = {}", complex_text(v[i][j]));
+            }
+        }
+    }
+    println!(
+        "reciprocal: {}, symmetric: {}",
+        m.is_reciprocal()?,
+        m.is_symmetric()?
+    );
+    Ok(())
+}
+
+fn entry_names(form: Form) -> [(usize, usize, &'static str); 4] {
+    let n = match form {
+        Form::Abcd => ["A", "B", "C", "D"],
+        Form::Z => ["z11", "z12", "z21", "z22"],
+        Form::Y => ["y11", "y12", "y21", "y22"],
+        Form::H => ["h11", "h12", "h21", "h22"],
+        Form::G => ["g11", "g12", "g21", "g22"],
+    };
+    [(0, 0, n[0]), (0, 1, n[1]), (1, 0, n[2]), (1, 1, n[3])]
+}
