@@ -26,7 +26,7 @@ pub mod realroot;
 mod roots;
 
 pub use polynomial::Poly;
-pub use rational_function::{Limit, RationalFunction};
+pub use rational_function::{logspace, FrequencyResponse, Limit, RationalFunction};
 pub use roots::{polish_root, roots};
 
 pub use crate::number::{Rational, Scalar};

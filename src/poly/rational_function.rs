@@ -411,3 +411,100 @@ mod tests {
         }
     }
 }
+
+/// A rational function prepared for fast evaluation on the imaginary axis.
+///
+/// On `s = jw` a real polynomial splits as $p(j\omega) = E(-\omega^2) + j\omega\, O(-\omega^2)$,
+/// where `E` and `O` hold the even and odd coefficients; each is a Horner evaluation in the real
+/// variable $x = -\omega^2$, so a point costs about `deg N + deg D` real multiply-adds and one
+/// complex division.
+#[derive(Clone, Debug)]
+pub struct FrequencyResponse {
+    num_even: Vec<f64>,
+    num_odd: Vec<f64>,
+    den_even: Vec<f64>,
+    den_odd: Vec<f64>,
+}
+
+fn split_parity(ascending: &[f64]) -> (Vec<f64>, Vec<f64>) {
+    let even = ascending.iter().step_by(2).copied().collect();
+    let odd = ascending.iter().skip(1).step_by(2).copied().collect();
+    (even, odd)
+}
+
+#[inline]
+fn horner_real(c: &[f64], x: f64) -> f64 {
+    c.iter().rev().fold(0.0, |acc, &k| acc * x + k)
+}
+
+impl FrequencyResponse {
+    /// Prepares `f` (coefficients rounded to `f64`).
+    pub fn new<T: Scalar>(f: &RationalFunction<T>) -> Self {
+        let (num_even, num_odd) = split_parity(&f.num().ascending_f64());
+        let (den_even, den_odd) = split_parity(&f.den().ascending_f64());
+        FrequencyResponse {
+            num_even,
+            num_odd,
+            den_even,
+            den_odd,
+        }
+    }
+
+    /// `F(j w)`.
+    #[inline]
+    pub fn at(&self, w: f64) -> Complex64 {
+        let x = -w * w;
+        let n = Complex64::new(
+            horner_real(&self.num_even, x),
+            w * horner_real(&self.num_odd, x),
+        );
+        let d = Complex64::new(
+            horner_real(&self.den_even, x),
+            w * horner_real(&self.den_odd, x),
+        );
+        n / d
+    }
+
+    /// `F(j w)` at every frequency of `ws`, written into `out` (which must be as long).
+    pub fn eval_into(&self, ws: &[f64], out: &mut [Complex64]) {
+        for (o, &w) in out.iter_mut().zip(ws) {
+            *o = self.at(w);
+        }
+    }
+
+    /// `F(j w)` at every frequency of `ws`.
+    pub fn eval(&self, ws: &[f64]) -> Vec<Complex64> {
+        ws.iter().map(|&w| self.at(w)).collect()
+    }
+}
+
+/// `n` frequencies spaced logarithmically from `lo` to `hi` (both included).
+pub fn logspace(lo: f64, hi: f64, n: usize) -> Vec<f64> {
+    if n < 2 {
+        return vec![lo];
+    }
+    let (a, b) = (lo.log10(), hi.log10());
+    (0..n)
+        .map(|k| 10f64.powf(a + (b - a) * k as f64 / (n - 1) as f64))
+        .collect()
+}
+
+#[cfg(test)]
+mod frequency_tests {
+    use super::*;
+
+    #[test]
+    fn fast_response_matches_horner() {
+        let f = RationalFunction::new(
+            Poly::from_descending(vec![1.0, 2.0, 3.0, 4.0, 5.0]),
+            Poly::from_descending(vec![1.0, 0.5, 0.25, 0.125]),
+        )
+        .unwrap();
+        let fr = FrequencyResponse::new(&f);
+        for w in logspace(1e-2, 1e2, 17) {
+            let a = fr.at(w);
+            let b = f.eval_jw(w);
+            assert!((a - b).norm() <= 1e-12 * b.norm().max(1.0), "{a} vs {b}");
+        }
+    }
+}
