@@ -276,3 +276,649 @@ fn write_expr(expr: &Expr, min_prec: u8, f: &mut fmt::Formatter<'_>) -> fmt::Res
         }
     }
 }
+
+// ---------------------------------------------------------------------------------------------
+// Units
+// ---------------------------------------------------------------------------------------------
+
+/// A unit expression as written after a value: `kg*m^2`, `N*m*s/rad`, `m^3/s`, `1/s`.
+///
+/// The factors are kept as written, each with its signed exponent (factors after a `/` are
+/// negative); [`crate::lang::units`] turns them into a dimension vector over (kg, m, s, A, rad).
+#[derive(Clone, Debug, PartialEq, Eq)]
+pub struct Unit {
+    /// The factors in source order. `1/s` has the single factor `s^-1`.
+    pub factors: Vec<UnitFactor>,
+    /// The span of the whole unit expression.
+    pub span: Span,
+}
+
+/// One factor of a [`Unit`]: a unit symbol raised to an integer power.
+#[derive(Clone, Debug, PartialEq, Eq)]
+pub struct UnitFactor {
+    /// The unit symbol (`kg`, `N`, `Ohm`).
+    pub symbol: Ident,
+    /// The exponent, negative after `/`: the `m` of `N*s/m` has exponent -1.
+    pub exponent: i32,
+    /// The span of the factor with its exponent.
+    pub span: Span,
+}
+
+impl fmt::Display for Unit {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        if self.factors.is_empty() {
+            return f.write_str("1");
+        }
+        for (i, factor) in self.factors.iter().enumerate() {
+            if i > 0 {
+                f.write_str("*")?;
+            }
+            f.write_str(&factor.symbol.name)?;
+            if factor.exponent != 1 {
+                write!(f, "^{}", factor.exponent)?;
+            }
+        }
+        Ok(())
+    }
+}
+
+// ---------------------------------------------------------------------------------------------
+// The model
+// ---------------------------------------------------------------------------------------------
+
+/// A whole `.bg` file: header, declarations and the steps to run, each list in source order.
+#[derive(Clone, Debug, Default, PartialEq, Eq)]
+pub struct Model {
+    /// The `cauer 1` header, if present.
+    pub header: Option<Header>,
+    /// The `model NAME "title"` declaration, if present.
+    pub declaration: Option<ModelDeclaration>,
+    /// The `param` statements.
+    pub params: Vec<Param>,
+    /// The `plant` statements (references to built-in plants).
+    pub plants: Vec<Plant>,
+    /// The `bondgraph` blocks.
+    pub bond_graphs: Vec<BondGraph>,
+    /// The `chain` blocks.
+    pub chains: Vec<Chain>,
+    /// The statements asking for work, in the order `cauer run` executes them.
+    pub steps: Vec<Step>,
+}
+
+impl Model {
+    /// The bond graph named `name`.
+    pub fn bond_graph(&self, name: &str) -> Option<&BondGraph> {
+        self.bond_graphs.iter().find(|g| g.name.name == name)
+    }
+
+    /// The chain named `name`.
+    pub fn chain(&self, name: &str) -> Option<&Chain> {
+        self.chains.iter().find(|c| c.name.name == name)
+    }
+
+    /// The parameter named `name`.
+    pub fn param(&self, name: &str) -> Option<&Param> {
+        self.params.iter().find(|p| p.name.name == name)
+    }
+
+    /// The plant named `name`.
+    pub fn plant(&self, name: &str) -> Option<&Plant> {
+        self.plants.iter().find(|p| p.name.name == name)
+    }
+}
+
+/// The header line `cauer VERSION`, which tells a cauer file from a BondGraphTools YAML file.
+#[derive(Clone, Debug, PartialEq, Eq)]
+pub struct Header {
+    /// The language version as written (`1`).
+    pub version: String,
+    /// The span of the header statement.
+    pub span: Span,
+}
+
+/// `model NAME "title"`: the model's name and an optional free-text title.
+#[derive(Clone, Debug, PartialEq, Eq)]
+pub struct ModelDeclaration {
+    /// The model's name.
+    pub name: Ident,
+    /// The title without its quotes, if given.
+    pub title: Option<String>,
+    /// The span of the statement.
+    pub span: Span,
+}
+
+/// How a parameter is bound to its expression.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
+pub enum Binding {
+    /// `param x = e`: the parameter equals `e`.
+    Equals,
+    /// `param K -> e`: the parameter is taken to the limit `e` (typically `inf` or `0`) once the
+    /// expressions using it have been simplified, as the report does with the shaft stiffness in
+    /// eq. 41-42.
+    Limit,
+}
+
+/// `param NAME = EXPR [UNIT]` or `param NAME -> EXPR [UNIT]`.
+#[derive(Clone, Debug, PartialEq, Eq)]
+pub struct Param {
+    /// The parameter's name.
+    pub name: Ident,
+    /// Whether it equals its expression or tends to it.
+    pub binding: Binding,
+    /// The value or limit; may use other parameters, `inf`, and plant outputs (`stern.stiffness`).
+    pub value: Expr,
+    /// The SI unit of the value, if written.
+    pub unit: Option<Unit>,
+    /// The span of the statement.
+    pub span: Span,
+}
+
+/// `plant NAME = builtin.name(args)`: an instance of a built-in plant model, whose outputs are
+/// then read as `NAME.output` (see [`crate::lang::builtins`]).
+#[derive(Clone, Debug, PartialEq, Eq)]
+pub struct Plant {
+    /// The instance's name.
+    pub name: Ident,
+    /// The built-in's dotted name, such as `hydro.control_surface`.
+    pub builtin: Path,
+    /// The arguments as written.
+    pub args: Vec<Argument>,
+    /// The span of the statement.
+    pub span: Span,
+}
+
+/// An energy domain, which fixes what effort and flow are and so the dimension of each element.
+///
+/// | domain | effort | flow |
+/// |---|---|---|
+/// | translational | force, N | velocity, m/s |
+/// | rotational | torque, N*m | angular velocity, rad/s |
+/// | electrical | voltage, V | current, A |
+/// | hydraulic | pressure, Pa | volume flow, m^3/s |
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
+pub enum Domain {
+    /// Force and velocity.
+    Translational,
+    /// Torque and angular velocity.
+    Rotational,
+    /// Voltage and current.
+    Electrical,
+    /// Pressure and volume flow.
+    Hydraulic,
+}
+
+impl Domain {
+    /// Every domain, in the order of the table above.
+    pub const ALL: [Domain; 4] = [
+        Domain::Translational,
+        Domain::Rotational,
+        Domain::Electrical,
+        Domain::Hydraulic,
+    ];
+
+    /// The keyword naming the domain in a `.bg` file.
+    pub fn keyword(self) -> &'static str {
+        match self {
+            Domain::Translational => "translational",
+            Domain::Rotational => "rotational",
+            Domain::Electrical => "electrical",
+            Domain::Hydraulic => "hydraulic",
+        }
+    }
+
+    /// The domain named by `keyword`.
+    pub fn from_keyword(keyword: &str) -> Option<Domain> {
+        Domain::ALL.into_iter().find(|d| d.keyword() == keyword)
+    }
+}
+
+/// A domain named in the source, with its span.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub struct DomainRef {
+    /// The domain.
+    pub domain: Domain,
+    /// Where it was named.
+    pub span: Span,
+}
+
+/// `bondgraph NAME [domain D] { ... }`: elements, junctions, bonds and ports.
+#[derive(Clone, Debug, PartialEq, Eq)]
+pub struct BondGraph {
+    /// The bond graph's name.
+    pub name: Ident,
+    /// The default domain of its elements, if given.
+    pub domain: Option<DomainRef>,
+    /// The elements (sources, storages, resistors, transformers, gyrators, unknowns).
+    pub elements: Vec<Element>,
+    /// The `0` and `1` junctions.
+    pub junctions: Vec<Junction>,
+    /// The bonds, in source order.
+    pub bonds: Vec<Bond>,
+    /// The ports, which make the graph a two-port (or n-port) for transmission matrices.
+    pub ports: Vec<Port>,
+    /// The span of the whole block, from its keyword to its closing brace.
+    pub span: Span,
+}
+
+impl BondGraph {
+    /// The element named `name`.
+    pub fn element(&self, name: &str) -> Option<&Element> {
+        self.elements.iter().find(|e| e.name.name == name)
+    }
+
+    /// The junction named `name`.
+    pub fn junction(&self, name: &str) -> Option<&Junction> {
+        self.junctions.iter().find(|j| j.name.name == name)
+    }
+
+    /// The bond named `name`.
+    pub fn bond(&self, name: &str) -> Option<&Bond> {
+        self.bonds
+            .iter()
+            .find(|b| b.name.as_ref().is_some_and(|n| n.name == name))
+    }
+
+    /// The bonds touching the node (element or junction) named `node`, with `true` where power
+    /// flows into the node (the node is the bond's `to`).
+    pub fn bonds_of<'a>(&'a self, node: &'a str) -> impl Iterator<Item = (&'a Bond, bool)> + 'a {
+        self.bonds.iter().filter_map(move |b| {
+            if b.to.name == node {
+                Some((b, true))
+            } else if b.from.name == node {
+                Some((b, false))
+            } else {
+                None
+            }
+        })
+    }
+
+    /// The domain of an element: its own if given, else the graph's.
+    pub fn domain_of(&self, element: &Element) -> Option<Domain> {
+        element
+            .domain
+            .or(self.domain)
+            .map(|d| d.domain)
+    }
+}
+
+/// The kinds of bond-graph element (Karnopp, Margolis and Rosenberg's notation).
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
+pub enum ElementKind {
+    /// `Se`: effort source.
+    EffortSource,
+    /// `Sf`: flow source.
+    FlowSource,
+    /// `R`: resistor, e = R f.
+    Resistor,
+    /// `C`: capacitor (compliance), q = C e with dq/dt = f.
+    Capacitor,
+    /// `I`: inertia (inertance), p = I f with dp/dt = e.
+    Inertia,
+    /// `TF`: transformer with modulus m, e1 = m e2, f2 = m f1.
+    Transformer,
+    /// `GY`: gyrator with modulus r, e1 = r f2, e2 = r f1.
+    Gyrator,
+    /// `MTF`: modulated transformer.
+    ModulatedTransformer,
+    /// `MGY`: modulated gyrator.
+    ModulatedGyrator,
+    /// `unknown NAME impedance|admittance`: a one-port whose law is to be synthesized.
+    Unknown(Immittance),
+}
+
+impl ElementKind {
+    /// The keyword that declares this kind.
+    pub fn keyword(self) -> &'static str {
+        match self {
+            ElementKind::EffortSource => "Se",
+            ElementKind::FlowSource => "Sf",
+            ElementKind::Resistor => "R",
+            ElementKind::Capacitor => "C",
+            ElementKind::Inertia => "I",
+            ElementKind::Transformer => "TF",
+            ElementKind::Gyrator => "GY",
+            ElementKind::ModulatedTransformer => "MTF",
+            ElementKind::ModulatedGyrator => "MGY",
+            ElementKind::Unknown(_) => "unknown",
+        }
+    }
+
+    /// Whether the element has two bonds (TF, GY, MTF, MGY); all others have one.
+    pub fn is_two_port(self) -> bool {
+        matches!(
+            self,
+            ElementKind::Transformer
+                | ElementKind::Gyrator
+                | ElementKind::ModulatedTransformer
+                | ElementKind::ModulatedGyrator
+        )
+    }
+
+    /// Whether the element is a source (`Se`, `Sf`), whose value is optional (an input).
+    pub fn is_source(self) -> bool {
+        matches!(self, ElementKind::EffortSource | ElementKind::FlowSource)
+    }
+}
+
+/// Whether an unknown one-port is described by its impedance Z = e/f or its admittance
+/// Y = f/e.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
+pub enum Immittance {
+    /// Z(s) = e/f.
+    Impedance,
+    /// Y(s) = f/e.
+    Admittance,
+}
+
+/// How an element's parameter expression is to be read.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
+pub enum ParameterForm {
+    /// The element's own constant: resistance of `R`, compliance of `C`, inertance of `I`,
+    /// modulus of `TF`/`GY`, effort of `Se`, flow of `Sf` (`C Ch = 1/kh`).
+    Standard,
+    /// A `C` given by its stiffness k = 1/C (`C Ch stiffness kh`).
+    Stiffness,
+}
+
+/// An element's parameter: `= EXPR [UNIT]` or, for `C`, `stiffness EXPR [UNIT]`.
+#[derive(Clone, Debug, PartialEq, Eq)]
+pub struct ElementParameter {
+    /// How to read the value.
+    pub form: ParameterForm,
+    /// The value, an expression over parameters.
+    pub value: Expr,
+    /// The SI unit of the value, if written.
+    pub unit: Option<Unit>,
+    /// The span from `=` (or `stiffness`) to the end of the unit.
+    pub span: Span,
+}
+
+/// An element statement such as `I Is = Js`, `Se Td`, `C Ch stiffness kh` or
+/// `unknown Za impedance`.
+#[derive(Clone, Debug, PartialEq, Eq)]
+pub struct Element {
+    /// The kind of element.
+    pub kind: ElementKind,
+    /// The element's name, unique in its bond graph.
+    pub name: Ident,
+    /// The parameter; `None` for an input source or an unknown.
+    pub parameter: Option<ElementParameter>,
+    /// The element's own domain (`R Ra = 2 Ohm domain electrical`), overriding the graph's.
+    pub domain: Option<DomainRef>,
+    /// The span of the statement.
+    pub span: Span,
+}
+
+/// The two kinds of junction.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
+pub enum JunctionKind {
+    /// `0`: common effort, flows sum to zero.
+    Zero,
+    /// `1`: common flow, efforts sum to zero.
+    One,
+}
+
+/// A junction statement, `0 NAME` or `1 NAME`.
+#[derive(Clone, Debug, PartialEq, Eq)]
+pub struct Junction {
+    /// `0` or `1`.
+    pub kind: JunctionKind,
+    /// The junction's name, unique in its bond graph.
+    pub name: Ident,
+    /// The junction's own domain, overriding the graph's.
+    pub domain: Option<DomainRef>,
+    /// The span of the statement.
+    pub span: Span,
+}
+
+/// `bond FROM -> TO [as NAME]`: a power bond, half-arrow pointing from `from` to `to` (positive
+/// power e*f flows from `from` into `to`). Causality is not written: it is assigned by the
+/// `bondgraph` layer.
+#[derive(Clone, Debug, PartialEq, Eq)]
+pub struct Bond {
+    /// The node (element or junction) power leaves.
+    pub from: Ident,
+    /// The node power enters.
+    pub to: Ident,
+    /// The bond's name, needed to make it a port.
+    pub name: Option<Ident>,
+    /// The span of the statement.
+    pub span: Span,
+}
+
+/// `port NAME = BOND`: marks a named bond as an external port of the bond graph (port 1 is the
+/// first `port` statement, port 2 the second).
+#[derive(Clone, Debug, PartialEq, Eq)]
+pub struct Port {
+    /// The port's name.
+    pub name: Ident,
+    /// The name of the bond it marks.
+    pub bond: Ident,
+    /// The span of the statement.
+    pub span: Span,
+}
+
+/// `chain NAME [domain D] { ... }`: a cascade of two-port sections, first section at port 1.
+#[derive(Clone, Debug, PartialEq, Eq)]
+pub struct Chain {
+    /// The chain's name.
+    pub name: Ident,
+    /// The domain of its impedances, if given.
+    pub domain: Option<DomainRef>,
+    /// The sections from port 1 to port 2.
+    pub sections: Vec<Section>,
+    /// The span of the whole block.
+    pub span: Span,
+}
+
+/// A section of a chain with its span.
+#[derive(Clone, Debug, PartialEq, Eq)]
+pub struct Section {
+    /// What the section is.
+    pub kind: SectionKind,
+    /// The span of the statement.
+    pub span: Span,
+}
+
+/// The kinds of chain section, with their transmission (ABCD) matrices.
+#[derive(Clone, Debug, PartialEq, Eq)]
+pub enum SectionKind {
+    /// `series Z`: a series impedance, [[1, Z], [0, 1]].
+    Series(SectionValue),
+    /// `shunt Y`: a shunt admittance, [[1, 0], [Y, 1]].
+    Shunt(SectionValue),
+    /// `tf n`: an ideal transformer, [[n, 0], [0, 1/n]].
+    Transformer(Expr),
+    /// `gy r`: an ideal gyrator, [[0, r], [1/r, 0]].
+    Gyrator(Expr),
+    /// `chain NAME`: another chain, cascaded in place.
+    SubChain(Ident),
+}
+
+/// The value of a series or shunt section: a known expression in `s`, or an unknown to be
+/// synthesized (`shunt unknown Ya`).
+#[derive(Clone, Debug, PartialEq, Eq)]
+pub enum SectionValue {
+    /// An impedance (series) or admittance (shunt) expression, such as `B1 + Jm*s`.
+    Known(Expr),
+    /// `unknown NAME`: an impedance (series) or admittance (shunt) to be synthesized.
+    Unknown(Ident),
+}
+
+// ---------------------------------------------------------------------------------------------
+// Steps
+// ---------------------------------------------------------------------------------------------
+
+/// A statement asking for work, which `cauer run` executes in order.
+#[derive(Clone, Debug, PartialEq, Eq)]
+pub struct Step {
+    /// What to do.
+    pub kind: StepKind,
+    /// The span of the statement.
+    pub span: Span,
+}
+
+/// What a derivation computes.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
+pub enum Derivation {
+    /// `tmatrix`: the two-port matrix (ABCD by default, see [`MatrixForm`]).
+    TransmissionMatrix,
+    /// `state`: the state-space model (A, B, C, D) in the energy variables.
+    StateSpace,
+    /// `causality`: the causal strokes from sequential causality assignment.
+    Causality,
+}
+
+/// A canonical two-port form.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
+pub enum MatrixForm {
+    /// `abcd`: transmission (chain) parameters.
+    Transmission,
+    /// `z`: impedance parameters.
+    Impedance,
+    /// `y`: admittance parameters.
+    Admittance,
+    /// `h`: hybrid parameters.
+    Hybrid,
+    /// `g`: inverse hybrid parameters.
+    InverseHybrid,
+}
+
+/// A model-reduction method.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
+pub enum ReductionMethod {
+    /// `balanced`: balanced truncation (Moore 1981).
+    Balanced,
+    /// `pr_balanced`: positive-real balanced truncation (Desai and Pal 1984).
+    PositiveRealBalanced,
+}
+
+/// A network form for realization.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
+pub enum RealizationForm {
+    /// `foster1`: series connection of parallel sections (impedance partial fractions).
+    Foster1,
+    /// `foster2`: parallel connection of series sections (admittance partial fractions).
+    Foster2,
+    /// `cauer1`: ladder from continued fraction about infinity.
+    Cauer1,
+    /// `cauer2`: ladder from continued fraction about zero.
+    Cauer2,
+    /// `ladder`: whichever Cauer ladder applies.
+    Ladder,
+    /// `brune`: Brune's cycle with an ideal transformer.
+    Brune,
+    /// `bott_duffin`: the transformerless Bott-Duffin construction.
+    BottDuffin,
+}
+
+/// A kind of plot.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
+pub enum PlotKind {
+    /// `bode`: magnitude and phase against frequency.
+    Bode,
+    /// `nyquist`: the frequency response in the complex plane.
+    Nyquist,
+    /// `step`: the step response.
+    Step,
+    /// `poles`: poles and zeros in the s-plane.
+    PoleZero,
+}
+
+/// The statements that ask for work.
+#[derive(Clone, Debug, PartialEq, Eq)]
+pub enum StepKind {
+    /// `derive tmatrix|state|causality of NAME [form abcd|z|y|h|g]`.
+    Derive {
+        /// What to derive.
+        derivation: Derivation,
+        /// The bond graph or chain.
+        target: Ident,
+        /// The two-port form asked for, for `tmatrix`.
+        form: Option<MatrixForm>,
+    },
+    /// `synthesize UNKNOWN in MODEL such that LHS = RHS`: solve for the unknown element so that
+    /// the response `lhs` of the model equals `rhs`.
+    Synthesize {
+        /// The unknown element or section to solve for.
+        unknown: Ident,
+        /// The bond graph or chain holding it.
+        model: Ident,
+        /// The response, such as `flow(ws)/effort(Td)`.
+        lhs: Expr,
+        /// The desired response, such as `natural * bandreject(tau1 = 0.1, ...)`.
+        rhs: Expr,
+    },
+    /// `check passivity NAME`: a positive-real certificate or a counterexample.
+    CheckPassivity {
+        /// The impedance to test.
+        target: Ident,
+    },
+    /// `expand NAME`: partial fractions.
+    Expand {
+        /// The function to expand.
+        target: Ident,
+    },
+    /// `reduce NAME to order N [method M] [as RESULT]`.
+    Reduce {
+        /// The function to reduce.
+        target: Ident,
+        /// The order asked for.
+        order: u32,
+        /// The method, balanced truncation when not written.
+        method: Option<ReductionMethod>,
+        /// The name given to the reduced function.
+        result: Option<Ident>,
+    },
+    /// `realize NAME [form F] [domain D] [NAME = EXPR ...] [as RESULT]`.
+    Realize {
+        /// The function to realize.
+        target: Ident,
+        /// The network form.
+        form: Option<RealizationForm>,
+        /// The domain of the network's elements.
+        domain: Option<DomainRef>,
+        /// Further named options, such as the motor constant `kt = 100`.
+        options: Vec<Argument>,
+        /// The name given to the network.
+        result: Option<Ident>,
+    },
+    /// `plot bode|nyquist|step|poles NAME...`.
+    Plot {
+        /// The kind of plot.
+        kind: PlotKind,
+        /// The functions on the plot.
+        targets: Vec<Ident>,
+    },
+    /// `simulate SCENARIO`: a named simulation scenario (`full-sweep`).
+    Simulate {
+        /// The scenario's name as written.
+        scenario: Ident,
+    },
+}
+
+impl StepKind {
+    /// The keyword of the statement (`derive`, `check passivity`, ...), for messages.
+    pub fn keyword(&self) -> &'static str {
+        match self {
+            StepKind::Derive { .. } => "derive",
+            StepKind::Synthesize { .. } => "synthesize",
+            StepKind::CheckPassivity { .. } => "check passivity",
+            StepKind::Expand { .. } => "expand",
+            StepKind::Reduce { .. } => "reduce",
+            StepKind::Realize { .. } => "realize",
+            StepKind::Plot { .. } => "plot",
+            StepKind::Simulate { .. } => "simulate",
+        }
+    }
+
+    /// The name the step gives to its result, if any (`as Zred`, or the unknown a synthesis
+    /// solves for).
+    pub fn result(&self) -> Option<&Ident> {
+        match self {
+            StepKind::Synthesize { unknown, .. } => Some(unknown),
+            StepKind::Reduce { result, .. } | StepKind::Realize { result, .. } => result.as_ref(),
+            _ => None,
+        }
+    }
+}
