@@ -1,1 +1,0 @@
-//! Multivariate rational functions in `s` and named parameters, for symbolic derivations.
