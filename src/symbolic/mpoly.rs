@@ -172,7 +172,8 @@ impl MultiPoly {
         self.terms.iter()
     }
 
-    /// The number of terms.
+    /// The number of terms (zero for the zero polynomial, see [`MultiPoly::is_zero`]).
+    #[allow(clippy::len_without_is_empty)]
     pub fn len(&self) -> usize {
         self.terms.len()
     }
