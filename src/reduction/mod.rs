@@ -1,1 +1,216 @@
-//! State space, Lyapunov equations, balanced truncation and passivity-preserving reduction (layer 6).
+//! Model reduction of linear time-invariant systems (layer 6), in `f64` arithmetic.
+//!
+//! A system is held in state-space form ([`StateSpace`]),
+//!
+//! $$\dot x = A x + B u, \qquad y = C x + D u, \qquad G(s) = C (sI - A)^{-1} B + D,$$
+//!
+//! and reduced by balancing its two Gramians. Everything here is numerical (`f64`, faer
+//! matrices); the exact stages of cauer (synthesis, the exact positive-real certificate) live
+//! in `synthesis` and `passivity`, and the lead wires them to this module. Transfer functions
+//! cross this module's boundary as coefficient slices in **descending** powers of `s`.
+//!
+//! # Map of the module (one file per verb)
+//! - [`state_space`]: the [`StateSpace`] type, companion forms from a transfer function (the
+//!   controllable form is the report's eq. 51), the polynomial part of an improper function,
+//!   the transfer function back, frequency response.
+//! - [`schur`]: the real Schur form `A = Q T Q^T` (`T` upper quasi-triangular).
+//! - [`sylvester`]: Bartels-Stewart for `A X + X B = C` with quasi-triangular `A`, `B`.
+//! - [`lyapunov`]: `A X + X A^T + B B^T = 0` and its dual, by Bartels-Stewart, and the Cholesky
+//!   factors of their solutions directly by Hammarling's method.
+//! - [`balanced`]: Hankel singular values, square-root balanced truncation, the DC-matching
+//!   (singular perturbation) variant, the a priori bound and the choice of the order.
+//! - [`hinf`]: the H-infinity norm by the Hamiltonian level-set method.
+//! - [`sign`]: the matrix sign function (Newton iteration with determinant scaling).
+//! - [`riccati`]: the positive-real Riccati equations, through the sign function of their
+//!   Hamiltonian.
+//! - [`positive_real`]: positive-real balanced truncation (Desai and Pal) and a numerical
+//!   positive-real check used until the exact test of `passivity` is wired.
+//! - [`decompose`]: the additive decomposition `G = G_stable + G_rest` used to reduce the stable
+//!   part of a system with poles on or right of the imaginary axis.
+//!
+//! # Notes on the report
+//! The report's appendix D calls the Hankel singular values an "error G vector" and states the
+//! bound of balanced truncation as an equality; it is the inequality
+//! `||G - G_r||_inf <= 2 (sigma_{r+1} + ... + sigma_n)` (Glover 1984, Enns 1984). Section C.6
+//! claims that balanced truncation keeps positive realness: it does not in general, which is
+//! why [`positive_real`] exists and why every reduced model should be checked.
+//!
+//! # References
+//! - B. C. Moore, "Principal component analysis in linear systems", IEEE TAC 26 (1981).
+//! - A. J. Laub, M. T. Heath, C. C. Paige, R. C. Ward, "Computation of system balancing
+//!   transformations", IEEE TAC 32 (1987); M. S. Tombs, I. Postlethwaite, "Truncated balanced
+//!   realization of a stable non-minimal state-space system", Int. J. Control 46 (1987).
+//! - K. Glover, "All optimal Hankel-norm approximations", Int. J. Control 39 (1984).
+//! - S. Gugercin, A. C. Antoulas, "A survey of model reduction by balanced truncation and some
+//!   new results", Int. J. Control 77 (2004).
+
+pub mod balanced;
+pub mod decompose;
+pub mod hinf;
+pub mod lyapunov;
+pub mod positive_real;
+pub mod riccati;
+pub mod schur;
+pub mod sign;
+pub mod state_space;
+pub mod sylvester;
+
+pub use state_space::StateSpace;
+
+use std::fmt;
+
+/// Errors of the reduction layer.
+#[derive(Debug, Clone, PartialEq)]
+pub enum ReductionError {
+    /// The denominator of a transfer function is the zero polynomial.
+    ZeroDenominator,
+    /// Matrix dimensions do not fit together.
+    DimensionMismatch {
+        /// Which matrix is wrong.
+        what: &'static str,
+        /// The expected shape (rows, columns).
+        expected: (usize, usize),
+        /// The shape found.
+        found: (usize, usize),
+    },
+    /// An operation defined for single-input single-output systems got a MIMO one.
+    NotSiso {
+        /// Number of inputs.
+        inputs: usize,
+        /// Number of outputs.
+        outputs: usize,
+    },
+    /// A matrix holds NaN or an infinity.
+    NonFinite {
+        /// Which matrix.
+        what: &'static str,
+    },
+    /// A pole lies in the open right half plane.
+    Unstable {
+        /// Real part of the offending pole.
+        re: f64,
+        /// Imaginary part of the offending pole.
+        im: f64,
+    },
+    /// A pole lies on the imaginary axis (within the stability tolerance), as the poles of an
+    /// LC impedance do.
+    MarginallyStable {
+        /// Real part of the offending pole.
+        re: f64,
+        /// Imaginary part of the offending pole.
+        im: f64,
+    },
+    /// The QR iteration of the Schur form did not converge.
+    SchurNoConvergence {
+        /// Order of the matrix.
+        n: usize,
+    },
+    /// A Lyapunov or Sylvester equation is singular: two eigenvalues sum to (nearly) zero.
+    SingularEquation {
+        /// The smallest pivot met.
+        pivot: f64,
+    },
+    /// The requested order is larger than the order of the (minimal) system.
+    OrderTooLarge {
+        /// The requested order.
+        requested: usize,
+        /// The largest possible order.
+        available: usize,
+    },
+    /// Positive-real balancing needs `D + D^T > 0`.
+    FeedthroughNotPositive {
+        /// The smallest eigenvalue of `D + D^T`.
+        min_eigenvalue: f64,
+    },
+    /// The matrix sign iteration did not converge (an eigenvalue on or near the imaginary axis).
+    SignNoConvergence {
+        /// Iterations spent.
+        iterations: usize,
+    },
+    /// A Riccati solution failed its residual or definiteness check.
+    RiccatiFailed {
+        /// Relative residual reached.
+        residual: f64,
+    },
+    /// The system is not positive real, so positive-real balancing does not apply.
+    NotPositiveReal {
+        /// Frequency (rad/s) where the Hermitian part is most negative.
+        omega: f64,
+        /// The most negative eigenvalue of `G(jw) + G(jw)^H` found.
+        min_eigenvalue: f64,
+    },
+    /// The H-infinity norm iteration did not converge.
+    HinfNoConvergence {
+        /// Iterations spent.
+        iterations: usize,
+    },
+    /// A dense factorization of faer failed.
+    Factorization {
+        /// Which factorization.
+        what: &'static str,
+    },
+}
+
+impl fmt::Display for ReductionError {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        match self {
+            Self::ZeroDenominator => write!(f, "the denominator is the zero polynomial"),
+            Self::DimensionMismatch { what, expected, found } => write!(
+                f,
+                "{what} has shape {}x{}, expected {}x{}",
+                found.0, found.1, expected.0, expected.1
+            ),
+            Self::NotSiso { inputs, outputs } => write!(
+                f,
+                "expected a single-input single-output system, got {inputs} inputs and {outputs} outputs"
+            ),
+            Self::NonFinite { what } => write!(f, "{what} holds a non-finite entry"),
+            Self::Unstable { re, im } => write!(
+                f,
+                "the system is unstable: pole {re} {} {}j in the right half plane (reduce the stable part only)",
+                if *im < 0.0 { '-' } else { '+' },
+                im.abs()
+            ),
+            Self::MarginallyStable { re, im } => write!(
+                f,
+                "the system is marginally stable: pole {re} {} {}j on the imaginary axis (reduce the stable part only)",
+                if *im < 0.0 { '-' } else { '+' },
+                im.abs()
+            ),
+            Self::SchurNoConvergence { n } => {
+                write!(f, "the real Schur form of a {n}x{n} matrix did not converge")
+            }
+            Self::SingularEquation { pivot } => write!(
+                f,
+                "the matrix equation is singular or nearly so (pivot {pivot:e}): two eigenvalues sum to zero"
+            ),
+            Self::OrderTooLarge { requested, available } => write!(
+                f,
+                "requested order {requested} exceeds the order {available} of the minimal system"
+            ),
+            Self::FeedthroughNotPositive { min_eigenvalue } => write!(
+                f,
+                "positive-real balancing needs D + D^T > 0, its smallest eigenvalue is {min_eigenvalue:e}"
+            ),
+            Self::SignNoConvergence { iterations } => write!(
+                f,
+                "the matrix sign iteration did not converge in {iterations} steps (eigenvalue near the imaginary axis)"
+            ),
+            Self::RiccatiFailed { residual } => write!(
+                f,
+                "the Riccati solution failed its check (relative residual {residual:e})"
+            ),
+            Self::NotPositiveReal { omega, min_eigenvalue } => write!(
+                f,
+                "the system is not positive real: G(jw) + G(jw)^H has eigenvalue {min_eigenvalue:e} at w = {omega:e} rad/s"
+            ),
+            Self::HinfNoConvergence { iterations } => write!(
+                f,
+                "the H-infinity norm iteration did not converge in {iterations} steps"
+            ),
+            Self::Factorization { what } => write!(f, "the {what} factorization failed"),
+        }
+    }
+}
+
+impl std::error::Error for ReductionError {}

@@ -1,0 +1,484 @@
+//! Continuous Lyapunov equations and the Cholesky factors of their solutions (`f64`).
+//!
+//! The controllability Gramian `P` and the observability Gramian `Q` of a stable system solve
+//!
+//! $$A P + P A^T + B B^T = 0, \qquad A^T Q + Q A + C^T C = 0.$$
+//!
+//! Both are solved on the real Schur form `A = U T U^T` ([`super::schur`]).
+//!
+//! - [`solve_lyapunov`]: Bartels-Stewart for `A X + X A^T + W = 0`, any symmetric `W`. With
+//!   `J` the reversal permutation, `T'' = J T^T J` is upper quasi-triangular and
+//!   `T Y + Y T'' = -U^T W U J` with `Y = (U^T X U) J` is a quasi-triangular Sylvester equation
+//!   ([`super::sylvester`]).
+//! - [`hammarling`]: Hammarling's method for `S^T X + X S + R^T R = 0` with `S` upper
+//!   quasi-triangular and stable, giving the upper-triangular `V` with `X = V^T V` without ever
+//!   forming `X` (so the factor keeps the accuracy of the small Hankel singular values).
+//!   Partition `S = [s, s_2; 0, S_2]`, `V = [v, v_2; 0, V_2]`, `R = [r, r_2; 0, R_2]` with `s` the
+//!   leading 1x1 or 2x2 block. Then `s^T x + x s + r^T r = 0` gives `x = v^T v`; with
+//!   `ŝ = v s v^{-1}` and `α = r v^{-1}`,
+//!   $$ŝ^T v_2 + v_2 S_2 = -(v s_2 + α^T r_2),$$
+//!   and the trailing equation keeps its form with `R_2^T R_2` replaced by
+//!   `R_2^T R_2 + y^T y`, `y = r_2 - α v_2` (the identity `ŝ + ŝ^T = -α^T α` makes the cross terms
+//!   collapse). The new `R_2` is restored to triangular form by Givens rotations.
+//! - [`gramian_factors`]: both Cholesky factors `P = L_c L_c^T`, `Q = L_o L_o^T` from one Schur
+//!   form: `L_o = U V_o^T` from `S = T`, `R = C U`, and `L_c = U J V_c^T` from `S = J T^T J`,
+//!   `R = B^T U J`.
+//!
+//! The equations need `A` stable (no two eigenvalues summing to zero); an eigenvalue with real
+//! part `>= 0` is reported as [`ReductionError::Unstable`] or
+//! [`ReductionError::MarginallyStable`].
+//!
+//! # References
+//! - R. H. Bartels, G. W. Stewart, Comm. ACM 15 (1972).
+//! - S. J. Hammarling, "Numerical solution of the stable, non-negative definite Lyapunov
+//!   equation", IMA J. Numer. Anal. 2 (1982).
+//! - SLICOT routines SB03MD (Bartels-Stewart) and SB03OD (Hammarling), whose block partition
+//!   this follows.
+
+use super::schur::{blocks_of, real_schur, RealSchur};
+use super::sylvester::{solve_quasi_triangular_sylvester, solve_small};
+use super::ReductionError;
+use faer::Mat;
+
+/// Stability margin: an eigenvalue with `Re >= -STABILITY_TOL * max(1, |A|)` counts as on or
+/// right of the imaginary axis.
+pub const STABILITY_TOL: f64 = 1e-10;
+
+/// Checks that all eigenvalues of a Schur form lie in the open left half plane.
+pub fn check_stable(schur: &RealSchur) -> Result<(), ReductionError> {
+    let scale = schur.T.norm_max().max(1.0);
+    for (re, im) in schur.eigenvalues() {
+        if re > STABILITY_TOL * scale {
+            return Err(ReductionError::Unstable { re, im });
+        }
+        if re >= -STABILITY_TOL * scale {
+            return Err(ReductionError::MarginallyStable { re, im });
+        }
+    }
+    Ok(())
+}
+
+/// `J M^T J` for the reversal permutation `J`: entry (i, j) is `M[(n-1-j, n-1-i)]`.
+pub(crate) fn flip_transpose(m: &Mat<f64>) -> Mat<f64> {
+    let n = m.nrows();
+    Mat::from_fn(n, n, |i, j| m[(n - 1 - j, n - 1 - i)])
+}
+
+/// `M J`: the columns of `M` in reverse order.
+pub(crate) fn reverse_columns(m: &Mat<f64>) -> Mat<f64> {
+    let n = m.ncols();
+    Mat::from_fn(m.nrows(), n, |i, j| m[(i, n - 1 - j)])
+}
+
+/// Solves `A X + X A^T + W = 0` by Bartels-Stewart; `W` should be symmetric.
+#[allow(non_snake_case)]
+pub fn solve_lyapunov(A: &Mat<f64>, W: &Mat<f64>) -> Result<Mat<f64>, ReductionError> {
+    let schur = real_schur(A)?;
+    solve_lyapunov_schur(&schur, W)
+}
+
+/// As [`solve_lyapunov`], given the real Schur form of `A`.
+#[allow(non_snake_case)]
+pub fn solve_lyapunov_schur(schur: &RealSchur, W: &Mat<f64>) -> Result<Mat<f64>, ReductionError> {
+    let (u, t) = (&schur.Q, &schur.T);
+    let rhs = -(u.transpose() * W * u);
+    let t2 = flip_transpose(t);
+    let y = solve_quasi_triangular_sylvester(t, &t2, &reverse_columns(&rhs))?;
+    let xt = reverse_columns(&y);
+    let x = u * xt * u.transpose();
+    // Symmetrize: the exact solution is symmetric.
+    let n = x.nrows();
+    Ok(Mat::from_fn(n, n, |i, j| 0.5 * (x[(i, j)] + x[(j, i)])))
+}
+
+/// Hammarling's method: the upper-triangular `V` with `S^T X + X S + R^T R = 0`, `X = V^T V`,
+/// for `S` (n x n) upper quasi-triangular with eigenvalues in the open left half plane and `R`
+/// any k x n matrix.
+#[allow(non_snake_case)]
+pub fn hammarling(S: &Mat<f64>, R: &Mat<f64>) -> Result<Mat<f64>, ReductionError> {
+    let n = S.nrows();
+    if R.ncols() != n {
+        return Err(ReductionError::DimensionMismatch {
+            what: "R",
+            expected: (R.nrows(), n),
+            found: (R.nrows(), R.ncols()),
+        });
+    }
+    if n == 0 {
+        return Ok(Mat::zeros(0, 0));
+    }
+    // Row-major copies: the algorithm walks rows of S, R and V.
+    let s: Vec<f64> = (0..n * n).map(|idx| S[(idx / n, idx % n)]).collect();
+    let mut r = vec![0.0; n * n];
+    {
+        let k = R.nrows();
+        if k > 0 {
+            let qr = R.qr();
+            let rr = qr.R();
+            for i in 0..rr.nrows().min(n) {
+                for j in i..n {
+                    r[i * n + j] = rr[(i, j)];
+                }
+            }
+        }
+    }
+    let mut v = vec![0.0; n * n];
+    let blocks = blocks_of(S);
+    let scale = S.norm_max().max(f64::MIN_POSITIVE);
+    let mut f = vec![0.0; 2 * n];
+    let mut y = vec![0.0; 2 * n];
+    for &(k, p) in &blocks {
+        let o = k + p;
+        let m = n - o;
+        // The leading block s and r11.
+        let sb = |i: usize, j: usize| s[(k + i) * n + k + j];
+        let rb = |i: usize, j: usize| r[(k + i) * n + k + j];
+        // Solve s^T x + x s = -r^T r for the symmetric p x p block x.
+        let (x00, x01, x11);
+        if p == 1 {
+            let a = sb(0, 0);
+            if a >= -STABILITY_TOL * scale {
+                return Err(stability_error(a, 0.0, scale));
+            }
+            x00 = -rb(0, 0) * rb(0, 0) / (2.0 * a);
+            x01 = 0.0;
+            x11 = 0.0;
+        } else {
+            let (a, b, c, d) = (sb(0, 0), sb(0, 1), sb(1, 0), sb(1, 1));
+            let tr = 0.5 * (a + d);
+            if tr >= -STABILITY_TOL * scale || a * d - b * c <= 0.0 {
+                let disc = 0.25 * (a - d) * (a - d) + b * c;
+                let re = if disc >= 0.0 { tr + disc.sqrt() } else { tr };
+                return Err(stability_error(
+                    re,
+                    if disc < 0.0 { (-disc).sqrt() } else { 0.0 },
+                    scale,
+                ));
+            }
+            let (r00, r01, r11) = (rb(0, 0), rb(0, 1), rb(1, 1));
+            let w00 = r00 * r00;
+            let w01 = r00 * r01;
+            let w11 = r01 * r01 + r11 * r11;
+            // Unknowns (x00, x01, x11) of a^T x + x a = -w with a = [a b; c d].
+            let mut mat = [2.0 * a, 2.0 * c, 0.0, b, a + d, c, 0.0, 2.0 * b, 2.0 * d];
+            let mut rhs = [-w00, -w01, -w11];
+            solve_small(&mut mat, &mut rhs, 3);
+            x00 = rhs[0];
+            x01 = rhs[1];
+            x11 = rhs[2];
+        }
+        // Cholesky x = vb^T vb, vb upper triangular, guarded against tiny negative pivots.
+        let v00 = x00.max(0.0).sqrt();
+        let (v01, v11) = if p == 2 {
+            let v01 = if v00 > 0.0 { x01 / v00 } else { 0.0 };
+            (v01, (x11 - v01 * v01).max(0.0).sqrt())
+        } else {
+            (0.0, 0.0)
+        };
+        v[k * n + k] = v00;
+        if p == 2 {
+            v[k * n + k + 1] = v01;
+            v[(k + 1) * n + k + 1] = v11;
+        }
+        let singular = v00 <= 0.0 || (p == 2 && v11 <= 1e-150 * v00);
+        if m == 0 {
+            continue;
+        }
+        if singular {
+            // No input reaches this block (r11 = 0): v2 = 0 and y = r2.
+            for i in 0..p {
+                y[i * m..(i + 1) * m].copy_from_slice(&r[(k + i) * n + o..(k + i) * n + n]);
+            }
+        } else {
+            // vinv = vb^{-1} (upper triangular), alpha = r11 vinv, shat = vb s vinv.
+            let (i00, i01, i11) = if p == 2 {
+                (1.0 / v00, -v01 / (v00 * v11), 1.0 / v11)
+            } else {
+                (1.0 / v00, 0.0, 0.0)
+            };
+            let mut alpha = [0.0; 4];
+            let mut shat = [0.0; 4];
+            let vinv = [i00, i01, 0.0, i11];
+            let vbm = [v00, v01, 0.0, v11];
+            let r11 = [
+                rb(0, 0),
+                if p == 2 { rb(0, 1) } else { 0.0 },
+                0.0,
+                if p == 2 { rb(1, 1) } else { 0.0 },
+            ];
+            let s11 = [
+                sb(0, 0),
+                if p == 2 { sb(0, 1) } else { 0.0 },
+                if p == 2 { sb(1, 0) } else { 0.0 },
+                if p == 2 { sb(1, 1) } else { 0.0 },
+            ];
+            for i in 0..p {
+                for j in 0..p {
+                    let mut acc_a = 0.0;
+                    let mut acc_s = 0.0;
+                    for l in 0..p {
+                        acc_a += r11[i * 2 + l] * vinv[l * 2 + j];
+                        let mut vs = 0.0;
+                        for q in 0..p {
+                            vs += vbm[i * 2 + q] * s11[q * 2 + l];
+                        }
+                        acc_s += vs * vinv[l * 2 + j];
+                    }
+                    alpha[i * 2 + j] = acc_a;
+                    shat[i * 2 + j] = acc_s;
+                }
+            }
+            // F = -(vb s2 + alpha^T r2), a p x m block stored row-major in f.
+            for i in 0..p {
+                for jj in 0..m {
+                    let col = o + jj;
+                    let mut acc = 0.0;
+                    for l in 0..p {
+                        acc += vbm[i * 2 + l] * s[(k + l) * n + col];
+                        acc += alpha[l * 2 + i] * r[(k + l) * n + col];
+                    }
+                    f[i * m + jj] = -acc;
+                }
+            }
+            // Solve shat^T v2 + v2 S2 = F block column by block column of S2.
+            let mut jb = o;
+            while jb < n {
+                let q = if jb + 1 < n && s[(jb + 1) * n + jb] != 0.0 {
+                    2
+                } else {
+                    1
+                };
+                let dim = p * q;
+                let mut mat = [0.0; 16];
+                let mut rhs = [0.0; 4];
+                for jq in 0..q {
+                    for ip in 0..p {
+                        let row = ip + p * jq;
+                        rhs[row] = f[ip * m + (jb - o + jq)];
+                        for jq2 in 0..q {
+                            for ip2 in 0..p {
+                                let c = ip2 + p * jq2;
+                                let mut val = 0.0;
+                                if jq == jq2 {
+                                    val += shat[ip2 * 2 + ip];
+                                }
+                                if ip == ip2 {
+                                    val += s[(jb + jq2) * n + jb + jq];
+                                }
+                                mat[row * dim + c] = val;
+                            }
+                        }
+                    }
+                }
+                let piv = solve_small(&mut mat[..dim * dim], &mut rhs[..dim], dim);
+                if piv <= f64::EPSILON * scale * 1e-3 {
+                    return Err(ReductionError::SingularEquation { pivot: piv });
+                }
+                for jq in 0..q {
+                    for ip in 0..p {
+                        let val = rhs[ip + p * jq];
+                        v[(k + ip) * n + jb + jq] = val;
+                    }
+                }
+                // F(:, j') -= v2(:, jb..jb+q) S2(jb..jb+q, j') for j' beyond the block.
+                for jq in 0..q {
+                    let srow = (jb + jq) * n;
+                    for ip in 0..p {
+                        let val = v[(k + ip) * n + jb + jq];
+                        if val != 0.0 {
+                            let frow = &mut f[ip * m..(ip + 1) * m];
+                            let start = jb + q - o;
+                            for (jj, fv) in frow.iter_mut().enumerate().skip(start) {
+                                *fv -= val * s[srow + o + jj];
+                            }
+                        }
+                    }
+                }
+                jb += q;
+            }
+            // y = r2 - alpha v2.
+            for i in 0..p {
+                for jj in 0..m {
+                    let mut acc = r[(k + i) * n + o + jj];
+                    for l in 0..p {
+                        acc -= alpha[i * 2 + l] * v[(k + l) * n + o + jj];
+                    }
+                    y[i * m + jj] = acc;
+                }
+            }
+        }
+        // Fold each row of y into the trailing triangle of R by Givens rotations.
+        for i in 0..p {
+            let yrow = &mut y[i * m..(i + 1) * m];
+            for d in 0..m {
+                let yd = yrow[d];
+                if yd == 0.0 {
+                    continue;
+                }
+                let row = (o + d) * n;
+                let rd = r[row + o + d];
+                let rho = rd.hypot(yd);
+                let (c, sn) = (rd / rho, yd / rho);
+                let rrow = &mut r[row + o..row + n];
+                for jj in d..m {
+                    let (a, b) = (rrow[jj], yrow[jj]);
+                    rrow[jj] = c * a + sn * b;
+                    yrow[jj] = c * b - sn * a;
+                }
+            }
+        }
+    }
+    Ok(Mat::from_fn(n, n, |i, j| v[i * n + j]))
+}
+
+fn stability_error(re: f64, im: f64, scale: f64) -> ReductionError {
+    if re > STABILITY_TOL * scale {
+        ReductionError::Unstable { re, im }
+    } else {
+        ReductionError::MarginallyStable { re, im }
+    }
+}
+
+/// The Cholesky factors of both Gramians from one Schur form: `(L_c, L_o)` with
+/// `P = L_c L_c^T` and `Q = L_o L_o^T`, together with the triangular factors
+/// `(V_c, V_o)` (so that `L_o^T L_c = V_o J V_c^T`).
+#[derive(Debug, Clone)]
+pub struct GramianFactors {
+    /// `P = L_c L_c^T`.
+    pub lc: Mat<f64>,
+    /// `Q = L_o L_o^T`.
+    pub lo: Mat<f64>,
+    /// `L_o^T L_c`, whose singular values are the Hankel singular values.
+    pub product: Mat<f64>,
+}
+
+/// Computes [`GramianFactors`] of `(A, B, C)` by Hammarling's method on one Schur form.
+#[allow(non_snake_case)]
+pub fn gramian_factors(
+    schur: &RealSchur,
+    B: &Mat<f64>,
+    C: &Mat<f64>,
+) -> Result<GramianFactors, ReductionError> {
+    check_stable(schur)?;
+    let (u, t) = (&schur.Q, &schur.T);
+    let vo = hammarling(t, &(C * u))?;
+    let t2 = flip_transpose(t);
+    let bt = reverse_columns(&(B.transpose() * u));
+    let vc = hammarling(&t2, &bt)?;
+    // L_c = U J V_c^T, L_o = U V_o^T.
+    let jvct = reverse_rows(&vc.transpose().to_owned());
+    let lc = u * &jvct;
+    let lo = u * vo.transpose();
+    let product = &vo * &jvct;
+    Ok(GramianFactors { lc, lo, product })
+}
+
+/// `J M`: the rows of `M` in reverse order.
+pub(crate) fn reverse_rows(m: &Mat<f64>) -> Mat<f64> {
+    let n = m.nrows();
+    Mat::from_fn(n, m.ncols(), |i, j| m[(n - 1 - i, j)])
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// A seeded stable random matrix: shifted so that its spectral abscissa is negative.
+    pub(crate) fn lcg(seed: &mut u64) -> f64 {
+        *seed = seed
+            .wrapping_mul(6364136223846793005)
+            .wrapping_add(1442695040888963407);
+        ((*seed >> 11) as f64 / (1u64 << 53) as f64) * 2.0 - 1.0
+    }
+
+    fn random_stable(n: usize, seed: &mut u64) -> Mat<f64> {
+        let a = Mat::from_fn(n, n, |_, _| lcg(seed));
+        let ev = a.eigenvalues().unwrap();
+        let max_re = ev.iter().map(|z| z.re).fold(f64::NEG_INFINITY, f64::max);
+        let shift = max_re + 0.1 + 0.5 * lcg(seed).abs();
+        Mat::from_fn(n, n, |i, j| a[(i, j)] - if i == j { shift } else { 0.0 })
+    }
+
+    fn rel_residual(a: &Mat<f64>, x: &Mat<f64>, w: &Mat<f64>) -> f64 {
+        let r = a * x + x * a.transpose() + w;
+        r.norm_l2() / (2.0 * a.norm_l2() * x.norm_l2() + w.norm_l2())
+    }
+
+    #[test]
+    fn bartels_stewart_matches_kronecker_solve() {
+        use faer::prelude::Solve;
+        let mut seed = 7;
+        for n in [1, 2, 3, 5, 8] {
+            let a = random_stable(n, &mut seed);
+            let b = Mat::from_fn(n, 2, |_, _| lcg(&mut seed));
+            let w = &b * b.transpose();
+            let x = solve_lyapunov(&a, &w).unwrap();
+            // (I ⊗ A + A ⊗ I) vec X = -vec W.
+            let nn = n * n;
+            let k = Mat::from_fn(nn, nn, |r, c| {
+                let (i, j) = (r % n, r / n);
+                let (i2, j2) = (c % n, c / n);
+                let mut v = 0.0;
+                if j == j2 {
+                    v += a[(i, i2)];
+                }
+                if i == i2 {
+                    v += a[(j, j2)];
+                }
+                v
+            });
+            let rhs = Mat::from_fn(nn, 1, |r, _| -w[(r % n, r / n)]);
+            let xk = k.partial_piv_lu().solve(&rhs);
+            for r in 0..nn {
+                assert!(
+                    (xk[(r, 0)] - x[(r % n, r / n)]).abs() < 1e-10 * x.norm_max(),
+                    "n = {n}"
+                );
+            }
+        }
+    }
+
+    #[test]
+    fn residuals_small_up_to_n200() {
+        let mut seed = 42;
+        for n in [4, 30, 200] {
+            let a = random_stable(n, &mut seed);
+            let b = Mat::from_fn(n, 1, |_, _| lcg(&mut seed));
+            let c = Mat::from_fn(1, n, |_, _| lcg(&mut seed));
+            let schur = real_schur(&a).unwrap();
+            let w = &b * b.transpose();
+            let x = solve_lyapunov_schur(&schur, &w).unwrap();
+            let res = rel_residual(&a, &x, &w);
+            assert!(res < 1e-12, "Bartels-Stewart n = {n}: {res:e}");
+            let f = gramian_factors(&schur, &b, &c).unwrap();
+            let p = &f.lc * f.lc.transpose();
+            let res = rel_residual(&a, &p, &w);
+            assert!(res < 1e-12, "Hammarling P n = {n}: {res:e}");
+            let q = &f.lo * f.lo.transpose();
+            let at = a.transpose().to_owned();
+            let wq = c.transpose() * &c;
+            let res = rel_residual(&at, &q, &wq);
+            assert!(res < 1e-12, "Hammarling Q n = {n}: {res:e}");
+            // The factor agrees with the Bartels-Stewart solution.
+            assert!((&p - &x).norm_max() <= 1e-9 * x.norm_max(), "n = {n}");
+        }
+    }
+
+    #[test]
+    fn unstable_matrix_is_named() {
+        let a = Mat::from_fn(2, 2, |i, j| if i == j { [1.0, -2.0][i] } else { 0.0 });
+        let schur = real_schur(&a).unwrap();
+        let b = Mat::from_fn(2, 1, |_, _| 1.0);
+        let c = Mat::from_fn(1, 2, |_, _| 1.0);
+        assert!(matches!(
+            gramian_factors(&schur, &b, &c),
+            Err(ReductionError::Unstable { .. })
+        ));
+        let a = Mat::from_fn(2, 2, |i, j| [[0.0, 1.0], [-1.0, 0.0]][i][j]);
+        let schur = real_schur(&a).unwrap();
+        assert!(matches!(
+            gramian_factors(&schur, &b, &c),
+            Err(ReductionError::MarginallyStable { .. })
+        ));
+    }
+}
