@@ -3,7 +3,9 @@
 use criterion::{criterion_group, criterion_main, Criterion};
 
 fn placeholder(c: &mut Criterion) {
-    c.bench_function("reduction_placeholder", |b| b.iter(|| std::hint::black_box(1 + 1)));
+    c.bench_function("reduction_placeholder", |b| {
+        b.iter(|| std::hint::black_box(1 + 1))
+    });
 }
 
 criterion_group!(benches, placeholder);

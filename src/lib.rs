@@ -7,19 +7,19 @@
 
 #![forbid(unsafe_code)]
 
-pub mod number;
-pub mod poly;
-pub mod twoport;
-pub mod lang;
-pub mod symbolic;
 pub mod bondgraph;
-pub mod synthesis;
-pub mod passivity;
-pub mod reduction;
-pub mod realization;
+pub mod cli;
 pub mod domain;
 pub mod emit;
-pub mod plot;
+pub mod lang;
+pub mod number;
+pub mod passivity;
 pub mod plant;
+pub mod plot;
+pub mod poly;
+pub mod realization;
+pub mod reduction;
 pub mod sim;
-pub mod cli;
+pub mod symbolic;
+pub mod synthesis;
+pub mod twoport;
