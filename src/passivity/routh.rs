@@ -1,0 +1,527 @@
+//! The Routh array, exact over the rationals, with both special cases.
+//!
+//! For `p(s) = a_n s^n + ... + a_0` the first two rows hold `a_n, a_{n-2}, ...` and
+//! `a_{n-1}, a_{n-3}, ...`; each further row is
+//! `r_{k+1}[j] = r_{k-1}[j + 1] - r_{k-1}[0] r_k[j + 1] / r_k[0]`. Routh's theorem: the number of
+//! sign changes down the first column is the number of roots in the open right half plane, and
+//! `p` is strictly Hurwitz exactly when the first column has `n + 1` entries of one sign.
+//!
+//! Special cases (Gantmacher, ch. XV):
+//! - **a row of zeros** at the row of `s^m` means `p` has roots symmetric about the origin; they
+//!   are the roots of the *auxiliary polynomial* `A(s)` built from the row above (of `s^{m+1}`),
+//!   and the row is replaced by the coefficients of `A'(s)`. The sign count still gives the
+//!   right-half-plane roots; the imaginary-axis roots are the roots of `A` on the axis, counted
+//!   here exactly: `A(s) = s^e alpha(s^2)` and a root `s = j w` is `alpha(-w^2) = 0`, a positive root
+//!   of `alpha(-y)` (counted with multiplicity by [`crate::poly::realroot`]).
+//! - **a zero first element** in a row that is not all zero: the epsilon method. The zero is
+//!   replaced by a small `eps > 0` and the table is continued with entries that are rational
+//!   functions of `eps`, kept exactly; a sign is the sign as `eps -> 0+` (of the lowest-order
+//!   coefficients). The entries of such a table are displayed as rational functions of `eps`.
+//!
+//! The test is exact: no floating point decides anything.
+//!
+//! # References
+//! - E. J. Routh, *A Treatise on the Stability of a Given State of Motion*, 1877.
+//! - F. R. Gantmacher, *The Theory of Matrices*, vol. II, ch. XV (singular cases).
+//! - M. E. Van Valkenburg, *Introduction to Modern Network Synthesis*, Wiley 1960, sec. 4.4
+//!   (the Hurwitz test of `N + D` used by the report, appendix E.2).
+
+use crate::number::Rational;
+use crate::poly::realroot;
+use num_traits::{One, Signed, Zero};
+use serde::Serialize;
+
+/// An entry of the Routh array: a rational function of the infinitesimal `eps` (ascending
+/// coefficients), a plain rational when both have degree 0.
+#[derive(Debug, Clone, PartialEq)]
+struct EpsValue {
+    num: Vec<Rational>,
+    den: Vec<Rational>,
+}
+
+fn trim_r(mut v: Vec<Rational>) -> Vec<Rational> {
+    while v.last().is_some_and(|c| c.is_zero()) {
+        v.pop();
+    }
+    v
+}
+
+fn mul_r(a: &[Rational], b: &[Rational]) -> Vec<Rational> {
+    if a.is_empty() || b.is_empty() {
+        return Vec::new();
+    }
+    let mut out = vec![Rational::zero(); a.len() + b.len() - 1];
+    for (i, x) in a.iter().enumerate() {
+        for (j, y) in b.iter().enumerate() {
+            out[i + j] += x * y;
+        }
+    }
+    trim_r(out)
+}
+
+fn sub_r(a: &[Rational], b: &[Rational]) -> Vec<Rational> {
+    let n = a.len().max(b.len());
+    let mut out = Vec::with_capacity(n);
+    for k in 0..n {
+        let x = a.get(k).cloned().unwrap_or_else(Rational::zero);
+        let y = b.get(k).cloned().unwrap_or_else(Rational::zero);
+        out.push(x - y);
+    }
+    trim_r(out)
+}
+
+impl EpsValue {
+    fn constant(c: Rational) -> Self {
+        EpsValue {
+            num: trim_r(vec![c]),
+            den: vec![Rational::one()],
+        }
+    }
+
+    fn eps() -> Self {
+        EpsValue {
+            num: vec![Rational::zero(), Rational::one()],
+            den: vec![Rational::one()],
+        }
+    }
+
+    fn is_constant(&self) -> bool {
+        self.num.len() <= 1 && self.den.len() == 1
+    }
+
+    fn constant_value(&self) -> Option<Rational> {
+        if self.is_constant() {
+            Some(self.num.first().cloned().unwrap_or_else(Rational::zero) / &self.den[0])
+        } else {
+            None
+        }
+    }
+
+    fn is_zero(&self) -> bool {
+        self.num.is_empty()
+    }
+
+    /// Strips common powers of `eps` and makes the lowest denominator coefficient 1.
+    fn normalize(mut self) -> Self {
+        self.num = trim_r(self.num);
+        self.den = trim_r(self.den);
+        if self.num.is_empty() {
+            self.den = vec![Rational::one()];
+            return self;
+        }
+        let zn = self.num.iter().take_while(|c| c.is_zero()).count();
+        let zd = self.den.iter().take_while(|c| c.is_zero()).count();
+        let z = zn.min(zd);
+        self.num.drain(..z);
+        self.den.drain(..z);
+        let d0 = self
+            .den
+            .iter()
+            .find(|c| !c.is_zero())
+            .cloned()
+            .expect("nonzero denominator");
+        if !d0.is_one() {
+            self.num = self.num.iter().map(|c| c / &d0).collect();
+            self.den = self.den.iter().map(|c| c / &d0).collect();
+        }
+        self
+    }
+
+    /// The sign as `eps -> 0+`.
+    fn sign(&self) -> i8 {
+        let n = self.num.iter().find(|c| !c.is_zero());
+        let d = self.den.iter().find(|c| !c.is_zero());
+        match (n, d) {
+            (None, _) | (_, None) => 0,
+            (Some(n), Some(d)) => {
+                if n.is_negative() == d.is_negative() {
+                    1
+                } else {
+                    -1
+                }
+            }
+        }
+    }
+
+    fn sub(&self, other: &EpsValue) -> EpsValue {
+        if let (Some(a), Some(b)) = (self.constant_value(), other.constant_value()) {
+            return EpsValue::constant(a - b);
+        }
+        EpsValue {
+            num: sub_r(&mul_r(&self.num, &other.den), &mul_r(&other.num, &self.den)),
+            den: mul_r(&self.den, &other.den),
+        }
+        .normalize()
+    }
+
+    fn mul(&self, other: &EpsValue) -> EpsValue {
+        if let (Some(a), Some(b)) = (self.constant_value(), other.constant_value()) {
+            return EpsValue::constant(a * b);
+        }
+        EpsValue {
+            num: mul_r(&self.num, &other.num),
+            den: mul_r(&self.den, &other.den),
+        }
+        .normalize()
+    }
+
+    fn div(&self, other: &EpsValue) -> EpsValue {
+        if let (Some(a), Some(b)) = (self.constant_value(), other.constant_value()) {
+            return EpsValue::constant(a / b);
+        }
+        EpsValue {
+            num: mul_r(&self.num, &other.den),
+            den: mul_r(&self.den, &other.num),
+        }
+        .normalize()
+    }
+
+    fn render(&self) -> String {
+        if let Some(c) = self.constant_value() {
+            return c.to_string();
+        }
+        let show = |v: &[Rational]| -> String {
+            let terms: Vec<String> = v
+                .iter()
+                .enumerate()
+                .filter(|(_, c)| !c.is_zero())
+                .map(|(k, c)| match k {
+                    0 => format!("{c}"),
+                    1 => format!("{c}*eps"),
+                    _ => format!("{c}*eps^{k}"),
+                })
+                .collect();
+            if terms.is_empty() {
+                "0".to_string()
+            } else {
+                terms.join(" + ")
+            }
+        };
+        if self.den.len() == 1 && self.den[0].is_one() {
+            format!("({})", show(&self.num))
+        } else {
+            format!("({}) / ({})", show(&self.num), show(&self.den))
+        }
+    }
+}
+
+/// One row of the Routh array.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct RouthRow {
+    /// The power of `s` the row belongs to.
+    pub power: usize,
+    /// The entries, as exact rationals or, after the epsilon method, rational functions of `eps`.
+    pub entries: Vec<String>,
+    /// The sign of the first entry (as `eps -> 0+`): -1, 0 or 1.
+    pub first_sign: i8,
+}
+
+/// A special case met while building the array.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+#[serde(tag = "kind", rename_all = "snake_case")]
+pub enum RouthEvent {
+    /// The row of `s^power` vanished; it was replaced by the derivative of the auxiliary
+    /// polynomial, whose coefficients (ascending in `s`) are given.
+    RowOfZeros {
+        /// The power of the row that vanished.
+        power: usize,
+        /// The auxiliary polynomial built from the row above, ascending in `s`.
+        auxiliary: Vec<String>,
+    },
+    /// The first entry of the row of `s^power` was zero (the rest was not); it was replaced by `eps`.
+    ZeroPivot {
+        /// The power of the row.
+        power: usize,
+    },
+}
+
+/// Where the roots of a polynomial lie, read from its Routh array.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize)]
+#[serde(rename_all = "snake_case")]
+pub enum HurwitzClass {
+    /// All roots in the open left half plane.
+    StrictlyHurwitz,
+    /// No root in the open right half plane; roots on the imaginary axis, all simple.
+    Hurwitz,
+    /// Some root in the open right half plane, or a multiple root on the imaginary axis.
+    NotHurwitz,
+}
+
+/// The exact Routh array of a real polynomial and what it proves.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct RouthTable {
+    /// The rows from `s^n` down to `s^0`.
+    pub rows: Vec<RouthRow>,
+    /// The special cases met, in order.
+    pub events: Vec<RouthEvent>,
+    /// Sign changes down the first column: the number of roots with positive real part.
+    pub right_half_plane_roots: usize,
+    /// Roots on the imaginary axis (with multiplicity, 0 included), from the auxiliary polynomial.
+    pub imaginary_axis_roots: usize,
+    /// Whether some imaginary-axis root is multiple.
+    pub multiple_imaginary_axis_root: bool,
+    /// The classification.
+    pub class: HurwitzClass,
+}
+
+impl RouthTable {
+    /// Whether every root lies in the open left half plane.
+    pub fn is_strictly_hurwitz(&self) -> bool {
+        self.class == HurwitzClass::StrictlyHurwitz
+    }
+}
+
+/// Errors of the Routh test.
+#[derive(Debug, Clone, PartialEq, Eq)]
+pub enum RouthError {
+    /// The polynomial is zero.
+    ZeroPolynomial,
+}
+
+impl std::fmt::Display for RouthError {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        match self {
+            RouthError::ZeroPolynomial => write!(f, "the routh array of the zero polynomial"),
+        }
+    }
+}
+
+impl std::error::Error for RouthError {}
+
+/// Builds the Routh array of the polynomial with **ascending** coefficients `p`.
+pub fn routh_array(p: &[Rational]) -> Result<RouthTable, RouthError> {
+    let p = trim_r(p.to_vec());
+    if p.is_empty() {
+        return Err(RouthError::ZeroPolynomial);
+    }
+    let n = p.len() - 1;
+    // Roots at the origin are imaginary-axis roots; the array of p / s^z handles the rest, but the
+    // textbook array of p itself would meet a zero row at the bottom. Build it on p as given and
+    // count the origin separately through the auxiliary-polynomial route.
+    let desc: Vec<Rational> = p.iter().rev().cloned().collect();
+    let width = n / 2 + 1;
+    let row_of = |start: usize| -> Vec<EpsValue> {
+        (0..width)
+            .map(|j| {
+                desc.get(start + 2 * j)
+                    .cloned()
+                    .map(EpsValue::constant)
+                    .unwrap_or_else(|| EpsValue::constant(Rational::zero()))
+            })
+            .collect()
+    };
+    let mut rows: Vec<Vec<EpsValue>> = vec![row_of(0)];
+    if n >= 1 {
+        rows.push(row_of(1));
+    }
+    let mut events = Vec::new();
+    let mut auxiliaries: Vec<Vec<Rational>> = Vec::new();
+    let mut k = 1;
+    while k <= n {
+        // Check the row of s^(n - k) for the special cases.
+        let power = n - k;
+        if rows[k].iter().all(|e| e.is_zero()) {
+            // Auxiliary polynomial from the row above (power + 1), as constants; after an eps
+            // substitution its entries could depend on eps, in which case take the eps -> 0 value.
+            let above = &rows[k - 1];
+            let m = power + 1;
+            let mut aux = vec![Rational::zero(); m + 1];
+            for (j, e) in above.iter().enumerate() {
+                if 2 * j > m {
+                    break;
+                }
+                aux[m - 2 * j] = limit_value(e);
+            }
+            let derivative: Vec<EpsValue> = (0..width)
+                .map(|j| {
+                    if 2 * j < m {
+                        let deg = m - 2 * j;
+                        EpsValue::constant(&aux[deg] * Rational::from_integer(deg.into()))
+                    } else {
+                        EpsValue::constant(Rational::zero())
+                    }
+                })
+                .collect();
+            events.push(RouthEvent::RowOfZeros {
+                power,
+                auxiliary: aux.iter().map(|c| c.to_string()).collect(),
+            });
+            auxiliaries.push(aux);
+            rows[k] = derivative;
+        }
+        if rows[k][0].is_zero() {
+            events.push(RouthEvent::ZeroPivot { power });
+            rows[k][0] = EpsValue::eps();
+        }
+        if k == n {
+            break;
+        }
+        let (r0, r1) = (&rows[k - 1], &rows[k]);
+        let next: Vec<EpsValue> = (0..width)
+            .map(|j| {
+                let a = r0
+                    .get(j + 1)
+                    .cloned()
+                    .unwrap_or_else(|| EpsValue::constant(Rational::zero()));
+                let b = r1
+                    .get(j + 1)
+                    .cloned()
+                    .unwrap_or_else(|| EpsValue::constant(Rational::zero()));
+                a.sub(&r0[0].mul(&b).div(&r1[0]))
+            })
+            .collect();
+        rows.push(next);
+        k += 1;
+    }
+    // With n = 0 there is one row and no special case.
+    let first_signs: Vec<i8> = rows.iter().map(|r| r[0].sign()).collect();
+    let mut changes = 0;
+    for w in first_signs.windows(2) {
+        if w[0] != 0 && w[1] != 0 && w[0] != w[1] {
+            changes += 1;
+        }
+    }
+    // Imaginary-axis roots: those of the first auxiliary polynomial on the axis.
+    let (jw, multiple) = match auxiliaries.first() {
+        None => (0, false),
+        Some(aux) => imaginary_axis_roots(aux),
+    };
+    let class = if changes > 0 || multiple {
+        HurwitzClass::NotHurwitz
+    } else if jw > 0 {
+        HurwitzClass::Hurwitz
+    } else {
+        HurwitzClass::StrictlyHurwitz
+    };
+    let rendered = rows
+        .iter()
+        .enumerate()
+        .map(|(i, r)| {
+            let power = n - i;
+            let len = power / 2 + 1;
+            RouthRow {
+                power,
+                entries: r.iter().take(len).map(|e| e.render()).collect(),
+                first_sign: r[0].sign(),
+            }
+        })
+        .collect();
+    Ok(RouthTable {
+        rows: rendered,
+        events,
+        right_half_plane_roots: changes,
+        imaginary_axis_roots: jw,
+        multiple_imaginary_axis_root: multiple,
+        class,
+    })
+}
+
+/// The value of an entry as `eps -> 0` (its constant term if it is a polynomial in `eps`).
+fn limit_value(e: &EpsValue) -> Rational {
+    if let Some(c) = e.constant_value() {
+        return c;
+    }
+    let lowest_den = e.den.iter().position(|c| !c.is_zero()).unwrap_or(0);
+    if lowest_den == 0 {
+        e.num.first().cloned().unwrap_or_else(Rational::zero) / &e.den[0]
+    } else {
+        Rational::zero()
+    }
+}
+
+/// The number of imaginary-axis roots of an even or odd polynomial `A(s) = s^e alpha(s^2)`
+/// (ascending), with multiplicity, and whether one of them is multiple.
+pub fn imaginary_axis_roots(aux: &[Rational]) -> (usize, bool) {
+    let aux = trim_r(aux.to_vec());
+    let e = aux.iter().take_while(|c| c.is_zero()).count();
+    // alpha(y) with A(s) = s^e alpha(s^2) (the odd/even structure makes this exact).
+    let alpha: Vec<Rational> = aux[e..].iter().step_by(2).cloned().collect();
+    // Roots y = -w^2 < 0 of alpha are positive roots of alpha(-y).
+    let reflected: Vec<Rational> = alpha
+        .iter()
+        .enumerate()
+        .map(|(k, c)| if k % 2 == 1 { -c.clone() } else { c.clone() })
+        .collect();
+    let ints = realroot::integer_primitive(&reflected);
+    let roots = realroot::positive_roots(&ints);
+    let count: usize = e + 2 * roots.iter().map(|r| r.multiplicity).sum::<usize>();
+    let multiple = e > 1 || roots.iter().any(|r| r.multiplicity > 1);
+    (count, multiple)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::number::rat;
+
+    fn ascending(v: &[i64]) -> Vec<Rational> {
+        v.iter().map(|&c| rat(c)).collect()
+    }
+
+    #[test]
+    fn strictly_hurwitz_cubic() {
+        // (s + 1)(s + 2)(s + 3) = s^3 + 6 s^2 + 11 s + 6.
+        let t = routh_array(&ascending(&[6, 11, 6, 1])).unwrap();
+        assert_eq!(t.class, HurwitzClass::StrictlyHurwitz);
+        assert_eq!(t.rows.len(), 4);
+        assert_eq!(t.rows[2].entries, vec!["10".to_string()]);
+        assert!(t.events.is_empty());
+    }
+
+    #[test]
+    fn counts_right_half_plane_roots() {
+        // (s - 1)(s - 2)(s + 3) = s^3 - 7 s + 6: two sign changes.
+        let t = routh_array(&ascending(&[6, -7, 0, 1])).unwrap();
+        assert_eq!(t.right_half_plane_roots, 2);
+        assert_eq!(t.class, HurwitzClass::NotHurwitz);
+    }
+
+    #[test]
+    fn row_of_zeros_gives_imaginary_axis_roots() {
+        // (s + 1)(s^2 + 4) = s^3 + s^2 + 4 s + 4.
+        let t = routh_array(&ascending(&[4, 4, 1, 1])).unwrap();
+        assert_eq!(t.right_half_plane_roots, 0);
+        assert_eq!(t.imaginary_axis_roots, 2);
+        assert_eq!(t.class, HurwitzClass::Hurwitz);
+        assert!(matches!(
+            t.events[0],
+            RouthEvent::RowOfZeros { power: 1, .. }
+        ));
+        // (s^2 + 1)^2 is not Hurwitz: a double root on the axis.
+        let t = routh_array(&ascending(&[1, 0, 2, 0, 1])).unwrap();
+        assert_eq!(t.right_half_plane_roots, 0);
+        assert!(t.multiple_imaginary_axis_root);
+        assert_eq!(t.class, HurwitzClass::NotHurwitz);
+        // s^4 - 1 = (s - 1)(s + 1)(s^2 + 1): one RHP root, two on the axis.
+        let t = routh_array(&ascending(&[-1, 0, 0, 0, 1])).unwrap();
+        assert_eq!(t.right_half_plane_roots, 1);
+        assert_eq!(t.imaginary_axis_roots, 2);
+    }
+
+    #[test]
+    fn zero_pivot_uses_epsilon() {
+        // s^4 + s^3 + 2 s^2 + 2 s + 3: the s^2 row starts with 0; two RHP roots.
+        let t = routh_array(&ascending(&[3, 2, 2, 1, 1])).unwrap();
+        assert!(t
+            .events
+            .iter()
+            .any(|e| matches!(e, RouthEvent::ZeroPivot { power: 2 })));
+        assert_eq!(t.right_half_plane_roots, 2);
+        // s^4 + 1 has roots at angles 45, 135, 225, 315 degrees: two in the RHP; a row of zeros
+        // then a zero pivot.
+        let t = routh_array(&ascending(&[1, 0, 0, 0, 1])).unwrap();
+        assert_eq!(t.right_half_plane_roots, 2);
+        assert_eq!(t.imaginary_axis_roots, 0);
+    }
+
+    #[test]
+    fn roots_at_the_origin() {
+        // s (s + 1) = s^2 + s: the s^0 row is zero; the origin is an imaginary-axis root.
+        let t = routh_array(&ascending(&[0, 1, 1])).unwrap();
+        assert_eq!(t.imaginary_axis_roots, 1);
+        assert_eq!(t.class, HurwitzClass::Hurwitz);
+        // s^2 (s + 1): a double root at the origin.
+        let t = routh_array(&ascending(&[0, 0, 1, 1])).unwrap();
+        assert_eq!(t.class, HurwitzClass::NotHurwitz);
+    }
+}
