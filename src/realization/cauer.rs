@@ -1,0 +1,128 @@
+//! Cauer's first and second forms: continued fractions at infinity and at zero.
+//!
+//! Starting from `W = Z` (an impedance arm), each step removes exactly one term from `W` and
+//! inverts the remainder, alternating between series impedance arms and shunt admittance arms:
+//!
+//! ```text
+//! Cauer I  (at s = inf):  W = a s + W'    or, without a pole there,  W = W(inf) + W'
+//! Cauer II (at s = 0):    W = a / s + W'  or, without a pole there,  W = W(0) + W'
+//! ```
+//!
+//! In an impedance arm `a s` is a series inductor `L = a`, `a / s` a series capacitor `C = 1/a`,
+//! a constant `R`; in an admittance arm `a s` is a shunt capacitor `C = a`, `a / s` a shunt
+//! inductor `L = 1/a`, a constant a shunt resistor `R = 1/c`. For LC functions only poles are
+//! removed (`Z = L1 s + 1/(C2 s + 1/(L3 s + ...))`); for RC and RL functions poles and constants
+//! alternate. Every step is exact over the rationals; a non-positive coefficient is refused.
+//!
+//! # References
+//! - W. Cauer, Arch. Elektrotech. 17 (1926), 355-388.
+//! - M. E. Van Valkenburg, "Introduction to Modern Network Synthesis" (1960), ch. 5-6.
+
+use super::{
+    build_ladder, cst, inv, over_s, pole_at_infinity, pole_at_zero, require_positive, times_s, value_at_infinity,
+    value_at_zero, Method, Network, RealizationError, Rf,
+};
+use crate::number::Rational;
+use num_traits::{One, Zero};
+
+/// Which Cauer form.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum CauerForm {
+    /// Expansion at infinity.
+    First,
+    /// Expansion at zero.
+    Second,
+}
+
+/// Realizes `z` in Cauer's first or second form (see the module documentation).
+pub fn cauer(z: &Rf, form: CauerForm) -> Result<(Network, bool, Vec<String>), RealizationError> {
+    let method = match form {
+        CauerForm::First => Method::Cauer1,
+        CauerForm::Second => Method::Cauer2,
+    };
+    let mut w = z.clone();
+    let mut is_z = true;
+    let mut arms: Vec<(bool, Vec<Network>)> = Vec::new();
+    let mut step = 0usize;
+    let one = Rational::one();
+    loop {
+        step += 1;
+        if step > 4096 {
+            return Err(RealizationError::NotRealizable {
+                method,
+                reason: "the continued fraction does not terminate".into(),
+            });
+        }
+        let arm = if is_z { "Z" } else { "Y" };
+        let mut part = None;
+        match form {
+            CauerForm::First => {
+                if let Some(a) = pole_at_infinity(&w, method)? {
+                    require_positive(&a, method, format!("removing the pole at infinity of {arm} (step {step})"), if is_z { "L" } else { "C" })?;
+                    part = Some(if is_z { Network::l(a.clone()) } else { Network::c(a.clone()) });
+                    w = w - times_s(&a);
+                } else {
+                    let c = value_at_infinity(&w).expect("no pole at infinity");
+                    if !c.is_zero() {
+                        require_positive(&c, method, format!("removing the constant {arm}(inf) (step {step})"), "R")?;
+                        part = Some(Network::r(if is_z { c.clone() } else { &one / &c }));
+                        w = w - cst(c);
+                    }
+                }
+            }
+            CauerForm::Second => {
+                if let Some(a) = pole_at_zero(&w, method)? {
+                    require_positive(&a, method, format!("removing the pole at zero of {arm} (step {step})"), if is_z { "C" } else { "L" })?;
+                    part = Some(if is_z { Network::c(&one / &a) } else { Network::l(&one / &a) });
+                    w = w - over_s(&a);
+                } else {
+                    let c = value_at_zero(&w).expect("no pole at zero");
+                    if !c.is_zero() {
+                        require_positive(&c, method, format!("removing the constant {arm}(0) (step {step})"), "R")?;
+                        part = Some(Network::r(if is_z { c.clone() } else { &one / &c }));
+                        w = w - cst(c);
+                    }
+                }
+            }
+        }
+        let removed = part.is_some();
+        arms.push((is_z, part.into_iter().collect()));
+        if w.is_zero() {
+            break;
+        }
+        if !removed && arms.len() >= 2 && arms[arms.len() - 2].1.is_empty() {
+            return Err(RealizationError::NotRealizable {
+                method,
+                reason: format!("step {step}: nothing to remove at {}", if form == CauerForm::First { "infinity" } else { "zero" }),
+            });
+        }
+        w = inv(&w)?;
+        is_z = !is_z;
+    }
+    Ok((build_ladder(arms, None), true, Vec::new()))
+}
+
+#[cfg(test)]
+mod tests {
+    use super::super::testutil::rfi;
+    use super::super::{realize, Method};
+
+    #[test]
+    fn lc_cauer_forms() {
+        // Z = (s^4 + 4 s^2 + 3) / (s^3 + 2 s): Cauer I gives L1 = 1, C2 = 1/2, L3 = 2, C4 = 1/6.
+        let z = rfi(&[1, 0, 4, 0, 3], &[1, 0, 2, 0]);
+        let r = realize(&z, Method::Cauer1).unwrap();
+        assert!(r.verification.is_exact());
+        assert_eq!(r.network.to_string(), "L(1) + (C(1/2) || (L(2) + C(1/6)))");
+        let r2 = realize(&z, Method::Cauer2).unwrap();
+        assert!(r2.verification.is_exact());
+    }
+
+    #[test]
+    fn cauer_refuses_a_negative_step() {
+        // Z = (s^2 - s + 1)/(s + 1) is not positive real: Cauer I needs L = 1, then Y = (s+1)/(-2s+1).
+        let z = rfi(&[1, -1, 1], &[1, 1]);
+        let e = realize(&z, Method::Cauer1).unwrap_err();
+        assert!(e.to_string().contains("non-positive"), "{e}");
+    }
+}
