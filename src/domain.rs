@@ -224,8 +224,12 @@ impl PartKind {
     pub fn impedance_at(self, value: f64, s: Complex64) -> Complex64 {
         let one = Complex64::new(1.0, 0.0);
         match self {
-            PartKind::Resistor | PartKind::Damper | PartKind::RotaryDamper => Complex64::new(value, 0.0),
-            PartKind::Inductor | PartKind::Inerter | PartKind::Mass | PartKind::RotaryInerter => s * value,
+            PartKind::Resistor | PartKind::Damper | PartKind::RotaryDamper => {
+                Complex64::new(value, 0.0)
+            }
+            PartKind::Inductor | PartKind::Inerter | PartKind::Mass | PartKind::RotaryInerter => {
+                s * value
+            }
             PartKind::Capacitor => one / (s * value),
             PartKind::Spring | PartKind::TorsionSpring => Complex64::new(value, 0.0) / s,
         }
@@ -324,8 +328,12 @@ impl fmt::Display for DomainError {
             DomainError::NoCounterpart { domain, what } => {
                 write!(f, "{what} has no counterpart in the {domain} domain (use bott-duffin for a transformerless network)")
             }
-            DomainError::NonPositiveKt { kt } => write!(f, "the motor constant K_T must be positive, got {kt}"),
-            DomainError::NonPositiveElement { element } => write!(f, "element {element} is not positive"),
+            DomainError::NonPositiveKt { kt } => {
+                write!(f, "the motor constant K_T must be positive, got {kt}")
+            }
+            DomainError::NonPositiveElement { element } => {
+                write!(f, "element {element} is not positive")
+            }
             DomainError::Degenerate { what } => write!(f, "a {what} has no dual network"),
         }
     }
@@ -345,7 +353,9 @@ pub fn map(network: &Network, domain: &Domain) -> Result<Circuit, DomainError> {
     } = domain
     {
         if !kt.is_positive() {
-            return Err(DomainError::NonPositiveKt { kt: crate::number::format_rational(kt) });
+            return Err(DomainError::NonPositiveKt {
+                kt: crate::number::format_rational(kt),
+            });
         }
     }
     let mut notes = Vec::new();
@@ -403,7 +413,9 @@ fn count_kinds(node: &Node, inerters: &mut usize, masses: &mut usize) {
             PartKind::Mass => *masses += 1,
             _ => {}
         },
-        Node::Series(c) | Node::Parallel(c) => c.iter().for_each(|x| count_kinds(x, inerters, masses)),
+        Node::Series(c) | Node::Parallel(c) => {
+            c.iter().for_each(|x| count_kinds(x, inerters, masses))
+        }
     }
 }
 
@@ -441,7 +453,11 @@ impl Builder<'_> {
             Network::Element(e) => {
                 if !e.value.is_positive() {
                     return Err(DomainError::NonPositiveElement {
-                        element: format!("{}={}", e.kind.symbol(), crate::number::format_rational(&e.value)),
+                        element: format!(
+                            "{}={}",
+                            e.kind.symbol(),
+                            crate::number::format_rational(&e.value)
+                        ),
                     });
                 }
                 let v = e.value.clone();
@@ -460,7 +476,9 @@ impl Builder<'_> {
                     },
                     (Domain::Rotational, k) => match k {
                         ElementKind::Resistance => self.part(PartKind::RotaryDamper, v, None),
-                        ElementKind::Capacitance => self.part(PartKind::TorsionSpring, one / v, None),
+                        ElementKind::Capacitance => {
+                            self.part(PartKind::TorsionSpring, one / v, None)
+                        }
                         ElementKind::Inductance => self.part(PartKind::RotaryInerter, v, None),
                     },
                     (Domain::Electrical { mapping }, k) => match mapping {
@@ -477,9 +495,15 @@ impl Builder<'_> {
                         ElectricalMapping::Motor { kt } => {
                             let kt2 = kt * kt;
                             match k {
-                                ElementKind::Resistance => self.part(PartKind::Resistor, kt2 / v, None),
-                                ElementKind::Inductance => self.part(PartKind::Capacitor, v / kt2, None),
-                                ElementKind::Capacitance => self.part(PartKind::Inductor, kt2 * v, None),
+                                ElementKind::Resistance => {
+                                    self.part(PartKind::Resistor, kt2 / v, None)
+                                }
+                                ElementKind::Inductance => {
+                                    self.part(PartKind::Capacitor, v / kt2, None)
+                                }
+                                ElementKind::Capacitance => {
+                                    self.part(PartKind::Inductor, kt2 * v, None)
+                                }
                             }
                         }
                     },
@@ -489,7 +513,11 @@ impl Builder<'_> {
                 let is_series = matches!(n, Network::Series(_));
                 if parts.is_empty() && self.dualizes() {
                     return Err(DomainError::Degenerate {
-                        what: if is_series { "short circuit" } else { "open circuit" },
+                        what: if is_series {
+                            "short circuit"
+                        } else {
+                            "open circuit"
+                        },
                     });
                 }
                 // A canonical series node maps to a physical parallel one when the domain dualizes;
@@ -499,7 +527,11 @@ impl Builder<'_> {
                 for p in parts {
                     children.push(self.node(p, spans_port && !physical_series)?);
                 }
-                Ok(if physical_series { Node::Series(children) } else { Node::Parallel(children) })
+                Ok(if physical_series {
+                    Node::Series(children)
+                } else {
+                    Node::Parallel(children)
+                })
             }
             Network::Brune(b) => {
                 if self.domain
@@ -584,7 +616,9 @@ impl Circuit {
         fn z(n: &Node, s: Complex64, mech: bool) -> Complex64 {
             let one = Complex64::new(1.0, 0.0);
             match n {
-                Node::Part(p) => p.kind.impedance_at(crate::number::rational_to_f64(&p.value), s),
+                Node::Part(p) => p
+                    .kind
+                    .impedance_at(crate::number::rational_to_f64(&p.value), s),
                 // A mechanical chain shares its through variable (force), so its impedances combine
                 // like electrical parallel elements; members in mechanical parallel share the
                 // velocity and their impedances add.

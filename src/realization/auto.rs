@@ -32,7 +32,10 @@ pub fn auto(z: &Rf, preference: Preference) -> Result<Realization, RealizationEr
                 }
                 let better = match &best {
                     None => true,
-                    Some(b) => key(&r.network, r.verification.is_exact()) < key(&b.network, b.verification.is_exact()),
+                    Some(b) => {
+                        key(&r.network, r.verification.is_exact())
+                            < key(&b.network, b.verification.is_exact())
+                    }
                 };
                 attempts.push((m, format!("{} parts", r.network.element_count())));
                 if better {

@@ -31,14 +31,19 @@
 
 use super::ladder::Engine;
 use super::{
-    divide_out, inv, mod_s2_plus, remove_jw_pole, require_positive, rf, round_rational, round_rf, snap_root, Network,
-    RealizationError, Rf, P,
+    divide_out, inv, mod_s2_plus, remove_jw_pole, require_positive, rf, round_rational, round_rf,
+    snap_root, Network, RealizationError, Rf, P,
 };
-use crate::number::{rational_from_f64, Rational, Scalar};
+use crate::number::{rational_from_f64, Rational};
 use num_traits::{One, Signed, Zero};
 
 /// The Bott-Duffin step on the minimum function `zm` at `u = w1^2` with `L1 = X1 / w1`.
-pub(crate) fn cycle(engine: &mut Engine, zm: Rf, u: Rational, l1: Rational) -> Result<Network, RealizationError> {
+pub(crate) fn cycle(
+    engine: &mut Engine,
+    zm: Rf,
+    u: Rational,
+    l1: Rational,
+) -> Result<Network, RealizationError> {
     if l1.is_positive() {
         return impedance_form(engine, &zm, &u, &l1);
     }
@@ -57,9 +62,19 @@ pub(crate) fn cycle(engine: &mut Engine, zm: Rf, u: Rational, l1: Rational) -> R
     })
 }
 
-fn impedance_form(engine: &mut Engine, z: &Rf, u: &Rational, l: &Rational) -> Result<Network, RealizationError> {
+fn impedance_form(
+    engine: &mut Engine,
+    z: &Rf,
+    u: &Rational,
+    l: &Rational,
+) -> Result<Network, RealizationError> {
     let method = engine.method;
-    require_positive(l, method, "bott-duffin: the reactance slope at the minimum frequency", "L")?;
+    require_positive(
+        l,
+        method,
+        "bott-duffin: the reactance slope at the minimum frequency",
+        "L",
+    )?;
     let one = Rational::one();
     let s = P::monomial(one.clone(), 1);
     // k > 0 with N(k) - L k D(k) = 0.
@@ -83,9 +98,9 @@ fn impedance_form(engine: &mut Engine, z: &Rf, u: &Rational, l: &Rational) -> Re
         (Some(k), _) => k,
         (None, Some(x)) => {
             engine.exact = false;
-            engine
-                .notes
-                .push(format!("bott-duffin: k = {x:.12e} is irrational, rounded to f64"));
+            engine.notes.push(format!(
+                "bott-duffin: k = {x:.12e} is irrational, rounded to f64"
+            ));
             rational_from_f64(x).map_err(|e| RealizationError::Poly(e.to_string()))?
         }
         (None, None) => {
@@ -103,8 +118,20 @@ fn impedance_form(engine: &mut Engine, z: &Rf, u: &Rational, l: &Rational) -> Re
     let num = n.scale(&k) - (s.clone() * d.clone()).scale(&r0);
     let den = d.scale(&(&k * &r0)) - s.clone() * n;
     let lin = P::from_ascending(vec![-k.clone(), one.clone()]);
-    let num = divide_out(&num, &lin, exact, method, "bott-duffin: Richards' numerator")?;
-    let den = divide_out(&den, &lin, exact, method, "bott-duffin: Richards' denominator")?;
+    let num = divide_out(
+        &num,
+        &lin,
+        exact,
+        method,
+        "bott-duffin: Richards' numerator",
+    )?;
+    let den = divide_out(
+        &den,
+        &lin,
+        exact,
+        method,
+        "bott-duffin: Richards' denominator",
+    )?;
     let rr = rf(num, den)?;
     let rr = if exact { rr } else { round_rf(&rr)? };
     if rr.is_zero() {
@@ -138,7 +165,7 @@ fn impedance_form(engine: &mut Engine, z: &Rf, u: &Rational, l: &Rational) -> Re
     let branch_b = Network::parallel(b_parts);
     engine.notes.push(format!(
         "bott-duffin: w1 = {} rad/s, k = {}, R0 = Z(k) = {}",
-        crate::number::format_f64(u.to_f64().sqrt(), 6),
+        crate::number::format_f64(crate::number::rational_to_f64(&u).sqrt(), 6),
         crate::domain::fmt_value(&k),
         crate::domain::fmt_value(&r0)
     ));

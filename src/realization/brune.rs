@@ -21,18 +21,31 @@
 //! - E. A. Guillemin, "Synthesis of Passive Networks" (1957), ch. 9.
 
 use super::ladder::Engine;
-use super::{inv, pole_at_infinity, remove_jw_pole, require_positive, round_rational, times_s, BruneSection, Network, RealizationError, Rf};
+use super::{
+    inv, pole_at_infinity, remove_jw_pole, require_positive, round_rational, times_s, BruneSection,
+    Network, RealizationError, Rf,
+};
 use crate::number::Rational;
 use num_traits::{One, Zero};
 
 /// One Brune cycle on the minimum function `zm` at `u = w1^2` with `L1 = X1 / w1`.
-pub(crate) fn cycle(engine: &mut Engine, zm: Rf, u: Rational, l1: Rational) -> Result<Network, RealizationError> {
+pub(crate) fn cycle(
+    engine: &mut Engine,
+    zm: Rf,
+    u: Rational,
+    l1: Rational,
+) -> Result<Network, RealizationError> {
     let method = engine.method;
     let exact = engine.exact;
     let z1 = zm - times_s(&l1);
     let y1 = inv(&z1)?;
     let (r, y2) = remove_jw_pole(&y1, &u, exact, method)?;
-    require_positive(&r, method, "brune: the shunt branch at the minimum frequency", "L2")?;
+    require_positive(
+        &r,
+        method,
+        "brune: the shunt branch at the minimum frequency",
+        "L2",
+    )?;
     let one = Rational::one();
     let l2 = &one / &r;
     let c2 = &r / &u;
@@ -43,10 +56,11 @@ pub(crate) fn cycle(engine: &mut Engine, zm: Rf, u: Rational, l1: Rational) -> R
         });
     }
     let z2 = inv(&y2)?;
-    let computed_l3 = pole_at_infinity(&z2, method)?.ok_or_else(|| RealizationError::NotRealizable {
-        method,
-        reason: "brune: the remainder has no pole at infinity".into(),
-    })?;
+    let computed_l3 =
+        pole_at_infinity(&z2, method)?.ok_or_else(|| RealizationError::NotRealizable {
+            method,
+            reason: "brune: the remainder has no pole at infinity".into(),
+        })?;
     // The closure relation fixes L3 = -L1 L2 / (L1 + L2).
     let l3 = if exact {
         computed_l3.clone()
@@ -60,7 +74,13 @@ pub(crate) fn cycle(engine: &mut Engine, zm: Rf, u: Rational, l1: Rational) -> R
         let z3 = if exact { z3 } else { super::round_rf(&z3)? };
         engine.realize_z(z3)?
     };
-    let section = BruneSection { l1, l2, l3, c2, load };
+    let section = BruneSection {
+        l1,
+        l2,
+        l3,
+        c2,
+        load,
+    };
     if !section.is_physical() && exact {
         return Err(RealizationError::NotRealizable {
             method,
@@ -99,7 +119,9 @@ mod tests {
         let z = rfi(&[1, 1, 1], &[1, 1, 4]);
         let r = realize(&z, Method::Brune).unwrap();
         assert!(r.verification.is_exact(), "{:?}", r.verification);
-        let Network::Brune(b) = &r.network else { panic!("{}", r.network) };
+        let Network::Brune(b) = &r.network else {
+            panic!("{}", r.network)
+        };
         assert_eq!(b.l1, ratio(1, 2));
         assert!(b.is_physical());
         assert_eq!(r.network.brune_sections(), 1);

@@ -19,8 +19,8 @@
 //! - M. E. Van Valkenburg, "Introduction to Modern Network Synthesis" (1960), ch. 5-6.
 
 use super::{
-    build_ladder, cst, inv, over_s, pole_at_infinity, pole_at_zero, require_positive, times_s, value_at_infinity,
-    value_at_zero, Method, Network, RealizationError, Rf,
+    build_ladder, cst, inv, over_s, pole_at_infinity, pole_at_zero, require_positive, times_s,
+    value_at_infinity, value_at_zero, Method, Network, RealizationError, Rf,
 };
 use crate::number::Rational;
 use num_traits::{One, Zero};
@@ -58,13 +58,27 @@ pub fn cauer(z: &Rf, form: CauerForm) -> Result<(Network, bool, Vec<String>), Re
         match form {
             CauerForm::First => {
                 if let Some(a) = pole_at_infinity(&w, method)? {
-                    require_positive(&a, method, format!("removing the pole at infinity of {arm} (step {step})"), if is_z { "L" } else { "C" })?;
-                    part = Some(if is_z { Network::l(a.clone()) } else { Network::c(a.clone()) });
+                    require_positive(
+                        &a,
+                        method,
+                        format!("removing the pole at infinity of {arm} (step {step})"),
+                        if is_z { "L" } else { "C" },
+                    )?;
+                    part = Some(if is_z {
+                        Network::l(a.clone())
+                    } else {
+                        Network::c(a.clone())
+                    });
                     w = w - times_s(&a);
                 } else {
                     let c = value_at_infinity(&w).expect("no pole at infinity");
                     if !c.is_zero() {
-                        require_positive(&c, method, format!("removing the constant {arm}(inf) (step {step})"), "R")?;
+                        require_positive(
+                            &c,
+                            method,
+                            format!("removing the constant {arm}(inf) (step {step})"),
+                            "R",
+                        )?;
                         part = Some(Network::r(if is_z { c.clone() } else { &one / &c }));
                         w = w - cst(c);
                     }
@@ -72,13 +86,27 @@ pub fn cauer(z: &Rf, form: CauerForm) -> Result<(Network, bool, Vec<String>), Re
             }
             CauerForm::Second => {
                 if let Some(a) = pole_at_zero(&w, method)? {
-                    require_positive(&a, method, format!("removing the pole at zero of {arm} (step {step})"), if is_z { "C" } else { "L" })?;
-                    part = Some(if is_z { Network::c(&one / &a) } else { Network::l(&one / &a) });
+                    require_positive(
+                        &a,
+                        method,
+                        format!("removing the pole at zero of {arm} (step {step})"),
+                        if is_z { "C" } else { "L" },
+                    )?;
+                    part = Some(if is_z {
+                        Network::c(&one / &a)
+                    } else {
+                        Network::l(&one / &a)
+                    });
                     w = w - over_s(&a);
                 } else {
                     let c = value_at_zero(&w).expect("no pole at zero");
                     if !c.is_zero() {
-                        require_positive(&c, method, format!("removing the constant {arm}(0) (step {step})"), "R")?;
+                        require_positive(
+                            &c,
+                            method,
+                            format!("removing the constant {arm}(0) (step {step})"),
+                            "R",
+                        )?;
                         part = Some(Network::r(if is_z { c.clone() } else { &one / &c }));
                         w = w - cst(c);
                     }
@@ -93,7 +121,14 @@ pub fn cauer(z: &Rf, form: CauerForm) -> Result<(Network, bool, Vec<String>), Re
         if !removed && arms.len() >= 2 && arms[arms.len() - 2].1.is_empty() {
             return Err(RealizationError::NotRealizable {
                 method,
-                reason: format!("step {step}: nothing to remove at {}", if form == CauerForm::First { "infinity" } else { "zero" }),
+                reason: format!(
+                    "step {step}: nothing to remove at {}",
+                    if form == CauerForm::First {
+                        "infinity"
+                    } else {
+                        "zero"
+                    }
+                ),
             });
         }
         w = inv(&w)?;
@@ -109,11 +144,11 @@ mod tests {
 
     #[test]
     fn lc_cauer_forms() {
-        // Z = (s^4 + 4 s^2 + 3) / (s^3 + 2 s): Cauer I gives L1 = 1, C2 = 1/2, L3 = 2, C4 = 1/6.
+        // Z = (s^4 + 4 s^2 + 3) / (s^3 + 2 s): Cauer I gives L1 = 1, C2 = 1/2, L3 = 4, C4 = 1/6.
         let z = rfi(&[1, 0, 4, 0, 3], &[1, 0, 2, 0]);
         let r = realize(&z, Method::Cauer1).unwrap();
         assert!(r.verification.is_exact());
-        assert_eq!(r.network.to_string(), "L(1) + (C(1/2) || (L(2) + C(1/6)))");
+        assert_eq!(r.network.to_string(), "L(1) + (C(1/2) || (L(4) + C(1/6)))");
         let r2 = realize(&z, Method::Cauer2).unwrap();
         assert!(r2.verification.is_exact());
     }

@@ -22,9 +22,10 @@
 //! - M. E. Van Valkenburg, "Introduction to Modern Network Synthesis" (1960), ch. 5-6.
 
 use super::{
-    deg, even_in_x, odd_in_x, rational_roots, require_positive, rf, Method, Network, RealizationError, Rf, P,
+    deg, even_in_x, odd_in_x, rational_roots, require_positive, rf, Method, Network,
+    RealizationError, Rf, P,
 };
-use crate::number::{rational_from_f64, Rational, Scalar};
+use crate::number::{rational_from_f64, Rational};
 use num_complex::Complex64;
 use num_traits::{One, Signed, Zero};
 
@@ -89,13 +90,21 @@ pub fn foster(z: &Rf, form: FosterForm) -> Result<(Network, bool, Vec<String>), 
     };
     if is_odd(z) {
         let (net, exact) = realize_class(&w, Class::Lc, form, method)?;
-        return Ok((net, exact, vec![format!("{}: an LC (reactance) function", method)]));
+        return Ok((
+            net,
+            exact,
+            vec![format!("{}: an LC (reactance) function", method)],
+        ));
     }
     let mut reasons = Vec::new();
     for class in [Class::Rc, Class::Rl] {
         match realize_class(&w, class, form, method) {
             Ok((net, exact)) => {
-                return Ok((net, exact, vec![format!("{}: an {} function", method, class.name())]));
+                return Ok((
+                    net,
+                    exact,
+                    vec![format!("{}: an {} function", method, class.name())],
+                ));
             }
             Err(e) => reasons.push(format!("not {}: {}", class.name(), e)),
         }
@@ -107,7 +116,12 @@ pub fn foster(z: &Rf, form: FosterForm) -> Result<(Network, bool, Vec<String>), 
 }
 
 /// `w` is `Z` (first form) or `Y` (second form).
-fn realize_class(w: &Rf, class: Class, form: FosterForm, method: Method) -> Result<(Network, bool), RealizationError> {
+fn realize_class(
+    w: &Rf,
+    class: Class,
+    form: FosterForm,
+    method: Method,
+) -> Result<(Network, bool), RealizationError> {
     let s = P::monomial(Rational::one(), 1);
     // The function F(x) and the variable it lives in.
     let (num, den): (P, P) = match (class, form) {
@@ -115,7 +129,10 @@ fn realize_class(w: &Rf, class: Class, form: FosterForm, method: Method) -> Resu
         (Class::Lc, _) => {
             let n = w.num();
             let d = w.den();
-            if n.coeff(0).is_zero() && deg(n) >= 1 && d.ascending().iter().skip(1).step_by(2).all(|c| c.is_zero()) {
+            if n.coeff(0).is_zero()
+                && deg(n) >= 1
+                && d.ascending().iter().skip(1).step_by(2).all(|c| c.is_zero())
+            {
                 // N odd, D even: F = (N/s)/D.
                 (odd_in_x(n), even_in_x(d))
             } else {
@@ -123,12 +140,24 @@ fn realize_class(w: &Rf, class: Class, form: FosterForm, method: Method) -> Resu
                 (even_in_x(n), even_in_x(&(d.clone() * s)))
             }
         }
-        (Class::Rc, FosterForm::First) | (Class::Rl, FosterForm::Second) => (w.num().clone(), w.den().clone()),
-        (Class::Rc, FosterForm::Second) | (Class::Rl, FosterForm::First) => (w.num().clone(), w.den().clone() * s),
+        (Class::Rc, FosterForm::First) | (Class::Rl, FosterForm::Second) => {
+            (w.num().clone(), w.den().clone())
+        }
+        (Class::Rc, FosterForm::Second) | (Class::Rl, FosterForm::First) => {
+            (w.num().clone(), w.den().clone() * s)
+        }
     };
     let f = rf(num, den)?;
     let fr = fractions(&f, method, class)?;
-    let step = |what: &str| format!("{} {} ({}): {}", method, class.name(), form_name(form), what);
+    let step = |what: &str| {
+        format!(
+            "{} {} ({}): {}",
+            method,
+            class.name(),
+            form_name(form),
+            what
+        )
+    };
     // Check signs first so that the error names the offending term.
     if fr.constant.is_negative() {
         require_positive(&fr.constant, method, step("the constant term"), "k")?;
@@ -137,7 +166,15 @@ fn realize_class(w: &Rf, class: Class, form: FosterForm, method: Method) -> Resu
         require_positive(&fr.at_zero, method, step("the residue at x = 0"), "k")?;
     }
     for (a, r) in &fr.terms {
-        require_positive(r, method, step(&format!("the residue at x = -{}", crate::domain::fmt_value(a))), "k")?;
+        require_positive(
+            r,
+            method,
+            step(&format!(
+                "the residue at x = -{}",
+                crate::domain::fmt_value(a)
+            )),
+            "k",
+        )?;
     }
     let one = Rational::one();
     let inv = |x: &Rational| &one / x;
@@ -236,9 +273,14 @@ fn fractions(f: &Rf, method: Method, class: Class) -> Result<Fractions, Realizat
         method,
         reason: format!("{}: {}", class.name(), reason),
     };
-    let (q, rem) = f.num().div_rem(f.den()).map_err(|e| RealizationError::Poly(e.to_string()))?;
+    let (q, rem) = f
+        .num()
+        .div_rem(f.den())
+        .map_err(|e| RealizationError::Poly(e.to_string()))?;
     if deg(&q) > 0 {
-        return Err(not("the partial-fraction form has a polynomial part of degree above zero".into()));
+        return Err(not(
+            "the partial-fraction form has a polynomial part of degree above zero".into(),
+        ));
     }
     let constant = q.coeff(0);
     let d = f.den().clone();
@@ -256,7 +298,10 @@ fn fractions(f: &Rf, method: Method, class: Class) -> Result<Fractions, Realizat
         }
         for p in sorted.iter().rev() {
             if p.is_positive() {
-                return Err(not(format!("a pole in the right half plane at {}", crate::domain::fmt_value(p))));
+                return Err(not(format!(
+                    "a pole in the right half plane at {}",
+                    crate::domain::fmt_value(p)
+                )));
             }
             let r = rem.eval(p) / dprime.eval(p);
             if p.is_zero() {
@@ -300,10 +345,13 @@ fn fractions(f: &Rf, method: Method, class: Class) -> Result<Fractions, Realizat
         if p.abs() <= 1e-12 * scale {
             at_zero = rr;
         } else {
-            terms.push((rational_from_f64(-p).map_err(|e| RealizationError::Poly(e.to_string()))?, rr));
+            terms.push((
+                rational_from_f64(-p).map_err(|e| RealizationError::Poly(e.to_string()))?,
+                rr,
+            ));
         }
     }
-    let _ = constant.to_f64();
+    let _ = crate::number::rational_to_f64(&constant);
     Ok(Fractions {
         constant,
         at_zero,

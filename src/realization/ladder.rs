@@ -28,11 +28,11 @@
 //! - M. E. Van Valkenburg, "Introduction to Modern Network Synthesis" (1960), ch. 9.
 
 use super::{
-    build_ladder, cst, deg, even_in_x, inv, mod_s2_plus, negate_variable, over_s, pole_at_infinity, pole_at_zero,
-    rational_roots, remove_jw_pole, require_positive, round_rational, round_rf, snap_root, times_s,
-    value_at_infinity, value_at_zero, Method, Network, RealizationError, Rf, P,
+    build_ladder, cst, deg, even_in_x, inv, mod_s2_plus, negate_variable, over_s, pole_at_infinity,
+    pole_at_zero, rational_roots, remove_jw_pole, require_positive, round_rational, round_rf,
+    snap_root, times_s, value_at_infinity, value_at_zero, Method, Network, RealizationError, Rf, P,
 };
-use crate::number::{rational_from_f64, Rational, Scalar};
+use crate::number::{rational_from_f64, Rational};
 use num_complex::Complex64;
 use num_traits::{One, Signed, Zero};
 
@@ -59,7 +59,10 @@ impl Strategy {
 
 /// Realizes `z` with the ladder engine and `strategy`. Returns the network, whether every step
 /// was exact, and notes.
-pub fn expand(z: &Rf, strategy: Strategy) -> Result<(Network, bool, Vec<String>), RealizationError> {
+pub fn expand(
+    z: &Rf,
+    strategy: Strategy,
+) -> Result<(Network, bool, Vec<String>), RealizationError> {
     let mut engine = Engine {
         strategy,
         method: strategy.method(),
@@ -70,9 +73,10 @@ pub fn expand(z: &Rf, strategy: Strategy) -> Result<(Network, bool, Vec<String>)
     };
     let net = engine.realize_z(z.clone())?;
     if strategy != Strategy::Ladder && engine.cycles == 0 {
-        engine
-            .notes
-            .push(format!("{}: no minimum function arose; the result is a plain ladder", engine.method));
+        engine.notes.push(format!(
+            "{}: no minimum function arose; the result is a plain ladder",
+            engine.method
+        ));
     }
     Ok((net, engine.exact, engine.notes))
 }
@@ -133,15 +137,33 @@ impl Engine {
             let mut parts: Vec<Network> = Vec::new();
             // 1. The pole at infinity.
             if let Some(a) = pole_at_infinity(&w, method)? {
-                require_positive(&a, method, format!("removing the pole at infinity of {arm} (step {step})"), if is_z { "L" } else { "C" })?;
-                parts.push(if is_z { Network::l(a.clone()) } else { Network::c(a.clone()) });
+                require_positive(
+                    &a,
+                    method,
+                    format!("removing the pole at infinity of {arm} (step {step})"),
+                    if is_z { "L" } else { "C" },
+                )?;
+                parts.push(if is_z {
+                    Network::l(a.clone())
+                } else {
+                    Network::c(a.clone())
+                });
                 w = w - times_s(&a);
             }
             // 2. The pole at zero.
             if !w.is_zero() {
                 if let Some(a) = pole_at_zero(&w, method)? {
-                    require_positive(&a, method, format!("removing the pole at zero of {arm} (step {step})"), if is_z { "C" } else { "L" })?;
-                    parts.push(if is_z { Network::c(&one / &a) } else { Network::l(&one / &a) });
+                    require_positive(
+                        &a,
+                        method,
+                        format!("removing the pole at zero of {arm} (step {step})"),
+                        if is_z { "C" } else { "L" },
+                    )?;
+                    parts.push(if is_z {
+                        Network::c(&one / &a)
+                    } else {
+                        Network::l(&one / &a)
+                    });
                     w = w - over_s(&a);
                 }
             }
@@ -149,7 +171,15 @@ impl Engine {
             if !w.is_zero() {
                 for u in imaginary_axis_poles(&w, method)? {
                     let (r, rest) = remove_jw_pole(&w, &u, true, method)?;
-                    require_positive(&r, method, format!("removing the poles at s^2 = -{} of {arm} (step {step})", crate::domain::fmt_value(&u)), if is_z { "C" } else { "L" })?;
+                    require_positive(
+                        &r,
+                        method,
+                        format!(
+                            "removing the poles at s^2 = -{} of {arm} (step {step})",
+                            crate::domain::fmt_value(&u)
+                        ),
+                        if is_z { "C" } else { "L" },
+                    )?;
                     parts.push(if is_z {
                         Network::parallel(vec![Network::l(&r / &u), Network::c(&one / &r)])
                     } else {
@@ -165,8 +195,17 @@ impl Engine {
                         let c_inf = value_at_infinity(&w).expect("no pole at infinity is left");
                         let c_0 = value_at_zero(&w).expect("no pole at zero is left");
                         if !c_inf.is_zero() && !c_0.is_zero() {
-                            let (c, at) = if c_inf <= c_0 { (c_inf, "infinity") } else { (c_0, "zero") };
-                            require_positive(&c, method, format!("removing the constant {arm}({at}) (step {step})"), "R")?;
+                            let (c, at) = if c_inf <= c_0 {
+                                (c_inf, "infinity")
+                            } else {
+                                (c_0, "zero")
+                            };
+                            require_positive(
+                                &c,
+                                method,
+                                format!("removing the constant {arm}({at}) (step {step})"),
+                                "R",
+                            )?;
                             if !self.fits_below_real_part(&w, &c) {
                                 return Err(RealizationError::NotRealizable {
                                     method,
@@ -184,7 +223,10 @@ impl Engine {
                             if c.is_negative() {
                                 return Err(RealizationError::NotPositiveReal {
                                     method,
-                                    reason: format!("Re {arm}(jw) reaches {} at zero or infinity", crate::domain::fmt_value(&c)),
+                                    reason: format!(
+                                        "Re {arm}(jw) reaches {} at zero or infinity",
+                                        crate::domain::fmt_value(&c)
+                                    ),
                                 });
                             }
                             if c.is_positive() {
@@ -265,7 +307,7 @@ impl Engine {
         }
         let af = a.map_f64();
         let bf = b.map_f64();
-        let end_f = end.to_f64();
+        let end_f = crate::number::rational_to_f64(&end);
         let mut best: Option<(f64, f64)> = None;
         for r in crate::poly::roots(&crit.map_f64()) {
             if r.im.abs() > 1e-7 * (1.0 + r.re.abs()) || r.re <= 0.0 {
@@ -290,7 +332,11 @@ impl Engine {
                         if r.is_negative() {
                             return Err(RealizationError::NotPositiveReal {
                                 method: self.method,
-                                reason: format!("Re Z(jw) = {} < 0 at w^2 = {}", crate::domain::fmt_value(&r), crate::domain::fmt_value(&u)),
+                                reason: format!(
+                                    "Re Z(jw) = {} < 0 at w^2 = {}",
+                                    crate::domain::fmt_value(&r),
+                                    crate::domain::fmt_value(&u)
+                                ),
                             });
                         }
                         return Ok(Minimum::Interior { u, r });
@@ -307,7 +353,8 @@ impl Engine {
                     "{}: the minimum of the real part lies at the irrational w^2 = {u_f:.12e}, rounded to f64",
                     self.method
                 ));
-                let u = rational_from_f64(u_f).map_err(|e| RealizationError::Poly(e.to_string()))?;
+                let u =
+                    rational_from_f64(u_f).map_err(|e| RealizationError::Poly(e.to_string()))?;
                 let r = if val <= 0.0 {
                     Rational::zero()
                 } else {
@@ -323,28 +370,55 @@ impl Engine {
     fn minimum_cycle(&mut self, zm: Rf, u: Rational) -> Result<Network, RealizationError> {
         let method = self.method;
         let one = Rational::one();
-        let w1 = u.to_f64().sqrt();
+        let w1 = crate::number::rational_to_f64(&u).sqrt();
         let at = zm.map_f64().eval_complex(Complex64::new(0.0, w1));
-        let near = zm.map_f64().eval_complex(Complex64::new(0.0, w1 * 1.5)).norm()
-            + zm.map_f64().eval_complex(Complex64::new(0.0, w1 / 1.5)).norm();
+        let near = zm
+            .map_f64()
+            .eval_complex(Complex64::new(0.0, w1 * 1.5))
+            .norm()
+            + zm.map_f64()
+                .eval_complex(Complex64::new(0.0, w1 / 1.5))
+                .norm();
         let (n0, n1) = mod_s2_plus(zm.num(), &u);
         let (d0, d1) = mod_s2_plus(zm.den(), &u);
         let exact = self.exact;
-        let pole = if exact { d0.is_zero() && d1.is_zero() } else { !at.is_finite() || at.norm() > 1e9 * near };
-        let zero = if exact { n0.is_zero() && n1.is_zero() } else { at.norm() < 1e-9 * near };
+        let pole = if exact {
+            d0.is_zero() && d1.is_zero()
+        } else {
+            !at.is_finite() || at.norm() > 1e9 * near
+        };
+        let zero = if exact {
+            n0.is_zero() && n1.is_zero()
+        } else {
+            at.norm() < 1e-9 * near
+        };
         if pole {
             // A pole pair of zm on the axis: a series tank.
             let (r, rest) = remove_jw_pole(&zm, &u, exact, method)?;
-            require_positive(&r, method, "removing the pole pair at the minimum frequency", "C")?;
+            require_positive(
+                &r,
+                method,
+                "removing the pole pair at the minimum frequency",
+                "C",
+            )?;
             let tank = Network::parallel(vec![Network::l(&r / &u), Network::c(&one / &r)]);
             let rest = self.maybe_round(rest)?;
-            return Ok(if rest.is_zero() { tank } else { Network::series(vec![tank, self.realize_z(rest)?]) });
+            return Ok(if rest.is_zero() {
+                tank
+            } else {
+                Network::series(vec![tank, self.realize_z(rest)?])
+            });
         }
         if zero {
             // A zero pair: a shunt series-LC branch.
             let y = inv(&zm)?;
             let (r, rest) = remove_jw_pole(&y, &u, exact, method)?;
-            require_positive(&r, method, "removing the zero pair at the minimum frequency", "L")?;
+            require_positive(
+                &r,
+                method,
+                "removing the zero pair at the minimum frequency",
+                "L",
+            )?;
             let branch = Network::series(vec![Network::l(&one / &r), Network::c(&r / &u)]);
             let rest = self.maybe_round(rest)?;
             return Ok(if rest.is_zero() {
@@ -367,8 +441,12 @@ impl Engine {
 }
 
 fn c_0_or_inf_scale(w: &Rf) -> f64 {
-    let a = value_at_infinity(w).map(|x| x.to_f64().abs()).unwrap_or(0.0);
-    let b = value_at_zero(w).map(|x| x.to_f64().abs()).unwrap_or(0.0);
+    let a = value_at_infinity(w)
+        .map(|x| crate::number::rational_to_f64(&x).abs())
+        .unwrap_or(0.0);
+    let b = value_at_zero(w)
+        .map(|x| crate::number::rational_to_f64(&x).abs())
+        .unwrap_or(0.0);
     a.max(b).max(f64::MIN_POSITIVE)
 }
 
@@ -443,9 +521,16 @@ mod tests {
         let r = realize(&flagship(), Method::Ladder).unwrap();
         assert!(r.verification.is_exact());
         // Z = b11 + 1/(s/k12 + 1/b12 + 1/(m21 s + b21)).
-        let Network::Series(top) = &r.network else { panic!("{}", r.network) };
+        let Network::Series(top) = &r.network else {
+            panic!("{}", r.network)
+        };
         assert_eq!(top.len(), 2);
-        let vals: Vec<f64> = r.network.elements().iter().map(|e| crate::number::rational_to_f64(&e.value)).collect();
+        let vals: Vec<f64> = r
+            .network
+            .elements()
+            .iter()
+            .map(|e| crate::number::rational_to_f64(&e.value))
+            .collect();
         // b11 = 1.70e5, L = 1/k12 with k12 = 2.06e6, b12 = 4.36e6 as R = b12, m21 = 6.917e6, b21 = 1.932e6
         // (eq. 54, printed to 3-4 digits).
         let b11 = vals[0];

@@ -48,7 +48,7 @@ pub mod network;
 
 pub use network::{BruneSection, Element, ElementKind, Network, NetworkError};
 
-use crate::number::{rational_from_f64, rational_to_f64, Rational, Scalar};
+use crate::number::{rational_from_f64, rational_to_f64, Rational};
 use crate::poly::{Poly, RationalFunction};
 use num_bigint::BigInt;
 use num_complex::Complex64;
@@ -245,7 +245,10 @@ impl fmt::Display for RealizationError {
 impl std::error::Error for RealizationError {}
 
 /// Realizes the impedance `z` with `method` and verifies the result.
-pub fn realize(z: &RationalFunction<Rational>, method: Method) -> Result<Realization, RealizationError> {
+pub fn realize(
+    z: &RationalFunction<Rational>,
+    method: Method,
+) -> Result<Realization, RealizationError> {
     if z.is_zero() {
         return Err(RealizationError::ZeroFunction);
     }
@@ -266,7 +269,16 @@ pub fn realize(z: &RationalFunction<Rational>, method: Method) -> Result<Realiza
             reason: "the construction produced a non-physical element".into(),
         });
     }
-    let verification = verify(z, &network, method, if exact { None } else { Some(APPROXIMATE_TOLERANCE) })?;
+    let verification = verify(
+        z,
+        &network,
+        method,
+        if exact {
+            None
+        } else {
+            Some(APPROXIMATE_TOLERANCE)
+        },
+    )?;
     if !exact {
         notes.push(format!(
             "some steps needed irrational numbers, rounded to f64: verified to a relative error of {:.2e}",
@@ -284,19 +296,33 @@ pub fn realize(z: &RationalFunction<Rational>, method: Method) -> Result<Realiza
 /// Realizes a floating-point impedance: its coefficients are converted exactly to rationals, the
 /// network is realized and then checked against the floats to [`FLOAT_INPUT_TOLERANCE`] (or
 /// [`APPROXIMATE_TOLERANCE`] if a step needed rounding).
-pub fn realize_f64(z: &RationalFunction<f64>, method: Method) -> Result<Realization, RealizationError> {
+pub fn realize_f64(
+    z: &RationalFunction<f64>,
+    method: Method,
+) -> Result<Realization, RealizationError> {
     let conv = |p: &Poly<f64>| -> Result<Poly<Rational>, RealizationError> {
-        let c: Result<Vec<Rational>, _> = p.ascending().iter().map(|x| rational_from_f64(*x)).collect();
-        Ok(Poly::from_ascending(c.map_err(|e| RealizationError::Poly(e.to_string()))?))
+        let c: Result<Vec<Rational>, _> = p
+            .ascending()
+            .iter()
+            .map(|x| rational_from_f64(*x))
+            .collect();
+        Ok(Poly::from_ascending(
+            c.map_err(|e| RealizationError::Poly(e.to_string()))?,
+        ))
     };
-    let exact = RationalFunction::new(conv(z.num())?, conv(z.den())?).map_err(|e| RealizationError::Poly(e.to_string()))?;
+    let exact = RationalFunction::new(conv(z.num())?, conv(z.den())?)
+        .map_err(|e| RealizationError::Poly(e.to_string()))?;
     let mut r = realize(&exact, method)?;
     let tol = if r.verification.is_exact() {
         FLOAT_INPUT_TOLERANCE
     } else {
         APPROXIMATE_TOLERANCE
     };
-    let err = grid_error(|s| z.eval_complex(s), &r.network, &characteristic_scales(&exact));
+    let err = grid_error(
+        |s| z.eval_complex(s),
+        &r.network,
+        &characteristic_scales(&exact),
+    );
     if err > tol {
         return Err(RealizationError::VerificationFailed {
             method: r.method,
@@ -321,10 +347,12 @@ pub fn verify(
     method: Method,
     tolerance: Option<f64>,
 ) -> Result<Verification, RealizationError> {
-    let zn = network.impedance().map_err(|e| RealizationError::NotRealizable {
-        method,
-        reason: e.to_string(),
-    })?;
+    let zn = network
+        .impedance()
+        .map_err(|e| RealizationError::NotRealizable {
+            method,
+            reason: e.to_string(),
+        })?;
     if same_function(&zn, z) {
         return Ok(Verification::Exact);
     }
@@ -367,7 +395,10 @@ pub fn same_function(a: &RationalFunction<Rational>, b: &RationalFunction<Ration
 fn characteristic_scales(z: &RationalFunction<Rational>) -> Vec<f64> {
     let mut v: Vec<f64> = vec![1.0];
     let f = z.map_f64();
-    for r in crate::poly::roots(f.num()).into_iter().chain(crate::poly::roots(f.den())) {
+    for r in crate::poly::roots(f.num())
+        .into_iter()
+        .chain(crate::poly::roots(f.den()))
+    {
         let m = r.norm();
         if m.is_finite() && m > 0.0 {
             v.push(m);
@@ -426,7 +457,10 @@ pub(crate) fn cst(v: Rational) -> Rf {
 
 /// The coefficient `a` of a simple pole at infinity, `W = a s + O(1)`, if any. `Err` when the pole
 /// is not simple.
-pub(crate) fn pole_at_infinity(w: &Rf, method: Method) -> Result<Option<Rational>, RealizationError> {
+pub(crate) fn pole_at_infinity(
+    w: &Rf,
+    method: Method,
+) -> Result<Option<Rational>, RealizationError> {
     let dn = deg(w.num());
     let dd = deg(w.den());
     if dn <= dd {
@@ -584,18 +618,34 @@ fn floor(r: &Rational) -> BigInt {
 
 /// Divides `p` by `d` where `d` must divide `p`. Exactly: a nonzero remainder is a failure.
 /// Approximately (`exact == false`): a remainder small against `p` is dropped.
-pub(crate) fn divide_out(p: &P, d: &P, exact: bool, method: Method, what: &str) -> Result<P, RealizationError> {
-    let (q, r) = p.div_rem(d).map_err(|e| RealizationError::Poly(e.to_string()))?;
+pub(crate) fn divide_out(
+    p: &P,
+    d: &P,
+    exact: bool,
+    method: Method,
+    what: &str,
+) -> Result<P, RealizationError> {
+    let (q, r) = p
+        .div_rem(d)
+        .map_err(|e| RealizationError::Poly(e.to_string()))?;
     if r.is_zero() {
         return Ok(q);
     }
-    let size = |x: &P| x.ascending().iter().map(|c| c.to_f64().abs()).fold(0.0, f64::max);
+    let size = |x: &P| {
+        x.ascending()
+            .iter()
+            .map(|c| crate::number::rational_to_f64(&c).abs())
+            .fold(0.0, f64::max)
+    };
     if !exact && size(&r) <= 1e-7 * size(p).max(size(&q) * size(d)) {
         return Ok(q);
     }
     Err(RealizationError::NotRealizable {
         method,
-        reason: format!("{what}: the expected factor does not divide (remainder of relative size {:.1e})", size(&r) / size(p)),
+        reason: format!(
+            "{what}: the expected factor does not divide (remainder of relative size {:.1e})",
+            size(&r) / size(p)
+        ),
     })
 }
 
@@ -605,7 +655,10 @@ pub(crate) fn round_poly(p: &P) -> P {
     P::from_ascending(
         p.ascending()
             .iter()
-            .map(|c| rational_from_f64(c.to_f64()).unwrap_or_else(|_| Rational::zero()))
+            .map(|c| {
+                rational_from_f64(crate::number::rational_to_f64(&c))
+                    .unwrap_or_else(|_| Rational::zero())
+            })
             .collect(),
     )
 }
@@ -617,7 +670,7 @@ pub(crate) fn round_rf(f: &Rf) -> Result<Rf, RealizationError> {
 
 /// Rounds a rational to the nearest `f64` value.
 pub(crate) fn round_rational(x: &Rational) -> Rational {
-    rational_from_f64(x.to_f64()).unwrap_or_else(|_| Rational::zero())
+    rational_from_f64(crate::number::rational_to_f64(&x)).unwrap_or_else(|_| Rational::zero())
 }
 
 /// The even part of `p` as a polynomial in `x = s^2`.
@@ -668,9 +721,20 @@ pub(crate) fn s2_plus(u: &Rational) -> P {
 /// Removes the pole pair at `s = +-j sqrt(u)` from `w`: returns `(r, rest)` with
 /// `w = r s / (s^2 + u) + rest`. With `exact == false` the pole is only approximately there and the
 /// remainders are dropped.
-pub(crate) fn remove_jw_pole(w: &Rf, u: &Rational, exact: bool, method: Method) -> Result<(Rational, Rf), RealizationError> {
+pub(crate) fn remove_jw_pole(
+    w: &Rf,
+    u: &Rational,
+    exact: bool,
+    method: Method,
+) -> Result<(Rational, Rf), RealizationError> {
     let f = s2_plus(u);
-    let q = divide_out(w.den(), &f, exact, method, "removing the pole pair on the imaginary axis")?;
+    let q = divide_out(
+        w.den(),
+        &f,
+        exact,
+        method,
+        "removing the pole pair on the imaginary axis",
+    )?;
     // r = N(jw1) / (jw1 Q(jw1)): with N = a + b s and s Q = c + d s modulo s^2 + u, the ratio at
     // s = j w1 is real: (a c + b d u) / (c^2 + d^2 u).
     let (a, b) = mod_s2_plus(w.num(), u);
@@ -688,7 +752,13 @@ pub(crate) fn remove_jw_pole(w: &Rf, u: &Rational, exact: bool, method: Method) 
         r = round_rational(&r);
     }
     let num = w.num().clone() - P::monomial(r.clone(), 1) * q.clone();
-    let num2 = divide_out(&num, &f, exact, method, "the remainder after removing the pole pair")?;
+    let num2 = divide_out(
+        &num,
+        &f,
+        exact,
+        method,
+        "the remainder after removing the pole pair",
+    )?;
     Ok((r, rf(num2, q)?))
 }
 
@@ -704,7 +774,11 @@ pub(crate) fn build_ladder(arms: Vec<(bool, Vec<Network>)>, tail: Option<Network
         if parts.is_empty() {
             continue;
         }
-        rest = Some(if is_z { Network::series(parts) } else { Network::parallel(parts) });
+        rest = Some(if is_z {
+            Network::series(parts)
+        } else {
+            Network::parallel(parts)
+        });
     }
     rest.unwrap_or_else(Network::short)
 }

@@ -299,7 +299,8 @@ impl Network {
             Network::Brune(b) => {
                 let s = RationalFunction::s();
                 let l1 = RationalFunction::constant(b.l1.clone()) * s.clone();
-                let shunt = Network::series(vec![Network::l(b.l2.clone()), Network::c(b.c2.clone())]);
+                let shunt =
+                    Network::series(vec![Network::l(b.l2.clone()), Network::c(b.c2.clone())]);
                 let l3 = RationalFunction::constant(b.l3.clone()) * s;
                 let tail = match b.load.imm() {
                     Imm::Finite(z) => Imm::Finite(l3 + z),
@@ -354,7 +355,8 @@ impl Network {
                 let zl = b.load.impedance_at(s);
                 let tail = s * f(&b.l3) + zl;
                 let mid = if tail.is_finite() {
-                    Complex64::new(1.0, 0.0) / (Complex64::new(1.0, 0.0) / zs + Complex64::new(1.0, 0.0) / tail)
+                    Complex64::new(1.0, 0.0)
+                        / (Complex64::new(1.0, 0.0) / zs + Complex64::new(1.0, 0.0) / tail)
                 } else {
                     zs
                 };
@@ -413,12 +415,18 @@ impl Network {
     pub fn dual(&self) -> Option<Network> {
         Some(match self {
             Network::Element(e) => Network::Element(match e.kind {
-                ElementKind::Resistance => Element::resistance(Rational::from_integer(1.into()) / &e.value),
+                ElementKind::Resistance => {
+                    Element::resistance(Rational::from_integer(1.into()) / &e.value)
+                }
                 ElementKind::Inductance => Element::capacitance(e.value.clone()),
                 ElementKind::Capacitance => Element::inductance(e.value.clone()),
             }),
-            Network::Series(p) => Network::Parallel(p.iter().map(|x| x.dual()).collect::<Option<Vec<_>>>()?),
-            Network::Parallel(p) => Network::Series(p.iter().map(|x| x.dual()).collect::<Option<Vec<_>>>()?),
+            Network::Series(p) => {
+                Network::Parallel(p.iter().map(|x| x.dual()).collect::<Option<Vec<_>>>()?)
+            }
+            Network::Parallel(p) => {
+                Network::Series(p.iter().map(|x| x.dual()).collect::<Option<Vec<_>>>()?)
+            }
             Network::Brune(_) => return None,
         })
     }
@@ -428,16 +436,28 @@ impl fmt::Display for Network {
     /// A one-line algebraic form, for example `R(2) + (L(1) || C(1/2))`.
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
         match self {
-            Network::Element(e) => write!(f, "{}({})", e.kind.symbol(), crate::number::format_rational(&e.value)),
+            Network::Element(e) => write!(
+                f,
+                "{}({})",
+                e.kind.symbol(),
+                crate::number::format_rational(&e.value)
+            ),
             Network::Series(p) if p.is_empty() => write!(f, "short"),
             Network::Parallel(p) if p.is_empty() => write!(f, "open"),
             Network::Series(p) | Network::Parallel(p) => {
-                let sep = if matches!(self, Network::Series(_)) { " + " } else { " || " };
+                let sep = if matches!(self, Network::Series(_)) {
+                    " + "
+                } else {
+                    " || "
+                };
                 for (i, x) in p.iter().enumerate() {
                     if i > 0 {
                         write!(f, "{sep}")?;
                     }
-                    let nested = matches!(x, Network::Series(_) | Network::Parallel(_) | Network::Brune(_));
+                    let nested = matches!(
+                        x,
+                        Network::Series(_) | Network::Parallel(_) | Network::Brune(_)
+                    );
                     if nested {
                         write!(f, "({x})")?;
                     } else {
