@@ -33,13 +33,16 @@ pub enum Severity {
 }
 
 /// What a diagnostic is about, with the data its message needs.
+///
+/// Codes are stable: `E0xx` are errors, `W0xx` warnings. E001-E009 are syntax and structure,
+/// E010-E013 the header, E020-E031 names, E040-E048 bond graphs and chains, E050-E053 units.
 #[derive(Clone, Debug, PartialEq, Eq)]
 pub enum DiagnosticKind {
     /// The text does not follow the grammar.
     Syntax {
         /// What the grammar would have accepted here, in words (`an expression`, `` `)` ``).
         expected: Vec<String>,
-        /// What was found instead, in words (`` `*` ``, `end of line`).
+        /// What was found instead, in words (`` `*` ``, `end of input`).
         found: String,
     },
     /// An expression nests deeper than the parser accepts.
@@ -47,20 +50,261 @@ pub enum DiagnosticKind {
         /// The deepest nesting accepted.
         limit: usize,
     },
+    /// A `"` without its closing quote on the same line.
+    UnterminatedString,
+    /// A block opened with `{` and never closed.
+    UnclosedBlock {
+        /// The block's keyword and name, such as `bondgraph surface`.
+        block: String,
+    },
+    /// A `}` that closes nothing.
+    UnmatchedBrace,
+    /// A `{` inside a block: blocks do not nest.
+    NestedBlock,
+    /// A statement starting with a word that is no statement keyword.
+    UnknownStatement {
+        /// The word.
+        word: String,
+        /// The closest keyword, if one is close.
+        suggestion: Option<String>,
+    },
+    /// A statement in the wrong place, such as a `bond` outside a `bondgraph` block.
+    MisplacedStatement {
+        /// The statement's keyword.
+        statement: String,
+        /// Where it belongs, such as `inside a bondgraph block`.
+        belongs: String,
+    },
+    /// The file does not start with the `cauer 1` header.
+    MissingHeader,
+    /// The header names a version this cauer does not read.
+    UnsupportedVersion {
+        /// The version written.
+        found: String,
+    },
+    /// A `cauer` header after the first statement.
+    MisplacedHeader,
+    /// A second `model` declaration.
+    DuplicateModel,
+    /// A name used but never declared.
+    UnknownName {
+        /// The name.
+        name: String,
+        /// What it should have been, such as `parameter` or `element or junction`.
+        what: String,
+        /// The closest declared name, if one is close.
+        suggestion: Option<String>,
+    },
+    /// A name declared twice in the same scope.
+    DuplicateName {
+        /// The name.
+        name: String,
+        /// The first declaration.
+        first: Span,
+    },
+    /// A step naming something that is not in the model.
+    UnknownItem {
+        /// The name.
+        name: String,
+        /// What the step needs, such as `bond graph or chain`.
+        expected: String,
+    },
+    /// A `plant` naming no built-in plant.
+    UnknownBuiltin {
+        /// The dotted name written.
+        name: String,
+    },
+    /// A call argument the callee does not take.
+    UnknownArgument {
+        /// The callee.
+        function: String,
+        /// The argument.
+        argument: String,
+    },
+    /// A required argument left out.
+    MissingArgument {
+        /// The callee.
+        function: String,
+        /// The argument.
+        argument: String,
+    },
+    /// A word that is not one of the options of a statement (`method`, `form`, `plot` kinds).
+    UnknownOption {
+        /// What the option chooses, such as `reduction method`.
+        what: String,
+        /// The word written.
+        found: String,
+        /// The words accepted.
+        expected: Vec<String>,
+    },
+    /// A domain name that is not translational, rotational, electrical or hydraulic.
+    UnknownDomain {
+        /// The word written.
+        found: String,
+    },
+    /// Parameters defined in terms of each other.
+    CyclicParameter {
+        /// The names around the cycle, first repeated last.
+        cycle: Vec<String>,
+    },
+    /// A declaration using a reserved name (`s`, `inf`).
+    ReservedName {
+        /// The name.
+        name: String,
+    },
+    /// A name that exists but is the wrong kind of thing here.
+    WrongItemKind {
+        /// The name.
+        name: String,
+        /// What was needed.
+        expected: String,
+        /// What it is.
+        found: String,
+    },
+    /// A value that is missing where the element needs one (`R Rb` with no `= ...`).
+    MissingValue {
+        /// The element's name.
+        element: String,
+        /// Its kind keyword.
+        kind: String,
+    },
+    /// A bond naming an element or junction that does not exist.
+    DanglingBond {
+        /// The missing name.
+        name: String,
+        /// The closest node name, if one is close.
+        suggestion: Option<String>,
+    },
+    /// An element or junction that no bond touches.
+    UnbondedElement {
+        /// The name.
+        name: String,
+    },
+    /// A bond marked as a port twice.
+    PortUsedTwice {
+        /// The bond's name.
+        bond: String,
+        /// The first port statement naming it.
+        first: Span,
+    },
+    /// A junction with a single bond, which does nothing.
+    SingleBondJunction {
+        /// The junction's name.
+        name: String,
+    },
+    /// A TF, GY, MTF or MGY without exactly two bonds.
+    TwoPortBondCount {
+        /// The element's name.
+        name: String,
+        /// Its kind keyword.
+        kind: String,
+        /// The number of bonds it has.
+        count: usize,
+    },
+    /// A one-port element (source, R, C, I, unknown) with more than one bond.
+    OnePortBondCount {
+        /// The element's name.
+        name: String,
+        /// Its kind keyword.
+        kind: String,
+        /// The number of bonds it has.
+        count: usize,
+    },
+    /// A bond from a node to itself.
+    SelfBond {
+        /// The node's name.
+        name: String,
+    },
+    /// A two-port element whose two bonds both point in, or both out (a warning: the usual
+    /// convention has power pass through).
+    TwoPortDirection {
+        /// The element's name.
+        name: String,
+    },
+    /// Chains that contain each other.
+    CyclicChain {
+        /// The chains around the cycle, first repeated last.
+        cycle: Vec<String>,
+    },
+    /// A unit symbol cauer does not know.
+    UnknownUnit {
+        /// The symbol.
+        symbol: String,
+    },
+    /// A value whose dimension is not the one its place requires.
+    DimensionMismatch {
+        /// What the value is, such as `the resistance of Rs`.
+        what: String,
+        /// The dimension required, in base units.
+        expected: String,
+        /// The dimension found, in base units.
+        found: String,
+    },
+    /// A sum or difference of terms with different dimensions.
+    IncompatibleTerms {
+        /// The dimension of the left term.
+        left: String,
+        /// The dimension of the right term.
+        right: String,
+    },
+    /// A unit exponent or an integer too large.
+    NumberTooLarge {
+        /// The text written.
+        text: String,
+    },
 }
 
 impl DiagnosticKind {
     /// The stable code of this kind, such as `E001`.
     pub fn code(&self) -> &'static str {
+        use DiagnosticKind::*;
         match self {
-            DiagnosticKind::Syntax { .. } => "E001",
-            DiagnosticKind::TooDeep { .. } => "E002",
+            Syntax { .. } => "E001",
+            TooDeep { .. } => "E002",
+            UnterminatedString => "E003",
+            UnclosedBlock { .. } => "E004",
+            UnmatchedBrace => "E005",
+            NestedBlock => "E006",
+            UnknownStatement { .. } => "E007",
+            MisplacedStatement { .. } => "E008",
+            MissingHeader => "E010",
+            UnsupportedVersion { .. } => "E011",
+            MisplacedHeader => "E012",
+            DuplicateModel => "E013",
+            UnknownName { .. } => "E020",
+            DuplicateName { .. } => "E021",
+            UnknownItem { .. } => "E022",
+            UnknownBuiltin { .. } => "E023",
+            UnknownArgument { .. } => "E024",
+            MissingArgument { .. } => "E025",
+            UnknownOption { .. } => "E026",
+            UnknownDomain { .. } => "E027",
+            CyclicParameter { .. } => "E028",
+            ReservedName { .. } => "E029",
+            WrongItemKind { .. } => "E030",
+            MissingValue { .. } => "E031",
+            DanglingBond { .. } => "E040",
+            UnbondedElement { .. } => "E041",
+            PortUsedTwice { .. } => "E042",
+            SingleBondJunction { .. } => "E043",
+            TwoPortBondCount { .. } => "E044",
+            OnePortBondCount { .. } => "E045",
+            SelfBond { .. } => "E046",
+            TwoPortDirection { .. } => "W047",
+            CyclicChain { .. } => "E048",
+            UnknownUnit { .. } => "E050",
+            DimensionMismatch { .. } => "E051",
+            IncompatibleTerms { .. } => "E052",
+            NumberTooLarge { .. } => "E053",
         }
     }
 
     /// The severity of this kind.
     pub fn severity(&self) -> Severity {
-        Severity::Error
+        match self {
+            DiagnosticKind::TwoPortDirection { .. } => Severity::Warning,
+            _ => Severity::Error,
+        }
     }
 }
 
@@ -73,6 +317,14 @@ pub struct Diagnostic {
     pub span: Span,
     /// How to fix it, when there is something useful to say.
     pub hint: Option<String>,
+}
+
+fn plural(n: usize) -> &'static str {
+    if n == 1 {
+        ""
+    } else {
+        "s"
+    }
 }
 
 /// Joins alternatives as `a`, `a or b`, `a, b or c`.
@@ -117,21 +369,127 @@ impl Diagnostic {
 
     /// The one-line message: lowercase, no trailing full stop.
     pub fn message(&self) -> String {
+        use DiagnosticKind::*;
         match &self.kind {
-            DiagnosticKind::Syntax { expected, found } => {
+            Syntax { expected, found } => {
                 format!("expected {}, found {}", one_of(expected), found)
             }
-            DiagnosticKind::TooDeep { limit } => {
-                format!("expression nests deeper than {limit} levels")
+            TooDeep { limit } => format!("expression nests deeper than {limit} levels"),
+            UnterminatedString => "unterminated string".into(),
+            UnclosedBlock { block } => format!("block `{block}` is never closed"),
+            UnmatchedBrace => "`}` closes no block".into(),
+            NestedBlock => "blocks do not nest".into(),
+            UnknownStatement { word, .. } => format!("unknown statement `{word}`"),
+            MisplacedStatement { statement, belongs } => {
+                format!("`{statement}` belongs {belongs}")
             }
+            MissingHeader => "missing `cauer 1` header".into(),
+            UnsupportedVersion { found } => {
+                format!("unsupported language version `{found}`")
+            }
+            MisplacedHeader => "the `cauer` header must be the first statement".into(),
+            DuplicateModel => "the model is declared twice".into(),
+            UnknownName { name, what, .. } => format!("unknown {what} `{name}`"),
+            DuplicateName { name, .. } => format!("`{name}` is declared twice"),
+            UnknownItem { name, expected } => {
+                format!("`{name}` is not a {expected} of this model")
+            }
+            UnknownBuiltin { name } => format!("unknown built-in plant `{name}`"),
+            UnknownArgument { function, argument } => {
+                format!("`{function}` takes no argument `{argument}`")
+            }
+            MissingArgument { function, argument } => {
+                format!("`{function}` needs the argument `{argument}`")
+            }
+            UnknownOption { what, found, .. } => format!("unknown {what} `{found}`"),
+            UnknownDomain { found } => format!("unknown energy domain `{found}`"),
+            CyclicParameter { cycle } => {
+                format!("parameters defined in a circle: {}", cycle.join(" -> "))
+            }
+            ReservedName { name } => format!("`{name}` is reserved and cannot be declared"),
+            WrongItemKind {
+                name,
+                expected,
+                found,
+            } => format!("`{name}` is {found}, not {expected}"),
+            MissingValue { element, kind } => {
+                format!("`{kind}` element `{element}` needs a value")
+            }
+            DanglingBond { name, .. } => {
+                format!("bond names `{name}`, which is no element or junction")
+            }
+            UnbondedElement { name } => format!("`{name}` has no bond"),
+            PortUsedTwice { bond, .. } => format!("bond `{bond}` is used as a port twice"),
+            SingleBondJunction { name } => format!("junction `{name}` has a single bond"),
+            TwoPortBondCount { name, kind, count } => {
+                format!(
+                    "`{kind}` element `{name}` has {count} bond{}, not 2",
+                    plural(*count)
+                )
+            }
+            OnePortBondCount { name, kind, count } => {
+                format!("`{kind}` element `{name}` has {count} bonds, not 1")
+            }
+            SelfBond { name } => format!("bond from `{name}` to itself"),
+            TwoPortDirection { name } => {
+                format!("power does not pass through `{name}`: its bonds point the same way")
+            }
+            CyclicChain { cycle } => {
+                format!("chains contain each other: {}", cycle.join(" -> "))
+            }
+            UnknownUnit { symbol } => format!("unknown unit `{symbol}`"),
+            DimensionMismatch {
+                what,
+                expected,
+                found,
+            } => format!("{what} should have dimension {expected}, not {found}"),
+            IncompatibleTerms { left, right } => {
+                format!("cannot add terms of dimensions {left} and {right}")
+            }
+            NumberTooLarge { text } => format!("number `{text}` is too large"),
         }
     }
 
     /// The short label printed under the underlined source.
     pub fn label(&self) -> String {
+        use DiagnosticKind::*;
         match &self.kind {
-            DiagnosticKind::Syntax { expected, .. } => format!("expected {}", one_of(expected)),
-            DiagnosticKind::TooDeep { .. } => "too deeply nested".to_string(),
+            Syntax { expected, .. } => format!("expected {}", one_of(expected)),
+            TooDeep { .. } => "too deeply nested".into(),
+            UnterminatedString => "this string has no closing `\"`".into(),
+            UnclosedBlock { .. } => "opened here".into(),
+            UnmatchedBrace => "no block to close".into(),
+            NestedBlock => "a block cannot open here".into(),
+            UnknownStatement { .. } => "not a statement keyword".into(),
+            MisplacedStatement { .. } => "not allowed here".into(),
+            MissingHeader => "expected `cauer 1` before this".into(),
+            UnsupportedVersion { .. } => "this version".into(),
+            MisplacedHeader => "header after other statements".into(),
+            DuplicateModel => "second declaration".into(),
+            UnknownName { .. } => "not declared".into(),
+            DuplicateName { .. } => "declared again here".into(),
+            UnknownItem { .. } => "not found".into(),
+            UnknownBuiltin { .. } => "no such built-in".into(),
+            UnknownArgument { .. } => "unexpected argument".into(),
+            MissingArgument { .. } => "in this call".into(),
+            UnknownOption { .. } => "not an option here".into(),
+            UnknownDomain { .. } => "no such domain".into(),
+            CyclicParameter { .. } => "depends on itself".into(),
+            ReservedName { .. } => "reserved name".into(),
+            WrongItemKind { .. } => "wrong kind of item".into(),
+            MissingValue { .. } => "no value".into(),
+            DanglingBond { .. } => "no such element or junction".into(),
+            UnbondedElement { .. } => "not connected".into(),
+            PortUsedTwice { .. } => "second port on this bond".into(),
+            SingleBondJunction { .. } => "one bond only".into(),
+            TwoPortBondCount { .. } | OnePortBondCount { .. } => "wrong number of bonds".into(),
+            SelfBond { .. } => "both ends are the same".into(),
+            TwoPortDirection { .. } => "power does not pass through".into(),
+            CyclicChain { .. } => "contains itself".into(),
+            UnknownUnit { .. } => "unknown unit".into(),
+            DimensionMismatch { found, .. } => format!("this is {found}"),
+            IncompatibleTerms { .. } => "mixed dimensions".into(),
+            NumberTooLarge { .. } => "too large".into(),
         }
     }
 
@@ -257,5 +615,52 @@ mod tests {
         assert_eq!(list(&["a"]), "a");
         assert_eq!(list(&["a", "b"]), "a or b");
         assert_eq!(list(&["a", "b", "c"]), "a, b or c");
+    }
+}
+
+/// The Levenshtein distance between `a` and `b`, counted in characters.
+fn edit_distance(a: &str, b: &str) -> usize {
+    let b: Vec<char> = b.chars().collect();
+    let mut row: Vec<usize> = (0..=b.len()).collect();
+    for (i, ca) in a.chars().enumerate() {
+        let mut prev = row[0];
+        row[0] = i + 1;
+        for (j, cb) in b.iter().enumerate() {
+            let cost = usize::from(ca != *cb);
+            let next = (prev + cost).min(row[j] + 1).min(row[j + 1] + 1);
+            prev = row[j + 1];
+            row[j + 1] = next;
+        }
+    }
+    row[b.len()]
+}
+
+/// The candidate closest to `word`, if it is close enough to be a likely typo (distance at most
+/// half the word's length, at most 3, and at least one edit away).
+pub(crate) fn closest<'a>(
+    word: &str,
+    candidates: impl IntoIterator<Item = &'a str>,
+) -> Option<String> {
+    let limit = (word.chars().count() / 2).clamp(1, 3);
+    candidates
+        .into_iter()
+        .map(|c| (edit_distance(&word.to_lowercase(), &c.to_lowercase()), c))
+        .filter(|(d, c)| *d <= limit && *c != word)
+        .min_by_key(|(d, _)| *d)
+        .map(|(_, c)| c.to_string())
+}
+
+#[cfg(test)]
+mod suggestion_tests {
+    use super::*;
+
+    #[test]
+    fn close_words_are_suggested() {
+        assert_eq!(edit_distance("kitten", "sitting"), 3);
+        assert_eq!(closest("parm", ["param", "plant"]), Some("param".into()));
+        assert_eq!(closest("bnod", ["bond", "port"]), Some("bond".into()));
+        assert_eq!(closest("xyz", ["param", "plant"]), None);
+        // Case alone is a typo worth pointing out.
+        assert_eq!(closest("se", ["Se", "Sf"]), Some("Se".into()));
     }
 }

@@ -14,11 +14,15 @@
 //!   and Control of Mechatronic Systems*, Wiley (bond-graph notation).
 
 pub mod ast;
+pub mod builtins;
 pub mod diagnostic;
+mod file;
 mod parser;
+pub mod units;
 
 pub use ast::{Argument, BinaryOp, Expr, ExprKind, Ident, Path, Span, UnaryOp};
 pub use diagnostic::{Diagnostic, DiagnosticKind, Severity};
+pub use file::Parsed;
 
 /// Parses `src` as one expression: `+ - * / ^`, unary minus, parentheses, decimal literals,
 /// (dotted) names and calls with positional and named arguments.
@@ -27,4 +31,13 @@ pub use diagnostic::{Diagnostic, DiagnosticKind, Severity};
 /// the left. Spans are byte offsets into `src`.
 pub fn parse_expr(src: &str) -> Result<Expr, Vec<Diagnostic>> {
     parser::parse_expr(src)
+}
+
+/// Parses a whole `.bg` file into a [`ast::Model`] and the syntax and structure diagnostics.
+///
+/// Never panics. The model is `None` only when the text is not a cauer file at all (it looks like
+/// a BondGraphTools YAML file); otherwise it holds every statement that parsed, so that
+/// [`check`] can report the remaining problems too.
+pub fn parse(src: &str) -> Parsed {
+    file::parse(src)
 }
