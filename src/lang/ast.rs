@@ -305,20 +305,38 @@ pub struct UnitFactor {
 }
 
 impl fmt::Display for Unit {
+    /// Prints the unit with positive powers first and the others after a `/`:
+    /// `N*m*s/rad`, `m^3/s`, `rad/(N*m)`, `1/s`.
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
-        if self.factors.is_empty() {
-            return f.write_str("1");
-        }
-        for (i, factor) in self.factors.iter().enumerate() {
-            if i > 0 {
-                f.write_str("*")?;
+        let term = |factor: &UnitFactor, exponent: i32| {
+            if exponent == 1 {
+                factor.symbol.name.clone()
+            } else {
+                format!("{}^{exponent}", factor.symbol.name)
             }
-            f.write_str(&factor.symbol.name)?;
-            if factor.exponent != 1 {
-                write!(f, "^{}", factor.exponent)?;
-            }
+        };
+        let num: Vec<String> = self
+            .factors
+            .iter()
+            .filter(|x| x.exponent > 0)
+            .map(|x| term(x, x.exponent))
+            .collect();
+        let den: Vec<String> = self
+            .factors
+            .iter()
+            .filter(|x| x.exponent < 0)
+            .map(|x| term(x, -x.exponent))
+            .collect();
+        if num.is_empty() {
+            f.write_str("1")?;
+        } else {
+            f.write_str(&num.join("*"))?;
         }
-        Ok(())
+        match den.len() {
+            0 => Ok(()),
+            1 => write!(f, "/{}", den[0]),
+            _ => write!(f, "/({})", den.join("*")),
+        }
     }
 }
 

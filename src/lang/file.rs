@@ -332,43 +332,50 @@ impl Builder<'_> {
             match part.as_rule() {
                 Rule::unit_mul => sign = 1,
                 Rule::unit_div => sign = -1,
-                Rule::unit_factor => {
-                    let fspan = self.span(&part);
-                    let mut symbol = None;
-                    let mut exponent = 1i32;
+                Rule::unit_factor => factors.extend(self.unit_factor(part, sign)),
+                Rule::unit_group => {
                     for inner in part.into_inner() {
-                        match inner.as_rule() {
-                            Rule::unit_symbol => symbol = Some(self.ident(inner)),
-                            Rule::unit_exp => match inner.as_str().parse::<i32>() {
-                                Ok(e) if e.abs() <= 1000 => exponent = e,
-                                _ => {
-                                    let span = self.span(&inner);
-                                    self.diagnostics.push(
-                                        Diagnostic::new(
-                                            DiagnosticKind::NumberTooLarge {
-                                                text: inner.as_str().into(),
-                                            },
-                                            span,
-                                        )
-                                        .with_hint("unit exponents lie between -1000 and 1000"),
-                                    );
-                                }
-                            },
-                            _ => {}
+                        if inner.as_rule() == Rule::unit_factor {
+                            factors.extend(self.unit_factor(inner, sign));
                         }
-                    }
-                    if let Some(symbol) = symbol {
-                        factors.push(UnitFactor {
-                            symbol,
-                            exponent: sign * exponent,
-                            span: fspan,
-                        });
                     }
                 }
                 _ => {}
             }
         }
         Unit { factors, span }
+    }
+
+    fn unit_factor(&mut self, part: Pair<'_, Rule>, sign: i32) -> Option<UnitFactor> {
+        let span = self.span(&part);
+        let mut symbol = None;
+        let mut exponent = 1i32;
+        for inner in part.into_inner() {
+            match inner.as_rule() {
+                Rule::unit_symbol => symbol = Some(self.ident(inner)),
+                Rule::unit_exp => match inner.as_str().parse::<i32>() {
+                    Ok(e) if e.abs() <= 1000 => exponent = e,
+                    _ => {
+                        let span = self.span(&inner);
+                        self.diagnostics.push(
+                            Diagnostic::new(
+                                DiagnosticKind::NumberTooLarge {
+                                    text: inner.as_str().into(),
+                                },
+                                span,
+                            )
+                            .with_hint("unit exponents lie between -1000 and 1000"),
+                        );
+                    }
+                },
+                _ => {}
+            }
+        }
+        Some(UnitFactor {
+            symbol: symbol?,
+            exponent: sign * exponent,
+            span,
+        })
     }
 
     fn args(&self, call: Pair<'_, Rule>) -> (Path, Vec<Argument>) {
@@ -836,7 +843,7 @@ fn describe(rule: &Rule) -> String {
     match rule {
         ident | dotted | immittance | option_word => "a name".into(),
         int => "an integer".into(),
-        unit | unit_factor | unit_symbol | unit_one => "a unit".into(),
+        unit | unit_factor | unit_symbol | unit_one | unit_group => "a unit".into(),
         unit_exp => "an integer exponent".into(),
         string => "a quoted title".into(),
         arrow => "`->`".into(),
@@ -931,7 +938,6 @@ fn parse_statement(
             builder.statement(pair)
         }
         Err(e) => {
-            let e = e.renamed_rules(describe);
             diagnostics.push(statement_syntax(&e, text, offset, word));
             None
         }
@@ -945,9 +951,7 @@ fn statement_syntax(
     offset: usize,
     keyword: &str,
 ) -> Diagnostic {
-    // `renamed_rules` moved the descriptions into a custom message; rebuild the list from the
-    // original error instead, through the same table.
-    let mut d = syntax_diagnostic(e, text, offset);
+    let mut d = syntax_diagnostic(e, text, offset, describe);
     if let DiagnosticKind::Syntax { found, .. } = &mut d.kind {
         if found == "end of input" {
             *found = "end of statement".into();
@@ -1000,7 +1004,7 @@ fn parse_block_head(
     let pair = match BgParser::parse(Rule::block_head_input, text) {
         Ok(mut pairs) => pairs.next()?,
         Err(e) => {
-            let mut d = syntax_diagnostic(&e.renamed_rules(describe), text, offset);
+            let mut d = syntax_diagnostic(&e, text, offset, describe);
             if let DiagnosticKind::Syntax { found, .. } = &mut d.kind {
                 if found == "end of input" {
                     *found = "`{`".into();

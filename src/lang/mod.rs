@@ -15,6 +15,7 @@
 
 pub mod ast;
 pub mod builtins;
+mod check;
 pub mod diagnostic;
 mod file;
 mod parser;
@@ -40,4 +41,23 @@ pub fn parse_expr(src: &str) -> Result<Expr, Vec<Diagnostic>> {
 /// [`check`] can report the remaining problems too.
 pub fn parse(src: &str) -> Parsed {
     file::parse(src)
+}
+
+/// Runs the structural checks on a parsed model: names, bonds, ports, bond counts and
+/// dimensions. See the `check` module documentation for the list.
+pub fn check(model: &ast::Model) -> Vec<Diagnostic> {
+    check::check(model)
+}
+
+/// Parses and checks `src`: the parse diagnostics followed by the check diagnostics, in source
+/// order. The model is `None` only when the text is not a cauer file.
+pub fn analyze(src: &str) -> Parsed {
+    let mut parsed = parse(src);
+    if let Some(model) = &parsed.model {
+        parsed.diagnostics.extend(check(model));
+        parsed
+            .diagnostics
+            .sort_by_key(|d| (d.span.start, d.span.end));
+    }
+    parsed
 }

@@ -123,6 +123,7 @@ pub(crate) fn syntax_diagnostic(
     error: &pest::error::Error<Rule>,
     text: &str,
     offset: usize,
+    describe: fn(&Rule) -> String,
 ) -> Diagnostic {
     use pest::error::{ErrorVariant, InputLocation};
     let pos = match error.location {
@@ -130,9 +131,7 @@ pub(crate) fn syntax_diagnostic(
         InputLocation::Span((start, _)) => start,
     };
     let mut expected: Vec<String> = match &error.variant {
-        ErrorVariant::ParsingError { positives, .. } => {
-            positives.iter().map(describe_rule).collect()
-        }
+        ErrorVariant::ParsingError { positives, .. } => positives.iter().map(describe).collect(),
         ErrorVariant::CustomError { message } => vec![message.clone()],
     };
     // Keep the first occurrence of each description, in grammar order.
@@ -159,8 +158,8 @@ pub(crate) fn syntax_diagnostic(
 /// Parses `src` as a single expression.
 pub(crate) fn parse_expr(src: &str) -> Result<Expr, Vec<Diagnostic>> {
     check_depth(src, 0).map_err(|d| vec![d])?;
-    let mut pairs =
-        BgParser::parse(Rule::expr_input, src).map_err(|e| vec![syntax_diagnostic(&e, src, 0)])?;
+    let mut pairs = BgParser::parse(Rule::expr_input, src)
+        .map_err(|e| vec![syntax_diagnostic(&e, src, 0, describe_rule)])?;
     match pairs.next() {
         Some(pair) if pair.as_rule() == Rule::expr => Ok(build_expr(pair, 0)),
         _ => Err(vec![Diagnostic::new(
