@@ -263,10 +263,10 @@ fn write_expr(expr: &Expr, min_prec: u8, f: &mut fmt::Formatter<'_>) -> fmt::Res
                 (prec, prec + 1)
             };
             write_expr(lhs, left_min, f)?;
-            if *op == BinaryOp::Pow {
-                f.write_str("^")?;
-            } else {
-                write!(f, " {} ", op.symbol())?;
+            // Products and powers are printed tight, sums spaced: `B1 + Jm*s`.
+            match op {
+                BinaryOp::Add | BinaryOp::Sub => write!(f, " {} ", op.symbol())?,
+                _ => f.write_str(op.symbol())?,
             }
             write_expr(rhs, right_min, f)?;
             if paren {

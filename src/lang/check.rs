@@ -16,8 +16,8 @@
 //!
 //! Dimensions of expressions are inferred bottom-up. A number literal stands for a value in an
 //! unstated SI unit, so it adapts to its context: a bare `5` for a resistance means 5 in the SI
-//! unit of resistance, `2 + s` has the dimension of `s`, and a product, quotient or power with a
-//! literal in it (`3*s`, `1/kh`) adapts as a whole and is not checked. What is checked are the
+//! unit of resistance, and a sum, product, quotient or power with a literal in it (`2 + s`,
+//! `3*s`, `1/kh`) adapts as a whole and is not checked. What is checked are the
 //! expressions built from declared names with units (`B1 + Jm*s`, `Js + B1`). The Laplace
 //! variable `s` has dimension 1/s, `inf` adapts like a literal, and `x^n` with `x` of known
 //! dimension needs an integer literal `n`. Calls are not looked into.
@@ -362,7 +362,8 @@ impl<'m> Checker<'m> {
                 match op {
                     BinaryOp::Add | BinaryOp::Sub => match (l, r) {
                         (Dim::Opaque, _) | (_, Dim::Opaque) => Dim::Opaque,
-                        (Dim::Free, x) | (x, Dim::Free) => x,
+                        // A literal in a sum stands for a value in the other term's unit.
+                        (Dim::Free, _) | (_, Dim::Free) => Dim::Free,
                         (Dim::Known(a), Dim::Known(b)) => {
                             if a.is_compatible(b) {
                                 Dim::Known(a)
@@ -514,7 +515,7 @@ impl<'m> Checker<'m> {
                     Diagnostic::new(
                         DiagnosticKind::UnknownName {
                             name: path.dotted(),
-                            what: format!("output of plant `{}`", plant.name),
+                            what: "plant output".into(),
                             suggestion,
                         },
                         Span::new(output.span.start, path.span.end),
@@ -754,7 +755,7 @@ impl<'m> Checker<'m> {
             self.push(
                 Diagnostic::new(
                     DiagnosticKind::DimensionMismatch {
-                        what: format!("{} {what}", quantity.describe()),
+                        what: format!("the {} of {what}", quantity.noun()),
                         expected: expected.to_string(),
                         found: found.to_string(),
                     },
@@ -916,7 +917,11 @@ impl<'m> Checker<'m> {
                                 DiagnosticKind::WrongItemKind {
                                     name: e.name.name.clone(),
                                     expected: "a `C` element".into(),
-                                    found: format!("a `{}` element", e.kind.keyword()),
+                                    found: format!(
+                                        "{} `{}` element",
+                                        article(e.kind.keyword()),
+                                        e.kind.keyword()
+                                    ),
                                 },
                                 p.span,
                             )
@@ -1129,7 +1134,12 @@ impl<'m> Checker<'m> {
                     };
                     match v {
                         SectionValue::Known(e) => {
-                            self.expect(q, domain, e, None, "the section".into(), e.span)
+                            let owner = if q == Quantity::Impedance {
+                                "the series section"
+                            } else {
+                                "the shunt section"
+                            };
+                            self.expect(q, domain, e, None, owner.into(), e.span)
                         }
                         SectionValue::Unknown(i) => unknowns.push(i),
                     }
@@ -1267,7 +1277,12 @@ impl<'m> Checker<'m> {
             if let Some(e) = g.element(name) {
                 return Some(match e.kind {
                     ElementKind::Unknown(_) => format!("an unknown element of `{}`", g.name),
-                    k => format!("a `{}` element of `{}`", k.keyword(), g.name),
+                    k => format!(
+                        "{} `{}` element of `{}`",
+                        article(k.keyword()),
+                        k.keyword(),
+                        g.name
+                    ),
                 });
             }
             if g.junction(name).is_some() {
@@ -1291,12 +1306,13 @@ impl<'m> Checker<'m> {
     ) {
         match self.what_is(&ident.name) {
             Some(found) => {
-                let hint = extra.unwrap_or_else(|| format!("name a {expected}"));
+                let hint =
+                    extra.unwrap_or_else(|| format!("name {} {expected}", article(expected)));
                 self.push(
                     Diagnostic::new(
                         DiagnosticKind::WrongItemKind {
                             name: ident.name.clone(),
-                            expected: format!("a {expected}"),
+                            expected: format!("{} {expected}", article(expected)),
                             found,
                         },
                         ident.span,
@@ -1410,7 +1426,6 @@ impl<'m> Checker<'m> {
                     }
                     self.infer(lhs, Scope::Response(item));
                     self.infer(rhs, Scope::Response(item));
-                    results.push(unknown.name.as_str());
                 }
                 StepKind::CheckPassivity { target }
                 | StepKind::Expand { target }
@@ -1516,6 +1531,22 @@ impl<'m> Checker<'m> {
                 }
             }
         }
+    }
+}
+
+/// The indefinite article for a word or element keyword as it is read aloud (`an R`, `a C`,
+/// `an unknown`).
+fn article(word: &str) -> &'static str {
+    let w = word.trim_start_matches('`');
+    let spelled_vowel = ["R", "I", "Se", "Sf", "MTF", "MGY", "F", "S"];
+    if spelled_vowel
+        .iter()
+        .any(|k| w == *k || w.starts_with(&format!("{k}`")))
+        || w.starts_with(['a', 'e', 'i', 'o', 'u'])
+    {
+        "an"
+    } else {
+        "a"
     }
 }
 

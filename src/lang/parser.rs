@@ -139,13 +139,13 @@ pub(crate) fn syntax_diagnostic(
     expected.retain(|e| seen.insert(e.clone()));
     // An expression may start with `(`: saying both is noise.
     if expected.iter().any(|e| e == "an expression") {
-        expected.retain(|e| e != "`(`");
+        expected.retain(|e| e != "`(`" && e != "a name");
     }
     // A stable order reads best: what starts something, then operators, then the end.
     expected.sort_by_key(|e| match e.as_str() {
         "an expression" => 0,
         "an operator" => 1,
-        "end of input" => 3,
+        "end of input" | "end of statement" => 3,
         _ => 2,
     });
     let (found, len) = describe_found(text, pos);

@@ -335,6 +335,12 @@ impl Quantity {
         }
     }
 
+    /// The quantity's name without article (`resistance`).
+    pub fn noun(self) -> &'static str {
+        let d = self.describe();
+        d.split_once(' ').map_or(d, |(_, n)| n)
+    }
+
     /// The dimension this quantity has in `domain`.
     pub fn dimension(self, domain: Domain) -> Dimension {
         let DomainUnits { effort, flow, .. } = domain_units(domain);
