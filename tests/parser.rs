@@ -231,6 +231,11 @@ fn data_files() {
             }
             for d in analyze(&source).diagnostics {
                 seen_codes.insert(d.code());
+                assert!(
+                    d.hint.as_deref().is_some_and(|h| !h.is_empty()),
+                    "{name}: {} has no hint",
+                    d.code()
+                );
             }
             let snapshot = format!("{}__{}", dir.rsplit('/').next().unwrap(), stem);
             insta::with_settings!({ snapshot_path => "snapshots", prepend_module_to_snapshot => false }, {

@@ -158,8 +158,12 @@ pub(crate) fn syntax_diagnostic(
 /// Parses `src` as a single expression.
 pub(crate) fn parse_expr(src: &str) -> Result<Expr, Vec<Diagnostic>> {
     check_depth(src, 0).map_err(|d| vec![d])?;
-    let mut pairs = BgParser::parse(Rule::expr_input, src)
-        .map_err(|e| vec![syntax_diagnostic(&e, src, 0, describe_rule)])?;
+    let mut pairs = BgParser::parse(Rule::expr_input, src).map_err(|e| {
+        vec![syntax_diagnostic(&e, src, 0, describe_rule).with_hint(
+            "an expression is made of numbers, names, calls `f(x, name = y)`, parentheses \
+                 and the operators + - * / ^",
+        )]
+    })?;
     match pairs.next() {
         Some(pair) if pair.as_rule() == Rule::expr => Ok(build_expr(pair, 0)),
         _ => Err(vec![Diagnostic::new(
