@@ -410,7 +410,7 @@ pub struct ModelDeclaration {
 pub enum Binding {
     /// `param x = e`: the parameter equals `e`.
     Equals,
-    /// `param K -> e`: the parameter is taken to the limit `e` (typically `inf` or `0`) once the
+    /// `param K -> e`: the parameter is taken to the limit `e` (`inf` or `0`) once the
     /// expressions using it have been simplified, as the report does with the shaft stiffness in
     /// eq. 41-42.
     Limit,
