@@ -5,7 +5,7 @@
 use cauer::bondgraph::{
     apply_limits, assign_causality, chain_transmission, convert, graph_transmission,
     laplace_transfer, sections_of_graph, state_equations, BondGraph, CausalityWarning, Domain,
-    NodeKind, Section, Signal, TwoPortForm,
+    NodeKind, Section, Signal, TwoPortForm, UnknownForm,
 };
 use cauer::symbolic::{LimitPoint, SymMatrix2, SymRational};
 
@@ -139,7 +139,7 @@ fn control_surface(actuator: NodeKind) -> BondGraph {
     let one = int(1);
     g.add("Td", NodeKind::Se).unwrap();
     g.add("wb", NodeKind::Sf).unwrap();
-    let name = if actuator == NodeKind::Unknown {
+    let name = if matches!(actuator, NodeKind::Unknown(_)) {
         "Za"
     } else {
         "Ta"
@@ -297,7 +297,7 @@ fn eq41_chain() -> Vec<Section> {
 
 #[test]
 fn chain_and_bond_graph_give_the_same_transmission_matrix() {
-    let g = control_surface(NodeKind::Unknown);
+    let g = control_surface(NodeKind::Unknown(UnknownForm::Impedance));
     let from_graph = graph_transmission(&g).unwrap();
     let from_chain = chain_transmission(&eq41_chain()).unwrap();
     assert_eq!(from_graph, from_chain);

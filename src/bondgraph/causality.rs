@@ -247,7 +247,7 @@ pub fn assign_causality(graph: &BondGraph) -> Causality {
         if a.effort_to[b].is_some() {
             continue;
         }
-        if matches!(graph.nodes[n].kind, NodeKind::R(_) | NodeKind::Unknown) {
+        if matches!(graph.nodes[n].kind, NodeKind::R(_) | NodeKind::Unknown(_)) {
             let mut newly = Vec::new();
             a.set(n, b, false, &mut newly);
             let others: Vec<String> = newly

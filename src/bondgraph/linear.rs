@@ -7,7 +7,7 @@
 //! pivot the simplest entry in the column (constants first, then fewest terms) from the sparsest
 //! row; fill-in stays small because most rows are junction identities `e_a = e_b`.
 
-use super::model::{BondGraph, NodeKind};
+use super::model::{BondGraph, NodeKind, UnknownForm};
 use crate::symbolic::SymRational;
 use std::collections::BTreeMap;
 
@@ -205,9 +205,13 @@ pub(crate) fn build(graph: &BondGraph, treat: &[Treat], m: usize) -> LinearSyste
                     let z = inertance.mul(&s).mul(&sigma).neg();
                     sys.push(vec![(e(b), one()), (f(b), z)], vec![]);
                 }
-                (_, NodeKind::Unknown) => {
+                (_, NodeKind::Unknown(UnknownForm::Impedance)) => {
                     let z = SymRational::var(&node.name).mul(&sigma).neg();
                     sys.push(vec![(e(b), one()), (f(b), z)], vec![]);
+                }
+                (_, NodeKind::Unknown(UnknownForm::Admittance)) => {
+                    let y = SymRational::var(&node.name).neg();
+                    sys.push(vec![(f(b), sigma), (e(b), y)], vec![]);
                 }
                 // Sources always come with an input treatment; keep the system square otherwise.
                 (_, NodeKind::Se) => sys.push(vec![(e(b), one())], vec![]),

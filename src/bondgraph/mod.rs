@@ -21,13 +21,14 @@
 //! - L. P. Huelsman, *Circuits, Matrices and Linear Vector Spaces*, McGraw-Hill 1963.
 
 pub mod causality;
+pub mod elaborate;
 mod linear;
 pub mod model;
 pub mod state;
 pub mod tmatrix;
 
 pub use causality::{assign_causality, Causality, CausalityWarning, End};
-pub use model::{Bond, BondGraph, Domain, ModelError, Node, NodeKind, Port};
+pub use model::{Bond, BondGraph, Domain, ModelError, Node, NodeKind, Port, UnknownForm};
 pub use state::{laplace_transfer, state_equations, EnergyVariable, Signal, StateSpace, StateVar};
 pub use tmatrix::{
     apply_limits, chain_transmission, convert, graph_transmission, sections_of_graph, Section,

@@ -9,7 +9,8 @@
 //! - `C`: `f_in = C s e` (compliance `C`, the inverse of a stiffness), state `q` with `dq/dt = f_in`,
 //!   `e = q / C`;
 //! - `I`: `e = I s f_in` (inertance), state `p` with `dp/dt = e`, `f_in = p / I`;
-//! - `Z` (unknown): `e = Z f_in` with `Z` the symbol named after the element;
+//! - unknown: `e = Z f_in` with `Z` the symbol named after the element (or `f_in = Y e` with `Y`
+//!   that symbol, for an element declared by its admittance);
 //! - `Se`: `e = u`; `Sf`: `f_out = u` (the flow the source delivers along its bond).
 //!
 //! Junctions: at a `0`, all efforts are equal and the signed flows sum to zero (a bond pointing at
@@ -63,8 +64,9 @@ pub enum NodeKind {
     C(SymRational),
     /// An inertance `I` (effort times time per flow).
     I(SymRational),
-    /// A one-port of unknown impedance `Z`, the symbol named after the node.
-    Unknown,
+    /// A one-port whose law is unknown: its impedance is the symbol named after the node, or
+    /// the inverse of that symbol when the node names an admittance.
+    Unknown(UnknownForm),
     /// A common-effort junction.
     Zero,
     /// A common-flow junction.
@@ -97,11 +99,36 @@ impl NodeKind {
             NodeKind::R(_) => "R",
             NodeKind::C(_) => "C",
             NodeKind::I(_) => "I",
-            NodeKind::Unknown => "unknown",
+            NodeKind::Unknown(_) => "unknown",
             NodeKind::Zero => "0",
             NodeKind::One => "1",
             NodeKind::Tf(_) => "TF",
             NodeKind::Gy(_) => "GY",
+        }
+    }
+}
+
+/// Whether an unknown element's symbol is its impedance or its admittance.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum UnknownForm {
+    /// The symbol is `Z = e / f_in`.
+    Impedance,
+    /// The symbol is `Y = f_in / e`.
+    Admittance,
+}
+
+impl Node {
+    /// The impedance `e / f_in` of a one-port element in the Laplace domain (`None` for sources,
+    /// junctions and two-port elements).
+    pub fn impedance(&self) -> Option<SymRational> {
+        let s = SymRational::s();
+        match &self.kind {
+            NodeKind::R(r) => Some(r.clone()),
+            NodeKind::I(i) => Some(i.mul(&s)),
+            NodeKind::C(c) => c.mul(&s).inv().ok(),
+            NodeKind::Unknown(UnknownForm::Impedance) => Some(SymRational::var(&self.name)),
+            NodeKind::Unknown(UnknownForm::Admittance) => SymRational::var(&self.name).inv().ok(),
+            _ => None,
         }
     }
 }

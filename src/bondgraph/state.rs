@@ -186,7 +186,7 @@ pub fn state_equations(graph: &BondGraph) -> Result<(StateSpace, Causality), Bon
                 element: n.name.clone(),
                 kind: EnergyVariable::Displacement,
             }),
-            NodeKind::Se | NodeKind::Sf | NodeKind::Unknown => inputs.push(n.name.clone()),
+            NodeKind::Se | NodeKind::Sf | NodeKind::Unknown(_) => inputs.push(n.name.clone()),
             _ => {}
         }
     }
@@ -204,7 +204,7 @@ pub fn state_equations(graph: &BondGraph) -> Result<(StateSpace, Causality), Bon
                 si += 1;
                 Treat::Displacement(si - 1)
             }
-            NodeKind::Se | NodeKind::Unknown => {
+            NodeKind::Se | NodeKind::Unknown(_) => {
                 ii += 1;
                 Treat::EffortInput(ns + ii - 1)
             }
@@ -286,7 +286,7 @@ pub fn laplace_transfer(
     let mut treat = vec![Treat::Laplace; graph.nodes.len()];
     for (i, n) in graph.nodes.iter().enumerate() {
         treat[i] = match (&n.kind, i == k) {
-            (NodeKind::Se, true) | (NodeKind::Unknown, true) => Treat::EffortInput(0),
+            (NodeKind::Se, true) | (NodeKind::Unknown(_), true) => Treat::EffortInput(0),
             (NodeKind::Sf, true) => Treat::FlowInput(0),
             (NodeKind::Se, false) => Treat::ZeroEffort,
             (NodeKind::Sf, false) => Treat::ZeroFlow,

@@ -200,18 +200,6 @@ pub fn graph_transmission(graph: &BondGraph) -> Result<SymMatrix2, BondGraphErro
     ))
 }
 
-/// The impedance `e / f_in` of a one-port element, for section reading.
-fn impedance(graph: &BondGraph, n: usize) -> Option<SymRational> {
-    let s = SymRational::s();
-    match &graph.nodes[n].kind {
-        NodeKind::R(r) => Some(r.clone()),
-        NodeKind::I(i) => Some(i.mul(&s)),
-        NodeKind::C(c) => c.mul(&s).inv().ok(),
-        NodeKind::Unknown => Some(SymRational::var(&graph.nodes[n].name)),
-        _ => None,
-    }
-}
-
 /// Reads a two-port graph as a chain of sections along the path from port 1 to port 2 (module
 /// docs). Elements hanging off a junction are summed; a side branch that is not a one-port element
 /// is an error. Bonds along the path are assumed to point from port 1 towards port 2.
@@ -243,12 +231,15 @@ pub fn sections_of_graph(graph: &BondGraph) -> Result<Vec<Section>, BondGraphErr
                         continue;
                     }
                     let m = other_end(graph, b, node);
-                    let z = impedance(graph, m).ok_or_else(|| BondGraphError::NotAChain {
-                        reason: format!(
-                            "`{}` hangs off `{}` but is not an element with an impedance",
-                            graph.nodes[m].name, graph.nodes[node].name
-                        ),
-                    })?;
+                    let z =
+                        graph.nodes[m]
+                            .impedance()
+                            .ok_or_else(|| BondGraphError::NotAChain {
+                                reason: format!(
+                                    "`{}` hangs off `{}` but is not an element with an impedance",
+                                    graph.nodes[m].name, graph.nodes[node].name
+                                ),
+                            })?;
                     let term = if series {
                         z
                     } else {

@@ -534,10 +534,7 @@ impl BondGraph {
 
     /// The domain of an element: its own if given, else the graph's.
     pub fn domain_of(&self, element: &Element) -> Option<Domain> {
-        element
-            .domain
-            .or(self.domain)
-            .map(|d| d.domain)
+        element.domain.or(self.domain).map(|d| d.domain)
     }
 }
 

@@ -22,9 +22,11 @@
 //! - K. O. Geddes, S. R. Czapor, G. Labahn, *Algorithms for Computer Algebra*, Kluwer 1992.
 //! - The report, appendix C.2, eq. 41-42 (the limit `K -> inf`).
 
+pub mod expr;
 pub mod mpoly;
 pub mod print;
 
+pub use expr::{eval_expr, Env, EvalError, EvalErrorKind};
 pub use mpoly::{Monomial, MultiPoly};
 
 use crate::number::Rational;
@@ -396,6 +398,22 @@ impl SymRational {
             d.iter_mut().for_each(|c| *c = &*c / &lead);
         }
         Ok((n, d))
+    }
+
+    /// The value at the complex point `s`, in `f64` arithmetic, once `s` is the only variable.
+    pub fn eval_complex(
+        &self,
+        s: num_complex::Complex64,
+    ) -> Result<num_complex::Complex64, SymbolicError> {
+        let (n, d) = self.to_univariate(S)?;
+        let horner = |c: &[Rational]| {
+            c.iter()
+                .rev()
+                .fold(num_complex::Complex64::new(0.0, 0.0), |acc, x| {
+                    acc * s + crate::number::rational_to_f64(x)
+                })
+        };
+        Ok(horner(&n) / horner(&d))
     }
 
     /// Plain-text form, collected by powers of `s` (see [`print`]).
