@@ -25,6 +25,8 @@
 //!   Hamiltonian.
 //! - [`positive_real`]: positive-real balanced truncation (Desai and Pal) and a numerical
 //!   positive-real check used until the exact test of `passivity` is wired.
+//! - [`reduce`]: the entry point of `cauer reduce`, with the measured error and the passivity
+//!   check of the result.
 //! - [`decompose`]: the additive decomposition `G = G_stable + G_rest` used to reduce the stable
 //!   part of a system with poles on or right of the imaginary axis.
 //!
@@ -49,15 +51,36 @@ pub mod decompose;
 pub mod hinf;
 pub mod lyapunov;
 pub mod positive_real;
+pub mod reduce;
 pub mod riccati;
 pub mod schur;
 pub mod sign;
 pub mod state_space;
 pub mod sylvester;
 
+pub use balanced::{
+    balanced_truncation, hankel_singular_values, BalancedTruncation, OrderChoice, TruncationMethod,
+};
+pub use hinf::{hinf_norm, HinfNorm};
+pub use positive_real::{check_positive_real, positive_real_truncation, PositiveRealCheck};
+pub use reduce::{reduce, reduce_transfer_function, ReduceMethod, ReduceOptions, ReduceOutcome};
 pub use state_space::StateSpace;
 
 use std::fmt;
+
+/// Multiplies two polynomials given in descending powers of `s`.
+pub(crate) fn balanced_poly_mul(p: &[f64], q: &[f64]) -> Vec<f64> {
+    if p.is_empty() || q.is_empty() {
+        return Vec::new();
+    }
+    let mut out = vec![0.0; p.len() + q.len() - 1];
+    for (i, a) in p.iter().enumerate() {
+        for (j, b) in q.iter().enumerate() {
+            out[i + j] += a * b;
+        }
+    }
+    out
+}
 
 /// Errors of the reduction layer.
 #[derive(Debug, Clone, PartialEq)]

@@ -1,0 +1,241 @@
+//! One entry point for the `cauer reduce` command and the reduce step of `cauer run` (`f64`).
+//!
+//! [`reduce`] takes a state-space system and [`ReduceOptions`] (order choice, method, whether to
+//! reduce the stable part only) and returns a [`ReduceOutcome`]: the reduced model, the Hankel
+//! singular values, the a priori bound, the achieved H-infinity error `||G - G_r||_inf`
+//! measured by [`super::hinf`], and the numerical positive-real check of the result
+//! ([`super::positive_real::check_positive_real`]; the lead replaces it by the exact test of the
+//! `passivity` module at integration). [`reduce_transfer_function`] does the same for
+//! `num/den` in descending powers of `s`, keeping the polynomial part of an improper function
+//! aside and adding it back: `G_r = P + N_r / D_r`, so `num_r = P D_r + N_r`.
+//!
+//! With `stable_part_only`, `G = G_s + G_u` ([`super::decompose`]), `G_s` is reduced, and the
+//! result is `G_{s,r} + G_u`; the bound and the measured error concern `G_s` alone, which is
+//! also `G - G_r`. Without it, a pole on or right of the imaginary axis is a named error.
+//!
+//! # References
+//! See the module [`super`].
+
+use super::balanced::{
+    balanced_truncation, hankel_singular_values, rank_tolerance, OrderChoice, TruncationMethod,
+};
+use super::decompose::{default_margin, parallel, stable_decomposition};
+use super::hinf::{hinf_norm, HinfNorm};
+use super::positive_real::{
+    check_positive_real, inverse_error_system, positive_real_truncation, PositiveRealCheck,
+};
+use super::state_space::StateSpace;
+use super::ReductionError;
+
+/// The reduction method.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum ReduceMethod {
+    /// Square-root balanced truncation.
+    Balanced,
+    /// Balanced singular perturbation (matches the DC gain).
+    MatchDc,
+    /// Positive-real balanced truncation (keeps passivity; needs `D + D^T > 0`).
+    PositiveReal,
+}
+
+/// Options of [`reduce`].
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct ReduceOptions {
+    /// How the order is chosen.
+    pub order: OrderChoice,
+    /// The method.
+    pub method: ReduceMethod,
+    /// Reduce the stable part only and keep the poles on or right of the imaginary axis.
+    pub stable_part_only: bool,
+}
+
+/// What [`reduce`] found.
+#[derive(Debug, Clone)]
+pub struct ReduceOutcome {
+    /// The reduced model (including the kept unstable or marginal part).
+    pub reduced: StateSpace,
+    /// Hankel singular values of the (stable part of the) system, descending.
+    pub hsv: Vec<f64>,
+    /// Positive-real characteristic values, for [`ReduceMethod::PositiveReal`].
+    pub pr_values: Option<Vec<f64>>,
+    /// Order of the reduced stable part.
+    pub order: usize,
+    /// Order of the minimal realization of the stable part.
+    pub minimal_order: usize,
+    /// Rank tolerance used for minimality.
+    pub rank_tolerance: f64,
+    /// The a priori bound: on `||G - G_r||_inf` for the balanced methods, on
+    /// `||(G + D^T)^{-1} - (G_r + D^T)^{-1}||_inf` for the positive-real method.
+    pub error_bound: f64,
+    /// The measured `||G - G_r||_inf`.
+    pub hinf_error: HinfNorm,
+    /// The measured `||(G + D^T)^{-1} - (G_r + D^T)^{-1}||_inf` (positive-real method only).
+    pub inverse_hinf_error: Option<f64>,
+    /// Number of states kept aside (poles with `Re >= -margin`).
+    pub kept_states: usize,
+    /// The numerical positive-real check of the reduced model (square systems only).
+    pub passivity: Option<PositiveRealCheck>,
+}
+
+/// Reduces a state-space system.
+pub fn reduce(sys: &StateSpace, opts: &ReduceOptions) -> Result<ReduceOutcome, ReductionError> {
+    let (stable, rest) = if opts.stable_part_only {
+        let dec = stable_decomposition(sys, default_margin(&sys.A))?;
+        (dec.stable, Some(dec.rest))
+    } else {
+        (sys.clone(), None)
+    };
+    let (red, hsv, pr_values, order, minimal_order, tol, bound, inv_err) = match opts.method {
+        ReduceMethod::Balanced | ReduceMethod::MatchDc => {
+            let m = if opts.method == ReduceMethod::Balanced {
+                TruncationMethod::Balanced
+            } else {
+                TruncationMethod::MatchDc
+            };
+            let bt = balanced_truncation(&stable, opts.order, m)?;
+            (
+                bt.reduced,
+                bt.hsv,
+                None,
+                bt.order,
+                bt.minimal_order,
+                bt.rank_tolerance,
+                bt.error_bound,
+                None,
+            )
+        }
+        ReduceMethod::PositiveReal => {
+            let hsv = hankel_singular_values(&stable)?;
+            let pr = positive_real_truncation(&stable, opts.order)?;
+            let e = hinf_norm(&inverse_error_system(&stable, &pr.reduced)?, 1e-9)?;
+            let tol = rank_tolerance(&hsv);
+            (
+                pr.reduced,
+                hsv,
+                Some(pr.pr_values),
+                pr.order,
+                pr.minimal_order,
+                tol,
+                pr.error_bound,
+                Some(e.value),
+            )
+        }
+    };
+    let hinf_error = hinf_norm(&stable.difference(&red)?, 1e-9)?;
+    let kept_states = rest.as_ref().map_or(0, |r| r.order());
+    let reduced = match &rest {
+        Some(r) if r.order() > 0 => parallel(&red, r),
+        _ => red,
+    };
+    // Passivity is checked on the stable reduced model (the numerical check needs stability).
+    let passivity = if reduced.inputs() == reduced.outputs() && kept_states == 0 {
+        Some(check_positive_real(&reduced)?)
+    } else {
+        None
+    };
+    Ok(ReduceOutcome {
+        reduced,
+        hsv,
+        pr_values,
+        order,
+        minimal_order,
+        rank_tolerance: tol,
+        error_bound: bound,
+        hinf_error,
+        inverse_hinf_error: inv_err,
+        kept_states,
+        passivity,
+    })
+}
+
+/// Reduces `num/den` (descending powers of `s`); returns the outcome and the reduced
+/// `(num, den)` with the polynomial part of an improper function added back.
+pub fn reduce_transfer_function(
+    num: &[f64],
+    den: &[f64],
+    opts: &ReduceOptions,
+) -> Result<(ReduceOutcome, Vec<f64>, Vec<f64>), ReductionError> {
+    let (sys, poly) = StateSpace::from_transfer_function(num, den)?;
+    let out = reduce(&sys, opts)?;
+    let (nr, dr) = out.reduced.to_transfer_function()?;
+    let num_r = if poly.is_empty() {
+        nr
+    } else {
+        let mut prod = super::balanced_poly_mul(&poly, &dr);
+        let off = prod.len() - nr.len();
+        for (k, c) in nr.iter().enumerate() {
+            prod[off + k] += c;
+        }
+        prod
+    };
+    Ok((out, num_r, dr))
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::reduction::balanced::tests::flagship_za;
+
+    #[test]
+    fn flagship_through_the_entry_point() {
+        let (num, den) = flagship_za();
+        let opts = ReduceOptions {
+            order: OrderChoice::FirstGap(5.0),
+            method: ReduceMethod::Balanced,
+            stable_part_only: false,
+        };
+        let (out, n2, d2) = reduce_transfer_function(&num, &den, &opts).unwrap();
+        assert_eq!(out.order, 2);
+        assert_eq!((n2.len(), d2.len()), (3, 3));
+        assert!(out.hinf_error.value <= out.error_bound);
+        assert!(out.passivity.unwrap().positive_real);
+        let opts = ReduceOptions {
+            method: ReduceMethod::PositiveReal,
+            ..opts
+        };
+        let (out, _, _) = reduce_transfer_function(&num, &den, &opts).unwrap();
+        assert!(out.passivity.unwrap().positive_real);
+        assert!(out.inverse_hinf_error.unwrap() <= out.error_bound);
+    }
+
+    #[test]
+    fn improper_impedance_with_a_pole_at_zero() {
+        // Zp + 1/((s+1)(s+2)) with Zp = Jt s + B + kh/s: polynomial part Jt s, a pole at 0 kept,
+        // the stable part of order 2 reduced to 1.
+        let (jt, b, kh) = (2.0, 3.0, 5.0);
+        // Z = (Jt s^2 + B s + kh)/s + 1/(s^2 + 3s + 2) over s (s^2 + 3 s + 2).
+        let zp_num = [jt, b, kh];
+        let q = [1.0, 3.0, 2.0];
+        let mut num = crate::reduction::balanced_poly_mul(&zp_num, &q);
+        let l = num.len();
+        num[l - 2] += 1.0;
+        let den = crate::reduction::balanced_poly_mul(&[1.0, 0.0], &q);
+        let opts = ReduceOptions {
+            order: OrderChoice::Fixed(1),
+            method: ReduceMethod::Balanced,
+            stable_part_only: false,
+        };
+        assert!(matches!(
+            reduce_transfer_function(&num, &den, &opts),
+            Err(ReductionError::MarginallyStable { .. })
+        ));
+        let opts = ReduceOptions {
+            stable_part_only: true,
+            ..opts
+        };
+        let (out, n2, d2) = reduce_transfer_function(&num, &den, &opts).unwrap();
+        assert_eq!(out.kept_states, 1);
+        assert_eq!(out.reduced.order(), 2);
+        assert_eq!(d2.len(), 3);
+        assert_eq!(n2.len(), 4, "improper again: degree 3 over degree 2");
+        assert!((n2[0] - jt).abs() < 1e-9);
+        // Large w: Z ~ Jt s + B; small w: Z ~ kh / s.
+        let z = |w: f64| {
+            let s = faer::c64::new(0.0, w);
+            crate::reduction::state_space::poly_eval(&n2, s)
+                / crate::reduction::state_space::poly_eval(&d2, s)
+        };
+        assert!(((z(1e-4) * faer::c64::new(0.0, 1e-4)).re - kh).abs() < 1e-2);
+        assert!((z(1e4).re - b).abs() < 1e-2);
+    }
+}
