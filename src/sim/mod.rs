@@ -1,7 +1,10 @@
 //! The 6-DOF submarine model, integrator, maneuvers and actuator requirements.
 
 pub mod integrator;
+pub mod maneuver;
 pub mod model;
+pub mod requirements;
+pub mod sea_state;
 
 use std::fmt;
 
@@ -23,6 +26,18 @@ pub enum SimError {
         /// Time reached, s.
         t: f64,
     },
+    /// An actuator impedance with more zeros than poles cannot be simulated as a torque law.
+    ImproperImpedance {
+        /// Degree of the numerator.
+        num_degree: usize,
+        /// Degree of the denominator.
+        den_degree: usize,
+    },
+    /// A design or seaway that cannot be simulated.
+    InvalidDesign {
+        /// Why.
+        reason: String,
+    },
 }
 
 impl fmt::Display for SimError {
@@ -31,6 +46,14 @@ impl fmt::Display for SimError {
             SimError::StepSizeUnderflow { t } => write!(f, "step size underflow at t = {t} s"),
             SimError::TooManySteps { t } => write!(f, "too many integration steps at t = {t} s"),
             SimError::NonFiniteState { t } => write!(f, "state became non-finite at t = {t} s"),
+            SimError::ImproperImpedance {
+                num_degree,
+                den_degree,
+            } => write!(
+                f,
+                "impedance of numerator degree {num_degree} over denominator degree {den_degree} is improper"
+            ),
+            SimError::InvalidDesign { reason } => write!(f, "invalid design: {reason}"),
         }
     }
 }
