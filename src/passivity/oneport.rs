@@ -17,9 +17,9 @@
 //!   `x0 = w0^2` of `g = gcd(D'_e, D'_o)` (with the multiplicity of the pole). Other roots of `g`
 //!   (negative or complex) are pairs `p, -p` of poles, one in the right half plane. With
 //!   `Q(s) = g(-s^2)` and `D' = Q D_r`, the term of the pole is `K s / (s^2 + x0)` with
-//!   `K = -F(j w0) / g'(x0)`, `F = N / (s D_r)`, and
-//!   `N(jw) conj(jw D_r(jw)) = x B(x) - j w A(x)`, `A = N_e D_{r,e} + x N_o D_{r,o}`,
-//!   `B = N_o D_{r,e} - N_e D_{r,o}`. So the residue is real iff `A(x0) = 0` and positive iff
+//!   `K = -F(j w0) / g'(x0)`, `F = N / (s s^m D_r)`, and
+//!   with `C = s^m D_r`, `N(jw) conj(jw C(jw)) = x B(x) - j w A(x)`, `A = N_e C_e + x N_o C_o`,
+//!   `B = N_o C_e - N_e C_o`. So the residue is real iff `A(x0) = 0` and positive iff
 //!   `sign B(x0) = -sign g'(x0)`; both are decided at the algebraic number `x0` by
 //!   [`realroot::sign_at_root`] (gcd for zero, interval refinement for the sign).
 //! - **Right half plane**: `D_r` has no imaginary-axis roots and no pairs `p, -p`, so its exact
@@ -263,6 +263,8 @@ pub struct PositiveRealReport {
     pub screen: RouthTable,
     /// Frequencies (as `w^2` locations) where `Re Z(jw)` touches zero: even-multiplicity roots.
     pub touches_zero: Vec<AxisPoint>,
+    /// Whether the coefficients came from `f64` values, tested exactly as the rationals they are.
+    pub from_f64: bool,
 }
 
 /// Errors of the positive-real test.
@@ -270,12 +272,15 @@ pub struct PositiveRealReport {
 pub enum PassivityError {
     /// The denominator is zero.
     ZeroDenominator,
+    /// A floating-point coefficient is NaN or infinite.
+    NotFinite,
 }
 
 impl std::fmt::Display for PassivityError {
     fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
         match self {
             PassivityError::ZeroDenominator => write!(f, "the denominator is zero"),
+            PassivityError::NotFinite => write!(f, "a coefficient is nan or infinite"),
         }
     }
 }
@@ -302,7 +307,7 @@ pub fn axis_parts(p: &[BigInt]) -> (Vec<BigInt>, Vec<BigInt>) {
     (realroot::trim(e), realroot::trim(o))
 }
 
-fn add(a: &[BigInt], b: &[BigInt]) -> Vec<BigInt> {
+pub(crate) fn add(a: &[BigInt], b: &[BigInt]) -> Vec<BigInt> {
     let n = a.len().max(b.len());
     let mut out = Vec::with_capacity(n);
     for k in 0..n {
@@ -311,11 +316,11 @@ fn add(a: &[BigInt], b: &[BigInt]) -> Vec<BigInt> {
     realroot::trim(out)
 }
 
-fn neg(a: &[BigInt]) -> Vec<BigInt> {
+pub(crate) fn neg(a: &[BigInt]) -> Vec<BigInt> {
     a.iter().map(|c| -c.clone()).collect()
 }
 
-fn shift_x(a: &[BigInt]) -> Vec<BigInt> {
+pub(crate) fn shift_x(a: &[BigInt]) -> Vec<BigInt> {
     if a.is_empty() {
         return Vec::new();
     }
@@ -325,7 +330,7 @@ fn shift_x(a: &[BigInt]) -> Vec<BigInt> {
 }
 
 /// `Q(s) = g(-s^2)` for a polynomial `g` in `x`.
-fn axis_factor(g: &[BigInt]) -> Vec<BigInt> {
+pub(crate) fn axis_factor(g: &[BigInt]) -> Vec<BigInt> {
     let mut out = vec![BigInt::zero(); 2 * g.len().max(1) - 1];
     for (k, c) in g.iter().enumerate() {
         out[2 * k] = if k % 2 == 1 { -c.clone() } else { c.clone() };
@@ -428,8 +433,8 @@ pub fn positive_real_parts(
     }
 
     // Poles at the origin.
-    let m0 = d.iter().take_while(|c| c.is_zero()).count();
-    let d_prime: Vec<BigInt> = d[m0..].to_vec();
+    let den = analyze_denominator(&d);
+    let m0 = den.origin_multiplicity;
     if m0 >= 2 {
         reasons.push(FailureReason::MultipleAxisPole {
             point: AxisPoint::Origin,
@@ -437,7 +442,7 @@ pub fn positive_real_parts(
         });
     } else if m0 == 1 {
         let n0 = n.first().cloned().unwrap_or_default();
-        let k = Rational::new(n0, d_prime[0].clone());
+        let k = Rational::new(n0, den.without_origin[0].clone());
         let pole = AxisPole {
             point: AxisPoint::Origin,
             residue_estimate: crate::number::rational_to_f64(&k),
@@ -451,23 +456,10 @@ pub fn positive_real_parts(
         axis_poles.push(pole);
     }
 
-    // Poles on the axis away from the origin, and pairs p, -p.
-    let (dpe, dpo) = axis_parts(&d_prime);
-    let g = realroot::gcd(&dpe, &dpo);
-    let deg_g = realroot::degree(&g).unwrap_or(0);
-    let q = axis_factor(&g);
-    let d_r = realroot::exact_division(&d_prime, &q).expect("the axis factor divides");
-    let mut rhp_count = 0usize;
-    let mut rhp_witness: Option<PoleWitness> = None;
-    if deg_g > 0 {
-        let roots = realroot::positive_roots(&g);
-        let positive_with_mult: usize = roots.iter().map(|r| r.multiplicity).sum();
-        if positive_with_mult < deg_g {
-            rhp_count += deg_g - positive_with_mult;
-            rhp_witness = symmetric_pair_witness(&g);
-        }
+    // Poles on the axis away from the origin.
+    if !den.axis_roots.is_empty() {
         let (ne, no) = axis_parts(&n);
-        let (dre, dro) = axis_parts(&d_r);
+        let (dre, dro) = axis_parts(&den.cofactor);
         // A = N_e D_re + x N_o D_ro, B = N_o D_re - N_e D_ro.
         let a_poly = add(
             &realroot::multiply(&ne, &dre),
@@ -477,9 +469,9 @@ pub fn positive_real_parts(
             &realroot::multiply(&no, &dre),
             &neg(&realroot::multiply(&ne, &dro)),
         );
-        let g_der = realroot::derivative(&g);
-        for root in roots {
-            let point = frequency_point(&root);
+        let g_der = realroot::derivative(&den.axis_gcd);
+        for root in &den.axis_roots {
+            let point = frequency_point(root);
             if root.multiplicity > 1 {
                 reasons.push(FailureReason::MultipleAxisPole {
                     point,
@@ -491,7 +483,7 @@ pub fn positive_real_parts(
             let b_sign = realroot::sign_at_root(&b_poly, &root.factor, &root.location);
             let gd_sign = realroot::sign_at_root(&g_der, &root.factor, &root.location);
             let k_sign = -gd_sign * b_sign;
-            let estimate = residue_estimate(&n, &d_r, &g_der, &root);
+            let estimate = residue_estimate(&n, &den.cofactor, &g_der, root);
             let pole = AxisPole {
                 point,
                 residue: None,
@@ -508,21 +500,20 @@ pub fn positive_real_parts(
         }
     }
 
-    // The right half plane, from the rest of the denominator.
-    let denominator_routh = routh_array(&to_rationals(&d_r)).expect("nonzero polynomial");
-    if denominator_routh.right_half_plane_roots > 0 {
-        rhp_count += denominator_routh.right_half_plane_roots;
-        rhp_witness = Some(rhp_witness_of(&d_r));
-    }
-    if rhp_count > 0 {
+    // The right half plane.
+    if den.right_half_plane_count > 0 {
         reasons.push(FailureReason::RightHalfPlanePole {
-            count: rhp_count,
-            witness: rhp_witness.unwrap_or(PoleWitness::Estimate {
-                re: f64::NAN,
-                im: f64::NAN,
-            }),
+            count: den.right_half_plane_count,
+            witness: den
+                .right_half_plane_witness
+                .clone()
+                .unwrap_or(PoleWitness::Estimate {
+                    re: f64::NAN,
+                    im: f64::NAN,
+                }),
         });
     }
+    let denominator_routh = den.routh.clone();
 
     // Condition 5: the real part.
     let (ne, no) = axis_parts(&n);
@@ -534,9 +525,15 @@ pub fn positive_real_parts(
     let real_part = real_part_certificate(&p);
     let mut touches_zero = Vec::new();
     if !real_part.identically_zero {
-        let negative = negative_real_part_witness(&p, &real_part, &de, &do_);
-        if let Some((omega, value)) = negative {
-            reasons.push(FailureReason::NegativeRealPart { omega, value });
+        if let Some((omega, value)) = negative_point(&p, &real_part) {
+            let x = &omega * &omega;
+            let e = realroot::eval_rational(&de, &x);
+            let o = realroot::eval_rational(&do_, &x);
+            let magnitude = &e * &e + &x * &o * &o;
+            reasons.push(FailureReason::NegativeRealPart {
+                omega,
+                value: value / magnitude,
+            });
         } else {
             for r in &real_part.positive_roots {
                 touches_zero.push(frequency_point(r));
@@ -562,10 +559,74 @@ pub fn positive_real_parts(
         denominator_routh,
         screen,
         touches_zero,
+        from_f64: false,
     })
 }
 
-fn frequency_point(root: &PositiveRoot) -> AxisPoint {
+/// The pole structure of a denominator `D = s^m Q D_r` with `Q(s) = g(-s^2)`.
+#[derive(Debug, Clone)]
+pub(crate) struct DenominatorAnalysis {
+    /// `m`, the multiplicity of the pole at the origin.
+    pub origin_multiplicity: usize,
+    /// `D / s^m`.
+    pub without_origin: Vec<BigInt>,
+    /// `g = gcd(D'_e, D'_o)` in `x = w^2`.
+    pub axis_gcd: Vec<BigInt>,
+    /// The positive roots of `g`: the poles `+-j w`, `w^2` = root, with multiplicity.
+    pub axis_roots: Vec<PositiveRoot>,
+    /// `D / Q = s^m D_r`, the cofactor of the finite axis poles.
+    pub cofactor: Vec<BigInt>,
+    /// The Routh array of `D_r`.
+    pub routh: RouthTable,
+    /// The number of right-half-plane roots of `D` with multiplicity.
+    pub right_half_plane_count: usize,
+    /// One of them.
+    pub right_half_plane_witness: Option<PoleWitness>,
+}
+
+/// Splits a nonzero denominator into its origin, imaginary-axis and remaining factors and counts
+/// its right-half-plane roots exactly.
+pub(crate) fn analyze_denominator(d: &[BigInt]) -> DenominatorAnalysis {
+    let m0 = d.iter().take_while(|c| c.is_zero()).count();
+    let d_prime: Vec<BigInt> = d[m0..].to_vec();
+    let (dpe, dpo) = axis_parts(&d_prime);
+    let g = realroot::gcd(&dpe, &dpo);
+    let deg_g = realroot::degree(&g).unwrap_or(0);
+    let q = axis_factor(&g);
+    let d_r = realroot::exact_division(&d_prime, &q).expect("the axis factor divides");
+    let mut rhp_count = 0usize;
+    let mut rhp_witness = None;
+    let roots = if deg_g > 0 {
+        realroot::positive_roots(&g)
+    } else {
+        Vec::new()
+    };
+    let positive_with_mult: usize = roots.iter().map(|r| r.multiplicity).sum();
+    if positive_with_mult < deg_g {
+        // Roots of g that are not positive are pairs p, -p of D, one in the right half plane.
+        rhp_count += deg_g - positive_with_mult;
+        rhp_witness = symmetric_pair_witness(&g);
+    }
+    let routh = routh_array(&to_rationals(&d_r)).expect("nonzero polynomial");
+    if routh.right_half_plane_roots > 0 {
+        rhp_count += routh.right_half_plane_roots;
+        rhp_witness = Some(rhp_witness_of(&d_r));
+    }
+    let mut cofactor = vec![BigInt::zero(); m0];
+    cofactor.extend(d_r.iter().cloned());
+    DenominatorAnalysis {
+        cofactor,
+        origin_multiplicity: m0,
+        without_origin: d_prime,
+        axis_gcd: g,
+        axis_roots: roots,
+        routh,
+        right_half_plane_count: rhp_count,
+        right_half_plane_witness: rhp_witness,
+    }
+}
+
+pub(crate) fn frequency_point(root: &PositiveRoot) -> AxisPoint {
     let loc = realroot::refine(
         &root.factor,
         &root.location,
@@ -632,69 +693,12 @@ fn float_roots(p: &[BigInt]) -> Vec<num_complex::Complex64> {
         .iter()
         .map(|c| crate::number::rational_to_f64(&Rational::from_integer(c.clone())))
         .collect();
-    durand_kerner(&coeffs)
+    crate::poly::roots(&crate::poly::Poly::from_ascending(coeffs))
 }
 
-/// Durand-Kerner (Weierstrass) iteration for all roots of a float polynomial (ascending); a
-/// small private helper for witnesses, independent of the `poly` layer's eigenvalue solver.
-fn durand_kerner(coeffs: &[f64]) -> Vec<num_complex::Complex64> {
-    use num_complex::Complex64;
-    let mut c: Vec<f64> = coeffs.to_vec();
-    while c.last() == Some(&0.0) {
-        c.pop();
-    }
-    let mut zeros_at_origin = 0;
-    while c.first() == Some(&0.0) {
-        c.remove(0);
-        zeros_at_origin += 1;
-    }
-    let n = c.len().saturating_sub(1);
-    let mut out = vec![Complex64::new(0.0, 0.0); zeros_at_origin];
-    if n == 0 {
-        return out;
-    }
-    let lead = c[n];
-    let monic: Vec<f64> = c.iter().map(|x| x / lead).collect();
-    let radius = 1.0 + monic[..n].iter().fold(0.0f64, |m, x| m.max(x.abs()));
-    let mut z: Vec<Complex64> = (0..n)
-        .map(|k| {
-            Complex64::from_polar(
-                radius * 0.9,
-                0.4 + 2.0 * std::f64::consts::PI * k as f64 / n as f64,
-            )
-        })
-        .collect();
-    let eval = |x: Complex64| {
-        monic
-            .iter()
-            .rev()
-            .fold(Complex64::new(0.0, 0.0), |acc, a| acc * x + a)
-    };
-    for _ in 0..500 {
-        let mut delta = 0.0f64;
-        for i in 0..n {
-            let mut den = Complex64::new(1.0, 0.0);
-            for j in 0..n {
-                if i != j {
-                    den *= z[i] - z[j];
-                }
-            }
-            if den.norm() == 0.0 {
-                continue;
-            }
-            let step = eval(z[i]) / den;
-            z[i] -= step;
-            delta = delta.max(step.norm() / (1.0 + z[i].norm()));
-        }
-        if delta < 1e-15 {
-            break;
-        }
-    }
-    out.extend(z);
-    out
-}
-
-fn real_part_certificate(p: &[BigInt]) -> RealPartCertificate {
+/// The certificate that `p(x) >= 0` on `x > 0` (or not): its positive roots, sign and Sturm
+/// sequence.
+pub(crate) fn real_part_certificate(p: &[BigInt]) -> RealPartCertificate {
     if p.is_empty() {
         return RealPartCertificate {
             p: Vec::new(),
@@ -731,12 +735,11 @@ fn real_part_certificate(p: &[BigInt]) -> RealPartCertificate {
     }
 }
 
-/// A rational `w` with `P(w^2) < 0` and the exact `Re Z(jw)`, if there is one.
-fn negative_real_part_witness(
+/// A rational `w` with `P(w^2) < 0` and the exact value `P(w^2)`, if there is one: `P` is then
+/// not nonnegative on `x > 0`.
+pub(crate) fn negative_point(
     p: &[BigInt],
     cert: &RealPartCertificate,
-    de: &[BigInt],
-    do_: &[BigInt],
 ) -> Option<(Rational, Rational)> {
     let odd = cert.positive_roots.iter().any(|r| r.multiplicity % 2 == 1);
     if !odd && cert.sign_at_infinity > 0 {
@@ -777,10 +780,7 @@ fn negative_real_part_witness(
         let x = &omega * &omega;
         let value = realroot::eval_rational(p, &x);
         if value.is_negative() {
-            let e = realroot::eval_rational(de, &x);
-            let o = realroot::eval_rational(do_, &x);
-            let mag = &e * &e + &x * &o * &o;
-            return Some((omega, value / mag));
+            return Some((omega, value));
         }
     }
     None
@@ -825,6 +825,11 @@ mod tests {
             z.reasons[0],
             FailureReason::NegativeResidue { .. }
         ));
+        // A Foster form with a pole at the origin too: 1/s + s/(s^2 + 4) = (2 s^2 + 4)/(s^3 + 4 s).
+        let z = test(&[4, 0, 2], &[0, 4, 0, 1]);
+        assert!(z.positive_real, "{:?}", z.reasons);
+        assert_eq!(z.axis_poles.len(), 2);
+        assert!((z.axis_poles[1].residue_estimate - 1.0).abs() < 1e-12);
         // Z = 1 / (s^2 + 4): the residue at j2 is imaginary.
         let z = test(&[1], &[4, 0, 1]);
         assert!(z
