@@ -1,1 +1,3 @@
 //! Synthesis of the unknown impedance from a desired response (layer 5).
+
+pub mod pfe;

@@ -1,0 +1,617 @@
+//! Exact partial-fraction expansion and the passive/active split of the report's appendix C.3.
+//!
+//! For `F = N / D` over the rationals,
+//! `F(s) = P(s) + sum_phi sum_{k=1}^{m_phi} r_{phi,k}(s) / phi(s)^k`
+//! where `P` is the polynomial part, `D = prod phi^{m_phi}` runs over the distinct factors and
+//! `deg r_{phi,k} < deg phi`. The factors are found exactly where `D` factors over `Q` into
+//! linear and quadratic pieces: a square-free decomposition, then the rational roots of each
+//! square-free factor (a root `p/q` has `q | lc`, so `lc * root` is an integer: an isolating
+//! interval narrower than `1/lc` holds at most one candidate, tested exactly), then a remaining
+//! quadratic (a complex pair, or two irrational real roots), or an even remainder `eta(s^2)` whose
+//! rational roots in `s^2` give quadratics `s^2 - y0`. The terms of a factor of multiplicity `m`
+//! come from `R/D = A/phi^m + B/C` with `A = R C^{-1} mod phi^m` (extended Euclid) and the
+//! `phi`-adic expansion of `A`. Real poles give `r / (s - p)^k`; complex pairs give real
+//! second-order terms `(b s + c) / (s^2 + p s + q)^k`. What does not factor this way is kept as
+//! one exact term `A / phi^m` and its residues are also given in floating point, which the
+//! expansion says ([`PartialFractions::exact`]).
+//!
+//! The report's eq. 45 writes the expansion of eq. 44 with first-order terms
+//! `1 / (s/k + 1/b) = k / (s + k/b)` (a spring `k` in series with a damper `b`) and quadratic terms
+//! `1 / (s^2/k_2 + s/k_1 + 1/b)`; as NOTES.md says, the poles of eq. 44 are the double poles
+//! `-3/5` and `-5/6`, so those quadratic terms are the `r / (s - p)^2` terms of the double poles
+//! (not element admittances). [`split_passive`] classifies each term by the exact positive-real
+//! test ([`crate::passivity`]): a term is *passive* if it is positive real by itself, and the
+//! reason is given either way. This is C.3's heuristic: a sum of non-positive-real terms can be
+//! positive real, so the split says which terms a passive network can realize one by one, not
+//! whether the whole function is passive.
+//!
+//! # References
+//! - The report, appendix C.3, eq. 44-45; NOTES.md, items 4-5.
+//! - J. von zur Gathen and J. Gerhard, *Modern Computer Algebra*, sec. 4.1 and 5.11 (extended
+//!   Euclid, partial fractions).
+
+use crate::number::{rat, rational_to_f64, Rational};
+use crate::passivity::{is_positive_real, FailureReason};
+use crate::poly::{realroot, Poly, RationalFunction};
+use num_bigint::BigInt;
+use num_complex::Complex64;
+use num_traits::{Signed, Zero};
+
+/// One term of a partial-fraction expansion.
+#[derive(Debug, Clone, PartialEq)]
+pub enum PfeTerm {
+    /// `coefficient * s^power`, from the polynomial part.
+    Monomial {
+        /// The coefficient.
+        coefficient: Rational,
+        /// The power of `s`.
+        power: usize,
+    },
+    /// `residue / (s - pole)^order` for a rational real pole.
+    RealPole {
+        /// The pole.
+        pole: Rational,
+        /// The order of the term (1 up to the multiplicity of the pole).
+        order: usize,
+        /// The coefficient.
+        residue: Rational,
+    },
+    /// `(b s + c) / (s^2 + p s + q)^order` for an irreducible quadratic (a complex pair or two
+    /// irrational real poles).
+    Quadratic {
+        /// The coefficient of `s` in the numerator.
+        b: Rational,
+        /// The constant of the numerator.
+        c: Rational,
+        /// The coefficient of `s` in the factor.
+        p: Rational,
+        /// The constant of the factor.
+        q: Rational,
+        /// The order of the term.
+        order: usize,
+    },
+    /// `numerator / factor^multiplicity` for a factor that was not split over `Q` (degree > 2),
+    /// exact, with floating-point residues at its (simple) roots when the multiplicity is 1.
+    Unfactored {
+        /// The numerator, of lower degree than `factor^multiplicity`.
+        numerator: Poly<Rational>,
+        /// The factor.
+        factor: Poly<Rational>,
+        /// Its multiplicity in the denominator.
+        multiplicity: usize,
+        /// `(pole, residue)` pairs in floating point (empty for a repeated factor).
+        float_residues: Vec<(Complex64, Complex64)>,
+    },
+}
+
+impl PfeTerm {
+    /// The term as an exact rational function.
+    pub fn to_function(&self) -> RationalFunction<Rational> {
+        match self {
+            PfeTerm::Monomial { coefficient, power } => {
+                RationalFunction::from_poly(Poly::monomial(coefficient.clone(), *power))
+            }
+            PfeTerm::RealPole {
+                pole,
+                order,
+                residue,
+            } => {
+                let f = Poly::from_ascending(vec![-pole.clone(), rat(1)]);
+                RationalFunction::new(Poly::constant(residue.clone()), f.pow(*order as u32))
+                    .expect("nonzero factor")
+            }
+            PfeTerm::Quadratic { b, c, p, q, order } => {
+                let f = Poly::from_ascending(vec![q.clone(), p.clone(), rat(1)]);
+                RationalFunction::new(
+                    Poly::from_ascending(vec![c.clone(), b.clone()]),
+                    f.pow(*order as u32),
+                )
+                .expect("nonzero factor")
+            }
+            PfeTerm::Unfactored {
+                numerator,
+                factor,
+                multiplicity,
+                ..
+            } => RationalFunction::new(numerator.clone(), factor.pow(*multiplicity as u32))
+                .expect("nonzero factor"),
+        }
+    }
+}
+
+impl std::fmt::Display for PfeTerm {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        match self {
+            PfeTerm::Monomial { coefficient, power } => match power {
+                0 => write!(f, "{coefficient}"),
+                1 => write!(f, "{coefficient}*s"),
+                _ => write!(f, "{coefficient}*s^{power}"),
+            },
+            PfeTerm::RealPole {
+                pole,
+                order,
+                residue,
+            } => {
+                let factor = if pole.is_zero() {
+                    "s".to_string()
+                } else if pole.is_negative() {
+                    format!("(s + {})", -pole.clone())
+                } else {
+                    format!("(s - {pole})")
+                };
+                if *order == 1 {
+                    write!(f, "{residue}/{factor}")
+                } else {
+                    write!(f, "{residue}/{factor}^{order}")
+                }
+            }
+            PfeTerm::Quadratic { b, c, p, q, order } => {
+                let fac = Poly::from_ascending(vec![q.clone(), p.clone(), rat(1)]);
+                let num = Poly::from_ascending(vec![c.clone(), b.clone()]);
+                if *order == 1 {
+                    write!(f, "({num})/({fac})")
+                } else {
+                    write!(f, "({num})/({fac})^{order}")
+                }
+            }
+            PfeTerm::Unfactored {
+                numerator,
+                factor,
+                multiplicity,
+                ..
+            } => {
+                if *multiplicity == 1 {
+                    write!(f, "({numerator})/({factor})")
+                } else {
+                    write!(f, "({numerator})/({factor})^{multiplicity}")
+                }
+            }
+        }
+    }
+}
+
+/// An exact partial-fraction expansion.
+#[derive(Debug, Clone, PartialEq)]
+pub struct PartialFractions {
+    /// The polynomial part as monomials, then the fractions, poles sorted by factor.
+    pub terms: Vec<PfeTerm>,
+    /// Whether every factor of the denominator was split into linear and quadratic factors over
+    /// `Q` (otherwise some term is [`PfeTerm::Unfactored`], with float residues).
+    pub exact: bool,
+}
+
+impl PartialFractions {
+    /// The sum of the terms, exactly (equal to the expanded function).
+    pub fn sum(&self) -> RationalFunction<Rational> {
+        self.terms
+            .iter()
+            .fold(RationalFunction::zero(), |acc, t| &acc + &t.to_function())
+    }
+}
+
+/// `(g, u, v)` with `u a + v b = g = gcd(a, b)` (monic).
+fn extended_gcd(
+    a: &Poly<Rational>,
+    b: &Poly<Rational>,
+) -> (Poly<Rational>, Poly<Rational>, Poly<Rational>) {
+    let (mut r0, mut r1) = (a.clone(), b.clone());
+    let (mut s0, mut s1) = (Poly::one(), Poly::zero());
+    let (mut t0, mut t1) = (Poly::zero(), Poly::one());
+    while !r1.is_zero() {
+        let (q, r) = r0.div_rem(&r1).expect("nonzero divisor");
+        r0 = std::mem::replace(&mut r1, r);
+        let s2 = &s0 - &(&q * &s1);
+        s0 = std::mem::replace(&mut s1, s2);
+        let t2 = &t0 - &(&q * &t1);
+        t0 = std::mem::replace(&mut t1, t2);
+    }
+    let lc = r0.leading();
+    let inv = Rational::from_integer(1.into()) / lc;
+    (r0.scale(&inv), s0.scale(&inv), t0.scale(&inv))
+}
+
+fn rem(a: &Poly<Rational>, b: &Poly<Rational>) -> Poly<Rational> {
+    a.div_rem(b).expect("nonzero divisor").1
+}
+
+/// The rational roots of a square-free integer polynomial (ascending), exactly.
+fn rational_roots(f: &[BigInt]) -> Vec<Rational> {
+    let mut out = Vec::new();
+    let f = realroot::trim(f.to_vec());
+    if f.is_empty() {
+        return out;
+    }
+    if f[0].is_zero() {
+        out.push(Rational::zero());
+    }
+    let lc = f.last().expect("nonzero").abs();
+    let lcr = Rational::from_integer(lc.clone());
+    let width = Rational::new(1.into(), lc.clone() * 2);
+    let reflected: Vec<BigInt> = f
+        .iter()
+        .enumerate()
+        .map(|(k, c)| if k % 2 == 1 { -c.clone() } else { c.clone() })
+        .collect();
+    for (poly, sign) in [(&f, 1i64), (&reflected, -1i64)] {
+        for loc in realroot::isolate_positive_roots(poly) {
+            let loc = realroot::refine(poly, &loc, &width);
+            let candidate = match &loc {
+                realroot::RootLocation::Exact(r) => Some(r.clone()),
+                realroot::RootLocation::Interval { lo, hi } => {
+                    // The only integer k with lo < k / lc < hi, if any.
+                    let k = (lo * &lcr).floor() + Rational::from_integer(1.into());
+                    let r = k / &lcr;
+                    (&r < hi && realroot::sign_at(poly, &r) == 0).then_some(r)
+                }
+            };
+            if let Some(r) = candidate {
+                out.push(r * rat(sign));
+            }
+        }
+    }
+    out.sort();
+    out
+}
+
+/// Splits a square-free rational polynomial into linear and quadratic factors over `Q` where it
+/// can: `(rational roots, quadratic factors (monic), the rest (monic, degree > 2 or 1))`.
+fn split_factor(f: &Poly<Rational>) -> (Vec<Rational>, Vec<Poly<Rational>>, Poly<Rational>) {
+    let roots = rational_roots(&f.to_integer_primitive());
+    let mut rest = f.monic();
+    for r in &roots {
+        rest = rest
+            .div_rem(&Poly::from_ascending(vec![-r.clone(), rat(1)]))
+            .expect("nonzero")
+            .0;
+    }
+    let mut quadratics = Vec::new();
+    match rest.degree_or_zero() {
+        0 => {}
+        2 => {
+            quadratics.push(rest.monic());
+            rest = Poly::one();
+        }
+        _ => {
+            // An even remainder eta(s^2): rational roots y0 of eta give s^2 - y0.
+            let asc = rest.ascending();
+            if asc.iter().skip(1).step_by(2).all(|c| c.is_zero()) {
+                let eta = Poly::from_ascending(asc.iter().step_by(2).cloned().collect());
+                for y0 in rational_roots(&eta.to_integer_primitive()) {
+                    let quad = Poly::from_ascending(vec![-y0, rat(0), rat(1)]);
+                    rest = rest.div_rem(&quad).expect("nonzero").0;
+                    quadratics.push(quad);
+                }
+                if rest.degree_or_zero() == 2 {
+                    quadratics.push(rest.monic());
+                    rest = Poly::one();
+                }
+            }
+        }
+    }
+    (roots, quadratics, rest.monic())
+}
+
+/// The exact partial-fraction expansion of `f`.
+pub fn partial_fractions(f: &RationalFunction<Rational>) -> PartialFractions {
+    let (poly, proper) = f.polynomial_part();
+    let mut terms = Vec::new();
+    for (k, c) in poly.ascending().iter().enumerate() {
+        if !c.is_zero() {
+            terms.push(PfeTerm::Monomial {
+                coefficient: c.clone(),
+                power: k,
+            });
+        }
+    }
+    let mut exact = true;
+    if proper.is_zero() {
+        return PartialFractions { terms, exact };
+    }
+    let r = proper.num().clone();
+    let d = proper.den().clone();
+    // The distinct factors phi with multiplicities.
+    let mut factors: Vec<(Poly<Rational>, usize)> = Vec::new();
+    for (sqf, m) in d.square_free() {
+        let (roots, quads, rest) = split_factor(&sqf);
+        for root in roots {
+            factors.push((Poly::from_ascending(vec![-root, rat(1)]), m));
+        }
+        for q in quads {
+            factors.push((q, m));
+        }
+        if rest.degree_or_zero() > 0 {
+            factors.push((rest, m));
+        }
+    }
+    for (phi, m) in factors {
+        let phim = phi.pow(m as u32);
+        let cofactor = d.div_rem(&phim).expect("factor divides").0;
+        // A = R C^{-1} mod phi^m.
+        let (_, inv, _) = extended_gcd(&rem(&cofactor, &phim), &phim);
+        let mut a = rem(&(&r * &inv), &phim);
+        match phi.degree_or_zero() {
+            1 => {
+                let pole = -phi.coeff(0);
+                // phi-adic digits of A: A = sum a_j phi^j, a_j constants.
+                let mut digits = Vec::new();
+                for _ in 0..m {
+                    let (q, rr) = a.div_rem(&phi).expect("nonzero");
+                    digits.push(rr.coeff(0));
+                    a = q;
+                }
+                for (j, dgt) in digits.into_iter().enumerate() {
+                    if !dgt.is_zero() {
+                        terms.push(PfeTerm::RealPole {
+                            pole: pole.clone(),
+                            order: m - j,
+                            residue: dgt,
+                        });
+                    }
+                }
+            }
+            2 => {
+                let mut digits = Vec::new();
+                for _ in 0..m {
+                    let (q, rr) = a.div_rem(&phi).expect("nonzero");
+                    digits.push(rr);
+                    a = q;
+                }
+                for (j, dgt) in digits.into_iter().enumerate() {
+                    if !dgt.is_zero() {
+                        terms.push(PfeTerm::Quadratic {
+                            b: dgt.coeff(1),
+                            c: dgt.coeff(0),
+                            p: phi.coeff(1),
+                            q: phi.coeff(0),
+                            order: m - j,
+                        });
+                    }
+                }
+            }
+            _ => {
+                exact = false;
+                let float_residues = if m == 1 {
+                    let fp = phi.map_f64();
+                    let dfp = fp.derivative();
+                    let af = a.map_f64();
+                    crate::poly::roots(&fp)
+                        .into_iter()
+                        .map(|p| (p, af.eval_complex(p) / dfp.eval_complex(p)))
+                        .collect()
+                } else {
+                    Vec::new()
+                };
+                terms.push(PfeTerm::Unfactored {
+                    numerator: a,
+                    factor: phi,
+                    multiplicity: m,
+                    float_residues,
+                });
+            }
+        }
+    }
+    PartialFractions { terms, exact }
+}
+
+/// Why a term is or is not realizable by itself with passive elements.
+#[derive(Debug, Clone, PartialEq)]
+pub enum TermVerdict {
+    /// A nonnegative constant: a damper (resistor) `b`.
+    Damper {
+        /// The damping (resistance).
+        b: Rational,
+    },
+    /// A nonnegative multiple of `s`: an inerter (inductor).
+    Inertance {
+        /// The coefficient of `s`.
+        m: Rational,
+    },
+    /// `k / s` with `k > 0`: a spring (capacitor `1/k`).
+    Spring {
+        /// The stiffness.
+        k: Rational,
+    },
+    /// `k / (s + k/b)` with `k, b > 0`: a spring `k` in series with a damper `b` (eq. 45's
+    /// `1 / (s/k + 1/b)`).
+    SpringDamperSeries {
+        /// The stiffness.
+        k: Rational,
+        /// The damping.
+        b: Rational,
+    },
+    /// Another positive-real term (a quadratic), realizable by itself.
+    PositiveReal,
+    /// Not positive real by itself, with the reasons of the exact test.
+    Active {
+        /// The reasons.
+        reasons: Vec<FailureReason>,
+    },
+}
+
+/// A term with its verdict.
+#[derive(Debug, Clone, PartialEq)]
+pub struct ClassifiedTerm {
+    /// The term.
+    pub term: PfeTerm,
+    /// Whether it is passive by itself.
+    pub passive: bool,
+    /// Why.
+    pub verdict: TermVerdict,
+}
+
+/// The split of C.3: `Z = Z_passive + Z_active`.
+#[derive(Debug, Clone, PartialEq)]
+pub struct PassiveSplit {
+    /// The expansion it is based on.
+    pub expansion: PartialFractions,
+    /// Every term with its verdict.
+    pub terms: Vec<ClassifiedTerm>,
+    /// The sum of the passive terms.
+    pub passive: RationalFunction<Rational>,
+    /// The sum of the other terms.
+    pub active: RationalFunction<Rational>,
+}
+
+/// Expands `z` in partial fractions and classifies each term as passive or not (C.3).
+pub fn split_passive(z: &RationalFunction<Rational>) -> PassiveSplit {
+    let expansion = partial_fractions(z);
+    let mut terms = Vec::new();
+    let mut passive = RationalFunction::zero();
+    let mut active = RationalFunction::zero();
+    for t in &expansion.terms {
+        let f = t.to_function();
+        let report = is_positive_real(&f);
+        let verdict = if !report.positive_real {
+            TermVerdict::Active {
+                reasons: report.reasons.clone(),
+            }
+        } else {
+            match t {
+                PfeTerm::Monomial {
+                    coefficient,
+                    power: 0,
+                } => TermVerdict::Damper {
+                    b: coefficient.clone(),
+                },
+                PfeTerm::Monomial { coefficient, .. } => TermVerdict::Inertance {
+                    m: coefficient.clone(),
+                },
+                PfeTerm::RealPole {
+                    pole,
+                    order: 1,
+                    residue,
+                } if pole.is_zero() => TermVerdict::Spring { k: residue.clone() },
+                PfeTerm::RealPole {
+                    pole,
+                    order: 1,
+                    residue,
+                } => TermVerdict::SpringDamperSeries {
+                    k: residue.clone(),
+                    b: residue / (-pole.clone()),
+                },
+                _ => TermVerdict::PositiveReal,
+            }
+        };
+        let is_passive = report.positive_real;
+        if is_passive {
+            passive = &passive + &f;
+        } else {
+            active = &active + &f;
+        }
+        terms.push(ClassifiedTerm {
+            term: t.clone(),
+            passive: is_passive,
+            verdict,
+        });
+    }
+    PassiveSplit {
+        expansion,
+        terms,
+        passive,
+        active,
+    }
+}
+
+/// A float view of a term's main numbers, for display: `(pole or factor root, coefficient)`.
+pub fn term_estimate(t: &PfeTerm) -> (f64, f64) {
+    match t {
+        PfeTerm::Monomial { coefficient, .. } => (0.0, rational_to_f64(coefficient)),
+        PfeTerm::RealPole { pole, residue, .. } => {
+            (rational_to_f64(pole), rational_to_f64(residue))
+        }
+        PfeTerm::Quadratic { q, b, .. } => (rational_to_f64(q).sqrt(), rational_to_f64(b)),
+        PfeTerm::Unfactored { .. } => (f64::NAN, f64::NAN),
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::number::ratio;
+
+    fn f(num: &[i64], den: &[i64]) -> RationalFunction<Rational> {
+        RationalFunction::new(
+            Poly::from_ascending(num.iter().map(|&c| rat(c)).collect()),
+            Poly::from_ascending(den.iter().map(|&c| rat(c)).collect()),
+        )
+        .unwrap()
+    }
+
+    #[test]
+    fn repeated_and_complex_poles() {
+        // (s^4 + 1) / ((s + 1)^2 (s^2 + s + 1) s): polynomial part 0, five terms.
+        let den = &(&Poly::from_ascending(vec![rat(1), rat(2), rat(1)])
+            * &Poly::from_ascending(vec![rat(1), rat(1), rat(1)]))
+            * &Poly::s();
+        let z = RationalFunction::new(
+            Poly::from_ascending(vec![rat(1), rat(0), rat(0), rat(0), rat(1)]),
+            den,
+        )
+        .unwrap();
+        let e = partial_fractions(&z);
+        assert!(e.exact);
+        assert_eq!(e.sum(), z);
+        assert!(e
+            .terms
+            .iter()
+            .any(|t| matches!(t, PfeTerm::RealPole { order: 2, .. })));
+        assert!(e
+            .terms
+            .iter()
+            .any(|t| matches!(t, PfeTerm::Quadratic { .. })));
+    }
+
+    #[test]
+    fn polynomial_part_and_rational_poles() {
+        // (2 s^3 + 3) / (2 s^2 + 3 s + 1) = s - 3/2 + ... with poles -1/2 and -1.
+        let z = f(&[3, 0, 0, 2], &[1, 3, 2]);
+        let e = partial_fractions(&z);
+        assert_eq!(e.sum(), z);
+        let poles: Vec<Rational> = e
+            .terms
+            .iter()
+            .filter_map(|t| match t {
+                PfeTerm::RealPole { pole, .. } => Some(pole.clone()),
+                _ => None,
+            })
+            .collect();
+        assert_eq!(poles, vec![rat(-1), ratio(-1, 2)]);
+    }
+
+    #[test]
+    fn irreducible_cubic_falls_back_to_float_residues() {
+        // 1 / (s^3 + 2 s + 5): no rational root (+-1, +-5 fail), one real root and a pair.
+        let z = f(&[1], &[5, 2, 0, 1]);
+        let e = partial_fractions(&z);
+        assert!(!e.exact);
+        assert_eq!(e.sum(), z);
+        match &e.terms[0] {
+            PfeTerm::Unfactored { float_residues, .. } => {
+                assert_eq!(float_residues.len(), 3);
+                let total: Complex64 = float_residues.iter().map(|(_, r)| *r).sum();
+                // The residues of a strictly proper 1/D with deg D = 3 sum to 0.
+                assert!(total.norm() < 1e-12);
+            }
+            t => panic!("unexpected {t:?}"),
+        }
+        // An even quartic (s^2 + 1)(s^2 + 2) splits into quadratics.
+        let z = f(&[1, 1], &[2, 0, 3, 0, 1]);
+        let e = partial_fractions(&z);
+        assert!(e.exact);
+        assert_eq!(e.sum(), z);
+    }
+
+    #[test]
+    fn split_into_passive_and_active_terms() {
+        // 1 + 2/(s + 1) - 1/(s + 3): the last term is active.
+        let z = &(&f(&[1], &[1]) + &f(&[2], &[1, 1])) - &f(&[1], &[3, 1]);
+        let s = split_passive(&z);
+        assert_eq!(s.terms.len(), 3);
+        assert_eq!(s.terms.iter().filter(|t| t.passive).count(), 2);
+        assert_eq!(&s.passive + &s.active, z);
+        assert!(s
+            .terms
+            .iter()
+            .any(|t| matches!(t.verdict, TermVerdict::SpringDamperSeries { .. })));
+    }
+}
