@@ -1,1 +1,128 @@
-//! Emitters: text, JSON, SPICE, DOT and SVG schematics (layer 9).
+//! Emitters: text, JSON, SPICE, DOT, SVG schematics and `.bg` bond graphs (layer 9).
+//!
+//! Every emitter takes a [`Document`]: the realized function, the [`Realization`] (method,
+//! verification, notes) and the [`Circuit`] it became in a domain. Each returns a `String`; the CLI
+//! writes it. Numbers are printed at fixed precision so that snapshots are stable: 6 significant
+//! digits in text, JSON and DOT ([`crate::domain::fmt_value`]), 4 in schematic labels, 10 in SPICE
+//! netlists (so that a simulation reproduces the exact network to better than `1e-9`).
+//!
+//! [`netlist`] flattens a circuit tree into two-terminal branches between numbered nodes: the
+//! port terminals are `p` (node 0) and `n` (node 1); a chain ([`Node::Series`]) creates internal
+//! nodes `1, 2, ...` (printed as such), members of a [`Node::Parallel`] share their two nodes.
+//!
+//! # References
+//! - ngspice user manual, ch. 2-3 (netlist syntax, `.subckt`, coupled inductors `K`).
+//! - Graphviz DOT language reference.
+
+pub mod bg;
+pub mod dot;
+pub mod json;
+pub mod spice;
+pub mod svg;
+pub mod text;
+
+use crate::domain::{Circuit, Node, Part};
+use crate::number::{format_f64, rational_to_f64, Rational};
+use crate::poly::{Poly, RationalFunction};
+use crate::realization::Realization;
+
+/// What every emitter needs.
+#[derive(Debug, Clone, Copy)]
+pub struct Document<'a> {
+    /// A name for the network (the SPICE `.subckt` name, the DOT graph name).
+    pub name: &'a str,
+    /// The realized impedance `Z(s)`.
+    pub function: &'a RationalFunction<Rational>,
+    /// The realization.
+    pub realization: &'a Realization,
+    /// The realization read in its domain.
+    pub circuit: &'a Circuit,
+}
+
+/// A two-terminal branch of a flattened circuit.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Branch<'a> {
+    /// The part.
+    pub part: &'a Part,
+    /// The node on its left (drawn) side.
+    pub a: usize,
+    /// The node on its right side.
+    pub b: usize,
+}
+
+/// The name of node `k`: `p`, `n`, then `1, 2, ...`.
+pub fn node_name(k: usize) -> String {
+    match k {
+        0 => "p".into(),
+        1 => "n".into(),
+        k => (k - 1).to_string(),
+    }
+}
+
+/// Flattens the circuit into branches between numbered nodes (see the module documentation).
+pub fn netlist(circuit: &Circuit) -> (Vec<Branch<'_>>, usize) {
+    let mut out = Vec::new();
+    let mut next = 2usize;
+    place(&circuit.root, 0, 1, &mut next, &mut out);
+    (out, next)
+}
+
+fn place<'a>(node: &'a Node, a: usize, b: usize, next: &mut usize, out: &mut Vec<Branch<'a>>) {
+    match node {
+        Node::Part(p) => out.push(Branch { part: p, a, b }),
+        Node::Parallel(c) => c.iter().for_each(|x| place(x, a, b, next, out)),
+        Node::Series(c) => {
+            let mut left = a;
+            for (i, x) in c.iter().enumerate() {
+                let right = if i + 1 == c.len() {
+                    b
+                } else {
+                    *next += 1;
+                    *next - 1
+                };
+                place(x, left, right, next, out);
+                left = right;
+            }
+        }
+    }
+}
+
+/// A polynomial with its coefficients at 6 significant digits, descending.
+pub fn poly_text(p: &Poly<Rational>) -> String {
+    let d = p.descending();
+    let n = d.len();
+    let mut terms = Vec::new();
+    for (i, c) in d.iter().enumerate() {
+        if num_traits::Zero::is_zero(c) {
+            continue;
+        }
+        let k = n - 1 - i;
+        let v = format_f64(rational_to_f64(c), 6);
+        terms.push(match k {
+            0 => v,
+            1 => format!("{v} s"),
+            _ => format!("{v} s^{k}"),
+        });
+    }
+    if terms.is_empty() {
+        "0".into()
+    } else {
+        terms.join(" + ").replace("+ -", "- ")
+    }
+}
+
+/// The function as `(N)/(D)` with coefficients at 6 significant digits.
+pub fn function_text(f: &RationalFunction<Rational>) -> String {
+    format!("({})/({})", poly_text(f.num()), poly_text(f.den()))
+}
+
+/// The verification as one line.
+pub fn verification_text(r: &Realization) -> String {
+    match &r.verification {
+        crate::realization::Verification::Exact => "exact (the recomputed impedance equals the input)".into(),
+        crate::realization::Verification::WithinTolerance {
+            relative_error,
+            tolerance,
+        } => format!("relative error {relative_error:.2e} <= tolerance {tolerance:.0e}"),
+    }
+}

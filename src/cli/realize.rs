@@ -1,0 +1,234 @@
+//! `cauer realize EXPR --form ... --domain ... [--kt VALUE] [--format text|json|spice|dot|svg|bg]`:
+//! realizes an impedance as a network, reads it in a domain and prints it.
+//!
+//! The impedance is an expression in `s` (`"(s^2+1)/(s*(s^2+2))"`), or descending coefficient
+//! lists with `--num "a,b,c" --den "d,e"`. Decimal literals are exact (`0.7527` is `7527/10000`).
+//! `--kt` puts the electrical network behind a motor gyrator (`Z_e = K_T^2 / Z`); without it the
+//! electrical reading follows `--analogy` (force-voltage `Z_e = Z`, force-current `Z_e = 1/Z`).
+//! `--grounded` says the port's second terminal is the inertial frame (masses allowed there).
+//! With `--form auto` outside the plain electrical reading, realizations with coupled inductors are
+//! not considered (they have no mechanical or dual counterpart).
+
+use super::common::function_from_text;
+use crate::domain::{self, Domain, ElectricalMapping, Frame};
+use crate::emit::{self, Document};
+use crate::number::{parse_decimal, Rational};
+use crate::poly::{Poly, RationalFunction};
+use crate::realization::{self, auto, Method};
+use anyhow::{anyhow, bail, Context};
+use clap::{Args, ValueEnum};
+
+/// The realization method.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, ValueEnum)]
+pub enum FormArg {
+    /// Foster's first form.
+    Foster1,
+    /// Foster's second form.
+    Foster2,
+    /// Cauer's first form.
+    Cauer1,
+    /// Cauer's second form.
+    Cauer2,
+    /// The general ladder continued fraction (eq. 54).
+    Ladder,
+    /// Brune's cycle (coupled inductors).
+    Brune,
+    /// Bott-Duffin (transformerless).
+    BottDuffin,
+    /// The simplest method that succeeds.
+    Auto,
+}
+
+impl FormArg {
+    /// The library method.
+    pub fn method(self) -> Method {
+        match self {
+            FormArg::Foster1 => Method::Foster1,
+            FormArg::Foster2 => Method::Foster2,
+            FormArg::Cauer1 => Method::Cauer1,
+            FormArg::Cauer2 => Method::Cauer2,
+            FormArg::Ladder => Method::Ladder,
+            FormArg::Brune => Method::Brune,
+            FormArg::BottDuffin => Method::BottDuffin,
+            FormArg::Auto => Method::Auto,
+        }
+    }
+}
+
+/// The physical domain.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, ValueEnum)]
+pub enum DomainArg {
+    /// Resistors, inductors, capacitors.
+    Electrical,
+    /// Dampers, springs, inerters (masses at a grounded port).
+    Translational,
+    /// Rotary dampers, torsion springs, rotary inerters.
+    Rotational,
+}
+
+/// The electrical analogy (without `--kt`).
+#[derive(Debug, Clone, Copy, PartialEq, Eq, ValueEnum)]
+pub enum AnalogyArg {
+    /// `Z_e = Z`.
+    ForceVoltage,
+    /// `Z_e = 1/Z`.
+    ForceCurrent,
+}
+
+/// The output format.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, ValueEnum)]
+pub enum FormatArg {
+    /// An indented tree.
+    Text,
+    /// One JSON document.
+    Json,
+    /// A SPICE `.subckt`.
+    Spice,
+    /// Graphviz DOT.
+    Dot,
+    /// An SVG schematic.
+    Svg,
+    /// A `.bg` bond graph.
+    Bg,
+}
+
+/// Arguments of `cauer realize`.
+#[derive(Args, Debug)]
+pub struct RealizeArgs {
+    /// The impedance Z(s), e.g. "(1.702e5*s^2 + 2.192e6*s + 6.498e5)/(s^2 + 0.7527*s + 0.4306)".
+    pub expr: Option<String>,
+    /// Numerator coefficients, descending, comma separated (instead of EXPR).
+    #[arg(long, allow_hyphen_values = true)]
+    pub num: Option<String>,
+    /// Denominator coefficients, descending, comma separated (instead of EXPR).
+    #[arg(long, allow_hyphen_values = true)]
+    pub den: Option<String>,
+    /// The realization method.
+    #[arg(long, value_enum, default_value = "auto")]
+    pub form: FormArg,
+    /// The physical domain.
+    #[arg(long, value_enum, default_value = "electrical")]
+    pub domain: DomainArg,
+    /// The electrical analogy when no motor constant is given.
+    #[arg(long, value_enum, default_value = "force-voltage")]
+    pub analogy: AnalogyArg,
+    /// Motor (gyrator) constant K_T [N m/A]: the electrical network shows Z_e = K_T^2 / Z.
+    #[arg(long)]
+    pub kt: Option<String>,
+    /// The port's second terminal is the inertial frame (translational: masses allowed there).
+    #[arg(long)]
+    pub grounded: bool,
+    /// The output format.
+    #[arg(long, value_enum, default_value = "text")]
+    pub format: FormatArg,
+    /// A name for the network (SPICE subcircuit, graph name).
+    #[arg(long, default_value = "Z")]
+    pub name: String,
+    /// Print one JSON document (the same as `--format json`).
+    #[arg(long)]
+    pub json: bool,
+}
+
+fn coefficients(text: &str, what: &str) -> anyhow::Result<Poly<Rational>> {
+    let mut c = Vec::new();
+    for (i, t) in text.split(',').enumerate() {
+        let t = t.trim();
+        c.push(parse_decimal(t).map_err(|e| anyhow!("--{what}: coefficient {} `{t}`: {e}", i + 1))?);
+    }
+    Ok(Poly::from_descending(c))
+}
+
+/// The impedance from the arguments.
+pub fn function_of(args: &RealizeArgs) -> anyhow::Result<RationalFunction<Rational>> {
+    match (&args.expr, &args.num, &args.den) {
+        (Some(e), None, None) => function_from_text(e, "<EXPR>"),
+        (None, Some(n), Some(d)) => {
+            let f = RationalFunction::new(coefficients(n, "num")?, coefficients(d, "den")?)
+                .map_err(|e| anyhow!("{e}"))?;
+            Ok(f)
+        }
+        (None, Some(_), None) | (None, None, Some(_)) => bail!("--num and --den go together"),
+        (None, None, None) => bail!("give the impedance as EXPR or as --num and --den"),
+        _ => bail!("give the impedance either as EXPR or as --num and --den, not both"),
+    }
+}
+
+/// The domain from the arguments.
+pub fn domain_of(args: &RealizeArgs) -> anyhow::Result<Domain> {
+    let kt = match &args.kt {
+        Some(t) => Some(parse_decimal(t.trim()).map_err(|e| anyhow!("--kt: {e}"))?),
+        None => None,
+    };
+    Ok(match args.domain {
+        DomainArg::Electrical => Domain::Electrical {
+            mapping: match (kt, args.analogy) {
+                (Some(kt), _) => ElectricalMapping::Motor { kt },
+                (None, AnalogyArg::ForceVoltage) => ElectricalMapping::Impedance,
+                (None, AnalogyArg::ForceCurrent) => ElectricalMapping::Mobility,
+            },
+        },
+        d => {
+            if kt.is_some() {
+                bail!("--kt applies to the electrical domain only");
+            }
+            match d {
+                DomainArg::Translational => Domain::Translational {
+                    frame: if args.grounded { Frame::Grounded } else { Frame::Floating },
+                },
+                _ => Domain::Rotational,
+            }
+        }
+    })
+}
+
+/// Realizes `z` with `method`, reads it in `domain` and renders it in `format`. This is the step
+/// `realize` of `cauer run` too.
+pub fn render(
+    z: &RationalFunction<Rational>,
+    method: Method,
+    domain: &Domain,
+    format: FormatArg,
+    name: &str,
+) -> anyhow::Result<String> {
+    let plain_electrical = matches!(
+        domain,
+        Domain::Electrical {
+            mapping: ElectricalMapping::Impedance
+        }
+    );
+    let realization = if method == Method::Auto {
+        let pref = if plain_electrical {
+            auto::Preference::Fewest
+        } else {
+            auto::Preference::Transformerless
+        };
+        auto::auto(z, pref)?
+    } else {
+        realization::realize(z, method)?
+    };
+    let circuit = domain::map(&realization.network, domain).context("mapping the network into the domain")?;
+    let doc = Document {
+        name,
+        function: z,
+        realization: &realization,
+        circuit: &circuit,
+    };
+    Ok(match format {
+        FormatArg::Text => emit::text::emit(&doc),
+        FormatArg::Json => serde_json::to_string_pretty(&emit::json::emit(&doc))? + "\n",
+        FormatArg::Spice => emit::spice::emit(&doc),
+        FormatArg::Dot => emit::dot::emit(&doc),
+        FormatArg::Svg => emit::svg::emit(&doc),
+        FormatArg::Bg => emit::bg::emit(&doc)?,
+    })
+}
+
+/// Runs `cauer realize`.
+pub fn run(args: &RealizeArgs) -> anyhow::Result<()> {
+    let z = function_of(args)?;
+    let domain = domain_of(args)?;
+    let format = if args.json { FormatArg::Json } else { args.format };
+    let out = render(&z, args.form.method(), &domain, format, &args.name)?;
+    print!("{out}");
+    Ok(())
+}

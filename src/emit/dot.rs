@@ -1,0 +1,49 @@
+//! Graphviz DOT: an undirected graph whose vertices are the circuit's nodes (`p`, `n` and the
+//! internal ones) and whose edges are its parts, labelled with name, value and unit; couplings are
+//! dashed edges between invisible midpoints.
+
+use super::{netlist, node_name, Document};
+use crate::domain::fmt_value;
+
+/// The DOT graph.
+pub fn emit(doc: &Document<'_>) -> String {
+    let c = doc.circuit;
+    let (branches, count) = netlist(c);
+    let mut out = String::new();
+    out.push_str(&format!("graph \"{}\" {{\n", doc.name));
+    out.push_str("  rankdir=LR;\n");
+    out.push_str(&format!(
+        "  label=\"{} ({}, {})\";\n",
+        doc.name,
+        doc.realization.method,
+        c.domain.name()
+    ));
+    out.push_str("  node [shape=point, width=0.08];\n");
+    out.push_str("  p [shape=circle, width=0.3, label=\"p\"];\n  n [shape=circle, width=0.3, label=\"n\"];\n");
+    for k in 2..count {
+        out.push_str(&format!("  \"{}\";\n", node_name(k)));
+    }
+    for b in &branches {
+        out.push_str(&format!(
+            "  \"{}\" -- \"{}\" [label=\"{} {}\\n{} {}\"];\n",
+            node_name(b.a),
+            node_name(b.b),
+            b.part.kind.noun(),
+            b.part.name,
+            fmt_value(&b.part.value),
+            b.part.kind.unit()
+        ));
+    }
+    for k in &c.couplings {
+        out.push_str(&format!(
+            "  \"{}~{}\" [shape=box, style=dashed, label=\"{} ~ {}\\nM = {} H, k = 1\"];\n",
+            k.primary,
+            k.secondary,
+            k.primary,
+            k.secondary,
+            fmt_value(&k.mutual)
+        ));
+    }
+    out.push_str("}\n");
+    out
+}
