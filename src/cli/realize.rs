@@ -133,7 +133,9 @@ fn coefficients(text: &str, what: &str) -> anyhow::Result<Poly<Rational>> {
     let mut c = Vec::new();
     for (i, t) in text.split(',').enumerate() {
         let t = t.trim();
-        c.push(parse_decimal(t).map_err(|e| anyhow!("--{what}: coefficient {} `{t}`: {e}", i + 1))?);
+        c.push(
+            parse_decimal(t).map_err(|e| anyhow!("--{what}: coefficient {} `{t}`: {e}", i + 1))?,
+        );
     }
     Ok(Poly::from_descending(c))
 }
@@ -173,7 +175,11 @@ pub fn domain_of(args: &RealizeArgs) -> anyhow::Result<Domain> {
             }
             match d {
                 DomainArg::Translational => Domain::Translational {
-                    frame: if args.grounded { Frame::Grounded } else { Frame::Floating },
+                    frame: if args.grounded {
+                        Frame::Grounded
+                    } else {
+                        Frame::Floating
+                    },
                 },
                 _ => Domain::Rotational,
             }
@@ -206,7 +212,8 @@ pub fn render(
     } else {
         realization::realize(z, method)?
     };
-    let circuit = domain::map(&realization.network, domain).context("mapping the network into the domain")?;
+    let circuit =
+        domain::map(&realization.network, domain).context("mapping the network into the domain")?;
     let doc = Document {
         name,
         function: z,
@@ -227,7 +234,11 @@ pub fn render(
 pub fn run(args: &RealizeArgs) -> anyhow::Result<()> {
     let z = function_of(args)?;
     let domain = domain_of(args)?;
-    let format = if args.json { FormatArg::Json } else { args.format };
+    let format = if args.json {
+        FormatArg::Json
+    } else {
+        args.format
+    };
     let out = render(&z, args.form.method(), &domain, format, &args.name)?;
     print!("{out}");
     Ok(())

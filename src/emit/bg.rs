@@ -25,7 +25,10 @@ pub enum BgError {
 impl fmt::Display for BgError {
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
         match self {
-            BgError::Coupled => write!(f, "coupled inductors (a brune section) have no bond graph of plain junctions"),
+            BgError::Coupled => write!(
+                f,
+                "coupled inductors (a brune section) have no bond graph of plain junctions"
+            ),
         }
     }
 }
@@ -60,7 +63,7 @@ struct Writer {
 impl Writer {
     fn bond(&mut self, from: &str, to: &str) -> String {
         self.bonds += 1;
-        let name = format!("b{}", self.bonds);
+        let name = format!("bd{}", self.bonds);
         self.lines.push(format!("  bond {from} -> {to} as {name}"));
         name
     }
@@ -72,12 +75,19 @@ impl Writer {
                 let v = num(rational_to_f64(&p.value));
                 let u = bg_unit(p.kind);
                 let line = match p.kind {
-                    PartKind::Resistor | PartKind::Damper | PartKind::RotaryDamper => format!("  R {} = {v} {u}", p.name),
-                    PartKind::Inductor | PartKind::Inerter | PartKind::Mass | PartKind::RotaryInerter => {
+                    PartKind::Resistor | PartKind::Damper | PartKind::RotaryDamper => {
+                        format!("  R {} = {v} {u}", p.name)
+                    }
+                    PartKind::Inductor
+                    | PartKind::Inerter
+                    | PartKind::Mass
+                    | PartKind::RotaryInerter => {
                         format!("  I {} = {v} {u}", p.name)
                     }
                     PartKind::Capacitor => format!("  C {} = {v} {u}", p.name),
-                    PartKind::Spring | PartKind::TorsionSpring => format!("  C {} stiffness {v} {u}", p.name),
+                    PartKind::Spring | PartKind::TorsionSpring => {
+                        format!("  C {} stiffness {v} {u}", p.name)
+                    }
                 };
                 self.lines.push(line);
                 p.name.clone()
@@ -88,7 +98,8 @@ impl Writer {
                 let one = series != self.mechanical;
                 self.junctions += 1;
                 let name = format!("j{}", self.junctions);
-                self.lines.push(format!("  {} {name}", if one { "1" } else { "0" }));
+                self.lines
+                    .push(format!("  {} {name}", if one { "1" } else { "0" }));
                 for x in c {
                     let child = self.node(x);
                     self.bond(&name, &child);

@@ -98,10 +98,16 @@ pub fn poly_text(p: &Poly<Rational>) -> String {
         }
         let k = n - 1 - i;
         let v = format_f64(rational_to_f64(c), 6);
+        let v = match (k, v.as_str()) {
+            (0, _) => v,
+            (_, "1") => String::new(),
+            (_, "-1") => "-".into(),
+            _ => format!("{v} "),
+        };
         terms.push(match k {
             0 => v,
-            1 => format!("{v} s"),
-            _ => format!("{v} s^{k}"),
+            1 => format!("{v}s"),
+            _ => format!("{v}s^{k}"),
         });
     }
     if terms.is_empty() {
@@ -119,7 +125,9 @@ pub fn function_text(f: &RationalFunction<Rational>) -> String {
 /// The verification as one line.
 pub fn verification_text(r: &Realization) -> String {
     match &r.verification {
-        crate::realization::Verification::Exact => "exact (the recomputed impedance equals the input)".into(),
+        crate::realization::Verification::Exact => {
+            "exact (the recomputed impedance equals the input)".into()
+        }
         crate::realization::Verification::WithinTolerance {
             relative_error,
             tolerance,

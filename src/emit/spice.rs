@@ -23,13 +23,25 @@ pub fn emit(doc: &Document<'_>) -> String {
     let c = doc.circuit;
     let (branches, _) = netlist(c);
     let mut out = String::new();
-    out.push_str(&format!("* {}: realized by cauer ({}, {} domain)\n", doc.name, doc.realization.method, c.domain.name()));
+    out.push_str(&format!(
+        "* {}: realized by cauer ({}, {} domain)\n",
+        doc.name,
+        doc.realization.method,
+        c.domain.name()
+    ));
     out.push_str(&format!("* port: {}\n", c.domain.port_relation()));
     if c.domain.is_mechanical() {
-        out.push_str("* mechanical network through the force-current analogy: V = velocity, I = force,\n");
-        out.push_str("* damper c -> R = 1/c, spring k -> L = 1/k, inerter/mass b -> C = b; V/I = 1/Z\n");
+        out.push_str(
+            "* mechanical network through the force-current analogy: V = velocity, I = force,\n",
+        );
+        out.push_str(
+            "* damper c -> R = 1/c, spring k -> L = 1/k, inerter/mass b -> C = b; V/I = 1/Z\n",
+        );
     }
-    out.push_str(&format!("* verified: {}\n", verification_text(doc.realization)));
+    out.push_str(&format!(
+        "* verified: {}\n",
+        verification_text(doc.realization)
+    ));
     out.push_str(&format!(".subckt {} p n\n", doc.name));
     let one = Rational::one();
     let mut spice_names = std::collections::BTreeMap::new();

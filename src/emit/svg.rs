@@ -17,7 +17,7 @@
 //! positions), so that the SVG is a pure function of the circuit.
 
 use super::Document;
-use crate::domain::{fmt_value, Dot, Frame, Domain, Node, Part, PartKind};
+use crate::domain::{Domain, Dot, Frame, Node, Part, PartKind};
 use crate::number::{format_f64, rational_to_f64};
 use std::collections::BTreeMap;
 use std::fmt::Write;
@@ -30,7 +30,11 @@ const MARGIN: f64 = 40.0;
 const TOP: f64 = 56.0;
 
 fn value_label(p: &Part) -> String {
-    format!("{} {}", format_f64(rational_to_f64(&p.value), 4), p.kind.unit())
+    format!(
+        "{} {}",
+        format_f64(rational_to_f64(&p.value), 4),
+        p.kind.unit()
+    )
 }
 
 fn part_width(p: &Part) -> f64 {
@@ -43,7 +47,10 @@ fn size(n: &Node) -> (f64, f64) {
     match n {
         Node::Part(p) => (part_width(p), PART_H),
         Node::Series(c) if c.is_empty() => (40.0, PART_H),
-        Node::Series(c) => c.iter().map(size).fold((0.0, 0.0), |(w, h), (a, b)| (w + a, f64::max(h, b))),
+        Node::Series(c) => c
+            .iter()
+            .map(size)
+            .fold((0.0, 0.0), |(w, h), (a, b)| (w + a, f64::max(h, b))),
         Node::Parallel(c) if c.is_empty() => (40.0, PART_H),
         Node::Parallel(c) => {
             let w = c.iter().map(|x| size(x).0).fold(0.0, f64::max);
@@ -61,7 +68,10 @@ struct Canvas {
 
 impl Canvas {
     fn line(&mut self, x1: f64, y1: f64, x2: f64, y2: f64) {
-        let _ = writeln!(self.body, r#"<line x1="{x1:.1}" y1="{y1:.1}" x2="{x2:.1}" y2="{y2:.1}"/>"#);
+        let _ = writeln!(
+            self.body,
+            r#"<line x1="{x1:.1}" y1="{y1:.1}" x2="{x2:.1}" y2="{y2:.1}"/>"#
+        );
     }
 
     fn text(&mut self, x: f64, y: f64, s: &str, class: &str) {
@@ -73,7 +83,10 @@ impl Canvas {
     }
 
     fn dot(&mut self, x: f64, y: f64, r: f64) {
-        let _ = writeln!(self.body, r#"<circle cx="{x:.1}" cy="{y:.1}" r="{r:.1}" class="fill"/>"#);
+        let _ = writeln!(
+            self.body,
+            r#"<circle cx="{x:.1}" cy="{y:.1}" r="{r:.1}" class="fill"/>"#
+        );
     }
 
     /// Draws `n` with its top-left corner at `(x, y)`; its terminals are at mid-height.
@@ -156,9 +169,6 @@ impl Canvas {
                 // The piston on its rod.
                 self.line(x0, y, x0 + 34.0, y);
                 self.line(x0 + 34.0, y - 8.0, x0 + 34.0, y + 8.0);
-                if p.kind == PartKind::RotaryDamper {
-                    self.rotary_mark(cx, y);
-                }
             }
             PartKind::Inerter => {
                 // Smith's symbol: a flywheel on a plunger in a closed housing.
@@ -184,7 +194,6 @@ impl Canvas {
                     self.body,
                     r#"<ellipse cx="{cx:.1}" cy="{y:.1}" rx="7" ry="17" class="disc"/>"#
                 );
-                self.rotary_mark(cx + 16.0, y);
             }
             PartKind::Mass => {
                 let _ = writeln!(
@@ -195,6 +204,7 @@ impl Canvas {
                     SYMBOL_W - 16.0
                 );
                 self.text(cx, y + 4.0, "m", "sym");
+                self.line(x0, y, x0 + 8.0, y);
                 // The right face rests on the inertial frame.
                 let gx = x1 - 8.0;
                 let _ = writeln!(
@@ -253,16 +263,6 @@ impl Canvas {
         let _ = writeln!(self.body, r#"<polyline points="{pts}" class="open"/>"#);
     }
 
-    fn rotary_mark(&mut self, cx: f64, y: f64) {
-        // A small curved arrow: a rotational element.
-        let _ = writeln!(
-            self.body,
-            r#"<path d="M {:.1} {:.1} a 5 5 0 1 1 6 0" class="thin"/>"#,
-            cx - 3.0,
-            y + 14.0
-        );
-    }
-
     fn ground(&mut self, x: f64, y: f64) {
         self.line(x, y - 12.0, x, y + 12.0);
         for k in 0..5 {
@@ -278,61 +278,94 @@ impl Canvas {
 }
 
 fn escape(s: &str) -> String {
-    s.replace('&', "&amp;").replace('<', "&lt;").replace('>', "&gt;")
+    s.replace('&', "&amp;")
+        .replace('<', "&lt;")
+        .replace('>', "&gt;")
 }
 
 /// The SVG schematic.
 pub fn emit(doc: &Document<'_>) -> String {
     let c = doc.circuit;
     let (w, h) = size(&c.root);
+    let subtitle = format!(
+        "{}; verified: {}",
+        c.domain.port_relation(),
+        short_verification(doc)
+    );
+    let natural = w;
+    let w = w.max(subtitle.len() as f64 * 6.4 - 2.0 * MARGIN + 20.0);
+    let x_root = MARGIN + (w - natural) / 2.0;
     let width = w + 2.0 * MARGIN;
-    let extra = if c.couplings.is_empty() { 0.0 } else { 30.0 };
+    let extra = if c.couplings.is_empty() { 0.0 } else { 40.0 };
     let height = h + TOP + 30.0 + extra;
-    let grounded = matches!(c.domain, Domain::Translational { frame: Frame::Grounded });
+    let grounded = matches!(
+        c.domain,
+        Domain::Translational {
+            frame: Frame::Grounded
+        }
+    );
     let mut cv = Canvas {
         body: String::new(),
         centers: BTreeMap::new(),
         grounded,
     };
-    let y0 = TOP + extra;
+    let y0 = TOP;
     let ym = y0 + h / 2.0;
-    cv.draw(&c.root, MARGIN, y0);
+    cv.draw(&c.root, x_root, y0);
     // Port terminals.
-    cv.line(14.0, ym, MARGIN, ym);
-    cv.line(MARGIN + w, ym, width - 14.0, ym);
+    cv.line(14.0, ym, x_root, ym);
+    cv.line(x_root + natural, ym, width - 14.0, ym);
     let _ = writeln!(
         cv.body,
         r#"<circle cx="14" cy="{ym:.1}" r="4" class="terminal"/><circle cx="{:.1}" cy="{ym:.1}" r="4" class="terminal"/>"#,
         width - 14.0
     );
     cv.text(14.0, ym - 10.0, "p", "name");
-    cv.text(width - 14.0, ym - 10.0, if grounded { "n (frame)" } else { "n" }, "name");
-    // Couplings.
+    cv.text(width - 14.0, ym - 10.0, "n", "name");
+    if grounded {
+        cv.text(width - 30.0, ym + 20.0, "frame", "value");
+    }
+    // Couplings: a dashed bracket below the two coupled inductors.
     for k in &c.couplings {
-        if let (Some(&(ax, ay)), Some(&(bx, by))) = (cv.centers.get(&k.primary), cv.centers.get(&k.secondary)) {
-            let top = ay.min(by) - 38.0;
+        if let (Some(&(ax, ay)), Some(&(bx, by))) =
+            (cv.centers.get(&k.primary), cv.centers.get(&k.secondary))
+        {
+            let bottom = ay.max(by) + 46.0;
             let _ = writeln!(
                 cv.body,
-                r#"<polyline points="{ax:.1},{:.1} {ax:.1},{top:.1} {bx:.1},{top:.1} {bx:.1},{:.1}" class="dashed"/>"#,
-                ay - 30.0,
-                by - 30.0
+                r#"<polyline points="{ax:.1},{:.1} {ax:.1},{bottom:.1} {bx:.1},{bottom:.1} {bx:.1},{:.1}" class="dashed"/>"#,
+                ay + 36.0,
+                by + 36.0
             );
             cv.text(
                 (ax + bx) / 2.0,
-                top - 4.0,
-                &format!("{} ~ {}: M = {} H, k = 1", k.primary, k.secondary, format_f64(rational_to_f64(&k.mutual), 4)),
+                bottom + 15.0,
+                &format!(
+                    "{} ~ {}: M = {} H, k = 1",
+                    k.primary,
+                    k.secondary,
+                    format_f64(rational_to_f64(&k.mutual), 4)
+                ),
                 "value",
             );
         }
     }
-    let title = format!("{} — {}, {} domain", doc.name, doc.realization.method, c.domain.name());
+    let title = format!(
+        "{} — {}, {} domain",
+        doc.name,
+        doc.realization.method,
+        c.domain.name()
+    );
     let mut out = String::new();
     let _ = writeln!(
         out,
         r#"<svg xmlns="http://www.w3.org/2000/svg" width="{width:.0}" height="{height:.0}" viewBox="0 0 {width:.0} {height:.0}">"#
     );
     out.push_str("<style>line,polyline,path,rect,ellipse{stroke:#000;stroke-width:1.5;fill:none} .fill{fill:#000;stroke:none} .disc{fill:#ccc} .plate{stroke-width:3} .thin{stroke-width:1} .dashed{stroke-dasharray:4 3} .terminal{fill:#fff;stroke:#000;stroke-width:1.5} text{font-family:Helvetica,Arial,sans-serif;fill:#000} .name{font-size:12px;font-style:italic} .value{font-size:11px} .sym{font-size:13px} .title{font-size:14px;font-weight:bold} .port{font-size:11px}</style>\n");
-    let _ = writeln!(out, r##"<rect x="0" y="0" width="{width:.0}" height="{height:.0}" style="fill:#fff;stroke:none"/>"##);
+    let _ = writeln!(
+        out,
+        r##"<rect x="0" y="0" width="{width:.0}" height="{height:.0}" style="fill:#fff;stroke:none"/>"##
+    );
     let _ = writeln!(
         out,
         r#"<text x="{:.1}" y="20" class="title" text-anchor="middle">{}</text>"#,
@@ -343,7 +376,7 @@ pub fn emit(doc: &Document<'_>) -> String {
         out,
         r#"<text x="{:.1}" y="38" class="port" text-anchor="middle">{}</text>"#,
         width / 2.0,
-        escape(&format!("{}; verified: {}", c.domain.port_relation(), short_verification(doc)))
+        escape(&subtitle)
     );
     out.push_str(&cv.body);
     out.push_str("</svg>\n");
@@ -357,9 +390,4 @@ fn short_verification(doc: &Document<'_>) -> String {
             format!("rel. error {relative_error:.1e}")
         }
     }
-}
-
-#[allow(dead_code)]
-fn unused(p: &Part) -> String {
-    fmt_value(&p.value)
 }

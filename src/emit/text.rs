@@ -13,7 +13,10 @@ pub fn emit(doc: &Document<'_>) -> String {
     out.push_str(&format!("  method: {}\n", doc.realization.method));
     out.push_str(&format!("  domain: {}\n", c.domain.name()));
     out.push_str(&format!("  port: {}\n", c.domain.port_relation()));
-    out.push_str(&format!("  verified: {}\n", verification_text(doc.realization)));
+    out.push_str(&format!(
+        "  verified: {}\n",
+        verification_text(doc.realization)
+    ));
     out.push_str(&format!("  parts: {}\n", c.root.parts().len()));
     out.push_str("tree (series = chain, parallel = between the same two points):\n");
     tree(&c.root, 1, &mut out);
@@ -58,7 +61,14 @@ fn tree(n: &Node, depth: usize, out: &mut String) {
         }
         Node::Series(c) if c.is_empty() => out.push_str(&format!("{pad}short circuit\n")),
         Node::Series(c) | Node::Parallel(c) => {
-            out.push_str(&format!("{pad}{}\n", if matches!(n, Node::Series(_)) { "series" } else { "parallel" }));
+            out.push_str(&format!(
+                "{pad}{}\n",
+                if matches!(n, Node::Series(_)) {
+                    "series"
+                } else {
+                    "parallel"
+                }
+            ));
             for x in c {
                 tree(x, depth + 1, out);
             }

@@ -165,7 +165,7 @@ fn impedance_form(
     let branch_b = Network::parallel(b_parts);
     engine.notes.push(format!(
         "bott-duffin: w1 = {} rad/s, k = {}, R0 = Z(k) = {}",
-        crate::number::format_f64(crate::number::rational_to_f64(&u).sqrt(), 6),
+        crate::number::format_f64(crate::number::rational_to_f64(u).sqrt(), 6),
         crate::domain::fmt_value(&k),
         crate::domain::fmt_value(&r0)
     ));

@@ -22,8 +22,8 @@
 
 use super::ladder::Engine;
 use super::{
-    inv, pole_at_infinity, remove_jw_pole, require_positive, round_rational, times_s, BruneSection,
-    Network, RealizationError, Rf,
+    inv, pole_at_infinity, remove_jw_pole, require_positive, times_s, BruneSection, Network,
+    RealizationError, Rf,
 };
 use crate::number::Rational;
 use num_traits::{One, Zero};
@@ -65,7 +65,8 @@ pub(crate) fn cycle(
     let l3 = if exact {
         computed_l3.clone()
     } else {
-        round_rational(&(-(&l1 * &l2) / (&l1 + &l2)))
+        // Exactly from the rounded L1 and L2, so that the coupling is exactly perfect.
+        -(&l1 * &l2) / (&l1 + &l2)
     };
     let z3 = z2 - times_s(&computed_l3);
     let load = if z3.is_zero() {

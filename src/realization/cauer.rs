@@ -10,7 +10,10 @@
 //!
 //! In an impedance arm `a s` is a series inductor `L = a`, `a / s` a series capacitor `C = 1/a`,
 //! a constant `R`; in an admittance arm `a s` is a shunt capacitor `C = a`, `a / s` a shunt
-//! inductor `L = 1/a`, a constant a shunt resistor `R = 1/c`. For LC functions only poles are
+//! inductor `L = 1/a`, a constant a shunt resistor `R = 1/c`. A constant is removed only when it
+//! is the smaller of `W(0)` and `W(inf)` (else the remainder would not be positive real); otherwise
+//! the arm is left empty and the inverted function, whose end values are reciprocal, removes it:
+//! so the first form of an RL impedance begins with a shunt resistor `R = Z(inf)`. For LC functions only poles are
 //! removed (`Z = L1 s + 1/(C2 s + 1/(L3 s + ...))`); for RC and RL functions poles and constants
 //! alternate. Every step is exact over the rationals; a non-positive coefficient is refused.
 //!
@@ -72,7 +75,10 @@ pub fn cauer(z: &Rf, form: CauerForm) -> Result<(Network, bool, Vec<String>), Re
                     w = w - times_s(&a);
                 } else {
                     let c = value_at_infinity(&w).expect("no pole at infinity");
-                    if !c.is_zero() {
+                    // Only the smaller end value can be removed and leave a positive-real
+                    // remainder; otherwise the next (inverted) arm removes it.
+                    let smaller = value_at_zero(&w).map(|c0| c <= c0).unwrap_or(true);
+                    if !c.is_zero() && smaller {
                         require_positive(
                             &c,
                             method,
@@ -100,7 +106,8 @@ pub fn cauer(z: &Rf, form: CauerForm) -> Result<(Network, bool, Vec<String>), Re
                     w = w - over_s(&a);
                 } else {
                     let c = value_at_zero(&w).expect("no pole at zero");
-                    if !c.is_zero() {
+                    let smaller = value_at_infinity(&w).map(|ci| c <= ci).unwrap_or(true);
+                    if !c.is_zero() && smaller {
                         require_positive(
                             &c,
                             method,

@@ -578,12 +578,7 @@ pub(crate) fn snap_root(p: &P, x: f64) -> Option<Rational> {
     if x == 0.0 {
         return p.coeff(0).is_zero().then(Rational::zero);
     }
-    for q in convergents(x, 40) {
-        if p.eval(&q).is_zero() {
-            return Some(q);
-        }
-    }
-    None
+    convergents(x, 40).into_iter().find(|q| p.eval(q).is_zero())
 }
 
 /// The continued-fraction convergents of `x` (at most `max` of them).
@@ -634,7 +629,7 @@ pub(crate) fn divide_out(
     let size = |x: &P| {
         x.ascending()
             .iter()
-            .map(|c| crate::number::rational_to_f64(&c).abs())
+            .map(|c| crate::number::rational_to_f64(c).abs())
             .fold(0.0, f64::max)
     };
     if !exact && size(&r) <= 1e-7 * size(p).max(size(&q) * size(d)) {
@@ -656,7 +651,7 @@ pub(crate) fn round_poly(p: &P) -> P {
         p.ascending()
             .iter()
             .map(|c| {
-                rational_from_f64(crate::number::rational_to_f64(&c))
+                rational_from_f64(crate::number::rational_to_f64(c))
                     .unwrap_or_else(|_| Rational::zero())
             })
             .collect(),
@@ -670,7 +665,7 @@ pub(crate) fn round_rf(f: &Rf) -> Result<Rf, RealizationError> {
 
 /// Rounds a rational to the nearest `f64` value.
 pub(crate) fn round_rational(x: &Rational) -> Rational {
-    rational_from_f64(crate::number::rational_to_f64(&x)).unwrap_or_else(|_| Rational::zero())
+    rational_from_f64(crate::number::rational_to_f64(x)).unwrap_or_else(|_| Rational::zero())
 }
 
 /// The even part of `p` as a polynomial in `x = s^2`.
@@ -702,7 +697,7 @@ pub(crate) fn mod_s2_plus(p: &P, u: &Rational) -> (Rational, Rational) {
     let mut pw = Rational::one();
     for (k, c) in p.ascending().iter().enumerate() {
         if k > 0 && k % 2 == 0 {
-            pw = pw * (-u.clone());
+            pw *= -u.clone();
         }
         if k % 2 == 0 {
             a += c * &pw;

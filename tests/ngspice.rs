@@ -1,0 +1,136 @@
+//! ngspice integration: the emitted SPICE netlist of the flagship's electrical network (eq. 54
+//! behind a motor gyrator, `Z_e = K_T^2 / Zred`, NOTES.md item 6) is simulated with an AC
+//! analysis, and the port impedance is compared with `K_T^2 / Zred(jw)` at a set of frequencies.
+//!
+//! Skips with a visible message when `ngspice` is not installed, unless the environment variable
+//! `CI` is set: in CI it must run.
+
+use cauer::cli::realize::{render, FormatArg};
+use cauer::domain::{Domain, ElectricalMapping};
+use cauer::number::{parse_decimal, rat};
+use cauer::poly::{Poly, RationalFunction};
+use cauer::realization::Method;
+use num_complex::Complex64;
+use std::process::Command;
+
+fn ngspice_available() -> bool {
+    Command::new("ngspice")
+        .arg("--version")
+        .output()
+        .map(|o| o.status.success())
+        .unwrap_or(false)
+}
+
+/// Whether the test may run; panics in CI without ngspice.
+fn ready(test: &str) -> bool {
+    if ngspice_available() {
+        return true;
+    }
+    if std::env::var_os("CI").is_some() {
+        panic!("ngspice is required in CI (apt-get install -y ngspice)");
+    }
+    eprintln!("SKIPPED {test}: ngspice is not installed (apt-get install -y ngspice)");
+    false
+}
+
+/// Runs an AC analysis of the subcircuit `name` in `subckt` driven at its pins and returns
+/// `(f [Hz], Z(j 2 pi f))` pairs.
+fn port_impedance(subckt: &str, name: &str, tag: &str) -> Vec<(f64, Complex64)> {
+    let dir = std::env::temp_dir().join(format!("cauer-ngspice-{}-{tag}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    let out = dir.join("ac.txt");
+    let deck = format!(
+        "* cauer: AC port impedance\n{subckt}V1 in 0 DC 0 AC 1\nX1 in 0 {name}\n.control\nset noaskquit\nset wr_singlescale\nac dec 5 0.001 100\nwrdata {} i(v1)\nquit\n.endc\n.end\n",
+        out.display()
+    );
+    let cir = dir.join("deck.cir");
+    std::fs::write(&cir, deck).unwrap();
+    let run = Command::new("ngspice")
+        .arg("-b")
+        .arg(&cir)
+        .output()
+        .unwrap();
+    assert!(
+        run.status.success(),
+        "ngspice failed:\n{}\n{}",
+        String::from_utf8_lossy(&run.stdout),
+        String::from_utf8_lossy(&run.stderr)
+    );
+    let data = std::fs::read_to_string(&out).unwrap();
+    let _ = std::fs::remove_dir_all(&dir);
+    let mut v = Vec::new();
+    for line in data.lines() {
+        let cols: Vec<f64> = line
+            .split_whitespace()
+            .filter_map(|t| t.parse().ok())
+            .collect();
+        if cols.len() < 3 {
+            continue;
+        }
+        // The source current flows into its + node from the circuit: the port current is -i(v1).
+        let i = -Complex64::new(cols[1], cols[2]);
+        v.push((cols[0], Complex64::new(1.0, 0.0) / i));
+    }
+    assert!(
+        v.len() >= 20,
+        "only {} frequencies read from ngspice:\n{data}",
+        v.len()
+    );
+    v
+}
+
+#[test]
+fn brune_coupled_inductors_in_ngspice() {
+    if !ready("brune_coupled_inductors_in_ngspice") {
+        return;
+    }
+    // Z = (s^2 + s + 1)/(s^2 + s + 4): one Brune section with perfectly coupled inductors (K = 1).
+    let r = |n: i64| rat(n);
+    let z = RationalFunction::new(
+        Poly::from_descending(vec![r(1), r(1), r(1)]),
+        Poly::from_descending(vec![r(1), r(1), r(4)]),
+    )
+    .unwrap();
+    let domain = Domain::Electrical {
+        mapping: ElectricalMapping::Impedance,
+    };
+    let subckt = render(&z, Method::Brune, &domain, FormatArg::Spice, "BRUNE").unwrap();
+    assert!(subckt.contains("\nK1 "), "{subckt}");
+    let zf = z.map_f64();
+    for (f, zs) in port_impedance(&subckt, "BRUNE", "brune") {
+        let want = zf.eval_complex(Complex64::new(0.0, 2.0 * std::f64::consts::PI * f));
+        let err = (zs - want).norm() / want.norm();
+        assert!(
+            err < 1e-6,
+            "f = {f} Hz: ngspice {zs}, Z {want}, relative error {err:.2e}\n{subckt}"
+        );
+    }
+}
+
+#[test]
+fn flagship_electrical_network_in_ngspice() {
+    if !ready("flagship_electrical_network_in_ngspice") {
+        return;
+    }
+    let d = |s: &str| parse_decimal(s).unwrap();
+    let z = RationalFunction::new(
+        Poly::from_descending(vec![d("1.702e5"), d("2.192e6"), d("6.498e5")]),
+        Poly::from_descending(vec![d("1"), d("0.7527"), d("0.4306")]),
+    )
+    .unwrap();
+    let kt = 100.0;
+    let domain = Domain::Electrical {
+        mapping: ElectricalMapping::Motor { kt: rat(100) },
+    };
+    let subckt = render(&z, Method::Ladder, &domain, FormatArg::Spice, "ZRED").unwrap();
+    let zf = z.map_f64();
+    for (f, z_spice) in port_impedance(&subckt, "ZRED", "flagship") {
+        let w = 2.0 * std::f64::consts::PI * f;
+        let want = Complex64::new(kt * kt, 0.0) / zf.eval_complex(Complex64::new(0.0, w));
+        let err = (z_spice - want).norm() / want.norm();
+        assert!(
+            err < 1e-6,
+            "f = {f} Hz: ngspice {z_spice}, K_T^2/Zred {want}, relative error {err:.2e}"
+        );
+    }
+}
