@@ -7,6 +7,7 @@
 //! from clap give 2). No command panics on user input.
 
 mod common;
+mod passivity;
 mod tf;
 mod twoport;
 
@@ -29,6 +30,12 @@ enum Command {
     Tf(tf::TfArgs),
     /// Evaluate a chain of two-port sections in any canonical form.
     Twoport(twoport::TwoportArgs),
+    /// Decide exactly whether an impedance (or a 2x2 impedance matrix) is positive real.
+    Passivity(passivity::PassivityArgs),
+    /// Exact partial fractions and the passive/active split (report C.3).
+    Pfe(passivity::PfeArgs),
+    /// Solve a chain for its unknown element exactly (the flagship without arguments).
+    Synthesize(passivity::SynthesizeArgs),
 }
 
 /// Runs the command line and returns the process exit code.
@@ -44,6 +51,9 @@ pub fn main() -> ExitCode {
     let result = match &cli.command {
         Command::Tf(args) => tf::run(args),
         Command::Twoport(args) => twoport::run(args),
+        Command::Passivity(args) => passivity::run_passivity(args),
+        Command::Pfe(args) => passivity::run_pfe(args),
+        Command::Synthesize(args) => passivity::run_synthesize(args),
     };
     match result {
         Ok(()) => ExitCode::SUCCESS,

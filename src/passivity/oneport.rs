@@ -607,7 +607,9 @@ pub(crate) fn analyze_denominator(d: &[BigInt]) -> DenominatorAnalysis {
         rhp_count += deg_g - positive_with_mult;
         rhp_witness = symmetric_pair_witness(&g);
     }
-    let routh = routh_array(&to_rationals(&d_r)).expect("nonzero polynomial");
+    // The Routh array of D_r with a positive leading coefficient (the count is sign-invariant).
+    let routh =
+        routh_array(&to_rationals(&realroot::primitive_part(&d_r))).expect("nonzero polynomial");
     if routh.right_half_plane_roots > 0 {
         rhp_count += routh.right_half_plane_roots;
         rhp_witness = Some(rhp_witness_of(&d_r));
@@ -627,16 +629,18 @@ pub(crate) fn analyze_denominator(d: &[BigInt]) -> DenominatorAnalysis {
 }
 
 pub(crate) fn frequency_point(root: &PositiveRoot) -> AxisPoint {
-    let loc = realroot::refine(
-        &root.factor,
-        &root.location,
-        &Rational::new(1.into(), BigInt::from(1u64) << 40),
-    );
+    let loc = refine_relative(root);
     let x = loc.estimate();
     AxisPoint::Frequency {
-        omega_squared: root.location.clone(),
+        omega_squared: loc,
         omega_estimate: x.sqrt(),
     }
+}
+
+/// The root's location refined to a relative width of `2^-30` (for display and estimates).
+fn refine_relative(root: &PositiveRoot) -> RootLocation {
+    let width = root.location.hi() * Rational::new(1.into(), BigInt::from(1u64) << 30);
+    realroot::refine(&root.factor, &root.location, &width)
 }
 
 /// A float estimate of `K = -F(j w0) / g'(x0)`, `F = N / (s D_r)`.
@@ -708,7 +712,10 @@ pub(crate) fn real_part_certificate(p: &[BigInt]) -> RealPartCertificate {
             sturm: None,
         };
     }
-    let roots = realroot::positive_roots(p);
+    let mut roots = realroot::positive_roots(p);
+    for r in roots.iter_mut() {
+        r.location = refine_relative(r);
+    }
     let deg = realroot::degree(p).unwrap_or(0);
     let sturm = if deg <= STURM_DISPLAY_MAX_DEGREE && deg > 0 {
         let g = realroot::gcd(p, &realroot::derivative(p));
