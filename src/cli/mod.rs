@@ -10,6 +10,7 @@ mod common;
 pub mod bondgraph;
 pub mod realize;
 pub mod reduce;
+mod passivity;
 mod tf;
 mod twoport;
 
@@ -42,6 +43,12 @@ enum Command {
     Reduce(reduce::ReduceArgs),
     /// Realize an impedance as an electrical, translational or rotational network.
     Realize(realize::RealizeArgs),
+    /// Decide exactly whether an impedance (or a 2x2 impedance matrix) is positive real.
+    Passivity(passivity::PassivityArgs),
+    /// Exact partial fractions and the passive/active split (report C.3).
+    Pfe(passivity::PfeArgs),
+    /// Solve a chain for its unknown element exactly (the flagship without arguments).
+    Synthesize(passivity::SynthesizeArgs),
 }
 
 /// Runs the command line and returns the process exit code.
@@ -62,6 +69,9 @@ pub fn main() -> ExitCode {
         Command::State(args) => bondgraph::run_state(args),
         Command::Reduce(args) => reduce::run(args),
         Command::Realize(args) => realize::run(args),
+        Command::Passivity(args) => passivity::run_passivity(args),
+        Command::Pfe(args) => passivity::run_pfe(args),
+        Command::Synthesize(args) => passivity::run_synthesize(args),
     };
     match result {
         Ok(()) => ExitCode::SUCCESS,
