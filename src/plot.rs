@@ -605,6 +605,8 @@ impl Plot {
         let mut line_index = 0;
         let mut scatter_index = 0;
         let mut styles = Vec::with_capacity(self.series.len());
+        // Point labels are drawn after the clipped group so that text near an edge stays whole.
+        let mut point_labels = String::new();
         for (k, s) in self.series.iter().enumerate() {
             let colour = s
                 .colour
@@ -620,13 +622,14 @@ impl Plot {
                 SeriesKind::Scatter => {
                     let marker = s.marker.unwrap_or(Marker::nth(scatter_index));
                     scatter_index += 1;
-                    render_scatter(out, &frame, s, &colour, marker);
+                    render_scatter(out, &mut point_labels, &frame, s, &colour, marker);
                     Style::Marker(marker)
                 }
             };
             styles.push((colour, style));
         }
         out.push_str("</g>\n");
+        out.push_str(&point_labels);
         // Frame.
         let _ = writeln!(
             out,
@@ -653,7 +656,7 @@ impl Plot {
             .map(|&k| self.series[k].name.chars().count())
             .max()
             .unwrap_or(0);
-        let w = 44.0 + 6.6 * longest as f64;
+        let w = 46.0 + 7.2 * longest as f64;
         let h = 8.0 + 17.0 * entries.len() as f64;
         let (x0, y0) = match self.legend {
             LegendPosition::TopRight | LegendPosition::Hidden => {
@@ -885,7 +888,14 @@ fn render_line(out: &mut String, frame: &Frame, s: &Series, colour: &str, dash: 
 }
 
 /// Writes a scatter series: one marker (and optional label) per drawable point.
-fn render_scatter(out: &mut String, frame: &Frame, s: &Series, colour: &str, marker: Marker) {
+fn render_scatter(
+    out: &mut String,
+    labels_out: &mut String,
+    frame: &Frame,
+    s: &Series,
+    colour: &str,
+    marker: Marker,
+) {
     for (k, (x, y)) in s.points().enumerate() {
         let (Some(px), Some(py)) = (frame.px(x), frame.py(y)) else {
             continue;
@@ -893,7 +903,7 @@ fn render_scatter(out: &mut String, frame: &Frame, s: &Series, colour: &str, mar
         marker_svg(out, marker, px, py, colour);
         if let Some(label) = s.labels.get(k).filter(|l| !l.is_empty()) {
             let _ = writeln!(
-                out,
+                labels_out,
                 "<text x=\"{}\" y=\"{}\" font-size=\"11\">{}</text>",
                 num(px + 7.0),
                 num(py - 6.0),

@@ -7,6 +7,7 @@
 //! from clap give 2). No command panics on user input.
 
 mod common;
+mod simulate;
 mod tf;
 mod twoport;
 
@@ -29,6 +30,8 @@ enum Command {
     Tf(tf::TfArgs),
     /// Evaluate a chain of two-port sections in any canonical form.
     Twoport(twoport::TwoportArgs),
+    /// Simulate a maneuver of the 6-DOF submarine or actuator designs in a seaway.
+    Simulate(simulate::SimulateArgs),
 }
 
 /// Runs the command line and returns the process exit code.
@@ -44,6 +47,7 @@ pub fn main() -> ExitCode {
     let result = match &cli.command {
         Command::Tf(args) => tf::run(args),
         Command::Twoport(args) => twoport::run(args),
+        Command::Simulate(args) => simulate::run(args),
     };
     match result {
         Ok(()) => ExitCode::SUCCESS,

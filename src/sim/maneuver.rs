@@ -206,6 +206,18 @@ pub enum Scenario {
 }
 
 impl Scenario {
+    /// The scenario of a CLI or `.bg` name with default parameters (`full-sweep` or
+    /// `full_sweep`, `emergency-surfacing` or `emergency_surfacing`).
+    pub fn from_name(name: &str) -> Option<Self> {
+        match name.replace('_', "-").as_str() {
+            "full-sweep" => Some(Scenario::FullSweep(FullSweep::default())),
+            "emergency-surfacing" => {
+                Some(Scenario::EmergencySurfacing(EmergencySurfacing::default()))
+            }
+            _ => None,
+        }
+    }
+
     /// The scenario's CLI name.
     pub fn name(&self) -> &'static str {
         match self {

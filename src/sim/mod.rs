@@ -1,5 +1,6 @@
 //! The 6-DOF submarine model, integrator, maneuvers and actuator requirements.
 
+pub mod figures;
 pub mod integrator;
 pub mod maneuver;
 pub mod model;

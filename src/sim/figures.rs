@@ -1,0 +1,205 @@
+//! SVG figures of the simulations (figures 7-10, 12-13 of the report in spirit): pure functions
+//! from results to SVG text, drawn with [`crate::plot`]. Writing them to files is the CLI's job.
+//!
+//! # References
+//! - Report figures 7-10 (maneuver time histories), 12 (Pierson-Moskowitz against the plant
+//!   response) and 13 (Ragone chart).
+
+use super::maneuver::ManeuverResult;
+use super::requirements::{technologies, Sizing};
+use super::sea_state::{Design, DesignResult, SeaState, SurfacePlant};
+use crate::plant::ocean::SEA_STATE_BAND;
+use crate::plot::{Axis, Dash, Figure, LegendPosition, Marker, Plot, Series};
+use num_complex::Complex64;
+
+/// Degrees per radian.
+const DEG: f64 = 180.0 / std::f64::consts::PI;
+
+/// Time histories of a maneuver: planes, hull states, torque, power and energy (stacked).
+pub fn maneuver_figure(r: &ManeuverResult) -> String {
+    let t: Vec<f64> = r.samples.iter().map(|s| s.t).collect();
+    let col = |f: &dyn Fn(&super::maneuver::Sample) -> f64| -> Vec<f64> {
+        r.samples.iter().map(f).collect()
+    };
+    let time = || Axis::linear("time", "s");
+    let h = 250.0;
+    let planes = Plot::new(&format!("{}: stern planes", r.name))
+        .size(760.0, h)
+        .x_axis(time())
+        .y_axis(Axis::linear("deflection", "deg"))
+        .series(Series::line("command", t.clone(), col(&|s| s.command * DEG)).dash(Dash::Dashed))
+        .series(Series::line("angle", t.clone(), col(&|s| s.stern * DEG)).dash(Dash::Solid));
+    let attitude = Plot::new("pitch angle and surge speed")
+        .size(760.0, h)
+        .x_axis(time())
+        .y_axis(Axis::linear("pitch (deg), surge (m/s)", ""))
+        .series(Series::line(
+            "pitch (deg)",
+            t.clone(),
+            col(&|s| s.pitch * DEG),
+        ))
+        .series(Series::line("surge (m/s)", t.clone(), col(&|s| s.surge)));
+    let depth = Plot::new("depth")
+        .size(760.0, h)
+        .x_axis(time())
+        .y_axis(Axis::linear("depth", "m"))
+        .series(Series::line("depth", t.clone(), col(&|s| s.depth)));
+    let torque = Plot::new("actuator torque")
+        .size(760.0, h)
+        .x_axis(time())
+        .y_axis(Axis::linear("torque", "kN m"))
+        .series(Series::line("torque", t.clone(), col(&|s| s.torque / 1e3)));
+    let power = Plot::new(&format!(
+        "actuator power (peak {:.1} kW) and energy ({:.1} kJ drawn)",
+        r.peak_power_w / 1e3,
+        r.energy_j / 1e3
+    ))
+    .size(760.0, h)
+    .x_axis(time())
+    .y_axis(Axis::linear("power (kW), energy (kJ)", ""))
+    .legend(LegendPosition::TopLeft)
+    .series(Series::line(
+        "power (kW)",
+        t.clone(),
+        col(&|s| s.power / 1e3),
+    ))
+    .series(Series::line(
+        "energy drawn (kJ)",
+        t.clone(),
+        col(&|s| s.energy / 1e3),
+    ))
+    .series(Series::line(
+        "net energy (kJ)",
+        t,
+        col(&|s| s.net_energy / 1e3),
+    ));
+    Figure::stack(vec![planes, attitude, depth, torque, power]).to_svg()
+}
+
+/// The Ragone chart (figure 13) with the requirement at the mass budget marked.
+pub fn ragone_figure(
+    energy_j: f64,
+    power_w: f64,
+    mass_budget_kg: f64,
+    sizing: &[Sizing],
+) -> String {
+    let tech = technologies();
+    let names: Vec<String> = tech
+        .iter()
+        .map(|t| {
+            let feasible = sizing
+                .iter()
+                .find(|s| s.technology.name == t.name)
+                .map(|s| s.feasible)
+                .unwrap_or(false);
+            if feasible {
+                format!("{} (ok)", t.name)
+            } else {
+                t.name.to_string()
+            }
+        })
+        .collect();
+    let e_req = energy_j / 3600.0 / mass_budget_kg;
+    let p_req = power_w / mass_budget_kg;
+    // The line p = (P/E) e: devices above it can deliver the power at the stored energy.
+    let ratio = p_req / e_req;
+    let es = vec![0.01, 1000.0];
+    Plot::new(&format!(
+        "Ragone chart: {:.0} kJ at {:.1} kW within {:.0} kg",
+        energy_j / 1e3,
+        power_w / 1e3,
+        mass_budget_kg
+    ))
+    .size(760.0, 520.0)
+    .x_axis(Axis::log("specific energy", "Wh/kg").range(0.01, 1000.0))
+    .y_axis(Axis::log("specific power", "W/kg").range(1.0, 1e6))
+    .legend(LegendPosition::BottomRight)
+    .series(
+        Series::scatter(
+            "technologies",
+            tech.iter().map(|t| t.specific_energy_wh_kg).collect(),
+            tech.iter().map(|t| t.specific_power_w_kg).collect(),
+        )
+        .labels(&names),
+    )
+    .series(
+        Series::line(
+            "required P/E ratio",
+            es.clone(),
+            es.iter().map(|e| e * ratio).collect(),
+        )
+        .dash(Dash::Dotted)
+        .colour("#555"),
+    )
+    .series(
+        Series::scatter("requirement at mass budget", vec![e_req], vec![p_req])
+            .marker(Marker::Cross)
+            .colour("black"),
+    )
+    .vline(e_req, "minimum specific energy")
+    .hline(p_req, "minimum specific power")
+    .to_svg()
+}
+
+/// Surface-angle and motor-power histories of the sea-state designs.
+pub fn sea_state_figure(results: &[DesignResult]) -> String {
+    let mut angle = Plot::new("surface angle in a Pierson-Moskowitz sea")
+        .size(760.0, 300.0)
+        .x_axis(Axis::linear("time", "s"))
+        .y_axis(Axis::linear("angle", "deg"));
+    let mut power = Plot::new("motor power")
+        .size(760.0, 300.0)
+        .x_axis(Axis::linear("time", "s"))
+        .y_axis(Axis::linear("power", "kW"));
+    for r in results {
+        angle = angle.series(Series::line(
+            &r.name,
+            r.trace.t.clone(),
+            r.trace.angle.iter().map(|a| a * DEG).collect(),
+        ));
+        power = power.series(Series::line(
+            &r.name,
+            r.trace.t.clone(),
+            r.trace.motor_power.iter().map(|p| p / 1e3).collect(),
+        ));
+    }
+    Figure::stack(vec![angle, power]).to_svg()
+}
+
+/// Surface rate per disturbance torque `|1/(Zp + Za)|` for each design, and the disturbance
+/// spectrum, over the sea-state band (figures 11-12 and 32 in spirit).
+pub fn response_figure(plant: &SurfacePlant, designs: &[Design], sea: &SeaState) -> String {
+    let w: Vec<f64> = (0..300)
+        .map(|k| 10f64.powf(-2.0 + 3.5 * k as f64 / 299.0))
+        .collect();
+    let zp = plant.impedance();
+    let mut mag = Plot::new("surface rate per disturbance torque |1/(Zp + Za)|")
+        .size(760.0, 340.0)
+        .x_axis(Axis::log("frequency", "rad/s"))
+        .y_axis(Axis::log("magnitude", "rad/(N m s)"))
+        .band(SEA_STATE_BAND.0, SEA_STATE_BAND.1, "sea-state band");
+    for d in designs {
+        let ys = w
+            .iter()
+            .map(|&w| {
+                let s = Complex64::new(0.0, w);
+                (1.0 / (zp.eval(s) + d.eval(s))).norm()
+            })
+            .collect();
+        mag = mag.series(Series::line(&d.name, w.clone(), ys));
+    }
+    let spectrum = Plot::new(&format!(
+        "Pierson-Moskowitz spectrum, Hs = {} m",
+        sea.spectrum.hs
+    ))
+    .size(760.0, 300.0)
+    .x_axis(Axis::log("frequency", "rad/s"))
+    .y_axis(Axis::linear("S", "m^2 s"))
+    .band(SEA_STATE_BAND.0, SEA_STATE_BAND.1, "sea-state band")
+    .series(Series::line(
+        "S(w)",
+        w.clone(),
+        w.iter().map(|&w| sea.spectrum.density(w)).collect(),
+    ));
+    Figure::stack(vec![mag, spectrum]).to_svg()
+}
