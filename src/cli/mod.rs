@@ -11,6 +11,7 @@ pub mod bondgraph;
 pub mod realize;
 pub mod reduce;
 mod passivity;
+mod simulate;
 mod tf;
 mod twoport;
 
@@ -49,6 +50,8 @@ enum Command {
     Pfe(passivity::PfeArgs),
     /// Solve a chain for its unknown element exactly (the flagship without arguments).
     Synthesize(passivity::SynthesizeArgs),
+    /// Simulate a maneuver of the 6-DOF submarine or actuator designs in a seaway.
+    Simulate(simulate::SimulateArgs),
 }
 
 /// Runs the command line and returns the process exit code.
@@ -72,6 +75,7 @@ pub fn main() -> ExitCode {
         Command::Passivity(args) => passivity::run_passivity(args),
         Command::Pfe(args) => passivity::run_pfe(args),
         Command::Synthesize(args) => passivity::run_synthesize(args),
+        Command::Simulate(args) => simulate::run(args),
     };
     match result {
         Ok(()) => ExitCode::SUCCESS,
