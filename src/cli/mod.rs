@@ -11,6 +11,7 @@ pub mod bondgraph;
 pub mod realize;
 pub mod reduce;
 mod passivity;
+pub mod run;
 mod simulate;
 mod tf;
 mod twoport;
@@ -50,6 +51,8 @@ enum Command {
     Pfe(passivity::PfeArgs),
     /// Solve a chain for its unknown element exactly (the flagship without arguments).
     Synthesize(passivity::SynthesizeArgs),
+    /// Run the steps of a .bg model: synthesis, passivity, reduction, realization, plots.
+    Run(run::RunArgs),
     /// Simulate a maneuver of the 6-DOF submarine or actuator designs in a seaway.
     Simulate(simulate::SimulateArgs),
 }
@@ -75,6 +78,7 @@ pub fn main() -> ExitCode {
         Command::Passivity(args) => passivity::run_passivity(args),
         Command::Pfe(args) => passivity::run_pfe(args),
         Command::Synthesize(args) => passivity::run_synthesize(args),
+        Command::Run(args) => run::run(args),
         Command::Simulate(args) => simulate::run(args),
     };
     match result {

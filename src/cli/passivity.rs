@@ -502,7 +502,7 @@ fn verdict_text(v: &TermVerdict) -> String {
     }
 }
 
-fn split_json(s: &PassiveSplit) -> Value {
+pub fn split_json(s: &PassiveSplit) -> Value {
     json!({
         "exact": s.expansion.exact,
         "terms": s.terms.iter().map(|t| {
@@ -516,7 +516,7 @@ fn split_json(s: &PassiveSplit) -> Value {
     })
 }
 
-fn split_text(s: &PassiveSplit) -> String {
+pub fn split_text(s: &PassiveSplit) -> String {
     let mut out = String::new();
     if !s.expansion.exact {
         out.push_str(

@@ -296,6 +296,58 @@ pub fn solve(
     })
 }
 
+/// The target entry of the chain with the unknown element's **impedance** set to `impedance`
+/// (`None` means zero impedance: a short in a series position, an ideal source of effort
+/// across a shunt position). This is the "natural" response the desired function of the
+/// report's eq. 40 is built from: for a shunt admittance `X = 1/Z` the entry
+/// `(alpha + beta X)/(gamma + delta X)` tends to `beta/delta` as `Z -> 0`.
+pub fn response(
+    sections: &[Section],
+    target: Target,
+    impedance: Option<&Rf>,
+) -> Result<Rf, SynthesisError> {
+    let position = sections
+        .iter()
+        .position(|s| matches!(s, Section::Unknown(_)))
+        .ok_or(SynthesisError::NoUnknown)?;
+    let Section::Unknown(kind) = sections[position] else {
+        unreachable!("found above")
+    };
+    let known = |range: &[Section]| -> Result<Mat, SynthesisError> {
+        let mut acc = mat_of(&TwoPort::identity());
+        for s in range {
+            match s {
+                Section::Known(t) => acc = mat_mul(&acc, &mat_of(&t.to_abcd()?)),
+                Section::Unknown(_) => {
+                    return Err(SynthesisError::SeveralUnknowns { count: 2 });
+                }
+            }
+        }
+        Ok(acc)
+    };
+    let l = known(&sections[..position])?;
+    let r = known(&sections[position + 1..])?;
+    let m0 = mat_mul(&l, &r);
+    let m1: Mat = {
+        let f = |i: usize, j: usize| match kind {
+            UnknownKind::SeriesImpedance => &l[i][0] * &r[1][j],
+            UnknownKind::ShuntAdmittance => &l[i][1] * &r[0][j],
+        };
+        [[f(0, 0), f(0, 1)], [f(1, 0), f(1, 1)]]
+    };
+    let det = &(&m0[0][0] * &m0[1][1]) - &(&m0[0][1] * &m0[1][0]);
+    let ((alpha, beta), (gamma, delta)) = target_affine(&m0, &m1, &det, target);
+    let (num, den) = match (kind, impedance) {
+        (UnknownKind::SeriesImpedance, None) => (alpha, gamma),
+        (UnknownKind::SeriesImpedance, Some(z)) => (&alpha + &(&beta * z), &gamma + &(&delta * z)),
+        (UnknownKind::ShuntAdmittance, None) => (beta, delta),
+        // X = 1/Z: multiply numerator and pivot by Z.
+        (UnknownKind::ShuntAdmittance, Some(z)) => (&(&alpha * z) + &beta, &(&gamma * z) + &delta),
+    };
+    num.checked_div(&den)
+        .map_err(|_| SynthesisError::FormDoesNotExist { form: target.form })
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
