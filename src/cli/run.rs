@@ -1278,24 +1278,41 @@ fn flagship_figures(run: &mut Run<'_>) -> anyhow::Result<()> {
             ));
         }
     }
-    // Figure 12: the Pierson-Moskowitz spectrum against the system response.
+    // Figure 12: the Pierson-Moskowitz spectrum (eq. 37, Beaufort 6) and its shaping filter
+    // (eq. 38) against the system response, each normalized to its peak.
     let spectrum = crate::plant::ocean::PiersonMoskowitz::from_beaufort(6)
         .map_err(|e| anyhow!("{e}"))?;
-    let ws = logspace(0.05, 5.0, 300);
-    let s: Vec<f64> = ws.iter().map(|w| spectrum.density(*w)).collect();
-    let smax = s.iter().cloned().fold(0.0, f64::max).max(f64::MIN_POSITIVE);
+    let filter = crate::plant::ocean::ShapingFilter::report();
+    let ws = logspace(0.02, 20.0, 400);
+    let normalized = |v: Vec<f64>| -> Vec<f64> {
+        let m = v.iter().cloned().fold(0.0, f64::max).max(f64::MIN_POSITIVE);
+        v.into_iter().map(|x| x / m).collect()
+    };
     let nat = FrequencyResponse::new(&natural);
     let des = FrequencyResponse::new(&desired);
     let n: Vec<f64> = ws.iter().map(|w| nat.at(*w).norm()).collect();
-    let d: Vec<f64> = ws.iter().map(|w| des.at(*w).norm()).collect();
     let nmax = n.iter().cloned().fold(0.0, f64::max).max(f64::MIN_POSITIVE);
-    let plot = Plot::new("Pierson-Moskowitz spectrum (Beaufort 6) against the surface response (fig. 12)")
+    let d: Vec<f64> = ws.iter().map(|w| des.at(*w).norm() / nmax).collect();
+    let plot = Plot::new("Sea spectrum against the surface response (fig. 12)")
         .x_axis(Axis::log("frequency", "rad/s"))
         .y_axis(Axis::linear("normalized magnitude", ""))
-        .series(Series::line("PM spectrum S(w)/max", ws.clone(), s.iter().map(|v| v / smax).collect()))
-        .series(Series::line("natural |1/Zp|/max", ws.clone(), n.iter().map(|v| v / nmax).collect()).dash(Dash::Dashed))
-        .series(Series::line("desired |BR/Zp|/max(natural)", ws.clone(), d.iter().map(|v| v / nmax).collect()).dash(Dash::Dotted))
-        .band(0.18, 1.25, "sea band");
+        .series(Series::line(
+            "PM spectrum, Beaufort 6 (eq. 37)",
+            ws.clone(),
+            normalized(ws.iter().map(|w| spectrum.density(*w)).collect()),
+        ))
+        .series(
+            Series::line(
+                "shaping filter |G(jw)| (eq. 38)",
+                ws.clone(),
+                normalized(ws.iter().map(|w| filter.response(*w).norm()).collect()),
+            )
+            .dash(Dash::DashDot),
+        )
+        .series(Series::line("natural |1/Zp|", ws.clone(), normalized(n)).dash(Dash::Dashed))
+        .series(Series::line("desired |BR/Zp| (same scale)", ws.clone(), d).dash(Dash::Dotted))
+        .band(0.18, 1.25, "sea band")
+        .legend(crate::plot::LegendPosition::TopLeft);
     run.files.push(("fig12_spectrum.svg".into(), plot.to_svg()));
     Ok(())
 }
