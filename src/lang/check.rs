@@ -1591,3 +1591,79 @@ fn integer_literal(expr: &Expr) -> Option<i32> {
         _ => None,
     }
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::lang::parse;
+
+    fn codes(src: &str) -> Vec<&'static str> {
+        let parsed = parse(src);
+        assert!(parsed.diagnostics.is_empty(), "{:?}", parsed.diagnostics);
+        check(&parsed.model.unwrap())
+            .iter()
+            .map(|d| d.code())
+            .collect()
+    }
+
+    #[test]
+    fn a_well_formed_model_has_no_diagnostic() {
+        let src = "cauer 1\nparam J = 2 kg*m^2\nparam B = 3 N*m*s/rad\n\
+                   bondgraph g domain rotational {\n Se T\n 1 w\n I i = J\n R r = B\n \
+                   bond T -> w ; bond w -> i ; bond w -> r\n}\n\
+                   chain c domain rotational { series B + J*s ; shunt unknown Y }\n\
+                   derive tmatrix of c\n";
+        assert_eq!(codes(src), Vec::<&str>::new());
+    }
+
+    #[test]
+    fn literals_adapt_and_names_are_checked() {
+        // A literal in a sum or product adapts to its place: no diagnostic.
+        let ok = "cauer 1\nchain c domain translational { series 2 + 3*s ; shunt 1/(4*s) }\n";
+        assert_eq!(codes(ok), Vec::<&str>::new());
+        // Names with units are checked: an inertia is not a translational impedance.
+        let bad = "cauer 1\nparam J = 2 kg*m^2\nchain c domain translational { series J*s }\n";
+        assert_eq!(codes(bad), ["E051"]);
+        // A sum of a damper and an inertia does not add up.
+        let sum = "cauer 1\nparam J = 2 kg*m^2\nparam B = 3 N*m*s/rad\nparam x = J + B\n";
+        assert_eq!(codes(sum), ["E052"]);
+    }
+
+    #[test]
+    fn the_radian_does_not_decide_compatibility() {
+        // A damper written without the radian, and an inertia in kg*m^2, are accepted in the
+        // rotational domain (see the module docs of `units`).
+        let src = "cauer 1\nparam B = 3 N*m*s\nparam J = 2 kg*m^2\n\
+                   chain c domain rotational { series B + J*s }\n";
+        assert_eq!(codes(src), Vec::<&str>::new());
+    }
+
+    #[test]
+    fn parameters_may_come_in_any_order() {
+        let src = "cauer 1\nparam a = b*2\nparam b = 3 N\n\
+                   bondgraph g domain translational { Se F = a ; 1 v ; R r = 1 ; \
+                   bond F -> v ; bond v -> r }\n";
+        assert_eq!(codes(src), Vec::<&str>::new());
+        let src = "cauer 1\nparam a = b\nparam b = 3 N\n\
+                   bondgraph g domain translational { Sf F = a ; 1 v ; R r = 1 ; \
+                   bond F -> v ; bond v -> r }\n";
+        // `a` is a force through `b`, given to a flow source.
+        assert_eq!(codes(src), ["E051"]);
+    }
+
+    #[test]
+    fn steps_see_only_earlier_results() {
+        let src = "cauer 1\nchain c domain rotational { shunt unknown Y ; series 1 }\n\
+                   expand Y\nsynthesize Y in c such that flow(port2) = 1\n\
+                   reduce Y to order 1 as Yr\nplot bode Y Yr\n";
+        assert_eq!(codes(src), ["E022"]);
+    }
+
+    #[test]
+    fn articles_read_aloud() {
+        assert_eq!(article("R"), "an");
+        assert_eq!(article("C"), "a");
+        assert_eq!(article("unknown element"), "an");
+        assert_eq!(article("bond graph"), "a");
+    }
+}

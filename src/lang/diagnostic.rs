@@ -509,8 +509,9 @@ impl Diagnostic {
     ///   = hint: ...
     /// ```
     ///
-    /// A span reaching past its first line is underlined to the end of that line. The result ends
-    /// with a newline.
+    /// A span reaching past its first line is underlined to the end of that line. A diagnostic
+    /// that refers to an earlier place (a duplicate's first declaration) adds a `= note:` line
+    /// with its location. The result ends with a newline.
     pub fn render(&self, file_name: &str, source: &str) -> String {
         let severity = match self.severity() {
             Severity::Error => "error",
@@ -542,10 +543,24 @@ impl Diagnostic {
             "^".repeat(width),
             self.label()
         ));
+        if let Some(first) = self.related() {
+            let (l, c) = line_col(source, first.start);
+            out.push_str(&format!("{pad} = note: first at {file_name}:{l}:{c}\n"));
+        }
         if let Some(hint) = &self.hint {
             out.push_str(&format!("{pad} = hint: {hint}\n"));
         }
         out
+    }
+
+    /// The earlier declaration or use this diagnostic refers to, if any (a duplicate name's
+    /// first declaration, a port's first use of a bond).
+    pub fn related(&self) -> Option<Span> {
+        match &self.kind {
+            DiagnosticKind::DuplicateName { first, .. }
+            | DiagnosticKind::PortUsedTwice { first, .. } => Some(*first),
+            _ => None,
+        }
     }
 }
 
