@@ -95,7 +95,18 @@ fn split(src: &str) -> (Vec<Piece<'_>>, Vec<Diagnostic>) {
                 start = i;
             }
             b'{' => {
-                let (text, offset) = trimmed(src, start, i);
+                let (mut text, mut offset) = trimmed(src, start, i);
+                // A `{` alone on the line after its header (`bondgraph g domain rotational`,
+                // newline, `{`) opens the block of that header.
+                if text.is_empty() {
+                    if let Some(Piece::Statement { text: t, offset: o }) = pieces.last().copied() {
+                        if matches!(first_word(t), "bondgraph" | "chain") {
+                            pieces.pop();
+                            text = t;
+                            offset = o;
+                        }
+                    }
+                }
                 pieces.push(Piece::Open {
                     text,
                     offset,
@@ -902,6 +913,22 @@ fn parse_statement(
         return None;
     }
     let word = first_word(text);
+    if word == "bondgraph" {
+        let end = offset + text.len();
+        diagnostics.push(
+            Diagnostic::new(
+                DiagnosticKind::Syntax {
+                    expected: vec!["`{`".into()],
+                    found: "end of line".into(),
+                },
+                Span::new(end, end),
+            )
+            .with_hint(
+                "a bond graph is a block: `bondgraph NAME domain DOMAIN {`, its statements, `}`",
+            ),
+        );
+        return None;
+    }
     if !STATEMENT_KEYWORDS.contains(&word) {
         let shown = if word.is_empty() {
             text.chars().next().map(String::from).unwrap_or_default()
@@ -1357,6 +1384,16 @@ mod tests {
                 ..
             }
         ));
+    }
+
+    #[test]
+    fn a_brace_may_open_on_the_next_line() {
+        let src = "cauer 1\nchain c domain rotational\n{\n  series 1\n}\nbondgraph g\n";
+        let parsed = parse(src);
+        let codes: Vec<&str> = parsed.diagnostics.iter().map(|d| d.code()).collect();
+        // The chain opens on the next line; the bond graph never opens.
+        assert_eq!(codes, ["E001"]);
+        assert_eq!(parsed.model.unwrap().chains[0].sections.len(), 1);
     }
 
     #[test]
