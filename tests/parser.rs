@@ -6,7 +6,7 @@
 use cauer::lang::ast::{
     Binding, ElementKind, JunctionKind, Model, SectionKind, SectionValue, StepKind,
 };
-use cauer::lang::{analyze, check, parse};
+use cauer::lang::{analyze, check, parse, parse_expr, Expr, ExprKind};
 use proptest::prelude::*;
 use std::fmt::Write;
 use std::path::Path;
@@ -355,8 +355,71 @@ fn mutate(source: &str, edits: &[(usize, u8, char)]) -> String {
     chars.into_iter().collect()
 }
 
+/// The shape of an expression without spans, for comparing trees.
+fn shape(e: &Expr) -> String {
+    match &e.kind {
+        ExprKind::Number(t) => t.clone(),
+        ExprKind::Name(p) => p.to_string(),
+        ExprKind::Unary { operand, .. } => format!("(neg {})", shape(operand)),
+        ExprKind::Binary { op, lhs, rhs } => {
+            format!("({} {} {})", op.symbol(), shape(lhs), shape(rhs))
+        }
+        ExprKind::Call { callee, args } => {
+            let args: Vec<String> = args
+                .iter()
+                .map(|a| match &a.name {
+                    Some(n) => format!("{n}={}", shape(&a.value)),
+                    None => shape(&a.value),
+                })
+                .collect();
+            format!("{callee}[{}]", args.join(" "))
+        }
+    }
+}
+
+/// Source text of random expressions, built from the grammar's own pieces with parentheses
+/// placed at random (so that precedence and associativity are exercised).
+fn expression_text() -> impl Strategy<Value = String> {
+    let leaf = prop::sample::select(vec![
+        "s",
+        "1",
+        "0.5",
+        ".25",
+        "2e3",
+        "Js",
+        "stern.stiffness",
+        "inf",
+    ])
+    .prop_map(String::from);
+    leaf.prop_recursive(5, 40, 3, |inner| {
+        prop_oneof![
+            (
+                inner.clone(),
+                prop::sample::select(vec!["+", "-", "*", "/", "^"]),
+                inner.clone()
+            )
+                .prop_map(|(a, op, b)| format!("{a} {op} {b}")),
+            inner.clone().prop_map(|a| format!("-{a}")),
+            inner.clone().prop_map(|a| format!("({a})")),
+            (inner.clone(), inner.clone()).prop_map(|(a, b)| format!("f({a}, k = {b})")),
+        ]
+    })
+}
+
 proptest! {
     #![proptest_config(ProptestConfig { cases: 256, ..ProptestConfig::default() })]
+
+    /// Printing a parsed expression and parsing it again gives the same tree: the printer's
+    /// parentheses agree with the parser's precedence and associativity.
+    #[test]
+    fn expressions_round_trip_through_display(text in expression_text()) {
+        let e = parse_expr(&text).expect("generated expressions are well formed");
+        let printed = e.to_string();
+        let again = parse_expr(&printed).expect("printed expressions parse");
+        prop_assert_eq!(shape(&e), shape(&again), "{} printed as {}", text, printed);
+        // Spans stay inside the text and the root spans all of it.
+        prop_assert_eq!((e.span.start, e.span.end), (0, text.len()));
+    }
 
     /// Arbitrary text never makes the parser or the checker panic.
     #[test]

@@ -9,6 +9,10 @@
 //! Statements are placed by context: `param`, `plant`, `model` and the steps at top level;
 //! elements, junctions, bonds and ports inside `bondgraph` blocks; sections inside `chain`
 //! blocks. A statement in the wrong context is reported ([`DiagnosticKind::MisplacedStatement`]).
+//!
+//! # References
+//! - rust-analyzer's parser, which likewise always yields a tree and a list of errors; the
+//!   `docs/language.md` reference describes every statement.
 
 use super::ast::*;
 use super::diagnostic::{closest, Diagnostic, DiagnosticKind};
