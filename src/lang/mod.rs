@@ -1,17 +1,33 @@
-//! The `.bg` language: grammar, syntax tree with spans, diagnostics (layer 3). Knows nothing of
-//! polynomials.
+//! The `.bg` language: grammar, syntax tree with spans, diagnostics and structural checks
+//! (layer 3). Knows nothing of polynomials.
 //!
-//! The grammar is `grammar/cauer.pest`; [`parse_expr`] parses one expression into an
-//! [`ast::Expr`], every node carrying its [`ast::Span`] (byte offsets). Errors are
-//! [`Diagnostic`]s, rendered with [`Diagnostic::render`].
+//! The language is described in `docs/language.md`; the grammar is `grammar/cauer.pest`.
+//!
+//! # Code map
+//! - [`ast`]: the syntax tree (expressions, parameters, plants, bond graphs, chains, steps), every
+//!   node with its [`Span`] in byte offsets. Data only.
+//! - `parser`: the pest parser and the conversion of expressions (Pratt precedence).
+//! - `file`: whole files, cut into statements and blocks, each statement parsed alone so that an
+//!   error in one does not hide the others.
+//! - `check`: names, bonds, ports, bond counts, dimensions, step order, on the tree alone.
+//! - [`units`]: unit expressions as dimension vectors over (kg, m, s, A, rad), and the dimension
+//!   of each element in each energy domain.
+//! - [`builtins`]: the signatures of built-in plants and of the functions of step expressions.
+//! - [`diagnostic`]: [`Diagnostic`] (kind with data, span, hint) and its rendering.
+//!
+//! # Entry points
+//! [`parse_expr`] parses one expression; [`parse`] a whole file into [`Parsed`] (a model and
+//! diagnostics); [`check`] runs the structural checks on a model; [`analyze`] does both.
 //!
 //! # Architecture invariant
-//! The parser never panics and never does I/O: every input gives either a tree or diagnostics.
-//! Number literals stay source text; their exact value is the business of the layers above.
+//! The parser never panics and never does I/O: every input gives a tree, diagnostics, or both.
+//! Number literals stay source text; their exact value is the business of the layers above
+//! (`crate::number::parse_decimal`), as are causality, state equations and matrices.
 //!
 //! # References
 //! - D. C. Karnopp, D. L. Margolis and R. C. Rosenberg, *System Dynamics: Modeling, Simulation,
 //!   and Control of Mechatronic Systems*, Wiley (bond-graph notation).
+//! - N. Balabanian and T. A. Bickart, *Electrical Network Theory*, Wiley (two-port chains).
 
 pub mod ast;
 pub mod builtins;
@@ -43,8 +59,12 @@ pub fn parse(src: &str) -> Parsed {
     file::parse(src)
 }
 
-/// Runs the structural checks on a parsed model: names, bonds, ports, bond counts and
-/// dimensions. See the `check` module documentation for the list.
+/// Runs the structural checks on a parsed model and returns the diagnostics in source order:
+/// unknown and duplicate names, reserved names, parameters defined in a circle, dangling bonds,
+/// unbonded elements, a port used twice, a junction with a single bond, a TF/GY without exactly
+/// two bonds, a one-port with more than one bond, unknown built-ins and arguments, dimension
+/// mismatches, a step naming an unknown model item or a result not yet made, an unsupported
+/// language version.
 pub fn check(model: &ast::Model) -> Vec<Diagnostic> {
     check::check(model)
 }
