@@ -27,7 +27,8 @@
 //! # References
 //! - D. C. Karnopp, D. L. Margolis and R. C. Rosenberg, *System Dynamics: Modeling, Simulation,
 //!   and Control of Mechatronic Systems*, Wiley (bond-graph notation).
-//! - N. Balabanian and T. A. Bickart, *Electrical Network Theory*, Wiley (two-port chains).
+//! - L. P. Huelsman, *Circuits, Matrices and Linear Vector Spaces*, McGraw-Hill (two-port
+//!   chains and their canonical forms; the report's reference).
 
 pub mod ast;
 pub mod builtins;
