@@ -18,7 +18,7 @@ use crate::bondgraph::{
 };
 use crate::lang::ast::{Derivation, Model, StepKind};
 use crate::number::format_f64;
-use crate::symbolic::{Env, LimitPoint, SymMatrix2, SymRational};
+use crate::symbolic::{LimitPoint, SymMatrix2, SymRational};
 use anyhow::{anyhow, bail, Context};
 use num_complex::Complex64;
 use serde::Serialize;
@@ -169,7 +169,7 @@ fn elab_report(d: &ElabDiagnostic, file: &str, source: &str) -> DiagnosticReport
 
 /// Parses and elaborates `source`, collecting every diagnostic (no I/O).
 pub fn check_source(file: &str, source: &str) -> (Option<Model>, CheckReport) {
-    let parsed = crate::lang::parse(source);
+    let parsed = crate::lang::analyze(source);
     let mut diagnostics: Vec<DiagnosticReport> = parsed
         .diagnostics
         .iter()
@@ -187,7 +187,7 @@ pub fn check_source(file: &str, source: &str) -> (Option<Model>, CheckReport) {
         })
         .collect();
     if let Some(model) = &parsed.model {
-        let (_, elab) = elaborate(model, ParameterMode::Numeric, Env::new());
+        let (_, elab) = elaborate(model, ParameterMode::Numeric, super::run::plant_env(model).unwrap_or_default());
         diagnostics.extend(elab.iter().map(|d| elab_report(d, file, source)));
     }
     let errors = diagnostics.iter().filter(|d| d.severity == "error").count();
@@ -243,7 +243,7 @@ fn load_model(file: &str, source: &str, mode: ParameterMode) -> anyhow::Result<(
         bail!("{rendered}{file} has {} error(s)", report.errors);
     }
     let model = model.ok_or_else(|| anyhow!("{file} is not a cauer model"))?;
-    let (elab, diags) = elaborate(&model, mode, Env::new());
+    let (elab, diags) = elaborate(&model, mode, super::run::plant_env(&model)?);
     let warnings = diags
         .iter()
         .filter(|d| !d.is_error())
