@@ -285,3 +285,72 @@ pub fn run(args: &ReduceArgs) -> anyhow::Result<()> {
         Ok(())
     }
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use clap::Parser;
+
+    #[derive(Parser)]
+    struct Wrapper {
+        #[command(flatten)]
+        args: ReduceArgs,
+    }
+
+    fn args(v: &[&str]) -> ReduceArgs {
+        Wrapper::try_parse_from(std::iter::once("reduce").chain(v.iter().copied()))
+            .unwrap()
+            .args
+    }
+
+    #[test]
+    fn state_space_file_is_reduced_with_all_fields() {
+        let text = r#"{"A": [[-1, 0, 0], [0, -2, 0], [0, 0, -30]], "B": [[1], [1], [1]],
+                       "C": [[1, 1, 0.01]], "D": [[0.5]]}"#;
+        let f: SsFile = serde_json::from_str(text).unwrap();
+        let sys = StateSpace::from_rows(&f.A, &f.B, &f.C, &f.D).unwrap();
+        let v = reduce_state_space_json(&sys, &args(&["--ss", "x.json", "--order", "2", "--json"]))
+            .unwrap();
+        for key in [
+            "hsv",
+            "error_bound",
+            "hinf_error",
+            "A",
+            "B",
+            "C",
+            "D",
+            "passivity",
+        ] {
+            assert!(v.get(key).is_some(), "{key} missing");
+        }
+        assert_eq!(v["order"], 2);
+        assert_eq!(v["A"].as_array().unwrap().len(), 2);
+        assert!(v["hinf_error"].as_f64().unwrap() <= v["error_bound"].as_f64().unwrap());
+        assert!(v.get("num").is_none());
+    }
+
+    #[test]
+    fn expression_form_gives_num_and_den() {
+        let a = args(&["(s+1)*(s+3)/((s+2)*(s+4)*(s+30))", "--tol", "0.1"]);
+        let v = reduce_transfer_function_json(&[1.0, 4.0, 3.0], &[1.0, 36.0, 188.0, 240.0], &a)
+            .unwrap();
+        assert!(v["num"].as_array().is_some() && v["den"].as_array().is_some());
+        assert!(v["error_bound"].as_f64().unwrap() <= 0.1);
+    }
+
+    #[test]
+    fn flag_conflicts_and_bad_values_are_errors() {
+        assert!(
+            Wrapper::try_parse_from(["reduce", "1/(s+1)", "--order", "1", "--tol", "0.1"]).is_err()
+        );
+        assert!(Wrapper::try_parse_from(["reduce"]).is_err());
+        assert!(options(&args(&["1/(s+1)", "--gap", "0.5"])).is_err());
+        // A pole at the origin is a named error unless --stable-part is given.
+        let a = args(&["1/s + 1/(s+1)", "--order", "1"]);
+        let err = reduce_transfer_function_json(&[2.0, 1.0], &[1.0, 1.0, 0.0], &a).unwrap_err();
+        assert!(err.to_string().contains("marginally stable"), "{err}");
+        let a = args(&["1/s + 1/(s+1)", "--order", "1", "--stable-part"]);
+        let v = reduce_transfer_function_json(&[2.0, 1.0], &[1.0, 1.0, 0.0], &a).unwrap();
+        assert_eq!(v["kept_states"], 1);
+    }
+}

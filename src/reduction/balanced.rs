@@ -42,7 +42,7 @@
 //! - K. Glover, Int. J. Control 39 (1984); D. Enns, "Model reduction with balanced
 //!   realizations: an error bound and a frequency weighted generalization", CDC (1984).
 
-use super::lyapunov::{gramian_factors, GramianFactors};
+use super::lyapunov::gramian_factors;
 use super::schur::real_schur;
 use super::state_space::StateSpace;
 use super::ReductionError;
@@ -170,26 +170,40 @@ pub fn error_bound(hsv: &[f64], r: usize) -> f64 {
     2.0 * hsv.iter().skip(r).sum::<f64>()
 }
 
-/// The projections `(T_L, T_R)` of order r from the Gramian factors and the SVD of their product.
-fn projections(
-    f: &GramianFactors,
-    r: usize,
-) -> Result<(Mat<f64>, Mat<f64>, Vec<f64>), ReductionError> {
-    let svd = f.product.svd().map_err(|_| ReductionError::Factorization {
+/// The SVD `L_o^T L_c = W Sigma V^T` with the singular values sorted descending.
+pub(crate) struct SortedSvd {
+    w: Mat<f64>,
+    v: Mat<f64>,
+    s: Vec<f64>,
+}
+
+pub(crate) fn sorted_svd(m: &Mat<f64>) -> Result<SortedSvd, ReductionError> {
+    let svd = m.thin_svd().map_err(|_| ReductionError::Factorization {
         what: "singular value",
     })?;
     let (w, v) = (svd.U(), svd.V());
-    let s = svd.S().column_vector();
-    let n = f.product.nrows();
+    let sv = svd.S().column_vector();
+    let k = sv.nrows();
     // faer returns the singular values in non-increasing order; keep an index map anyway.
-    let mut idx: Vec<usize> = (0..n).collect();
-    idx.sort_by(|&a, &b| s[b].total_cmp(&s[a]));
-    let hsv: Vec<f64> = idx.iter().map(|&i| s[i]).collect();
-    let wr = Mat::from_fn(n, r, |i, j| w[(i, idx[j])] / hsv[j].sqrt());
-    let vr = Mat::from_fn(n, r, |i, j| v[(i, idx[j])] / hsv[j].sqrt());
-    let tl = &f.lo * wr;
-    let tr = &f.lc * vr;
-    Ok((tl, tr, hsv))
+    let mut idx: Vec<usize> = (0..k).collect();
+    idx.sort_by(|&a, &b| sv[b].total_cmp(&sv[a]));
+    Ok(SortedSvd {
+        w: Mat::from_fn(w.nrows(), k, |i, j| w[(i, idx[j])]),
+        v: Mat::from_fn(v.nrows(), k, |i, j| v[(i, idx[j])]),
+        s: idx.iter().map(|&i| sv[i]).collect(),
+    })
+}
+
+/// The projections `(T_L, T_R)` of order r from the Gramian factors and the SVD of their product.
+pub(crate) fn projections(
+    lo: &Mat<f64>,
+    lc: &Mat<f64>,
+    svd: &SortedSvd,
+    r: usize,
+) -> (Mat<f64>, Mat<f64>) {
+    let wr = Mat::from_fn(svd.w.nrows(), r, |i, j| svd.w[(i, j)] / svd.s[j].sqrt());
+    let vr = Mat::from_fn(svd.v.nrows(), r, |i, j| svd.v[(i, j)] / svd.s[j].sqrt());
+    (lo * wr, lc * vr)
 }
 
 /// The balanced minimal realization (all states with a Hankel singular value above the rank
@@ -235,7 +249,8 @@ pub fn balanced_truncation(
     }
     let schur = real_schur(&sys.A)?;
     let f = gramian_factors(&schur, &sys.B, &sys.C)?;
-    let hsv = singular_values(&f.product)?;
+    let svd = sorted_svd(&f.product)?;
+    let hsv = svd.s.clone();
     let tol = rank_tolerance(&hsv);
     let nmin = hsv.iter().filter(|&&s| s > tol).count();
     let r = choose_order(&hsv, nmin, choice)?;
@@ -243,7 +258,7 @@ pub fn balanced_truncation(
         TruncationMethod::Balanced => r,
         TruncationMethod::MatchDc => nmin,
     };
-    let (tl, tr, _) = projections(&f, keep)?;
+    let (tl, tr) = projections(&f.lo, &f.lc, &svd, keep);
     let tlt = tl.transpose();
     let ab = tlt * &sys.A * &tr;
     let bb = tlt * &sys.B;
@@ -368,6 +383,7 @@ pub(crate) mod tests {
     }
 
     /// Compares a reduced 2nd-order model with eq. 52 (up to state signs) and eq. 53.
+    #[allow(clippy::needless_range_loop)]
     fn check_eq52_53(red: &StateSpace, tol52: f64, tol53: f64) {
         let a52: [[f64; 2]; 2] = [[-0.7043, -0.6297], [0.6297, -0.0484]];
         let b52: [f64; 2] = [-1465.0, 287.7];

@@ -95,7 +95,7 @@ pub fn stable_decomposition(
         t.A.get(..k, k..)
             .norm_max()
             .max(t.A.get(k.., ..k).norm_max());
-    if !(off <= 1e-6 * sys.A.norm_max().max(1.0)) {
+    if off.is_nan() || off > 1e-6 * sys.A.norm_max().max(1.0) {
         return Err(ReductionError::SignNoConvergence { iterations: 0 });
     }
     let stable = StateSpace {

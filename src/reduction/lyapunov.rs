@@ -112,7 +112,12 @@ pub fn hammarling(S: &Mat<f64>, R: &Mat<f64>) -> Result<Mat<f64>, ReductionError
     let mut r = vec![0.0; n * n];
     {
         let k = R.nrows();
-        if k > 0 {
+        if k == 1 {
+            // A single row is already upper trapezoidal.
+            for j in 0..n {
+                r[j] = R[(0, j)];
+            }
+        } else if k > 0 {
             let qr = R.qr();
             let rr = qr.R();
             for i in 0..rr.nrows().min(n) {
@@ -286,10 +291,11 @@ pub fn hammarling(S: &Mat<f64>, R: &Mat<f64>) -> Result<Mat<f64>, ReductionError
                     for ip in 0..p {
                         let val = v[(k + ip) * n + jb + jq];
                         if val != 0.0 {
-                            let frow = &mut f[ip * m..(ip + 1) * m];
                             let start = jb + q - o;
-                            for (jj, fv) in frow.iter_mut().enumerate().skip(start) {
-                                *fv -= val * s[srow + o + jj];
+                            let frow = &mut f[ip * m + start..(ip + 1) * m];
+                            let srow_tail = &s[srow + o + start..srow + n];
+                            for (fv, sv) in frow.iter_mut().zip(srow_tail) {
+                                *fv -= val * sv;
                             }
                         }
                     }
@@ -319,11 +325,11 @@ pub fn hammarling(S: &Mat<f64>, R: &Mat<f64>) -> Result<Mat<f64>, ReductionError
                 let rd = r[row + o + d];
                 let rho = rd.hypot(yd);
                 let (c, sn) = (rd / rho, yd / rho);
-                let rrow = &mut r[row + o..row + n];
-                for jj in d..m {
-                    let (a, b) = (rrow[jj], yrow[jj]);
-                    rrow[jj] = c * a + sn * b;
-                    yrow[jj] = c * b - sn * a;
+                let rrow = &mut r[row + o + d..row + n];
+                for (a, b) in rrow.iter_mut().zip(yrow[d..].iter_mut()) {
+                    let (x, z) = (*a, *b);
+                    *a = c * x + sn * z;
+                    *b = c * z - sn * x;
                 }
             }
         }

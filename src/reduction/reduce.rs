@@ -239,3 +239,47 @@ mod tests {
         assert!((z(1e4).re - b).abs() < 1e-2);
     }
 }
+
+#[cfg(test)]
+mod snapshots {
+    use super::*;
+    use crate::reduction::balanced::tests::flagship_za;
+
+    fn fmt(v: &[f64]) -> String {
+        v.iter()
+            .map(|x| format!("{x:.4e}"))
+            .collect::<Vec<_>>()
+            .join(", ")
+    }
+
+    /// The flagship Za (exact coefficients in f64) and its order-2 reductions by the three
+    /// methods, at four significant digits. Compare eq. 53: (1.702e5 s^2 + 2.192e6 s +
+    /// 6.498e5)/(s^2 + 0.7527 s + 0.4306), computed by the report from its rounded eq. 51.
+    #[test]
+    fn flagship_reductions_snapshot() {
+        let (num, den) = flagship_za();
+        let mut out = String::new();
+        for method in [
+            ReduceMethod::Balanced,
+            ReduceMethod::MatchDc,
+            ReduceMethod::PositiveReal,
+        ] {
+            let opts = ReduceOptions {
+                order: OrderChoice::Fixed(2),
+                method,
+                stable_part_only: false,
+            };
+            let (o, n2, d2) = reduce_transfer_function(&num, &den, &opts).unwrap();
+            out.push_str(&format!(
+                "{method:?}\n  hsv [{}]\n  num [{}]\n  den [{}]\n  bound {:.4e} hinf_error {:.4e} positive_real {}\n",
+                fmt(&o.hsv),
+                fmt(&n2),
+                fmt(&d2),
+                o.error_bound,
+                o.hinf_error.value,
+                o.passivity.map(|p| p.positive_real).unwrap_or(false)
+            ));
+        }
+        insta::assert_snapshot!(out);
+    }
+}

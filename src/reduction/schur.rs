@@ -6,10 +6,14 @@
 //! Schur form" (Bartels-Stewart, Hammarling) walks these blocks.
 //!
 //! faer 0.24 computes a real Schur form inside its eigenvalue solver but does not export it
-//! (`linalg::evd::schur::real_schur` is private to the crate), so the form comes from
-//! nalgebra's `Schur` (Hessenberg reduction and Francis double-shift QR). The result is cleaned:
-//! entries below the first subdiagonal are set to zero, and subdiagonal entries negligible
-//! against their diagonal neighbours (LAPACK's deflation test) are set to zero.
+//! (`linalg::evd::schur::real_schur` is private to the crate). Two routes are used:
+//! - small matrices (`n < EIGENVECTOR_SCHUR_MIN_ORDER`), and any matrix the second route
+//!   declines: nalgebra's `Schur` (Hessenberg reduction and Francis double-shift QR, unblocked),
+//!   cleaned so that entries below the first subdiagonal are zero and subdiagonal entries
+//!   negligible against their diagonal neighbours (LAPACK's deflation test) are zero;
+//! - larger matrices: an orthonormal basis of faer's eigenvectors (fast, blocked), with
+//!   `T = Q^T A Q` formed explicitly and its accuracy checked
+//!   ([`real_schur_from_eigenvectors`]); nalgebra's unblocked QR is far too slow at n = 800.
 //!
 //! # References
 //! - G. H. Golub, C. F. Van Loan, "Matrix Computations", 4th ed., section 7.5 (the practical QR
@@ -75,8 +79,96 @@ pub fn blocks_of(t: &Mat<f64>) -> Vec<(usize, usize)> {
     out
 }
 
+/// Above this order, [`real_schur`] first tries [`real_schur_from_eigenvectors`].
+pub const EIGENVECTOR_SCHUR_MIN_ORDER: usize = 48;
+
 /// Computes the real Schur form of a square matrix.
+///
+/// For `n >= EIGENVECTOR_SCHUR_MIN_ORDER` it first tries [`real_schur_from_eigenvectors`]
+/// (fast, faer's blocked eigensolver) and falls back to nalgebra's Francis QR when that
+/// route is inaccurate.
 pub fn real_schur(a: &Mat<f64>) -> Result<RealSchur, ReductionError> {
+    let n = a.nrows();
+    if n >= EIGENVECTOR_SCHUR_MIN_ORDER {
+        if let Some(s) = real_schur_from_eigenvectors(a, 1e-11) {
+            return Ok(s);
+        }
+    }
+    real_schur_francis(a)
+}
+
+/// A real Schur form from faer's eigenvectors: with `V = [.., v_k, .., Re u, Im u, ..]` (one
+/// real column per real eigenvalue, the real and imaginary parts of one eigenvector per
+/// conjugate pair) and `V = Q R` its QR factorization, the leading columns of `Q` span
+/// invariant subspaces, so `T = Q^T A Q` is block upper triangular. `T` is formed explicitly
+/// (so `A = Q T Q^T` holds to rounding) and the entries below its block diagonal, which are
+/// zero in exact arithmetic and of size `cond(V) eps |A|` in floating point, are dropped.
+/// Returns `None` when they exceed `tol |A|_max` (an ill-conditioned eigenbasis, a nearly
+/// defective matrix), when `V` is numerically singular, or when faer fails. This route exists
+/// because faer 0.24 keeps its real Schur form private; its accuracy is checked, not assumed.
+pub fn real_schur_from_eigenvectors(a: &Mat<f64>, tol: f64) -> Option<RealSchur> {
+    let n = a.nrows();
+    if n == 0 {
+        return None;
+    }
+    let evd = a.eigen().ok()?;
+    let (u, s) = (evd.U(), evd.S().column_vector());
+    let mut v = Mat::<f64>::zeros(n, n);
+    let mut sizes = Vec::with_capacity(n);
+    let mut k = 0;
+    while k < n {
+        let lam = s[k];
+        if lam.im == 0.0 {
+            for i in 0..n {
+                v[(i, k)] = u[(i, k)].re;
+            }
+            sizes.push(1);
+            k += 1;
+        } else {
+            // A conjugate pair occupies k and k + 1.
+            if k + 1 >= n || (s[k + 1].im + lam.im).abs() > 1e-8 * lam.norm() {
+                return None;
+            }
+            for i in 0..n {
+                v[(i, k)] = u[(i, k)].re;
+                v[(i, k + 1)] = u[(i, k)].im;
+            }
+            sizes.push(2);
+            k += 2;
+        }
+    }
+    let qr = v.qr();
+    let r = qr.R();
+    let rmax = (0..n).map(|i| r[(i, i)].abs()).fold(0.0, f64::max);
+    if (0..n).any(|i| r[(i, i)].is_nan() || r[(i, i)].abs() <= 1e-12 * rmax) {
+        return None;
+    }
+    let q = qr.compute_Q();
+    let mut t = q.transpose() * a * &q;
+    let scale = a.norm_max().max(f64::MIN_POSITIVE);
+    let mut worst: f64 = 0.0;
+    let mut start = 0;
+    for size in sizes {
+        // Entries of the block column below its diagonal block.
+        for j in start..start + size {
+            for i in start + size..n {
+                worst = worst.max(t[(i, j)].abs());
+                t[(i, j)] = 0.0;
+            }
+        }
+        if size == 2 && t[(start + 1, start)] == 0.0 {
+            return None;
+        }
+        start += size;
+    }
+    if worst.is_nan() || worst > tol * scale {
+        return None;
+    }
+    Some(RealSchur { Q: q, T: t })
+}
+
+/// The real Schur form by nalgebra's Hessenberg reduction and Francis double-shift QR.
+pub fn real_schur_francis(a: &Mat<f64>) -> Result<RealSchur, ReductionError> {
     let n = a.nrows();
     if n == 0 {
         return Ok(RealSchur {
@@ -115,6 +207,41 @@ pub fn real_schur(a: &Mat<f64>) -> Result<RealSchur, ReductionError> {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn eigenvector_route_agrees_on_a_random_matrix() {
+        let n = 60;
+        let mut seed = 5u64;
+        let a = Mat::from_fn(n, n, |_, _| {
+            seed = seed
+                .wrapping_mul(6364136223846793005)
+                .wrapping_add(1442695040888963407);
+            ((seed >> 11) as f64 / (1u64 << 53) as f64) - 0.5
+        });
+        let s =
+            real_schur_from_eigenvectors(&a, 1e-11).expect("a random matrix has a good eigenbasis");
+        let r = &s.Q * &s.T * s.Q.transpose() - &a;
+        assert!(r.norm_max() < 1e-11 * a.norm_max(), "{}", r.norm_max());
+        let qtq = s.Q.transpose() * &s.Q - Mat::<f64>::identity(n, n);
+        assert!(qtq.norm_max() < 1e-13);
+        // A Jordan block has no eigenbasis; faer's computed eigenvectors are those of a nearby
+        // matrix, so the route may still succeed, but only with a small backward error.
+        let j = Mat::from_fn(4, 4, |i, k| {
+            if i == k {
+                -1.0
+            } else if k == i + 1 {
+                1.0
+            } else {
+                0.0
+            }
+        });
+        if let Some(s) = real_schur_from_eigenvectors(&j, 1e-11) {
+            let r = &s.Q * &s.T * s.Q.transpose() - &j;
+            assert!(r.norm_max() < 1e-10, "{}", r.norm_max());
+        }
+        let s = real_schur(&j).unwrap();
+        assert!((&s.Q * &s.T * s.Q.transpose() - &j).norm_max() < 1e-12);
+    }
 
     #[test]
     fn schur_reconstructs_the_matrix() {
