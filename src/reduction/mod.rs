@@ -37,6 +37,13 @@
 //! claims that balanced truncation keeps positive realness: it does not in general, which is
 //! why [`positive_real`] exists and why every reduced model should be checked.
 //!
+//! # Passivity of the result
+//! [`positive_real::check_positive_real`] is a numerical test (stability, the imaginary-axis
+//! eigenvalues of the Popov Hamiltonian, a frequency sweep). `cauer reduce` runs the exact test
+//! of `passivity::oneport::positive_real_parts` on a SISO result, taking its `f64`
+//! coefficients as exact rationals. Positive-real balancing needs `D + D^T > 0`; with `D = 0`
+//! it fails with [`ReductionError::FeedthroughNotPositive`] rather than regularizing silently.
+//!
 //! # References
 //! - B. C. Moore, "Principal component analysis in linear systems", IEEE TAC 26 (1981).
 //! - A. J. Laub, M. T. Heath, C. C. Paige, R. C. Ward, "Computation of system balancing
