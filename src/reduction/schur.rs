@@ -79,8 +79,9 @@ pub fn blocks_of(t: &Mat<f64>) -> Vec<(usize, usize)> {
     out
 }
 
-/// Above this order, [`real_schur`] first tries [`real_schur_from_eigenvectors`].
-pub const EIGENVECTOR_SCHUR_MIN_ORDER: usize = 48;
+/// From this order on, [`real_schur`] first tries [`real_schur_from_eigenvectors`] (measured
+/// crossover with nalgebra's unblocked QR in release builds: between 50 and 200).
+pub const EIGENVECTOR_SCHUR_MIN_ORDER: usize = 160;
 
 /// Computes the real Schur form of a square matrix.
 ///
