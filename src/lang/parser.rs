@@ -123,6 +123,7 @@ pub(crate) fn syntax_diagnostic(
     error: &pest::error::Error<Rule>,
     text: &str,
     offset: usize,
+    describe: fn(&Rule) -> String,
 ) -> Diagnostic {
     use pest::error::{ErrorVariant, InputLocation};
     let pos = match error.location {
@@ -130,9 +131,7 @@ pub(crate) fn syntax_diagnostic(
         InputLocation::Span((start, _)) => start,
     };
     let mut expected: Vec<String> = match &error.variant {
-        ErrorVariant::ParsingError { positives, .. } => {
-            positives.iter().map(describe_rule).collect()
-        }
+        ErrorVariant::ParsingError { positives, .. } => positives.iter().map(describe).collect(),
         ErrorVariant::CustomError { message } => vec![message.clone()],
     };
     // Keep the first occurrence of each description, in grammar order.
@@ -140,13 +139,13 @@ pub(crate) fn syntax_diagnostic(
     expected.retain(|e| seen.insert(e.clone()));
     // An expression may start with `(`: saying both is noise.
     if expected.iter().any(|e| e == "an expression") {
-        expected.retain(|e| e != "`(`");
+        expected.retain(|e| e != "`(`" && e != "a name");
     }
     // A stable order reads best: what starts something, then operators, then the end.
     expected.sort_by_key(|e| match e.as_str() {
         "an expression" => 0,
         "an operator" => 1,
-        "end of input" => 3,
+        "end of input" | "end of statement" => 3,
         _ => 2,
     });
     let (found, len) = describe_found(text, pos);
@@ -159,8 +158,12 @@ pub(crate) fn syntax_diagnostic(
 /// Parses `src` as a single expression.
 pub(crate) fn parse_expr(src: &str) -> Result<Expr, Vec<Diagnostic>> {
     check_depth(src, 0).map_err(|d| vec![d])?;
-    let mut pairs =
-        BgParser::parse(Rule::expr_input, src).map_err(|e| vec![syntax_diagnostic(&e, src, 0)])?;
+    let mut pairs = BgParser::parse(Rule::expr_input, src).map_err(|e| {
+        vec![syntax_diagnostic(&e, src, 0, describe_rule).with_hint(
+            "an expression is made of numbers, names, calls `f(x, name = y)`, parentheses \
+                 and the operators + - * / ^",
+        )]
+    })?;
     match pairs.next() {
         Some(pair) if pair.as_rule() == Rule::expr => Ok(build_expr(pair, 0)),
         _ => Err(vec![Diagnostic::new(

@@ -1,1 +1,0 @@
-//! Synthesis of the unknown impedance from a desired response (layer 5).
