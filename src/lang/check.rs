@@ -270,6 +270,11 @@ impl<'m> Checker<'m> {
             let p = &model.params[i];
             let dim = if cyclic[i] {
                 Dim::Opaque
+            } else if p.unit.is_none() && mentions_s(&p.value) {
+                // A function of `s` written without a unit is a normalized (dimensionless)
+                // function, such as a textbook impedance `(s^2 + s + 1)/(s^2 + s + 4)`: its sums
+                // mix powers of `s`, so its terms are not dimension-checked.
+                Dim::Opaque
             } else {
                 let value = self.infer(&p.value, Scope::Values);
                 match &p.unit {
@@ -1451,7 +1456,8 @@ impl<'m> Checker<'m> {
 
     /// Checks that a step's target is the result of an earlier step.
     fn result_target(&mut self, target: &Ident, results: &[&'m str]) {
-        if results.contains(&target.name.as_str()) {
+        // A parameter may be a function of `s` (`param Z = k/s + c`): a valid target too.
+        if results.contains(&target.name.as_str()) || self.model.param(&target.name).is_some() {
             return;
         }
         let later = self
@@ -1592,6 +1598,17 @@ fn integer_literal(expr: &Expr) -> Option<i32> {
     }
 }
 
+/// Whether an expression mentions the Laplace variable `s`.
+fn mentions_s(e: &Expr) -> bool {
+    match &e.kind {
+        ExprKind::Number(_) => false,
+        ExprKind::Name(p) => p.dotted() == "s",
+        ExprKind::Unary { operand, .. } => mentions_s(operand),
+        ExprKind::Binary { lhs, rhs, .. } => mentions_s(lhs) || mentions_s(rhs),
+        ExprKind::Call { args, .. } => args.iter().any(|a| mentions_s(&a.value)),
+    }
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -1667,3 +1684,4 @@ mod tests {
         assert_eq!(article("bond graph"), "a");
     }
 }
+
