@@ -204,7 +204,9 @@ fn run_maneuver(args: &SimulateArgs) -> anyhow::Result<()> {
         config.actuator.lift = HingeLift::table4();
     }
     let mut bar = Progress::new(scenario.name());
+    let start = std::time::Instant::now();
     let result = maneuver::run(&scenario, &config, &mut |f| bar.update(f));
+    let wall = start.elapsed().as_secs_f64();
     bar.finish();
     let result = result?;
     let table2 = requirements::compare_with_table2(&result);
@@ -224,10 +226,17 @@ fn run_maneuver(args: &SimulateArgs) -> anyhow::Result<()> {
         )?);
     }
     if args.json {
-        let doc = maneuver_json(args, &result, &table2, storage, &sizing, &files);
+        let mut doc = maneuver_json(args, &result, &table2, storage, &sizing, &files);
+        doc["wall_time_s"] = json!(wall);
         println!("{}", serde_json::to_string(&doc)?);
     } else {
         print_maneuver(args, &result, &table2, storage, &sizing, &files);
+        println!(
+            "  {:.1} s simulated in {:.2} ms of wall time ({:.0} times real time)",
+            result.duration_s,
+            wall * 1e3,
+            result.duration_s / wall.max(1e-9)
+        );
     }
     Ok(())
 }

@@ -443,6 +443,8 @@ pub fn run(
     let mut samples = vec![system.eval(0.0, &x0).1];
     let mut next = dt;
     let mut surfaced = None;
+    // Running extremes over the step ends as well as the samples: (max P, max -P, max |T|).
+    let mut extremes = (0.0f64, 0.0f64, 0.0f64);
     let surfacing = matches!(scenario, Scenario::EmergencySurfacing(_));
     let (t_final, x_final, stats) = integrate(
         |t, x: &ManeuverState| system.eval(t, x).0,
@@ -467,6 +469,14 @@ pub fn run(
             if control == Control::Stop && samples.last().map(|s| s.t) != Some(t_stop) {
                 samples.push(system.eval(t_stop, &step.interpolate(t_stop)).1);
             }
+            if control == Control::Continue {
+                let s = system.eval(step.t1, &step.y1).1;
+                extremes = (
+                    extremes.0.max(s.power),
+                    extremes.1.max(-s.power),
+                    extremes.2.max(s.torque.abs()),
+                );
+            }
             progress((step.t1 / t_end).min(1.0));
             control
         },
@@ -475,13 +485,15 @@ pub fn run(
         samples.push(system.eval(t_final, &x_final).1);
     }
     let last = samples.last().copied().unwrap_or(samples[0]);
-    let fold = |f: &dyn Fn(&Sample) -> f64| samples.iter().map(f).fold(0.0f64, f64::max);
+    let fold = |f: &dyn Fn(&Sample) -> f64, init: f64| samples.iter().map(f).fold(init, f64::max);
+    let motoring = fold(&|s| s.power, extremes.0);
+    let regenerating = fold(&|s| -s.power, extremes.1);
     Ok(ManeuverResult {
         name: scenario.name(),
-        peak_power_w: fold(&|s| s.power.abs()),
-        peak_motoring_w: fold(&|s| s.power),
-        peak_regenerating_w: fold(&|s| -s.power),
-        peak_torque_nm: fold(&|s| s.torque.abs()),
+        peak_power_w: motoring.max(regenerating),
+        peak_motoring_w: motoring,
+        peak_regenerating_w: regenerating,
+        peak_torque_nm: fold(&|s| s.torque.abs(), extremes.2),
         energy_j: last.energy,
         net_energy_j: last.net_energy,
         duration_s: last.t,
