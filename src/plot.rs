@@ -1307,6 +1307,46 @@ mod tests {
         assert!(svg.contains(">EDLC</text>") && svg.contains(">Li-ion</text>"));
     }
 
+    fn value() -> impl proptest::strategy::Strategy<Value = f64> {
+        use proptest::prelude::*;
+        prop_oneof![
+            8 => -1e6f64..1e6,
+            1 => Just(0.0),
+            1 => Just(f64::NAN),
+            1 => Just(f64::INFINITY),
+            1 => 1e-300f64..1e-290,
+        ]
+    }
+
+    proptest::proptest! {
+        #![proptest_config(proptest::prelude::ProptestConfig::with_cases(48))]
+
+        /// Any data, on any axes, gives a well-formed document with finite coordinates.
+        #[test]
+        fn any_data_gives_well_formed_svg(
+            xs in proptest::collection::vec(value(), 0..12),
+            ys in proptest::collection::vec(value(), 0..12),
+            logx in proptest::bool::ANY,
+            logy in proptest::bool::ANY,
+            scatter in proptest::bool::ANY,
+        ) {
+            let axis = |log: bool| if log { Axis::log("a", "u") } else { Axis::linear("a", "u") };
+            let series = if scatter {
+                Series::scatter("s", xs.clone(), ys.clone())
+            } else {
+                Series::line("s", xs.clone(), ys.clone())
+            };
+            let svg = Plot::new("p")
+                .x_axis(axis(logx))
+                .y_axis(axis(logy))
+                .series(series)
+                .band(0.5, 2.0, "b")
+                .to_svg();
+            proptest::prop_assert!(balanced(&svg));
+            proptest::prop_assert!(!svg.contains("NaN") && !svg.contains("inf"));
+        }
+    }
+
     #[test]
     fn tiny_plot_snapshot() {
         let plot = Plot::new("tiny")

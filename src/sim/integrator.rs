@@ -446,6 +446,25 @@ mod tests {
     use super::*;
     use nalgebra::{DVector, SVector, Vector2};
 
+    proptest::proptest! {
+        #![proptest_config(proptest::prelude::ProptestConfig::with_cases(24))]
+
+        /// y' = a y + b has y = (y0 + b/a) e^(a t) - b/a; checked at the end and on dense output.
+        #[test]
+        fn affine_scalar_ode(a in -3.0f64..1.0, b in -2.0f64..2.0, y0 in -5.0f64..5.0) {
+            proptest::prop_assume!(a.abs() > 1e-3);
+            let tol = Tolerances { rtol: 1e-8, atol: 1e-10, h_max: 1.0, max_steps: 100_000 };
+            let f = |_t: f64, y: &SVector<f64, 1>| SVector::<f64, 1>::new(a * y[0] + b);
+            let exact = |t: f64| (y0 + b / a) * (a * t).exp() - b / a;
+            let times = [0.37, 1.5, 2.0];
+            let (ys, _) = integrate_sampled(f, 0.0, SVector::<f64, 1>::new(y0), &times, &tol).unwrap();
+            for (t, y) in times.iter().zip(&ys) {
+                let e = exact(*t);
+                proptest::prop_assert!((y[0] - e).abs() <= 1e-5 * (1.0 + e.abs()), "{} {}", y[0], e);
+            }
+        }
+    }
+
     /// The harmonic oscillator y'' = -y with y(0) = 1, y'(0) = 0 has y = cos t.
     #[test]
     fn harmonic_oscillator_matches_cos() {

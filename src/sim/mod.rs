@@ -1,4 +1,24 @@
 //! The 6-DOF submarine model, integrator, maneuvers and actuator requirements.
+//!
+//! Numerical throughout (`f64`, nalgebra fixed-size vectors for the submarine). The parts:
+//! - [`integrator`]: Dormand-Prince 5(4) with dense output and event location;
+//! - [`model`]: the 6-DOF equations of the report's appendix A.1 (eq. 1-29, tables 3-4) with the
+//!   values the report leaves out chosen and documented there;
+//! - [`maneuver`]: the full sweep and hold and the emergency surfacing, with the stern-plane
+//!   servo (table 1 limits) and the hinge moment of eq. 32 as the actuator load;
+//! - [`requirements`]: table 2 comparison, the storage rule of section 4.1 and a Ragone selection;
+//! - [`sea_state`]: the control-surface plant `Zp = Jt s + B + k_h/s` in a Pierson-Moskowitz sea
+//!   with actuator designs given as `f64` transfer functions (C.4-C.6);
+//! - [`figures`]: SVG figures of all of these (through [`crate::plot`]).
+//!
+//! It uses `plant` (control surface, ocean, band reject) and `plot`; it does no I/O. A `.bg`
+//! `simulate NAME` step maps to [`Run::from_name`].
+//!
+//! # References
+//! - The report, sections 2-4.1 and appendix A; `NOTES.md`.
+//! - T. I. Fossen, *Handbook of Marine Craft Hydrodynamics and Motion Control*, Wiley, 2011.
+//! - E. Hairer, S. P. Norsett and G. Wanner, *Solving Ordinary Differential Equations I*,
+//!   Springer, 1993.
 
 pub mod figures;
 pub mod integrator;
@@ -8,6 +28,25 @@ pub mod requirements;
 pub mod sea_state;
 
 use std::fmt;
+
+/// A named simulation, as written in `cauer simulate NAME` or a `.bg` `simulate NAME` step.
+#[derive(Debug, Clone, PartialEq)]
+pub enum Run {
+    /// A maneuver of the 6-DOF model with its default parameters.
+    Maneuver(maneuver::Scenario),
+    /// The sea-state comparison with its default seaway.
+    SeaState(sea_state::SeaState),
+}
+
+impl Run {
+    /// `full-sweep`, `emergency-surfacing` or `sea-state` (underscores accepted for hyphens).
+    pub fn from_name(name: &str) -> Option<Self> {
+        if name.replace('_', "-") == "sea-state" {
+            return Some(Run::SeaState(sea_state::SeaState::default()));
+        }
+        maneuver::Scenario::from_name(name).map(Run::Maneuver)
+    }
+}
 
 /// Errors of the simulation layer.
 #[derive(Debug, Clone, PartialEq)]
@@ -60,3 +99,25 @@ impl fmt::Display for SimError {
 }
 
 impl std::error::Error for SimError {}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn runs_by_name() {
+        assert!(matches!(
+            Run::from_name("full_sweep"),
+            Some(Run::Maneuver(_))
+        ));
+        assert!(matches!(
+            Run::from_name("emergency-surfacing"),
+            Some(Run::Maneuver(_))
+        ));
+        assert!(matches!(
+            Run::from_name("sea-state"),
+            Some(Run::SeaState(_))
+        ));
+        assert_eq!(Run::from_name("barrel-roll"), None);
+    }
+}

@@ -545,6 +545,29 @@ mod tests {
         ));
     }
 
+    proptest::proptest! {
+        #![proptest_config(proptest::prelude::ProptestConfig::with_cases(32))]
+
+        /// The canonical realization of a random proper function with stable poles reproduces it.
+        #[test]
+        fn realization_round_trip(
+            poles in proptest::collection::vec(0.05f64..20.0, 1..5),
+            num in proptest::collection::vec(-10.0f64..10.0, 1..6),
+            w in 0.01f64..100.0,
+        ) {
+            let mut den = vec![1.0];
+            for p in &poles {
+                den = crate::plant::tf::poly_mul(&den, &[1.0, *p]);
+            }
+            let num: Vec<f64> = num.into_iter().take(den.len()).collect();
+            let tf = TransferFunction { num, den };
+            let l = Lti::from_tf(&tf).unwrap();
+            let s = Complex64::new(0.0, w);
+            let want = tf.eval(s);
+            proptest::prop_assert!((l.eval(s) - want).norm() <= 1e-8 * (1.0 + want.norm()));
+        }
+    }
+
     fn short_sea() -> SeaState {
         SeaState {
             components: 60,
