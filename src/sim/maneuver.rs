@@ -37,7 +37,9 @@
 //! - **Emergency surfacing with ballast blow** (figures 9-10): from 150 m at 8 m/s the main
 //!   ballast is blown, adding buoyancy `dB(t) = 0.05 W (1 - exp(-t / 15 s))` at the centre of
 //!   buoyancy, while the planes track a pitch angle of 15 degrees bow-up,
-//!   `delta_c = k_theta (theta - theta_ref) + k_q q` (`k_theta = 2`, `k_q = 20 s`). The run ends
+//!   `delta_c = k_theta e + k_q q + k_i int e dt` with `e = theta - theta_ref` (`k_theta = 2`,
+//!   `k_q = 20 s`, `k_i = 0.1 1/s`; the integral only runs while `|e| < 5 deg`, so it does not
+//!   wind up during the initial pitch-up, and removes the steady error). The run ends
 //!   when the body origin reaches the surface (`z = 0`, found by an event on the dense output)
 //!   or after 400 s. The report gives neither the blow nor the pitch law; a 5 % blow is a
 //!   partial main-ballast blow at depth, and 15 degrees a moderate surfacing angle.
@@ -52,8 +54,11 @@ use super::SimError;
 use crate::plant::ControlSurface;
 use nalgebra::SVector;
 
-/// The full maneuver state: `[eta (6), nu (6), delta, delta', E_net, E+]`.
-pub type ManeuverState = SVector<f64, 16>;
+/// The full maneuver state: `[eta (6), nu (6), delta, delta', E_net, E+, int e dt]`.
+pub type ManeuverState = SVector<f64, 17>;
+
+/// The pitch error below which the surfacing controller integrates, rad.
+const INTEGRATION_BAND: f64 = 5.0 * DEG;
 
 /// One degree in radians.
 const DEG: f64 = std::f64::consts::PI / 180.0;
@@ -177,6 +182,8 @@ pub struct EmergencySurfacing {
     pub pitch_gain: f64,
     /// Pitch-rate gain `k_q`, s.
     pub rate_gain: f64,
+    /// Integral gain `k_i`, 1/s.
+    pub integral_gain: f64,
     /// Longest run, s.
     pub max_time: f64,
 }
@@ -191,6 +198,7 @@ impl Default for EmergencySurfacing {
             pitch_reference: 15.0 * DEG,
             pitch_gain: 2.0,
             rate_gain: 20.0,
+            integral_gain: 0.1,
             max_time: 400.0,
         }
     }
@@ -261,7 +269,9 @@ impl Scenario {
                 }
             }
             Scenario::EmergencySurfacing(s) => {
-                s.pitch_gain * (x[4] - s.pitch_reference) + s.rate_gain * x[10]
+                s.pitch_gain * (x[4] - s.pitch_reference)
+                    + s.rate_gain * x[10]
+                    + s.integral_gain * x[16]
             }
         }
     }
@@ -402,6 +412,12 @@ impl System<'_> {
         dx[13] = accel;
         dx[14] = power;
         dx[15] = power.max(0.0);
+        if let Scenario::EmergencySurfacing(s) = self.scenario {
+            let e = x[4] - s.pitch_reference;
+            if e.abs() < INTEGRATION_BAND {
+                dx[16] = e;
+            }
+        }
         let sample = Sample {
             t,
             depth: x[2],
@@ -590,7 +606,7 @@ mod tests {
         let last = r.samples.last().unwrap();
         assert!(last.depth.abs() < 1e-3, "{}", last.depth);
         assert!(
-            last.pitch > 5.0 * DEG && last.pitch < 30.0 * DEG,
+            (last.pitch - 15.0 * DEG).abs() < 2.0 * DEG,
             "{}",
             last.pitch
         );
