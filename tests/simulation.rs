@@ -114,6 +114,31 @@ fn sea_state_reports_energy_per_design() {
 }
 
 #[test]
+fn sea_state_takes_designs_as_coefficients() {
+    // Zred of eq. 53 given explicitly reproduces the default run.
+    let base = [
+        "simulate",
+        "sea-state",
+        "--json",
+        "--duration",
+        "100",
+        "--components",
+        "30",
+    ];
+    let a = json(&base);
+    let mut args = base.to_vec();
+    args.extend(["--zred", "1.702e5,2.192e6,6.498e5/1,0.7527,0.4306"]);
+    let b = json(&args);
+    let key = "passive_absorbed_j";
+    assert_eq!(a["designs"][3][key], b["designs"][3][key]);
+    // A plain damper of 1e6 N m s/rad as (c).
+    let mut args = base.to_vec();
+    args.extend(["--zred", "1e6/1"]);
+    let c = json(&args);
+    assert!(c["designs"][3][key].as_f64().unwrap() > 0.0);
+}
+
+#[test]
 fn out_writes_svg_plots() {
     let dir = std::env::temp_dir().join(format!("cauer-sim-test-{}", std::process::id()));
     let (code, stdout, stderr) = cauer(&["simulate", "full-sweep", "--out", dir.to_str().unwrap()]);
@@ -136,6 +161,9 @@ fn bad_input_is_an_error_not_a_panic() {
         vec!["simulate", "emergency-surfacing", "--blow", "2"],
         vec!["simulate", "sea-state", "--beaufort", "13"],
         vec!["simulate", "sea-state", "--hs", "nan"],
+        vec!["simulate", "sea-state", "--zred", "1,2,3"],
+        vec!["simulate", "sea-state", "--zred", "1,2,3/1,x"],
+        vec!["simulate", "sea-state", "--za", "1,2,3/1,1"],
     ] {
         let (code, stdout, stderr) = cauer(&args);
         assert_eq!(code, 1, "{args:?}: {stderr}");

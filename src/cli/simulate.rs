@@ -4,13 +4,13 @@
 //! of merit) and, with `--out DIR`, writes SVG plots there. A progress bar is drawn on stderr
 //! only when stderr is a terminal.
 
-use crate::plant::PiersonMoskowitz;
+use crate::plant::{BandReject, PiersonMoskowitz, TransferFunction};
 use crate::sim::figures;
 use crate::sim::maneuver::{
     self, EmergencySurfacing, FullSweep, HingeLift, ManeuverConfig, ManeuverResult, Scenario,
 };
 use crate::sim::requirements::{self, Comparison};
-use crate::sim::sea_state::{self, SeaState, SurfacePlant};
+use crate::sim::sea_state::{self, Design, SeaState, SurfacePlant};
 use anyhow::Context as _;
 use serde_json::{json, Value};
 use std::io::{IsTerminal, Write};
@@ -90,6 +90,44 @@ pub struct SimulateArgs {
     /// Sea state: number of wave components.
     #[arg(long, default_value_t = 200)]
     pub components: usize,
+    /// Sea state: the actuator impedance Za as `NUM/DEN`, comma-separated coefficients in
+    /// descending powers (default: Zp (1/BR - 1) of the flagship in f64).
+    #[arg(long, value_name = "NUM/DEN")]
+    pub za: Option<String>,
+    /// Sea state: the passive part of design (b) as `NUM/DEN` (default: eq. 45).
+    #[arg(long, value_name = "NUM/DEN")]
+    pub passive: Option<String>,
+    /// Sea state: the passive network of design (c) as `NUM/DEN` (default: Zred of eq. 53).
+    #[arg(long, value_name = "NUM/DEN")]
+    pub zred: Option<String>,
+}
+
+/// Parses `n_k,...,n_0/d_m,...,d_0` into a transfer function.
+fn parse_tf(flag: &str, text: &str) -> anyhow::Result<TransferFunction> {
+    let (num, den) = text.split_once('/').ok_or_else(|| {
+        anyhow::anyhow!("--{flag} must be NUM/DEN with comma-separated coefficients, got `{text}`")
+    })?;
+    let coeffs = |part: &str| -> anyhow::Result<Vec<f64>> {
+        part.split(',')
+            .map(|c| {
+                let c = c.trim();
+                c.parse::<f64>()
+                    .ok()
+                    .filter(|v| v.is_finite())
+                    .ok_or_else(|| anyhow::anyhow!("--{flag}: `{c}` is not a finite number"))
+            })
+            .collect()
+    };
+    let tf = TransferFunction::new(coeffs(num)?, coeffs(den)?)
+        .map_err(|e| anyhow::anyhow!("--{flag}: {e}"))?;
+    if !tf.is_proper() {
+        anyhow::bail!(
+            "--{flag}: numerator degree {} exceeds denominator degree {}",
+            tf.num_degree(),
+            tf.den_degree()
+        );
+    }
+    Ok(tf)
 }
 
 /// A progress bar on stderr, drawn only when stderr is a terminal.
@@ -390,7 +428,24 @@ fn run_sea_state(args: &SimulateArgs) -> anyhow::Result<()> {
     plant.stiffness = crate::plant::ControlSurface::flagship()
         .at_speed(args.speed)
         .stiffness();
-    let designs = sea_state::flagship_designs(&plant);
+    let za = match &args.za {
+        Some(t) => parse_tf("za", t)?,
+        None => plant.band_reject_actuator(&BandReject::flagship()),
+    };
+    let passive = match &args.passive {
+        Some(t) => parse_tf("passive", t)?,
+        None => sea_state::report_passive_part(),
+    };
+    let zred = match &args.zred {
+        Some(t) => parse_tf("zred", t)?,
+        None => sea_state::report_reduced(),
+    };
+    let designs = vec![
+        Design::natural(),
+        Design::purely_active(za.clone()),
+        Design::separated(za, passive),
+        Design::passive(zred),
+    ];
     let mut results = Vec::new();
     for d in &designs {
         let mut bar = Progress::new(&d.name);
