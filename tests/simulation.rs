@@ -105,7 +105,7 @@ fn sea_state_reports_energy_per_design() {
     ]);
     let energy = doc["energy_j"].as_object().unwrap();
     assert_eq!(energy.len(), 4);
-    assert_eq!(energy["(c) passive reduced Zred"].as_f64().unwrap(), 0.0);
+    assert_eq!(energy["passive"].as_f64().unwrap(), 0.0);
     let designs = doc["designs"].as_array().unwrap();
     let natural = designs[0]["rms_angle_rad"].as_f64().unwrap();
     let passive = designs[3]["rms_angle_rad"].as_f64().unwrap();

@@ -469,7 +469,7 @@ fn run_sea_state(args: &SimulateArgs) -> anyhow::Result<()> {
     if args.json {
         let energy: serde_json::Map<String, Value> = results
             .iter()
-            .map(|r| (r.name.clone(), json!(r.energy_j)))
+            .map(|r| (r.key.clone(), json!(r.energy_j)))
             .collect();
         let doc = json!({
             "scenario": "sea-state",

@@ -131,6 +131,8 @@ pub enum Part {
 pub struct Design {
     /// Its name.
     pub name: String,
+    /// A short identifier for JSON keys (`natural`, `active`, `separated`, `passive`).
+    pub key: String,
     /// The parts.
     pub parts: Vec<(Part, TransferFunction)>,
 }
@@ -140,6 +142,7 @@ impl Design {
     pub fn natural() -> Self {
         Design {
             name: "natural (no actuator)".to_string(),
+            key: "natural".to_string(),
             parts: Vec::new(),
         }
     }
@@ -148,6 +151,7 @@ impl Design {
     pub fn purely_active(za: TransferFunction) -> Self {
         Design {
             name: "(a) purely active Za".to_string(),
+            key: "active".to_string(),
             parts: vec![(Part::Active, za)],
         }
     }
@@ -157,6 +161,7 @@ impl Design {
         let active = za.sub(&passive);
         Design {
             name: "(b) passive part + active remainder".to_string(),
+            key: "separated".to_string(),
             parts: vec![(Part::Passive, passive), (Part::Active, active)],
         }
     }
@@ -165,6 +170,7 @@ impl Design {
     pub fn passive(z: TransferFunction) -> Self {
         Design {
             name: "(c) passive reduced Zred".to_string(),
+            key: "passive".to_string(),
             parts: vec![(Part::Passive, z)],
         }
     }
@@ -332,6 +338,8 @@ pub struct Trace {
 pub struct DesignResult {
     /// The design's name.
     pub name: String,
+    /// The design's short identifier.
+    pub key: String,
     /// Energy drawn by the motor `int max(P_m, 0) dt`, J.
     pub energy_j: f64,
     /// Net motor energy `int P_m dt`, J.
@@ -467,6 +475,7 @@ pub fn simulate(
         .fold(peak, f64::max);
     Ok(DesignResult {
         name: design.name.clone(),
+        key: design.key.clone(),
         energy_j: xf[n - 2],
         net_motor_energy_j: xf[n - 3],
         passive_absorbed_j: xf[n - 1],
