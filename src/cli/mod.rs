@@ -7,6 +7,11 @@
 //! from clap give 2). No command panics on user input.
 
 mod common;
+pub mod bondgraph;
+pub mod realize;
+pub mod reduce;
+mod passivity;
+pub mod run;
 mod simulate;
 mod tf;
 mod twoport;
@@ -30,6 +35,24 @@ enum Command {
     Tf(tf::TfArgs),
     /// Evaluate a chain of two-port sections in any canonical form.
     Twoport(twoport::TwoportArgs),
+    /// Check a .bg file and print its diagnostics.
+    Check(bondgraph::CheckArgs),
+    /// Derive the transmission matrix (or another form) of a chain or two-port bond graph.
+    Tmatrix(bondgraph::TmatrixArgs),
+    /// Derive the state equations and transfer functions of a bond graph.
+    State(bondgraph::StateArgs),
+    /// Reduce the order of a transfer function or state-space model (balanced truncation).
+    Reduce(reduce::ReduceArgs),
+    /// Realize an impedance as an electrical, translational or rotational network.
+    Realize(realize::RealizeArgs),
+    /// Decide exactly whether an impedance (or a 2x2 impedance matrix) is positive real.
+    Passivity(passivity::PassivityArgs),
+    /// Exact partial fractions and the passive/active split (report C.3).
+    Pfe(passivity::PfeArgs),
+    /// Solve a chain for its unknown element exactly (the flagship without arguments).
+    Synthesize(passivity::SynthesizeArgs),
+    /// Run the steps of a .bg model: synthesis, passivity, reduction, realization, plots.
+    Run(run::RunArgs),
     /// Simulate a maneuver of the 6-DOF submarine or actuator designs in a seaway.
     Simulate(simulate::SimulateArgs),
 }
@@ -47,6 +70,15 @@ pub fn main() -> ExitCode {
     let result = match &cli.command {
         Command::Tf(args) => tf::run(args),
         Command::Twoport(args) => twoport::run(args),
+        Command::Check(args) => bondgraph::run_check(args),
+        Command::Tmatrix(args) => bondgraph::run_tmatrix(args),
+        Command::State(args) => bondgraph::run_state(args),
+        Command::Reduce(args) => reduce::run(args),
+        Command::Realize(args) => realize::run(args),
+        Command::Passivity(args) => passivity::run_passivity(args),
+        Command::Pfe(args) => passivity::run_pfe(args),
+        Command::Synthesize(args) => passivity::run_synthesize(args),
+        Command::Run(args) => run::run(args),
         Command::Simulate(args) => simulate::run(args),
     };
     match result {

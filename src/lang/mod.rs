@@ -14,11 +14,16 @@
 //!   and Control of Mechatronic Systems*, Wiley (bond-graph notation).
 
 pub mod ast;
+pub mod builtins;
+mod check;
 pub mod diagnostic;
+mod file;
 mod parser;
+pub mod units;
 
 pub use ast::{Argument, BinaryOp, Expr, ExprKind, Ident, Path, Span, UnaryOp};
 pub use diagnostic::{Diagnostic, DiagnosticKind, Severity};
+pub use file::Parsed;
 
 /// Parses `src` as one expression: `+ - * / ^`, unary minus, parentheses, decimal literals,
 /// (dotted) names and calls with positional and named arguments.
@@ -27,4 +32,32 @@ pub use diagnostic::{Diagnostic, DiagnosticKind, Severity};
 /// the left. Spans are byte offsets into `src`.
 pub fn parse_expr(src: &str) -> Result<Expr, Vec<Diagnostic>> {
     parser::parse_expr(src)
+}
+
+/// Parses a whole `.bg` file into a [`ast::Model`] and the syntax and structure diagnostics.
+///
+/// Never panics. The model is `None` only when the text is not a cauer file at all (it looks like
+/// a BondGraphTools YAML file); otherwise it holds every statement that parsed, so that
+/// [`check`] can report the remaining problems too.
+pub fn parse(src: &str) -> Parsed {
+    file::parse(src)
+}
+
+/// Runs the structural checks on a parsed model: names, bonds, ports, bond counts and
+/// dimensions. See the `check` module documentation for the list.
+pub fn check(model: &ast::Model) -> Vec<Diagnostic> {
+    check::check(model)
+}
+
+/// Parses and checks `src`: the parse diagnostics followed by the check diagnostics, in source
+/// order. The model is `None` only when the text is not a cauer file.
+pub fn analyze(src: &str) -> Parsed {
+    let mut parsed = parse(src);
+    if let Some(model) = &parsed.model {
+        parsed.diagnostics.extend(check(model));
+        parsed
+            .diagnostics
+            .sort_by_key(|d| (d.span.start, d.span.end));
+    }
+    parsed
 }
