@@ -525,14 +525,16 @@ mod tests {
             let rhs = br.eval(s) / plant.impedance().eval(s);
             assert!((lhs - rhs).norm() < 1e-9 * rhs.norm(), "{w}");
         }
-        // Eq. 44 to its printed rounding (0.3 %): Za(j 0.6).
+        // Eq. 44 to its printed rounding (0.3 %, NOTES.md).
         let eq44 = TransferFunction {
             num: vec![2.63e18, 3.42e19, 9.50e19, 4.55e19, 5.00e18],
             den: vec![1.55e13, 4.43e13, 4.72e13, 2.22e13, 3.87e12],
         };
-        let s = Complex64::new(0.0, 0.6);
-        let rel = (za.eval(s) - eq44.eval(s)).norm() / eq44.eval(s).norm();
-        assert!(rel < 0.01, "{rel}");
+        for w in [0.01, 0.1, 0.6, 1.0, 5.0] {
+            let s = Complex64::new(0.0, w);
+            let rel = (za.eval(s) - eq44.eval(s)).norm() / eq44.eval(s).norm();
+            assert!(rel < 0.004, "{w}: {rel}");
+        }
     }
 
     #[test]
