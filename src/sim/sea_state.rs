@@ -131,6 +131,8 @@ pub enum Part {
 pub struct Design {
     /// Its name.
     pub name: String,
+    /// A short identifier for JSON keys (`natural`, `active`, `separated`, `passive`).
+    pub key: String,
     /// The parts.
     pub parts: Vec<(Part, TransferFunction)>,
 }
@@ -140,6 +142,7 @@ impl Design {
     pub fn natural() -> Self {
         Design {
             name: "natural (no actuator)".to_string(),
+            key: "natural".to_string(),
             parts: Vec::new(),
         }
     }
@@ -148,6 +151,7 @@ impl Design {
     pub fn purely_active(za: TransferFunction) -> Self {
         Design {
             name: "(a) purely active Za".to_string(),
+            key: "active".to_string(),
             parts: vec![(Part::Active, za)],
         }
     }
@@ -157,6 +161,7 @@ impl Design {
         let active = za.sub(&passive);
         Design {
             name: "(b) passive part + active remainder".to_string(),
+            key: "separated".to_string(),
             parts: vec![(Part::Passive, passive), (Part::Active, active)],
         }
     }
@@ -165,6 +170,7 @@ impl Design {
     pub fn passive(z: TransferFunction) -> Self {
         Design {
             name: "(c) passive reduced Zred".to_string(),
+            key: "passive".to_string(),
             parts: vec![(Part::Passive, z)],
         }
     }
@@ -332,6 +338,8 @@ pub struct Trace {
 pub struct DesignResult {
     /// The design's name.
     pub name: String,
+    /// The design's short identifier.
+    pub key: String,
     /// Energy drawn by the motor `int max(P_m, 0) dt`, J.
     pub energy_j: f64,
     /// Net motor energy `int P_m dt`, J.
@@ -467,6 +475,7 @@ pub fn simulate(
         .fold(peak, f64::max);
     Ok(DesignResult {
         name: design.name.clone(),
+        key: design.key.clone(),
         energy_j: xf[n - 2],
         net_motor_energy_j: xf[n - 3],
         passive_absorbed_j: xf[n - 1],
@@ -516,14 +525,16 @@ mod tests {
             let rhs = br.eval(s) / plant.impedance().eval(s);
             assert!((lhs - rhs).norm() < 1e-9 * rhs.norm(), "{w}");
         }
-        // Eq. 44 to its printed rounding (0.3 %): Za(j 0.6).
+        // Eq. 44 to its printed rounding (0.3 %, NOTES.md).
         let eq44 = TransferFunction {
             num: vec![2.63e18, 3.42e19, 9.50e19, 4.55e19, 5.00e18],
             den: vec![1.55e13, 4.43e13, 4.72e13, 2.22e13, 3.87e12],
         };
-        let s = Complex64::new(0.0, 0.6);
-        let rel = (za.eval(s) - eq44.eval(s)).norm() / eq44.eval(s).norm();
-        assert!(rel < 0.01, "{rel}");
+        for w in [0.01, 0.1, 0.6, 1.0, 5.0] {
+            let s = Complex64::new(0.0, w);
+            let rel = (za.eval(s) - eq44.eval(s)).norm() / eq44.eval(s).norm();
+            assert!(rel < 0.004, "{w}: {rel}");
+        }
     }
 
     #[test]
@@ -543,6 +554,29 @@ mod tests {
             Lti::from_tf(&SurfacePlant::flagship().impedance()),
             Err(SimError::ImproperImpedance { .. })
         ));
+    }
+
+    proptest::proptest! {
+        #![proptest_config(proptest::prelude::ProptestConfig::with_cases(32))]
+
+        /// The canonical realization of a random proper function with stable poles reproduces it.
+        #[test]
+        fn realization_round_trip(
+            poles in proptest::collection::vec(0.05f64..20.0, 1..5),
+            num in proptest::collection::vec(-10.0f64..10.0, 1..6),
+            w in 0.01f64..100.0,
+        ) {
+            let mut den = vec![1.0];
+            for p in &poles {
+                den = crate::plant::tf::poly_mul(&den, &[1.0, *p]);
+            }
+            let num: Vec<f64> = num.into_iter().take(den.len()).collect();
+            let tf = TransferFunction { num, den };
+            let l = Lti::from_tf(&tf).unwrap();
+            let s = Complex64::new(0.0, w);
+            let want = tf.eval(s);
+            proptest::prop_assert!((l.eval(s) - want).norm() <= 1e-8 * (1.0 + want.norm()));
+        }
     }
 
     fn short_sea() -> SeaState {
