@@ -21,8 +21,9 @@
 //! | `C` | spring `k = 1/C` [N/m] | torsion spring `k = 1/C` [N m/rad] |
 //!
 //! The inerter is what makes every network two-terminal. A *mass* is an inerter with one terminal
-//! on the inertial frame, so it is used only when the port's second terminal is the frame
-//! ([`Frame::Grounded`]) and the inerter spans the port. An inerter inside the network multiplies a
+//! on the inertial frame, so it is used only when the port's second terminal `n` is the frame
+//! ([`Frame::Grounded`]) and the inerter ends on it (it spans the port, or it is the last member of
+//! a chain that ends at `n`). An inerter inside the network multiplies a
 //! *relative* acceleration and stays an inerter: in the report's eq. 54 the term `m21 s` is such
 //! an inerter, not a mass (NOTES.md item 10). The report gives damper constants in N/s; they are
 //! N s/m, and the rotational ones N m s/rad (NOTES.md item 9).
@@ -381,7 +382,7 @@ pub fn map(network: &Network, domain: &Domain) -> Result<Circuit, DomainError> {
                 }
                 Frame::Grounded => {
                     if masses > 0 {
-                        notes.push("the port's second terminal is the inertial frame: an inerter spanning the port is a mass".into());
+                        notes.push("the port's second terminal is the inertial frame: an inerter with a terminal on it is a mass".into());
                     }
                     if inerters_inside > 0 {
                         notes.push("inerters between two moving points multiply a relative acceleration and cannot be masses".into());
@@ -446,9 +447,9 @@ impl Builder<'_> {
         }
     }
 
-    /// `spans_port`: the canonical node's two terminals are the port's (its physical counterpart is
-    /// across the port), which matters for masses.
-    fn node(&mut self, n: &Network, spans_port: bool) -> Result<Node, DomainError> {
+    /// `on_frame`: the node's right terminal is the port terminal `n` (the inertial frame at a
+    /// grounded port), which decides whether an inerter may be a mass.
+    fn node(&mut self, n: &Network, on_frame: bool) -> Result<Node, DomainError> {
         match n {
             Network::Element(e) => {
                 if !e.value.is_positive() {
@@ -467,7 +468,7 @@ impl Builder<'_> {
                         ElementKind::Resistance => self.part(PartKind::Damper, v, None),
                         ElementKind::Capacitance => self.part(PartKind::Spring, one / v, None),
                         ElementKind::Inductance => {
-                            if *frame == Frame::Grounded && spans_port {
+                            if *frame == Frame::Grounded && on_frame {
                                 self.part(PartKind::Mass, v, None)
                             } else {
                                 self.part(PartKind::Inerter, v, None)
@@ -520,12 +521,14 @@ impl Builder<'_> {
                         },
                     });
                 }
-                // A canonical series node maps to a physical parallel one when the domain dualizes;
-                // its members then each span the same two points as the node itself.
+                // A canonical series node maps to a physical parallel one when the domain dualizes.
+                // Members of a parallel connection share the node's terminals; in a chain only the
+                // last member ends on the node's right terminal.
                 let physical_series = is_series != self.dualizes();
                 let mut children = Vec::with_capacity(parts.len());
-                for p in parts {
-                    children.push(self.node(p, spans_port && !physical_series)?);
+                let last = parts.len().saturating_sub(1);
+                for (i, p) in parts.iter().enumerate() {
+                    children.push(self.node(p, on_frame && (!physical_series || i == last))?);
                 }
                 Ok(if physical_series {
                     Node::Series(children)
@@ -633,5 +636,181 @@ impl Circuit {
             }
         }
         z(&self.root, s, self.domain.is_mechanical())
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::number::{rat, ratio};
+
+    fn port(c: &Circuit, w: f64) -> Complex64 {
+        c.port_impedance_at(Complex64::new(0.0, w))
+    }
+
+    /// `R(2) + (L(3) || C(1/5))`.
+    fn sample() -> Network {
+        Network::series(vec![
+            Network::r(rat(2)),
+            Network::parallel(vec![Network::l(rat(3)), Network::c(ratio(1, 5))]),
+        ])
+    }
+
+    #[test]
+    fn every_mapping_shows_the_stated_port_impedance() {
+        let n = sample();
+        let kt = rat(7);
+        for w in [0.1, 1.0, 2.5, 30.0] {
+            let z = n.impedance_at(Complex64::new(0.0, w));
+            let one = Complex64::new(1.0, 0.0);
+            let cases = [
+                (
+                    Domain::Translational {
+                        frame: Frame::Floating,
+                    },
+                    z,
+                ),
+                (Domain::Rotational, z),
+                (
+                    Domain::Electrical {
+                        mapping: ElectricalMapping::Impedance,
+                    },
+                    z,
+                ),
+                (
+                    Domain::Electrical {
+                        mapping: ElectricalMapping::Mobility,
+                    },
+                    one / z,
+                ),
+                (
+                    Domain::Electrical {
+                        mapping: ElectricalMapping::Motor { kt: kt.clone() },
+                    },
+                    Complex64::new(49.0, 0.0) / z,
+                ),
+            ];
+            for (d, want) in cases {
+                let c = map(&n, &d).unwrap();
+                let got = port(&c, w);
+                assert!(
+                    (got - want).norm() <= 1e-12 * want.norm(),
+                    "{d:?} at {w}: {got} vs {want}"
+                );
+            }
+        }
+    }
+
+    #[test]
+    fn mechanical_topology_is_the_dual_and_units_are_si() {
+        let c = map(
+            &sample(),
+            &Domain::Translational {
+                frame: Frame::Floating,
+            },
+        )
+        .unwrap();
+        // Canonical series = mechanical parallel: the damper is across the port.
+        let Node::Parallel(top) = &c.root else {
+            panic!("{:?}", c.root)
+        };
+        let Node::Part(d) = &top[0] else { panic!() };
+        assert_eq!(
+            (d.kind, d.kind.unit(), d.value.clone()),
+            (PartKind::Damper, "N s/m", rat(2))
+        );
+        let Node::Series(chain) = &top[1] else {
+            panic!()
+        };
+        let kinds: Vec<_> = chain
+            .iter()
+            .map(|x| match x {
+                Node::Part(p) => (p.kind, p.value.clone()),
+                _ => panic!(),
+            })
+            .collect();
+        assert_eq!(
+            kinds,
+            vec![(PartKind::Inerter, rat(3)), (PartKind::Spring, rat(5))]
+        );
+        let r = map(&sample(), &Domain::Rotational).unwrap();
+        let units: Vec<_> = r.root.parts().iter().map(|p| p.kind.unit()).collect();
+        assert_eq!(units, vec!["N m s/rad", "kg m^2", "N m/rad"]);
+    }
+
+    #[test]
+    fn a_mass_only_across_a_grounded_port() {
+        // L(1) + R(1): in mechanical terms an inerter and a damper both across the port.
+        let n = Network::series(vec![Network::l(rat(1)), Network::r(rat(1))]);
+        let floating = map(
+            &n,
+            &Domain::Translational {
+                frame: Frame::Floating,
+            },
+        )
+        .unwrap();
+        assert!(floating
+            .root
+            .parts()
+            .iter()
+            .any(|p| p.kind == PartKind::Inerter));
+        let grounded = map(
+            &n,
+            &Domain::Translational {
+                frame: Frame::Grounded,
+            },
+        )
+        .unwrap();
+        assert!(grounded
+            .root
+            .parts()
+            .iter()
+            .any(|p| p.kind == PartKind::Mass));
+        assert!(grounded.notes.iter().any(|s| s.contains("inertial frame")));
+        // Inside a chain an inerter stays an inerter even at a grounded port (NOTES.md item 10).
+        let chain = Network::parallel(vec![Network::l(rat(1)), Network::r(rat(1))]);
+        let g = map(
+            &chain,
+            &Domain::Translational {
+                frame: Frame::Grounded,
+            },
+        )
+        .unwrap();
+        assert!(g.root.parts().iter().all(|p| p.kind != PartKind::Mass));
+    }
+
+    #[test]
+    fn brune_sections_only_in_the_electrical_impedance_reading() {
+        let b = Network::Brune(Box::new(crate::realization::BruneSection {
+            l1: ratio(1, 2),
+            l2: ratio(1, 2),
+            l3: ratio(-1, 4),
+            c2: rat(1),
+            load: Network::r(ratio(1, 4)),
+        }));
+        assert!(map(
+            &b,
+            &Domain::Electrical {
+                mapping: ElectricalMapping::Impedance
+            }
+        )
+        .is_ok());
+        for d in [
+            Domain::Rotational,
+            Domain::Electrical {
+                mapping: ElectricalMapping::Mobility,
+            },
+        ] {
+            let e = map(&b, &d).unwrap_err();
+            assert!(matches!(e, DomainError::NoCounterpart { .. }), "{e}");
+        }
+        let e = map(
+            &b,
+            &Domain::Electrical {
+                mapping: ElectricalMapping::Motor { kt: rat(0) },
+            },
+        )
+        .unwrap_err();
+        assert!(matches!(e, DomainError::NonPositiveKt { .. }));
     }
 }

@@ -134,3 +134,53 @@ pub fn verification_text(r: &Realization) -> String {
         } => format!("relative error {relative_error:.2e} <= tolerance {tolerance:.0e}"),
     }
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::domain::{map, Domain, ElectricalMapping};
+    use crate::number::rat;
+    use crate::realization::Network;
+
+    #[test]
+    fn netlist_numbers_internal_nodes_of_chains() {
+        // R(1) + (L(2) || (R(3) + C(4))): nodes p, 1, n and 2 inside the inner chain.
+        let n = Network::series(vec![
+            Network::r(rat(1)),
+            Network::parallel(vec![
+                Network::l(rat(2)),
+                Network::series(vec![Network::r(rat(3)), Network::c(rat(4))]),
+            ]),
+        ]);
+        let c = map(
+            &n,
+            &Domain::Electrical {
+                mapping: ElectricalMapping::Impedance,
+            },
+        )
+        .unwrap();
+        let (b, count) = netlist(&c);
+        let rows: Vec<(String, String, String)> = b
+            .iter()
+            .map(|x| (x.part.name.clone(), node_name(x.a), node_name(x.b)))
+            .collect();
+        let s = |a: &str, b: &str, c: &str| (a.to_string(), b.to_string(), c.to_string());
+        assert_eq!(
+            rows,
+            vec![
+                s("R1", "p", "1"),
+                s("L1", "1", "n"),
+                s("R2", "1", "2"),
+                s("C1", "2", "n")
+            ]
+        );
+        assert_eq!(count, 4);
+    }
+
+    #[test]
+    fn polynomials_print_descending_at_fixed_precision() {
+        let p = Poly::from_descending(vec![rat(1), rat(-2), crate::number::ratio(1, 3)]);
+        assert_eq!(poly_text(&p), "s^2 - 2 s + 0.333333");
+        assert_eq!(spice::spice_number(170200.0), "1.702000000e5");
+    }
+}
