@@ -357,3 +357,25 @@ proptest! {
         }
     }
 }
+
+#[test]
+fn flagship_as_floating_input_is_verified_to_the_stated_tolerance() {
+    // Eq. 53 as f64 coefficients: converted exactly, realized, and checked against the floats.
+    let z = RationalFunction::new(
+        Poly::from_descending(vec![1.702e5, 2.192e6, 6.498e5]),
+        Poly::from_descending(vec![1.0, 0.7527, 0.4306]),
+    )
+    .unwrap();
+    let r = cauer::realization::realize_f64(&z, Method::Ladder).unwrap();
+    match r.verification {
+        cauer::realization::Verification::WithinTolerance {
+            relative_error,
+            tolerance,
+        } => {
+            assert_eq!(tolerance, cauer::realization::FLOAT_INPUT_TOLERANCE);
+            assert!(relative_error <= 1e-14, "{relative_error}");
+        }
+        v => panic!("{v:?}"),
+    }
+    assert_eq!(r.network.element_count(), 5);
+}

@@ -385,6 +385,16 @@ mod tests {
     }
 
     #[test]
+    fn irrational_poles_are_rounded_and_verified() {
+        // Y = (s^3 + s)/(s^4 + 3 s^2 + 1): poles at s^2 = (-3 +- sqrt 5)/2.
+        let z = rfi(&[1, 0, 1, 0], &[1, 0, 3, 0, 1]);
+        let r = realize(&z, Method::Foster1).unwrap();
+        assert!(!r.verification.is_exact());
+        assert!(r.verification.error() < 1e-9, "{:?}", r.verification);
+        assert_eq!(r.network.element_count(), 4);
+    }
+
+    #[test]
     fn a_right_half_plane_pole_is_refused() {
         let z = rfi(&[1, 1], &[1, -2]);
         assert!(realize(&z, Method::Foster1).is_err());

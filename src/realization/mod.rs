@@ -412,8 +412,10 @@ fn characteristic_scales(z: &RationalFunction<Rational>) -> Vec<f64> {
 fn grid_error(z: impl Fn(Complex64) -> Complex64, network: &Network, scales: &[f64]) -> f64 {
     let mut worst: f64 = 0.0;
     for &w0 in scales {
+        // The offset keeps the grid off the characteristic frequencies themselves, where a pole
+        // on the imaginary axis would make any rounding of its position look like a large error.
         for k in -16..=16 {
-            let w = w0 * 10f64.powf(k as f64 / 4.0);
+            let w = w0 * 10f64.powf((k as f64 + 0.37) / 4.0);
             let s = Complex64::new(0.0, w);
             let a = z(s);
             let b = network.impedance_at(s);
