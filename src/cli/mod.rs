@@ -7,7 +7,9 @@
 //! from clap give 2). No command panics on user input.
 
 mod common;
+pub mod bondgraph;
 pub mod realize;
+pub mod reduce;
 mod tf;
 mod twoport;
 
@@ -30,6 +32,14 @@ enum Command {
     Tf(tf::TfArgs),
     /// Evaluate a chain of two-port sections in any canonical form.
     Twoport(twoport::TwoportArgs),
+    /// Check a .bg file and print its diagnostics.
+    Check(bondgraph::CheckArgs),
+    /// Derive the transmission matrix (or another form) of a chain or two-port bond graph.
+    Tmatrix(bondgraph::TmatrixArgs),
+    /// Derive the state equations and transfer functions of a bond graph.
+    State(bondgraph::StateArgs),
+    /// Reduce the order of a transfer function or state-space model (balanced truncation).
+    Reduce(reduce::ReduceArgs),
     /// Realize an impedance as an electrical, translational or rotational network.
     Realize(realize::RealizeArgs),
 }
@@ -47,6 +57,10 @@ pub fn main() -> ExitCode {
     let result = match &cli.command {
         Command::Tf(args) => tf::run(args),
         Command::Twoport(args) => twoport::run(args),
+        Command::Check(args) => bondgraph::run_check(args),
+        Command::Tmatrix(args) => bondgraph::run_tmatrix(args),
+        Command::State(args) => bondgraph::run_state(args),
+        Command::Reduce(args) => reduce::run(args),
         Command::Realize(args) => realize::run(args),
     };
     match result {

@@ -1,1 +1,0 @@
-//! Exact positive-real tests with certificates (layer 5).
