@@ -169,8 +169,15 @@ impl Engine {
             }
             // 3. Poles on the imaginary axis.
             if !w.is_zero() {
-                for u in imaginary_axis_poles(&w, method)? {
-                    let (r, rest) = remove_jw_pole(&w, &u, true, method)?;
+                let (poles, rational) = imaginary_axis_poles(&w, method)?;
+                if !rational {
+                    self.exact = false;
+                    self.notes.push(format!(
+                        "{method}: poles on the imaginary axis at irrational frequencies, rounded to f64"
+                    ));
+                }
+                for u in poles {
+                    let (r, rest) = remove_jw_pole(&w, &u, self.exact, method)?;
                     require_positive(
                         &r,
                         method,
@@ -185,7 +192,7 @@ impl Engine {
                     } else {
                         Network::series(vec![Network::l(&one / &r), Network::c(&r / &u)])
                     });
-                    w = rest;
+                    w = self.maybe_round(rest)?;
                 }
             }
             // 4. A constant.
@@ -461,23 +468,31 @@ pub(crate) fn real_part_polys(w: &Rf) -> (P, P) {
 
 /// The values `u = w^2 > 0` of the rational imaginary-axis poles `s = +-j w` of `w`, found from
 /// `gcd(D(s), D(-s))`. Irrational ones are refused.
-fn imaginary_axis_poles(w: &Rf, method: Method) -> Result<Vec<Rational>, RealizationError> {
+fn imaginary_axis_poles(w: &Rf, method: Method) -> Result<(Vec<Rational>, bool), RealizationError> {
     let d = w.den();
     let g = d.gcd(&d.reflect());
     if deg(&g) < 2 {
-        return Ok(Vec::new());
+        return Ok((Vec::new(), true));
     }
-    // Strip the factor s (the pole at zero was removed before, so it is not there).
+    // The pole at zero was removed before, so g is even: a polynomial in x = s^2.
     let gx = even_in_x(&g);
     let (roots, all) = rational_roots(&gx);
+    let mut xs: Vec<Rational> = roots;
     if !all {
-        return Err(RealizationError::NotRealizable {
-            method,
-            reason: "poles on the imaginary axis at irrational frequencies".into(),
-        });
+        // Irrational frequencies: round every root of the (exact) factor to f64.
+        xs.clear();
+        for r in crate::poly::roots(&gx.map_f64()) {
+            if r.im.abs() > 1e-7 * (1.0 + r.re.abs()) {
+                return Err(RealizationError::NotPositiveReal {
+                    method,
+                    reason: "complex poles symmetric about the imaginary axis".into(),
+                });
+            }
+            xs.push(rational_from_f64(r.re).map_err(|e| RealizationError::Poly(e.to_string()))?);
+        }
     }
     let mut out = Vec::new();
-    for x in roots {
+    for x in xs {
         if x.is_negative() {
             let u = -x;
             if !out.contains(&u) {
@@ -490,11 +505,8 @@ fn imaginary_axis_poles(w: &Rf, method: Method) -> Result<Vec<Rational>, Realiza
             });
         }
     }
-    Ok(out)
+    Ok((out, all))
 }
-
-#[allow(dead_code)]
-fn unused(_: &P) {}
 
 #[cfg(test)]
 mod tests {
