@@ -47,7 +47,17 @@ pub fn auto(z: &Rf, preference: Preference) -> Result<Realization, RealizationEr
     }
     match best {
         Some(mut r) => {
-            let tried: Vec<String> = attempts.iter().map(|(m, e)| format!("{m}: {e}")).collect();
+            let tried: Vec<String> = attempts
+                .iter()
+                .map(|(m, e)| {
+                    // Errors already name their method.
+                    if e.starts_with(m.name()) {
+                        e.clone()
+                    } else {
+                        format!("{m}: {e}")
+                    }
+                })
+                .collect();
             r.notes.insert(
                 0,
                 format!(

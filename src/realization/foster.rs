@@ -106,7 +106,12 @@ pub fn foster(z: &Rf, form: FosterForm) -> Result<(Network, bool, Vec<String>), 
                     vec![format!("{}: an {} function", method, class.name())],
                 ));
             }
-            Err(e) => reasons.push(format!("not {}: {}", class.name(), e)),
+            Err(e) => {
+                let text = e.to_string();
+                let prefix = format!("{method}: ");
+                let text = text.strip_prefix(&prefix).unwrap_or(&text).to_string();
+                reasons.push(format!("not {}: {}", class.name(), text))
+            }
         }
     }
     Err(RealizationError::NotRealizable {
@@ -149,15 +154,7 @@ fn realize_class(
     };
     let f = rf(num, den)?;
     let fr = fractions(&f, method, class)?;
-    let step = |what: &str| {
-        format!(
-            "{} {} ({}): {}",
-            method,
-            class.name(),
-            form_name(form),
-            what
-        )
-    };
+    let step = |what: &str| format!("{} ({}): {}", class.name(), form_name(form), what);
     // Check signs first so that the error names the offending term.
     if fr.constant.is_negative() {
         require_positive(&fr.constant, method, step("the constant term"), "k")?;
