@@ -28,6 +28,7 @@ const BUS: f64 = 16.0;
 const GAP: f64 = 10.0;
 const MARGIN: f64 = 40.0;
 const TOP: f64 = 56.0;
+const GY_W: f64 = 120.0;
 
 fn value_label(p: &Part) -> String {
     format!(
@@ -294,7 +295,14 @@ pub fn emit(doc: &Document<'_>) -> String {
     );
     let natural = w;
     let w = w.max(subtitle.len() as f64 * 6.4 - 2.0 * MARGIN + 20.0);
-    let x_root = MARGIN + (w - natural) / 2.0;
+    let motor = matches!(
+        c.domain,
+        Domain::Electrical {
+            mapping: crate::domain::ElectricalMapping::Motor { .. }
+        }
+    );
+    let w = if motor { w + GY_W } else { w };
+    let x_root = MARGIN + (w - natural) / 2.0 + if motor { GY_W / 2.0 } else { 0.0 };
     let width = w + 2.0 * MARGIN;
     let extra = if c.couplings.is_empty() { 0.0 } else { 40.0 };
     let height = h + TOP + 30.0 + extra;
@@ -312,15 +320,49 @@ pub fn emit(doc: &Document<'_>) -> String {
     let y0 = TOP;
     let ym = y0 + h / 2.0;
     cv.draw(&c.root, x_root, y0);
-    // Port terminals.
-    cv.line(14.0, ym, x_root, ym);
+    if let Domain::Electrical {
+        mapping: crate::domain::ElectricalMapping::Motor { kt },
+    } = &c.domain
+    {
+        // The motor: a gyrator between the mechanical shaft and the electrical port p-n.
+        // shaft o--[GY]--o p, then the network.
+        let px = x_root - 20.0;
+        let bx = px - 70.0;
+        let _ = writeln!(
+            cv.body,
+            r#"<rect x="{bx:.1}" y="{:.1}" width="44" height="30" class="open"/>"#,
+            ym - 15.0
+        );
+        cv.text(bx + 22.0, ym + 5.0, "GY", "sym");
+        cv.text(
+            bx + 22.0,
+            ym + 32.0,
+            &format!("K_T = {}", format_f64(rational_to_f64(kt), 4)),
+            "value",
+        );
+        cv.text(26.0, ym - 10.0, "shaft", "name");
+        cv.line(14.0, ym, bx, ym);
+        cv.line(bx + 44.0, ym, x_root, ym);
+        let _ = writeln!(
+            cv.body,
+            r#"<circle cx="14" cy="{ym:.1}" r="4" class="terminal"/><circle cx="{px:.1}" cy="{ym:.1}" r="4" class="terminal"/>"#
+        );
+        cv.text(px, ym - 10.0, "p", "name");
+    } else {
+        cv.line(14.0, ym, x_root, ym);
+        let _ = writeln!(
+            cv.body,
+            r#"<circle cx="14" cy="{ym:.1}" r="4" class="terminal"/>"#
+        );
+        cv.text(14.0, ym - 10.0, "p", "name");
+    }
+    // The right port terminal.
     cv.line(x_root + natural, ym, width - 14.0, ym);
     let _ = writeln!(
         cv.body,
-        r#"<circle cx="14" cy="{ym:.1}" r="4" class="terminal"/><circle cx="{:.1}" cy="{ym:.1}" r="4" class="terminal"/>"#,
+        r#"<circle cx="{:.1}" cy="{ym:.1}" r="4" class="terminal"/>"#,
         width - 14.0
     );
-    cv.text(14.0, ym - 10.0, "p", "name");
     cv.text(width - 14.0, ym - 10.0, "n", "name");
     if grounded {
         cv.text(width - 30.0, ym + 20.0, "frame", "value");

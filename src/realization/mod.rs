@@ -233,7 +233,11 @@ impl fmt::Display for RealizationError {
             RealizationError::NoMethod { attempts } => {
                 write!(f, "no method realizes the function:")?;
                 for (m, e) in attempts {
-                    write!(f, " [{m}: {e}]")?;
+                    if e.starts_with(m.name()) {
+                        write!(f, " [{e}]")?;
+                    } else {
+                        write!(f, " [{m}: {e}]")?;
+                    }
                 }
                 Ok(())
             }
