@@ -10,6 +10,9 @@ mod common;
 pub mod bondgraph;
 pub mod realize;
 pub mod reduce;
+mod passivity;
+pub mod run;
+mod simulate;
 mod tf;
 mod twoport;
 
@@ -42,6 +45,16 @@ enum Command {
     Reduce(reduce::ReduceArgs),
     /// Realize an impedance as an electrical, translational or rotational network.
     Realize(realize::RealizeArgs),
+    /// Decide exactly whether an impedance (or a 2x2 impedance matrix) is positive real.
+    Passivity(passivity::PassivityArgs),
+    /// Exact partial fractions and the passive/active split (report C.3).
+    Pfe(passivity::PfeArgs),
+    /// Solve a chain for its unknown element exactly (the flagship without arguments).
+    Synthesize(passivity::SynthesizeArgs),
+    /// Run the steps of a .bg model: synthesis, passivity, reduction, realization, plots.
+    Run(run::RunArgs),
+    /// Simulate a maneuver of the 6-DOF submarine or actuator designs in a seaway.
+    Simulate(simulate::SimulateArgs),
 }
 
 /// Runs the command line and returns the process exit code.
@@ -62,6 +75,11 @@ pub fn main() -> ExitCode {
         Command::State(args) => bondgraph::run_state(args),
         Command::Reduce(args) => reduce::run(args),
         Command::Realize(args) => realize::run(args),
+        Command::Passivity(args) => passivity::run_passivity(args),
+        Command::Pfe(args) => passivity::run_pfe(args),
+        Command::Synthesize(args) => passivity::run_synthesize(args),
+        Command::Run(args) => run::run(args),
+        Command::Simulate(args) => simulate::run(args),
     };
     match result {
         Ok(()) => ExitCode::SUCCESS,
