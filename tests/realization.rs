@@ -379,3 +379,27 @@ fn flagship_as_floating_input_is_verified_to_the_stated_tolerance() {
     }
     assert_eq!(r.network.element_count(), 5);
 }
+
+#[test]
+fn emitted_bond_graphs_read_back_without_diagnostics() {
+    let z = flagship();
+    for d in [
+        Domain::Translational {
+            frame: Frame::Floating,
+        },
+        Domain::Rotational,
+        Domain::Electrical {
+            mapping: ElectricalMapping::Motor { kt: rat(100) },
+        },
+    ] {
+        let src = render(&z, Method::Ladder, &d, FormatArg::Bg, "zred").unwrap();
+        let parsed = cauer::lang::analyze(&src);
+        assert!(parsed.model.is_some(), "{src}");
+        let msgs: Vec<String> = parsed
+            .diagnostics
+            .iter()
+            .map(|x| x.render("zred.bg", &src))
+            .collect();
+        assert!(msgs.is_empty(), "{src}\n{}", msgs.join("\n"));
+    }
+}
