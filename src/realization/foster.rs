@@ -106,7 +106,12 @@ pub fn foster(z: &Rf, form: FosterForm) -> Result<(Network, bool, Vec<String>), 
                     vec![format!("{}: an {} function", method, class.name())],
                 ));
             }
-            Err(e) => reasons.push(format!("not {}: {}", class.name(), e)),
+            Err(e) => {
+                let text = e.to_string();
+                let prefix = format!("{method}: ");
+                let text = text.strip_prefix(&prefix).unwrap_or(&text).to_string();
+                reasons.push(format!("not {}: {}", class.name(), text))
+            }
         }
     }
     Err(RealizationError::NotRealizable {
@@ -149,15 +154,7 @@ fn realize_class(
     };
     let f = rf(num, den)?;
     let fr = fractions(&f, method, class)?;
-    let step = |what: &str| {
-        format!(
-            "{} {} ({}): {}",
-            method,
-            class.name(),
-            form_name(form),
-            what
-        )
-    };
+    let step = |what: &str| format!("{} ({}): {}", class.name(), form_name(form), what);
     // Check signs first so that the error names the offending term.
     if fr.constant.is_negative() {
         require_positive(&fr.constant, method, step("the constant term"), "k")?;
@@ -382,6 +379,16 @@ mod tests {
         let r2 = realize(&z, Method::Foster2).unwrap();
         assert!(r1.verification.is_exact() && r2.verification.is_exact());
         assert_eq!(r1.network.to_string(), "R(1) + C(2/3) + (R(1/4) || C(2))");
+    }
+
+    #[test]
+    fn irrational_poles_are_rounded_and_verified() {
+        // Y = (s^3 + s)/(s^4 + 3 s^2 + 1): poles at s^2 = (-3 +- sqrt 5)/2.
+        let z = rfi(&[1, 0, 1, 0], &[1, 0, 3, 0, 1]);
+        let r = realize(&z, Method::Foster1).unwrap();
+        assert!(!r.verification.is_exact());
+        assert!(r.verification.error() < 1e-9, "{:?}", r.verification);
+        assert_eq!(r.network.element_count(), 4);
     }
 
     #[test]
