@@ -97,7 +97,10 @@ fn za_and_zred_are_positive_real_with_certificates() {
     assert_eq!(za["positive_real"], true);
     let zred = &step(&doc, "check passivity", 1)["result"];
     assert_eq!(zred["positive_real"], true);
-    assert_eq!(step(&doc, "reduce", 0)["result"]["positive_real_exact"], true);
+    assert_eq!(
+        step(&doc, "reduce", 0)["result"]["positive_real_exact"],
+        true
+    );
 }
 
 #[test]
@@ -150,7 +153,10 @@ fn electrical_network_is_the_dual_scaled_by_kt_squared() {
     let doc = run_flagship();
     let elec = &step(&doc, "realize", 2)["result"];
     let elements = elec["elements"].as_array().unwrap();
-    let kinds: Vec<&str> = elements.iter().map(|e| e["kind"].as_str().unwrap()).collect();
+    let kinds: Vec<&str> = elements
+        .iter()
+        .map(|e| e["kind"].as_str().unwrap())
+        .collect();
     assert_eq!(kinds.iter().filter(|k| **k == "R").count(), 3, "{kinds:?}");
     assert_eq!(kinds.iter().filter(|k| **k == "L").count(), 1);
     assert_eq!(kinds.iter().filter(|k| **k == "C").count(), 1);

@@ -187,7 +187,11 @@ pub fn check_source(file: &str, source: &str) -> (Option<Model>, CheckReport) {
         })
         .collect();
     if let Some(model) = &parsed.model {
-        let (_, elab) = elaborate(model, ParameterMode::Numeric, super::run::plant_env(model).unwrap_or_default());
+        let (_, elab) = elaborate(
+            model,
+            ParameterMode::Numeric,
+            super::run::plant_env(model).unwrap_or_default(),
+        );
         diagnostics.extend(elab.iter().map(|d| elab_report(d, file, source)));
     }
     let errors = diagnostics.iter().filter(|d| d.severity == "error").count();
@@ -204,8 +208,8 @@ pub fn check_source(file: &str, source: &str) -> (Option<Model>, CheckReport) {
 }
 
 fn read(path: &PathBuf) -> anyhow::Result<(String, String)> {
-    let source = std::fs::read_to_string(path)
-        .with_context(|| format!("cannot read {}", path.display()))?;
+    let source =
+        std::fs::read_to_string(path).with_context(|| format!("cannot read {}", path.display()))?;
     Ok((path.display().to_string(), source))
 }
 
@@ -231,7 +235,11 @@ pub fn run_check(args: &CheckArgs) -> anyhow::Result<()> {
 }
 
 /// Parses and elaborates, failing with the rendered errors if there are any.
-fn load_model(file: &str, source: &str, mode: ParameterMode) -> anyhow::Result<(Model, Elaborated, Vec<String>)> {
+fn load_model(
+    file: &str,
+    source: &str,
+    mode: ParameterMode,
+) -> anyhow::Result<(Model, Elaborated, Vec<String>)> {
     let (model, report) = check_source(file, source);
     let rendered: String = report
         .diagnostics
@@ -368,7 +376,9 @@ pub fn tmatrix_report(
             let s = Complex64::new(0.0, w);
             let mut e = [[[0.0; 2]; 2]; 2];
             for (k, x) in m.m.iter().enumerate() {
-                let z = x.eval_complex(s).map_err(|err| anyhow!("cannot evaluate at s = j{w}: {err}"))?;
+                let z = x
+                    .eval_complex(s)
+                    .map_err(|err| anyhow!("cannot evaluate at s = j{w}: {err}"))?;
                 e[k / 2][k % 2] = [z.re, z.im];
             }
             Some(FrequencyPoint { w, entries: e })
@@ -462,7 +472,14 @@ pub fn run_tmatrix(args: &TmatrixArgs) -> anyhow::Result<()> {
         (_, Some(g)) => Some(Target::Graph(g.clone())),
         _ => None,
     };
-    let report = tmatrix_report(&model, &elab, target, args.symbolic, args.form.into(), args.at)?;
+    let report = tmatrix_report(
+        &model,
+        &elab,
+        target,
+        args.symbolic,
+        args.form.into(),
+        args.at,
+    )?;
     for w in warnings {
         eprint!("{w}");
     }
@@ -536,7 +553,12 @@ pub fn parse_signal(graph: &BondGraph, text: &str) -> anyhow::Result<Signal> {
                 _ => None,
             }
         })
-        .ok_or_else(|| anyhow!("no bond, element or junction named `{name}` in `{}`", graph.name))?;
+        .ok_or_else(|| {
+            anyhow!(
+                "no bond, element or junction named `{name}` in `{}`",
+                graph.name
+            )
+        })?;
     match kind.trim() {
         "flow" | "f" => Ok(Signal::Flow(bond)),
         "effort" | "e" => Ok(Signal::Effort(bond)),
@@ -578,9 +600,12 @@ pub fn state_report(
         None => None,
         Some((input, output)) => {
             let signal = parse_signal(g, output)?;
-            let j = ss
-                .input_index(input)
-                .ok_or_else(|| anyhow!("`{input}` is not an input of `{name}` (inputs: {})", ss.inputs.join(", ")))?;
+            let j = ss.input_index(input).ok_or_else(|| {
+                anyhow!(
+                    "`{input}` is not an input of `{name}` (inputs: {})",
+                    ss.inputs.join(", ")
+                )
+            })?;
             let tf = ss.transfer_function(j, StateSpace::output_row(signal))?;
             Some(TransferReport {
                 input: input.to_string(),
@@ -606,12 +631,25 @@ pub fn state_report(
     })
 }
 
-fn matrix_text(name: &str, rows: &[String], cols: &[String], m: &[Vec<String>], latex: bool) -> String {
+fn matrix_text(
+    name: &str,
+    rows: &[String],
+    cols: &[String],
+    m: &[Vec<String>],
+    latex: bool,
+) -> String {
     if latex {
         let body: Vec<String> = m.iter().map(|r| r.join(" & ")).collect();
-        return format!("{name} = \\begin{{bmatrix}} {} \\end{{bmatrix}}\n", body.join(" \\\\ "));
+        return format!(
+            "{name} = \\begin{{bmatrix}} {} \\end{{bmatrix}}\n",
+            body.join(" \\\\ ")
+        );
     }
-    let mut out = format!("{name} (rows {}; columns {}):\n", rows.join(", "), cols.join(", "));
+    let mut out = format!(
+        "{name} (rows {}; columns {}):\n",
+        rows.join(", "),
+        cols.join(", ")
+    );
     for (label, r) in rows.iter().zip(m) {
         out.push_str(&format!("  {label}: [{}]\n", r.join(", ")));
     }
@@ -625,7 +663,11 @@ pub fn render_state(r: &StateReport, latex: bool) -> String {
         r.graph,
         if r.symbolic { "symbolic" } else { "exact" }
     );
-    out.push_str(&format!("x = ({})\nu = ({})\n", r.states.join(", "), r.inputs.join(", ")));
+    out.push_str(&format!(
+        "x = ({})\nu = ({})\n",
+        r.states.join(", "),
+        r.inputs.join(", ")
+    ));
     let derivs: Vec<String> = r.states.iter().map(|s| format!("d{s}/dt")).collect();
     out.push_str(&matrix_text("A", &derivs, &r.states, &r.a, latex));
     out.push_str(&matrix_text("B", &derivs, &r.inputs, &r.b, latex));
@@ -656,7 +698,14 @@ pub fn run_state(args: &StateArgs) -> anyhow::Result<()> {
         (Some(i), Some(o)) => Some((i.as_str(), o.as_str())),
         _ => None,
     };
-    let report = state_report(&model, &elab, args.graph.as_deref(), args.symbolic, args.latex, transfer)?;
+    let report = state_report(
+        &model,
+        &elab,
+        args.graph.as_deref(),
+        args.symbolic,
+        args.latex,
+        transfer,
+    )?;
     for w in warnings {
         eprint!("{w}");
     }

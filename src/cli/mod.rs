@@ -6,11 +6,11 @@
 //! `Result` into an exit code: errors are printed on stderr and give exit code 1 (usage errors
 //! from clap give 2). No command panics on user input.
 
-mod common;
 pub mod bondgraph;
+mod common;
+mod passivity;
 pub mod realize;
 pub mod reduce;
-mod passivity;
 pub mod run;
 mod simulate;
 mod tf;

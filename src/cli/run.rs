@@ -21,8 +21,8 @@ use crate::bondgraph::elaborate::{elaborate, Elaborated, ParameterMode};
 use crate::bondgraph::tmatrix::{sections_of_graph, Section as SymSection, TwoPortForm};
 use crate::domain::{Domain, ElectricalMapping, Frame};
 use crate::lang::ast::{
-    Argument, BinaryOp, Derivation, Expr, ExprKind, MatrixForm, Model, PlotKind,
-    RealizationForm, ReductionMethod, Span, Step, StepKind, UnaryOp,
+    Argument, BinaryOp, Derivation, Expr, ExprKind, MatrixForm, Model, PlotKind, RealizationForm,
+    ReductionMethod, Span, Step, StepKind, UnaryOp,
 };
 use crate::lang::diagnostic::line_col;
 use crate::number::{format_f64, parse_decimal, rational_from_f64, Rational, Scalar};
@@ -36,7 +36,6 @@ use anyhow::{anyhow, bail, Context};
 use clap::Args;
 use serde_json::{json, Value};
 use std::collections::BTreeMap;
-use std::io::IsTerminal;
 use std::path::PathBuf;
 use std::time::Instant;
 
@@ -187,10 +186,11 @@ impl<'a> Run<'a> {
 
 /// A symbolic function with every parameter numeric, as an exact function of `s`.
 fn univariate(v: &SymRational) -> anyhow::Result<Rf> {
-    let (n, d) = v
-        .to_univariate("s")
-        .map_err(|e| anyhow!("{e}"))?;
-    Ok(RationalFunction::new(Poly::from_ascending(n), Poly::from_ascending(d))?)
+    let (n, d) = v.to_univariate("s").map_err(|e| anyhow!("{e}"))?;
+    Ok(RationalFunction::new(
+        Poly::from_ascending(n),
+        Poly::from_ascending(d),
+    )?)
 }
 
 /// Evaluates the `plant` statements and binds their outputs (`stern.stiffness`) as exact
@@ -200,16 +200,18 @@ pub fn plant_env(model: &Model) -> anyhow::Result<Env> {
     for plant in &model.plants {
         let mut args: Vec<(String, f64)> = Vec::new();
         for arg in &plant.args {
-            let name = arg
-                .name
-                .as_ref()
-                .map(|n| n.name.clone())
-                .ok_or_else(|| anyhow!("plant `{}`: arguments must be named", plant.name.name))?;
+            let name =
+                arg.name.as_ref().map(|n| n.name.clone()).ok_or_else(|| {
+                    anyhow!("plant `{}`: arguments must be named", plant.name.name)
+                })?;
             let value = eval_expr(&arg.value, &Env::new())
                 .ok()
                 .and_then(|v| v.as_constant())
                 .ok_or_else(|| {
-                    anyhow!("plant `{}`: argument `{name}` must be a number", plant.name.name)
+                    anyhow!(
+                        "plant `{}`: argument `{name}` must be a number",
+                        plant.name.name
+                    )
                 })?;
             args.push((name, value.to_f64()));
         }
@@ -261,10 +263,10 @@ fn load(file: &str, source: &str) -> anyhow::Result<(Model, Elaborated, Vec<Stri
 pub fn run(args: &RunArgs) -> anyhow::Result<()> {
     let started = Instant::now();
     let file = args.file.display().to_string();
-    let source = std::fs::read_to_string(&args.file)
-        .with_context(|| format!("cannot read {file}"))?;
+    let source =
+        std::fs::read_to_string(&args.file).with_context(|| format!("cannot read {file}"))?;
     let (model, elab, warnings) = load(&file, &source)?;
-    let progress = !args.quiet && std::io::stderr().is_terminal() || (!args.quiet && !args.json);
+    let progress = !args.quiet;
     for w in &warnings {
         eprint!("{w}");
     }
@@ -289,7 +291,10 @@ pub fn run(args: &RunArgs) -> anyhow::Result<()> {
             format!(
                 "{}{}",
                 d.name.name,
-                d.title.as_ref().map(|t| format!(": {t}")).unwrap_or_default()
+                d.title
+                    .as_ref()
+                    .map(|t| format!(": {t}"))
+                    .unwrap_or_default()
             )
         })
         .unwrap_or_else(|| file.clone());
@@ -302,7 +307,10 @@ pub fn run(args: &RunArgs) -> anyhow::Result<()> {
             if e.downcast_ref::<CliError>().is_some() {
                 e
             } else {
-                run.error_at(step.span, format!("step {} (`{}`): {e:#}", i + 1, step.kind.keyword()))
+                run.error_at(
+                    step.span,
+                    format!("step {} (`{}`): {e:#}", i + 1, step.kind.keyword()),
+                )
             }
         })?;
         if progress {
@@ -314,7 +322,12 @@ pub fn run(args: &RunArgs) -> anyhow::Result<()> {
                 t0.elapsed().as_secs_f64() * 1e3
             );
         }
-        text.push_str(&format!("## Step {}: {}\n\n{}\n", i + 1, out.summary, out.text.trim_end()));
+        text.push_str(&format!(
+            "## Step {}: {}\n\n{}\n",
+            i + 1,
+            out.summary,
+            out.text.trim_end()
+        ));
         text.push('\n');
         step_json.push(json!({
             "step": i + 1,
@@ -345,8 +358,10 @@ pub fn run(args: &RunArgs) -> anyhow::Result<()> {
             md.push_str(FLAGSHIP_NOTES);
         }
         run.files.push(("report.md".into(), md));
-        run.files
-            .push(("results.json".into(), serde_json::to_string_pretty(&doc)? + "\n"));
+        run.files.push((
+            "results.json".into(),
+            serde_json::to_string_pretty(&doc)? + "\n",
+        ));
         for (name, contents) in &run.files {
             let path = dir.join(name);
             std::fs::write(&path, contents)
@@ -460,7 +475,15 @@ fn execute(run: &mut Run<'_>, step: &Step) -> anyhow::Result<StepOut> {
                 .as_ref()
                 .map(|r| r.name.clone())
                 .unwrap_or_else(|| format!("{}_network", target.name));
-            realize(run, &target.name, &z, *form, domain.map(|d| d.domain), options, &result)
+            realize(
+                run,
+                &target.name,
+                &z,
+                *form,
+                domain.map(|d| d.domain),
+                options,
+                &result,
+            )
         }
         StepKind::Plot { kind, targets } => plot(run, *kind, targets, step.span),
         StepKind::Simulate { scenario } => simulate(run, &scenario.name, scenario.span),
@@ -477,7 +500,9 @@ fn derive(
     target: &str,
     form: Option<MatrixForm>,
 ) -> anyhow::Result<StepOut> {
-    use super::bondgraph::{render_state, render_tmatrix, state_report, tmatrix_report, Target as BgTarget};
+    use super::bondgraph::{
+        render_state, render_tmatrix, state_report, tmatrix_report, Target as BgTarget,
+    };
     match derivation {
         Derivation::TransmissionMatrix => {
             let form = match form.unwrap_or(MatrixForm::Transmission) {
@@ -653,11 +678,7 @@ fn port_of(run: &Run<'_>, model: &str, name: &str) -> Option<usize> {
 
 /// The canonical-form entry a response `flow(a)/effort(b)` (or `effort/flow`) denotes, with the
 /// other port's flow held at zero.
-fn response_target(
-    run: &Run<'_>,
-    model: &str,
-    lhs: &Expr,
-) -> anyhow::Result<(Target, String)> {
+fn response_target(run: &Run<'_>, model: &str, lhs: &Expr) -> anyhow::Result<(Target, String)> {
     let ExprKind::Binary {
         op: BinaryOp::Div,
         lhs: top,
@@ -671,7 +692,10 @@ fn response_target(
     };
     let signal = |e: &Expr| -> anyhow::Result<(String, usize)> {
         if let ExprKind::Call { callee, args } = &e.kind {
-            if let [Argument { value, name: None, .. }] = args.as_slice() {
+            if let [Argument {
+                value, name: None, ..
+            }] = args.as_slice()
+            {
                 if let ExprKind::Name(p) = &value.kind {
                     let port = port_of(run, model, &p.dotted()).ok_or_else(|| {
                         run.error_at(
@@ -705,12 +729,7 @@ fn response_target(
             ))
         }
     };
-    let name = format!(
-        "{}{}{}",
-        target.form.name(),
-        target.row,
-        target.col
-    );
+    let name = format!("{}{}{}", target.form.name(), target.row, target.col);
     Ok((target, name))
 }
 
@@ -764,7 +783,11 @@ fn eval_response(run: &Run<'_>, e: &Expr, natural: &Rf) -> anyhow::Result<Rf> {
                     .ok_or_else(|| run.error_at(e.span, format!("`{callee}` needs `{key}`")))?;
                 let v = recurse(&arg.value)?;
                 match v.at_zero() {
-                    crate::poly::Limit::Finite(k) if v.is_polynomial() && v.num().degree_or_zero() == 0 => Ok(k),
+                    crate::poly::Limit::Finite(k)
+                        if v.is_polynomial() && v.num().degree_or_zero() == 0 =>
+                    {
+                        Ok(k)
+                    }
                     _ => Err(run.error_at(arg.span, format!("`{key}` must be a constant"))),
                 }
             };
@@ -842,7 +865,8 @@ fn synthesize(
         UnknownKind::SeriesImpedance => solution.unknown.clone(),
         UnknownKind::ShuntAdmittance => solution.unknown.inv()?,
     };
-    run.functions.insert(unknown.to_string(), symbol_value.clone());
+    run.functions
+        .insert(unknown.to_string(), symbol_value.clone());
     run.functions.insert("natural".to_string(), natural.clone());
     run.natural = Some(natural.clone());
     run.desired = Some((entry_name.clone(), desired.clone()));
@@ -863,7 +887,9 @@ fn synthesize(
         "  as exact rationals: {symbol_value}\n  check: the chain with {unknown} meets the desired response exactly: {meets}\n"
     ));
     if symbol_value != impedance {
-        text.push_str(&format!("  the element's impedance is 1/{unknown} = {impedance}\n"));
+        text.push_str(&format!(
+            "  the element's impedance is 1/{unknown} = {impedance}\n"
+        ));
     }
     let poles: Vec<String> = symbol_value
         .poles()
@@ -879,27 +905,34 @@ fn synthesize(
         };
         let (ours_num, ours_den) = (ours(impedance.num()), ours(impedance.den()));
         if ours_num.len() == 5 && ours_den.len() == 5 {
-            for k in 0..5 {
+            for (k, (ours, report)) in ours_num.iter().zip(published::EQ44_NUM).enumerate() {
                 run.compare(
                     &format!("{unknown} a{}/b4", 4 - k),
                     "eq. 44",
-                    ours_num[k],
-                    published::EQ44_NUM[k] / b4,
+                    *ours,
+                    report / b4,
                     "printed to 3 digits",
                 );
             }
-            for k in 1..5 {
+            for (k, (ours, report)) in ours_den.iter().zip(published::EQ44_DEN).enumerate().skip(1)
+            {
                 run.compare(
                     &format!("{unknown} b{}/b4", 4 - k),
                     "eq. 44",
-                    ours_den[k],
-                    published::EQ44_DEN[k] / b4,
+                    *ours,
+                    report / b4,
                     "printed to 3 digits",
                 );
             }
         }
         if let Some(kh) = run.elab.env.get("kh").and_then(|v| v.as_constant()) {
-            run.compare("k_h [N m/rad]", "eq. 33", kh.to_f64(), published::KH, "NOTES.md value");
+            run.compare(
+                "k_h [N m/rad]",
+                "eq. 33",
+                kh.to_f64(),
+                published::KH,
+                "NOTES.md value",
+            );
         }
     }
     let fj = |f: &Rf| super::tf::function_json(f);
@@ -1006,7 +1039,10 @@ fn reduce(
         stable_part_only: false,
     };
     let (out, rn, rd) = reduce_transfer_function(&num, &den, &opts)?;
-    let reduced_f64 = RationalFunction::new(Poly::from_descending(rn.clone()), Poly::from_descending(rd.clone()))?;
+    let reduced_f64 = RationalFunction::new(
+        Poly::from_descending(rn.clone()),
+        Poly::from_descending(rd.clone()),
+    )?;
     let reduced = Rf::from_f64_exact(&reduced_f64)?;
     run.functions.insert(result.to_string(), reduced.clone());
     run.from_float.insert(result.to_string(), true);
@@ -1022,7 +1058,11 @@ fn reduce(
     );
     text.push_str(&format!(
         "Hankel singular values: [{}]\n",
-        out.hsv.iter().map(|v| format_f64(*v, 5)).collect::<Vec<_>>().join(", ")
+        out.hsv
+            .iter()
+            .map(|v| format_f64(*v, 5))
+            .collect::<Vec<_>>()
+            .join(", ")
     ));
     text.push_str(&format!(
         "a priori bound 2*sum(discarded) = {}; achieved H-inf error = {} at w = {} rad/s (certified upper bound {})\n",
@@ -1033,25 +1073,53 @@ fn reduce(
     ));
     text.push_str(&format!(
         "{result}(s) = ({}) / ({})\n",
-        rn.iter().map(|c| format_f64(c / lead, 6)).collect::<Vec<_>>().join(", "),
-        rd.iter().map(|c| format_f64(c / lead, 6)).collect::<Vec<_>>().join(", ")
+        rn.iter()
+            .map(|c| format_f64(c / lead, 6))
+            .collect::<Vec<_>>()
+            .join(", "),
+        rd.iter()
+            .map(|c| format_f64(c / lead, 6))
+            .collect::<Vec<_>>()
+            .join(", ")
     ));
     text.push_str(&format!(
         "exact positive-real test of {result} (its f64 coefficients taken exactly): {}\n",
-        if exact_pr.positive_real { "positive real" } else { "NOT positive real" }
+        if exact_pr.positive_real {
+            "positive real"
+        } else {
+            "NOT positive real"
+        }
     ));
     if run.is_flagship() && order == 2 {
         for (k, v) in published::HSV.iter().enumerate() {
             if let Some(ours) = out.hsv.get(k) {
-                run.compare(&format!("Hankel singular value {}", k + 1), "after eq. 51", *ours, *v, "report's values are in units of 1e6 (NOTES 2); eq. 51 is 2 % off eq. 44");
+                run.compare(
+                    &format!("Hankel singular value {}", k + 1),
+                    "after eq. 51",
+                    *ours,
+                    *v,
+                    "report's values are in units of 1e6 (NOTES 2); eq. 51 is 2 % off eq. 44",
+                );
             }
         }
         if rn.len() == 3 && rd.len() == 3 {
-            for k in 0..3 {
-                run.compare(&format!("{result} numerator s^{}", 2 - k), "eq. 53", rn[k] / lead, published::EQ53_NUM[k], "inherits eq. 51's 2 %");
+            for (k, (ours, report)) in rn.iter().zip(published::EQ53_NUM).enumerate() {
+                run.compare(
+                    &format!("{result} numerator s^{}", 2 - k),
+                    "eq. 53",
+                    ours / lead,
+                    report,
+                    "inherits eq. 51's 2 %",
+                );
             }
-            for k in 1..3 {
-                run.compare(&format!("{result} denominator s^{}", 2 - k), "eq. 53", rd[k] / lead, published::EQ53_DEN[k], "inherits eq. 51's 2 %");
+            for (k, (ours, report)) in rd.iter().zip(published::EQ53_DEN).enumerate().skip(1) {
+                run.compare(
+                    &format!("{result} denominator s^{}", 2 - k),
+                    "eq. 53",
+                    ours / lead,
+                    report,
+                    "inherits eq. 51's 2 %",
+                );
             }
         }
     }
@@ -1060,7 +1128,11 @@ fn reduce(
             "reduced `{name}` to order {order} as `{result}` (bound {}, achieved {}; {})",
             format_f64(out.error_bound, 3),
             format_f64(out.hinf_error.value, 3),
-            if exact_pr.positive_real { "positive real" } else { "not positive real" }
+            if exact_pr.positive_real {
+                "positive real"
+            } else {
+                "not positive real"
+            }
         ),
         text,
         json: json!({
@@ -1104,7 +1176,10 @@ fn realize(
         Some(RealizationForm::BottDuffin) => Method::BottDuffin,
     };
     let option = |key: &str| -> anyhow::Result<Option<Rational>> {
-        match options.iter().find(|a| a.name.as_ref().is_some_and(|n| n.name == key)) {
+        match options
+            .iter()
+            .find(|a| a.name.as_ref().is_some_and(|n| n.name == key))
+        {
             None => Ok(None),
             Some(a) => {
                 let v = eval_expr(&a.value, &run.elab.env)
@@ -1125,7 +1200,11 @@ fn realize(
     let grounded = option("grounded")?.is_some_and(|v| !v.is_zero());
     let domain = match domain.unwrap_or(crate::lang::ast::Domain::Electrical) {
         crate::lang::ast::Domain::Translational => Domain::Translational {
-            frame: if grounded { Frame::Grounded } else { Frame::Floating },
+            frame: if grounded {
+                Frame::Grounded
+            } else {
+                Frame::Floating
+            },
         },
         crate::lang::ast::Domain::Rotational => Domain::Rotational,
         crate::lang::ast::Domain::Electrical => Domain::Electrical {
@@ -1134,7 +1213,9 @@ fn realize(
                 None => ElectricalMapping::Impedance,
             },
         },
-        crate::lang::ast::Domain::Hydraulic => bail!("hydraulic networks are not supported by realize"),
+        crate::lang::ast::Domain::Hydraulic => {
+            bail!("hydraulic networks are not supported by realize")
+        }
     };
     let text = render(z, method, &domain, FormatArg::Text, result)?;
     let svg = render(z, method, &domain, FormatArg::Svg, result)?;
@@ -1196,7 +1277,13 @@ fn flagship_ladder_comparison(run: &mut Run<'_>, elements: &[Value], domain: &Do
         ("m21", inerters[0]),
     ];
     for (label, v) in rows {
-        run.compare(&format!("{label} ({name})"), "eq. 54", v, get(label), remark);
+        run.compare(
+            &format!("{label} ({name})"),
+            "eq. 54",
+            v,
+            get(label),
+            remark,
+        );
     }
 }
 
@@ -1229,9 +1316,17 @@ fn bode_figure(title: &str, curves: &[(String, Rf)], band: Option<(f64, f64, &st
     Figure::stack(vec![mag, phase]).to_svg()
 }
 
-fn plot(run: &mut Run<'_>, kind: PlotKind, targets: &[crate::lang::ast::Ident], span: Span) -> anyhow::Result<StepOut> {
+fn plot(
+    run: &mut Run<'_>,
+    kind: PlotKind,
+    targets: &[crate::lang::ast::Ident],
+    span: Span,
+) -> anyhow::Result<StepOut> {
     if kind != PlotKind::Bode {
-        return Err(run.error_at(span, "only `plot bode` is implemented; nyquist, step and poles plots are not yet"));
+        return Err(run.error_at(
+            span,
+            "only `plot bode` is implemented; nyquist, step and poles plots are not yet",
+        ));
     }
     let mut curves = Vec::new();
     for t in targets {
@@ -1258,14 +1353,21 @@ fn flagship_figures(run: &mut Run<'_>) -> anyhow::Result<()> {
         "fig32_responses.svg".into(),
         bode_figure(
             "Natural and desired response, surface rate per disturbance torque (fig. 32)",
-            &[("natural 1/Zp".into(), natural.clone()), ("desired BR/Zp".into(), desired.clone())],
+            &[
+                ("natural 1/Zp".into(), natural.clone()),
+                ("desired BR/Zp".into(), desired.clone()),
+            ],
             band,
         ),
     ));
     if let Some(za) = run.functions.get("Za").cloned() {
         run.files.push((
             "fig35_Za.svg".into(),
-            bode_figure("Actuator impedance Za, N m s/rad (fig. 35)", &[("Za".into(), za.clone())], band),
+            bode_figure(
+                "Actuator impedance Za, N m s/rad (fig. 35)",
+                &[("Za".into(), za.clone())],
+                band,
+            ),
         ));
         if let Some(zred) = run.functions.get("Zred").cloned() {
             run.files.push((
@@ -1280,8 +1382,8 @@ fn flagship_figures(run: &mut Run<'_>) -> anyhow::Result<()> {
     }
     // Figure 12: the Pierson-Moskowitz spectrum (eq. 37, Beaufort 6) and its shaping filter
     // (eq. 38) against the system response, each normalized to its peak.
-    let spectrum = crate::plant::ocean::PiersonMoskowitz::from_beaufort(6)
-        .map_err(|e| anyhow!("{e}"))?;
+    let spectrum =
+        crate::plant::ocean::PiersonMoskowitz::from_beaufort(6).map_err(|e| anyhow!("{e}"))?;
     let filter = crate::plant::ocean::ShapingFilter::report();
     let ws = logspace(0.02, 20.0, 400);
     let normalized = |v: Vec<f64>| -> Vec<f64> {

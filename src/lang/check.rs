@@ -1684,4 +1684,3 @@ mod tests {
         assert_eq!(article("bond graph"), "a");
     }
 }
-
