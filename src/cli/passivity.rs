@@ -211,7 +211,7 @@ pub fn report_json(z: &Rf, r: &PositiveRealReport) -> Value {
         "touches_zero": r.touches_zero.iter().map(point_json).collect::<Vec<_>>(),
         "denominator_routh": r.denominator_routh,
         "screen": {
-            "n_plus_d_strictly_hurwitz": r.screen.is_strictly_hurwitz(),
+            "n_plus_d_strictly_hurwitz": r.screen_passed(),
             "routh": r.screen,
         },
     })
@@ -329,11 +329,7 @@ pub fn report_text(z: &Rf, r: &PositiveRealReport) -> String {
     ));
     line(format!(
         "quick screen (E.2): N + D {} strictly Hurwitz (necessary, not sufficient)",
-        if r.screen.is_strictly_hurwitz() {
-            "is"
-        } else {
-            "is not"
-        }
+        if r.screen_passed() { "is" } else { "is not" }
     ));
     out
 }

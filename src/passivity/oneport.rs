@@ -259,8 +259,9 @@ pub struct PositiveRealReport {
     pub real_part: RealPartCertificate,
     /// The Routh array of the denominator with its imaginary-axis factor removed.
     pub denominator_routh: RouthTable,
-    /// The report's quick screen: the Routh array of `N + D` and whether it is strictly Hurwitz.
-    pub screen: RouthTable,
+    /// The report's quick screen: the Routh array of `N + D` (`None` when `N + D = 0`, that is
+    /// `Z = -1`).
+    pub screen: Option<RouthTable>,
     /// Frequencies (as `w^2` locations) where `Re Z(jw)` touches zero: even-multiplicity roots.
     pub touches_zero: Vec<AxisPoint>,
     /// Whether the coefficients came from `f64` values, tested exactly as the rationals they are.
@@ -286,6 +287,16 @@ impl std::fmt::Display for PassivityError {
 }
 
 impl std::error::Error for PassivityError {}
+
+impl PositiveRealReport {
+    /// Whether the report's quick screen passes: `N + D` strictly Hurwitz (necessary for positive
+    /// realness, not sufficient).
+    pub fn screen_passed(&self) -> bool {
+        self.screen
+            .as_ref()
+            .is_some_and(|t| t.is_strictly_hurwitz())
+    }
+}
 
 // ---------------------------------------------------------------------------------------------
 // Helpers on integer polynomials (ascending).
@@ -545,7 +556,7 @@ pub fn positive_real_parts(
     }
 
     // The quick screen: N + D strictly Hurwitz.
-    let screen = routh_array(&to_rationals(&add(&n, &d))).expect("N + D is nonzero");
+    let screen = routh_array(&to_rationals(&add(&n, &d))).ok();
 
     Ok(PositiveRealReport {
         positive_real: reasons.is_empty(),
@@ -943,8 +954,8 @@ mod tests {
     #[test]
     fn screen_is_consistent() {
         let z = test(&[2, 3, 1], &[3, 4, 1]);
-        assert!(z.screen.is_strictly_hurwitz());
+        assert!(z.screen_passed());
         let z = test(&[1], &[-1, 1]);
-        assert!(!z.screen.is_strictly_hurwitz() || !z.positive_real);
+        assert!(!z.screen_passed() || !z.positive_real);
     }
 }

@@ -233,7 +233,7 @@ mod tests {
         assert!(cert.real_part.positive_roots.is_empty());
         assert_eq!(cert.real_part.sign_at_infinity, 1);
         assert!(cert.denominator_routh.is_strictly_hurwitz());
-        assert!(cert.screen.is_strictly_hurwitz());
+        assert!(cert.screen_passed());
         let lit = crate::passivity::is_positive_real(&eq44_literal());
         assert!(lit.positive_real, "{:?}", lit.reasons);
     }
