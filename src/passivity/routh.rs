@@ -289,11 +289,127 @@ impl std::fmt::Display for RouthError {
 impl std::error::Error for RouthError {}
 
 /// Builds the Routh array of the polynomial with **ascending** coefficients `p`.
+///
+/// The common case (no special case met) runs on integer rows: each row is computed
+/// fraction-free, `r_k[0] r_{k-1}[j+1] - r_{k-1}[0] r_k[j+1]`, multiplied by the sign of `r_k[0]`
+/// and divided by its positive content. A row scaled by a positive constant leaves every later
+/// sign unchanged, so the first-column signs are those of the textbook array, whose rows the
+/// displayed ones are positive multiples of. Rational arithmetic on the textbook entries grows
+/// much faster (about 0.8 s at degree 32 against milliseconds). When a special case occurs the
+/// array is rebuilt with exact rational (and `eps`) entries.
 pub fn routh_array(p: &[Rational]) -> Result<RouthTable, RouthError> {
     let p = trim_r(p.to_vec());
     if p.is_empty() {
         return Err(RouthError::ZeroPolynomial);
     }
+    if let Some(table) = integer_routh(&p) {
+        return Ok(table);
+    }
+    general_routh(p)
+}
+
+/// The fraction-free integer array, or `None` if a special case occurs.
+///
+/// Each new row is the cross product `I_k[0] I_{k-1}[j+1] - I_{k-1}[0] I_k[j+1]`, negated when
+/// `I_k[0] < 0` and divided by its positive content, so every stored row is a positive multiple of
+/// the textbook row. (A Bareiss-style exact division by an earlier pivot does not apply to the
+/// Routh recurrence: it was tried and the divisions are not exact in general.)
+fn integer_routh(p: &[Rational]) -> Option<RouthTable> {
+    use num_bigint::BigInt;
+    use num_integer::Integer;
+    let ints = realroot::integer_primitive(p);
+    let n = ints.len() - 1;
+    let desc: Vec<BigInt> = ints.iter().rev().cloned().collect();
+    let width = n / 2 + 1;
+    let row_of = |start: usize| -> Vec<BigInt> {
+        (0..width)
+            .map(|j| desc.get(start + 2 * j).cloned().unwrap_or_default())
+            .collect()
+    };
+    let sign = |c: &BigInt| -> i8 {
+        if c.is_zero() {
+            0
+        } else if c.is_negative() {
+            -1
+        } else {
+            1
+        }
+    };
+    // Rows I_k, each a positive multiple of the textbook row R_k.
+    let mut rows: Vec<Vec<BigInt>> = vec![row_of(0)];
+    if n >= 1 {
+        rows.push(row_of(1));
+    }
+    for k in 1..=n {
+        if rows[k][0].is_zero() {
+            return None;
+        }
+        if k == n {
+            break;
+        }
+        let (r0, r1) = (&rows[k - 1], &rows[k]);
+        let mut next: Vec<BigInt> = (0..width)
+            .map(|j| {
+                let a = r0.get(j + 1).cloned().unwrap_or_default();
+                let b = r1.get(j + 1).cloned().unwrap_or_default();
+                &r1[0] * a - &r0[0] * b
+            })
+            .collect();
+        // The textbook row divides by the pivot: negate when it is negative, so that the row
+        // stays a positive multiple; then remove the content.
+        if r1[0].is_negative() {
+            for c in next.iter_mut() {
+                *c = -c.clone();
+            }
+        }
+        let mut g = BigInt::zero();
+        for c in &next {
+            if !c.is_zero() {
+                g = g.gcd(c);
+            }
+        }
+        if g > BigInt::from(1) {
+            for c in next.iter_mut() {
+                *c = &*c / &g;
+            }
+        }
+        rows.push(next);
+    }
+    let shown = rows;
+    let first: Vec<i8> = shown.iter().map(|r| sign(&r[0])).collect();
+    let changes = first.windows(2).filter(|w| w[0] != w[1]).count();
+    let rendered = shown
+        .iter()
+        .enumerate()
+        .map(|(i, r)| {
+            let power = n - i;
+            RouthRow {
+                power,
+                entries: r
+                    .iter()
+                    .take(power / 2 + 1)
+                    .map(|c| c.to_string())
+                    .collect(),
+                first_sign: sign(&r[0]),
+            }
+        })
+        .collect();
+    Some(RouthTable {
+        rows: rendered,
+        events: Vec::new(),
+        right_half_plane_roots: changes,
+        imaginary_axis_roots: 0,
+        multiple_imaginary_axis_root: false,
+        class: if changes > 0 {
+            HurwitzClass::NotHurwitz
+        } else {
+            HurwitzClass::StrictlyHurwitz
+        },
+    })
+}
+
+/// The array with exact rational entries and both special cases.
+fn general_routh(p: Vec<Rational>) -> Result<RouthTable, RouthError> {
     let n = p.len() - 1;
     // Roots at the origin are imaginary-axis roots; the array of p / s^z handles the rest, but the
     // textbook array of p itself would meet a zero row at the bottom. Build it on p as given and
@@ -464,7 +580,9 @@ mod tests {
         let t = routh_array(&ascending(&[6, 11, 6, 1])).unwrap();
         assert_eq!(t.class, HurwitzClass::StrictlyHurwitz);
         assert_eq!(t.rows.len(), 4);
-        assert_eq!(t.rows[2].entries, vec!["10".to_string()]);
+        // The textbook s^1 row is [10]; the integer array shows a positive multiple of it.
+        assert_eq!(t.rows[2].entries, vec!["1".to_string()]);
+        assert!(t.rows.iter().all(|r| r.first_sign == 1));
         assert!(t.events.is_empty());
     }
 
