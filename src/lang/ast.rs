@@ -263,10 +263,10 @@ fn write_expr(expr: &Expr, min_prec: u8, f: &mut fmt::Formatter<'_>) -> fmt::Res
                 (prec, prec + 1)
             };
             write_expr(lhs, left_min, f)?;
-            if *op == BinaryOp::Pow {
-                f.write_str("^")?;
-            } else {
-                write!(f, " {} ", op.symbol())?;
+            // Products and powers are printed tight, sums spaced: `B1 + Jm*s`.
+            match op {
+                BinaryOp::Add | BinaryOp::Sub => write!(f, " {} ", op.symbol())?,
+                _ => f.write_str(op.symbol())?,
             }
             write_expr(rhs, right_min, f)?;
             if paren {
@@ -305,20 +305,38 @@ pub struct UnitFactor {
 }
 
 impl fmt::Display for Unit {
+    /// Prints the unit with positive powers first and the others after a `/`:
+    /// `N*m*s/rad`, `m^3/s`, `rad/(N*m)`, `1/s`.
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
-        if self.factors.is_empty() {
-            return f.write_str("1");
-        }
-        for (i, factor) in self.factors.iter().enumerate() {
-            if i > 0 {
-                f.write_str("*")?;
+        let term = |factor: &UnitFactor, exponent: i32| {
+            if exponent == 1 {
+                factor.symbol.name.clone()
+            } else {
+                format!("{}^{exponent}", factor.symbol.name)
             }
-            f.write_str(&factor.symbol.name)?;
-            if factor.exponent != 1 {
-                write!(f, "^{}", factor.exponent)?;
-            }
+        };
+        let num: Vec<String> = self
+            .factors
+            .iter()
+            .filter(|x| x.exponent > 0)
+            .map(|x| term(x, x.exponent))
+            .collect();
+        let den: Vec<String> = self
+            .factors
+            .iter()
+            .filter(|x| x.exponent < 0)
+            .map(|x| term(x, -x.exponent))
+            .collect();
+        if num.is_empty() {
+            f.write_str("1")?;
+        } else {
+            f.write_str(&num.join("*"))?;
         }
-        Ok(())
+        match den.len() {
+            0 => Ok(()),
+            1 => write!(f, "/{}", den[0]),
+            _ => write!(f, "/({})", den.join("*")),
+        }
     }
 }
 
@@ -392,7 +410,7 @@ pub struct ModelDeclaration {
 pub enum Binding {
     /// `param x = e`: the parameter equals `e`.
     Equals,
-    /// `param K -> e`: the parameter is taken to the limit `e` (typically `inf` or `0`) once the
+    /// `param K -> e`: the parameter is taken to the limit `e` (`inf` or `0`) once the
     /// expressions using it have been simplified, as the report does with the shaft stiffness in
     /// eq. 41-42.
     Limit,
@@ -534,10 +552,7 @@ impl BondGraph {
 
     /// The domain of an element: its own if given, else the graph's.
     pub fn domain_of(&self, element: &Element) -> Option<Domain> {
-        element
-            .domain
-            .or(self.domain)
-            .map(|d| d.domain)
+        element.domain.or(self.domain).map(|d| d.domain)
     }
 }
 

@@ -25,6 +25,8 @@
 //!   Hamiltonian.
 //! - [`positive_real`]: positive-real balanced truncation (Desai and Pal) and a numerical
 //!   positive-real check used until the exact test of `passivity` is wired.
+//! - [`reduce`]: the entry point of `cauer reduce`, with the measured error and the passivity
+//!   check of the result.
 //! - [`decompose`]: the additive decomposition `G = G_stable + G_rest` used to reduce the stable
 //!   part of a system with poles on or right of the imaginary axis.
 //!
@@ -34,6 +36,13 @@
 //! `||G - G_r||_inf <= 2 (sigma_{r+1} + ... + sigma_n)` (Glover 1984, Enns 1984). Section C.6
 //! claims that balanced truncation keeps positive realness: it does not in general, which is
 //! why [`positive_real`] exists and why every reduced model should be checked.
+//!
+//! # Passivity of the result
+//! [`positive_real::check_positive_real`] is a numerical test (stability, the imaginary-axis
+//! eigenvalues of the Popov Hamiltonian, a frequency sweep). `cauer reduce` runs the exact test
+//! of `passivity::oneport::positive_real_parts` on a SISO result, taking its `f64`
+//! coefficients as exact rationals. Positive-real balancing needs `D + D^T > 0`; with `D = 0`
+//! it fails with [`ReductionError::FeedthroughNotPositive`] rather than regularizing silently.
 //!
 //! # References
 //! - B. C. Moore, "Principal component analysis in linear systems", IEEE TAC 26 (1981).
@@ -49,15 +58,36 @@ pub mod decompose;
 pub mod hinf;
 pub mod lyapunov;
 pub mod positive_real;
+pub mod reduce;
 pub mod riccati;
 pub mod schur;
 pub mod sign;
 pub mod state_space;
 pub mod sylvester;
 
+pub use balanced::{
+    balanced_truncation, hankel_singular_values, BalancedTruncation, OrderChoice, TruncationMethod,
+};
+pub use hinf::{hinf_norm, HinfNorm};
+pub use positive_real::{check_positive_real, positive_real_truncation, PositiveRealCheck};
+pub use reduce::{reduce, reduce_transfer_function, ReduceMethod, ReduceOptions, ReduceOutcome};
 pub use state_space::StateSpace;
 
 use std::fmt;
+
+/// Multiplies two polynomials given in descending powers of `s`.
+pub(crate) fn balanced_poly_mul(p: &[f64], q: &[f64]) -> Vec<f64> {
+    if p.is_empty() || q.is_empty() {
+        return Vec::new();
+    }
+    let mut out = vec![0.0; p.len() + q.len() - 1];
+    for (i, a) in p.iter().enumerate() {
+        for (j, b) in q.iter().enumerate() {
+            out[i + j] += a * b;
+        }
+    }
+    out
+}
 
 /// Errors of the reduction layer.
 #[derive(Debug, Clone, PartialEq)]
