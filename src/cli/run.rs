@@ -823,6 +823,58 @@ fn eval_response(run: &Run<'_>, e: &Expr, natural: &Rf) -> anyhow::Result<Rf> {
     })
 }
 
+/// The roots of an exact polynomial from its square-free decomposition: rational roots exactly
+/// (a linear square-free factor), the others numerically, each with its multiplicity. A double
+/// root stays one double root instead of a pair of nearby complex roots (NOTES.md item 4).
+fn exact_roots(p: &Poly<Rational>) -> Vec<String> {
+    let mut out = Vec::new();
+    for (factor, multiplicity) in p.square_free() {
+        let times = if multiplicity > 1 {
+            format!(" (x{multiplicity})")
+        } else {
+            String::new()
+        };
+        if factor.degree() == Some(1) {
+            let root = -factor.coeff(0) / factor.coeff(1);
+            out.push(format!("{root}{times}"));
+        } else if let Some((r1, r2)) = rational_quadratic_roots(&factor) {
+            out.push(format!("{r1}{times}"));
+            out.push(format!("{r2}{times}"));
+        } else {
+            for z in crate::poly::roots(&factor.map_f64()) {
+                out.push(format!("{}{times}", super::common::complex_text(z)));
+            }
+        }
+    }
+    if out.is_empty() {
+        out.push("none".to_string());
+    }
+    out
+}
+
+/// The two roots of a quadratic with rational coefficients when both are rational (its
+/// discriminant is the square of a rational).
+fn rational_quadratic_roots(p: &Poly<Rational>) -> Option<(Rational, Rational)> {
+    use num_traits::Signed;
+    if p.degree() != Some(2) {
+        return None;
+    }
+    let (a, b, c) = (p.coeff(2), p.coeff(1), p.coeff(0));
+    let four = Rational::from_integer(4.into());
+    let disc = &b * &b - four * &a * &c;
+    if disc.is_negative() {
+        return None;
+    }
+    let (n, d) = (disc.numer().clone(), disc.denom().clone());
+    let (rn, rd) = (n.sqrt(), d.sqrt());
+    if &rn * &rn != n || &rd * &rd != d {
+        return None;
+    }
+    let root = Rational::new(rn, rd);
+    let two_a = Rational::from_integer(2.into()) * &a;
+    Some(((-&b - &root) / &two_a, (-&b + &root) / &two_a))
+}
+
 fn coefficients_text(p: &Poly<Rational>) -> String {
     p.descending()
         .iter()
@@ -891,12 +943,10 @@ fn synthesize(
             "  the element's impedance is 1/{unknown} = {impedance}\n"
         ));
     }
-    let poles: Vec<String> = symbol_value
-        .poles()
-        .iter()
-        .map(|p| super::common::complex_text(*p))
-        .collect();
-    text.push_str(&format!("  poles: {}\n", poles.join(", ")));
+    text.push_str(&format!(
+        "  poles (exact where rational, with multiplicity): {}\n",
+        exact_roots(symbol_value.den()).join(", ")
+    ));
     if run.is_flagship() {
         let b4 = published::EQ44_DEN[0];
         let scale = impedance.den().leading().to_f64();
