@@ -129,8 +129,13 @@ pub fn complex_text(z: Complex64) -> String {
     )
 }
 
-/// Prints a JSON document on stdout.
+/// Prints a JSON document on stdout. A closed pipe (`cauer ... --json | head`) ends the output
+/// quietly instead of panicking.
 pub fn print_json(v: &Value) -> anyhow::Result<()> {
-    println!("{}", serde_json::to_string_pretty(v)?);
-    Ok(())
+    use std::io::Write;
+    let text = serde_json::to_string_pretty(v)?;
+    match writeln!(std::io::stdout().lock(), "{text}") {
+        Err(e) if e.kind() == std::io::ErrorKind::BrokenPipe => Ok(()),
+        other => Ok(other?),
+    }
 }
