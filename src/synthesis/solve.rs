@@ -206,18 +206,13 @@ fn mat_mul(a: &Mat, b: &Mat) -> Mat {
     [[m(0, 0), m(0, 1)], [m(1, 0), m(1, 1)]]
 }
 
-/// Solves the chain for its unknown so that the target entry equals `desired`, exactly.
-pub fn solve(
+/// The unknown's position and kind, and the target entry as `(alpha + beta X)/(gamma + delta X)`:
+/// the chain is `T(X) = M_0 + X M_1` (module docs).
+#[allow(clippy::type_complexity)]
+fn affine_target(
     sections: &[Section],
     target: Target,
-    desired: &Rf,
-) -> Result<Solution, SynthesisError> {
-    if !(1..=2).contains(&target.row) || !(1..=2).contains(&target.col) {
-        return Err(SynthesisError::BadEntry {
-            row: target.row,
-            col: target.col,
-        });
-    }
+) -> Result<(usize, UnknownKind, (Affine, Affine)), SynthesisError> {
     let unknowns: Vec<(usize, UnknownKind)> = sections
         .iter()
         .enumerate()
@@ -251,7 +246,22 @@ pub fn solve(
         [[f(0, 0), f(0, 1)], [f(1, 0), f(1, 1)]]
     };
     let det = &(&m0[0][0] * &m0[1][1]) - &(&m0[0][1] * &m0[1][0]);
-    let ((alpha, beta), (gamma, delta)) = target_affine(&m0, &m1, &det, target);
+    Ok((position, kind, target_affine(&m0, &m1, &det, target)))
+}
+
+/// Solves the chain for its unknown so that the target entry equals `desired`, exactly.
+pub fn solve(
+    sections: &[Section],
+    target: Target,
+    desired: &Rf,
+) -> Result<Solution, SynthesisError> {
+    if !(1..=2).contains(&target.row) || !(1..=2).contains(&target.col) {
+        return Err(SynthesisError::BadEntry {
+            row: target.row,
+            col: target.col,
+        });
+    }
+    let (position, kind, ((alpha, beta), (gamma, delta))) = affine_target(sections, target)?;
     // X (beta - T delta) = T gamma - alpha.
     let coefficient = &beta - &(desired * &delta);
     let rhs = &(desired * &gamma) - &alpha;
@@ -306,37 +316,7 @@ pub fn response(
     target: Target,
     impedance: Option<&Rf>,
 ) -> Result<Rf, SynthesisError> {
-    let position = sections
-        .iter()
-        .position(|s| matches!(s, Section::Unknown(_)))
-        .ok_or(SynthesisError::NoUnknown)?;
-    let Section::Unknown(kind) = sections[position] else {
-        unreachable!("found above")
-    };
-    let known = |range: &[Section]| -> Result<Mat, SynthesisError> {
-        let mut acc = mat_of(&TwoPort::identity());
-        for s in range {
-            match s {
-                Section::Known(t) => acc = mat_mul(&acc, &mat_of(&t.to_abcd()?)),
-                Section::Unknown(_) => {
-                    return Err(SynthesisError::SeveralUnknowns { count: 2 });
-                }
-            }
-        }
-        Ok(acc)
-    };
-    let l = known(&sections[..position])?;
-    let r = known(&sections[position + 1..])?;
-    let m0 = mat_mul(&l, &r);
-    let m1: Mat = {
-        let f = |i: usize, j: usize| match kind {
-            UnknownKind::SeriesImpedance => &l[i][0] * &r[1][j],
-            UnknownKind::ShuntAdmittance => &l[i][1] * &r[0][j],
-        };
-        [[f(0, 0), f(0, 1)], [f(1, 0), f(1, 1)]]
-    };
-    let det = &(&m0[0][0] * &m0[1][1]) - &(&m0[0][1] * &m0[1][0]);
-    let ((alpha, beta), (gamma, delta)) = target_affine(&m0, &m1, &det, target);
+    let (_, kind, ((alpha, beta), (gamma, delta))) = affine_target(sections, target)?;
     let (num, den) = match (kind, impedance) {
         (UnknownKind::SeriesImpedance, None) => (alpha, gamma),
         (UnknownKind::SeriesImpedance, Some(z)) => (&alpha + &(&beta * z), &gamma + &(&delta * z)),
@@ -427,5 +407,21 @@ mod tests {
             solve(&sections, Target::entry(Form::Z, 3, 1), &f(&[1], &[1])),
             Err(SynthesisError::BadEntry { .. })
         ));
+    }
+
+    #[test]
+    fn natural_response_is_the_unknown_shorted() {
+        // The flagship (NOTES.md): with Za = 0 the surface rate per disturbance torque is 1/Zp,
+        // and with Za given it is 1/(Zp + Za).
+        let p = crate::synthesis::FlagshipParameters::notes();
+        let chain = p.chain();
+        let zp = p.plant_impedance();
+        let target = Target::port2_flow_per_effort();
+        assert_eq!(response(&chain, target, None).unwrap(), zp.inv().unwrap());
+        let za = f(&[3, 2], &[1]);
+        assert_eq!(
+            response(&chain, target, Some(&za)).unwrap(),
+            (&zp + &za).inv().unwrap()
+        );
     }
 }
