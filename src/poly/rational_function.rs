@@ -437,6 +437,21 @@ fn horner_real(c: &[f64], x: f64) -> f64 {
     c.iter().rev().fold(0.0, |acc, &k| acc * x + k)
 }
 
+/// The block size of [`FrequencyResponse::eval_into`].
+const LANES: usize = 8;
+
+/// Horner's rule for one polynomial at [`LANES`] points at once.
+#[inline(always)]
+fn horner_lanes(c: &[f64], x: &[f64; LANES]) -> [f64; LANES] {
+    let mut acc = [0.0; LANES];
+    for &k in c.iter().rev() {
+        for l in 0..LANES {
+            acc[l] = acc[l] * x[l] + k;
+        }
+    }
+    acc
+}
+
 impl FrequencyResponse {
     /// Prepares `f` (coefficients rounded to `f64`).
     pub fn new<T: Scalar>(f: &RationalFunction<T>) -> Self {
@@ -466,15 +481,48 @@ impl FrequencyResponse {
     }
 
     /// `F(j w)` at every frequency of `ws`, written into `out` (which must be as long).
+    ///
+    /// Points are taken in blocks of [`LANES`]: the four Horner recurrences of a block run in
+    /// lockstep over independent lanes, which the compiler turns into SIMD instructions, and the
+    /// complex quotient is formed as `N conj(D) / |D|^2` with one real division a lane. The
+    /// arithmetic is the same as [`FrequencyResponse::at`] except for that quotient, which can
+    /// overflow only where `|D|^2` does (beyond about `1e154`); the last partial block goes
+    /// through [`FrequencyResponse::at`].
     pub fn eval_into(&self, ws: &[f64], out: &mut [Complex64]) {
-        for (o, &w) in out.iter_mut().zip(ws) {
+        let mut w_blocks = ws.chunks_exact(LANES);
+        let mut o_blocks = out.chunks_exact_mut(LANES);
+        for (wb, ob) in (&mut w_blocks).zip(&mut o_blocks) {
+            let w: [f64; LANES] = wb.try_into().expect("a full block");
+            let mut x = [0.0; LANES];
+            for l in 0..LANES {
+                x[l] = -w[l] * w[l];
+            }
+            let ne = horner_lanes(&self.num_even, &x);
+            let no = horner_lanes(&self.num_odd, &x);
+            let de = horner_lanes(&self.den_even, &x);
+            let dodd = horner_lanes(&self.den_odd, &x);
+            for l in 0..LANES {
+                // N = a + j b, D = c + j d.
+                let (a, b) = (ne[l], w[l] * no[l]);
+                let (c, d) = (de[l], w[l] * dodd[l]);
+                let inv = 1.0 / (c * c + d * d);
+                ob[l] = Complex64::new((a * c + b * d) * inv, (b * c - a * d) * inv);
+            }
+        }
+        for (o, &w) in o_blocks
+            .into_remainder()
+            .iter_mut()
+            .zip(w_blocks.remainder())
+        {
             *o = self.at(w);
         }
     }
 
     /// `F(j w)` at every frequency of `ws`.
     pub fn eval(&self, ws: &[f64]) -> Vec<Complex64> {
-        ws.iter().map(|&w| self.at(w)).collect()
+        let mut out = vec![Complex64::new(0.0, 0.0); ws.len()];
+        self.eval_into(ws, &mut out);
+        out
     }
 }
 
@@ -505,6 +553,24 @@ mod frequency_tests {
             let a = fr.at(w);
             let b = f.eval_jw(w);
             assert!((a - b).norm() <= 1e-12 * b.norm().max(1.0), "{a} vs {b}");
+        }
+    }
+
+    #[test]
+    fn block_evaluation_matches_single_points() {
+        // 8 * 3 + 5 points: full blocks and a remainder.
+        let f = RationalFunction::new(
+            Poly::from_descending(vec![2.0, -1.0, 3.0, 4.0, 5.0, 0.5]),
+            Poly::from_descending(vec![1.0, 0.5, 0.25, 0.125, 3.0, 1.0, 2.0]),
+        )
+        .unwrap();
+        let fr = FrequencyResponse::new(&f);
+        let ws = logspace(1e-3, 1e3, 29);
+        let block = fr.eval(&ws);
+        assert_eq!(block.len(), ws.len());
+        for (&w, z) in ws.iter().zip(&block) {
+            let b = f.eval_jw(w);
+            assert!((z - b).norm() <= 1e-12 * b.norm(), "at {w}: {z} vs {b}");
         }
     }
 }
