@@ -95,6 +95,9 @@ pub fn hankel_singular_values(sys: &StateSpace) -> Result<Vec<f64>, ReductionErr
     if sys.order() == 0 {
         return Ok(Vec::new());
     }
+    if let Some(small) = super::small::balance(sys, false) {
+        return Ok(small.hsv);
+    }
     let schur = real_schur(&sys.A)?;
     let f = gramian_factors(&schur, &sys.B, &sys.C)?;
     singular_values(&f.product)
@@ -244,6 +247,28 @@ pub fn balanced_truncation(
             minimal_order: 0,
             rank_tolerance: 0.0,
             error_bound: 0.0,
+            method,
+        });
+    }
+    // Small, well-conditioned systems take the allocation-free fast path of `small`.
+    if let Some(small) = super::small::balance(sys, true) {
+        let tol = rank_tolerance(&small.hsv);
+        let nmin = small.hsv.iter().filter(|&&s| s > tol).count();
+        let r = choose_order(&small.hsv, nmin, choice)?;
+        let reduced = match method {
+            TruncationMethod::Balanced => small.project(sys, r),
+            TruncationMethod::MatchDc => {
+                let full = small.project(sys, nmin);
+                residualize(&full.A, &full.B, &full.C, &sys.D, r)?
+            }
+        };
+        return Ok(BalancedTruncation {
+            reduced,
+            error_bound: error_bound(&small.hsv, r),
+            hsv: small.hsv,
+            order: r,
+            minimal_order: nmin,
+            rank_tolerance: tol,
             method,
         });
     }

@@ -19,6 +19,8 @@
 //!   factors of their solutions directly by Hammarling's method.
 //! - [`balanced`]: Hankel singular values, square-root balanced truncation, the DC-matching
 //!   (singular perturbation) variant, the a priori bound and the choice of the order.
+//! - `small`: an allocation-free fast path of balanced truncation for small systems whose
+//!   Gramians are well conditioned (it declines otherwise, and the general route runs).
 //! - [`hinf`]: the H-infinity norm by the Hamiltonian level-set method.
 //! - [`sign`]: the matrix sign function (Newton iteration with determinant scaling).
 //! - [`riccati`]: the positive-real Riccati equations, through the sign function of their
@@ -62,6 +64,7 @@ pub mod reduce;
 pub mod riccati;
 pub mod schur;
 pub mod sign;
+mod small;
 pub mod state_space;
 pub mod sylvester;
 
