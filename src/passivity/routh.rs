@@ -310,11 +310,27 @@ pub fn routh_array(p: &[Rational]) -> Result<RouthTable, RouthError> {
 
 /// The fraction-free integer array, or `None` if a special case occurs.
 ///
-/// Each new row is the cross product `I_k[0] I_{k-1}[j+1] - I_{k-1}[0] I_k[j+1]`, negated when
-/// `I_k[0] < 0` and divided by its positive content, so every stored row is a positive multiple of
-/// the textbook row. (A Bareiss-style exact division by an earlier pivot does not apply to the
-/// Routh recurrence: it was tried and the divisions are not exact in general.)
+/// The rows are the subresultant rows of the even and odd parts. With the cross product
+/// `X_k[j] = I_k[0] I_{k-1}[j+1] - I_{k-1}[0] I_k[j+1]`, the pseudo-remainder of the row above by
+/// the current one is `I_k[0] X_k` (the quotient has one term, by parity), and in the normal
+/// case of the subresultant algorithm (Collins 1967; Brown and Traub 1971; every degree drop is
+/// one, which is exactly "no special case")
+///
+/// $$I_2 = I_1[0] X_1, \qquad I_{k+1} = I_k[0] X_k / I_{k-1}[0]^2 \quad (k \ge 2),$$
+///
+/// where the division is exact. By induction each `I_k` is a positive multiple of the textbook
+/// row `R_k` (if `I_k = c_k R_k`, then `I_{k+1} = c_k^2 R_k[0]^2 / (c_{k-1} R_{k-1}[0]^2) R_{k+1}`),
+/// so the first-column signs are the textbook ones. The entries grow linearly with the row
+/// index, with no gcd at all; removing each row's content instead (the previous method) costs
+/// a gcd per entry and was 5 to 10 times slower at degree 32 to 64. Every division is checked,
+/// and an inexact one (which the theory excludes) falls back to the content-removing rows.
 fn integer_routh(p: &[Rational]) -> Option<RouthTable> {
+    integer_routh_with(p, true).or_else(|| integer_routh_with(p, false))
+}
+
+/// [`integer_routh`] with subresultant divisions (`subresultant`) or with content removal.
+/// `None` for a special case, or (subresultant rows only) for an inexact division.
+fn integer_routh_with(p: &[Rational], subresultant: bool) -> Option<RouthTable> {
     use num_bigint::BigInt;
     use num_integer::Integer;
     let ints = realroot::integer_primitive(p);
@@ -355,6 +371,22 @@ fn integer_routh(p: &[Rational]) -> Option<RouthTable> {
                 &r1[0] * a - &r0[0] * b
             })
             .collect();
+        if subresultant {
+            let divisor = if k >= 2 {
+                &r0[0] * &r0[0]
+            } else {
+                BigInt::one()
+            };
+            for c in next.iter_mut() {
+                let (q, rem) = (&r1[0] * &*c).div_rem(&divisor);
+                if !rem.is_zero() {
+                    return None;
+                }
+                *c = q;
+            }
+            rows.push(next);
+            continue;
+        }
         // The textbook row divides by the pivot: negate when it is negative, so that the row
         // stays a positive multiple; then remove the content.
         if r1[0].is_negative() {
@@ -375,7 +407,27 @@ fn integer_routh(p: &[Rational]) -> Option<RouthTable> {
         }
         rows.push(next);
     }
-    let shown = rows;
+    // Small tables are shown with each row divided by its positive content (still a positive
+    // multiple of the textbook row, and easier to read); large ones as computed.
+    let shown: Vec<Vec<BigInt>> = if subresultant && n <= 16 {
+        rows.into_iter()
+            .map(|r| {
+                let mut g = BigInt::zero();
+                for c in &r {
+                    if !c.is_zero() {
+                        g = g.gcd(c);
+                    }
+                }
+                if g > BigInt::one() {
+                    r.into_iter().map(|c| c / &g).collect()
+                } else {
+                    r
+                }
+            })
+            .collect()
+    } else {
+        rows
+    };
     let first: Vec<i8> = shown.iter().map(|r| sign(&r[0])).collect();
     let changes = first.windows(2).filter(|w| w[0] != w[1]).count();
     let rendered = shown
@@ -385,11 +437,7 @@ fn integer_routh(p: &[Rational]) -> Option<RouthTable> {
             let power = n - i;
             RouthRow {
                 power,
-                entries: r
-                    .iter()
-                    .take(power / 2 + 1)
-                    .map(|c| c.to_string())
-                    .collect(),
+                entries: r.iter().take(power / 2 + 1).map(render_integer).collect(),
                 first_sign: sign(&r[0]),
             }
         })
@@ -406,6 +454,31 @@ fn integer_routh(p: &[Rational]) -> Option<RouthTable> {
             HurwitzClass::StrictlyHurwitz
         },
     })
+}
+
+/// The largest integer, in bits, that a Routh row shows in full (about 300 decimal digits).
+pub const ROUTH_EXACT_DISPLAY_BITS: u64 = 1024;
+
+/// An integer entry of the array as text: in full up to [`ROUTH_EXACT_DISPLAY_BITS`], beyond
+/// that as `~d.ddddde+E (N bits)`. The signs, and so the verdict, are always exact; only the
+/// display of entries with hundreds of digits is abridged (converting them to decimal would
+/// cost more than computing the whole array).
+fn render_integer(c: &num_bigint::BigInt) -> String {
+    let bits = c.bits();
+    if bits <= ROUTH_EXACT_DISPLAY_BITS {
+        return c.to_string();
+    }
+    // The leading 64 bits give the mantissa: |c| = top * 2^shift with top < 2^64.
+    let shift = bits - 64;
+    let top = (c.magnitude() >> shift)
+        .iter_u64_digits()
+        .next()
+        .unwrap_or(0) as f64;
+    let log10 = top.log10() + shift as f64 * std::f64::consts::LOG10_2;
+    let exponent = log10.floor();
+    let mantissa = 10f64.powf(log10 - exponent);
+    let sign = if c.is_negative() { "-" } else { "" };
+    format!("~{sign}{mantissa:.5}e+{exponent:.0} ({bits} bits)")
 }
 
 /// The array with exact rational entries and both special cases.
@@ -575,12 +648,50 @@ mod tests {
     }
 
     #[test]
+    fn huge_entries_are_abridged_exactly_signed() {
+        let big = num_bigint::BigInt::from(1) << 2000usize;
+        assert_eq!(render_integer(&big), "~1.14813e+602 (2001 bits)");
+        assert_eq!(render_integer(&-big), "~-1.14813e+602 (2001 bits)");
+        assert_eq!(render_integer(&num_bigint::BigInt::from(-42)), "-42");
+    }
+
+    #[test]
+    fn subresultant_rows_agree_with_content_rows() {
+        // Both integer schemes give positive multiples of the textbook rows: equal signs.
+        let mut seed = 5u64;
+        let mut next = || {
+            seed = seed.wrapping_mul(6364136223846793005).wrapping_add(1);
+            ((seed >> 33) % 19) as i64 - 9
+        };
+        for degree in 2..=14 {
+            for _ in 0..20 {
+                let p: Vec<Rational> = (0..=degree)
+                    .map(|_| match next() {
+                        0 => rat(1),
+                        c => rat(c),
+                    })
+                    .collect();
+                let a = integer_routh_with(&p, true);
+                let b = integer_routh_with(&p, false);
+                assert_eq!(a.is_some(), b.is_some(), "{p:?}");
+                if let (Some(a), Some(b)) = (a, b) {
+                    let sa: Vec<i8> = a.rows.iter().map(|r| r.first_sign).collect();
+                    let sb: Vec<i8> = b.rows.iter().map(|r| r.first_sign).collect();
+                    assert_eq!(sa, sb, "{p:?}");
+                    assert_eq!(a.right_half_plane_roots, b.right_half_plane_roots);
+                }
+            }
+        }
+    }
+
+    #[test]
     fn strictly_hurwitz_cubic() {
         // (s + 1)(s + 2)(s + 3) = s^3 + 6 s^2 + 11 s + 6.
         let t = routh_array(&ascending(&[6, 11, 6, 1])).unwrap();
         assert_eq!(t.class, HurwitzClass::StrictlyHurwitz);
         assert_eq!(t.rows.len(), 4);
-        // The textbook s^1 row is [10]; the integer array shows a positive multiple of it.
+        // The textbook s^1 row is [10]; the integer array shows a positive multiple of it (the
+        // subresultant row 6 (6 * 11 - 1 * 6) = 360, shown divided by its content).
         assert_eq!(t.rows[2].entries, vec!["1".to_string()]);
         assert!(t.rows.iter().all(|r| r.first_sign == 1));
         assert!(t.events.is_empty());
