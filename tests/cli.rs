@@ -78,3 +78,60 @@ fn usage_errors_exit_with_two() {
     let out = cauer(&["no-such-command"]);
     assert_eq!(out.status.code(), Some(2));
 }
+
+/// Writes a `.bg` file into the test's own temporary folder and returns its path.
+fn bg_file(name: &str, text: &str) -> std::path::PathBuf {
+    let dir = std::path::Path::new(env!("CARGO_TARGET_TMPDIR")).join("cli_plots");
+    std::fs::create_dir_all(&dir).unwrap();
+    let path = dir.join(name);
+    std::fs::write(&path, text).unwrap();
+    path
+}
+
+#[test]
+fn every_plot_kind_writes_an_svg() {
+    let file = bg_file(
+        "plots.bg",
+        "cauer 1\nmodel plots \"plot kinds\"\n\
+         param H = 1/(s^3 + 2*s^2 + 2*s + 1)\n\
+         param Y = (s + 1)/(s^2 + 0.4*s + 1)\n\
+         plot bode H\nplot nyquist Y H\nplot poles H Y\nplot step H Y\n",
+    );
+    let out_dir = file.with_file_name("plots_out");
+    let _ = std::fs::remove_dir_all(&out_dir);
+    let out = cauer(&[
+        "run",
+        file.to_str().unwrap(),
+        "--out",
+        out_dir.to_str().unwrap(),
+        "--quiet",
+    ]);
+    assert!(
+        out.status.success(),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    for (name, title) in [
+        ("bode_H.svg", "Bode plot of H"),
+        ("nyquist_Y_H.svg", "Nyquist diagram of Y, H"),
+        ("poles_H_Y.svg", "Poles and zeros of H, Y"),
+        ("step_H_Y.svg", "Step response of H, Y"),
+    ] {
+        let svg = std::fs::read_to_string(out_dir.join(name)).expect(name);
+        assert!(svg.starts_with("<svg") || svg.starts_with("<?xml"), "{name}");
+        assert!(svg.contains(title), "{name} lacks its title");
+    }
+}
+
+#[test]
+fn step_plot_of_an_improper_function_is_an_error_with_its_position() {
+    let file = bg_file(
+        "improper_step.bg",
+        "cauer 1\nmodel p \"p\"\nparam Z = s + 1/s\nplot step Z\n",
+    );
+    let out = cauer(&["run", file.to_str().unwrap()]);
+    assert!(!out.status.success());
+    let err = String::from_utf8_lossy(&out.stderr);
+    assert!(err.contains("improper"), "{err}");
+    assert!(err.contains("improper_step.bg:4:1"), "{err}");
+}

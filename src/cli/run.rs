@@ -1366,30 +1366,220 @@ fn bode_figure(title: &str, curves: &[(String, Rf)], band: Option<(f64, f64, &st
     Figure::stack(vec![mag, phase]).to_svg()
 }
 
+/// Colours shared by a curve and its companions (a Nyquist mirror, poles and zeros).
+const PALETTE: [&str; 4] = ["#1f77b4", "#d62728", "#2ca02c", "#9467bd"];
+
+/// The Nyquist diagram: `F(jw)` for `w` from `1e-3` to `1e3` rad/s (solid) and its mirror image
+/// for negative frequencies (dotted), on linear axes.
+fn nyquist_figure(title: &str, curves: &[(String, Rf)]) -> String {
+    let ws = logspace(1e-3, 1e3, 800);
+    let mut plot = Plot::new(title)
+        .x_axis(Axis::linear("real part", ""))
+        .y_axis(Axis::linear("imaginary part", ""));
+    let dashes = [Dash::Solid, Dash::Dashed, Dash::DashDot];
+    for (k, (name, f)) in curves.iter().enumerate() {
+        let colour = PALETTE[k % PALETTE.len()];
+        let v = FrequencyResponse::new(f).eval(&ws);
+        // A pole on the axis sends the curve to infinity: keep the finite, moderate points.
+        let finite: Vec<_> = v
+            .iter()
+            .filter(|z| z.re.is_finite() && z.im.is_finite())
+            .collect();
+        let re: Vec<f64> = finite.iter().map(|z| z.re).collect();
+        let im: Vec<f64> = finite.iter().map(|z| z.im).collect();
+        let neg: Vec<f64> = im.iter().map(|y| -y).collect();
+        plot = plot
+            .series(
+                Series::line(name, re.clone(), im)
+                    .dash(dashes[k % dashes.len()])
+                    .colour(colour),
+            )
+            .series(
+                Series::line(&format!("{name} (w < 0)"), re, neg)
+                    .dash(Dash::Dotted)
+                    .colour(colour),
+            );
+    }
+    plot.hline(0.0, "").vline(0.0, "").to_svg()
+}
+
+/// Poles (crosses) and finite zeros (circles) in the s-plane, computed in `f64`.
+fn pole_zero_figure(title: &str, curves: &[(String, Rf)]) -> String {
+    let mut points: Vec<(f64, f64)> = vec![(0.0, 0.0)];
+    let mut series = Vec::new();
+    for (k, (name, f)) in curves.iter().enumerate() {
+        let colour = PALETTE[k % PALETTE.len()];
+        for (what, marker, roots) in [
+            ("poles", crate::plot::Marker::Cross, f.poles()),
+            ("zeros", crate::plot::Marker::Circle, f.zeros()),
+        ] {
+            if roots.is_empty() {
+                continue;
+            }
+            points.extend(roots.iter().map(|z| (z.re, z.im)));
+            series.push(
+                Series::scatter(
+                    &format!("{what} of {name}"),
+                    roots.iter().map(|z| z.re).collect(),
+                    roots.iter().map(|z| z.im).collect(),
+                )
+                .marker(marker)
+                .colour(colour),
+            );
+        }
+    }
+    // Ranges with a margin, symmetric about the real axis, the origin always in view; the
+    // legend goes below the plot's lower-left, where left-half-plane maps are usually empty.
+    let (mut x_lo, mut x_hi, mut y_hi) = (0.0f64, 0.0f64, 0.0f64);
+    for &(x, y) in &points {
+        x_lo = x_lo.min(x);
+        x_hi = x_hi.max(x);
+        y_hi = y_hi.max(y.abs());
+    }
+    let span = (x_hi - x_lo).max(y_hi).max(1e-12);
+    let pad = 0.15 * span;
+    let y_hi = (y_hi + pad).max(pad);
+    let mut plot = Plot::new(title)
+        .x_axis(Axis::linear("real part", "1/s").range(x_lo - pad, x_hi + pad))
+        .y_axis(Axis::linear("imaginary part", "rad/s").range(-1.6 * y_hi, y_hi))
+        .legend(crate::plot::LegendPosition::BottomLeft);
+    for s in series {
+        plot = plot.series(s);
+    }
+    plot.hline(0.0, "").vline(0.0, "").to_svg()
+}
+
+/// The unit-step response of a proper function on a uniform grid: `(t, y)`.
+///
+/// The function is put in controllable companion form (`f64`) and integrated with the classical
+/// fourth-order Runge-Kutta method. The horizon is eight time constants of the slowest stable
+/// pole (between 1 ms and 10^4 s; 20 / |p|max when some pole is not in the open left half
+/// plane), and the step is small enough for the fastest pole (at most 2e5 steps).
+fn step_response(f: &Rf, horizon: Option<f64>) -> Result<(Vec<f64>, Vec<f64>), String> {
+    if !f.is_proper() {
+        return Err(
+            "the step response of an improper function contains impulses (its \
+                    polynomial part); plot the step response of a proper function, such as an \
+                    admittance or a ratio of flows"
+                .into(),
+        );
+    }
+    let ff = f.map_f64();
+    let (num, den) = (ff.num().descending(), ff.den().descending());
+    let (sys, _) = crate::reduction::StateSpace::from_transfer_function(&num, &den)
+        .map_err(|e| e.to_string())?;
+    let poles = f.poles();
+    let fastest = poles.iter().map(|z| z.norm()).fold(0.0, f64::max);
+    let slowest_stable = poles
+        .iter()
+        .filter(|z| z.re < 0.0)
+        .map(|z| -z.re)
+        .fold(f64::INFINITY, f64::min);
+    let all_stable = poles.iter().all(|z| z.re < 0.0);
+    let t_end = if let Some(t) = horizon {
+        t
+    } else if all_stable && slowest_stable.is_finite() {
+        (8.0 / slowest_stable).clamp(1e-3, 1e4)
+    } else if fastest > 0.0 {
+        (20.0 / fastest).clamp(1e-3, 1e4)
+    } else {
+        10.0
+    };
+    let steps = ((t_end * fastest * 4.0).ceil() as usize).clamp(1000, 200_000);
+    let dt = t_end / steps as f64;
+    let n = sys.order();
+    let a = |i: usize, j: usize| sys.A[(i, j)];
+    let deriv = |x: &[f64]| -> Vec<f64> {
+        (0..n)
+            .map(|i| (0..n).map(|j| a(i, j) * x[j]).sum::<f64>() + sys.B[(i, 0)])
+            .collect()
+    };
+    let output = |x: &[f64]| (0..n).map(|j| sys.C[(0, j)] * x[j]).sum::<f64>() + sys.D[(0, 0)];
+    let mut x = vec![0.0; n];
+    let stride = (steps / 1000).max(1);
+    let (mut ts, mut ys) = (vec![0.0], vec![output(&x)]);
+    for k in 1..=steps {
+        let k1 = deriv(&x);
+        let x2: Vec<f64> = (0..n).map(|i| x[i] + 0.5 * dt * k1[i]).collect();
+        let k2 = deriv(&x2);
+        let x3: Vec<f64> = (0..n).map(|i| x[i] + 0.5 * dt * k2[i]).collect();
+        let k3 = deriv(&x3);
+        let x4: Vec<f64> = (0..n).map(|i| x[i] + dt * k3[i]).collect();
+        let k4 = deriv(&x4);
+        for i in 0..n {
+            x[i] += dt / 6.0 * (k1[i] + 2.0 * k2[i] + 2.0 * k3[i] + k4[i]);
+        }
+        if k % stride == 0 || k == steps {
+            ts.push(k as f64 * dt);
+            ys.push(output(&x));
+        }
+    }
+    Ok((ts, ys))
+}
+
 fn plot(
     run: &mut Run<'_>,
     kind: PlotKind,
     targets: &[crate::lang::ast::Ident],
     span: Span,
 ) -> anyhow::Result<StepOut> {
-    if kind != PlotKind::Bode {
-        return Err(run.error_at(
-            span,
-            "only `plot bode` is implemented; nyquist, step and poles plots are not yet",
-        ));
-    }
     let mut curves = Vec::new();
     for t in targets {
         curves.push((t.name.clone(), run.function(&t.name, t.span)?));
     }
     let names: Vec<String> = targets.iter().map(|t| t.name.clone()).collect();
-    let file = format!("bode_{}.svg", names.join("_"));
-    let svg = bode_figure(&format!("Bode plot of {}", names.join(", ")), &curves, None);
+    let list = names.join(", ");
+    let (prefix, svg, what) = match kind {
+        PlotKind::Bode => (
+            "bode",
+            bode_figure(&format!("Bode plot of {list}"), &curves, None),
+            "Bode plot (f64 sweep, 400 points)",
+        ),
+        PlotKind::Nyquist => (
+            "nyquist",
+            nyquist_figure(&format!("Nyquist diagram of {list}"), &curves),
+            "Nyquist diagram (f64 sweep, 800 points and the mirror for w < 0)",
+        ),
+        PlotKind::PoleZero => (
+            "poles",
+            pole_zero_figure(&format!("Poles and zeros of {list}"), &curves),
+            "pole-zero map (f64 roots)",
+        ),
+        PlotKind::Step => {
+            let mut plot = Plot::new(&format!("Step response of {list}"))
+                .x_axis(Axis::linear("time", "s"))
+                .y_axis(Axis::linear("response to a unit step", ""));
+            let dashes = [Dash::Solid, Dash::Dashed, Dash::Dotted, Dash::DashDot];
+            // One horizon for all curves: the longest of their own.
+            let mut horizon = 0.0f64;
+            for (_, f) in &curves {
+                if let Ok((t, _)) = step_response(f, None) {
+                    horizon = horizon.max(*t.last().unwrap_or(&0.0));
+                }
+            }
+            let horizon = (horizon > 0.0).then_some(horizon);
+            for (k, (name, f)) in curves.iter().enumerate() {
+                let (t, y) = step_response(f, horizon).map_err(|e| {
+                    run.error_at(
+                        span,
+                        &format!("cannot plot the step response of `{name}`: {e}"),
+                    )
+                })?;
+                plot = plot.series(Series::line(name, t, y).dash(dashes[k % dashes.len()]));
+            }
+            (
+                "step",
+                plot.to_svg(),
+                "step response (f64, companion form, RK4)",
+            )
+        }
+    };
+    let file = format!("{prefix}_{}.svg", names.join("_"));
     run.files.push((file.clone(), svg));
     Ok(StepOut {
-        summary: format!("Bode plot of {} (f64 sweep, 400 points)", names.join(", ")),
+        summary: format!("{what} of {list}"),
         text: format!("written as {file} with --out\n"),
-        json: json!({ "file": file, "functions": names }),
+        json: json!({ "file": file, "kind": prefix, "functions": names }),
     })
 }
 
@@ -1531,4 +1721,25 @@ fn simulate(run: &mut Run<'_>, scenario: &str, span: Span) -> anyhow::Result<Ste
             })).collect::<Vec<_>>(),
         }),
     })
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::number::rat;
+
+    #[test]
+    fn step_response_of_a_first_order_lag() {
+        // 1/(s + 1): y(t) = 1 - exp(-t); the horizon is eight time constants.
+        let f = Rf::constant(rat(1))
+            .checked_div(&(&Rf::s() + &Rf::constant(rat(1))))
+            .unwrap();
+        let (t, y) = step_response(&f, None).unwrap();
+        assert!((t.last().unwrap() - 8.0).abs() < 1e-9);
+        for (t, y) in t.iter().zip(&y) {
+            assert!((y - (1.0 - (-t).exp())).abs() < 1e-9, "at {t}: {y}");
+        }
+        // Improper functions are refused.
+        assert!(step_response(&Rf::s(), None).is_err());
+    }
 }
