@@ -118,7 +118,10 @@ fn every_plot_kind_writes_an_svg() {
         ("step_H_Y.svg", "Step response of H, Y"),
     ] {
         let svg = std::fs::read_to_string(out_dir.join(name)).expect(name);
-        assert!(svg.starts_with("<svg") || svg.starts_with("<?xml"), "{name}");
+        assert!(
+            svg.starts_with("<svg") || svg.starts_with("<?xml"),
+            "{name}"
+        );
         assert!(svg.contains(title), "{name} lacks its title");
     }
 }

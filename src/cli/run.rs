@@ -1562,7 +1562,7 @@ fn plot(
                 let (t, y) = step_response(f, horizon).map_err(|e| {
                     run.error_at(
                         span,
-                        &format!("cannot plot the step response of `{name}`: {e}"),
+                        format!("cannot plot the step response of `{name}`: {e}"),
                     )
                 })?;
                 plot = plot.series(Series::line(name, t, y).dash(dashes[k % dashes.len()]));
