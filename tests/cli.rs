@@ -138,3 +138,21 @@ fn step_plot_of_an_improper_function_is_an_error_with_its_position() {
     assert!(err.contains("improper"), "{err}");
     assert!(err.contains("improper_step.bg:4:1"), "{err}");
 }
+
+#[test]
+fn sea_state_is_a_step_of_a_run() {
+    let file = bg_file(
+        "sea.bg",
+        "cauer 1\nmodel sea \"sea state\"\nsimulate sea-state\n",
+    );
+    let out = cauer(&["run", file.to_str().unwrap(), "--json"]);
+    let v = json(&out);
+    let result = &v["steps"][0]["result"];
+    // Without Za and Zred in the run, the step uses the reconstructed Za and eq. 53; the
+    // passive design draws nothing from a supply, and it reduces the surface motion.
+    assert_eq!(result["sources"]["passive"], "eq. 53");
+    assert_eq!(result["energy_j"]["passive"].as_f64(), Some(0.0));
+    assert!(result["energy_j"]["separated"].as_f64().unwrap() > 1e3);
+    let rms = &result["rms_angle_deg"];
+    assert!(rms["passive"].as_f64().unwrap() < 0.2 * rms["natural"].as_f64().unwrap());
+}

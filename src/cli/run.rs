@@ -1666,18 +1666,22 @@ fn flagship_figures(run: &mut Run<'_>) -> anyhow::Result<()> {
 fn simulate(run: &mut Run<'_>, scenario: &str, span: Span) -> anyhow::Result<StepOut> {
     use crate::sim::maneuver::{self, EmergencySurfacing, FullSweep, ManeuverConfig, Scenario};
     use crate::sim::requirements;
-    let sc = match scenario {
-        "full-sweep" | "full_sweep" => Scenario::FullSweep(FullSweep::default()),
-        "emergency-surfacing" | "emergency_surfacing" => {
-            Scenario::EmergencySurfacing(EmergencySurfacing::default())
-        }
-        other => {
-            return Err(run.error_at(
+    if matches!(scenario, "sea-state" | "sea_state") {
+        return simulate_sea_state(run);
+    }
+    let sc =
+        match scenario {
+            "full-sweep" | "full_sweep" => Scenario::FullSweep(FullSweep::default()),
+            "emergency-surfacing" | "emergency_surfacing" => {
+                Scenario::EmergencySurfacing(EmergencySurfacing::default())
+            }
+            other => return Err(run.error_at(
                 span,
-                format!("unknown scenario `{other}`: use full-sweep or emergency-surfacing (or `cauer simulate sea-state`)"),
-            ))
-        }
-    };
+                format!(
+                    "unknown scenario `{other}`: use full-sweep, emergency-surfacing or sea-state"
+                ),
+            )),
+        };
     let result = maneuver::run(&sc, &ManeuverConfig::default(), &mut |_| {})?;
     let table2 = requirements::compare_with_table2(&result);
     let mut text = format!(
@@ -1719,6 +1723,103 @@ fn simulate(run: &mut Run<'_>, scenario: &str, span: Span) -> anyhow::Result<Ste
             "table2": table2.iter().map(|c| json!({
                 "quantity": c.quantity, "ours": c.ours, "report": c.report, "ratio": c.ratio, "unit": c.unit,
             })).collect::<Vec<_>>(),
+        }),
+    })
+}
+
+/// The sea-state comparison of actuator designs (report C.4-C.6) in a `.bg` run: the flagship
+/// plant in the default sea (`cauer simulate sea-state` has the options), with design (a) the
+/// run's own `Za` and design (c) its own `Zred` when the run has made them (else the report's
+/// eq. 44 reconstruction and eq. 53), and design (b) the report's eq. 45 passive part.
+fn simulate_sea_state(run: &mut Run<'_>) -> anyhow::Result<StepOut> {
+    use crate::plant::{BandReject, TransferFunction};
+    use crate::sim::sea_state::{self, Design, SeaState, SurfacePlant};
+    let to_tf = |f: &Rf| {
+        let g = f.map_f64();
+        TransferFunction {
+            num: g.num().descending(),
+            den: g.den().descending(),
+        }
+    };
+    let plant = SurfacePlant::flagship();
+    let (za, za_from) = match run.functions.get("Za") {
+        Some(f) => (to_tf(f), "this run's Za"),
+        None => (
+            plant.band_reject_actuator(&BandReject::flagship()),
+            "Za reconstructed from eq. 39-44",
+        ),
+    };
+    let (zred, zred_from) = match run.functions.get("Zred") {
+        Some(f) => (to_tf(f), "this run's Zred"),
+        None => (sea_state::report_reduced(), "eq. 53"),
+    };
+    let designs = vec![
+        Design::natural(),
+        Design::purely_active(za.clone()),
+        Design::separated(za, sea_state::report_passive_part()),
+        Design::passive(zred),
+    ];
+    let sea = SeaState::default();
+    let mut results = Vec::new();
+    for d in &designs {
+        results.push(sea_state::simulate(&plant, d, &sea, &mut |_| {})?);
+    }
+    run.files.push((
+        "sea-state.svg".into(),
+        crate::sim::figures::sea_state_figure(&results),
+    ));
+    run.files.push((
+        "sea-state-response.svg".into(),
+        crate::sim::figures::response_figure(&plant, &designs, &sea),
+    ));
+    let mut text = format!(
+        "Pierson-Moskowitz sea, Hs = {} m, planes at {} m, u = {} m/s, {} s, seed {}; (a) uses {za_from}, (c) {zred_from}, (b) eq. 45\n",
+        format_f64(sea.spectrum.hs, 3),
+        sea.depth,
+        sea.speed,
+        sea.duration,
+        sea.seed
+    );
+    text.push_str(&format!(
+        "  {:38} {:>11} {:>11} {:>10} {:>10}\n",
+        "design", "drawn (kJ)", "passive (kJ)", "rms (deg)", "max (deg)"
+    ));
+    for r in &results {
+        text.push_str(&format!(
+            "  {:38} {:>11} {:>11} {:>10} {:>10}\n",
+            r.name,
+            format_f64(r.energy_j / 1e3, 4),
+            format_f64(r.passive_absorbed_j / 1e3, 4),
+            format_f64(r.rms_angle_rad.to_degrees(), 3),
+            format_f64(r.max_angle_rad.to_degrees(), 3)
+        ));
+    }
+    let passive = results.iter().find(|r| r.key == "passive");
+    let natural = results.iter().find(|r| r.key == "natural");
+    let summary = match (passive, natural) {
+        (Some(p), Some(n)) => format!(
+            "sea state: the passive network draws {} kJ and cuts the rms surface angle from {} to {} deg",
+            format_f64(p.energy_j / 1e3, 3),
+            format_f64(n.rms_angle_rad.to_degrees(), 3),
+            format_f64(p.rms_angle_rad.to_degrees(), 3)
+        ),
+        _ => "sea state simulated".into(),
+    };
+    let energy: serde_json::Map<String, Value> = results
+        .iter()
+        .map(|r| (r.key.clone(), json!(r.energy_j)))
+        .collect();
+    Ok(StepOut {
+        summary,
+        text,
+        json: json!({
+            "scenario": "sea-state",
+            "sources": { "active": za_from, "separated": "eq. 45", "passive": zred_from },
+            "hs_m": sea.spectrum.hs,
+            "duration_s": sea.duration,
+            "seed": sea.seed,
+            "energy_j": energy,
+            "rms_angle_deg": results.iter().map(|r| (r.key.clone(), json!(r.rms_angle_rad.to_degrees()))).collect::<serde_json::Map<String, Value>>(),
         }),
     })
 }
