@@ -1669,19 +1669,20 @@ fn simulate(run: &mut Run<'_>, scenario: &str, span: Span) -> anyhow::Result<Ste
     if matches!(scenario, "sea-state" | "sea_state") {
         return simulate_sea_state(run);
     }
-    let sc =
-        match scenario {
-            "full-sweep" | "full_sweep" => Scenario::FullSweep(FullSweep::default()),
-            "emergency-surfacing" | "emergency_surfacing" => {
-                Scenario::EmergencySurfacing(EmergencySurfacing::default())
-            }
-            other => return Err(run.error_at(
+    let sc = match scenario {
+        "full-sweep" | "full_sweep" => Scenario::FullSweep(FullSweep::default()),
+        "emergency-surfacing" | "emergency_surfacing" => {
+            Scenario::EmergencySurfacing(EmergencySurfacing::default())
+        }
+        other => {
+            return Err(run.error_at(
                 span,
                 format!(
                     "unknown scenario `{other}`: use full-sweep, emergency-surfacing or sea-state"
                 ),
-            )),
-        };
+            ))
+        }
+    };
     let result = maneuver::run(&sc, &ManeuverConfig::default(), &mut |_| {})?;
     let table2 = requirements::compare_with_table2(&result);
     let mut text = format!(

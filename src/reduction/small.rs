@@ -134,12 +134,15 @@ pub fn lyapunov_pair<const N: usize, const K: usize>(
         }
         m.swap(c, p);
         perm.swap(c, p);
-        for r in c + 1..K {
-            let f = m[r][c] / piv;
-            m[r][c] = f;
+        let inv = 1.0 / piv;
+        let (top, bottom) = m.split_at_mut(c + 1);
+        let pivot_row = &top[c];
+        for row in bottom.iter_mut() {
+            let f = row[c] * inv;
+            row[c] = f;
             if f != 0.0 {
-                for cc in c + 1..K {
-                    m[r][cc] -= f * m[c][cc];
+                for (x, y) in row[c + 1..].iter_mut().zip(&pivot_row[c + 1..]) {
+                    *x -= f * y;
                 }
             }
         }
