@@ -156,3 +156,50 @@ fn sea_state_is_a_step_of_a_run() {
     let rms = &result["rms_angle_deg"];
     assert!(rms["passive"].as_f64().unwrap() < 0.2 * rms["natural"].as_f64().unwrap());
 }
+
+#[test]
+fn synthesize_takes_transfer_responses_across_the_ports() {
+    // A series unknown over a 1-ohm shunt: V2/V1 with port 2 open is 1/(Zx + 1), so a
+    // first-order low-pass needs Zx = s; I2/V1 with port 2 shorted is -1/Zx (I2 entering).
+    let file = bg_file(
+        "divider.bg",
+        "cauer 1\nmodel divider \"divider\"\n\
+         chain divider domain electrical {\n  series unknown Zx\n  shunt 1\n}\n\
+         synthesize Zx in divider such that effort(port2)/effort(port1) = 1/(s + 1)\n",
+    );
+    let v = json(&cauer(&["run", file.to_str().unwrap(), "--json"]));
+    let text = v["steps"][0].to_string();
+    assert!(text.contains("g21"), "{text}");
+    assert!(text.contains("flow at port 2 held at zero"), "{text}");
+    let file = bg_file(
+        "divider_y.bg",
+        "cauer 1\nmodel divider \"divider\"\n\
+         chain divider domain electrical {\n  series unknown Zx\n  shunt 1\n}\n\
+         synthesize Zx in divider such that flow(port2)/effort(port1) = -1/(2*s)\n\
+         check passivity Zx\n",
+    );
+    let v = json(&cauer(&["run", file.to_str().unwrap(), "--json"]));
+    let text = v["steps"][0].to_string();
+    assert!(text.contains("y21"), "{text}");
+    assert!(text.contains("effort at port 2 held at zero"), "{text}");
+    // The solution is the inductor 2 s, which is positive real.
+    assert!(
+        v["steps"][1].to_string().contains("\"positive_real\":true"),
+        "{}",
+        v["steps"][1]
+    );
+    // A ratio of two flows at one port is refused with its position.
+    let file = bg_file(
+        "divider_bad.bg",
+        "cauer 1\nmodel divider \"divider\"\n\
+         chain divider domain electrical {\n  series unknown Zx\n  shunt 1\n}\n\
+         synthesize Zx in divider such that flow(port1)/flow(port1) = 1\n",
+    );
+    let out = cauer(&["run", file.to_str().unwrap()]);
+    assert!(!out.status.success());
+    let err = String::from_utf8_lossy(&out.stderr);
+    assert!(
+        err.contains("at one port") && err.contains("divider_bad.bg:7:"),
+        "{err}"
+    );
+}

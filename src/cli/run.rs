@@ -678,7 +678,13 @@ fn port_of(run: &Run<'_>, model: &str, name: &str) -> Option<usize> {
 
 /// The canonical-form entry a response `flow(a)/effort(b)` (or `effort/flow`) denotes, with the
 /// other port's flow held at zero.
-fn response_target(run: &Run<'_>, model: &str, lhs: &Expr) -> anyhow::Result<(Target, String)> {
+/// The canonical-form entry that a response `signal(X) / signal(Y)` names, its name (`H22`) and
+/// the termination it implies (which signal of which port is held at zero).
+fn response_target(
+    run: &Run<'_>,
+    model: &str,
+    lhs: &Expr,
+) -> anyhow::Result<(Target, String, String)> {
     let ExprKind::Binary {
         op: BinaryOp::Div,
         lhs: top,
@@ -711,38 +717,61 @@ fn response_target(run: &Run<'_>, model: &str, lhs: &Expr) -> anyhow::Result<(Ta
     };
     let (kt, pt) = signal(top)?;
     let (kb, pb) = signal(bottom)?;
-    if pt != pb {
-        return Err(run.error_at(
-            lhs.span,
-            "only responses at one port are supported (both signals at port 1 or both at port 2)",
-        ));
-    }
-    let target = match (kt.as_str(), kb.as_str(), pt) {
-        ("flow", "effort", 2) => Target::entry(Form::H, 2, 2),
-        ("effort", "flow", 2) => Target::entry(Form::Z, 2, 2),
-        ("flow", "effort", 1) => Target::entry(Form::G, 1, 1),
-        ("effort", "flow", 1) => Target::entry(Form::Z, 1, 1),
-        _ => {
-            return Err(run.error_at(
+    // Z, Y, H and G take both flows entering their ports. A ratio of signals is the entry of the
+    // form whose inputs are the denominator's signal and the other port's held-zero signal:
+    // Z (flows in, efforts out), Y (efforts in), H (flow 1 and effort 2 in), G (effort 1 and
+    // flow 2 in).
+    let held = |port: usize, kind: &str| format!("{kind} at port {port} held at zero");
+    let (target, condition) =
+        match (kt.as_str(), pt, kb.as_str(), pb) {
+            // At one port: driving-point functions.
+            ("flow", 2, "effort", 2) => (Target::entry(Form::H, 2, 2), held(1, "flow")),
+            ("effort", 2, "flow", 2) => (Target::entry(Form::Z, 2, 2), held(1, "flow")),
+            ("flow", 1, "effort", 1) => (Target::entry(Form::G, 1, 1), held(2, "flow")),
+            ("effort", 1, "flow", 1) => (Target::entry(Form::Z, 1, 1), held(2, "flow")),
+            // Across the ports: transfer functions.
+            ("effort", 2, "flow", 1) => (Target::entry(Form::Z, 2, 1), held(2, "flow")),
+            ("effort", 1, "flow", 2) => (Target::entry(Form::Z, 1, 2), held(1, "flow")),
+            ("flow", 2, "effort", 1) => (Target::entry(Form::Y, 2, 1), held(2, "effort")),
+            ("flow", 1, "effort", 2) => (Target::entry(Form::Y, 1, 2), held(1, "effort")),
+            ("effort", 2, "effort", 1) => (Target::entry(Form::G, 2, 1), held(2, "flow")),
+            ("effort", 1, "effort", 2) => (Target::entry(Form::H, 1, 2), held(1, "flow")),
+            ("flow", 2, "flow", 1) => (Target::entry(Form::H, 2, 1), held(2, "effort")),
+            ("flow", 1, "flow", 2) => (Target::entry(Form::G, 1, 2), held(1, "effort")),
+            _ if pt == pb => return Err(run.error_at(
                 lhs.span,
-                "the response must divide a flow by an effort or an effort by a flow",
-            ))
-        }
-    };
+                "at one port the response must divide a flow by an effort or an effort by a flow",
+            )),
+            _ => {
+                return Err(run.error_at(
+                    lhs.span,
+                    "the response must be a ratio of `flow(X)` and `effort(Y)` signals",
+                ))
+            }
+        };
     let name = format!("{}{}{}", target.form.name(), target.row, target.col);
-    Ok((target, name))
+    Ok((target, name, condition))
 }
 
 /// Evaluates a desired-response expression: numbers, `s`, parameters, named functions,
 /// `natural`, and the spec builders `bandreject(tau1, tau2, alpha, n)`, `gain(k)`,
 /// `leadlag(tz, tp)`.
-fn eval_response(run: &Run<'_>, e: &Expr, natural: &Rf) -> anyhow::Result<Rf> {
+///
+/// `natural` is the natural response, or why it does not exist (a series unknown of zero can
+/// short a port, so that the requested form has no natural response); that is an error only
+/// where the expression uses `natural`.
+fn eval_response(run: &Run<'_>, e: &Expr, natural: &Result<Rf, String>) -> anyhow::Result<Rf> {
     let recurse = |x: &Expr| eval_response(run, x, natural);
     Ok(match &e.kind {
         ExprKind::Number(t) => RationalFunction::constant(parse_decimal(t)?),
         ExprKind::Name(p) => match p.dotted().as_str() {
             "s" => RationalFunction::s(),
-            "natural" => natural.clone(),
+            "natural" => natural.clone().map_err(|why| {
+                run.error_at(
+                    e.span,
+                    format!("the natural response does not exist: {why}"),
+                )
+            })?,
             other => run.function(other, e.span)?,
         },
         ExprKind::Unary {
@@ -903,9 +932,9 @@ fn synthesize(
 ) -> anyhow::Result<StepOut> {
     let (sections, relation) =
         numeric_sections(run, model, unknown).map_err(|e| run.error_at(span, e))?;
-    let (target, entry_name) = response_target(run, model, lhs)?;
-    let natural = synthesis::solve::response(&sections, target, None)?;
-    let desired = eval_response(run, rhs, &natural)?;
+    let (target, entry_name, condition) = response_target(run, model, lhs)?;
+    let natural_or = synthesis::solve::response(&sections, target, None).map_err(|e| e.to_string());
+    let desired = eval_response(run, rhs, &natural_or)?;
     let solution = synthesis::solve(&sections, target, &desired)?;
     // The unknown's symbol is the solved section value or its reciprocal; later steps refer to
     // it by name. The element's impedance is a series value itself, a shunt value's reciprocal.
@@ -919,19 +948,25 @@ fn synthesize(
     };
     run.functions
         .insert(unknown.to_string(), symbol_value.clone());
-    run.functions.insert("natural".to_string(), natural.clone());
-    run.natural = Some(natural.clone());
-    run.desired = Some((entry_name.clone(), desired.clone()));
-    // The plant impedance seen by the unknown: 1/natural for the flagship's H22.
-    if let Ok(zp) = natural.inv() {
-        run.flagship_plant = Some(zp);
+    if let Ok(natural) = &natural_or {
+        run.functions.insert("natural".to_string(), natural.clone());
+        run.natural = Some(natural.clone());
+        // The plant impedance seen by the unknown: 1/natural for the flagship's H22.
+        if let Ok(zp) = natural.inv() {
+            run.flagship_plant = Some(zp);
+        }
     }
+    run.desired = Some((entry_name.clone(), desired.clone()));
+    let natural_text = match &natural_or {
+        Ok(n) => n.to_string(),
+        Err(why) => format!("none ({why})"),
+    };
     // Check: the chain with the solution meets the target exactly.
     let achieved = synthesis::solve::response(&sections, target, Some(&impedance))?;
     let meets = achieved == desired;
     let mut text = format!(
-        "response {entry_name} (the other port's flow held at zero), solved exactly for `{unknown}`\n\
-         natural response (unknown impedance zero): {natural}\n\
+        "response {entry_name} ({condition}), solved exactly for `{unknown}`\n\
+         natural response (unknown impedance zero): {natural_text}\n\
          desired response: {desired}\n"
     );
     text.push_str(&function_summary(unknown, &symbol_value));
@@ -996,7 +1031,8 @@ fn synthesize(
         json: json!({
             "unknown": unknown,
             "response": entry_name,
-            "natural": fj(&natural),
+            "termination": condition,
+            "natural": natural_or.as_ref().map(fj).unwrap_or(Value::Null),
             "desired": fj(&desired),
             "value": fj(&symbol_value),
             "impedance": fj(&impedance),
@@ -1533,17 +1569,20 @@ fn plot(
         PlotKind::Bode => (
             "bode",
             bode_figure(&format!("Bode plot of {list}"), &curves, None),
-            "Bode plot (f64 sweep, 400 points)",
+            ("Bode plot", "f64 sweep, 400 points"),
         ),
         PlotKind::Nyquist => (
             "nyquist",
             nyquist_figure(&format!("Nyquist diagram of {list}"), &curves),
-            "Nyquist diagram (f64 sweep, 800 points and the mirror for w < 0)",
+            (
+                "Nyquist diagram",
+                "f64 sweep, 800 points and the mirror for w < 0",
+            ),
         ),
         PlotKind::PoleZero => (
             "poles",
             pole_zero_figure(&format!("Poles and zeros of {list}"), &curves),
-            "pole-zero map (f64 roots)",
+            ("pole-zero map", "f64 roots"),
         ),
         PlotKind::Step => {
             let mut plot = Plot::new(&format!("Step response of {list}"))
@@ -1570,14 +1609,14 @@ fn plot(
             (
                 "step",
                 plot.to_svg(),
-                "step response (f64, companion form, RK4)",
+                ("step response", "f64, companion form, RK4"),
             )
         }
     };
     let file = format!("{prefix}_{}.svg", names.join("_"));
     run.files.push((file.clone(), svg));
     Ok(StepOut {
-        summary: format!("{what} of {list}"),
+        summary: format!("{} of {list} ({})", what.0, what.1),
         text: format!("written as {file} with --out\n"),
         json: json!({ "file": file, "kind": prefix, "functions": names }),
     })
