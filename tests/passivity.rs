@@ -7,7 +7,7 @@ use cauer::passivity::{
     is_positive_real, is_positive_real_f64, is_positive_real_fraction, routh_array, FailureReason,
 };
 use cauer::poly::{Poly, RationalFunction};
-use cauer::synthesis::flagship::{eq44_literal, synthesize_actuator, FlagshipParameters};
+use cauer::synthesis::flagship::{eq44_literal, synthesize_actuator};
 use num_bigint::BigInt;
 use proptest::prelude::*;
 
@@ -123,7 +123,7 @@ fn shared_factor_is_cancelled_and_reported() {
 
 #[test]
 fn flagship_actuator_is_positive_real_with_certificate() {
-    let za = synthesize_actuator(&FlagshipParameters::notes())
+    let za = synthesize_actuator(&cauer::plant::flagship_parameters())
         .unwrap()
         .actuator;
     let r = is_positive_real(&za);

@@ -12,7 +12,7 @@ use crate::passivity::{
 };
 use crate::poly::realroot::RootLocation;
 use crate::poly::RationalFunction;
-use crate::synthesis::flagship::{eq44_literal, synthesize_actuator, FlagshipParameters};
+use crate::synthesis::flagship::{eq44_literal, synthesize_actuator};
 use crate::synthesis::pfe::{split_passive, PassiveSplit, PfeTerm, TermVerdict};
 use crate::synthesis::solve::{solve, Section, Target, UnknownKind};
 use crate::twoport::{Form, TwoPort};
@@ -646,7 +646,7 @@ pub fn run_synthesize(args: &SynthesizeArgs) -> anyhow::Result<()> {
 }
 
 fn run_flagship(json_out: bool) -> anyhow::Result<()> {
-    let p = FlagshipParameters::notes();
+    let p = crate::plant::flagship_parameters();
     let r = synthesize_actuator(&p)?;
     let za = &r.actuator;
     let cert = is_positive_real(za);

@@ -42,6 +42,16 @@ pub use ocean::{PiersonMoskowitz, ShapingFilter, SplitMix64, WaveRealization};
 pub use spec::BandReject;
 pub use tf::TransferFunction;
 
+/// The flagship's synthesis parameters (NOTES.md) with the hydrodynamic stiffness of
+/// [`ControlSurface::flagship`], `k_h = 88245.05 N m/rad`, taken exactly as the rational its
+/// `f64` value is.
+pub fn flagship_parameters() -> crate::synthesis::FlagshipParameters {
+    let kh = ControlSurface::flagship().stiffness();
+    crate::synthesis::FlagshipParameters::notes_with_stiffness(
+        crate::number::rational_from_f64(kh).expect("a finite stiffness"),
+    )
+}
+
 use std::fmt;
 
 /// Errors of the plant layer.

@@ -6,9 +6,9 @@
 //!   `-K_o/s` has `K_o = -k_h`; with a destabilizing sign `Z_a` could not be positive real).
 //! - Hydrodynamic stiffness (eq. 30-33 as corrected by NOTES.md): eq. 30 is Hoerner's *inverse*
 //!   lift-curve slope `c_h = 1/(1.8 pi) + A_s/(pi h_s^2)` per radian, `C_s = 1/c_h`, and
-//!   `k_h = rho A_s C_s l_p u^2` (N m/rad). It is computed in `f64` and then taken exactly as the
-//!   rational that `f64` is, `k_h = 88245.05...` for the notes' parameters. (A private copy of the
-//!   formula: `plant::control_surface`, written at the same time by another engineer, will own it.)
+//!   `k_h = rho A_s C_s l_p u^2` (N m/rad), computed by `plant::control_surface` in `f64` and
+//!   taken exactly as the rational that `f64` is, `k_h = 88245.05...` for the notes' parameters.
+//!   This module takes `k_h` as a parameter ([`FlagshipParameters::notes_with_stiffness`]).
 //! - Chain (eq. 41): `shunt(Y_a) series(B_1 + J_m s) series(B_2 + J_s s + k_h/s)`, ports
 //!   `[T_1, w_1]` (hull side) and `[T_d, w_cs]` (surface side).
 //! - Desired response (eq. 40 and 43): `H_22 = w_cs / T_d = BR / Z_p`, natural response `1/Z_p`.
@@ -27,7 +27,7 @@
 
 use super::solve::{solve, Section, Solution, SynthesisError, Target, UnknownKind};
 use super::spec::BandReject;
-use crate::number::{parse_decimal, rational_from_f64, Rational};
+use crate::number::{parse_decimal, Rational};
 use crate::poly::{Poly, RationalFunction};
 use crate::twoport::TwoPort;
 
@@ -50,31 +50,23 @@ pub struct FlagshipParameters {
     pub band: BandReject,
 }
 
-/// `k_h = rho A_s C_s l_p u^2` with `C_s = 1 / (1/(1.8 pi) + A_s/(pi h_s^2))` (eq. 30-33 as
-/// corrected by NOTES.md), in `f64`.
-pub fn hydrodynamic_stiffness(rho: f64, a_s: f64, h_s: f64, l_p: f64, u: f64) -> f64 {
-    let pi = std::f64::consts::PI;
-    let c_h = 1.0 / (1.8 * pi) + a_s / (pi * h_s * h_s);
-    let c_s = 1.0 / c_h;
-    rho * a_s * c_s * l_p * u * u
-}
-
 fn dec(text: &str) -> Rational {
     parse_decimal(text).expect("a valid literal")
 }
 
 impl FlagshipParameters {
-    /// The parameters of NOTES.md: `J_s = 20000`, `J_m = 3200`, `B_1 = 200000`, `B_2 = 26000`,
-    /// `k_h` from `rho = 1010`, `A_s = 3`, `h_s = 2.5`, `l_p = 0.15`, `u = 8`; the report's band
-    /// reject.
-    pub fn notes() -> Self {
-        let kh = hydrodynamic_stiffness(1010.0, 3.0, 2.5, 0.15, 8.0);
+    /// The parameters of NOTES.md, `J_s = 20000`, `J_m = 3200`, `B_1 = 200000`, `B_2 = 26000`
+    /// and the report's band reject, with the hydrodynamic stiffness `k_h` given. The plant layer
+    /// computes it from the surfaces (`rho = 1010`, `A_s = 3`, `h_s = 2.5`, `l_p = 0.15`,
+    /// `u = 8`: `plant::ControlSurface::flagship()`) and builds these parameters with
+    /// `plant::flagship_parameters()`; synthesis knows nothing of hydrodynamics.
+    pub fn notes_with_stiffness(kh: Rational) -> Self {
         FlagshipParameters {
             js: dec("20000"),
             jm: dec("3200"),
             b1: dec("200000"),
             b2: dec("26000"),
-            kh: rational_from_f64(kh).expect("finite"),
+            kh,
             band: BandReject::report(),
         }
     }
@@ -181,14 +173,8 @@ mod tests {
     use crate::number::{ratio, rational_to_f64};
 
     #[test]
-    fn hydrodynamic_stiffness_matches_the_notes() {
-        let kh = hydrodynamic_stiffness(1010.0, 3.0, 2.5, 0.15, 8.0);
-        assert!((kh - 88245.05).abs() < 0.01, "{kh}");
-    }
-
-    #[test]
     fn actuator_is_zp_times_inverse_br_minus_one_exactly() {
-        let p = FlagshipParameters::notes();
+        let p = crate::plant::flagship_parameters();
         let r = synthesize_actuator(&p).unwrap();
         let one = Rf::one();
         let expect = &r.plant * &(&r.band_reject.inv().unwrap() - &one);
@@ -208,7 +194,7 @@ mod tests {
     /// ratios; the relative rounding of b0 = 3.87e12 is 0.13 %).
     #[test]
     fn matches_report_eq_44() {
-        let za = synthesize_actuator(&FlagshipParameters::notes())
+        let za = synthesize_actuator(&crate::plant::flagship_parameters())
             .unwrap()
             .actuator;
         let lit = eq44_literal();
@@ -224,7 +210,7 @@ mod tests {
 
     #[test]
     fn actuator_and_eq_44_literal_are_positive_real() {
-        let za = synthesize_actuator(&FlagshipParameters::notes())
+        let za = synthesize_actuator(&crate::plant::flagship_parameters())
             .unwrap()
             .actuator;
         let cert = crate::passivity::is_positive_real(&za);
@@ -244,7 +230,7 @@ mod tests {
     #[test]
     fn eq_45_passive_and_active_parameters() {
         use crate::synthesis::pfe::{split_passive, PfeTerm, TermVerdict};
-        let za = synthesize_actuator(&FlagshipParameters::notes())
+        let za = synthesize_actuator(&crate::plant::flagship_parameters())
             .unwrap()
             .actuator;
         let split = split_passive(&za);

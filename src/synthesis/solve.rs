@@ -413,7 +413,7 @@ mod tests {
     fn natural_response_is_the_unknown_shorted() {
         // The flagship (NOTES.md): with Za = 0 the surface rate per disturbance torque is 1/Zp,
         // and with Za given it is 1/(Zp + Za).
-        let p = crate::synthesis::FlagshipParameters::notes();
+        let p = crate::plant::flagship_parameters();
         let chain = p.chain();
         let zp = p.plant_impedance();
         let target = Target::port2_flow_per_effort();
