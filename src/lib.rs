@@ -4,6 +4,32 @@
 //! unknown impedance that makes a system meet a desired response, proves or refutes passivity with
 //! an exact certificate, reduces the order, and realizes the result as a mechanical (translational
 //! or rotational) or electrical network. See `ARCHITECTURE.md` for the layers.
+//!
+//! # Example
+//!
+//! The input impedance of a third-order Butterworth ladder over a 1-ohm load,
+//! `Z(s) = (2 s^3 + 2 s^2 + 2 s + 1) / (2 s^2 + 2 s + 1)`, is proven positive real and realized
+//! as a ladder, exactly (big rationals throughout):
+//!
+//! ```
+//! use cauer::number::rat;
+//! use cauer::passivity::is_positive_real;
+//! use cauer::poly::{Poly, RationalFunction};
+//! use cauer::realization::{realize, Method};
+//!
+//! let z = RationalFunction::new(
+//!     Poly::from_descending(vec![rat(2), rat(2), rat(2), rat(1)]),
+//!     Poly::from_descending(vec![rat(2), rat(2), rat(1)]),
+//! )
+//! .unwrap();
+//! // An exact certificate: no right-half-plane pole, Re Z(jw) >= 0 for every w.
+//! let report = is_positive_real(&z);
+//! assert!(report.positive_real);
+//! // A continued fraction about infinity: L = 1, C = 2, L = 1, R = 1.
+//! let ladder = realize(&z, Method::Cauer1).unwrap();
+//! assert_eq!(ladder.network.impedance().unwrap(), z);
+//! assert_eq!(ladder.network.element_count(), 4);
+//! ```
 
 #![forbid(unsafe_code)]
 
