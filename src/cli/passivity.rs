@@ -313,20 +313,28 @@ pub fn report_text(z: &Rf, r: &PositiveRealReport) -> String {
     for t in &r.touches_zero {
         line(format!("Re Z(jw) touches zero at {t}"));
     }
-    line(format!(
-        "denominator without axis factor: Routh first-column signs [{}], {} right-half-plane root(s)",
-        r.denominator_routh
-            .rows
-            .iter()
-            .map(|row| match row.first_sign {
-                1 => "+",
-                -1 => "-",
-                _ => "0",
-            })
-            .collect::<Vec<_>>()
-            .join(" "),
-        r.denominator_routh.right_half_plane_roots
-    ));
+    if let Some(il) = &r.denominator_routh.interlacing {
+        line(format!(
+            "denominator without axis factor: strictly Hurwitz by Hermite-Biehler interlacing ({} roots of its even part and {} of its odd part in w^2 alternate)",
+            il.even_part_roots.len(),
+            il.odd_part_roots.len()
+        ));
+    } else {
+        line(format!(
+            "denominator without axis factor: Routh first-column signs [{}], {} right-half-plane root(s)",
+            r.denominator_routh
+                .rows
+                .iter()
+                .map(|row| match row.first_sign {
+                    1 => "+",
+                    -1 => "-",
+                    _ => "0",
+                })
+                .collect::<Vec<_>>()
+                .join(" "),
+            r.denominator_routh.right_half_plane_roots
+        ));
+    }
     line(format!(
         "quick screen (E.2): N + D {} strictly Hurwitz (necessary, not sufficient)",
         if r.screen_passed() { "is" } else { "is not" }

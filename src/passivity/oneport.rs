@@ -23,8 +23,11 @@
 //!   `sign B(x0) = -sign g'(x0)`; both are decided at the algebraic number `x0` by
 //!   [`realroot::sign_at_root`] (gcd for zero, interval refinement for the sign).
 //! - **Right half plane**: `D_r` has no imaginary-axis roots and no pairs `p, -p`, so its exact
-//!   Routh array ([`routh_array`]) counts its right-half-plane roots without a row of zeros; the
-//!   non-positive roots of `g` add one each.
+//!   Routh array ([`super::routh::routh_array`]) counts its right-half-plane roots without a row
+//!   of zeros; the non-positive roots of `g` add one each. Above degree 16 a strictly Hurwitz
+//!   `D_r` (the common case) is certified by Hermite-Biehler interlacing instead, which is much
+//!   cheaper than an exact array of that size ([`hurwitz_test`]); the same holds for the quick
+//!   screen `N + D`.
 //! - **Real part**: `Re Z(jw) = P(w^2) / |D(jw)|^2` with
 //!   `P(x) = Re[N(jw) conj D(jw)] = N_e(x) D_e(x) + x N_o(x) D_o(x)`. This is the report's
 //!   `P(w^2) = E_N(jw) E_D(jw) - O_N(jw) O_D(jw)` (appendix E.2), since `O(jw) = j w p_o(x)`.
@@ -46,7 +49,7 @@
 //!   (positive-real conditions, the Sturm test on `Re Z(jw)`, the Hurwitz test of `N + D`).
 //! - The report, appendix E.1-E.2.
 
-use super::routh::{routh_array, RouthTable};
+use super::routh::{hurwitz_test, RouthTable};
 use crate::number::Rational;
 use crate::poly::realroot::{self, PositiveRoot, RootLocation};
 use num_bigint::BigInt;
@@ -556,7 +559,7 @@ pub fn positive_real_parts(
     }
 
     // The quick screen: N + D strictly Hurwitz.
-    let screen = routh_array(&to_rationals(&add(&n, &d))).ok();
+    let screen = hurwitz_test(&to_rationals(&add(&n, &d))).ok();
 
     Ok(PositiveRealReport {
         positive_real: reasons.is_empty(),
@@ -620,7 +623,7 @@ pub(crate) fn analyze_denominator(d: &[BigInt]) -> DenominatorAnalysis {
     }
     // The Routh array of D_r with a positive leading coefficient (the count is sign-invariant).
     let routh =
-        routh_array(&to_rationals(&realroot::primitive_part(&d_r))).expect("nonzero polynomial");
+        hurwitz_test(&to_rationals(&realroot::primitive_part(&d_r))).expect("nonzero polynomial");
     if routh.right_half_plane_roots > 0 {
         rhp_count += routh.right_half_plane_roots;
         rhp_witness = Some(rhp_witness_of(&d_r));

@@ -262,6 +262,132 @@ pub struct RouthTable {
     pub multiple_imaginary_axis_root: bool,
     /// The classification.
     pub class: HurwitzClass,
+    /// For a polynomial of high degree proven strictly Hurwitz without the array (then `rows`
+    /// is empty): the Hermite-Biehler certificate ([`hurwitz_test`]).
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub interlacing: Option<Interlacing>,
+}
+
+/// The Hermite-Biehler certificate that `p(s) = h(-s^2) + s g(-s^2)` (written so that
+/// `p(jw) = h(w^2) + j w g(w^2)`) is strictly Hurwitz: all coefficients of `p` have one sign,
+/// `h` and `g` have only simple positive roots, as many as their degrees, and they interlace,
+/// `0 < x_1 < y_1 < x_2 < y_2 < ...` with `x_i` the roots of `h` and `y_i` those of `g`
+/// (Gantmacher, vol. II, ch. XV, sec. 14; the phase of `p(jw)` then rises monotonically through
+/// `n pi / 2`).
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct Interlacing {
+    /// Disjoint isolating intervals (in `x = w^2`) of the roots of `h`, ascending.
+    pub even_part_roots: Vec<String>,
+    /// Disjoint isolating intervals of the roots of `g`, ascending.
+    pub odd_part_roots: Vec<String>,
+}
+
+/// Above this degree [`hurwitz_test`] tries the Hermite-Biehler certificate before the array.
+pub const ROUTH_TABLE_MAX_DEGREE: usize = 16;
+
+/// Decides where the roots of `p` (ascending rational coefficients) lie.
+///
+/// Up to [`ROUTH_TABLE_MAX_DEGREE`] this is [`routh_array`]. Above it, a strictly Hurwitz
+/// polynomial is first certified by Hermite-Biehler interlacing (exact real-root isolation of
+/// two polynomials of half the degree, far cheaper than an exact array whose integer entries grow
+/// to thousands of bits); when the certificate does not apply (a root in the closed right half
+/// plane, or a coefficient of the wrong sign) the array decides and counts, as below.
+pub fn hurwitz_test(p: &[Rational]) -> Result<RouthTable, RouthError> {
+    let p = trim_r(p.to_vec());
+    if p.is_empty() {
+        return Err(RouthError::ZeroPolynomial);
+    }
+    if p.len() - 1 > ROUTH_TABLE_MAX_DEGREE {
+        if let Some(cert) = hermite_biehler(&realroot::integer_primitive(&p)) {
+            return Ok(RouthTable {
+                rows: Vec::new(),
+                events: Vec::new(),
+                right_half_plane_roots: 0,
+                imaginary_axis_roots: 0,
+                multiple_imaginary_axis_root: false,
+                class: HurwitzClass::StrictlyHurwitz,
+                interlacing: Some(cert),
+            });
+        }
+    }
+    routh_array(&p)
+}
+
+/// The Hermite-Biehler certificate of an integer polynomial (ascending), or `None` if `p` is
+/// not strictly Hurwitz (or not provably so by interlacing).
+pub fn hermite_biehler(p: &[num_bigint::BigInt]) -> Option<Interlacing> {
+    use num_bigint::BigInt;
+    use realroot::RootLocation;
+    let n = realroot::degree(p)?;
+    if n == 0 {
+        return None;
+    }
+    // Every coefficient nonzero and of one sign (necessary for a strictly Hurwitz polynomial).
+    let positive = p[n].is_positive();
+    if p.iter().any(|c| c.is_zero() || c.is_positive() != positive) {
+        return None;
+    }
+    // h(x) = sum p_{2k} (-x)^k, g(x) = sum p_{2k+1} (-x)^k.
+    let alternate = |start: usize| -> Vec<BigInt> {
+        p.iter()
+            .skip(start)
+            .step_by(2)
+            .enumerate()
+            .map(|(k, c)| if k % 2 == 1 { -c.clone() } else { c.clone() })
+            .collect()
+    };
+    let (h, g) = (alternate(0), alternate(1));
+    let (dh, dg) = (realroot::degree(&h)?, realroot::degree(&g)?);
+    // A common root would be a root of p on the imaginary axis.
+    if dh > 0 && dg > 0 && realroot::degree(&realroot::gcd(&h, &g)) != Some(0) {
+        return None;
+    }
+    let mut hr = realroot::isolate_positive_roots(&h);
+    let mut gr = realroot::isolate_positive_roots(&g);
+    if hr.len() != dh || gr.len() != dg || dh < dg || dh > dg + 1 {
+        return None;
+    }
+    // Position i of the merged order is h's root i/2 (i even) or g's root i/2 (i odd). Refine
+    // until each location lies wholly below the next; an endpoint shared by two locations
+    // separates them (an open interval's endpoints are not roots, and h and g share none).
+    let total = dh + dg;
+    for _ in 0..100_000 {
+        let mut overlap = None;
+        for i in 0..total.saturating_sub(1) {
+            let a = if i % 2 == 0 { &hr[i / 2] } else { &gr[i / 2] };
+            let b = if i % 2 == 0 {
+                &gr[i / 2]
+            } else {
+                &hr[i / 2 + 1]
+            };
+            if a.hi() <= b.lo() {
+                continue;
+            }
+            if b.hi() <= a.lo() {
+                // Disjoint and reversed: the roots do not interlace.
+                return None;
+            }
+            overlap = Some((i, a.hi() - a.lo() >= b.hi() - b.lo()));
+            break;
+        }
+        let Some((i, first_wider)) = overlap else {
+            let show = |v: &[RootLocation]| v.iter().map(|r| r.to_string()).collect();
+            return Some(Interlacing {
+                even_part_roots: show(&hr),
+                odd_part_roots: show(&gr),
+            });
+        };
+        // The wider of the two (an exact root has width zero, so an interval is refined).
+        let refine_h = (i % 2 == 0) == first_wider;
+        if refine_h {
+            let k = if i % 2 == 0 { i / 2 } else { i / 2 + 1 };
+            hr[k] = realroot::bisect(&h, &hr[k]);
+        } else {
+            let k = i / 2;
+            gr[k] = realroot::bisect(&g, &gr[k]);
+        }
+    }
+    None
 }
 
 impl RouthTable {
@@ -453,6 +579,7 @@ fn integer_routh_with(p: &[Rational], subresultant: bool) -> Option<RouthTable> 
         } else {
             HurwitzClass::StrictlyHurwitz
         },
+        interlacing: None,
     })
 }
 
@@ -602,6 +729,7 @@ fn general_routh(p: Vec<Rational>) -> Result<RouthTable, RouthError> {
         imaginary_axis_roots: jw,
         multiple_imaginary_axis_root: multiple,
         class,
+        interlacing: None,
     })
 }
 
@@ -645,6 +773,81 @@ mod tests {
 
     fn ascending(v: &[i64]) -> Vec<Rational> {
         v.iter().map(|&c| rat(c)).collect()
+    }
+
+    /// Ascending coefficients of a product of ascending factors.
+    fn product(factors: &[Vec<i64>]) -> Vec<Rational> {
+        let mut acc = vec![rat(1)];
+        for f in factors {
+            acc = mul_r(&acc, &ascending(f));
+        }
+        acc
+    }
+
+    #[test]
+    fn hermite_biehler_agrees_with_routh() {
+        let mut seed = 17u64;
+        let mut next = |m: u64| {
+            seed = seed.wrapping_mul(6364136223846793005).wrapping_add(7);
+            (seed >> 33) % m
+        };
+        let (mut hurwitz, mut other) = (0, 0);
+        for case in 0..400 {
+            // Half the cases are products of stable factors (s + a), (s^2 + b s + c); the
+            // others perturb one coefficient or flip the sign of one factor's damping.
+            let mut factors: Vec<Vec<i64>> = Vec::new();
+            let k = 1 + next(6) as usize;
+            for _ in 0..k {
+                if next(2) == 0 {
+                    factors.push(vec![1 + next(9) as i64, 1]);
+                } else {
+                    factors.push(vec![1 + next(20) as i64, 1 + next(6) as i64, 1]);
+                }
+            }
+            if case % 2 == 1 {
+                let f = next(factors.len() as u64) as usize;
+                let last = factors[f].len() - 2;
+                factors[f][last] = -factors[f][last] + next(3) as i64 - 1;
+            }
+            let p = product(&factors);
+            let ints = realroot::integer_primitive(&p);
+            let hb = hermite_biehler(&ints);
+            let table = routh_array(&p).unwrap();
+            assert_eq!(
+                hb.is_some(),
+                table.class == HurwitzClass::StrictlyHurwitz,
+                "{p:?}: {hb:?} vs {:?}",
+                table.class
+            );
+            if hb.is_some() {
+                hurwitz += 1;
+            } else {
+                other += 1;
+            }
+        }
+        assert!(hurwitz > 100 && other > 100, "{hurwitz} {other}");
+    }
+
+    #[test]
+    fn hurwitz_test_certifies_high_degrees_by_interlacing() {
+        // (s + 1)^2 (s^2 + s + 3)^4 (s + 2)^3 ... of degree 20: strictly Hurwitz.
+        let mut f: Vec<Vec<i64>> = vec![vec![1, 1], vec![1, 1], vec![2, 1], vec![2, 1], vec![2, 1]];
+        for c in [3, 4, 5, 6, 7, 8, 9] {
+            f.push(vec![c, 1, 1]);
+        }
+        f.push(vec![5, 1]);
+        let p = product(&f);
+        assert_eq!(p.len() - 1, 20);
+        let t = hurwitz_test(&p).unwrap();
+        assert!(t.is_strictly_hurwitz());
+        let il = t.interlacing.expect("the interlacing certificate");
+        assert_eq!((il.even_part_roots.len(), il.odd_part_roots.len()), (10, 9));
+        // One unstable factor: the array decides and counts two right-half-plane roots.
+        f[5] = vec![3, -1, 1];
+        let t = hurwitz_test(&product(&f)).unwrap();
+        assert!(t.interlacing.is_none());
+        assert_eq!(t.right_half_plane_roots, 2);
+        assert_eq!(t.class, HurwitzClass::NotHurwitz);
     }
 
     #[test]
