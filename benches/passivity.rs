@@ -1,6 +1,7 @@
 //! Benchmarks of the exact positive-real test (criterion); run with `cargo bench --bench passivity`.
 //!
-//! `pr_ladder_degN`: the full exact test (pole analysis, Routh arrays, `P(x)` with its
+//! `pr_ladder_degN`: the full exact test (pole analysis, the Hurwitz tests of `D` and `N + D`:
+//! Routh arrays up to degree 16 and Hermite-Biehler interlacing above, `P(x)` with its
 //! square-free decomposition and VCA isolation, the Sturm display skipped above degree 16) of the
 //! input impedance of a random RLC ladder whose impedance has degree N (N/2 sections, each a
 //! series inductor with resistance and a shunt capacitor with conductance, over a load resistor).
