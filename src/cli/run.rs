@@ -1485,12 +1485,30 @@ fn pole_zero_figure(title: &str, curves: &[(String, Rf)]) -> String {
     plot.hline(0.0, "").vline(0.0, "").to_svg()
 }
 
+/// The horizon of a step-response plot: eight time constants of the slowest pole when all poles
+/// are in the open left half plane, else 20 / |p|max (between 1 ms and 10^4 s; 10 s without poles).
+fn step_horizon(f: &Rf) -> f64 {
+    let poles = f.poles();
+    let fastest = poles.iter().map(|z| z.norm()).fold(0.0, f64::max);
+    let slowest_stable = poles
+        .iter()
+        .filter(|z| z.re < 0.0)
+        .map(|z| -z.re)
+        .fold(f64::INFINITY, f64::min);
+    if poles.iter().all(|z| z.re < 0.0) && slowest_stable.is_finite() {
+        (8.0 / slowest_stable).clamp(1e-3, 1e4)
+    } else if fastest > 0.0 {
+        (20.0 / fastest).clamp(1e-3, 1e4)
+    } else {
+        10.0
+    }
+}
+
 /// The unit-step response of a proper function on a uniform grid: `(t, y)`.
 ///
 /// The function is put in controllable companion form (`f64`) and integrated with the classical
-/// fourth-order Runge-Kutta method. The horizon is eight time constants of the slowest stable
-/// pole (between 1 ms and 10^4 s; 20 / |p|max when some pole is not in the open left half
-/// plane), and the step is small enough for the fastest pole (at most 2e5 steps).
+/// fourth-order Runge-Kutta method up to `horizon` ([`step_horizon`] when not given), with a
+/// step small enough for the fastest pole (at most 2e5 steps).
 fn step_response(f: &Rf, horizon: Option<f64>) -> Result<(Vec<f64>, Vec<f64>), String> {
     if !f.is_proper() {
         return Err(
@@ -1504,23 +1522,8 @@ fn step_response(f: &Rf, horizon: Option<f64>) -> Result<(Vec<f64>, Vec<f64>), S
     let (num, den) = (ff.num().descending(), ff.den().descending());
     let (sys, _) = crate::reduction::StateSpace::from_transfer_function(&num, &den)
         .map_err(|e| e.to_string())?;
-    let poles = f.poles();
-    let fastest = poles.iter().map(|z| z.norm()).fold(0.0, f64::max);
-    let slowest_stable = poles
-        .iter()
-        .filter(|z| z.re < 0.0)
-        .map(|z| -z.re)
-        .fold(f64::INFINITY, f64::min);
-    let all_stable = poles.iter().all(|z| z.re < 0.0);
-    let t_end = if let Some(t) = horizon {
-        t
-    } else if all_stable && slowest_stable.is_finite() {
-        (8.0 / slowest_stable).clamp(1e-3, 1e4)
-    } else if fastest > 0.0 {
-        (20.0 / fastest).clamp(1e-3, 1e4)
-    } else {
-        10.0
-    };
+    let t_end = horizon.unwrap_or_else(|| step_horizon(f));
+    let fastest = f.poles().iter().map(|z| z.norm()).fold(0.0, f64::max);
     let steps = ((t_end * fastest * 4.0).ceil() as usize).clamp(1000, 200_000);
     let dt = t_end / steps as f64;
     let n = sys.order();
@@ -1590,13 +1593,11 @@ fn plot(
                 .y_axis(Axis::linear("response to a unit step", ""));
             let dashes = [Dash::Solid, Dash::Dashed, Dash::Dotted, Dash::DashDot];
             // One horizon for all curves: the longest of their own.
-            let mut horizon = 0.0f64;
-            for (_, f) in &curves {
-                if let Ok((t, _)) = step_response(f, None) {
-                    horizon = horizon.max(*t.last().unwrap_or(&0.0));
-                }
-            }
-            let horizon = (horizon > 0.0).then_some(horizon);
+            let horizon = curves
+                .iter()
+                .map(|(_, f)| step_horizon(f))
+                .fold(0.0, f64::max);
+            let horizon = Some(horizon);
             for (k, (name, f)) in curves.iter().enumerate() {
                 let (t, y) = step_response(f, horizon).map_err(|e| {
                     run.error_at(
