@@ -1507,9 +1507,9 @@ fn step_horizon(f: &Rf) -> f64 {
 /// The unit-step response of a proper function on a uniform grid: `(t, y)`.
 ///
 /// The function is put in controllable companion form (`f64`) and integrated with the classical
-/// fourth-order Runge-Kutta method up to `horizon` ([`step_horizon`] when not given), with a
-/// step small enough for the fastest pole (at most 2e5 steps).
-fn step_response(f: &Rf, horizon: Option<f64>) -> Result<(Vec<f64>, Vec<f64>), String> {
+/// fourth-order Runge-Kutta method up to `t_end` (see [`step_horizon`]), with a step small
+/// enough for the fastest pole (at most 2e5 steps).
+fn step_response(f: &Rf, t_end: f64) -> Result<(Vec<f64>, Vec<f64>), String> {
     if !f.is_proper() {
         return Err(
             "the step response of an improper function contains impulses (its \
@@ -1522,7 +1522,6 @@ fn step_response(f: &Rf, horizon: Option<f64>) -> Result<(Vec<f64>, Vec<f64>), S
     let (num, den) = (ff.num().descending(), ff.den().descending());
     let (sys, _) = crate::reduction::StateSpace::from_transfer_function(&num, &den)
         .map_err(|e| e.to_string())?;
-    let t_end = horizon.unwrap_or_else(|| step_horizon(f));
     let fastest = f.poles().iter().map(|z| z.norm()).fold(0.0, f64::max);
     let steps = ((t_end * fastest * 4.0).ceil() as usize).clamp(1000, 200_000);
     let dt = t_end / steps as f64;
@@ -1597,7 +1596,6 @@ fn plot(
                 .iter()
                 .map(|(_, f)| step_horizon(f))
                 .fold(0.0, f64::max);
-            let horizon = Some(horizon);
             for (k, (name, f)) in curves.iter().enumerate() {
                 let (t, y) = step_response(f, horizon).map_err(|e| {
                     run.error_at(
@@ -1774,7 +1772,7 @@ fn simulate(run: &mut Run<'_>, scenario: &str, span: Span) -> anyhow::Result<Ste
 /// eq. 44 reconstruction and eq. 53), and design (b) the report's eq. 45 passive part.
 fn simulate_sea_state(run: &mut Run<'_>) -> anyhow::Result<StepOut> {
     use crate::plant::{BandReject, TransferFunction};
-    use crate::sim::sea_state::{self, Design, SeaState, SurfacePlant};
+    use crate::sim::sea_state::{self, SeaState, SurfacePlant};
     let to_tf = |f: &Rf| {
         let g = f.map_f64();
         TransferFunction {
@@ -1794,12 +1792,7 @@ fn simulate_sea_state(run: &mut Run<'_>) -> anyhow::Result<StepOut> {
         Some(f) => (to_tf(f), "this run's Zred"),
         None => (sea_state::report_reduced(), "eq. 53"),
     };
-    let designs = vec![
-        Design::natural(),
-        Design::purely_active(za.clone()),
-        Design::separated(za, sea_state::report_passive_part()),
-        Design::passive(zred),
-    ];
+    let designs = sea_state::designs(za, sea_state::report_passive_part(), zred);
     let sea = SeaState::default();
     let mut results = Vec::new();
     for d in &designs {
@@ -1876,12 +1869,12 @@ mod tests {
         let f = Rf::constant(rat(1))
             .checked_div(&(&Rf::s() + &Rf::constant(rat(1))))
             .unwrap();
-        let (t, y) = step_response(&f, None).unwrap();
+        let (t, y) = step_response(&f, step_horizon(&f)).unwrap();
         assert!((t.last().unwrap() - 8.0).abs() < 1e-9);
         for (t, y) in t.iter().zip(&y) {
             assert!((y - (1.0 - (-t).exp())).abs() < 1e-9, "at {t}: {y}");
         }
         // Improper functions are refused.
-        assert!(step_response(&Rf::s(), None).is_err());
+        assert!(step_response(&Rf::s(), 1.0).is_err());
     }
 }

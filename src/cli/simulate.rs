@@ -10,7 +10,7 @@ use crate::sim::maneuver::{
     self, EmergencySurfacing, FullSweep, HingeLift, ManeuverConfig, ManeuverResult, Scenario,
 };
 use crate::sim::requirements::{self, Comparison};
-use crate::sim::sea_state::{self, Design, SeaState, SurfacePlant};
+use crate::sim::sea_state::{self, SeaState, SurfacePlant};
 use anyhow::Context as _;
 use serde_json::{json, Value};
 use std::io::{IsTerminal, Write};
@@ -440,12 +440,7 @@ fn run_sea_state(args: &SimulateArgs) -> anyhow::Result<()> {
         Some(t) => parse_tf("zred", t)?,
         None => sea_state::report_reduced(),
     };
-    let designs = vec![
-        Design::natural(),
-        Design::purely_active(za.clone()),
-        Design::separated(za, passive),
-        Design::passive(zred),
-    ];
+    let designs = sea_state::designs(za, passive, zred);
     let mut results = Vec::new();
     for d in &designs {
         let mut bar = Progress::new(&d.name);

@@ -488,15 +488,28 @@ pub fn simulate(
     })
 }
 
-/// The four designs of the module docs for the flagship: natural, (a), (b), (c).
-pub fn flagship_designs(plant: &SurfacePlant) -> Vec<Design> {
-    let za = plant.band_reject_actuator(&BandReject::flagship());
+/// The four designs of the module docs: natural, (a) `za` purely active, (b) `passive` separated
+/// from `za` with the remainder active, (c) the passive network `zred`.
+pub fn designs(
+    za: TransferFunction,
+    passive: TransferFunction,
+    zred: TransferFunction,
+) -> Vec<Design> {
     vec![
         Design::natural(),
         Design::purely_active(za.clone()),
-        Design::separated(za, report_passive_part()),
-        Design::passive(report_reduced()),
+        Design::separated(za, passive),
+        Design::passive(zred),
     ]
+}
+
+/// [`designs`] for the flagship: Za of eq. 39-44, the passive part of eq. 45, Zred of eq. 53.
+pub fn flagship_designs(plant: &SurfacePlant) -> Vec<Design> {
+    designs(
+        plant.band_reject_actuator(&BandReject::flagship()),
+        report_passive_part(),
+        report_reduced(),
+    )
 }
 
 #[cfg(test)]
