@@ -814,3 +814,62 @@ mod tests {
         assert!(matches!(e, DomainError::NonPositiveKt { .. }));
     }
 }
+
+/// Why [`realize_in`] failed.
+#[derive(Debug, Clone, PartialEq)]
+pub enum RealizeInError {
+    /// The realization method failed.
+    Realization(crate::realization::RealizationError),
+    /// The network has no reading in the domain.
+    Domain(DomainError),
+}
+
+impl fmt::Display for RealizeInError {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        match self {
+            RealizeInError::Realization(_) => write!(f, "the realization failed"),
+            RealizeInError::Domain(_) => write!(f, "mapping the network into the domain failed"),
+        }
+    }
+}
+
+impl std::error::Error for RealizeInError {
+    fn source(&self) -> Option<&(dyn std::error::Error + 'static)> {
+        match self {
+            RealizeInError::Realization(e) => Some(e),
+            RealizeInError::Domain(e) => Some(e),
+        }
+    }
+}
+
+/// Realizes `z` with `method` and reads it in `domain`. [`Method::Auto`] prefers the fewest
+/// elements for a plain electrical network and transformerless networks otherwise (a
+/// mechanical network has no ideal transformer to spare).
+///
+/// [`Method::Auto`]: crate::realization::Method::Auto
+pub fn realize_in(
+    z: &crate::poly::RationalFunction<crate::number::Rational>,
+    method: crate::realization::Method,
+    domain: &Domain,
+) -> Result<(crate::realization::Realization, Circuit), RealizeInError> {
+    use crate::realization::{self, auto, Method};
+    let plain_electrical = matches!(
+        domain,
+        Domain::Electrical {
+            mapping: ElectricalMapping::Impedance
+        }
+    );
+    let realization = if method == Method::Auto {
+        let pref = if plain_electrical {
+            auto::Preference::Fewest
+        } else {
+            auto::Preference::Transformerless
+        };
+        auto::auto(z, pref)
+    } else {
+        realization::realize(z, method)
+    }
+    .map_err(RealizeInError::Realization)?;
+    let circuit = map(&realization.network, domain).map_err(RealizeInError::Domain)?;
+    Ok((realization, circuit))
+}

@@ -34,15 +34,16 @@
 #![forbid(unsafe_code)]
 
 pub mod bondgraph;
-pub mod cli;
 pub mod domain;
 pub mod emit;
 pub mod lang;
+pub mod model;
 pub mod number;
 pub mod passivity;
 pub mod plant;
 pub mod plot;
 pub mod poly;
+pub mod published;
 pub mod realization;
 pub mod reduction;
 pub mod sim;

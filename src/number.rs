@@ -325,6 +325,19 @@ pub fn complex<T: Scalar>(x: &T) -> Complex64 {
     Complex64::new(x.to_f64(), 0.0)
 }
 
+/// A complex number as text, `a + bj`, with 6 significant digits.
+pub fn complex_text(z: num_complex::Complex64) -> String {
+    if z.im == 0.0 {
+        return format_f64(z.re, 6);
+    }
+    let sign = if z.im < 0.0 { "-" } else { "+" };
+    format!(
+        "{} {sign} {}j",
+        format_f64(z.re, 6),
+        format_f64(z.im.abs(), 6)
+    )
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;

@@ -5,7 +5,25 @@
 //! Skips with a visible message when `ngspice` is not installed, unless the environment variable
 //! `CI` is set: in CI it must run.
 
-use cauer::cli::realize::{render, FormatArg};
+use cauer::emit::Format as FormatArg;
+
+/// Realizes `z` in `domain` and renders it, as `cauer realize` does.
+fn render(
+    z: &cauer::poly::RationalFunction<cauer::number::Rational>,
+    method: cauer::realization::Method,
+    domain: &cauer::domain::Domain,
+    format: FormatArg,
+    name: &str,
+) -> Result<String, Box<dyn std::error::Error>> {
+    let (realization, circuit) = cauer::domain::realize_in(z, method, domain)?;
+    let doc = cauer::emit::Document {
+        name,
+        function: z,
+        realization: &realization,
+        circuit: &circuit,
+    };
+    Ok(cauer::emit::render(&doc, format)?)
+}
 use cauer::domain::{Domain, ElectricalMapping};
 use cauer::number::{parse_decimal, rat};
 use cauer::poly::{Poly, RationalFunction};

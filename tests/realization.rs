@@ -3,7 +3,25 @@
 //! domain, as text, SPICE and SVG; property tests that every method that succeeds on a function
 //! built from a random network returns a network with exactly that impedance.
 
-use cauer::cli::realize::{render, FormatArg};
+use cauer::emit::Format as FormatArg;
+
+/// Realizes `z` in `domain` and renders it, as `cauer realize` does.
+fn render(
+    z: &cauer::poly::RationalFunction<cauer::number::Rational>,
+    method: cauer::realization::Method,
+    domain: &cauer::domain::Domain,
+    format: FormatArg,
+    name: &str,
+) -> Result<String, Box<dyn std::error::Error>> {
+    let (realization, circuit) = cauer::domain::realize_in(z, method, domain)?;
+    let doc = cauer::emit::Document {
+        name,
+        function: z,
+        realization: &realization,
+        circuit: &circuit,
+    };
+    Ok(cauer::emit::render(&doc, format)?)
+}
 use cauer::domain::{self, Domain, ElectricalMapping, Frame};
 use cauer::number::{parse_decimal, rat, Rational};
 use cauer::poly::{Poly, RationalFunction};

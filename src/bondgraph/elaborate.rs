@@ -136,43 +136,18 @@ impl ElabDiagnostic {
     /// Renders like the parser's diagnostics: message, `--> file:line:col`, the source line with
     /// the span underlined, and the hint.
     pub fn render(&self, file_name: &str, source: &str) -> String {
-        let severity = match self.severity() {
-            Severity::Error => "error",
-            Severity::Warning => "warning",
-        };
-        let start = self.span.start.min(source.len());
-        let start = (0..=start)
-            .rev()
-            .find(|i| source.is_char_boundary(*i))
-            .unwrap_or(0);
-        let (line, col) = crate::lang::diagnostic::line_col(source, start);
-        let line_start = source[..start].rfind('\n').map_or(0, |i| i + 1);
-        let line_end = source[start..]
-            .find('\n')
-            .map_or(source.len(), |i| start + i);
-        let text = source[line_start..line_end].trim_end_matches('\r');
-        let end = self.span.end.clamp(start, line_end);
-        let end = (start..=end)
-            .rev()
-            .find(|i| source.is_char_boundary(*i))
-            .unwrap_or(start);
-        let width = source[start..end].chars().count().max(1);
-        let number = line.to_string();
-        let pad = " ".repeat(number.len());
-        let lead: String = text
-            .chars()
-            .take(col - 1)
-            .map(|c| if c == '\t' { '\t' } else { ' ' })
-            .collect();
-        let mut out = format!("{severity}[{}]: {self}\n", self.code());
-        out.push_str(&format!(
-            "{pad}--> {file_name}:{line}:{col}\n{pad} |\n{number} | {text}\n"
-        ));
-        out.push_str(&format!("{pad} | {lead}{}\n", "^".repeat(width)));
-        if let Some(h) = &self.hint {
-            out.push_str(&format!("{pad} = hint: {h}\n"));
-        }
-        out
+        crate::lang::diagnostic::render_at(
+            &crate::lang::diagnostic::Snippet {
+                severity: self.severity(),
+                code: self.code(),
+                message: &self.to_string(),
+                label: "",
+                span: self.span,
+                hint: self.hint.as_deref(),
+            },
+            file_name,
+            source,
+        )
     }
 }
 

@@ -1,11 +1,12 @@
 //! Helpers shared by the commands: reading functions from text, formatting numbers and JSON.
 
-use crate::lang::{self, BinaryOp, Expr, ExprKind, UnaryOp};
-use crate::number::{format_f64, parse_decimal, Rational};
-use crate::poly::RationalFunction;
+use cauer::lang::{self, BinaryOp, Expr, ExprKind, UnaryOp};
+use cauer::number::{parse_decimal, Rational};
+use cauer::poly::RationalFunction;
 use num_complex::Complex64;
 use serde_json::{json, Value};
 use std::fmt;
+use std::path::Path;
 
 /// An error that the CLI prints as it is (already rendered, for example a diagnostic with
 /// its file, line and column).
@@ -116,18 +117,7 @@ pub fn complex_json(z: Complex64) -> Value {
     json!([z.re, z.im])
 }
 
-/// A complex number as text, `a + bj`, with 6 significant digits.
-pub fn complex_text(z: Complex64) -> String {
-    if z.im == 0.0 {
-        return format_f64(z.re, 6);
-    }
-    let sign = if z.im < 0.0 { "-" } else { "+" };
-    format!(
-        "{} {sign} {}j",
-        format_f64(z.re, 6),
-        format_f64(z.im.abs(), 6)
-    )
-}
+pub use cauer::number::complex_text;
 
 /// Prints a JSON document on stdout. A closed pipe (`cauer ... --json | head`) ends the output
 /// quietly instead of panicking.
@@ -138,4 +128,81 @@ pub fn print_json(v: &Value) -> anyhow::Result<()> {
         Err(e) if e.kind() == std::io::ErrorKind::BrokenPipe => Ok(()),
         other => Ok(other?),
     }
+}
+
+/// Prints text on stdout. A closed pipe (`cauer run ... | head`) ends the output quietly.
+pub fn print_text(text: &str) -> anyhow::Result<()> {
+    use std::io::Write;
+    match std::io::stdout().lock().write_all(text.as_bytes()) {
+        Err(e) if e.kind() == std::io::ErrorKind::BrokenPipe => Ok(()),
+        other => Ok(other?),
+    }
+}
+
+/// Reads a model file: its name for messages and its text, without a UTF-8 byte-order mark.
+pub fn read_source(path: &Path) -> anyhow::Result<(String, String)> {
+    let source = std::fs::read_to_string(path)
+        .map_err(|e| CliError(format!("error: cannot read {}: {e}", path.display())))?;
+    let source = source
+        .strip_prefix('\u{feff}')
+        .map(str::to_string)
+        .unwrap_or(source);
+    Ok((path.display().to_string(), source))
+}
+
+/// Writes `files` (name, contents) into `dir`, which is created if needed. Each file is written
+/// to a temporary name in `dir` and renamed into place, so that a reader never sees half a file;
+/// a name that is not a plain file name, or a path in `dir` that is a symbolic link or not a
+/// regular file, is refused, so nothing is written outside `dir`. On failure the error says
+/// which files were already written. Returns how many were written.
+pub fn write_outputs(dir: &Path, files: &[(String, String)]) -> anyhow::Result<usize> {
+    std::fs::create_dir_all(dir)
+        .map_err(|e| CliError(format!("error: cannot create {}: {e}", dir.display())))?;
+    let mut written: Vec<&str> = Vec::new();
+    let fail = |written: &[&str], why: String| -> anyhow::Error {
+        let done = if written.is_empty() {
+            "no file was written".to_string()
+        } else {
+            format!("already written: {}", written.join(", "))
+        };
+        CliError(format!("error: {why} ({done})")).into()
+    };
+    for (name, contents) in files {
+        let plain = std::path::Path::new(name)
+            .file_name()
+            .is_some_and(|f| f == std::ffi::OsStr::new(name));
+        if !plain || name.starts_with('.') {
+            return Err(fail(&written, format!("`{name}` is not a plain file name")));
+        }
+        if name.len() > 200 {
+            return Err(fail(
+                &written,
+                format!(
+                    "the file name `{}...` is longer than 200 bytes",
+                    &name[..40]
+                ),
+            ));
+        }
+        let path = dir.join(name);
+        if let Ok(meta) = std::fs::symlink_metadata(&path) {
+            if !meta.file_type().is_file() {
+                return Err(fail(
+                    &written,
+                    format!(
+                        "{} exists and is not a regular file (a link or a folder); remove it first",
+                        path.display()
+                    ),
+                ));
+            }
+        }
+        let tmp = dir.join(format!(".{name}.tmp"));
+        std::fs::write(&tmp, contents)
+            .and_then(|()| std::fs::rename(&tmp, &path))
+            .map_err(|e| {
+                let _ = std::fs::remove_file(&tmp);
+                fail(&written, format!("cannot write {}: {e}", path.display()))
+            })?;
+        written.push(name);
+    }
+    Ok(written.len())
 }

@@ -6,20 +6,18 @@
 //! `Result` into an exit code: errors are printed on stderr and give exit code 1 (usage errors
 //! from clap give 2). No command panics on user input.
 
-pub mod bondgraph;
+mod bondgraph;
 mod common;
 mod passivity;
-pub mod realize;
-pub mod reduce;
-pub mod run;
+mod realize;
+mod reduce;
+mod run;
 mod simulate;
 mod tf;
 mod twoport;
 
 use clap::{Parser, Subcommand};
 use std::process::ExitCode;
-
-pub use common::CliError;
 
 /// cauer: network synthesis from bond graphs and two-port chains.
 #[derive(Parser, Debug)]

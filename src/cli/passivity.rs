@@ -4,20 +4,16 @@
 
 use super::common::{function_from_text, print_json, CliError};
 use super::tf::function_json;
-use crate::number::{format_f64, rational_to_f64, Rational};
-use crate::passivity::twoport::{TwoPortFailure, TwoPortPassivityReport};
-use crate::passivity::{
-    is_positive_real, is_positive_real_f64, is_positive_real_matrix, AxisPoint, AxisPole,
-    FailureReason, PoleWitness, PositiveRealReport, RealPartCertificate,
-};
-use crate::poly::realroot::RootLocation;
-use crate::poly::RationalFunction;
-use crate::synthesis::flagship::{eq44_literal, synthesize_actuator};
-use crate::synthesis::pfe::{split_passive, PassiveSplit, PfeTerm, TermVerdict};
-use crate::synthesis::solve::{solve, Section, Target, UnknownKind};
-use crate::twoport::{Form, TwoPort};
+use cauer::number::{format_f64, rational_to_f64, Rational};
+use cauer::passivity::render::{poly_in_x_text, report_text};
+use cauer::passivity::{is_positive_real, is_positive_real_f64, is_positive_real_matrix};
+use cauer::poly::RationalFunction;
+use cauer::synthesis::flagship::{eq44_literal, synthesize_actuator};
+use cauer::synthesis::pfe::split_passive;
+use cauer::synthesis::render::split_text;
+use cauer::synthesis::solve::{solve, Section, Target, UnknownKind};
+use cauer::twoport::{Form, TwoPort};
 use clap::Args;
-use num_bigint::BigInt;
 use serde_json::{json, Value};
 
 type Rf = RationalFunction<Rational>;
@@ -85,286 +81,6 @@ pub struct SynthesizeArgs {
 // Rendering.
 // ---------------------------------------------------------------------------------------------
 
-fn ints(p: &[BigInt]) -> Vec<String> {
-    p.iter().map(|c| c.to_string()).collect()
-}
-
-fn location_json(l: &RootLocation) -> Value {
-    match l {
-        RootLocation::Exact(r) => json!({"exact": r.to_string(), "estimate": rational_to_f64(r)}),
-        RootLocation::Interval { lo, hi } => json!({
-            "lo": lo.to_string(), "hi": hi.to_string(), "estimate": l.estimate()
-        }),
-    }
-}
-
-fn point_json(p: &AxisPoint) -> Value {
-    match p {
-        AxisPoint::Origin => json!({"at": "origin"}),
-        AxisPoint::Infinity => json!({"at": "infinity"}),
-        AxisPoint::Frequency {
-            omega_squared,
-            omega_estimate,
-        } => {
-            json!({"at": "frequency", "omega": omega_estimate, "omega_squared": location_json(omega_squared)})
-        }
-    }
-}
-
-fn pole_json(p: &AxisPole) -> Value {
-    json!({
-        "point": point_json(&p.point),
-        "residue": p.residue.as_ref().map(|r| r.to_string()),
-        "residue_estimate": p.residue_estimate,
-        "residue_real": p.residue_is_real,
-        "residue_sign": p.residue_sign,
-    })
-}
-
-fn reason_kind(r: &FailureReason) -> &'static str {
-    match r {
-        FailureReason::DegreeDifference { .. } => "degree_difference",
-        FailureReason::RightHalfPlanePole { .. } => "right_half_plane_pole",
-        FailureReason::MultipleAxisPole { .. } => "multiple_axis_pole",
-        FailureReason::NonRealResidue { .. } => "non_real_residue",
-        FailureReason::NegativeResidue { .. } => "negative_residue",
-        FailureReason::NegativeRealPart { .. } => "negative_real_part",
-    }
-}
-
-fn reason_json(r: &FailureReason) -> Value {
-    let mut v = json!({"kind": reason_kind(r), "message": r.to_string()});
-    match r {
-        FailureReason::NegativeRealPart { omega, value } => {
-            v["omega"] = json!(omega.to_string());
-            v["omega_estimate"] = json!(rational_to_f64(omega));
-            v["value"] = json!(value.to_string());
-            v["value_estimate"] = json!(rational_to_f64(value));
-        }
-        FailureReason::RightHalfPlanePole { count, witness } => {
-            v["count"] = json!(count);
-            v["witness"] = match witness {
-                PoleWitness::RealPositive(l) => json!({"real": location_json(l)}),
-                PoleWitness::Estimate { re, im } | PoleWitness::SymmetricPair { re, im } => {
-                    json!({"estimate": [re, im]})
-                }
-            };
-        }
-        FailureReason::MultipleAxisPole {
-            point,
-            multiplicity,
-        } => {
-            v["point"] = point_json(point);
-            v["multiplicity"] = json!(multiplicity);
-        }
-        FailureReason::NonRealResidue { pole } | FailureReason::NegativeResidue { pole } => {
-            v["pole"] = pole_json(pole);
-        }
-        FailureReason::DegreeDifference {
-            numerator_degree,
-            denominator_degree,
-        } => {
-            v["numerator_degree"] = json!(numerator_degree);
-            v["denominator_degree"] = json!(denominator_degree);
-        }
-    }
-    v
-}
-
-fn real_part_json(c: &RealPartCertificate) -> Value {
-    json!({
-        "p_ascending_in_x": ints(&c.p),
-        "identically_zero": c.identically_zero,
-        "positive_roots": c.positive_roots.iter().map(|r| json!({
-            "location": location_json(&r.location),
-            "multiplicity": r.multiplicity,
-        })).collect::<Vec<_>>(),
-        "sign_at_infinity": c.sign_at_infinity,
-        "sturm": c.sturm.as_ref().map(|(seq, count)| json!({
-            "sequence": seq.iter().map(|p| ints(p)).collect::<Vec<_>>(),
-            "positive_root_count": count,
-        })),
-    })
-}
-
-fn exactness_note(from_f64: bool) -> &'static str {
-    if from_f64 {
-        "f64 coefficients tested exactly as the rationals they are"
-    } else {
-        "exact: decimal literals read as the rationals they denote"
-    }
-}
-
-/// The JSON document of a one-port verdict.
-pub fn report_json(z: &Rf, r: &PositiveRealReport) -> Value {
-    json!({
-        "function": function_json(z),
-        "positive_real": r.positive_real,
-        "reasons": r.reasons.iter().map(reason_json).collect::<Vec<_>>(),
-        "lossless": r.lossless,
-        "arithmetic": exactness_note(r.from_f64),
-        "numerator_ascending": ints(&r.numerator),
-        "denominator_ascending": ints(&r.denominator),
-        "cancelled_factor": r.cancelled_factor.as_ref().map(|f| ints(f)),
-        "axis_poles": r.axis_poles.iter().map(pole_json).collect::<Vec<_>>(),
-        "real_part": real_part_json(&r.real_part),
-        "touches_zero": r.touches_zero.iter().map(point_json).collect::<Vec<_>>(),
-        "denominator_routh": r.denominator_routh,
-        "screen": {
-            "n_plus_d_strictly_hurwitz": r.screen_passed(),
-            "routh": r.screen,
-        },
-    })
-}
-
-fn poly_x_text(p: &[BigInt]) -> String {
-    let mut terms = Vec::new();
-    for (k, c) in p.iter().enumerate().rev() {
-        if c == &BigInt::from(0) {
-            continue;
-        }
-        terms.push(match k {
-            0 => format!("{c}"),
-            1 => format!("{c}*x"),
-            _ => format!("{c}*x^{k}"),
-        });
-    }
-    if terms.is_empty() {
-        "0".to_string()
-    } else {
-        terms.join(" + ").replace("+ -", "- ")
-    }
-}
-
-/// The text rendering of a one-port verdict.
-pub fn report_text(z: &Rf, r: &PositiveRealReport) -> String {
-    let mut out = String::new();
-    let mut line = |s: String| {
-        out.push_str(&s);
-        out.push('\n');
-    };
-    line(format!("Z(s) = {z}"));
-    line(format!("arithmetic: {}", exactness_note(r.from_f64)));
-    line(format!(
-        "verdict: {}",
-        if r.positive_real {
-            if r.lossless {
-                "positive real (lossless: Re Z(jw) = 0 for all w)"
-            } else {
-                "positive real"
-            }
-        } else {
-            "NOT positive real"
-        }
-    ));
-    for reason in &r.reasons {
-        line(format!("  reason: {reason}"));
-    }
-    if let Some(f) = &r.cancelled_factor {
-        line(format!(
-            "cancelled common factor (ascending): [{}]",
-            ints(f).join(", ")
-        ));
-    }
-    line(format!(
-        "Re Z(jw) = P(w^2) / |D(jw)|^2 with P(x) = {}",
-        poly_x_text(&r.real_part.p)
-    ));
-    if r.real_part.identically_zero {
-        line("  P = 0 identically: lossless".to_string());
-    } else {
-        if r.real_part.positive_roots.is_empty() {
-            line("  P has no positive root (Descartes / VCA isolation)".to_string());
-        }
-        for root in &r.real_part.positive_roots {
-            line(format!(
-                "  positive root x in {} (w ~ {}), multiplicity {}",
-                root.location,
-                format_f64(root.location.estimate().sqrt(), 6),
-                root.multiplicity
-            ));
-        }
-        line(format!(
-            "  sign of P at x -> inf: {}",
-            if r.real_part.sign_at_infinity > 0 {
-                "+"
-            } else {
-                "-"
-            }
-        ));
-        if let Some((seq, count)) = &r.real_part.sturm {
-            line(format!(
-                "  Sturm sequence of the square-free part ({} terms): V(0+) - V(inf) = {count}",
-                seq.len()
-            ));
-        }
-    }
-    for p in &r.axis_poles {
-        line(format!(
-            "axis pole at {}: residue coefficient {}",
-            p.point,
-            match &p.residue {
-                Some(k) => k.to_string(),
-                None if p.residue_is_real => format!("~{}", format_f64(p.residue_estimate, 6)),
-                None => "not real".to_string(),
-            }
-        ));
-    }
-    for t in &r.touches_zero {
-        line(format!("Re Z(jw) touches zero at {t}"));
-    }
-    if let Some(il) = &r.denominator_routh.interlacing {
-        line(format!(
-            "denominator without axis factor: strictly Hurwitz by Hermite-Biehler interlacing ({} roots of its even part and {} of its odd part in w^2 alternate)",
-            il.even_part_roots.len(),
-            il.odd_part_roots.len()
-        ));
-    } else {
-        line(format!(
-            "denominator without axis factor: Routh first-column signs [{}], {} right-half-plane root(s)",
-            r.denominator_routh
-                .rows
-                .iter()
-                .map(|row| match row.first_sign {
-                    1 => "+",
-                    -1 => "-",
-                    _ => "0",
-                })
-                .collect::<Vec<_>>()
-                .join(" "),
-            r.denominator_routh.right_half_plane_roots
-        ));
-    }
-    line(format!(
-        "quick screen (E.2): N + D {} strictly Hurwitz (necessary, not sufficient)",
-        if r.screen_passed() { "is" } else { "is not" }
-    ));
-    out
-}
-
-fn twoport_json(r: &TwoPortPassivityReport) -> Value {
-    json!({
-        "positive_real": r.positive_real,
-        "reasons": r.reasons.iter().map(|e| json!({
-            "kind": match e {
-                TwoPortFailure::Entry { .. } => "entry",
-                TwoPortFailure::ResidueNotHermitian { .. } => "residue_not_hermitian",
-                TwoPortFailure::ResidueNotSemidefinite { .. } => "residue_not_semidefinite",
-                TwoPortFailure::HermitianPartNegative { .. } => "hermitian_part_negative",
-            },
-            "message": e.to_string(),
-        })).collect::<Vec<_>>(),
-        "common_denominator_ascending": ints(&r.common_denominator),
-        "diagonal": [real_part_json(&r.diagonal[0]), real_part_json(&r.diagonal[1])],
-        "determinant": real_part_json(&r.determinant),
-        "residue_matrices": r.residue_matrices.iter().map(|m| json!({
-            "point": point_json(&m.point),
-            "exact": m.exact.as_ref().map(|k| k.iter().map(|row| row.iter().map(|x| x.to_string()).collect::<Vec<_>>()).collect::<Vec<_>>()),
-            "semidefinite": m.semidefinite,
-        })).collect::<Vec<_>>(),
-    })
-}
-
 /// Runs `cauer passivity`.
 pub fn run_passivity(args: &PassivityArgs) -> anyhow::Result<()> {
     let read = |t: &str, origin: &str| -> anyhow::Result<Rf> {
@@ -388,7 +104,7 @@ pub fn run_passivity(args: &PassivityArgs) -> anyhow::Result<()> {
         let z = [[e[0].clone(), e[1].clone()], [e[2].clone(), e[3].clone()]];
         let r = is_positive_real_matrix(&z)?;
         if args.json {
-            return print_json(&twoport_json(&r));
+            return print_json(&serde_json::to_value(&r)?);
         }
         println!(
             "Z = [[{}, {}], [{}, {}]]",
@@ -418,9 +134,9 @@ pub fn run_passivity(args: &PassivityArgs) -> anyhow::Result<()> {
         }
         println!(
             "hermitian part: Re z11 -> {}, Re z22 -> {}, 4|D|^4 det H -> {}",
-            poly_x_text(&r.diagonal[0].p),
-            poly_x_text(&r.diagonal[1].p),
-            poly_x_text(&r.determinant.p)
+            poly_in_x_text(&r.diagonal[0].p),
+            poly_in_x_text(&r.diagonal[1].p),
+            poly_in_x_text(&r.determinant.p)
         );
         return Ok(());
     }
@@ -438,112 +154,14 @@ pub fn run_passivity(args: &PassivityArgs) -> anyhow::Result<()> {
         is_positive_real(&z)
     };
     if args.json {
-        return print_json(&report_json(&z, &report));
+        return {
+            let mut doc = serde_json::to_value(&report)?;
+            doc["function"] = function_json(&z);
+            print_json(&doc)
+        };
     }
     print!("{}", report_text(&z, &report));
     Ok(())
-}
-
-fn term_json(t: &PfeTerm) -> Value {
-    let mut v = json!({"term": t.to_string()});
-    match t {
-        PfeTerm::Monomial { coefficient, power } => {
-            v["kind"] = json!("monomial");
-            v["coefficient"] = json!(coefficient.to_string());
-            v["coefficient_estimate"] = json!(rational_to_f64(coefficient));
-            v["power"] = json!(power);
-        }
-        PfeTerm::RealPole {
-            pole,
-            order,
-            residue,
-        } => {
-            v["kind"] = json!("real_pole");
-            v["pole"] = json!(pole.to_string());
-            v["order"] = json!(order);
-            v["residue"] = json!(residue.to_string());
-            v["residue_estimate"] = json!(rational_to_f64(residue));
-        }
-        PfeTerm::Quadratic { b, c, p, q, order } => {
-            v["kind"] = json!("quadratic");
-            v["numerator"] = json!([b.to_string(), c.to_string()]);
-            v["factor"] = json!([p.to_string(), q.to_string()]);
-            v["order"] = json!(order);
-        }
-        PfeTerm::Unfactored { float_residues, .. } => {
-            v["kind"] = json!("unfactored");
-            v["float_residues"] = json!(float_residues
-                .iter()
-                .map(|(p, r)| json!({"pole": [p.re, p.im], "residue": [r.re, r.im]}))
-                .collect::<Vec<_>>());
-        }
-    }
-    v
-}
-
-fn verdict_text(v: &TermVerdict) -> String {
-    let f = |x: &Rational| format_f64(rational_to_f64(x), 4);
-    match v {
-        TermVerdict::Damper { b } => format!("passive: damper b = {}", f(b)),
-        TermVerdict::Inertance { m } => format!("passive: inertance {}", f(m)),
-        TermVerdict::Spring { k } => format!("passive: spring k = {}", f(k)),
-        TermVerdict::SpringDamperSeries { k, b } => {
-            format!(
-                "passive: spring k = {} in series with damper b = {}",
-                f(k),
-                f(b)
-            )
-        }
-        TermVerdict::PositiveReal => "passive: positive real by itself".to_string(),
-        TermVerdict::Active { reasons } => format!(
-            "active: {}",
-            reasons
-                .iter()
-                .map(|r| r.to_string())
-                .collect::<Vec<_>>()
-                .join("; ")
-        ),
-    }
-}
-
-pub fn split_json(s: &PassiveSplit) -> Value {
-    json!({
-        "exact": s.expansion.exact,
-        "terms": s.terms.iter().map(|t| {
-            let mut v = term_json(&t.term);
-            v["passive"] = json!(t.passive);
-            v["why"] = json!(verdict_text(&t.verdict));
-            v
-        }).collect::<Vec<_>>(),
-        "passive": s.passive.to_string(),
-        "active": s.active.to_string(),
-    })
-}
-
-pub fn split_text(s: &PassiveSplit) -> String {
-    let mut out = String::new();
-    if !s.expansion.exact {
-        out.push_str(
-            "note: a denominator factor does not split over Q; its term is exact but its residues are floats\n",
-        );
-    }
-    for t in &s.terms {
-        out.push_str(&format!("  {}    [{}]\n", t.term, verdict_text(&t.verdict)));
-        if let PfeTerm::Unfactored { float_residues, .. } = &t.term {
-            for (p, r) in float_residues {
-                out.push_str(&format!(
-                    "      pole {} residue {}\n",
-                    super::common::complex_text(*p),
-                    super::common::complex_text(*r)
-                ));
-            }
-        }
-    }
-    out.push_str(&format!(
-        "Z_passive = {}\nZ_active  = {}\n",
-        s.passive, s.active
-    ));
-    out
 }
 
 /// Runs `cauer pfe`.
@@ -551,7 +169,7 @@ pub fn run_pfe(args: &PfeArgs) -> anyhow::Result<()> {
     let z = function_from_text(&args.expr, "<EXPR>")?;
     let split = split_passive(&z);
     if args.json {
-        let mut doc = split_json(&split);
+        let mut doc = serde_json::to_value(&split)?;
         doc["function"] = function_json(&z);
         return print_json(&doc);
     }
@@ -640,7 +258,7 @@ pub fn run_synthesize(args: &SynthesizeArgs) -> anyhow::Result<()> {
             "impedance": sol.impedance.as_ref().map(function_json),
             "positive_real": pr.as_ref().map(|r| r.positive_real),
             "passivity": match (&sol.impedance, &pr) {
-                (Some(z), Some(r)) => report_json(z, r),
+                (Some(_), Some(r)) => serde_json::to_value(r)?,
                 _ => Value::Null,
             },
         }));
@@ -654,7 +272,7 @@ pub fn run_synthesize(args: &SynthesizeArgs) -> anyhow::Result<()> {
 }
 
 fn run_flagship(json_out: bool) -> anyhow::Result<()> {
-    let p = crate::plant::flagship_parameters();
+    let p = cauer::plant::flagship_parameters();
     let r = synthesize_actuator(&p)?;
     let za = &r.actuator;
     let cert = is_positive_real(za);
@@ -697,9 +315,9 @@ fn run_flagship(json_out: bool) -> anyhow::Result<()> {
                 "relative_difference": ours / rep - 1.0,
             })).collect::<Vec<_>>(),
             "positive_real": cert.positive_real,
-            "passivity": report_json(za, &cert),
+            "passivity": &cert,
             "eq44_literal_positive_real": lit_cert.positive_real,
-            "partial_fractions": split_json(&split),
+            "partial_fractions": &split,
         }));
     }
     println!(

@@ -10,12 +10,12 @@
 //! not considered (they have no mechanical or dual counterpart).
 
 use super::common::function_from_text;
-use crate::domain::{self, Domain, ElectricalMapping, Frame};
-use crate::emit::{self, Document};
-use crate::number::{parse_decimal, Rational};
-use crate::poly::{Poly, RationalFunction};
-use crate::realization::{self, auto, Method};
-use anyhow::{anyhow, bail, Context};
+use anyhow::{anyhow, bail};
+use cauer::domain::{self, Domain, ElectricalMapping, Frame};
+use cauer::emit::{self, Document};
+use cauer::number::{parse_decimal, Rational};
+use cauer::poly::{Poly, RationalFunction};
+use cauer::realization::Method;
 use clap::{Args, ValueEnum};
 
 /// The realization method.
@@ -196,38 +196,27 @@ pub fn render(
     format: FormatArg,
     name: &str,
 ) -> anyhow::Result<String> {
-    let plain_electrical = matches!(
-        domain,
-        Domain::Electrical {
-            mapping: ElectricalMapping::Impedance
-        }
-    );
-    let realization = if method == Method::Auto {
-        let pref = if plain_electrical {
-            auto::Preference::Fewest
-        } else {
-            auto::Preference::Transformerless
-        };
-        auto::auto(z, pref)?
-    } else {
-        realization::realize(z, method)?
-    };
-    let circuit =
-        domain::map(&realization.network, domain).context("mapping the network into the domain")?;
+    let (realization, circuit) = domain::realize_in(z, method, domain)?;
     let doc = Document {
         name,
         function: z,
         realization: &realization,
         circuit: &circuit,
     };
-    Ok(match format {
-        FormatArg::Text => emit::text::emit(&doc),
-        FormatArg::Json => serde_json::to_string_pretty(&emit::json::emit(&doc))? + "\n",
-        FormatArg::Spice => emit::spice::emit(&doc),
-        FormatArg::Dot => emit::dot::emit(&doc),
-        FormatArg::Svg => emit::svg::emit(&doc),
-        FormatArg::Bg => emit::bg::emit(&doc)?,
-    })
+    Ok(emit::render(&doc, format.into())?)
+}
+
+impl From<FormatArg> for emit::Format {
+    fn from(f: FormatArg) -> Self {
+        match f {
+            FormatArg::Text => emit::Format::Text,
+            FormatArg::Json => emit::Format::Json,
+            FormatArg::Spice => emit::Format::Spice,
+            FormatArg::Dot => emit::Format::Dot,
+            FormatArg::Svg => emit::Format::Svg,
+            FormatArg::Bg => emit::Format::Bg,
+        }
+    }
 }
 
 /// Runs `cauer realize`.

@@ -11,12 +11,12 @@
 //! rationals); otherwise the numerical check of `reduction::positive_real` is reported.
 
 use super::common::{function_from_text, print_json};
-use crate::number::{format_f64, rational_from_f64, Rational, Scalar};
-use crate::reduction::{
+use anyhow::Context;
+use cauer::number::{format_f64, rational_from_f64, Rational, Scalar};
+use cauer::reduction::{
     reduce, reduce_transfer_function, OrderChoice, ReduceMethod, ReduceOptions, ReduceOutcome,
     StateSpace,
 };
-use anyhow::Context;
 use clap::{Args, ValueEnum};
 use serde_json::{json, Value};
 use std::path::PathBuf;
@@ -115,7 +115,7 @@ fn exact_passivity(num: &[f64], den: &[f64]) -> Option<Value> {
     let asc = |p: &[f64]| -> Option<Vec<Rational>> {
         p.iter().rev().map(|&c| rational_from_f64(c).ok()).collect()
     };
-    let report = crate::passivity::oneport::positive_real_parts(&asc(num)?, &asc(den)?).ok()?;
+    let report = cauer::passivity::oneport::positive_real_parts(&asc(num)?, &asc(den)?).ok()?;
     Some(json!({
         "test": "exact",
         "positive_real": report.positive_real,

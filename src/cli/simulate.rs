@@ -4,14 +4,14 @@
 //! of merit) and, with `--out DIR`, writes SVG plots there. A progress bar is drawn on stderr
 //! only when stderr is a terminal.
 
-use crate::plant::{BandReject, PiersonMoskowitz, TransferFunction};
-use crate::sim::figures;
-use crate::sim::maneuver::{
+use anyhow::Context as _;
+use cauer::plant::{BandReject, PiersonMoskowitz, TransferFunction};
+use cauer::sim::figures;
+use cauer::sim::maneuver::{
     self, EmergencySurfacing, FullSweep, HingeLift, ManeuverConfig, ManeuverResult, Scenario,
 };
-use crate::sim::requirements::{self, Comparison};
-use crate::sim::sea_state::{self, SeaState, SurfacePlant};
-use anyhow::Context as _;
+use cauer::sim::requirements::{self, Comparison};
+use cauer::sim::sea_state::{self, SeaState, SurfacePlant};
 use serde_json::{json, Value};
 use std::io::{IsTerminal, Write};
 use std::path::{Path, PathBuf};
@@ -410,7 +410,7 @@ fn run_sea_state(args: &SimulateArgs) -> anyhow::Result<()> {
         );
     }
     let spectrum = match args.hs {
-        Some(hs) => PiersonMoskowitz::new(hs, crate::plant::ocean::G)?,
+        Some(hs) => PiersonMoskowitz::new(hs, cauer::plant::ocean::G)?,
         None => PiersonMoskowitz::from_beaufort(args.beaufort)?,
     };
     let sea = SeaState {
@@ -425,7 +425,7 @@ fn run_sea_state(args: &SimulateArgs) -> anyhow::Result<()> {
         ..SeaState::default()
     };
     let mut plant = SurfacePlant::flagship();
-    plant.stiffness = crate::plant::ControlSurface::flagship()
+    plant.stiffness = cauer::plant::ControlSurface::flagship()
         .at_speed(args.speed)
         .stiffness();
     let za = match &args.za {

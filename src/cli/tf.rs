@@ -1,8 +1,8 @@
 //! `cauer tf EXPR`: the normalized rational function, its coefficients, poles and zeros.
 
 use super::common::{complex_json, complex_text, function_from_text, print_json};
-use crate::number::{format_f64, Rational, Scalar};
-use crate::poly::{Limit, RationalFunction};
+use cauer::number::{format_f64, Rational};
+use cauer::poly::{Limit, RationalFunction};
 use clap::Args;
 use serde_json::{json, Value};
 
@@ -26,32 +26,9 @@ fn limit_text(l: &Limit<Rational>) -> String {
     }
 }
 
-fn limit_json(l: &Limit<Rational>) -> Value {
-    match l {
-        Limit::Finite(v) => json!(v.to_f64()),
-        Limit::Infinite => json!("inf"),
-    }
-}
-
 /// The JSON description of an exact function, shared with other commands.
 pub fn function_json(f: &RationalFunction<Rational>) -> Value {
-    let dec = |c: &[Rational]| c.iter().map(|x| x.to_f64()).collect::<Vec<_>>();
-    let exact = |c: &[Rational]| c.iter().map(|x| x.to_string()).collect::<Vec<_>>();
-    json!({
-        "expression": f.to_string(),
-        "num": dec(&f.num().descending()),
-        "den": dec(&f.den().descending()),
-        "num_exact": exact(&f.num().descending()),
-        "den_exact": exact(&f.den().descending()),
-        "num_degree": f.num().degree(),
-        "den_degree": f.den().degree(),
-        "proper": f.is_proper(),
-        "strictly_proper": f.is_strictly_proper(),
-        "at_zero": limit_json(&f.at_zero()),
-        "at_infinity": limit_json(&f.at_infinity()),
-        "poles": f.poles().into_iter().map(complex_json).collect::<Vec<_>>(),
-        "zeros": f.zeros().into_iter().map(complex_json).collect::<Vec<_>>(),
-    })
+    serde_json::to_value(cauer::poly::FunctionData::new(f)).unwrap_or(Value::Null)
 }
 
 /// Runs `cauer tf`.

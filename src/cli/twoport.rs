@@ -2,10 +2,10 @@
 
 use super::common::{complex_json, complex_text, function_from_text, print_json, CliError};
 use super::tf::function_json;
-use crate::lang::{self, ExprKind};
-use crate::number::{format_f64, Rational};
-use crate::poly::Limit;
-use crate::twoport::{Form, TwoPort};
+use cauer::lang::{self, ExprKind};
+use cauer::number::{format_f64, Rational};
+use cauer::poly::Limit;
+use cauer::twoport::{Form, TwoPort};
 use clap::{Args, ValueEnum};
 use serde_json::json;
 

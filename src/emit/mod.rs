@@ -184,3 +184,36 @@ mod tests {
         assert_eq!(spice::spice_number(170200.0), "1.702000000e5");
     }
 }
+
+/// The formats an emitter writes.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, serde::Serialize)]
+#[serde(rename_all = "snake_case")]
+pub enum Format {
+    /// An indented tree ([`text`]).
+    Text,
+    /// One JSON document ([`json`]).
+    Json,
+    /// A SPICE `.subckt` ([`spice`]).
+    Spice,
+    /// Graphviz DOT ([`dot`]).
+    Dot,
+    /// An SVG schematic ([`svg`]).
+    Svg,
+    /// A `.bg` bond graph ([`bg`]).
+    Bg,
+}
+
+/// Renders `doc` in `format`. Only the `.bg` form can fail (coupled coils have no bond-graph
+/// element here).
+pub fn render(doc: &Document<'_>, format: Format) -> Result<String, bg::BgError> {
+    Ok(match format {
+        Format::Text => text::emit(doc),
+        Format::Json => {
+            serde_json::to_string_pretty(&json::emit(doc)).expect("a JSON value serializes") + "\n"
+        }
+        Format::Spice => spice::emit(doc),
+        Format::Dot => dot::emit(doc),
+        Format::Svg => svg::emit(doc),
+        Format::Bg => bg::emit(doc)?,
+    })
+}

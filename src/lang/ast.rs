@@ -910,6 +910,14 @@ pub enum StepKind {
         /// The scenario's name as written.
         scenario: Ident,
     },
+    /// `compare NAME with report.KEY`: compares a result with the published values of the
+    /// design report under `KEY` (see [`crate::published`]).
+    Compare {
+        /// The result (or parameter) to compare.
+        target: Ident,
+        /// The reference as written, `report.eq44`.
+        reference: Path,
+    },
 }
 
 impl StepKind {
@@ -924,6 +932,7 @@ impl StepKind {
             StepKind::Realize { .. } => "realize",
             StepKind::Plot { .. } => "plot",
             StepKind::Simulate { .. } => "simulate",
+            StepKind::Compare { .. } => "compare",
         }
     }
 

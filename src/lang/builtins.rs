@@ -9,8 +9,8 @@
 //!
 //! # References
 //! - Submarine actuator report, eq. 30-33 (hydrodynamic stiffness of a control surface) and
-//!   eq. 39 (band-reject shaping filter); see `/work/shared/seed/NOTES.md` for the corrected
-//!   forms.
+//!   eq. 39 (band-reject shaping filter); see `docs/errata.md` (items R3 and R5) for the
+//!   corrected forms.
 
 use super::units::Dimension;
 
@@ -106,9 +106,30 @@ pub enum Params {
     Named(&'static [&'static str]),
 }
 
+/// Which built-in function an entry of [`FUNCTIONS`] is. The model runner matches on this
+/// enum, so that every function the checker accepts has an evaluation (a missing arm does not
+/// compile).
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
+pub enum Builtin {
+    /// `flow(X)`: a signal of the response.
+    Flow,
+    /// `effort(X)`: a signal of the response.
+    Effort,
+    /// `natural` or `natural(MODEL)`: the natural response.
+    Natural,
+    /// `bandreject(tau1, tau2, alpha, n)` (eq. 39).
+    BandReject,
+    /// `gain(k)`: a constant.
+    Gain,
+    /// `leadlag(tz, tp)`: `(tz s + 1)/(tp s + 1)`.
+    LeadLag,
+}
+
 /// The signature of a function usable in step expressions.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub struct BuiltinFunction {
+    /// Which function.
+    pub id: Builtin,
     /// The name.
     pub name: &'static str,
     /// Its arguments.
@@ -123,31 +144,162 @@ pub struct BuiltinFunction {
 /// The functions of step expressions.
 pub const FUNCTIONS: &[BuiltinFunction] = &[
     BuiltinFunction {
+        id: Builtin::Flow,
         name: "flow",
         params: Params::Item,
         bare: false,
         doc: "the flow at a junction, element or bond",
     },
     BuiltinFunction {
+        id: Builtin::Effort,
         name: "effort",
         params: Params::Item,
         bare: false,
         doc: "the effort at a junction, element or bond",
     },
     BuiltinFunction {
+        id: Builtin::Natural,
         name: "natural",
         params: Params::Item,
         bare: true,
         doc: "the natural response of a model, with its unknown element removed (Za = 0)",
     },
     BuiltinFunction {
+        id: Builtin::BandReject,
         name: "bandreject",
         params: Params::Named(&["tau1", "tau2", "alpha", "n"]),
         bare: false,
         doc: "the band-reject filter of eq. 39, \
               [(s/(alpha tau1) + 1)(s/(tau2/alpha) + 1) / ((s/tau1 + 1)(s/tau2 + 1))]^n",
     },
+    BuiltinFunction {
+        id: Builtin::Gain,
+        name: "gain",
+        params: Params::Named(&["k"]),
+        bare: false,
+        doc: "a constant gain k",
+    },
+    BuiltinFunction {
+        id: Builtin::LeadLag,
+        name: "leadlag",
+        params: Params::Named(&["tz", "tp"]),
+        bare: false,
+        doc: "the lead-lag filter (tz s + 1)/(tp s + 1)",
+    },
 ];
+
+/// The names of the functions, for messages.
+pub fn function_names() -> Vec<&'static str> {
+    FUNCTIONS.iter().map(|f| f.name).collect()
+}
+
+/// Which option of `realize` an entry of [`REALIZE_OPTIONS`] is.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
+pub enum RealizeOption {
+    /// `kt = VALUE`: the motor constant of an electrical realization behind a gyrator.
+    Kt,
+    /// `grounded = 1`: the translational port's second terminal is the inertial frame.
+    Grounded,
+}
+
+/// A named option of a step, with the dimension of its value.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub struct StepOption {
+    /// Which option.
+    pub id: RealizeOption,
+    /// The name, as written before `=`.
+    pub name: &'static str,
+    /// The dimension of its value.
+    pub dimension: Dimension,
+    /// Its unit as written in the documentation (empty for a flag).
+    pub unit: &'static str,
+    /// What it means.
+    pub doc: &'static str,
+}
+
+/// The named options of `realize`. The checker and the runner both read this table.
+pub const REALIZE_OPTIONS: &[StepOption] = &[
+    StepOption {
+        id: RealizeOption::Kt,
+        name: "kt",
+        dimension: Dimension::new(1, 2, -2, -1, 0),
+        unit: "N*m/A",
+        doc: "motor constant K_T: the electrical network shows Z_e = K_T^2 / Z",
+    },
+    StepOption {
+        id: RealizeOption::Grounded,
+        name: "grounded",
+        dimension: Dimension::new(0, 0, 0, 0, 0),
+        unit: "",
+        doc:
+            "1 when the translational port's second terminal is the inertial frame (masses allowed)",
+    },
+];
+
+/// The `realize` option named `name`.
+pub fn realize_option(name: &str) -> Option<&'static StepOption> {
+    REALIZE_OPTIONS.iter().find(|o| o.name == name)
+}
+
+/// Which simulation an entry of [`SCENARIOS`] is.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
+pub enum Scenario {
+    /// The full-sweep maneuver of table 2.
+    FullSweep,
+    /// The emergency-surfacing maneuver of table 2.
+    EmergencySurfacing,
+    /// Actuator designs in a seaway (report C.4-C.6).
+    SeaState,
+}
+
+/// A scenario of `simulate`: its name and the spelling accepted for backward compatibility.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub struct ScenarioSpec {
+    /// Which scenario.
+    pub id: Scenario,
+    /// The name (`full-sweep`).
+    pub name: &'static str,
+    /// An older spelling, accepted with a warning naming the new one (`full_sweep`).
+    pub alias: &'static str,
+    /// What it simulates.
+    pub doc: &'static str,
+}
+
+/// The scenarios of `simulate`.
+pub const SCENARIOS: &[ScenarioSpec] = &[
+    ScenarioSpec {
+        id: Scenario::FullSweep,
+        name: "full-sweep",
+        alias: "full_sweep",
+        doc: "6-DOF submarine, stern planes swept over their full range (table 2)",
+    },
+    ScenarioSpec {
+        id: Scenario::EmergencySurfacing,
+        name: "emergency-surfacing",
+        alias: "emergency_surfacing",
+        doc: "6-DOF submarine, emergency surfacing (table 2)",
+    },
+    ScenarioSpec {
+        id: Scenario::SeaState,
+        name: "sea-state",
+        alias: "sea_state",
+        doc: "the flagship's actuator designs in a Pierson-Moskowitz sea (C.4-C.6)",
+    },
+];
+
+/// The scenario named `name` (or spelled with its alias), and whether the alias was used.
+pub fn scenario(name: &str) -> Option<(&'static ScenarioSpec, bool)> {
+    SCENARIOS
+        .iter()
+        .find(|s| s.name == name)
+        .map(|s| (s, false))
+        .or_else(|| {
+            SCENARIOS
+                .iter()
+                .find(|s| s.alias == name)
+                .map(|s| (s, true))
+        })
+}
 
 /// The function named `name`.
 pub fn function(name: &str) -> Option<&'static BuiltinFunction> {

@@ -1446,7 +1446,11 @@ impl<'m> Checker<'m> {
                         self.result_target(t, &results);
                     }
                 }
-                StepKind::Simulate { .. } => {}
+                StepKind::Simulate { scenario } => self.scenario(scenario),
+                StepKind::Compare { target, reference } => {
+                    self.result_target(target, &results);
+                    self.reference(reference);
+                }
             }
             if let Some(r) = step.kind.result() {
                 results.push(r.name.as_str());
@@ -1496,30 +1500,39 @@ impl<'m> Checker<'m> {
     }
 
     fn realize_options(&mut self, options: &[Argument]) {
-        const OPTIONS: &[(&str, Dimension, &str)] =
-            &[("kt", Dimension::new(1, 2, -2, -1, 0), "N*m/A")];
         for o in options {
             let Some(name) = &o.name else { continue };
-            match OPTIONS.iter().find(|(n, _, _)| *n == name.name) {
-                Some((_, dim, unit)) => {
+            match builtins::realize_option(&name.name) {
+                Some(option) => {
                     if let Dim::Known(d) = self.infer(&o.value, Scope::Values) {
-                        if !d.is_compatible(*dim) {
+                        if !d.is_compatible(option.dimension) {
                             self.push(
                                 Diagnostic::new(
                                     DiagnosticKind::DimensionMismatch {
                                         what: format!("the option `{name}`"),
-                                        expected: dim.to_string(),
+                                        expected: option.dimension.to_string(),
                                         found: d.to_string(),
                                     },
                                     o.value.span,
                                 )
-                                .with_hint(format!("`{name}` is in {unit}")),
+                                .with_hint(
+                                    if option.unit.is_empty() {
+                                        format!("`{name}` is a pure number")
+                                    } else {
+                                        format!("`{name}` is in {}", option.unit)
+                                    },
+                                ),
                             );
                         }
                     }
                 }
                 None => {
-                    let suggestion = closest(&name.name, OPTIONS.iter().map(|(n, _, _)| *n));
+                    let suggestion =
+                        closest(&name.name, builtins::REALIZE_OPTIONS.iter().map(|o| o.name));
+                    let list: Vec<String> = builtins::REALIZE_OPTIONS
+                        .iter()
+                        .map(|o| format!("`{} = ...` ({})", o.name, o.doc))
+                        .collect();
                     self.push(
                         Diagnostic::new(
                             DiagnosticKind::UnknownArgument {
@@ -1528,15 +1541,70 @@ impl<'m> Checker<'m> {
                             },
                             name.span,
                         )
-                        .with_hint(hint_for(&suggestion).unwrap_or_else(|| {
-                            "`realize` takes `form`, `domain`, `kt = ...` (the motor constant of \
-                             an electrical realization) and `as`"
-                                .to_string()
-                        })),
+                        .with_hint(hint_for(&suggestion).unwrap_or_else(
+                            || {
+                                format!(
+                                    "`realize` takes `form`, `domain`, {} and `as`",
+                                    list.join(", ")
+                                )
+                            },
+                        )),
                     );
                 }
             }
         }
+    }
+
+    fn reference(&mut self, reference: &Path) {
+        let parts: Vec<&str> = reference.parts.iter().map(|p| p.name.as_str()).collect();
+        if let ["report", key] = parts.as_slice() {
+            if crate::published::reference(key).is_some() {
+                return;
+            }
+        }
+        let written = reference.dotted();
+        let key = parts.last().copied().unwrap_or("");
+        let suggestion = closest(key, crate::published::keys()).map(|k| format!("report.{k}"));
+        let keys: Vec<String> = crate::published::keys()
+            .iter()
+            .map(|k| format!("report.{k}"))
+            .collect();
+        self.push(
+            Diagnostic::new(
+                DiagnosticKind::UnknownName {
+                    name: written,
+                    what: "published reference".into(),
+                    suggestion: suggestion.clone(),
+                },
+                reference.span,
+            )
+            .with_hint(
+                hint_for(&suggestion)
+                    .unwrap_or_else(|| format!("the references are {}", keys.join(", "))),
+            ),
+        );
+    }
+
+    fn scenario(&mut self, scenario: &Ident) {
+        if builtins::scenario(&scenario.name).is_some() {
+            return;
+        }
+        let suggestion = closest(&scenario.name, builtins::SCENARIOS.iter().map(|s| s.name));
+        let names: Vec<&str> = builtins::SCENARIOS.iter().map(|s| s.name).collect();
+        self.push(
+            Diagnostic::new(
+                DiagnosticKind::UnknownName {
+                    name: scenario.name.clone(),
+                    what: "scenario".into(),
+                    suggestion: suggestion.clone(),
+                },
+                scenario.span,
+            )
+            .with_hint(
+                hint_for(&suggestion)
+                    .unwrap_or_else(|| format!("the scenarios are {}", names.join(", "))),
+            ),
+        );
     }
 }
 

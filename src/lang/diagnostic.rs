@@ -513,36 +513,19 @@ impl Diagnostic {
     /// that refers to an earlier place (a duplicate's first declaration) adds a `= note:` line
     /// with its location. The result ends with a newline.
     pub fn render(&self, file_name: &str, source: &str) -> String {
-        let severity = match self.severity() {
-            Severity::Error => "error",
-            Severity::Warning => "warning",
-        };
-        let start = clamp_to_char_boundary(source, self.span.start);
-        let (line, col) = line_col(source, start);
-        let line_start = source[..start].rfind('\n').map_or(0, |i| i + 1);
-        let line_end = source[start..]
-            .find('\n')
-            .map_or(source.len(), |i| start + i);
-        let text = source[line_start..line_end].trim_end_matches('\r');
-        let end = clamp_to_char_boundary(source, self.span.end.clamp(start, line_end));
-        let width = source[start..end].chars().count().max(1);
-        let number = line.to_string();
-        let pad = " ".repeat(number.len());
-        // Tabs before the span are kept as tabs so that the carets line up in a terminal.
-        let lead: String = text
-            .chars()
-            .take(col - 1)
-            .map(|c| if c == '\t' { '\t' } else { ' ' })
-            .collect();
-        let mut out = format!("{severity}[{}]: {}\n", self.code(), self.message());
-        out.push_str(&format!("{pad}--> {file_name}:{line}:{col}\n"));
-        out.push_str(&format!("{pad} |\n"));
-        out.push_str(&format!("{number} | {text}\n"));
-        out.push_str(&format!(
-            "{pad} | {lead}{} {}\n",
-            "^".repeat(width),
-            self.label()
-        ));
+        let mut out = render_at(
+            &Snippet {
+                severity: self.severity(),
+                code: self.code(),
+                message: &self.message(),
+                label: &self.label(),
+                span: self.span,
+                hint: None,
+            },
+            file_name,
+            source,
+        );
+        let pad = " ".repeat(self.line_col(source).0.to_string().len());
         if let Some(first) = self.related() {
             let (l, c) = line_col(source, first.start);
             out.push_str(&format!("{pad} = note: first at {file_name}:{l}:{c}\n"));
@@ -571,6 +554,75 @@ impl fmt::Display for Diagnostic {
 }
 
 impl std::error::Error for Diagnostic {}
+
+/// What [`render_at`] draws: a message located at a span, with a label under the carets.
+#[derive(Clone, Copy, Debug)]
+pub struct Snippet<'a> {
+    /// Error or warning.
+    pub severity: Severity,
+    /// The stable code (`E001`, `B003`, `R001`).
+    pub code: &'a str,
+    /// The message on the first line.
+    pub message: &'a str,
+    /// The label after the carets.
+    pub label: &'a str,
+    /// Where in the source.
+    pub span: Span,
+    /// A hint line, if any.
+    pub hint: Option<&'a str>,
+}
+
+/// Renders a located message with the offending source line underlined, as a compiler does:
+///
+/// ```text
+/// error[E001]: message
+///  --> file:line:col
+///   |
+/// 3 | source line
+///   |     ^^^ label
+///   = hint: ...
+/// ```
+///
+/// A span reaching past its first line is underlined to the end of that line. Every layer that
+/// reports a located problem (the checker, the elaborator, the model runner) renders through
+/// this one function. The result ends with a newline.
+pub fn render_at(s: &Snippet<'_>, file_name: &str, source: &str) -> String {
+    let severity = match s.severity {
+        Severity::Error => "error",
+        Severity::Warning => "warning",
+    };
+    let start = clamp_to_char_boundary(source, s.span.start);
+    let (line, col) = line_col(source, start);
+    let line_start = source[..start].rfind('\n').map_or(0, |i| i + 1);
+    let line_end = source[start..]
+        .find('\n')
+        .map_or(source.len(), |i| start + i);
+    let text = source[line_start..line_end].trim_end_matches('\r');
+    let end = clamp_to_char_boundary(source, s.span.end.clamp(start, line_end));
+    let width = source[start..end].chars().count().max(1);
+    let number = line.to_string();
+    let pad = " ".repeat(number.len());
+    // Tabs before the span are kept as tabs so that the carets line up in a terminal.
+    let lead: String = text
+        .chars()
+        .take(col - 1)
+        .map(|c| if c == '\t' { '\t' } else { ' ' })
+        .collect();
+    let mut out = format!("{severity}[{}]: {}\n", s.code, s.message);
+    out.push_str(&format!("{pad}--> {file_name}:{line}:{col}\n"));
+    out.push_str(&format!("{pad} |\n"));
+    out.push_str(&format!("{number} | {text}\n"));
+    let carets = "^".repeat(width);
+    if s.label.is_empty() {
+        out.push_str(&format!("{pad} | {lead}{carets}\n"));
+    } else {
+        out.push_str(&format!("{pad} | {lead}{carets} {}\n", s.label));
+    }
+    if let Some(hint) = s.hint {
+        out.push_str(&format!("{pad} = hint: {hint}\n"));
+    }
+    out
+}
 
 /// The largest char boundary of `source` not after `offset`.
 fn clamp_to_char_boundary(source: &str, offset: usize) -> usize {

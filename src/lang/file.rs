@@ -166,6 +166,7 @@ const STATEMENT_KEYWORDS: &[&str] = &[
     "realize",
     "plot",
     "simulate",
+    "compare",
 ];
 
 /// How each statement is written, for the hint of a syntax error.
@@ -194,6 +195,7 @@ fn usage(keyword: &str) -> Option<&'static str> {
         "realize" => "write `realize NAME [form F] [domain D] [option = value] [as RESULT]`",
         "plot" => "write `plot bode|nyquist|step|poles NAME...`",
         "simulate" => "write `simulate SCENARIO`",
+        "compare" => "write `compare NAME with report.KEY`, as in `compare Za with report.eq44`",
         _ => return None,
     })
 }
@@ -832,6 +834,14 @@ impl Builder<'_> {
                     targets: idents.map(|p| self.ident(p)).collect(),
                 }
             }
+            Rule::compare_stmt => {
+                let target = self.ident(idents.next()?);
+                let path = rest.iter().find(|p| p.as_rule() == Rule::dotted)?;
+                StepKind::Compare {
+                    target,
+                    reference: build_path(path.clone(), self.offset),
+                }
+            }
             Rule::simulate_stmt => {
                 let scenario = rest.iter().find(|p| p.as_rule() == Rule::scenario)?;
                 StepKind::Simulate {
@@ -901,6 +911,8 @@ fn describe(rule: &Rule) -> String {
         kw_realize => "`realize`".into(),
         kw_plot => "`plot`".into(),
         kw_simulate => "`simulate`".into(),
+        kw_compare => "`compare`".into(),
+        kw_with => "`with`".into(),
         EOI => "end of statement".into(),
         other => super::parser::describe_rule(other),
     }

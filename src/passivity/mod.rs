@@ -34,6 +34,7 @@
 //! - The report, appendix E.
 
 pub mod oneport;
+pub mod render;
 pub mod routh;
 pub mod twoport;
 

@@ -24,10 +24,12 @@ mod polynomial;
 mod rational_function;
 pub mod realroot;
 mod roots;
+mod summary;
 
 pub use polynomial::Poly;
 pub use rational_function::{logspace, FrequencyResponse, Limit, RationalFunction};
 pub use roots::{polish_root, roots};
+pub use summary::{FunctionData, LimitData};
 
 pub use crate::number::{Rational, Scalar};
 

@@ -101,7 +101,8 @@ impl SurfacePlant {
 
 /// The report's passive part of eq. 45: `b11 + 1/(s/k12 + 1/b12)`.
 pub fn report_passive_part() -> TransferFunction {
-    let (b11, k12, b12) = (1.70e5, 9.16e7, 1.10e8);
+    let v = crate::published::values("eq45");
+    let (b11, k12, b12) = (v[0], v[1], v[2]);
     TransferFunction {
         num: vec![b11 * b12, b11 * k12 + k12 * b12],
         den: vec![b12, k12],
@@ -110,9 +111,10 @@ pub fn report_passive_part() -> TransferFunction {
 
 /// The reduced passive impedance of eq. 53.
 pub fn report_reduced() -> TransferFunction {
+    let v = crate::published::values("eq53");
     TransferFunction {
-        num: vec![1.702e5, 2.192e6, 6.498e5],
-        den: vec![1.0, 0.7527, 0.4306],
+        num: v[..3].to_vec(),
+        den: v[3..].to_vec(),
     }
 }
 

@@ -158,11 +158,13 @@ pub fn synthesize_actuator(p: &FlagshipParameters) -> Result<FlagshipSynthesis, 
 /// Eq. 44 taken literally: `Z_a = (a_4 s^4 + ... + a_0) / (b_4 s^4 + ... + b_0)` with the printed
 /// three-digit coefficients as exact decimals.
 pub fn eq44_literal() -> Rf {
-    let num = ["2.63e18", "3.42e19", "9.50e19", "4.55e19", "5.00e18"];
-    let den = ["1.55e13", "4.43e13", "4.72e13", "2.22e13", "3.87e12"];
+    let values = crate::published::reference("eq44")
+        .expect("eq. 44 is in the table")
+        .values;
+    let (num, den) = values.split_at(5);
     RationalFunction::new(
-        Poly::from_descending(num.iter().map(|t| dec(t)).collect()),
-        Poly::from_descending(den.iter().map(|t| dec(t)).collect()),
+        Poly::from_descending(num.iter().map(|v| v.exact()).collect()),
+        Poly::from_descending(den.iter().map(|v| v.exact()).collect()),
     )
     .expect("nonzero denominator")
 }

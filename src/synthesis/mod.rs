@@ -18,6 +18,7 @@
 
 pub mod flagship;
 pub mod pfe;
+pub mod render;
 pub mod solve;
 pub mod spec;
 

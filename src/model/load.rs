@@ -1,0 +1,276 @@
+//! Loading a `.bg` source: parse, check, evaluate the plants, elaborate.
+
+use super::ModelError;
+use crate::bondgraph::elaborate::{elaborate, ElabDiagnostic, Elaborated, ParameterMode};
+use crate::lang::ast::Model;
+use crate::number::{rational_from_f64, Scalar};
+use crate::symbolic::{eval_expr, Env, SymRational};
+use serde::Serialize;
+
+/// One diagnostic of a source, located and rendered.
+#[derive(Debug, Clone, Serialize)]
+pub struct DiagnosticReport {
+    /// `error` or `warning`.
+    pub severity: &'static str,
+    /// The stable code (`E001`, `B003`, `R001`).
+    pub code: String,
+    /// The message.
+    pub message: String,
+    /// 1-based line.
+    pub line: usize,
+    /// 1-based column.
+    pub column: usize,
+    /// The hint, if any.
+    pub hint: Option<String>,
+    /// The rendered text, as a compiler prints it.
+    pub rendered: String,
+}
+
+impl DiagnosticReport {
+    /// Whether this is an error (not a warning).
+    pub fn is_error(&self) -> bool {
+        self.severity == "error"
+    }
+}
+
+/// Everything [`check`] found in a source.
+#[derive(Debug, Clone, Serialize)]
+pub struct CheckReport {
+    /// The file name as given.
+    pub file: String,
+    /// The diagnostics: the parser's and checker's first, then the elaborator's.
+    pub diagnostics: Vec<DiagnosticReport>,
+    /// How many are errors.
+    pub errors: usize,
+    /// How many are warnings.
+    pub warnings: usize,
+}
+
+fn severity_word(error: bool) -> &'static str {
+    if error {
+        "error"
+    } else {
+        "warning"
+    }
+}
+
+fn elab_report(d: &ElabDiagnostic, file: &str, source: &str) -> DiagnosticReport {
+    let (line, column) = crate::lang::diagnostic::line_col(source, d.span.start);
+    DiagnosticReport {
+        severity: severity_word(d.is_error()),
+        code: d.code().to_string(),
+        message: d.to_string(),
+        line,
+        column,
+        hint: d.hint.clone(),
+        rendered: d.render(file, source),
+    }
+}
+
+/// A model without errors: its syntax tree and its elaboration.
+#[derive(Debug, Clone)]
+pub struct Loaded {
+    /// The file name as given (used in every located message).
+    pub file: String,
+    /// The source text.
+    pub source: String,
+    /// The syntax tree.
+    pub model: Model,
+    /// The elaborated bond graphs and chains, with the parameters as exact values (or symbols,
+    /// with [`load_with`] and [`ParameterMode::Symbolic`]).
+    pub elab: Elaborated,
+    /// The warnings (errors make [`load`] fail).
+    pub warnings: Vec<DiagnosticReport>,
+}
+
+/// Parses, checks and elaborates `source` (named `file` in messages), collecting every
+/// diagnostic; never fails.
+///
+/// ```
+/// let report = cauer::model::check("bad.bg", "cauer 1\nparam a = 2 *\n");
+/// assert_eq!(report.errors, 1);
+/// assert_eq!((report.diagnostics[0].line, report.diagnostics[0].column), (2, 14));
+/// ```
+pub fn check(file: &str, source: &str) -> CheckReport {
+    check_parts(file, source).1
+}
+
+fn check_parts(file: &str, source: &str) -> (Option<Model>, CheckReport) {
+    let parsed = crate::lang::analyze(source);
+    let mut diagnostics: Vec<DiagnosticReport> = parsed
+        .diagnostics
+        .iter()
+        .map(|d| {
+            let (line, column) = d.line_col(source);
+            DiagnosticReport {
+                severity: severity_word(d.is_error()),
+                code: d.code().to_string(),
+                message: d.message(),
+                line,
+                column,
+                hint: d.hint.clone(),
+                rendered: d.render(file, source),
+            }
+        })
+        .collect();
+    if let Some(model) = &parsed.model {
+        match plant_env(model) {
+            Ok(env) => {
+                let (_, elab) = elaborate(model, ParameterMode::Numeric, env);
+                diagnostics.extend(elab.iter().map(|d| elab_report(d, file, source)));
+            }
+            Err(d) => diagnostics.push(d.report(file, source)),
+        }
+    }
+    let errors = diagnostics.iter().filter(|d| d.is_error()).count();
+    let warnings = diagnostics.len() - errors;
+    (
+        parsed.model,
+        CheckReport {
+            file: file.to_string(),
+            diagnostics,
+            errors,
+            warnings,
+        },
+    )
+}
+
+/// [`load_with`] in [`ParameterMode::Numeric`]: every parameter takes its exact value.
+pub fn load(file: &str, source: &str) -> Result<Loaded, ModelError> {
+    load_with(file, source, ParameterMode::Numeric)
+}
+
+/// Parses, checks and elaborates `source`; fails with every error, rendered and located, if
+/// there is one.
+///
+/// ```
+/// let err = cauer::model::load("m.bg", "cauer 1\nparam a = b\n").unwrap_err();
+/// assert!(err.to_string().contains("m.bg:2:11"), "{err}");
+/// ```
+pub fn load_with(file: &str, source: &str, mode: ParameterMode) -> Result<Loaded, ModelError> {
+    let (model, report) = check_parts(file, source);
+    if report.errors > 0 {
+        return Err(ModelError::Invalid {
+            file: file.to_string(),
+            errors: report.errors,
+            rendered: report
+                .diagnostics
+                .iter()
+                .filter(|d| d.is_error())
+                .map(|d| d.rendered.clone())
+                .collect(),
+        });
+    }
+    let Some(model) = model else {
+        return Err(ModelError::Unsupported(format!(
+            "{file} is not a cauer model"
+        )));
+    };
+    let env = plant_env(&model).map_err(|d| ModelError::Invalid {
+        file: file.to_string(),
+        errors: 1,
+        rendered: d.report(file, source).rendered,
+    })?;
+    let (elab, diags) = elaborate(&model, mode, env);
+    let warnings = diags
+        .iter()
+        .filter(|d| !d.is_error())
+        .map(|d| elab_report(d, file, source))
+        .collect();
+    Ok(Loaded {
+        file: file.to_string(),
+        source: source.to_string(),
+        model,
+        elab,
+        warnings,
+    })
+}
+
+/// A plant statement that could not be evaluated, located at the offending argument.
+#[derive(Debug, Clone)]
+pub struct PlantError {
+    /// Where.
+    pub span: crate::lang::Span,
+    /// Why.
+    pub message: String,
+}
+
+impl PlantError {
+    fn report(&self, file: &str, source: &str) -> DiagnosticReport {
+        let (line, column) = crate::lang::diagnostic::line_col(source, self.span.start);
+        let rendered = crate::lang::diagnostic::render_at(
+            &crate::lang::diagnostic::Snippet {
+                severity: crate::lang::diagnostic::Severity::Error,
+                code: "P001",
+                message: &self.message,
+                label: "",
+                span: self.span,
+                hint: None,
+            },
+            file,
+            source,
+        );
+        DiagnosticReport {
+            severity: "error",
+            code: "P001".into(),
+            message: self.message.clone(),
+            line,
+            column,
+            hint: None,
+            rendered,
+        }
+    }
+}
+
+impl std::fmt::Display for PlantError {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        write!(f, "{}", self.message)
+    }
+}
+
+impl std::error::Error for PlantError {}
+
+/// Evaluates the `plant` statements and binds their outputs (`stern.stiffness`) as exact
+/// rationals (the `f64` the plant model computes, taken exactly). An argument that is not a
+/// number, or that the plant model refuses (a zero speed), is an error located at it.
+pub fn plant_env(model: &Model) -> Result<Env, PlantError> {
+    let mut env = Env::new();
+    for plant in &model.plants {
+        let mut args: Vec<(String, f64)> = Vec::new();
+        for arg in &plant.args {
+            let Some(name) = arg.name.as_ref().map(|n| n.name.clone()) else {
+                return Err(PlantError {
+                    span: arg.span,
+                    message: format!("plant `{}`: arguments must be named", plant.name.name),
+                });
+            };
+            let value = eval_expr(&arg.value, &Env::new())
+                .ok()
+                .and_then(|v| v.as_constant())
+                .ok_or_else(|| PlantError {
+                    span: arg.span,
+                    message: format!(
+                        "plant `{}`: argument `{name}` must be a number",
+                        plant.name.name
+                    ),
+                })?;
+            args.push((name, value.to_f64()));
+        }
+        let built =
+            crate::plant::builtin(&plant.builtin.dotted(), &args).map_err(|e| PlantError {
+                span: plant.span,
+                message: format!("plant `{}`: {e}", plant.name.name),
+            })?;
+        for (attr, value) in built.attributes() {
+            let exact = rational_from_f64(value).map_err(|e| PlantError {
+                span: plant.span,
+                message: format!("plant `{}`: output `{attr}`: {e}", plant.name.name),
+            })?;
+            env.bind(
+                &format!("{}.{attr}", plant.name.name),
+                SymRational::constant(exact),
+            );
+        }
+    }
+    Ok(env)
+}
