@@ -6,7 +6,7 @@
 //! input impedance of a random RLC ladder whose impedance has degree N (N/2 sections, each a
 //! series inductor with resistance and a shunt capacitor with conductance, over a load resistor).
 //! The goal is under 10 ms at degree 32; sympy's exact Sturm root count takes about 20 s there
-//! (TECH-NOTES).
+//! (measured with sympy, see benches/README.md).
 
 use cauer::number::{rat, Rational};
 use cauer::passivity::is_positive_real;

@@ -25,8 +25,8 @@
 //! ([`Frame::Grounded`]) and the inerter ends on it (it spans the port, or it is the last member of
 //! a chain that ends at `n`). An inerter inside the network multiplies a
 //! *relative* acceleration and stays an inerter: in the report's eq. 54 the term `m21 s` is such
-//! an inerter, not a mass (NOTES.md item 10). The report gives damper constants in N/s; they are
-//! N s/m, and the rotational ones N m s/rad (NOTES.md item 9).
+//! an inerter, not a mass (errata E10). The report gives damper constants in N/s; they are
+//! N s/m, and the rotational ones N m s/rad (errata E9).
 //!
 //! # Electrical
 //! - [`ElectricalMapping::Impedance`] (the force-voltage analogy, or a function that is itself an
@@ -40,7 +40,7 @@
 //!   `C = b / K_T^2`. For the report's eq. 54 this gives `Z_e = R_a || (L + R_b + (C || R_c))` with
 //!   `R_a = K_T^2/b11`, `L = K_T^2/k12`, `R_b = K_T^2/b12`, `C = m21/K_T^2`, `R_c = K_T^2/b21`.
 //!   The report's eq. 58 swaps the names `m12`/`k21` and inverts the scaling: it is wrong
-//!   (NOTES.md item 6); eq. 57's "Z" matrices are transmission matrices (item 7).
+//!   (errata E6); eq. 57's "Z" matrices are transmission matrices (item 7).
 //!
 //! A Brune section (coupled inductors) exists only in the electrical impedance reading: its T has
 //! no series-parallel dual, and its mechanical counterpart (a lever with inerters) is not drawn.
@@ -396,7 +396,7 @@ pub fn map(network: &Network, domain: &Domain) -> Result<Circuit, DomainError> {
         Domain::Electrical { mapping } => match mapping {
             ElectricalMapping::Impedance => notes.push("electrical impedance Z_e = Z: same topology (force-voltage analogy)".into()),
             ElectricalMapping::Mobility => notes.push("force-current analogy Z_e = 1/Z: the dual network (R = 1/c, L = 1/k, C = b)".into()),
-            ElectricalMapping::Motor { .. } => notes.push("behind a motor gyrator: Z_e = K_T^2/Z, the dual network scaled by K_T^2 (R = K_T^2/c, L = K_T^2/k, C = b/K_T^2); eq. 58 of the report is wrong (NOTES.md item 6)".into()),
+            ElectricalMapping::Motor { .. } => notes.push("behind a motor gyrator: Z_e = K_T^2/Z, the dual network scaled by K_T^2 (R = K_T^2/c, L = K_T^2/k, C = b/K_T^2); eq. 58 of the report is wrong (errata E6)".into()),
         },
     }
     Ok(Circuit {
@@ -767,7 +767,7 @@ mod tests {
             .iter()
             .any(|p| p.kind == PartKind::Mass));
         assert!(grounded.notes.iter().any(|s| s.contains("inertial frame")));
-        // Inside a chain an inerter stays an inerter even at a grounded port (NOTES.md item 10).
+        // Inside a chain an inerter stays an inerter even at a grounded port (errata E10).
         let chain = Network::parallel(vec![Network::l(rat(1)), Network::r(rat(1))]);
         let g = map(
             &chain,

@@ -424,7 +424,7 @@ mod tests {
     /// Report eq. 41-42: with the shaft section removed (K -> inf), the chain
     /// shunt(Ya) series(B1 + Jm s) series(B2 + Js s + kh/s) equals
     /// [[1, Zp], [Ya, Ya Zp + 1]] with Zp = (Js + Jm) s + B1 + B2 + kh/s. The hydrodynamic term is
-    /// taken with the restoring sign (+kh/s; the report's -Ko/s has Ko = -kh, see NOTES.md).
+    /// taken with the restoring sign (+kh/s; the report's -Ko/s has Ko = -kh, see docs/errata.md).
     #[test]
     fn report_eq_41_42_chain_without_shaft() {
         let (js, jm) = (dec("20000"), dec("3200"));

@@ -189,7 +189,7 @@ fn two_inertia_shaft_state_equations_eq34() {
     assert_eq!(names, ["p_Is", "q_Ch", "p_Im", "q_Ck"]);
     assert_eq!(ss.inputs, ["Td", "wb", "Ta"]);
     let z = || int(0);
-    // Hand derivation (with +kh, NOTES.md):
+    // Hand derivation (with +kh, docs/errata.md):
     //   dh_s/dt = -(B2/Js) h_s - kh theta_s + K theta_k + Td
     //   dtheta_s/dt = h_s/Js
     //   dh_m/dt = -(B1/Jm) h_m - K theta_k + Ta
@@ -272,7 +272,7 @@ fn surface_rate_per_actuator_torque_eq35() {
         .add(&n1.mul(&s))
         .add(&v("kh"));
     assert_eq!(tf, q(&s, &den));
-    // With K -> inf it is the natural response 1/Zp of NOTES.md.
+    // With K -> inf it is the natural response 1/Zp of docs/errata.md.
     let zp = v("Js")
         .add(&v("Jm"))
         .mul(&s)

@@ -79,11 +79,11 @@ fn eq44_is_matched_to_its_printed_rounding() {
         let d = rel(&doc, &format!("Za {q}/b4"));
         assert!(d < 0.004, "eq. 44 {q}: {d}");
     }
-    // Eq. 33 with NOTES.md's parameters.
-    assert!(rel(&doc, "k_h [N m/rad]") < 1e-6);
+    // Eq. 33 with the parameters of errata R5.
+    assert!(rel(&doc, "kh [N m/rad]") < 1e-6);
     let synth = &step(&doc, "synthesize", 0)["result"];
     assert_eq!(synth["meets_desired_exactly"], true);
-    // The denominator of Za is exactly ((s + 3/5)(s + 5/6))^2 (NOTES.md).
+    // The denominator of Za is exactly ((s + 3/5)(s + 5/6))^2 (docs/errata.md).
     assert_eq!(
         synth["value"]["den_exact"],
         serde_json::json!(["1", "43/15", "2749/900", "43/30", "1/4"])
@@ -115,7 +115,7 @@ fn eq45_passive_part_matches() {
 #[test]
 fn reduction_matches_eq51_to_53_within_their_inconsistency() {
     let doc = run_flagship();
-    // The report's Hankel singular values come from eq. 51, 2 % off eq. 44 (NOTES.md item 1).
+    // The report's Hankel singular values come from eq. 51, 2 % off eq. 44 (errata E1).
     for k in 1..=3 {
         let d = rel(&doc, &format!("Hankel singular value {k}"));
         assert!(d < 0.03, "HSV {k}: {d}");
@@ -149,7 +149,7 @@ fn eq54_ladder_matches_in_both_mechanical_domains() {
 
 #[test]
 fn electrical_network_is_the_dual_scaled_by_kt_squared() {
-    // NOTES.md item 6: Z_e = R_a || (L + R_b + (C || R_c)), R_a = K_T^2/b11, L = K_T^2/k12.
+    // errata E6: Z_e = R_a || (L + R_b + (C || R_c)), R_a = K_T^2/b11, L = K_T^2/k12.
     let doc = run_flagship();
     let elec = &step(&doc, "realize", 2)["result"];
     let elements = elec["elements"].as_array().unwrap();

@@ -1,5 +1,5 @@
 //! ngspice integration: the emitted SPICE netlist of the flagship's electrical network (eq. 54
-//! behind a motor gyrator, `Z_e = K_T^2 / Zred`, NOTES.md item 6) is simulated with an AC
+//! behind a motor gyrator, `Z_e = K_T^2 / Zred`, errata E6) is simulated with an AC
 //! analysis, and the port impedance is compared with `K_T^2 / Zred(jw)` at a set of frequencies.
 //!
 //! Skips with a visible message when `ngspice` is not installed, unless the environment variable

@@ -130,6 +130,7 @@ fn summary(model: &Model) -> String {
                 rhs,
             } => format!("{unknown} in {model}: {lhs} = {rhs}"),
             StepKind::CheckPassivity { target } | StepKind::Expand { target } => target.to_string(),
+            StepKind::Compare { target, reference } => format!("{target} with {reference}"),
             StepKind::Reduce {
                 target,
                 order,

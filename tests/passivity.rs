@@ -1,5 +1,5 @@
 //! Integration tests of the exact positive-real test, the partial fractions and the flagship
-//! synthesis (report appendices C and E; NOTES.md).
+//! synthesis (report appendices C and E; docs/errata.md).
 
 use cauer::number::{rat, ratio, Rational};
 use cauer::passivity::oneport::axis_parts;

@@ -254,7 +254,7 @@ fn flagship_eq54_and_the_corrected_eq58() {
         assert_eq!(n, en);
         assert!((x - ex).abs() / ex < 0.005, "{n} = {x}, eq. 54 prints {ex}");
     }
-    // NOTES.md item 6: Z_e = R_a || (L + R_b + (C || R_c)) with R_a = K_T^2/b11, L = K_T^2/k12,
+    // errata E6: Z_e = R_a || (L + R_b + (C || R_c)) with R_a = K_T^2/b11, L = K_T^2/k12,
     // R_b = K_T^2/b12, C = m21/K_T^2, R_c = K_T^2/b21; the port shows K_T^2 / Zred.
     let kt = 100.0;
     let el = domain::map(

@@ -13,7 +13,7 @@
 //!
 //! For the flagship (figure 23 of the report), the states `(h_s, θ_s, h_m, θ_k)` of eq. 34 are
 //! `(p_Is, q_Ch, p_Im, q_Ck)` here; eq. 34 as printed is garbled (see `tests/derivations.rs` for
-//! the correct matrix and what differs), and the hydrodynamic spring enters with `+kh` (NOTES.md),
+//! the correct matrix and what differs), and the hydrodynamic spring enters with `+kh` (docs/errata.md),
 //! where the report writes `-Ko`.
 //!
 //! # References

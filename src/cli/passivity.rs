@@ -54,7 +54,7 @@ pub struct PfeArgs {
 /// Arguments of `cauer synthesize`.
 #[derive(Args, Debug)]
 #[command(
-    after_help = "Without sections: the report's flagship (NOTES.md parameters), Za = Zp (1/BR - 1).\n\
+    after_help = "Without sections: the report's flagship (errata R5 parameters), Za = Zp (1/BR - 1).\n\
 With sections: series(Z) shunt(Y) transformer(N) gyrator(R) from port 1 to port 2, exactly one of\n\
 them series(X) or shunt(X), the unknown; --form and --entry name the entry that must equal --desired.\n\
 Example: cauer synthesize \"series(X)\" \"shunt(1/(s+1))\" --form z --entry 11 --desired \"s^2+s+2\""
@@ -321,7 +321,7 @@ fn run_flagship(json_out: bool) -> anyhow::Result<()> {
         }));
     }
     println!(
-        "flagship (NOTES.md parameters): k_h = {} N m/rad (f64, taken exactly)",
+        "flagship (errata R5 parameters): k_h = {} N m/rad (f64, taken exactly)",
         format_f64(rational_to_f64(&p.kh), 8)
     );
     println!("Zp(s) = {}", r.plant);

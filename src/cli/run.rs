@@ -46,7 +46,9 @@ pub fn run(args: &RunArgs) -> anyhow::Result<()> {
         let n = report.steps.len();
         for s in &report.steps {
             match &s.outcome {
-                StepOutcome::Done { summary, .. } => eprintln!("[{}/{n}] {summary}", s.step),
+                StepOutcome::Done { summary, .. } => {
+                    eprintln!("[{}/{n}] {summary} ({:.1} ms)", s.step, s.elapsed_ms)
+                }
                 StepOutcome::Failed { diagnostic, .. } => {
                     eprintln!("[{}/{n}] FAILED", s.step);
                     eprint!("{}", diagnostic.rendered);

@@ -1,17 +1,19 @@
 //! JSON: one document with the function, method, domain, the list of `elements` (each with
 //! `name`, `kind` in `R L C damper spring inerter mass rotary_damper torsion_spring rotary_inerter
-//! transformer gyrator`, `value` at 6 significant digits, the `exact` rational, `unit` and the
+//! transformer gyrator`, `value` as the nearest `f64` at full precision, the `exact` rational, `unit` and the
 //! `nodes` it connects), the `topology` as nested `{"series": [...]}` / `{"parallel": [...]}` of
 //! element names, and the verification (`verified`, `error`, `tolerance`).
 
 use super::{netlist, node_name, Document};
-use crate::domain::{fmt_value, Domain, ElectricalMapping, Node};
+use crate::domain::{Domain, ElectricalMapping, Node};
 use crate::number::format_rational;
 use crate::realization::Verification;
 use serde_json::{json, Value};
 
+/// The `f64` nearest the exact value, serialized at full precision (the shortest decimal that
+/// reads back to it); the exact rational stands beside it as a string.
 fn fixed(v: &crate::number::Rational) -> f64 {
-    fmt_value(v).parse::<f64>().unwrap_or(f64::NAN)
+    crate::number::rational_to_f64(v)
 }
 
 /// The JSON document of a realized circuit.

@@ -806,6 +806,9 @@ pub enum ReductionMethod {
     Balanced,
     /// `pr_balanced`: positive-real balanced truncation (Desai and Pal 1984).
     PositiveRealBalanced,
+    /// `match_dc`: balanced singular perturbation, which keeps the value at `s = 0` (Liu and
+    /// Anderson 1989).
+    MatchDc,
 }
 
 /// A network form for realization.

@@ -1429,6 +1429,7 @@ impl<'m> Checker<'m> {
                             }
                         }
                     }
+                    self.response_shape(lhs);
                     self.infer(lhs, Scope::Response(item));
                     self.infer(rhs, Scope::Response(item));
                 }
@@ -1552,6 +1553,44 @@ impl<'m> Checker<'m> {
                     );
                 }
             }
+        }
+    }
+
+    /// The response of a `synthesize` step is a ratio of two signals, `flow(X)/effort(Y)`,
+    /// `effort(X)/flow(Y)`, or a ratio of two flows or two efforts across the ports.
+    fn response_shape(&mut self, lhs: &Expr) {
+        let signal = |e: &Expr| match &e.kind {
+            ExprKind::Call { callee, args } => {
+                matches!(callee.dotted().as_str(), "flow" | "effort")
+                    && args.len() == 1
+                    && args[0].name.is_none()
+                    && matches!(args[0].value.kind, ExprKind::Name(_))
+            }
+            _ => false,
+        };
+        let ok = match &lhs.kind {
+            ExprKind::Binary {
+                op: BinaryOp::Div,
+                lhs: top,
+                rhs: bottom,
+            } => signal(top) && signal(bottom),
+            _ => false,
+        };
+        if !ok {
+            self.push(
+                Diagnostic::new(
+                    DiagnosticKind::WrongItemKind {
+                        name: lhs.to_string(),
+                        expected: "a ratio of two signals".into(),
+                        found: "another expression".into(),
+                    },
+                    lhs.span,
+                )
+                .with_hint(
+                    "write the response as `flow(X)/effort(Y)`, `effort(X)/flow(Y)`, or a ratio \
+                     of two flows or two efforts, where X and Y name ports of the model",
+                ),
+            );
         }
     }
 
@@ -1739,7 +1778,7 @@ mod tests {
     #[test]
     fn steps_see_only_earlier_results() {
         let src = "cauer 1\nchain c domain rotational { shunt unknown Y ; series 1 }\n\
-                   expand Y\nsynthesize Y in c such that flow(port2) = 1\n\
+                   expand Y\nsynthesize Y in c such that flow(port2)/effort(port2) = 1\n\
                    reduce Y to order 1 as Yr\nplot bode Y Yr\n";
         assert_eq!(codes(src), ["E022"]);
     }

@@ -191,7 +191,9 @@ fn usage(keyword: &str) -> Option<&'static str> {
         "synthesize" => "write `synthesize UNKNOWN in MODEL such that RESPONSE = DESIRED`",
         "check" => "write `check passivity NAME`",
         "expand" => "write `expand NAME`",
-        "reduce" => "write `reduce NAME to order N [method balanced|pr_balanced] [as RESULT]`",
+        "reduce" => {
+            "write `reduce NAME to order N [method balanced|pr_balanced|match_dc] [as RESULT]`"
+        }
         "realize" => "write `realize NAME [form F] [domain D] [option = value] [as RESULT]`",
         "plot" => "write `plot bode|nyquist|step|poles NAME...`",
         "simulate" => "write `simulate SCENARIO`",
@@ -762,6 +764,7 @@ impl Builder<'_> {
                         &[
                             ("balanced", ReductionMethod::Balanced),
                             ("pr_balanced", ReductionMethod::PositiveRealBalanced),
+                            ("match_dc", ReductionMethod::MatchDc),
                         ],
                     )?),
                     None => None,

@@ -35,8 +35,8 @@
 //! let run = cauer::model::run(&model, &cauer::model::RunOptions::default());
 //! assert!(run.succeeded());
 //! // Y = 1/Z of the shunt element: Z(s) = 2/s, a capacitor of 1/2 F.
-//! let network = run.network("N").unwrap();
-//! assert_eq!(network.network.element_count(), 1);
+//! let network = run.realization("N").unwrap();
+//! assert_eq!(network.realization.network.element_count(), 1);
 //! ```
 
 pub mod derive;

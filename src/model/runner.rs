@@ -144,9 +144,11 @@ pub struct RealizationResult {
     pub target: String,
     /// The network's name.
     pub result: String,
-    /// The domain (`translational`, `rotational`, `electrical`).
+    /// The domain (`translational`, `rotational`, `electrical`); also in the network document.
+    #[serde(skip)]
     pub domain: &'static str,
     /// The network document (elements, topology, verification), as `cauer realize --json`.
+    #[serde(flatten)]
     pub network: serde_json::Value,
     /// The realization (method, network, verification), for Rust users.
     #[serde(skip)]
@@ -233,12 +235,12 @@ pub struct Comparison {
 
 /// What a step produced.
 #[derive(Clone, Debug, Serialize)]
-#[serde(tag = "kind", content = "data", rename_all = "snake_case")]
+#[serde(tag = "kind", rename_all = "snake_case")]
 pub enum StepResult {
     /// `derive tmatrix`.
-    TransmissionMatrix(derive::TmatrixReport),
+    TransmissionMatrix(Box<derive::TmatrixReport>),
     /// `derive state` or `derive causality`.
-    StateEquations(derive::StateReport),
+    StateEquations(Box<derive::StateReport>),
     /// `synthesize`.
     Synthesis(Box<SynthesisResult>),
     /// `check passivity`.
@@ -250,13 +252,13 @@ pub enum StepResult {
     /// `realize`.
     Realization(Box<RealizationResult>),
     /// `plot`.
-    Plot(PlotResult),
+    Plot(Box<PlotResult>),
     /// `simulate` of a maneuver.
-    Simulation(SimulationResult),
+    Simulation(Box<SimulationResult>),
     /// `simulate sea-state`.
-    SeaState(SeaStateResult),
+    SeaState(Box<SeaStateResult>),
     /// `compare`.
-    Comparison(Comparison),
+    Comparison(Box<Comparison>),
 }
 
 /// How a step ended.
@@ -307,6 +309,10 @@ pub struct StepRecord {
     /// How it ended.
     #[serde(flatten)]
     pub outcome: StepOutcome,
+    /// Wall time of the step in milliseconds (not serialized, so that `results.json` of two
+    /// runs of one model are identical).
+    #[serde(skip)]
+    pub elapsed_ms: f64,
 }
 
 impl StepRecord {
@@ -564,6 +570,7 @@ pub fn run(loaded: &Loaded, options: &RunOptions) -> RunReport {
             .unwrap_or("")
             .trim()
             .to_string();
+        let started = std::time::Instant::now();
         let outcome = match execute(&mut run, step) {
             Ok(out) => {
                 if let StepResult::Comparison(c) = &out.result {
@@ -616,6 +623,7 @@ pub fn run(loaded: &Loaded, options: &RunOptions) -> RunReport {
             line,
             column,
             outcome,
+            elapsed_ms: started.elapsed().as_secs_f64() * 1e3,
         });
     }
     RunReport {
@@ -786,7 +794,7 @@ fn derive_step(
             Ok(StepOut {
                 summary: format!("transmission matrix of `{}` (symbolic, exact)", target.name),
                 text,
-                result: StepResult::TransmissionMatrix(r),
+                result: StepResult::TransmissionMatrix(Box::new(r)),
             })
         }
         Derivation::StateSpace | Derivation::Causality => {
@@ -802,7 +810,7 @@ fn derive_step(
             Ok(StepOut {
                 summary: format!("state equations of `{}` (exact)", target.name),
                 text: derive::render_state(&r, false),
-                result: StepResult::StateEquations(r),
+                result: StepResult::StateEquations(Box::new(r)),
             })
         }
     }
@@ -861,16 +869,17 @@ fn numeric_sections(
             SymSection::Shunt(v) => (v.clone(), false),
             SymSection::Transformer(n) | SymSection::Gyrator(n) => {
                 let c = univariate(&run.apply_limits(n)?).map_err(|why| Fail::at(span, why))?;
-                let k =
-                    match c.at_zero() {
-                        Limit::Finite(k) if c.is_polynomial() && c.num().degree_or_zero() == 0 => k,
-                        _ => return Err(Fail::at(
+                let k = match c.at_zero() {
+                    Limit::Finite(k) if c.is_polynomial() && c.num().degree_or_zero() == 0 => k,
+                    _ => {
+                        return Err(Fail::at(
                             span,
                             format!(
                                 "a transformer or gyrator modulus must be a constant, not `{c}`"
                             ),
-                        )),
-                    };
+                        ))
+                    }
+                };
                 out.push(Section::Known(if matches!(s, SymSection::Transformer(_)) {
                     TwoPort::transformer(k)?
                 } else {
@@ -1249,6 +1258,7 @@ fn reduce(
     let method = match method.unwrap_or(ReductionMethod::Balanced) {
         ReductionMethod::Balanced => ReduceMethod::Balanced,
         ReductionMethod::PositiveRealBalanced => ReduceMethod::PositiveReal,
+        ReductionMethod::MatchDc => ReduceMethod::MatchDc,
     };
     let opts = ReduceOptions {
         order: OrderChoice::Fixed(order),
@@ -1490,11 +1500,11 @@ fn plot(
     Ok(StepOut {
         summary: format!("{} of {list} ({})", what.0, what.1),
         text: format!("written as {file} with --out\n"),
-        result: StepResult::Plot(PlotResult {
+        result: StepResult::Plot(Box::new(PlotResult {
             kind: prefix,
             functions: names,
             file,
-        }),
+        })),
     })
 }
 
@@ -1555,14 +1565,14 @@ fn simulate(run: &mut Run<'_>, scenario: &crate::lang::ast::Ident) -> Result<Ste
             format_f64(result.energy_j / 1e3, 3)
         ),
         text,
-        result: StepResult::Simulation(SimulationResult {
+        result: StepResult::Simulation(Box::new(SimulationResult {
             scenario: spec.name,
             duration_s: result.duration_s,
             peak_power_w: result.peak_power_w,
             energy_j: result.energy_j,
             peak_torque_nm: result.peak_torque_nm,
             table2,
-        }),
+        })),
     })
 }
 
@@ -1651,7 +1661,7 @@ fn simulate_sea_state(run: &mut Run<'_>) -> Result<StepOut, Fail> {
     Ok(StepOut {
         summary,
         text,
-        result: StepResult::SeaState(SeaStateResult {
+        result: StepResult::SeaState(Box::new(SeaStateResult {
             sources,
             hs_m: sea.spectrum.hs,
             duration_s: sea.duration,
@@ -1664,7 +1674,7 @@ fn simulate_sea_state(run: &mut Run<'_>) -> Result<StepOut, Fail> {
                 .iter()
                 .map(|r| (r.key.clone(), r.rms_angle_rad.to_degrees()))
                 .collect(),
-        }),
+        })),
     })
 }
 
@@ -1692,6 +1702,15 @@ fn compare(
         ));
     };
     let name = target.name.as_str();
+    if let Some(step) = run.missing.get(name) {
+        return Err(Fail {
+            skipped: Some(*step),
+            ..Fail::at(
+                target.span,
+                format!("`{name}` was not made: step {step} failed"),
+            )
+        });
+    }
     let wrong = |what: &str| {
         Fail::at(
             target.span,
@@ -1742,11 +1761,13 @@ fn compare(
                 if k == half {
                     continue;
                 }
+                let per = if published[half] == 1.0 {
+                    String::new()
+                } else {
+                    format!("/{}", r.values[half].quantity)
+                };
                 ours.push((
-                    format!(
-                        "{name} {}/{}",
-                        r.values[k].quantity, r.values[half].quantity
-                    ),
+                    format!("{name} {}{per}", r.values[k].quantity),
                     c.to_f64() / scale,
                     published[k] / pscale,
                 ));
@@ -1830,18 +1851,19 @@ fn compare(
         .collect();
     Ok(StepOut {
         summary: format!(
-            "compared `{name}` with {} ({} values, largest difference {:.2} %)",
+            "compared `{name}` with the report, {} ({} value{}, largest difference {:.2} %)",
             r.equation,
             rows.len(),
+            if rows.len() == 1 { "" } else { "s" },
             100.0 * worst
         ),
         text,
-        result: StepResult::Comparison(Comparison {
+        result: StepResult::Comparison(Box::new(Comparison {
             target: name.to_string(),
             reference: r.key,
             rows,
             errata,
-        }),
+        })),
     })
 }
 

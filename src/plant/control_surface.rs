@@ -2,7 +2,7 @@
 //!
 //! # Model
 //! Hoerner's inverse lift-curve slope of a low-aspect-ratio fin, per radian (eq. 30; the report
-//! calls it the lift coefficient, but it is the *inverse* of the lift-curve slope, see `NOTES.md`):
+//! calls it the lift coefficient, but it is the *inverse* of the lift-curve slope, see `docs/errata.md`):
 //!
 //! ```text
 //! c_h = 1 / (1.8 pi) + A_s / (pi h_s^2)          [1/rad]^-1
@@ -34,7 +34,7 @@
 //! ```
 //!
 //! The report writes the plant term as `-K_o/s`, a destabilizing spring; that sign is wrong (see
-//! `NOTES.md`): the water pushes the plane back towards zero angle of attack, so the plant is
+//! `docs/errata.md`): the water pushes the plane back towards zero angle of attack, so the plant is
 //! `Zp(s) = Jt s + B + k_h / s`.
 //!
 //! With the flagship values rho = 1010 kg/m^3, A_s = 3 m^2, h_s = 2.5 m, l_p = 0.15 m and
@@ -42,7 +42,7 @@
 //!
 //! # References
 //! - S. F. Hoerner and H. V. Borst, *Fluid-Dynamic Lift*, 1985, ch. 3.
-//! - Report appendix A.2, eq. 30-33; `NOTES.md` ("Hydrodynamic stiffness").
+//! - Report appendix A.2, eq. 30-33; `docs/errata.md` ("Hydrodynamic stiffness").
 
 use super::{positive, PlantError};
 use std::f64::consts::PI;
@@ -74,7 +74,7 @@ impl ControlSurface {
         })
     }
 
-    /// The flagship stern planes of `NOTES.md`: rho = 1010, A_s = 3, h_s = 2.5, l_p = 0.15, u = 8.
+    /// The flagship stern planes of `docs/errata.md`: rho = 1010, A_s = 3, h_s = 2.5, l_p = 0.15, u = 8.
     pub fn flagship() -> Self {
         ControlSurface {
             rho: 1010.0,
@@ -130,7 +130,7 @@ impl ControlSurface {
 mod tests {
     use super::*;
 
-    /// NOTES.md: the flagship parameters give k_h = 88245.05 N m/rad (eq. 33 with eq. 30 inverted).
+    /// docs/errata.md: the flagship parameters give k_h = 88245.05 N m/rad (eq. 33 with eq. 30 inverted).
     #[test]
     fn flagship_stiffness_matches_notes() {
         let c = ControlSurface::flagship();

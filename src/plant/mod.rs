@@ -17,7 +17,7 @@
 //! (`stiffness`, `lift_slope`, ...) can then be read by name.
 //!
 //! # Where we depart from the report
-//! See `NOTES.md` of the design source: eq. 30 is the *inverse* lift-curve slope; the linearized
+//! See `docs/errata.md` of the design source: eq. 30 is the *inverse* lift-curve slope; the linearized
 //! hinge moment is restoring (`k_h > 0`), not the `-K_o/s` of eq. 40-42; eq. 37 prints
 //! `0.0081 g` where the Pierson-Moskowitz constant is `8.1e-3 g^2`; eq. 43 prints the band-reject
 //! function with `s` replaced by 1.
@@ -42,7 +42,7 @@ pub use ocean::{PiersonMoskowitz, ShapingFilter, SplitMix64, WaveRealization};
 pub use spec::BandReject;
 pub use tf::TransferFunction;
 
-/// The flagship's synthesis parameters (NOTES.md) with the hydrodynamic stiffness of
+/// The flagship's synthesis parameters (docs/errata.md) with the hydrodynamic stiffness of
 /// [`ControlSurface::flagship`], `k_h = 88245.05 N m/rad`, taken exactly as the rational its
 /// `f64` value is.
 pub fn flagship_parameters() -> crate::synthesis::FlagshipParameters {
@@ -270,7 +270,7 @@ fn take_args<S: AsRef<str>>(
 
 /// Builds a built-in plant from its name and named arguments.
 ///
-/// Missing arguments take the flagship values of `NOTES.md` (control surface: rho = 1010 kg/m^3,
+/// Missing arguments take the flagship values of `docs/errata.md` (control surface: rho = 1010 kg/m^3,
 /// area = 3 m^2, height = 2.5 m, arm = 0.15 m, speed = 8 m/s; band reject: tau1 = 0.1,
 /// tau2 = 5, alpha = 6, n = 2; shaping filter: the coefficients of eq. 38; Pierson-Moskowitz:
 /// Beaufort 10, see [`ocean`]). Unknown or repeated arguments are errors, so a misspelt name is

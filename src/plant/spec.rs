@@ -10,14 +10,14 @@
 //! `s = 0` and at infinity. The report's `tau1 = 0.1` and `tau2 = 5` act as corner *frequencies*
 //! in rad/s (the function is written with `s/tau1`), not as time constants: the notch spans
 //! roughly `tau1..tau2` rad/s and is deepest at `sqrt(tau1 tau2)`. With `tau1 = 0.1, tau2 = 5,
-//! alpha = 6, n = 2` it is `[(s + 3/5)(s + 5/6) / ((s + 1/10)(s + 5))]^2` (`NOTES.md`). Eq. 43
+//! alpha = 6, n = 2` it is `[(s + 3/5)(s + 5/6) / ((s + 1/10)(s + 5))]^2` (`docs/errata.md`). Eq. 43
 //! prints it with `s` replaced by 1: a typo.
 //!
 //! This module holds the specification as data with `f64` evaluation; the exact polynomial form
 //! belongs to the synthesis layer.
 //!
 //! # References
-//! - Report appendix C.1, eq. 39-40; `NOTES.md` ("Band reject").
+//! - Report appendix C.1, eq. 39-40; `docs/errata.md` ("Band reject").
 
 use super::{positive, PlantError, TransferFunction};
 use num_complex::Complex64;

@@ -25,7 +25,7 @@
 //! # Sturm sequences
 //! [`sturm_sequence`] gives the primitive signed remainder sequence `p, p', -rem, ...` (each term
 //! divided by its positive content, which keeps the signs). `V(0+) - V(+inf)` counts the distinct
-//! roots in `(0, inf)`. It costs far more than VCA at high degree (the TECH-NOTES measured sympy's
+//! roots in `(0, inf)`. It costs far more than VCA at high degree (the measured with sympy, see benches/README.md measured sympy's
 //! rational Sturm count at 22 s for degree 32), so it is only a displayable certificate.
 //!
 //! # References

@@ -367,7 +367,7 @@ pub(crate) mod tests {
         out
     }
 
-    /// The flagship actuator impedance Za = Zp (1/BR - 1) in f64 (NOTES.md, "The flagship,
+    /// The flagship actuator impedance Za = Zp (1/BR - 1) in f64 (docs/errata.md, "The flagship,
     /// reconstructed"): Zp = Jt s + B + kh/s, BR = [(s+3/5)(s+5/6)/((s+1/10)(s+5))]^2. The common
     /// factor s of Zp's denominator and of (den BR - num BR) is cancelled by hand.
     pub(crate) fn flagship_za() -> (Vec<f64>, Vec<f64>) {
@@ -446,7 +446,7 @@ pub(crate) mod tests {
 
     #[test]
     fn report_eq51_taken_literally_reproduces_hsv_and_eq52_53() {
-        // Appendix D "G_error" holds the Hankel singular values in units of 1e6 (NOTES item 2).
+        // Appendix D "G_error" holds the Hankel singular values in units of 1e6 (errata E2).
         let sys = eq51_literal();
         let bt =
             balanced_truncation(&sys, OrderChoice::Fixed(2), TruncationMethod::Balanced).unwrap();
@@ -477,7 +477,7 @@ pub(crate) mod tests {
 
     #[test]
     fn flagship_za_reduces_to_eq53_within_the_report_accuracy() {
-        // The exact Za differs from eq. 51 by about 2 % in Za(0) (NOTES item 1), so the
+        // The exact Za differs from eq. 51 by about 2 % in Za(0) (errata E1), so the
         // comparison with eq. 51-53 is to a few percent only.
         let (num, den) = flagship_za();
         let (za, poly) = StateSpace::from_transfer_function(&num, &den).unwrap();

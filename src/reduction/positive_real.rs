@@ -362,7 +362,7 @@ mod tests {
         let pr = positive_real_truncation(&za, OrderChoice::Fixed(2)).unwrap();
         let c = check_positive_real(&pr.reduced).unwrap();
         assert!(c.positive_real, "{c:?}");
-        // Plain balanced truncation happens to keep positive realness here (NOTES item 8).
+        // Plain balanced truncation happens to keep positive realness here (errata E8).
         let bt = crate::reduction::balanced::balanced_truncation(
             &eq51_literal(),
             OrderChoice::Fixed(2),

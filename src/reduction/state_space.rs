@@ -403,7 +403,7 @@ mod tests {
         assert!(poly.is_empty());
         assert!(
             close(sys.A[(0, 1)], -3.05444, 1e-5),
-            "A12 = -2749/900 (NOTES item 3)"
+            "A12 = -2749/900 (errata E3)"
         );
         assert_eq!(sys.A[(1, 0)], 1.0);
         assert_eq!(sys.B[(0, 0)], 1.0);

@@ -18,7 +18,7 @@
 //! ```
 //!
 //! with `Jt = Js + Jm = 23200 kg m^2`, `B = B1 + B2 = 226000 N m s/rad` and the flagship planes
-//! (`NOTES.md`; A_s = 3 m^2, h_s = 2.5 m, l_p = 0.15 m). The actuator's mechanical power is
+//! (`docs/errata.md`; A_s = 3 m^2, h_s = 2.5 m, l_p = 0.15 m). The actuator's mechanical power is
 //! `P = T_a delta'` (four-quadrant: `P < 0` when the water drives the planes back). The energy
 //! drawn without regeneration is `E+ = int max(P, 0) dt` (our `energy_j`), the net energy
 //! `int P dt`. Both are integrated as states, so they are as accurate as the motion.

@@ -15,7 +15,7 @@
 //! `simulate NAME` step maps to [`Run::from_name`].
 //!
 //! # References
-//! - The report, sections 2-4.1 and appendix A; `NOTES.md`.
+//! - The report, sections 2-4.1 and appendix A; `docs/errata.md`.
 //! - T. I. Fossen, *Handbook of Marine Craft Hydrodynamics and Motion Control*, Wiley, 2011.
 //! - E. Hairer, S. P. Norsett and G. Wanner, *Solving Ordinary Differential Equations I*,
 //!   Springer, 1993.

@@ -1,7 +1,7 @@
 //! Time-domain comparison of actuator designs in a seaway (report appendix C.4-C.6).
 //!
 //! # Plant and disturbance
-//! The control-surface plant with a rigid shaft (`NOTES.md`, eq. 41-42 with `K -> infinity`):
+//! The control-surface plant with a rigid shaft (`docs/errata.md`, eq. 41-42 with `K -> infinity`):
 //!
 //! ```text
 //! Jt theta'' + B theta' + k_h theta = T_d(t) - T_a(t),     Zp(s) = Jt s + B + k_h / s
@@ -9,7 +9,7 @@
 //!
 //! with `Jt = 23200 kg m^2`, `B = 226000 N m s/rad`, `k_h = 88245.05 N m/rad` (the flagship).
 //! The actuator is an impedance between hull and surface: `T_a = Za(s) omega` with
-//! `omega = theta'`, so the surface rate per disturbance torque is `1 / (Zp + Za)` (`NOTES.md`).
+//! `omega = theta'`, so the surface rate per disturbance torque is `1 / (Zp + Za)` (`docs/errata.md`).
 //!
 //! The disturbance is the wave-induced part of eq. 32: the `u w` term with `w` the vertical
 //! orbital velocity of the waves at the plane's depth `d`,
@@ -40,7 +40,7 @@
 //! parts dissipate or store `int sum_passive T_k omega dt` and draw nothing from a supply.
 //!
 //! # References
-//! - Report appendix C.3-C.6, eq. 44-54; `NOTES.md`.
+//! - Report appendix C.3-C.6, eq. 44-54; `docs/errata.md`.
 //! - T. I. Fossen, *Handbook of Marine Craft Hydrodynamics and Motion Control*, 2011, section
 //!   8.2 (deep-water orbital velocities decay as `exp(-k z)`, `k = w^2 / g`).
 
@@ -65,7 +65,7 @@ pub struct SurfacePlant {
 }
 
 impl SurfacePlant {
-    /// The flagship plant (`NOTES.md`).
+    /// The flagship plant (`docs/errata.md`).
     pub fn flagship() -> Self {
         SurfacePlant {
             inertia: 20000.0 + 3200.0,
@@ -540,7 +540,7 @@ mod tests {
             let rhs = br.eval(s) / plant.impedance().eval(s);
             assert!((lhs - rhs).norm() < 1e-9 * rhs.norm(), "{w}");
         }
-        // Eq. 44 to its printed rounding (0.3 %, NOTES.md).
+        // Eq. 44 to its printed rounding (0.3 %, docs/errata.md).
         let eq44 = TransferFunction {
             num: vec![2.63e18, 3.42e19, 9.50e19, 4.55e19, 5.00e18],
             den: vec![1.55e13, 4.43e13, 4.72e13, 2.22e13, 3.87e12],

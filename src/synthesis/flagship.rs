@@ -1,10 +1,10 @@
 //! The report's flagship: the retrofit actuator impedance of the submarine control surface
-//! (appendix C.1-C.3), reconstructed as NOTES.md prescribes.
+//! (appendix C.1-C.3), reconstructed as docs/errata.md prescribes.
 //!
 //! - Plant with a rigid shaft (eq. 41 with `K -> inf`, eq. 42): `Z_p(s) = J_t s + B + k_h / s`,
 //!   `J_t = J_s + J_m`, `B = B_1 + B_2`, with the **restoring** sign `+k_h/s` (the report's
 //!   `-K_o/s` has `K_o = -k_h`; with a destabilizing sign `Z_a` could not be positive real).
-//! - Hydrodynamic stiffness (eq. 30-33 as corrected by NOTES.md): eq. 30 is Hoerner's *inverse*
+//! - Hydrodynamic stiffness (eq. 30-33 as corrected by docs/errata.md): eq. 30 is Hoerner's *inverse*
 //!   lift-curve slope `c_h = 1/(1.8 pi) + A_s/(pi h_s^2)` per radian, `C_s = 1/c_h`, and
 //!   `k_h = rho A_s C_s l_p u^2` (N m/rad), computed by `plant::control_surface` in `f64` and
 //!   taken exactly as the rational that `f64` is, `k_h = 88245.05...` for the notes' parameters.
@@ -19,10 +19,10 @@
 //!
 //! Eq. 44 prints `Z_a` with three significant digits; [`eq44_literal`] takes those numbers at face
 //! value (as exact decimals). Compared normalized (`b_4` scaled out), the reconstruction matches
-//! them to their rounding (NOTES.md, item 1).
+//! them to their rounding (errata E1).
 //!
 //! # References
-//! - The report, eq. 30-33, 39-45; NOTES.md ("The flagship, reconstructed").
+//! - The report, eq. 30-33, 39-45; docs/errata.md ("The flagship, reconstructed").
 //! - S. F. Hoerner, *Fluid-Dynamic Lift*, 1985 (lift-curve slope of low aspect-ratio surfaces).
 
 use super::solve::{solve, Section, Solution, SynthesisError, Target, UnknownKind};
@@ -40,7 +40,7 @@ pub struct FlagshipParameters {
     pub js: Rational,
     /// Motor inertia `J_m` (kg m^2).
     pub jm: Rational,
-    /// Damping `B_1` (N m s/rad; the report prints N/s, NOTES.md item 9).
+    /// Damping `B_1` (N m s/rad; the report prints N/s, errata E9).
     pub b1: Rational,
     /// Damping `B_2` (N m s/rad).
     pub b2: Rational,
@@ -55,7 +55,7 @@ fn dec(text: &str) -> Rational {
 }
 
 impl FlagshipParameters {
-    /// The parameters of NOTES.md, `J_s = 20000`, `J_m = 3200`, `B_1 = 200000`, `B_2 = 26000`
+    /// The parameters of docs/errata.md, `J_s = 20000`, `J_m = 3200`, `B_1 = 200000`, `B_2 = 26000`
     /// and the report's band reject, with the hydrodynamic stiffness `k_h` given. The plant layer
     /// computes it from the surfaces (`rho = 1010`, `A_s = 3`, `h_s = 2.5`, `l_p = 0.15`,
     /// `u = 8`: `plant::ControlSurface::flagship()`) and builds these parameters with
@@ -228,7 +228,7 @@ mod tests {
 
     /// Eq. 45's parameters: b11 = 1.70e5, k12 = 9.16e7, b12 = 1.10e8 (passive) and k41 = -8.98e7,
     /// b41 = -1.50e8 (active), all to their printed rounding (within 0.5 %); the quadratic terms of
-    /// eq. 45 are the double-pole terms r/(s - p)^2 (NOTES.md item 5), classified active.
+    /// eq. 45 are the double-pole terms r/(s - p)^2 (errata E5), classified active.
     #[test]
     fn eq_45_passive_and_active_parameters() {
         use crate::synthesis::pfe::{split_passive, PfeTerm, TermVerdict};

@@ -13,7 +13,7 @@
 //! residues of denominator factors that do not split over `Q` (said so in the expansion).
 //!
 //! # References
-//! - The report, appendix C; NOTES.md.
+//! - The report, appendix C; docs/errata.md.
 //! - L. P. Huelsman, *Circuits, Matrices and Linear Vector Spaces*, McGraw-Hill 1963.
 
 pub mod flagship;

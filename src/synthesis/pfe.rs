@@ -17,7 +17,7 @@
 //!
 //! The report's eq. 45 writes the expansion of eq. 44 with first-order terms
 //! `1 / (s/k + 1/b) = k / (s + k/b)` (a spring `k` in series with a damper `b`) and quadratic terms
-//! `1 / (s^2/k_2 + s/k_1 + 1/b)`; as NOTES.md says, the poles of eq. 44 are the double poles
+//! `1 / (s^2/k_2 + s/k_1 + 1/b)`; as docs/errata.md says, the poles of eq. 44 are the double poles
 //! `-3/5` and `-5/6`, so those quadratic terms are the `r / (s - p)^2` terms of the double poles
 //! (not element admittances). [`split_passive`] classifies each term by the exact positive-real
 //! test ([`crate::passivity`]): a term is *passive* if it is positive real by itself, and the
@@ -26,7 +26,7 @@
 //! whether the whole function is passive.
 //!
 //! # References
-//! - The report, appendix C.3, eq. 44-45; NOTES.md, items 4-5.
+//! - The report, appendix C.3, eq. 44-45; errata E4-5.
 //! - J. von zur Gathen and J. Gerhard, *Modern Computer Algebra*, sec. 4.1 and 5.11 (extended
 //!   Euclid, partial fractions).
 

@@ -13,7 +13,7 @@
 //! `X (beta - T_d delta) = T_d gamma - alpha`,
 //! solved over the field of rational functions: `X = (T_d gamma - alpha) / (beta - T_d delta)`,
 //! in lowest terms (common factors cancel exactly; in floating point they would leave spurious
-//! pole-zero pairs, as NOTES.md observes for the flagship). If `beta - T_d delta = 0` there is no
+//! pole-zero pairs, as docs/errata.md observes for the flagship). If `beta - T_d delta = 0` there is no
 //! solution unless also `T_d gamma = alpha`, in which case every `X` works (not unique). A solution
 //! that makes the form's pivot `gamma + delta X` vanish is rejected (the form would not exist).
 //!
@@ -411,7 +411,7 @@ mod tests {
 
     #[test]
     fn natural_response_is_the_unknown_shorted() {
-        // The flagship (NOTES.md): with Za = 0 the surface rate per disturbance torque is 1/Zp,
+        // The flagship (docs/errata.md): with Za = 0 the surface rate per disturbance torque is 1/Zp,
         // and with Za given it is 1/(Zp + Za).
         let p = crate::plant::flagship_parameters();
         let chain = p.chain();

@@ -10,13 +10,13 @@
 //!   `s = inf` and attenuation between the corners. The formula divides `s` by `tau1` and `tau2`,
 //!   so despite their names they are corner *frequencies* (0.1 and 5 rad/s, the band the report
 //!   attenuates, C.1); the zeros sit `alpha` inside them (`6 tau1 = 3/5`, `tau2/6 = 5/6`). Eq. 43
-//!   prints the function with `s` replaced by 1, a typo (NOTES.md).
+//!   prints the function with `s` replaced by 1, a typo (docs/errata.md).
 //!
 //! The desired response of the flagship is `BR / Z_p` (eq. 40): the natural response `1 / Z_p`
 //! shaped by the band reject.
 //!
 //! # References
-//! - The report, appendix C.1, eq. 39-40; NOTES.md.
+//! - The report, appendix C.1, eq. 39-40; docs/errata.md.
 
 use crate::number::Rational;
 use crate::poly::{Poly, RationalFunction};

@@ -1,0 +1,407 @@
+//! The library pipeline (`cauer::model`): the checker and the runner agree, a failed step keeps
+//! the others, every JSON float round-trips, and the CLI writes what succeeded.
+
+use cauer::lang::builtins::{self, Builtin, RealizeOption, Scenario};
+use cauer::model::{self, RunOptions, StepOutcome, StepResult};
+use serde_json::Value;
+use std::path::Path;
+use std::process::Command;
+
+fn run_source(source: &str) -> model::RunReport {
+    let loaded = model::load("test.bg", source).unwrap_or_else(|e| panic!("{e}"));
+    model::run(&loaded, &RunOptions { figures: false })
+}
+
+/// A chain whose unknown shunt admittance is solved for the desired driving-point impedance
+/// `desired` (a function of `s` written with the built-ins).
+fn synthesis_model(desired: &str) -> String {
+    format!(
+        "cauer 1\nmodel t\nchain c domain electrical {{\n  series 1\n  shunt unknown Y\n}}\n\
+         synthesize Y in c such that effort(port1)/flow(port1) = {desired}\n"
+    )
+}
+
+#[test]
+fn every_function_of_the_table_is_accepted_by_check_and_evaluated_by_run() {
+    for f in builtins::FUNCTIONS {
+        // Each function in a desired response that the solve can meet: 1 + (something positive).
+        let desired = match f.id {
+            // The signals are the response itself, on the left of `=`.
+            Builtin::Flow | Builtin::Effort => "1 + 1/s".to_string(),
+            Builtin::Natural => "natural(c) + 1/s".to_string(),
+            Builtin::BandReject => {
+                "1 + bandreject(tau1 = 0.1, tau2 = 5, alpha = 6, n = 1)".to_string()
+            }
+            Builtin::Gain => "1 + gain(k = 2)/s".to_string(),
+            Builtin::LeadLag => "1 + leadlag(tz = 1, tp = 2)".to_string(),
+        };
+        let source = synthesis_model(&desired);
+        let check = model::check("t.bg", &source);
+        assert_eq!(check.errors, 0, "{}: {:#?}", f.name, check.diagnostics);
+        let report = run_source(&source);
+        assert!(report.succeeded(), "{}: {:#?}", f.name, report.steps);
+    }
+}
+
+#[test]
+fn every_realize_option_and_scenario_of_the_table_runs() {
+    for o in builtins::REALIZE_OPTIONS {
+        let step = match o.id {
+            RealizeOption::Kt => "realize Z domain electrical kt = 2 as N",
+            RealizeOption::Grounded => {
+                "realize Z form foster1 domain translational grounded = 1 as N"
+            }
+        };
+        let source = format!("cauer 1\nparam Z = 3 + 1/s\n{step}\n");
+        assert_eq!(model::check("t.bg", &source).errors, 0, "{}", o.name);
+        let report = run_source(&source);
+        assert!(report.succeeded(), "{}: {:#?}", o.name, report.steps);
+    }
+    for sc in builtins::SCENARIOS {
+        if sc.id == Scenario::SeaState {
+            // A 600 s seaway simulation: covered by the flagship and the simulation tests.
+            continue;
+        }
+        let source = format!("cauer 1\nsimulate {}\n", sc.name);
+        assert_eq!(model::check("t.bg", &source).errors, 0, "{}", sc.name);
+        assert!(run_source(&source).succeeded(), "{}", sc.name);
+    }
+}
+
+#[test]
+fn the_checker_refuses_what_the_runner_cannot_do() {
+    for (source, code) in [
+        ("cauer 1\nparam Z = 1 + 1/s\nrealize Z kx = 2\n", "E024"),
+        ("cauer 1\nsimulate full-swep\n", "E020"),
+        (
+            "cauer 1\nparam Z = 1 + 1/s\ncompare Z with report.eq99\n",
+            "E020",
+        ),
+    ] {
+        let check = model::check("t.bg", source);
+        assert!(
+            check
+                .diagnostics
+                .iter()
+                .any(|d| d.code == code && d.is_error()),
+            "{source}: {:#?}",
+            check.diagnostics
+        );
+    }
+}
+
+/// The `.bg` files of the repository: the valid test data, the examples and every complete
+/// model in the docs.
+fn repository_models() -> Vec<(String, String)> {
+    let mut out = Vec::new();
+    for dir in ["tests/data/ok", "examples"] {
+        let mut paths: Vec<_> = std::fs::read_dir(dir)
+            .unwrap()
+            .map(|e| e.unwrap().path())
+            .filter(|p| p.extension().is_some_and(|e| e == "bg"))
+            .collect();
+        paths.sort();
+        for p in paths {
+            out.push((
+                p.display().to_string(),
+                std::fs::read_to_string(&p).unwrap(),
+            ));
+        }
+    }
+    for doc in std::fs::read_dir("docs").unwrap() {
+        let p = doc.unwrap().path();
+        if p.extension().is_none_or(|e| e != "md") {
+            continue;
+        }
+        let text = std::fs::read_to_string(&p).unwrap();
+        let mut block: Option<String> = None;
+        for (n, line) in text.lines().enumerate() {
+            match (&mut block, line.trim_start().starts_with("```")) {
+                (None, true) => block = Some(String::new()),
+                (Some(b), true) => {
+                    if b.trim_start().starts_with("cauer 1") {
+                        out.push((format!("{}:{}", p.display(), n + 1), b.clone()));
+                    }
+                    block = None;
+                }
+                (Some(b), false) => {
+                    b.push_str(line);
+                    b.push('\n');
+                }
+                (None, false) => {}
+            }
+        }
+    }
+    out
+}
+
+#[test]
+fn every_model_that_check_accepts_runs_or_fails_only_where_check_cannot_know() {
+    let models = repository_models();
+    assert!(models.len() >= 12, "{} models", models.len());
+    let mut ran = 0;
+    for (name, source) in &models {
+        let check = model::check(name, source);
+        if check.errors > 0 {
+            continue;
+        }
+        let loaded = model::load(name, source).unwrap_or_else(|e| panic!("{name}: {e}"));
+        let report = model::run(&loaded, &RunOptions { figures: false });
+        for step in &report.steps {
+            match &step.outcome {
+                StepOutcome::Done { .. } | StepOutcome::Skipped { .. } => {}
+                StepOutcome::Failed {
+                    diagnostic,
+                    checkable,
+                } => {
+                    assert!(
+                        !checkable,
+                        "{name}: check accepted what run refuses:\n{}",
+                        diagnostic.rendered
+                    );
+                    // Located at the step (its line, or a part of it).
+                    assert!(diagnostic.line >= step.line, "{name}: {diagnostic:?}");
+                    assert!(
+                        diagnostic
+                            .rendered
+                            .contains(&format!("{name}:{}:", diagnostic.line)),
+                        "{}",
+                        diagnostic.rendered
+                    );
+                }
+            }
+        }
+        ran += 1;
+    }
+    assert!(ran >= 10, "only {ran} models ran");
+}
+
+#[test]
+fn a_failed_step_keeps_the_others_and_skips_its_dependents() {
+    // Step 2 fails (Z is not positive real, so no network); step 3 depends on its result and is
+    // skipped; steps 1 and 4 run.
+    let source = "cauer 1\nparam Z = (s - 1)/(s + 2)\nexpand Z\nrealize Z form foster1 as N\n\
+                  compare N with report.eq54\ncheck passivity Z\n";
+    let report = run_source(source);
+    let status: Vec<&str> = report
+        .steps
+        .iter()
+        .map(|s| match s.outcome {
+            StepOutcome::Done { .. } => "done",
+            StepOutcome::Failed { .. } => "failed",
+            StepOutcome::Skipped { .. } => "skipped",
+        })
+        .collect();
+    assert_eq!(status, ["done", "failed", "skipped", "done"]);
+    let StepOutcome::Failed {
+        diagnostic,
+        checkable,
+    } = &report.steps[1].outcome
+    else {
+        unreachable!()
+    };
+    assert!(!checkable);
+    assert_eq!(diagnostic.line, 4);
+    assert!(
+        diagnostic.rendered.contains("test.bg:4:"),
+        "{}",
+        diagnostic.rendered
+    );
+    let StepOutcome::Skipped { depends_on, .. } = &report.steps[2].outcome else {
+        unreachable!()
+    };
+    assert_eq!(*depends_on, 2);
+    assert!(matches!(
+        report.steps[3].result(),
+        Some(StepResult::Passivity(p)) if !p.positive_real
+    ));
+}
+
+/// Checks every pair of an `f64` and its exact rational in a JSON document: the float is the
+/// `f64` nearest the exact value (so it was serialized at full precision). Returns how many.
+fn check_exact_pairs(v: &Value, path: &str) -> usize {
+    let exact_f64 = |t: &str| -> f64 {
+        let r: cauer::number::Rational = t.parse().unwrap_or_else(|_| panic!("{path}: {t}"));
+        cauer::number::rational_to_f64(&r)
+    };
+    let mut n = 0;
+    match v {
+        Value::Object(o) => {
+            for (float_key, exact_key) in [("num", "num_exact"), ("den", "den_exact")] {
+                if let (Some(Value::Array(f)), Some(Value::Array(e))) =
+                    (o.get(float_key), o.get(exact_key))
+                {
+                    assert_eq!(f.len(), e.len(), "{path}");
+                    for (f, e) in f.iter().zip(e) {
+                        assert_eq!(
+                            f.as_f64().unwrap(),
+                            exact_f64(e.as_str().unwrap()),
+                            "{path}"
+                        );
+                        n += 1;
+                    }
+                }
+            }
+            if let (Some(Value::Number(f)), Some(Value::String(e))) =
+                (o.get("value"), o.get("exact"))
+            {
+                assert_eq!(f.as_f64().unwrap(), exact_f64(e), "{path}.value");
+                n += 1;
+            }
+            for (k, x) in o {
+                n += check_exact_pairs(x, &format!("{path}.{k}"));
+            }
+        }
+        Value::Array(a) => {
+            for (i, x) in a.iter().enumerate() {
+                n += check_exact_pairs(x, &format!("{path}[{i}]"));
+            }
+        }
+        _ => {}
+    }
+    n
+}
+
+fn cauer(args: &[&str]) -> std::process::Output {
+    Command::new(env!("CARGO_BIN_EXE_cauer"))
+        .args(args)
+        .output()
+        .expect("cauer runs")
+}
+
+#[test]
+fn every_json_float_is_the_nearest_f64_of_its_exact_value() {
+    let mut documents: Vec<(String, Value)> = Vec::new();
+    for args in [
+        &[
+            "realize",
+            "(s^2+1)*(s^2+3)/(s*(s^2+2))",
+            "--form",
+            "foster1",
+            "--json",
+        ][..],
+        &[
+            "realize",
+            "(s^2+1)*(s^2+3)/(s*(s^2+2))",
+            "--form",
+            "cauer2",
+            "--json",
+        ][..],
+        &["tf", "(s+1/3)/(s^2+2/7*s+5)", "--json"][..],
+        &["pfe", "(s+1/3)/((s+1)*(s+2/3))", "--json"][..],
+        &["passivity", "(s^2+s/3+1)/(s+2/7)", "--json"][..],
+        &["run", "examples/submarine_actuator.bg", "--json", "--quiet"][..],
+        &["run", "examples/suspension_strut.bg", "--json", "--quiet"][..],
+    ] {
+        let out = cauer(args);
+        assert!(
+            out.status.success(),
+            "{args:?}: {}",
+            String::from_utf8_lossy(&out.stderr)
+        );
+        documents.push((args.join(" "), serde_json::from_slice(&out.stdout).unwrap()));
+    }
+    let mut total = 0;
+    for (name, doc) in &documents {
+        let n = check_exact_pairs(doc, name);
+        assert!(n > 0, "{name} has no exact pair");
+        total += n;
+    }
+    assert!(total > 100, "{total}");
+    // The value of the issue: 2/3 exactly is 0.6666666666666666, not 0.666667.
+    let foster = &documents[0].1;
+    let c = foster["elements"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .find(|e| e["exact"] == "2/3")
+        .expect("an element of 2/3");
+    assert_eq!(c["value"].as_f64().unwrap(), 2.0 / 3.0);
+}
+
+#[test]
+fn run_with_a_failed_step_writes_what_succeeded_and_exits_non_zero() {
+    let dir = std::env::temp_dir().join(format!("cauer-pipeline-{}", std::process::id()));
+    let _ = std::fs::remove_dir_all(&dir);
+    std::fs::create_dir_all(&dir).unwrap();
+    let model = dir.join("m.bg");
+    std::fs::write(
+        &model,
+        "cauer 1\nparam Z = (s - 1)/(s + 2)\nplot bode Z\nrealize Z form foster1 as N\ncheck passivity Z\n",
+    )
+    .unwrap();
+    let out_dir = dir.join("out");
+    let out = cauer(&[
+        "run",
+        model.to_str().unwrap(),
+        "--out",
+        out_dir.to_str().unwrap(),
+        "--quiet",
+    ]);
+    assert_eq!(out.status.code(), Some(1));
+    let stderr = String::from_utf8_lossy(&out.stderr);
+    assert!(stderr.contains("1 of 3 step(s) did not run"), "{stderr}");
+    let md = std::fs::read_to_string(out_dir.join("report.md")).unwrap();
+    assert!(md.contains("## Step 2: FAILED"), "{md}");
+    assert!(md.contains("m.bg:4:"), "{md}");
+    assert!(md.contains("## Step 3: `Z` is NOT positive real"), "{md}");
+    let json: Value =
+        serde_json::from_str(&std::fs::read_to_string(out_dir.join("results.json")).unwrap())
+            .unwrap();
+    assert_eq!(json["steps"][1]["status"], "failed");
+    assert_eq!(json["steps"][1]["diagnostic"]["line"], 4);
+    assert!(out_dir.join("bode_Z.svg").exists());
+    std::fs::remove_dir_all(&dir).unwrap();
+}
+
+#[cfg(unix)]
+#[test]
+fn out_never_writes_through_a_link_that_leaves_the_folder() {
+    let dir = std::env::temp_dir().join(format!("cauer-links-{}", std::process::id()));
+    let _ = std::fs::remove_dir_all(&dir);
+    let out_dir = dir.join("out");
+    std::fs::create_dir_all(&out_dir).unwrap();
+    let outside = dir.join("outside.txt");
+    std::fs::write(&outside, "keep me").unwrap();
+    std::os::unix::fs::symlink(&outside, out_dir.join("report.md")).unwrap();
+    let model = dir.join("m.bg");
+    std::fs::write(&model, "cauer 1\nparam Z = 1 + 1/s\ncheck passivity Z\n").unwrap();
+    let out = cauer(&[
+        "run",
+        model.to_str().unwrap(),
+        "--out",
+        out_dir.to_str().unwrap(),
+        "--quiet",
+    ]);
+    assert!(!out.status.success());
+    let stderr = String::from_utf8_lossy(&out.stderr);
+    assert!(stderr.contains("not a regular file"), "{stderr}");
+    assert_eq!(std::fs::read_to_string(&outside).unwrap(), "keep me");
+    std::fs::remove_dir_all(&dir).unwrap();
+}
+
+#[test]
+fn the_repository_refers_to_nothing_outside_it() {
+    let mut offenders = Vec::new();
+    let mut stack = vec![Path::new(".").to_path_buf()];
+    while let Some(dir) = stack.pop() {
+        for e in std::fs::read_dir(&dir).unwrap() {
+            let p = e.unwrap().path();
+            let name = p.file_name().unwrap().to_string_lossy().to_string();
+            if p.is_dir() {
+                if !matches!(name.as_str(), "target" | ".git" | ".ci") {
+                    stack.push(p);
+                }
+                continue;
+            }
+            let Ok(text) = std::fs::read_to_string(&p) else {
+                continue;
+            };
+            // Spelled in two pieces so that this file does not find itself.
+            if text.contains(concat!("NOTES", ".md")) || text.contains(concat!("../", "shared")) {
+                offenders.push(p.display().to_string());
+            }
+        }
+    }
+    assert!(offenders.is_empty(), "{offenders:?}");
+}
