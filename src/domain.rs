@@ -54,7 +54,7 @@
 //!   Am. 4 (1933) (the mobility analogy).
 //! - D. C. Karnopp, D. L. Margolis, R. C. Rosenberg, "System Dynamics", Wiley (gyrators).
 
-use crate::number::Rational;
+use crate::number::{fmt_value, Rational};
 use crate::realization::network::{ElementKind, Network};
 use num_complex::Complex64;
 use num_traits::{One, Signed};
@@ -342,12 +342,34 @@ impl fmt::Display for DomainError {
 
 impl std::error::Error for DomainError {}
 
-/// Formats a rational value at 6 significant digits (the precision of every emitted float).
-pub fn fmt_value(v: &Rational) -> String {
-    crate::number::format_f64(crate::number::rational_to_f64(v), 6)
-}
-
 /// Maps a canonical network into a physical domain (see the module documentation).
+///
+/// `Z = 3 + 2/s`, a resistance in series with a capacitance `1/2`, is a damper `c = 3` beside a
+/// spring `k = 2` in the translational domain (mechanical impedances add in parallel), and behind
+/// a motor of constant `K_T = 2` the dual network scaled by `K_T^2 = 4`: `R = 4/3` in parallel
+/// with `L = 2`:
+///
+/// ```
+/// use cauer::domain::{map, Domain, ElectricalMapping, Frame, Node, PartKind};
+/// use cauer::number::{rat, ratio};
+/// use cauer::realization::Network;
+/// use num_complex::Complex64;
+///
+/// let z = Network::series(vec![Network::r(rat(3)), Network::c(ratio(1, 2))]);
+/// let mech = map(&z, &Domain::Translational { frame: Frame::Floating }).unwrap();
+/// assert!(matches!(mech.root, Node::Parallel(_)));
+/// let parts: Vec<_> = mech.parts().iter().map(|p| (p.kind, p.value.clone())).collect();
+/// assert_eq!(parts, [(PartKind::Damper, rat(3)), (PartKind::Spring, rat(2))]);
+///
+/// let motor = Domain::Electrical { mapping: ElectricalMapping::Motor { kt: rat(2) } };
+/// let elec = map(&z, &motor).unwrap();
+/// let parts: Vec<_> = elec.parts().iter().map(|p| (p.kind, p.value.clone())).collect();
+/// assert_eq!(parts, [(PartKind::Resistor, ratio(4, 3)), (PartKind::Inductor, rat(2))]);
+/// // At s = j: Z_e = 4 / Z(j) = 4 / (3 - 2j).
+/// let s = Complex64::new(0.0, 1.0);
+/// let expect = Complex64::new(4.0, 0.0) / Complex64::new(3.0, -2.0);
+/// assert!((elec.port_impedance_at(s) - expect).norm() < 1e-12);
+/// ```
 pub fn map(network: &Network, domain: &Domain) -> Result<Circuit, DomainError> {
     if let Domain::Electrical {
         mapping: ElectricalMapping::Motor { kt },

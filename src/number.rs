@@ -145,12 +145,12 @@ impl Scalar for Rational {
 }
 
 /// Errors from reading numbers.
-#[derive(Debug, Clone, PartialEq, Eq)]
+#[derive(Debug, Clone, PartialEq)]
 pub enum NumberError {
     /// The text is not a decimal literal; `offset` is the byte where it went wrong.
     Malformed { text: String, offset: usize },
     /// The `f64` is NaN or infinite and has no rational value.
-    NotFinite,
+    NotFinite { value: f64 },
 }
 
 impl Display for NumberError {
@@ -159,7 +159,7 @@ impl Display for NumberError {
             NumberError::Malformed { text, offset } => {
                 write!(f, "malformed number `{text}` at byte {offset}")
             }
-            NumberError::NotFinite => write!(f, "a NaN or infinite value has no rational value"),
+            NumberError::NotFinite { value } => write!(f, "{value} has no rational value"),
         }
     }
 }
@@ -179,6 +179,20 @@ pub fn ratio(n: i64, d: i64) -> Rational {
 
 /// Parses a decimal literal (`12`, `-0.1`, `2.63e18`, `5E-3`, `.5`) to the exact rational it
 /// denotes. A leading sign is accepted; white space is not.
+///
+/// ```
+/// use cauer::number::{parse_decimal, rat, ratio, NumberError};
+///
+/// // 0.1 is exactly 1/10, not the binary double nearest to it.
+/// assert_eq!(parse_decimal("0.1").unwrap(), ratio(1, 10));
+/// assert_eq!(parse_decimal("-2.5e-3").unwrap(), ratio(-1, 400));
+/// assert_eq!(parse_decimal("2.63e18").unwrap(), rat(263) * rat(10).pow(16));
+/// // A malformed literal says where it went wrong.
+/// assert_eq!(
+///     parse_decimal("1.2x"),
+///     Err(NumberError::Malformed { text: "1.2x".into(), offset: 3 })
+/// );
+/// ```
 pub fn parse_decimal(text: &str) -> Result<Rational, NumberError> {
     let bad = |offset: usize| NumberError::Malformed {
         text: text.to_string(),
@@ -247,7 +261,7 @@ pub fn parse_decimal(text: &str) -> Result<Rational, NumberError> {
 
 /// The exact rational value of a finite `f64`.
 pub fn rational_from_f64(x: f64) -> Result<Rational, NumberError> {
-    Rational::from_float(x).ok_or(NumberError::NotFinite)
+    Rational::from_float(x).ok_or(NumberError::NotFinite { value: x })
 }
 
 /// The `f64` nearest to a rational (correctly rounded for values in range).
@@ -309,6 +323,19 @@ pub fn format_f64(x: f64, sig: usize) -> String {
             None => s,
         }
     }
+}
+
+/// Formats a rational value for people at 6 significant digits (element values in text, DOT and
+/// schematic notes; machine output carries the exact value and the full-precision `f64`).
+///
+/// ```
+/// use cauer::number::{fmt_value, ratio};
+///
+/// assert_eq!(fmt_value(&ratio(2, 3)), "0.666667");
+/// assert_eq!(fmt_value(&ratio(-5, 2)), "-2.5");
+/// ```
+pub fn fmt_value(v: &Rational) -> String {
+    format_f64(rational_to_f64(v), 6)
 }
 
 fn trim_zeros(s: &str) -> String {

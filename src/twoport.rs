@@ -18,10 +18,12 @@
 //!
 //! With the determinant $\Delta = AD - BC$:
 //!
-//! $$Z = \frac{1}{C}\begin{bmatrix} A & \Delta \\ 1 & D \end{bmatrix},\quad
-//!   Y = \frac{1}{B}\begin{bmatrix} D & -\Delta \\ -1 & A \end{bmatrix},\quad
-//!   H = \frac{1}{D}\begin{bmatrix} B & \Delta \\ -1 & C \end{bmatrix},\quad
-//!   G = \frac{1}{A}\begin{bmatrix} C & -\Delta \\ 1 & B \end{bmatrix}.$$
+//! $$
+//! Z = \frac{1}{C}\begin{bmatrix} A & \Delta \\\\ 1 & D \end{bmatrix},\quad
+//! Y = \frac{1}{B}\begin{bmatrix} D & -\Delta \\\\ -1 & A \end{bmatrix},\quad
+//! H = \frac{1}{D}\begin{bmatrix} B & \Delta \\\\ -1 & C \end{bmatrix},\quad
+//! G = \frac{1}{A}\begin{bmatrix} C & -\Delta \\\\ 1 & B \end{bmatrix}.
+//! $$
 //!
 //! The report's figure 28 prints `-Δ` and `-D` in Z (and other sign changes) because it keeps
 //! the port-2 flow leaving the port in every form; cauer uses the usual textbook (Huelsman)
@@ -43,8 +45,23 @@ use crate::poly::RationalFunction;
 use num_complex::Complex64;
 use std::fmt;
 
-/// The canonical two-port forms.
-#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
+/// The canonical two-port forms: the one form type of the crate.
+///
+/// Z, Y, H and G take both port flows entering their ports; ABCD takes the port-2 flow leaving
+/// (module docs). The bond-graph matrices ([`crate::bondgraph::convert`]), the `.bg` language's
+/// `derive tmatrix ... form F`, synthesis targets and every command of the CLI use this type and
+/// this convention. It serializes as its lowercase name and parses from it:
+///
+/// ```
+/// use cauer::twoport::Form;
+///
+/// let form: Form = "z".parse().unwrap();
+/// assert_eq!(form, Form::Z);
+/// assert_eq!(serde_json::to_string(&Form::Abcd).unwrap(), "\"abcd\"");
+/// assert!("q".parse::<Form>().is_err());
+/// ```
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, serde::Serialize)]
+#[serde(rename_all = "lowercase")]
 pub enum Form {
     /// Transmission (chain) matrix: `(V1, I1)` from `(V2, I2)`, `I2` leaving.
     Abcd,
@@ -73,6 +90,40 @@ impl Form {
         }
     }
 
+    /// What the matrix is called: `transmission matrix`, `impedance matrix`, ...
+    pub fn title(self) -> &'static str {
+        match self {
+            Form::Abcd => "transmission matrix",
+            Form::Z => "impedance matrix",
+            Form::Y => "admittance matrix",
+            Form::H => "hybrid matrix",
+            Form::G => "inverse hybrid matrix",
+        }
+    }
+
+    /// The port variables the matrix relates, with the convention on the port-2 flow, in effort
+    /// and flow (`e`, `f`) words.
+    pub fn relation(self) -> &'static str {
+        match self {
+            Form::Abcd => "(e1, f1) = M (e2, f2), f2 leaving port 2",
+            Form::Z => "(e1, e2) = Z (f1, f2), both flows entering",
+            Form::Y => "(f1, f2) = Y (e1, e2), both flows entering",
+            Form::H => "(e1, f2) = H (f1, e2), both flows entering",
+            Form::G => "(f1, e2) = G (e1, f2), both flows entering",
+        }
+    }
+
+    /// The names of the four entries, row by row (`A B C D`, `z11 z12 z21 z22`, ...).
+    pub fn entry_names(self) -> [[&'static str; 2]; 2] {
+        match self {
+            Form::Abcd => [["A", "B"], ["C", "D"]],
+            Form::Z => [["z11", "z12"], ["z21", "z22"]],
+            Form::Y => [["y11", "y12"], ["y21", "y22"]],
+            Form::H => [["h11", "h12"], ["h21", "h22"]],
+            Form::G => [["g11", "g12"], ["g21", "g22"]],
+        }
+    }
+
     /// The ABCD entry whose vanishing makes this form not exist.
     fn pivot_name(self) -> &'static str {
         match self {
@@ -91,6 +142,20 @@ impl fmt::Display for Form {
     }
 }
 
+impl std::str::FromStr for Form {
+    type Err = TwoPortError;
+
+    /// Parses the lowercase name (`abcd`, `z`, `y`, `h`, `g`); upper case is accepted too.
+    fn from_str(text: &str) -> Result<Self, Self::Err> {
+        Form::ALL
+            .into_iter()
+            .find(|f| f.name().eq_ignore_ascii_case(text))
+            .ok_or_else(|| TwoPortError::UnknownForm {
+                name: text.to_string(),
+            })
+    }
+}
+
 /// Errors of two-port algebra.
 #[derive(Debug, Clone, PartialEq, Eq)]
 pub enum TwoPortError {
@@ -102,6 +167,8 @@ pub enum TwoPortError {
     },
     /// A section parameter is zero where it divides (a transformer ratio or gyrator modulus).
     ZeroParameter { section: &'static str },
+    /// A form name that is not one of `abcd`, `z`, `y`, `h`, `g`.
+    UnknownForm { name: String },
 }
 
 impl fmt::Display for TwoPortError {
@@ -115,6 +182,10 @@ impl fmt::Display for TwoPortError {
             TwoPortError::ZeroParameter { section } => {
                 write!(f, "the {section} parameter must be non-zero")
             }
+            TwoPortError::UnknownForm { name } => write!(
+                f,
+                "unknown two-port form `{name}`: the forms are abcd, z, y, h, g"
+            ),
         }
     }
 }
@@ -285,6 +356,31 @@ impl<T: Scalar> TwoPort<T> {
     }
 
     /// The cascade `self` then `next` (port 2 of `self` to port 1 of `next`), in ABCD form.
+    ///
+    /// An L section, a series `2s` then a shunt `1/(3s)`: its Z matrix (both currents entering)
+    /// is symmetric because the network is reciprocal, and a lone series element has no Z matrix:
+    ///
+    /// ```
+    /// use cauer::number::rat;
+    /// use cauer::poly::{Poly, RationalFunction};
+    /// use cauer::twoport::{Form, TwoPort, TwoPortError};
+    ///
+    /// let p = |c: &[i64]| Poly::from_descending(c.iter().map(|&x| rat(x)).collect());
+    /// let f = |n: &[i64], d: &[i64]| RationalFunction::new(p(n), p(d)).unwrap();
+    /// let series = TwoPort::series(f(&[2, 0], &[1]));
+    /// let l = series.cascade(&TwoPort::shunt(f(&[1], &[3, 0]))).unwrap();
+    /// assert_eq!(l.determinant(), RationalFunction::one());
+    /// let z = l.to_form(Form::Z).unwrap();
+    /// assert_eq!(z.entry(0, 0), &f(&[5, 0], &[1])); // z11 = 2s + 3s
+    /// assert_eq!(z.entry(0, 1), &f(&[3, 0], &[1])); // z12 = 3s
+    /// assert_eq!(z.entry(0, 1), z.entry(1, 0));
+    /// // Back to ABCD gives the cascade again.
+    /// assert_eq!(z.to_abcd().unwrap(), l);
+    /// assert!(matches!(
+    ///     series.to_form(Form::Z),
+    ///     Err(TwoPortError::FormDoesNotExist { form: Form::Z, zero_entry: "C" })
+    /// ));
+    /// ```
     pub fn cascade(&self, next: &Self) -> Result<Self, TwoPortError> {
         let a = self.to_abcd()?;
         let b = next.to_abcd()?;
@@ -342,13 +438,7 @@ impl<T: Scalar> TwoPort<T> {
 
 impl<T: Scalar> fmt::Display for TwoPort<T> {
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
-        let names: [[&str; 2]; 2] = match self.form {
-            Form::Abcd => [["A", "B"], ["C", "D"]],
-            Form::Z => [["z11", "z12"], ["z21", "z22"]],
-            Form::Y => [["y11", "y12"], ["y21", "y22"]],
-            Form::H => [["h11", "h12"], ["h21", "h22"]],
-            Form::G => [["g11", "g12"], ["g21", "g22"]],
-        };
+        let names = self.form.entry_names();
         for (name_row, row) in names.iter().zip(self.m.iter()) {
             for (name, entry) in name_row.iter().zip(row.iter()) {
                 writeln!(f, "{name} = {entry}")?;

@@ -5,9 +5,10 @@
 use cauer::bondgraph::{
     apply_limits, assign_causality, chain_transmission, convert, graph_transmission,
     laplace_transfer, sections_of_graph, state_equations, BondGraph, CausalityWarning, Domain,
-    NodeKind, Section, Signal, TwoPortForm, UnknownForm,
+    NodeKind, Section, Signal, UnknownForm,
 };
 use cauer::symbolic::{LimitPoint, SymMatrix2, SymRational};
+use cauer::twoport::Form;
 
 fn v(n: &str) -> SymRational {
     SymRational::var(n)
@@ -322,9 +323,11 @@ fn eq42_with_the_shaft_rigid() {
     assert_eq!(m.m[1].to_plain(), "B1 + B2 + (Jm + Js)*s + kh/s");
     // Reciprocal two-port: det M = 1.
     assert!(m.det().is_one());
-    // Z form: e1 = (A/C) f1 - (det/C) f2 with f2 leaving.
-    let z = convert(&m, TwoPortForm::Z).unwrap();
+    // Z form, both flows entering: z11 = A/C = Za, and z12 = z21 = 1/C = Za (reciprocal).
+    let z = convert(&m, Form::Z).unwrap();
     assert_eq!(z.m[0], v("Za"));
+    assert_eq!(z.m[1], v("Za"));
+    assert_eq!(z.m[2], v("Za"));
 }
 
 #[test]

@@ -60,7 +60,7 @@ pub enum BondGraphError {
 impl fmt::Display for BondGraphError {
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
         match self {
-            BondGraphError::Model(e) => write!(f, "{e}"),
+            BondGraphError::Model(_) => write!(f, "the bond graph is malformed"),
             BondGraphError::DerivativeCausality { elements } => write!(
                 f,
                 "derivative causality on {}: state equations need every storage element in integral causality",
@@ -74,14 +74,29 @@ impl fmt::Display for BondGraphError {
             }
             BondGraphError::NotAChain { reason } => write!(f, "not a chain of sections: {reason}"),
             BondGraphError::FormUndefined { form } => {
-                write!(f, "the {form:?} form does not exist for this two-port (division by zero)")
+                write!(
+                    f,
+                    "the {} form does not exist for this two-port (division by zero)",
+                    form.name().to_uppercase()
+                )
             }
-            BondGraphError::Symbolic(e) => write!(f, "{e}"),
+            BondGraphError::Symbolic(_) => write!(f, "the symbolic algebra failed"),
         }
     }
 }
 
-impl std::error::Error for BondGraphError {}
+/// The wrapped model and symbolic errors are the `source()`; the message says only where they
+/// arose, so that a renderer of the chain (`{:#}` of `anyhow`, the CLI's `caused by:` lines)
+/// prints each message once.
+impl std::error::Error for BondGraphError {
+    fn source(&self) -> Option<&(dyn std::error::Error + 'static)> {
+        match self {
+            BondGraphError::Model(e) => Some(e),
+            BondGraphError::Symbolic(e) => Some(e),
+            _ => None,
+        }
+    }
+}
 
 impl From<SymbolicError> for BondGraphError {
     fn from(e: SymbolicError) -> Self {

@@ -154,6 +154,37 @@ impl StateSpace {
 }
 
 /// The state-space model of `graph` (see the module documentation), with the causality used.
+///
+/// A mass `m = 2` on a spring `k = 50` and a damper `b = 3`, driven by a force, read from `.bg`
+/// text: the states are the momentum `p` of the mass and the displacement `q` of the spring, with
+/// `dp/dt = F - k q - (b/m) p` and `dq/dt = p/m`:
+///
+/// ```
+/// use cauer::bondgraph::elaborate::{elaborate, ParameterMode};
+/// use cauer::bondgraph::state_equations;
+/// use cauer::number::{rat, ratio};
+/// use cauer::symbolic::Env;
+///
+/// let source = "cauer 1
+/// param m = 2 kg ; param k = 50 N/m ; param b = 3 N*s/m
+/// bondgraph msd domain translational {
+///   Se F ; 1 v ; I mass = m ; C spring stiffness k ; R damper = b
+///   bond F -> v ; bond v -> mass ; bond v -> spring ; bond v -> damper
+/// }
+/// ";
+/// let parsed = cauer::lang::analyze(source);
+/// assert!(parsed.diagnostics.is_empty());
+/// let model = parsed.model.unwrap();
+/// let (elab, diagnostics) = elaborate(&model, ParameterMode::Numeric, Env::new());
+/// assert!(diagnostics.is_empty());
+/// let (ss, _causality) = state_equations(elab.graph("msd").unwrap()).unwrap();
+/// let names: Vec<&str> = ss.states.iter().map(|x| x.name.as_str()).collect();
+/// assert_eq!(names, ["p_mass", "q_spring"]);
+/// let a: Vec<Vec<_>> = ss.a.iter().map(|row| row.iter().map(|x| x.as_constant().unwrap()).collect()).collect();
+/// assert_eq!(a, [[ratio(-3, 2), rat(-50)], [ratio(1, 2), rat(0)]]);
+/// assert_eq!(ss.inputs, ["F"]);
+/// assert_eq!(ss.b[0][0].as_constant(), Some(rat(1)));
+/// ```
 pub fn state_equations(graph: &BondGraph) -> Result<(StateSpace, Causality), BondGraphError> {
     let errors = graph.validate();
     if let Some(e) = errors.into_iter().next() {

@@ -18,10 +18,13 @@
 //! a series section with the sum of its elements' impedances, each 0-junction a shunt section with
 //! the sum of their admittances, TF and GY as themselves) gives the same matrix, which is a test.
 //!
-//! The other forms follow figure 28 of the report, with the same variables (`f2` leaving):
-//! `Z = (1/C) [[A, -Δ], [1, -D]]` maps `(f1, f2)` to `(e1, e2)`, `Y = (1/B) [[D, -Δ], [1, -A]]`
-//! maps `(e1, e2)` to `(f1, f2)`, `H = (1/D) [[B, Δ], [1, -C]]` maps `(f1, e2)` to `(e1, f2)`,
-//! `G = (1/A) [[C, Δ], [1, -B]]` maps `(e1, f2)` to `(f1, e2)`, with `Δ = AD - BC`.
+//! The other forms ([`convert`]) take both flows *entering* their ports, as everywhere in cauer
+//! (see [`crate::twoport`]): with `f2' = -f2` and `Δ = AD - BC`,
+//! `Z = (1/C) [[A, Δ], [1, D]]` maps `(f1, f2')` to `(e1, e2)`, `Y = (1/B) [[D, -Δ], [-1, A]]`
+//! maps `(e1, e2)` to `(f1, f2')`, `H = (1/D) [[B, Δ], [-1, C]]` maps `(f1, e2)` to `(e1, f2')`,
+//! `G = (1/A) [[C, -Δ], [1, B]]` maps `(e1, f2')` to `(f1, e2)`. Z and Y of a reciprocal two-port
+//! are then symmetric. The report's figure 28 keeps `f2` leaving in every form, so its Z, Y, H and
+//! G differ from these by the sign of every entry that multiplies or yields `f2`.
 //!
 //! # References
 //! - L. P. Huelsman, *Circuits, Matrices and Linear Vector Spaces*, McGraw-Hill 1963.
@@ -31,7 +34,6 @@ use super::linear::{self, Treat};
 use super::model::{BondGraph, ModelError, NodeKind};
 use super::BondGraphError;
 use crate::symbolic::{SymMatrix2, SymRational, SymbolicError};
-use serde::Serialize;
 
 /// A section of a two-port chain.
 #[derive(Debug, Clone, PartialEq, Eq)]
@@ -73,23 +75,27 @@ pub fn chain_transmission(sections: &[Section]) -> Result<SymMatrix2, BondGraphE
     Ok(m)
 }
 
-/// A canonical two-port form.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize)]
-#[serde(rename_all = "lowercase")]
-pub enum TwoPortForm {
-    /// Transmission: `(e1, f1)` from `(e2, f2)`.
-    Abcd,
-    /// Impedance: `(e1, e2)` from `(f1, f2)`.
-    Z,
-    /// Admittance: `(f1, f2)` from `(e1, e2)`.
-    Y,
-    /// Hybrid (immittance): `(e1, f2)` from `(f1, e2)`.
-    H,
-    /// Inverse hybrid (adpedance): `(f1, e2)` from `(e1, f2)`.
-    G,
-}
+/// The two-port form: the crate's one form type, [`crate::twoport::Form`], under the name this
+/// module has always exported.
+pub type TwoPortForm = crate::twoport::Form;
 
-/// Converts a transmission matrix to another form (figure 28 of the report).
+/// Converts a transmission matrix to another form, with the conventions of
+/// [`crate::twoport`]: both flows entering in Z, Y, H and G (module docs).
+///
+/// An L section (series `Z1`, then shunt `Y2`) is reciprocal, so its impedance matrix is
+/// symmetric, `z12 = z21 = 1/Y2`:
+///
+/// ```
+/// use cauer::bondgraph::{chain_transmission, convert, Section};
+/// use cauer::symbolic::SymRational;
+/// use cauer::twoport::Form;
+///
+/// let (z1, y2) = (SymRational::var("Z1"), SymRational::var("Y2"));
+/// let m = chain_transmission(&[Section::Series(z1.clone()), Section::Shunt(y2.clone())]).unwrap();
+/// let z = convert(&m, Form::Z).unwrap();
+/// let z22 = y2.inv().unwrap();
+/// assert_eq!(z.m, [z1.add(&z22), z22.clone(), z22.clone(), z22]);
+/// ```
 pub fn convert(m: &SymMatrix2, form: TwoPortForm) -> Result<SymMatrix2, BondGraphError> {
     let [a, b, c, d] = &m.m;
     let delta = m.det();
@@ -97,31 +103,29 @@ pub fn convert(m: &SymMatrix2, form: TwoPortForm) -> Result<SymMatrix2, BondGrap
     let over = |x: &SymRational, p: &SymRational| -> Result<SymRational, BondGraphError> {
         x.div(p).map_err(|_| BondGraphError::FormUndefined { form })
     };
+    // With f2' = -f2 entering port 2, the matrices of `crate::twoport` (Huelsman):
+    // Z = (1/C) [[A, Δ], [1, D]], Y = (1/B) [[D, -Δ], [-1, A]],
+    // H = (1/D) [[B, Δ], [-1, C]], G = (1/A) [[C, -Δ], [1, B]].
     Ok(match form {
         TwoPortForm::Abcd => m.clone(),
-        TwoPortForm::Z => SymMatrix2::new(
-            over(a, c)?,
-            over(&delta.neg(), c)?,
-            over(&one, c)?,
-            over(&d.neg(), c)?,
-        ),
+        TwoPortForm::Z => SymMatrix2::new(over(a, c)?, over(&delta, c)?, over(&one, c)?, over(d, c)?),
         TwoPortForm::Y => SymMatrix2::new(
             over(d, b)?,
             over(&delta.neg(), b)?,
-            over(&one, b)?,
-            over(&a.neg(), b)?,
+            over(&one.neg(), b)?,
+            over(a, b)?,
         ),
         TwoPortForm::H => SymMatrix2::new(
             over(b, d)?,
             over(&delta, d)?,
-            over(&one, d)?,
-            over(&c.neg(), d)?,
+            over(&one.neg(), d)?,
+            over(c, d)?,
         ),
         TwoPortForm::G => SymMatrix2::new(
             over(c, a)?,
-            over(&delta, a)?,
+            over(&delta.neg(), a)?,
             over(&one, a)?,
-            over(&b.neg(), a)?,
+            over(b, a)?,
         ),
     })
 }

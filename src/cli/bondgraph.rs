@@ -34,33 +34,6 @@ pub struct CheckArgs {
     pub json: bool,
 }
 
-/// A two-port form on the command line.
-#[derive(clap::ValueEnum, Debug, Clone, Copy, PartialEq, Eq)]
-pub enum FormArg {
-    /// Transmission (ABCD).
-    Abcd,
-    /// Impedance.
-    Z,
-    /// Admittance.
-    Y,
-    /// Hybrid.
-    H,
-    /// Inverse hybrid.
-    G,
-}
-
-impl From<FormArg> for TwoPortForm {
-    fn from(f: FormArg) -> Self {
-        match f {
-            FormArg::Abcd => TwoPortForm::Abcd,
-            FormArg::Z => TwoPortForm::Z,
-            FormArg::Y => TwoPortForm::Y,
-            FormArg::H => TwoPortForm::H,
-            FormArg::G => TwoPortForm::G,
-        }
-    }
-}
-
 /// `cauer tmatrix FILE`.
 #[derive(clap::Args, Debug, Clone)]
 pub struct TmatrixArgs {
@@ -78,9 +51,9 @@ pub struct TmatrixArgs {
     /// Print the matrix as LaTeX.
     #[arg(long)]
     pub latex: bool,
-    /// The two-port form.
-    #[arg(long, value_enum, default_value = "abcd")]
-    pub form: FormArg,
+    /// The two-port form (Z, Y, H, G: both flows entering; ABCD: f2 leaving port 2).
+    #[arg(long, value_parser = super::common::form_parser(), default_value = "abcd")]
+    pub form: TwoPortForm,
     /// Also evaluate the matrix at s = jW (rad/s); needs numeric parameters.
     #[arg(long, value_name = "W")]
     pub at: Option<f64>,
@@ -397,27 +370,11 @@ pub fn tmatrix_report(
     })
 }
 
-fn form_description(form: TwoPortForm) -> &'static str {
-    match form {
-        TwoPortForm::Abcd => "(e1, f1) = M (e2, f2), f2 leaving port 2",
-        TwoPortForm::Z => "(e1, e2) = Z (f1, f2), f2 leaving port 2",
-        TwoPortForm::Y => "(f1, f2) = Y (e1, e2), f2 leaving port 2",
-        TwoPortForm::H => "(e1, f2) = H (f1, e2), f2 leaving port 2",
-        TwoPortForm::G => "(f1, e2) = G (e1, f2), f2 leaving port 2",
-    }
-}
-
 /// The text `cauer tmatrix` prints.
 pub fn render_tmatrix(r: &TmatrixReport, latex: bool) -> String {
     let mut out = format!(
         "{} of {} `{}` ({})",
-        match r.form {
-            TwoPortForm::Abcd => "transmission matrix",
-            TwoPortForm::Z => "impedance matrix",
-            TwoPortForm::Y => "admittance matrix",
-            TwoPortForm::H => "hybrid matrix",
-            TwoPortForm::G => "inverse hybrid matrix",
-        },
+        r.form.title(),
         r.source,
         r.target,
         if r.symbolic { "symbolic" } else { "exact" }
@@ -426,7 +383,7 @@ pub fn render_tmatrix(r: &TmatrixReport, latex: bool) -> String {
         out.push_str(&format!(", with {}", r.limits.join(", ")));
     }
     out.push('\n');
-    out.push_str(form_description(r.form));
+    out.push_str(r.form.relation());
     out.push('\n');
     if latex {
         out.push_str(&format!(
@@ -477,7 +434,7 @@ pub fn run_tmatrix(args: &TmatrixArgs) -> anyhow::Result<()> {
         &elab,
         target,
         args.symbolic,
-        args.form.into(),
+        args.form,
         args.at,
     )?;
     for w in warnings {

@@ -33,6 +33,15 @@ pub fn render_error(e: &anyhow::Error) -> String {
     out
 }
 
+/// The command-line values of a two-port form: `abcd`, `z`, `y`, `h`, `g`, parsed into the
+/// library's one form type, [`Form`](crate::twoport::Form), and listed in `--help`.
+pub fn form_parser() -> impl clap::builder::TypedValueParser<Value = crate::twoport::Form> {
+    use clap::builder::{PossibleValue, PossibleValuesParser, TypedValueParser};
+    use crate::twoport::Form;
+    PossibleValuesParser::new(Form::ALL.map(|f| PossibleValue::new(f.name()).help(f.title())))
+        .try_map(|name| name.parse::<Form>())
+}
+
 /// Parses `text` as a rational function of `s` with exact coefficients. `origin` names the
 /// text in diagnostics (for example `<EXPR>` or `<section 2>`).
 pub fn function_from_text(text: &str, origin: &str) -> anyhow::Result<RationalFunction<Rational>> {

@@ -68,8 +68,8 @@ pub struct SynthesizeArgs {
     #[arg(value_name = "SECTION")]
     pub sections: Vec<String>,
     /// The canonical form of the target entry.
-    #[arg(long, value_enum, default_value = "h")]
-    pub form: super::twoport::FormArg,
+    #[arg(long, value_parser = super::common::form_parser(), default_value = "h")]
+    pub form: Form,
     /// The target entry as row and column digits, e.g. 22.
     #[arg(long, default_value = "22")]
     pub entry: String,
@@ -627,7 +627,7 @@ pub fn run_synthesize(args: &SynthesizeArgs) -> anyhow::Result<()> {
         return Err(CliError("error: --desired is required with sections".to_string()).into());
     };
     let desired = function_from_text(desired_text, "<desired>")?;
-    let form: Form = args.form.into();
+    let form = args.form;
     let sol = solve(&sections, Target::entry(form, row, col), &desired)?;
     let pr = sol.impedance.as_ref().map(is_positive_real);
     if args.json {

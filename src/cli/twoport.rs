@@ -6,35 +6,8 @@ use crate::lang::{self, ExprKind};
 use crate::number::{format_f64, Rational};
 use crate::poly::Limit;
 use crate::twoport::{Form, TwoPort};
-use clap::{Args, ValueEnum};
+use clap::Args;
 use serde_json::json;
-
-/// The canonical forms as command-line values.
-#[derive(Clone, Copy, Debug, ValueEnum)]
-pub enum FormArg {
-    /// Transmission (chain) matrix.
-    Abcd,
-    /// Impedance matrix.
-    Z,
-    /// Admittance matrix.
-    Y,
-    /// Hybrid matrix.
-    H,
-    /// Inverse hybrid matrix.
-    G,
-}
-
-impl From<FormArg> for Form {
-    fn from(f: FormArg) -> Form {
-        match f {
-            FormArg::Abcd => Form::Abcd,
-            FormArg::Z => Form::Z,
-            FormArg::Y => Form::Y,
-            FormArg::H => Form::H,
-            FormArg::G => Form::G,
-        }
-    }
-}
 
 /// Arguments of `cauer twoport`.
 #[derive(Args, Debug)]
@@ -49,8 +22,8 @@ pub struct TwoportArgs {
     #[arg(required = true, value_name = "SECTION")]
     pub sections: Vec<String>,
     /// The canonical form to print.
-    #[arg(long, value_enum, default_value = "abcd")]
-    pub form: FormArg,
+    #[arg(long, value_parser = super::common::form_parser(), default_value = "abcd")]
+    pub form: Form,
     /// Evaluate at s = jW (rad/s) instead of printing symbolically in s; repeatable.
     #[arg(long = "at", value_name = "W", allow_negative_numbers = true)]
     pub at: Vec<f64>,
@@ -110,7 +83,7 @@ pub fn run(args: &TwoportArgs) -> anyhow::Result<()> {
         .enumerate()
         .map(|(i, t)| section(t, i))
         .collect::<anyhow::Result<Vec<_>>>()?;
-    let form: Form = args.form.into();
+    let form = args.form;
     let m = TwoPort::chain(&sections)?.to_form(form)?;
     let names = entry_names(form);
     if args.json {
@@ -169,12 +142,6 @@ pub fn run(args: &TwoportArgs) -> anyhow::Result<()> {
 }
 
 fn entry_names(form: Form) -> [(usize, usize, &'static str); 4] {
-    let n = match form {
-        Form::Abcd => ["A", "B", "C", "D"],
-        Form::Z => ["z11", "z12", "z21", "z22"],
-        Form::Y => ["y11", "y12", "y21", "y22"],
-        Form::H => ["h11", "h12", "h21", "h22"],
-        Form::G => ["g11", "g12", "g21", "g22"],
-    };
-    [(0, 0, n[0]), (0, 1, n[1]), (1, 0, n[2]), (1, 1, n[3])]
+    let [[n11, n12], [n21, n22]] = form.entry_names();
+    [(0, 0, n11), (0, 1, n12), (1, 0, n21), (1, 1, n22)]
 }

@@ -19,15 +19,20 @@ use std::fmt;
 #[derive(Debug, Clone, PartialEq)]
 pub enum BgError {
     /// Coupled inductors cannot be written with plain junctions.
-    Coupled,
+    Coupled {
+        /// The primary inductor.
+        primary: String,
+        /// The secondary inductor.
+        secondary: String,
+    },
 }
 
 impl fmt::Display for BgError {
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
         match self {
-            BgError::Coupled => write!(
+            BgError::Coupled { primary, secondary } => write!(
                 f,
-                "coupled inductors (a brune section) have no bond graph of plain junctions"
+                "the coupled inductors `{primary}` and `{secondary}` (a brune section) have no bond graph of plain junctions"
             ),
         }
     }
@@ -113,8 +118,11 @@ impl Writer {
 /// The `.bg` text of the circuit.
 pub fn emit(doc: &Document<'_>) -> Result<String, BgError> {
     let c = doc.circuit;
-    if !c.couplings.is_empty() {
-        return Err(BgError::Coupled);
+    if let Some(k) = c.couplings.first() {
+        return Err(BgError::Coupled {
+            primary: k.primary.clone(),
+            secondary: k.secondary.clone(),
+        });
     }
     let domain = match &c.domain {
         Domain::Translational { .. } => "translational",

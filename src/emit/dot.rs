@@ -3,7 +3,7 @@
 //! dashed edges between invisible midpoints.
 
 use super::{netlist, node_name, Document};
-use crate::domain::fmt_value;
+use crate::number::fmt_value;
 
 /// The DOT graph.
 pub fn emit(doc: &Document<'_>) -> String {

@@ -5,7 +5,8 @@
 //! element names, and the verification (`verified`, `error`, `tolerance`).
 
 use super::{netlist, node_name, Document};
-use crate::domain::{fmt_value, Domain, ElectricalMapping, Node};
+use crate::domain::{Domain, ElectricalMapping, Node};
+use crate::number::fmt_value;
 use crate::number::format_rational;
 use crate::realization::Verification;
 use serde_json::{json, Value};

@@ -3,7 +3,7 @@
 //! Every emitter takes a [`Document`]: the realized function, the [`Realization`] (method,
 //! verification, notes) and the [`Circuit`] it became in a domain. Each returns a `String`; the CLI
 //! writes it. Numbers are printed at fixed precision so that snapshots are stable: 6 significant
-//! digits in text, JSON and DOT ([`crate::domain::fmt_value`]), 4 in schematic labels, 10 in SPICE
+//! digits in text, JSON and DOT ([`crate::number::fmt_value`]), 4 in schematic labels, 10 in SPICE
 //! netlists (so that a simulation reproduces the exact network to better than `1e-9`).
 //!
 //! [`netlist`] flattens a circuit tree into two-terminal branches between numbered nodes: the

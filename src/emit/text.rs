@@ -2,7 +2,8 @@
 //! as an indented tree with each part's name, value and unit, then couplings and notes.
 
 use super::{function_text, verification_text, Document};
-use crate::domain::{fmt_value, Node};
+use crate::domain::Node;
+use crate::number::fmt_value;
 
 /// The text report of a realized circuit.
 pub fn emit(doc: &Document<'_>) -> String {

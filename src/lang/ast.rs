@@ -784,7 +784,12 @@ pub enum Derivation {
     Causality,
 }
 
-/// A canonical two-port form.
+/// The two-port form word of `derive tmatrix ... form abcd|z|y|h|g`.
+///
+/// It maps one to one onto the crate's form type, [`crate::twoport::Form`] (`From` both ways),
+/// whose conventions it takes: Z, Y, H and G with both flows entering, ABCD with the port-2 flow
+/// leaving. It remains a separate syntax-level enum only while the step runner still matches on
+/// its variant names; new code converts it with `Form::from` at once.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
 pub enum MatrixForm {
     /// `abcd`: transmission (chain) parameters.
@@ -797,6 +802,32 @@ pub enum MatrixForm {
     Hybrid,
     /// `g`: inverse hybrid parameters.
     InverseHybrid,
+}
+
+impl From<MatrixForm> for crate::twoport::Form {
+    fn from(f: MatrixForm) -> Self {
+        use crate::twoport::Form;
+        match f {
+            MatrixForm::Transmission => Form::Abcd,
+            MatrixForm::Impedance => Form::Z,
+            MatrixForm::Admittance => Form::Y,
+            MatrixForm::Hybrid => Form::H,
+            MatrixForm::InverseHybrid => Form::G,
+        }
+    }
+}
+
+impl From<crate::twoport::Form> for MatrixForm {
+    fn from(f: crate::twoport::Form) -> Self {
+        use crate::twoport::Form;
+        match f {
+            Form::Abcd => MatrixForm::Transmission,
+            Form::Z => MatrixForm::Impedance,
+            Form::Y => MatrixForm::Admittance,
+            Form::H => MatrixForm::Hybrid,
+            Form::G => MatrixForm::InverseHybrid,
+        }
+    }
 }
 
 /// A model-reduction method.

@@ -699,13 +699,7 @@ impl Builder<'_> {
                     Some(w) => Some(self.option(
                         w,
                         "two-port form",
-                        &[
-                            ("abcd", MatrixForm::Transmission),
-                            ("z", MatrixForm::Impedance),
-                            ("y", MatrixForm::Admittance),
-                            ("h", MatrixForm::Hybrid),
-                            ("g", MatrixForm::InverseHybrid),
-                        ],
+                        &crate::twoport::Form::ALL.map(|f| (f.name(), MatrixForm::from(f))),
                     )?),
                     None => None,
                 };

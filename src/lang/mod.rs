@@ -72,6 +72,18 @@ pub fn check(model: &ast::Model) -> Vec<Diagnostic> {
 
 /// Parses and checks `src`: the parse diagnostics followed by the check diagnostics, in source
 /// order. The model is `None` only when the text is not a cauer file.
+///
+/// A step naming a chain that does not exist is located, with a hint:
+///
+/// ```
+/// let source = "cauer 1\nchain c {\n  series 2*s\n}\nderive tmatrix of chian\n";
+/// let parsed = cauer::lang::analyze(source);
+/// assert!(parsed.model.is_some());
+/// let [d] = parsed.diagnostics.as_slice() else { panic!("one diagnostic") };
+/// assert_eq!(d.code(), "E022");
+/// assert_eq!(d.line_col(source), (5, 19));
+/// assert!(d.render("model.bg", source).contains("model.bg:5:19"));
+/// ```
 pub fn analyze(src: &str) -> Parsed {
     let mut parsed = parse(src);
     if let Some(model) = &parsed.model {

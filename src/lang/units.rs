@@ -217,6 +217,23 @@ pub enum UnitError {
     },
 }
 
+impl std::fmt::Display for UnitError {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        match self {
+            UnitError::UnknownSymbol { factor } => {
+                write!(f, "factor {} of the unit is not a known unit symbol", factor + 1)
+            }
+            UnitError::Overflow { factor } => write!(
+                f,
+                "the exponent of factor {} of the unit overflows the dimension",
+                factor + 1
+            ),
+        }
+    }
+}
+
+impl std::error::Error for UnitError {}
+
 /// The dimension of a unit expression.
 pub fn unit_dimension(unit: &Unit) -> Result<Dimension, UnitError> {
     let mut d = Dimension::NONE;

@@ -48,6 +48,35 @@ use crate::number::{rational_from_f64, Rational};
 use crate::poly::{Poly, RationalFunction};
 
 /// Decides exactly whether the impedance `z` is positive real.
+///
+/// A failed test comes with its witnesses. `Z = (s - 1)/(s + 1)` has its only pole in the left
+/// half plane, but `Re Z(jw) = (w^2 - 1)/(w^2 + 1)` is negative below 1 rad/s; the report names
+/// an exact rational frequency where it is, with the exact value there:
+///
+/// ```
+/// use cauer::number::{rat, rational_to_f64};
+/// use cauer::passivity::{is_positive_real, FailureReason};
+/// use cauer::poly::{Poly, RationalFunction};
+///
+/// let p = |c: &[i64]| Poly::from_descending(c.iter().map(|&x| rat(x)).collect());
+/// let z = RationalFunction::new(p(&[1, -1]), p(&[1, 1])).unwrap();
+/// let report = is_positive_real(&z);
+/// assert!(!report.positive_real);
+/// let (omega, value) = report
+///     .reasons
+///     .iter()
+///     .find_map(|r| match r {
+///         FailureReason::NegativeRealPart { omega, value } => Some((omega.clone(), value.clone())),
+///         _ => None,
+///     })
+///     .expect("a frequency where Re Z(jw) < 0");
+/// assert!(value < rat(0));
+/// // The witness checks out: (w^2 - 1)/(w^2 + 1) at the frequency found.
+/// let w2 = &omega * &omega;
+/// assert_eq!(value, (&w2 - rat(1)) / (&w2 + rat(1)));
+/// let re = z.eval_jw(rational_to_f64(&omega)).re;
+/// assert!((re - rational_to_f64(&value)).abs() < 1e-12);
+/// ```
 pub fn is_positive_real(z: &RationalFunction<Rational>) -> PositiveRealReport {
     oneport::positive_real_parts(z.num().ascending(), z.den().ascending())
         .expect("a rational function has a nonzero denominator")
@@ -70,7 +99,7 @@ pub fn is_positive_real_f64(
     let exact = |p: &Poly<f64>| -> Result<Vec<Rational>, PassivityError> {
         p.ascending()
             .iter()
-            .map(|&c| rational_from_f64(c).map_err(|_| PassivityError::NotFinite))
+            .map(|&c| rational_from_f64(c).map_err(|_| PassivityError::NotFinite { value: c }))
             .collect()
     };
     let mut report = oneport::positive_real_parts(&exact(z.num())?, &exact(z.den())?)?;

@@ -272,19 +272,24 @@ pub struct PositiveRealReport {
 }
 
 /// Errors of the positive-real test.
-#[derive(Debug, Clone, PartialEq, Eq)]
+#[derive(Debug, Clone, PartialEq)]
 pub enum PassivityError {
     /// The denominator is zero.
     ZeroDenominator,
     /// A floating-point coefficient is NaN or infinite.
-    NotFinite,
+    NotFinite {
+        /// The coefficient.
+        value: f64,
+    },
 }
 
 impl std::fmt::Display for PassivityError {
     fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
         match self {
             PassivityError::ZeroDenominator => write!(f, "the denominator is zero"),
-            PassivityError::NotFinite => write!(f, "a coefficient is nan or infinite"),
+            PassivityError::NotFinite { value } => {
+                write!(f, "a coefficient is {value}, not a finite number")
+            }
         }
     }
 }

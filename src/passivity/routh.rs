@@ -442,7 +442,9 @@ pub fn routh_array(p: &[Rational]) -> Result<RouthTable, RouthError> {
 /// case of the subresultant algorithm (Collins 1967; Brown and Traub 1971; every degree drop is
 /// one, which is exactly "no special case")
 ///
-/// $$I_2 = I_1[0] X_1, \qquad I_{k+1} = I_k[0] X_k / I_{k-1}[0]^2 \quad (k \ge 2),$$
+/// $$
+/// I_2 = I_1[0] X_1, \qquad I_{k+1} = I_k[0] X_k / I_{k-1}[0]^2 \quad (k \ge 2),
+/// $$
 ///
 /// where the division is exact. By induction each `I_k` is a positive multiple of the textbook
 /// row `R_k` (if `I_k = c_k R_k`, then `I_{k+1} = c_k^2 R_k[0]^2 / (c_{k-1} R_{k-1}[0]^2) R_{k+1}`),

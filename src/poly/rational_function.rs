@@ -29,6 +29,25 @@ pub struct RationalFunction<T: Scalar> {
 
 impl<T: Scalar> RationalFunction<T> {
     /// `num/den` in normal form; a zero denominator is an error.
+    ///
+    /// The normal form is in lowest terms with a monic denominator, so equal functions compare
+    /// equal:
+    ///
+    /// ```
+    /// use cauer::number::{rat, ratio};
+    /// use cauer::poly::{Poly, PolyError, RationalFunction};
+    ///
+    /// let p = |c: &[i64]| Poly::from_descending(c.iter().map(|&x| rat(x)).collect());
+    /// // (2 s^2 - 2) / (4 s + 4) = (s - 1) / 2.
+    /// let f = RationalFunction::new(p(&[2, 0, -2]), p(&[4, 4])).unwrap();
+    /// assert_eq!(f, RationalFunction::new(p(&[1, -1]), p(&[2])).unwrap());
+    /// assert_eq!(f.den(), &Poly::one());
+    /// assert_eq!(f.num().ascending(), &[ratio(-1, 2), ratio(1, 2)]);
+    /// // At s = j: (j - 1) / 2.
+    /// let v = f.eval_jw(1.0);
+    /// assert_eq!((v.re, v.im), (-0.5, 0.5));
+    /// assert_eq!(RationalFunction::new(p(&[1]), Poly::zero()), Err(PolyError::ZeroDenominator));
+    /// ```
     pub fn new(num: Poly<T>, den: Poly<T>) -> Result<Self, PolyError> {
         if den.is_zero() {
             return Err(PolyError::ZeroDenominator);
@@ -414,7 +433,7 @@ mod tests {
 
 /// A rational function prepared for fast evaluation on the imaginary axis.
 ///
-/// On `s = jw` a real polynomial splits as $p(j\omega) = E(-\omega^2) + j\omega\, O(-\omega^2)$,
+/// On `s = jw` a real polynomial splits as $p(j\omega) = E(-\omega^2) + j\omega\\, O(-\omega^2)$,
 /// where `E` and `O` hold the even and odd coefficients; each is a Horner evaluation in the real
 /// variable $x = -\omega^2$, so a point costs about `deg N + deg D` real multiply-adds and one
 /// complex division.

@@ -166,8 +166,8 @@ fn impedance_form(
     engine.notes.push(format!(
         "bott-duffin: w1 = {} rad/s, k = {}, R0 = Z(k) = {}",
         crate::number::format_f64(crate::number::rational_to_f64(u).sqrt(), 6),
-        crate::domain::fmt_value(&k),
-        crate::domain::fmt_value(&r0)
+        crate::number::fmt_value(&k),
+        crate::number::fmt_value(&r0)
     ));
     let _ = Rational::zero();
     Ok(Network::series(vec![branch_a, branch_b]))

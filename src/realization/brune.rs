@@ -100,10 +100,10 @@ pub(crate) fn cycle(
     engine.notes.push(format!(
         "brune: a section at w1 = {} rad/s with L1 = {}, L2 = {}, L3 = {}, C2 = {}",
         crate::number::format_f64(crate::number::rational_to_f64(&u).sqrt(), 6),
-        crate::domain::fmt_value(&section.l1),
-        crate::domain::fmt_value(&section.l2),
-        crate::domain::fmt_value(&section.l3),
-        crate::domain::fmt_value(&section.c2)
+        crate::number::fmt_value(&section.l1),
+        crate::number::fmt_value(&section.l2),
+        crate::number::fmt_value(&section.l3),
+        crate::number::fmt_value(&section.c2)
     ));
     Ok(Network::Brune(Box::new(section)))
 }

@@ -168,7 +168,7 @@ fn realize_class(
             method,
             step(&format!(
                 "the residue at x = -{}",
-                crate::domain::fmt_value(a)
+                crate::number::fmt_value(a)
             )),
             "k",
         )?;
@@ -297,7 +297,7 @@ fn fractions(f: &Rf, method: Method, class: Class) -> Result<Fractions, Realizat
             if p.is_positive() {
                 return Err(not(format!(
                     "a pole in the right half plane at {}",
-                    crate::domain::fmt_value(p)
+                    crate::number::fmt_value(p)
                 )));
             }
             let r = rem.eval(p) / dprime.eval(p);

@@ -183,7 +183,7 @@ impl Engine {
                         method,
                         format!(
                             "removing the poles at s^2 = -{} of {arm} (step {step})",
-                            crate::domain::fmt_value(&u)
+                            crate::number::fmt_value(&u)
                         ),
                         if is_z { "C" } else { "L" },
                     )?;
@@ -232,7 +232,7 @@ impl Engine {
                                     method,
                                     reason: format!(
                                         "Re {arm}(jw) reaches {} at zero or infinity",
-                                        crate::domain::fmt_value(&c)
+                                        crate::number::fmt_value(&c)
                                     ),
                                 });
                             }
@@ -341,8 +341,8 @@ impl Engine {
                                 method: self.method,
                                 reason: format!(
                                     "Re Z(jw) = {} < 0 at w^2 = {}",
-                                    crate::domain::fmt_value(&r),
-                                    crate::domain::fmt_value(&u)
+                                    crate::number::fmt_value(&r),
+                                    crate::number::fmt_value(&u)
                                 ),
                             });
                         }

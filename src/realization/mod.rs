@@ -249,6 +249,42 @@ impl fmt::Display for RealizationError {
 impl std::error::Error for RealizationError {}
 
 /// Realizes the impedance `z` with `method` and verifies the result.
+///
+/// The LC impedance `Z = (s^2 + 1)(s^2 + 3) / (s (s^2 + 2))` in Foster's first form is
+/// `s + 3/(2s) + (s/2)/(s^2 + 2)`: an inductor `L = 1`, a capacitor `C = 2/3` and a parallel
+/// tank `L = 1/4`, `C = 2` in series, every value exact:
+///
+/// ```
+/// use cauer::number::{rat, ratio};
+/// use cauer::poly::{Poly, RationalFunction};
+/// use cauer::realization::{realize, ElementKind, Method};
+///
+/// let p = |c: &[i64]| Poly::from_descending(c.iter().map(|&x| rat(x)).collect());
+/// let z = RationalFunction::new(p(&[1, 0, 4, 0, 3]), p(&[1, 0, 2, 0])).unwrap();
+/// let foster = realize(&z, Method::Foster1).unwrap();
+/// let mut values: Vec<(ElementKind, _)> = foster
+///     .network
+///     .elements()
+///     .iter()
+///     .map(|e| (e.kind, e.value.clone()))
+///     .collect();
+/// values.sort_by(|a, b| a.1.cmp(&b.1));
+/// assert_eq!(
+///     values,
+///     [
+///         (ElementKind::Inductance, ratio(1, 4)),
+///         (ElementKind::Capacitance, ratio(2, 3)),
+///         (ElementKind::Inductance, rat(1)),
+///         (ElementKind::Capacitance, rat(2)),
+///     ]
+/// );
+/// // Every result is verified: the network's impedance is the input, exactly.
+/// assert_eq!(foster.network.impedance().unwrap(), z);
+/// // Cauer's first form of the same function is a ladder with as many elements.
+/// let cauer = realize(&z, Method::Cauer1).unwrap();
+/// assert_eq!(cauer.network.element_count(), 4);
+/// assert_eq!(cauer.network.impedance().unwrap(), z);
+/// ```
 pub fn realize(
     z: &RationalFunction<Rational>,
     method: Method,

@@ -3,13 +3,17 @@
 //! With the Gramians factored as `P = L_c L_c^T` and `Q = L_o L_o^T` ([`super::lyapunov`]),
 //! the singular value decomposition
 //!
-//! $$L_o^T L_c = W \Sigma V^T, \qquad \Sigma = \mathrm{diag}(\sigma_1 \ge \dots \ge \sigma_n)$$
+//! $$
+//! L_o^T L_c = W \Sigma V^T, \qquad \Sigma = \mathrm{diag}(\sigma_1 \ge \dots \ge \sigma_n)
+//! $$
 //!
 //! gives the Hankel singular values `sigma_i = sqrt(lambda_i(P Q))` and, for an order `r`, the
 //! projections (square-root method of Laub et al. and of Tombs and Postlethwaite)
 //!
-//! $$T_R = L_c V_r \Sigma_r^{-1/2}, \qquad T_L = L_o W_r \Sigma_r^{-1/2}, \qquad
-//!   T_L^T T_R = I_r,$$
+//! $$
+//! T_R = L_c V_r \Sigma_r^{-1/2}, \qquad T_L = L_o W_r \Sigma_r^{-1/2}, \qquad
+//! T_L^T T_R = I_r,
+//! $$
 //!
 //! and the reduced model `(T_L^T A T_R, T_L^T B, C T_R, D)`, whose Gramians both equal
 //! `Sigma_r`. With `r` the number of Hankel singular values above the rank tolerance
@@ -21,8 +25,10 @@
 //! The DC-matching variant ([`TruncationMethod::MatchDc`], singular perturbation approximation
 //! of Liu and Anderson) residualizes the discarded balanced states instead of deleting them:
 //!
-//! $$A_r = A_{11} - A_{12} A_{22}^{-1} A_{21},\ B_r = B_1 - A_{12} A_{22}^{-1} B_2,\
-//!   C_r = C_1 - C_2 A_{22}^{-1} A_{21},\ D_r = D - C_2 A_{22}^{-1} B_2,$$
+//! $$
+//! A_r = A_{11} - A_{12} A_{22}^{-1} A_{21},\ B_r = B_1 - A_{12} A_{22}^{-1} B_2,\quad
+//! C_r = C_1 - C_2 A_{22}^{-1} A_{21},\ D_r = D - C_2 A_{22}^{-1} B_2,
+//! $$
 //!
 //! so that `G_r(0) = G(0)`. Both variants satisfy the bound
 //! `||G - G_r||_inf <= 2 (sigma_{r+1} + ... + sigma_n)` (Glover 1984, Enns 1984; Liu and
@@ -232,6 +238,31 @@ pub fn balanced_realization(sys: &StateSpace) -> Result<(StateSpace, Vec<f64>), 
 }
 
 /// Balanced truncation (square-root method) of a stable system.
+///
+/// `G(s) = 1/(s + 1) + 1/(s + 100)` has one dominant state; truncated to order 1 with the
+/// discarded state residualized, the reduced model keeps the DC gain `G(0) = 1.01` and stays
+/// within the a priori bound `2 sigma_2`:
+///
+/// ```
+/// use cauer::reduction::{balanced_truncation, OrderChoice, StateSpace, TruncationMethod};
+///
+/// // (2 s + 101) / (s^2 + 101 s + 100), descending coefficients.
+/// let (sys, polynomial_part) =
+///     StateSpace::from_transfer_function(&[2.0, 101.0], &[1.0, 101.0, 100.0]).unwrap();
+/// assert!(polynomial_part.is_empty());
+/// let bt = balanced_truncation(&sys, OrderChoice::Fixed(1), TruncationMethod::MatchDc).unwrap();
+/// assert_eq!(bt.reduced.order(), 1);
+/// assert!(bt.hsv[1] < bt.hsv[0] / 10.0);
+/// assert_eq!(bt.error_bound, 2.0 * bt.hsv[1]);
+/// let (num, den) = bt.reduced.to_transfer_function().unwrap();
+/// let dc = num.last().unwrap() / den.last().unwrap();
+/// assert!((dc - 1.01).abs() < 1e-9);
+/// // The error at 1 rad/s is below the bound.
+/// let g = |s: num_complex::Complex64| 1.0 / (s + 1.0) + 1.0 / (s + 100.0);
+/// let s = num_complex::Complex64::new(0.0, 1.0);
+/// let gr = num.iter().fold(s * 0.0, |acc, c| acc * s + c) / den.iter().fold(s * 0.0, |acc, c| acc * s + c);
+/// assert!((g(s) - gr).norm() <= bt.error_bound);
+/// ```
 pub fn balanced_truncation(
     sys: &StateSpace,
     choice: OrderChoice,

@@ -6,9 +6,11 @@
 //! with `V = [V_s, V_u]` whose columns span the invariant subspaces of `A` for the eigenvalues
 //! with `Re < -delta` and `Re >= -delta`,
 //!
-//! $$V^{-1} A V = \begin{bmatrix} A_s & 0 \\ 0 & A_u \end{bmatrix},\quad
-//!   G = \underbrace{C V_s (sI - A_s)^{-1} W_s B + D}_{G_s}
-//!     + \underbrace{C V_u (sI - A_u)^{-1} W_u B}_{G_u},$$
+//! $$
+//! V^{-1} A V = \begin{bmatrix} A_s & 0 \\\\ 0 & A_u \end{bmatrix},\quad
+//! G = \underbrace{C V_s (sI - A_s)^{-1} W_s B + D}\_{G_s} +
+//! \underbrace{C V_u (sI - A_u)^{-1} W_u B}\_{G_u},
+//! $$
 //!
 //! with `W = V^{-1}` split by rows. The bases come from the spectral projectors
 //! `(I -+ sign(A + delta I)) / 2` ([`super::sign`]) by QR with column pivoting; the shift `delta`

@@ -3,9 +3,11 @@
 //! Level-set method of Boyd, Balakrishnan and Bruinsma-Steinbuch: for `gamma > sigma_max(D)`,
 //! `gamma` is a singular value of `G(jw)` exactly when `jw` is an eigenvalue of the Hamiltonian
 //!
-//! $$M_\gamma = \begin{bmatrix} A - B R^{-1} D^T C & -\gamma B R^{-1} B^T \\
-//!   \gamma C^T S^{-1} C & -A^T + C^T D R^{-1} B^T \end{bmatrix}, \quad
-//!   R = D^T D - \gamma^2 I,\ S = D D^T - \gamma^2 I.$$
+//! $$
+//! M_\gamma = \begin{bmatrix} A - B R^{-1} D^T C & -\gamma B R^{-1} B^T \\\\
+//! \gamma C^T S^{-1} C & -A^T + C^T D R^{-1} B^T \end{bmatrix}, \quad
+//! R = D^T D - \gamma^2 I,\ S = D D^T - \gamma^2 I.
+//! $$
 //!
 //! Starting from a lower bound `gamma_lb` (the largest of `sigma_max` at `w = 0`, at infinity and
 //! near the poles), each step takes `gamma = (1 + 2 tol) gamma_lb`, finds the imaginary-axis

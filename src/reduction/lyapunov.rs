@@ -2,7 +2,9 @@
 //!
 //! The controllability Gramian `P` and the observability Gramian `Q` of a stable system solve
 //!
-//! $$A P + P A^T + B B^T = 0, \qquad A^T Q + Q A + C^T C = 0.$$
+//! $$
+//! A P + P A^T + B B^T = 0, \qquad A^T Q + Q A + C^T C = 0.
+//! $$
 //!
 //! Both are solved on the real Schur form `A = U T U^T` ([`super::schur`]).
 //!
@@ -16,7 +18,9 @@
 //!   Partition `S = [s, s_2; 0, S_2]`, `V = [v, v_2; 0, V_2]`, `R = [r, r_2; 0, R_2]` with `s` the
 //!   leading 1x1 or 2x2 block. Then `s^T x + x s + r^T r = 0` gives `x = v^T v`; with
 //!   `ŝ = v s v^{-1}` and `α = r v^{-1}`,
-//!   $$ŝ^T v_2 + v_2 S_2 = -(v s_2 + α^T r_2),$$
+//!   $$
+//!   ŝ^T v_2 + v_2 S_2 = -(v s_2 + α^T r_2),
+//!   $$
 //!   and the trailing equation keeps its form with `R_2^T R_2` replaced by
 //!   `R_2^T R_2 + y^T y`, `y = r_2 - α v_2` (the identity `ŝ + ŝ^T = -α^T α` makes the cross terms
 //!   collapse). The new `R_2` is restored to triangular form by Givens rotations.

@@ -2,7 +2,9 @@
 //!
 //! A system is held in state-space form ([`StateSpace`]),
 //!
-//! $$\dot x = A x + B u, \qquad y = C x + D u, \qquad G(s) = C (sI - A)^{-1} B + D,$$
+//! $$
+//! \dot x = A x + B u, \qquad y = C x + D u, \qquad G(s) = C (sI - A)^{-1} B + D,
+//! $$
 //!
 //! and reduced by balancing its two Gramians. Everything here is numerical (`f64`, faer
 //! matrices); the exact stages of cauer (synthesis, the exact positive-real certificate) live

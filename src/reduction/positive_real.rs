@@ -11,7 +11,9 @@
 //! that is again positive real and minimal, with `D_r = D`. Its error bound (Gugercin and
 //! Antoulas 2004, section 3.3) is on the inverses:
 //!
-//! $$\| (Z + D^T)^{-1} - (Z_r + D^T)^{-1} \|_\infty \le 2 \|R^{-1}\|_2 \sum_{i > r} \pi_i .$$
+//! $$
+//! \\| (Z + D^T)^{-1} - (Z_r + D^T)^{-1} \\|\_\infty \le 2 \\|R^{-1}\\|\_2 \sum_{i > r} \pi_i .
+//! $$
 //!
 //! (The bound is checked numerically on random passive systems in this module's tests.)
 //!

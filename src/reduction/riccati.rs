@@ -2,8 +2,10 @@
 //!
 //! Positive-real balancing (Desai and Pal) needs the minimal solutions of
 //!
-//! $$A P + P A^T + (P C^T - B) R^{-1} (P C^T - B)^T = 0, \qquad
-//!   A^T Q + Q A + (Q B - C^T) R^{-1} (Q B - C^T)^T = 0, \qquad R = D + D^T > 0.$$
+//! $$
+//! A P + P A^T + (P C^T - B) R^{-1} (P C^T - B)^T = 0, \qquad
+//! A^T Q + Q A + (Q B - C^T) R^{-1} (Q B - C^T)^T = 0, \qquad R = D + D^T > 0.
+//! $$
 //!
 //! Both have the form `F X + X F^T + X G X + H = 0` with `G, H >= 0`: for `P`,
 //! `F = A - B R^{-1} C`, `G = C^T R^{-1} C`, `H = B R^{-1} B^T`; for `Q`, `F = (A - B R^{-1} C)^T`,
@@ -11,7 +13,9 @@
 //! (`F + X G` stable; in the scalar case it is the smaller root). It spans the stable invariant
 //! subspace `[I; X]` of the Hamiltonian
 //!
-//! $$\mathcal H = \begin{bmatrix} F^T & G \\ -H & -F \end{bmatrix},$$
+//! $$
+//! \mathcal H = \begin{bmatrix} F^T & G \\\\ -H & -F \end{bmatrix},
+//! $$
 //!
 //! found with the matrix sign function `W = sign(H)` ([`super::sign`]) as the least-squares
 //! solution of `[W_12; W_22 + I] X = -[W_11 + I; W_21]` (Roberts; Byers). Two Newton steps

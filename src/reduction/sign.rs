@@ -5,8 +5,10 @@
 //! one, so `(I - sign(A)) / 2` projects onto the stable invariant subspace. It is computed by
 //! Newton's iteration with determinant scaling,
 //!
-//! $$Z_0 = A, \qquad Z_{k+1} = \tfrac12 \left(c_k Z_k + (c_k Z_k)^{-1}\right),
-//!   \qquad c_k = |\det Z_k|^{-1/n},$$
+//! $$
+//! Z_0 = A, \qquad Z_{k+1} = \tfrac12 \left(c_k Z_k + (c_k Z_k)^{-1}\right),
+//! \qquad c_k = |\det Z_k|^{-1/n},
+//! $$
 //!
 //! the scaling dropped once the iterates settle (relative change below `1e-2`). Convergence is
 //! global and quadratic; an eigenvalue on or near the axis shows as a failure to converge in 100

@@ -2,20 +2,26 @@
 //!
 //! A [`StateSpace`] holds `A` (n x n), `B` (n x m), `C` (p x n) and `D` (p x m) with
 //!
-//! $$G(s) = C (sI - A)^{-1} B + D.$$
+//! $$
+//! G(s) = C (sI - A)^{-1} B + D.
+//! $$
 //!
 //! A scalar transfer function `G = N/D` (coefficients in **descending** powers of `s`) is split
 //! by polynomial division into a polynomial part `P(s)` with `P(0) = 0`, a constant `d` and a
 //! strictly proper remainder `r(s)/a(s)` with `a` monic:
 //!
-//! $$G(s) = P(s) + d + \frac{c_1 s^{n-1} + \dots + c_n}{s^n + a_1 s^{n-1} + \dots + a_n}.$$
+//! $$
+//! G(s) = P(s) + d + \frac{c_1 s^{n-1} + \dots + c_n}{s^n + a_1 s^{n-1} + \dots + a_n}.
+//! $$
 //!
 //! The polynomial part is kept aside: an impedance with an inductor, `L s`, is improper and has
 //! no state-space realization, and it must be added back after the reduction. The proper part is
 //! realized in the controllable companion form, the report's eq. 51:
 //!
-//! $$A = \begin{bmatrix} -a_1 & -a_2 & \cdots & -a_n \\ 1 & 0 & & \\ & \ddots & \ddots & \\
-//!       & & 1 & 0 \end{bmatrix}, \quad B = e_1, \quad C = [c_1, \dots, c_n], \quad D = d,$$
+//! $$
+//! A = \begin{bmatrix} -a_1 & -a_2 & \cdots & -a_n \\\\ 1 & 0 & & \\\\ & \ddots & \ddots & \\\\
+//! & & 1 & 0 \end{bmatrix}, \quad B = e_1, \quad C = [c_1, \dots, c_n], \quad D = d,
+//! $$
 //!
 //! or in the observable companion form, its transpose `(A^T, C^T, B^T, D)`.
 //! The way back, for a SISO system, uses `det(sI - A + BC) = det(sI - A) (1 + C (sI-A)^{-1} B)`,

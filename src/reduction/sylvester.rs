@@ -3,8 +3,10 @@
 //! With `A` (m x m) and `B` (n x n) upper quasi-triangular (real Schur forms) the equation
 //! decouples into small ones for the blocks `X_kl` (1x1, 1x2, 2x1 or 2x2),
 //!
-//! $$A_{kk} X_{kl} + X_{kl} B_{ll} = C_{kl} - \sum_{j > k} A_{kj} X_{jl}
-//!   - \sum_{j < l} X_{kj} B_{jl},$$
+//! $$
+//! A_{kk} X_{kl} + X_{kl} B_{ll} = C_{kl} - \sum_{j > k} A_{kj} X_{jl} -
+//! \sum_{j < l} X_{kj} B_{jl},
+//! $$
 //!
 //! solved from the bottom block row up and from the left block column to the right, each by
 //! Gaussian elimination with complete pivoting on its Kronecker form

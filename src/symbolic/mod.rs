@@ -327,6 +327,21 @@ impl SymRational {
     }
 
     /// The limit as `var` goes to zero or infinity, the other variables held fixed.
+    ///
+    /// A spring `K` in series with an inerter `J`, `Z = K J s / (J s^2 + K)`, becomes the inerter
+    /// alone as the spring stiffens (`K -> inf`, the report's rigid shaft) and vanishes as it
+    /// softens:
+    ///
+    /// ```
+    /// use cauer::symbolic::{LimitPoint, SymRational};
+    ///
+    /// let (k, j, s) = (SymRational::var("K"), SymRational::var("J"), SymRational::s());
+    /// let z = k.mul(&j).mul(&s).div(&j.mul(&s).mul(&s).add(&k)).unwrap();
+    /// assert_eq!(z.limit("K", LimitPoint::Infinity).unwrap(), j.mul(&s));
+    /// assert!(z.limit("K", LimitPoint::Zero).unwrap().is_zero());
+    /// // A limit that does not exist is an error, not a guess.
+    /// assert!(k.limit("K", LimitPoint::Infinity).is_err());
+    /// ```
     pub fn limit(&self, var: &str, to: LimitPoint) -> Result<SymRational, SymbolicError> {
         if self.is_zero() {
             return Ok(SymRational::zero());

@@ -124,14 +124,23 @@ pub enum FlagshipError {
 impl std::fmt::Display for FlagshipError {
     fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
         match self {
-            FlagshipError::Spec(e) => write!(f, "{e}"),
-            FlagshipError::Solve(e) => write!(f, "{e}"),
+            FlagshipError::Spec(_) => write!(f, "the band-reject specification is invalid"),
+            FlagshipError::Solve(_) => write!(f, "the flagship chain cannot be solved for Y_a"),
             FlagshipError::ZeroAdmittance => write!(f, "the solved admittance is zero"),
         }
     }
 }
 
-impl std::error::Error for FlagshipError {}
+/// The specification or solver error is the `source()`.
+impl std::error::Error for FlagshipError {
+    fn source(&self) -> Option<&(dyn std::error::Error + 'static)> {
+        match self {
+            FlagshipError::Spec(e) => Some(e),
+            FlagshipError::Solve(e) => Some(e),
+            FlagshipError::ZeroAdmittance => None,
+        }
+    }
+}
 
 /// Solves the flagship chain for `Y_a` and returns `Z_a = 1 / Y_a`, exactly.
 pub fn synthesize_actuator(p: &FlagshipParameters) -> Result<FlagshipSynthesis, FlagshipError> {

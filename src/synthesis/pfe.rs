@@ -453,6 +453,29 @@ pub struct PassiveSplit {
 }
 
 /// Expands `z` in partial fractions and classifies each term as passive or not (C.3).
+///
+/// `Z = (s^2 + 2 s - 1) / (s^2 - 1) = 1 + 1/(s - 1) + 1/(s + 1)` has a pole in the right half
+/// plane; the split keeps `1 + 1/(s + 1)` as the passive part and `1/(s - 1)` as the rest:
+///
+/// ```
+/// use cauer::number::rat;
+/// use cauer::passivity::is_positive_real;
+/// use cauer::poly::{Poly, RationalFunction};
+/// use cauer::synthesis::{partial_fractions, split_passive};
+///
+/// let p = |c: &[i64]| Poly::from_descending(c.iter().map(|&x| rat(x)).collect());
+/// let f = |n: &[i64], d: &[i64]| RationalFunction::new(p(n), p(d)).unwrap();
+/// let z = f(&[1, 2, -1], &[1, 0, -1]);
+/// let expansion = partial_fractions(&z);
+/// assert!(expansion.exact);
+/// assert_eq!(expansion.terms.len(), 3);
+/// assert_eq!(expansion.sum(), z);
+/// let split = split_passive(&z);
+/// assert_eq!(split.passive, f(&[1, 2], &[1, 1]));
+/// assert_eq!(split.active, f(&[1], &[1, -1]));
+/// assert_eq!(&split.passive + &split.active, z);
+/// assert!(is_positive_real(&split.passive).positive_real);
+/// ```
 pub fn split_passive(z: &RationalFunction<Rational>) -> PassiveSplit {
     let expansion = partial_fractions(z);
     let mut terms = Vec::new();

@@ -148,12 +148,22 @@ impl std::fmt::Display for SynthesisError {
                 "the solution makes the {} matrix undefined (its pivot vanishes)",
                 form.name().to_uppercase()
             ),
-            SynthesisError::TwoPort(e) => write!(f, "{e}"),
+            SynthesisError::TwoPort(_) => {
+                write!(f, "a known section has no transmission (ABCD) matrix")
+            }
         }
     }
 }
 
-impl std::error::Error for SynthesisError {}
+/// The two-port error of a known section is the `source()`.
+impl std::error::Error for SynthesisError {
+    fn source(&self) -> Option<&(dyn std::error::Error + 'static)> {
+        match self {
+            SynthesisError::TwoPort(e) => Some(e),
+            _ => None,
+        }
+    }
+}
 
 impl From<TwoPortError> for SynthesisError {
     fn from(e: TwoPortError) -> Self {
@@ -250,6 +260,28 @@ fn affine_target(
 }
 
 /// Solves the chain for its unknown so that the target entry equals `desired`, exactly.
+///
+/// A series unknown `X` in front of a shunt admittance `1/(s + 1)` gives the input impedance
+/// `Z_11 = X + s + 1`; asking for `Z_11 = s^2 + s + 2` gives `X = s^2 + 1`:
+///
+/// ```
+/// use cauer::number::rat;
+/// use cauer::poly::{Poly, RationalFunction};
+/// use cauer::synthesis::{solve, Section, Target, UnknownKind};
+/// use cauer::twoport::{Form, TwoPort};
+///
+/// let p = |c: &[i64]| Poly::from_descending(c.iter().map(|&x| rat(x)).collect());
+/// let f = |n: &[i64], d: &[i64]| RationalFunction::new(p(n), p(d)).unwrap();
+/// let sections = [
+///     Section::Unknown(UnknownKind::SeriesImpedance),
+///     Section::Known(TwoPort::shunt(f(&[1], &[1, 1]))),
+/// ];
+/// let solution = solve(&sections, Target::input_impedance(), &f(&[1, 1, 2], &[1])).unwrap();
+/// assert_eq!(solution.unknown, f(&[1, 0, 1], &[1]));
+/// // The solved chain meets the target exactly.
+/// let z = solution.chain.to_form(Form::Z).unwrap();
+/// assert_eq!(z.entry(0, 0), &f(&[1, 1, 2], &[1]));
+/// ```
 pub fn solve(
     sections: &[Section],
     target: Target,
@@ -340,6 +372,42 @@ mod tests {
             Poly::from_ascending(den.iter().map(|&c| rat(c)).collect()),
         )
         .unwrap()
+    }
+
+    #[test]
+    fn a_wrapped_two_port_error_is_the_source_of_the_chain() {
+        use std::error::Error;
+        // A known section given in Z form with z21 = 0 has no ABCD matrix.
+        let open = TwoPort::new(Form::Z, [[f(&[1], &[1]), Rf::zero()], [Rf::zero(), f(&[1], &[1])]]);
+        let sections = vec![
+            Section::Unknown(UnknownKind::SeriesImpedance),
+            Section::Known(open),
+        ];
+        let err = solve(&sections, Target::input_impedance(), &f(&[1], &[1])).unwrap_err();
+        let flagship = super::super::flagship::FlagshipError::Solve(err);
+        // Walk the chain: flagship error -> synthesis error -> two-port error -> end.
+        let mut chain: Vec<String> = Vec::new();
+        let mut next: Option<&dyn Error> = Some(&flagship);
+        while let Some(e) = next {
+            chain.push(e.to_string());
+            next = e.source();
+        }
+        assert_eq!(
+            chain,
+            [
+                "the flagship chain cannot be solved for Y_a",
+                "a known section has no transmission (ABCD) matrix",
+                "the ABCD matrix does not exist: the transfer entry (z21, y21, h21 or g21) is identically zero",
+            ]
+        );
+        let inner = flagship.source().and_then(|e| e.source()).unwrap();
+        assert_eq!(
+            inner.downcast_ref::<TwoPortError>(),
+            Some(&TwoPortError::FormDoesNotExist {
+                form: Form::Abcd,
+                zero_entry: "the transfer entry (z21, y21, h21 or g21)"
+            })
+        );
     }
 
     #[test]
