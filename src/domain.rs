@@ -358,12 +358,12 @@ impl std::error::Error for DomainError {}
 /// let z = Network::series(vec![Network::r(rat(3)), Network::c(ratio(1, 2))]);
 /// let mech = map(&z, &Domain::Translational { frame: Frame::Floating }).unwrap();
 /// assert!(matches!(mech.root, Node::Parallel(_)));
-/// let parts: Vec<_> = mech.parts().iter().map(|p| (p.kind, p.value.clone())).collect();
+/// let parts: Vec<_> = mech.root.parts().iter().map(|p| (p.kind, p.value.clone())).collect();
 /// assert_eq!(parts, [(PartKind::Damper, rat(3)), (PartKind::Spring, rat(2))]);
 ///
 /// let motor = Domain::Electrical { mapping: ElectricalMapping::Motor { kt: rat(2) } };
 /// let elec = map(&z, &motor).unwrap();
-/// let parts: Vec<_> = elec.parts().iter().map(|p| (p.kind, p.value.clone())).collect();
+/// let parts: Vec<_> = elec.root.parts().iter().map(|p| (p.kind, p.value.clone())).collect();
 /// assert_eq!(parts, [(PartKind::Resistor, ratio(4, 3)), (PartKind::Inductor, rat(2))]);
 /// // At s = j: Z_e = 4 / Z(j) = 4 / (3 - 2j).
 /// let s = Complex64::new(0.0, 1.0);

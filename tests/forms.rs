@@ -169,6 +169,43 @@ fn a_parsed_chain_agrees_with_the_twoport_route() {
     }
 }
 
+#[test]
+fn a_two_port_bond_graph_agrees_with_the_twoport_route() {
+    // An L section as a bond graph: the 1-junction carries the series inductance 2 (2s), the
+    // 0-junction the shunt capacitance 3 (admittance 3s); port 1 points in, port 2 out.
+    let source = "cauer 1
+bondgraph lsec domain electrical {
+  Se Vin ; 1 a ; I L = 2 ; 0 b ; C Cap = 3 ; Se Vout
+  bond Vin -> a as in ; bond a -> L ; bond a -> b ; bond b -> Cap ; bond b -> Vout as out
+  port p1 = in
+  port p2 = out
+}
+";
+    let parsed = cauer::lang::analyze(source);
+    assert!(parsed.diagnostics.is_empty(), "{:?}", parsed.diagnostics);
+    let (elab, diags) = elaborate(&parsed.model.unwrap(), ParameterMode::Numeric, Env::new());
+    assert!(diags.iter().all(|d| !d.is_error()));
+    let graph = elab.graph("lsec").unwrap();
+    let m = cauer::bondgraph::graph_transmission(graph).unwrap();
+    let from_sections =
+        chain_transmission(&cauer::bondgraph::sections_of_graph(graph).unwrap()).unwrap();
+    assert_eq!(m, from_sections);
+    let t = TwoPort::series(rf(&[2, 0], &[1]))
+        .cascade(&TwoPort::shunt(rf(&[3, 0], &[1])))
+        .unwrap();
+    for form in Form::ALL {
+        assert_same(
+            &convert(&m, form).unwrap(),
+            &t.to_form(form).unwrap(),
+            "the bond-graph L section",
+        );
+    }
+    // Reciprocal: z12 = z21 = 1/(3s).
+    let z = convert(&m, Form::Z).unwrap();
+    assert_eq!(univariate(&z.m[1]), rf(&[1], &[3, 0]));
+    assert_eq!(z.m[1], z.m[2]);
+}
+
 fn cauer(args: &[&str]) -> serde_json::Value {
     let out = Command::new(env!("CARGO_BIN_EXE_cauer"))
         .args(args)
