@@ -17,7 +17,7 @@
 //! | canonical | translational | rotational |
 //! | --- | --- | --- |
 //! | `R` | damper `c = R` [N s/m] | rotary damper `c = R` [N m s/rad] |
-//! | `L` | inerter `b = L` [kg] | rotary inerter `b = L` [kg m^2] |
+//! | `L` | inerter `b = L` \[kg\] | rotary inerter `b = L` \[kg m^2\] |
 //! | `C` | spring `k = 1/C` [N/m] | torsion spring `k = 1/C` [N m/rad] |
 //!
 //! The inerter is what makes every network two-terminal. A *mass* is an inerter with one terminal
@@ -137,19 +137,19 @@ impl Domain {
 /// A physical part kind, with its JSON name and SI unit.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, PartialOrd, Ord)]
 pub enum PartKind {
-    /// Resistor [ohm].
+    /// Resistor \[ohm\].
     Resistor,
-    /// Inductor [H].
+    /// Inductor \[H\].
     Inductor,
-    /// Capacitor [F].
+    /// Capacitor \[F\].
     Capacitor,
     /// Translational damper [N s/m].
     Damper,
     /// Translational spring [N/m].
     Spring,
-    /// Translational inerter [kg].
+    /// Translational inerter \[kg\].
     Inerter,
-    /// Mass [kg], one terminal on the inertial frame.
+    /// Mass \[kg\], one terminal on the inertial frame.
     Mass,
     /// Rotary damper [N m s/rad].
     RotaryDamper,
@@ -277,7 +277,7 @@ pub struct Coupling {
     pub primary: String,
     /// Name of the secondary inductor.
     pub secondary: String,
-    /// Mutual inductance `M` [H] with `M^2 = Lp Ls`.
+    /// Mutual inductance `M` \[H\] with `M^2 = Lp Ls`.
     pub mutual: Rational,
     /// Turns ratio `n = M / Lp` of the equivalent ideal transformer.
     pub turns_ratio: Rational,

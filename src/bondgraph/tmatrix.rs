@@ -108,7 +108,9 @@ pub fn convert(m: &SymMatrix2, form: TwoPortForm) -> Result<SymMatrix2, BondGrap
     // H = (1/D) [[B, Δ], [-1, C]], G = (1/A) [[C, -Δ], [1, B]].
     Ok(match form {
         TwoPortForm::Abcd => m.clone(),
-        TwoPortForm::Z => SymMatrix2::new(over(a, c)?, over(&delta, c)?, over(&one, c)?, over(d, c)?),
+        TwoPortForm::Z => {
+            SymMatrix2::new(over(a, c)?, over(&delta, c)?, over(&one, c)?, over(d, c)?)
+        }
         TwoPortForm::Y => SymMatrix2::new(
             over(d, b)?,
             over(&delta.neg(), b)?,

@@ -429,14 +429,7 @@ pub fn run_tmatrix(args: &TmatrixArgs) -> anyhow::Result<()> {
         (_, Some(g)) => Some(Target::Graph(g.clone())),
         _ => None,
     };
-    let report = tmatrix_report(
-        &model,
-        &elab,
-        target,
-        args.symbolic,
-        args.form,
-        args.at,
-    )?;
+    let report = tmatrix_report(&model, &elab, target, args.symbolic, args.form, args.at)?;
     for w in warnings {
         eprint!("{w}");
     }

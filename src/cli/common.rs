@@ -36,8 +36,8 @@ pub fn render_error(e: &anyhow::Error) -> String {
 /// The command-line values of a two-port form: `abcd`, `z`, `y`, `h`, `g`, parsed into the
 /// library's one form type, [`Form`](crate::twoport::Form), and listed in `--help`.
 pub fn form_parser() -> impl clap::builder::TypedValueParser<Value = crate::twoport::Form> {
-    use clap::builder::{PossibleValue, PossibleValuesParser, TypedValueParser};
     use crate::twoport::Form;
+    use clap::builder::{PossibleValue, PossibleValuesParser, TypedValueParser};
     PossibleValuesParser::new(Form::ALL.map(|f| PossibleValue::new(f.name()).help(f.title())))
         .try_map(|name| name.parse::<Form>())
 }

@@ -221,7 +221,11 @@ impl std::fmt::Display for UnitError {
     fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
         match self {
             UnitError::UnknownSymbol { factor } => {
-                write!(f, "factor {} of the unit is not a known unit symbol", factor + 1)
+                write!(
+                    f,
+                    "factor {} of the unit is not a known unit symbol",
+                    factor + 1
+                )
             }
             UnitError::Overflow { factor } => write!(
                 f,

@@ -28,7 +28,7 @@
 //!
 //! # Shaping filter (report eq. 38)
 //! `G(s) = K_n s^2 / (s^4 + a1 s^3 + a2 s^2 + a3 s + a4)` with `K_n = 1.341`, `a1 = 0.641`,
-//! `a2 = 0.648`, `a3 = 0.135`, `a4 = 0.0641` (the report's, taken from its ref. [7]). Driven by
+//! `a2 = 0.648`, `a3 = 0.135`, `a4 = 0.0641` (the report's, taken from its ref. \[7\]). Driven by
 //! white noise it gives a wave-like process whose power spectrum is `|G(jw)|^2`; the report uses
 //! its magnitude as a normalized disturbance shape. The disturbance band of the report is
 //! 0.18-1.25 rad/s ([`SEA_STATE_BAND`]).

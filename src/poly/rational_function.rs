@@ -501,7 +501,7 @@ impl FrequencyResponse {
 
     /// `F(j w)` at every frequency of `ws`, written into `out` (which must be as long).
     ///
-    /// Points are taken in blocks of [`LANES`]: the four Horner recurrences of a block run in
+    /// Points are taken in blocks of `LANES` (eight): the four Horner recurrences of a block run in
     /// lockstep over independent lanes, which the compiler turns into SIMD instructions, and the
     /// complex quotient is formed as `N conj(D) / |D|^2` with one real division a lane. The
     /// arithmetic is the same as [`FrequencyResponse::at`] except for that quotient, which can

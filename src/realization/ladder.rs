@@ -20,7 +20,7 @@
 //!
 //! When the minimum of `Re W(jw)` lies at a finite `w1 > 0`, what is left after removing it is a
 //! *minimum function*, and the plain ladder refuses. Brune ([`super::brune`]) and Bott-Duffin
-//! ([`super::bott_duffin`]) take over there and call back into [`Engine::realize_z`] for what
+//! ([`super::bott_duffin`]) take over there and call back into `Engine::realize_z` for what
 //! remains.
 //!
 //! # References

@@ -19,7 +19,7 @@
 //!   leading 1x1 or 2x2 block. Then `s^T x + x s + r^T r = 0` gives `x = v^T v`; with
 //!   `ŝ = v s v^{-1}` and `α = r v^{-1}`,
 //!   $$
-//!   ŝ^T v_2 + v_2 S_2 = -(v s_2 + α^T r_2),
+//!   \hat s^T v_2 + v_2 S_2 = -(v s_2 + \alpha^T r_2),
 //!   $$
 //!   and the trailing equation keeps its form with `R_2^T R_2` replaced by
 //!   `R_2^T R_2 + y^T y`, `y = r_2 - α v_2` (the identity `ŝ + ŝ^T = -α^T α` makes the cross terms

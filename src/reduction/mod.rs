@@ -29,7 +29,7 @@
 //!   Hamiltonian.
 //! - [`positive_real`]: positive-real balanced truncation (Desai and Pal) and a numerical
 //!   positive-real check used until the exact test of `passivity` is wired.
-//! - [`reduce`]: the entry point of `cauer reduce`, with the measured error and the passivity
+//! - [`reduce()`]: the entry point of `cauer reduce`, with the measured error and the passivity
 //!   check of the result.
 //! - [`decompose`]: the additive decomposition `G = G_stable + G_rest` used to reduce the stable
 //!   part of a system with poles on or right of the imaginary axis.

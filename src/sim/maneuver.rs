@@ -30,7 +30,7 @@
 //! [`super::requirements`]).
 //!
 //! # Scenarios
-//! - **Full sweep and hold** (figures 7-8; the ONR test of ref. [1]): at `u0 = 8 m/s` the planes
+//! - **Full sweep and hold** (figures 7-8; the ONR test of ref. \[1\]): at `u0 = 8 m/s` the planes
 //!   are commanded to +35 degrees, held, commanded to -35 degrees, held, and returned to 0, each
 //!   move at the 5 deg/s rate limit (7 s for 35 degrees). Defaults: hold 10 s, coast 10 s: 58 s.
 //!   The report gives no durations; we chose holds long enough for the loads to settle.

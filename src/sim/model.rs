@@ -72,7 +72,7 @@
 //! - R. F. Roddy, "Investigation of the stability and control characteristics of several
 //!   configurations of the DARPA SUBOFF model", DTRC/SHD-1298-08, 1990.
 //! - G. D. Watt, "Modelling and simulating unsteady six degrees-of-freedom submarine rising
-//!   maneuvers", DRDC Atlantic TR 2007-008 (the report's ref. [5]).
+//!   maneuvers", DRDC Atlantic TR 2007-008 (the report's ref. \[5\]).
 
 use nalgebra::{Matrix3, SMatrix, SVector, Vector3};
 use std::f64::consts::PI;

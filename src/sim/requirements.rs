@@ -41,7 +41,7 @@
 //! | lithium-ion (energy cells)  | 180       | 400      | 400        |
 //!
 //! # References
-//! - Report section 4.1, tables 1-2, figure 13; ref. [13] for the factor five.
+//! - Report section 4.1, tables 1-2, figure 13; ref. \[13\] for the factor five.
 //! - T. Christen and M. W. Carlen, "Theory of Ragone plots", *J. Power Sources* 91 (2000).
 //! - M. Winter and R. J. Brodd, "What are batteries, fuel cells, and supercapacitors?",
 //!   *Chem. Rev.* 104 (2004).

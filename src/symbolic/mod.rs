@@ -1,7 +1,7 @@
 //! Symbolic algebra for derivations: rational functions in `s` and named parameters.
 //!
 //! A [`SymRational`] is a quotient `num / den` of two [`MultiPoly`] polynomials with exact
-//! [`Rational`](crate::number::Rational) coefficients in named variables. The Laplace variable is
+//! [`Rational`] coefficients in named variables. The Laplace variable is
 //! the variable named [`S`] (`"s"`); every other name is a parameter (`Js`, `B1`, `K`, `Za`).
 //! Values are kept in lowest terms: after each operation the common monomial factor and the
 //! polynomial gcd of numerator and denominator (recursive primitive-PRS gcd, see [`mpoly`]) are
@@ -15,7 +15,7 @@
 //!   This is how eq. 41 of the report becomes eq. 42 with the shaft stiffness `K -> inf`;
 //! - conversion to a univariate rational function in `s` once every parameter is a number
 //!   ([`SymRational::to_univariate`]);
-//! - printing as plain text and LaTeX, collected by powers of `s` ([`print`]);
+//! - printing as plain text and LaTeX, collected by powers of `s` ([`print`](mod@print));
 //! - evaluation of the `.bg` language's expression tree ([`expr`]).
 //!
 //! # References
@@ -431,12 +431,12 @@ impl SymRational {
         Ok(horner(&n) / horner(&d))
     }
 
-    /// Plain-text form, collected by powers of `s` (see [`print`]).
+    /// Plain-text form, collected by powers of `s` (see [`print`](mod@print)).
     pub fn to_plain(&self) -> String {
         print::plain(self)
     }
 
-    /// LaTeX form, collected by powers of `s` (see [`print`]).
+    /// LaTeX form, collected by powers of `s` (see [`print`](mod@print)).
     pub fn to_latex(&self) -> String {
         print::latex(self)
     }

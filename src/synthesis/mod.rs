@@ -2,7 +2,7 @@
 //!
 //! Given a chain of two-port sections with exactly one unknown element (a series impedance or a
 //! shunt admittance, anywhere in the chain) and the desired function for one entry of one
-//! canonical form, [`solve`] finds the unknown exactly: every entry of the chain matrix is affine
+//! canonical form, [`solve()`] finds the unknown exactly: every entry of the chain matrix is affine
 //! in the unknown, so the condition is one linear equation over the field of rational functions
 //! ([`solve`](mod@solve) has the derivation). Desired responses are built from the natural response
 //! and the specification functions of [`spec`] (gains, lead-lag, the band reject of eq. 39). The

@@ -378,7 +378,10 @@ mod tests {
     fn a_wrapped_two_port_error_is_the_source_of_the_chain() {
         use std::error::Error;
         // A known section given in Z form with z21 = 0 has no ABCD matrix.
-        let open = TwoPort::new(Form::Z, [[f(&[1], &[1]), Rf::zero()], [Rf::zero(), f(&[1], &[1])]]);
+        let open = TwoPort::new(
+            Form::Z,
+            [[f(&[1], &[1]), Rf::zero()], [Rf::zero(), f(&[1], &[1])]],
+        );
         let sections = vec![
             Section::Unknown(UnknownKind::SeriesImpedance),
             Section::Known(open),
