@@ -776,58 +776,12 @@ pub struct Step {
 /// What a derivation computes.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
 pub enum Derivation {
-    /// `tmatrix`: the two-port matrix (ABCD by default, see [`MatrixForm`]).
+    /// `tmatrix`: the two-port matrix (ABCD by default, in any [`crate::twoport::Form`]).
     TransmissionMatrix,
     /// `state`: the state-space model (A, B, C, D) in the energy variables.
     StateSpace,
     /// `causality`: the causal strokes from sequential causality assignment.
     Causality,
-}
-
-/// The two-port form word of `derive tmatrix ... form abcd|z|y|h|g`.
-///
-/// It maps one to one onto the crate's form type, [`crate::twoport::Form`] (`From` both ways),
-/// whose conventions it takes: Z, Y, H and G with both flows entering, ABCD with the port-2 flow
-/// leaving. It remains a separate syntax-level enum only while the step runner still matches on
-/// its variant names; new code converts it with `Form::from` at once.
-#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
-pub enum MatrixForm {
-    /// `abcd`: transmission (chain) parameters.
-    Transmission,
-    /// `z`: impedance parameters.
-    Impedance,
-    /// `y`: admittance parameters.
-    Admittance,
-    /// `h`: hybrid parameters.
-    Hybrid,
-    /// `g`: inverse hybrid parameters.
-    InverseHybrid,
-}
-
-impl From<MatrixForm> for crate::twoport::Form {
-    fn from(f: MatrixForm) -> Self {
-        use crate::twoport::Form;
-        match f {
-            MatrixForm::Transmission => Form::Abcd,
-            MatrixForm::Impedance => Form::Z,
-            MatrixForm::Admittance => Form::Y,
-            MatrixForm::Hybrid => Form::H,
-            MatrixForm::InverseHybrid => Form::G,
-        }
-    }
-}
-
-impl From<crate::twoport::Form> for MatrixForm {
-    fn from(f: crate::twoport::Form) -> Self {
-        use crate::twoport::Form;
-        match f {
-            Form::Abcd => MatrixForm::Transmission,
-            Form::Z => MatrixForm::Impedance,
-            Form::Y => MatrixForm::Admittance,
-            Form::H => MatrixForm::Hybrid,
-            Form::G => MatrixForm::InverseHybrid,
-        }
-    }
 }
 
 /// A model-reduction method.
@@ -880,8 +834,9 @@ pub enum StepKind {
         derivation: Derivation,
         /// The bond graph or chain.
         target: Ident,
-        /// The two-port form asked for, for `tmatrix`.
-        form: Option<MatrixForm>,
+        /// The two-port form asked for, for `tmatrix` (the crate's one form type, with its
+        /// conventions: Z, Y, H, G with both flows entering, ABCD with the port-2 flow leaving).
+        form: Option<crate::twoport::Form>,
     },
     /// `synthesize UNKNOWN in MODEL such that LHS = RHS`: solve for the unknown element so that
     /// the response `lhs` of the model equals `rhs`.
@@ -941,6 +896,14 @@ pub enum StepKind {
         /// The scenario's name as written.
         scenario: Ident,
     },
+    /// `compare NAME with report.KEY`: compares a result with the published values of the
+    /// design report under `KEY` (see [`crate::published`]).
+    Compare {
+        /// The result (or parameter) to compare.
+        target: Ident,
+        /// The reference as written, `report.eq44`.
+        reference: Path,
+    },
 }
 
 impl StepKind {
@@ -955,6 +918,7 @@ impl StepKind {
             StepKind::Realize { .. } => "realize",
             StepKind::Plot { .. } => "plot",
             StepKind::Simulate { .. } => "simulate",
+            StepKind::Compare { .. } => "compare",
         }
     }
 
