@@ -29,33 +29,6 @@ pub struct CheckArgs {
     pub json: bool,
 }
 
-/// A two-port form on the command line.
-#[derive(clap::ValueEnum, Debug, Clone, Copy, PartialEq, Eq)]
-pub enum FormArg {
-    /// Transmission (ABCD).
-    Abcd,
-    /// Impedance.
-    Z,
-    /// Admittance.
-    Y,
-    /// Hybrid.
-    H,
-    /// Inverse hybrid.
-    G,
-}
-
-impl From<FormArg> for TwoPortForm {
-    fn from(f: FormArg) -> Self {
-        match f {
-            FormArg::Abcd => TwoPortForm::Abcd,
-            FormArg::Z => TwoPortForm::Z,
-            FormArg::Y => TwoPortForm::Y,
-            FormArg::H => TwoPortForm::H,
-            FormArg::G => TwoPortForm::G,
-        }
-    }
-}
-
 /// `cauer tmatrix FILE`.
 #[derive(clap::Args, Debug, Clone)]
 pub struct TmatrixArgs {
@@ -73,9 +46,9 @@ pub struct TmatrixArgs {
     /// Print the matrix as LaTeX.
     #[arg(long)]
     pub latex: bool,
-    /// The two-port form.
-    #[arg(long, value_enum, default_value = "abcd")]
-    pub form: FormArg,
+    /// The two-port form (Z, Y, H, G: both flows entering; ABCD: f2 leaving port 2).
+    #[arg(long, value_parser = super::common::form_parser(), default_value = "abcd")]
+    pub form: TwoPortForm,
     /// Also evaluate the matrix at s = jW (rad/s); needs numeric parameters.
     #[arg(long, value_name = "W")]
     pub at: Option<f64>,
@@ -149,7 +122,7 @@ pub fn run_tmatrix(args: &TmatrixArgs) -> anyhow::Result<()> {
         &loaded.elab,
         target,
         args.symbolic,
-        args.form.into(),
+        args.form,
         args.at,
     )?;
     for w in &loaded.warnings {

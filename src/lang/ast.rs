@@ -776,27 +776,12 @@ pub struct Step {
 /// What a derivation computes.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
 pub enum Derivation {
-    /// `tmatrix`: the two-port matrix (ABCD by default, see [`MatrixForm`]).
+    /// `tmatrix`: the two-port matrix (ABCD by default, in any [`crate::twoport::Form`]).
     TransmissionMatrix,
     /// `state`: the state-space model (A, B, C, D) in the energy variables.
     StateSpace,
     /// `causality`: the causal strokes from sequential causality assignment.
     Causality,
-}
-
-/// A canonical two-port form.
-#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
-pub enum MatrixForm {
-    /// `abcd`: transmission (chain) parameters.
-    Transmission,
-    /// `z`: impedance parameters.
-    Impedance,
-    /// `y`: admittance parameters.
-    Admittance,
-    /// `h`: hybrid parameters.
-    Hybrid,
-    /// `g`: inverse hybrid parameters.
-    InverseHybrid,
 }
 
 /// A model-reduction method.
@@ -852,8 +837,9 @@ pub enum StepKind {
         derivation: Derivation,
         /// The bond graph or chain.
         target: Ident,
-        /// The two-port form asked for, for `tmatrix`.
-        form: Option<MatrixForm>,
+        /// The two-port form asked for, for `tmatrix` (the crate's one form type, with its
+        /// conventions: Z, Y, H, G with both flows entering, ABCD with the port-2 flow leaving).
+        form: Option<crate::twoport::Form>,
     },
     /// `synthesize UNKNOWN in MODEL such that LHS = RHS`: solve for the unknown element so that
     /// the response `lhs` of the model equals `rhs`.

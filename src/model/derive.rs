@@ -3,8 +3,8 @@
 //!
 //! Both are exact: without symbolic parameters the entries are exact rationals in `s`, with them
 //! (`ParameterMode::Symbolic`) rational functions of `s` and the parameters. Conventions: the
-//! transmission (ABCD) matrix takes the port-2 flow leaving, `(e1, f1) = M (e2, f2)`; see
-//! [`crate::twoport`] for every form.
+//! transmission (ABCD) matrix takes the port-2 flow leaving, `(e1, f1) = M (e2, f2)`; Z, Y, H and
+//! G take both flows entering, as everywhere in the crate; see [`crate::twoport`] for every form.
 
 use super::ModelError;
 use crate::bondgraph::elaborate::Elaborated;
@@ -175,27 +175,11 @@ pub fn tmatrix(
     })
 }
 
-fn form_description(form: TwoPortForm) -> &'static str {
-    match form {
-        TwoPortForm::Abcd => "(e1, f1) = M (e2, f2), f2 leaving port 2",
-        TwoPortForm::Z => "(e1, e2) = Z (f1, f2), f2 leaving port 2",
-        TwoPortForm::Y => "(f1, f2) = Y (e1, e2), f2 leaving port 2",
-        TwoPortForm::H => "(e1, f2) = H (f1, e2), f2 leaving port 2",
-        TwoPortForm::G => "(f1, e2) = G (e1, f2), f2 leaving port 2",
-    }
-}
-
 /// The text `cauer tmatrix` prints.
 pub fn render_tmatrix(r: &TmatrixReport, latex: bool) -> String {
     let mut out = format!(
         "{} of {} `{}` ({})",
-        match r.form {
-            TwoPortForm::Abcd => "transmission matrix",
-            TwoPortForm::Z => "impedance matrix",
-            TwoPortForm::Y => "admittance matrix",
-            TwoPortForm::H => "hybrid matrix",
-            TwoPortForm::G => "inverse hybrid matrix",
-        },
+        r.form.title(),
         r.source,
         r.target,
         if r.symbolic { "symbolic" } else { "exact" }
@@ -204,7 +188,7 @@ pub fn render_tmatrix(r: &TmatrixReport, latex: bool) -> String {
         out.push_str(&format!(", with {}", r.limits.join(", ")));
     }
     out.push('\n');
-    out.push_str(form_description(r.form));
+    out.push_str(r.form.relation());
     out.push('\n');
     if latex {
         out.push_str(&format!(

@@ -122,7 +122,9 @@ impl fmt::Display for ModelError {
                 }
             }
             ModelError::Unsupported(m) => write!(f, "{m}"),
-            ModelError::Compute { context, source } => write!(f, "{context}: {source}"),
+            // The source is returned by `source()`, so the message does not repeat it: a
+            // renderer of the chain prints each message once.
+            ModelError::Compute { context, .. } => write!(f, "{context}"),
         }
     }
 }

@@ -13,7 +13,7 @@ use crate::bondgraph::elaborate::{elaborate, ParameterMode};
 use crate::bondgraph::tmatrix::{sections_of_graph, Section as SymSection};
 use crate::domain::{self, Circuit, Domain, ElectricalMapping, Frame};
 use crate::lang::ast::{
-    Argument, BinaryOp, Derivation, Expr, ExprKind, MatrixForm, Path, PlotKind, RealizationForm,
+    Argument, BinaryOp, Derivation, Expr, ExprKind, Path, PlotKind, RealizationForm,
     ReductionMethod, Span, Step, StepKind,
 };
 use crate::lang::builtins::{self, RealizeOption, Scenario};
@@ -762,20 +762,17 @@ fn derive_step(
     run: &mut Run<'_>,
     derivation: Derivation,
     target: &crate::lang::ast::Ident,
-    form: Option<MatrixForm>,
+    form: Option<crate::twoport::Form>,
 ) -> Result<StepOut, Fail> {
     let loaded = run.loaded;
-    let located = |e: super::ModelError| Fail::at(target.span, e.to_string());
+    // The whole `source()` chain goes into the message (`Fail::from`), at the target's span.
+    let located = |e: super::ModelError| Fail {
+        span: Some(target.span),
+        ..Fail::from(e)
+    };
     match derivation {
         Derivation::TransmissionMatrix => {
-            use crate::bondgraph::TwoPortForm;
-            let form = match form.unwrap_or(MatrixForm::Transmission) {
-                MatrixForm::Transmission => TwoPortForm::Abcd,
-                MatrixForm::Impedance => TwoPortForm::Z,
-                MatrixForm::Admittance => TwoPortForm::Y,
-                MatrixForm::Hybrid => TwoPortForm::H,
-                MatrixForm::InverseHybrid => TwoPortForm::G,
-            };
+            let form = form.unwrap_or(crate::twoport::Form::Abcd);
             let which = if loaded.model.chain(&target.name).is_some() {
                 derive::Target::Chain(target.name.clone())
             } else {
