@@ -8,6 +8,7 @@
 
 pub mod bondgraph;
 mod common;
+mod fit;
 mod passivity;
 pub mod realize;
 pub mod reduce;
@@ -53,6 +54,8 @@ enum Command {
     Synthesize(passivity::SynthesizeArgs),
     /// Run the steps of a .bg model: synthesis, passivity, reduction, realization, plots.
     Run(run::RunArgs),
+    /// Fit a rational model to measured frequency-response data (vector fitting), certify it.
+    Fit(fit::FitArgs),
     /// Simulate a maneuver of the 6-DOF submarine or actuator designs in a seaway.
     Simulate(simulate::SimulateArgs),
 }
@@ -80,6 +83,7 @@ pub fn main() -> ExitCode {
         Command::Synthesize(args) => passivity::run_synthesize(args),
         Command::Run(args) => run::run(args),
         Command::Simulate(args) => simulate::run(args),
+        Command::Fit(args) => fit::run(args),
     };
     match result {
         Ok(()) => ExitCode::SUCCESS,

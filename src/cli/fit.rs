@@ -1,0 +1,450 @@
+//! `cauer fit FILE [--order N | --tol E] [--passive] [--realize FORM --domain D] [--json]
+//! [--out DIR]`: fits a rational model to a measured frequency response (CSV or Touchstone),
+//! assesses (and with `--passive` enforces) its passivity, and realizes a passive one-port.
+//!
+//! The JSON document holds `poles` (`[re, im]`), `function` (`num`, `den`, descending; one-ports),
+//! `rms_error` and `max_error` (relative, over the data), `passivity` (`positive_real`, `test`),
+//! the pole-residue `model`, the enforcement when it ran, and with `--realize` the `network` (the
+//! document of `cauer realize --json`) and its deviation from the data. With `--out DIR` the
+//! command writes `fit.svg` (magnitude, phase and error of the data against the fit) and `fit.csv`
+//! (both, at full precision).
+
+use super::realize::{AnalogyArg, DomainArg, FormArg};
+use crate::domain::{Domain, ElectricalMapping, Frame};
+use crate::fit::{
+    self, Asymptote, CsvOverrides, FitOptions, FrequencyUnit, OrderChoice, PairFormat, Parameter,
+    StartingPoles, Weighting,
+};
+use crate::number::format_f64;
+use crate::plot::{Axis, Figure, Plot, Series};
+use anyhow::{anyhow, bail, Context};
+use clap::{Args, ValueEnum};
+use num_complex::Complex64;
+use serde_json::{json, Value};
+use std::fmt::Write as _;
+use std::path::PathBuf;
+
+/// The weighting of the samples.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, ValueEnum)]
+pub enum WeightArg {
+    /// The data's weights, else 1/|H| for an immittance, uniform for S.
+    Auto,
+    /// Every sample weighs 1.
+    Uniform,
+    /// 1/|H| (relative error).
+    Inverse,
+    /// 1/sqrt|H|.
+    InverseSqrt,
+}
+
+/// The behaviour at infinity.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, ValueEnum)]
+pub enum AsymptoteArg {
+    /// Improper when |H| grows like w at the top of the band, else proper.
+    Auto,
+    /// No constant, no s term.
+    StrictlyProper,
+    /// A constant term.
+    Proper,
+    /// A constant and an s term.
+    Improper,
+}
+
+/// The starting poles.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, ValueEnum)]
+pub enum StartArg {
+    /// Complex pairs spread over the band.
+    Complex,
+    /// Real poles spread over the band.
+    Real,
+}
+
+/// The unit of a CSV frequency column (overrides the header).
+#[derive(Debug, Clone, Copy, PartialEq, Eq, ValueEnum)]
+pub enum FreqUnitArg {
+    /// Hertz.
+    Hz,
+    /// Radians per second.
+    RadS,
+}
+
+/// The pair format of CSV columns (overrides the header).
+#[derive(Debug, Clone, Copy, PartialEq, Eq, ValueEnum)]
+pub enum PairArg {
+    /// Real and imaginary parts.
+    Ri,
+    /// Magnitude and phase in degrees.
+    Ma,
+    /// Magnitude in dB and phase in degrees.
+    Db,
+}
+
+/// What the data are (for CSV, whose header does not say).
+#[derive(Debug, Clone, Copy, PartialEq, Eq, ValueEnum)]
+pub enum ParameterArg {
+    /// Impedance.
+    Z,
+    /// Admittance.
+    Y,
+    /// Scattering.
+    S,
+}
+
+/// Arguments of `cauer fit`.
+#[derive(Args, Debug)]
+pub struct FitArgs {
+    /// The data file: .csv (header f or w, then re,im / mag,phase_deg / mag_db,phase_deg) or
+    /// Touchstone (.s1p, .s2p, .z1p, .y1p, ...).
+    pub file: PathBuf,
+    /// The number of poles.
+    #[arg(long, conflicts_with = "tol")]
+    pub order: Option<usize>,
+    /// The relative rms error target: the lowest order that meets it (default 1e-3).
+    #[arg(long)]
+    pub tol: Option<f64>,
+    /// The highest order tried with --tol.
+    #[arg(long, default_value_t = fit::DEFAULT_MAX_ORDER)]
+    pub max_order: usize,
+    /// Enforce passivity (residue perturbation) when the fit is not passive.
+    #[arg(long)]
+    pub passive: bool,
+    /// Realize the fitted one-port with this method.
+    #[arg(long, value_enum)]
+    pub realize: Option<FormArg>,
+    /// The domain of the realization.
+    #[arg(long, value_enum, default_value = "electrical")]
+    pub domain: DomainArg,
+    /// The electrical analogy.
+    #[arg(long, value_enum, default_value = "force-voltage")]
+    pub analogy: AnalogyArg,
+    /// The port's second terminal is the inertial frame (masses allowed there).
+    #[arg(long)]
+    pub grounded: bool,
+    /// The weighting.
+    #[arg(long, value_enum, default_value = "auto")]
+    pub weighting: WeightArg,
+    /// The behaviour at infinity.
+    #[arg(long, value_enum, default_value = "auto")]
+    pub asymptote: AsymptoteArg,
+    /// The starting poles.
+    #[arg(long, value_enum, default_value = "complex")]
+    pub start: StartArg,
+    /// The most pole relocations per order.
+    #[arg(long, default_value_t = 50)]
+    pub max_iterations: usize,
+    /// CSV: the unit of the frequency column.
+    #[arg(long, value_enum)]
+    pub freq_unit: Option<FreqUnitArg>,
+    /// CSV: the format of the value columns.
+    #[arg(long, value_enum)]
+    pub pair_format: Option<PairArg>,
+    /// CSV: what the values are (default: treated as an immittance).
+    #[arg(long, value_enum)]
+    pub parameter: Option<ParameterArg>,
+    /// Print one JSON document.
+    #[arg(long)]
+    pub json: bool,
+    /// Write fit.svg and fit.csv into this directory.
+    #[arg(long)]
+    pub out: Option<PathBuf>,
+}
+
+fn options(args: &FitArgs) -> anyhow::Result<FitOptions> {
+    let order = match (args.order, args.tol) {
+        (Some(n), None) => OrderChoice::Fixed(n),
+        (None, Some(t)) => OrderChoice::Tolerance {
+            tol: t,
+            max_order: args.max_order,
+        },
+        (None, None) => OrderChoice::Tolerance {
+            tol: 1e-3,
+            max_order: args.max_order,
+        },
+        (Some(_), Some(_)) => bail!("give --order or --tol, not both"),
+    };
+    Ok(FitOptions {
+        order,
+        start: match args.start {
+            StartArg::Complex => StartingPoles::Complex,
+            StartArg::Real => StartingPoles::Real,
+        },
+        weighting: match args.weighting {
+            WeightArg::Auto => None,
+            WeightArg::Uniform => Some(Weighting::Uniform),
+            WeightArg::Inverse => Some(Weighting::InverseMagnitude),
+            WeightArg::InverseSqrt => Some(Weighting::InverseSqrtMagnitude),
+        },
+        asymptote: match args.asymptote {
+            AsymptoteArg::Auto => None,
+            AsymptoteArg::StrictlyProper => Some(Asymptote::StrictlyProper),
+            AsymptoteArg::Proper => Some(Asymptote::Proper),
+            AsymptoteArg::Improper => Some(Asymptote::Improper),
+        },
+        max_iterations: args.max_iterations.max(1),
+        enforce_passivity: args.passive,
+        ..FitOptions::default()
+    })
+}
+
+fn domain(args: &FitArgs) -> Domain {
+    match args.domain {
+        DomainArg::Electrical => Domain::Electrical {
+            mapping: match args.analogy {
+                AnalogyArg::ForceVoltage => ElectricalMapping::Impedance,
+                AnalogyArg::ForceCurrent => ElectricalMapping::Mobility,
+            },
+        },
+        DomainArg::Translational => Domain::Translational {
+            frame: if args.grounded {
+                Frame::Grounded
+            } else {
+                Frame::Floating
+            },
+        },
+        DomainArg::Rotational => Domain::Rotational,
+    }
+}
+
+/// Runs `cauer fit`.
+pub fn run(args: &FitArgs) -> anyhow::Result<()> {
+    let text = std::fs::read_to_string(&args.file)
+        .with_context(|| format!("reading {}", args.file.display()))?;
+    let name = args.file.to_string_lossy().to_string();
+    let csv = CsvOverrides {
+        frequency: args.freq_unit.map(|u| match u {
+            FreqUnitArg::Hz => FrequencyUnit::Hz,
+            FreqUnitArg::RadS => FrequencyUnit::RadPerSecond,
+        }),
+        format: args.pair_format.map(|p| match p {
+            PairArg::Ri => PairFormat::RealImag,
+            PairArg::Ma => PairFormat::MagPhase,
+            PairArg::Db => PairFormat::DbPhase,
+        }),
+    };
+    let mut data = fit::read_data(&name, &text, csv).map_err(|e| anyhow!("{name}: {e}"))?;
+    if let Some(p) = args.parameter {
+        data.parameter = match p {
+            ParameterArg::Z => Parameter::Z,
+            ParameterArg::Y => Parameter::Y,
+            ParameterArg::S => Parameter::S,
+        };
+    }
+    let opts = options(args)?;
+    let result = fit::fit(&data, &opts).map_err(|e| anyhow!("{name}: {e}"))?;
+    let mut doc = serde_json::to_value(&result)?;
+    let mut realized_text = None;
+    if let Some(form) = args.realize {
+        let dom = domain(args);
+        let r = fit::realize_fit(&result, form.method(), &dom).map_err(|e| anyhow!("{e}"))?;
+        let emitted = crate::emit::Document {
+            name: "Z",
+            function: &r.function,
+            realization: &r.realization,
+            circuit: &r.circuit,
+        };
+        let network = crate::emit::json::emit(&emitted);
+        let obj = doc.as_object_mut().expect("an object");
+        obj.insert("network".into(), network);
+        obj.insert(
+            "network_data_error".into(),
+            json!({"rms_error": r.data_rms_error, "max_error": r.data_max_error}),
+        );
+        realized_text = Some(crate::emit::text::emit(&emitted));
+    }
+    if let Some(dir) = &args.out {
+        std::fs::create_dir_all(dir).with_context(|| format!("creating {}", dir.display()))?;
+        let svg = plot_svg(&result);
+        std::fs::write(dir.join("fit.svg"), svg)
+            .with_context(|| format!("writing {}", dir.join("fit.svg").display()))?;
+        std::fs::write(dir.join("fit.csv"), csv_text(&result))
+            .with_context(|| format!("writing {}", dir.join("fit.csv").display()))?;
+    }
+    if args.json {
+        return super::common::print_json(&doc);
+    }
+    print!("{}", text_report(&result, &doc));
+    if let Some(t) = realized_text {
+        println!("network:");
+        print!("{t}");
+        if let Some(e) = doc.get("network_data_error") {
+            println!(
+                "network against the data: rms {} max {}",
+                fmt(&e["rms_error"]),
+                fmt(&e["max_error"])
+            );
+        }
+    }
+    Ok(())
+}
+
+fn fmt(v: &Value) -> String {
+    v.as_f64().map_or("-".into(), |x| format_f64(x, 4))
+}
+
+fn text_report(r: &fit::Fit, doc: &Value) -> String {
+    let mut out = String::new();
+    let _ = writeln!(
+        out,
+        "order {} ({} ports, {} asymptote, {} weighting), {} iterations{}",
+        r.model.order(),
+        r.model.ports,
+        doc["asymptote"].as_str().unwrap_or("?"),
+        r.weighting,
+        r.iterations,
+        if r.converged { "" } else { " (poles not settled)" }
+    );
+    let _ = writeln!(
+        out,
+        "relative error over the data: rms {} max {}",
+        format_f64(r.rms_error, 4),
+        format_f64(r.max_error, 4)
+    );
+    let _ = writeln!(out, "poles:");
+    for p in &r.model.poles {
+        let _ = writeln!(out, "  {}", super::common::complex_text(*p));
+    }
+    if let Some(f) = &r.function {
+        let _ = writeln!(out, "function: {f}");
+    }
+    let _ = writeln!(
+        out,
+        "passivity ({}): {}",
+        r.passivity.test,
+        if r.passivity.positive_real {
+            "passive"
+        } else {
+            "NOT passive"
+        }
+    );
+    for reason in &r.passivity.reasons {
+        let _ = writeln!(out, "  {reason}");
+    }
+    if let Some(e) = &r.enforcement {
+        let _ = writeln!(
+            out,
+            "enforcement: {} rounds, rms error {} -> {} (added {}), max model change {}",
+            e.rounds,
+            format_f64(e.rms_error_before, 4),
+            format_f64(e.rms_error_after, 4),
+            format_f64(e.added_error, 3),
+            format_f64(e.max_change, 3)
+        );
+    }
+    out
+}
+
+fn fitted(r: &fit::Fit) -> Vec<Vec<Complex64>> {
+    r.omega
+        .iter()
+        .map(|w| r.model.eval(Complex64::new(0.0, *w)))
+        .collect()
+}
+
+/// The CSV of the data and the fit: `w`, then for each entry `re,im` of the data and of the fit.
+fn csv_text(r: &fit::Fit) -> String {
+    let p = r.model.ports;
+    let suffix = |i: usize| {
+        if p == 1 {
+            String::new()
+        } else {
+            format!("{}{}", i / p + 1, i % p + 1)
+        }
+    };
+    let mut out = String::from("w");
+    for i in 0..p * p {
+        let s = suffix(i);
+        let _ = write!(out, ",re{s},im{s},fit_re{s},fit_im{s}");
+    }
+    out.push('\n');
+    for (k, m) in fitted(r).iter().enumerate() {
+        let _ = write!(out, "{:?}", r.omega[k]);
+        for (d, f) in r.data[k].iter().zip(m) {
+            let _ = write!(out, ",{:?},{:?},{:?},{:?}", d.re, d.im, f.re, f.im);
+        }
+        out.push('\n');
+    }
+    out
+}
+
+/// Magnitude, phase and relative error of the data against the fit.
+fn plot_svg(r: &fit::Fit) -> String {
+    let m = fitted(r);
+    let w = r.omega.clone();
+    let p = r.model.ports;
+    let mut mag = Plot::new("Magnitude: data and fit")
+        .x_axis(Axis::log("frequency", "rad/s"))
+        .y_axis(Axis::log("|H|", ""));
+    let mut phase = Plot::new("Phase")
+        .x_axis(Axis::log("frequency", "rad/s"))
+        .y_axis(Axis::linear("phase", "deg"));
+    let mut err = Plot::new("Relative error |H_fit - H| / |H|")
+        .x_axis(Axis::log("frequency", "rad/s"))
+        .y_axis(Axis::log("error", ""));
+    for i in 0..p * p {
+        let tag = if p == 1 {
+            String::new()
+        } else {
+            format!(" {}{}", i / p + 1, i % p + 1)
+        };
+        let data: Vec<Complex64> = r.data.iter().map(|row| row[i]).collect();
+        let fit: Vec<Complex64> = m.iter().map(|row| row[i]).collect();
+        mag = mag
+            .series(Series::scatter(
+                &format!("data{tag}"),
+                w.clone(),
+                data.iter().map(|z| z.norm()).collect(),
+            ))
+            .series(Series::line(
+                &format!("fit{tag}"),
+                w.clone(),
+                fit.iter().map(|z| z.norm()).collect(),
+            ));
+        phase = phase
+            .series(Series::scatter(
+                &format!("data{tag}"),
+                w.clone(),
+                data.iter().map(|z| z.arg().to_degrees()).collect(),
+            ))
+            .series(Series::line(
+                &format!("fit{tag}"),
+                w.clone(),
+                fit.iter().map(|z| z.arg().to_degrees()).collect(),
+            ));
+        err = err.series(Series::line(
+            &format!("error{tag}"),
+            w.clone(),
+            data.iter()
+                .zip(&fit)
+                .map(|(d, f)| (d - f).norm() / d.norm().max(f64::MIN_POSITIVE))
+                .collect(),
+        ));
+    }
+    Figure::stack(vec![mag, phase, err]).to_svg()
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn csv_round_trips_floats() {
+        let data = crate::fit::FrequencyData::one_port(
+            vec![1.0, 2.0, 3.0, 4.0, 5.0, 6.0],
+            (1..=6)
+                .map(|k| Complex64::new(1.0, 0.0) / Complex64::new(1.0, k as f64))
+                .collect(),
+        )
+        .unwrap();
+        let r = crate::fit::fit(
+            &data,
+            &FitOptions {
+                order: OrderChoice::Fixed(1),
+                ..FitOptions::default()
+            },
+        )
+        .unwrap();
+        let text = csv_text(&r);
+        assert!(text.starts_with("w,re,im,fit_re,fit_im\n1.0,"));
+        assert!(plot_svg(&r).starts_with("<svg"));
+    }
+}
