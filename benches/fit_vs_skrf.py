@@ -30,6 +30,7 @@ import time
 
 import numpy as np
 import skrf
+from skrf.vectorFitting import VectorFitting
 
 ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 DATA = os.path.join(ROOT, "benches", "data")
@@ -42,7 +43,7 @@ def write_csv(path, w, z):
     with open(path, "w") as f:
         f.write("w,re,im\n")
         for wk, zk in zip(w, z):
-            f.write(f"{wk!r},{zk.real!r},{zk.imag!r}\n")
+            f.write(f"{float(wk)!r},{float(zk.real)!r},{float(zk.imag)!r}\n")
 
 
 def za_samples(noise):
@@ -101,13 +102,13 @@ def skrf_network(case):
 
 def skrf_fit(case, real, pairs, repeats):
     nw, param = skrf_network(case)
-    vf = skrf.VectorFitting(nw)
-    kwargs = dict(n_poles_real=real, n_poles_cmplx=pairs, init_pole_spacing="log",
+    vf = VectorFitting(nw)
+    kwargs = dict(n_poles_real=real, n_poles_cmplx=pairs, init_pole_spacing="lin",
                   parameter_type=param, fit_constant=True, fit_proportional=False)
     vf.vector_fit(**kwargs)
     t0 = time.perf_counter()
     for _ in range(repeats):
-        vf = skrf.VectorFitting(nw)
+        vf = VectorFitting(nw)
         vf.vector_fit(**kwargs)
     seconds = (time.perf_counter() - t0) / repeats
     rms = vf.get_rms_error(parameter_type=param)

@@ -1,0 +1,94 @@
+//! Integration tests of `cauer fit` and of the fitting library on the example data.
+
+use cauer::fit::{self, FitError, FitOptions, OrderChoice};
+use std::process::{Command, Output};
+
+fn cauer(args: &[&str]) -> Output {
+    Command::new(env!("CARGO_BIN_EXE_cauer"))
+        .args(args)
+        .output()
+        .expect("the cauer binary runs")
+}
+
+const CSV: &str = include_str!("../examples/fit_strut/strut.csv");
+const Z1P: &str = include_str!("../examples/fit_strut/strut.z1p");
+
+#[test]
+fn csv_and_touchstone_give_the_same_fit() {
+    let opts = FitOptions {
+        order: OrderChoice::Fixed(1),
+        ..FitOptions::default()
+    };
+    let a = fit::fit_contents("strut.csv", CSV, &opts).unwrap();
+    let b = fit::fit_contents("strut.z1p", Z1P, &opts).unwrap();
+    assert_eq!(b.parameter, fit::Parameter::Z);
+    let (pa, pb) = (a.model.poles[0], b.model.poles[0]);
+    assert!((pa - pb).norm() < 1e-9 * pa.norm(), "{pa} vs {pb}");
+    // The true pole is -k/c2 = -13.33; 1 % noise moves it by a little.
+    assert!((pa.re + 400.0 / 30.0).abs() < 0.03 * 13.33, "{pa}");
+    // The noise is 1 %: the fit cannot be better than that, and should not be much worse.
+    assert!(a.rms_error > 0.005 && a.rms_error < 0.015, "{}", a.rms_error);
+}
+
+#[test]
+fn cli_fit_certifies_and_realizes_in_json() {
+    let out = cauer(&[
+        "fit",
+        "examples/fit_strut/strut.csv",
+        "--order",
+        "1",
+        "--passive",
+        "--realize",
+        "auto",
+        "--domain",
+        "translational",
+        "--json",
+    ]);
+    assert!(out.status.success(), "{}", String::from_utf8_lossy(&out.stderr));
+    let v: serde_json::Value = serde_json::from_slice(&out.stdout).unwrap();
+    assert_eq!(v["poles"].as_array().unwrap().len(), 1);
+    assert_eq!(v["function"]["den"].as_array().unwrap().len(), 2);
+    assert_eq!(v["passivity"]["positive_real"], true);
+    assert_eq!(v["passivity"]["test"], "exact");
+    assert!(v["rms_error"].as_f64().unwrap() < 0.02);
+    assert!(v["max_error"].as_f64().unwrap() < 0.05);
+    let kinds: Vec<&str> = v["network"]["elements"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .map(|e| e["kind"].as_str().unwrap())
+        .collect();
+    assert!(kinds.contains(&"inerter") && kinds.contains(&"spring"), "{kinds:?}");
+    assert!(v["network_data_error"]["rms_error"].as_f64().unwrap() < 0.02);
+}
+
+#[test]
+fn cli_reports_located_data_errors() {
+    let dir = std::env::temp_dir().join(format!("cauer-fit-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    let bad = dir.join("bad.csv");
+    std::fs::write(&bad, "w,re,im\n1,2,3\n1,2,3\n").unwrap();
+    let out = cauer(&["fit", bad.to_str().unwrap()]);
+    assert_eq!(out.status.code(), Some(1));
+    let err = String::from_utf8_lossy(&out.stderr);
+    assert!(err.contains("line 3, column 1"), "{err}");
+    let s2p = dir.join("bad.s2p");
+    std::fs::write(&s2p, "# Hz S RI\n1 1 0 1 0 1 0\n").unwrap();
+    let out = cauer(&["fit", s2p.to_str().unwrap()]);
+    let err = String::from_utf8_lossy(&out.stderr);
+    assert!(err.contains("2-port holds 9 numbers") && err.contains("found 7"), "{err}");
+}
+
+#[test]
+fn order_too_high_is_named() {
+    let e = fit::fit_contents(
+        "strut.csv",
+        CSV,
+        &FitOptions {
+            order: OrderChoice::Fixed(120),
+            ..FitOptions::default()
+        },
+    )
+    .unwrap_err();
+    assert!(matches!(e, FitError::OrderTooHigh { order: 120, points: 100, .. }), "{e}");
+}
