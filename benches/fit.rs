@@ -51,8 +51,8 @@ fn bench(c: &mut Criterion) {
             .unwrap()
         })
     });
-    let data = fit::FrequencyData::one_port(omega.clone(), h.iter().map(|r| r[0]).collect())
-        .unwrap();
+    let data =
+        fit::FrequencyData::one_port(omega.clone(), h.iter().map(|r| r[0]).collect()).unwrap();
     let options = FitOptions {
         order: OrderChoice::Fixed(4),
         start: StartingPoles::Real,

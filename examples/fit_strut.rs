@@ -76,7 +76,11 @@ fn z1p(omega: &[f64], values: &[Complex64]) -> String {
     );
     for (w, z) in omega.iter().zip(values) {
         let f = w / (2.0 * std::f64::consts::PI);
-        out.push_str(&format!("{f:?} {:?} {:?}\n", z.norm(), z.arg().to_degrees()));
+        out.push_str(&format!(
+            "{f:?} {:?} {:?}\n",
+            z.norm(),
+            z.arg().to_degrees()
+        ));
     }
     out
 }
@@ -142,7 +146,10 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
             circuit: &r.circuit,
         };
         let json = cauer::emit::json::emit(&doc);
-        println!("{:<10} {:<10} {:>12} {:>12} {:>8}", "element", "kind", "recovered", "true", "error");
+        println!(
+            "{:<10} {:<10} {:>12} {:>12} {:>8}",
+            "element", "kind", "recovered", "true", "error"
+        );
         for e in json["elements"].as_array().into_iter().flatten() {
             let kind = e["kind"].as_str().unwrap_or("?");
             let value = e["value"].as_f64().unwrap_or(f64::NAN);

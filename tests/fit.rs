@@ -27,7 +27,11 @@ fn csv_and_touchstone_give_the_same_fit() {
     // The true pole is -k/c2 = -13.33; 1 % noise moves it by a little.
     assert!((pa.re + 400.0 / 30.0).abs() < 0.03 * 13.33, "{pa}");
     // The noise is 1 %: the fit cannot be better than that, and should not be much worse.
-    assert!(a.rms_error > 0.005 && a.rms_error < 0.015, "{}", a.rms_error);
+    assert!(
+        a.rms_error > 0.005 && a.rms_error < 0.015,
+        "{}",
+        a.rms_error
+    );
 }
 
 #[test]
@@ -44,7 +48,11 @@ fn cli_fit_certifies_and_realizes_in_json() {
         "translational",
         "--json",
     ]);
-    assert!(out.status.success(), "{}", String::from_utf8_lossy(&out.stderr));
+    assert!(
+        out.status.success(),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
     let v: serde_json::Value = serde_json::from_slice(&out.stdout).unwrap();
     assert_eq!(v["poles"].as_array().unwrap().len(), 1);
     assert_eq!(v["function"]["den"].as_array().unwrap().len(), 2);
@@ -58,7 +66,10 @@ fn cli_fit_certifies_and_realizes_in_json() {
         .iter()
         .map(|e| e["kind"].as_str().unwrap())
         .collect();
-    assert!(kinds.contains(&"inerter") && kinds.contains(&"spring"), "{kinds:?}");
+    assert!(
+        kinds.contains(&"inerter") && kinds.contains(&"spring"),
+        "{kinds:?}"
+    );
     assert!(v["network_data_error"]["rms_error"].as_f64().unwrap() < 0.02);
 }
 
@@ -76,7 +87,10 @@ fn cli_reports_located_data_errors() {
     std::fs::write(&s2p, "# Hz S RI\n1 1 0 1 0 1 0\n").unwrap();
     let out = cauer(&["fit", s2p.to_str().unwrap()]);
     let err = String::from_utf8_lossy(&out.stderr);
-    assert!(err.contains("2-port holds 9 numbers") && err.contains("found 7"), "{err}");
+    assert!(
+        err.contains("2-port holds 9 numbers") && err.contains("found 7"),
+        "{err}"
+    );
 }
 
 #[test]
@@ -90,5 +104,15 @@ fn order_too_high_is_named() {
         },
     )
     .unwrap_err();
-    assert!(matches!(e, FitError::OrderTooHigh { order: 120, points: 100, .. }), "{e}");
+    assert!(
+        matches!(
+            e,
+            FitError::OrderTooHigh {
+                order: 120,
+                points: 100,
+                ..
+            }
+        ),
+        "{e}"
+    );
 }

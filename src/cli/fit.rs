@@ -291,7 +291,11 @@ fn text_report(r: &fit::Fit, doc: &Value) -> String {
         doc["asymptote"].as_str().unwrap_or("?"),
         r.weighting,
         r.iterations,
-        if r.converged { "" } else { " (poles not settled)" }
+        if r.converged {
+            ""
+        } else {
+            " (poles not settled)"
+        }
     );
     let _ = writeln!(
         out,

@@ -208,7 +208,10 @@ impl fmt::Display for DataError {
                 "{at}: the header names {expected} columns, this row has {found}"
             ),
             DataError::BadWeight { at, value } => {
-                write!(f, "{at}: the weight {value} is not a finite non-negative number")
+                write!(
+                    f,
+                    "{at}: the weight {value} is not a finite non-negative number"
+                )
             }
             DataError::UnknownPortCount => write!(
                 f,
@@ -711,13 +714,7 @@ pub fn parse_touchstone_with(
                                 found: "the end of the line".into(),
                             });
                         };
-                        reference = number(
-                            &Token {
-                                text: v,
-                                column: c,
-                            },
-                            line_no,
-                        )?;
+                        reference = number(&Token { text: v, column: c }, line_no)?;
                         if reference <= 0.0 {
                             return Err(DataError::Syntax {
                                 at: Location {
@@ -793,15 +790,12 @@ pub fn parse_touchstone_with(
                 }
                 "network data" => in_data = true,
                 "noise data" | "end" => in_data = false,
-                "matrix format" => {
-                    if !arg.eq_ignore_ascii_case("full") {
-                        return Err(DataError::Syntax {
-                            at,
-                            expected: "[Matrix Format] Full (Lower and Upper are not read yet)"
-                                .into(),
-                            found: arg.into(),
-                        });
-                    }
+                "matrix format" if !arg.eq_ignore_ascii_case("full") => {
+                    return Err(DataError::Syntax {
+                        at,
+                        expected: "[Matrix Format] Full (Lower and Upper are not read yet)".into(),
+                        found: arg.into(),
+                    });
                 }
                 "reference" => {
                     if let Ok(r) = arg.split_whitespace().next().unwrap_or("").parse::<f64>() {
@@ -862,7 +856,7 @@ pub fn parse_touchstone_with(
             }
         }
     }
-    if numbers.len() % per != 0 {
+    if !numbers.len().is_multiple_of(per) {
         let start = numbers.len() - numbers.len() % per;
         return Err(DataError::ParameterCount {
             at: numbers[start].1,
@@ -908,11 +902,7 @@ impl FrequencyData {
     pub fn one_port(omega: Vec<f64>, values: Vec<Complex64>) -> Result<Self, DataError> {
         if omega.len() != values.len() {
             return Err(DataError::Shape {
-                what: format!(
-                    "{} frequencies but {} values",
-                    omega.len(),
-                    values.len()
-                ),
+                what: format!("{} frequencies but {} values", omega.len(), values.len()),
             });
         }
         let mut previous = None;
@@ -985,19 +975,43 @@ mod tests {
     #[test]
     fn csv_errors_are_located() {
         let e = parse_csv("w,re,im\n1,2,x\n", CsvOverrides::default()).unwrap_err();
-        assert!(matches!(e, DataError::Syntax { at: Location { line: 2, column: 5 }, .. }));
+        assert!(matches!(
+            e,
+            DataError::Syntax {
+                at: Location { line: 2, column: 5 },
+                ..
+            }
+        ));
         let e = parse_csv("w,re,im\n1,2,3\n1,2,3\n", CsvOverrides::default()).unwrap_err();
-        assert!(matches!(e, DataError::NonIncreasingFrequency { at: Location { line: 3, .. }, .. }));
+        assert!(matches!(
+            e,
+            DataError::NonIncreasingFrequency {
+                at: Location { line: 3, .. },
+                ..
+            }
+        ));
         let e = parse_csv("w,re,im\n0,2,3\n", CsvOverrides::default()).unwrap_err();
         assert!(matches!(e, DataError::NonPositiveFrequency { .. }));
         let e = parse_csv("w,re,im\n1,NaN,3\n", CsvOverrides::default()).unwrap_err();
-        assert!(matches!(e, DataError::NotFinite { at: Location { line: 2, column: 3 }, .. }));
+        assert!(matches!(
+            e,
+            DataError::NotFinite {
+                at: Location { line: 2, column: 3 },
+                ..
+            }
+        ));
         let e = parse_csv("w,re,im\n1,2\n", CsvOverrides::default()).unwrap_err();
         assert!(matches!(e, DataError::ColumnCount { .. }));
         let e = parse_csv("x,re,im\n1,2,3\n", CsvOverrides::default()).unwrap_err();
         assert!(e.to_string().contains("line 1, column 1"), "{e}");
         let e = parse_csv("w,re,phase_deg\n1,2,3\n", CsvOverrides::default()).unwrap_err();
-        assert!(matches!(e, DataError::Syntax { at: Location { line: 1, column: 6 }, .. }));
+        assert!(matches!(
+            e,
+            DataError::Syntax {
+                at: Location { line: 1, column: 6 },
+                ..
+            }
+        ));
     }
 
     #[test]
@@ -1046,10 +1060,24 @@ mod tests {
         let e = parse_touchstone("# Hz S RI\n1 1 0 2\n", Some(1)).unwrap_err();
         assert!(matches!(
             e,
-            DataError::ParameterCount { ports: 1, expected: 3, found: 4, at: Location { line: 2, column: 1 } }
+            DataError::ParameterCount {
+                ports: 1,
+                expected: 3,
+                found: 4,
+                at: Location { line: 2, column: 1 }
+            }
         ));
         let e = parse_touchstone("# Hz Q RI\n", Some(1)).unwrap_err();
-        assert!(matches!(e, DataError::Syntax { at: Location { line: 1, column: 6 }, .. }), "{e:?}");
+        assert!(
+            matches!(
+                e,
+                DataError::Syntax {
+                    at: Location { line: 1, column: 6 },
+                    ..
+                }
+            ),
+            "{e:?}"
+        );
         let e = parse_touchstone("# Hz S RI\n2 1 0\n1 1 0\n", Some(1)).unwrap_err();
         assert!(matches!(e, DataError::NonIncreasingFrequency { .. }));
         assert!(matches!(

@@ -77,10 +77,13 @@ impl Dense {
 
 /// Solves `min || A x - b ||` with column scaling and a rank guard. `a` is `rows x cols`.
 pub(crate) fn lstsq(a: &Dense, b: &[f64]) -> Vec<f64> {
-    lstsq_multi(a, &[b.to_vec()]).pop().expect("one right-hand side")
+    lstsq_multi(a, &[b.to_vec()])
+        .pop()
+        .expect("one right-hand side")
 }
 
 /// [`lstsq`] for several right-hand sides sharing one factorization.
+#[allow(clippy::needless_range_loop)]
 pub(crate) fn lstsq_multi(a: &Dense, bs: &[Vec<f64>]) -> Vec<Vec<f64>> {
     let (m, n) = (a.rows, a.cols);
     let mut w = Dense::zeros(m, n + bs.len());

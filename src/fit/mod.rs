@@ -132,7 +132,7 @@ pub enum FitError {
     ZeroOrder,
     /// The tolerance is not a positive finite number.
     BadTolerance(f64),
-    /// The poles did not settle, or no order met the tolerance.
+    /// No order up to the limit met the tolerance.
     NoConvergence {
         /// Pole relocations run (at the last order tried).
         iterations: usize,
@@ -386,7 +386,10 @@ fn choose_asymptote(data: &FrequencyData) -> Asymptote {
     let k = data.len();
     let m = (k / 10).max(2).min(k - 1);
     let (w1, w2) = (data.omega[k - 1 - m], data.omega[k - 1]);
-    let (h1, h2) = (data.values[k - 1 - m][0].norm(), data.values[k - 1][0].norm());
+    let (h1, h2) = (
+        data.values[k - 1 - m][0].norm(),
+        data.values[k - 1][0].norm(),
+    );
     if h1 <= 0.0 || h2 <= 0.0 {
         return Asymptote::Proper;
     }
@@ -466,17 +469,9 @@ pub fn fit(data: &FrequencyData, options: &FitOptions) -> Result<Fit, FitError> 
                     points: k,
                 });
             }
-            let r = run(n)?;
-            let (rms, _, _) = errors(&r.model, &data.omega, &data.values);
-            if !r.converged && r.last_pole_change > 1e-3 {
-                return Err(FitError::NoConvergence {
-                    iterations: r.iterations,
-                    order: n,
-                    rms_error: rms,
-                    tolerance: None,
-                });
-            }
-            r
+            // Poles that keep moving (noise fitted by surplus poles) still give a usable model:
+            // it is returned with `converged = false` and the iterations run.
+            run(n)?
         }
         OrderChoice::Tolerance { tol, max_order } => {
             if !(tol > 0.0 && tol.is_finite()) {
@@ -578,9 +573,7 @@ pub fn read_data(
 ) -> Result<FrequencyData, DataError> {
     match touchstone_extension(file_name) {
         Some((param, ports)) => data::parse_touchstone_with(contents, Some(ports), Some(param)),
-        None if file_name.to_ascii_lowercase().ends_with(".ts") => {
-            parse_touchstone(contents, None)
-        }
+        None if file_name.to_ascii_lowercase().ends_with(".ts") => parse_touchstone(contents, None),
         None => parse_csv(contents, csv),
     }
 }
@@ -697,9 +690,13 @@ mod tests {
         assert!(fit.rms_error < 1e-10, "{}", fit.rms_error);
         assert!(fit.passivity.positive_real);
         assert_eq!(fit.passivity.test, "exact");
-        let r = realize_fit(&fit, Method::Auto, &Domain::Translational {
-            frame: domain::Frame::Floating,
-        })
+        let r = realize_fit(
+            &fit,
+            Method::Auto,
+            &Domain::Translational {
+                frame: domain::Frame::Floating,
+            },
+        )
         .unwrap();
         assert!(r.data_rms_error < 1e-8);
     }
@@ -715,7 +712,10 @@ mod tests {
             },
         )
         .unwrap_err();
-        assert!(matches!(e, FitError::OrderTooHigh { order: 500, .. }), "{e}");
+        assert!(
+            matches!(e, FitError::OrderTooHigh { order: 500, .. }),
+            "{e}"
+        );
         let e = fit(
             &data,
             &FitOptions {
@@ -727,7 +727,16 @@ mod tests {
             },
         )
         .unwrap_err();
-        assert!(matches!(e, FitError::NoConvergence { tolerance: Some(_), .. }), "{e}");
+        assert!(
+            matches!(
+                e,
+                FitError::NoConvergence {
+                    tolerance: Some(_),
+                    ..
+                }
+            ),
+            "{e}"
+        );
         let tiny = FrequencyData::one_port(vec![1.0], vec![Complex64::new(1.0, 0.0)]).unwrap();
         let e = fit(&tiny, &FitOptions::default()).unwrap_err();
         assert!(matches!(e, FitError::TooFewPoints { points: 1, .. }), "{e}");

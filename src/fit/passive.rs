@@ -175,7 +175,12 @@ pub(crate) fn min_eig_hermitian(g: &[Complex64], p: usize) -> (f64, Vec<Complex6
     let mut v: Vec<Complex64> = (0..p)
         .map(|i| Complex64::new(vecs[i * n + k], vecs[(p + i) * n + k]))
         .collect();
-    let norm = v.iter().map(|z| z.norm_sqr()).sum::<f64>().sqrt().max(1e-300);
+    let norm = v
+        .iter()
+        .map(|z| z.norm_sqr())
+        .sum::<f64>()
+        .sqrt()
+        .max(1e-300);
     for z in v.iter_mut() {
         *z /= norm;
     }
@@ -293,7 +298,9 @@ pub fn sampled_check(model: &PoleResidue, parameter: Parameter, omega: &[f64]) -
         })
         .collect();
     if at_inf < 0.0 {
-        reasons.push(format!("the smallest eigenvalue at infinity is {at_inf:.3e}"));
+        reasons.push(format!(
+            "the smallest eigenvalue at infinity is {at_inf:.3e}"
+        ));
     }
     if at_zero < 0.0 && at_zero.is_finite() {
         reasons.push(format!("the smallest eigenvalue at w = 0 is {at_zero:.3e}"));
@@ -464,6 +471,7 @@ fn chol_solve(l: &[f64], n: usize, b: &[f64]) -> Vec<f64> {
 /// Enforces passivity of an immittance model in place (see the module documentation).
 /// `omega`, `h` and `weighting` are the data and weights of the fit; `margin` is relative to the
 /// largest eigenvalue of the Hermitian part over the data.
+#[allow(clippy::needless_range_loop)]
 pub fn enforce(
     model: &mut PoleResidue,
     parameter: Parameter,
@@ -483,7 +491,9 @@ pub fn enforce(
     for i in 0..p {
         let e = &mut model.e[i * p + i];
         if *e < 0.0 {
-            notes.push(format!("the negative coefficient of s ({e:.3e}) was set to zero"));
+            notes.push(format!(
+                "the negative coefficient of s ({e:.3e}) was set to zero"
+            ));
             *e = 0.0;
         }
     }
@@ -504,7 +514,10 @@ pub fn enforce(
                 }
             }
         }
-        let tr: f64 = (0..nv).map(|a| q[a * nv + a]).sum::<f64>().max(f64::MIN_POSITIVE);
+        let tr: f64 = (0..nv)
+            .map(|a| q[a * nv + a])
+            .sum::<f64>()
+            .max(f64::MIN_POSITIVE);
         for a in 0..nv {
             q[a * nv + a] += 1e-12 * tr / nv as f64;
         }
@@ -579,7 +592,12 @@ pub fn enforce(
         let s = Complex64::new(0.0, *x);
         let a = original.eval(s);
         let b = model.eval(s);
-        let d: f64 = a.iter().zip(&b).map(|(a, b)| (a - b).norm_sqr()).sum::<f64>().sqrt();
+        let d: f64 = a
+            .iter()
+            .zip(&b)
+            .map(|(a, b)| (a - b).norm_sqr())
+            .sum::<f64>()
+            .sqrt();
         let hn: f64 = h[k].iter().map(|z| z.norm_sqr()).sum::<f64>().sqrt();
         if hn > 0.0 {
             max_change = max_change.max(d / hn);
@@ -638,7 +656,11 @@ fn solve_qp(chol: &[Vec<f64>], nv: usize, g: &[Vec<f64>], h: &[f64]) -> Vec<f64>
             moved = moved.max((new - lam[j]).abs() * mjj.sqrt());
             lam[j] = new;
         }
-        let hs = h.iter().map(|x| x.abs()).fold(0.0, f64::max).max(f64::MIN_POSITIVE);
+        let hs = h
+            .iter()
+            .map(|x| x.abs())
+            .fold(0.0, f64::max)
+            .max(f64::MIN_POSITIVE);
         if moved <= 1e-13 * hs {
             break;
         }
@@ -677,7 +699,7 @@ mod tests {
     #[test]
     fn enforcement_makes_a_one_port_passive() {
         // Z = 0.01 + 1/(s+1) - 0.3 * 2 s / (s^2 + 0.2 s + 4): Re Z dips below zero near w = 2.
-        let poles = vec![
+        let poles = [
             Complex64::new(-1.0, 0.0),
             Complex64::new(-0.1, 4.0f64.sqrt() * (1.0 - 0.0025f64).sqrt()),
         ];

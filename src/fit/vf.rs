@@ -237,7 +237,11 @@ fn basis(poles: &[Complex64], s: Complex64, out: &mut [Complex64]) {
 /// `Im a > 0`, flipping unstable poles when asked.
 fn canonical(poles: &[Complex64], flip: bool) -> Vec<Complex64> {
     let mut out = Vec::with_capacity(poles.len());
-    let scale = poles.iter().map(|p| p.norm()).fold(0.0, f64::max).max(1e-300);
+    let scale = poles
+        .iter()
+        .map(|p| p.norm())
+        .fold(0.0, f64::max)
+        .max(1e-300);
     let mut uppers: Vec<Complex64> = Vec::new();
     let mut reals: Vec<f64> = Vec::new();
     for &p in poles {
@@ -428,7 +432,7 @@ fn relocate(
     };
     let mut y = solve(true);
     let dt = y[n];
-    if !(dt.abs() > 1e-8) || !dt.is_finite() || dt.abs() > 1e8 {
+    if !dt.is_finite() || dt.abs() <= 1e-8 || dt.abs() > 1e8 {
         let mut c = solve(false);
         c.push(1.0);
         y = c;
@@ -467,6 +471,7 @@ fn relocate(
 }
 
 /// The residues, `d` and `e` with the poles fixed.
+#[allow(clippy::needless_range_loop)]
 fn residues(
     s: &[Complex64],
     h: &[Vec<Complex64>],
