@@ -116,3 +116,66 @@ fn order_too_high_is_named() {
         "{e}"
     );
 }
+
+#[test]
+fn noiseless_simple_poles_are_recovered_to_1e_8() {
+    // Poles -0.5, -30, -2 +- 15j, -0.8 +- 3j (benches/fit_vs_skrf.py writes the file).
+    let text = include_str!("../benches/data/simple6.csv");
+    let f = fit::fit_contents(
+        "simple6.csv",
+        text,
+        &FitOptions {
+            order: OrderChoice::Fixed(6),
+            start: fit::StartingPoles::Mixed { real: 2, pairs: 2 },
+            ..FitOptions::default()
+        },
+    )
+    .unwrap();
+    let truth = [
+        num_complex::Complex64::new(-0.5, 0.0),
+        num_complex::Complex64::new(-30.0, 0.0),
+        num_complex::Complex64::new(-2.0, 15.0),
+        num_complex::Complex64::new(-2.0, -15.0),
+        num_complex::Complex64::new(-0.8, 3.0),
+        num_complex::Complex64::new(-0.8, -3.0),
+    ];
+    for t in truth {
+        let best = f
+            .model
+            .poles
+            .iter()
+            .map(|p| (p - t).norm() / t.norm())
+            .fold(f64::INFINITY, f64::min);
+        assert!(best < 1e-8, "pole {t}: relative error {best:e}");
+    }
+    assert!(f.passivity.test == "exact");
+}
+
+#[test]
+fn a_two_port_shares_its_poles() {
+    let text = include_str!("../benches/data/ring_slot.s2p");
+    let f = fit::fit_contents(
+        "ring_slot.s2p",
+        text,
+        &FitOptions {
+            order: OrderChoice::Fixed(6),
+            start: fit::StartingPoles::Mixed { real: 2, pairs: 2 },
+            ..FitOptions::default()
+        },
+    )
+    .unwrap();
+    assert_eq!(f.model.ports, 2);
+    assert_eq!(f.model.residues.len(), 4);
+    assert_eq!(f.parameter, fit::Parameter::S);
+    // scikit-rf reaches 1.27e-6 (absolute rms) on this case at this order.
+    assert!(f.rms_abs_error < 1.27e-6, "{}", f.rms_abs_error);
+    assert_eq!(f.passivity.test, "sampled");
+    assert!(f.function.is_none());
+    let e = fit::realize_fit(
+        &f,
+        cauer::realization::Method::Auto,
+        &cauer::domain::Domain::Rotational,
+    )
+    .unwrap_err();
+    assert!(matches!(e, FitError::NotOnePort { ports: 2 }), "{e}");
+}

@@ -323,6 +323,21 @@ fn text_report(r: &fit::Fit, doc: &Value) -> String {
     for reason in &r.passivity.reasons {
         let _ = writeln!(out, "  {reason}");
     }
+    if let Some(b) = &r.passivity_before {
+        let _ = writeln!(
+            out,
+            "before enforcement ({}): {}",
+            b.test,
+            if b.positive_real {
+                "passive"
+            } else {
+                "NOT passive"
+            }
+        );
+        for reason in &b.reasons {
+            let _ = writeln!(out, "  {reason}");
+        }
+    }
     if let Some(e) = &r.enforcement {
         let _ = writeln!(
             out,
