@@ -179,3 +179,67 @@ fn a_two_port_shares_its_poles() {
     .unwrap_err();
     assert!(matches!(e, FitError::NotOnePort { ports: 2 }), "{e}");
 }
+
+mod properties {
+    use cauer::fit::{self, FitOptions, FrequencyData, OrderChoice, Parameter};
+    use num_complex::Complex64;
+    use proptest::prelude::*;
+
+    proptest! {
+        #![proptest_config(ProptestConfig::with_cases(24))]
+
+        /// Noiseless samples of an RC impedance `d + sum r_i / (s + p_i)` with well separated
+        /// poles are fitted to round-off at the true order, and the fit is proven positive real.
+        #[test]
+        fn rc_impedances_are_recovered_and_certified(
+            n in 1usize..4,
+            base in 0.1f64..1.0,
+            ratios in proptest::collection::vec(2.0f64..6.0, 3),
+            residues in proptest::collection::vec(0.1f64..10.0, 3),
+            d in 0.05f64..1.0,
+        ) {
+            let mut poles = vec![base];
+            for r in ratios.iter().take(n - 1) {
+                let last = *poles.last().unwrap();
+                poles.push(last * r);
+            }
+            let omega = cauer::poly::logspace(base / 10.0, poles[n - 1] * 10.0, 150);
+            let values: Vec<Complex64> = omega
+                .iter()
+                .map(|w| {
+                    let s = Complex64::new(0.0, *w);
+                    poles
+                        .iter()
+                        .zip(&residues)
+                        .map(|(p, r)| *r / (s + *p))
+                        .sum::<Complex64>()
+                        + d
+                })
+                .collect();
+            let mut data = FrequencyData::one_port(omega, values).unwrap();
+            data.parameter = Parameter::Z;
+            let f = fit::fit(
+                &data,
+                &FitOptions {
+                    order: OrderChoice::Fixed(n),
+                    start: fit::StartingPoles::Real,
+                    asymptote: Some(fit::Asymptote::Proper),
+                    ..FitOptions::default()
+                },
+            )
+            .unwrap();
+            prop_assert!(f.rms_error < 1e-8, "rms {}", f.rms_error);
+            for p in &poles {
+                let best = f
+                    .model
+                    .poles
+                    .iter()
+                    .map(|q| (q + *p).norm() / p)
+                    .fold(f64::INFINITY, f64::min);
+                prop_assert!(best < 1e-6, "pole -{p}: {best:e}");
+            }
+            prop_assert!(f.passivity.positive_real, "{:?}", f.passivity.reasons);
+            prop_assert_eq!(f.passivity.test, "exact");
+        }
+    }
+}
