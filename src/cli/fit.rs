@@ -10,13 +10,13 @@
 //! (both, at full precision).
 
 use super::realize::{AnalogyArg, DomainArg, FormArg};
-use crate::domain::{Domain, ElectricalMapping, Frame};
-use crate::fit::{
+use cauer::domain::{Domain, ElectricalMapping, Frame};
+use cauer::fit::{
     self, Asymptote, CsvOverrides, FitOptions, FrequencyUnit, OrderChoice, PairFormat, Parameter,
     StartingPoles, Weighting,
 };
-use crate::number::format_f64;
-use crate::plot::{Axis, Figure, Plot, Series};
+use cauer::number::format_f64;
+use cauer::plot::{Axis, Figure, Plot, Series};
 use anyhow::{anyhow, bail, Context};
 use clap::{Args, ValueEnum};
 use num_complex::Complex64;
@@ -236,20 +236,20 @@ pub fn run(args: &FitArgs) -> anyhow::Result<()> {
     if let Some(form) = args.realize {
         let dom = domain(args);
         let r = fit::realize_fit(&result, form.method(), &dom).map_err(|e| anyhow!("{e}"))?;
-        let emitted = crate::emit::Document {
+        let emitted = cauer::emit::Document {
             name: "Z",
             function: &r.function,
             realization: &r.realization,
             circuit: &r.circuit,
         };
-        let network = crate::emit::json::emit(&emitted);
+        let network = cauer::emit::json::emit(&emitted);
         let obj = doc.as_object_mut().expect("an object");
         obj.insert("network".into(), network);
         obj.insert(
             "network_data_error".into(),
             json!({"rms_error": r.data_rms_error, "max_error": r.data_max_error}),
         );
-        realized_text = Some(crate::emit::text::emit(&emitted));
+        realized_text = Some(cauer::emit::text::emit(&emitted));
     }
     if let Some(dir) = &args.out {
         std::fs::create_dir_all(dir).with_context(|| format!("creating {}", dir.display()))?;
@@ -305,7 +305,7 @@ fn text_report(r: &fit::Fit, doc: &Value) -> String {
     );
     let _ = writeln!(out, "poles:");
     for p in &r.model.poles {
-        let _ = writeln!(out, "  {}", super::common::complex_text(*p));
+        let _ = writeln!(out, "  {}", cauer::number::complex_text(*p));
     }
     if let Some(f) = &r.function {
         let _ = writeln!(out, "function: {f}");
@@ -447,14 +447,14 @@ mod tests {
 
     #[test]
     fn csv_round_trips_floats() {
-        let data = crate::fit::FrequencyData::one_port(
+        let data = cauer::fit::FrequencyData::one_port(
             vec![1.0, 2.0, 3.0, 4.0, 5.0, 6.0],
             (1..=6)
                 .map(|k| Complex64::new(1.0, 0.0) / Complex64::new(1.0, k as f64))
                 .collect(),
         )
         .unwrap();
-        let r = crate::fit::fit(
+        let r = cauer::fit::fit(
             &data,
             &FitOptions {
                 order: OrderChoice::Fixed(1),
