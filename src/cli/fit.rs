@@ -10,6 +10,7 @@
 //! (both, at full precision).
 
 use super::realize::{AnalogyArg, DomainArg, FormArg};
+use anyhow::{anyhow, bail, Context};
 use cauer::domain::{Domain, ElectricalMapping, Frame};
 use cauer::fit::{
     self, Asymptote, CsvOverrides, FitOptions, FrequencyUnit, OrderChoice, PairFormat, Parameter,
@@ -17,7 +18,6 @@ use cauer::fit::{
 };
 use cauer::number::format_f64;
 use cauer::plot::{Axis, Figure, Plot, Series};
-use anyhow::{anyhow, bail, Context};
 use clap::{Args, ValueEnum};
 use num_complex::Complex64;
 use serde_json::{json, Value};
