@@ -37,6 +37,8 @@ DATA = os.path.join(ROOT, "benches", "data")
 EXE = os.path.join(ROOT, "target", "release", "examples", "fit_timing")
 if "CARGO_TARGET_DIR" in os.environ:
     EXE = os.path.join(os.environ["CARGO_TARGET_DIR"], "release", "examples", "fit_timing")
+# FIT_TIMING_EXE points at another build of the example (for instance the dev profile's).
+EXE = os.environ.get("FIT_TIMING_EXE", EXE)
 
 
 def write_csv(path, w, z):
