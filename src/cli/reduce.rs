@@ -6,20 +6,26 @@
 //! JSON file `{"A": [[...]], "B": [[...]], "C": [[...]], "D": [[...]]}` (row-major nested
 //! arrays) given with `--ss`. The order is `--order R`, or the smallest order whose bound is
 //! at most `--tol TOL`, or the first ratio `sigma_r / sigma_{r+1}` at least `--gap RATIO`, or by
-//! default the largest such ratio. For a SISO result the exact positive-real test of
-//! `passivity` is run on the reduced transfer function (its `f64` coefficients taken as exact
-//! rationals); otherwise the numerical check of `reduction::positive_real` is reported.
+//! default the largest such ratio. `A` may be sparse: `{"n": N, "triplets": [[i, j, v], ..]}`
+//! (zero-based) or the name of a Matrix Market file relative to the JSON file; it is then
+//! reduced by low-rank ADI factors (`reduction::lradi`) unless `--dense` is given.
+//!
+//! The passivity of a square reduced model is decided by `reduction::popov::passivity_verdict`:
+//! exactly on the transfer function up to order 4, by the Popov Hamiltonian (or pencil) above;
+//! the JSON says which test ran and why. `--no-hinf` skips the measured error.
 
 use super::common::{function_from_text, print_json};
-use crate::number::{format_f64, rational_from_f64, Rational, Scalar};
+use crate::number::{format_f64, Scalar};
+use crate::reduction::lradi::{reduce_sparse, AdiOptions};
+use crate::reduction::sparse::{parse_matrix_market, SparseMatrix, SparseStateSpace};
 use crate::reduction::{
-    reduce, reduce_transfer_function, OrderChoice, ReduceMethod, ReduceOptions, ReduceOutcome,
-    StateSpace,
+    reduce_report, reduce_transfer_function, MeasureOptions, OrderChoice, ReduceMethod,
+    ReduceOptions, ReductionError, StateSpace,
 };
 use anyhow::Context;
 use clap::{Args, ValueEnum};
 use serde_json::{json, Value};
-use std::path::PathBuf;
+use std::path::{Path, PathBuf};
 
 /// The method flag.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, ValueEnum)]
@@ -38,7 +44,9 @@ pub struct ReduceArgs {
     /// The function to reduce, e.g. "(s^2+3*s+1)/(s^3+4*s^2+5*s+2)" (or give --ss).
     #[arg(required_unless_present = "ss", conflicts_with = "ss")]
     pub expr: Option<String>,
-    /// A state-space model as JSON: {"A": [[..]], "B": [[..]], "C": [[..]], "D": [[..]]}.
+    /// A state-space model as JSON: {"A": [[..]], "B": [[..]], "C": [[..]], "D": [[..]]}; A may
+    /// also be sparse, {"n": N, "triplets": [[i, j, v], ..]} (zero-based), or the name of a
+    /// Matrix Market file relative to the JSON file.
     #[arg(long, value_name = "FILE")]
     pub ss: Option<PathBuf>,
     /// The reduced order.
@@ -56,18 +64,143 @@ pub struct ReduceArgs {
     /// Reduce the stable part only, keeping poles on or right of the imaginary axis.
     #[arg(long)]
     pub stable_part: bool,
+    /// Do not measure the H-infinity error of G - Gr (the a priori bound is still given).
+    #[arg(long)]
+    pub no_hinf: bool,
+    /// Reduce a sparse A by the dense route (Schur form, exact Gramian factors).
+    #[arg(long)]
+    pub dense: bool,
+    /// Relative Lyapunov residual at which the low-rank ADI iteration of a sparse A stops.
+    #[arg(long, value_name = "TOL", default_value_t = 1e-12)]
+    pub adi_tol: f64,
     /// Print one JSON document instead of text.
     #[arg(long)]
     pub json: bool,
 }
 
+/// The `A` entry of a state-space file: dense rows, sparse triplets or a Matrix Market file.
+#[derive(Debug, Clone, PartialEq)]
+pub enum AInput {
+    /// Row-major nested arrays.
+    Dense(Vec<Vec<f64>>),
+    /// `{"n": N, "triplets": [[i, j, v], ..]}`.
+    Triplets {
+        /// The order.
+        n: usize,
+        /// The entries.
+        triplets: Vec<(usize, usize, f64)>,
+    },
+    /// A Matrix Market file name, relative to the JSON file.
+    File(String),
+}
+
+impl<'de> serde::Deserialize<'de> for AInput {
+    fn deserialize<D: serde::Deserializer<'de>>(d: D) -> Result<Self, D::Error> {
+        struct V;
+        impl<'de> serde::de::Visitor<'de> for V {
+            type Value = AInput;
+            fn expecting(&self, f: &mut std::fmt::Formatter) -> std::fmt::Result {
+                write!(
+                    f,
+                    "rows of numbers, {{\"n\": N, \"triplets\": [[i, j, v], ..]}} or a Matrix Market file name"
+                )
+            }
+            fn visit_str<E: serde::de::Error>(self, v: &str) -> Result<AInput, E> {
+                Ok(AInput::File(v.to_string()))
+            }
+            fn visit_seq<S: serde::de::SeqAccess<'de>>(self, mut seq: S) -> Result<AInput, S::Error> {
+                let mut rows = Vec::new();
+                while let Some(r) = seq.next_element::<Vec<f64>>()? {
+                    rows.push(r);
+                }
+                Ok(AInput::Dense(rows))
+            }
+            fn visit_map<M: serde::de::MapAccess<'de>>(self, mut map: M) -> Result<AInput, M::Error> {
+                let (mut n, mut triplets) = (None, None);
+                while let Some(key) = map.next_key::<String>()? {
+                    match key.as_str() {
+                        "n" => n = Some(map.next_value::<usize>()?),
+                        "triplets" => {
+                            triplets = Some(map.next_value::<Vec<(usize, usize, f64)>>()?)
+                        }
+                        _ => {
+                            map.next_value::<serde::de::IgnoredAny>()?;
+                        }
+                    }
+                }
+                Ok(AInput::Triplets {
+                    n: n.ok_or_else(|| serde::de::Error::missing_field("n"))?,
+                    triplets: triplets.ok_or_else(|| serde::de::Error::missing_field("triplets"))?,
+                })
+            }
+        }
+        d.deserialize_any(V)
+    }
+}
+
+/// A `--ss` file.
 #[derive(serde::Deserialize)]
 #[allow(non_snake_case)]
-struct SsFile {
-    A: Vec<Vec<f64>>,
-    B: Vec<Vec<f64>>,
-    C: Vec<Vec<f64>>,
-    D: Vec<Vec<f64>>,
+pub struct SsFile {
+    /// The state matrix.
+    pub A: AInput,
+    /// Input matrix rows.
+    pub B: Vec<Vec<f64>>,
+    /// Output matrix rows.
+    pub C: Vec<Vec<f64>>,
+    /// Feedthrough rows.
+    pub D: Vec<Vec<f64>>,
+}
+
+/// A model read from a `--ss` file.
+pub enum LoadedModel {
+    /// Dense `A`.
+    Dense(StateSpace),
+    /// Sparse `A`.
+    Sparse(SparseStateSpace),
+}
+
+fn rows_to_mat(what: &'static str, rows: &[Vec<f64>], ncols: usize) -> Result<faer::Mat<f64>, ReductionError> {
+    let nc = rows.first().map_or(ncols, |r| r.len());
+    if let Some(bad) = rows.iter().find(|r| r.len() != nc) {
+        return Err(ReductionError::DimensionMismatch {
+            what,
+            expected: (rows.len(), nc),
+            found: (rows.len(), bad.len()),
+        });
+    }
+    Ok(faer::Mat::from_fn(rows.len(), nc, |i, j| rows[i][j]))
+}
+
+/// Builds the model of a parsed `--ss` file; `read` gives the text of a Matrix Market file
+/// named in it (the caller resolves it relative to the JSON file).
+pub fn load_model(
+    f: &SsFile,
+    read: &dyn Fn(&str) -> anyhow::Result<String>,
+) -> anyhow::Result<LoadedModel> {
+    let sparse = match &f.A {
+        AInput::Dense(rows) => {
+            if let Some(bad) = rows.iter().find(|r| r.len() != rows.len()) {
+                return Err(ReductionError::DimensionMismatch {
+                    what: "A",
+                    expected: (rows.len(), rows.len()),
+                    found: (rows.len(), bad.len()),
+                }
+                .into());
+            }
+            return Ok(LoadedModel::Dense(StateSpace::from_rows(rows, &f.B, &f.C, &f.D)?));
+        }
+        AInput::Triplets { n, triplets } => SparseMatrix::from_triplets(*n, triplets.clone())?,
+        AInput::File(name) => {
+            let text = read(name)?;
+            parse_matrix_market(&text).with_context(|| format!("in {name}"))?
+        }
+    };
+    let n = sparse.n;
+    let b = rows_to_mat("B", &f.B, 0)?;
+    let d = rows_to_mat("D", &f.D, b.ncols())?;
+    let c = rows_to_mat("C", &f.C, n)?;
+    Ok(LoadedModel::Sparse(SparseStateSpace::new(&sparse, b, c, d)?))
 }
 
 /// The library options from the flags.
@@ -102,70 +235,21 @@ pub fn options(args: &ReduceArgs) -> anyhow::Result<ReduceOptions> {
     })
 }
 
-fn finite_or_null(x: f64) -> Value {
-    if x.is_finite() {
-        json!(x)
-    } else {
-        Value::Null
+fn measure(args: &ReduceArgs) -> MeasureOptions {
+    MeasureOptions {
+        hinf_error: !args.no_hinf,
+        passivity: true,
     }
 }
 
-/// The exact positive-real test of a SISO function given in descending `f64` coefficients.
-fn exact_passivity(num: &[f64], den: &[f64]) -> Option<Value> {
-    let asc = |p: &[f64]| -> Option<Vec<Rational>> {
-        p.iter().rev().map(|&c| rational_from_f64(c).ok()).collect()
-    };
-    let report = crate::passivity::oneport::positive_real_parts(&asc(num)?, &asc(den)?).ok()?;
-    Some(json!({
-        "test": "exact",
-        "positive_real": report.positive_real,
-        "reasons": report.reasons.iter().map(|r| format!("{r:?}")).collect::<Vec<_>>(),
-    }))
-}
-
-fn outcome_json(out: &ReduceOutcome, method: MethodArg, tf: Option<(&[f64], &[f64])>) -> Value {
-    let r = &out.reduced;
-    let mut v = json!({
-        "method": method.to_possible_value().map(|p| p.get_name().to_string()),
-        "order": out.order,
-        "minimal_order": out.minimal_order,
-        "rank_tolerance": out.rank_tolerance,
-        "kept_states": out.kept_states,
-        "hsv": out.hsv,
-        "error_bound": out.error_bound,
-        "error_bound_kind": if out.pr_values.is_some() { "inverse_hinf" } else { "hinf" },
-        "hinf_error": out.hinf_error.value,
-        "hinf_error_omega": finite_or_null(out.hinf_error.omega),
-        "A": StateSpace::rows_of(&r.A),
-        "B": StateSpace::rows_of(&r.B),
-        "C": StateSpace::rows_of(&r.C),
-        "D": StateSpace::rows_of(&r.D),
-    });
-    let obj = v.as_object_mut().expect("a JSON object");
-    if let Some(pr) = &out.pr_values {
-        obj.insert("pr_values".into(), json!(pr));
-        obj.insert("inverse_hinf_error".into(), json!(out.inverse_hinf_error));
+/// Adds the `--stable-part` hint to an unstable or marginal system's error.
+fn hint(e: ReductionError) -> anyhow::Error {
+    match e {
+        ReductionError::Unstable { .. } | ReductionError::MarginallyStable { .. } => {
+            anyhow::anyhow!("{e}; hint: --stable-part reduces the stable part and keeps the rest")
+        }
+        e => e.into(),
     }
-    let siso_tf = tf
-        .map(|(n, d)| (n.to_vec(), d.to_vec()))
-        .or_else(|| r.to_transfer_function().ok());
-    let mut passivity = siso_tf.as_ref().and_then(|(n, d)| exact_passivity(n, d));
-    if passivity.is_none() {
-        passivity = out.passivity.map(|c| {
-            json!({
-                "test": "numerical",
-                "positive_real": c.positive_real,
-                "min_eigenvalue": c.min_eigenvalue,
-                "omega": finite_or_null(c.omega),
-            })
-        });
-    }
-    obj.insert("passivity".into(), passivity.unwrap_or(Value::Null));
-    if let Some((n, d)) = tf {
-        obj.insert("num".into(), json!(n));
-        obj.insert("den".into(), json!(d));
-    }
-    v
 }
 
 fn row_text(row: &[f64]) -> String {
@@ -195,10 +279,9 @@ fn print_text(v: &Value) {
         );
     }
     println!(
-        "order: {} (minimal {}, rank tolerance {}){}",
+        "order: {} (minimal {}){}",
         v["order"],
         v["minimal_order"],
-        f(&v["rank_tolerance"]),
         if v["kept_states"].as_u64().unwrap_or(0) > 0 {
             format!(
                 ", plus {} kept states on or right of the imaginary axis",
@@ -208,20 +291,30 @@ fn print_text(v: &Value) {
             String::new()
         }
     );
-    let kind = if v["error_bound_kind"] == "hinf" {
-        "||G - Gr||_inf"
-    } else {
+    let kind = if v["error_bound_kind"] == "inverse_hinf" {
         "||(G + D')^-1 - (Gr + D')^-1||_inf"
+    } else {
+        "||G - Gr||_inf"
     };
     println!("error bound: {kind} <= {}", f(&v["error_bound"]));
-    if v.get("inverse_hinf_error").is_some() {
-        println!("measured inverse error: {}", f(&v["inverse_hinf_error"]));
+    if let Some(e) = v.get("inverse_hinf_error") {
+        println!("measured inverse error: {}", f(&e["value"]));
     }
-    println!(
-        "measured ||G - Gr||_inf: {} at w = {} rad/s",
-        f(&v["hinf_error"]),
-        f(&v["hinf_error_omega"])
-    );
+    let h = &v["hinf_error"];
+    if h.is_object() {
+        println!(
+            "measured ||G - Gr||_inf: {} at w = {} rad/s (certified <= {})",
+            f(&h["value"]),
+            if h["omega"].is_null() {
+                "inf".to_string()
+            } else {
+                f(&h["omega"])
+            },
+            f(&h["upper"])
+        );
+    } else {
+        println!("measured ||G - Gr||_inf: not measured");
+    }
     if v.get("num").is_some() {
         println!("num: [{}]", row_text(&list(&v["num"])));
         println!("den: [{}]", row_text(&list(&v["den"])));
@@ -233,13 +326,33 @@ fn print_text(v: &Value) {
             println!("  [{}]", row_text(&list(&r)));
         }
     }
-    match v["passivity"]["positive_real"].as_bool() {
-        Some(p) => println!(
-            "positive real ({} test): {}",
-            v["passivity"]["test"].as_str().unwrap_or("?"),
-            if p { "yes" } else { "no" }
+    let p = &v["passivity"];
+    match p["positive_real"].as_bool() {
+        Some(ok) => {
+            println!(
+                "positive real ({} test): {}",
+                p["test"].as_str().unwrap_or("?"),
+                if ok { "yes" } else { "no" }
+            );
+            println!("  why this test: {}", p["why"].as_str().unwrap_or(""));
+            for b in p["bands"].as_array().cloned().unwrap_or_default() {
+                println!(
+                    "  violated for w in [{}, {}] rad/s (eigenvalue {} at w = {})",
+                    f(&b["from"]),
+                    if b["to"].is_null() {
+                        "inf".to_string()
+                    } else {
+                        f(&b["to"])
+                    },
+                    f(&b["min_eigenvalue"]),
+                    f(&b["omega"])
+                );
+            }
+        }
+        None => println!(
+            "positive real: not tested ({})",
+            v["passivity_not_tested"].as_str().unwrap_or("")
         ),
-        None => println!("positive real: not tested"),
     }
 }
 
@@ -251,15 +364,40 @@ pub fn reduce_transfer_function_json(
     args: &ReduceArgs,
 ) -> anyhow::Result<Value> {
     let opts = options(args)?;
-    let (out, n, d) = reduce_transfer_function(num, den, &opts)?;
-    Ok(outcome_json(&out, args.method, Some((&n, &d))))
+    let (sys, _) = StateSpace::from_transfer_function(num, den)?;
+    // The reduced transfer function (with the polynomial part added back) and the report.
+    let (_, n, d) = reduce_transfer_function(num, den, &opts).map_err(hint)?;
+    let report = reduce_report(&sys, &opts, &measure(args)).map_err(hint)?;
+    let mut v = serde_json::to_value(&report)?;
+    v["num"] = json!(n);
+    v["den"] = json!(d);
+    Ok(v)
 }
 
 /// Reduces a state-space model and returns the JSON document of the command.
 pub fn reduce_state_space_json(sys: &StateSpace, args: &ReduceArgs) -> anyhow::Result<Value> {
     let opts = options(args)?;
-    let out = reduce(sys, &opts)?;
-    Ok(outcome_json(&out, args.method, None))
+    let report = reduce_report(sys, &opts, &measure(args)).map_err(hint)?;
+    let mut v = serde_json::to_value(&report)?;
+    v["route"] = json!("dense");
+    Ok(v)
+}
+
+/// Reduces a sparse model by low-rank ADI and returns the JSON document of the command.
+pub fn reduce_sparse_json(sys: &SparseStateSpace, args: &ReduceArgs) -> anyhow::Result<Value> {
+    let opts = options(args)?;
+    anyhow::ensure!(
+        opts.method == ReduceMethod::Balanced && !opts.stable_part_only,
+        "a sparse A is reduced by balanced truncation only; give --dense for the other methods"
+    );
+    let adi = AdiOptions {
+        tol: args.adi_tol,
+        ..AdiOptions::default()
+    };
+    let report = reduce_sparse(sys, opts.order, &adi, &measure(args)).map_err(hint)?;
+    let mut v = serde_json::to_value(&report)?;
+    v["route"] = json!("sparse-lradi");
+    Ok(v)
 }
 
 /// Runs `cauer reduce`.
@@ -269,8 +407,18 @@ pub fn run(args: &ReduceArgs) -> anyhow::Result<()> {
             .with_context(|| format!("cannot read {}", path.display()))?;
         let f: SsFile = serde_json::from_str(&text)
             .with_context(|| format!("{} is not a state-space JSON file", path.display()))?;
-        let sys = StateSpace::from_rows(&f.A, &f.B, &f.C, &f.D)?;
-        reduce_state_space_json(&sys, args)?
+        let dir = path.parent().map(Path::to_path_buf).unwrap_or_default();
+        let read = |name: &str| -> anyhow::Result<String> {
+            let p = dir.join(name);
+            std::fs::read_to_string(&p).with_context(|| format!("cannot read {}", p.display()))
+        };
+        match load_model(&f, &read)? {
+            LoadedModel::Dense(sys) => reduce_state_space_json(&sys, args)?,
+            LoadedModel::Sparse(sys) if args.dense => {
+                reduce_state_space_json(&sys.to_dense(), args)?
+            }
+            LoadedModel::Sparse(sys) => reduce_sparse_json(&sys, args)?,
+        }
     } else {
         let expr = args.expr.as_deref().unwrap_or_default();
         let f = function_from_text(expr, "<EXPR>")?;

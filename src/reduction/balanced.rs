@@ -273,7 +273,18 @@ pub fn balanced_truncation(
         });
     }
     let schur = real_schur(&sys.A)?;
-    let f = gramian_factors(&schur, &sys.B, &sys.C)?;
+    balanced_truncation_on(sys, &schur, choice, method)
+}
+
+/// Balanced truncation of a stable system given the real Schur form of its `A` (the general
+/// route of [`balanced_truncation`]; the caller reuses the form, e.g. for the error's norm).
+pub fn balanced_truncation_on(
+    sys: &StateSpace,
+    schur: &super::schur::RealSchur,
+    choice: OrderChoice,
+    method: TruncationMethod,
+) -> Result<BalancedTruncation, ReductionError> {
+    let f = gramian_factors(schur, &sys.B, &sys.C)?;
     let svd = sorted_svd(&f.product)?;
     let hsv = svd.s.clone();
     let tol = rank_tolerance(&hsv);

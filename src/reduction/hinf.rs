@@ -7,61 +7,250 @@
 //!   \gamma C^T S^{-1} C & -A^T + C^T D R^{-1} B^T \end{bmatrix}, \quad
 //!   R = D^T D - \gamma^2 I,\ S = D D^T - \gamma^2 I.$$
 //!
-//! Starting from a lower bound `gamma_lb` (the largest of `sigma_max` at `w = 0`, at infinity and
-//! near the poles), each step takes `gamma = (1 + 2 tol) gamma_lb`, finds the imaginary-axis
-//! eigenvalues `j w_1 < ... < j w_k` of `M_gamma`, and raises `gamma_lb` to the largest
-//! `sigma_max(G(jw))` at the midpoints `(w_i + w_{i+1}) / 2` and at the `w_i` themselves. With
-//! no imaginary eigenvalue, `gamma` is an upper bound and the iteration stops; the convergence
-//! is quadratic. The value returned is always an attained `sigma_max(G(jw))` (a lower bound)
-//! and the certified upper bound is returned with it, so a misjudged imaginary eigenvalue can
-//! only stop the iteration early, never overstate the norm.
+//! The expensive part is the dense eigenvalue problem of order `2n`; everything else works on
+//! the real Schur form of `A`, computed once ([`super::response`]: `O(n^2)` a frequency). So the
+//! iteration is arranged to need as few Hamiltonians as possible:
+//!
+//! 1. **Estimate.** `sigma_max` at `w = 0`, at infinity, at the frequencies of the most lightly
+//!    damped poles (`|Im p|`, or `|p|` for a real pole) and on a logarithmic grid spanning the
+//!    poles; the best local maxima are then refined by golden-section search, so the estimate
+//!    `gamma_lb` is usually the norm to nearly full precision.
+//! 2. **Certify.** With `gamma = (1 + 2 tol) gamma_lb`, the imaginary-axis eigenvalues
+//!    `j w_1 < ... < j w_k` of `M_gamma` are computed. None: `gamma` is a certified upper bound
+//!    and the iteration stops (usually at the first Hamiltonian).
+//! 3. **Level set.** Otherwise `sigma_max > gamma` somewhere in the intervals `[w_i, w_{i+1}]`:
+//!    `gamma_lb` is raised to the largest `sigma_max` at their midpoints (Bruinsma-Steinbuch) and
+//!    the best interval is refined by golden section; back to 2. The convergence is quadratic.
+//!
+//! The value returned is always an attained `sigma_max(G(jw))` (a lower bound) and the upper
+//! bound is returned with it, so a misjudged imaginary eigenvalue can only stop the iteration
+//! early, never overstate the norm.
 //!
 //! # References
 //! - S. Boyd, V. Balakrishnan, P. Kabamba, "A bisection method for computing the H-infinity norm
 //!   of a transfer matrix and related problems", Math. Control Signals Systems 2 (1989).
 //! - N. A. Bruinsma, M. Steinbuch, "A fast algorithm to compute the H-infinity-norm of a transfer
 //!   function matrix", Systems & Control Letters 14 (1990).
+//! - A. J. Laub, "Efficient multivariable frequency response computations", IEEE TAC 26 (1981).
 
+use super::lyapunov::check_stable;
+use super::response::{sigma_max_of, ResponseSum, SchurResponse};
+use super::schur::real_schur;
 use super::state_space::{eigenvalues, StateSpace};
 use super::ReductionError;
 use faer::linalg::solvers::DenseSolveCore;
-use faer::{c64, Mat};
+use faer::Mat;
 
 /// The H-infinity norm, the frequency where it is attained and a certified upper bound.
-#[derive(Debug, Clone, Copy, PartialEq)]
+#[derive(Debug, Clone, Copy, PartialEq, serde::Serialize)]
 pub struct HinfNorm {
     /// `sigma_max(G(j omega))`, attained (a lower bound of the norm within `rel_tol`).
     pub value: f64,
-    /// The frequency (rad/s) of the peak; `f64::INFINITY` when the supremum is at infinity.
+    /// The frequency (rad/s) of the peak; `f64::INFINITY` when the supremum is at infinity
+    /// (serialized as `null`).
+    #[serde(serialize_with = "finite_or_null")]
     pub omega: f64,
     /// An upper bound certified by a Hamiltonian with no imaginary eigenvalue.
     pub upper: f64,
-    /// Iterations spent.
+    /// Level-set iterations spent (Hamiltonian eigenvalue problems solved).
     pub iterations: usize,
 }
 
-fn sigma_max(sys: &StateSpace, w: f64) -> f64 {
-    let g = sys.eval(c64::new(0.0, w));
-    if g.nrows() == 1 && g.ncols() == 1 {
-        return g[(0, 0)].norm();
+/// Serializes a float, or `null` when it is not finite.
+pub(crate) fn finite_or_null<S: serde::Serializer>(x: &f64, s: S) -> Result<S::Ok, S::Error> {
+    if x.is_finite() {
+        s.serialize_f64(*x)
+    } else {
+        s.serialize_none()
     }
-    g.singular_values()
-        .map(|s| s.into_iter().fold(0.0, f64::max))
-        .unwrap_or(f64::NAN)
+}
+
+/// The largest singular value of a real matrix (0 for an empty one).
+pub(crate) fn norm2(d: &Mat<f64>) -> f64 {
+    if d.nrows() * d.ncols() == 0 {
+        0.0
+    } else {
+        d.singular_values()
+            .map(|s| s.into_iter().fold(0.0, f64::max))
+            .unwrap_or(0.0)
+    }
 }
 
 /// Computes the H-infinity norm of a stable system to relative accuracy `rel_tol` (e.g. 1e-9).
 pub fn hinf_norm(sys: &StateSpace, rel_tol: f64) -> Result<HinfNorm, ReductionError> {
-    let n = sys.order();
-    let d_norm = if sys.D.nrows() * sys.D.ncols() == 0 {
-        0.0
+    if sys.order() == 0 {
+        let d = norm2(&sys.D);
+        return Ok(HinfNorm {
+            value: d,
+            omega: f64::INFINITY,
+            upper: d,
+            iterations: 0,
+        });
+    }
+    let schur = real_schur(&sys.A)?;
+    check_stable(&schur)?;
+    let resp = ResponseSum::single(SchurResponse::from_schur(sys, &schur));
+    hinf_norm_with(sys, &resp, rel_tol)
+}
+
+/// The golden-section search for the largest `sigma_max` on `[lo, hi]` (in `log w` when
+/// `lo > 0`), starting from the sampled best point `mid`; returns `(w, sigma)`.
+fn golden_max(resp: &ResponseSum, lo: f64, mid: (f64, f64), hi: f64) -> (f64, f64) {
+    let logs = lo > 0.0 && hi.is_finite();
+    let (to, from) = if logs {
+        (f64::ln as fn(f64) -> f64, f64::exp as fn(f64) -> f64)
     } else {
-        sys.D
-            .singular_values()
-            .map(|s| s.into_iter().fold(0.0, f64::max))
-            .unwrap_or(0.0)
+        ((|x| x) as fn(f64) -> f64, (|x| x) as fn(f64) -> f64)
     };
-    if n == 0 {
+    if !hi.is_finite() {
+        return mid;
+    }
+    let (mut a, mut b) = (to(lo), to(hi));
+    let g = 0.5 * (5f64.sqrt() - 1.0);
+    let f = |x: f64| resp.sigma_max(from(x));
+    let mut x1 = b - g * (b - a);
+    let mut x2 = a + g * (b - a);
+    let (mut f1, mut f2) = (f(x1), f(x2));
+    let mut best = mid;
+    for _ in 0..80 {
+        if (b - a).abs() <= 1e-12 * (a.abs() + b.abs()).max(1e-300) {
+            break;
+        }
+        if f1 >= f2 {
+            b = x2;
+            x2 = x1;
+            f2 = f1;
+            x1 = b - g * (b - a);
+            f1 = f(x1);
+        } else {
+            a = x1;
+            x1 = x2;
+            f1 = f2;
+            x2 = a + g * (b - a);
+            f2 = f(x2);
+        }
+    }
+    for (x, fx) in [(x1, f1), (x2, f2)] {
+        if fx > best.1 {
+            best = (from(x), fx);
+        }
+    }
+    best
+}
+
+/// The estimate of step 1: samples, then golden-section refinement of the best local maxima.
+fn estimate(resp: &ResponseSum, d_norm: f64) -> (f64, f64) {
+    let poles = resp.poles();
+    let mut ws: Vec<f64> = vec![0.0];
+    // The most lightly damped poles first.
+    let mut ranked: Vec<(f64, f64)> = poles
+        .iter()
+        .filter(|p| p.1 >= 0.0)
+        .map(|&(re, im)| {
+            let w = if im != 0.0 { im.abs() } else { re.abs() };
+            (re.abs() / (re.abs() + im.abs()).max(f64::MIN_POSITIVE), w)
+        })
+        .collect();
+    ranked.sort_by(|a, b| a.0.total_cmp(&b.0));
+    ws.extend(ranked.iter().take(96).map(|r| r.1));
+    let mags: Vec<f64> = poles
+        .iter()
+        .map(|p| p.0.hypot(p.1))
+        .filter(|m| *m > 0.0 && m.is_finite())
+        .collect();
+    if !mags.is_empty() {
+        let lo = mags.iter().copied().fold(f64::INFINITY, f64::min) * 0.1;
+        let hi = mags.iter().copied().fold(0.0, f64::max) * 10.0;
+        let k = 64;
+        ws.extend((0..k).map(|i| lo * (hi / lo).powf(i as f64 / (k - 1) as f64)));
+    }
+    ws.retain(|w| w.is_finite());
+    ws.sort_by(f64::total_cmp);
+    ws.dedup();
+    let samples: Vec<(f64, f64)> = ws.iter().map(|&w| (w, resp.sigma_max(w))).collect();
+    let (mut lb, mut omega) = (d_norm, f64::INFINITY);
+    // Local maxima, best first; refine the best four.
+    let mut peaks: Vec<usize> = (0..samples.len())
+        .filter(|&i| {
+            let left = i == 0 || samples[i - 1].1 <= samples[i].1;
+            let right = i + 1 == samples.len() || samples[i + 1].1 <= samples[i].1;
+            left && right
+        })
+        .collect();
+    peaks.sort_by(|&a, &b| samples[b].1.total_cmp(&samples[a].1));
+    for &i in peaks.iter().take(4) {
+        let lo = if i == 0 { 0.0 } else { samples[i - 1].0 };
+        let hi = if i + 1 == samples.len() {
+            samples[i].0 * 10.0
+        } else {
+            samples[i + 1].0
+        };
+        let (w, s) = if samples[i].0 == 0.0 && samples.len() > 1 {
+            // A maximum at DC: search [0, next] linearly.
+            golden_max(resp, 0.0, samples[i], hi)
+        } else {
+            golden_max(resp, lo, samples[i], hi)
+        };
+        if s > lb {
+            lb = s;
+            omega = w;
+        }
+    }
+    for &(w, s) in &samples {
+        if s > lb {
+            lb = s;
+            omega = w;
+        }
+    }
+    (lb, omega)
+}
+
+/// The Hamiltonian `M_gamma` of the module documentation.
+fn hamiltonian(sys: &StateSpace, gamma: f64) -> Mat<f64> {
+    let (a, b, c, d) = (&sys.A, &sys.B, &sys.C, &sys.D);
+    let (n, m, p) = (sys.order(), sys.inputs(), sys.outputs());
+    let g2 = gamma * gamma;
+    let dtd = d.transpose() * d;
+    let ddt = d * d.transpose();
+    let r = Mat::from_fn(m, m, |i, j| dtd[(i, j)] - if i == j { g2 } else { 0.0 });
+    let s = Mat::from_fn(p, p, |i, j| ddt[(i, j)] - if i == j { g2 } else { 0.0 });
+    let rinv = r.partial_piv_lu().inverse();
+    let sinv = s.partial_piv_lu().inverse();
+    let brinv = b * &rinv;
+    let h11 = a - &brinv * (d.transpose() * c);
+    let h12 = -(&brinv * b.transpose()) * gamma;
+    let h21 = (c.transpose() * &sinv) * c * gamma;
+    let mut h = Mat::<f64>::zeros(2 * n, 2 * n);
+    h.as_mut().get_mut(..n, ..n).copy_from(&h11);
+    h.as_mut().get_mut(..n, n..).copy_from(&h12);
+    h.as_mut().get_mut(n.., ..n).copy_from(&h21);
+    // H22 = -H11^T.
+    h.as_mut().get_mut(n.., n..).copy_from(-h11.transpose());
+    h
+}
+
+/// The imaginary-axis eigenvalues `w >= 0` of a Hamiltonian, ascending.
+fn imaginary_eigenvalues(h: &Mat<f64>) -> Result<Vec<f64>, ReductionError> {
+    let ev = eigenvalues(h)?;
+    let hscale = h.norm_max().max(1.0);
+    let mut ws: Vec<f64> = ev
+        .iter()
+        .filter(|z| z.re.abs() <= 1e-7 * z.norm().max(1e-3 * hscale).max(1.0) && z.im >= 0.0)
+        .map(|z| z.im)
+        .collect();
+    ws.sort_by(f64::total_cmp);
+    Ok(ws)
+}
+
+/// The H-infinity norm of `sys` (stable; not checked here) whose response `resp` is already in
+/// Schur form (for example an error system `G - G_r` given as a [`ResponseSum::difference`]).
+pub fn hinf_norm_with(
+    sys: &StateSpace,
+    resp: &ResponseSum,
+    rel_tol: f64,
+) -> Result<HinfNorm, ReductionError> {
+    let d_norm = norm2(&sys.D);
+    if sys.order() == 0 {
         return Ok(HinfNorm {
             value: d_norm,
             omega: f64::INFINITY,
@@ -69,36 +258,7 @@ pub fn hinf_norm(sys: &StateSpace, rel_tol: f64) -> Result<HinfNorm, ReductionEr
             iterations: 0,
         });
     }
-    let poles = eigenvalues(&sys.A)?;
-    let scale = sys.A.norm_max().max(1.0);
-    for p in &poles {
-        if p.re >= -1e-12 * scale {
-            return Err(if p.re > 1e-12 * scale {
-                ReductionError::Unstable { re: p.re, im: p.im }
-            } else {
-                ReductionError::MarginallyStable { re: p.re, im: p.im }
-            });
-        }
-    }
-    // Initial lower bound: DC, infinity and the frequencies of (up to 64) poles.
-    let (mut lb, mut omega) = (d_norm, f64::INFINITY);
-    let try_w = |w: f64, lb: &mut f64, omega: &mut f64| {
-        let s = sigma_max(sys, w);
-        if s > *lb {
-            *lb = s;
-            *omega = w;
-        }
-    };
-    try_w(0.0, &mut lb, &mut omega);
-    let mut cand: Vec<f64> = poles
-        .iter()
-        .map(|p| if p.im != 0.0 { p.im.abs() } else { p.norm() })
-        .collect();
-    cand.sort_by(f64::total_cmp);
-    let step = (cand.len() / 64).max(1);
-    for w in cand.iter().step_by(step) {
-        try_w(*w, &mut lb, &mut omega);
-    }
+    let (mut lb, mut omega) = estimate(resp, d_norm);
     if lb == 0.0 {
         return Ok(HinfNorm {
             value: 0.0,
@@ -107,36 +267,16 @@ pub fn hinf_norm(sys: &StateSpace, rel_tol: f64) -> Result<HinfNorm, ReductionEr
             iterations: 0,
         });
     }
-    let (a, b, c, d) = (&sys.A, &sys.B, &sys.C, &sys.D);
-    let (m, p) = (sys.inputs(), sys.outputs());
+    let try_w = |w: f64, lb: &mut f64, omega: &mut f64| {
+        let s = resp.sigma_max(w);
+        if s > *lb {
+            *lb = s;
+            *omega = w;
+        }
+    };
     for it in 1..=60 {
         let gamma = (1.0 + 2.0 * rel_tol) * lb;
-        let g2 = gamma * gamma;
-        let r = Mat::from_fn(m, m, |i, j| {
-            (d.transpose() * d)[(i, j)] - if i == j { g2 } else { 0.0 }
-        });
-        let s = Mat::from_fn(p, p, |i, j| {
-            (d * d.transpose())[(i, j)] - if i == j { g2 } else { 0.0 }
-        });
-        let rinv = r.partial_piv_lu().inverse();
-        let sinv = s.partial_piv_lu().inverse();
-        let h11 = a - b * &rinv * d.transpose() * c;
-        let h12 = -(b * &rinv * b.transpose()) * gamma;
-        let h21 = c.transpose() * &sinv * c * gamma;
-        let h22 = -a.transpose() + c.transpose() * d * &rinv * b.transpose();
-        let h = Mat::from_fn(2 * n, 2 * n, |i, j| match (i < n, j < n) {
-            (true, true) => h11[(i, j)],
-            (true, false) => h12[(i, j - n)],
-            (false, true) => h21[(i - n, j)],
-            (false, false) => h22[(i - n, j - n)],
-        });
-        let ev = eigenvalues(&h)?;
-        let hscale = h.norm_max().max(1.0);
-        let mut ws: Vec<f64> = ev
-            .iter()
-            .filter(|z| z.re.abs() <= 1e-7 * z.norm().max(1e-3 * hscale).max(1.0) && z.im >= 0.0)
-            .map(|z| z.im)
-            .collect();
+        let ws = imaginary_eigenvalues(&hamiltonian(sys, gamma))?;
         if ws.is_empty() {
             return Ok(HinfNorm {
                 value: lb,
@@ -145,13 +285,29 @@ pub fn hinf_norm(sys: &StateSpace, rel_tol: f64) -> Result<HinfNorm, ReductionEr
                 iterations: it,
             });
         }
-        ws.sort_by(f64::total_cmp);
         let old = lb;
         for &w in &ws {
             try_w(w, &mut lb, &mut omega);
         }
+        // The midpoints, and a golden-section refinement of the best interval.
+        let mut best: Option<(f64, f64, f64, f64)> = None;
         for pair in ws.windows(2) {
-            try_w(0.5 * (pair[0] + pair[1]), &mut lb, &mut omega);
+            let mid = 0.5 * (pair[0] + pair[1]);
+            let s = resp.sigma_max(mid);
+            if s > lb {
+                lb = s;
+                omega = mid;
+            }
+            if best.is_none_or(|b| s > b.3) {
+                best = Some((pair[0], mid, pair[1], s));
+            }
+        }
+        if let Some((lo, mid, hi, s_mid)) = best {
+            let (w, s) = golden_max(resp, lo, (mid, s_mid), hi);
+            if s > lb {
+                lb = s;
+                omega = w;
+            }
         }
         if lb <= old * (1.0 + 0.5 * rel_tol) {
             // The imaginary eigenvalues were spurious or the level is already within tolerance.
@@ -164,6 +320,11 @@ pub fn hinf_norm(sys: &StateSpace, rel_tol: f64) -> Result<HinfNorm, ReductionEr
         }
     }
     Err(ReductionError::HinfNoConvergence { iterations: 60 })
+}
+
+/// The largest singular value of `G(j omega)` by a dense solve (for tests and small systems).
+pub fn sigma_max_dense(sys: &StateSpace, omega: f64) -> f64 {
+    sigma_max_of(&sys.eval(faer::c64::new(0.0, omega)))
 }
 
 #[cfg(test)]

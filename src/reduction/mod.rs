@@ -58,12 +58,16 @@
 pub mod balanced;
 pub mod decompose;
 pub mod hinf;
+pub mod lradi;
 pub mod lyapunov;
 pub mod positive_real;
+pub mod popov;
 pub mod reduce;
+pub mod response;
 pub mod riccati;
 pub mod schur;
 pub mod sign;
+pub mod sparse;
 mod small;
 pub mod state_space;
 pub mod sylvester;
@@ -73,7 +77,10 @@ pub use balanced::{
 };
 pub use hinf::{hinf_norm, HinfNorm};
 pub use positive_real::{check_positive_real, positive_real_truncation, PositiveRealCheck};
-pub use reduce::{reduce, reduce_transfer_function, ReduceMethod, ReduceOptions, ReduceOutcome};
+pub use reduce::{
+    reduce, reduce_report, reduce_transfer_function, MeasureOptions, ReduceMethod, ReduceOptions,
+    ReduceOutcome, ReductionReport,
+};
 pub use state_space::StateSpace;
 
 use std::fmt;
@@ -177,6 +184,47 @@ pub enum ReductionError {
         /// Iterations spent.
         iterations: usize,
     },
+    /// A test defined for square systems (as many inputs as outputs) got a non-square one.
+    NotSquare {
+        /// Number of inputs.
+        inputs: usize,
+        /// Number of outputs.
+        outputs: usize,
+    },
+    /// The requested reduced order is zero.
+    ZeroOrder,
+    /// A shift of the low-rank ADI iteration makes `A + p I` singular.
+    SingularShift {
+        /// Real part of the shift.
+        re: f64,
+        /// Imaginary part of the shift.
+        im: f64,
+    },
+    /// The low-rank ADI iteration for a Gramian factor did not converge.
+    AdiNoConvergence {
+        /// Which Gramian.
+        gramian: &'static str,
+        /// Steps spent.
+        steps: usize,
+        /// The relative residual reached.
+        residual: f64,
+    },
+    /// A sparse matrix entry lies outside the matrix.
+    SparseIndex {
+        /// Row index (zero-based).
+        row: usize,
+        /// Column index (zero-based).
+        col: usize,
+        /// The order of the matrix.
+        n: usize,
+    },
+    /// A Matrix Market text is malformed.
+    MatrixMarket {
+        /// The line (one-based; 0 for the end of the file).
+        line: usize,
+        /// What is wrong.
+        message: String,
+    },
     /// A dense factorization of faer failed.
     Factorization {
         /// Which factorization.
@@ -241,6 +289,32 @@ impl fmt::Display for ReductionError {
                 f,
                 "the H-infinity norm iteration did not converge in {iterations} steps"
             ),
+            Self::NotSquare { inputs, outputs } => write!(
+                f,
+                "the passivity test needs a square system, got {inputs} inputs and {outputs} outputs"
+            ),
+            Self::ZeroOrder => write!(f, "the reduced order must be at least 1"),
+            Self::SingularShift { re, im } => write!(
+                f,
+                "the ADI shift {re} {} {}j makes A + p I singular",
+                if *im < 0.0 { '-' } else { '+' },
+                im.abs()
+            ),
+            Self::AdiNoConvergence {
+                gramian,
+                steps,
+                residual,
+            } => write!(
+                f,
+                "the low-rank ADI iteration for the {gramian} Gramian did not converge in {steps} steps (relative residual {residual:e})"
+            ),
+            Self::SparseIndex { row, col, n } => write!(
+                f,
+                "the sparse entry ({row}, {col}) lies outside the {n}x{n} matrix"
+            ),
+            Self::MatrixMarket { line, message } => {
+                write!(f, "matrix market text, line {line}: {message}")
+            }
             Self::Factorization { what } => write!(f, "the {what} factorization failed"),
         }
     }

@@ -17,18 +17,23 @@
 //! See the module [`super`].
 
 use super::balanced::{
-    balanced_truncation, hankel_singular_values, rank_tolerance, OrderChoice, TruncationMethod,
+    balanced_truncation, balanced_truncation_on, hankel_singular_values, rank_tolerance,
+    OrderChoice, TruncationMethod,
 };
 use super::decompose::{default_margin, parallel, stable_decomposition};
-use super::hinf::{hinf_norm, HinfNorm};
-use super::positive_real::{
-    check_positive_real, inverse_error_system, positive_real_truncation, PositiveRealCheck,
-};
+use super::hinf::{hinf_norm, hinf_norm_with, HinfNorm};
+use super::lyapunov::check_stable;
+use super::popov::{passivity_verdict, PassivityVerdict};
+use super::positive_real::{inverse_error_system, positive_real_truncation};
+use super::response::{ResponseSum, SchurResponse};
+use super::schur::real_schur;
 use super::state_space::StateSpace;
 use super::ReductionError;
+use serde::Serialize;
 
 /// The reduction method.
-#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize)]
+#[serde(rename_all = "kebab-case")]
 pub enum ReduceMethod {
     /// Square-root balanced truncation.
     Balanced,
@@ -49,7 +54,72 @@ pub struct ReduceOptions {
     pub stable_part_only: bool,
 }
 
-/// What [`reduce`] found.
+/// What [`reduce_report`] measures besides the reduction itself.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub struct MeasureOptions {
+    /// Measure `||G - G_r||_inf` (and the inverse error of the positive-real method).
+    pub hinf_error: bool,
+    /// Test the passivity of a square reduced model ([`super::popov::passivity_verdict`]).
+    pub passivity: bool,
+}
+
+impl Default for MeasureOptions {
+    fn default() -> Self {
+        Self {
+            hinf_error: true,
+            passivity: true,
+        }
+    }
+}
+
+/// What the a priori bound bounds.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize)]
+#[serde(rename_all = "snake_case")]
+pub enum BoundKind {
+    /// `||G - G_r||_inf` (balanced methods).
+    Hinf,
+    /// `||(G + D^T)^{-1} - (G_r + D^T)^{-1}||_inf` (positive-real method).
+    InverseHinf,
+}
+
+/// The full result of a reduction, as `cauer reduce --json` prints it.
+#[derive(Debug, Clone, Serialize)]
+pub struct ReductionReport {
+    /// The method.
+    pub method: ReduceMethod,
+    /// Order of the reduced stable part.
+    pub order: usize,
+    /// Order of the minimal realization of the stable part.
+    pub minimal_order: usize,
+    /// Rank tolerance used for minimality.
+    pub rank_tolerance: f64,
+    /// Number of states kept aside (poles with `Re >= -margin`).
+    pub kept_states: usize,
+    /// Hankel singular values of the (stable part of the) system, descending.
+    pub hsv: Vec<f64>,
+    /// Positive-real characteristic values, for [`ReduceMethod::PositiveReal`].
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub pr_values: Option<Vec<f64>>,
+    /// The a priori bound.
+    pub error_bound: f64,
+    /// What it bounds.
+    pub error_bound_kind: BoundKind,
+    /// The measured `||G - G_r||_inf` with its frequency and certified upper bound.
+    pub hinf_error: Option<HinfNorm>,
+    /// The measured inverse error (positive-real method only).
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub inverse_hinf_error: Option<HinfNorm>,
+    /// The passivity verdict on the reduced model (square, stable reduced models).
+    pub passivity: Option<PassivityVerdict>,
+    /// Why passivity was not tested, when it was not.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub passivity_not_tested: Option<String>,
+    /// The reduced model (including the kept unstable or marginal part).
+    #[serde(flatten)]
+    pub reduced: StateSpace,
+}
+
+/// What [`reduce`] found (the measured error is always there).
 #[derive(Debug, Clone)]
 pub struct ReduceOutcome {
     /// The reduced model (including the kept unstable or marginal part).
@@ -73,26 +143,69 @@ pub struct ReduceOutcome {
     pub inverse_hinf_error: Option<f64>,
     /// Number of states kept aside (poles with `Re >= -margin`).
     pub kept_states: usize,
-    /// The numerical positive-real check of the reduced model (square systems only).
-    pub passivity: Option<PositiveRealCheck>,
+    /// The passivity verdict of the reduced model (square systems only).
+    pub passivity: Option<PassivityVerdict>,
 }
 
-/// Reduces a state-space system.
+/// Reduces a state-space system, measuring everything ([`MeasureOptions::default`]).
 pub fn reduce(sys: &StateSpace, opts: &ReduceOptions) -> Result<ReduceOutcome, ReductionError> {
+    let r = reduce_report(sys, opts, &MeasureOptions::default())?;
+    let hinf_error = r.hinf_error.ok_or(ReductionError::HinfNoConvergence { iterations: 0 })?;
+    Ok(ReduceOutcome {
+        reduced: r.reduced,
+        hsv: r.hsv,
+        pr_values: r.pr_values,
+        order: r.order,
+        minimal_order: r.minimal_order,
+        rank_tolerance: r.rank_tolerance,
+        error_bound: r.error_bound,
+        hinf_error,
+        inverse_hinf_error: r.inverse_hinf_error.map(|h| h.value),
+        kept_states: r.kept_states,
+        passivity: r.passivity,
+    })
+}
+
+/// Reduces a state-space system and measures what `measure` asks for.
+///
+/// The real Schur form of the (stable part of the) system is computed once and serves the
+/// Gramians, the error's norm (each frequency `O(n^2)`, [`super::response`]) and nothing is
+/// converted to a transfer function.
+pub fn reduce_report(
+    sys: &StateSpace,
+    opts: &ReduceOptions,
+    measure: &MeasureOptions,
+) -> Result<ReductionReport, ReductionError> {
+    if opts.order == OrderChoice::Fixed(0) {
+        return Err(ReductionError::ZeroOrder);
+    }
     let (stable, rest) = if opts.stable_part_only {
         let dec = stable_decomposition(sys, default_margin(&sys.A))?;
         (dec.stable, Some(dec.rest))
     } else {
         (sys.clone(), None)
     };
-    let (red, hsv, pr_values, order, minimal_order, tol, bound, inv_err) = match opts.method {
+    let schur = if stable.order() > 0 {
+        let s = real_schur(&stable.A)?;
+        check_stable(&s)?;
+        Some(s)
+    } else {
+        None
+    };
+    let mut inverse_hinf_error = None;
+    let (red, hsv, pr_values, order, minimal_order, tol, bound) = match opts.method {
         ReduceMethod::Balanced | ReduceMethod::MatchDc => {
             let m = if opts.method == ReduceMethod::Balanced {
                 TruncationMethod::Balanced
             } else {
                 TruncationMethod::MatchDc
             };
-            let bt = balanced_truncation(&stable, opts.order, m)?;
+            let bt = match &schur {
+                Some(s) if stable.order() > super::small::SMALL_ORDER => {
+                    balanced_truncation_on(&stable, s, opts.order, m)?
+                }
+                _ => balanced_truncation(&stable, opts.order, m)?,
+            };
             (
                 bt.reduced,
                 bt.hsv,
@@ -101,13 +214,17 @@ pub fn reduce(sys: &StateSpace, opts: &ReduceOptions) -> Result<ReduceOutcome, R
                 bt.minimal_order,
                 bt.rank_tolerance,
                 bt.error_bound,
-                None,
             )
         }
         ReduceMethod::PositiveReal => {
             let hsv = hankel_singular_values(&stable)?;
             let pr = positive_real_truncation(&stable, opts.order)?;
-            let e = hinf_norm(&inverse_error_system(&stable, &pr.reduced)?, 1e-9)?;
+            if measure.hinf_error {
+                inverse_hinf_error = Some(hinf_norm(
+                    &inverse_error_system(&stable, &pr.reduced)?,
+                    1e-9,
+                )?);
+            }
             let tol = rank_tolerance(&hsv);
             (
                 pr.reduced,
@@ -117,34 +234,77 @@ pub fn reduce(sys: &StateSpace, opts: &ReduceOptions) -> Result<ReduceOutcome, R
                 pr.minimal_order,
                 tol,
                 pr.error_bound,
-                Some(e.value),
             )
         }
     };
-    let hinf_error = hinf_norm(&stable.difference(&red)?, 1e-9)?;
+    let hinf_error = if measure.hinf_error {
+        let err_sys = stable.difference(&red)?;
+        Some(match &schur {
+            Some(s) => {
+                let sr = real_schur(&red.A)?;
+                check_stable(&sr)?;
+                let resp = ResponseSum::difference(
+                    SchurResponse::from_schur(&stable, s),
+                    SchurResponse::from_schur(&red, &sr),
+                )?;
+                hinf_norm_with(&err_sys, &resp, 1e-9)?
+            }
+            None => hinf_norm(&err_sys, 1e-9)?,
+        })
+    } else {
+        None
+    };
     let kept_states = rest.as_ref().map_or(0, |r| r.order());
     let reduced = match &rest {
         Some(r) if r.order() > 0 => parallel(&red, r),
         _ => red,
     };
-    // Passivity is checked on the stable reduced model (the numerical check needs stability).
-    let passivity = if reduced.inputs() == reduced.outputs() && kept_states == 0 {
-        Some(check_positive_real(&reduced)?)
+    let (passivity, passivity_not_tested) = if !measure.passivity {
+        (None, Some("not asked for".to_string()))
+    } else if reduced.inputs() != reduced.outputs() {
+        (
+            None,
+            Some(format!(
+                "the system is not square ({} inputs, {} outputs)",
+                reduced.inputs(),
+                reduced.outputs()
+            )),
+        )
+    } else if kept_states > 0 {
+        (
+            None,
+            Some(format!(
+                "{kept_states} kept states on or right of the imaginary axis: the state-space test needs a stable model"
+            )),
+        )
     } else {
-        None
+        match passivity_verdict(&reduced) {
+            Ok(v) => (Some(v), None),
+            Err(e @ (ReductionError::MarginallyStable { .. } | ReductionError::Factorization { .. })) => {
+                (None, Some(e.to_string()))
+            }
+            Err(e) => return Err(e),
+        }
     };
-    Ok(ReduceOutcome {
-        reduced,
-        hsv,
-        pr_values,
+    Ok(ReductionReport {
+        method: opts.method,
         order,
         minimal_order,
         rank_tolerance: tol,
-        error_bound: bound,
-        hinf_error,
-        inverse_hinf_error: inv_err,
         kept_states,
+        hsv,
+        pr_values,
+        error_bound: bound,
+        error_bound_kind: if opts.method == ReduceMethod::PositiveReal {
+            BoundKind::InverseHinf
+        } else {
+            BoundKind::Hinf
+        },
+        hinf_error,
+        inverse_hinf_error,
         passivity,
+        passivity_not_tested,
+        reduced,
     })
 }
 
@@ -277,7 +437,7 @@ mod snapshots {
                 fmt(&d2),
                 o.error_bound,
                 o.hinf_error.value,
-                o.passivity.map(|p| p.positive_real).unwrap_or(false)
+                o.passivity.as_ref().map(|p| p.positive_real).unwrap_or(false)
             ));
         }
         insta::assert_snapshot!(out);

@@ -42,6 +42,19 @@ pub struct StateSpace {
     pub D: Mat<f64>,
 }
 
+impl serde::Serialize for StateSpace {
+    /// The four matrices as row-major nested arrays `{"A", "B", "C", "D"}` (the `--ss` format).
+    fn serialize<S: serde::Serializer>(&self, s: S) -> Result<S::Ok, S::Error> {
+        use serde::ser::SerializeStruct;
+        let mut st = s.serialize_struct("StateSpace", 4)?;
+        st.serialize_field("A", &Self::rows_of(&self.A))?;
+        st.serialize_field("B", &Self::rows_of(&self.B))?;
+        st.serialize_field("C", &Self::rows_of(&self.C))?;
+        st.serialize_field("D", &Self::rows_of(&self.D))?;
+        st.end()
+    }
+}
+
 /// Which companion form [`StateSpace::from_transfer_function_in`] builds.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub enum CompanionForm {

@@ -1,0 +1,665 @@
+//! Balanced truncation of large sparse systems by low-rank ADI Gramian factors (`f64`).
+//!
+//! For a stable [`SparseStateSpace`] the Gramians `P` and `Q` of
+//! `A P + P A^T + B B^T = 0` and `A^T Q + Q A + C^T C = 0` have rapidly decaying eigenvalues
+//! and are approximated by low-rank factors `P ~ Z_c Z_c^T`, `Q ~ Z_o Z_o^T` (n x k, `k << n`)
+//! computed by the **low-rank ADI iteration** in its residual form (Benner, Kuerschner and
+//! Saak 2013): with `W_0 = B` and shifts `p_k` in the open left half plane,
+//!
+//! $$V_k = (A + p_k I)^{-1} W_{k-1},\qquad W_k = W_{k-1} - 2\,\mathrm{Re}(p_k) V_k,\qquad
+//!   Z_c \leftarrow [Z_c,\ \sqrt{-2\,\mathrm{Re}(p_k)}\, V_k],$$
+//!
+//! so that the Lyapunov residual is `W_k W_k^T` and the iteration stops when
+//! `||W_k^T W_k|| <= tol ||B^T B||`. A complex shift is used with its conjugate in one real
+//! double step (`gamma = 2 sqrt(-Re p)`, `delta = Re p / Im p`:
+//! `W <- W + gamma^2 (Re V + delta Im V)`, columns `gamma (Re V + delta Im V)` and
+//! `gamma sqrt(delta^2 + 1) Im V`), so the factors stay real. `Q` uses `A^T`: the same sparse LU
+//! of `A + p I` (faer) solves both, transposed for `Q`, so the two iterations share their
+//! factorizations.
+//!
+//! **Shifts** (Penzl's heuristic): Ritz values of `A` (Arnoldi, `k_+` steps) and reciprocals of
+//! Ritz values of `A^{-1}` (`k_-` steps, on the LU of `A`) approximate the outer and inner
+//! spectrum; from those in the left half plane, the shifts are picked greedily, each time the
+//! candidate where the ADI rational function `prod |(t - conj p)/(t + p)|` is largest, and then
+//! cycled.
+//!
+//! **Square-root truncation on the factors**: the SVD `Z_o^T Z_c = U Sigma V^T` gives the
+//! (approximate) Hankel singular values, and `T_R = Z_c V_r Sigma_r^{-1/2}`,
+//! `T_L = Z_o U_r Sigma_r^{-1/2}` the reduced model `(T_L^T A T_R, T_L^T B, C T_R, D)`; nothing
+//! of order n x n is formed. The bound `2 sum_{i>r} sigma_i` is evaluated on the computed values
+//! (approximate: the values beyond the factors' rank are not known; the report says so).
+//!
+//! A shift that makes `A + p I` singular is [`ReductionError::SingularShift`]; a residual
+//! still above the tolerance after `max_steps` is [`ReductionError::AdiNoConvergence`] with the
+//! steps and the residual.
+//!
+//! # References
+//! - T. Penzl, "A cyclic low-rank Smith method for large sparse Lyapunov equations", SIAM J.
+//!   Sci. Comput. 21 (2000), the shift heuristic.
+//! - P. Benner, P. Kuerschner, J. Saak, "Efficient handling of complex shift parameters in the
+//!   low-rank ADI method", Numer. Algorithms 62 (2013).
+//! - J.-R. Li, J. White, "Low rank solution of Lyapunov equations", SIAM J. Matrix Anal. Appl.
+//!   24 (2002).
+
+use super::balanced::{choose_order, OrderChoice};
+use super::sparse::SparseStateSpace;
+use super::state_space::StateSpace;
+use super::ReductionError;
+use faer::linalg::solvers::SolveCore;
+use faer::sparse::linalg::solvers::{Lu, SymbolicLu};
+use faer::sparse::SparseColMat;
+use faer::{c64, Conj, Mat};
+use serde::Serialize;
+
+/// Options of the low-rank ADI iteration.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct AdiOptions {
+    /// Relative residual `||W^T W|| / ||B^T B||` to reach.
+    pub tol: f64,
+    /// Largest number of steps.
+    pub max_steps: usize,
+    /// Number of heuristic shifts.
+    pub shifts: usize,
+    /// Arnoldi steps on `A` and on `A^{-1}` for the shifts.
+    pub arnoldi_steps: usize,
+}
+
+impl Default for AdiOptions {
+    fn default() -> Self {
+        Self {
+            tol: 1e-12,
+            max_steps: 400,
+            shifts: 24,
+            arnoldi_steps: 30,
+        }
+    }
+}
+
+/// What one Gramian's iteration did.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct AdiReport {
+    /// `"controllability"` or `"observability"`.
+    pub gramian: &'static str,
+    /// Steps taken (a complex pair counts two).
+    pub steps: usize,
+    /// The final relative residual.
+    pub residual: f64,
+    /// Columns of the factor.
+    pub columns: usize,
+}
+
+/// The outcome of [`sparse_balanced_truncation`].
+#[derive(Debug, Clone, Serialize)]
+pub struct SparseTruncation {
+    /// The reduced (dense) model.
+    #[serde(flatten)]
+    pub reduced: StateSpace,
+    /// The computed Hankel singular values, descending (as many as the factors' rank).
+    pub hsv: Vec<f64>,
+    /// The chosen order.
+    pub order: usize,
+    /// The number of computed values above `n eps sigma_1`.
+    pub minimal_order: usize,
+    /// `2 sum_{i>r} sigma_i` over the computed values (approximate).
+    pub error_bound: f64,
+    /// The shifts used, `(re, im)`.
+    pub shifts: Vec<(f64, f64)>,
+    /// The two ADI iterations.
+    pub adi: Vec<AdiReport>,
+}
+
+/// `y = A x` for a sparse A and dense x (n x k).
+fn spmm(a: &SparseColMat<usize, f64>, x: &Mat<f64>) -> Mat<f64> {
+    let n = a.nrows();
+    let mut y = Mat::<f64>::zeros(n, x.ncols());
+    let (cp, ri, v) = (a.symbolic().col_ptr(), a.symbolic().row_idx(), a.val());
+    for k in 0..x.ncols() {
+        for j in 0..a.ncols() {
+            let xj = x[(j, k)];
+            if xj == 0.0 {
+                continue;
+            }
+            for idx in cp[j]..cp[j + 1] {
+                y[(ri[idx], k)] += v[idx] * xj;
+            }
+        }
+    }
+    y
+}
+
+/// The pattern of `A + I` with the positions of the diagonal, so that `A + p I` is a copy of
+/// the values with `p` added at those positions.
+struct Shifted {
+    pattern: SparseColMat<usize, f64>,
+    diag: Vec<usize>,
+    symbolic: SymbolicLu<usize>,
+}
+
+impl Shifted {
+    fn new(a: &SparseColMat<usize, f64>) -> Result<Self, ReductionError> {
+        let n = a.nrows();
+        let (cp, ri, v) = (a.symbolic().col_ptr(), a.symbolic().row_idx(), a.val());
+        let mut t = Vec::with_capacity(v.len() + n);
+        for j in 0..n {
+            for idx in cp[j]..cp[j + 1] {
+                t.push(faer::sparse::Triplet::new(ri[idx], j, v[idx]));
+            }
+            t.push(faer::sparse::Triplet::new(j, j, 0.0));
+        }
+        let fail = |_| ReductionError::Factorization {
+            what: "sparse assembly",
+        };
+        let pattern = SparseColMat::try_new_from_triplets(n, n, &t).map_err(fail)?;
+        let (cp, ri) = (pattern.symbolic().col_ptr(), pattern.symbolic().row_idx());
+        let diag = (0..n)
+            .map(|j| {
+                (cp[j]..cp[j + 1])
+                    .find(|&idx| ri[idx] == j)
+                    .expect("the diagonal was inserted")
+            })
+            .collect();
+        let symbolic =
+            SymbolicLu::try_new(pattern.symbolic()).map_err(|_| ReductionError::Factorization {
+                what: "symbolic sparse LU",
+            })?;
+        Ok(Self {
+            pattern,
+            diag,
+            symbolic,
+        })
+    }
+
+    fn real_lu(&self, p: f64) -> Result<Lu<usize, f64>, ReductionError> {
+        let mut m = self.pattern.clone();
+        for &d in &self.diag {
+            m.val_mut()[d] += p;
+        }
+        Lu::try_new_with_symbolic(self.symbolic.clone(), m.as_ref())
+            .map_err(|_| ReductionError::SingularShift { re: p, im: 0.0 })
+    }
+
+    fn complex_lu(&self, p: c64) -> Result<Lu<usize, c64>, ReductionError> {
+        let (sym, val) = self.pattern.parts();
+        let mut vals: Vec<c64> = val.iter().map(|&x| c64::new(x, 0.0)).collect();
+        for &d in &self.diag {
+            vals[d] += p;
+        }
+        let m = SparseColMat::new(sym.to_owned().map_err(|_| ReductionError::Factorization {
+            what: "sparse assembly",
+        })?, vals);
+        Lu::try_new_with_symbolic(self.symbolic.clone(), m.as_ref())
+            .map_err(|_| ReductionError::SingularShift { re: p.re, im: p.im })
+    }
+}
+
+/// Ritz values of a linear operator from `k` Arnoldi steps started at `v0`.
+fn ritz_values(op: &dyn Fn(&Mat<f64>) -> Mat<f64>, v0: &Mat<f64>, k: usize) -> Vec<c64> {
+    let n = v0.nrows();
+    let k = k.min(n);
+    let mut basis: Vec<Mat<f64>> = Vec::with_capacity(k + 1);
+    let nrm = v0.norm_l2();
+    if nrm == 0.0 || !nrm.is_finite() {
+        return Vec::new();
+    }
+    basis.push(v0 * (1.0 / nrm));
+    let mut h = Mat::<f64>::zeros(k + 1, k);
+    let mut steps = 0;
+    for j in 0..k {
+        let mut w = op(&basis[j]);
+        // Modified Gram-Schmidt, twice for stability.
+        for _ in 0..2 {
+            for (i, q) in basis.iter().enumerate() {
+                let c: f64 = (0..n).map(|r| q[(r, 0)] * w[(r, 0)]).sum();
+                h[(i, j)] += c;
+                for r in 0..n {
+                    w[(r, 0)] -= c * q[(r, 0)];
+                }
+            }
+        }
+        let nw = w.norm_l2();
+        steps = j + 1;
+        h[(j + 1, j)] = nw;
+        if !(nw > 1e-14 * h.norm_max()) || !nw.is_finite() {
+            break;
+        }
+        basis.push(w * (1.0 / nw));
+    }
+    let hk = h.get(..steps, ..steps).to_owned();
+    hk.eigenvalues().unwrap_or_default()
+}
+
+/// Penzl's heuristic selection of `count` shifts from candidate values.
+fn penzl_shifts(cands: &[c64], count: usize) -> Vec<c64> {
+    let cands: Vec<c64> = cands
+        .iter()
+        .copied()
+        .filter(|z| z.re < 0.0 && z.re.is_finite() && z.im.is_finite())
+        .collect();
+    if cands.is_empty() {
+        return Vec::new();
+    }
+    // |s_P(t)| = prod_p |(t - conj p) / (t + p)|.
+    let s = |set: &[c64], t: c64| {
+        set.iter()
+            .map(|&p| ((t - p.conj()) / (t + p)).norm())
+            .product::<f64>()
+    };
+    let mut best = cands[0];
+    let mut best_val = f64::INFINITY;
+    for &p in &cands {
+        let mut set = vec![p];
+        if p.im != 0.0 {
+            set.push(p.conj());
+        }
+        let worst = cands.iter().map(|&t| s(&set, t)).fold(0.0, f64::max);
+        if worst < best_val {
+            best_val = worst;
+            best = p;
+        }
+    }
+    let mut shifts = vec![best];
+    if best.im != 0.0 {
+        shifts.push(best.conj());
+    }
+    while shifts.len() < count {
+        let (mut arg, mut val) = (None, 0.0);
+        for &t in &cands {
+            let v = s(&shifts, t);
+            if v > val {
+                val = v;
+                arg = Some(t);
+            }
+        }
+        let Some(t) = arg else { break };
+        if val <= 1e-300 {
+            break;
+        }
+        shifts.push(t);
+        if t.im != 0.0 {
+            shifts.push(t.conj());
+        }
+    }
+    // Conjugate pairs adjacent, positive imaginary part first.
+    let mut out = Vec::new();
+    for z in shifts {
+        if z.im < 0.0 {
+            continue;
+        }
+        out.push(z);
+        if z.im > 0.0 {
+            out.push(z.conj());
+        }
+    }
+    out
+}
+
+/// One low-rank ADI iteration (for `A` when `transpose` is false, `A^T` otherwise).
+fn lradi(
+    shifted: &Shifted,
+    w0: Mat<f64>,
+    shifts: &[c64],
+    opts: &AdiOptions,
+    transpose: bool,
+    lus: &mut LuCache,
+) -> Result<(Mat<f64>, AdiReport), ReductionError> {
+    let gramian = if transpose {
+        "observability"
+    } else {
+        "controllability"
+    };
+    let n = w0.nrows();
+    let k = w0.ncols();
+    let norm0 = gram_norm(&w0).max(f64::MIN_POSITIVE);
+    let mut w = w0;
+    let mut cols: Vec<Mat<f64>> = Vec::new();
+    let mut steps = 0;
+    let mut res = gram_norm(&w) / norm0;
+    let mut idx = 0;
+    while res > opts.tol {
+        if steps >= opts.max_steps {
+            return Err(ReductionError::AdiNoConvergence {
+                gramian,
+                steps,
+                residual: res,
+            });
+        }
+        let p = shifts[idx % shifts.len()];
+        if p.im == 0.0 {
+            let lu = lus.real(shifted, p.re)?;
+            let mut v = w.clone();
+            if transpose {
+                lu.solve_transpose_in_place_with_conj(Conj::No, v.as_mut());
+            } else {
+                lu.solve_in_place_with_conj(Conj::No, v.as_mut());
+            }
+            if !v.norm_max().is_finite() {
+                return Err(ReductionError::SingularShift { re: p.re, im: 0.0 });
+            }
+            w -= &v * (2.0 * p.re);
+            cols.push(&v * (-2.0 * p.re).sqrt());
+            steps += 1;
+            idx += 1;
+        } else {
+            let lu = lus.complex(shifted, p)?;
+            let mut v = Mat::from_fn(n, k, |i, j| c64::new(w[(i, j)], 0.0));
+            if transpose {
+                lu.solve_transpose_in_place_with_conj(Conj::No, v.as_mut());
+            } else {
+                lu.solve_in_place_with_conj(Conj::No, v.as_mut());
+            }
+            let vr = Mat::from_fn(n, k, |i, j| v[(i, j)].re);
+            let vi = Mat::from_fn(n, k, |i, j| v[(i, j)].im);
+            if !(vr.norm_max().is_finite() && vi.norm_max().is_finite()) {
+                return Err(ReductionError::SingularShift { re: p.re, im: p.im });
+            }
+            let gamma = 2.0 * (-p.re).sqrt();
+            let delta = p.re / p.im;
+            let u = &vr + &vi * delta;
+            w += &u * (gamma * gamma);
+            cols.push(&u * gamma);
+            cols.push(&vi * (gamma * (delta * delta + 1.0).sqrt()));
+            steps += 2;
+            // Skip the conjugate, which this double step has used.
+            idx += 2;
+        }
+        res = gram_norm(&w) / norm0;
+        if !res.is_finite() {
+            return Err(ReductionError::AdiNoConvergence {
+                gramian,
+                steps,
+                residual: res,
+            });
+        }
+    }
+    let total: usize = cols.iter().map(|c| c.ncols()).sum();
+    let mut z = Mat::<f64>::zeros(n, total);
+    let mut at = 0;
+    for c in &cols {
+        z.as_mut().get_mut(.., at..at + c.ncols()).copy_from(c);
+        at += c.ncols();
+    }
+    Ok((
+        z,
+        AdiReport {
+            gramian,
+            steps,
+            residual: res,
+            columns: total,
+        },
+    ))
+}
+
+/// `||W^T W||_2` (the largest eigenvalue of the small Gram matrix).
+fn gram_norm(w: &Mat<f64>) -> f64 {
+    let g = w.transpose() * w;
+    if g.nrows() == 1 {
+        return g[(0, 0)];
+    }
+    g.self_adjoint_eigenvalues(faer::Side::Lower)
+        .map(|v| v.into_iter().fold(0.0, f64::max))
+        .unwrap_or(f64::NAN)
+}
+
+/// The LU factorizations of `A + p I` met so far (shifts are cycled, and both Gramians use the
+/// same ones).
+#[derive(Default)]
+struct LuCache {
+    real: Vec<(f64, Lu<usize, f64>)>,
+    complex: Vec<(c64, Lu<usize, c64>)>,
+}
+
+impl LuCache {
+    fn real(&mut self, s: &Shifted, p: f64) -> Result<&Lu<usize, f64>, ReductionError> {
+        if let Some(i) = self.real.iter().position(|(q, _)| *q == p) {
+            return Ok(&self.real[i].1);
+        }
+        let lu = s.real_lu(p)?;
+        self.real.push((p, lu));
+        Ok(&self.real.last().expect("just pushed").1)
+    }
+
+    fn complex(&mut self, s: &Shifted, p: c64) -> Result<&Lu<usize, c64>, ReductionError> {
+        if let Some(i) = self.complex.iter().position(|(q, _)| *q == p) {
+            return Ok(&self.complex[i].1);
+        }
+        let lu = s.complex_lu(p)?;
+        self.complex.push((p, lu));
+        Ok(&self.complex.last().expect("just pushed").1)
+    }
+}
+
+/// Low-rank Gramian factors `(Z_c, Z_o)`, the shifts and the two reports.
+pub fn gramian_factors_lradi(
+    sys: &SparseStateSpace,
+    opts: &AdiOptions,
+) -> Result<(Mat<f64>, Mat<f64>, Vec<c64>, Vec<AdiReport>), ReductionError> {
+    let n = sys.order();
+    let shifted = Shifted::new(&sys.A)?;
+    // Shifts from Ritz values of A and of A^{-1}.
+    let lu0 = shifted.real_lu(0.0)?;
+    let mut v0 = Mat::from_fn(n, 1, |i, _| {
+        (0..sys.B.ncols()).map(|j| sys.B[(i, j)]).sum::<f64>() + 1e-3
+    });
+    if v0.norm_l2() == 0.0 {
+        v0 = Mat::from_fn(n, 1, |_, _| 1.0);
+    }
+    let a = &sys.A;
+    let plus = ritz_values(&|x| spmm(a, x), &v0, opts.arnoldi_steps);
+    let minus = ritz_values(
+        &|x| {
+            let mut y = x.clone();
+            lu0.solve_in_place_with_conj(Conj::No, y.as_mut());
+            y
+        },
+        &v0,
+        opts.arnoldi_steps,
+    );
+    let mut cands: Vec<c64> = plus;
+    cands.extend(
+        minus
+            .iter()
+            .filter(|z| z.norm() > 0.0)
+            .map(|z| c64::new(1.0, 0.0) / z),
+    );
+    if let Some(z) = cands.iter().find(|z| z.re >= 0.0 && z.norm() > 0.0) {
+        // A Ritz value on or right of the axis: A is probably not stable.
+        if cands.iter().all(|z| z.re >= 0.0) {
+            return Err(if z.re > 0.0 {
+                ReductionError::Unstable { re: z.re, im: z.im }
+            } else {
+                ReductionError::MarginallyStable { re: z.re, im: z.im }
+            });
+        }
+    }
+    let shifts = penzl_shifts(&cands, opts.shifts);
+    if shifts.is_empty() {
+        return Err(ReductionError::AdiNoConvergence {
+            gramian: "controllability",
+            steps: 0,
+            residual: 1.0,
+        });
+    }
+    let mut cache = LuCache::default();
+    let (zc, rc) = lradi(&shifted, sys.B.clone(), &shifts, opts, false, &mut cache)?;
+    let (zo, ro) = lradi(
+        &shifted,
+        sys.C.transpose().to_owned(),
+        &shifts,
+        opts,
+        true,
+        &mut cache,
+    )?;
+    Ok((zc, zo, shifts, vec![rc, ro]))
+}
+
+/// Square-root balanced truncation of a sparse system on its low-rank Gramian factors.
+pub fn sparse_balanced_truncation(
+    sys: &SparseStateSpace,
+    choice: OrderChoice,
+    opts: &AdiOptions,
+) -> Result<SparseTruncation, ReductionError> {
+    let (zc, zo, shifts, adi) = gramian_factors_lradi(sys, opts)?;
+    let prod = zo.transpose() * &zc;
+    let svd = prod.thin_svd().map_err(|_| ReductionError::Factorization {
+        what: "singular value",
+    })?;
+    let s = svd.S().column_vector();
+    let k = s.nrows();
+    let mut idx: Vec<usize> = (0..k).collect();
+    idx.sort_by(|&a, &b| s[b].total_cmp(&s[a]));
+    let hsv: Vec<f64> = idx.iter().map(|&i| s[i]).collect();
+    let tol = sys.order().max(1) as f64 * f64::EPSILON * hsv.first().copied().unwrap_or(0.0);
+    let nmin = hsv.iter().filter(|&&v| v > tol).count();
+    let r = choose_order(&hsv, nmin, choice)?;
+    let (u, v) = (svd.U(), svd.V());
+    let ur = Mat::from_fn(u.nrows(), r, |i, j| u[(i, idx[j])] / hsv[j].sqrt());
+    let vr = Mat::from_fn(v.nrows(), r, |i, j| v[(i, idx[j])] / hsv[j].sqrt());
+    let tl = &zo * ur;
+    let tr = &zc * vr;
+    let atr = spmm(&sys.A, &tr);
+    let reduced = StateSpace {
+        A: tl.transpose() * &atr,
+        B: tl.transpose() * &sys.B,
+        C: &sys.C * &tr,
+        D: sys.D.clone(),
+    };
+    Ok(SparseTruncation {
+        reduced,
+        error_bound: 2.0 * hsv.iter().skip(r).sum::<f64>(),
+        hsv,
+        order: r,
+        minimal_order: nmin,
+        shifts: shifts.iter().map(|z| (z.re, z.im)).collect(),
+        adi,
+    })
+}
+
+/// The reduction of a sparse system with the passivity verdict of the reduced model.
+#[derive(Debug, Clone, Serialize)]
+pub struct SparseReductionReport {
+    /// The truncation.
+    #[serde(flatten)]
+    pub truncation: SparseTruncation,
+    /// What the bound bounds (approximately: on the computed values).
+    pub error_bound_kind: &'static str,
+    /// The measured error is not computed for sparse systems (the dense Hamiltonian of order
+    /// `2 (n + r)` is what sparse reduction avoids); always `None`.
+    pub hinf_error: Option<super::hinf::HinfNorm>,
+    /// The passivity verdict on the reduced model (square systems).
+    pub passivity: Option<super::popov::PassivityVerdict>,
+    /// Why passivity was not tested, when it was not.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub passivity_not_tested: Option<String>,
+}
+
+/// Reduces a sparse system ([`sparse_balanced_truncation`]) and tests the reduced model's
+/// passivity when `measure.passivity` asks for it.
+pub fn reduce_sparse(
+    sys: &SparseStateSpace,
+    choice: OrderChoice,
+    opts: &AdiOptions,
+    measure: &super::reduce::MeasureOptions,
+) -> Result<SparseReductionReport, ReductionError> {
+    if choice == OrderChoice::Fixed(0) {
+        return Err(ReductionError::ZeroOrder);
+    }
+    let t = sparse_balanced_truncation(sys, choice, opts)?;
+    let (passivity, not_tested) = if !measure.passivity {
+        (None, Some("not asked for".to_string()))
+    } else if t.reduced.inputs() != t.reduced.outputs() {
+        (None, Some("the system is not square".to_string()))
+    } else {
+        match super::popov::passivity_verdict(&t.reduced) {
+            Ok(v) => (Some(v), None),
+            Err(e @ (ReductionError::Unstable { .. } | ReductionError::MarginallyStable { .. })) => {
+                (None, Some(format!("the reduced model: {e}")))
+            }
+            Err(e) => return Err(e),
+        }
+    };
+    Ok(SparseReductionReport {
+        truncation: t,
+        error_bound_kind: "hinf_on_computed_values",
+        hinf_error: None,
+        passivity,
+        passivity_not_tested: not_tested,
+    })
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::reduction::balanced::{balanced_truncation, TruncationMethod};
+    use crate::reduction::sparse::rc_line;
+
+    #[test]
+    fn rc_line_matches_the_dense_route() {
+        let sys = rc_line(300);
+        let t = sparse_balanced_truncation(&sys, OrderChoice::Fixed(10), &AdiOptions::default())
+            .unwrap();
+        let dense = balanced_truncation(
+            &sys.to_dense(),
+            OrderChoice::Fixed(10),
+            TruncationMethod::Balanced,
+        )
+        .unwrap();
+        let s1 = dense.hsv[0];
+        for (k, (a, b)) in t.hsv.iter().zip(&dense.hsv).enumerate() {
+            if *b < 1e-8 * s1 {
+                break;
+            }
+            assert!((a - b).abs() <= 1e-6 * b, "hsv {k}: {a} vs {b}");
+        }
+        // The reduced models agree in frequency response.
+        for w in [0.0, 1e-3, 0.1, 1.0] {
+            let g1 = t.reduced.eval_jw(w);
+            let g2 = dense.reduced.eval_jw(w);
+            assert!((g1 - g2).norm() < 1e-6 * g2.norm().max(1e-3), "w {w}");
+        }
+    }
+
+    #[test]
+    fn complex_shifts_on_a_nonsymmetric_system() {
+        // A damped chain of oscillators: complex spectrum.
+        let n = 120;
+        let mut t = Vec::new();
+        for i in 0..n {
+            t.push((i, i, -0.05 - 0.01 * i as f64));
+            if i + 1 < n {
+                t.push((i, i + 1, 1.0));
+                t.push((i + 1, i, -1.0));
+            }
+        }
+        let a = crate::reduction::sparse::SparseMatrix::from_triplets(n, t).unwrap();
+        let b = Mat::from_fn(n, 1, |i, _| if i == 0 { 1.0 } else { 0.0 });
+        let c = Mat::from_fn(1, n, |_, j| if j == 0 { 1.0 } else { 0.0 });
+        let sys = SparseStateSpace::new(&a, b, c, Mat::zeros(1, 1)).unwrap();
+        let tr = sparse_balanced_truncation(&sys, OrderChoice::Fixed(8), &AdiOptions::default())
+            .unwrap();
+        assert!(tr.shifts.iter().any(|s| s.1 != 0.0), "{:?}", tr.shifts);
+        let dense = balanced_truncation(
+            &sys.to_dense(),
+            OrderChoice::Fixed(8),
+            TruncationMethod::Balanced,
+        )
+        .unwrap();
+        for k in 0..8 {
+            let (a, b) = (tr.hsv[k], dense.hsv[k]);
+            assert!((a - b).abs() <= 1e-6 * dense.hsv[0], "hsv {k}: {a} vs {b}");
+        }
+    }
+
+    #[test]
+    fn non_convergence_is_named() {
+        let sys = rc_line(200);
+        let opts = AdiOptions {
+            max_steps: 2,
+            ..AdiOptions::default()
+        };
+        let e = sparse_balanced_truncation(&sys, OrderChoice::Fixed(4), &opts).unwrap_err();
+        assert!(
+            matches!(e, ReductionError::AdiNoConvergence { steps: 2, .. }),
+            "{e}"
+        );
+    }
+}

@@ -1,0 +1,268 @@
+//! Reduction at scale: passivity verdicts of high-order reduced models, MIMO systems, the
+//! measured error against a dense evaluation, and bad input.
+
+use cauer::reduction::hinf::sigma_max_dense;
+use cauer::reduction::popov::{passivity_verdict, PassivityTest};
+use cauer::reduction::{
+    reduce_report, MeasureOptions, OrderChoice, ReduceMethod, ReduceOptions, ReductionError,
+    StateSpace,
+};
+use faer::Mat;
+
+/// A passive RLC ladder of order `2 k`: node `i` has a capacitor `c_i` and a conductance `g_i`
+/// to ground, an inductor `l_i` with series resistance `r_i` joins node `i` to node `i + 1` (the
+/// last one to ground), current in at node 0 through a series resistor `r0`, voltage out.
+/// States: the `k` capacitor voltages, then the `k` inductor currents.
+fn rlc_ladder(k: usize, r0: f64) -> StateSpace {
+    let n = 2 * k;
+    let mut a = Mat::<f64>::zeros(n, n);
+    for i in 0..k {
+        let c = 1.0 + 0.5 * ((i * 7) % 5) as f64 / 5.0;
+        let g = 0.02 + 0.01 * ((i * 3) % 4) as f64;
+        let l = 1.0 + 0.3 * ((i * 5) % 7) as f64 / 7.0;
+        let r = 0.01 + 0.02 * ((i * 11) % 3) as f64;
+        // C v_i' = i_{i-1} - i_i - g v_i.
+        a[(i, i)] = -g / c;
+        if i > 0 {
+            a[(i, k + i - 1)] = 1.0 / c;
+        }
+        a[(i, k + i)] = -1.0 / c;
+        // L i_i' = v_i - v_{i+1} - r i_i.
+        a[(k + i, i)] = 1.0 / l;
+        if i + 1 < k {
+            a[(k + i, i + 1)] = -1.0 / l;
+        }
+        a[(k + i, k + i)] = -r / l;
+    }
+    let c0 = 1.0 + 0.0;
+    let b = Mat::from_fn(n, 1, |i, _| if i == 0 { 1.0 / c0 } else { 0.0 });
+    let c = Mat::from_fn(1, n, |_, j| if j == 0 { 1.0 } else { 0.0 });
+    StateSpace::new(a, b, c, Mat::from_fn(1, 1, |_, _| r0)).unwrap()
+}
+
+fn opts(order: usize, method: ReduceMethod) -> ReduceOptions {
+    ReduceOptions {
+        order: OrderChoice::Fixed(order),
+        method,
+        stable_part_only: false,
+    }
+}
+
+#[test]
+fn positive_real_truncation_of_a_ladder_of_order_200_is_positive_real() {
+    let sys = rlc_ladder(100, 0.5);
+    let full = passivity_verdict(&sys).unwrap();
+    assert!(full.positive_real, "the ladder itself: {full:?}");
+    let rep = reduce_report(
+        &sys,
+        &opts(20, ReduceMethod::PositiveReal),
+        &MeasureOptions {
+            hinf_error: false,
+            passivity: true,
+        },
+    )
+    .unwrap();
+    let v = rep.passivity.expect("a square stable model is tested");
+    assert_eq!(v.test, PassivityTest::Hamiltonian);
+    assert!(v.positive_real, "{v:?}");
+    assert!(v.bands.is_empty());
+
+    // Perturb the reduced model: subtract a resonance k s / (s^2 + 2 zeta w0 s + w0^2), whose
+    // real part peaks at k / (2 zeta w0) at w0, above Re Zr(j w0).
+    let zr = &rep.reduced;
+    let w0: f64 = 0.7;
+    let zeta = 0.02;
+    let re_at = zr.eval_jw(w0).re;
+    let kk = 2.0 * zeta * w0 * 2.0 * re_at;
+    let bump = StateSpace::new(
+        Mat::from_fn(2, 2, |i, j| [[0.0, 1.0], [-w0 * w0, -2.0 * zeta * w0]][i][j]),
+        Mat::from_fn(2, 1, |i, _| [0.0, 1.0][i]),
+        Mat::from_fn(1, 2, |_, j| [0.0, kk][j]),
+        Mat::zeros(1, 1),
+    )
+    .unwrap();
+    let pert = zr.difference(&bump).unwrap();
+    let v = passivity_verdict(&pert).unwrap();
+    assert!(!v.positive_real, "{v:?}");
+    assert_eq!(v.test, PassivityTest::Hamiltonian);
+    assert!(!v.bands.is_empty());
+    let band = v
+        .bands
+        .iter()
+        .find(|b| b.from <= w0 && w0 <= b.to)
+        .unwrap_or_else(|| panic!("no band around w0: {:?}", v.bands));
+    // The edges are where Re Z(jw) = 0, and the inside is negative.
+    for edge in [band.from, band.to] {
+        let re = pert.eval_jw(edge).re;
+        assert!(re.abs() < 1e-6 * re_at, "Re Z at {edge} = {re}");
+    }
+    assert!(pert.eval_jw(w0).re < 0.0);
+    assert!(band.min_eigenvalue < 0.0);
+}
+
+fn lcg(seed: &mut u64) -> f64 {
+    *seed = seed
+        .wrapping_mul(6364136223846793005)
+        .wrapping_add(1442695040888963407);
+    ((*seed >> 11) as f64 / (1u64 << 53) as f64) * 2.0 - 1.0
+}
+
+fn random_stable(n: usize, m: usize, p: usize, seed: &mut u64) -> StateSpace {
+    let a = Mat::from_fn(n, n, |_, _| lcg(seed) / (n as f64).sqrt());
+    let max_re = a
+        .eigenvalues()
+        .unwrap()
+        .iter()
+        .map(|z| z.re)
+        .fold(f64::NEG_INFINITY, f64::max);
+    StateSpace::new(
+        Mat::from_fn(n, n, |i, j| a[(i, j)] - if i == j { max_re + 0.05 } else { 0.0 }),
+        Mat::from_fn(n, m, |_, _| lcg(seed)),
+        Mat::from_fn(p, n, |_, _| lcg(seed)),
+        Mat::from_fn(p, m, |_, _| 0.3 * lcg(seed)),
+    )
+    .unwrap()
+}
+
+#[test]
+fn mimo_reduction_with_measured_error() {
+    let mut seed = 17;
+    for (n, m, p) in [(30, 2, 3), (40, 3, 3)] {
+        let sys = random_stable(n, m, p, &mut seed);
+        let rep = reduce_report(
+            &sys,
+            &opts(8, ReduceMethod::Balanced),
+            &MeasureOptions::default(),
+        )
+        .unwrap();
+        assert_eq!(rep.reduced.order(), 8);
+        assert_eq!((rep.reduced.inputs(), rep.reduced.outputs()), (m, p));
+        let h = rep.hinf_error.unwrap();
+        assert!(h.value <= rep.error_bound * (1.0 + 1e-9), "{h:?}");
+        assert!(h.value <= h.upper);
+        // The measured value is attained, and no dense sample beats the certified upper bound.
+        let err = sys.difference(&rep.reduced).unwrap();
+        if h.omega.is_finite() {
+            let at = sigma_max_dense(&err, h.omega);
+            assert!((at - h.value).abs() <= 1e-9 * h.value, "{at} vs {}", h.value);
+        }
+        let worst = (0..400)
+            .map(|k| 10f64.powf(-3.0 + 6.0 * k as f64 / 399.0))
+            .map(|w| sigma_max_dense(&err, w))
+            .fold(0.0, f64::max);
+        assert!(worst <= h.upper, "{worst} > {}", h.upper);
+        if m == p {
+            assert!(rep.passivity.is_some());
+        } else {
+            assert!(rep.passivity.is_none() && rep.passivity_not_tested.is_some());
+        }
+        // Match-DC keeps the DC gain of a MIMO system.
+        let dc = reduce_report(
+            &sys,
+            &opts(8, ReduceMethod::MatchDc),
+            &MeasureOptions::default(),
+        )
+        .unwrap();
+        let (g0, gr0) = (sys.dc_gain(), dc.reduced.dc_gain());
+        assert!((&g0 - &gr0).norm_max() < 1e-8 * g0.norm_max());
+    }
+}
+
+#[test]
+fn bench_system_error_agrees_with_a_dense_sweep() {
+    let text = std::fs::read_to_string(concat!(
+        env!("CARGO_MANIFEST_DIR"),
+        "/benches/data/ss_n50.json"
+    ))
+    .unwrap();
+    #[derive(serde::Deserialize)]
+    #[allow(non_snake_case)]
+    struct F {
+        A: Vec<Vec<f64>>,
+        B: Vec<Vec<f64>>,
+        C: Vec<Vec<f64>>,
+        D: Vec<Vec<f64>>,
+    }
+    let f: F = serde_json::from_str(&text).unwrap();
+    let sys = StateSpace::from_rows(&f.A, &f.B, &f.C, &f.D).unwrap();
+    let rep = reduce_report(
+        &sys,
+        &opts(12, ReduceMethod::Balanced),
+        &MeasureOptions::default(),
+    )
+    .unwrap();
+    let h = rep.hinf_error.unwrap();
+    let err = sys.difference(&rep.reduced).unwrap();
+    let worst = (0..2000)
+        .map(|k| 10f64.powf(-3.0 + 6.0 * k as f64 / 1999.0))
+        .map(|w| sigma_max_dense(&err, w))
+        .fold(0.0, f64::max);
+    assert!(worst <= h.upper && h.value >= worst * (1.0 - 1e-9), "{worst} {h:?}");
+    assert!(h.iterations <= 3, "{h:?}");
+    let v = rep.passivity.unwrap();
+    assert_eq!(v.test, PassivityTest::Hamiltonian);
+}
+
+#[test]
+fn bad_input_is_named() {
+    // Unstable: the pole is named.
+    let a = Mat::from_fn(2, 2, |i, j| if i == j { [0.5, -1.0][i] } else { 0.0 });
+    let sys = StateSpace::new(
+        a,
+        Mat::from_fn(2, 1, |_, _| 1.0),
+        Mat::from_fn(1, 2, |_, _| 1.0),
+        Mat::zeros(1, 1),
+    )
+    .unwrap();
+    let e = reduce_report(
+        &sys,
+        &opts(1, ReduceMethod::Balanced),
+        &MeasureOptions::default(),
+    )
+    .unwrap_err();
+    assert!(
+        matches!(e, ReductionError::Unstable { re, .. } if (re - 0.5).abs() < 1e-12),
+        "{e}"
+    );
+    // Order 0 and above the minimal order.
+    let sys = random_stable(6, 1, 1, &mut 5);
+    let e = reduce_report(
+        &sys,
+        &opts(0, ReduceMethod::Balanced),
+        &MeasureOptions::default(),
+    )
+    .unwrap_err();
+    assert_eq!(e, ReductionError::ZeroOrder);
+    let e = reduce_report(
+        &sys,
+        &opts(7, ReduceMethod::Balanced),
+        &MeasureOptions::default(),
+    )
+    .unwrap_err();
+    assert!(matches!(e, ReductionError::OrderTooLarge { .. }), "{e}");
+    // Non-finite and mismatched matrices.
+    let bad = StateSpace::new(
+        Mat::from_fn(2, 2, |_, _| f64::NAN),
+        Mat::zeros(2, 1),
+        Mat::zeros(1, 2),
+        Mat::zeros(1, 1),
+    )
+    .unwrap_err();
+    assert_eq!(bad, ReductionError::NonFinite { what: "A" });
+    let bad = StateSpace::new(
+        Mat::zeros(2, 3),
+        Mat::zeros(2, 1),
+        Mat::zeros(1, 2),
+        Mat::zeros(1, 1),
+    )
+    .unwrap_err();
+    assert!(matches!(bad, ReductionError::DimensionMismatch { what: "A", .. }));
+    let bad = StateSpace::new(
+        Mat::zeros(2, 2),
+        Mat::zeros(3, 1),
+        Mat::zeros(1, 2),
+        Mat::zeros(1, 1),
+    )
+    .unwrap_err();
+    assert!(matches!(bad, ReductionError::DimensionMismatch { what: "B", .. }));
+}
