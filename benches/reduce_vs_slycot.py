@@ -139,7 +139,7 @@ def main():
                 json.dump(generate(n, 1000 + n), f)
         paths.append(p)
     print("| n | AB09AD | AB13DD | AB09AD + AB13DD | cauer reduce --no-hinf | cauer reduce | "
-          "ratio | error (cauer) | error (AB13DD) | rel. diff |")
+          "ratio | error (cauer) | error (AB13DD, its Gr) | rel. diff, same G - Gr |")
     print("|---|---|---|---|---|---|---|---|---|---|")
     for path in paths:
         d, (a, b, c, dd) = load(path)
@@ -150,7 +150,19 @@ def main():
         t_nh, _ = cauer_time(path, r, ["--no-hinf"], reps)
         t_c, out = cauer_time(path, r, [], reps)
         err = out["hinf_error"]["value"] if isinstance(out["hinf_error"], dict) else out["hinf_error"]
-        rel = abs(err - gpeak) / gpeak
+        # AB13DD on cauer's own error system, so that only the norm computations differ.
+        import slycot
+
+        ar, br, cr = (np.array(out[k], dtype=float) for k in "ABC")
+        nr = ar.shape[0]
+        ae = np.zeros((n + nr, n + nr))
+        ae[:n, :n] = a
+        ae[n:, n:] = ar
+        be = np.vstack([b, br])
+        ce = np.hstack([c, -cr])
+        gpeak_same, _ = slycot.ab13dd("C", "I", "N", "D", n + nr, 1, 1, ae, np.eye(n + nr), be, ce,
+                                      np.zeros((1, 1)), 1e-10)
+        rel = abs(err - gpeak_same) / gpeak_same
         print(f"| {n} | {t_bt*1e3:.1f} ms | {t_h*1e3:.1f} ms | {(t_bt+t_h)*1e3:.1f} ms | "
               f"{t_nh*1e3:.1f} ms | {t_c*1e3:.1f} ms | {t_c/(t_bt+t_h):.2f} | {err:.12e} | "
               f"{gpeak:.12e} | {rel:.1e} |", flush=True)

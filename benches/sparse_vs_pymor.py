@@ -53,7 +53,7 @@ def write_files(n, a):
         f.write("%%MatrixMarket matrix coordinate real general\n")
         f.write(f"{n} {n} {coo.nnz}\n")
         for i, j, v in zip(coo.row, coo.col, coo.data):
-            f.write(f"{i + 1} {j + 1} {v!r}\n")
+            f.write(f"{i + 1} {j + 1} {float(v)!r}\n")
     js = os.path.join(OUT, f"rc_n{n}.json")
     b = [[1.0]] + [[0.0]] * (n - 1)
     c = [[1.0] + [0.0] * (n - 1)]

@@ -456,7 +456,10 @@ mod tests {
         let text = r#"{"A": [[-1, 0, 0], [0, -2, 0], [0, 0, -30]], "B": [[1], [1], [1]],
                        "C": [[1, 1, 0.01]], "D": [[0.5]]}"#;
         let f: SsFile = serde_json::from_str(text).unwrap();
-        let sys = StateSpace::from_rows(&f.A, &f.B, &f.C, &f.D).unwrap();
+        let no_files = |_: &str| -> anyhow::Result<String> { anyhow::bail!("no files") };
+        let LoadedModel::Dense(sys) = load_model(&f, &no_files).unwrap() else {
+            panic!("a dense A")
+        };
         let v = reduce_state_space_json(&sys, &args(&["--ss", "x.json", "--order", "2", "--json"]))
             .unwrap();
         for key in [
@@ -473,8 +476,61 @@ mod tests {
         }
         assert_eq!(v["order"], 2);
         assert_eq!(v["A"].as_array().unwrap().len(), 2);
-        assert!(v["hinf_error"].as_f64().unwrap() <= v["error_bound"].as_f64().unwrap());
+        assert!(
+            v["hinf_error"]["value"].as_f64().unwrap() <= v["error_bound"].as_f64().unwrap()
+        );
         assert!(v.get("num").is_none());
+        // The order-2 SISO result is tested exactly; it says so.
+        assert_eq!(v["passivity"]["test"], "exact_transfer_function");
+        let v = reduce_state_space_json(&sys, &args(&["--ss", "x.json", "--order", "2", "--no-hinf"]))
+            .unwrap();
+        assert!(v["hinf_error"].is_null());
+    }
+
+    #[test]
+    fn sparse_inputs_triplets_and_matrix_market() {
+        let text = r#"{"A": {"n": 3, "triplets": [[0, 0, -1], [1, 1, -2], [2, 2, -30], [0, 1, 0.5]]},
+                       "B": [[1], [1], [1]], "C": [[1, 1, 0.01]], "D": [[0.5]]}"#;
+        let f: SsFile = serde_json::from_str(text).unwrap();
+        let no_files = |_: &str| -> anyhow::Result<String> { anyhow::bail!("no files") };
+        let LoadedModel::Sparse(sys) = load_model(&f, &no_files).unwrap() else {
+            panic!("a sparse A")
+        };
+        assert_eq!(sys.order(), 3);
+        let v = reduce_sparse_json(&sys, &args(&["--ss", "x.json", "--order", "2"])).unwrap();
+        assert_eq!(v["route"], "sparse-lradi");
+        assert_eq!(v["A"].as_array().unwrap().len(), 2);
+        let text = r#"{"A": "a.mtx", "B": [[1], [0]], "C": [[1, 0]], "D": [[0]]}"#;
+        let f: SsFile = serde_json::from_str(text).unwrap();
+        let mtx = |name: &str| -> anyhow::Result<String> {
+            assert_eq!(name, "a.mtx");
+            Ok("%%MatrixMarket matrix coordinate real general\n2 2 3\n1 1 -1\n2 2 -3\n1 2 1\n".into())
+        };
+        assert!(matches!(load_model(&f, &mtx).unwrap(), LoadedModel::Sparse(_)));
+        // Bad sparse input: an index outside the matrix, a non-square dense A.
+        let text = r#"{"A": {"n": 2, "triplets": [[0, 2, 1]]}, "B": [[1], [0]], "C": [[1, 0]], "D": [[0]]}"#;
+        let f: SsFile = serde_json::from_str(text).unwrap();
+        let e = load_model(&f, &no_files).err().unwrap();
+        assert!(e.to_string().contains("outside the 2x2 matrix"), "{e}");
+        let text = r#"{"A": [[-1, 0], [0, -2, 3]], "B": [[1], [0]], "C": [[1, 0]], "D": [[0]]}"#;
+        let f: SsFile = serde_json::from_str(text).unwrap();
+        let e = load_model(&f, &no_files).err().unwrap();
+        assert!(e.to_string().contains("A has shape"), "{e}");
+    }
+
+    #[test]
+    fn unstable_input_names_the_pole_and_suggests_stable_part() {
+        let sys = StateSpace::from_rows(
+            &[vec![0.25, 0.0], vec![0.0, -1.0]],
+            &[vec![1.0], vec![1.0]],
+            &[vec![1.0, 1.0]],
+            &[vec![0.0]],
+        )
+        .unwrap();
+        let e = reduce_state_space_json(&sys, &args(&["--ss", "x.json", "--order", "1"]))
+            .unwrap_err()
+            .to_string();
+        assert!(e.contains("pole 0.25") && e.contains("--stable-part"), "{e}");
     }
 
     #[test]

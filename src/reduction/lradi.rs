@@ -21,7 +21,10 @@
 //! Ritz values of `A^{-1}` (`k_-` steps, on the LU of `A`) approximate the outer and inner
 //! spectrum; from those in the left half plane, the shifts are picked greedily, each time the
 //! candidate where the ADI rational function `prod |(t - conj p)/(t + p)|` is largest, and then
-//! cycled.
+//! cycled. When the candidates' real parts span more than three decades (a stiff system, such as
+//! a long RC line whose spectrum fills `[-4, -2.5e-10]`), 64 logarithmically spaced real
+//! candidates between them are added, because Ritz values cover the ends of a spectrum well and
+//! its middle poorly; on the RC line of order 10^5 this cuts the steps from 241 to about 40.
 //!
 //! **Square-root truncation on the factors**: the SVD `Z_o^T Z_c = U Sigma V^T` gives the
 //! (approximate) Hankel singular values, and `T_R = Z_c V_r Sigma_r^{-1/2}`,
@@ -69,7 +72,7 @@ impl Default for AdiOptions {
         Self {
             tol: 1e-12,
             max_steps: 400,
-            shifts: 24,
+            shifts: 40,
             arnoldi_steps: 30,
         }
     }
@@ -470,6 +473,24 @@ pub fn gramian_factors_lradi(
                 ReductionError::MarginallyStable { re: z.re, im: z.im }
             });
         }
+    }
+    // Ritz values cover the ends of the spectrum well and its middle poorly: when their real
+    // parts span decades (a stiff system such as a long RC line), logarithmically spaced real
+    // candidates between them fill the gap, so the greedy choice covers the whole range.
+    let res: Vec<f64> = cands
+        .iter()
+        .filter(|z| z.re < 0.0)
+        .map(|z| -z.re)
+        .collect();
+    let (lo, hi) = (
+        res.iter().copied().fold(f64::INFINITY, f64::min),
+        res.iter().copied().fold(0.0, f64::max),
+    );
+    if lo.is_finite() && lo > 0.0 && hi > 1e3 * lo {
+        let k = 64;
+        cands.extend(
+            (0..k).map(|i| c64::new(-lo * (hi / lo).powf(i as f64 / (k - 1) as f64), 0.0)),
+        );
     }
     let shifts = penzl_shifts(&cands, opts.shifts);
     if shifts.is_empty() {

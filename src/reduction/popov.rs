@@ -452,29 +452,30 @@ mod tests {
 
     #[test]
     fn hamiltonian_finds_the_band_of_a_resonance_dip() {
-        // Z = 0.1 + (s - 0.05)/(s^2 + 0.2 s + 1) * 0.3: Re Z dips below zero near w = 1? Check by
-        // brute force against the reported band.
-        let sys = tf(&[0.1, 0.02 + 0.3, 0.1 - 0.015], &[1.0, 0.2, 1.0]);
+        // G = (0.3 s - 0.015)/(s^2 + 0.2 s + 1) + 0.01: Re G(0) = -0.005, so a band starts at
+        // w = 0 and ends where Re G(jw) returns to zero; a brute-force scan gives the edge.
+        let base = tf(&[1.0], &[1.0, 0.2, 1.0]);
         let sys = StateSpace {
-            A: sys.A.clone(),
-            B: sys.B.clone(),
+            A: base.A.clone(),
+            B: base.B.clone(),
             C: Mat::from_fn(1, 2, |_, j| [0.3, -0.015][j]),
             D: Mat::from_fn(1, 1, |_, _| 0.01),
         };
         let v = state_space_passivity(&sys).unwrap();
         assert_eq!(v.test, PassivityTest::Hamiltonian);
+        assert!(!v.positive_real);
         let re = |w: f64| sys.eval_jw(w).re;
-        let neg: Vec<f64> = (1..20000)
+        let neg: Vec<f64> = (0..20000)
             .map(|k| k as f64 * 1e-3)
             .filter(|&w| re(w) < 0.0)
             .collect();
-        assert!(!neg.is_empty(), "the test system should violate passivity");
-        assert!(!v.positive_real);
+        assert_eq!(neg[0], 0.0);
         assert_eq!(v.bands.len(), 1, "{v:?}");
         let b = v.bands[0];
-        assert!((b.from - neg[0]).abs() < 2e-3, "{b:?} vs {}", neg[0]);
+        assert_eq!(b.from, 0.0);
         assert!((b.to - neg[neg.len() - 1]).abs() < 2e-3, "{b:?}");
-        assert!(re(b.from).abs() < 1e-9 && re(b.to).abs() < 1e-9);
+        assert!(re(b.to).abs() < 1e-12, "{b:?}");
+        assert!(b.min_eigenvalue < 0.0);
     }
 
     #[test]
