@@ -8,6 +8,8 @@ SLICOT is called through slycot (install it for this script only, e.g. in a venv
 
     OPENBLAS_NUM_THREADS=1 /tmp/venv/bin/python benches/reduce_vs_slycot.py [--generate 800]
 
+(`SIZES="200 400"` restricts the shipped systems that are run.)
+
 For each system `benches/data/ss_n{n}.json` (and `target/bench-data/ss_n800.json` when generated)
 it reports medians of:
 - AB09AD (balanced truncation to r = n/4, square-root method, no equilibration), in process;
@@ -128,7 +130,12 @@ def cauer_time(path, r, extra, repeats):
 
 
 def main():
-    paths = [os.path.join(ROOT, "benches", "data", f"ss_n{n}.json") for n in (50, 200, 400)]
+    only = [int(x) for x in os.environ.get("SIZES", "50 200 400").split()]
+    paths = [
+        os.path.join(ROOT, "benches", "data", f"ss_n{n}.json")
+        for n in (50, 200, 400)
+        if n in only
+    ]
     if "--generate" in sys.argv:
         n = int(sys.argv[sys.argv.index("--generate") + 1])
         outdir = os.path.join(ROOT, "target", "bench-data")

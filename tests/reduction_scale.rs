@@ -75,7 +75,9 @@ fn positive_real_truncation_of_a_ladder_of_order_200_is_positive_real() {
     let re_at = zr.eval_jw(w0).re;
     let kk = 2.0 * zeta * w0 * 2.0 * re_at;
     let bump = StateSpace::new(
-        Mat::from_fn(2, 2, |i, j| [[0.0, 1.0], [-w0 * w0, -2.0 * zeta * w0]][i][j]),
+        Mat::from_fn(2, 2, |i, j| {
+            [[0.0, 1.0], [-w0 * w0, -2.0 * zeta * w0]][i][j]
+        }),
         Mat::from_fn(2, 1, |i, _| [0.0, 1.0][i]),
         Mat::from_fn(1, 2, |_, j| [0.0, kk][j]),
         Mat::zeros(1, 1),
@@ -116,7 +118,9 @@ fn random_stable(n: usize, m: usize, p: usize, seed: &mut u64) -> StateSpace {
         .map(|z| z.re)
         .fold(f64::NEG_INFINITY, f64::max);
     StateSpace::new(
-        Mat::from_fn(n, n, |i, j| a[(i, j)] - if i == j { max_re + 0.05 } else { 0.0 }),
+        Mat::from_fn(n, n, |i, j| {
+            a[(i, j)] - if i == j { max_re + 0.05 } else { 0.0 }
+        }),
         Mat::from_fn(n, m, |_, _| lcg(seed)),
         Mat::from_fn(p, n, |_, _| lcg(seed)),
         Mat::from_fn(p, m, |_, _| 0.3 * lcg(seed)),
@@ -144,7 +148,11 @@ fn mimo_reduction_with_measured_error() {
         let err = sys.difference(&rep.reduced).unwrap();
         if h.omega.is_finite() {
             let at = sigma_max_dense(&err, h.omega);
-            assert!((at - h.value).abs() <= 1e-9 * h.value, "{at} vs {}", h.value);
+            assert!(
+                (at - h.value).abs() <= 1e-9 * h.value,
+                "{at} vs {}",
+                h.value
+            );
         }
         let worst = (0..400)
             .map(|k| 10f64.powf(-3.0 + 6.0 * k as f64 / 399.0))
@@ -197,7 +205,10 @@ fn bench_system_error_agrees_with_a_dense_sweep() {
         .map(|k| 10f64.powf(-3.0 + 6.0 * k as f64 / 1999.0))
         .map(|w| sigma_max_dense(&err, w))
         .fold(0.0, f64::max);
-    assert!(worst <= h.upper && h.value >= worst * (1.0 - 1e-9), "{worst} {h:?}");
+    assert!(
+        worst <= h.upper && h.value >= worst * (1.0 - 1e-9),
+        "{worst} {h:?}"
+    );
     assert!(h.iterations <= 3, "{h:?}");
     let v = rep.passivity.unwrap();
     assert_eq!(v.test, PassivityTest::Hamiltonian);
@@ -256,7 +267,10 @@ fn bad_input_is_named() {
         Mat::zeros(1, 1),
     )
     .unwrap_err();
-    assert!(matches!(bad, ReductionError::DimensionMismatch { what: "A", .. }));
+    assert!(matches!(
+        bad,
+        ReductionError::DimensionMismatch { what: "A", .. }
+    ));
     let bad = StateSpace::new(
         Mat::zeros(2, 2),
         Mat::zeros(3, 1),
@@ -264,5 +278,8 @@ fn bad_input_is_named() {
         Mat::zeros(1, 1),
     )
     .unwrap_err();
-    assert!(matches!(bad, ReductionError::DimensionMismatch { what: "B", .. }));
+    assert!(matches!(
+        bad,
+        ReductionError::DimensionMismatch { what: "B", .. }
+    ));
 }

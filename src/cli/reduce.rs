@@ -108,14 +108,20 @@ impl<'de> serde::Deserialize<'de> for AInput {
             fn visit_str<E: serde::de::Error>(self, v: &str) -> Result<AInput, E> {
                 Ok(AInput::File(v.to_string()))
             }
-            fn visit_seq<S: serde::de::SeqAccess<'de>>(self, mut seq: S) -> Result<AInput, S::Error> {
+            fn visit_seq<S: serde::de::SeqAccess<'de>>(
+                self,
+                mut seq: S,
+            ) -> Result<AInput, S::Error> {
                 let mut rows = Vec::new();
                 while let Some(r) = seq.next_element::<Vec<f64>>()? {
                     rows.push(r);
                 }
                 Ok(AInput::Dense(rows))
             }
-            fn visit_map<M: serde::de::MapAccess<'de>>(self, mut map: M) -> Result<AInput, M::Error> {
+            fn visit_map<M: serde::de::MapAccess<'de>>(
+                self,
+                mut map: M,
+            ) -> Result<AInput, M::Error> {
                 let (mut n, mut triplets) = (None, None);
                 while let Some(key) = map.next_key::<String>()? {
                     match key.as_str() {
@@ -130,7 +136,8 @@ impl<'de> serde::Deserialize<'de> for AInput {
                 }
                 Ok(AInput::Triplets {
                     n: n.ok_or_else(|| serde::de::Error::missing_field("n"))?,
-                    triplets: triplets.ok_or_else(|| serde::de::Error::missing_field("triplets"))?,
+                    triplets: triplets
+                        .ok_or_else(|| serde::de::Error::missing_field("triplets"))?,
                 })
             }
         }
@@ -160,7 +167,11 @@ pub enum LoadedModel {
     Sparse(SparseStateSpace),
 }
 
-fn rows_to_mat(what: &'static str, rows: &[Vec<f64>], ncols: usize) -> Result<faer::Mat<f64>, ReductionError> {
+fn rows_to_mat(
+    what: &'static str,
+    rows: &[Vec<f64>],
+    ncols: usize,
+) -> Result<faer::Mat<f64>, ReductionError> {
     let nc = rows.first().map_or(ncols, |r| r.len());
     if let Some(bad) = rows.iter().find(|r| r.len() != nc) {
         return Err(ReductionError::DimensionMismatch {
@@ -188,7 +199,9 @@ pub fn load_model(
                 }
                 .into());
             }
-            return Ok(LoadedModel::Dense(StateSpace::from_rows(rows, &f.B, &f.C, &f.D)?));
+            return Ok(LoadedModel::Dense(StateSpace::from_rows(
+                rows, &f.B, &f.C, &f.D,
+            )?));
         }
         AInput::Triplets { n, triplets } => SparseMatrix::from_triplets(*n, triplets.clone())?,
         AInput::File(name) => {
@@ -200,7 +213,9 @@ pub fn load_model(
     let b = rows_to_mat("B", &f.B, 0)?;
     let d = rows_to_mat("D", &f.D, b.ncols())?;
     let c = rows_to_mat("C", &f.C, n)?;
-    Ok(LoadedModel::Sparse(SparseStateSpace::new(&sparse, b, c, d)?))
+    Ok(LoadedModel::Sparse(SparseStateSpace::new(
+        &sparse, b, c, d,
+    )?))
 }
 
 /// The library options from the flags.
@@ -476,14 +491,15 @@ mod tests {
         }
         assert_eq!(v["order"], 2);
         assert_eq!(v["A"].as_array().unwrap().len(), 2);
-        assert!(
-            v["hinf_error"]["value"].as_f64().unwrap() <= v["error_bound"].as_f64().unwrap()
-        );
+        assert!(v["hinf_error"]["value"].as_f64().unwrap() <= v["error_bound"].as_f64().unwrap());
         assert!(v.get("num").is_none());
         // The order-2 SISO result is tested exactly; it says so.
         assert_eq!(v["passivity"]["test"], "exact_transfer_function");
-        let v = reduce_state_space_json(&sys, &args(&["--ss", "x.json", "--order", "2", "--no-hinf"]))
-            .unwrap();
+        let v = reduce_state_space_json(
+            &sys,
+            &args(&["--ss", "x.json", "--order", "2", "--no-hinf"]),
+        )
+        .unwrap();
         assert!(v["hinf_error"].is_null());
     }
 
@@ -504,9 +520,15 @@ mod tests {
         let f: SsFile = serde_json::from_str(text).unwrap();
         let mtx = |name: &str| -> anyhow::Result<String> {
             assert_eq!(name, "a.mtx");
-            Ok("%%MatrixMarket matrix coordinate real general\n2 2 3\n1 1 -1\n2 2 -3\n1 2 1\n".into())
+            Ok(
+                "%%MatrixMarket matrix coordinate real general\n2 2 3\n1 1 -1\n2 2 -3\n1 2 1\n"
+                    .into(),
+            )
         };
-        assert!(matches!(load_model(&f, &mtx).unwrap(), LoadedModel::Sparse(_)));
+        assert!(matches!(
+            load_model(&f, &mtx).unwrap(),
+            LoadedModel::Sparse(_)
+        ));
         // Bad sparse input: an index outside the matrix, a non-square dense A.
         let text = r#"{"A": {"n": 2, "triplets": [[0, 2, 1]]}, "B": [[1], [0]], "C": [[1, 0]], "D": [[0]]}"#;
         let f: SsFile = serde_json::from_str(text).unwrap();
@@ -530,7 +552,10 @@ mod tests {
         let e = reduce_state_space_json(&sys, &args(&["--ss", "x.json", "--order", "1"]))
             .unwrap_err()
             .to_string();
-        assert!(e.contains("pole 0.25") && e.contains("--stable-part"), "{e}");
+        assert!(
+            e.contains("pole 0.25") && e.contains("--stable-part"),
+            "{e}"
+        );
     }
 
     #[test]

@@ -187,9 +187,12 @@ impl Shifted {
         for &d in &self.diag {
             vals[d] += p;
         }
-        let m = SparseColMat::new(sym.to_owned().map_err(|_| ReductionError::Factorization {
-            what: "sparse assembly",
-        })?, vals);
+        let m = SparseColMat::new(
+            sym.to_owned().map_err(|_| ReductionError::Factorization {
+                what: "sparse assembly",
+            })?,
+            vals,
+        );
         Lu::try_new_with_symbolic(self.symbolic.clone(), m.as_ref())
             .map_err(|_| ReductionError::SingularShift { re: p.re, im: p.im })
     }
@@ -477,20 +480,15 @@ pub fn gramian_factors_lradi(
     // Ritz values cover the ends of the spectrum well and its middle poorly: when their real
     // parts span decades (a stiff system such as a long RC line), logarithmically spaced real
     // candidates between them fill the gap, so the greedy choice covers the whole range.
-    let res: Vec<f64> = cands
-        .iter()
-        .filter(|z| z.re < 0.0)
-        .map(|z| -z.re)
-        .collect();
+    let res: Vec<f64> = cands.iter().filter(|z| z.re < 0.0).map(|z| -z.re).collect();
     let (lo, hi) = (
         res.iter().copied().fold(f64::INFINITY, f64::min),
         res.iter().copied().fold(0.0, f64::max),
     );
     if lo.is_finite() && lo > 0.0 && hi > 1e3 * lo {
         let k = 64;
-        cands.extend(
-            (0..k).map(|i| c64::new(-lo * (hi / lo).powf(i as f64 / (k - 1) as f64), 0.0)),
-        );
+        cands
+            .extend((0..k).map(|i| c64::new(-lo * (hi / lo).powf(i as f64 / (k - 1) as f64), 0.0)));
     }
     let shifts = penzl_shifts(&cands, opts.shifts);
     if shifts.is_empty() {
@@ -592,9 +590,9 @@ pub fn reduce_sparse(
     } else {
         match super::popov::passivity_verdict(&t.reduced) {
             Ok(v) => (Some(v), None),
-            Err(e @ (ReductionError::Unstable { .. } | ReductionError::MarginallyStable { .. })) => {
-                (None, Some(format!("the reduced model: {e}")))
-            }
+            Err(
+                e @ (ReductionError::Unstable { .. } | ReductionError::MarginallyStable { .. }),
+            ) => (None, Some(format!("the reduced model: {e}"))),
             Err(e) => return Err(e),
         }
     };

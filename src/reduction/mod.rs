@@ -60,15 +60,15 @@ pub mod decompose;
 pub mod hinf;
 pub mod lradi;
 pub mod lyapunov;
-pub mod positive_real;
 pub mod popov;
+pub mod positive_real;
 pub mod reduce;
 pub mod response;
 pub mod riccati;
 pub mod schur;
 pub mod sign;
-pub mod sparse;
 mod small;
+pub mod sparse;
 pub mod state_space;
 pub mod sylvester;
 

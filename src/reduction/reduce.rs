@@ -150,7 +150,9 @@ pub struct ReduceOutcome {
 /// Reduces a state-space system, measuring everything ([`MeasureOptions::default`]).
 pub fn reduce(sys: &StateSpace, opts: &ReduceOptions) -> Result<ReduceOutcome, ReductionError> {
     let r = reduce_report(sys, opts, &MeasureOptions::default())?;
-    let hinf_error = r.hinf_error.ok_or(ReductionError::HinfNoConvergence { iterations: 0 })?;
+    let hinf_error = r
+        .hinf_error
+        .ok_or(ReductionError::HinfNoConvergence { iterations: 0 })?;
     Ok(ReduceOutcome {
         reduced: r.reduced,
         hsv: r.hsv,
@@ -280,9 +282,10 @@ pub fn reduce_report(
     } else {
         match passivity_verdict(&reduced) {
             Ok(v) => (Some(v), None),
-            Err(e @ (ReductionError::MarginallyStable { .. } | ReductionError::Factorization { .. })) => {
-                (None, Some(e.to_string()))
-            }
+            Err(
+                e
+                @ (ReductionError::MarginallyStable { .. } | ReductionError::Factorization { .. }),
+            ) => (None, Some(e.to_string())),
             Err(e) => return Err(e),
         }
     };

@@ -349,8 +349,8 @@ mod tests {
             SparseMatrix::from_triplets(2, vec![(0, 2, 1.0)]),
             Err(ReductionError::SparseIndex { .. })
         ));
-        let a = SparseMatrix::from_triplets(2, vec![(0, 0, 1.0), (0, 0, 2.0), (1, 0, -1.0)])
-            .unwrap();
+        let a =
+            SparseMatrix::from_triplets(2, vec![(0, 0, 1.0), (0, 0, 2.0), (1, 0, -1.0)]).unwrap();
         let csc = a.to_csc().unwrap();
         assert_eq!(csc.to_dense()[(0, 0)], 3.0);
     }
