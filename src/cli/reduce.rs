@@ -15,14 +15,14 @@
 //! the JSON says which test ran and why. `--no-hinf` skips the measured error.
 
 use super::common::{function_from_text, print_json};
-use crate::number::{format_f64, Scalar};
-use crate::reduction::lradi::{reduce_sparse, AdiOptions};
-use crate::reduction::sparse::{parse_matrix_market, SparseMatrix, SparseStateSpace};
-use crate::reduction::{
+use anyhow::Context;
+use cauer::number::{format_f64, Scalar};
+use cauer::reduction::lradi::{reduce_sparse, AdiOptions};
+use cauer::reduction::sparse::{parse_matrix_market, SparseMatrix, SparseStateSpace};
+use cauer::reduction::{
     reduce_report, reduce_transfer_function, MeasureOptions, OrderChoice, ReduceMethod,
     ReduceOptions, ReductionError, StateSpace,
 };
-use anyhow::Context;
 use clap::{Args, ValueEnum};
 use serde_json::{json, Value};
 use std::path::{Path, PathBuf};

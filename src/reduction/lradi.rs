@@ -225,7 +225,7 @@ fn ritz_values(op: &dyn Fn(&Mat<f64>) -> Mat<f64>, v0: &Mat<f64>, k: usize) -> V
         let nw = w.norm_l2();
         steps = j + 1;
         h[(j + 1, j)] = nw;
-        if !(nw > 1e-14 * h.norm_max()) || !nw.is_finite() {
+        if nw.is_nan() || nw <= 1e-14 * h.norm_max() || !nw.is_finite() {
             break;
         }
         basis.push(w * (1.0 / nw));
@@ -434,11 +434,14 @@ impl LuCache {
     }
 }
 
+/// Low-rank Gramian factors `Z_c`, `Z_o`, the shifts and the two reports.
+pub type LowRankFactors = (Mat<f64>, Mat<f64>, Vec<c64>, Vec<AdiReport>);
+
 /// Low-rank Gramian factors `(Z_c, Z_o)`, the shifts and the two reports.
 pub fn gramian_factors_lradi(
     sys: &SparseStateSpace,
     opts: &AdiOptions,
-) -> Result<(Mat<f64>, Mat<f64>, Vec<c64>, Vec<AdiReport>), ReductionError> {
+) -> Result<LowRankFactors, ReductionError> {
     let n = sys.order();
     let shifted = Shifted::new(&sys.A)?;
     // Shifts from Ritz values of A and of A^{-1}.

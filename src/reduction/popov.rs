@@ -8,7 +8,7 @@
 //! - **`R` nonsingular: the Hamiltonian test.** `det Phi(jw) = 0` exactly when `jw` is an
 //!   eigenvalue of the Popov Hamiltonian (Anderson and Vongpanitlerd, the positive-real lemma)
 //!   $$H = \begin{bmatrix} F & -B R^{-1} B^T \\ C^T R^{-1} C & -F^T \end{bmatrix},\quad
-//!     F = A - B R^{-1} C.$$
+//!   F = A - B R^{-1} C.$$
 //!   For `R > 0` no imaginary eigenvalue means `Phi(jw) > 0` for all `w` (it is `R > 0` at
 //!   infinity and never singular).
 //! - **`R` singular** (for example `D = 0`, a strictly proper impedance): the Hamiltonian does
@@ -403,9 +403,7 @@ fn bands(phi: &dyn Fn(f64) -> f64, crossings: &[f64], near: &[f64], rmin: f64) -
             f64::INFINITY
         } else if samples[j + 1].2 {
             samples[j + 1].0
-        } else if samples[j].0.is_infinite() {
-            f64::INFINITY
-        } else if samples[j + 1].0.is_infinite() {
+        } else if samples[j].0.is_infinite() || samples[j + 1].0.is_infinite() {
             f64::INFINITY
         } else {
             bisect(phi, samples[j + 1].0, samples[j].0, &neg)
