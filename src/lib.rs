@@ -38,6 +38,7 @@ pub mod cli;
 pub mod domain;
 pub mod emit;
 pub mod lang;
+pub mod limits;
 pub mod number;
 pub mod passivity;
 pub mod plant;

@@ -140,35 +140,11 @@ impl ElabDiagnostic {
             Severity::Error => "error",
             Severity::Warning => "warning",
         };
-        let start = self.span.start.min(source.len());
-        let start = (0..=start)
-            .rev()
-            .find(|i| source.is_char_boundary(*i))
-            .unwrap_or(0);
-        let (line, col) = crate::lang::diagnostic::line_col(source, start);
-        let line_start = source[..start].rfind('\n').map_or(0, |i| i + 1);
-        let line_end = source[start..]
-            .find('\n')
-            .map_or(source.len(), |i| start + i);
-        let text = source[line_start..line_end].trim_end_matches('\r');
-        let end = self.span.end.clamp(start, line_end);
-        let end = (start..=end)
-            .rev()
-            .find(|i| source.is_char_boundary(*i))
-            .unwrap_or(start);
-        let width = source[start..end].chars().count().max(1);
-        let number = line.to_string();
-        let pad = " ".repeat(number.len());
-        let lead: String = text
-            .chars()
-            .take(col - 1)
-            .map(|c| if c == '\t' { '\t' } else { ' ' })
-            .collect();
-        let mut out = format!("{severity}[{}]: {self}\n", self.code());
-        out.push_str(&format!(
-            "{pad}--> {file_name}:{line}:{col}\n{pad} |\n{number} | {text}\n"
-        ));
-        out.push_str(&format!("{pad} | {lead}{}\n", "^".repeat(width)));
+        let header = format!("{severity}[{}]: {self}", self.code());
+        // The quoted line is a window around the span when the line is long.
+        let mut out = crate::lang::diagnostic::snippet(&header, "", self.span, file_name, source);
+        let line = crate::lang::diagnostic::line_col(source, self.span.start).0;
+        let pad = " ".repeat(line.to_string().len());
         if let Some(h) = &self.hint {
             out.push_str(&format!("{pad} = hint: {h}\n"));
         }
@@ -299,6 +275,23 @@ fn elaborate_graph(
     for el in &g.elements {
         let value = match &el.parameter {
             Some(p) => match eval_expr(&p.value, env) {
+                // A bond-graph element's value is a constant of the element (its law supplies
+                // the `s`); an `s` in it would change the element's order silently.
+                Ok(v) if v.variables().contains(crate::symbolic::S) => {
+                    diags.push(ElabDiagnostic::new(
+                        ElabKind::Eval(format!(
+                            "the value of `{}` depends on `s`: an element value is a constant",
+                            el.name.name
+                        )),
+                        p.value.span,
+                        Some(
+                            "the element's law brings the `s` (`C` is `1/(C s)`, `I` is `I s`); \
+                             write the constant, or use a chain section for an impedance"
+                                .to_string(),
+                        ),
+                    ));
+                    Some(SymRational::one())
+                }
                 Ok(v) => Some(match p.form {
                     ParameterForm::Standard => v,
                     ParameterForm::Stiffness => match v.inv() {

@@ -188,6 +188,7 @@ pub(crate) fn build(graph: &BondGraph, treat: &[Treat], m: usize) -> LinearSyste
                 (Treat::ZeroEffort, _) => sys.push(vec![(e(b), one())], vec![]),
                 (Treat::ZeroFlow, _) => sys.push(vec![(f(b), one())], vec![]),
                 (Treat::Momentum(k), NodeKind::I(inertance)) => {
+                    // A zero inertance is refused before the system is built (`state.rs`).
                     let inv = inertance.inv().unwrap_or_else(|_| SymRational::zero());
                     sys.push(vec![(f(b), sigma)], vec![(k, inv)]);
                 }

@@ -55,6 +55,8 @@ pub enum BondGraphError {
     FormUndefined { form: TwoPortForm },
     /// An error of the symbolic algebra.
     Symbolic(SymbolicError),
+    /// An `I` or `C` element of value zero, whose state equation would divide by zero.
+    ZeroStorage { element: String },
 }
 
 impl fmt::Display for BondGraphError {
@@ -77,6 +79,11 @@ impl fmt::Display for BondGraphError {
                 write!(f, "the {form:?} form does not exist for this two-port (division by zero)")
             }
             BondGraphError::Symbolic(e) => write!(f, "{e}"),
+            BondGraphError::ZeroStorage { element } => write!(
+                f,
+                "`{element}` has the value 0: its state equation would divide by zero (give it a \
+                 nonzero value, or remove it)"
+            ),
         }
     }
 }

@@ -190,6 +190,17 @@ pub fn state_equations(graph: &BondGraph) -> Result<(StateSpace, Causality), Bon
             _ => {}
         }
     }
+    // A state equation divides by every inertance and compliance (`f = p / I`, `e = q / C`):
+    // a zero there has no state equation, and is refused rather than read as 0.
+    for n in &graph.nodes {
+        if let NodeKind::I(v) | NodeKind::C(v) = &n.kind {
+            if v.is_zero() {
+                return Err(BondGraphError::ZeroStorage {
+                    element: n.name.clone(),
+                });
+            }
+        }
+    }
     let ns = states.len();
     let ni = inputs.len();
     let mut treat = vec![Treat::Laplace; graph.nodes.len()];

@@ -1,6 +1,7 @@
 //! Helpers shared by the commands: reading functions from text, formatting numbers and JSON.
 
 use crate::lang::{self, BinaryOp, Expr, ExprKind, UnaryOp};
+use crate::limits::{LimitExceeded, MAX_DEGREE, MAX_EXPONENT};
 use crate::number::{format_f64, parse_decimal, Rational};
 use crate::poly::RationalFunction;
 use num_complex::Complex64;
@@ -45,15 +46,12 @@ pub fn function_from_text(text: &str, origin: &str) -> anyhow::Result<RationalFu
         )
     })?;
     eval_in_s(&expr).map_err(|(msg, span)| {
-        let (line, col) = lang::diagnostic::line_col(text, span.start);
-        let width = text[span.start..span.end.max(span.start)]
-            .chars()
-            .count()
-            .max(1);
-        CliError(format!(
-            "error: {msg}\n --> {origin}:{line}:{col}\n  |\n  | {text}\n  | {}{}\n",
-            " ".repeat(col - 1),
-            "^".repeat(width)
+        CliError(lang::diagnostic::snippet(
+            &format!("error: {msg}"),
+            "here",
+            span,
+            origin,
+            text,
         ))
         .into()
     })
@@ -77,32 +75,63 @@ fn eval_in_s(e: &Expr) -> Result<RationalFunction<Rational>, (String, lang::Span
         } => Ok(-eval_in_s(operand)?),
         ExprKind::Binary { op, lhs, rhs } => {
             let a = eval_in_s(lhs)?;
+            let too_large = |degree: usize| {
+                (
+                    format!(
+                        "{}; the limit bounds time and memory",
+                        LimitExceeded::new(
+                            "the degree in `s` after expansion",
+                            degree,
+                            MAX_DEGREE,
+                            "cauer::limits::MAX_DEGREE",
+                        )
+                    ),
+                    e.span,
+                )
+            };
+            let degree = |f: &RationalFunction<Rational>| {
+                f.num().degree_or_zero().max(f.den().degree_or_zero())
+            };
             if *op == BinaryOp::Pow {
                 let n = integer_exponent(rhs).ok_or_else(|| {
                     (
-                        "the exponent of `^` must be an integer".to_string(),
+                        format!(
+                            "the exponent of `^` must be an integer from -{MAX_EXPONENT} to \
+                             {MAX_EXPONENT}"
+                        ),
                         rhs.span,
                     )
                 })?;
+                let d = degree(&a).saturating_mul(n.unsigned_abs() as usize);
+                if d > MAX_DEGREE {
+                    return Err(too_large(d));
+                }
                 return a.pow(n).map_err(|err| (err.to_string(), e.span));
             }
             let b = eval_in_s(rhs)?;
-            match op {
-                BinaryOp::Add => Ok(&a + &b),
-                BinaryOp::Sub => Ok(&a - &b),
-                BinaryOp::Mul => Ok(&a * &b),
+            let r = match op {
+                BinaryOp::Add => &a + &b,
+                BinaryOp::Sub => &a - &b,
+                BinaryOp::Mul => &a * &b,
                 BinaryOp::Div => a
                     .checked_div(&b)
-                    .map_err(|_| ("division by zero".to_string(), rhs.span)),
+                    .map_err(|_| ("division by zero".to_string(), rhs.span))?,
                 BinaryOp::Pow => unreachable!("handled above"),
+            };
+            if degree(&r) > MAX_DEGREE {
+                return Err(too_large(degree(&r)));
             }
+            Ok(r)
         }
     }
 }
 
 fn integer_exponent(e: &Expr) -> Option<i32> {
     match &e.kind {
-        ExprKind::Number(t) => t.parse::<i32>().ok().filter(|n| n.abs() <= 1000),
+        ExprKind::Number(t) => t
+            .parse::<i32>()
+            .ok()
+            .filter(|n| n.unsigned_abs() <= MAX_EXPONENT),
         ExprKind::Unary {
             op: UnaryOp::Neg,
             operand,
@@ -135,7 +164,73 @@ pub fn print_json(v: &Value) -> anyhow::Result<()> {
     use std::io::Write;
     let text = serde_json::to_string_pretty(v)?;
     match writeln!(std::io::stdout().lock(), "{text}") {
-        Err(e) if e.kind() == std::io::ErrorKind::BrokenPipe => Ok(()),
+        Err(e) if e.kind() == std::io::ErrorKind::BrokenPipe => Err(StdoutClosed.into()),
         other => Ok(other?),
     }
 }
+
+/// Writes one line on stdout and returns an error when that fails. A closed pipe (`cauer tf ...
+/// | head -c 10`) becomes [`StdoutClosed`], which [`crate::cli::main`] turns into a quiet exit 0.
+pub fn write_stdout(args: fmt::Arguments<'_>) -> anyhow::Result<()> {
+    write_stdout_with(args, b"\n")
+}
+
+/// Writes text on stdout without adding a newline (see [`write_stdout`]).
+pub fn write_stdout_raw(args: fmt::Arguments<'_>) -> anyhow::Result<()> {
+    write_stdout_with(args, b"")
+}
+
+fn write_stdout_with(args: fmt::Arguments<'_>, end: &[u8]) -> anyhow::Result<()> {
+    use std::io::Write;
+    let mut out = std::io::stdout().lock();
+    match out.write_fmt(args).and_then(|()| out.write_all(end)) {
+        Ok(()) => Ok(()),
+        Err(e) if e.kind() == std::io::ErrorKind::BrokenPipe => Err(StdoutClosed.into()),
+        Err(e) => Err(anyhow::Error::new(e).context("cannot write to standard output")),
+    }
+}
+
+/// The command has printed its result and ends with this exit status, without a message (the
+/// verdict "not positive real" of `cauer passivity` is 1).
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub struct ExitWith(pub u8);
+
+impl fmt::Display for ExitWith {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        write!(f, "exit status {}", self.0)
+    }
+}
+
+impl std::error::Error for ExitWith {}
+
+/// Standard output was closed by the reader: the command ends normally, without a message.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub struct StdoutClosed;
+
+impl fmt::Display for StdoutClosed {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        f.write_str("standard output was closed")
+    }
+}
+
+impl std::error::Error for StdoutClosed {}
+
+/// `println!` for commands: writes a line on stdout and returns from the enclosing function
+/// (which must return `anyhow::Result`) when stdout is closed or fails.
+macro_rules! outln {
+    () => {
+        $crate::cli::common::write_stdout(format_args!(""))?
+    };
+    ($($arg:tt)*) => {
+        $crate::cli::common::write_stdout(format_args!($($arg)*))?
+    };
+}
+pub(crate) use outln;
+
+/// `print!` for commands (see [`outln!`]).
+macro_rules! out {
+    ($($arg:tt)*) => {
+        $crate::cli::common::write_stdout_raw(format_args!($($arg)*))?
+    };
+}
+pub(crate) use out;

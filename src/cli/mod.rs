@@ -4,7 +4,9 @@
 //! argument structs, each command's `run` resolves them into library calls and prints the
 //! result as text or, with `--json`, as one JSON document on stdout. [`main`] only turns a
 //! `Result` into an exit code: errors are printed on stderr and give exit code 1 (usage errors
-//! from clap give 2). No command panics on user input.
+//! from clap give 2). `cauer passivity` exits 0 for positive real, 1 for not positive real and 2
+//! for an error. A closed stdout (`cauer tf ... | head`) ends a command normally with exit code 0
+//! and no message. No command panics on user input.
 
 pub mod bondgraph;
 mod common;
@@ -57,8 +59,39 @@ enum Command {
     Simulate(simulate::SimulateArgs),
 }
 
+/// The stack of the thread that runs a command. Every recursion over user input is bounded
+/// (`lang::MAX_DEPTH`, `lang::MAX_TREE_DEPTH`); this margin keeps the bounds far from the stack's
+/// end in debug builds too.
+const STACK_BYTES: usize = 64 << 20;
+
 /// Runs the command line and returns the process exit code.
 pub fn main() -> ExitCode {
+    // A command that still uses `println!` panics when stdout is closed; that is a normal end
+    // too (the commands themselves write through `common::write_stdout`).
+    let default_hook = std::panic::take_hook();
+    std::panic::set_hook(Box::new(move |info| {
+        let payload = info.payload();
+        let message = payload
+            .downcast_ref::<String>()
+            .map(String::as_str)
+            .or_else(|| payload.downcast_ref::<&str>().copied())
+            .unwrap_or("");
+        if message.starts_with("failed printing to stdout") && message.contains("Broken pipe") {
+            std::process::exit(0);
+        }
+        default_hook(info)
+    }));
+    match std::thread::Builder::new()
+        .name("cauer".into())
+        .stack_size(STACK_BYTES)
+        .spawn(run_command)
+    {
+        Ok(handle) => handle.join().unwrap_or(ExitCode::from(101)),
+        Err(_) => run_command(),
+    }
+}
+
+fn run_command() -> ExitCode {
     let cli = match Cli::try_parse() {
         Ok(cli) => cli,
         Err(e) => {
@@ -83,9 +116,20 @@ pub fn main() -> ExitCode {
     };
     match result {
         Ok(()) => ExitCode::SUCCESS,
+        // A reader that closed stdout (`| head`) ends the command normally.
+        Err(e) if e.downcast_ref::<common::StdoutClosed>().is_some() => ExitCode::SUCCESS,
+        Err(e) if e.downcast_ref::<common::ExitWith>().is_some() => {
+            ExitCode::from(e.downcast_ref::<common::ExitWith>().map_or(1, |x| x.0))
+        }
         Err(e) => {
             eprintln!("{}", common::render_error(&e));
-            ExitCode::from(1)
+            // `passivity` keeps 1 for its verdict "not positive real": its errors are 2.
+            let code = if matches!(cli.command, Command::Passivity(_)) {
+                2
+            } else {
+                1
+            };
+            ExitCode::from(code)
         }
     }
 }

@@ -2,7 +2,8 @@
 //! its certificate, the partial-fraction expansion with the passive/active split, and the exact
 //! synthesis of an unknown chain element (the flagship by default).
 
-use super::common::{function_from_text, print_json, CliError};
+use super::common::{out, outln};
+use super::common::{function_from_text, print_json, CliError, ExitWith};
 use super::tf::function_json;
 use crate::number::{format_f64, rational_to_f64, Rational};
 use crate::passivity::twoport::{TwoPortFailure, TwoPortPassivityReport};
@@ -27,6 +28,8 @@ type Rf = RationalFunction<Rational>;
 #[command(
     after_help = "Examples:\n  cauer passivity \"(s^2+s+1)/(s^2+2*s+100)\"\n  \
 cauer passivity --matrix \"3\" \"2\" \"2\" \"3\"\n\
+Exit status: 0 positive real, 1 not positive real, 2 an error (bad input or usage), so that a\n\
+script can branch on the verdict; --json prints the same document either way.\n\
 Decimal literals are read as the exact rationals they denote; with --f64 each coefficient is first\n\
 rounded to an f64 and the test is run exactly on the rationals those f64 values are."
 )]
@@ -388,13 +391,14 @@ pub fn run_passivity(args: &PassivityArgs) -> anyhow::Result<()> {
         let z = [[e[0].clone(), e[1].clone()], [e[2].clone(), e[3].clone()]];
         let r = is_positive_real_matrix(&z)?;
         if args.json {
-            return print_json(&twoport_json(&r));
+            print_json(&twoport_json(&r))?;
+            return verdict(r.positive_real);
         }
-        println!(
+        outln!(
             "Z = [[{}, {}], [{}, {}]]",
             z[0][0], z[0][1], z[1][0], z[1][1]
         );
-        println!(
+        outln!(
             "verdict: {}",
             if r.positive_real {
                 "positive real"
@@ -403,10 +407,10 @@ pub fn run_passivity(args: &PassivityArgs) -> anyhow::Result<()> {
             }
         );
         for e in &r.reasons {
-            println!("  reason: {e}");
+            outln!("  reason: {e}");
         }
         for m in &r.residue_matrices {
-            println!(
+            outln!(
                 "residue matrix at {}: {}",
                 m.point,
                 if m.semidefinite {
@@ -416,13 +420,13 @@ pub fn run_passivity(args: &PassivityArgs) -> anyhow::Result<()> {
                 }
             );
         }
-        println!(
+        outln!(
             "hermitian part: Re z11 -> {}, Re z22 -> {}, 4|D|^4 det H -> {}",
             poly_x_text(&r.diagonal[0].p),
             poly_x_text(&r.diagonal[1].p),
             poly_x_text(&r.determinant.p)
         );
-        return Ok(());
+        return verdict(r.positive_real);
     }
     if args.exprs.len() != 1 {
         return Err(CliError(format!(
@@ -438,10 +442,21 @@ pub fn run_passivity(args: &PassivityArgs) -> anyhow::Result<()> {
         is_positive_real(&z)
     };
     if args.json {
-        return print_json(&report_json(&z, &report));
+        print_json(&report_json(&z, &report))?;
+        return verdict(report.positive_real);
     }
-    print!("{}", report_text(&z, &report));
-    Ok(())
+    out!("{}", report_text(&z, &report));
+    verdict(report.positive_real)
+}
+
+/// The end of `cauer passivity` once the report is printed: `Ok` for positive real, otherwise
+/// [`ExitWith`] 1 (see the command's help for the exit status).
+fn verdict(positive_real: bool) -> anyhow::Result<()> {
+    if positive_real {
+        Ok(())
+    } else {
+        Err(ExitWith(1).into())
+    }
 }
 
 fn term_json(t: &PfeTerm) -> Value {
@@ -555,9 +570,9 @@ pub fn run_pfe(args: &PfeArgs) -> anyhow::Result<()> {
         doc["function"] = function_json(&z);
         return print_json(&doc);
     }
-    println!("F(s) = {z}");
-    println!("partial fractions (each term classified by the exact positive-real test, C.3):");
-    print!("{}", split_text(&split));
+    outln!("F(s) = {z}");
+    outln!("partial fractions (each term classified by the exact positive-real test, C.3):");
+    out!("{}", split_text(&split));
     Ok(())
 }
 
@@ -645,10 +660,10 @@ pub fn run_synthesize(args: &SynthesizeArgs) -> anyhow::Result<()> {
             },
         }));
     }
-    println!("unknown X = {}", sol.unknown);
+    outln!("unknown X = {}", sol.unknown);
     if let (Some(z), Some(r)) = (&sol.impedance, &pr) {
-        println!("as an impedance: {z}");
-        print!("{}", report_text(z, r));
+        outln!("as an impedance: {z}");
+        out!("{}", report_text(z, r));
     }
     Ok(())
 }
@@ -702,26 +717,26 @@ fn run_flagship(json_out: bool) -> anyhow::Result<()> {
             "partial_fractions": split_json(&split),
         }));
     }
-    println!(
+    outln!(
         "flagship (NOTES.md parameters): k_h = {} N m/rad (f64, taken exactly)",
         format_f64(rational_to_f64(&p.kh), 8)
     );
-    println!("Zp(s) = {}", r.plant);
-    println!("BR(s) = {}", r.band_reject);
-    println!("desired H22 = BR/Zp = {}", r.desired);
-    println!("Za(s) = Zp (1/BR - 1) = {za}");
-    println!("comparison with eq. 44 (coefficients divided by b4):");
+    outln!("Zp(s) = {}", r.plant);
+    outln!("BR(s) = {}", r.band_reject);
+    outln!("desired H22 = BR/Zp = {}", r.desired);
+    outln!("Za(s) = Zp (1/BR - 1) = {za}");
+    outln!("comparison with eq. 44 (coefficients divided by b4):");
     for (n, ours, rep) in &compare {
-        println!(
+        outln!(
             "  {n}: ours {}  report {}  ({:+.3} %)",
             format_f64(*ours, 6),
             format_f64(*rep, 6),
             (ours / rep - 1.0) * 100.0
         );
     }
-    println!("--- positive-real certificate of Za ---");
-    print!("{}", report_text(za, &cert));
-    println!(
+    outln!("--- positive-real certificate of Za ---");
+    out!("{}", report_text(za, &cert));
+    outln!(
         "eq. 44 taken literally: {}",
         if lit_cert.positive_real {
             "positive real"
@@ -729,7 +744,7 @@ fn run_flagship(json_out: bool) -> anyhow::Result<()> {
             "NOT positive real"
         }
     );
-    println!("--- partial fractions of Za (C.3, eq. 45) ---");
-    print!("{}", split_text(&split));
+    outln!("--- partial fractions of Za (C.3, eq. 45) ---");
+    out!("{}", split_text(&split));
     Ok(())
 }

@@ -9,6 +9,7 @@
 //! With `--form auto` outside the plain electrical reading, realizations with coupled inductors are
 //! not considered (they have no mechanical or dual counterpart).
 
+use super::common::out;
 use super::common::function_from_text;
 use crate::domain::{self, Domain, ElectricalMapping, Frame};
 use crate::emit::{self, Document};
@@ -240,6 +241,6 @@ pub fn run(args: &RealizeArgs) -> anyhow::Result<()> {
         args.format
     };
     let out = render(&z, args.form.method(), &domain, format, &args.name)?;
-    print!("{out}");
+    out!("{out}");
     Ok(())
 }

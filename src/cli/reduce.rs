@@ -10,6 +10,7 @@
 //! `passivity` is run on the reduced transfer function (its `f64` coefficients taken as exact
 //! rationals); otherwise the numerical check of `reduction::positive_real` is reported.
 
+use super::common::outln;
 use super::common::{function_from_text, print_json};
 use crate::number::{format_f64, rational_from_f64, Rational, Scalar};
 use crate::reduction::{
@@ -175,7 +176,7 @@ fn row_text(row: &[f64]) -> String {
         .join(", ")
 }
 
-fn print_text(v: &Value) {
+fn print_text(v: &Value) -> anyhow::Result<()> {
     let f = |x: &Value| x.as_f64().map_or("-".to_string(), |x| format_f64(x, 6));
     let list = |x: &Value| {
         x.as_array()
@@ -186,15 +187,15 @@ fn print_text(v: &Value) {
             })
             .unwrap_or_default()
     };
-    println!("method: {}", v["method"].as_str().unwrap_or("?"));
-    println!("hankel singular values: [{}]", row_text(&list(&v["hsv"])));
+    outln!("method: {}", v["method"].as_str().unwrap_or("?"));
+    outln!("hankel singular values: [{}]", row_text(&list(&v["hsv"])));
     if v.get("pr_values").is_some() {
-        println!(
+        outln!(
             "positive-real values: [{}]",
             row_text(&list(&v["pr_values"]))
         );
     }
-    println!(
+    outln!(
         "order: {} (minimal {}, rank tolerance {}){}",
         v["order"],
         v["minimal_order"],
@@ -213,34 +214,35 @@ fn print_text(v: &Value) {
     } else {
         "||(G + D')^-1 - (Gr + D')^-1||_inf"
     };
-    println!("error bound: {kind} <= {}", f(&v["error_bound"]));
+    outln!("error bound: {kind} <= {}", f(&v["error_bound"]));
     if v.get("inverse_hinf_error").is_some() {
-        println!("measured inverse error: {}", f(&v["inverse_hinf_error"]));
+        outln!("measured inverse error: {}", f(&v["inverse_hinf_error"]));
     }
-    println!(
+    outln!(
         "measured ||G - Gr||_inf: {} at w = {} rad/s",
         f(&v["hinf_error"]),
         f(&v["hinf_error_omega"])
     );
     if v.get("num").is_some() {
-        println!("num: [{}]", row_text(&list(&v["num"])));
-        println!("den: [{}]", row_text(&list(&v["den"])));
+        outln!("num: [{}]", row_text(&list(&v["num"])));
+        outln!("den: [{}]", row_text(&list(&v["den"])));
     }
     for name in ["A", "B", "C", "D"] {
         let rows = v[name].as_array().cloned().unwrap_or_default();
-        println!("{name}:");
+        outln!("{name}:");
         for r in rows {
-            println!("  [{}]", row_text(&list(&r)));
+            outln!("  [{}]", row_text(&list(&r)));
         }
     }
     match v["passivity"]["positive_real"].as_bool() {
-        Some(p) => println!(
+        Some(p) => outln!(
             "positive real ({} test): {}",
             v["passivity"]["test"].as_str().unwrap_or("?"),
             if p { "yes" } else { "no" }
         ),
-        None => println!("positive real: not tested"),
+        None => outln!("positive real: not tested"),
     }
+    Ok(())
 }
 
 /// Reduces `num/den` (descending `f64` coefficients) and returns the JSON document of the
@@ -281,7 +283,7 @@ pub fn run(args: &ReduceArgs) -> anyhow::Result<()> {
     if args.json {
         print_json(&v)
     } else {
-        print_text(&v);
+        print_text(&v)?;
         Ok(())
     }
 }

@@ -4,6 +4,7 @@
 //! of merit) and, with `--out DIR`, writes SVG plots there. A progress bar is drawn on stderr
 //! only when stderr is a terminal.
 
+use super::common::outln;
 use crate::plant::{BandReject, PiersonMoskowitz, TransferFunction};
 use crate::sim::figures;
 use crate::sim::maneuver::{
@@ -266,10 +267,10 @@ fn run_maneuver(args: &SimulateArgs) -> anyhow::Result<()> {
     if args.json {
         let mut doc = maneuver_json(args, &result, &table2, storage, &sizing, &files);
         doc["wall_time_s"] = json!(wall);
-        println!("{}", serde_json::to_string(&doc)?);
+        outln!("{}", serde_json::to_string(&doc)?);
     } else {
-        print_maneuver(args, &result, &table2, storage, &sizing, &files);
-        println!(
+        print_maneuver(args, &result, &table2, storage, &sizing, &files)?;
+        outln!(
             "  {:.1} s simulated in {:.2} ms of wall time ({:.0} times real time)",
             result.duration_s,
             wall * 1e3,
@@ -332,37 +333,37 @@ fn print_maneuver(
     storage: f64,
     sizing: &[requirements::Sizing],
     files: &[PathBuf],
-) {
-    println!(
+) -> anyhow::Result<()> {
+    outln!(
         "{} at {} m/s, hinge lift {:?}: {:.1} s simulated in {} steps ({} rejected)",
         r.name, args.speed, args.hinge_lift, r.duration_s, r.stats.accepted, r.stats.rejected
     );
     if let Some(t) = r.surfaced_at_s {
-        println!("  surfaced at t = {t:.2} s");
+        outln!("  surfaced at t = {t:.2} s");
     }
-    println!(
+    outln!(
         "  peak torque          {:12.1} kN m",
         r.peak_torque_nm / 1e3
     );
-    println!(
+    outln!(
         "  peak power |P|       {:12.2} kW (motoring {:.2}, regenerating {:.2})",
         r.peak_power_w / 1e3,
         r.peak_motoring_w / 1e3,
         r.peak_regenerating_w / 1e3
     );
-    println!(
+    outln!(
         "  energy drawn         {:12.2} kJ (net {:.2} kJ)",
         r.energy_j / 1e3,
         r.net_energy_j / 1e3
     );
-    println!("  table 2 (report)         report         ours      ratio");
+    outln!("  table 2 (report)         report         ours      ratio");
     for c in table2 {
         let (scale, unit) = if c.unit == "W" {
             (1e3, "kW")
         } else {
             (1e3, "kJ")
         };
-        println!(
+        outln!(
             "  {:28} {:9.1} {unit} {:9.2} {unit} {:8.3}",
             c.quantity,
             c.report / scale,
@@ -370,18 +371,18 @@ fn print_maneuver(
             c.ratio
         );
     }
-    println!(
+    outln!(
         "  storage (5 x energy) {:12.1} kJ (report, from table 2: 2465 kJ)",
         storage / 1e3
     );
-    println!(
+    outln!(
         "  Ragone selection for {:.1} kJ at {:.2} kW, budget {} kg:",
         storage / 1e3,
         r.peak_power_w / 1e3,
         args.mass_budget
     );
     for s in sizing {
-        println!(
+        outln!(
             "    {:28} {:10.1} kg {:10.1} L  {:?}-limited{}",
             s.technology.name,
             s.mass_kg,
@@ -391,8 +392,9 @@ fn print_maneuver(
         );
     }
     for f in files {
-        println!("  wrote {}", f.display());
+        outln!("  wrote {}", f.display());
     }
+    Ok(())
 }
 
 fn run_sea_state(args: &SimulateArgs) -> anyhow::Result<()> {
@@ -478,18 +480,18 @@ fn run_sea_state(args: &SimulateArgs) -> anyhow::Result<()> {
             "designs": results,
             "files": files.iter().map(|p| p.display().to_string()).collect::<Vec<_>>(),
         });
-        println!("{}", serde_json::to_string(&doc)?);
+        outln!("{}", serde_json::to_string(&doc)?);
     } else {
-        println!(
+        outln!(
             "sea state: Hs = {} m, planes at {} m, u = {} m/s, {} s, seed {}",
             sea.spectrum.hs, sea.depth, sea.speed, sea.duration, sea.seed
         );
-        println!(
+        outln!(
             "  {:38} {:>12} {:>12} {:>12} {:>10} {:>10}",
             "design", "drawn (kJ)", "net (kJ)", "passive (kJ)", "rms (deg)", "max (deg)"
         );
         for r in &results {
-            println!(
+            outln!(
                 "  {:38} {:12.3} {:12.3} {:12.3} {:10.3} {:10.3}",
                 r.name,
                 r.energy_j / 1e3,
@@ -500,7 +502,7 @@ fn run_sea_state(args: &SimulateArgs) -> anyhow::Result<()> {
             );
         }
         for f in &files {
-            println!("  wrote {}", f.display());
+            outln!("  wrote {}", f.display());
         }
     }
     Ok(())

@@ -1,9 +1,11 @@
 //! `cauer tf EXPR`: the normalized rational function, its coefficients, poles and zeros.
 
+use super::common::outln;
 use super::common::{complex_json, complex_text, function_from_text, print_json};
 use crate::number::{format_f64, Rational, Scalar};
 use crate::poly::{Limit, RationalFunction};
 use clap::Args;
+use num_complex::Complex64;
 use serde_json::{json, Value};
 
 /// Arguments of `cauer tf`.
@@ -35,6 +37,20 @@ fn limit_json(l: &Limit<Rational>) -> Value {
 
 /// The JSON description of an exact function, shared with other commands.
 pub fn function_json(f: &RationalFunction<Rational>) -> Value {
+    let poles = f.poles_with_multiplicity();
+    let zeros = f.zeros_with_multiplicity();
+    // Every root as often as its multiplicity (the list of all roots), and each distinct root
+    // once with its multiplicity.
+    let repeated = |v: &[(Complex64, usize)]| {
+        v.iter()
+            .flat_map(|(z, k)| std::iter::repeat(complex_json(*z)).take(*k))
+            .collect::<Vec<_>>()
+    };
+    let distinct = |v: &[(Complex64, usize)]| {
+        v.iter()
+            .map(|(z, k)| json!({"value": complex_json(*z), "multiplicity": k}))
+            .collect::<Vec<_>>()
+    };
     let dec = |c: &[Rational]| c.iter().map(|x| x.to_f64()).collect::<Vec<_>>();
     let exact = |c: &[Rational]| c.iter().map(|x| x.to_string()).collect::<Vec<_>>();
     json!({
@@ -49,16 +65,29 @@ pub fn function_json(f: &RationalFunction<Rational>) -> Value {
         "strictly_proper": f.is_strictly_proper(),
         "at_zero": limit_json(&f.at_zero()),
         "at_infinity": limit_json(&f.at_infinity()),
-        "poles": f.poles().into_iter().map(complex_json).collect::<Vec<_>>(),
-        "zeros": f.zeros().into_iter().map(complex_json).collect::<Vec<_>>(),
+        "poles": repeated(&poles),
+        "zeros": repeated(&zeros),
+        "poles_distinct": distinct(&poles),
+        "zeros_distinct": distinct(&zeros),
     })
 }
 
 /// Runs `cauer tf`.
 pub fn run(args: &TfArgs) -> anyhow::Result<()> {
+    // Frequencies are checked before any work: a NaN or an infinity is a usage error.
+    if let Some(w) = args.at.iter().find(|w| !w.is_finite()) {
+        anyhow::bail!("--at {w}: the frequency must be a finite number of rad/s");
+    }
     let f = function_from_text(&args.expr, "<EXPR>")?;
-    let values: Vec<(f64, num_complex::Complex64)> =
-        args.at.iter().map(|&w| (w, f.eval_jw(w))).collect();
+    let values: Vec<(f64, num_complex::Complex64)> = args
+        .at
+        .iter()
+        .map(|&w| {
+            f.value_on_axis(w)
+                .map(|z| (w, z))
+                .map_err(|e| anyhow::anyhow!("--at {w}: {e}"))
+        })
+        .collect::<anyhow::Result<_>>()?;
     if args.json {
         let mut doc = function_json(&f);
         doc["at"] = json!(values
@@ -78,18 +107,18 @@ pub fn run(args: &TfArgs) -> anyhow::Result<()> {
             .collect::<Vec<_>>()
             .join(", ")
     };
-    println!("F(s) = {f}");
-    println!(
+    outln!("F(s) = {f}");
+    outln!(
         "numerator   (degree {}): [{}]",
         f.num().degree().map_or("-".into(), |d| d.to_string()),
         coeffs(f.num().descending())
     );
-    println!(
+    outln!(
         "denominator (degree {}): [{}]",
         f.den().degree_or_zero(),
         coeffs(f.den().descending())
     );
-    println!("coefficients in descending powers of s, exact; denominator monic");
+    outln!("coefficients in descending powers of s, exact; denominator monic");
     let properness = if f.is_strictly_proper() {
         "strictly proper"
     } else if f.is_proper() {
@@ -97,25 +126,28 @@ pub fn run(args: &TfArgs) -> anyhow::Result<()> {
     } else {
         "improper"
     };
-    println!(
+    outln!(
         "{properness}; F(0) = {}, F(inf) = {}",
         limit_text(&f.at_zero()),
         limit_text(&f.at_infinity())
     );
-    let list = |v: Vec<num_complex::Complex64>| {
+    let list = |v: Vec<(Complex64, usize)>| {
         if v.is_empty() {
             "none".to_string()
         } else {
             v.into_iter()
-                .map(complex_text)
+                .map(|(z, k)| match k {
+                    1 => complex_text(z),
+                    k => format!("{} (multiplicity {k})", complex_text(z)),
+                })
                 .collect::<Vec<_>>()
                 .join(", ")
         }
     };
-    println!("poles: {}", list(f.poles()));
-    println!("zeros: {}", list(f.zeros()));
+    outln!("poles: {}", list(f.poles_with_multiplicity()));
+    outln!("zeros: {}", list(f.zeros_with_multiplicity()));
     for (w, z) in values {
-        println!(
+        outln!(
             "F(j{}) = {}  |F| = {}  phase = {} deg",
             format_f64(w, 6),
             complex_text(z),

@@ -1,5 +1,6 @@
 //! `cauer twoport SECTION...`: the matrix of a chain of sections in any canonical form.
 
+use super::common::outln;
 use super::common::{complex_json, complex_text, function_from_text, print_json, CliError};
 use super::tf::function_json;
 use crate::lang::{self, ExprKind};
@@ -142,25 +143,25 @@ pub fn run(args: &TwoportArgs) -> anyhow::Result<()> {
         }
         return print_json(&doc);
     }
-    println!(
+    outln!(
         "{} matrix of {} section(s):",
         form.name().to_uppercase(),
         sections.len()
     );
     if args.at.is_empty() {
         for (i, j, name) in names {
-            println!("  {name} = {}", m.entry(i, j));
+            outln!("  {name} = {}", m.entry(i, j));
         }
     } else {
         for &w in &args.at {
             let v = m.eval_jw(w);
-            println!("  at s = j{}:", format_f64(w, 6));
+            outln!("  at s = j{}:", format_f64(w, 6));
             for (i, j, name) in names {
-                println!("    {name} = {}", complex_text(v[i][j]));
+                outln!("    {name} = {}", complex_text(v[i][j]));
             }
         }
     }
-    println!(
+    outln!(
         "reciprocal: {}, symmetric: {}",
         m.is_reciprocal()?,
         m.is_symmetric()?

@@ -389,6 +389,12 @@ impl<'m> Checker<'m> {
                     },
                     BinaryOp::Mul | BinaryOp::Div => match (l, r) {
                         (Dim::Opaque, _) | (_, Dim::Opaque) => Dim::Opaque,
+                        // Next to a name with a unit, a literal is a pure number, so that
+                        // `1/(C2*s)` is an impedance.
+                        (Dim::Free, Dim::Known(b)) if self.has_unit(rhs) => Dim::Known(
+                            units::product_dimension(*op == BinaryOp::Mul, Dimension::NONE, b),
+                        ),
+                        (Dim::Known(a), Dim::Free) if self.has_unit(lhs) => Dim::Known(a),
                         // A literal stands for a value in an unstated SI unit, so a product
                         // with one adapts too: `3*s` may be an impedance of 3 kg times s.
                         (Dim::Free, _) | (_, Dim::Free) => Dim::Free,
@@ -403,7 +409,14 @@ impl<'m> Checker<'m> {
                             _ => Dim::Free,
                         },
                         Dim::Known(d) => match integer_literal(rhs) {
-                            Some(n) => d.powi(n).map_or(Dim::Opaque, Dim::Known),
+                            Some(n) => match d.powi(n) {
+                                Some(p) => Dim::Known(p),
+                                None => {
+                                    // An exponent that overflows is reported, not skipped.
+                                    self.push(units::exponent_overflow(expr.span));
+                                    Dim::Opaque
+                                }
+                            },
                             None => Dim::Opaque,
                         },
                     },
@@ -433,6 +446,13 @@ impl<'m> Checker<'m> {
                 Dim::Opaque
             }
         }
+    }
+
+    /// Whether `expr` mentions a parameter whose dimension is known (a name with a unit).
+    fn has_unit(&self, expr: &Expr) -> bool {
+        units::mentions(expr, &|name| {
+            matches!(self.param_dims.get(name), Some(Dim::Known(_)))
+        })
     }
 
     fn name_dim(&mut self, path: &Path, scope: Scope<'m>) -> Dim {
@@ -891,6 +911,9 @@ impl<'m> Checker<'m> {
             .collect();
         local.sort_by_key(|i| i.span.start);
         self.unique(local);
+        for d in super::domains::check_bond_domains(g) {
+            self.push(d);
+        }
 
         for e in &g.elements {
             let domain = g.domain_of(e);

@@ -35,7 +35,7 @@ pub enum Severity {
 /// What a diagnostic is about, with the data its message needs.
 ///
 /// Codes are stable: `E0xx` are errors, `W0xx` warnings. E001-E009 are syntax and structure,
-/// E010-E013 the header, E020-E031 names, E040-E048 bond graphs and chains, E050-E053 units.
+/// E010-E013 the header, E020-E031 names, E040-E049 bond graphs and chains, E050-E054 units.
 #[derive(Clone, Debug, PartialEq, Eq)]
 pub enum DiagnosticKind {
     /// The text does not follow the grammar.
@@ -49,6 +49,23 @@ pub enum DiagnosticKind {
     TooDeep {
         /// The deepest nesting accepted.
         limit: usize,
+    },
+    /// An expression whose syntax tree would be deeper than the parser accepts (a long chain of
+    /// operators such as `1+1+...+1`).
+    TooLong {
+        /// The deepest tree accepted, in operator nodes.
+        limit: usize,
+    },
+    /// A bond between nodes of different energy domains, neither a transducer.
+    DomainMismatch {
+        /// The node power leaves.
+        from: String,
+        /// Its domain's keyword.
+        from_domain: String,
+        /// The node power enters.
+        to: String,
+        /// Its domain's keyword.
+        to_domain: String,
     },
     /// A `"` without its closing quote on the same line.
     UnterminatedString,
@@ -252,6 +269,11 @@ pub enum DiagnosticKind {
         /// The text written.
         text: String,
     },
+    /// A power whose unit exponents leave the range [`crate::lang::units::MAX_UNIT_EXPONENT`].
+    UnitExponentTooLarge {
+        /// The largest exponent accepted.
+        limit: i32,
+    },
 }
 
 impl DiagnosticKind {
@@ -261,6 +283,7 @@ impl DiagnosticKind {
         match self {
             Syntax { .. } => "E001",
             TooDeep { .. } => "E002",
+            TooLong { .. } => "E009",
             UnterminatedString => "E003",
             UnclosedBlock { .. } => "E004",
             UnmatchedBrace => "E005",
@@ -292,10 +315,12 @@ impl DiagnosticKind {
             SelfBond { .. } => "E046",
             TwoPortDirection { .. } => "W047",
             CyclicChain { .. } => "E048",
+            DomainMismatch { .. } => "E049",
             UnknownUnit { .. } => "E050",
             DimensionMismatch { .. } => "E051",
             IncompatibleTerms { .. } => "E052",
             NumberTooLarge { .. } => "E053",
+            UnitExponentTooLarge { .. } => "E054",
         }
     }
 
@@ -375,6 +400,13 @@ impl Diagnostic {
                 format!("expected {}, found {}", one_of(expected), found)
             }
             TooDeep { limit } => format!("expression nests deeper than {limit} levels"),
+            TooLong { limit } => format!("expression chains more than {limit} operators"),
+            DomainMismatch {
+                from,
+                from_domain,
+                to,
+                to_domain,
+            } => format!("a bond joins `{from}` ({from_domain}) to `{to}` ({to_domain})"),
             UnterminatedString => "unterminated string".into(),
             UnclosedBlock { block } => format!("block `{block}` is never closed"),
             UnmatchedBrace => "`}` closes no block".into(),
@@ -447,6 +479,9 @@ impl Diagnostic {
                 format!("cannot add terms of dimensions {left} and {right}")
             }
             NumberTooLarge { text } => format!("number `{text}` is too large"),
+            UnitExponentTooLarge { limit } => {
+                format!("the unit of this power has an exponent beyond {limit}")
+            }
         }
     }
 
@@ -456,6 +491,8 @@ impl Diagnostic {
         match &self.kind {
             Syntax { expected, .. } => format!("expected {}", one_of(expected)),
             TooDeep { .. } => "too deeply nested".into(),
+            TooLong { .. } => "one operator too many".into(),
+            DomainMismatch { .. } => "different energy domains".into(),
             UnterminatedString => "this string has no closing `\"`".into(),
             UnclosedBlock { .. } => "opened here".into(),
             UnmatchedBrace => "no block to close".into(),
@@ -490,6 +527,7 @@ impl Diagnostic {
             DimensionMismatch { found, .. } => format!("this is {found}"),
             IncompatibleTerms { .. } => "mixed dimensions".into(),
             NumberTooLarge { .. } => "too large".into(),
+            UnitExponentTooLarge { .. } => "unit exponent too large".into(),
         }
     }
 
@@ -517,32 +555,9 @@ impl Diagnostic {
             Severity::Error => "error",
             Severity::Warning => "warning",
         };
-        let start = clamp_to_char_boundary(source, self.span.start);
-        let (line, col) = line_col(source, start);
-        let line_start = source[..start].rfind('\n').map_or(0, |i| i + 1);
-        let line_end = source[start..]
-            .find('\n')
-            .map_or(source.len(), |i| start + i);
-        let text = source[line_start..line_end].trim_end_matches('\r');
-        let end = clamp_to_char_boundary(source, self.span.end.clamp(start, line_end));
-        let width = source[start..end].chars().count().max(1);
-        let number = line.to_string();
-        let pad = " ".repeat(number.len());
-        // Tabs before the span are kept as tabs so that the carets line up in a terminal.
-        let lead: String = text
-            .chars()
-            .take(col - 1)
-            .map(|c| if c == '\t' { '\t' } else { ' ' })
-            .collect();
-        let mut out = format!("{severity}[{}]: {}\n", self.code(), self.message());
-        out.push_str(&format!("{pad}--> {file_name}:{line}:{col}\n"));
-        out.push_str(&format!("{pad} |\n"));
-        out.push_str(&format!("{number} | {text}\n"));
-        out.push_str(&format!(
-            "{pad} | {lead}{} {}\n",
-            "^".repeat(width),
-            self.label()
-        ));
+        let header = format!("{severity}[{}]: {}", self.code(), self.message());
+        let mut out = snippet(&header, &self.label(), self.span, file_name, source);
+        let pad = " ".repeat(line_col(source, self.span.start).0.to_string().len());
         if let Some(first) = self.related() {
             let (l, c) = line_col(source, first.start);
             out.push_str(&format!("{pad} = note: first at {file_name}:{l}:{c}\n"));
@@ -572,6 +587,82 @@ impl fmt::Display for Diagnostic {
 
 impl std::error::Error for Diagnostic {}
 
+/// The first lines of a rendered diagnostic: `header`, the location of `span` in `source` and
+/// the quoted line (a window of it when it is long) with the span underlined and labelled. Each
+/// line ends with a newline. The cost is proportional to the length of the span's line, not to
+/// the number of diagnostics on it.
+pub fn snippet(header: &str, label: &str, span: Span, file_name: &str, source: &str) -> String {
+    let start = clamp_to_char_boundary(source, span.start);
+    let (line, col) = line_col(source, start);
+    let line_start = source[..start].rfind('\n').map_or(0, |i| i + 1);
+    let line_end = source[start..]
+        .find('\n')
+        .map_or(source.len(), |i| start + i);
+    let end = clamp_to_char_boundary(source, span.end.clamp(start, line_end));
+    // A long line is quoted as a window around the span, so that the output of many
+    // diagnostics on one long line stays proportional to their number.
+    let from = nth_char_before(source, line_start, start, QUOTE_BEFORE);
+    let to = nth_char_after(source, start, line_end, QUOTE_AFTER);
+    let end = end.min(to);
+    let cut_left = from > line_start;
+    let cut_right = to < line_end;
+    let text = source[from..to].trim_end_matches('\r');
+    let width = count_chars(&source[start..end]).max(1);
+    let number = line.to_string();
+    let pad = " ".repeat(number.len());
+    // Tabs before the span are kept as tabs so that the carets line up in a terminal.
+    let mut lead: String = if cut_left { "   ".into() } else { String::new() };
+    lead.extend(
+        source[from..start]
+            .chars()
+            .map(|c| if c == '\t' { '\t' } else { ' ' }),
+    );
+    let text = format!(
+        "{}{text}{}",
+        if cut_left { "..." } else { "" },
+        if cut_right { "..." } else { "" }
+    );
+    let mut out = format!("{header}\n");
+    out.push_str(&format!("{pad}--> {file_name}:{line}:{col}\n"));
+    out.push_str(&format!("{pad} |\n"));
+    out.push_str(&format!("{number} | {text}\n"));
+    let label = if label.is_empty() {
+        String::new()
+    } else {
+        format!(" {label}")
+    };
+    out.push_str(&format!("{pad} | {lead}{}{label}\n", "^".repeat(width)));
+    out
+}
+
+/// How many characters of a long line are quoted before the start of a span.
+const QUOTE_BEFORE: usize = 80;
+/// How many characters of a long line are quoted from the start of a span on.
+const QUOTE_AFTER: usize = 120;
+
+/// The number of characters in `s`, counted on bytes (faster than `chars().count()` on long
+/// text).
+fn count_chars(s: &str) -> usize {
+    s.bytes().filter(|b| (b & 0xC0) != 0x80).count()
+}
+
+/// The byte offset `n` characters before `at`, not before `floor` (both char boundaries).
+fn nth_char_before(source: &str, floor: usize, at: usize, n: usize) -> usize {
+    source[floor..at]
+        .char_indices()
+        .rev()
+        .nth(n.saturating_sub(1))
+        .map_or(floor, |(i, _)| floor + i)
+}
+
+/// The byte offset `n` characters after `at`, not after `ceiling` (both char boundaries).
+fn nth_char_after(source: &str, at: usize, ceiling: usize, n: usize) -> usize {
+    source[at..ceiling]
+        .char_indices()
+        .nth(n)
+        .map_or(ceiling, |(i, _)| at + i)
+}
+
 /// The largest char boundary of `source` not after `offset`.
 fn clamp_to_char_boundary(source: &str, offset: usize) -> usize {
     let mut i = offset.min(source.len());
@@ -585,9 +676,9 @@ fn clamp_to_char_boundary(source: &str, offset: usize) -> usize {
 pub fn line_col(source: &str, offset: usize) -> (usize, usize) {
     let offset = clamp_to_char_boundary(source, offset);
     let before = &source[..offset];
-    let line = before.matches('\n').count() + 1;
+    let line = before.bytes().filter(|&b| b == b'\n').count() + 1;
     let line_start = before.rfind('\n').map_or(0, |i| i + 1);
-    let col = before[line_start..].chars().count() + 1;
+    let col = count_chars(&before[line_start..]) + 1;
     (line, col)
 }
 
@@ -656,10 +747,15 @@ pub(crate) fn closest<'a>(
     word: &str,
     candidates: impl IntoIterator<Item = &'a str>,
 ) -> Option<String> {
-    let limit = (word.chars().count() / 2).clamp(1, 3);
+    let len = word.chars().count();
+    let limit = (len / 2).clamp(1, 3);
+    let lower = word.to_lowercase();
     candidates
         .into_iter()
-        .map(|c| (edit_distance(&word.to_lowercase(), &c.to_lowercase()), c))
+        // The distance is at least the difference in length: skipping those keeps the cost
+        // proportional to the candidates' lengths, whatever the length of `word`.
+        .filter(|c| c.chars().count().abs_diff(len) <= limit)
+        .map(|c| (edit_distance(&lower, &c.to_lowercase()), c))
         .filter(|(d, c)| *d <= limit && *c != word)
         .min_by_key(|(d, _)| *d)
         .map(|(_, c)| c.to_string())

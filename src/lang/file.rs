@@ -53,8 +53,9 @@ fn split(src: &str) -> (Vec<Piece<'_>>, Vec<Diagnostic>) {
     let bytes = src.as_bytes();
     let mut pieces = Vec::new();
     let mut diagnostics = Vec::new();
-    let mut start = 0;
-    let mut i = 0;
+    // A UTF-8 byte-order mark is not part of the text (editors on Windows write one).
+    let mut start = if src.starts_with('\u{feff}') { 3 } else { 0 };
+    let mut i = start;
     // Only ASCII bytes are inspected, so every cut falls on a character boundary.
     fn trimmed(src: &str, from: usize, to: usize) -> (&str, usize) {
         let text = &src[from..to];
@@ -267,6 +268,9 @@ impl Statement {
 struct Builder<'d> {
     offset: usize,
     diagnostics: &'d mut Vec<Diagnostic>,
+    /// The first expression of the statement that was too deep to build (the statement is then
+    /// dropped with this diagnostic).
+    too_deep: std::cell::RefCell<Option<Diagnostic>>,
 }
 
 impl Builder<'_> {
@@ -280,7 +284,14 @@ impl Builder<'_> {
     }
 
     fn expr(&self, pair: Pair<'_, Rule>) -> Expr {
-        build_expr(pair, self.offset)
+        let span = self.span(&pair);
+        build_expr(pair, self.offset).unwrap_or_else(|d| {
+            self.too_deep.borrow_mut().get_or_insert(d);
+            Expr {
+                kind: ExprKind::Number(String::new()),
+                span,
+            }
+        })
     }
 
     fn domain(&mut self, clause: Pair<'_, Rule>) -> Option<DomainRef> {
@@ -965,8 +976,16 @@ fn parse_statement(
             let mut builder = Builder {
                 offset,
                 diagnostics,
+                too_deep: Default::default(),
             };
-            builder.statement(pair)
+            let statement = builder.statement(pair);
+            match builder.too_deep.into_inner() {
+                Some(d) => {
+                    builder.diagnostics.push(d);
+                    None
+                }
+                None => statement,
+            }
         }
         Err(e) => {
             diagnostics.push(statement_syntax(&e, text, offset, word));
@@ -1051,6 +1070,7 @@ fn parse_block_head(
     let mut builder = Builder {
         offset,
         diagnostics,
+        too_deep: Default::default(),
     };
     let mut name = None;
     let mut domain = None;

@@ -34,6 +34,7 @@ pub mod ast;
 pub mod builtins;
 mod check;
 pub mod diagnostic;
+mod domains;
 mod file;
 mod parser;
 pub mod units;
@@ -41,6 +42,7 @@ pub mod units;
 pub use ast::{Argument, BinaryOp, Expr, ExprKind, Ident, Path, Span, UnaryOp};
 pub use diagnostic::{Diagnostic, DiagnosticKind, Severity};
 pub use file::Parsed;
+pub use parser::{MAX_DEPTH, MAX_TREE_DEPTH};
 
 /// Parses `src` as one expression: `+ - * / ^`, unary minus, parentheses, decimal literals,
 /// (dotted) names and calls with positional and named arguments.

@@ -23,9 +23,16 @@ use std::sync::OnceLock;
 #[grammar = "../grammar/cauer.pest"]
 pub(crate) struct BgParser;
 
-/// The deepest nesting of parentheses, `^` chains or unary minus chains accepted in one piece of
-/// text.
+/// The deepest nesting accepted in one piece of text: open parentheses at once, and the length
+/// of one chain of `^` (which associates to the right, so each `^` nests) or of consecutive unary
+/// minus signs. These bound the recursion of pest and of the conversion below.
 pub const MAX_DEPTH: usize = 64;
+
+/// The deepest syntax tree accepted for one expression, counting every operator node: a chain
+/// `1+1+...+1` of `n` terms is a tree `n - 1` levels deep. This bounds the recursion of every
+/// pass over the tree (printing, unit checks, evaluation) and is checked while the tree is built,
+/// so that no deeper tree ever exists. A flat polynomial of degree 300 written term by term fits.
+pub const MAX_TREE_DEPTH: usize = 1000;
 
 fn pratt() -> &'static PrattParser<Rule> {
     static PRATT: OnceLock<PrattParser<Rule>> = OnceLock::new();
@@ -38,35 +45,64 @@ fn pratt() -> &'static PrattParser<Rule> {
     })
 }
 
-/// Rejects text whose nesting could exhaust the stack: more than [`MAX_DEPTH`] open parentheses
-/// at once, `^` operators or consecutive minus signs. `offset` is added to the reported span.
+/// Rejects text whose nesting could exhaust the stack of pest's recursive descent: more than
+/// [`MAX_DEPTH`] open parentheses at once, a chain of more than [`MAX_DEPTH`] `^` operators
+/// (`a^b^c^...`; the `^` of separate terms such as `s^2 + s^3` do not add up), or more than
+/// [`MAX_DEPTH`] consecutive minus signs. Strings (`"..."`) are skipped. `offset` is added to the
+/// reported span. Long chains of the left-associative operators are bounded by
+/// [`MAX_TREE_DEPTH`] while the tree is built instead.
 pub(crate) fn check_depth(text: &str, offset: usize) -> Result<(), Diagnostic> {
-    let mut parens = 0usize;
-    let mut carets = 0usize;
+    // The length of the current `^` chain, one entry per open parenthesis (the outermost first).
+    let mut carets: Vec<usize> = vec![0];
     let mut minus_run = 0usize;
+    // Whether the previous significant character ends an operand (so a `-` is binary).
+    let mut after_operand = false;
+    let mut in_string = false;
     for (i, c) in text.char_indices() {
+        if in_string {
+            in_string = c != '"';
+            continue;
+        }
+        if c.is_whitespace() {
+            continue;
+        }
         let too_deep = match c {
+            '"' => {
+                in_string = true;
+                false
+            }
             '(' => {
-                parens += 1;
-                parens > MAX_DEPTH
+                carets.push(0);
+                carets.len() - 1 > MAX_DEPTH
             }
             ')' => {
-                parens = parens.saturating_sub(1);
+                if carets.len() > 1 {
+                    carets.pop();
+                }
                 false
             }
             '^' => {
-                carets += 1;
-                carets > MAX_DEPTH
+                let top = carets.last_mut().expect("the outermost level is never popped");
+                *top += 1;
+                *top > MAX_DEPTH
             }
-            '-' => {
+            '-' if !after_operand => {
                 minus_run += 1;
                 minus_run > MAX_DEPTH
             }
+            // A binary operator, a comma or `=` ends the `^` chain of its level.
+            '+' | '-' | '*' | '/' | ',' | '=' => {
+                if let Some(top) = carets.last_mut() {
+                    *top = 0;
+                }
+                false
+            }
             _ => false,
         };
-        if c != '-' && !c.is_whitespace() {
+        if c != '-' || after_operand {
             minus_run = 0;
         }
+        after_operand = c.is_alphanumeric() || matches!(c, '_' | '.' | ')' | '"');
         if too_deep {
             let span = Span::new(offset + i, offset + i + c.len_utf8());
             return Err(
@@ -76,6 +112,20 @@ pub(crate) fn check_depth(text: &str, offset: usize) -> Result<(), Diagnostic> {
         }
     }
     Ok(())
+}
+
+/// The diagnostic of a tree deeper than [`MAX_TREE_DEPTH`], at the operator that crossed it.
+fn too_long(span: Span) -> Diagnostic {
+    Diagnostic::new(
+        DiagnosticKind::TooLong {
+            limit: MAX_TREE_DEPTH,
+        },
+        span,
+    )
+    .with_hint(format!(
+        "split the expression with intermediate parameters; the limit ({MAX_TREE_DEPTH} nested \
+         operators, `cauer::lang::MAX_TREE_DEPTH`) bounds the recursion of every later pass"
+    ))
 }
 
 /// Describes a grammar rule in words, for "expected ..." messages.
@@ -165,7 +215,7 @@ pub(crate) fn parse_expr(src: &str) -> Result<Expr, Vec<Diagnostic>> {
         )]
     })?;
     match pairs.next() {
-        Some(pair) if pair.as_rule() == Rule::expr => Ok(build_expr(pair, 0)),
+        Some(pair) if pair.as_rule() == Rule::expr => build_expr(pair, 0).map_err(|d| vec![d]),
         _ => Err(vec![Diagnostic::new(
             DiagnosticKind::Syntax {
                 expected: vec!["an expression".into()],
@@ -200,21 +250,44 @@ pub(crate) fn build_path(pair: Pair<'_, Rule>, offset: usize) -> Path {
     Path { parts, span }
 }
 
-/// Builds an expression from an `expr` pair; spans are shifted by `offset`.
-pub(crate) fn build_expr(pair: Pair<'_, Rule>, offset: usize) -> Expr {
+/// A subtree with its depth (operator nodes on the longest path), or the diagnostic of a tree
+/// that grew deeper than [`MAX_TREE_DEPTH`] (its parts are dropped as soon as they are made, so
+/// no tree deeper than the limit is ever built).
+type Built = Result<(Expr, usize), Diagnostic>;
+
+/// Builds an expression from an `expr` pair; spans are shifted by `offset`. Fails with a located
+/// diagnostic when the tree would be deeper than [`MAX_TREE_DEPTH`].
+pub(crate) fn build_expr(pair: Pair<'_, Rule>, offset: usize) -> Result<Expr, Diagnostic> {
+    build_expr_depth(pair, offset).map(|(e, _)| e)
+}
+
+fn build_expr_depth(pair: Pair<'_, Rule>, offset: usize) -> Built {
     pratt()
         .map_primary(|primary| build_primary(primary, offset))
         .map_prefix(|op, operand| {
+            let (operand, depth) = operand?;
             let span = span_of(&op, offset).to(operand.span);
-            Expr {
-                kind: ExprKind::Unary {
-                    op: UnaryOp::Neg,
-                    operand: Box::new(operand),
-                },
-                span,
+            if depth + 1 > MAX_TREE_DEPTH {
+                return Err(too_long(span_of(&op, offset)));
             }
+            Ok((
+                Expr {
+                    kind: ExprKind::Unary {
+                        op: UnaryOp::Neg,
+                        operand: Box::new(operand),
+                    },
+                    span,
+                },
+                depth + 1,
+            ))
         })
         .map_infix(|lhs, op, rhs| {
+            let (lhs, dl) = lhs?;
+            let (rhs, dr) = rhs?;
+            let depth = dl.max(dr) + 1;
+            if depth > MAX_TREE_DEPTH {
+                return Err(too_long(span_of(&op, offset)));
+            }
             let op = match op.as_rule() {
                 Rule::add => BinaryOp::Add,
                 Rule::sub => BinaryOp::Sub,
@@ -223,54 +296,69 @@ pub(crate) fn build_expr(pair: Pair<'_, Rule>, offset: usize) -> Expr {
                 _ => BinaryOp::Pow,
             };
             let span = lhs.span.to(rhs.span);
-            Expr {
-                kind: ExprKind::Binary {
-                    op,
-                    lhs: Box::new(lhs),
-                    rhs: Box::new(rhs),
+            Ok((
+                Expr {
+                    kind: ExprKind::Binary {
+                        op,
+                        lhs: Box::new(lhs),
+                        rhs: Box::new(rhs),
+                    },
+                    span,
                 },
-                span,
-            }
+                depth,
+            ))
         })
         .parse(pair.into_inner())
 }
 
-fn build_primary(pair: Pair<'_, Rule>, offset: usize) -> Expr {
+fn build_primary(pair: Pair<'_, Rule>, offset: usize) -> Built {
     let span = span_of(&pair, offset);
     match pair.as_rule() {
-        Rule::number => Expr {
-            kind: ExprKind::Number(pair.as_str().to_string()),
-            span,
-        },
-        Rule::dotted => Expr {
-            kind: ExprKind::Name(build_path(pair, offset)),
-            span,
-        },
+        Rule::number => Ok((
+            Expr {
+                kind: ExprKind::Number(pair.as_str().to_string()),
+                span,
+            },
+            0,
+        )),
+        Rule::dotted => Ok((
+            Expr {
+                kind: ExprKind::Name(build_path(pair, offset)),
+                span,
+            },
+            0,
+        )),
         Rule::paren => {
             let inner = pair
                 .into_inner()
                 .find(|p| p.as_rule() == Rule::expr)
-                .map(|p| build_expr(p, offset));
+                .map(|p| build_expr_depth(p, offset));
             match inner {
-                Some(mut e) => {
+                Some(built) => {
+                    let (mut e, depth) = built?;
                     e.span = span;
-                    e
+                    Ok((e, depth))
                 }
                 // The grammar guarantees an inner expression; an empty name keeps this total.
-                None => Expr {
-                    kind: ExprKind::Number(String::new()),
-                    span,
-                },
+                None => Ok((
+                    Expr {
+                        kind: ExprKind::Number(String::new()),
+                        span,
+                    },
+                    0,
+                )),
             }
         }
         Rule::call => {
             let mut callee = None;
             let mut args = Vec::new();
+            let mut depth = 0;
             for inner in pair.into_inner() {
                 match inner.as_rule() {
                     Rule::dotted => callee = Some(build_path(inner, offset)),
                     Rule::expr => {
-                        let value = build_expr(inner, offset);
+                        let (value, d) = build_expr_depth(inner, offset)?;
+                        depth = depth.max(d);
                         args.push(Argument {
                             name: None,
                             span: value.span,
@@ -284,7 +372,11 @@ fn build_primary(pair: Pair<'_, Rule>, offset: usize) -> Expr {
                         for part in inner.into_inner() {
                             match part.as_rule() {
                                 Rule::ident => name = Some(build_ident(part, offset)),
-                                Rule::expr => value = Some(build_expr(part, offset)),
+                                Rule::expr => {
+                                    let (v, d) = build_expr_depth(part, offset)?;
+                                    depth = depth.max(d);
+                                    value = Some(v);
+                                }
                                 _ => {}
                             }
                         }
@@ -303,16 +395,25 @@ fn build_primary(pair: Pair<'_, Rule>, offset: usize) -> Expr {
                 parts: Vec::new(),
                 span,
             });
-            Expr {
-                kind: ExprKind::Call { callee, args },
-                span,
+            if depth + 1 > MAX_TREE_DEPTH {
+                return Err(too_long(span));
             }
+            Ok((
+                Expr {
+                    kind: ExprKind::Call { callee, args },
+                    span,
+                },
+                depth + 1,
+            ))
         }
         // Unreachable by the grammar; an empty literal keeps the conversion total.
-        _ => Expr {
-            kind: ExprKind::Number(String::new()),
-            span,
-        },
+        _ => Ok((
+            Expr {
+                kind: ExprKind::Number(String::new()),
+                span,
+            },
+            0,
+        )),
     }
 }
 
@@ -444,6 +545,45 @@ mod tests {
         );
         let ok = format!("{}1{}", "(".repeat(60), ")".repeat(60));
         assert_eq!(show(&ok), "1");
+        // A chain of `^` nests; separate powers do not add up.
+        let tower = vec!["s"; 100].join("^");
+        assert_eq!(
+            show(&tower),
+            "error: expression nests deeper than 64 levels"
+        );
+        let flat: Vec<String> = (0..33).map(|k| format!("(a{k})*s^{k}")).collect();
+        assert!(parse_expr(&flat.join("+")).is_ok());
+        let flat: Vec<String> = (0..300).map(|k| format!("{k}*s^{k}")).collect();
+        assert!(parse_expr(&flat.join(" - ")).is_ok());
+        // `->`, `^-` and a binary minus after a power.
+        assert!(parse_expr(&vec!["s^-2"; 100].join("-")).is_ok());
+    }
+
+    #[test]
+    fn long_chains_are_an_error_not_a_crash() {
+        for op in ["+", "-", "*", "/"] {
+            let long = vec!["1"; 20_000].join(op);
+            assert_eq!(
+                show(&long),
+                "error: expression chains more than 1000 operators",
+                "{op}"
+            );
+        }
+        let long = vec!["s"; 1001].join("+");
+        let d = &parse_expr(&long).unwrap_err()[0];
+        // The operator that crossed the limit is the 1000th `+`, at byte 2 * 1000 - 1.
+        assert_eq!(d.span, Span::new(1999, 2000));
+        let ok = vec!["s"; 1001 - 1].join("+");
+        assert!(parse_expr(&ok).is_ok());
+        // Depth adds up through parentheses and calls.
+        let inner = vec!["1"; 600].join("*");
+        let nested = format!("({inner}) + ({inner})*f({inner}) + 2");
+        assert!(parse_expr(&nested).is_ok());
+        let nested = format!("({inner}) * {inner}");
+        assert_eq!(
+            show(&nested),
+            "error: expression chains more than 1000 operators"
+        );
     }
 
     #[test]

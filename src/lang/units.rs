@@ -40,6 +40,54 @@ use super::ast::{Domain, ElementKind, Immittance, ParameterForm, Unit};
 use std::fmt;
 use std::ops::{Div, Mul};
 
+/// The largest unit exponent a power may produce, `kg^1000`; beyond it a power is an error
+/// ([`exponent_overflow`]) rather than a dimension left unchecked.
+pub const MAX_UNIT_EXPONENT: i32 = 1000;
+
+/// The diagnostic of a power whose unit exponent leaves the range of [`MAX_UNIT_EXPONENT`].
+pub(crate) fn exponent_overflow(span: super::ast::Span) -> super::Diagnostic {
+    super::Diagnostic::new(
+        super::DiagnosticKind::UnitExponentTooLarge {
+            limit: MAX_UNIT_EXPONENT,
+        },
+        span,
+    )
+    .with_hint("no physical quantity has such a unit; check the exponent")
+}
+
+/// `a * b` (when `mul`) or `a / b`: the dimension of a product or quotient.
+pub(crate) fn product_dimension(mul: bool, a: Dimension, b: Dimension) -> Dimension {
+    if mul {
+        a * b
+    } else {
+        a / b
+    }
+}
+
+/// Whether `expr` mentions a (simple) name for which `known` holds. Iterative, so that the cost
+/// is linear and the stack flat whatever the shape of the tree.
+pub(crate) fn mentions(expr: &super::ast::Expr, known: &dyn Fn(&str) -> bool) -> bool {
+    use super::ast::ExprKind;
+    let mut stack = vec![expr];
+    while let Some(e) = stack.pop() {
+        match &e.kind {
+            ExprKind::Number(_) => {}
+            ExprKind::Name(p) => {
+                if p.is_simple() && p.parts.first().is_some_and(|n| known(&n.name)) {
+                    return true;
+                }
+            }
+            ExprKind::Unary { operand, .. } => stack.push(operand),
+            ExprKind::Binary { lhs, rhs, .. } => {
+                stack.push(lhs);
+                stack.push(rhs);
+            }
+            ExprKind::Call { .. } => {}
+        }
+    }
+    false
+}
+
 /// A dimension: integer exponents over the base units kg, m, s, A and rad.
 #[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Hash)]
 pub struct Dimension {
@@ -66,14 +114,19 @@ impl Dimension {
         Dimension { kg, m, s, a, rad }
     }
 
-    /// The dimension raised to the integer power `n`, or `None` on overflow.
+    /// The dimension raised to the integer power `n`, or `None` when an exponent would leave
+    /// `-MAX_UNIT_EXPONENT..=MAX_UNIT_EXPONENT` (so that no later sum can saturate).
     pub fn powi(self, n: i32) -> Option<Dimension> {
+        let p = |e: i32| {
+            e.checked_mul(n)
+                .filter(|x| x.unsigned_abs() <= MAX_UNIT_EXPONENT as u32)
+        };
         Some(Dimension {
-            kg: self.kg.checked_mul(n)?,
-            m: self.m.checked_mul(n)?,
-            s: self.s.checked_mul(n)?,
-            a: self.a.checked_mul(n)?,
-            rad: self.rad.checked_mul(n)?,
+            kg: p(self.kg)?,
+            m: p(self.m)?,
+            s: p(self.s)?,
+            a: p(self.a)?,
+            rad: p(self.rad)?,
         })
     }
 

@@ -61,6 +61,13 @@ impl BandReject {
                 expected: "at least 1",
             });
         }
+        if n > crate::limits::MAX_BAND_REJECT_ORDER {
+            return Err(PlantError::InvalidParameter {
+                name: "n",
+                value: f64::from(n),
+                expected: "at most 50 (cauer::limits::MAX_BAND_REJECT_ORDER)",
+            });
+        }
         Ok(BandReject {
             tau1,
             tau2,
@@ -165,5 +172,7 @@ mod tests {
         assert!(BandReject::new(5.0, 0.1, 6.0, 2).is_err());
         assert!(BandReject::new(0.1, 5.0, 0.5, 2).is_err());
         assert!(BandReject::new(0.1, 5.0, 6.0, 0).is_err());
+        assert!(BandReject::new(0.1, 5.0, 6.0, 100_000).is_err());
+        assert!(BandReject::new(0.1, 5.0, 6.0, crate::limits::MAX_BAND_REJECT_ORDER).is_ok());
     }
 }

@@ -245,7 +245,114 @@ impl RationalFunction<f64> {
     }
 }
 
+/// Why [`RationalFunction::value_on_axis`] has no finite value to give.
+#[derive(Debug, Clone, PartialEq, Eq)]
+pub enum AxisValueError {
+    /// The frequency is NaN or infinite.
+    NotFinite {
+        /// The frequency as given, as text (`NaN`, `inf`).
+        w: String,
+    },
+    /// `s = jw` is a pole.
+    Pole {
+        /// The frequency, rad/s.
+        w: String,
+    },
+    /// The value is finite but beyond the range of `f64`.
+    Overflow {
+        /// The frequency, rad/s.
+        w: String,
+    },
+}
+
+impl fmt::Display for AxisValueError {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        match self {
+            AxisValueError::NotFinite { w } => {
+                write!(f, "the frequency {w} is not a finite number")
+            }
+            AxisValueError::Pole { w } => {
+                write!(f, "s = j{w} is a pole: the value there is infinite")
+            }
+            AxisValueError::Overflow { w } => write!(
+                f,
+                "the value at s = j{w} is beyond the range of double precision (above 1.8e308)"
+            ),
+        }
+    }
+}
+
+impl std::error::Error for AxisValueError {}
+
+/// The real and imaginary parts of `p(jw)`, exactly: `p(jw) = p_e(w^2) + j w p_o(w^2)` with
+/// `p_e(x) = sum p_{2k} (-x)^k` and `p_o(x) = sum p_{2k+1} (-x)^k`.
+fn axis_parts_exact(p: &Poly<Rational>, w: &Rational) -> (Rational, Rational) {
+    let x = -(w * w);
+    let c = p.ascending();
+    let horner = |v: Vec<&Rational>| {
+        v.into_iter()
+            .rev()
+            .fold(Rational::zero(), |acc, ck| acc * &x + ck)
+    };
+    let even = horner(c.iter().step_by(2).collect());
+    let odd = horner(c.iter().skip(1).step_by(2).collect());
+    (even, w * odd)
+}
+
+/// The roots of `p` with multiplicities, from its exact square-free decomposition.
+fn roots_with_multiplicity(p: &Poly<Rational>) -> Vec<(Complex64, usize)> {
+    let mut out = Vec::new();
+    for (f, k) in p.square_free() {
+        for z in roots(&f.map_f64()) {
+            out.push((z, k));
+        }
+    }
+    out.sort_by(|a, b| {
+        (a.0.re, a.0.im)
+            .partial_cmp(&(b.0.re, b.0.im))
+            .unwrap_or(std::cmp::Ordering::Equal)
+    });
+    out
+}
+
 impl RationalFunction<Rational> {
+    /// `F(jw)` computed exactly at the rational value of `w` and rounded once to `f64` per part,
+    /// so it is correct to the last bit whatever the size of `w` (`1e200` included) or of the
+    /// coefficients. A pole on the axis, a non-finite `w` and a value beyond `f64` are errors:
+    /// no non-finite number is ever returned.
+    pub fn value_on_axis(&self, w: f64) -> Result<Complex64, AxisValueError> {
+        let text = crate::number::format_f64(w, 17);
+        let wr = crate::number::rational_from_f64(w)
+            .map_err(|_| AxisValueError::NotFinite { w: format!("{w}") })?;
+        let (a, b) = axis_parts_exact(&self.num, &wr);
+        let (c, d) = axis_parts_exact(&self.den, &wr);
+        let m = &c * &c + &d * &d;
+        if m.is_zero() {
+            return Err(AxisValueError::Pole { w: text });
+        }
+        let re = (&a * &c + &b * &d) / &m;
+        let im = (&b * &c - &a * &d) / &m;
+        let z = Complex64::new(re.to_f64(), im.to_f64());
+        if !(z.re.is_finite() && z.im.is_finite() && z.norm().is_finite()) {
+            return Err(AxisValueError::Overflow { w: text });
+        }
+        Ok(z)
+    }
+
+    /// The distinct poles with their multiplicities: the denominator is decomposed square-free
+    /// exactly (`D = prod f_i^i`, [`Poly::square_free`]) and only the simple roots of each `f_i`
+    /// are computed numerically, so a multiple pole comes out as one accurate value (`(s+1)^20`
+    /// has the pole `-1` of multiplicity 20, not twenty scattered roots).
+    pub fn poles_with_multiplicity(&self) -> Vec<(Complex64, usize)> {
+        roots_with_multiplicity(&self.den)
+    }
+
+    /// The distinct finite zeros with their multiplicities (see
+    /// [`RationalFunction::poles_with_multiplicity`]).
+    pub fn zeros_with_multiplicity(&self) -> Vec<(Complex64, usize)> {
+        roots_with_multiplicity(&self.num)
+    }
+
     /// The exact function with the value of each `f64` coefficient.
     pub fn from_f64_exact(f: &RationalFunction<f64>) -> Result<Self, crate::number::NumberError> {
         let n = Poly::from_f64_exact(f.num())?;

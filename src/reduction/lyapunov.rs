@@ -40,18 +40,28 @@ use super::sylvester::{solve_quasi_triangular_sylvester, solve_small};
 use super::ReductionError;
 use faer::Mat;
 
-/// Stability margin: an eigenvalue with `Re >= -STABILITY_TOL * max(1, |A|)` counts as on or
-/// right of the imaginary axis.
+/// Relative stability margin: an eigenvalue `p` with `Re p >= -STABILITY_TOL * |p|` (or within
+/// the rounding error of the eigenvalue solver, see [`stability_margin`]) counts as on or right
+/// of the imaginary axis.
 pub const STABILITY_TOL: f64 = 1e-10;
+
+/// How far left of the imaginary axis an eigenvalue of modulus `modulus` of a matrix of norm
+/// `scale` must be to count as stable: `STABILITY_TOL` relative to the eigenvalue itself, and at
+/// least the absolute error `64 eps |A|` of a backward-stable eigenvalue solver. The test is per
+/// pole: in `1/((s+1)(s+1e10))` the pole `-1` is far from the axis although `|A| = 1e10`.
+pub fn stability_margin(modulus: f64, scale: f64) -> f64 {
+    (STABILITY_TOL * modulus).max(64.0 * f64::EPSILON * scale)
+}
 
 /// Checks that all eigenvalues of a Schur form lie in the open left half plane.
 pub fn check_stable(schur: &RealSchur) -> Result<(), ReductionError> {
     let scale = schur.T.norm_max().max(1.0);
     for (re, im) in schur.eigenvalues() {
-        if re > STABILITY_TOL * scale {
+        let margin = stability_margin(re.hypot(im), scale);
+        if re > margin {
             return Err(ReductionError::Unstable { re, im });
         }
-        if re >= -STABILITY_TOL * scale {
+        if re >= -margin {
             return Err(ReductionError::MarginallyStable { re, im });
         }
     }
@@ -142,7 +152,7 @@ pub fn hammarling(S: &Mat<f64>, R: &Mat<f64>) -> Result<Mat<f64>, ReductionError
         let (x00, x01, x11);
         if p == 1 {
             let a = sb(0, 0);
-            if a >= -STABILITY_TOL * scale {
+            if a >= -stability_margin(a.abs(), scale) {
                 return Err(stability_error(a, 0.0, scale));
             }
             x00 = -rb(0, 0) * rb(0, 0) / (2.0 * a);
@@ -151,7 +161,8 @@ pub fn hammarling(S: &Mat<f64>, R: &Mat<f64>) -> Result<Mat<f64>, ReductionError
         } else {
             let (a, b, c, d) = (sb(0, 0), sb(0, 1), sb(1, 0), sb(1, 1));
             let tr = 0.5 * (a + d);
-            if tr >= -STABILITY_TOL * scale || a * d - b * c <= 0.0 {
+            let modulus = (a * d - b * c).abs().sqrt();
+            if tr >= -stability_margin(modulus, scale) || a * d - b * c <= 0.0 {
                 let disc = 0.25 * (a - d) * (a - d) + b * c;
                 let re = if disc >= 0.0 { tr + disc.sqrt() } else { tr };
                 return Err(stability_error(
@@ -338,7 +349,7 @@ pub fn hammarling(S: &Mat<f64>, R: &Mat<f64>) -> Result<Mat<f64>, ReductionError
 }
 
 fn stability_error(re: f64, im: f64, scale: f64) -> ReductionError {
-    if re > STABILITY_TOL * scale {
+    if re > stability_margin(re.hypot(im), scale) {
         ReductionError::Unstable { re, im }
     } else {
         ReductionError::MarginallyStable { re, im }

@@ -255,6 +255,9 @@ impl Lti {
     }
 }
 
+/// The largest step of the sea-state integration, s.
+pub const SEA_STATE_MAX_STEP: f64 = 0.1;
+
 /// The seaway and run settings.
 #[derive(Debug, Clone, PartialEq)]
 pub struct SeaState {
@@ -306,6 +309,38 @@ impl SeaState {
             })?;
         let (g, d, gain) = (self.spectrum.g, self.depth, plant.stiffness / self.speed);
         Ok(waves.filtered(|w| Complex64::new(0.0, w * gain * (-w * w * d / g).exp())))
+    }
+
+    /// Refuses, before any work, a run whose length cannot finish in bounded time: the
+    /// integrator takes steps of at most [`SEA_STATE_MAX_STEP`] s, each evaluating every wave
+    /// component six times, so the work is about `duration / 0.1 * components`; it must stay
+    /// within [`crate::limits::MAX_SIMULATION_STEPS`] steps of [`SeaState::default`]'s 200
+    /// components (the report's 600 s run is 1.2 million). The stored samples are bounded the
+    /// same way.
+    pub fn check_size(&self) -> Result<(), SimError> {
+        if !(self.duration.is_finite() && self.duration > 0.0) {
+            return Err(SimError::InvalidDesign {
+                reason: format!("the duration must be a finite number > 0 s, got {}", self.duration),
+            });
+        }
+        let steps = self.duration / SEA_STATE_MAX_STEP;
+        let work = steps * self.components.max(1) as f64 / 200.0;
+        let samples = self.duration / self.sample_interval.max(1e-3);
+        let limit = crate::limits::MAX_SIMULATION_STEPS as f64;
+        if work > limit || samples > limit {
+            let longest = limit * SEA_STATE_MAX_STEP * 200.0 / self.components.max(1) as f64;
+            return Err(SimError::InvalidDesign {
+                reason: format!(
+                    "a run of {} s with {} wave components is above the limit of {} integration \
+                     steps of 200 components (at most {longest:.0} s here; \
+                     `cauer::limits::MAX_SIMULATION_STEPS`)",
+                    self.duration,
+                    self.components,
+                    crate::limits::MAX_SIMULATION_STEPS
+                ),
+            });
+        }
+        Ok(())
     }
 
     /// The fade-in window at time `t`.
@@ -368,6 +403,7 @@ pub fn simulate(
     sea: &SeaState,
     progress: &mut dyn FnMut(f64),
 ) -> Result<DesignResult, SimError> {
+    sea.check_size()?;
     let parts: Vec<(Part, Lti)> = design
         .parts
         .iter()
@@ -420,8 +456,8 @@ pub fn simulate(
     let tol = Tolerances {
         rtol: 1e-6,
         atol: 1e-9,
-        h_max: 0.1,
-        max_steps: 2_000_000,
+        h_max: SEA_STATE_MAX_STEP,
+        max_steps: 2 * crate::limits::MAX_SIMULATION_STEPS,
     };
     let mut trace = Trace {
         t: Vec::new(),

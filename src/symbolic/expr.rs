@@ -8,6 +8,7 @@
 
 use super::{SymRational, SymbolicError, S};
 use crate::lang::ast::{BinaryOp, Expr, ExprKind, Span, UnaryOp};
+use crate::limits::{LimitExceeded, MAX_DEGREE, MAX_EXPONENT, MAX_TERMS};
 use crate::number::parse_decimal;
 use num_traits::{One, ToPrimitive};
 use std::collections::BTreeMap;
@@ -62,6 +63,8 @@ pub enum EvalErrorKind {
     Call { callee: String },
     /// `inf`, which is only a limit (`param K -> inf`), not a value.
     Infinity,
+    /// The result would exceed a resource limit (degree or size after expansion).
+    TooLarge(LimitExceeded),
 }
 
 /// An evaluation error with the span of the offending node.
@@ -89,6 +92,10 @@ impl EvalError {
             EvalErrorKind::Infinity => {
                 Some("take a parameter to a limit with `param K -> inf`".to_string())
             }
+            EvalErrorKind::TooLarge(l) => Some(format!(
+                "the limit bounds time and memory; it is `{}` (raise it and rebuild)",
+                l.constant
+            )),
             _ => None,
         }
     }
@@ -105,6 +112,7 @@ impl fmt::Display for EvalError {
                 write!(f, "`{callee}(...)` has no value in this expression")
             }
             EvalErrorKind::Infinity => write!(f, "`inf` is not a value"),
+            EvalErrorKind::TooLarge(l) => write!(f, "{l}"),
         }
     }
 }
@@ -141,23 +149,43 @@ pub fn eval_expr(expr: &Expr, env: &Env) -> Result<SymRational, EvalError> {
             let a = eval_expr(lhs, env)?;
             let b = eval_expr(rhs, env)?;
             match op {
-                BinaryOp::Add => Ok(a.add(&b)),
-                BinaryOp::Sub => Ok(a.sub(&b)),
-                BinaryOp::Mul => Ok(a.mul(&b)),
-                BinaryOp::Div => a.div(&b).map_err(|_| EvalError {
-                    kind: EvalErrorKind::DivisionByZero,
-                    span: rhs.span,
-                }),
+                BinaryOp::Add | BinaryOp::Sub | BinaryOp::Mul | BinaryOp::Div => {
+                    // The operands are within the limits, so is the work on them; what is
+                    // checked is the size of the result and of the products it is made of.
+                    check_product(&a, &b).map_err(|l| err(EvalErrorKind::TooLarge(l)))?;
+                    let r = match op {
+                        BinaryOp::Add => a.add(&b),
+                        BinaryOp::Sub => a.sub(&b),
+                        BinaryOp::Mul => a.mul(&b),
+                        _ => a.div(&b).map_err(|_| EvalError {
+                            kind: EvalErrorKind::DivisionByZero,
+                            span: rhs.span,
+                        })?,
+                    };
+                    check_size(&r).map_err(|l| err(EvalErrorKind::TooLarge(l)))?;
+                    Ok(r)
+                }
                 BinaryOp::Pow => {
                     let n = b
                         .as_constant()
                         .filter(|c| c.denom().is_one())
                         .and_then(|c| c.numer().to_i64())
-                        .filter(|n| n.abs() <= 10_000)
                         .ok_or(EvalError {
                             kind: EvalErrorKind::NonIntegerExponent,
                             span: rhs.span,
                         })?;
+                    if n.unsigned_abs() > u64::from(MAX_EXPONENT) {
+                        return Err(EvalError {
+                            kind: EvalErrorKind::TooLarge(LimitExceeded::new(
+                                "the exponent",
+                                n,
+                                MAX_EXPONENT,
+                                "cauer::limits::MAX_EXPONENT",
+                            )),
+                            span: rhs.span,
+                        });
+                    }
+                    check_power(&a, n.unsigned_abs()).map_err(|l| err(EvalErrorKind::TooLarge(l)))?;
                     a.pow(n).map_err(|e| match e {
                         SymbolicError::DivisionByZero => err(EvalErrorKind::DivisionByZero),
                         _ => err(EvalErrorKind::DivisionByZero),
@@ -169,6 +197,105 @@ pub fn eval_expr(expr: &Expr, env: &Env) -> Result<SymRational, EvalError> {
             callee: callee.dotted(),
         })),
     }
+}
+
+/// The largest degree of `f` in any one variable, numerator or denominator.
+fn max_degree(f: &SymRational) -> (usize, String) {
+    let mut best = (0usize, S.to_string());
+    for v in f.variables() {
+        let d = f.num().degree_in(&v).unwrap_or(0).max(f.den().degree_in(&v).unwrap_or(0));
+        if d as usize > best.0 {
+            best = (d as usize, v);
+        }
+    }
+    best
+}
+
+fn terms(f: &SymRational) -> usize {
+    f.num().len().max(f.den().len())
+}
+
+/// Refuses a result above [`MAX_DEGREE`] or [`MAX_TERMS`].
+fn check_size(f: &SymRational) -> Result<(), LimitExceeded> {
+    let (d, v) = max_degree(f);
+    if d > MAX_DEGREE {
+        return Err(LimitExceeded::new(
+            format!("the degree in `{v}` after expansion"),
+            d,
+            MAX_DEGREE,
+            "cauer::limits::MAX_DEGREE",
+        ));
+    }
+    if terms(f) > MAX_TERMS {
+        return Err(LimitExceeded::new(
+            "the number of terms after expansion",
+            terms(f),
+            MAX_TERMS,
+            "cauer::limits::MAX_TERMS",
+        ));
+    }
+    Ok(())
+}
+
+/// Refuses a sum, product or quotient whose term-by-term products would number more than
+/// `MAX_TERMS^2 / 100` (the cost of forming it, before it is reduced).
+fn check_product(a: &SymRational, b: &SymRational) -> Result<(), LimitExceeded> {
+    let work = terms(a).saturating_mul(terms(b));
+    let limit = MAX_TERMS * MAX_TERMS / 100;
+    if work > limit {
+        return Err(LimitExceeded::new(
+            "the number of term products",
+            work,
+            limit,
+            "cauer::limits::MAX_TERMS",
+        ));
+    }
+    Ok(())
+}
+
+/// Refuses `f^n` before it is computed when its degree would exceed [`MAX_DEGREE`], or when it
+/// has several terms and would exceed [`MAX_TERMS`] (a power of a sum of `t` terms has at least
+/// `n + 1` terms).
+fn check_power(f: &SymRational, n: u64) -> Result<(), LimitExceeded> {
+    let (d, v) = max_degree(f);
+    let degree = (d as u64).saturating_mul(n);
+    if degree > MAX_DEGREE as u64 {
+        return Err(LimitExceeded::new(
+            format!("the degree in `{v}` after expansion"),
+            degree,
+            MAX_DEGREE,
+            "cauer::limits::MAX_DEGREE",
+        ));
+    }
+    // The power of a polynomial with `t` terms has at most C(n + t - 1, t - 1) terms, and at
+    // most prod_v (n deg_v + 1) (one per exponent vector); both are bounds, the smaller decides.
+    let estimate = |p: &crate::symbolic::MultiPoly| -> f64 {
+        let t = p.len().max(1) as f64;
+        let n = n as f64;
+        let mut binomial = 1.0f64;
+        let k = (t - 1.0).min(n);
+        let mut i = 0.0;
+        while i < k && binomial.is_finite() {
+            binomial *= (n + t - 1.0 - i) / (i + 1.0);
+            i += 1.0;
+        }
+        let dense = p
+            .variables()
+            .iter()
+            .map(|v| n * p.degree_in(v).unwrap_or(0) as f64 + 1.0)
+            .product::<f64>();
+        binomial.min(dense)
+    };
+    let size = estimate(f.num()).max(estimate(f.den()));
+    if size > MAX_TERMS as f64 {
+        return Err(LimitExceeded::new(
+            "the number of terms after expansion",
+            format!("up to {size:.3e}"),
+            MAX_TERMS,
+            "cauer::limits::MAX_TERMS",
+        ));
+    }
+    Ok(())
 }
 
 #[cfg(test)]

@@ -9,7 +9,10 @@
 //! ordered by name (the alphabetically first variable is the most significant). The gcd is the
 //! classical recursive one: view both polynomials as univariate in their first variable with
 //! coefficients in the others, take the gcd of the contents recursively, and run a primitive
-//! pseudo-remainder sequence on the primitive parts.
+//! pseudo-remainder sequence on the primitive parts, dividing every remainder by its content
+//! (polynomial and numeric) so that coefficients stay as small as the gcd allows. When both
+//! polynomials are in one common variable, the gcd and the exact division run on dense
+//! univariate polynomials instead ([`crate::poly::Poly`]), which is much cheaper.
 //!
 //! # References
 //! - K. O. Geddes, S. R. Czapor, G. Labahn, *Algorithms for Computer Algebra*, Kluwer 1992,
@@ -18,6 +21,7 @@
 //!   the division algorithm).
 
 use crate::number::Rational;
+use crate::poly::Poly;
 use num_traits::{One, Signed, Zero};
 use std::cmp::Ordering;
 use std::collections::{BTreeMap, BTreeSet};
@@ -378,6 +382,11 @@ impl MultiPoly {
         if let Some(c) = d.as_constant() {
             return Some(self.scale(&(Rational::one() / c)));
         }
+        // Both in one variable: dense division.
+        if let Some((var, a, b)) = univariate_pair(self, d) {
+            let (q, r) = a.div_rem(&b).ok()?;
+            return r.is_zero().then(|| from_univariate(&q, &var));
+        }
         let (lm, lc) = d.leading_term().map(|(m, c)| (m.clone(), c.clone()))?;
         let mut r = self.clone();
         let mut q = MultiPoly::zero();
@@ -476,6 +485,72 @@ fn pseudo_rem(a: &MultiPoly, b: &MultiPoly, var: &str) -> MultiPoly {
     r
 }
 
+/// The single variable of `p`, or `None` when it has none or several.
+fn single_variable(p: &MultiPoly) -> Option<&str> {
+    let mut var: Option<&str> = None;
+    for m in p.terms.keys() {
+        for (n, _) in &m.0 {
+            match var {
+                None => var = Some(n),
+                Some(v) if v == n => {}
+                Some(_) => return None,
+            }
+        }
+    }
+    var
+}
+
+/// The dense coefficients of a polynomial in `var` alone.
+fn to_univariate(p: &MultiPoly, var: &str) -> Poly<Rational> {
+    let deg = p.degree_in(var).unwrap_or(0) as usize;
+    let mut c = vec![Rational::zero(); deg + 1];
+    for (m, v) in &p.terms {
+        c[m.exponent(var) as usize] = v.clone();
+    }
+    Poly::from_ascending(c)
+}
+
+fn from_univariate(p: &Poly<Rational>, var: &str) -> MultiPoly {
+    let mut terms = BTreeMap::new();
+    for (k, c) in p.ascending().iter().enumerate() {
+        if !c.is_zero() {
+            terms.insert(Monomial::var(var, k as u32), c.clone());
+        }
+    }
+    MultiPoly { terms }
+}
+
+/// Both polynomials as dense polynomials in one common variable, when neither has another (a
+/// constant has none and goes with the other's variable).
+fn univariate_pair(a: &MultiPoly, b: &MultiPoly) -> Option<(String, Poly<Rational>, Poly<Rational>)> {
+    let va = single_variable(a);
+    let vb = single_variable(b);
+    let var = match (va, vb) {
+        (Some(x), Some(y)) if x == y => x,
+        (Some(x), None) if b.as_constant().is_some() => x,
+        (None, Some(y)) if a.as_constant().is_some() => y,
+        _ => return None,
+    };
+    Some((var.to_string(), to_univariate(a, var), to_univariate(b, var)))
+}
+
+/// `p` scaled to integer coefficients without a common factor (zero stays zero). Dividing out
+/// this numeric content at each step of the pseudo-remainder sequence is what keeps the
+/// coefficients from growing exponentially.
+fn numeric_primitive(p: &MultiPoly) -> MultiPoly {
+    use num_integer::Integer;
+    let mut den = num_bigint::BigInt::one();
+    let mut num = num_bigint::BigInt::zero();
+    for c in p.terms.values() {
+        den = den.lcm(c.denom());
+        num = num.gcd(c.numer());
+    }
+    if num.is_zero() {
+        return p.clone();
+    }
+    p.scale(&Rational::new(den, num))
+}
+
 fn gcd_rec(a: &MultiPoly, b: &MultiPoly) -> MultiPoly {
     if a.is_zero() {
         return b.normalized();
@@ -485,6 +560,10 @@ fn gcd_rec(a: &MultiPoly, b: &MultiPoly) -> MultiPoly {
     }
     if a.as_constant().is_some() || b.as_constant().is_some() {
         return MultiPoly::one();
+    }
+    // One common variable: the dense Euclidean algorithm over the rationals.
+    if let Some((var, pa, pb)) = univariate_pair(a, b) {
+        return from_univariate(&pa.gcd(&pb), &var);
     }
     // Common monomial factor first: cheap and frequent.
     let ma = a.monomial_content();
@@ -518,8 +597,8 @@ fn gcd_rec(a: &MultiPoly, b: &MultiPoly) -> MultiPoly {
             let ca = content_in(&a, &var);
             let cb = content_in(&b, &var);
             let cg = gcd_rec(&ca, &cb);
-            let mut p = a.exact_div(&ca).unwrap_or(a.clone());
-            let mut q = b.exact_div(&cb).unwrap_or(b.clone());
+            let mut p = numeric_primitive(&a.exact_div(&ca).unwrap_or(a.clone()));
+            let mut q = numeric_primitive(&b.exact_div(&cb).unwrap_or(b.clone()));
             if p.degree_in(&var) < q.degree_in(&var) {
                 std::mem::swap(&mut p, &mut q);
             }
@@ -534,7 +613,7 @@ fn gcd_rec(a: &MultiPoly, b: &MultiPoly) -> MultiPoly {
                     break;
                 }
                 let cr = content_in(&r, &var);
-                let r = r.exact_div(&cr).unwrap_or(r);
+                let r = numeric_primitive(&r.exact_div(&cr).unwrap_or(r));
                 p = q;
                 q = r;
             }

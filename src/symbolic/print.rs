@@ -1,6 +1,6 @@
 //! Printing symbolic expressions as plain text and LaTeX.
 //!
-//! Both forms collect by powers of `s`. When the denominator is a single term (`s`, `K s`, `2`),
+//! Both forms collect by powers of `s`, and every printed term is in lowest terms. When the denominator is a single term (`s`, `K s`, `2`),
 //! the function is printed as a sum over powers of `s`: non-negative powers ascending, then
 //! negative powers, e.g. `B1 + B2 + (Jm + Js)*s + kh/s` for eq. 42's `Zp`. Otherwise it is printed
 //! as `(numerator)/(denominator)`, each collected by descending powers of `s`. Within a
@@ -50,6 +50,11 @@ fn render(f: &SymRational, style: Style) -> String {
         let mut pieces = Vec::new();
         for e in order {
             let g = groups[(e + ds) as usize].scale(&inv);
+            // Each printed term is in lowest terms: a parameter that divides the whole group
+            // and the denominator is cancelled (`C1*L1*s/C1` is `L1*s`).
+            let common = g.monomial_content().gcd(&pm);
+            let g = g.div_monomial(&common).unwrap_or(g);
+            let pm = pm.div(&common).unwrap_or_else(|| pm.clone());
             pieces.extend(group_pieces(&g, &pm, e, style));
         }
         return join(&pieces);
@@ -311,5 +316,29 @@ mod tests {
             plain(&SymRational::constant(crate::number::ratio(1, 2))),
             "1/2"
         );
+    }
+
+    #[test]
+    fn terms_are_in_lowest_terms() {
+        // The z form of a series inductor and shunt capacitor: (C1*L1*s^2 + 1)/(C1*s).
+        let s = SymRational::s();
+        let z = v("C1")
+            .mul(&v("L1"))
+            .mul(&s)
+            .mul(&s)
+            .add(&SymRational::one())
+            .div(&v("C1").mul(&s))
+            .unwrap();
+        assert_eq!(plain(&z), "L1*s + 1/(C1*s)");
+        assert_eq!(latex(&z), "L_{1} s + \\frac{1}{C_{1} s}");
+        // A group with a common parameter: (a*K + b*K)*s / (K*R) is (a + b)*s/R.
+        let g = v("a")
+            .add(&v("b"))
+            .mul(&v("K"))
+            .mul(&s)
+            .add(&SymRational::one())
+            .div(&v("K").mul(&v("R")))
+            .unwrap();
+        assert_eq!(plain(&g), "1/(K*R) + (a + b)*s/R");
     }
 }

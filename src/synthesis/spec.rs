@@ -34,6 +34,11 @@ pub enum SpecError {
     },
     /// The order `n` of the band reject is zero.
     ZeroOrder,
+    /// The order `n` of the band reject is above [`crate::limits::MAX_BAND_REJECT_ORDER`].
+    OrderTooLarge {
+        /// The order asked for.
+        n: u32,
+    },
 }
 
 impl std::fmt::Display for SpecError {
@@ -41,6 +46,13 @@ impl std::fmt::Display for SpecError {
         match self {
             SpecError::NonPositiveParameter { name } => write!(f, "{name} must be positive"),
             SpecError::ZeroOrder => write!(f, "the band-reject order n must be at least 1"),
+            SpecError::OrderTooLarge { n } => write!(
+                f,
+                "the band-reject order n = {n} is above the limit of {} (degree {}; \
+                 `cauer::limits::MAX_BAND_REJECT_ORDER`)",
+                crate::limits::MAX_BAND_REJECT_ORDER,
+                4 * crate::limits::MAX_BAND_REJECT_ORDER
+            ),
         }
     }
 }
@@ -104,6 +116,9 @@ impl BandReject {
         if self.n == 0 {
             return Err(SpecError::ZeroOrder);
         }
+        if self.n > crate::limits::MAX_BAND_REJECT_ORDER {
+            return Err(SpecError::OrderTooLarge { n: self.n });
+        }
         let one = Rational::one();
         // s / c + 1 = (1/c) s + 1.
         let term = |c: Rational| first_order(&(&one / c));
@@ -140,6 +155,10 @@ mod tests {
         let mut b = BandReject::report();
         b.n = 0;
         assert_eq!(b.function(), Err(SpecError::ZeroOrder));
+        b.n = 100_000;
+        assert_eq!(b.function(), Err(SpecError::OrderTooLarge { n: 100_000 }));
+        b.n = crate::limits::MAX_BAND_REJECT_ORDER;
+        assert!(b.function().is_ok());
         assert_eq!(gain(rat(3)), RationalFunction::constant(rat(3)));
     }
 }
