@@ -245,10 +245,10 @@ fn data_files() {
     }
     // Every diagnostic kind the parser and checker can produce is exercised by some file.
     let all = [
-        "E001", "E002", "E003", "E004", "E005", "E006", "E007", "E008", "E010", "E011", "E012",
+        "E001", "E002", "E003", "E004", "E005", "E006", "E007", "E008", "E009", "E010", "E011", "E012",
         "E013", "E020", "E021", "E022", "E023", "E024", "E025", "E026", "E027", "E028", "E029",
         "E030", "E031", "E040", "E041", "E042", "E043", "E044", "E045", "E046", "W047", "E048",
-        "E050", "E051", "E052", "E053",
+        "E049", "E050", "E051", "E052", "E053", "E054",
     ];
     let missing: Vec<&str> = all
         .iter()

@@ -431,7 +431,73 @@ pub fn routh_array(p: &[Rational]) -> Result<RouthTable, RouthError> {
     if let Some(table) = integer_routh(&p) {
         return Ok(table);
     }
+    // The array with `eps` entries grows exponentially with the number of special cases
+    // (`s^18 + s + 1` has sixteen); above a small degree the argument principle counts instead.
+    if p.len() - 1 > EPS_ARRAY_MAX_DEGREE {
+        if let Some(table) = argument_count(&p) {
+            return Ok(table);
+        }
+    }
     general_routh(p)
+}
+
+/// Above this degree a Routh array with special cases is replaced by [`argument_count`] when
+/// that applies (no root on the imaginary axis).
+pub const EPS_ARRAY_MAX_DEGREE: usize = 10;
+
+/// The number of right-half-plane roots of `p` (ascending rational coefficients) by the
+/// argument principle, exactly, when `p` has no root on the imaginary axis (else `None`).
+///
+/// With `p(jw) = R(w) + j I(w)`, each root in the open left half plane turns the phase of
+/// `p(jw)` by `+pi` as `w` runs from `-inf` to `+inf`, each one in the right half plane by
+/// `-pi`, so the total turn is `pi (n - 2 n_R)`. The turn is a Cauchy index (Gantmacher,
+/// vol. II, ch. XV, sec. 3): `I(R/I)` for odd `n`, `-I(I/R)` for even `n`, computed exactly by a
+/// generalized Sturm chain of `R` and `I` ([`realroot::cauchy_index`]) with no special case at
+/// all. The chain ends in `gcd(R, I)`, whose real roots are the imaginary-axis roots of `p`; if it
+/// has any, the Routh array with its auxiliary polynomial decides instead. The table has no rows
+/// (like the Hermite-Biehler certificate).
+pub fn argument_count(p: &[Rational]) -> Option<RouthTable> {
+    use num_bigint::BigInt;
+    let ints = realroot::integer_primitive(p);
+    let n = realroot::degree(&ints)?;
+    // R(w) = sum_{k even} c_k (-1)^(k/2) w^k, I(w) = sum_{k odd} c_k (-1)^((k-1)/2) w^k.
+    let mut re = vec![BigInt::zero(); n + 1];
+    let mut im = vec![BigInt::zero(); n + 1];
+    for (k, c) in ints.iter().enumerate() {
+        let negative = (k / 2) % 2 == 1;
+        let v = if negative { -c.clone() } else { c.clone() };
+        if k % 2 == 0 {
+            re[k] = v;
+        } else {
+            im[k] = v;
+        }
+    }
+    let (turn, gcd) = if n % 2 == 1 {
+        realroot::cauchy_index(&re, &im)
+    } else {
+        let (i, g) = realroot::cauchy_index(&im, &re);
+        (-i, g)
+    };
+    if realroot::degree(&gcd).unwrap_or(0) > 0 && realroot::count_real_roots(&gcd) > 0 {
+        return None;
+    }
+    let rhp = (n as i64 - turn) / 2;
+    if !(0..=n as i64).contains(&rhp) || (n as i64 - turn) % 2 != 0 {
+        return None;
+    }
+    Some(RouthTable {
+        rows: Vec::new(),
+        events: Vec::new(),
+        right_half_plane_roots: rhp as usize,
+        imaginary_axis_roots: 0,
+        multiple_imaginary_axis_root: false,
+        class: if rhp == 0 {
+            HurwitzClass::StrictlyHurwitz
+        } else {
+            HurwitzClass::NotHurwitz
+        },
+        interlacing: None,
+    })
 }
 
 /// The fraction-free integer array, or `None` if a special case occurs.
@@ -885,6 +951,42 @@ mod tests {
                 }
             }
         }
+    }
+
+    #[test]
+    fn argument_principle_agrees_with_the_array() {
+        // Products of (s + a), (s - a) and (s^2 + b s + c) factors, with and without special
+        // cases of the array; no root on the imaginary axis.
+        let cases: Vec<Vec<Vec<i64>>> = vec![
+            vec![vec![1, 1]],
+            vec![vec![-1, 1]],
+            vec![vec![2, 3, 1]],
+            vec![vec![1, 1], vec![-2, 1], vec![5, -1, 1]],
+            vec![vec![1, 1, 0, 0, 0, 1]],
+            vec![vec![1, 1, 0, 0, 0, 0, 0, 0, 1]],
+            vec![vec![3, 1], vec![-1, 1], vec![-1, 1], vec![2, 1, 1], vec![2, -1, 1]],
+            vec![vec![1, 0, 1, 0, 1, 1]],
+        ];
+        for factors in cases {
+            let p = product(&factors);
+            let fast = argument_count(&p).expect("no imaginary-axis root");
+            let array = general_routh(p.clone()).unwrap();
+            assert_eq!(
+                fast.right_half_plane_roots, array.right_half_plane_roots,
+                "{factors:?}"
+            );
+            assert_eq!(fast.class, array.class, "{factors:?}");
+        }
+        // s^18 + s + 1: the count of a numerical root finder.
+        let p = ascending(&[1, 1, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 1]);
+        let roots = crate::poly::roots(&crate::poly::Poly::from_ascending(
+            p.iter().map(crate::number::Scalar::to_f64).collect(),
+        ));
+        let rhp = roots.iter().filter(|z| z.re > 0.0).count();
+        assert_eq!(argument_count(&p).unwrap().right_half_plane_roots, rhp);
+        // An imaginary-axis root is left to the array.
+        assert!(argument_count(&product(&[vec![1, 0, 1], vec![1, 1]])).is_none());
+        assert!(argument_count(&ascending(&[0, 1, 1])).is_none());
     }
 
     #[test]

@@ -865,6 +865,78 @@ pub fn sturm_sequence(p: &[BigInt]) -> Vec<Vec<BigInt>> {
     seq
 }
 
+/// The generalized Sturm chain `f0, f1, f2, ...` with `f_{k+1} = -rem(f_{k-1}, f_k)` (computed
+/// as signed pseudo-remainders, each divided by its positive content so that signs are kept).
+/// Its last element is `gcd(f0, f1)` up to a nonzero constant.
+pub fn sturm_chain(f0: &[BigInt], f1: &[BigInt]) -> Vec<Vec<BigInt>> {
+    let mut seq = vec![divide_positive_content(trim(f0.to_vec()))];
+    let f1 = divide_positive_content(trim(f1.to_vec()));
+    if seq[0].is_empty() || f1.is_empty() {
+        return seq;
+    }
+    seq.push(f1);
+    loop {
+        let n = seq.len();
+        let a = &seq[n - 2];
+        let b = &seq[n - 1];
+        let delta = degree(a).unwrap_or(0).saturating_sub(degree(b).unwrap_or(0));
+        if degree(a).unwrap_or(0) < degree(b).unwrap_or(0) {
+            // `rem(a, b) = a` when `deg a < deg b`.
+            let r: Vec<BigInt> = a.iter().map(|c| -c).collect();
+            seq.push(r);
+            continue;
+        }
+        let mut r = pseudo_remainder(a, b);
+        if leading(b).is_negative() && (delta + 1) % 2 == 1 {
+            r = r.into_iter().map(|c| -c).collect();
+        }
+        let r: Vec<BigInt> = r.into_iter().map(|c| -c).collect();
+        let r = divide_positive_content(trim(r));
+        if r.is_empty() {
+            break;
+        }
+        seq.push(r);
+    }
+    seq
+}
+
+/// Sign variations of a chain at `+inf` (`at_plus`) or `-inf`, from leading coefficients and
+/// degrees alone.
+fn variations_at_infinity(seq: &[Vec<BigInt>], at_plus: bool) -> usize {
+    let signs: Vec<BigInt> = seq
+        .iter()
+        .filter(|f| !f.is_empty())
+        .map(|f| {
+            let d = degree(f).unwrap_or(0);
+            let lc = leading(f).clone();
+            if !at_plus && d % 2 == 1 {
+                -lc
+            } else {
+                lc
+            }
+        })
+        .collect();
+    sign_variations(&signs)
+}
+
+/// The Cauchy index `I_{-inf}^{+inf} (f1 / f0)`: jumps of `f1/f0` from `-inf` to `+inf` minus
+/// jumps from `+inf` to `-inf` as `x` runs over the real line, equal to `V(-inf) - V(+inf)` for
+/// the chain of [`sturm_chain`] (Sturm's theorem, generalized; Gantmacher vol. II, ch. XV,
+/// sec. 2). Also returns the last element of the chain, `gcd(f0, f1)` up to a constant.
+pub fn cauchy_index(f1: &[BigInt], f0: &[BigInt]) -> (i64, Vec<BigInt>) {
+    let seq = sturm_chain(f0, f1);
+    let index =
+        variations_at_infinity(&seq, false) as i64 - variations_at_infinity(&seq, true) as i64;
+    let last = seq.last().cloned().unwrap_or_default();
+    (index, last)
+}
+
+/// The number of distinct real roots of `p` (on the whole line), by its Sturm sequence.
+pub fn count_real_roots(p: &[BigInt]) -> usize {
+    let seq = sturm_sequence(p);
+    variations_at_infinity(&seq, false).saturating_sub(variations_at_infinity(&seq, true))
+}
+
 /// `V(0+) - V(+inf)` for a Sturm sequence: the number of distinct roots in `(0, inf)`.
 pub fn sturm_count_positive(seq: &[Vec<BigInt>]) -> usize {
     let at0: Vec<BigInt> = seq

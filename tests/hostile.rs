@@ -1,0 +1,343 @@
+//! Hostile input: the command lines and files that once crashed, hung or printed a wrong answer
+//! as right (issue 14), each run under a watchdog with its expected exit status and message, and
+//! a property-based fuzz of the whole expression pipeline with a fixed budget.
+//!
+//! # Running the fuzz longer
+//! The proptest fuzz below runs `FUZZ_CASES` cases in `cargo test` (a few seconds). For a longer
+//! campaign set `PROPTEST_CASES`, for example
+//! `PROPTEST_CASES=20000 cargo test --release --test hostile pipeline_fuzz`; a failure is
+//! shrunk to a minimal input and recorded in `tests/hostile.proptest-regressions`. The
+//! `.bg`-file corpus is in `tests/data/err/` (with snapshots in `tests/snapshots/`, checked by
+//! `tests/parser.rs`); the libFuzzer target of the parser is in `fuzz/`.
+
+use proptest::prelude::*;
+use std::io::Read;
+use std::process::{Command, Stdio};
+use std::time::{Duration, Instant};
+
+/// The time every command must finish in (the issue's budget, in a release build; debug builds
+/// on a loaded machine get a margin).
+const BUDGET: Duration = Duration::from_secs(30);
+
+struct Run {
+    code: Option<i32>,
+    stdout: String,
+    stderr: String,
+    elapsed: Duration,
+}
+
+/// Runs `cauer args...` and kills it when it exceeds [`BUDGET`] (which fails the test).
+fn run(args: &[&str]) -> Run {
+    let start = Instant::now();
+    let mut child = Command::new(env!("CARGO_BIN_EXE_cauer"))
+        .args(args)
+        .stdout(Stdio::piped())
+        .stderr(Stdio::piped())
+        .spawn()
+        .expect("the cauer binary runs");
+    let mut out = child.stdout.take().expect("piped");
+    let mut err = child.stderr.take().expect("piped");
+    let reader = std::thread::spawn(move || {
+        let mut o = String::new();
+        let _ = out.read_to_string(&mut o);
+        o
+    });
+    let ereader = std::thread::spawn(move || {
+        let mut e = String::new();
+        let _ = err.read_to_string(&mut e);
+        e
+    });
+    let code = loop {
+        if let Some(status) = child.try_wait().expect("waits") {
+            break status.code();
+        }
+        if start.elapsed() > BUDGET {
+            let _ = child.kill();
+            let _ = child.wait();
+            panic!("`cauer {}` ran longer than {BUDGET:?}", args.join(" "));
+        }
+        std::thread::sleep(Duration::from_millis(5));
+    };
+    Run {
+        code,
+        stdout: reader.join().unwrap_or_default(),
+        stderr: ereader.join().unwrap_or_default(),
+        elapsed: start.elapsed(),
+    }
+}
+
+/// Asserts the exit status and that `needle` is in stderr (or stdout for status 0).
+fn expect(args: &[&str], code: i32, needle: &str) -> Run {
+    let r = run(args);
+    let shown: String = args.join(" ").chars().take(120).collect();
+    assert_eq!(
+        r.code,
+        Some(code),
+        "`cauer {shown}`: stdout {} stderr {}",
+        r.stdout.chars().take(500).collect::<String>(),
+        r.stderr.chars().take(500).collect::<String>()
+    );
+    let text = if code == 0 { &r.stdout } else { &r.stderr };
+    assert!(
+        text.contains(needle),
+        "`cauer {shown}`: expected `{needle}` in {}",
+        text.chars().take(1000).collect::<String>()
+    );
+    // Nothing that is not a number is printed as a result.
+    for bad in ["NaN", "inf ", "inf\n", "-inf"] {
+        if code == 0 {
+            assert!(!r.stdout.contains(bad), "`cauer {shown}` printed {bad}");
+        }
+    }
+    r
+}
+
+fn write_temp(name: &str, text: &str) -> std::path::PathBuf {
+    let dir = std::env::temp_dir().join(format!("cauer-hostile-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    let path = dir.join(name);
+    std::fs::write(&path, text).unwrap();
+    path
+}
+
+#[test]
+fn long_operator_chains_are_located_errors_not_stack_overflows() {
+    for op in ["+", "*", "-", "/"] {
+        let long = vec!["1"; 20_000].join(op);
+        let r = expect(&["tf", &long], 1, "expression chains more than 1000 operators");
+        assert!(r.stderr.contains("E009") && r.stderr.contains("<EXPR>:1:"));
+        // The quoted line is a window, not the whole 40 KB line.
+        assert!(r.stderr.len() < 2_000, "{} bytes of stderr", r.stderr.len());
+    }
+    let tower = vec!["s"; 500].join("^");
+    expect(&["tf", &tower], 1, "nests deeper than 64 levels");
+    // A flat polynomial of 300 terms is an ordinary input.
+    let flat: Vec<String> = (0..300).map(|k| format!("({})*s^{k}", k % 7 + 1)).collect();
+    expect(&["tf", &flat.join("+")], 0, "degree 299");
+    // The same in a `.bg` file, under `check`.
+    let long = vec!["1"; 20_000].join("+");
+    let file = write_temp("chain.bg", &format!("cauer 1\nparam a = {long}\n"));
+    expect(&["check", file.to_str().unwrap()], 1, "E009");
+}
+
+#[test]
+fn sizes_are_limited_before_the_work() {
+    expect(
+        &["tf", "((s^1000)^1000)^1000"],
+        1,
+        "above the limit of 1000 (`cauer::limits::MAX_DEGREE`)",
+    );
+    expect(&["tf", "(s+1)^1001"], 1, "the exponent of `^` must be an integer");
+    expect(&["tf", "((s+1)^40)^40"], 1, "cauer::limits::MAX_DEGREE");
+    let file = write_temp(
+        "power.bg",
+        "cauer 1\nparam K = 2\nparam a = (K*s + 1)^999\nparam b = (a*a)^3\n",
+    );
+    expect(&["check", file.to_str().unwrap()], 1, "MAX_DEGREE");
+    let file = write_temp(
+        "terms.bg",
+        "cauer 1\nparam a\nparam b\nparam c\nparam d\nparam e\nparam f\n\
+         param z = (a+b+c+d+e+f+s)^60\n",
+    );
+    let r = run(&["check", file.to_str().unwrap()]);
+    assert!(r.elapsed < BUDGET);
+    expect(
+        &["simulate", "sea-state", "--duration", "1e12"],
+        1,
+        "cauer::limits::MAX_SIMULATION_STEPS",
+    );
+}
+
+#[test]
+fn no_wrong_number_is_printed_as_right() {
+    expect(&["tf", "1/s", "--at", "0"], 1, "is a pole");
+    expect(&["tf", "1/(s^2+4)", "--at", "2"], 1, "is a pole");
+    expect(&["tf", "(s+1)/(s+2)", "--at", "nan"], 1, "not a finite number");
+    expect(&["tf", "(s+1)/(s+2)", "--at", "inf"], 1, "not a finite number");
+    expect(&["tf", "1e300*s^3", "--at", "1e10"], 1, "beyond the range");
+    let r = expect(&["tf", "(s+1)/(s+2)", "--at", "1e200", "--json"], 0, "\"at\"");
+    let v: serde_json::Value = serde_json::from_str(&r.stdout).unwrap();
+    assert_eq!(v["at"][0]["magnitude"].as_f64(), Some(1.0));
+    // A multiple pole is one pole with its multiplicity, exactly at -1.
+    let r = expect(&["tf", "1/(s+1)^20", "--json"], 0, "poles_distinct");
+    let v: serde_json::Value = serde_json::from_str(&r.stdout).unwrap();
+    assert_eq!(v["poles_distinct"][0]["multiplicity"], 20);
+    assert_eq!(v["poles_distinct"][0]["value"][0].as_f64(), Some(-1.0));
+    assert_eq!(v["poles"].as_array().map(Vec::len), Some(20));
+    expect(&["tf", "(s-2)^3*(s^2+1)^2"], 0, "2 (multiplicity 3)");
+}
+
+#[test]
+fn reduce_scales_the_axis_test_per_pole() {
+    let r = run(&["reduce", "1/((s+1)*(s+1e10))", "--order", "1"]);
+    assert!(
+        !r.stderr.contains("imaginary axis"),
+        "the pole -1 is far from the axis: {}",
+        r.stderr
+    );
+    assert_eq!(r.code, Some(0), "{}", r.stderr);
+    expect(&["reduce", "1/((s^2+1)*(s+2))", "--order", "1"], 1, "imaginary axis");
+}
+
+#[test]
+fn passivity_exit_status_is_the_verdict() {
+    expect(&["passivity", "(s+1)/(s+2)"], 0, "verdict: positive real");
+    expect(&["passivity", "(s-1)/(s+2)"], 1, "");
+    expect(&["passivity", "(s-1)/(s+2)", "--json"], 1, "");
+    expect(&["passivity", "1/(s+"], 2, "expected an expression");
+}
+
+#[test]
+fn exponential_cases_finish() {
+    for n in [18, 20, 24] {
+        let f = format!("1/(s^{n}+s+1)");
+        expect(&["passivity", &f], 1, "NOT positive real");
+        expect(&["pfe", &f], 0, "partial fractions");
+    }
+    // (s+1)^n / (s+2)^n in a parameter: a univariate gcd.
+    let file = write_temp("gcd.bg", "cauer 1\nparam Z = (s+1)^40/(s+2)^40\n");
+    expect(&["check", file.to_str().unwrap()], 0, "0 error(s)");
+}
+
+#[test]
+fn a_closed_stdout_is_a_normal_end() {
+    for args in [
+        vec!["tf", "(s+1)^300"],
+        vec!["pfe", "(s+1)^3/((s+2)^9*(s+3))"],
+        vec!["passivity", "(s+1)^30/(s+2)^30"],
+    ] {
+        let mut child = Command::new(env!("CARGO_BIN_EXE_cauer"))
+            .args(&args)
+            .stdout(Stdio::piped())
+            .stderr(Stdio::piped())
+            .spawn()
+            .unwrap();
+        // Read one byte and close the pipe, as `| head -c 1` does.
+        let mut out = child.stdout.take().unwrap();
+        let mut one = [0u8; 1];
+        let _ = out.read(&mut one);
+        drop(out);
+        let status = child.wait().unwrap();
+        let mut err = String::new();
+        child.stderr.take().unwrap().read_to_string(&mut err).unwrap();
+        assert_eq!(status.code(), Some(0), "{args:?}: {err}");
+        assert!(!err.contains("panicked"), "{args:?}: {err}");
+    }
+}
+
+#[test]
+fn diagnostics_scale_with_their_number() {
+    // One long line of many errors: each quotes a window of the line.
+    let line: String = (0..5_000).map(|k| format!("param p{k} = ) ; ")).collect();
+    let file = write_temp("line.bg", &format!("cauer 1\n{line}\n"));
+    let r = run(&["check", file.to_str().unwrap()]);
+    assert_eq!(r.code, Some(1));
+    assert!(
+        r.stderr.len() < 5_000 * 1_000,
+        "{} bytes of stderr",
+        r.stderr.len()
+    );
+    // A very long unknown name.
+    let name = "x".repeat(100_000);
+    let file = write_temp("name.bg", &format!("cauer 1\nparam a = {name}\n"));
+    let r = run(&["check", file.to_str().unwrap()]);
+    assert_eq!(r.code, Some(1));
+    assert!(r.stderr.len() < 5_000);
+    // Many dangling bonds.
+    let bonds: String = (0..20_000).map(|k| format!("  bond a{k} -> b{k}\n")).collect();
+    let file = write_temp(
+        "bonds.bg",
+        &format!("cauer 1\nbondgraph g domain translational {{\n{bonds}}}\n"),
+    );
+    let r = run(&["check", file.to_str().unwrap()]);
+    assert_eq!(r.code, Some(1));
+}
+
+#[test]
+fn a_byte_order_mark_is_accepted() {
+    let file = write_temp("bom.bg", "\u{feff}cauer 1\nparam a = 2\n");
+    expect(&["check", file.to_str().unwrap()], 0, "0 error(s)");
+}
+
+#[test]
+fn element_values_are_checked() {
+    let file = write_temp(
+        "zero.bg",
+        "cauer 1\nbondgraph g domain translational {\n Se F\n 1 v\n I m = 0\n R r = 1\n \
+         bond F -> v ; bond v -> m ; bond v -> r\n}\nderive state of g\n",
+    );
+    let r = run(&["state", file.to_str().unwrap()]);
+    assert_ne!(r.code, Some(0), "{}", r.stdout);
+    assert!(r.stderr.contains("value 0"), "{}", r.stderr);
+    let file = write_temp(
+        "s.bg",
+        "cauer 1\nbondgraph g domain translational {\n Se F\n 1 v\n I m = s\n R r = 1/s\n \
+         bond F -> v ; bond v -> m ; bond v -> r\n}\nderive state of g\n",
+    );
+    let r = run(&["state", file.to_str().unwrap()]);
+    assert_ne!(r.code, Some(0), "{}", r.stdout);
+    assert!(r.stderr.contains("depends on `s`"), "{}", r.stderr);
+}
+
+/// Random expressions built from a small grammar: numbers (huge and tiny ones included), `s`,
+/// the operators and powers, nested a few levels.
+fn expression() -> impl Strategy<Value = String> {
+    let leaf = prop_oneof![
+        Just("s".to_string()),
+        (0u32..20).prop_map(|n| n.to_string()),
+        Just("0".to_string()),
+        Just("1e300".to_string()),
+        Just("1e-300".to_string()),
+        Just("0.1".to_string()),
+    ];
+    leaf.prop_recursive(4, 24, 3, |inner| {
+        prop_oneof![
+            (inner.clone(), inner.clone()).prop_map(|(a, b)| format!("({a})+({b})")),
+            (inner.clone(), inner.clone()).prop_map(|(a, b)| format!("({a})-({b})")),
+            (inner.clone(), inner.clone()).prop_map(|(a, b)| format!("({a})*({b})")),
+            (inner.clone(), inner.clone()).prop_map(|(a, b)| format!("({a})/({b})")),
+            (inner.clone(), -4i32..6).prop_map(|(a, n)| format!("({a})^{n}")),
+            inner.prop_map(|a| format!("-({a})")),
+        ]
+    })
+}
+
+/// The number of fuzz cases run by `cargo test` (a few seconds in a debug build).
+const FUZZ_CASES: u32 = 48;
+
+proptest! {
+    #![proptest_config(ProptestConfig {
+        cases: std::env::var("PROPTEST_CASES").ok().and_then(|v| v.parse().ok()).unwrap_or(FUZZ_CASES),
+        ..ProptestConfig::default()
+    })]
+
+    /// The library pipeline behind `tf`, `passivity` and `pfe` never panics, and never returns a
+    /// non-finite value as a result.
+    #[test]
+    fn pipeline_fuzz(text in expression(), w in prop_oneof![Just(0.0), Just(1.0), Just(1e200), -1e3f64..1e3]) {
+        use cauer::poly::{Poly, RationalFunction};
+        let Ok(expr) = cauer::lang::parse_expr(&text) else { return Ok(()); };
+        let Ok(f) = cauer::symbolic::eval_expr(&expr, &cauer::symbolic::Env::new()) else {
+            return Ok(());
+        };
+        let (num, den) = f.to_univariate("s").expect("only s");
+        let Ok(f) = RationalFunction::new(Poly::from_ascending(num), Poly::from_ascending(den)) else {
+            return Ok(());
+        };
+        if let Ok(z) = f.value_on_axis(w) {
+            prop_assert!(z.re.is_finite() && z.im.is_finite(), "{text} at {w}: {z}");
+        }
+        for (p, k) in f.poles_with_multiplicity() {
+            prop_assert!(k >= 1);
+            prop_assert!(p.re.is_finite() || f.den().degree_or_zero() > 0, "{text}: pole {p}");
+        }
+        if f.den().degree_or_zero() <= 12 && f.num().degree_or_zero() <= 12 {
+            let report = cauer::passivity::is_positive_real(&f);
+            let _ = report.positive_real;
+            let pf = cauer::synthesis::partial_fractions(&f);
+            if pf.exact {
+                prop_assert_eq!(pf.sum(), f.clone(), "{}", text);
+            }
+        }
+    }
+}
