@@ -569,11 +569,12 @@ mod tests {
                 "{op}"
             );
         }
-        let long = vec!["s"; 1001].join("+");
+        let long = vec!["s"; 1002].join("+");
         let d = &parse_expr(&long).unwrap_err()[0];
-        // The operator that crossed the limit is the 1000th `+`, at byte 2 * 1000 - 1.
-        assert_eq!(d.span, Span::new(1999, 2000));
-        let ok = vec!["s"; 1001 - 1].join("+");
+        // The operator that crossed the limit is the 1001st `+`, at byte 2 * 1001 - 1.
+        assert_eq!(d.span, Span::new(2001, 2002));
+        // 1000 operators are accepted.
+        let ok = vec!["s"; 1001].join("+");
         assert!(parse_expr(&ok).is_ok());
         // Depth adds up through parentheses and calls.
         let inner = vec!["1"; 600].join("*");

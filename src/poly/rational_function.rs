@@ -186,6 +186,13 @@ impl<T: Scalar> RationalFunction<T> {
             return self.inv()?.pow(-n);
         }
         let n = n as u32;
+        if T::EXACT {
+            // In lowest terms with a monic denominator already, so are the powers: no gcd.
+            return Ok(RationalFunction {
+                num: self.num.pow(n),
+                den: self.den.pow(n),
+            });
+        }
         Ok(Self::normalized(self.num.pow(n), self.den.pow(n)))
     }
 
