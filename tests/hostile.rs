@@ -104,7 +104,11 @@ fn write_temp(name: &str, text: &str) -> std::path::PathBuf {
 fn long_operator_chains_are_located_errors_not_stack_overflows() {
     for op in ["+", "*", "-", "/"] {
         let long = vec!["1"; 20_000].join(op);
-        let r = expect(&["tf", &long], 1, "expression chains more than 1000 operators");
+        let r = expect(
+            &["tf", &long],
+            1,
+            "expression chains more than 1000 operators",
+        );
         assert!(r.stderr.contains("E009") && r.stderr.contains("<EXPR>:1:"));
         // The quoted line is a window, not the whole 40 KB line.
         assert!(r.stderr.len() < 2_000, "{} bytes of stderr", r.stderr.len());
@@ -127,7 +131,11 @@ fn sizes_are_limited_before_the_work() {
         1,
         "above the limit of 1000 (`cauer::limits::MAX_DEGREE`)",
     );
-    expect(&["tf", "(s+1)^1001"], 1, "the exponent of `^` must be an integer");
+    expect(
+        &["tf", "(s+1)^1001"],
+        1,
+        "the exponent of `^` must be an integer",
+    );
     expect(&["tf", "((s+1)^40)^40"], 1, "cauer::limits::MAX_DEGREE");
     let file = write_temp(
         "power.bg",
@@ -152,10 +160,22 @@ fn sizes_are_limited_before_the_work() {
 fn no_wrong_number_is_printed_as_right() {
     expect(&["tf", "1/s", "--at", "0"], 1, "is a pole");
     expect(&["tf", "1/(s^2+4)", "--at", "2"], 1, "is a pole");
-    expect(&["tf", "(s+1)/(s+2)", "--at", "nan"], 1, "not a finite number");
-    expect(&["tf", "(s+1)/(s+2)", "--at", "inf"], 1, "not a finite number");
+    expect(
+        &["tf", "(s+1)/(s+2)", "--at", "nan"],
+        1,
+        "not a finite number",
+    );
+    expect(
+        &["tf", "(s+1)/(s+2)", "--at", "inf"],
+        1,
+        "not a finite number",
+    );
     expect(&["tf", "1e300*s^3", "--at", "1e10"], 1, "beyond the range");
-    let r = expect(&["tf", "(s+1)/(s+2)", "--at", "1e200", "--json"], 0, "\"at\"");
+    let r = expect(
+        &["tf", "(s+1)/(s+2)", "--at", "1e200", "--json"],
+        0,
+        "\"at\"",
+    );
     let v: serde_json::Value = serde_json::from_str(&r.stdout).unwrap();
     assert_eq!(v["at"][0]["magnitude"].as_f64(), Some(1.0));
     // A multiple pole is one pole with its multiplicity, exactly at -1.
@@ -176,7 +196,11 @@ fn reduce_scales_the_axis_test_per_pole() {
         r.stderr
     );
     assert_eq!(r.code, Some(0), "{}", r.stderr);
-    expect(&["reduce", "1/((s^2+1)*(s+2))", "--order", "1"], 1, "imaginary axis");
+    expect(
+        &["reduce", "1/((s^2+1)*(s+2))", "--order", "1"],
+        1,
+        "imaginary axis",
+    );
 }
 
 #[test]
@@ -219,7 +243,12 @@ fn a_closed_stdout_is_a_normal_end() {
         drop(out);
         let status = child.wait().unwrap();
         let mut err = String::new();
-        child.stderr.take().unwrap().read_to_string(&mut err).unwrap();
+        child
+            .stderr
+            .take()
+            .unwrap()
+            .read_to_string(&mut err)
+            .unwrap();
         assert_eq!(status.code(), Some(0), "{args:?}: {err}");
         assert!(!err.contains("panicked"), "{args:?}: {err}");
     }
@@ -244,7 +273,9 @@ fn diagnostics_scale_with_their_number() {
     assert_eq!(r.code, Some(1));
     assert!(r.stderr.len() < 5_000);
     // Many dangling bonds.
-    let bonds: String = (0..20_000).map(|k| format!("  bond a{k} -> b{k}\n")).collect();
+    let bonds: String = (0..20_000)
+        .map(|k| format!("  bond a{k} -> b{k}\n"))
+        .collect();
     let file = write_temp(
         "bonds.bg",
         &format!("cauer 1\nbondgraph g domain translational {{\n{bonds}}}\n"),

@@ -136,19 +136,18 @@ impl ElabDiagnostic {
     /// Renders like the parser's diagnostics: message, `--> file:line:col`, the source line with
     /// the span underlined, and the hint.
     pub fn render(&self, file_name: &str, source: &str) -> String {
-        let severity = match self.severity() {
-            Severity::Error => "error",
-            Severity::Warning => "warning",
-        };
-        let header = format!("{severity}[{}]: {self}", self.code());
-        // The quoted line is a window around the span when the line is long.
-        let mut out = crate::lang::diagnostic::snippet(&header, "", self.span, file_name, source);
-        let line = crate::lang::diagnostic::line_col(source, self.span.start).0;
-        let pad = " ".repeat(line.to_string().len());
-        if let Some(h) = &self.hint {
-            out.push_str(&format!("{pad} = hint: {h}\n"));
-        }
-        out
+        crate::lang::diagnostic::render_at(
+            &crate::lang::diagnostic::Snippet {
+                severity: self.severity(),
+                code: self.code(),
+                message: &self.to_string(),
+                label: "",
+                span: self.span,
+                hint: self.hint.as_deref(),
+            },
+            file_name,
+            source,
+        )
     }
 }
 

@@ -8,20 +8,18 @@
 //! for an error. A closed stdout (`cauer tf ... | head`) ends a command normally with exit code 0
 //! and no message. No command panics on user input.
 
-pub mod bondgraph;
+mod bondgraph;
 mod common;
 mod passivity;
-pub mod realize;
-pub mod reduce;
-pub mod run;
+mod realize;
+mod reduce;
+mod run;
 mod simulate;
 mod tf;
 mod twoport;
 
 use clap::{Parser, Subcommand};
 use std::process::ExitCode;
-
-pub use common::CliError;
 
 /// cauer: network synthesis from bond graphs and two-port chains.
 #[derive(Parser, Debug)]

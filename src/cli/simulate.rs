@@ -5,14 +5,14 @@
 //! only when stderr is a terminal.
 
 use super::common::outln;
-use crate::plant::{BandReject, PiersonMoskowitz, TransferFunction};
-use crate::sim::figures;
-use crate::sim::maneuver::{
+use anyhow::Context as _;
+use cauer::plant::{BandReject, PiersonMoskowitz, TransferFunction};
+use cauer::sim::figures;
+use cauer::sim::maneuver::{
     self, EmergencySurfacing, FullSweep, HingeLift, ManeuverConfig, ManeuverResult, Scenario,
 };
-use crate::sim::requirements::{self, Comparison};
-use crate::sim::sea_state::{self, SeaState, SurfacePlant};
-use anyhow::Context as _;
+use cauer::sim::requirements::{self, Comparison};
+use cauer::sim::sea_state::{self, SeaState, SurfacePlant};
 use serde_json::{json, Value};
 use std::io::{IsTerminal, Write};
 use std::path::{Path, PathBuf};
@@ -336,7 +336,12 @@ fn print_maneuver(
 ) -> anyhow::Result<()> {
     outln!(
         "{} at {} m/s, hinge lift {:?}: {:.1} s simulated in {} steps ({} rejected)",
-        r.name, args.speed, args.hinge_lift, r.duration_s, r.stats.accepted, r.stats.rejected
+        r.name,
+        args.speed,
+        args.hinge_lift,
+        r.duration_s,
+        r.stats.accepted,
+        r.stats.rejected
     );
     if let Some(t) = r.surfaced_at_s {
         outln!("  surfaced at t = {t:.2} s");
@@ -412,7 +417,7 @@ fn run_sea_state(args: &SimulateArgs) -> anyhow::Result<()> {
         );
     }
     let spectrum = match args.hs {
-        Some(hs) => PiersonMoskowitz::new(hs, crate::plant::ocean::G)?,
+        Some(hs) => PiersonMoskowitz::new(hs, cauer::plant::ocean::G)?,
         None => PiersonMoskowitz::from_beaufort(args.beaufort)?,
     };
     let sea = SeaState {
@@ -427,7 +432,7 @@ fn run_sea_state(args: &SimulateArgs) -> anyhow::Result<()> {
         ..SeaState::default()
     };
     let mut plant = SurfacePlant::flagship();
-    plant.stiffness = crate::plant::ControlSurface::flagship()
+    plant.stiffness = cauer::plant::ControlSurface::flagship()
         .at_speed(args.speed)
         .stiffness();
     let za = match &args.za {
@@ -484,11 +489,20 @@ fn run_sea_state(args: &SimulateArgs) -> anyhow::Result<()> {
     } else {
         outln!(
             "sea state: Hs = {} m, planes at {} m, u = {} m/s, {} s, seed {}",
-            sea.spectrum.hs, sea.depth, sea.speed, sea.duration, sea.seed
+            sea.spectrum.hs,
+            sea.depth,
+            sea.speed,
+            sea.duration,
+            sea.seed
         );
         outln!(
             "  {:38} {:>12} {:>12} {:>12} {:>10} {:>10}",
-            "design", "drawn (kJ)", "net (kJ)", "passive (kJ)", "rms (deg)", "max (deg)"
+            "design",
+            "drawn (kJ)",
+            "net (kJ)",
+            "passive (kJ)",
+            "rms (deg)",
+            "max (deg)"
         );
         for r in &results {
             outln!(

@@ -2,8 +2,8 @@
 
 use super::common::outln;
 use super::common::{complex_json, complex_text, function_from_text, print_json};
-use crate::number::{format_f64, Rational, Scalar};
-use crate::poly::{Limit, RationalFunction};
+use cauer::number::{format_f64, Rational};
+use cauer::poly::{Limit, RationalFunction};
 use clap::Args;
 use num_complex::Complex64;
 use serde_json::{json, Value};
@@ -28,48 +28,9 @@ fn limit_text(l: &Limit<Rational>) -> String {
     }
 }
 
-fn limit_json(l: &Limit<Rational>) -> Value {
-    match l {
-        Limit::Finite(v) => json!(v.to_f64()),
-        Limit::Infinite => json!("inf"),
-    }
-}
-
 /// The JSON description of an exact function, shared with other commands.
 pub fn function_json(f: &RationalFunction<Rational>) -> Value {
-    let poles = f.poles_with_multiplicity();
-    let zeros = f.zeros_with_multiplicity();
-    // Every root as often as its multiplicity (the list of all roots), and each distinct root
-    // once with its multiplicity.
-    let repeated = |v: &[(Complex64, usize)]| {
-        v.iter()
-            .flat_map(|(z, k)| std::iter::repeat(complex_json(*z)).take(*k))
-            .collect::<Vec<_>>()
-    };
-    let distinct = |v: &[(Complex64, usize)]| {
-        v.iter()
-            .map(|(z, k)| json!({"value": complex_json(*z), "multiplicity": k}))
-            .collect::<Vec<_>>()
-    };
-    let dec = |c: &[Rational]| c.iter().map(|x| x.to_f64()).collect::<Vec<_>>();
-    let exact = |c: &[Rational]| c.iter().map(|x| x.to_string()).collect::<Vec<_>>();
-    json!({
-        "expression": f.to_string(),
-        "num": dec(&f.num().descending()),
-        "den": dec(&f.den().descending()),
-        "num_exact": exact(&f.num().descending()),
-        "den_exact": exact(&f.den().descending()),
-        "num_degree": f.num().degree(),
-        "den_degree": f.den().degree(),
-        "proper": f.is_proper(),
-        "strictly_proper": f.is_strictly_proper(),
-        "at_zero": limit_json(&f.at_zero()),
-        "at_infinity": limit_json(&f.at_infinity()),
-        "poles": repeated(&poles),
-        "zeros": repeated(&zeros),
-        "poles_distinct": distinct(&poles),
-        "zeros_distinct": distinct(&zeros),
-    })
+    serde_json::to_value(cauer::poly::FunctionData::new(f)).unwrap_or(Value::Null)
 }
 
 /// Runs `cauer tf`.

@@ -551,13 +551,19 @@ impl Diagnostic {
     /// that refers to an earlier place (a duplicate's first declaration) adds a `= note:` line
     /// with its location. The result ends with a newline.
     pub fn render(&self, file_name: &str, source: &str) -> String {
-        let severity = match self.severity() {
-            Severity::Error => "error",
-            Severity::Warning => "warning",
-        };
-        let header = format!("{severity}[{}]: {}", self.code(), self.message());
-        let mut out = snippet(&header, &self.label(), self.span, file_name, source);
-        let pad = " ".repeat(line_col(source, self.span.start).0.to_string().len());
+        let mut out = render_at(
+            &Snippet {
+                severity: self.severity(),
+                code: self.code(),
+                message: &self.message(),
+                label: &self.label(),
+                span: self.span,
+                hint: None,
+            },
+            file_name,
+            source,
+        );
+        let pad = " ".repeat(self.line_col(source).0.to_string().len());
         if let Some(first) = self.related() {
             let (l, c) = line_col(source, first.start);
             out.push_str(&format!("{pad} = note: first at {file_name}:{l}:{c}\n"));
@@ -587,10 +593,56 @@ impl fmt::Display for Diagnostic {
 
 impl std::error::Error for Diagnostic {}
 
+/// What [`render_at`] draws: a message located at a span, with a label under the carets.
+#[derive(Clone, Copy, Debug)]
+pub struct Snippet<'a> {
+    /// Error or warning.
+    pub severity: Severity,
+    /// The stable code (`E001`, `B003`, `R001`).
+    pub code: &'a str,
+    /// The message on the first line.
+    pub message: &'a str,
+    /// The label after the carets.
+    pub label: &'a str,
+    /// Where in the source.
+    pub span: Span,
+    /// A hint line, if any.
+    pub hint: Option<&'a str>,
+}
+
+/// Renders a located message with the offending source line underlined, as a compiler does:
+///
+/// ```text
+/// error[E001]: message
+///  --> file:line:col
+///   |
+/// 3 | source line
+///   |     ^^^ label
+///   = hint: ...
+/// ```
+///
+/// A span reaching past its first line is underlined to the end of that line. Every layer that
+/// reports a located problem (the checker, the elaborator, the model runner) renders through
+/// this one function. The result ends with a newline.
+pub fn render_at(s: &Snippet<'_>, file_name: &str, source: &str) -> String {
+    let severity = match s.severity {
+        Severity::Error => "error",
+        Severity::Warning => "warning",
+    };
+    let header = format!("{severity}[{}]: {}", s.code, s.message);
+    let mut out = snippet(&header, s.label, s.span, file_name, source);
+    if let Some(hint) = s.hint {
+        let pad = " ".repeat(line_col(source, s.span.start).0.to_string().len());
+        out.push_str(&format!("{pad} = hint: {hint}\n"));
+    }
+    out
+}
+
 /// The first lines of a rendered diagnostic: `header`, the location of `span` in `source` and
-/// the quoted line (a window of it when it is long) with the span underlined and labelled. Each
-/// line ends with a newline. The cost is proportional to the length of the span's line, not to
-/// the number of diagnostics on it.
+/// the quoted line with the span underlined and labelled (no label when `label` is empty). A
+/// long line is quoted as a window around the span (`...` marks a cut), so that the output of
+/// many diagnostics on one long line stays proportional to their number. Each line ends with a
+/// newline.
 pub fn snippet(header: &str, label: &str, span: Span, file_name: &str, source: &str) -> String {
     let start = clamp_to_char_boundary(source, span.start);
     let (line, col) = line_col(source, start);
@@ -599,8 +651,6 @@ pub fn snippet(header: &str, label: &str, span: Span, file_name: &str, source: &
         .find('\n')
         .map_or(source.len(), |i| start + i);
     let end = clamp_to_char_boundary(source, span.end.clamp(start, line_end));
-    // A long line is quoted as a window around the span, so that the output of many
-    // diagnostics on one long line stays proportional to their number.
     let from = nth_char_before(source, line_start, start, QUOTE_BEFORE);
     let to = nth_char_after(source, start, line_end, QUOTE_AFTER);
     let end = end.min(to);
@@ -611,7 +661,11 @@ pub fn snippet(header: &str, label: &str, span: Span, file_name: &str, source: &
     let number = line.to_string();
     let pad = " ".repeat(number.len());
     // Tabs before the span are kept as tabs so that the carets line up in a terminal.
-    let mut lead: String = if cut_left { "   ".into() } else { String::new() };
+    let mut lead: String = if cut_left {
+        "   ".into()
+    } else {
+        String::new()
+    };
     lead.extend(
         source[from..start]
             .chars()
@@ -626,13 +680,22 @@ pub fn snippet(header: &str, label: &str, span: Span, file_name: &str, source: &
     out.push_str(&format!("{pad}--> {file_name}:{line}:{col}\n"));
     out.push_str(&format!("{pad} |\n"));
     out.push_str(&format!("{number} | {text}\n"));
-    let label = if label.is_empty() {
-        String::new()
+    let carets = "^".repeat(width);
+    if label.is_empty() {
+        out.push_str(&format!("{pad} | {lead}{carets}\n"));
     } else {
-        format!(" {label}")
-    };
-    out.push_str(&format!("{pad} | {lead}{}{label}\n", "^".repeat(width)));
+        out.push_str(&format!("{pad} | {lead}{carets} {label}\n"));
+    }
     out
+}
+
+/// The largest char boundary of `source` not after `offset`.
+fn clamp_to_char_boundary(source: &str, offset: usize) -> usize {
+    let mut i = offset.min(source.len());
+    while !source.is_char_boundary(i) {
+        i -= 1;
+    }
+    i
 }
 
 /// How many characters of a long line are quoted before the start of a span.
@@ -661,15 +724,6 @@ fn nth_char_after(source: &str, at: usize, ceiling: usize, n: usize) -> usize {
         .char_indices()
         .nth(n)
         .map_or(ceiling, |(i, _)| at + i)
-}
-
-/// The largest char boundary of `source` not after `offset`.
-fn clamp_to_char_boundary(source: &str, offset: usize) -> usize {
-    let mut i = offset.min(source.len());
-    while !source.is_char_boundary(i) {
-        i -= 1;
-    }
-    i
 }
 
 /// The 1-based line and column (in characters) of byte `offset` in `source`.

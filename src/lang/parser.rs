@@ -82,7 +82,9 @@ pub(crate) fn check_depth(text: &str, offset: usize) -> Result<(), Diagnostic> {
                 false
             }
             '^' => {
-                let top = carets.last_mut().expect("the outermost level is never popped");
+                let top = carets
+                    .last_mut()
+                    .expect("the outermost level is never popped");
                 *top += 1;
                 *top > MAX_DEPTH
             }

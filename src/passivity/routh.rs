@@ -964,7 +964,13 @@ mod tests {
             vec![vec![1, 1], vec![-2, 1], vec![5, -1, 1]],
             vec![vec![1, 1, 0, 0, 0, 1]],
             vec![vec![1, 1, 0, 0, 0, 0, 0, 0, 1]],
-            vec![vec![3, 1], vec![-1, 1], vec![-1, 1], vec![2, 1, 1], vec![2, -1, 1]],
+            vec![
+                vec![3, 1],
+                vec![-1, 1],
+                vec![-1, 1],
+                vec![2, 1, 1],
+                vec![2, -1, 1],
+            ],
             vec![vec![1, 0, 1, 0, 1, 1]],
         ];
         for factors in cases {

@@ -879,7 +879,9 @@ pub fn sturm_chain(f0: &[BigInt], f1: &[BigInt]) -> Vec<Vec<BigInt>> {
         let n = seq.len();
         let a = &seq[n - 2];
         let b = &seq[n - 1];
-        let delta = degree(a).unwrap_or(0).saturating_sub(degree(b).unwrap_or(0));
+        let delta = degree(a)
+            .unwrap_or(0)
+            .saturating_sub(degree(b).unwrap_or(0));
         if degree(a).unwrap_or(0) < degree(b).unwrap_or(0) {
             // `rem(a, b) = a` when `deg a < deg b`.
             let r: Vec<BigInt> = a.iter().map(|c| -c).collect();

@@ -185,7 +185,8 @@ pub fn eval_expr(expr: &Expr, env: &Env) -> Result<SymRational, EvalError> {
                             span: rhs.span,
                         });
                     }
-                    check_power(&a, n.unsigned_abs()).map_err(|l| err(EvalErrorKind::TooLarge(l)))?;
+                    check_power(&a, n.unsigned_abs())
+                        .map_err(|l| err(EvalErrorKind::TooLarge(l)))?;
                     a.pow(n).map_err(|e| match e {
                         SymbolicError::DivisionByZero => err(EvalErrorKind::DivisionByZero),
                         _ => err(EvalErrorKind::DivisionByZero),
@@ -203,7 +204,11 @@ pub fn eval_expr(expr: &Expr, env: &Env) -> Result<SymRational, EvalError> {
 fn max_degree(f: &SymRational) -> (usize, String) {
     let mut best = (0usize, S.to_string());
     for v in f.variables() {
-        let d = f.num().degree_in(&v).unwrap_or(0).max(f.den().degree_in(&v).unwrap_or(0));
+        let d = f
+            .num()
+            .degree_in(&v)
+            .unwrap_or(0)
+            .max(f.den().degree_in(&v).unwrap_or(0));
         if d as usize > best.0 {
             best = (d as usize, v);
         }

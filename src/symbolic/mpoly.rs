@@ -522,7 +522,10 @@ fn from_univariate(p: &Poly<Rational>, var: &str) -> MultiPoly {
 
 /// Both polynomials as dense polynomials in one common variable, when neither has another (a
 /// constant has none and goes with the other's variable).
-fn univariate_pair(a: &MultiPoly, b: &MultiPoly) -> Option<(String, Poly<Rational>, Poly<Rational>)> {
+fn univariate_pair(
+    a: &MultiPoly,
+    b: &MultiPoly,
+) -> Option<(String, Poly<Rational>, Poly<Rational>)> {
     let va = single_variable(a);
     let vb = single_variable(b);
     let var = match (va, vb) {
@@ -531,7 +534,11 @@ fn univariate_pair(a: &MultiPoly, b: &MultiPoly) -> Option<(String, Poly<Rationa
         (None, Some(y)) if a.as_constant().is_some() => y,
         _ => return None,
     };
-    Some((var.to_string(), to_univariate(a, var), to_univariate(b, var)))
+    Some((
+        var.to_string(),
+        to_univariate(a, var),
+        to_univariate(b, var),
+    ))
 }
 
 /// `p` scaled to integer coefficients without a common factor (zero stays zero). Dividing out
