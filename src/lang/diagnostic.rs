@@ -60,12 +60,12 @@ pub enum DiagnosticKind {
     DomainMismatch {
         /// The node power leaves.
         from: String,
-        /// Its domain's keyword.
-        from_domain: String,
+        /// Its domain.
+        from_domain: super::ast::Domain,
         /// The node power enters.
         to: String,
-        /// Its domain's keyword.
-        to_domain: String,
+        /// Its domain.
+        to_domain: super::ast::Domain,
     },
     /// A `"` without its closing quote on the same line.
     UnterminatedString,
@@ -406,7 +406,11 @@ impl Diagnostic {
                 from_domain,
                 to,
                 to_domain,
-            } => format!("a bond joins `{from}` ({from_domain}) to `{to}` ({to_domain})"),
+            } => format!(
+                "a bond joins `{from}` ({}) to `{to}` ({})",
+                from_domain.keyword(),
+                to_domain.keyword()
+            ),
             UnterminatedString => "unterminated string".into(),
             UnclosedBlock { block } => format!("block `{block}` is never closed"),
             UnmatchedBrace => "`}` closes no block".into(),

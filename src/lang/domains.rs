@@ -73,9 +73,9 @@ pub(crate) fn check_bond_domains(g: &BondGraph) -> Vec<Diagnostic> {
                 Diagnostic::new(
                     DiagnosticKind::DomainMismatch {
                         from: b.from.name.clone(),
-                        from_domain: a.keyword().to_string(),
+                        from_domain: a,
                         to: b.to.name.clone(),
-                        to_domain: z.keyword().to_string(),
+                        to_domain: z,
                     },
                     Span::new(b.from.span.start, b.to.span.end),
                 )

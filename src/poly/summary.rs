@@ -69,10 +69,19 @@ pub struct FunctionData {
     pub poles: Vec<[f64; 2]>,
     /// The finite zeros, `[re, im]`.
     pub zeros: Vec<[f64; 2]>,
-    /// The distinct poles with their multiplicities (from the exact square-free decomposition,
-    /// so a multiple pole is one accurate value).
+    /// The distinct poles and zeros with their multiplicities (serialized as the fields
+    /// `poles_distinct` and `zeros_distinct`; boxed to keep this struct small).
+    #[serde(flatten)]
+    pub distinct: Box<DistinctRoots>,
+}
+
+/// The distinct roots of a function, each with its multiplicity, from the exact square-free
+/// decomposition (so a multiple pole is one accurate value).
+#[derive(Clone, Debug, PartialEq, Serialize)]
+pub struct DistinctRoots {
+    /// The distinct poles.
     pub poles_distinct: Vec<RootData>,
-    /// The distinct finite zeros with their multiplicities.
+    /// The distinct finite zeros.
     pub zeros_distinct: Vec<RootData>,
 }
 
@@ -120,8 +129,10 @@ impl FunctionData {
             at_infinity: LimitData::from(&f.at_infinity()),
             poles: pairs(&poles),
             zeros: pairs(&zeros),
-            poles_distinct: distinct(&poles),
-            zeros_distinct: distinct(&zeros),
+            distinct: Box::new(DistinctRoots {
+                poles_distinct: distinct(&poles),
+                zeros_distinct: distinct(&zeros),
+            }),
         }
     }
 }
