@@ -38,6 +38,7 @@ pub mod domain;
 pub mod emit;
 pub mod fit;
 pub mod lang;
+pub mod limits;
 pub mod model;
 pub mod number;
 pub mod passivity;

@@ -274,6 +274,23 @@ fn elaborate_graph(
     for el in &g.elements {
         let value = match &el.parameter {
             Some(p) => match eval_expr(&p.value, env) {
+                // A bond-graph element's value is a constant of the element (its law supplies
+                // the `s`); an `s` in it would change the element's order silently.
+                Ok(v) if v.variables().contains(crate::symbolic::S) => {
+                    diags.push(ElabDiagnostic::new(
+                        ElabKind::Eval(format!(
+                            "the value of `{}` depends on `s`: an element value is a constant",
+                            el.name.name
+                        )),
+                        p.value.span,
+                        Some(
+                            "the element's law brings the `s` (`C` is `1/(C s)`, `I` is `I s`); \
+                             write the constant, or use a chain section for an impedance"
+                                .to_string(),
+                        ),
+                    ));
+                    Some(SymRational::one())
+                }
                 Ok(v) => Some(match p.form {
                     ParameterForm::Standard => v,
                     ParameterForm::Stiffness => match v.inv() {

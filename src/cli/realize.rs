@@ -10,6 +10,7 @@
 //! not considered (they have no mechanical or dual counterpart).
 
 use super::common::function_from_text;
+use super::common::out;
 use anyhow::{anyhow, bail};
 use cauer::domain::{self, Domain, ElectricalMapping, Frame};
 use cauer::emit::{self, Document};
@@ -229,6 +230,6 @@ pub fn run(args: &RealizeArgs) -> anyhow::Result<()> {
         args.format
     };
     let out = render(&z, args.form.method(), &domain, format, &args.name)?;
-    print!("{out}");
+    out!("{out}");
     Ok(())
 }

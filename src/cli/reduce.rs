@@ -14,6 +14,7 @@
 //! exactly on the transfer function up to order 4, by the Popov Hamiltonian (or pencil) above;
 //! the JSON says which test ran and why. `--no-hinf` skips the measured error.
 
+use super::common::outln;
 use super::common::{function_from_text, print_json};
 use anyhow::Context;
 use cauer::number::{format_f64, Scalar};
@@ -274,7 +275,7 @@ fn row_text(row: &[f64]) -> String {
         .join(", ")
 }
 
-fn print_text(v: &Value) {
+fn print_text(v: &Value) -> anyhow::Result<()> {
     let f = |x: &Value| x.as_f64().map_or("-".to_string(), |x| format_f64(x, 6));
     let list = |x: &Value| {
         x.as_array()
@@ -285,15 +286,15 @@ fn print_text(v: &Value) {
             })
             .unwrap_or_default()
     };
-    println!("method: {}", v["method"].as_str().unwrap_or("?"));
-    println!("hankel singular values: [{}]", row_text(&list(&v["hsv"])));
+    outln!("method: {}", v["method"].as_str().unwrap_or("?"));
+    outln!("hankel singular values: [{}]", row_text(&list(&v["hsv"])));
     if v.get("pr_values").is_some() {
-        println!(
+        outln!(
             "positive-real values: [{}]",
             row_text(&list(&v["pr_values"]))
         );
     }
-    println!(
+    outln!(
         "order: {} (minimal {}){}",
         v["order"],
         v["minimal_order"],
@@ -311,13 +312,13 @@ fn print_text(v: &Value) {
     } else {
         "||G - Gr||_inf"
     };
-    println!("error bound: {kind} <= {}", f(&v["error_bound"]));
+    outln!("error bound: {kind} <= {}", f(&v["error_bound"]));
     if let Some(e) = v.get("inverse_hinf_error") {
-        println!("measured inverse error: {}", f(&e["value"]));
+        outln!("measured inverse error: {}", f(&e["value"]));
     }
     let h = &v["hinf_error"];
     if h.is_object() {
-        println!(
+        outln!(
             "measured ||G - Gr||_inf: {} at w = {} rad/s (certified <= {})",
             f(&h["value"]),
             if h["omega"].is_null() {
@@ -328,30 +329,30 @@ fn print_text(v: &Value) {
             f(&h["upper"])
         );
     } else {
-        println!("measured ||G - Gr||_inf: not measured");
+        outln!("measured ||G - Gr||_inf: not measured");
     }
     if v.get("num").is_some() {
-        println!("num: [{}]", row_text(&list(&v["num"])));
-        println!("den: [{}]", row_text(&list(&v["den"])));
+        outln!("num: [{}]", row_text(&list(&v["num"])));
+        outln!("den: [{}]", row_text(&list(&v["den"])));
     }
     for name in ["A", "B", "C", "D"] {
         let rows = v[name].as_array().cloned().unwrap_or_default();
-        println!("{name}:");
+        outln!("{name}:");
         for r in rows {
-            println!("  [{}]", row_text(&list(&r)));
+            outln!("  [{}]", row_text(&list(&r)));
         }
     }
     let p = &v["passivity"];
     match p["positive_real"].as_bool() {
         Some(ok) => {
-            println!(
+            outln!(
                 "positive real ({} test): {}",
                 p["test"].as_str().unwrap_or("?"),
                 if ok { "yes" } else { "no" }
             );
-            println!("  why this test: {}", p["why"].as_str().unwrap_or(""));
+            outln!("  why this test: {}", p["why"].as_str().unwrap_or(""));
             for b in p["bands"].as_array().cloned().unwrap_or_default() {
-                println!(
+                outln!(
                     "  violated for w in [{}, {}] rad/s (eigenvalue {} at w = {})",
                     f(&b["from"]),
                     if b["to"].is_null() {
@@ -364,11 +365,12 @@ fn print_text(v: &Value) {
                 );
             }
         }
-        None => println!(
+        None => outln!(
             "positive real: not tested ({})",
             v["passivity_not_tested"].as_str().unwrap_or("")
         ),
     }
+    Ok(())
 }
 
 /// Reduces `num/den` (descending `f64` coefficients) and returns the JSON document of the
@@ -444,7 +446,7 @@ pub fn run(args: &ReduceArgs) -> anyhow::Result<()> {
     if args.json {
         print_json(&v)
     } else {
-        print_text(&v);
+        print_text(&v)?;
         Ok(())
     }
 }

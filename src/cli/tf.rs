@@ -1,9 +1,11 @@
 //! `cauer tf EXPR`: the normalized rational function, its coefficients, poles and zeros.
 
+use super::common::outln;
 use super::common::{complex_json, complex_text, function_from_text, print_json};
 use cauer::number::{format_f64, Rational};
 use cauer::poly::{Limit, RationalFunction};
 use clap::Args;
+use num_complex::Complex64;
 use serde_json::{json, Value};
 
 /// Arguments of `cauer tf`.
@@ -33,9 +35,20 @@ pub fn function_json(f: &RationalFunction<Rational>) -> Value {
 
 /// Runs `cauer tf`.
 pub fn run(args: &TfArgs) -> anyhow::Result<()> {
+    // Frequencies are checked before any work: a NaN or an infinity is a usage error.
+    if let Some(w) = args.at.iter().find(|w| !w.is_finite()) {
+        anyhow::bail!("--at {w}: the frequency must be a finite number of rad/s");
+    }
     let f = function_from_text(&args.expr, "<EXPR>")?;
-    let values: Vec<(f64, num_complex::Complex64)> =
-        args.at.iter().map(|&w| (w, f.eval_jw(w))).collect();
+    let values: Vec<(f64, num_complex::Complex64)> = args
+        .at
+        .iter()
+        .map(|&w| {
+            f.value_on_axis(w)
+                .map(|z| (w, z))
+                .map_err(|e| anyhow::anyhow!("--at {w}: {e}"))
+        })
+        .collect::<anyhow::Result<_>>()?;
     if args.json {
         let mut doc = function_json(&f);
         doc["at"] = json!(values
@@ -55,18 +68,18 @@ pub fn run(args: &TfArgs) -> anyhow::Result<()> {
             .collect::<Vec<_>>()
             .join(", ")
     };
-    println!("F(s) = {f}");
-    println!(
+    outln!("F(s) = {f}");
+    outln!(
         "numerator   (degree {}): [{}]",
         f.num().degree().map_or("-".into(), |d| d.to_string()),
         coeffs(f.num().descending())
     );
-    println!(
+    outln!(
         "denominator (degree {}): [{}]",
         f.den().degree_or_zero(),
         coeffs(f.den().descending())
     );
-    println!("coefficients in descending powers of s, exact; denominator monic");
+    outln!("coefficients in descending powers of s, exact; denominator monic");
     let properness = if f.is_strictly_proper() {
         "strictly proper"
     } else if f.is_proper() {
@@ -74,25 +87,28 @@ pub fn run(args: &TfArgs) -> anyhow::Result<()> {
     } else {
         "improper"
     };
-    println!(
+    outln!(
         "{properness}; F(0) = {}, F(inf) = {}",
         limit_text(&f.at_zero()),
         limit_text(&f.at_infinity())
     );
-    let list = |v: Vec<num_complex::Complex64>| {
+    let list = |v: Vec<(Complex64, usize)>| {
         if v.is_empty() {
             "none".to_string()
         } else {
             v.into_iter()
-                .map(complex_text)
+                .map(|(z, k)| match k {
+                    1 => complex_text(z),
+                    k => format!("{} (multiplicity {k})", complex_text(z)),
+                })
                 .collect::<Vec<_>>()
                 .join(", ")
         }
     };
-    println!("poles: {}", list(f.poles()));
-    println!("zeros: {}", list(f.zeros()));
+    outln!("poles: {}", list(f.poles_with_multiplicity()));
+    outln!("zeros: {}", list(f.zeros_with_multiplicity()));
     for (w, z) in values {
-        println!(
+        outln!(
             "F(j{}) = {}  |F| = {}  phase = {} deg",
             format_f64(w, 6),
             complex_text(z),

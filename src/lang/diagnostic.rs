@@ -35,7 +35,7 @@ pub enum Severity {
 /// What a diagnostic is about, with the data its message needs.
 ///
 /// Codes are stable: `E0xx` are errors, `W0xx` warnings. E001-E009 are syntax and structure,
-/// E010-E013 the header, E020-E031 names, E040-E048 bond graphs and chains, E050-E053 units.
+/// E010-E013 the header, E020-E031 names, E040-E049 bond graphs and chains, E050-E054 units.
 #[derive(Clone, Debug, PartialEq, Eq)]
 pub enum DiagnosticKind {
     /// The text does not follow the grammar.
@@ -49,6 +49,23 @@ pub enum DiagnosticKind {
     TooDeep {
         /// The deepest nesting accepted.
         limit: usize,
+    },
+    /// An expression whose syntax tree would be deeper than the parser accepts (a long chain of
+    /// operators such as `1+1+...+1`).
+    TooLong {
+        /// The deepest tree accepted, in operator nodes.
+        limit: usize,
+    },
+    /// A bond between nodes of different energy domains, neither a transducer.
+    DomainMismatch {
+        /// The node power leaves.
+        from: String,
+        /// Its domain.
+        from_domain: super::ast::Domain,
+        /// The node power enters.
+        to: String,
+        /// Its domain.
+        to_domain: super::ast::Domain,
     },
     /// A `"` without its closing quote on the same line.
     UnterminatedString,
@@ -252,6 +269,11 @@ pub enum DiagnosticKind {
         /// The text written.
         text: String,
     },
+    /// A power whose unit exponents leave the range [`crate::lang::units::MAX_UNIT_EXPONENT`].
+    UnitExponentTooLarge {
+        /// The largest exponent accepted.
+        limit: i32,
+    },
 }
 
 impl DiagnosticKind {
@@ -261,6 +283,7 @@ impl DiagnosticKind {
         match self {
             Syntax { .. } => "E001",
             TooDeep { .. } => "E002",
+            TooLong { .. } => "E009",
             UnterminatedString => "E003",
             UnclosedBlock { .. } => "E004",
             UnmatchedBrace => "E005",
@@ -292,10 +315,12 @@ impl DiagnosticKind {
             SelfBond { .. } => "E046",
             TwoPortDirection { .. } => "W047",
             CyclicChain { .. } => "E048",
+            DomainMismatch { .. } => "E049",
             UnknownUnit { .. } => "E050",
             DimensionMismatch { .. } => "E051",
             IncompatibleTerms { .. } => "E052",
             NumberTooLarge { .. } => "E053",
+            UnitExponentTooLarge { .. } => "E054",
         }
     }
 
@@ -375,6 +400,17 @@ impl Diagnostic {
                 format!("expected {}, found {}", one_of(expected), found)
             }
             TooDeep { limit } => format!("expression nests deeper than {limit} levels"),
+            TooLong { limit } => format!("expression chains more than {limit} operators"),
+            DomainMismatch {
+                from,
+                from_domain,
+                to,
+                to_domain,
+            } => format!(
+                "a bond joins `{from}` ({}) to `{to}` ({})",
+                from_domain.keyword(),
+                to_domain.keyword()
+            ),
             UnterminatedString => "unterminated string".into(),
             UnclosedBlock { block } => format!("block `{block}` is never closed"),
             UnmatchedBrace => "`}` closes no block".into(),
@@ -447,6 +483,9 @@ impl Diagnostic {
                 format!("cannot add terms of dimensions {left} and {right}")
             }
             NumberTooLarge { text } => format!("number `{text}` is too large"),
+            UnitExponentTooLarge { limit } => {
+                format!("the unit of this power has an exponent beyond {limit}")
+            }
         }
     }
 
@@ -456,6 +495,8 @@ impl Diagnostic {
         match &self.kind {
             Syntax { expected, .. } => format!("expected {}", one_of(expected)),
             TooDeep { .. } => "too deeply nested".into(),
+            TooLong { .. } => "one operator too many".into(),
+            DomainMismatch { .. } => "different energy domains".into(),
             UnterminatedString => "this string has no closing `\"`".into(),
             UnclosedBlock { .. } => "opened here".into(),
             UnmatchedBrace => "no block to close".into(),
@@ -490,6 +531,7 @@ impl Diagnostic {
             DimensionMismatch { found, .. } => format!("this is {found}"),
             IncompatibleTerms { .. } => "mixed dimensions".into(),
             NumberTooLarge { .. } => "too large".into(),
+            UnitExponentTooLarge { .. } => "unit exponent too large".into(),
         }
     }
 
@@ -591,35 +633,62 @@ pub fn render_at(s: &Snippet<'_>, file_name: &str, source: &str) -> String {
         Severity::Error => "error",
         Severity::Warning => "warning",
     };
-    let start = clamp_to_char_boundary(source, s.span.start);
+    let header = format!("{severity}[{}]: {}", s.code, s.message);
+    let mut out = snippet(&header, s.label, s.span, file_name, source);
+    if let Some(hint) = s.hint {
+        let pad = " ".repeat(line_col(source, s.span.start).0.to_string().len());
+        out.push_str(&format!("{pad} = hint: {hint}\n"));
+    }
+    out
+}
+
+/// The first lines of a rendered diagnostic: `header`, the location of `span` in `source` and
+/// the quoted line with the span underlined and labelled (no label when `label` is empty). A
+/// long line is quoted as a window around the span (`...` marks a cut), so that the output of
+/// many diagnostics on one long line stays proportional to their number. Each line ends with a
+/// newline.
+pub fn snippet(header: &str, label: &str, span: Span, file_name: &str, source: &str) -> String {
+    let start = clamp_to_char_boundary(source, span.start);
     let (line, col) = line_col(source, start);
     let line_start = source[..start].rfind('\n').map_or(0, |i| i + 1);
     let line_end = source[start..]
         .find('\n')
         .map_or(source.len(), |i| start + i);
-    let text = source[line_start..line_end].trim_end_matches('\r');
-    let end = clamp_to_char_boundary(source, s.span.end.clamp(start, line_end));
-    let width = source[start..end].chars().count().max(1);
+    let end = clamp_to_char_boundary(source, span.end.clamp(start, line_end));
+    let from = nth_char_before(source, line_start, start, QUOTE_BEFORE);
+    let to = nth_char_after(source, start, line_end, QUOTE_AFTER);
+    let end = end.min(to);
+    let cut_left = from > line_start;
+    let cut_right = to < line_end;
+    let text = source[from..to].trim_end_matches('\r');
+    let width = count_chars(&source[start..end]).max(1);
     let number = line.to_string();
     let pad = " ".repeat(number.len());
     // Tabs before the span are kept as tabs so that the carets line up in a terminal.
-    let lead: String = text
-        .chars()
-        .take(col - 1)
-        .map(|c| if c == '\t' { '\t' } else { ' ' })
-        .collect();
-    let mut out = format!("{severity}[{}]: {}\n", s.code, s.message);
+    let mut lead: String = if cut_left {
+        "   ".into()
+    } else {
+        String::new()
+    };
+    lead.extend(
+        source[from..start]
+            .chars()
+            .map(|c| if c == '\t' { '\t' } else { ' ' }),
+    );
+    let text = format!(
+        "{}{text}{}",
+        if cut_left { "..." } else { "" },
+        if cut_right { "..." } else { "" }
+    );
+    let mut out = format!("{header}\n");
     out.push_str(&format!("{pad}--> {file_name}:{line}:{col}\n"));
     out.push_str(&format!("{pad} |\n"));
     out.push_str(&format!("{number} | {text}\n"));
     let carets = "^".repeat(width);
-    if s.label.is_empty() {
+    if label.is_empty() {
         out.push_str(&format!("{pad} | {lead}{carets}\n"));
     } else {
-        out.push_str(&format!("{pad} | {lead}{carets} {}\n", s.label));
-    }
-    if let Some(hint) = s.hint {
-        out.push_str(&format!("{pad} = hint: {hint}\n"));
+        out.push_str(&format!("{pad} | {lead}{carets} {label}\n"));
     }
     out
 }
@@ -633,13 +702,41 @@ fn clamp_to_char_boundary(source: &str, offset: usize) -> usize {
     i
 }
 
+/// How many characters of a long line are quoted before the start of a span.
+const QUOTE_BEFORE: usize = 80;
+/// How many characters of a long line are quoted from the start of a span on.
+const QUOTE_AFTER: usize = 120;
+
+/// The number of characters in `s`, counted on bytes (faster than `chars().count()` on long
+/// text).
+fn count_chars(s: &str) -> usize {
+    s.bytes().filter(|b| (b & 0xC0) != 0x80).count()
+}
+
+/// The byte offset `n` characters before `at`, not before `floor` (both char boundaries).
+fn nth_char_before(source: &str, floor: usize, at: usize, n: usize) -> usize {
+    source[floor..at]
+        .char_indices()
+        .rev()
+        .nth(n.saturating_sub(1))
+        .map_or(floor, |(i, _)| floor + i)
+}
+
+/// The byte offset `n` characters after `at`, not after `ceiling` (both char boundaries).
+fn nth_char_after(source: &str, at: usize, ceiling: usize, n: usize) -> usize {
+    source[at..ceiling]
+        .char_indices()
+        .nth(n)
+        .map_or(ceiling, |(i, _)| at + i)
+}
+
 /// The 1-based line and column (in characters) of byte `offset` in `source`.
 pub fn line_col(source: &str, offset: usize) -> (usize, usize) {
     let offset = clamp_to_char_boundary(source, offset);
     let before = &source[..offset];
-    let line = before.matches('\n').count() + 1;
+    let line = before.bytes().filter(|&b| b == b'\n').count() + 1;
     let line_start = before.rfind('\n').map_or(0, |i| i + 1);
-    let col = before[line_start..].chars().count() + 1;
+    let col = count_chars(&before[line_start..]) + 1;
     (line, col)
 }
 
@@ -708,10 +805,15 @@ pub(crate) fn closest<'a>(
     word: &str,
     candidates: impl IntoIterator<Item = &'a str>,
 ) -> Option<String> {
-    let limit = (word.chars().count() / 2).clamp(1, 3);
+    let len = word.chars().count();
+    let limit = (len / 2).clamp(1, 3);
+    let lower = word.to_lowercase();
     candidates
         .into_iter()
-        .map(|c| (edit_distance(&word.to_lowercase(), &c.to_lowercase()), c))
+        // The distance is at least the difference in length: skipping those keeps the cost
+        // proportional to the candidates' lengths, whatever the length of `word`.
+        .filter(|c| c.chars().count().abs_diff(len) <= limit)
+        .map(|c| (edit_distance(&lower, &c.to_lowercase()), c))
         .filter(|(d, c)| *d <= limit && *c != word)
         .min_by_key(|(d, _)| *d)
         .map(|(_, c)| c.to_string())

@@ -69,6 +69,29 @@ pub struct FunctionData {
     pub poles: Vec<[f64; 2]>,
     /// The finite zeros, `[re, im]`.
     pub zeros: Vec<[f64; 2]>,
+    /// The distinct poles and zeros with their multiplicities (serialized as the fields
+    /// `poles_distinct` and `zeros_distinct`; boxed to keep this struct small).
+    #[serde(flatten)]
+    pub distinct: Box<DistinctRoots>,
+}
+
+/// The distinct roots of a function, each with its multiplicity, from the exact square-free
+/// decomposition (so a multiple pole is one accurate value).
+#[derive(Clone, Debug, PartialEq, Serialize)]
+pub struct DistinctRoots {
+    /// The distinct poles.
+    pub poles_distinct: Vec<RootData>,
+    /// The distinct finite zeros.
+    pub zeros_distinct: Vec<RootData>,
+}
+
+/// A root and its multiplicity.
+#[derive(Clone, Debug, PartialEq, Serialize)]
+pub struct RootData {
+    /// The root, `[re, im]`.
+    pub value: [f64; 2],
+    /// Its multiplicity.
+    pub multiplicity: usize,
 }
 
 impl FunctionData {
@@ -76,7 +99,22 @@ impl FunctionData {
     pub fn new(f: &RationalFunction<Rational>) -> FunctionData {
         let dec = |c: &[Rational]| c.iter().map(|x| x.to_f64()).collect::<Vec<_>>();
         let exact = |c: &[Rational]| c.iter().map(|x| x.to_string()).collect::<Vec<_>>();
-        let pairs = |v: Vec<num_complex::Complex64>| v.iter().map(|z| [z.re, z.im]).collect();
+        // Every root as often as its multiplicity, and each distinct root once.
+        let poles = f.poles_with_multiplicity();
+        let zeros = f.zeros_with_multiplicity();
+        let pairs = |v: &[(num_complex::Complex64, usize)]| {
+            v.iter()
+                .flat_map(|(z, k)| std::iter::repeat_n([z.re, z.im], *k))
+                .collect()
+        };
+        let distinct = |v: &[(num_complex::Complex64, usize)]| {
+            v.iter()
+                .map(|(z, k)| RootData {
+                    value: [z.re, z.im],
+                    multiplicity: *k,
+                })
+                .collect()
+        };
         FunctionData {
             expression: f.to_string(),
             num: dec(&f.num().descending()),
@@ -89,8 +127,12 @@ impl FunctionData {
             strictly_proper: f.is_strictly_proper(),
             at_zero: LimitData::from(&f.at_zero()),
             at_infinity: LimitData::from(&f.at_infinity()),
-            poles: pairs(f.poles()),
-            zeros: pairs(f.zeros()),
+            poles: pairs(&poles),
+            zeros: pairs(&zeros),
+            distinct: Box::new(DistinctRoots {
+                poles_distinct: distinct(&poles),
+                zeros_distinct: distinct(&zeros),
+            }),
         }
     }
 }
