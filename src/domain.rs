@@ -55,7 +55,7 @@
 //! - D. C. Karnopp, D. L. Margolis, R. C. Rosenberg, "System Dynamics", Wiley (gyrators).
 
 use crate::number::Rational;
-use crate::realization::network::{ElementKind, Network};
+use crate::realization::network::{ElementKind, Exactness, Network};
 use num_complex::Complex64;
 use num_traits::{One, Signed};
 use std::collections::BTreeMap;
@@ -257,6 +257,8 @@ pub struct Part {
     pub value: Rational,
     /// For a coupled inductor, which end carries the dot.
     pub dot: Option<Dot>,
+    /// How exactly the value is known (an irrational value is stored as its nearest `f64`).
+    pub exactness: Exactness,
 }
 
 /// A node of a circuit tree in the physical sense of its domain.
@@ -327,7 +329,7 @@ impl fmt::Display for DomainError {
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
         match self {
             DomainError::NoCounterpart { domain, what } => {
-                write!(f, "{what} has no counterpart in the {domain} domain (use bott-duffin for a transformerless network)")
+                write!(f, "{what} has no counterpart in the {domain} domain (use bott_duffin for a transformerless network)")
             }
             DomainError::NonPositiveKt { kt } => {
                 write!(f, "the motor constant K_T must be positive, got {kt}")
@@ -428,14 +430,28 @@ struct Builder<'a> {
 }
 
 impl Builder<'_> {
-    fn part(&mut self, kind: PartKind, value: Rational, dot: Option<Dot>) -> Node {
+    fn part_with(
+        &mut self,
+        kind: PartKind,
+        value: Rational,
+        exactness: Exactness,
+        dot: Option<Dot>,
+    ) -> Node {
         let n = self.counters.entry(kind).or_insert(0);
         *n += 1;
+        // An algebraic value is re-rounded from its exact form after the domain's scaling.
+        let value = match &exactness {
+            Exactness::Algebraic(a) => {
+                crate::poly::algebraic::RealNumber::Algebraic((**a).clone()).rounded()
+            }
+            _ => value,
+        };
         Node::Part(Part {
             name: format!("{}{}", kind.prefix(), n),
             kind,
             value,
             dot,
+            exactness,
         })
     }
 
@@ -463,47 +479,52 @@ impl Builder<'_> {
                 }
                 let v = e.value.clone();
                 let one = Rational::one();
+                let ex = &e.exactness;
+                // The value maps as v, c / v or c v: the exactness follows.
+                let same = |b: &mut Self, k: PartKind| b.part_with(k, v.clone(), ex.clone(), None);
+                let recip = |b: &mut Self, k: PartKind, c: &Rational| {
+                    b.part_with(k, c / &v, ex.reciprocal_scaled(c), None)
+                };
+                let scaled = |b: &mut Self, k: PartKind, c: &Rational| {
+                    b.part_with(k, c * &v, ex.scaled(c), None)
+                };
                 Ok(match (self.domain, e.kind) {
                     (Domain::Translational { frame }, k) => match k {
-                        ElementKind::Resistance => self.part(PartKind::Damper, v, None),
-                        ElementKind::Capacitance => self.part(PartKind::Spring, one / v, None),
+                        ElementKind::Resistance => same(self, PartKind::Damper),
+                        ElementKind::Capacitance => recip(self, PartKind::Spring, &one),
                         ElementKind::Inductance => {
                             if *frame == Frame::Grounded && on_frame {
-                                self.part(PartKind::Mass, v, None)
+                                same(self, PartKind::Mass)
                             } else {
-                                self.part(PartKind::Inerter, v, None)
+                                same(self, PartKind::Inerter)
                             }
                         }
                     },
                     (Domain::Rotational, k) => match k {
-                        ElementKind::Resistance => self.part(PartKind::RotaryDamper, v, None),
-                        ElementKind::Capacitance => {
-                            self.part(PartKind::TorsionSpring, one / v, None)
-                        }
-                        ElementKind::Inductance => self.part(PartKind::RotaryInerter, v, None),
+                        ElementKind::Resistance => same(self, PartKind::RotaryDamper),
+                        ElementKind::Capacitance => recip(self, PartKind::TorsionSpring, &one),
+                        ElementKind::Inductance => same(self, PartKind::RotaryInerter),
                     },
                     (Domain::Electrical { mapping }, k) => match mapping {
                         ElectricalMapping::Impedance => match k {
-                            ElementKind::Resistance => self.part(PartKind::Resistor, v, None),
-                            ElementKind::Inductance => self.part(PartKind::Inductor, v, None),
-                            ElementKind::Capacitance => self.part(PartKind::Capacitor, v, None),
+                            ElementKind::Resistance => same(self, PartKind::Resistor),
+                            ElementKind::Inductance => same(self, PartKind::Inductor),
+                            ElementKind::Capacitance => same(self, PartKind::Capacitor),
                         },
                         ElectricalMapping::Mobility => match k {
-                            ElementKind::Resistance => self.part(PartKind::Resistor, one / v, None),
-                            ElementKind::Inductance => self.part(PartKind::Capacitor, v, None),
-                            ElementKind::Capacitance => self.part(PartKind::Inductor, v, None),
+                            ElementKind::Resistance => recip(self, PartKind::Resistor, &one),
+                            ElementKind::Inductance => same(self, PartKind::Capacitor),
+                            ElementKind::Capacitance => same(self, PartKind::Inductor),
                         },
                         ElectricalMapping::Motor { kt } => {
                             let kt2 = kt * kt;
                             match k {
-                                ElementKind::Resistance => {
-                                    self.part(PartKind::Resistor, kt2 / v, None)
-                                }
+                                ElementKind::Resistance => recip(self, PartKind::Resistor, &kt2),
                                 ElementKind::Inductance => {
-                                    self.part(PartKind::Capacitor, v / kt2, None)
+                                    scaled(self, PartKind::Capacitor, &(&one / &kt2))
                                 }
                                 ElementKind::Capacitance => {
-                                    self.part(PartKind::Inductor, kt2 * v, None)
+                                    scaled(self, PartKind::Inductor, &kt2)
                                 }
                             }
                         }
@@ -550,9 +571,14 @@ impl Builder<'_> {
                 // Lp from the port terminal to the junction x; from x the capacitor C2 to the
                 // return rail in parallel with Ls followed by the load. The T-equivalent of the pair
                 // has arms Lp - M = L1, Ls - M = L3 and M = L2 in the shunt (see `network`).
-                let lp = self.part(PartKind::Inductor, b.primary(), Some(Dot::Left));
-                let c2 = self.part(PartKind::Capacitor, b.c2.clone(), None);
-                let ls = self.part(PartKind::Inductor, b.secondary(), Some(Dot::Right));
+                let ex = if b.rounded {
+                    Exactness::Rounded
+                } else {
+                    Exactness::Exact
+                };
+                let lp = self.part_with(PartKind::Inductor, b.primary(), ex.clone(), Some(Dot::Left));
+                let c2 = self.part_with(PartKind::Capacitor, b.c2.clone(), ex.clone(), None);
+                let ls = self.part_with(PartKind::Inductor, b.secondary(), ex, Some(Dot::Right));
                 let load = self.node(&b.load, false)?;
                 let name = |x: &Node| match x {
                     Node::Part(p) => p.name.clone(),
@@ -787,6 +813,7 @@ mod tests {
             l3: ratio(-1, 4),
             c2: rat(1),
             load: Network::r(ratio(1, 4)),
+            rounded: false,
         }));
         assert!(map(
             &b,

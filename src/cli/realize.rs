@@ -18,43 +18,6 @@ use crate::realization::{self, auto, Method};
 use anyhow::{anyhow, bail, Context};
 use clap::{Args, ValueEnum};
 
-/// The realization method.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, ValueEnum)]
-pub enum FormArg {
-    /// Foster's first form.
-    Foster1,
-    /// Foster's second form.
-    Foster2,
-    /// Cauer's first form.
-    Cauer1,
-    /// Cauer's second form.
-    Cauer2,
-    /// The general ladder continued fraction (eq. 54).
-    Ladder,
-    /// Brune's cycle (coupled inductors).
-    Brune,
-    /// Bott-Duffin (transformerless).
-    BottDuffin,
-    /// The simplest method that succeeds.
-    Auto,
-}
-
-impl FormArg {
-    /// The library method.
-    pub fn method(self) -> Method {
-        match self {
-            FormArg::Foster1 => Method::Foster1,
-            FormArg::Foster2 => Method::Foster2,
-            FormArg::Cauer1 => Method::Cauer1,
-            FormArg::Cauer2 => Method::Cauer2,
-            FormArg::Ladder => Method::Ladder,
-            FormArg::Brune => Method::Brune,
-            FormArg::BottDuffin => Method::BottDuffin,
-            FormArg::Auto => Method::Auto,
-        }
-    }
-}
-
 /// The physical domain.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, ValueEnum)]
 pub enum DomainArg {
@@ -103,9 +66,10 @@ pub struct RealizeArgs {
     /// Denominator coefficients, descending, comma separated (instead of EXPR).
     #[arg(long, allow_hyphen_values = true)]
     pub den: Option<String>,
-    /// The realization method.
-    #[arg(long, value_enum, default_value = "auto")]
-    pub form: FormArg,
+    /// The realization method: foster1, foster2, cauer1, cauer2, ladder, brune, bott_duffin or
+    /// auto (the names of `realization::Method::NAMES`, the same as in the `.bg` language).
+    #[arg(long, default_value = "auto")]
+    pub form: String,
     /// The physical domain.
     #[arg(long, value_enum, default_value = "electrical")]
     pub domain: DomainArg,
@@ -222,7 +186,7 @@ pub fn render(
     };
     Ok(match format {
         FormatArg::Text => emit::text::emit(&doc),
-        FormatArg::Json => serde_json::to_string_pretty(&emit::json::emit(&doc))? + "\n",
+        FormatArg::Json => serde_json::to_string_pretty(&emit::json::document(&doc))? + "\n",
         FormatArg::Spice => emit::spice::emit(&doc),
         FormatArg::Dot => emit::dot::emit(&doc),
         FormatArg::Svg => emit::svg::emit(&doc),
@@ -239,7 +203,11 @@ pub fn run(args: &RealizeArgs) -> anyhow::Result<()> {
     } else {
         args.format
     };
-    let out = render(&z, args.form.method(), &domain, format, &args.name)?;
+    let parsed = Method::parse(args.form.trim()).map_err(|e| anyhow!("--form: {e}"))?;
+    if let Some(w) = &parsed.warning {
+        eprintln!("warning: {w}");
+    }
+    let out = render(&z, parsed.method, &domain, format, &args.name)?;
     print!("{out}");
     Ok(())
 }

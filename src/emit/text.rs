@@ -51,8 +51,13 @@ fn tree(n: &Node, depth: usize, out: &mut String) {
                 Some(crate::domain::Dot::Right) => " (dot right)",
                 None => "",
             };
+            let how = match &p.exactness {
+                crate::realization::Exactness::Exact => "",
+                crate::realization::Exactness::Algebraic(_) => " (irrational: algebraic)",
+                crate::realization::Exactness::Rounded => " (from f64 roundings)",
+            };
             out.push_str(&format!(
-                "{pad}{} {} = {} {}{dot}\n",
+                "{pad}{} {} = {} {}{dot}{how}\n",
                 p.kind.noun(),
                 p.name,
                 fmt_value(&p.value),

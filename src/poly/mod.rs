@@ -20,6 +20,7 @@
 //! - A. Edelman and H. Murakami, "Polynomial roots from companion matrix eigenvalues",
 //!   Math. Comp. 64 (1995).
 
+pub mod algebraic;
 mod polynomial;
 mod rational_function;
 pub mod realroot;

@@ -291,6 +291,24 @@ impl<T: Scalar> Poly<T> {
     /// whose coefficients are below a relative tolerance of the dividend counts as zero, which
     /// makes the result a numerical (approximate) GCD.
     pub fn gcd(&self, other: &Self) -> Self {
+        // Exact coefficients: the gcd of the primitive integer polynomials (a primitive
+        // remainder sequence, after a modular test that settles the common coprime case at
+        // once), which avoids the coefficient growth of Euclid's algorithm over the rationals.
+        if T::EXACT {
+            let any_a = self as &dyn std::any::Any;
+            let any_b = other as &dyn std::any::Any;
+            if let (Some(a), Some(b)) = (
+                any_a.downcast_ref::<Poly<Rational>>(),
+                any_b.downcast_ref::<Poly<Rational>>(),
+            ) {
+                let g = super::realroot::gcd(&a.to_integer_primitive(), &b.to_integer_primitive());
+                let g = Poly::<Rational>::from_integers(&g).monic();
+                let boxed: Box<dyn std::any::Any> = Box::new(g);
+                if let Ok(g) = boxed.downcast::<Poly<T>>() {
+                    return *g;
+                }
+            }
+        }
         let mut a = self.clone();
         let mut b = other.clone();
         if a.degree_or_zero() < b.degree_or_zero() {

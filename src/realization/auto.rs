@@ -1,8 +1,10 @@
 //! `auto`: the simplest passive realization that succeeds.
 //!
 //! Every concrete method is tried in the order of [`Method::CONCRETE`] (Foster I and II, Cauer I
-//! and II, ladder, Brune, Bott-Duffin). Among those that succeed the one with the fewest parts
-//! wins ([`Network::element_count`], where a Brune section counts its two coupled inductors and
+//! and II, ladder, Brune, Bott-Duffin), except that Brune and Bott-Duffin are skipped when the
+//! ladder succeeds: all three run the same engine ([`super::ladder`]) and differ only at a minimum
+//! function, which a successful ladder never meets, so they would build the same network. Among
+//! those that succeed the one with the fewest parts wins ([`Network::element_count`], where a Brune section counts its two coupled inductors and
 //! its capacitor); ties go to an exact verification, then to the earlier method. With
 //! [`Preference::Transformerless`] realizations with coupled inductors are left out (they have no
 //! mechanical counterpart, see [`crate::domain`]). The result's notes say which method was chosen
@@ -19,13 +21,27 @@ pub enum Preference {
     Transformerless,
 }
 
-/// Tries every method and returns the simplest success (see the module documentation).
+/// Returns the simplest success (see the module documentation).
 pub fn auto(z: &Rf, preference: Preference) -> Result<Realization, RealizationError> {
     let mut best: Option<Realization> = None;
     let mut attempts: Vec<(Method, String)> = Vec::new();
+    let mut ladder_succeeded = false;
     for m in Method::CONCRETE {
+        if ladder_succeeded && matches!(m, Method::Brune | Method::BottDuffin) {
+            // The ladder engine met no minimum function, so Brune and Bott-Duffin, which differ
+            // from it only there, would build the same network.
+            attempts.push((m, "not tried: the ladder realizes the function, and this method would build the same network".into()));
+            continue;
+        }
+        if preference == Preference::Transformerless && m == Method::Brune {
+            attempts.push((m, "not tried: needs coupled inductors".into()));
+            continue;
+        }
         match realize(z, m) {
             Ok(r) => {
+                if m == Method::Ladder {
+                    ladder_succeeded = true;
+                }
                 if preference == Preference::Transformerless && r.network.brune_sections() > 0 {
                     attempts.push((m, "needs coupled inductors".into()));
                     continue;

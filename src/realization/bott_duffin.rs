@@ -32,9 +32,10 @@
 use super::ladder::Engine;
 use super::{
     divide_out, inv, mod_s2_plus, remove_jw_pole, require_positive, rf, round_rational, round_rf,
-    snap_root, Network, RealizationError, Rf, P,
+    Network, RealizationError, Rf, P,
 };
-use crate::number::{rational_from_f64, Rational};
+use crate::number::Rational;
+use crate::poly::algebraic::{real_roots, RealNumber};
 use num_traits::{One, Signed, Zero};
 
 /// The Bott-Duffin step on the minimum function `zm` at `u = w1^2` with `L1 = X1 / w1`.
@@ -58,7 +59,7 @@ pub(crate) fn cycle(
     let net = impedance_form(engine, &y, &u, &ly)?;
     net.dual().ok_or_else(|| RealizationError::NotRealizable {
         method: engine.method,
-        reason: "bott-duffin: the admittance form has no dual".into(),
+        reason: "bott_duffin: the admittance form has no dual".into(),
     })
 }
 
@@ -72,41 +73,38 @@ fn impedance_form(
     require_positive(
         l,
         method,
-        "bott-duffin: the reactance slope at the minimum frequency",
+        "bott_duffin: the reactance slope at the minimum frequency",
         "L",
     )?;
     let one = Rational::one();
     let s = P::monomial(one.clone(), 1);
     // k > 0 with N(k) - L k D(k) = 0.
     let p = z.num().clone() - (s.clone() * z.den().clone()).scale(l);
-    let mut k: Option<Rational> = None;
-    let mut kf: Option<f64> = None;
-    for r in crate::poly::roots(&p.map_f64()) {
-        if r.im.abs() <= 1e-7 * (1.0 + r.re.abs()) && r.re > 0.0 {
-            if let Some(q) = snap_root(&p, r.re) {
-                if q.is_positive() {
-                    k = Some(q);
-                    break;
-                }
-            }
-            if kf.is_none() {
-                kf = Some(r.re);
-            }
-        }
-    }
-    let k = match (k, kf) {
-        (Some(k), _) => k,
-        (None, Some(x)) => {
+    // The exact positive roots of p: a rational one if there is one, else the smallest.
+    let positive: Vec<RealNumber> = real_roots(&p)
+        .roots
+        .into_iter()
+        .map(|r| r.value)
+        .filter(|x| x.signum() > 0)
+        .collect();
+    let k = match positive
+        .iter()
+        .find(|x| matches!(x, RealNumber::Rational(_)))
+        .or(positive.first())
+    {
+        Some(RealNumber::Rational(k)) => k.clone(),
+        Some(x) => {
             engine.exact = false;
             engine.notes.push(format!(
-                "bott-duffin: k = {x:.12e} is irrational, rounded to f64"
+                "bott_duffin: k = {:.17e} is irrational, rounded to f64",
+                x.to_f64()
             ));
-            rational_from_f64(x).map_err(|e| RealizationError::Poly(e.to_string()))?
+            x.rounded()
         }
-        (None, None) => {
+        None => {
             return Err(RealizationError::NotRealizable {
                 method,
-                reason: "bott-duffin: no positive k with Z(k) = L k".into(),
+                reason: "bott_duffin: no positive k with Z(k) = L k".into(),
             })
         }
     };
@@ -123,27 +121,27 @@ fn impedance_form(
         &lin,
         exact,
         method,
-        "bott-duffin: Richards' numerator",
+        "bott_duffin: Richards' numerator",
     )?;
     let den = divide_out(
         &den,
         &lin,
         exact,
         method,
-        "bott-duffin: Richards' denominator",
+        "bott_duffin: Richards' denominator",
     )?;
     let rr = rf(num, den)?;
     let rr = if exact { rr } else { round_rf(&rr)? };
     if rr.is_zero() {
         return Err(RealizationError::NotRealizable {
             method,
-            reason: "bott-duffin: Richards' function vanishes".into(),
+            reason: "bott_duffin: Richards' function vanishes".into(),
         });
     }
     // Branch A: R0/R (pole pair) in parallel with the inductor R0/k.
     let za = super::cst(r0.clone()) * inv(&rr)?;
     let (ra, za_rest) = remove_jw_pole(&za, u, exact, method)?;
-    require_positive(&ra, method, "bott-duffin: the tank of R0/R", "C")?;
+    require_positive(&ra, method, "bott_duffin: the tank of R0/R", "C")?;
     let tank = Network::parallel(vec![Network::l(&ra / u), Network::c(&one / &ra)]);
     let a_inner = if za_rest.is_zero() {
         tank
@@ -155,7 +153,7 @@ fn impedance_form(
     // Branch B: R0 R (zero pair) in parallel with the capacitor 1/(k R0).
     let yb = inv(&(super::cst(r0.clone()) * rr))?;
     let (rb, yb_rest) = remove_jw_pole(&yb, u, exact, method)?;
-    require_positive(&rb, method, "bott-duffin: the shunt branch of R0 R", "L")?;
+    require_positive(&rb, method, "bott_duffin: the shunt branch of R0 R", "L")?;
     let shunt = Network::series(vec![Network::l(&one / &rb), Network::c(&rb / u)]);
     let mut b_parts = vec![Network::c(&one / (&k * &r0)), shunt];
     if !yb_rest.is_zero() {
@@ -164,7 +162,7 @@ fn impedance_form(
     }
     let branch_b = Network::parallel(b_parts);
     engine.notes.push(format!(
-        "bott-duffin: w1 = {} rad/s, k = {}, R0 = Z(k) = {}",
+        "bott_duffin: w1 = {} rad/s, k = {}, R0 = Z(k) = {}",
         crate::number::format_f64(crate::number::rational_to_f64(u).sqrt(), 6),
         crate::domain::fmt_value(&k),
         crate::domain::fmt_value(&r0)

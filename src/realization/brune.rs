@@ -81,6 +81,7 @@ pub(crate) fn cycle(
         l3,
         c2,
         load,
+        rounded: !exact,
     };
     if !section.is_physical() && exact {
         return Err(RealizationError::NotRealizable {

@@ -14,19 +14,25 @@
 //! | RL, `x = s` | `F = Z/s`: `L = c`, `R = r_0`, tank `R = r`, `L = r/a` | `F = Y`: `R = 1/c`, `L = 1/r_0`, branch `R = a/r`, `L = 1/r` |
 //!
 //! An LC function is odd (`Z(-s) = -Z(s)`); RC and RL are tried in that order otherwise. The
-//! poles are found exactly when they are rational; otherwise they are rounded to `f64` and the
-//! residues computed in floating point, and the realization is verified to a tolerance.
+//! poles are the exact real roots of the denominator of `F`
+//! ([`crate::poly::algebraic::real_roots`]): rational ones exactly, the others as algebraic
+//! numbers (a square-free integer polynomial and an isolating interval). Whether a pole is
+//! complex, multiple or in the right half plane is decided on these exact roots. Each element
+//! value is a quotient `a(p) / b(p)` of polynomials at its pole `p`, computed exactly
+//! ([`crate::poly::algebraic::quotient_at`]): rational when `p` is, otherwise an algebraic number
+//! whose nearest `f64` is stored in the network (the element says so), and the realization is then
+//! verified to the bound [`super::APPROXIMATE_TOLERANCE`].
 //!
 //! # References
 //! - R. M. Foster, "A reactance theorem", Bell Syst. Tech. J. 3 (1924), 259-267.
 //! - M. E. Van Valkenburg, "Introduction to Modern Network Synthesis" (1960), ch. 5-6.
 
 use super::{
-    deg, even_in_x, odd_in_x, rational_roots, require_positive, rf, Method, Network,
+    deg, even_in_x, odd_in_x, require_positive, rf, ElementKind, Method, Network,
     RealizationError, Rf, P,
 };
-use crate::number::{rational_from_f64, Rational};
-use num_complex::Complex64;
+use crate::number::Rational;
+use crate::poly::algebraic::{quotient_at, real_roots, RealNumber};
 use num_traits::{One, Signed, Zero};
 
 /// Which Foster form.
@@ -60,13 +66,6 @@ impl Class {
     }
 }
 
-/// Partial fractions in `x`: `c + r0/x + sum r_i/(x + a_i)`.
-struct Fractions {
-    constant: Rational,
-    at_zero: Rational,
-    terms: Vec<(Rational, Rational)>,
-    exact: bool,
-}
 
 /// Whether `z` is odd, `Z(-s) = -Z(s)`.
 pub fn is_odd(z: &Rf) -> bool {
@@ -162,23 +161,38 @@ fn realize_class(
     if fr.at_zero.is_negative() {
         require_positive(&fr.at_zero, method, step("the residue at x = 0"), "k")?;
     }
-    for (a, r) in &fr.terms {
-        require_positive(
-            r,
-            method,
-            step(&format!(
-                "the residue at x = -{}",
-                crate::domain::fmt_value(a)
-            )),
-            "k",
-        )?;
+    for t in &fr.terms {
+        if t.residue.signum() <= 0 {
+            return Err(RealizationError::NegativeElement {
+                method,
+                step: step(&format!(
+                    "the residue at x = {}",
+                    crate::number::format_f64(t.pole.to_f64(), 12)
+                )),
+                element: "k",
+                value: t.residue.to_f64(),
+            });
+        }
     }
     let one = Rational::one();
     let inv = |x: &Rational| &one / x;
     let mut parts = Vec::new();
     let c = &fr.constant;
     let r0 = &fr.at_zero;
+    use ElementKind::{Capacitance as C, Inductance as L, Resistance as R};
     use Network as N;
+    // Each term's element values as exact quotients at its pole p (a = -p, r = rem(p)/d'(p)):
+    // `r / a`, `1 / r`, `a / r`, `r`.
+    let x = P::monomial(Rational::one(), 1);
+    let q = |a: &P, b: &P, t: &Term| -> Result<RealNumber, RealizationError> {
+        quotient_at(a, b, &t.pole).ok_or_else(|| RealizationError::NotRealizable {
+            method,
+            reason: format!("{}: a pole is not simple", class.name()),
+        })
+    };
+    let r_over_a = |t: &Term| q(&fr.rem, &(fr.dprime.clone() * x.clone()).scale(&-one.clone()), t);
+    let one_over_r = |t: &Term| q(&fr.dprime, &fr.rem, t);
+    let a_over_r = |t: &Term| q(&(fr.dprime.clone() * x.clone()).scale(&-one.clone()), &fr.rem, t);
     match (class, form) {
         (Class::Lc, FosterForm::First) => {
             if c.is_positive() {
@@ -187,8 +201,11 @@ fn realize_class(
             if r0.is_positive() {
                 parts.push(N::c(inv(r0)));
             }
-            for (a, r) in &fr.terms {
-                parts.push(N::parallel(vec![N::l(r / a), N::c(inv(r))]));
+            for t in &fr.terms {
+                parts.push(N::parallel(vec![
+                    N::element(L, &r_over_a(t)?),
+                    N::element(C, &one_over_r(t)?),
+                ]));
             }
         }
         (Class::Lc, FosterForm::Second) => {
@@ -198,8 +215,11 @@ fn realize_class(
             if r0.is_positive() {
                 parts.push(N::l(inv(r0)));
             }
-            for (a, r) in &fr.terms {
-                parts.push(N::series(vec![N::l(inv(r)), N::c(r / a)]));
+            for t in &fr.terms {
+                parts.push(N::series(vec![
+                    N::element(L, &one_over_r(t)?),
+                    N::element(C, &r_over_a(t)?),
+                ]));
             }
         }
         (Class::Rc, FosterForm::First) => {
@@ -209,8 +229,11 @@ fn realize_class(
             if r0.is_positive() {
                 parts.push(N::c(inv(r0)));
             }
-            for (a, r) in &fr.terms {
-                parts.push(N::parallel(vec![N::r(r / a), N::c(inv(r))]));
+            for t in &fr.terms {
+                parts.push(N::parallel(vec![
+                    N::element(R, &r_over_a(t)?),
+                    N::element(C, &one_over_r(t)?),
+                ]));
             }
         }
         (Class::Rc, FosterForm::Second) => {
@@ -220,8 +243,11 @@ fn realize_class(
             if r0.is_positive() {
                 parts.push(N::r(inv(r0)));
             }
-            for (a, r) in &fr.terms {
-                parts.push(N::series(vec![N::r(inv(r)), N::c(r / a)]));
+            for t in &fr.terms {
+                parts.push(N::series(vec![
+                    N::element(R, &one_over_r(t)?),
+                    N::element(C, &r_over_a(t)?),
+                ]));
             }
         }
         (Class::Rl, FosterForm::First) => {
@@ -231,8 +257,11 @@ fn realize_class(
             if r0.is_positive() {
                 parts.push(N::r(r0.clone()));
             }
-            for (a, r) in &fr.terms {
-                parts.push(N::parallel(vec![N::r(r.clone()), N::l(r / a)]));
+            for t in &fr.terms {
+                parts.push(N::parallel(vec![
+                    N::element(R, &t.residue),
+                    N::element(L, &r_over_a(t)?),
+                ]));
             }
         }
         (Class::Rl, FosterForm::Second) => {
@@ -242,8 +271,11 @@ fn realize_class(
             if r0.is_positive() {
                 parts.push(N::l(inv(r0)));
             }
-            for (a, r) in &fr.terms {
-                parts.push(N::series(vec![N::r(a / r), N::l(inv(r))]));
+            for t in &fr.terms {
+                parts.push(N::series(vec![
+                    N::element(R, &a_over_r(t)?),
+                    N::element(L, &one_over_r(t)?),
+                ]));
             }
         }
     }
@@ -264,7 +296,26 @@ fn form_name(form: FosterForm) -> &'static str {
     }
 }
 
+/// One partial fraction `r / (x - p)` with `p < 0`.
+struct Term {
+    pole: RealNumber,
+    residue: RealNumber,
+}
+
+/// Partial fractions in `x`: `c + r0/x + sum r_i/(x - p_i)`, with the remainder `rem` over the
+/// denominator `d` kept so that every value can be computed exactly at its pole.
+struct Fractions {
+    constant: Rational,
+    at_zero: Rational,
+    terms: Vec<Term>,
+    rem: P,
+    dprime: P,
+    exact: bool,
+}
+
 /// Partial fractions of `f` with simple real non-positive poles and a constant polynomial part.
+/// Every decision (complex, multiple, in the right half plane) is made on the exact roots of the
+/// denominator ([`crate::poly::algebraic::real_roots`]).
 fn fractions(f: &Rf, method: Method, class: Class) -> Result<Fractions, RealizationError> {
     let not = |reason: String| RealizationError::NotRealizable {
         method,
@@ -282,78 +333,55 @@ fn fractions(f: &Rf, method: Method, class: Class) -> Result<Fractions, Realizat
     let constant = q.coeff(0);
     let d = f.den().clone();
     let dprime = d.derivative();
-    let (roots, all_rational) = rational_roots(&d);
+    let roots = real_roots(&d);
+    if roots.nonreal > 0 {
+        return Err(not(format!(
+            "{} complex pole{} (exactly)",
+            roots.nonreal,
+            if roots.nonreal == 1 { "" } else { "s" }
+        )));
+    }
+    if let Some(m) = roots.roots.iter().find(|r| r.multiplicity > 1) {
+        return Err(not(format!(
+            "a pole of multiplicity {} at x = {}",
+            m.multiplicity,
+            crate::number::format_f64(m.value.to_f64(), 12)
+        )));
+    }
     let mut at_zero = Rational::zero();
     let mut terms = Vec::new();
-    if all_rational {
-        let mut sorted = roots.clone();
-        sorted.sort();
-        for w in sorted.windows(2) {
-            if w[0] == w[1] {
-                return Err(not("a multiple pole".into()));
-            }
+    let mut exact = true;
+    for root in roots.roots.iter().rev() {
+        let p = &root.value;
+        if p.signum() > 0 {
+            return Err(not(format!(
+                "a pole in the right half plane at x = {}",
+                crate::number::format_f64(p.to_f64(), 12)
+            )));
         }
-        for p in sorted.iter().rev() {
-            if p.is_positive() {
-                return Err(not(format!(
-                    "a pole in the right half plane at {}",
-                    crate::domain::fmt_value(p)
-                )));
-            }
-            let r = rem.eval(p) / dprime.eval(p);
-            if p.is_zero() {
-                at_zero = r;
-            } else {
-                terms.push((-p.clone(), r));
-            }
-        }
-        return Ok(Fractions {
-            constant,
-            at_zero,
-            terms,
-            exact: true,
-        });
-    }
-    // Irrational poles: floating residues, rounded to rationals.
-    let fd = d.map_f64();
-    let frem = rem.map_f64();
-    let fdp = dprime.map_f64();
-    let mut approx: Vec<f64> = Vec::new();
-    for r in crate::poly::roots(&fd) {
-        if r.im.abs() > 1e-7 * (1.0 + r.re.abs()) {
-            return Err(not("a complex pole".into()));
-        }
-        approx.push(r.re);
-    }
-    approx.sort_by(|a, b| b.partial_cmp(a).unwrap_or(std::cmp::Ordering::Equal));
-    let scale = approx.iter().fold(1e-300f64, |m, x| m.max(x.abs()));
-    for w in approx.windows(2) {
-        if (w[0] - w[1]).abs() <= 1e-9 * scale {
-            return Err(not("a multiple pole".into()));
-        }
-    }
-    for p in approx {
-        if p > 1e-12 * scale {
-            return Err(not(format!("a pole in the right half plane at {p:.6e}")));
-        }
-        let x = Complex64::new(p, 0.0);
-        let r = (frem.eval_complex(x) / fdp.eval_complex(x)).re;
-        let rr = rational_from_f64(r).map_err(|e| RealizationError::Poly(e.to_string()))?;
-        if p.abs() <= 1e-12 * scale {
-            at_zero = rr;
+        let r = quotient_at(&rem, &dprime, p).ok_or_else(|| not("a pole is not simple".into()))?;
+        if p.signum() == 0 {
+            at_zero = r
+                .as_rational()
+                .cloned()
+                .expect("the residue at a rational pole is rational");
         } else {
-            terms.push((
-                rational_from_f64(-p).map_err(|e| RealizationError::Poly(e.to_string()))?,
-                rr,
-            ));
+            if !matches!(p, RealNumber::Rational(_)) {
+                exact = false;
+            }
+            terms.push(Term {
+                pole: p.clone(),
+                residue: r,
+            });
         }
     }
-    let _ = crate::number::rational_to_f64(&constant);
     Ok(Fractions {
         constant,
         at_zero,
         terms,
-        exact: false,
+        rem,
+        dprime,
+        exact,
     })
 }
 

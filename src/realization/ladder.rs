@@ -29,10 +29,11 @@
 
 use super::{
     build_ladder, cst, deg, even_in_x, inv, mod_s2_plus, negate_variable, over_s, pole_at_infinity,
-    pole_at_zero, rational_roots, remove_jw_pole, require_positive, round_rational, round_rf,
-    snap_root, times_s, value_at_infinity, value_at_zero, Method, Network, RealizationError, Rf, P,
+    pole_at_zero, remove_jw_pole, require_positive, round_rational, round_rf, times_s,
+    value_at_infinity, value_at_zero, Method, Network, RealizationError, Rf, P,
 };
-use crate::number::{rational_from_f64, Rational};
+use crate::number::Rational;
+use crate::poly::algebraic::{quotient_at, real_roots, RealNumber};
 use num_complex::Complex64;
 use num_traits::{One, Signed, Zero};
 
@@ -217,7 +218,7 @@ impl Engine {
                                 return Err(RealizationError::NotRealizable {
                                     method,
                                     reason: format!(
-                                        "step {step}: the real part of {arm} dips below min({arm}(0), {arm}(inf)) at a finite frequency (a minimum function: use brune or bott-duffin)"
+                                        "step {step}: the real part of {arm} dips below min({arm}(0), {arm}(inf)) at a finite frequency (a minimum function: use brune or bott_duffin)"
                                     ),
                                 });
                             }
@@ -274,34 +275,29 @@ impl Engine {
         Ok(build_ladder(arms, tail))
     }
 
-    /// Whether `Re W(jw) >= c` everywhere (so that removing `c` keeps `W` positive real), tested
-    /// exactly through the sign of the polynomial `a(u) - c b(u)` on `u >= 0` by its `f64` roots;
-    /// a root of odd multiplicity on `u > 0` means the real part crosses `c`.
+    /// Whether `Re W(jw) >= c` everywhere (so that removing `c` keeps `W` positive real), decided
+    /// exactly: `a(u) - c b(u)` is non-negative at `u = 0` and at infinity by the choice of `c`, so
+    /// it stays non-negative on `u > 0` unless it has a positive root of odd multiplicity.
     fn fits_below_real_part(&self, w: &Rf, c: &Rational) -> bool {
         let (a, b) = real_part_polys(w);
         let g = a - b.scale(c);
         if g.is_zero() {
             return true;
         }
-        // Leading coefficient sign gives the sign at u -> inf; the value at u = 0 too; any sign
-        // change on u > 0 shows up as a simple positive root.
-        let gf = g.map_f64();
-        let scale = gf.ascending().iter().fold(0.0f64, |m, x| m.max(x.abs()));
-        for r in crate::poly::roots(&gf) {
-            if r.im.abs() <= 1e-7 * (1.0 + r.re.abs()) && r.re > 1e-12 {
-                // Evaluate just left and right of the root.
-                let h = 1e-4 * r.re.max(1e-9);
-                let left = gf.eval(&(r.re - h));
-                let right = gf.eval(&(r.re + h));
-                if (left < -1e-12 * scale) || (right < -1e-12 * scale) {
-                    return false;
-                }
+        let gi = g.to_integer_primitive();
+        for (f, m) in crate::poly::realroot::square_free_decomposition(&gi) {
+            if m % 2 == 1 && !crate::poly::realroot::isolate_positive_roots(&f).is_empty() {
+                return false;
             }
         }
         true
     }
 
-    /// The minimum of `Re W(jw)` over `0 <= w <= inf`.
+    /// The minimum of `Re W(jw)` over `0 <= w <= inf`, decided exactly: the critical points of
+    /// `a(u) / b(u)` on `u > 0` are the exact positive roots of `a' b - a b'`, the values there
+    /// are exact ([`quotient_at`]), and the comparison with the end value is the exact sign of
+    /// `(a - c b) / b` at the critical point. A minimum at an irrational `u`, or with an irrational
+    /// value, is rounded to `f64` and the engine is marked inexact.
     fn minimum_real_part(&mut self, w: &Rf) -> Result<Minimum, RealizationError> {
         let c_inf = value_at_infinity(w).expect("no pole at infinity is left");
         let c_0 = value_at_zero(w).expect("no pole at zero is left");
@@ -312,64 +308,60 @@ impl Engine {
         if crit.is_zero() {
             return Ok(Minimum::Endpoint(end));
         }
-        let af = a.map_f64();
-        let bf = b.map_f64();
-        let end_f = crate::number::rational_to_f64(&end);
-        let mut best: Option<(f64, f64)> = None;
-        for r in crate::poly::roots(&crit.map_f64()) {
-            if r.im.abs() > 1e-7 * (1.0 + r.re.abs()) || r.re <= 0.0 {
+        let below = a.clone() - b.scale(&end);
+        let mut best: Option<(RealNumber, RealNumber, f64)> = None;
+        for root in real_roots(&crit).roots {
+            let u = root.value;
+            if u.signum() <= 0 {
                 continue;
             }
-            let bu = bf.eval(&r.re);
-            if bu <= 0.0 {
-                continue;
+            // Only critical points strictly below the end value matter.
+            match quotient_at(&below, &b, &u) {
+                Some(d) if d.signum() < 0 => {}
+                _ => continue,
             }
-            let val = af.eval(&r.re) / bu;
-            if best.map(|(_, v)| val < v).unwrap_or(true) {
-                best = Some((r.re, val));
+            let Some(val) = quotient_at(&a, &b, &u) else {
+                continue;
+            };
+            let vf = val.to_f64();
+            if best.as_ref().map(|(_, _, v)| vf < *v).unwrap_or(true) {
+                best = Some((u, val, vf));
             }
         }
-        let scale = end_f.abs().max(c_0_or_inf_scale(w));
-        match best {
-            Some((u_f, val)) if val < end_f - 1e-10 * scale => {
-                // Prefer an exact critical point.
-                if let Some(u) = snap_root(&crit, u_f) {
-                    if u.is_positive() {
-                        let r = a.eval(&u) / b.eval(&u);
-                        if r.is_negative() {
-                            return Err(RealizationError::NotPositiveReal {
-                                method: self.method,
-                                reason: format!(
-                                    "Re Z(jw) = {} < 0 at w^2 = {}",
-                                    crate::domain::fmt_value(&r),
-                                    crate::domain::fmt_value(&u)
-                                ),
-                            });
-                        }
-                        return Ok(Minimum::Interior { u, r });
-                    }
-                }
-                if val < -1e-9 * scale {
-                    return Err(RealizationError::NotPositiveReal {
-                        method: self.method,
-                        reason: format!("Re Z(jw) = {val:.6e} < 0 at w^2 = {u_f:.6e}"),
-                    });
-                }
+        let Some((u, val, vf)) = best else {
+            return Ok(Minimum::Endpoint(end));
+        };
+        if val.signum() < 0 {
+            return Err(RealizationError::NotPositiveReal {
+                method: self.method,
+                reason: format!(
+                    "Re Z(jw) = {} < 0 at w^2 = {}",
+                    crate::number::format_f64(vf, 6),
+                    crate::number::format_f64(u.to_f64(), 6)
+                ),
+            });
+        }
+        match (&u, &val) {
+            (RealNumber::Rational(u), RealNumber::Rational(r)) => Ok(Minimum::Interior {
+                u: u.clone(),
+                r: r.clone(),
+            }),
+            _ => {
                 self.exact = false;
                 self.notes.push(format!(
-                    "{}: the minimum of the real part lies at the irrational w^2 = {u_f:.12e}, rounded to f64",
-                    self.method
+                    "{}: the minimum of the real part lies at the irrational w^2 = {:.17e}, rounded to f64",
+                    self.method,
+                    u.to_f64()
                 ));
-                let u =
-                    rational_from_f64(u_f).map_err(|e| RealizationError::Poly(e.to_string()))?;
-                let r = if val <= 0.0 {
-                    Rational::zero()
-                } else {
-                    rational_from_f64(val).map_err(|e| RealizationError::Poly(e.to_string()))?
-                };
-                Ok(Minimum::Interior { u, r })
+                Ok(Minimum::Interior {
+                    u: u.rounded(),
+                    r: if val.signum() == 0 {
+                        Rational::zero()
+                    } else {
+                        val.rounded()
+                    },
+                })
             }
-            _ => Ok(Minimum::Endpoint(end)),
         }
     }
 
@@ -447,16 +439,6 @@ impl Engine {
     }
 }
 
-fn c_0_or_inf_scale(w: &Rf) -> f64 {
-    let a = value_at_infinity(w)
-        .map(|x| crate::number::rational_to_f64(&x).abs())
-        .unwrap_or(0.0);
-    let b = value_at_zero(w)
-        .map(|x| crate::number::rational_to_f64(&x).abs())
-        .unwrap_or(0.0);
-    a.max(b).max(f64::MIN_POSITIVE)
-}
-
 /// `(a(u), b(u))` with `Re W(jw) = a(w^2) / b(w^2)` and `b(u) = |D(jw)|^2`.
 pub(crate) fn real_part_polys(w: &Rf) -> (P, P) {
     let n = w.num();
@@ -466,8 +448,9 @@ pub(crate) fn real_part_polys(w: &Rf) -> (P, P) {
     (negate_variable(&alpha), negate_variable(&delta))
 }
 
-/// The values `u = w^2 > 0` of the rational imaginary-axis poles `s = +-j w` of `w`, found from
-/// `gcd(D(s), D(-s))`. Irrational ones are refused.
+/// The values `u = w^2 > 0` of the imaginary-axis poles `s = +-j w` of `w`, found exactly from
+/// `gcd(D(s), D(-s))` as the exact roots `x = -u` of its even part in `x = s^2`. Irrational ones
+/// are rounded to the nearest `f64`; the flag says whether all were rational.
 fn imaginary_axis_poles(w: &Rf, method: Method) -> Result<(Vec<Rational>, bool), RealizationError> {
     let d = w.den();
     let g = d.gcd(&d.reflect());
@@ -476,33 +459,30 @@ fn imaginary_axis_poles(w: &Rf, method: Method) -> Result<(Vec<Rational>, bool),
     }
     // The pole at zero was removed before, so g is even: a polynomial in x = s^2.
     let gx = even_in_x(&g);
-    let (roots, all) = rational_roots(&gx);
-    let mut xs: Vec<Rational> = roots;
-    if !all {
-        // Irrational frequencies: round every root of the (exact) factor to f64.
-        xs.clear();
-        for r in crate::poly::roots(&gx.map_f64()) {
-            if r.im.abs() > 1e-7 * (1.0 + r.re.abs()) {
-                return Err(RealizationError::NotPositiveReal {
-                    method,
-                    reason: "complex poles symmetric about the imaginary axis".into(),
-                });
-            }
-            xs.push(rational_from_f64(r.re).map_err(|e| RealizationError::Poly(e.to_string()))?);
-        }
+    let roots = real_roots(&gx);
+    if roots.nonreal > 0 {
+        return Err(RealizationError::NotPositiveReal {
+            method,
+            reason: "complex poles symmetric about the imaginary axis".into(),
+        });
     }
     let mut out = Vec::new();
-    for x in xs {
-        if x.is_negative() {
-            let u = -x;
-            if !out.contains(&u) {
-                out.push(u);
+    let mut all = true;
+    for r in roots.roots {
+        match r.value.signum() {
+            s if s < 0 => {
+                if !matches!(r.value, RealNumber::Rational(_)) {
+                    all = false;
+                }
+                out.push(r.value.neg().rounded());
             }
-        } else if !x.is_zero() {
-            return Err(RealizationError::NotPositiveReal {
-                method,
-                reason: "poles on the real axis symmetric about the origin".into(),
-            });
+            0 => {}
+            _ => {
+                return Err(RealizationError::NotPositiveReal {
+                    method,
+                    reason: "poles on the real axis symmetric about the origin".into(),
+                })
+            }
         }
     }
     Ok((out, all))

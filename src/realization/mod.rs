@@ -3,13 +3,26 @@
 //! Every method takes an impedance `Z(s)` as an exact [`RationalFunction<Rational>`] and returns a
 //! [`Realization`]: a canonical [`Network`] of `R`, `L`, `C` elements (and Brune's coupled
 //! inductors), the method that built it, and its [`Verification`]: the network's impedance is
-//! recomputed and compared with the input. It is *exact* when every step could be carried out in
-//! rational arithmetic; when a step needs an irrational number (a pole `s^2 = -w^2` of a Foster
-//! form with `w^2` irrational, the frequency of Brune's minimum, Bott-Duffin's `k`), that number is
-//! rounded to the nearest `f64`, the small remainder it leaves is dropped, and the network is
-//! compared with the input on a logarithmic frequency grid to the relative tolerance
-//! [`APPROXIMATE_TOLERANCE`]. A floating input ([`realize_f64`]) is converted exactly to
-//! rationals and checked against the floats to [`FLOAT_INPUT_TOLERANCE`].
+//! recomputed from its element values and compared with the input.
+//!
+//! Every decision (a pole is complex, multiple, on the imaginary axis or in the right half plane;
+//! the minimum of `Re Z(jw)` lies inside the band; a constant fits below the real part) is made
+//! on exact data: the exact real roots of [`crate::poly::algebraic`] and exact signs, never a
+//! floating tolerance. An element value is exact when it is rational ([`Exactness::Exact`]). A
+//! Foster value at an irrational pole is an algebraic number, kept as such
+//! ([`Exactness::Algebraic`]: a square-free integer polynomial and an isolating interval), with its
+//! nearest `f64` as the network's value. When a step of the ladder engine needs an irrational
+//! number (an imaginary-axis pole `w^2`, the frequency of Brune's minimum, Bott-Duffin's `k`) it is
+//! rounded to the nearest `f64` and the rest of that expansion runs on roundings
+//! ([`Exactness::Rounded`]).
+//!
+//! **Verified** means: the recomputed impedance equals the input exactly ([`Verification::Exact`]),
+//! or, when some value is irrational, the relative coefficient error of
+//! `N D_net - N_net D` ([`coefficient_error`], computed exactly) is at most
+//! [`APPROXIMATE_TOLERANCE`] `= 1e-12` ([`Verification::WithinTolerance`], with the measured error
+//! and the bound). Anything else is [`RealizationError::VerificationFailed`], never a result. A
+//! floating input ([`realize_f64`]) is converted exactly to rationals, realized, and checked
+//! against the floats on a frequency grid to [`FLOAT_INPUT_TOLERANCE`].
 //!
 //! The methods ([`Method`]):
 //! - **Foster I** (`Z` as a sum of partial fractions: series connection of tanks) and **Foster II**
@@ -43,20 +56,21 @@ pub mod bott_duffin;
 pub mod brune;
 pub mod cauer;
 pub mod foster;
+pub mod gewertz;
 pub mod ladder;
 pub mod network;
 
-pub use network::{BruneSection, Element, ElementKind, Network, NetworkError};
+pub use network::{BruneSection, Element, ElementKind, Exactness, Network, NetworkError};
 
 use crate::number::{rational_from_f64, rational_to_f64, Rational};
 use crate::poly::{Poly, RationalFunction};
-use num_bigint::BigInt;
 use num_complex::Complex64;
 use num_traits::{One, Signed, Zero};
 use std::fmt;
 
-/// Relative tolerance of a realization that needed rounded irrational numbers.
-pub const APPROXIMATE_TOLERANCE: f64 = 1e-6;
+/// The bound on the relative coefficient error ([`coefficient_error`]) of a realization whose
+/// element values are irrational (given by their nearest `f64`, or computed from `f64` roundings).
+pub const APPROXIMATE_TOLERANCE: f64 = 1e-12;
 /// Relative tolerance against a floating-point input.
 pub const FLOAT_INPUT_TOLERANCE: f64 = 1e-9;
 
@@ -93,18 +107,101 @@ impl Method {
         Method::BottDuffin,
     ];
 
-    /// The command-line name (`foster1`, `bott-duffin`).
+    /// Every method under its one name, the spelling of both the command line (`--form`) and the
+    /// `.bg` language (`realize ... as bott_duffin`): this table is the only place the names live.
+    pub const NAMES: [(&'static str, Method); 8] = [
+        ("foster1", Method::Foster1),
+        ("foster2", Method::Foster2),
+        ("cauer1", Method::Cauer1),
+        ("cauer2", Method::Cauer2),
+        ("ladder", Method::Ladder),
+        ("brune", Method::Brune),
+        ("bott_duffin", Method::BottDuffin),
+        ("auto", Method::Auto),
+    ];
+
+    /// Old spellings that are still accepted, with a warning naming the canonical one.
+    pub const ALIASES: [(&'static str, Method); 2] = [
+        ("bott-duffin", Method::BottDuffin),
+        ("bottduffin", Method::BottDuffin),
+    ];
+
+    /// The canonical name (`foster1`, `bott_duffin`).
     pub fn name(self) -> &'static str {
-        match self {
-            Method::Foster1 => "foster1",
-            Method::Foster2 => "foster2",
-            Method::Cauer1 => "cauer1",
-            Method::Cauer2 => "cauer2",
-            Method::Ladder => "ladder",
-            Method::Brune => "brune",
-            Method::BottDuffin => "bott-duffin",
-            Method::Auto => "auto",
+        Self::NAMES
+            .iter()
+            .find(|(_, m)| *m == self)
+            .map(|(n, _)| *n)
+            .expect("every method is in the table")
+    }
+
+    /// Reads a method name: a canonical name, or an old spelling (then with a warning the caller
+    /// can print). Case is significant.
+    pub fn parse(text: &str) -> Result<ParsedMethod, UnknownMethod> {
+        if let Some((_, m)) = Self::NAMES.iter().find(|(n, _)| *n == text) {
+            return Ok(ParsedMethod {
+                method: *m,
+                warning: None,
+            });
         }
+        if let Some((old, m)) = Self::ALIASES.iter().find(|(n, _)| *n == text) {
+            return Ok(ParsedMethod {
+                method: *m,
+                warning: Some(format!(
+                    "`{old}` is an old spelling of the realization method `{}`; use `{}`",
+                    m.name(),
+                    m.name()
+                )),
+            });
+        }
+        Err(UnknownMethod {
+            text: text.to_string(),
+        })
+    }
+}
+
+/// A method read by [`Method::parse`], with the warning for an old spelling.
+#[derive(Debug, Clone, PartialEq, Eq)]
+pub struct ParsedMethod {
+    /// The method.
+    pub method: Method,
+    /// `Some` when an old spelling was used: the sentence to show the user.
+    pub warning: Option<String>,
+}
+
+/// A name that is no realization method.
+#[derive(Debug, Clone, PartialEq, Eq)]
+pub struct UnknownMethod {
+    /// The text given.
+    pub text: String,
+}
+
+impl fmt::Display for UnknownMethod {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        let names: Vec<&str> = Method::NAMES.iter().map(|(n, _)| *n).collect();
+        write!(
+            f,
+            "unknown realization method `{}`: the methods are {}",
+            self.text,
+            names.join(", ")
+        )
+    }
+}
+
+impl std::error::Error for UnknownMethod {}
+
+impl std::str::FromStr for Method {
+    type Err = UnknownMethod;
+    /// Reads a canonical name or an old spelling (whose warning is dropped: use [`Method::parse`]
+    /// to show it).
+    fn from_str(s: &str) -> Result<Self, Self::Err> {
+        Method::parse(s).map(|p| p.method)
+    }
+}
+
+impl serde::Serialize for Method {
+    fn serialize<S: serde::Serializer>(&self, serializer: S) -> Result<S::Ok, S::Error> {
+        serializer.serialize_str(self.name())
     }
 }
 
@@ -119,8 +216,9 @@ impl fmt::Display for Method {
 pub enum Verification {
     /// The recomputed impedance equals the input exactly.
     Exact,
-    /// The recomputed impedance equals the input to `relative_error <= tolerance` on a
-    /// logarithmic frequency grid.
+    /// The recomputed impedance equals the input to `relative_error <= tolerance`: the relative
+    /// coefficient error of [`coefficient_error`] for irrational element values, or (for a
+    /// floating input, [`realize_f64`]) the relative error on a logarithmic frequency grid.
     WithinTolerance {
         /// The largest relative error measured.
         relative_error: f64,
@@ -285,8 +383,9 @@ pub fn realize(
     )?;
     if !exact {
         notes.push(format!(
-            "some steps needed irrational numbers, rounded to f64: verified to a relative error of {:.2e}",
-            verification.error()
+            "some element values are irrational (given as their nearest f64): the recomputed impedance matches the input to a relative coefficient error of {:.2e} (bound {:.0e})",
+            verification.error(),
+            APPROXIMATE_TOLERANCE
         ));
     }
     Ok(Realization {
@@ -344,47 +443,66 @@ pub fn realize_f64(
     Ok(r)
 }
 
-/// Verifies `network` against `z`: exactly when `tolerance` is `None`, else on a frequency grid.
+/// Verifies `network` against `z` (see [`coefficient_error`]): `Exact` when the recomputed
+/// impedance equals `z` exactly; otherwise, with `tolerance` given, `WithinTolerance` when the
+/// coefficient error is at most `tolerance`; else [`RealizationError::VerificationFailed`].
 pub fn verify(
     z: &RationalFunction<Rational>,
     network: &Network,
     method: Method,
     tolerance: Option<f64>,
 ) -> Result<Verification, RealizationError> {
-    let zn = network
-        .impedance()
-        .map_err(|e| RealizationError::NotRealizable {
+    let (nn, dn) = network
+        .impedance_pair()
+        .ok_or_else(|| RealizationError::NotRealizable {
             method,
-            reason: e.to_string(),
+            reason: NetworkError::OpenCircuit.to_string(),
         })?;
-    if same_function(&zn, z) {
+    let err = coefficient_error(z.num(), z.den(), &nn, &dn);
+    if err == 0.0 {
         return Ok(Verification::Exact);
     }
     match tolerance {
-        None => {
-            let err = grid_error(|s| z.eval_complex(s), network, &characteristic_scales(z));
-            Err(RealizationError::VerificationFailed {
-                method,
-                relative_error: err,
-                tolerance: 0.0,
-            })
+        Some(tol) if err <= tol => Ok(Verification::WithinTolerance {
+            relative_error: err,
+            tolerance: tol,
+        }),
+        _ => Err(RealizationError::VerificationFailed {
+            method,
+            relative_error: err,
+            tolerance: tolerance.unwrap_or(0.0),
+        }),
+    }
+}
+
+/// The relative coefficient error between `Z = n / d` and `Z' = n2 / d2`: with
+/// `E = n d2 - n2 d` and `S_k = sum_i |n_i| |d2_(k-i)| + |n2_i| |d_(k-i)|` (the same products with
+/// every term counted positively), the largest `|E_k| / S_k`. It is zero exactly when `Z = Z'`,
+/// scale-free, and bounds the error on the imaginary axis:
+/// `|Z(jw) - Z'(jw)| <= err * (|n|(w) |d2|(w) + |n2|(w) |d|(w)) / |d(jw) d2(jw)|`, where `|p|(w)` is
+/// `p` with its coefficients replaced by their magnitudes. Computed exactly and rounded once.
+pub fn coefficient_error(n: &P, d: &P, n2: &P, d2: &P) -> f64 {
+    let e = n.clone() * d2.clone() - n2.clone() * d.clone();
+    if e.is_zero() {
+        return 0.0;
+    }
+    let abs = |p: &P| P::from_ascending(p.ascending().iter().map(|c| c.abs()).collect());
+    let scale = abs(n) * abs(d2) + abs(n2) * abs(d);
+    let mut worst = Rational::zero();
+    for (k, ek) in e.ascending().iter().enumerate() {
+        if ek.is_zero() {
+            continue;
         }
-        Some(tol) => {
-            let err = grid_error(|s| z.eval_complex(s), network, &characteristic_scales(z));
-            if err <= tol {
-                Ok(Verification::WithinTolerance {
-                    relative_error: err,
-                    tolerance: tol,
-                })
-            } else {
-                Err(RealizationError::VerificationFailed {
-                    method,
-                    relative_error: err,
-                    tolerance: tol,
-                })
-            }
+        let sk = scale.coeff(k);
+        if sk.is_zero() {
+            return f64::INFINITY;
+        }
+        let r = ek.abs() / sk;
+        if r > worst {
+            worst = r;
         }
     }
+    rational_to_f64(&worst)
 }
 
 /// Whether two exact rational functions are equal (cross-multiplied, so that no normal form is
@@ -546,75 +664,6 @@ pub(crate) fn require_positive(
             value: rational_to_f64(x),
         })
     }
-}
-
-/// The exact rational roots of `p` among the real roots of its `f64` image, found by testing the
-/// continued-fraction convergents of each floating root exactly. Returns the rational roots (with
-/// multiplicity) and whether every root of `p` was found rational.
-pub(crate) fn rational_roots(p: &P) -> (Vec<Rational>, bool) {
-    let Some(n) = p.degree() else {
-        return (Vec::new(), true);
-    };
-    if n == 0 {
-        return (Vec::new(), true);
-    }
-    let mut rest = p.clone();
-    let mut found = Vec::new();
-    let approx = crate::poly::roots(&p.map_f64());
-    for r in approx {
-        if r.im.abs() > 1e-7 * (1.0 + r.re.abs()) {
-            continue;
-        }
-        if let Some(q) = snap_root(&rest, r.re) {
-            let lin = P::from_ascending(vec![-q.clone(), Rational::one()]);
-            if let Ok((quot, rem)) = rest.div_rem(&lin) {
-                if rem.is_zero() {
-                    rest = quot;
-                    found.push(q);
-                }
-            }
-        }
-    }
-    let all = rest.degree().unwrap_or(0) == 0;
-    (found, all)
-}
-
-/// A rational `q` near `x` with `p(q) = 0` exactly, from the convergents of `x`.
-pub(crate) fn snap_root(p: &P, x: f64) -> Option<Rational> {
-    if x == 0.0 {
-        return p.coeff(0).is_zero().then(Rational::zero);
-    }
-    convergents(x, 40).into_iter().find(|q| p.eval(q).is_zero())
-}
-
-/// The continued-fraction convergents of `x` (at most `max` of them).
-pub(crate) fn convergents(x: f64, max: usize) -> Vec<Rational> {
-    let mut out = Vec::new();
-    let (mut h0, mut h1) = (BigInt::from(0), BigInt::from(1));
-    let (mut k0, mut k1) = (BigInt::from(1), BigInt::from(0));
-    let Ok(mut rem) = rational_from_f64(x) else {
-        return out;
-    };
-    for _ in 0..max {
-        let a = floor(&rem);
-        let h2 = &a * &h1 + &h0;
-        let k2 = &a * &k1 + &k0;
-        out.push(Rational::new(h2.clone(), k2.clone()));
-        h0 = h1;
-        h1 = h2;
-        k0 = k1;
-        k1 = k2;
-        let frac = &rem - Rational::from_integer(a);
-        if frac.is_zero() {
-            break;
-        }
-        rem = Rational::one() / frac;
-    }
-    out
-}
-
-fn floor(r: &Rational) -> BigInt {
-    r.floor().to_integer()
 }
 
 /// Divides `p` by `d` where `d` must divide `p`. Exactly: a nonzero remainder is a failure.

@@ -39,7 +39,8 @@
 //! - E. A. Guillemin, "Synthesis of Passive Networks", Wiley (1957).
 
 use crate::number::{format_f64, Rational};
-use crate::poly::RationalFunction;
+use crate::poly::algebraic::{RealAlgebraic, RealNumber};
+use crate::poly::{Poly, RationalFunction};
 use num_complex::Complex64;
 use num_traits::{Signed, Zero};
 use std::fmt;
@@ -66,13 +67,56 @@ impl ElementKind {
     }
 }
 
-/// A canonical two-terminal element with an exact, positive value.
+/// How exactly an element value is known.
+#[derive(Debug, Clone, PartialEq, Eq, Default)]
+pub enum Exactness {
+    /// The value is the exact rational [`Element::value`].
+    #[default]
+    Exact,
+    /// The value is this irrational algebraic number; [`Element::value`] holds the nearest `f64`.
+    Algebraic(Box<RealAlgebraic>),
+    /// The value came from a step carried out on `f64` roundings of irrational numbers;
+    /// [`Element::value`] is that floating result (see the realization's verification bound).
+    Rounded,
+}
+
+impl Exactness {
+    /// `exact`, `algebraic` or `rounded`.
+    pub fn name(&self) -> &'static str {
+        match self {
+            Exactness::Exact => "exact",
+            Exactness::Algebraic(_) => "algebraic",
+            Exactness::Rounded => "rounded",
+        }
+    }
+
+    /// The exactness of `c / x` for an element of value `x` (`c` rational, nonzero).
+    pub fn reciprocal_scaled(&self, c: &Rational) -> Exactness {
+        match self {
+            Exactness::Algebraic(a) => Exactness::Algebraic(Box::new(a.reciprocal_scaled(c))),
+            e => e.clone(),
+        }
+    }
+
+    /// The exactness of `c x` for an element of value `x` (`c` rational, nonzero).
+    pub fn scaled(&self, c: &Rational) -> Exactness {
+        match self {
+            Exactness::Algebraic(a) => Exactness::Algebraic(Box::new(a.scaled(c))),
+            e => e.clone(),
+        }
+    }
+}
+
+/// A canonical two-terminal element with a positive value.
 #[derive(Debug, Clone, PartialEq)]
 pub struct Element {
     /// What the element is.
     pub kind: ElementKind,
-    /// Its value in SI units (ohm, henry, farad in the electrical reading).
+    /// Its value in SI units (ohm, henry, farad in the electrical reading): exact, or the nearest
+    /// `f64` when [`Element::exactness`] says so.
     pub value: Rational,
+    /// How exactly the value is known.
+    pub exactness: Exactness,
 }
 
 impl Element {
@@ -81,6 +125,7 @@ impl Element {
         Element {
             kind: ElementKind::Resistance,
             value,
+            exactness: Exactness::Exact,
         }
     }
     /// An inductance.
@@ -88,6 +133,7 @@ impl Element {
         Element {
             kind: ElementKind::Inductance,
             value,
+            exactness: Exactness::Exact,
         }
     }
     /// A capacitance.
@@ -95,6 +141,7 @@ impl Element {
         Element {
             kind: ElementKind::Capacitance,
             value,
+            exactness: Exactness::Exact,
         }
     }
 
@@ -137,6 +184,8 @@ pub struct BruneSection {
     pub c2: Rational,
     /// The network terminating the section.
     pub load: Network,
+    /// Whether the values came from `f64` roundings of irrational numbers.
+    pub rounded: bool,
 }
 
 impl BruneSection {
@@ -217,6 +266,34 @@ impl Network {
     /// A capacitance `C`.
     pub fn c(value: Rational) -> Self {
         Network::Element(Element::capacitance(value))
+    }
+    /// An element of value `x`: exact when rational, else algebraic with the nearest `f64`.
+    pub fn element(kind: ElementKind, x: &RealNumber) -> Self {
+        let (value, exactness) = match x {
+            RealNumber::Rational(r) => (r.clone(), Exactness::Exact),
+            RealNumber::Algebraic(a) => (x.rounded(), Exactness::Algebraic(Box::new(a.clone()))),
+        };
+        Network::Element(Element {
+            kind,
+            value,
+            exactness,
+        })
+    }
+    /// An element whose value came from rounded irrational numbers.
+    pub fn rounded(kind: ElementKind, value: Rational) -> Self {
+        Network::Element(Element {
+            kind,
+            value,
+            exactness: Exactness::Rounded,
+        })
+    }
+    /// Whether every value in the network is exact.
+    pub fn is_exact(&self) -> bool {
+        match self {
+            Network::Element(e) => e.exactness == Exactness::Exact,
+            Network::Series(p) | Network::Parallel(p) => p.iter().all(|x| x.is_exact()),
+            Network::Brune(b) => !b.rounded && b.load.is_exact(),
+        }
     }
     /// A short circuit.
     pub fn short() -> Self {
@@ -326,6 +403,72 @@ impl Network {
         }
     }
 
+    /// The exact impedance as an unreduced pair `(N, D)`, `Z = N / D`, computed with polynomial
+    /// products only (no gcd, so it is cheap even when the values are long rationals); `None`
+    /// for an open circuit. Two networks have the same impedance exactly when `N1 D2 = N2 D1`.
+    pub fn impedance_pair(&self) -> Option<(Poly<Rational>, Poly<Rational>)> {
+        type P = Poly<Rational>;
+        let one = || P::one();
+        let s = || P::monomial(Rational::from_integer(1.into()), 1);
+        let parallel = |acc: Option<(P, P)>, z: Option<(P, P)>| -> Result<Option<(P, P)>, ()> {
+            // Admittance sum; an open member is skipped, a short one shorts the whole.
+            match (acc, z) {
+                (a, None) => Ok(a),
+                (_, Some((n, _))) if n.is_zero() => Err(()),
+                (None, Some(z)) => Ok(Some(z)),
+                (Some((an, ad)), Some((n, d))) => {
+                    // 1/Z = ad/an + d/n = (ad n + d an) / (an n).
+                    let yn = ad * n.clone() + d * an.clone();
+                    Ok(Some((an * n, yn)))
+                }
+            }
+        };
+        match self {
+            Network::Element(e) => Some(match e.kind {
+                ElementKind::Resistance => (P::constant(e.value.clone()), one()),
+                ElementKind::Inductance => (s().scale(&e.value), one()),
+                ElementKind::Capacitance => (one(), s().scale(&e.value)),
+            }),
+            Network::Series(parts) => {
+                let mut acc = (P::zero(), one());
+                for p in parts {
+                    let (n, d) = p.impedance_pair()?;
+                    acc = (acc.0 * d.clone() + n * acc.1.clone(), acc.1 * d);
+                }
+                Some(acc)
+            }
+            Network::Parallel(parts) => {
+                let mut acc = None;
+                for p in parts {
+                    match parallel(acc, p.impedance_pair()) {
+                        Ok(a) => acc = a,
+                        Err(()) => return Some((P::zero(), one())),
+                    }
+                }
+                acc
+            }
+            Network::Brune(b) => {
+                let zs = (
+                    P::from_ascending(vec![
+                        Rational::from_integer(1.into()),
+                        Rational::from_integer(0.into()),
+                        &b.l2 * &b.c2,
+                    ]),
+                    s().scale(&b.c2),
+                );
+                let tail = b
+                    .load
+                    .impedance_pair()
+                    .map(|(n, d)| (s().scale(&b.l3) * d.clone() + n, d));
+                let middle = match parallel(Some(zs), tail) {
+                    Ok(m) => m.expect("the shunt arm is finite"),
+                    Err(()) => (P::zero(), one()),
+                };
+                Some((s().scale(&b.l1) * middle.1.clone() + middle.0, middle.1))
+            }
+        }
+    }
+
     /// The impedance at the complex frequency `s`, in `f64` complex arithmetic. An open circuit
     /// gives an infinite value.
     pub fn impedance_at(&self, s: Complex64) -> Complex64 {
@@ -414,13 +557,32 @@ impl Network {
     /// series-parallel dual and are returned as `None`.
     pub fn dual(&self) -> Option<Network> {
         Some(match self {
-            Network::Element(e) => Network::Element(match e.kind {
-                ElementKind::Resistance => {
-                    Element::resistance(Rational::from_integer(1.into()) / &e.value)
-                }
-                ElementKind::Inductance => Element::capacitance(e.value.clone()),
-                ElementKind::Capacitance => Element::inductance(e.value.clone()),
-            }),
+            Network::Element(e) => {
+                let one = Rational::from_integer(1.into());
+                let (kind, value, exactness) = match e.kind {
+                    ElementKind::Resistance => (
+                        ElementKind::Resistance,
+                        &one / &e.value,
+                        e.exactness.reciprocal_scaled(&one),
+                    ),
+                    ElementKind::Inductance => {
+                        (ElementKind::Capacitance, e.value.clone(), e.exactness.clone())
+                    }
+                    ElementKind::Capacitance => {
+                        (ElementKind::Inductance, e.value.clone(), e.exactness.clone())
+                    }
+                };
+                // The reciprocal of an algebraic resistance is re-rounded from its exact value.
+                let value = match &exactness {
+                    Exactness::Algebraic(a) => RealNumber::Algebraic((**a).clone()).rounded(),
+                    _ => value,
+                };
+                Network::Element(Element {
+                    kind,
+                    value,
+                    exactness,
+                })
+            }
             Network::Series(p) => {
                 Network::Parallel(p.iter().map(|x| x.dual()).collect::<Option<Vec<_>>>()?)
             }
