@@ -37,7 +37,9 @@ pub fn minimum_function(extra: bool) -> RationalFunction<Rational> {
 
 fn zred() -> RationalFunction<Rational> {
     let text = include_str!("data/flagship_zred.txt");
-    let mut lines = text.lines().filter(|l| !l.trim().is_empty() && !l.starts_with('#'));
+    let mut lines = text
+        .lines()
+        .filter(|l| !l.trim().is_empty() && !l.starts_with('#'));
     let mut row = || -> Poly<f64> {
         Poly::from_descending(
             lines

@@ -523,9 +523,7 @@ impl Builder<'_> {
                                 ElementKind::Inductance => {
                                     scaled(self, PartKind::Capacitor, &(&one / &kt2))
                                 }
-                                ElementKind::Capacitance => {
-                                    scaled(self, PartKind::Inductor, &kt2)
-                                }
+                                ElementKind::Capacitance => scaled(self, PartKind::Inductor, &kt2),
                             }
                         }
                     },
@@ -576,7 +574,8 @@ impl Builder<'_> {
                 } else {
                     Exactness::Exact
                 };
-                let lp = self.part_with(PartKind::Inductor, b.primary(), ex.clone(), Some(Dot::Left));
+                let lp =
+                    self.part_with(PartKind::Inductor, b.primary(), ex.clone(), Some(Dot::Left));
                 let c2 = self.part_with(PartKind::Capacitor, b.c2.clone(), ex.clone(), None);
                 let ls = self.part_with(PartKind::Inductor, b.secondary(), ex, Some(Dot::Right));
                 let load = self.node(&b.load, false)?;

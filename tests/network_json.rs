@@ -35,7 +35,8 @@ fn flagship() -> Rf {
 fn minimum4() -> Rf {
     let d = Poly::from_descending(vec![rat(1), rat(1), rat(1)])
         * Poly::from_descending(vec![rat(1), rat(2), rat(5)]);
-    let a = Poly::from_descending(vec![rat(1), rat(-4), rat(4)]) * Poly::from_descending(vec![rat(1), rat(1)]);
+    let a = Poly::from_descending(vec![rat(1), rat(-4), rat(4)])
+        * Poly::from_descending(vec![rat(1), rat(1)]);
     gewertz(&d, &a).unwrap()
 }
 
@@ -59,7 +60,9 @@ fn eval_list(v: &Value, s: Complex64) -> Complex64 {
     v.as_array()
         .unwrap()
         .iter()
-        .fold(Complex64::new(0.0, 0.0), |acc, c| acc * s + c.as_f64().unwrap())
+        .fold(Complex64::new(0.0, 0.0), |acc, c| {
+            acc * s + c.as_f64().unwrap()
+        })
 }
 
 /// Solves `a x = b` by Gaussian elimination with partial pivoting.
@@ -122,7 +125,7 @@ fn rebuilt_impedance(doc: &Value, s: Complex64) -> Complex64 {
     let mut a = vec![vec![zero; size]; size];
     let mut b = vec![zero; size];
     let idx = |n: &str| nodes.get(n).copied();
-    let mut stamp = |a: &mut Vec<Vec<Complex64>>, p: Option<usize>, q: Option<usize>, y: Complex64| {
+    let stamp = |a: &mut Vec<Vec<Complex64>>, p: Option<usize>, q: Option<usize>, y: Complex64| {
         if let Some(p) = p {
             a[p][p] += y;
         }
@@ -136,7 +139,12 @@ fn rebuilt_impedance(doc: &Value, s: Complex64) -> Complex64 {
     };
     for e in elements {
         let Some(ns) = e.get("nodes") else { continue };
-        let ns: Vec<&str> = ns.as_array().unwrap().iter().map(|x| x.as_str().unwrap()).collect();
+        let ns: Vec<&str> = ns
+            .as_array()
+            .unwrap()
+            .iter()
+            .map(|x| x.as_str().unwrap())
+            .collect();
         let (p, q) = (idx(ns[0]), idx(ns[1]));
         let v = e["value"].as_f64().unwrap();
         match e["kind"].as_str().unwrap() {
@@ -180,7 +188,10 @@ fn check(z: &Rf, method: Method) {
         let want = eval_list(&doc["function"]["num"], s) / eval_list(&doc["function"]["den"], s);
         let got = rebuilt_impedance(&doc, s);
         let err = (got - want).norm() / want.norm();
-        assert!(err < 1e-8, "{method} at w = {w}: {got} vs {want} ({err:e})\n{doc:#}");
+        assert!(
+            err < 1e-8,
+            "{method} at w = {w}: {got} vs {want} ({err:e})\n{doc:#}"
+        );
     }
     // Every exact value reads back as its float; irrational ones carry their description.
     for e in doc["elements"].as_array().unwrap() {
@@ -207,7 +218,12 @@ fn check(z: &Rf, method: Method) {
 fn every_method_rebuilds_from_its_json() {
     let lc = rfi(&[1, 0, 4, 0, 3], &[1, 0, 2, 0]);
     let rc = rfi(&[1, 4, 3], &[1, 2, 0]);
-    for m in [Method::Foster1, Method::Foster2, Method::Cauer1, Method::Cauer2] {
+    for m in [
+        Method::Foster1,
+        Method::Foster2,
+        Method::Cauer1,
+        Method::Cauer2,
+    ] {
         check(&lc, m);
         check(&rc, m);
     }

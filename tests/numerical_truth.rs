@@ -26,12 +26,13 @@ fn zp(zeros: &[Rational], poles: &[Rational]) -> Rf {
     RationalFunction::new(product(zeros), product(poles)).unwrap()
 }
 
-/// `prod (s^2 + z_i) / (s prod (s^2 + p_i))`, an LC function when `0 < p_1 < z_1 < p_2 ...`
-/// interlace appropriately.
+/// `prod (s^2 + z_i) / (s prod (s^2 + p_i))`, an LC function when `0 < z_1 < p_1 < z_2 < ...`.
 fn lc(zeros: &[Rational], poles: &[Rational]) -> Rf {
     let sq = |a: &Rational| P::from_ascending(vec![a.clone(), rat(0), rat(1)]);
     let n = zeros.iter().fold(P::one(), |acc, a| acc * sq(a));
-    let d = poles.iter().fold(P::monomial(rat(1), 1), |acc, a| acc * sq(a));
+    let d = poles
+        .iter()
+        .fold(P::monomial(rat(1), 1), |acc, a| acc * sq(a));
     RationalFunction::new(n, d).unwrap()
 }
 
@@ -41,10 +42,18 @@ fn values(n: &Network) -> Vec<Rational> {
 
 /// Realizes with every Foster and Cauer form and requires an exact result.
 fn all_exact(z: &Rf, what: &str) {
-    for m in [Method::Foster1, Method::Foster2, Method::Cauer1, Method::Cauer2] {
+    for m in [
+        Method::Foster1,
+        Method::Foster2,
+        Method::Cauer1,
+        Method::Cauer2,
+    ] {
         let r = realize(z, m).unwrap_or_else(|e| panic!("{what} {m}: {e}"));
         assert_eq!(r.verification, Verification::Exact, "{what} {m}");
-        assert!(same_function(&r.network.impedance().unwrap(), z), "{what} {m}");
+        assert!(
+            same_function(&r.network.impedance().unwrap(), z),
+            "{what} {m}"
+        );
         assert!(r.network.is_exact(), "{what} {m}");
     }
 }
@@ -59,7 +68,11 @@ fn close_rational_poles_give_the_exact_foster_values() {
     );
     let r = realize(&z, Method::Foster1).unwrap();
     assert_eq!(r.verification, Verification::Exact);
-    assert!(values(&r.network).contains(&ratio(3200, 3)), "{}", r.network);
+    assert!(
+        values(&r.network).contains(&ratio(3200, 3)),
+        "{}",
+        r.network
+    );
     all_exact(&z, "four close poles");
 }
 
@@ -80,11 +93,10 @@ fn ten_critical_frequencies_a_thousandth_apart() {
 #[test]
 fn fifteen_close_lc_frequencies() {
     let k = |x: i64| ratio(x, 1000);
-    let poles: Vec<Rational> = (0..7).map(|i| k(1000 + 2 * i)).collect();
-    let zeros: Vec<Rational> = (0..8).map(|i| k(1001 + 2 * i)).collect();
-    let mut zz = zeros.clone();
-    zz.truncate(8);
-    all_exact(&lc(&zz, &poles), "LC, 15 frequencies 1e-3 apart");
+    // Zeros at w^2 = 1.000, 1.002, ..., 1.014 and poles between them (and at 0).
+    let zeros: Vec<Rational> = (0..8).map(|i| k(1000 + 2 * i)).collect();
+    let poles: Vec<Rational> = (0..7).map(|i| k(1001 + 2 * i)).collect();
+    all_exact(&lc(&zeros, &poles), "LC, 15 frequencies 1e-3 apart");
 }
 
 #[test]
@@ -103,8 +115,12 @@ fn wide_spreads_of_critical_frequencies() {
         let poles: Vec<Rational> = f.iter().step_by(2).cloned().collect();
         let zeros: Vec<Rational> = f.iter().skip(1).step_by(2).cloned().collect();
         all_exact(&zp(&zeros, &poles), &format!("RC 1e-3..1e{top}"));
-        let m = zeros.len().min(poles.len());
-        all_exact(&lc(&zeros[..m], &poles[..m]), &format!("LC 1e-3..1e{top}"));
+        // LC: zeros at the even-indexed frequencies (squared), poles at the odd ones and at 0.
+        let sq = |x: &Rational| x * x;
+        let lz: Vec<Rational> = poles.iter().map(sq).collect();
+        let lp: Vec<Rational> = zeros.iter().map(sq).collect();
+        let m = lz.len().min(lp.len());
+        all_exact(&lc(&lz[..m], &lp[..m]), &format!("LC 1e-3..1e{top}"));
     }
 }
 
@@ -115,11 +131,7 @@ fn irrational_poles_give_algebraic_values_within_the_bound() {
     let q = |b: i64, c: i64| P::from_descending(vec![rat(1), rat(b), rat(c)]);
     let d = q(3, 1) * q(7, 11) * q(5, 5);
     let sq = |p: &P| p.in_square();
-    let z = RationalFunction::new(
-        sq(&d.derivative()) * P::monomial(rat(1), 1),
-        sq(&d),
-    )
-    .unwrap();
+    let z = RationalFunction::new(sq(&d.derivative()) * P::monomial(rat(1), 1), sq(&d)).unwrap();
     let r = realize(&z, Method::Foster1).unwrap();
     let Verification::WithinTolerance {
         relative_error,
@@ -132,7 +144,10 @@ fn irrational_poles_give_algebraic_values_within_the_bound() {
     assert!(relative_error <= 1e-14, "{relative_error}");
     let els = r.network.elements();
     assert_eq!(els.len(), 12);
-    let exact_ones = els.iter().filter(|e| e.exactness == Exactness::Exact).count();
+    let exact_ones = els
+        .iter()
+        .filter(|e| e.exactness == Exactness::Exact)
+        .count();
     let algebraic = els
         .iter()
         .filter(|e| matches!(e.exactness, Exactness::Algebraic(_)))
@@ -175,7 +190,10 @@ fn complex_and_multiple_poles_are_decided_exactly() {
     let a = rat(1) + ratio(1, 1_000_000_000_000);
     let z = zp(&[ratio(1, 2), ratio(3, 2)], &[rat(1), a.clone()]);
     assert!(realize(&z, Method::Foster1).is_err()); // Not RC: zeros and poles do not interlace.
-    let z = zp(&[rat(1) + ratio(1, 2_000_000_000_000), rat(2)], &[rat(1), a]);
+    let z = zp(
+        &[rat(1) + ratio(1, 2_000_000_000_000), rat(2)],
+        &[rat(1), a],
+    );
     let r = realize(&z, Method::Foster1).unwrap();
     assert_eq!(r.verification, Verification::Exact);
     // A true double pole is named as such.
@@ -213,18 +231,26 @@ fn bott_duffin_and_brune_at_degree_6_and_8() {
             match realize(&z, m) {
                 Ok(r) => {
                     assert!(r.network.is_passive(), "{m}");
-                    assert!(r.verification.error() <= APPROXIMATE_TOLERANCE, "{m}: {:?}", r.verification);
+                    assert!(
+                        r.verification.error() <= APPROXIMATE_TOLERANCE,
+                        "{m}: {:?}",
+                        r.verification
+                    );
                     let back = r.network.impedance_pair().unwrap();
                     // The recomputed impedance agrees with the input at sample frequencies.
                     for w in [0.1, 1.0, 2f64.sqrt(), 3.0, 10.0] {
                         let s = num_complex::Complex64::new(0.0, w);
                         let want = z.map_f64().eval_complex(s);
-                        let got = back.0.map_f64().eval_complex(s) / back.1.map_f64().eval_complex(s);
+                        let got =
+                            back.0.map_f64().eval_complex(s) / back.1.map_f64().eval_complex(s);
                         assert!((got - want).norm() <= 1e-9 * want.norm(), "{m} at {w}");
                     }
                 }
                 Err(RealizationError::VerificationFailed { .. }) => {
-                    panic!("{m} degree {}: verification failed", if extra { 8 } else { 6 })
+                    panic!(
+                        "{m} degree {}: verification failed",
+                        if extra { 8 } else { 6 }
+                    )
                 }
                 Err(e) => panic!("{m}: {e}"),
             }
@@ -242,5 +268,8 @@ fn method_names_have_one_spelling_and_old_ones_warn() {
     let p = Method::parse("bott-duffin").unwrap();
     assert_eq!(p.method, Method::BottDuffin);
     assert!(p.warning.unwrap().contains("`bott_duffin`"));
-    assert!(Method::parse("foster3").unwrap_err().to_string().contains("foster1"));
+    assert!(Method::parse("foster3")
+        .unwrap_err()
+        .to_string()
+        .contains("foster1"));
 }

@@ -191,7 +191,8 @@ pub fn document(doc: &Document<'_>) -> NetworkDocument {
         .iter()
         .map(|b| part_data(b.part, b.a, b.b))
         .collect();
-    let rounded = doc.realization.network.brune_sections() > 0 && !doc.realization.network.is_exact();
+    let rounded =
+        doc.realization.network.brune_sections() > 0 && !doc.realization.network.is_exact();
     for (i, k) in c.couplings.iter().enumerate() {
         let ex = if rounded {
             Exactness::Rounded
@@ -241,7 +242,12 @@ pub fn document(doc: &Document<'_>) -> NetworkDocument {
         });
     }
     let (error, tolerance, exact, measure) = match &doc.realization.verification {
-        Verification::Exact => (0.0, 0.0, true, "none: the recomputed impedance equals the input exactly"),
+        Verification::Exact => (
+            0.0,
+            0.0,
+            true,
+            "none: the recomputed impedance equals the input exactly",
+        ),
         Verification::WithinTolerance {
             relative_error,
             tolerance,
@@ -257,10 +263,16 @@ pub fn document(doc: &Document<'_>) -> NetworkDocument {
         ),
     };
     let exact_list = |p: &crate::poly::Poly<Rational>| {
-        p.descending().iter().map(format_rational).collect::<Vec<_>>()
+        p.descending()
+            .iter()
+            .map(format_rational)
+            .collect::<Vec<_>>()
     };
     let float_list = |p: &crate::poly::Poly<Rational>| {
-        p.descending().iter().map(rational_to_f64).collect::<Vec<_>>()
+        p.descending()
+            .iter()
+            .map(rational_to_f64)
+            .collect::<Vec<_>>()
     };
     NetworkDocument {
         name: doc.name.to_string(),

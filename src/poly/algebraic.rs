@@ -217,6 +217,36 @@ impl RealNumber {
             RealNumber::Algebraic(a) => a.signum(),
         }
     }
+    /// The exact sign of `q` at this number (-1, 0 or 1).
+    pub fn sign_of(&self, q: &Poly<Rational>) -> i8 {
+        match self {
+            RealNumber::Rational(r) => {
+                let v = q.eval(r);
+                if v.is_zero() {
+                    0
+                } else if v.is_negative() {
+                    -1
+                } else {
+                    1
+                }
+            }
+            RealNumber::Algebraic(a) => {
+                // The integer image has the sign of q scaled by a positive constant.
+                let qi = q.to_integer_primitive();
+                let flip = q.leading().is_negative();
+                let loc = RootLocation::Interval {
+                    lo: a.lo.clone(),
+                    hi: a.hi.clone(),
+                };
+                let sg = realroot::sign_at_root(&qi, &a.poly, &loc);
+                if flip {
+                    -sg
+                } else {
+                    sg
+                }
+            }
+        }
+    }
     /// The rational value, if rational.
     pub fn as_rational(&self) -> Option<&Rational> {
         match self {
@@ -328,6 +358,185 @@ fn rational_in(f: &[BigInt], loc: RootLocation) -> Result<Rational, (Rational, R
     Err((lo, hi))
 }
 
+/// Primes just below `2^31` for the modular root test, found once by trial division.
+fn test_primes() -> &'static [u64] {
+    static PRIMES: std::sync::OnceLock<Vec<u64>> = std::sync::OnceLock::new();
+    PRIMES.get_or_init(|| {
+        let is_prime = |n: u64| n > 1 && (2..).take_while(|d| d * d <= n).all(|d| n % d != 0);
+        (0..(1u64 << 31))
+            .rev()
+            .filter(|&n| is_prime(n))
+            .take(24)
+            .collect()
+    })
+}
+
+fn mod_p(f: &[BigInt], p: u64) -> Vec<u64> {
+    let bp = BigInt::from(p);
+    let mut v: Vec<u64> = f
+        .iter()
+        .map(|c| {
+            let r = ((c % &bp) + &bp) % &bp;
+            num_traits::ToPrimitive::to_u64(&r).expect("a residue fits")
+        })
+        .collect();
+    while v.last() == Some(&0) {
+        v.pop();
+    }
+    v
+}
+
+fn inv_mod(a: u64, p: u64) -> u64 {
+    let (mut r, mut b, mut e) = (1u64, a % p, p - 2);
+    while e > 0 {
+        if e & 1 == 1 {
+            r = ((r as u128 * b as u128) % p as u128) as u64;
+        }
+        b = ((b as u128 * b as u128) % p as u128) as u64;
+        e >>= 1;
+    }
+    r
+}
+
+/// `a mod f` over `F_p` for a monic `f`.
+fn rem_mod(mut a: Vec<u64>, f: &[u64], p: u64) -> Vec<u64> {
+    let n = f.len() - 1;
+    while a.len() > n {
+        let c = a.pop().expect("nonempty");
+        if c != 0 {
+            let shift = a.len() - n;
+            for k in 0..n {
+                let t = ((c as u128 * f[k] as u128) % p as u128) as u64;
+                a[shift + k] = (a[shift + k] + p - t) % p;
+            }
+        }
+    }
+    while a.last() == Some(&0) {
+        a.pop();
+    }
+    a
+}
+
+fn mul_mod(a: &[u64], b: &[u64], f: &[u64], p: u64) -> Vec<u64> {
+    if a.is_empty() || b.is_empty() {
+        return Vec::new();
+    }
+    let mut out = vec![0u64; a.len() + b.len() - 1];
+    for (i, x) in a.iter().enumerate() {
+        for (j, y) in b.iter().enumerate() {
+            out[i + j] = ((out[i + j] as u128 + *x as u128 * *y as u128) % p as u128) as u64;
+        }
+    }
+    rem_mod(out, f, p)
+}
+
+/// The degree of `gcd(a, b)` over `F_p`.
+fn gcd_degree(mut a: Vec<u64>, mut b: Vec<u64>, p: u64) -> usize {
+    while !b.is_empty() {
+        let inv = inv_mod(*b.last().expect("nonzero"), p);
+        let monic: Vec<u64> = b
+            .iter()
+            .map(|c| ((*c as u128 * inv as u128) % p as u128) as u64)
+            .collect();
+        let r = rem_mod(a, &monic, p);
+        a = monic;
+        b = r;
+    }
+    a.len().saturating_sub(1)
+}
+
+/// Whether the integer polynomial `f` (degree at least 2) provably has no rational root: for
+/// some prime `p` not dividing its leading coefficient, `f` has no root modulo `p`
+/// (`gcd(x^p - x, f) = 1` over `F_p`). A rational root `a/b` has `b` dividing the leading
+/// coefficient, so it would be a root modulo every such `p`.
+fn no_rational_root(f: &[BigInt]) -> bool {
+    for &p in test_primes().iter().take(12) {
+        let fp = mod_p(f, p);
+        if fp.len() != f.len() {
+            continue;
+        }
+        let inv = inv_mod(*fp.last().expect("nonzero"), p);
+        let monic: Vec<u64> = fp
+            .iter()
+            .map(|c| ((*c as u128 * inv as u128) % p as u128) as u64)
+            .collect();
+        // x^p mod f by squaring.
+        let mut result = vec![1u64];
+        let mut base = rem_mod(vec![0, 1], &monic, p);
+        let mut e = p;
+        while e > 0 {
+            if e & 1 == 1 {
+                result = mul_mod(&result, &base, &monic, p);
+            }
+            base = mul_mod(&base, &base, &monic, p);
+            e >>= 1;
+        }
+        // x^p - x.
+        if result.len() < 2 {
+            result.resize(2, 0);
+        }
+        result[1] = (result[1] + p - 1) % p;
+        while result.last() == Some(&0) {
+            result.pop();
+        }
+        if result.is_empty() {
+            // x^p = x mod f: every root of f is in F_p.
+            continue;
+        }
+        if gcd_degree(monic, result, p) == 0 {
+            return true;
+        }
+    }
+    false
+}
+
+/// A rational root of `f` in `(lo, hi)` among the continued-fraction convergents of the
+/// interval's midpoint refined to about double precision (cheap; finds every rational root of
+/// moderate height).
+fn quick_rational(f: &[BigInt], lo: &Rational, hi: &Rational) -> Option<Rational> {
+    let mut x = RealAlgebraic {
+        poly: f.to_vec(),
+        lo: lo.clone(),
+        hi: hi.clone(),
+    };
+    for _ in 0..200 {
+        let (a, b) = (rational_to_f64(&x.lo), rational_to_f64(&x.hi));
+        if (b - a).abs() <= 1e-15 * a.abs().max(b.abs()) {
+            break;
+        }
+        let mid = (&x.lo + &x.hi) / Rational::from_integer(2.into());
+        let sm = realroot::sign_at(f, &mid);
+        if sm == 0 {
+            return Some(mid);
+        }
+        x.bisect();
+    }
+    let mid = (&x.lo + &x.hi) / Rational::from_integer(2.into());
+    // Convergents of mid.
+    let (mut h0, mut h1) = (BigInt::zero(), BigInt::one());
+    let (mut k0, mut k1) = (BigInt::one(), BigInt::zero());
+    let mut rem = mid;
+    for _ in 0..64 {
+        let a = rem.floor().to_integer();
+        let h2 = &a * &h1 + &h0;
+        let k2 = &a * &k1 + &k0;
+        let q = Rational::new(h2.clone(), k2.clone());
+        if &q > lo && &q < hi && realroot::sign_at(f, &q) == 0 {
+            return Some(q);
+        }
+        h0 = h1;
+        h1 = h2;
+        k0 = k1;
+        k1 = k2;
+        let frac = &rem - Rational::from_integer(a);
+        if frac.is_zero() {
+            break;
+        }
+        rem = Rational::one() / frac;
+    }
+    None
+}
+
 /// Every real root of `p` exactly (see the module documentation). The zero polynomial and
 /// constants have none.
 pub fn real_roots(p: &Poly<Rational>) -> RealRoots {
@@ -355,30 +564,54 @@ pub fn real_roots(p: &Poly<Rational>) -> RealRoots {
         let mut intervals: Vec<(Rational, Rational)> = Vec::new();
         for (poly, negative) in [(&f0, false), (&reflected, true)] {
             for loc in realroot::isolate_positive_roots(poly) {
-                let loc = match loc {
-                    RootLocation::Exact(r) => RootLocation::Exact(if negative { -r } else { r }),
-                    RootLocation::Interval { lo, hi } => {
-                        if negative {
-                            RootLocation::Interval { lo: -hi, hi: -lo }
-                        } else {
-                            RootLocation::Interval { lo, hi }
-                        }
-                    }
-                };
                 real_count += m;
-                match rational_in(&f0, loc) {
-                    Ok(r) => found_rational.push(r),
-                    Err(iv) => intervals.push(iv),
+                match loc {
+                    RootLocation::Exact(r) => found_rational.push(if negative { -r } else { r }),
+                    RootLocation::Interval { lo, hi } => {
+                        intervals.push(if negative { (-hi, -lo) } else { (lo, hi) })
+                    }
                 }
             }
         }
-        // Divide the rational roots out so that the algebraic ones have no rational root.
+        // Rational roots: none at all when a modular test says so; else the cheap candidates,
+        // then (only if the remaining factor still may have one) the exact search.
         let mut rest = f0.clone();
-        for r in &found_rational {
+        let deflate = |rest: &mut Vec<BigInt>, r: &Rational| {
             let lin = vec![-r.numer().clone(), r.denom().clone()];
-            rest = realroot::exact_division(&rest, &lin).expect("a root's linear factor divides");
+            *rest = realroot::exact_division(rest, &lin).expect("a root's linear factor divides");
+        };
+        for r in &found_rational {
+            deflate(&mut rest, r);
+        }
+        let degree_of = |p: &Vec<BigInt>| realroot::degree(p).unwrap_or(0);
+        if !intervals.is_empty() && (degree_of(&rest) == 1 || !no_rational_root(&rest)) {
+            let mut left = Vec::new();
+            for (lo, hi) in std::mem::take(&mut intervals) {
+                match quick_rational(&rest, &lo, &hi) {
+                    Some(r) => {
+                        deflate(&mut rest, &r);
+                        found_rational.push(r);
+                    }
+                    None => left.push((lo, hi)),
+                }
+            }
+            if !left.is_empty() && (degree_of(&rest) == 1 || !no_rational_root(&rest)) {
+                for (lo, hi) in left {
+                    match rational_in(&rest, RootLocation::Interval { lo, hi }) {
+                        Ok(r) => {
+                            deflate(&mut rest, &r);
+                            found_rational.push(r);
+                        }
+                        Err(iv) => intervals.push(iv),
+                    }
+                }
+            } else {
+                intervals = left;
+            }
+        }
+        for r in found_rational {
             roots.push(RealRoot {
-                value: RealNumber::Rational(r.clone()),
+                value: RealNumber::Rational(r),
                 multiplicity: m,
             });
         }
@@ -447,7 +680,11 @@ fn is_point(x: &RealNumber) -> bool {
 type P = Poly<Rational>;
 
 fn poly_of(ints: &[BigInt]) -> P {
-    P::from_ascending(ints.iter().map(|c| Rational::from_integer(c.clone())).collect())
+    P::from_ascending(
+        ints.iter()
+            .map(|c| Rational::from_integer(c.clone()))
+            .collect(),
+    )
 }
 
 /// `a mod g`.
@@ -556,7 +793,11 @@ pub fn value_at(h: &P, alpha: &RealNumber) -> RealNumber {
         return RealNumber::Rational(h.coeff(0));
     }
     let chi = characteristic_polynomial(&h, &g);
-    let mut candidates: Vec<RealNumber> = real_roots(&chi).roots.into_iter().map(|r| r.value).collect();
+    let mut candidates: Vec<RealNumber> = real_roots(&chi)
+        .roots
+        .into_iter()
+        .map(|r| r.value)
+        .collect();
     let mut a = alpha.clone();
     for _ in 0..MAX_BISECTIONS {
         let (lo, hi) = interval_eval(&h, &a.lo, &a.hi);
@@ -657,7 +898,10 @@ mod tests {
         let p = pd(&[1, 0, -2]);
         let r = real_roots(&p);
         let alpha = &r.roots[1].value;
-        assert_eq!(value_at(&pd(&[1, 0, 0]), alpha), RealNumber::Rational(rat(2)));
+        assert_eq!(
+            value_at(&pd(&[1, 0, 0]), alpha),
+            RealNumber::Rational(rat(2))
+        );
         let q = quotient_at(&P::one(), &pd(&[1, 1]), alpha).unwrap();
         // sqrt 2 - 1 = 0.41421356237309504880...: the nearest f64 (the float subtraction is off
         // by one unit).

@@ -28,8 +28,8 @@
 //! - M. E. Van Valkenburg, "Introduction to Modern Network Synthesis" (1960), ch. 5-6.
 
 use super::{
-    deg, even_in_x, odd_in_x, require_positive, rf, ElementKind, Method, Network,
-    RealizationError, Rf, P,
+    deg, even_in_x, odd_in_x, require_positive, rf, ElementKind, Method, Network, RealizationError,
+    Rf, P,
 };
 use crate::number::Rational;
 use crate::poly::algebraic::{quotient_at, real_roots, RealNumber};
@@ -65,7 +65,6 @@ impl Class {
         }
     }
 }
-
 
 /// Whether `z` is odd, `Z(-s) = -Z(s)`.
 pub fn is_odd(z: &Rf) -> bool {
@@ -190,9 +189,21 @@ fn realize_class(
             reason: format!("{}: a pole is not simple", class.name()),
         })
     };
-    let r_over_a = |t: &Term| q(&fr.rem, &(fr.dprime.clone() * x.clone()).scale(&-one.clone()), t);
+    let r_over_a = |t: &Term| {
+        q(
+            &fr.rem,
+            &(fr.dprime.clone() * x.clone()).scale(&-one.clone()),
+            t,
+        )
+    };
     let one_over_r = |t: &Term| q(&fr.dprime, &fr.rem, t);
-    let a_over_r = |t: &Term| q(&(fr.dprime.clone() * x.clone()).scale(&-one.clone()), &fr.rem, t);
+    let a_over_r = |t: &Term| {
+        q(
+            &(fr.dprime.clone() * x.clone()).scale(&-one.clone()),
+            &fr.rem,
+            t,
+        )
+    };
     match (class, form) {
         (Class::Lc, FosterForm::First) => {
             if c.is_positive() {

@@ -27,13 +27,17 @@ use num_traits::{One, Zero};
 /// documentation). `a` is `A(u)` in ascending powers of `u`. Errors when the system is singular
 /// (`D` and `D(-s)` share a factor) or `deg A > deg D`.
 pub fn gewertz(d: &P, a: &P) -> Result<Rf, RealizationError> {
-    let n = d.degree().ok_or_else(|| RealizationError::Poly("zero denominator".into()))?;
+    let n = d
+        .degree()
+        .ok_or_else(|| RealizationError::Poly("zero denominator".into()))?;
     let bad = |reason: &str| RealizationError::NotRealizable {
         method: super::Method::Auto,
         reason: format!("gewertz: {reason}"),
     };
     if a.degree().unwrap_or(0) > n {
-        return Err(bad("the real part's numerator has a degree above the denominator's"));
+        return Err(bad(
+            "the real part's numerator has a degree above the denominator's",
+        ));
     }
     // Row j: coefficient of s^(2j) of N(s) D(-s) = sum_k n_k d_(2j-k) (-1)^(2j-k).
     let mut m: Vec<Vec<Rational>> = Vec::with_capacity(n + 1);
@@ -89,7 +93,10 @@ mod tests {
         let z = gewertz(&d, &a).unwrap();
         for w in [0.3, 1.0, 2.0, 7.0] {
             let v = z.map_f64().eval_jw(w).re;
-            let dd = d.map_f64().eval_complex(num_complex::Complex64::new(0.0, w)).norm_sqr();
+            let dd = d
+                .map_f64()
+                .eval_complex(num_complex::Complex64::new(0.0, w))
+                .norm_sqr();
             let want = (w * w - 1.0).powi(2) / dd;
             assert!((v - want).abs() < 1e-12, "{w}: {v} vs {want}");
         }

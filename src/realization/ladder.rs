@@ -33,7 +33,7 @@ use super::{
     value_at_infinity, value_at_zero, Method, Network, RealizationError, Rf, P,
 };
 use crate::number::Rational;
-use crate::poly::algebraic::{quotient_at, real_roots, RealNumber};
+use crate::poly::algebraic::{real_roots, RealNumber};
 use num_complex::Complex64;
 use num_traits::{One, Signed, Zero};
 
@@ -294,9 +294,9 @@ impl Engine {
     }
 
     /// The minimum of `Re W(jw)` over `0 <= w <= inf`, decided exactly: the critical points of
-    /// `a(u) / b(u)` on `u > 0` are the exact positive roots of `a' b - a b'`, the values there
-    /// are exact ([`quotient_at`]), and the comparison with the end value is the exact sign of
-    /// `(a - c b) / b` at the critical point. A minimum at an irrational `u`, or with an irrational
+    /// `a(u) / b(u)` on `u > 0` are the exact positive roots of `a' b - a b'`, the comparison with
+    /// the end value `c` is the exact sign of `(a - c b) / b` at the critical point, and the sign
+    /// of the minimum is the exact sign of `a / b` there ([`RealNumber::sign_of`]). A minimum at an irrational `u`, or with an irrational
     /// value, is rounded to `f64` and the engine is marked inexact.
     fn minimum_real_part(&mut self, w: &Rf) -> Result<Minimum, RealizationError> {
         let c_inf = value_at_infinity(w).expect("no pole at infinity is left");
@@ -309,29 +309,29 @@ impl Engine {
             return Ok(Minimum::Endpoint(end));
         }
         let below = a.clone() - b.scale(&end);
-        let mut best: Option<(RealNumber, RealNumber, f64)> = None;
+        let mut best: Option<(RealNumber, f64)> = None;
         for root in real_roots(&crit).roots {
             let u = root.value;
             if u.signum() <= 0 {
                 continue;
             }
-            // Only critical points strictly below the end value matter.
-            match quotient_at(&below, &b, &u) {
-                Some(d) if d.signum() < 0 => {}
-                _ => continue,
-            }
-            let Some(val) = quotient_at(&a, &b, &u) else {
+            // Only critical points strictly below the end value matter: the exact sign of
+            // (a - c b) / b there.
+            let sb = u.sign_of(&b);
+            if sb == 0 || u.sign_of(&below) * sb >= 0 {
                 continue;
-            };
-            let vf = val.to_f64();
-            if best.as_ref().map(|(_, _, v)| vf < *v).unwrap_or(true) {
-                best = Some((u, val, vf));
+            }
+            let uf = u.rounded();
+            let vf = crate::number::rational_to_f64(&(a.eval(&uf) / b.eval(&uf)));
+            if best.as_ref().map(|(_, v)| vf < *v).unwrap_or(true) {
+                best = Some((u, vf));
             }
         }
-        let Some((u, val, vf)) = best else {
+        let Some((u, vf)) = best else {
             return Ok(Minimum::Endpoint(end));
         };
-        if val.signum() < 0 {
+        let sign = u.sign_of(&a) * u.sign_of(&b);
+        if sign < 0 {
             return Err(RealizationError::NotPositiveReal {
                 method: self.method,
                 reason: format!(
@@ -341,25 +341,26 @@ impl Engine {
                 ),
             });
         }
-        match (&u, &val) {
-            (RealNumber::Rational(u), RealNumber::Rational(r)) => Ok(Minimum::Interior {
+        match &u {
+            RealNumber::Rational(u) => Ok(Minimum::Interior {
                 u: u.clone(),
-                r: r.clone(),
+                r: a.eval(u) / b.eval(u),
             }),
-            _ => {
+            RealNumber::Algebraic(_) => {
                 self.exact = false;
                 self.notes.push(format!(
                     "{}: the minimum of the real part lies at the irrational w^2 = {:.17e}, rounded to f64",
                     self.method,
                     u.to_f64()
                 ));
+                let ur = u.rounded();
                 Ok(Minimum::Interior {
-                    u: u.rounded(),
-                    r: if val.signum() == 0 {
+                    r: if sign == 0 {
                         Rational::zero()
                     } else {
-                        val.rounded()
+                        crate::realization::round_rational(&(a.eval(&ur) / b.eval(&ur)))
                     },
+                    u: ur,
                 })
             }
         }

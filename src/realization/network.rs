@@ -565,12 +565,16 @@ impl Network {
                         &one / &e.value,
                         e.exactness.reciprocal_scaled(&one),
                     ),
-                    ElementKind::Inductance => {
-                        (ElementKind::Capacitance, e.value.clone(), e.exactness.clone())
-                    }
-                    ElementKind::Capacitance => {
-                        (ElementKind::Inductance, e.value.clone(), e.exactness.clone())
-                    }
+                    ElementKind::Inductance => (
+                        ElementKind::Capacitance,
+                        e.value.clone(),
+                        e.exactness.clone(),
+                    ),
+                    ElementKind::Capacitance => (
+                        ElementKind::Inductance,
+                        e.value.clone(),
+                        e.exactness.clone(),
+                    ),
                 };
                 // The reciprocal of an algebraic resistance is re-rounded from its exact value.
                 let value = match &exactness {
