@@ -236,13 +236,11 @@ fn bott_duffin_and_brune_at_degree_6_and_8() {
                         "{m}: {:?}",
                         r.verification
                     );
-                    let back = r.network.impedance_pair().unwrap();
                     // The recomputed impedance agrees with the input at sample frequencies.
-                    for w in [0.1, 1.0, 2f64.sqrt(), 3.0, 10.0] {
+                    for w in [0.1, 1.0, 1.3, 3.0, 10.0] {
                         let s = num_complex::Complex64::new(0.0, w);
                         let want = z.map_f64().eval_complex(s);
-                        let got =
-                            back.0.map_f64().eval_complex(s) / back.1.map_f64().eval_complex(s);
+                        let got = r.network.impedance_at(s);
                         assert!((got - want).norm() <= 1e-9 * want.norm(), "{m} at {w}");
                     }
                 }

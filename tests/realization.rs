@@ -320,7 +320,11 @@ fn check_all_methods(net: &Network) {
                     r.network
                 );
             } else {
-                assert!(r.verification.error() <= 1e-6, "{m} of {net}");
+                // "Verified" never means more than the stated bound.
+                assert!(
+                    r.verification.error() <= cauer::realization::APPROXIMATE_TOLERANCE,
+                    "{m} of {net}"
+                );
             }
         }
     }

@@ -358,18 +358,21 @@ fn rational_in(f: &[BigInt], loc: RootLocation) -> Result<Rational, (Rational, R
     Err((lo, hi))
 }
 
-/// Primes just below `2^31` for the modular root test, found once by trial division.
-fn test_primes() -> &'static [u64] {
-    static PRIMES: std::sync::OnceLock<Vec<u64>> = std::sync::OnceLock::new();
-    PRIMES.get_or_init(|| {
-        let is_prime = |n: u64| n > 1 && (2..).take_while(|d| d * d <= n).all(|d| n % d != 0);
-        (0..(1u64 << 31))
-            .rev()
-            .filter(|&n| is_prime(n))
-            .take(24)
-            .collect()
-    })
-}
+/// The twelve largest primes below `2^31`, for the modular root test (a unit test checks them).
+const TEST_PRIMES: [u64; 12] = [
+    2_147_483_647,
+    2_147_483_629,
+    2_147_483_587,
+    2_147_483_579,
+    2_147_483_563,
+    2_147_483_549,
+    2_147_483_543,
+    2_147_483_497,
+    2_147_483_489,
+    2_147_483_477,
+    2_147_483_423,
+    2_147_483_399,
+];
 
 fn mod_p(f: &[BigInt], p: u64) -> Vec<u64> {
     let bp = BigInt::from(p);
@@ -450,7 +453,7 @@ fn gcd_degree(mut a: Vec<u64>, mut b: Vec<u64>, p: u64) -> usize {
 /// (`gcd(x^p - x, f) = 1` over `F_p`). A rational root `a/b` has `b` dividing the leading
 /// coefficient, so it would be a root modulo every such `p`.
 fn no_rational_root(f: &[BigInt]) -> bool {
-    for &p in test_primes().iter().take(12) {
+    for &p in &TEST_PRIMES {
         let fp = mod_p(f, p);
         if fp.len() != f.len() {
             continue;
@@ -869,6 +872,22 @@ mod tests {
         assert_eq!(v[3], std::f64::consts::SQRT_2);
         assert_eq!(r.roots[2].value, RealNumber::Rational(ratio(1, 3)));
         assert!(matches!(r.roots[3].value, RealNumber::Algebraic(_)));
+    }
+
+    #[test]
+    fn the_test_primes_are_prime() {
+        for p in TEST_PRIMES {
+            assert!((2..).take_while(|d: &u64| d * d <= p).all(|d| p % d != 0), "{p}");
+        }
+    }
+
+    #[test]
+    fn a_modular_certificate_excludes_rational_roots() {
+        // x^2 - 2 has no rational root; (3x - 1)(x^2 - 2) has one, so no certificate.
+        let a: Vec<BigInt> = [-2, 0, 1].iter().map(|&x| BigInt::from(x)).collect();
+        assert!(no_rational_root(&a));
+        let b = realroot::multiply(&a, &[BigInt::from(-1), BigInt::from(3)]);
+        assert!(!no_rational_root(&b));
     }
 
     #[test]

@@ -419,7 +419,7 @@ impl Network {
                 (Some((an, ad)), Some((n, d))) => {
                     // 1/Z = ad/an + d/n = (ad n + d an) / (an n).
                     let yn = ad * n.clone() + d * an.clone();
-                    Ok(Some((an * n, yn)))
+                    Ok(Some(normalize_pair(an * n, yn)))
                 }
             }
         };
@@ -433,7 +433,7 @@ impl Network {
                 let mut acc = (P::zero(), one());
                 for p in parts {
                     let (n, d) = p.impedance_pair()?;
-                    acc = (acc.0 * d.clone() + n * acc.1.clone(), acc.1 * d);
+                    acc = normalize_pair(acc.0 * d.clone() + n * acc.1.clone(), acc.1 * d);
                 }
                 Some(acc)
             }
@@ -464,7 +464,10 @@ impl Network {
                     Ok(m) => m.expect("the shunt arm is finite"),
                     Err(()) => (P::zero(), one()),
                 };
-                Some((s().scale(&b.l1) * middle.1.clone() + middle.0, middle.1))
+                Some(normalize_pair(
+                    s().scale(&b.l1) * middle.1.clone() + middle.0,
+                    middle.1,
+                ))
             }
         }
     }
@@ -596,6 +599,25 @@ impl Network {
             Network::Brune(_) => return None,
         })
     }
+}
+
+/// Scales `(N, D)` by one rational so that all coefficients are integers without a common
+/// factor (the quotient is unchanged; it keeps the unreduced pair's numbers small).
+fn normalize_pair(n: Poly<Rational>, d: Poly<Rational>) -> (Poly<Rational>, Poly<Rational>) {
+    use num_integer::Integer;
+    let mut l = num_bigint::BigInt::from(1);
+    for c in n.ascending().iter().chain(d.ascending()) {
+        l = l.lcm(c.denom());
+    }
+    let mut g = num_bigint::BigInt::from(0);
+    for c in n.ascending().iter().chain(d.ascending()) {
+        g = g.gcd(&(c.numer() * (&l / c.denom())));
+    }
+    if g.is_zero() {
+        return (n, d);
+    }
+    let k = Rational::new(l, g);
+    (n.scale(&k), d.scale(&k))
 }
 
 impl fmt::Display for Network {
