@@ -25,8 +25,8 @@
 //! ([`Frame::Grounded`]) and the inerter ends on it (it spans the port, or it is the last member of
 //! a chain that ends at `n`). An inerter inside the network multiplies a
 //! *relative* acceleration and stays an inerter: in the report's eq. 54 the term `m21 s` is such
-//! an inerter, not a mass (NOTES.md item 10). The report gives damper constants in N/s; they are
-//! N s/m, and the rotational ones N m s/rad (NOTES.md item 9).
+//! an inerter, not a mass (errata E10). The report gives damper constants in N/s; they are
+//! N s/m, and the rotational ones N m s/rad (errata E9).
 //!
 //! # Electrical
 //! - [`ElectricalMapping::Impedance`] (the force-voltage analogy, or a function that is itself an
@@ -40,7 +40,7 @@
 //!   `C = b / K_T^2`. For the report's eq. 54 this gives `Z_e = R_a || (L + R_b + (C || R_c))` with
 //!   `R_a = K_T^2/b11`, `L = K_T^2/k12`, `R_b = K_T^2/b12`, `C = m21/K_T^2`, `R_c = K_T^2/b21`.
 //!   The report's eq. 58 swaps the names `m12`/`k21` and inverts the scaling: it is wrong
-//!   (NOTES.md item 6); eq. 57's "Z" matrices are transmission matrices (item 7).
+//!   (errata E6); eq. 57's "Z" matrices are transmission matrices (item 7).
 //!
 //! A Brune section (coupled inductors) exists only in the electrical impedance reading: its T has
 //! no series-parallel dual, and its mechanical counterpart (a lever with inerters) is not drawn.
@@ -398,7 +398,7 @@ pub fn map(network: &Network, domain: &Domain) -> Result<Circuit, DomainError> {
         Domain::Electrical { mapping } => match mapping {
             ElectricalMapping::Impedance => notes.push("electrical impedance Z_e = Z: same topology (force-voltage analogy)".into()),
             ElectricalMapping::Mobility => notes.push("force-current analogy Z_e = 1/Z: the dual network (R = 1/c, L = 1/k, C = b)".into()),
-            ElectricalMapping::Motor { .. } => notes.push("behind a motor gyrator: Z_e = K_T^2/Z, the dual network scaled by K_T^2 (R = K_T^2/c, L = K_T^2/k, C = b/K_T^2); eq. 58 of the report is wrong (NOTES.md item 6)".into()),
+            ElectricalMapping::Motor { .. } => notes.push("behind a motor gyrator: Z_e = K_T^2/Z, the dual network scaled by K_T^2 (R = K_T^2/c, L = K_T^2/k, C = b/K_T^2); eq. 58 of the report is wrong (errata E6)".into()),
         },
     }
     Ok(Circuit {
@@ -792,7 +792,7 @@ mod tests {
             .iter()
             .any(|p| p.kind == PartKind::Mass));
         assert!(grounded.notes.iter().any(|s| s.contains("inertial frame")));
-        // Inside a chain an inerter stays an inerter even at a grounded port (NOTES.md item 10).
+        // Inside a chain an inerter stays an inerter even at a grounded port (errata E10).
         let chain = Network::parallel(vec![Network::l(rat(1)), Network::r(rat(1))]);
         let g = map(
             &chain,
@@ -839,4 +839,63 @@ mod tests {
         .unwrap_err();
         assert!(matches!(e, DomainError::NonPositiveKt { .. }));
     }
+}
+
+/// Why [`realize_in`] failed.
+#[derive(Debug, Clone, PartialEq)]
+pub enum RealizeInError {
+    /// The realization method failed.
+    Realization(crate::realization::RealizationError),
+    /// The network has no reading in the domain.
+    Domain(DomainError),
+}
+
+impl fmt::Display for RealizeInError {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        match self {
+            RealizeInError::Realization(_) => write!(f, "the realization failed"),
+            RealizeInError::Domain(_) => write!(f, "mapping the network into the domain failed"),
+        }
+    }
+}
+
+impl std::error::Error for RealizeInError {
+    fn source(&self) -> Option<&(dyn std::error::Error + 'static)> {
+        match self {
+            RealizeInError::Realization(e) => Some(e),
+            RealizeInError::Domain(e) => Some(e),
+        }
+    }
+}
+
+/// Realizes `z` with `method` and reads it in `domain`. [`Method::Auto`] prefers the fewest
+/// elements for a plain electrical network and transformerless networks otherwise (a
+/// mechanical network has no ideal transformer to spare).
+///
+/// [`Method::Auto`]: crate::realization::Method::Auto
+pub fn realize_in(
+    z: &crate::poly::RationalFunction<crate::number::Rational>,
+    method: crate::realization::Method,
+    domain: &Domain,
+) -> Result<(crate::realization::Realization, Circuit), RealizeInError> {
+    use crate::realization::{self, auto, Method};
+    let plain_electrical = matches!(
+        domain,
+        Domain::Electrical {
+            mapping: ElectricalMapping::Impedance
+        }
+    );
+    let realization = if method == Method::Auto {
+        let pref = if plain_electrical {
+            auto::Preference::Fewest
+        } else {
+            auto::Preference::Transformerless
+        };
+        auto::auto(z, pref)
+    } else {
+        realization::realize(z, method)
+    }
+    .map_err(RealizeInError::Realization)?;
+    let circuit = map(&realization.network, domain).map_err(RealizeInError::Domain)?;
+    Ok((realization, circuit))
 }

@@ -3,7 +3,25 @@
 //! domain, as text, SPICE and SVG; property tests that every method that succeeds on a function
 //! built from a random network returns a network with exactly that impedance.
 
-use cauer::cli::realize::{render, FormatArg};
+use cauer::emit::Format as FormatArg;
+
+/// Realizes `z` in `domain` and renders it, as `cauer realize` does.
+fn render(
+    z: &cauer::poly::RationalFunction<cauer::number::Rational>,
+    method: cauer::realization::Method,
+    domain: &cauer::domain::Domain,
+    format: FormatArg,
+    name: &str,
+) -> Result<String, Box<dyn std::error::Error>> {
+    let (realization, circuit) = cauer::domain::realize_in(z, method, domain)?;
+    let doc = cauer::emit::Document {
+        name,
+        function: z,
+        realization: &realization,
+        circuit: &circuit,
+    };
+    Ok(cauer::emit::render(&doc, format)?)
+}
 use cauer::domain::{self, Domain, ElectricalMapping, Frame};
 use cauer::number::{parse_decimal, rat, Rational};
 use cauer::poly::{Poly, RationalFunction};
@@ -236,7 +254,7 @@ fn flagship_eq54_and_the_corrected_eq58() {
         assert_eq!(n, en);
         assert!((x - ex).abs() / ex < 0.005, "{n} = {x}, eq. 54 prints {ex}");
     }
-    // NOTES.md item 6: Z_e = R_a || (L + R_b + (C || R_c)) with R_a = K_T^2/b11, L = K_T^2/k12,
+    // errata E6: Z_e = R_a || (L + R_b + (C || R_c)) with R_a = K_T^2/b11, L = K_T^2/k12,
     // R_b = K_T^2/b12, C = m21/K_T^2, R_c = K_T^2/b21; the port shows K_T^2 / Zred.
     let kt = 100.0;
     let el = domain::map(

@@ -806,6 +806,9 @@ pub enum ReductionMethod {
     Balanced,
     /// `pr_balanced`: positive-real balanced truncation (Desai and Pal 1984).
     PositiveRealBalanced,
+    /// `match_dc`: balanced singular perturbation, which keeps the value at `s = 0` (Liu and
+    /// Anderson 1989).
+    MatchDc,
 }
 
 /// A network form for realization.
@@ -910,6 +913,14 @@ pub enum StepKind {
         /// The scenario's name as written.
         scenario: Ident,
     },
+    /// `compare NAME with report.KEY`: compares a result with the published values of the
+    /// design report under `KEY` (see [`crate::published`]).
+    Compare {
+        /// The result (or parameter) to compare.
+        target: Ident,
+        /// The reference as written, `report.eq44`.
+        reference: Path,
+    },
 }
 
 impl StepKind {
@@ -924,6 +935,7 @@ impl StepKind {
             StepKind::Realize { .. } => "realize",
             StepKind::Plot { .. } => "plot",
             StepKind::Simulate { .. } => "simulate",
+            StepKind::Compare { .. } => "compare",
         }
     }
 

@@ -877,7 +877,10 @@ mod tests {
     #[test]
     fn the_test_primes_are_prime() {
         for p in TEST_PRIMES {
-            assert!((2..).take_while(|d: &u64| d * d <= p).all(|d| p % d != 0), "{p}");
+            assert!(
+                (2..).take_while(|d: &u64| d * d <= p).all(|d| p % d != 0),
+                "{p}"
+            );
         }
     }
 
