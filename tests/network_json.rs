@@ -66,6 +66,7 @@ fn eval_list(v: &Value, s: Complex64) -> Complex64 {
 }
 
 /// Solves `a x = b` by Gaussian elimination with partial pivoting.
+#[allow(clippy::needless_range_loop)]
 fn solve(mut a: Vec<Vec<Complex64>>, mut b: Vec<Complex64>) -> Vec<Complex64> {
     let n = b.len();
     for col in 0..n {

@@ -321,7 +321,7 @@ impl RealRoots {
 
 /// The rational root of the primitive square-free `f` in the isolating interval `loc`, if any
 /// (see the module documentation). Returns the root or the interval refined on the way.
-fn rational_in(f: &[BigInt], loc: RootLocation) -> Result<Rational, (Rational, Rational)> {
+fn rational_in(f: &[BigInt], loc: RootLocation) -> Result<Rational, Box<(Rational, Rational)>> {
     let (mut lo, mut hi) = match loc {
         RootLocation::Exact(r) => return Ok(r),
         RootLocation::Interval { lo, hi } => (lo, hi),
@@ -355,7 +355,7 @@ fn rational_in(f: &[BigInt], loc: RootLocation) -> Result<Rational, (Rational, R
     if r > lo && r < hi && realroot::sign_at(f, &r) == 0 {
         return Ok(r);
     }
-    Err((lo, hi))
+    Err(Box::new((lo, hi)))
 }
 
 /// The twelve largest primes below `2^31`, for the modular root test (a unit test checks them).
@@ -605,7 +605,7 @@ pub fn real_roots(p: &Poly<Rational>) -> RealRoots {
                             deflate(&mut rest, &r);
                             found_rational.push(r);
                         }
-                        Err(iv) => intervals.push(iv),
+                        Err(iv) => intervals.push(*iv),
                     }
                 }
             } else {
