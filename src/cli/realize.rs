@@ -19,43 +19,6 @@ use cauer::poly::{Poly, RationalFunction};
 use cauer::realization::Method;
 use clap::{Args, ValueEnum};
 
-/// The realization method.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, ValueEnum)]
-pub enum FormArg {
-    /// Foster's first form.
-    Foster1,
-    /// Foster's second form.
-    Foster2,
-    /// Cauer's first form.
-    Cauer1,
-    /// Cauer's second form.
-    Cauer2,
-    /// The general ladder continued fraction (eq. 54).
-    Ladder,
-    /// Brune's cycle (coupled inductors).
-    Brune,
-    /// Bott-Duffin (transformerless).
-    BottDuffin,
-    /// The simplest method that succeeds.
-    Auto,
-}
-
-impl FormArg {
-    /// The library method.
-    pub fn method(self) -> Method {
-        match self {
-            FormArg::Foster1 => Method::Foster1,
-            FormArg::Foster2 => Method::Foster2,
-            FormArg::Cauer1 => Method::Cauer1,
-            FormArg::Cauer2 => Method::Cauer2,
-            FormArg::Ladder => Method::Ladder,
-            FormArg::Brune => Method::Brune,
-            FormArg::BottDuffin => Method::BottDuffin,
-            FormArg::Auto => Method::Auto,
-        }
-    }
-}
-
 /// The physical domain.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, ValueEnum)]
 pub enum DomainArg {
@@ -104,9 +67,11 @@ pub struct RealizeArgs {
     /// Denominator coefficients, descending, comma separated (instead of EXPR).
     #[arg(long, allow_hyphen_values = true)]
     pub den: Option<String>,
-    /// The realization method.
-    #[arg(long, value_enum, default_value = "auto")]
-    pub form: FormArg,
+    /// The realization method: foster1, foster2, cauer1, cauer2, ladder, brune, bott_duffin or
+    /// auto (the names of `realization::Method::NAMES`, the same as in the `.bg` language; the old
+    /// spelling `bott-duffin` is accepted with a warning).
+    #[arg(long, default_value = "auto")]
+    pub form: String,
     /// The physical domain.
     #[arg(long, value_enum, default_value = "electrical")]
     pub domain: DomainArg,
@@ -229,7 +194,11 @@ pub fn run(args: &RealizeArgs) -> anyhow::Result<()> {
     } else {
         args.format
     };
-    let out = render(&z, args.form.method(), &domain, format, &args.name)?;
+    let parsed = Method::parse(args.form.trim()).map_err(|e| anyhow!("--form: {e}"))?;
+    if let Some(w) = &parsed.warning {
+        eprintln!("warning: {w}");
+    }
+    let out = render(&z, parsed.method, &domain, format, &args.name)?;
     out!("{out}");
     Ok(())
 }

@@ -209,7 +209,8 @@ pub fn render(doc: &Document<'_>, format: Format) -> Result<String, bg::BgError>
     Ok(match format {
         Format::Text => text::emit(doc),
         Format::Json => {
-            serde_json::to_string_pretty(&json::emit(doc)).expect("a JSON value serializes") + "\n"
+            serde_json::to_string_pretty(&json::document(doc)).expect("the document serializes")
+                + "\n"
         }
         Format::Spice => spice::emit(doc),
         Format::Dot => dot::emit(doc),
