@@ -37,6 +37,7 @@ pub mod bondgraph;
 pub mod cli;
 pub mod domain;
 pub mod emit;
+pub mod figures;
 pub mod lang;
 pub mod number;
 pub mod passivity;

@@ -19,11 +19,25 @@
 //! `<= 0` on a logarithmic axis) are skipped: a line is broken there, a marker is not drawn.
 //!
 //! # Ticks
-//! Linear axes use the "nice numbers" rule: the step is 1, 2 or 5 times a power of ten, chosen so
-//! that there are about six ticks, and the range is widened to whole steps. Logarithmic axes are
-//! widened to whole decades, with a labelled tick at every decade and unlabelled minor ticks at
-//! 2..9 times each decade; when the axis spans at most two decades the 2 and 5 ticks are labelled
-//! too. Labels use plain decimals between 1e-4 and 1e5 and `1e6`-style exponents outside.
+//! Linear axes use the "nice numbers" rule: the step is 1, 2 or 5 times a power of ten giving 4 to
+//! 10 ticks; the range is widened to whole steps only when that adds at most 8% of the span, else
+//! it stays at the data (an axis fits its data: a 61 s history ends at 61 s, not 80 s).
+//! Logarithmic axes work on exponents clamped to `10^-307 .. 10^307`, so that any input (`1e308`,
+//! `1e-300`) costs a bounded number of ticks; each end moves out to the next 1, 2 or 5 times a
+//! power of ten (to a whole decade when that adds at most 10%). Decades are labelled, 2 and 5 too
+//! on axes of at most two decades. One notation per axis: plain decimals when every label lies in
+//! `1e-3 ..= 1e4`, else every label in `1e6`-style exponent form.
+//!
+//! # Layout
+//! Text is measured ([`text_width`], DejaVu Sans advance widths) and the margins grow to hold it:
+//! the left margin holds the widest y tick label and the axis title, the right one half of the last
+//! x tick label, the top one the title (wrapped to the canvas width). Tick labels that would touch
+//! their neighbour are left out. Band, reference-line and point labels take the first of a few
+//! candidate positions that is free of other text (and of markers, for point labels). The legend
+//! takes the preferred corner if neither data nor text is under it, else the first free corner,
+//! else it goes outside the axes on the right. [`Plot::text_boxes`] returns the box of every text,
+//! so that a test can check that none overlap and none leave the canvas. The plots of a
+//! [`Figure`] share their left and right margins, so that their axes line up.
 //!
 //! # References
 //! - P. S. Heckbert, "Nice numbers for graph labels", in *Graphics Gems*, Academic Press, 1990.
@@ -42,11 +56,6 @@ const PALETTE: [&str; 10] = [
 const DEFAULT_WIDTH: f64 = 720.0;
 const DEFAULT_HEIGHT: f64 = 420.0;
 
-/// Margins around the plotting area in pixels.
-const MARGIN_LEFT: f64 = 78.0;
-const MARGIN_RIGHT: f64 = 24.0;
-const MARGIN_TOP: f64 = 40.0;
-const MARGIN_BOTTOM: f64 = 52.0;
 
 /// How values map onto an axis.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
@@ -99,7 +108,7 @@ impl Axis {
     }
 
     /// The axis title, "label (unit)" or just "label".
-    fn title(&self) -> String {
+    pub fn title(&self) -> String {
         if self.unit.is_empty() {
             self.label.clone()
         } else {
@@ -302,7 +311,9 @@ pub struct RefLine {
     pub label: String,
 }
 
-/// Where the legend goes inside the plotting area.
+/// Where the legend should go: the preferred place inside the plotting area (the layout takes
+/// another corner when this one covers data or text, and goes outside the axes when every corner
+/// does), outside to the right, or nowhere.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub enum LegendPosition {
     /// Upper right corner.
@@ -313,6 +324,12 @@ pub enum LegendPosition {
     BottomRight,
     /// Lower left corner.
     BottomLeft,
+    /// Centred at the top.
+    TopCenter,
+    /// Centred at the bottom.
+    BottomCenter,
+    /// To the right of the plotting area.
+    Outside,
     /// No legend.
     Hidden,
 }
@@ -419,16 +436,315 @@ impl Plot {
 
     /// Renders the plot as a standalone SVG document.
     pub fn to_svg(&self) -> String {
-        let mut out = String::new();
-        svg_open(&mut out, self.width, self.height);
-        self.render(&mut out, "p0", 0.0);
-        out.push_str("</svg>\n");
-        out
+        self.render_document().0
+    }
+
+    /// The text boxes of the rendered plot, in canvas pixels (see [`TextBox`]).
+    pub fn text_boxes(&self) -> Vec<TextBox> {
+        self.render_document().1
+    }
+
+    /// Renders the plot and returns the SVG document with its text boxes.
+    pub fn render_document(&self) -> (String, Vec<TextBox>) {
+        Figure::stack(vec![self.clone()]).render_document()
+    }
+
+    /// The plot's series as CSV (see [`Figure::to_csv`]).
+    pub fn to_csv(&self) -> String {
+        Figure::stack(vec![self.clone()]).to_csv()
+    }
+
+    /// The margins this plot needs on its own: `(left, right)` in pixels.
+    fn natural_margins(&self) -> (f64, f64) {
+        let l = self.layout(0.0, 0.0, false);
+        let l = if l.legend_fits {
+            l
+        } else {
+            self.layout(0.0, 0.0, true)
+        };
+        (l.frame.left, self.width - l.frame.right)
+    }
+
+    /// Lays the plot out with at least the given margins; the legend goes outside when no corner
+    /// of the plotting area is free of data.
+    fn laid_out(&self, min_left: f64, min_right: f64) -> Layout<'_> {
+        let inside = self.layout(min_left, min_right, false);
+        if inside.legend_fits {
+            inside
+        } else {
+            self.layout(min_left, min_right, true)
+        }
+    }
+
+    /// One layout pass (see the module docs, "Layout").
+    fn layout(&self, min_left: f64, min_right: f64, legend_outside: bool) -> Layout<'_> {
+        let (xr, yr) = resolve_axes(self);
+        let (w, h) = (self.width, self.height);
+        let mut texts: Vec<Text> = Vec::new();
+        // Title, wrapped to the canvas width.
+        let title_lines = wrap(&self.title, TITLE_SIZE, true, w - 16.0);
+        for (k, line) in title_lines.iter().enumerate() {
+            texts.push(Text::new(
+                w / 2.0,
+                20.0 + 19.0 * k as f64,
+                Anchor::Middle,
+                TITLE_SIZE,
+                line,
+                TextRole::Title,
+            ));
+            texts.last_mut().expect("just pushed").bold = true;
+        }
+        let top = if title_lines.is_empty() {
+            16.0
+        } else {
+            22.0 + 19.0 * title_lines.len() as f64
+        };
+        // The legend's size, when it has entries.
+        let entries: Vec<usize> = (0..self.series.len())
+            .filter(|&k| !self.series[k].name.is_empty())
+            .collect();
+        let show_legend = !entries.is_empty() && self.legend != LegendPosition::Hidden;
+        let legend_w = 46.0
+            + entries
+                .iter()
+                .map(|&k| text_width(&self.series[k].name, LABEL_SIZE, false))
+                .fold(0.0, f64::max);
+        let legend_h = 8.0 + 17.0 * entries.len() as f64;
+        let outside = show_legend && (legend_outside || self.legend == LegendPosition::Outside);
+        // Margins from the measured tick labels.
+        let wy = yr
+            .ticks
+            .iter()
+            .filter_map(|t| t.label.as_ref())
+            .map(|s| text_width(s, TICK_SIZE, false))
+            .fold(0.0, f64::max);
+        let left = (34.0 + wy).max(min_left).max(40.0);
+        let last_half = xr
+            .ticks
+            .iter()
+            .filter_map(|t| t.label.as_ref())
+            .last()
+            .map(|s| text_width(s, TICK_SIZE, false) / 2.0)
+            .unwrap_or(0.0);
+        let mut right_margin = (last_half + 6.0).max(16.0);
+        if outside {
+            right_margin += legend_w + 14.0;
+        }
+        let right_margin = right_margin.max(min_right);
+        let frame = Frame::new(self, xr, yr, left, w - right_margin, top, h - 52.0);
+        let (l, t, r, b) = (frame.left, frame.top, frame.right, frame.bottom);
+        // Tick labels, thinned so that neighbours keep a gap.
+        let mut last_x = f64::NEG_INFINITY;
+        for tick in &frame.x.ticks {
+            let (Some(label), Some(x)) = (&tick.label, frame.px(tick.value)) else {
+                continue;
+            };
+            let text = Text::new(x, b + 19.0, Anchor::Middle, TICK_SIZE, label, TextRole::TickLabel);
+            let bx = text.bbox();
+            if bx.x0 < last_x + 6.0 || bx.x0 < 0.0 || bx.x1 > w {
+                continue;
+            }
+            last_x = bx.x1;
+            texts.push(text);
+        }
+        let mut last_y = f64::INFINITY;
+        for tick in &frame.y.ticks {
+            let (Some(label), Some(y)) = (&tick.label, frame.py(tick.value)) else {
+                continue;
+            };
+            let text = Text::new(l - 9.0, y + 4.0, Anchor::End, TICK_SIZE, label, TextRole::TickLabel);
+            let bx = text.bbox();
+            if bx.y1 > last_y - 2.0 || bx.y0 < 0.0 {
+                continue;
+            }
+            last_y = bx.y0;
+            texts.push(text);
+        }
+        // Axis titles.
+        texts.push(Text::new(
+            (l + r) / 2.0,
+            b + 40.0,
+            Anchor::Middle,
+            AXIS_SIZE,
+            &self.x.title(),
+            TextRole::AxisTitle,
+        ));
+        let mut yt = Text::new(
+            18.0,
+            (t + b) / 2.0,
+            Anchor::Middle,
+            AXIS_SIZE,
+            &self.y.title(),
+            TextRole::AxisTitle,
+        );
+        yt.rotate = true;
+        texts.push(yt);
+        // Obstacles: the drawn data, in pixels.
+        let (points, markers) = data_pixels(self, &frame);
+        let area = Rect::new(l, t, r, b);
+        let canvas = Rect::new(0.0, 0.0, w, h);
+        // Band labels, then reference-line labels, then point labels: each at the first of its
+        // candidate positions that is free.
+        let mut placed: Vec<Rect> = texts.iter().map(|x| x.bbox().rect()).collect();
+        for band in &self.bands {
+            if band.label.is_empty() {
+                continue;
+            }
+            let (Some(x0), Some(x1)) = (frame.px_clamped(band.lo), frame.px_clamped(band.hi))
+            else {
+                continue;
+            };
+            if x1 - x0 <= 0.0 {
+                continue;
+            }
+            let cx = (x0 + x1) / 2.0;
+            let candidates = [
+                (cx, b - 7.0, Anchor::Middle),
+                (cx, t + 14.0, Anchor::Middle),
+                (x1 + 4.0, b - 7.0, Anchor::Start),
+                (x0 - 4.0, b - 7.0, Anchor::End),
+            ];
+            let text = place(&candidates, &band.label, BAND_SIZE, TextRole::BandLabel, &area, &placed, &[]);
+            placed.push(text.bbox().rect());
+            texts.push(text.colour("#2a5d8f"));
+        }
+        for line in &self.lines {
+            if line.label.is_empty() {
+                continue;
+            }
+            let candidates: Vec<(f64, f64, Anchor)> = match line.orientation {
+                Orientation::Horizontal => {
+                    let Some(y) = frame.py(line.value).filter(|y| (t..=b).contains(y)) else {
+                        continue;
+                    };
+                    vec![
+                        (r - 4.0, y - 4.0, Anchor::End),
+                        (l + 4.0, y - 4.0, Anchor::Start),
+                        (r - 4.0, y + 13.0, Anchor::End),
+                        (l + 4.0, y + 13.0, Anchor::Start),
+                        ((l + r) / 2.0, y - 4.0, Anchor::Middle),
+                    ]
+                }
+                Orientation::Vertical => {
+                    let Some(x) = frame.px(line.value).filter(|x| (l..=r).contains(x)) else {
+                        continue;
+                    };
+                    vec![
+                        (x + 4.0, b - 6.0, Anchor::Start),
+                        (x + 4.0, t + 14.0, Anchor::Start),
+                        (x - 4.0, b - 6.0, Anchor::End),
+                        (x - 4.0, t + 14.0, Anchor::End),
+                        (x + 4.0, (t + b) / 2.0, Anchor::Start),
+                    ]
+                }
+            };
+            let text = place(&candidates, &line.label, BAND_SIZE, TextRole::LineLabel, &area, &placed, &[]);
+            placed.push(text.bbox().rect());
+            texts.push(text.colour("#444"));
+        }
+        for (k, s) in self.series.iter().enumerate() {
+            if s.kind != SeriesKind::Scatter {
+                continue;
+            }
+            for (i, (x, y)) in s.points().enumerate() {
+                let Some(label) = s.labels.get(i).filter(|l| !l.is_empty()) else {
+                    continue;
+                };
+                let (Some(px), Some(py)) = (frame.px(x), frame.py(y)) else {
+                    continue;
+                };
+                if !area.contains(px, py) {
+                    continue;
+                }
+                let candidates = [
+                    (px + 7.0, py - 6.0, Anchor::Start),
+                    (px + 7.0, py + 14.0, Anchor::Start),
+                    (px - 7.0, py - 6.0, Anchor::End),
+                    (px - 7.0, py + 14.0, Anchor::End),
+                    (px, py - 9.0, Anchor::Middle),
+                    (px, py + 18.0, Anchor::Middle),
+                ];
+                let others: Vec<Rect> = markers
+                    .iter()
+                    .filter(|m| !m.contains(px, py))
+                    .copied()
+                    .collect();
+                let text = place(&candidates, label, BAND_SIZE, TextRole::PointLabel, &canvas, &placed, &others);
+                let _ = k;
+                placed.push(text.bbox().rect());
+                texts.push(text);
+            }
+        }
+        // The legend: the preferred corner first, then the others, where no data and no text is.
+        let mut legend = None;
+        let mut legend_fits = true;
+        if show_legend {
+            let inset = 8.0;
+            let at = |p: LegendPosition| -> (f64, f64) {
+                match p {
+                    LegendPosition::TopLeft => (l + inset, t + inset),
+                    LegendPosition::BottomRight => (r - legend_w - inset, b - legend_h - inset),
+                    LegendPosition::BottomLeft => (l + inset, b - legend_h - inset),
+                    LegendPosition::TopCenter => ((l + r - legend_w) / 2.0, t + inset),
+                    LegendPosition::BottomCenter => ((l + r - legend_w) / 2.0, b - legend_h - inset),
+                    _ => (r - legend_w - inset, t + inset),
+                }
+            };
+            let origin = if outside {
+                Some((r + 14.0, t))
+            } else {
+                let mut order = vec![self.legend];
+                order.extend([
+                    LegendPosition::TopRight,
+                    LegendPosition::TopLeft,
+                    LegendPosition::BottomRight,
+                    LegendPosition::BottomLeft,
+                    LegendPosition::TopCenter,
+                    LegendPosition::BottomCenter,
+                ]);
+                order.into_iter().map(at).find(|&(x0, y0)| {
+                    let rect = Rect::new(x0, y0, x0 + legend_w, y0 + legend_h);
+                    let padded = rect.grow(3.0);
+                    area.contains_rect(&rect)
+                        && !points.iter().any(|&(x, y)| padded.contains(x, y))
+                        && !markers.iter().any(|m| m.overlaps(&padded))
+                        && !placed.iter().any(|p| p.overlaps(&padded))
+                })
+            };
+            match origin {
+                Some((x0, y0)) => {
+                    for (row, &k) in entries.iter().enumerate() {
+                        texts.push(Text::new(
+                            x0 + 38.0,
+                            y0 + 16.5 + 17.0 * row as f64,
+                            Anchor::Start,
+                            LABEL_SIZE,
+                            &self.series[k].name,
+                            TextRole::Legend,
+                        ));
+                    }
+                    legend = Some(LegendBox {
+                        x0,
+                        y0,
+                        w: legend_w,
+                        h: legend_h,
+                        entries,
+                    });
+                }
+                None => legend_fits = false,
+            }
+        }
+        Layout {
+            frame,
+            texts,
+            legend,
+            legend_fits,
+        }
     }
 
     /// Writes the plot's elements, shifted down by `dy`, using `id` to make clip-path ids unique.
-    fn render(&self, out: &mut String, id: &str, dy: f64) {
-        let frame = Frame::new(self);
+    fn render(&self, layout: &Layout, out: &mut String, boxes: &mut Vec<TextBox>, id: &str, dy: f64) {
+        let frame = &layout.frame;
         let (l, t, r, b) = (frame.left, frame.top, frame.right, frame.bottom);
         let _ = writeln!(out, "<g transform=\"translate(0 {})\">", num(dy));
         let _ = writeln!(
@@ -444,14 +760,6 @@ impl Plot {
             num(t),
             num(r - l),
             num(b - t)
-        );
-        // Title.
-        let _ = writeln!(
-            out,
-            "<text x=\"{}\" y=\"{}\" text-anchor=\"middle\" font-size=\"15\" font-weight=\"bold\">{}</text>",
-            num((l + r) / 2.0),
-            num(t - 14.0),
-            escape(&self.title)
         );
         // Bands, under everything else.
         for band in &self.bands {
@@ -470,21 +778,10 @@ impl Plot {
                 num(x1 - x0),
                 num(b - t)
             );
-            if !band.label.is_empty() {
-                let _ = writeln!(
-                    out,
-                    "<text x=\"{}\" y=\"{}\" text-anchor=\"middle\" font-size=\"11\" fill=\"#2a5d8f\">{}</text>",
-                    num((x0 + x1) / 2.0),
-                    num(b - 7.0),
-                    escape(&band.label)
-                );
-            }
         }
         // Grid and ticks.
-        let mut grid = String::new();
-        let mut labels = String::new();
-        for tick in &frame.xticks {
-            let Some(x) = frame.px(tick.value) else {
+        for tick in &frame.x.ticks {
+            let Some(x) = frame.px(tick.value).filter(|x| (l - 0.5..=r + 0.5).contains(x)) else {
                 continue;
             };
             let (colour, len) = if tick.major {
@@ -493,31 +790,17 @@ impl Plot {
                 ("#ececec", 3.0)
             };
             let _ = writeln!(
-                grid,
-                "<line x1=\"{x}\" y1=\"{}\" x2=\"{x}\" y2=\"{}\" stroke=\"{colour}\" stroke-width=\"1\"/>",
+                out,
+                "<line x1=\"{x}\" y1=\"{}\" x2=\"{x}\" y2=\"{}\" stroke=\"{colour}\" stroke-width=\"1\"/>\n<line x1=\"{x}\" y1=\"{}\" x2=\"{x}\" y2=\"{}\" stroke=\"black\" stroke-width=\"1\"/>",
                 num(t),
                 num(b),
-                x = num(x)
-            );
-            let _ = writeln!(
-                grid,
-                "<line x1=\"{x}\" y1=\"{}\" x2=\"{x}\" y2=\"{}\" stroke=\"black\" stroke-width=\"1\"/>",
                 num(b),
                 num(b + len),
                 x = num(x)
             );
-            if let Some(text) = &tick.label {
-                let _ = writeln!(
-                    labels,
-                    "<text x=\"{}\" y=\"{}\" text-anchor=\"middle\" font-size=\"12\">{}</text>",
-                    num(x),
-                    num(b + 19.0),
-                    escape(text)
-                );
-            }
         }
-        for tick in &frame.yticks {
-            let Some(y) = frame.py(tick.value) else {
+        for tick in &frame.y.ticks {
+            let Some(y) = frame.py(tick.value).filter(|y| (t - 0.5..=b + 0.5).contains(y)) else {
                 continue;
             };
             let (colour, len) = if tick.major {
@@ -526,46 +809,15 @@ impl Plot {
                 ("#ececec", 3.0)
             };
             let _ = writeln!(
-                grid,
-                "<line x1=\"{}\" y1=\"{y}\" x2=\"{}\" y2=\"{y}\" stroke=\"{colour}\" stroke-width=\"1\"/>",
+                out,
+                "<line x1=\"{}\" y1=\"{y}\" x2=\"{}\" y2=\"{y}\" stroke=\"{colour}\" stroke-width=\"1\"/>\n<line x1=\"{}\" y1=\"{y}\" x2=\"{}\" y2=\"{y}\" stroke=\"black\" stroke-width=\"1\"/>",
                 num(l),
                 num(r),
-                y = num(y)
-            );
-            let _ = writeln!(
-                grid,
-                "<line x1=\"{}\" y1=\"{y}\" x2=\"{}\" y2=\"{y}\" stroke=\"black\" stroke-width=\"1\"/>",
                 num(l - len),
                 num(l),
                 y = num(y)
             );
-            if let Some(text) = &tick.label {
-                let _ = writeln!(
-                    labels,
-                    "<text x=\"{}\" y=\"{}\" text-anchor=\"end\" font-size=\"12\">{}</text>",
-                    num(l - 9.0),
-                    num(y + 4.0),
-                    escape(text)
-                );
-            }
         }
-        out.push_str(&grid);
-        out.push_str(&labels);
-        // Axis titles.
-        let _ = writeln!(
-            out,
-            "<text x=\"{}\" y=\"{}\" text-anchor=\"middle\" font-size=\"13\">{}</text>",
-            num((l + r) / 2.0),
-            num(b + 40.0),
-            escape(&self.x.title())
-        );
-        let _ = writeln!(
-            out,
-            "<text x=\"{x}\" y=\"{y}\" text-anchor=\"middle\" font-size=\"13\" transform=\"rotate(-90 {x} {y})\">{}</text>",
-            escape(&self.y.title()),
-            x = num(18.0),
-            y = num((t + b) / 2.0)
-        );
         // Reference lines.
         for line in &self.lines {
             let coords = match line.orientation {
@@ -586,50 +838,17 @@ impl Plot {
                 num(x2),
                 num(y2)
             );
-            if !line.label.is_empty() {
-                let (tx, ty, anchor) = match line.orientation {
-                    Orientation::Horizontal => (r - 4.0, y1 - 4.0, "end"),
-                    Orientation::Vertical => (x1 + 4.0, b - 6.0, "start"),
-                };
-                let _ = writeln!(
-                    out,
-                    "<text x=\"{}\" y=\"{}\" text-anchor=\"{anchor}\" font-size=\"11\" fill=\"#444\">{}</text>",
-                    num(tx),
-                    num(ty),
-                    escape(&line.label)
-                );
-            }
         }
         // Series, clipped to the plotting area.
         let _ = writeln!(out, "<g clip-path=\"url(#{id}-area)\">");
-        let mut line_index = 0;
-        let mut scatter_index = 0;
-        let mut styles = Vec::with_capacity(self.series.len());
-        // Point labels are drawn after the clipped group so that text near an edge stays whole.
-        let mut point_labels = String::new();
-        for (k, s) in self.series.iter().enumerate() {
-            let colour = s
-                .colour
-                .clone()
-                .unwrap_or_else(|| PALETTE[k % PALETTE.len()].to_string());
-            let style = match s.kind {
-                SeriesKind::Line => {
-                    let dash = s.dash.unwrap_or(Dash::nth(line_index));
-                    line_index += 1;
-                    render_line(out, &frame, s, &colour, dash);
-                    Style::Line(dash)
-                }
-                SeriesKind::Scatter => {
-                    let marker = s.marker.unwrap_or(Marker::nth(scatter_index));
-                    scatter_index += 1;
-                    render_scatter(out, &mut point_labels, &frame, s, &colour, marker);
-                    Style::Marker(marker)
-                }
-            };
-            styles.push((colour, style));
+        let styles = series_styles(self);
+        for (s, (colour, style)) in self.series.iter().zip(&styles) {
+            match style {
+                Style::Line(dash) => render_line(out, frame, s, colour, *dash),
+                Style::Marker(marker) => render_scatter(out, frame, s, colour, *marker),
+            }
         }
         out.push_str("</g>\n");
-        out.push_str(&point_labels);
         // Frame.
         let _ = writeln!(
             out,
@@ -639,69 +858,367 @@ impl Plot {
             num(r - l),
             num(b - t)
         );
-        self.render_legend(out, &frame, &styles);
+        if let Some(lg) = &layout.legend {
+            let _ = writeln!(
+                out,
+                "<rect x=\"{}\" y=\"{}\" width=\"{}\" height=\"{}\" fill=\"white\" fill-opacity=\"0.88\" stroke=\"#999\" stroke-width=\"0.8\"/>",
+                num(lg.x0),
+                num(lg.y0),
+                num(lg.w),
+                num(lg.h)
+            );
+            for (row, &k) in lg.entries.iter().enumerate() {
+                let y = lg.y0 + 12.5 + 17.0 * row as f64;
+                let (colour, style) = &styles[k];
+                match style {
+                    Style::Line(dash) => {
+                        let _ = writeln!(
+                            out,
+                            "<line x1=\"{}\" y1=\"{y}\" x2=\"{}\" y2=\"{y}\" stroke=\"{colour}\" stroke-width=\"{}\"{}/>",
+                            num(lg.x0 + 6.0),
+                            num(lg.x0 + 32.0),
+                            num(self.series[k].width),
+                            dash_attr(*dash),
+                            y = num(y)
+                        );
+                    }
+                    Style::Marker(marker) => marker_svg(out, *marker, lg.x0 + 19.0, y, colour),
+                }
+            }
+        }
+        // Every text last, so that nothing is drawn over it.
+        for text in &layout.texts {
+            text.write(out);
+            let mut bx = text.bbox();
+            bx.y0 += dy;
+            bx.y1 += dy;
+            boxes.push(bx);
+        }
         out.push_str("</g>\n");
     }
+}
 
-    /// Writes the legend box.
-    fn render_legend(&self, out: &mut String, frame: &Frame, styles: &[(String, Style)]) {
-        let entries: Vec<usize> = (0..self.series.len())
-            .filter(|&k| !self.series[k].name.is_empty())
-            .collect();
-        if entries.is_empty() || self.legend == LegendPosition::Hidden {
-            return;
+/// Font sizes in pixels.
+const TITLE_SIZE: f64 = 15.0;
+const AXIS_SIZE: f64 = 13.0;
+const TICK_SIZE: f64 = 12.0;
+const LABEL_SIZE: f64 = 12.0;
+const BAND_SIZE: f64 = 11.0;
+
+/// What a piece of text is in a plot.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, serde::Serialize)]
+#[serde(rename_all = "snake_case")]
+pub enum TextRole {
+    /// A plot's title (one box per line).
+    Title,
+    /// A tick label.
+    TickLabel,
+    /// An axis title ("frequency (rad/s)").
+    AxisTitle,
+    /// A legend entry.
+    Legend,
+    /// A label next to a scatter point.
+    PointLabel,
+    /// A band's label.
+    BandLabel,
+    /// A reference line's label.
+    LineLabel,
+}
+
+/// The box a piece of rendered text occupies, in canvas pixels (`y` down), from the measured
+/// advance widths of its characters (see [`text_width`]), its font's ascent (0.8 em) and descent
+/// (0.25 em).
+#[derive(Debug, Clone, PartialEq, serde::Serialize)]
+pub struct TextBox {
+    /// The text.
+    pub text: String,
+    /// What it is.
+    pub role: TextRole,
+    /// Left edge.
+    pub x0: f64,
+    /// Top edge.
+    pub y0: f64,
+    /// Right edge.
+    pub x1: f64,
+    /// Bottom edge.
+    pub y1: f64,
+}
+
+impl TextBox {
+    /// Whether two boxes overlap (touching edges do not count).
+    pub fn overlaps(&self, other: &TextBox) -> bool {
+        self.rect().overlaps(&other.rect())
+    }
+
+    fn rect(&self) -> Rect {
+        Rect::new(self.x0, self.y0, self.x1, self.y1)
+    }
+}
+
+/// The advance width in pixels of `text` at `size` pixels, from the metrics of DejaVu Sans (the
+/// first font the SVGs ask for, and the widest of them, so that the estimate is an upper bound for
+/// Helvetica and Arial); bold text is 10% wider.
+pub fn text_width(text: &str, size: f64, bold: bool) -> f64 {
+    let em: f64 = text
+        .chars()
+        .map(|c| match c {
+            'i' | 'j' | 'l' | 'I' | '!' | '|' | '.' | ',' | ':' | ';' | '\'' => 0.32,
+            ' ' => 0.32,
+            'f' | 't' | 'r' => 0.42,
+            '(' | ')' | '[' | ']' | '{' | '}' => 0.40,
+            '-' => 0.37,
+            '/' | '\\' => 0.34,
+            '0'..='9' => 0.64,
+            'm' => 0.98,
+            'w' => 0.82,
+            'M' => 0.87,
+            'W' => 1.0,
+            '^' | '=' | '+' | '<' | '>' | '~' => 0.84,
+            '_' => 0.5,
+            '%' => 0.96,
+            'a'..='z' => 0.63,
+            'A'..='Z' => 0.73,
+            c if c.is_ascii() => 0.64,
+            _ => 0.8,
+        })
+        .sum();
+    em * size * if bold { 1.1 } else { 1.0 }
+}
+
+/// Splits `text` into lines no wider than `width` at word boundaries (a single long word stays
+/// whole).
+fn wrap(text: &str, size: f64, bold: bool, width: f64) -> Vec<String> {
+    let mut lines: Vec<String> = Vec::new();
+    let mut line = String::new();
+    for word in text.split_whitespace() {
+        let candidate = if line.is_empty() {
+            word.to_string()
+        } else {
+            format!("{line} {word}")
+        };
+        if !line.is_empty() && text_width(&candidate, size, bold) > width {
+            lines.push(std::mem::take(&mut line));
+            line = word.to_string();
+        } else {
+            line = candidate;
         }
-        let longest = entries
-            .iter()
-            .map(|&k| self.series[k].name.chars().count())
-            .max()
-            .unwrap_or(0);
-        let w = 46.0 + 7.2 * longest as f64;
-        let h = 8.0 + 17.0 * entries.len() as f64;
-        let (x0, y0) = match self.legend {
-            LegendPosition::TopRight | LegendPosition::Hidden => {
-                (frame.right - w - 8.0, frame.top + 8.0)
-            }
-            LegendPosition::TopLeft => (frame.left + 8.0, frame.top + 8.0),
-            LegendPosition::BottomRight => (frame.right - w - 8.0, frame.bottom - h - 8.0),
-            LegendPosition::BottomLeft => (frame.left + 8.0, frame.bottom - h - 8.0),
+    }
+    if !line.is_empty() {
+        lines.push(line);
+    }
+    lines
+}
+
+/// A pixel rectangle.
+#[derive(Debug, Clone, Copy, PartialEq)]
+struct Rect {
+    x0: f64,
+    y0: f64,
+    x1: f64,
+    y1: f64,
+}
+
+impl Rect {
+    fn new(x0: f64, y0: f64, x1: f64, y1: f64) -> Self {
+        Rect { x0, y0, x1, y1 }
+    }
+    fn overlaps(&self, o: &Rect) -> bool {
+        self.x0 < o.x1 && o.x0 < self.x1 && self.y0 < o.y1 && o.y0 < self.y1
+    }
+    fn contains(&self, x: f64, y: f64) -> bool {
+        (self.x0..=self.x1).contains(&x) && (self.y0..=self.y1).contains(&y)
+    }
+    fn contains_rect(&self, o: &Rect) -> bool {
+        o.x0 >= self.x0 - 1e-9 && o.x1 <= self.x1 + 1e-9 && o.y0 >= self.y0 - 1e-9 && o.y1 <= self.y1 + 1e-9
+    }
+    fn grow(&self, d: f64) -> Rect {
+        Rect::new(self.x0 - d, self.y0 - d, self.x1 + d, self.y1 + d)
+    }
+}
+
+/// Horizontal anchoring of text.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+enum Anchor {
+    Start,
+    Middle,
+    End,
+}
+
+/// A piece of text to draw.
+#[derive(Debug, Clone)]
+struct Text {
+    x: f64,
+    y: f64,
+    anchor: Anchor,
+    size: f64,
+    bold: bool,
+    rotate: bool,
+    colour: &'static str,
+    content: String,
+    role: TextRole,
+}
+
+impl Text {
+    fn new(x: f64, y: f64, anchor: Anchor, size: f64, content: &str, role: TextRole) -> Self {
+        Text {
+            x,
+            y,
+            anchor,
+            size,
+            bold: false,
+            rotate: false,
+            colour: "black",
+            content: content.to_string(),
+            role,
+        }
+    }
+
+    fn colour(mut self, colour: &'static str) -> Self {
+        self.colour = colour;
+        self
+    }
+
+    /// The box, from the baseline point `(x, y)` and the anchor.
+    fn bbox(&self) -> TextBox {
+        let w = text_width(&self.content, self.size, self.bold);
+        let (a, d) = (0.8 * self.size, 0.25 * self.size);
+        let (s0, s1) = match self.anchor {
+            Anchor::Start => (0.0, w),
+            Anchor::Middle => (-w / 2.0, w / 2.0),
+            Anchor::End => (-w, 0.0),
+        };
+        let (x0, y0, x1, y1) = if self.rotate {
+            // Rotated by -90 degrees about (x, y): the text runs upwards.
+            (self.x - a, self.y - s1, self.x + d, self.y - s0)
+        } else {
+            (self.x + s0, self.y - a, self.x + s1, self.y + d)
+        };
+        TextBox {
+            text: self.content.clone(),
+            role: self.role,
+            x0,
+            y0,
+            x1,
+            y1,
+        }
+    }
+
+    fn write(&self, out: &mut String) {
+        let anchor = match self.anchor {
+            Anchor::Start => "",
+            Anchor::Middle => " text-anchor=\"middle\"",
+            Anchor::End => " text-anchor=\"end\"",
+        };
+        let weight = if self.bold { " font-weight=\"bold\"" } else { "" };
+        let fill = if self.colour == "black" {
+            String::new()
+        } else {
+            format!(" fill=\"{}\"", self.colour)
+        };
+        let rotate = if self.rotate {
+            format!(" transform=\"rotate(-90 {} {})\"", num(self.x), num(self.y))
+        } else {
+            String::new()
         };
         let _ = writeln!(
             out,
-            "<rect x=\"{}\" y=\"{}\" width=\"{}\" height=\"{}\" fill=\"white\" fill-opacity=\"0.88\" stroke=\"#999\" stroke-width=\"0.8\"/>",
-            num(x0),
-            num(y0),
-            num(w),
-            num(h)
+            "<text x=\"{}\" y=\"{}\"{anchor} font-size=\"{}\"{weight}{fill}{rotate}>{}</text>",
+            num(self.x),
+            num(self.y),
+            num(self.size),
+            escape(&self.content)
         );
-        for (row, &k) in entries.iter().enumerate() {
-            let y = y0 + 12.5 + 17.0 * row as f64;
-            let (colour, style) = &styles[k];
-            match style {
-                Style::Line(dash) => {
-                    let _ = writeln!(
-                        out,
-                        "<line x1=\"{}\" y1=\"{y}\" x2=\"{}\" y2=\"{y}\" stroke=\"{colour}\" stroke-width=\"{}\"{}/>",
-                        num(x0 + 6.0),
-                        num(x0 + 32.0),
-                        num(self.series[k].width),
-                        dash_attr(*dash),
-                        y = num(y)
-                    );
+    }
+}
+
+/// Places a text at the first candidate whose box lies inside `within` and overlaps neither the
+/// boxes placed so far nor the obstacles; the first candidate when none is free.
+fn place(
+    candidates: &[(f64, f64, Anchor)],
+    content: &str,
+    size: f64,
+    role: TextRole,
+    within: &Rect,
+    placed: &[Rect],
+    obstacles: &[Rect],
+) -> Text {
+    let make = |&(x, y, a): &(f64, f64, Anchor)| Text::new(x, y, a, size, content, role);
+    candidates
+        .iter()
+        .map(make)
+        .find(|t| {
+            let r = t.bbox().rect();
+            within.contains_rect(&r)
+                && !placed.iter().any(|p| p.overlaps(&r.grow(1.0)))
+                && !obstacles.iter().any(|p| p.overlaps(&r))
+        })
+        .unwrap_or_else(|| make(&candidates[0]))
+}
+
+/// The legend's place and entries.
+#[derive(Debug, Clone)]
+struct LegendBox {
+    x0: f64,
+    y0: f64,
+    w: f64,
+    h: f64,
+    entries: Vec<usize>,
+}
+
+/// A laid-out plot: its frame, every text and the legend.
+struct Layout<'a> {
+    frame: Frame<'a>,
+    texts: Vec<Text>,
+    legend: Option<LegendBox>,
+    /// Whether the legend found a free corner (false: lay out again with it outside).
+    legend_fits: bool,
+}
+
+/// The pixels the data covers: points along every line (at most 3 px apart) inside the plotting
+/// area, and the boxes of the scatter markers.
+fn data_pixels(plot: &Plot, frame: &Frame) -> (Vec<(f64, f64)>, Vec<Rect>) {
+    let area = Rect::new(frame.left, frame.top, frame.right, frame.bottom);
+    let mut points = Vec::new();
+    let mut markers = Vec::new();
+    // The number of sampled points is bounded (pixel coordinates are clamped).
+    let budget = 400_000usize;
+    for s in &plot.series {
+        let mut prev: Option<(f64, f64)> = None;
+        for (x, y) in s.points() {
+            let p = match (frame.px(x), frame.py(y)) {
+                (Some(px), Some(py)) => Some((px.clamp(-1e4, 1e4), py.clamp(-1e4, 1e4))),
+                _ => None,
+            };
+            match (s.kind, p) {
+                (SeriesKind::Scatter, Some((px, py))) => {
+                    if area.contains(px, py) {
+                        markers.push(Rect::new(px - 6.0, py - 6.0, px + 6.0, py + 6.0));
+                    }
                 }
-                Style::Marker(marker) => {
-                    marker_svg(out, *marker, x0 + 19.0, y, colour);
+                (SeriesKind::Line, Some((px, py))) => {
+                    if let Some((qx, qy)) = prev {
+                        let len = ((px - qx).powi(2) + (py - qy).powi(2)).sqrt();
+                        let n = ((len / 3.0).ceil() as usize).clamp(1, 2000);
+                        for k in 0..=n {
+                            if points.len() >= budget {
+                                break;
+                            }
+                            let f = k as f64 / n as f64;
+                            let (x, y) = (qx + f * (px - qx), qy + f * (py - qy));
+                            if area.contains(x, y) {
+                                points.push((x, y));
+                            }
+                        }
+                    } else if area.contains(px, py) {
+                        points.push((px, py));
+                    }
+                    prev = Some((px, py));
                 }
+                _ => prev = None,
             }
-            let _ = writeln!(
-                out,
-                "<text x=\"{}\" y=\"{}\" font-size=\"12\">{}</text>",
-                num(x0 + 38.0),
-                num(y + 4.0),
-                escape(&self.series[k].name)
-            );
         }
     }
+    (points, markers)
 }
 
 /// The resolved legend style of a series.
@@ -709,6 +1226,35 @@ impl Plot {
 enum Style {
     Line(Dash),
     Marker(Marker),
+}
+
+/// The colour and style of each series, from its own settings or its position.
+fn series_styles(plot: &Plot) -> Vec<(String, Style)> {
+    let mut line_index = 0;
+    let mut scatter_index = 0;
+    plot.series
+        .iter()
+        .enumerate()
+        .map(|(k, s)| {
+            let colour = s
+                .colour
+                .clone()
+                .unwrap_or_else(|| PALETTE[k % PALETTE.len()].to_string());
+            let style = match s.kind {
+                SeriesKind::Line => {
+                    let dash = s.dash.unwrap_or(Dash::nth(line_index));
+                    line_index += 1;
+                    Style::Line(dash)
+                }
+                SeriesKind::Scatter => {
+                    let marker = s.marker.unwrap_or(Marker::nth(scatter_index));
+                    scatter_index += 1;
+                    Style::Marker(marker)
+                }
+            };
+            (colour, style)
+        })
+        .collect()
 }
 
 /// Several plots stacked vertically (e.g. magnitude over phase).
@@ -726,6 +1272,16 @@ impl Figure {
 
     /// Renders the figure as one SVG document.
     pub fn to_svg(&self) -> String {
+        self.render_document().0
+    }
+
+    /// The text boxes of the rendered figure, in canvas pixels.
+    pub fn text_boxes(&self) -> Vec<TextBox> {
+        self.render_document().1
+    }
+
+    /// The canvas size in pixels.
+    pub fn size(&self) -> (f64, f64) {
         let width = self
             .plots
             .iter()
@@ -733,17 +1289,109 @@ impl Figure {
             .fold(0.0, f64::max)
             .max(160.0);
         let height: f64 = self.plots.iter().map(|p| p.height).sum::<f64>().max(120.0);
+        (width, height)
+    }
+
+    /// Renders the figure: the SVG document and the box of every text in it. The plots share
+    /// their left and right margins (the largest any of them needs), so that their axes line up.
+    pub fn render_document(&self) -> (String, Vec<TextBox>) {
+        let (width, height) = self.size();
+        let plots: Vec<Plot> = self
+            .plots
+            .iter()
+            .map(|p| {
+                let mut p = p.clone();
+                p.width = width;
+                p
+            })
+            .collect();
+        let (mut left, mut right) = (0.0f64, 0.0f64);
+        for p in &plots {
+            let (l, r) = p.natural_margins();
+            left = left.max(l);
+            right = right.max(r);
+        }
         let mut out = String::new();
+        let mut boxes = Vec::new();
         svg_open(&mut out, width, height);
         let mut dy = 0.0;
-        for (k, plot) in self.plots.iter().enumerate() {
-            let mut p = plot.clone();
-            p.width = width;
-            p.render(&mut out, &format!("p{k}"), dy);
+        for (k, p) in plots.iter().enumerate() {
+            let layout = p.laid_out(left, right);
+            p.render(&layout, &mut out, &mut boxes, &format!("p{k}"), dy);
             dy += p.height;
         }
         out.push_str("</svg>\n");
+        (out, boxes)
+    }
+
+    /// The series of every plot as CSV, floats at full precision (shortest round-trip form), an
+    /// empty cell where a value is not finite or a series is shorter. When every series has the
+    /// same abscissae the first column holds them and each series adds one column
+    /// (`"magnitude Za (N m s/rad)"`); otherwise each series adds its own pair of columns. Column
+    /// names carry the axis quantity, the series name and the unit.
+    pub fn to_csv(&self) -> String {
+        let mut columns: Vec<(String, &[f64])> = Vec::new();
+        let all: Vec<(&Plot, &Series)> = self
+            .plots
+            .iter()
+            .flat_map(|p| p.series.iter().map(move |s| (p, s)))
+            .collect();
+        let shared = all
+            .first()
+            .map(|(_, s0)| all.iter().all(|(_, s)| s.xs == s0.xs))
+            .unwrap_or(false);
+        let named = |axis: &Axis, s: &Series| -> String {
+            let name = if s.name.is_empty() {
+                axis.label.clone()
+            } else {
+                format!("{} {}", axis.label, s.name)
+            };
+            let axis = Axis {
+                label: name,
+                ..axis.clone()
+            };
+            axis.title()
+        };
+        if shared {
+            let (p, s) = all[0];
+            columns.push((p.x.title(), &s.xs));
+            for (p, s) in &all {
+                let n = s.xs.len().min(s.ys.len());
+                columns.push((named(&p.y, s), &s.ys[..n]));
+            }
+        } else {
+            for (p, s) in &all {
+                let n = s.xs.len().min(s.ys.len());
+                columns.push((named(&p.x, s), &s.xs[..n]));
+                columns.push((named(&p.y, s), &s.ys[..n]));
+            }
+        }
+        let mut out = String::new();
+        let header: Vec<String> = columns.iter().map(|(h, _)| csv_field(h)).collect();
+        out.push_str(&header.join(","));
+        out.push('\n');
+        let rows = columns.iter().map(|(_, c)| c.len()).max().unwrap_or(0);
+        for i in 0..rows {
+            let row: Vec<String> = columns
+                .iter()
+                .map(|(_, c)| match c.get(i) {
+                    Some(v) if v.is_finite() => format!("{v:?}"),
+                    _ => String::new(),
+                })
+                .collect();
+            out.push_str(&row.join(","));
+            out.push('\n');
+        }
         out
+    }
+}
+
+/// Quotes a CSV field when it needs it (RFC 4180).
+fn csv_field(s: &str) -> String {
+    if s.contains([',', '"', '\n']) {
+        format!("\"{}\"", s.replace('"', "\"\""))
+    } else {
+        s.to_string()
     }
 }
 
@@ -773,55 +1421,66 @@ struct Frame<'a> {
     yaxis: &'a Axis,
     x: Resolved,
     y: Resolved,
-    xticks: Vec<Tick>,
-    yticks: Vec<Tick>,
+}
+
+/// Resolves both axes of a plot from its drawable data, bands and reference lines.
+fn resolve_axes(plot: &Plot) -> (Resolved, Resolved) {
+    let xs = plot
+        .series
+        .iter()
+        .flat_map(|s| s.points())
+        .filter(|&(x, y)| plot.x.accepts(x) && plot.y.accepts(y))
+        .map(|(x, _)| x)
+        .chain(
+            plot.bands
+                .iter()
+                .flat_map(|b| [b.lo, b.hi])
+                .filter(|&v| plot.x.accepts(v)),
+        )
+        .chain(
+            plot.lines
+                .iter()
+                .filter(|l| l.orientation == Orientation::Vertical)
+                .map(|l| l.value)
+                .filter(|&v| plot.x.accepts(v)),
+        );
+    let ys = plot
+        .series
+        .iter()
+        .flat_map(|s| s.points())
+        .filter(|&(x, y)| plot.x.accepts(x) && plot.y.accepts(y))
+        .map(|(_, y)| y)
+        .chain(
+            plot.lines
+                .iter()
+                .filter(|l| l.orientation == Orientation::Horizontal)
+                .map(|l| l.value)
+                .filter(|&v| plot.y.accepts(v)),
+        );
+    (resolve(&plot.x, xs, false), resolve(&plot.y, ys, true))
 }
 
 impl<'a> Frame<'a> {
-    fn new(plot: &'a Plot) -> Self {
-        let xs = plot
-            .series
-            .iter()
-            .flat_map(|s| s.points())
-            .filter(|&(x, y)| plot.x.accepts(x) && plot.y.accepts(y))
-            .map(|(x, _)| x)
-            .chain(
-                plot.bands
-                    .iter()
-                    .flat_map(|b| [b.lo, b.hi])
-                    .filter(|&v| plot.x.accepts(v)),
-            )
-            .chain(
-                plot.lines
-                    .iter()
-                    .filter(|l| l.orientation == Orientation::Vertical)
-                    .map(|l| l.value)
-                    .filter(|&v| plot.x.accepts(v)),
-            );
-        let ys = plot
-            .series
-            .iter()
-            .flat_map(|s| s.points())
-            .filter(|&(x, y)| plot.x.accepts(x) && plot.y.accepts(y))
-            .map(|(_, y)| y)
-            .chain(
-                plot.lines
-                    .iter()
-                    .filter(|l| l.orientation == Orientation::Horizontal)
-                    .map(|l| l.value)
-                    .filter(|&v| plot.y.accepts(v)),
-            );
-        let x = resolve(&plot.x, xs);
-        let y = resolve(&plot.y, ys);
+    #[allow(clippy::too_many_arguments)]
+    fn new(
+        plot: &'a Plot,
+        x: Resolved,
+        y: Resolved,
+        left: f64,
+        right: f64,
+        top: f64,
+        bottom: f64,
+    ) -> Self {
+        // Keep a drawable area even on a tiny canvas.
+        let right = right.max(left + 20.0);
+        let bottom = bottom.max(top + 20.0);
         Frame {
-            left: MARGIN_LEFT,
-            right: plot.width - MARGIN_RIGHT,
-            top: MARGIN_TOP,
-            bottom: plot.height - MARGIN_BOTTOM,
+            left,
+            right,
+            top,
+            bottom,
             xaxis: &plot.x,
             yaxis: &plot.y,
-            xticks: x.ticks.clone(),
-            yticks: y.ticks.clone(),
             x,
             y,
         }
@@ -887,29 +1546,13 @@ fn render_line(out: &mut String, frame: &Frame, s: &Series, colour: &str, dash: 
     flush(out, &mut run);
 }
 
-/// Writes a scatter series: one marker (and optional label) per drawable point.
-fn render_scatter(
-    out: &mut String,
-    labels_out: &mut String,
-    frame: &Frame,
-    s: &Series,
-    colour: &str,
-    marker: Marker,
-) {
-    for (k, (x, y)) in s.points().enumerate() {
+/// Writes a scatter series: one marker per drawable point (labels are laid out with the texts).
+fn render_scatter(out: &mut String, frame: &Frame, s: &Series, colour: &str, marker: Marker) {
+    for (x, y) in s.points() {
         let (Some(px), Some(py)) = (frame.px(x), frame.py(y)) else {
             continue;
         };
-        marker_svg(out, marker, px, py, colour);
-        if let Some(label) = s.labels.get(k).filter(|l| !l.is_empty()) {
-            let _ = writeln!(
-                labels_out,
-                "<text x=\"{}\" y=\"{}\" font-size=\"11\">{}</text>",
-                num(px + 7.0),
-                num(py - 6.0),
-                escape(label)
-            );
-        }
+        marker_svg(out, marker, px.clamp(-1e6, 1e6), py.clamp(-1e6, 1e6), colour);
     }
 }
 
@@ -986,8 +1629,9 @@ fn svg_open(out: &mut String, width: f64, height: f64) {
     );
 }
 
-/// Resolves an axis range and its ticks from the drawable data values.
-fn resolve(axis: &Axis, values: impl Iterator<Item = f64>) -> Resolved {
+/// Resolves an axis range and its ticks from the drawable data values. `pad` leaves a little room
+/// beyond the data on a linear axis (for ordinates), except at a bound that is exactly zero.
+fn resolve(axis: &Axis, values: impl Iterator<Item = f64>, pad: bool) -> Resolved {
     let (mut lo, mut hi) = (f64::INFINITY, f64::NEG_INFINITY);
     for v in values {
         lo = lo.min(v);
@@ -997,14 +1641,22 @@ fn resolve(axis: &Axis, values: impl Iterator<Item = f64>) -> Resolved {
         Scale::Linear => {
             let (lo, hi, fixed) = match axis.range {
                 Some((a, b)) if a.is_finite() && b.is_finite() => (a, b, true),
-                _ if lo.is_finite() => (lo, hi, false),
+                _ if lo.is_finite() => {
+                    let p = if pad { 0.03 * (hi - lo) } else { 0.0 };
+                    let p = if p.is_finite() { p } else { 0.0 };
+                    (
+                        if lo == 0.0 { lo } else { lo - p },
+                        if hi == 0.0 { hi } else { hi + p },
+                        false,
+                    )
+                }
                 _ => (0.0, 1.0, false),
             };
             linear_ticks(lo, hi, fixed)
         }
         Scale::Log10 => {
             let (lo, hi, fixed) = match axis.range {
-                Some((a, b)) if a > 0.0 && b.is_finite() => (a, b, true),
+                Some((a, b)) if a > 0.0 && b.is_finite() && b > 0.0 => (a, b, true),
                 _ if lo.is_finite() => (lo, hi, false),
                 _ => (1.0, 10.0, false),
             };
@@ -1039,90 +1691,191 @@ fn nice(x: f64, round: bool) -> f64 {
     n * 10f64.powf(e)
 }
 
-/// Ticks of a linear axis; widens `[lo, hi]` to whole steps unless `fixed`.
+/// The largest magnitude a linear axis shows (beyond it spans overflow).
+const LINEAR_LIMIT: f64 = 1e300;
+
+/// Ticks of a linear axis. The step is a nice number (1, 2 or 5 times a power of ten) giving 4 to
+/// 10 ticks; unless `fixed`, the range is widened to whole steps when that adds at most 8% of the
+/// span, and otherwise kept at the data with the ticks inside it (an axis fits its data).
 fn linear_ticks(lo: f64, hi: f64, fixed: bool) -> Resolved {
-    let (mut lo, mut hi) = (lo, hi);
-    if hi - lo <= f64::EPSILON * lo.abs().max(hi.abs()).max(1e-300) {
+    let clamp = |v: f64| {
+        if v.is_nan() {
+            0.0
+        } else {
+            v.clamp(-LINEAR_LIMIT, LINEAR_LIMIT)
+        }
+    };
+    let (mut lo, mut hi) = (clamp(lo.min(hi)), clamp(lo.max(hi)));
+    if hi - lo <= 1e-12 * lo.abs().max(hi.abs()) || hi - lo < 1e-300 {
         let pad = if lo == 0.0 { 1.0 } else { 0.1 * lo.abs() };
         lo -= pad;
         hi += pad;
     }
-    let range = nice(hi - lo, false);
-    let step = nice(range / 5.0, true);
-    if !fixed {
-        lo = (lo / step).floor() * step;
-        hi = (hi / step).ceil() * step;
+    let span = hi - lo;
+    let base = 10f64.powf((span / 10.0).log10().floor());
+    let mut best: Option<(f64, f64, f64, f64)> = None;
+    for mult in [1.0, 2.0, 5.0, 10.0, 20.0, 50.0, 100.0] {
+        let step = mult * base;
+        let (a, b) = ((lo / step).floor(), (hi / step).ceil());
+        let n = b - a;
+        if !(4.0..=10.0).contains(&n) {
+            continue;
+        }
+        let waste = (n * step - span) / (n * step);
+        let score = waste + 0.02 * (n - 6.0).abs();
+        if best.is_none_or(|(s, ..)| score < s) {
+            best = Some((score, step, a * step, b * step));
+        }
     }
-    let mut ticks = Vec::new();
-    let first = (lo / step - 1e-9).ceil() as i64;
-    let last = (hi / step + 1e-9).floor() as i64;
-    for k in first..=last {
-        let v = k as f64 * step;
-        ticks.push(Tick {
+    let (step, wlo, whi) = match best {
+        Some((_, step, a, b)) => (step, a, b),
+        None => {
+            let step = nice(nice(span, false) / 5.0, true);
+            (step, (lo / step).floor() * step, (hi / step).ceil() * step)
+        }
+    };
+    if !fixed && (whi - wlo - span) <= 0.08 * (whi - wlo) {
+        lo = wlo;
+        hi = whi;
+    }
+    let first = (lo / step - 1e-9).ceil();
+    let last = (hi / step + 1e-9).floor();
+    let count = last - first;
+    let values: Vec<f64> = if count.is_finite() && (0.0..=40.0).contains(&count) {
+        (0..=count as i64).map(|k| (first + k as f64) * step).collect()
+    } else {
+        vec![lo, hi]
+    };
+    let exponent = use_exponent(&values);
+    let ticks = values
+        .into_iter()
+        .map(|v| Tick {
             value: v,
             major: true,
-            label: Some(format_tick(v, step)),
-        });
-    }
+            label: Some(format_tick(v, step, exponent)),
+        })
+        .collect();
     Resolved { lo, hi, ticks }
 }
 
-/// Ticks of a logarithmic axis; widens `[lo, hi]` to whole decades unless `fixed`.
+/// The decades a logarithmic axis can show: the normal `f64` range.
+const LOG_LIMIT: f64 = 307.0;
+
+/// Ticks of a logarithmic axis, computed on the exponents (`log10` of the values), clamped to
+/// `10^-307 .. 10^307` so that the work is bounded for any input. Unless `fixed`, each end is
+/// moved outwards to the nearest 1, 2 or 5 times a power of ten, or to a whole decade when that
+/// adds at most 10% of the span. Decades are labelled (every n-th when there are more than eight),
+/// 2 and 5 too on axes of at most two decades; minor ticks at 2..9 only up to twelve decades.
 fn log_ticks(lo: f64, hi: f64, fixed: bool) -> Resolved {
-    let (mut e0, mut e1) = (lo.log10().floor(), hi.log10().ceil());
-    if e1 <= e0 {
-        e1 = e0 + 1.0;
-    }
-    let (lo, hi) = if fixed {
-        (lo, hi.max(lo * 1.0001))
-    } else {
-        (10f64.powf(e0), 10f64.powf(e1))
+    let clamp = |e: f64| {
+        if e.is_nan() {
+            0.0
+        } else {
+            e.clamp(-LOG_LIMIT, LOG_LIMIT)
+        }
     };
-    e0 = lo.log10().floor();
-    let decades = (hi / lo).log10();
-    // Label every n-th decade so that at most about eight decade labels appear.
+    let (mut a, mut b) = (clamp(lo.log10()), clamp(hi.log10()));
+    if a > b {
+        std::mem::swap(&mut a, &mut b);
+    }
+    if b - a < 1e-9 {
+        a = clamp(a - 0.5);
+        b = clamp(b + 0.5);
+    }
+    if !fixed {
+        let (da, db) = (a.floor(), b.ceil());
+        let outward = |e: f64, down: bool| -> f64 {
+            let d = e.floor();
+            let steps = [0.0, 2f64.log10(), 5f64.log10(), 1.0];
+            if down {
+                steps.iter().rev().map(|s| d + s).find(|&v| v <= e + 1e-9).unwrap_or(d)
+            } else {
+                steps.iter().map(|s| d + s).find(|&v| v >= e - 1e-9).unwrap_or(d + 1.0)
+            }
+        };
+        let (na, nb) = (outward(a, true), outward(b, false));
+        if (db - da) - (nb - na) <= 0.1 * (db - da) {
+            a = da;
+            b = db;
+        } else {
+            a = na;
+            b = nb;
+        }
+        a = clamp(a);
+        b = clamp(b);
+    }
+    let decades = b - a;
     let every = ((decades / 8.0).ceil() as i64).max(1);
-    let mut ticks = Vec::new();
-    let mut e = e0 as i64;
-    while (e as f64) <= hi.log10().ceil() {
-        let base = 10f64.powi(e as i32);
-        for m in 1..10 {
-            let v = base * m as f64;
-            if v < lo * (1.0 - 1e-9) || v > hi * (1.0 + 1e-9) {
+    let minor = decades <= 12.0;
+    let inner_decades = (b.floor() - a.ceil()) as i64 + 1;
+    let label_25 = decades <= 2.0 || inner_decades < 2;
+    let mut values: Vec<(f64, bool, bool)> = Vec::new();
+    let (e0, e1) = (a.floor() as i64, b.ceil() as i64);
+    for e in e0..=e1 {
+        for m in 1..10u32 {
+            if m > 1 && !minor {
+                break;
+            }
+            let t = e as f64 + (m as f64).log10();
+            if t < a - 1e-9 || t > b + 1e-9 {
                 continue;
             }
             let major = m == 1;
-            let labelled =
-                (major && e.rem_euclid(every) == 0) || (decades <= 2.0 && (m == 2 || m == 5));
-            ticks.push(Tick {
-                value: v,
-                major,
-                label: labelled.then(|| format_tick(v, v)),
-            });
+            let labelled = (major && e.rem_euclid(every) == 0) || (label_25 && (m == 2 || m == 5));
+            values.push((10f64.powf(t), major, labelled));
         }
-        e += 1;
     }
-    Resolved { lo, hi, ticks }
+    let labelled: Vec<f64> = values.iter().filter(|v| v.2).map(|v| v.0).collect();
+    let exponent = use_exponent(&labelled);
+    let ticks = values
+        .into_iter()
+        .map(|(v, major, labelled)| Tick {
+            value: v,
+            major,
+            label: labelled.then(|| format_tick(v, v, exponent)),
+        })
+        .collect();
+    Resolved {
+        lo: 10f64.powf(a),
+        hi: 10f64.powf(b),
+        ticks,
+    }
 }
 
-/// Formats a tick value given the tick spacing (to choose the number of decimals).
-fn format_tick(v: f64, step: f64) -> String {
-    if v.abs() < step.abs() * 1e-9 || v == 0.0 {
+/// Whether an axis labels its ticks in exponent form: when any nonzero label lies outside
+/// `1e-3 ..= 1e4` (one notation per axis).
+fn use_exponent(values: &[f64]) -> bool {
+    values
+        .iter()
+        .filter(|v| **v != 0.0)
+        .any(|v| !(1e-3..=1e4).contains(&v.abs()))
+}
+
+/// Formats a tick value given the tick spacing (to choose the number of decimals), in plain
+/// decimals or exponent form (`2.5e7`).
+fn format_tick(v: f64, step: f64, exponent: bool) -> String {
+    if v == 0.0 || v.abs() < step.abs() * 1e-9 {
         return "0".to_string();
     }
-    let mag = v.abs();
-    if !(1e-4..1e5).contains(&mag) {
-        // Exponent form with the fewest mantissa digits that show the value.
-        let e = mag.log10().floor() as i32;
-        let m = v / 10f64.powi(e);
-        let digits = ((m.abs() * 100.0).round() as i64 % 100 != 0) as usize
-            + ((m.abs() * 10.0).round() as i64 % 10 != 0) as usize;
-        let text = format!("{:.*}", digits.min(2), m);
+    if exponent {
+        let mag = v.abs();
+        let mut e = mag.log10().floor() as i32;
+        let mut m = v / 10f64.powi(e);
+        if (m.abs() * 100.0).round() >= 1000.0 {
+            e += 1;
+            m /= 10.0;
+        }
+        let text = format!("{:.2}", m);
         let text = text.trim_end_matches('0').trim_end_matches('.');
         return format!("{text}e{e}");
     }
     let decimals = (-(step.abs().log10().floor())).max(0.0) as usize;
     let text = format!("{:.*}", decimals.min(10), v);
+    let text = if text.contains('.') {
+        text.trim_end_matches('0').trim_end_matches('.').to_string()
+    } else {
+        text
+    };
     if text.starts_with('-') && text[1..].chars().all(|c| c == '0' || c == '.') {
         return text[1..].to_string();
     }
@@ -1203,6 +1956,15 @@ mod tests {
     }
 
     #[test]
+    fn linear_axes_fit_the_data() {
+        // A 61 s history ends at 61 s, with ticks every 10 s inside.
+        let r = linear_ticks(0.0, 61.0, false);
+        assert_eq!((r.lo, r.hi), (0.0, 61.0));
+        let values: Vec<f64> = r.ticks.iter().map(|t| t.value).collect();
+        assert_eq!(values, vec![0.0, 10.0, 20.0, 30.0, 40.0, 50.0, 60.0]);
+    }
+
+    #[test]
     fn linear_ticks_of_negative_small_ranges() {
         let r = linear_ticks(-0.61, 0.35, false);
         assert!(r.lo <= -0.61 && r.hi >= 0.35);
@@ -1218,28 +1980,151 @@ mod tests {
     }
 
     #[test]
-    fn log_ticks_mark_decades() {
-        let r = log_ticks(0.03, 200.0, false);
-        assert_eq!((r.lo, r.hi), (0.01, 1000.0));
+    fn log_ticks_mark_decades_and_fit_the_data() {
+        let r = log_ticks(0.001, 100.0, false);
+        assert_eq!((r.lo, r.hi), (0.001, 100.0));
         let labelled: Vec<String> = r.ticks.iter().filter_map(|t| t.label.clone()).collect();
-        assert_eq!(labelled, vec!["0.01", "0.1", "1", "10", "100", "1000"]);
+        assert_eq!(labelled, vec!["0.001", "0.01", "0.1", "1", "10", "100"]);
         // Nine ticks per decade (1..9) and the closing decade.
         assert_eq!(r.ticks.len(), 5 * 9 + 1);
+        // Data from 0.02 to 20 rad/s is not widened to 0.01..100 (figure 12).
+        let r = log_ticks(0.02, 20.0, false);
+        assert!((r.lo - 0.02).abs() < 1e-12 && (r.hi - 20.0).abs() < 1e-9, "{r:?}");
     }
 
     #[test]
     fn log_ticks_label_two_and_five_on_short_axes() {
         let r = log_ticks(0.18, 1.25, false);
         let labelled: Vec<String> = r.ticks.iter().filter_map(|t| t.label.clone()).collect();
-        assert_eq!(labelled, vec!["0.1", "0.2", "0.5", "1", "2", "5", "10"]);
+        assert_eq!(labelled, vec!["0.1", "0.2", "0.5", "1", "2"]);
+    }
+
+    #[test]
+    fn one_notation_per_axis() {
+        let r = log_ticks(100.0, 1e6, false);
+        let labelled: Vec<String> = r.ticks.iter().filter_map(|t| t.label.clone()).collect();
+        assert_eq!(labelled, vec!["1e2", "1e3", "1e4", "1e5", "1e6"]);
+    }
+
+    #[test]
+    fn extreme_log_ranges_cost_bounded_ticks() {
+        // `plot bode` of 1e308*s and of 1e-300/s^20 (issue: runaway tick loops).
+        for (lo, hi) in [
+            (1e305, f64::MAX),
+            (f64::MIN_POSITIVE, 1e-280),
+            (5e-324, 1e-300),
+            (5e-324, f64::MAX),
+        ] {
+            let r = log_ticks(lo, hi, false);
+            assert!(r.ticks.len() < 400, "{lo:e}..{hi:e}: {} ticks", r.ticks.len());
+            assert!(r.lo > 0.0 && r.hi.is_finite() && r.lo < r.hi);
+        }
+        let r = linear_ticks(-f64::MAX, f64::MAX, false);
+        assert!(r.ticks.len() <= 41 && r.lo.is_finite() && r.hi.is_finite());
+        let svg = Plot::new("t")
+            .x_axis(Axis::log("x", "u"))
+            .y_axis(Axis::log("y", "u"))
+            .series(Series::line("s", vec![1e-3, 1.0, 1e2], vec![1e305, 1e308, f64::MAX]))
+            .series(Series::line("z", vec![1e-3, 1.0, 1e2], vec![1e-240, 1e-300, 5e-324]))
+            .to_svg();
+        assert!(svg.len() < 200_000);
     }
 
     #[test]
     fn exponent_labels_for_large_values() {
-        assert_eq!(format_tick(1e6, 1e6), "1e6");
-        assert_eq!(format_tick(2.5e7, 5e6), "2.5e7");
-        assert_eq!(format_tick(-3e-6, 1e-6), "-3e-6");
-        assert_eq!(format_tick(-0.0, 0.2), "0");
+        assert_eq!(format_tick(1e6, 1e6, true), "1e6");
+        assert_eq!(format_tick(2.5e7, 5e6, true), "2.5e7");
+        assert_eq!(format_tick(-3e-6, 1e-6, true), "-3e-6");
+        assert_eq!(format_tick(-0.0, 0.2, false), "0");
+        assert_eq!(format_tick(1000.0, 1000.0, false), "1000");
+    }
+
+    /// No two text boxes overlap and none leaves the canvas.
+    fn assert_clean(figure: &Figure) {
+        let (w, h) = figure.size();
+        let boxes = figure.text_boxes();
+        for (i, a) in boxes.iter().enumerate() {
+            assert!(
+                a.x0 >= -0.5 && a.y0 >= -0.5 && a.x1 <= w + 0.5 && a.y1 <= h + 0.5,
+                "{a:?} leaves the {w}x{h} canvas"
+            );
+            for b in &boxes[i + 1..] {
+                assert!(!a.overlaps(b), "{a:?} overlaps {b:?}");
+            }
+        }
+    }
+
+    #[test]
+    fn legends_avoid_data_and_go_outside_when_no_corner_is_free() {
+        // Data through every corner: the legend must go outside.
+        let xs: Vec<f64> = (0..=100).map(|k| k as f64 / 100.0).collect();
+        let plot = Plot::new("x")
+            .x_axis(Axis::linear("time", "s"))
+            .y_axis(Axis::linear("v", "m/s"))
+            .series(Series::line("rising", xs.clone(), xs.clone()))
+            .series(Series::line("falling", xs.clone(), xs.iter().map(|x| 1.0 - x).collect()))
+            .series(Series::line("top", xs.clone(), vec![1.0; 101]))
+            .series(Series::line("bottom", xs.clone(), vec![0.0; 101]));
+        let layout = plot.laid_out(0.0, 0.0);
+        let lg = layout.legend.as_ref().unwrap();
+        assert!(lg.x0 > layout.frame.right, "{lg:?}");
+        assert_clean(&Figure::stack(vec![plot]));
+        // Data in the upper right only: the preferred corner is skipped.
+        let plot = Plot::new("y")
+            .series(Series::line("a", vec![0.8, 1.0], vec![0.8, 1.0]))
+            .series(Series::line("b", vec![0.0, 0.01], vec![0.0, 0.0]));
+        let layout = plot.laid_out(0.0, 0.0);
+        let lg = layout.legend.as_ref().unwrap();
+        assert!(lg.x0 < (layout.frame.left + layout.frame.right) / 2.0, "{lg:?}");
+    }
+
+    #[test]
+    fn long_titles_wrap_and_labels_stay_on_the_canvas() {
+        let plot = Plot::new("a very long title that cannot possibly fit on one line of a small plot at fifteen pixels")
+            .size(320.0, 240.0)
+            .x_axis(Axis::log("specific energy", "Wh/kg"))
+            .y_axis(Axis::log("specific power", "W/kg"))
+            .series(
+                Series::scatter("tech", vec![5.0, 150.0, 140.0], vec![5000.0, 300.0, 320.0])
+                    .labels(&["electrolytic capacitor", "lithium-ion cell", "lithium polymer"]),
+            );
+        assert_clean(&Figure::stack(vec![plot]));
+    }
+
+    #[test]
+    fn csv_has_units_in_the_header_and_full_precision() {
+        let fig = Figure::stack(vec![
+            Plot::new("m")
+                .x_axis(Axis::log("frequency", "rad/s"))
+                .y_axis(Axis::log("magnitude", "N m s/rad"))
+                .series(Series::line("Za", vec![0.1, 1.0], vec![1.0 / 3.0, f64::NAN])),
+            Plot::new("p")
+                .x_axis(Axis::log("frequency", "rad/s"))
+                .y_axis(Axis::linear("phase", "deg"))
+                .series(Series::line("Za", vec![0.1, 1.0], vec![-45.0, 2.5])),
+        ]);
+        let csv = fig.to_csv();
+        assert_eq!(
+            csv,
+            "frequency (rad/s),magnitude Za (N m s/rad),phase Za (deg)
+0.1,0.3333333333333333,-45.0
+1.0,,2.5
+"
+        );
+        // Different abscissae: a pair of columns per series.
+        let plot = Plot::new("t")
+            .x_axis(Axis::linear("time", "s"))
+            .y_axis(Axis::linear("depth", "m"))
+            .series(Series::line("a", vec![0.0, 1.0, 2.0], vec![1.0, 2.0, 3.0]))
+            .series(Series::line("b", vec![0.0, 0.5], vec![4.0, 5.0]));
+        assert_eq!(
+            plot.to_csv(),
+            "time a (s),depth a (m),time b (s),depth b (m)
+0.0,1.0,0.0,4.0
+1.0,2.0,0.5,5.0
+2.0,3.0,,
+"
+        );
     }
 
     #[test]

@@ -36,11 +36,17 @@ fn ready(test: &str) -> bool {
 /// Runs an AC analysis of the subcircuit `name` in `subckt` driven at its pins and returns
 /// `(f [Hz], Z(j 2 pi f))` pairs.
 fn port_impedance(subckt: &str, name: &str, tag: &str) -> Vec<(f64, Complex64)> {
+    port_impedance_at(subckt, name, "in 0", tag)
+}
+
+/// As [`port_impedance`], with the instance's pins given (`in 0 0`: the port between `in` and
+/// ground, further pins grounded).
+fn port_impedance_at(subckt: &str, name: &str, pins: &str, tag: &str) -> Vec<(f64, Complex64)> {
     let dir = std::env::temp_dir().join(format!("cauer-ngspice-{}-{tag}", std::process::id()));
     std::fs::create_dir_all(&dir).unwrap();
     let out = dir.join("ac.txt");
     let deck = format!(
-        "* cauer: AC port impedance\n{subckt}V1 in 0 DC 0 AC 1\nX1 in 0 {name}\n.control\nset noaskquit\nset wr_singlescale\nac dec 5 0.001 100\nwrdata {} i(v1)\nquit\n.endc\n.end\n",
+        "* cauer: AC port impedance\n{subckt}V1 in 0 DC 0 AC 1\nX1 {pins} {name}\n.control\nset noaskquit\nset wr_singlescale\nac dec 5 0.001 100\nwrdata {} i(v1)\nquit\n.endc\n.end\n",
         out.display()
     );
     let cir = dir.join("deck.cir");
@@ -133,4 +139,97 @@ fn flagship_electrical_network_in_ngspice() {
             "f = {f} Hz: ngspice {z_spice}, K_T^2/Zred {want}, relative error {err:.2e}"
         );
     }
+}
+
+/// Zred of the flagship (eq. 53 as this crate reproduces it).
+fn zred() -> RationalFunction<cauer::number::Rational> {
+    let d = |s: &str| parse_decimal(s).unwrap();
+    RationalFunction::new(
+        Poly::from_descending(vec![d("1.702e5"), d("2.192e6"), d("6.498e5")]),
+        Poly::from_descending(vec![d("1"), d("0.7527"), d("0.4306")]),
+    )
+    .unwrap()
+}
+
+/// Checks `want(w)` against ngspice at every frequency of the sweep (at least 20) to 1e-6.
+fn compare(
+    points: &[(f64, Complex64)],
+    want: &dyn Fn(f64) -> Complex64,
+    what: &str,
+    netlist: &str,
+) {
+    assert!(points.len() >= 20);
+    for &(f, z) in points {
+        let w = 2.0 * std::f64::consts::PI * f;
+        let want = want(w);
+        let err = (z - want).norm() / want.norm();
+        assert!(
+            err < 1e-6,
+            "{what}, f = {f} Hz: ngspice {z}, expected {want}, relative error {err:.2e}\n{netlist}"
+        );
+    }
+}
+
+#[test]
+fn mechanical_networks_in_ngspice_by_the_force_current_analogy() {
+    if !ready("mechanical_networks_in_ngspice_by_the_force_current_analogy") {
+        return;
+    }
+    // Translational and rotational ladders of Zred: V = velocity, I = force, so V/I = 1/Z.
+    let z = zred();
+    let zf = z.map_f64();
+    for (domain, name) in [
+        (
+            Domain::Translational {
+                frame: cauer::domain::Frame::Floating,
+            },
+            "Zmech",
+        ),
+        (Domain::Rotational, "Zrot"),
+    ] {
+        let netlist = render(&z, Method::Ladder, &domain, FormatArg::Spice, name).unwrap();
+        assert!(netlist.contains(&format!(".subckt {name} p n")), "{netlist}");
+        assert!(netlist.contains("damper c") || netlist.contains("rotary damper c"), "{netlist}");
+        let points = port_impedance(&netlist, name, name);
+        let mobility: Vec<(f64, Complex64)> = points
+            .iter()
+            .map(|&(f, v_over_i)| (f, Complex64::new(1.0, 0.0) / v_over_i))
+            .collect();
+        compare(
+            &mobility,
+            &|w| zf.eval_complex(Complex64::new(0.0, w)),
+            name,
+            &netlist,
+        );
+    }
+}
+
+#[test]
+fn motor_gyrator_couples_shaft_and_winding_in_ngspice() {
+    if !ready("motor_gyrator_couples_shaft_and_winding_in_ngspice") {
+        return;
+    }
+    // At the shaft of the motor whose winding carries the network K_T^2/Zred, ngspice sees Zred.
+    let z = zred();
+    let zf = z.map_f64();
+    let domain = Domain::Electrical {
+        mapping: ElectricalMapping::Motor { kt: rat(100) },
+    };
+    let netlist = render(&z, Method::Ladder, &domain, FormatArg::Spice, "Zelec").unwrap();
+    assert!(netlist.contains(".subckt Zelec_gy sp sn wp wn"), "{netlist}");
+    assert!(netlist.contains(".subckt Zelec_shaft sp sn wn"), "{netlist}");
+    let shaft = port_impedance_at(&netlist, "Zelec_shaft", "in 0 0", "shaft");
+    compare(
+        &shaft,
+        &|w| zf.eval_complex(Complex64::new(0.0, w)),
+        "shaft",
+        &netlist,
+    );
+    let winding = port_impedance(&netlist, "Zelec", "winding");
+    compare(
+        &winding,
+        &|w| Complex64::new(1e4, 0.0) / zf.eval_complex(Complex64::new(0.0, w)),
+        "winding",
+        &netlist,
+    );
 }

@@ -8,6 +8,7 @@
 
 pub mod bondgraph;
 mod common;
+pub mod draw;
 mod passivity;
 pub mod realize;
 pub mod reduce;
@@ -55,6 +56,8 @@ enum Command {
     Run(run::RunArgs),
     /// Simulate a maneuver of the 6-DOF submarine or actuator designs in a seaway.
     Simulate(simulate::SimulateArgs),
+    /// Draw a bond graph with its causal strokes (SVG or TikZ), or print its causal assignment.
+    Draw(draw::DrawArgs),
 }
 
 /// Runs the command line and returns the process exit code.
@@ -80,6 +83,7 @@ pub fn main() -> ExitCode {
         Command::Synthesize(args) => passivity::run_synthesize(args),
         Command::Run(args) => run::run(args),
         Command::Simulate(args) => simulate::run(args),
+        Command::Draw(args) => draw::run(args),
     };
     match result {
         Ok(()) => ExitCode::SUCCESS,

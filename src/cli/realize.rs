@@ -1,4 +1,4 @@
-//! `cauer realize EXPR --form ... --domain ... [--kt VALUE] [--format text|json|spice|dot|svg|bg]`:
+//! `cauer realize EXPR --form ... --domain ... [--kt VALUE] [--format text|json|spice|dot|svg|bg|tikz]`:
 //! realizes an impedance as a network, reads it in a domain and prints it.
 //!
 //! The impedance is an expression in `s` (`"(s^2+1)/(s*(s^2+2))"`), or descending coefficient
@@ -90,6 +90,8 @@ pub enum FormatArg {
     Svg,
     /// A `.bg` bond graph.
     Bg,
+    /// A standalone LaTeX document (circuitikz).
+    Tikz,
 }
 
 /// Arguments of `cauer realize`.
@@ -227,6 +229,7 @@ pub fn render(
         FormatArg::Dot => emit::dot::emit(&doc),
         FormatArg::Svg => emit::svg::emit(&doc),
         FormatArg::Bg => emit::bg::emit(&doc)?,
+        FormatArg::Tikz => emit::tikz::emit(&doc),
     })
 }
 

@@ -1,4 +1,5 @@
-//! Emitters: text, JSON, SPICE, DOT, SVG schematics and `.bg` bond graphs (layer 9).
+//! Emitters: text, JSON, SPICE, DOT, SVG and TikZ schematics, `.bg` bond graphs (layer 9), and
+//! bond-graph drawings ([`bond_graph`]).
 //!
 //! Every emitter takes a [`Document`]: the realized function, the [`Realization`] (method,
 //! verification, notes) and the [`Circuit`] it became in a domain. Each returns a `String`; the CLI
@@ -15,11 +16,13 @@
 //! - Graphviz DOT language reference.
 
 pub mod bg;
+pub mod bond_graph;
 pub mod dot;
 pub mod json;
 pub mod spice;
 pub mod svg;
 pub mod text;
+pub mod tikz;
 
 use crate::domain::{Circuit, Node, Part};
 use crate::number::{format_f64, rational_to_f64, Rational};

@@ -305,7 +305,9 @@ pub fn emit(doc: &Document<'_>) -> String {
     let x_root = MARGIN + (w - natural) / 2.0 + if motor { GY_W / 2.0 } else { 0.0 };
     let width = w + 2.0 * MARGIN;
     let extra = if c.couplings.is_empty() { 0.0 } else { 40.0 };
-    let height = h + TOP + 30.0 + extra;
+    // Behind a motor, the winding's return rail and the motor's labels need room below.
+    let motor_extra = if motor { 64.0 } else { 0.0 };
+    let height = h + TOP + 30.0 + extra + motor_extra;
     let grounded = matches!(
         c.domain,
         Domain::Translational {
@@ -320,34 +322,55 @@ pub fn emit(doc: &Document<'_>) -> String {
     let y0 = TOP;
     let ym = y0 + h / 2.0;
     cv.draw(&c.root, x_root, y0);
+    let xn = x_root + natural + 16.0;
     if let Domain::Electrical {
         mapping: crate::domain::ElectricalMapping::Motor { kt },
     } = &c.domain
     {
-        // The motor: a gyrator between the mechanical shaft and the electrical port p-n.
-        // shaft o--[GY]--o p, then the network.
-        let px = x_root - 20.0;
-        let bx = px - 70.0;
+        // Figure 21: the motor is a two-port gyrator. Its shaft port (T, w) is on the left; its
+        // winding port (e, i) on the right, with the network between the winding's terminals p
+        // (upper rail) and n (the return rail below the network).
+        let y_ret = y0 + h + 18.0;
+        let bx = MARGIN + 34.0;
+        let bw = 50.0;
         let _ = writeln!(
             cv.body,
-            r#"<rect x="{bx:.1}" y="{:.1}" width="44" height="30" class="open"/>"#,
-            ym - 15.0
+            r#"<rect x="{bx:.1}" y="{:.1}" width="{bw:.1}" height="{:.1}" class="open"/>"#,
+            ym - 10.0,
+            y_ret - ym + 20.0
         );
-        cv.text(bx + 22.0, ym + 5.0, "GY", "sym");
+        cv.text(bx + bw / 2.0, (ym + y_ret) / 2.0 + 5.0, "GY", "sym");
         cv.text(
-            bx + 22.0,
-            ym + 32.0,
-            &format!("K_T = {}", format_f64(rational_to_f64(kt), 4)),
+            bx + bw / 2.0,
+            y_ret + 28.0,
+            &format!("motor K_T = {} N m/A", format_f64(rational_to_f64(kt), 4)),
             "value",
         );
-        cv.text(26.0, ym - 10.0, "shaft", "name");
-        cv.line(14.0, ym, bx, ym);
-        cv.line(bx + 44.0, ym, x_root, ym);
+        cv.text(bx + bw / 2.0, y_ret + 42.0, "T = K_T i, e = K_T w", "value");
+        // Shaft terminals.
+        let sx = 14.0;
+        cv.line(sx, ym, bx, ym);
+        cv.line(sx, y_ret, bx, y_ret);
         let _ = writeln!(
             cv.body,
-            r#"<circle cx="14" cy="{ym:.1}" r="4" class="terminal"/><circle cx="{px:.1}" cy="{ym:.1}" r="4" class="terminal"/>"#
+            r#"<circle cx="{sx:.1}" cy="{ym:.1}" r="4" class="terminal"/><circle cx="{sx:.1}" cy="{y_ret:.1}" r="4" class="terminal"/>"#
+        );
+        cv.text(sx + 16.0, ym - 10.0, "shaft", "name");
+        cv.text(sx + 16.0, (ym + y_ret) / 2.0 + 4.0, "T, w", "value");
+        // Winding terminals and the network.
+        let px = bx + bw + 14.0;
+        cv.line(bx + bw, ym, x_root, ym);
+        cv.line(x_root + natural, ym, xn, ym);
+        cv.line(xn, ym, xn, y_ret);
+        cv.line(bx + bw, y_ret, xn, y_ret);
+        cv.dot(xn, ym, 2.2);
+        let _ = writeln!(
+            cv.body,
+            r#"<circle cx="{px:.1}" cy="{ym:.1}" r="3.5" class="terminal"/><circle cx="{px:.1}" cy="{y_ret:.1}" r="3.5" class="terminal"/>"#
         );
         cv.text(px, ym - 10.0, "p", "name");
+        cv.text(px, y_ret + 16.0, "n", "name");
+        cv.text((px + xn) / 2.0, y_ret - 6.0, "winding (e, i)", "value");
     } else {
         cv.line(14.0, ym, x_root, ym);
         let _ = writeln!(
@@ -355,15 +378,15 @@ pub fn emit(doc: &Document<'_>) -> String {
             r#"<circle cx="14" cy="{ym:.1}" r="4" class="terminal"/>"#
         );
         cv.text(14.0, ym - 10.0, "p", "name");
+        // The right port terminal.
+        cv.line(x_root + natural, ym, width - 14.0, ym);
+        let _ = writeln!(
+            cv.body,
+            r#"<circle cx="{:.1}" cy="{ym:.1}" r="4" class="terminal"/>"#,
+            width - 14.0
+        );
+        cv.text(width - 14.0, ym - 10.0, "n", "name");
     }
-    // The right port terminal.
-    cv.line(x_root + natural, ym, width - 14.0, ym);
-    let _ = writeln!(
-        cv.body,
-        r#"<circle cx="{:.1}" cy="{ym:.1}" r="4" class="terminal"/>"#,
-        width - 14.0
-    );
-    cv.text(width - 14.0, ym - 10.0, "n", "name");
     if grounded {
         cv.text(width - 30.0, ym + 20.0, "frame", "value");
     }

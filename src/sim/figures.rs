@@ -15,8 +15,9 @@ use num_complex::Complex64;
 /// Degrees per radian.
 const DEG: f64 = 180.0 / std::f64::consts::PI;
 
-/// Time histories of a maneuver: planes, hull states, torque, power and energy (stacked).
-pub fn maneuver_figure(r: &ManeuverResult) -> String {
+/// Time histories of a maneuver: planes, pitch, surge, depth, torque, power and energy, one
+/// panel per quantity (render with [`Figure::to_svg`], export with [`Figure::to_csv`]).
+pub fn maneuver_plots(r: &ManeuverResult) -> Figure {
     let t: Vec<f64> = r.samples.iter().map(|s| s.t).collect();
     let col = |f: &dyn Fn(&super::maneuver::Sample) -> f64| -> Vec<f64> {
         r.samples.iter().map(f).collect()
@@ -29,16 +30,17 @@ pub fn maneuver_figure(r: &ManeuverResult) -> String {
         .y_axis(Axis::linear("deflection", "deg"))
         .series(Series::line("command", t.clone(), col(&|s| s.command * DEG)).dash(Dash::Dashed))
         .series(Series::line("angle", t.clone(), col(&|s| s.stern * DEG)).dash(Dash::Solid));
-    let attitude = Plot::new("pitch angle and surge speed")
+    // One panel per unit: pitch (deg) and surge (m/s) apart, so that neither is a flat line.
+    let pitch = Plot::new("pitch angle")
         .size(760.0, h)
         .x_axis(time())
-        .y_axis(Axis::linear("pitch (deg), surge (m/s)", ""))
-        .series(Series::line(
-            "pitch (deg)",
-            t.clone(),
-            col(&|s| s.pitch * DEG),
-        ))
-        .series(Series::line("surge (m/s)", t.clone(), col(&|s| s.surge)));
+        .y_axis(Axis::linear("pitch", "deg"))
+        .series(Series::line("pitch", t.clone(), col(&|s| s.pitch * DEG)));
+    let surge = Plot::new("surge speed")
+        .size(760.0, h)
+        .x_axis(time())
+        .y_axis(Axis::linear("surge", "m/s"))
+        .series(Series::line("surge", t.clone(), col(&|s| s.surge)));
     let depth = Plot::new("depth")
         .size(760.0, h)
         .x_axis(time())
@@ -50,39 +52,33 @@ pub fn maneuver_figure(r: &ManeuverResult) -> String {
         .y_axis(Axis::linear("torque", "kN m"))
         .series(Series::line("torque", t.clone(), col(&|s| s.torque / 1e3)));
     let power = Plot::new(&format!(
-        "actuator power (peak {:.1} kW) and energy ({:.1} kJ drawn)",
-        r.peak_power_w / 1e3,
-        r.energy_j / 1e3
+        "actuator power (peak {:.1} kW)",
+        r.peak_power_w / 1e3
     ))
     .size(760.0, h)
     .x_axis(time())
-    .y_axis(Axis::linear("power (kW), energy (kJ)", ""))
-    .legend(LegendPosition::TopLeft)
-    .series(Series::line(
-        "power (kW)",
-        t.clone(),
-        col(&|s| s.power / 1e3),
-    ))
-    .series(Series::line(
-        "energy drawn (kJ)",
-        t.clone(),
-        col(&|s| s.energy / 1e3),
-    ))
-    .series(Series::line(
-        "net energy (kJ)",
-        t,
-        col(&|s| s.net_energy / 1e3),
-    ));
-    Figure::stack(vec![planes, attitude, depth, torque, power]).to_svg()
+    .y_axis(Axis::linear("power", "kW"))
+    .series(Series::line("power", t.clone(), col(&|s| s.power / 1e3)));
+    let energy = Plot::new(&format!("actuator energy ({:.1} kJ drawn)", r.energy_j / 1e3))
+        .size(760.0, h)
+        .x_axis(time())
+        .y_axis(Axis::linear("energy", "kJ"))
+        .series(Series::line(
+            "energy drawn",
+            t.clone(),
+            col(&|s| s.energy / 1e3),
+        ))
+        .series(Series::line("net energy", t, col(&|s| s.net_energy / 1e3)));
+    Figure::stack(vec![planes, pitch, surge, depth, torque, power, energy])
 }
 
 /// The Ragone chart (figure 13) with the requirement at the mass budget marked.
-pub fn ragone_figure(
+pub fn ragone_plots(
     energy_j: f64,
     power_w: f64,
     mass_budget_kg: f64,
     sizing: &[Sizing],
-) -> String {
+) -> Figure {
     let tech = technologies();
     let names: Vec<String> = tech
         .iter()
@@ -104,7 +100,7 @@ pub fn ragone_figure(
     // The line p = (P/E) e: devices above it can deliver the power at the stored energy.
     let ratio = p_req / e_req;
     let es = vec![0.01, 1000.0];
-    Plot::new(&format!(
+    let plot = Plot::new(&format!(
         "Ragone chart: {:.0} kJ at {:.1} kW within {:.0} kg",
         energy_j / 1e3,
         power_w / 1e3,
@@ -137,38 +133,70 @@ pub fn ragone_figure(
             .colour("black"),
     )
     .vline(e_req, "minimum specific energy")
-    .hline(p_req, "minimum specific power")
-    .to_svg()
+    .hline(p_req, "minimum specific power");
+    Figure::stack(vec![plot])
 }
 
-/// Surface-angle and motor-power histories of the sea-state designs.
-pub fn sea_state_figure(results: &[DesignResult]) -> String {
-    let mut angle = Plot::new("surface angle in a Pierson-Moskowitz sea")
-        .size(760.0, 300.0)
-        .x_axis(Axis::linear("time", "s"))
-        .y_axis(Axis::linear("angle", "deg"));
-    let mut power = Plot::new("motor power")
-        .size(760.0, 300.0)
-        .x_axis(Axis::linear("time", "s"))
-        .y_axis(Axis::linear("power", "kW"));
-    for r in results {
-        angle = angle.series(Series::line(
-            &r.name,
-            r.trace.t.clone(),
-            r.trace.angle.iter().map(|a| a * DEG).collect(),
-        ));
-        power = power.series(Series::line(
-            &r.name,
-            r.trace.t.clone(),
-            r.trace.motor_power.iter().map(|p| p / 1e3).collect(),
-        ));
+/// Surface-angle and motor-power histories of the sea-state designs: one panel per design for
+/// each quantity, on shared ranges, so that designs whose traces overlap can be told apart.
+pub fn sea_state_plots(results: &[DesignResult]) -> Figure {
+    let range = |f: &dyn Fn(&DesignResult) -> Vec<f64>| -> (f64, f64) {
+        let (mut lo, mut hi) = (0.0f64, 0.0f64);
+        for r in results {
+            for v in f(r) {
+                if v.is_finite() {
+                    lo = lo.min(v);
+                    hi = hi.max(v);
+                }
+            }
+        }
+        let pad = 0.05 * (hi - lo).max(1e-12);
+        (lo - pad, hi + pad)
+    };
+    let angles = |r: &DesignResult| r.trace.angle.iter().map(|a| a * DEG).collect::<Vec<f64>>();
+    let powers = |r: &DesignResult| r.trace.motor_power.iter().map(|p| p / 1e3).collect::<Vec<f64>>();
+    let (alo, ahi) = range(&angles);
+    let (plo, phi) = range(&powers);
+    let mut panels = Vec::new();
+    for (k, r) in results.iter().enumerate() {
+        let title = if k == 0 {
+            format!("surface angle in a Pierson-Moskowitz sea: {}", r.name)
+        } else {
+            r.name.clone()
+        };
+        panels.push(
+            Plot::new(&title)
+                .size(760.0, 190.0)
+                .x_axis(Axis::linear("time", "s"))
+                .y_axis(Axis::linear("angle", "deg").range(alo, ahi))
+                .legend(LegendPosition::Hidden)
+                .series(Series::line(&r.name, r.trace.t.clone(), angles(r)).colour(COLOURS[k % COLOURS.len()])),
+        );
     }
-    Figure::stack(vec![angle, power]).to_svg()
+    for (k, r) in results.iter().enumerate() {
+        let title = if k == 0 {
+            format!("motor power: {}", r.name)
+        } else {
+            r.name.clone()
+        };
+        panels.push(
+            Plot::new(&title)
+                .size(760.0, 190.0)
+                .x_axis(Axis::linear("time", "s"))
+                .y_axis(Axis::linear("power", "kW").range(plo, phi))
+                .legend(LegendPosition::Hidden)
+                .series(Series::line(&r.name, r.trace.t.clone(), powers(r)).colour(COLOURS[k % COLOURS.len()])),
+        );
+    }
+    Figure::stack(panels)
 }
+
+/// Colours of the designs, in order.
+const COLOURS: [&str; 5] = ["#1f77b4", "#d62728", "#2ca02c", "#ff7f0e", "#9467bd"];
 
 /// Surface rate per disturbance torque `|1/(Zp + Za)|` for each design, and the disturbance
 /// spectrum, over the sea-state band (figures 11-12 and 32 in spirit).
-pub fn response_figure(plant: &SurfacePlant, designs: &[Design], sea: &SeaState) -> String {
+pub fn response_plots(plant: &SurfacePlant, designs: &[Design], sea: &SeaState) -> Figure {
     let w: Vec<f64> = (0..300)
         .map(|k| 10f64.powf(-2.0 + 3.5 * k as f64 / 299.0))
         .collect();
@@ -186,7 +214,12 @@ pub fn response_figure(plant: &SurfacePlant, designs: &[Design], sea: &SeaState)
                 (1.0 / (zp.eval(s) + d.eval(s))).norm()
             })
             .collect();
-        mag = mag.series(Series::line(&d.name, w.clone(), ys));
+        let k = mag.series.len();
+        mag = mag.series(
+            Series::line(&d.name, w.clone(), ys)
+                .colour(COLOURS[k % COLOURS.len()])
+                .dash([Dash::Solid, Dash::Dashed, Dash::DashDot, Dash::Dotted][k % 4]),
+        );
     }
     let spectrum = Plot::new(&format!(
         "Pierson-Moskowitz spectrum, Hs = {} m",
@@ -201,5 +234,25 @@ pub fn response_figure(plant: &SurfacePlant, designs: &[Design], sea: &SeaState)
         w.clone(),
         w.iter().map(|&w| sea.spectrum.density(w)).collect(),
     ));
-    Figure::stack(vec![mag, spectrum]).to_svg()
+    Figure::stack(vec![mag, spectrum])
+}
+
+/// [`maneuver_plots`] as an SVG document.
+pub fn maneuver_figure(r: &ManeuverResult) -> String {
+    maneuver_plots(r).to_svg()
+}
+
+/// [`ragone_plots`] as an SVG document.
+pub fn ragone_figure(energy_j: f64, power_w: f64, mass_budget_kg: f64, sizing: &[Sizing]) -> String {
+    ragone_plots(energy_j, power_w, mass_budget_kg, sizing).to_svg()
+}
+
+/// [`sea_state_plots`] as an SVG document.
+pub fn sea_state_figure(results: &[DesignResult]) -> String {
+    sea_state_plots(results).to_svg()
+}
+
+/// [`response_plots`] as an SVG document.
+pub fn response_figure(plant: &SurfacePlant, designs: &[Design], sea: &SeaState) -> String {
+    response_plots(plant, designs, sea).to_svg()
 }

@@ -1,0 +1,103 @@
+//! `cauer draw FILE.bg [--graph NAME] [--format svg|tikz|text] [--out FILE] [--json]`: draws a
+//! bond graph of a model with its causal strokes and state variables (SVG, or a standalone TikZ
+//! document), or prints its causal assignment as text.
+//!
+//! The drawing and the assignment are library functions ([`crate::emit::bond_graph`]); this
+//! command only loads the model (the functions `cauer state` uses), picks the graph and writes the
+//! result to stdout or to `--out`.
+
+use super::bondgraph::check_source;
+use crate::bondgraph::causality::assign_causality;
+use crate::bondgraph::elaborate::{elaborate, ParameterMode};
+use crate::emit::bond_graph;
+use anyhow::{anyhow, bail, Context};
+use clap::{Args, ValueEnum};
+use std::path::PathBuf;
+
+/// What `cauer draw` writes.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, ValueEnum)]
+pub enum DrawFormat {
+    /// An SVG drawing.
+    Svg,
+    /// A standalone LaTeX document with a TikZ picture.
+    Tikz,
+    /// The causal assignment as text.
+    Text,
+}
+
+/// Arguments of `cauer draw`.
+#[derive(Args, Debug)]
+pub struct DrawArgs {
+    /// The `.bg` model.
+    pub file: PathBuf,
+    /// The bond graph to draw (default: the first of the file).
+    #[arg(long)]
+    pub graph: Option<String>,
+    /// The output format.
+    #[arg(long, value_enum, default_value = "svg")]
+    pub format: DrawFormat,
+    /// Write to this file instead of stdout.
+    #[arg(long, value_name = "FILE")]
+    pub out: Option<PathBuf>,
+    /// Print the causal assignment as one JSON document.
+    #[arg(long)]
+    pub json: bool,
+}
+
+/// Runs `cauer draw`.
+pub fn run(args: &DrawArgs) -> anyhow::Result<()> {
+    let source = std::fs::read_to_string(&args.file)
+        .with_context(|| format!("cannot read {}", args.file.display()))?;
+    let file = args.file.display().to_string();
+    let (model, report) = check_source(&file, &source);
+    if report.errors > 0 {
+        let rendered: String = report
+            .diagnostics
+            .iter()
+            .filter(|d| d.severity == "error")
+            .map(|d| d.rendered.clone())
+            .collect();
+        bail!("{rendered}{file} has {} error(s)", report.errors);
+    }
+    let model = model.ok_or_else(|| anyhow!("{file} is not a cauer model"))?;
+    let (elab, _) = elaborate(
+        &model,
+        ParameterMode::Numeric,
+        super::run::plant_env(&model)?,
+    );
+    let graph = match &args.graph {
+        Some(name) => elab.graph(name).ok_or_else(|| {
+            let names: Vec<&str> = elab.graphs.iter().map(|g| g.name.as_str()).collect();
+            anyhow!(
+                "no bond graph named `{name}` in {file} (bond graphs: {})",
+                if names.is_empty() {
+                    "none".to_string()
+                } else {
+                    names.join(", ")
+                }
+            )
+        })?,
+        None => elab
+            .graphs
+            .first()
+            .ok_or_else(|| anyhow!("{file} has no bond graph"))?,
+    };
+    let causality = assign_causality(graph);
+    let text = if args.json {
+        serde_json::to_string_pretty(&bond_graph::causal_assignment(graph, &causality))? + "\n"
+    } else {
+        match args.format {
+            DrawFormat::Svg => bond_graph::svg(&bond_graph::layout(graph, &causality)),
+            DrawFormat::Tikz => bond_graph::tikz(&bond_graph::layout(graph, &causality)),
+            DrawFormat::Text => {
+                bond_graph::causality_text(&bond_graph::causal_assignment(graph, &causality))
+            }
+        }
+    };
+    match &args.out {
+        Some(path) => std::fs::write(path, text)
+            .with_context(|| format!("cannot write {}", path.display()))?,
+        None => print!("{text}"),
+    }
+    Ok(())
+}

@@ -1,0 +1,727 @@
+//! Figures of rational functions: Bode plots, Nyquist diagrams, pole-zero maps and step
+//! responses, as [`Figure`]s (render with [`Figure::to_svg`], export the numbers with
+//! [`Figure::to_csv`], check the layout with [`Figure::text_boxes`]). Pure functions; the CLI
+//! writes the files.
+//!
+//! Arithmetic: the functions are exact ([`RationalFunction<Rational>`]); every figure is computed
+//! in `f64` (frequency sweeps with [`FrequencyResponse`], roots with the companion matrix, step
+//! responses with the classical fourth-order Runge-Kutta method).
+//!
+//! # Frequency range
+//! [`FrequencyOptions`] gives the sweep: a fixed range `from .. to` in rad/s, or
+//! [`FrequencyRange::Auto`], which runs from a decade below the smallest nonzero pole or zero
+//! magnitude to a decade above the largest (whole decades, within `1e-12 .. 1e12` rad/s; `1e-2 ..
+//! 1e2` when the functions have no finite nonzero poles or zeros), so that no resonance is cut off.
+//! Points are spaced logarithmically; at most [`MAX_POINTS`].
+//!
+//! # Units
+//! Each [`Curve`] carries the unit of its function (`N m s/rad` for a rotational impedance):
+//! magnitudes and Nyquist axes are in it, phases in degrees, frequencies in rad/s, poles and zeros
+//! in 1/s (real part) and rad/s (imaginary part). Curves with different units get one magnitude
+//! panel per unit.
+//!
+//! # References
+//! - G. F. Franklin, J. D. Powell, A. Emami-Naeini, *Feedback Control of Dynamic Systems*, ch. 6
+//!   (Bode and Nyquist plots).
+
+use crate::number::Rational;
+use crate::plot::{Axis, Dash, Figure, LegendPosition, Marker, Plot, Series};
+use crate::poly::{logspace, FrequencyResponse, RationalFunction};
+use num_complex::Complex64;
+use std::fmt;
+
+type Rf = RationalFunction<Rational>;
+
+/// The largest number of frequency points of a sweep.
+pub const MAX_POINTS: usize = 100_000;
+
+/// The longest step-response horizon in seconds.
+pub const MAX_HORIZON: f64 = 1e6;
+
+/// A function to draw, with its legend name and the unit of its values.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Curve {
+    /// The legend entry (`Za`).
+    pub name: String,
+    /// The function of `s`.
+    pub function: Rf,
+    /// The unit of its values (`N m s/rad`); `1` for a dimensionless ratio.
+    pub unit: String,
+}
+
+impl Curve {
+    /// A curve.
+    pub fn new(name: &str, function: Rf, unit: &str) -> Self {
+        Curve {
+            name: name.to_string(),
+            function,
+            unit: if unit.is_empty() { "1".into() } else { unit.into() },
+        }
+    }
+}
+
+/// The frequency range of a sweep.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub enum FrequencyRange {
+    /// From the poles and zeros (see the module docs).
+    Auto,
+    /// From `from` to `to` rad/s.
+    Fixed {
+        /// Lowest frequency (rad/s), positive.
+        from: f64,
+        /// Highest frequency (rad/s), above `from`.
+        to: f64,
+    },
+}
+
+/// The frequency sweep of a Bode plot or Nyquist diagram.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct FrequencyOptions {
+    /// The range.
+    pub range: FrequencyRange,
+    /// The number of logarithmically spaced points.
+    pub points: usize,
+}
+
+impl Default for FrequencyOptions {
+    fn default() -> Self {
+        FrequencyOptions {
+            range: FrequencyRange::Auto,
+            points: 400,
+        }
+    }
+}
+
+impl FrequencyOptions {
+    /// A fixed range with the default number of points.
+    pub fn fixed(from: f64, to: f64) -> Self {
+        FrequencyOptions {
+            range: FrequencyRange::Fixed { from, to },
+            ..Default::default()
+        }
+    }
+}
+
+/// A shaded frequency band (the sea-state band of the report).
+#[derive(Debug, Clone, PartialEq)]
+pub struct BandMark {
+    /// Lower end (rad/s).
+    pub lo: f64,
+    /// Upper end (rad/s).
+    pub hi: f64,
+    /// Its label.
+    pub label: String,
+}
+
+/// Errors of the figure builders.
+#[derive(Debug, Clone, PartialEq)]
+pub enum FigureError {
+    /// A frequency range that is not `0 < from < to < inf`.
+    BadRange {
+        /// The lower end given.
+        from: f64,
+        /// The upper end given.
+        to: f64,
+    },
+    /// Too few or too many points.
+    BadPoints {
+        /// The number given.
+        points: usize,
+    },
+    /// A step-response horizon that is not positive and at most [`MAX_HORIZON`].
+    BadHorizon {
+        /// The horizon given.
+        seconds: f64,
+    },
+    /// The step response of an improper function contains impulses.
+    Improper {
+        /// The curve.
+        name: String,
+    },
+    /// Nothing to draw.
+    NoCurves,
+    /// The state-space form could not be built.
+    StateSpace {
+        /// The curve.
+        name: String,
+        /// Why.
+        reason: String,
+    },
+}
+
+impl fmt::Display for FigureError {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        match self {
+            FigureError::BadRange { from, to } => write!(
+                f,
+                "the frequency range must satisfy 0 < from < to < inf, got from {from} to {to}"
+            ),
+            FigureError::BadPoints { points } => write!(
+                f,
+                "the number of frequency points must be between 2 and {MAX_POINTS}, got {points}"
+            ),
+            FigureError::BadHorizon { seconds } => write!(
+                f,
+                "the time span must be positive and at most {MAX_HORIZON} s, got {seconds} s"
+            ),
+            FigureError::Improper { name } => write!(
+                f,
+                "the step response of `{name}` contains impulses (it is improper); plot the step response of a proper function, such as an admittance"
+            ),
+            FigureError::NoCurves => write!(f, "no function to plot"),
+            FigureError::StateSpace { name, reason } => {
+                write!(f, "cannot simulate `{name}`: {reason}")
+            }
+        }
+    }
+}
+
+impl std::error::Error for FigureError {}
+
+/// The magnitudes of the finite nonzero poles and zeros of the curves.
+fn root_magnitudes(curves: &[Curve]) -> Vec<f64> {
+    curves
+        .iter()
+        .flat_map(|c| {
+            let mut r = c.function.poles();
+            r.extend(c.function.zeros());
+            r
+        })
+        .map(|z| z.norm())
+        .filter(|m| m.is_finite() && *m > 0.0)
+        .collect()
+}
+
+/// The frequencies of a sweep (see the module docs).
+pub fn frequency_grid(curves: &[Curve], options: &FrequencyOptions) -> Result<Vec<f64>, FigureError> {
+    if !(2..=MAX_POINTS).contains(&options.points) {
+        return Err(FigureError::BadPoints {
+            points: options.points,
+        });
+    }
+    let (from, to) = match options.range {
+        FrequencyRange::Fixed { from, to } => {
+            if !(from > 0.0 && to > from && to.is_finite()) {
+                return Err(FigureError::BadRange { from, to });
+            }
+            (from, to)
+        }
+        FrequencyRange::Auto => auto_range(curves),
+    };
+    Ok(logspace(from, to, options.points))
+}
+
+/// The automatic range: a decade beyond the extreme pole and zero magnitudes, in whole decades.
+pub fn auto_range(curves: &[Curve]) -> (f64, f64) {
+    let m = root_magnitudes(curves);
+    if m.is_empty() {
+        return (1e-2, 1e2);
+    }
+    let lo = m.iter().cloned().fold(f64::INFINITY, f64::min);
+    let hi = m.iter().cloned().fold(0.0, f64::max);
+    let a = (lo.log10().floor() - 1.0).clamp(-12.0, 11.0);
+    let b = (hi.log10().ceil() + 1.0).clamp(a + 1.0, 12.0);
+    (10f64.powf(a), 10f64.powf(b))
+}
+
+/// The curves grouped by unit, in order of first appearance.
+fn by_unit(curves: &[Curve]) -> Vec<(String, Vec<usize>)> {
+    let mut groups: Vec<(String, Vec<usize>)> = Vec::new();
+    for (k, c) in curves.iter().enumerate() {
+        match groups.iter_mut().find(|(u, _)| *u == c.unit) {
+            Some((_, v)) => v.push(k),
+            None => groups.push((c.unit.clone(), vec![k])),
+        }
+    }
+    groups
+}
+
+const DASHES: [Dash; 4] = [Dash::Solid, Dash::Dashed, Dash::DashDot, Dash::Dotted];
+const PALETTE: [&str; 6] = [
+    "#1f77b4", "#d62728", "#2ca02c", "#9467bd", "#ff7f0e", "#8c564b",
+];
+
+/// The Bode plot: one magnitude panel per unit (log-log) over one phase panel (degrees).
+pub fn bode_figure(
+    title: &str,
+    curves: &[Curve],
+    band: Option<&BandMark>,
+    options: &FrequencyOptions,
+) -> Result<Figure, FigureError> {
+    if curves.is_empty() {
+        return Err(FigureError::NoCurves);
+    }
+    let ws = frequency_grid(curves, options)?;
+    let groups = by_unit(curves);
+    let freq = || Axis::log("frequency", "rad/s");
+    let mut panels = Vec::new();
+    let responses: Vec<Vec<Complex64>> = curves
+        .iter()
+        .map(|c| FrequencyResponse::new(&c.function).eval(&ws))
+        .collect();
+    for (g, (unit, members)) in groups.iter().enumerate() {
+        let name = if g == 0 { title } else { "" };
+        let mut mag = Plot::new(name)
+            .size(760.0, 340.0)
+            .x_axis(freq())
+            .y_axis(Axis::log("magnitude", unit));
+        for &k in members {
+            let m: Vec<f64> = responses[k].iter().map(|z| z.norm()).collect();
+            mag = mag.series(
+                Series::line(&curves[k].name, ws.clone(), m)
+                    .dash(DASHES[k % DASHES.len()])
+                    .colour(PALETTE[k % PALETTE.len()]),
+            );
+        }
+        if let Some(b) = band {
+            mag = mag.band(b.lo, b.hi, &b.label);
+        }
+        panels.push(mag);
+    }
+    let mut phase = Plot::new("")
+        .size(760.0, 260.0)
+        .x_axis(freq())
+        .y_axis(Axis::linear("phase", "deg"));
+    if groups.len() == 1 {
+        phase = phase.legend(LegendPosition::Hidden);
+    }
+    for (k, c) in curves.iter().enumerate() {
+        let p: Vec<f64> = responses[k].iter().map(|z| z.arg().to_degrees()).collect();
+        phase = phase.series(
+            Series::line(&c.name, ws.clone(), p)
+                .dash(DASHES[k % DASHES.len()])
+                .colour(PALETTE[k % PALETTE.len()]),
+        );
+    }
+    if let Some(b) = band {
+        phase = phase.band(b.lo, b.hi, "");
+    }
+    panels.push(phase);
+    Ok(Figure::stack(panels))
+}
+
+/// The Nyquist diagram: `F(jw)` over the sweep (solid) and its mirror image for negative
+/// frequencies (dotted), one panel per unit. Points far beyond the bulk of the curve (near a pole
+/// on the imaginary axis) are left out so that the shape stays readable.
+pub fn nyquist_figure(
+    title: &str,
+    curves: &[Curve],
+    options: &FrequencyOptions,
+) -> Result<Figure, FigureError> {
+    if curves.is_empty() {
+        return Err(FigureError::NoCurves);
+    }
+    let ws = frequency_grid(curves, options)?;
+    let mut panels = Vec::new();
+    for (g, (unit, members)) in by_unit(curves).iter().enumerate() {
+        let name = if g == 0 {
+            format!("{title} (dotted: w < 0)")
+        } else {
+            String::new()
+        };
+        let mut plot = Plot::new(&name)
+            .size(760.0, 520.0)
+            .x_axis(Axis::linear("real part", unit))
+            .y_axis(Axis::linear("imaginary part", unit));
+        for &k in members {
+            let colour = PALETTE[k % PALETTE.len()];
+            let v = FrequencyResponse::new(&curves[k].function).eval(&ws);
+            let mut norms: Vec<f64> = v.iter().map(|z| z.norm()).filter(|m| m.is_finite()).collect();
+            norms.sort_by(f64::total_cmp);
+            let cap = norms
+                .get(norms.len() * 9 / 10)
+                .map(|m| 100.0 * m.max(f64::MIN_POSITIVE))
+                .unwrap_or(f64::INFINITY);
+            let kept: Vec<&Complex64> = v
+                .iter()
+                .filter(|z| z.re.is_finite() && z.im.is_finite() && z.norm() <= cap)
+                .collect();
+            let re: Vec<f64> = kept.iter().map(|z| z.re).collect();
+            let im: Vec<f64> = kept.iter().map(|z| z.im).collect();
+            let neg: Vec<f64> = im.iter().map(|y| -y).collect();
+            plot = plot
+                .series(
+                    Series::line(&curves[k].name, re.clone(), im)
+                        .dash(DASHES[k % 3])
+                        .colour(colour),
+                )
+                .series(Series::line("", re, neg).dash(Dash::Dotted).colour(colour));
+        }
+        panels.push(plot.hline(0.0, "").vline(0.0, ""));
+    }
+    Ok(Figure::stack(panels))
+}
+
+/// Roots grouped by coincidence (within `1e-6` relative): each distinct root and its multiplicity.
+pub fn distinct_roots(roots: &[Complex64]) -> Vec<(Complex64, usize)> {
+    let mut out: Vec<(Complex64, usize)> = Vec::new();
+    for &r in roots {
+        if !(r.re.is_finite() && r.im.is_finite()) {
+            continue;
+        }
+        let tol = 1e-6 * r.norm().max(1e-9);
+        match out.iter_mut().find(|(q, _)| (*q - r).norm() <= tol.max(1e-6 * q.norm())) {
+            Some((_, m)) => *m += 1,
+            None => out.push((r, 1)),
+        }
+    }
+    out
+}
+
+/// Poles (crosses) and finite zeros (circles) in the s-plane; a root of multiplicity `m > 1` is
+/// labelled `xm`. When the roots form a cluster near the origin much smaller than the rest (a gap
+/// of more than 20 in magnitude), a second panel shows the cluster.
+pub fn pole_zero_figure(title: &str, curves: &[Curve]) -> Figure {
+    let mut all = Vec::new();
+    let mut sets = Vec::new();
+    for (k, c) in curves.iter().enumerate() {
+        for (what, marker, roots) in [
+            ("poles", Marker::Cross, c.function.poles()),
+            ("zeros", Marker::Circle, c.function.zeros()),
+        ] {
+            let d = distinct_roots(&roots);
+            if d.is_empty() {
+                continue;
+            }
+            all.extend(d.iter().map(|(z, _)| *z));
+            sets.push((format!("{what} of {}", c.name), marker, PALETTE[k % PALETTE.len()], d));
+        }
+    }
+    let panel = |name: &str, radius: Option<f64>| -> Plot {
+        let inside = |z: &Complex64| radius.is_none_or(|r| z.norm() <= r);
+        let (mut x_lo, mut x_hi, mut y_hi) = (0.0f64, 0.0f64, 0.0f64);
+        for z in all.iter().filter(|z| inside(z)) {
+            x_lo = x_lo.min(z.re);
+            x_hi = x_hi.max(z.re);
+            y_hi = y_hi.max(z.im.abs());
+        }
+        let span = (x_hi - x_lo).max(y_hi).max(1e-12);
+        let pad = 0.12 * span;
+        let y_hi = y_hi + pad;
+        let mut plot = Plot::new(name)
+            .size(760.0, 440.0)
+            .x_axis(Axis::linear("real part", "1/s").range(x_lo - pad, x_hi + pad))
+            .y_axis(Axis::linear("imaginary part", "rad/s").range(-y_hi, y_hi));
+        for (label, marker, colour, d) in &sets {
+            let pts: Vec<&(Complex64, usize)> = d.iter().filter(|(z, _)| inside(z)).collect();
+            if pts.is_empty() {
+                continue;
+            }
+            let labels: Vec<String> = pts
+                .iter()
+                .map(|(_, m)| if *m > 1 { format!("x{m}") } else { String::new() })
+                .collect();
+            plot = plot.series(
+                Series::scatter(
+                    label,
+                    pts.iter().map(|(z, _)| z.re).collect(),
+                    pts.iter().map(|(z, _)| z.im).collect(),
+                )
+                .labels(&labels)
+                .marker(*marker)
+                .colour(colour),
+            );
+        }
+        plot.hline(0.0, "").vline(0.0, "")
+    };
+    let mut panels = vec![panel(title, None)];
+    let mut mags: Vec<f64> = all.iter().map(|z| z.norm()).filter(|m| *m > 0.0).collect();
+    mags.sort_by(f64::total_cmp);
+    if let Some((k, _)) = mags
+        .windows(2)
+        .enumerate()
+        .filter(|(_, w)| w[1] > 20.0 * w[0])
+        .max_by(|a, b| (a.1[1] / a.1[0]).total_cmp(&(b.1[1] / b.1[0])))
+    {
+        panels.push(panel("near the origin", Some(1.5 * mags[k])));
+    }
+    Figure::stack(panels)
+}
+
+/// The horizon of a step response: eight time constants of the slowest pole when all poles are in
+/// the open left half plane, else 20 / |p|max (between 1 ms and 10^4 s; 10 s without poles).
+pub fn step_horizon(f: &Rf) -> f64 {
+    let poles = f.poles();
+    let fastest = poles.iter().map(|z| z.norm()).fold(0.0, f64::max);
+    let slowest_stable = poles
+        .iter()
+        .filter(|z| z.re < 0.0)
+        .map(|z| -z.re)
+        .fold(f64::INFINITY, f64::min);
+    if poles.iter().all(|z| z.re < 0.0) && slowest_stable.is_finite() {
+        (8.0 / slowest_stable).clamp(1e-3, 1e4)
+    } else if fastest > 0.0 {
+        (20.0 / fastest).clamp(1e-3, 1e4)
+    } else {
+        10.0
+    }
+}
+
+/// The unit-step response of a proper function on a uniform grid up to `t_end`: `(t, y)`, at most
+/// about 1000 samples. The function is put in controllable companion form and integrated with the
+/// classical Runge-Kutta method, with a step small enough for the fastest pole (at most 2e5 steps).
+pub fn step_response(name: &str, f: &Rf, t_end: f64) -> Result<(Vec<f64>, Vec<f64>), FigureError> {
+    if !(t_end > 0.0 && t_end <= MAX_HORIZON) {
+        return Err(FigureError::BadHorizon { seconds: t_end });
+    }
+    if !f.is_proper() {
+        return Err(FigureError::Improper { name: name.into() });
+    }
+    let ff = f.map_f64();
+    let (num, den) = (ff.num().descending(), ff.den().descending());
+    let (sys, _) = crate::reduction::StateSpace::from_transfer_function(&num, &den).map_err(|e| {
+        FigureError::StateSpace {
+            name: name.into(),
+            reason: e.to_string(),
+        }
+    })?;
+    let fastest = f.poles().iter().map(|z| z.norm()).fold(0.0, f64::max);
+    let steps = ((t_end * fastest * 4.0).ceil()).clamp(1000.0, 200_000.0) as usize;
+    let dt = t_end / steps as f64;
+    let n = sys.order();
+    let deriv = |x: &[f64]| -> Vec<f64> {
+        (0..n)
+            .map(|i| (0..n).map(|j| sys.A[(i, j)] * x[j]).sum::<f64>() + sys.B[(i, 0)])
+            .collect()
+    };
+    let output = |x: &[f64]| (0..n).map(|j| sys.C[(0, j)] * x[j]).sum::<f64>() + sys.D[(0, 0)];
+    let mut x = vec![0.0; n];
+    let stride = (steps / 1000).max(1);
+    let (mut ts, mut ys) = (vec![0.0], vec![output(&x)]);
+    for k in 1..=steps {
+        let k1 = deriv(&x);
+        let x2: Vec<f64> = (0..n).map(|i| x[i] + 0.5 * dt * k1[i]).collect();
+        let k2 = deriv(&x2);
+        let x3: Vec<f64> = (0..n).map(|i| x[i] + 0.5 * dt * k2[i]).collect();
+        let k3 = deriv(&x3);
+        let x4: Vec<f64> = (0..n).map(|i| x[i] + dt * k3[i]).collect();
+        let k4 = deriv(&x4);
+        for i in 0..n {
+            x[i] += dt / 6.0 * (k1[i] + 2.0 * k2[i] + 2.0 * k3[i] + k4[i]);
+        }
+        if k % stride == 0 || k == steps {
+            ts.push(k as f64 * dt);
+            ys.push(output(&x));
+        }
+    }
+    Ok((ts, ys))
+}
+
+/// Step responses over one horizon (`span`, or the longest [`step_horizon`] of the curves), one
+/// panel per unit. The response of `F` to a unit step has the unit of `F` times the input's unit;
+/// the axis says "per unit input".
+pub fn step_figure(title: &str, curves: &[Curve], span: Option<f64>) -> Result<Figure, FigureError> {
+    if curves.is_empty() {
+        return Err(FigureError::NoCurves);
+    }
+    let horizon = span.unwrap_or_else(|| {
+        curves
+            .iter()
+            .map(|c| step_horizon(&c.function))
+            .fold(0.0, f64::max)
+    });
+    let mut panels = Vec::new();
+    for (g, (unit, members)) in by_unit(curves).iter().enumerate() {
+        let mut plot = Plot::new(if g == 0 { title } else { "" })
+            .size(760.0, 380.0)
+            .x_axis(Axis::linear("time", "s"))
+            .y_axis(Axis::linear("response per unit input", unit));
+        for &k in members {
+            let (t, y) = step_response(&curves[k].name, &curves[k].function, horizon)?;
+            plot = plot.series(
+                Series::line(&curves[k].name, t, y)
+                    .dash(DASHES[k % DASHES.len()])
+                    .colour(PALETTE[k % PALETTE.len()]),
+            );
+        }
+        panels.push(plot);
+    }
+    Ok(Figure::stack(panels))
+}
+
+/// The flagship's figures 32, 35, 18 and 12 of the report, named by their file stems
+/// (`fig32_responses`): the natural response `1/Zp` and the desired one, the actuator impedance
+/// `Za`, `Za` against the reduced `Zred` (when given), and the Pierson-Moskowitz spectrum (eq. 37,
+/// Beaufort 6) with its shaping filter (eq. 38) against the responses, each normalized to its
+/// peak. Units: the rotational impedance is in N m s/rad, the surface rate per torque in
+/// rad/(N m s).
+pub fn flagship_figures(
+    natural: &Rf,
+    desired: &Rf,
+    za: Option<&Rf>,
+    zred: Option<&Rf>,
+    options: &FrequencyOptions,
+) -> Result<Vec<(String, Figure)>, FigureError> {
+    let band = BandMark {
+        lo: crate::plant::ocean::SEA_STATE_BAND.0,
+        hi: crate::plant::ocean::SEA_STATE_BAND.1,
+        label: "sea band".into(),
+    };
+    let rate = "rad/(N m s)";
+    let imp = "N m s/rad";
+    let mut out = vec![(
+        "fig32_responses".to_string(),
+        bode_figure(
+            "Natural and desired response, surface rate per disturbance torque (fig. 32)",
+            &[
+                Curve::new("natural 1/Zp", natural.clone(), rate),
+                Curve::new("desired BR/Zp", desired.clone(), rate),
+            ],
+            Some(&band),
+            options,
+        )?,
+    )];
+    if let Some(za) = za {
+        out.push((
+            "fig35_Za".into(),
+            bode_figure(
+                "Actuator impedance Za (fig. 35)",
+                &[Curve::new("Za", za.clone(), imp)],
+                Some(&band),
+                options,
+            )?,
+        ));
+        if let Some(zred) = zred {
+            out.push((
+                "fig18_Za_Zred".into(),
+                bode_figure(
+                    "Za against the reduced Zred (fig. 18)",
+                    &[
+                        Curve::new("Za (order 4)", za.clone(), imp),
+                        Curve::new("Zred (order 2)", zred.clone(), imp),
+                    ],
+                    Some(&band),
+                    options,
+                )?,
+            ));
+        }
+    }
+    let spectrum = crate::plant::ocean::PiersonMoskowitz::from_beaufort(6).map_err(|e| {
+        FigureError::StateSpace {
+            name: "Pierson-Moskowitz spectrum".into(),
+            reason: e.to_string(),
+        }
+    })?;
+    let filter = crate::plant::ocean::ShapingFilter::report();
+    let ws = logspace(0.02, 20.0, 400);
+    let normalized = |v: Vec<f64>| -> Vec<f64> {
+        let m = v.iter().cloned().fold(0.0, f64::max).max(f64::MIN_POSITIVE);
+        v.into_iter().map(|x| x / m).collect()
+    };
+    let nat = FrequencyResponse::new(natural);
+    let des = FrequencyResponse::new(desired);
+    let n: Vec<f64> = ws.iter().map(|w| nat.at(*w).norm()).collect();
+    let nmax = n.iter().cloned().fold(0.0, f64::max).max(f64::MIN_POSITIVE);
+    let d: Vec<f64> = ws.iter().map(|w| des.at(*w).norm() / nmax).collect();
+    let plot = Plot::new("Sea spectrum against the surface response (fig. 12)")
+        .size(760.0, 440.0)
+        .x_axis(Axis::log("frequency", "rad/s"))
+        .y_axis(Axis::linear("normalized magnitude", "1"))
+        .series(Series::line(
+            "PM spectrum, Beaufort 6 (eq. 37)",
+            ws.clone(),
+            normalized(ws.iter().map(|w| spectrum.density(*w)).collect()),
+        ))
+        .series(
+            Series::line(
+                "shaping filter |G(jw)| (eq. 38)",
+                ws.clone(),
+                normalized(ws.iter().map(|w| filter.response(*w).norm()).collect()),
+            )
+            .dash(Dash::DashDot),
+        )
+        .series(Series::line("natural |1/Zp|", ws.clone(), normalized(n)).dash(Dash::Dashed))
+        .series(Series::line("desired |BR/Zp| (same scale)", ws.clone(), d).dash(Dash::Dotted))
+        .band(band.lo, band.hi, "sea band")
+        .legend(LegendPosition::TopLeft);
+    out.push(("fig12_spectrum".into(), Figure::stack(vec![plot])));
+    Ok(out)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::number::rat;
+    use crate::poly::Poly;
+
+    fn rf(num: &[i64], den: &[i64]) -> Rf {
+        RationalFunction::new(
+            Poly::from_descending(num.iter().map(|&c| rat(c)).collect()),
+            Poly::from_descending(den.iter().map(|&c| rat(c)).collect()),
+        )
+        .unwrap()
+    }
+
+    #[test]
+    fn auto_range_covers_every_resonance() {
+        // Poles at 1 and 89 rad/s: from 0.1 to 1000 rad/s (the shaft resonance is in view).
+        let f = rf(&[1], &[1, 90, 89]);
+        let (lo, hi) = auto_range(&[Curve::new("f", f, "1")]);
+        assert_eq!((lo, hi), (0.1, 1000.0));
+        let grid = frequency_grid(&[], &FrequencyOptions::fixed(1e-2, 1e3)).unwrap();
+        assert_eq!(grid.len(), 400);
+        assert!(frequency_grid(&[], &FrequencyOptions::fixed(0.0, 1.0)).is_err());
+        assert!(frequency_grid(&[], &FrequencyOptions::fixed(2.0, 1.0)).is_err());
+        let many = FrequencyOptions {
+            points: MAX_POINTS + 1,
+            ..Default::default()
+        };
+        assert!(matches!(
+            frequency_grid(&[], &many),
+            Err(FigureError::BadPoints { .. })
+        ));
+    }
+
+    #[test]
+    fn bode_of_extreme_functions_is_bounded() {
+        // 1e308*s and 1e-300/s^20 (issue 14, family 2).
+        let big = RationalFunction::new(
+            Poly::from_descending(vec![crate::number::parse_decimal("1e308").unwrap(), rat(0)]),
+            Poly::from_descending(vec![rat(1)]),
+        )
+        .unwrap();
+        let mut den = vec![rat(0); 21];
+        den[0] = rat(1);
+        let tiny = RationalFunction::new(
+            Poly::from_descending(vec![crate::number::parse_decimal("1e-300").unwrap()]),
+            Poly::from_descending(den),
+        )
+        .unwrap();
+        for f in [big, tiny] {
+            let fig = bode_figure("x", &[Curve::new("f", f, "1")], None, &FrequencyOptions::fixed(1e-3, 1e2))
+                .unwrap();
+            let svg = fig.to_svg();
+            assert!(svg.len() < 300_000, "{}", svg.len());
+            assert!(!svg.contains("NaN") && !svg.contains("inf"));
+        }
+    }
+
+    #[test]
+    fn double_poles_are_marked() {
+        // 1/(s+1)^2: one marker labelled x2.
+        let f = rf(&[1], &[1, 2, 1]);
+        let svg = pole_zero_figure("p", &[Curve::new("f", f, "1")]).to_svg();
+        assert!(svg.contains(">x2</text>"), "{svg}");
+    }
+
+    #[test]
+    fn a_cluster_near_the_origin_gets_its_own_panel() {
+        // Poles at -0.01, -0.02 and -100: (s + 100)(10000 s^2 + 300 s + 2).
+        let k = rf(&[1], &[10000, 1000300, 30002, 200]);
+        let fig = pole_zero_figure("p", &[Curve::new("k", k, "1")]);
+        assert_eq!(fig.plots.len(), 2);
+    }
+
+    #[test]
+    fn step_response_of_a_first_order_lag() {
+        // 1/(s + 1): y(t) = 1 - exp(-t); the horizon is eight time constants.
+        let f = rf(&[1], &[1, 1]);
+        let (t, y) = step_response("f", &f, step_horizon(&f)).unwrap();
+        assert!((t.last().unwrap() - 8.0).abs() < 1e-9);
+        for (t, y) in t.iter().zip(&y) {
+            assert!((y - (1.0 - (-t).exp())).abs() < 1e-9, "at {t}: {y}");
+        }
+        assert!(step_response("s", &rf(&[1, 0], &[1]), 1.0).is_err());
+        assert!(step_response("f", &f, 1e12).is_err());
+    }
+}

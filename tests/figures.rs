@@ -1,0 +1,215 @@
+//! Every plot the examples produce, rendered through the library's figure builders, is checked
+//! for collisions: no two text boxes overlap, no text leaves the canvas, every axis names a unit.
+//! The bond graphs of the examples are drawn and checked the same way.
+//!
+//! With `CAUER_GALLERY=DIR` in the environment the SVGs are also written to `DIR` (to look at).
+
+use cauer::figures::{
+    bode_figure, flagship_figures, nyquist_figure, pole_zero_figure, step_figure, Curve,
+    FrequencyOptions,
+};
+use cauer::number::{parse_decimal, rat, Rational};
+use cauer::plot::{Figure, TextBox};
+use cauer::poly::{Poly, RationalFunction};
+
+type Rf = RationalFunction<Rational>;
+
+fn save(name: &str, svg: &str) {
+    if let Some(dir) = std::env::var_os("CAUER_GALLERY") {
+        let dir = std::path::PathBuf::from(dir);
+        std::fs::create_dir_all(&dir).unwrap();
+        std::fs::write(dir.join(format!("{name}.svg")), svg).unwrap();
+    }
+}
+
+fn check_boxes(name: &str, boxes: &[TextBox], w: f64, h: f64) {
+    for (i, a) in boxes.iter().enumerate() {
+        assert!(
+            a.x0 >= -0.5 && a.y0 >= -0.5 && a.x1 <= w + 0.5 && a.y1 <= h + 0.5,
+            "{name}: {a:?} leaves the {w}x{h} canvas"
+        );
+        for b in &boxes[i + 1..] {
+            assert!(!a.overlaps(b), "{name}: {a:?} overlaps {b:?}");
+        }
+    }
+}
+
+/// Checks a figure and saves it.
+fn check(name: &str, fig: &Figure) {
+    let (w, h) = fig.size();
+    let (svg, boxes) = fig.render_document();
+    check_boxes(name, &boxes, w, h);
+    for p in &fig.plots {
+        for axis in [&p.x, &p.y] {
+            assert!(
+                !axis.unit.is_empty(),
+                "{name}: the axis `{}` has no unit",
+                axis.label
+            );
+        }
+    }
+    assert!(!svg.contains("NaN") && !svg.contains("inf"), "{name}");
+    let csv = fig.to_csv();
+    assert!(csv.lines().next().unwrap().contains('('), "{name}: {csv:.200}");
+    save(name, &svg);
+}
+
+fn rf(num: &[&str], den: &[&str]) -> Rf {
+    let d = |s: &&str| parse_decimal(s).unwrap();
+    RationalFunction::new(
+        Poly::from_descending(num.iter().map(d).collect()),
+        Poly::from_descending(den.iter().map(d).collect()),
+    )
+    .unwrap()
+}
+
+/// The functions the examples plot, with their units.
+fn example_curves() -> Vec<(&'static str, Vec<Curve>)> {
+    let flagship = cauer::synthesis::synthesize_actuator(&cauer::plant::flagship_parameters())
+        .expect("the flagship synthesizes");
+    let zred = rf(&["1.702e5", "2.192e6", "6.498e5"], &["1", "0.7527", "0.4306"]);
+    let imp = "N m s/rad";
+    // examples/butterworth_filter.bg
+    let z = rf(&["2", "2", "2", "1"], &["2", "2", "1"]);
+    let x = rf(&["1", "0", "4", "0", "3"], &["1", "0", "2", "0"]);
+    // examples/suspension_strut.bg: Z = k/s + 1/(1/c + 1/(b s)) = (b c s^2 + k b s + k c)/(s (b s + c)).
+    let (k, c, b) = (50000i64, 4000i64, 250i64);
+    let strut = RationalFunction::new(
+        Poly::from_descending(vec![rat(b * c), rat(k * b), rat(k * c)]),
+        Poly::from_descending(vec![rat(b), rat(c), rat(0)]),
+    )
+    .unwrap();
+    vec![
+        (
+            "submarine_Za_Zred",
+            vec![
+                Curve::new("Za", flagship.actuator.clone(), imp),
+                Curve::new("Zred", zred, imp),
+            ],
+        ),
+        (
+            "butterworth_Z_X",
+            vec![Curve::new("Z", z, "Ohm"), Curve::new("X", x, "Ohm")],
+        ),
+        ("strut_Z", vec![Curve::new("Z", strut, "N s/m")]),
+    ]
+}
+
+#[test]
+fn every_frequency_plot_of_the_examples_is_free_of_collisions() {
+    for (name, curves) in example_curves() {
+        let opts = FrequencyOptions::default();
+        check(
+            &format!("bode_{name}"),
+            &bode_figure(&format!("Bode plot of {name}"), &curves, None, &opts).unwrap(),
+        );
+        check(
+            &format!("nyquist_{name}"),
+            &nyquist_figure(&format!("Nyquist diagram of {name}"), &curves, &opts).unwrap(),
+        );
+        check(
+            &format!("poles_{name}"),
+            &pole_zero_figure(&format!("Poles and zeros of {name}"), &curves),
+        );
+        let proper: Vec<Curve> = curves
+            .iter()
+            .filter(|c| c.function.is_proper())
+            .map(|c| Curve::new(&format!("1/{}", c.name), c.function.inv().unwrap(), "1"))
+            .collect();
+        check(
+            &format!("step_{name}"),
+            &step_figure(&format!("Step response of {name}"), &proper, None).unwrap(),
+        );
+    }
+    // The flagship's report figures.
+    let flagship = cauer::synthesis::synthesize_actuator(&cauer::plant::flagship_parameters())
+        .expect("the flagship synthesizes");
+    let natural = flagship.plant.inv().unwrap();
+    let zred = rf(&["1.702e5", "2.192e6", "6.498e5"], &["1", "0.7527", "0.4306"]);
+    for (name, fig) in flagship_figures(
+        &natural,
+        &flagship.desired,
+        Some(&flagship.actuator),
+        Some(&zred),
+        &FrequencyOptions::default(),
+    )
+    .unwrap()
+    {
+        check(&name, &fig);
+    }
+}
+
+#[test]
+fn every_simulation_plot_is_free_of_collisions() {
+    use cauer::sim::maneuver::{self, EmergencySurfacing, FullSweep, ManeuverConfig, Scenario};
+    use cauer::sim::{figures, requirements};
+    for sc in [
+        Scenario::FullSweep(FullSweep::default()),
+        Scenario::EmergencySurfacing(EmergencySurfacing::default()),
+    ] {
+        let r = maneuver::run(&sc, &ManeuverConfig::default(), &mut |_| {}).unwrap();
+        check(&r.name, &figures::maneuver_plots(&r));
+        let storage = requirements::storage_requirement(&[r.energy_j]);
+        let sizing = requirements::ragone_selection(storage, r.peak_power_w, 100.0);
+        check(
+            &format!("{}-ragone", r.name),
+            &figures::ragone_plots(storage, r.peak_power_w, 100.0, &sizing),
+        );
+    }
+}
+
+#[test]
+fn sea_state_plots_are_free_of_collisions() {
+    use cauer::sim::figures;
+    use cauer::sim::sea_state::{self, SeaState, SurfacePlant};
+    let plant = SurfacePlant::flagship();
+    let designs = sea_state::flagship_designs(&plant);
+    let sea = SeaState {
+        duration: 120.0,
+        ..SeaState::default()
+    };
+    let results: Vec<_> = designs
+        .iter()
+        .map(|d| sea_state::simulate(&plant, d, &sea, &mut |_| {}).unwrap())
+        .collect();
+    check("sea-state", &figures::sea_state_plots(&results));
+    check(
+        "sea-state-response",
+        &figures::response_plots(&plant, &designs, &sea),
+    );
+}
+
+#[test]
+fn the_bond_graphs_of_the_flagship_are_drawn_without_collisions() {
+    use cauer::bondgraph::causality::assign_causality;
+    use cauer::bondgraph::elaborate::{elaborate, ParameterMode};
+    use cauer::emit::bond_graph;
+    let source = std::fs::read_to_string("examples/submarine_actuator.bg").unwrap();
+    let (model, report) = cauer::cli::bondgraph::check_source("submarine_actuator.bg", &source);
+    assert_eq!(report.errors, 0);
+    let model = model.unwrap();
+    let env = cauer::cli::run::plant_env(&model).unwrap();
+    let (elab, _) = elaborate(&model, ParameterMode::Numeric, env);
+    for name in ["shaft", "surface"] {
+        let g = elab.graph(name).unwrap();
+        let c = assign_causality(g);
+        let d = bond_graph::layout(g, &c);
+        check_boxes(name, &bond_graph::text_boxes(&d), d.width, d.height);
+        let svg = bond_graph::svg(&d);
+        // Figure 23: four states, the momenta of Is and Im and the displacements of Ch and Ck.
+        if name == "shaft" {
+            for state in ["p_Im", "p_Is", "q_Ck", "q_Ch"] {
+                assert!(svg.contains(&format!("state {state}")), "{state}");
+            }
+        }
+        save(&format!("bondgraph_{name}"), &svg);
+        let tikz = bond_graph::tikz(&d);
+        if let Some(dir) = std::env::var_os("CAUER_GALLERY") {
+            std::fs::write(
+                std::path::PathBuf::from(dir).join(format!("bondgraph_{name}.tex")),
+                tikz,
+            )
+            .unwrap();
+        }
+    }
+}
