@@ -656,14 +656,13 @@ impl Plot {
                 if !area.contains(px, py) {
                     continue;
                 }
-                let candidates = [
-                    (px + 7.0, py - 6.0, Anchor::Start),
-                    (px + 7.0, py + 14.0, Anchor::Start),
-                    (px - 7.0, py - 6.0, Anchor::End),
-                    (px - 7.0, py + 14.0, Anchor::End),
-                    (px, py - 9.0, Anchor::Middle),
-                    (px, py + 18.0, Anchor::Middle),
-                ];
+                let mut candidates = Vec::new();
+                for dy in [-6.0, 14.0, -20.0, 28.0, -34.0, 42.0] {
+                    candidates.push((px + 7.0, py + dy, Anchor::Start));
+                    candidates.push((px - 7.0, py + dy, Anchor::End));
+                }
+                candidates.push((px, py - 9.0, Anchor::Middle));
+                candidates.push((px, py + 18.0, Anchor::Middle));
                 let others: Vec<Rect> = markers
                     .iter()
                     .filter(|m| !m.contains(px, py))
@@ -1807,6 +1806,8 @@ fn log_ticks(lo: f64, hi: f64, fixed: bool) -> Resolved {
     let decades = b - a;
     let every = ((decades / 8.0).ceil() as i64).max(1);
     let minor = decades <= 12.0;
+    // Beyond 60 decades only the labelled decades get a tick (at most about 10).
+    let sparse = decades > 60.0;
     let inner_decades = (b.floor() - a.ceil()) as i64 + 1;
     let label_25 = decades <= 2.0 || inner_decades < 2;
     let mut values: Vec<(f64, bool, bool)> = Vec::new();
@@ -1822,6 +1823,9 @@ fn log_ticks(lo: f64, hi: f64, fixed: bool) -> Resolved {
             }
             let major = m == 1;
             let labelled = (major && e.rem_euclid(every) == 0) || (label_25 && (m == 2 || m == 5));
+            if sparse && !labelled {
+                continue;
+            }
             values.push((10f64.powf(t), major, labelled));
         }
     }
@@ -2063,8 +2067,9 @@ mod tests {
             .y_axis(Axis::linear("v", "m/s"))
             .series(Series::line("rising", xs.clone(), xs.clone()))
             .series(Series::line("falling", xs.clone(), xs.iter().map(|x| 1.0 - x).collect()))
-            .series(Series::line("top", xs.clone(), vec![1.0; 101]))
-            .series(Series::line("bottom", xs.clone(), vec![0.0; 101]));
+            .series(Series::line("high", xs.clone(), vec![0.9; 101]))
+            .series(Series::line("middle", xs.clone(), vec![0.5; 101]))
+            .series(Series::line("low", xs.clone(), vec![0.1; 101]));
         let layout = plot.laid_out(0.0, 0.0);
         let lg = layout.legend.as_ref().unwrap();
         assert!(lg.x0 > layout.frame.right, "{lg:?}");

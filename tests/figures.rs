@@ -111,10 +111,17 @@ fn every_frequency_plot_of_the_examples_is_free_of_collisions() {
             &format!("poles_{name}"),
             &pole_zero_figure(&format!("Poles and zeros of {name}"), &curves),
         );
+        // Step responses of the proper ones among the functions and their inverses.
         let proper: Vec<Curve> = curves
             .iter()
+            .map(|c| {
+                if c.function.is_proper() {
+                    c.clone()
+                } else {
+                    Curve::new(&format!("1/{}", c.name), c.function.inv().unwrap(), "1")
+                }
+            })
             .filter(|c| c.function.is_proper())
-            .map(|c| Curve::new(&format!("1/{}", c.name), c.function.inv().unwrap(), "1"))
             .collect();
         check(
             &format!("step_{name}"),

@@ -390,7 +390,17 @@ pub fn layout(graph: &BondGraph, causality: &Causality) -> Drawing {
     let width = (max_x + MARGIN).max(text_width(&title, 15.0, true) + 2.0 * MARGIN).max(200.0);
     let height = (max_y + MARGIN).max(120.0);
     let _ = x_end;
-    // Bonds.
+    // Bonds. Their labels avoid the node labels, the notes and each other.
+    let mut occupied: Vec<[f64; 4]> = Vec::new();
+    for q in &nodes {
+        let w = text_width(&q.label, LABEL_SIZE, false);
+        occupied.push([q.x - w / 2.0 - 2.0, q.y - q.half_h, q.x + w / 2.0 + 2.0, q.y + q.half_h]);
+        if let Some(note) = &q.note {
+            let w = text_width(note, NOTE_SIZE, false);
+            let base = q.y + q.half_h + NOTE_SIZE + 1.0;
+            occupied.push([q.x - w / 2.0 - 2.0, base - 0.8 * NOTE_SIZE - 1.0, q.x + w / 2.0 + 2.0, base + 0.25 * NOTE_SIZE + 1.0]);
+        }
+    }
     let mut bonds = Vec::new();
     for (b, bond) in graph.bonds.iter().enumerate() {
         if bond.from >= n || bond.to >= n {
@@ -406,14 +416,32 @@ pub fn layout(graph: &BondGraph, causality: &Causality) -> Drawing {
         if let Some(port) = graph.ports.iter().find(|p| p.bond == b) {
             label = format!("{label} [{}]", port.name);
         }
-        // The label sits beside the middle of the bond, on the side away from the barb.
-        let (mx, my) = ((from.0 + to.0) / 2.0, (from.1 + to.1) / 2.0);
+        // The label sits beside the bond, at the first free place: the middle on the side away
+        // from the barb, then the other side, then nearer either end.
         let len = ((to.0 - from.0).powi(2) + (to.1 - from.1).powi(2)).sqrt().max(1e-9);
         let (nx, ny) = (-(to.1 - from.1) / len, (to.0 - from.0) / len);
         let lw = text_width(&label, NOTE_SIZE, false);
         // Far enough that the box clears the line whatever its direction.
         let off = 6.0 + (lw / 2.0) * nx.abs() + 0.5 * NOTE_SIZE * ny.abs();
-        let label_at = (mx - nx * off, my - ny * off);
+        let mut label_at = None;
+        let mut first = None;
+        'search: for (t, k) in [0.5, 0.35, 0.65, 0.2, 0.8]
+            .iter()
+            .flat_map(|t| [1.0, 2.0, 3.0].map(|k| (*t, k)))
+        {
+            for side in [-1.0, 1.0] {
+                let (mx, my) = (from.0 + t * (to.0 - from.0), from.1 + t * (to.1 - from.1));
+                let at = (mx + side * nx * off * k, my + side * ny * off * k);
+                first.get_or_insert(at);
+                let bx = note_box(&label, at);
+                if !occupied.iter().any(|o| overlap(o, &bx)) {
+                    label_at = Some(at);
+                    break 'search;
+                }
+            }
+        }
+        let label_at = label_at.or(first).expect("a candidate");
+        occupied.push(note_box(&label, label_at));
         bonds.push(PlacedBond {
             bond: b,
             from,
@@ -423,6 +451,28 @@ pub fn layout(graph: &BondGraph, causality: &Causality) -> Drawing {
             label_at,
         });
     }
+    // Bond labels beyond the nodes' extent widen the canvas (shifting everything if needed).
+    let (mut lo_x, mut lo_y, mut hi_x, mut hi_y) = (f64::INFINITY, f64::INFINITY, 0.0f64, 0.0f64);
+    for b in &bonds {
+        let bx = note_box(&b.label, b.label_at);
+        lo_x = lo_x.min(bx[0]);
+        lo_y = lo_y.min(bx[1]);
+        hi_x = hi_x.max(bx[2]);
+        hi_y = hi_y.max(bx[3]);
+    }
+    let dx = if lo_x < 8.0 { 8.0 - lo_x } else { 0.0 };
+    let dy = if lo_y < 40.0 { 40.0 - lo_y } else { 0.0 };
+    for q in &mut nodes {
+        q.x += dx;
+        q.y += dy;
+    }
+    for b in &mut bonds {
+        b.from = (b.from.0 + dx, b.from.1 + dy);
+        b.to = (b.to.0 + dx, b.to.1 + dy);
+        b.label_at = (b.label_at.0 + dx, b.label_at.1 + dy);
+    }
+    let width = (width + dx).max(hi_x + dx + 8.0);
+    let height = (height + dy).max(hi_y + dy + 8.0);
     Drawing {
         name: graph.name.clone(),
         width,
@@ -431,6 +481,17 @@ pub fn layout(graph: &BondGraph, causality: &Causality) -> Drawing {
         bonds,
         title,
     }
+}
+
+/// The box of a bond label centred at `at`, with a margin of 2 px.
+fn note_box(label: &str, at: (f64, f64)) -> [f64; 4] {
+    let w = text_width(label, NOTE_SIZE, false);
+    let base = at.1 + 0.36 * NOTE_SIZE;
+    [at.0 - w / 2.0 - 2.0, base - 0.8 * NOTE_SIZE - 2.0, at.0 + w / 2.0 + 2.0, base + 0.25 * NOTE_SIZE + 2.0]
+}
+
+fn overlap(a: &[f64; 4], b: &[f64; 4]) -> bool {
+    a[0] < b[2] && b[0] < a[2] && a[1] < b[3] && b[1] < a[3]
 }
 
 /// The half-arrow barb at the head of a bond and the causal stroke, as line segments.
