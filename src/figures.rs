@@ -55,7 +55,11 @@ impl Curve {
         Curve {
             name: name.to_string(),
             function,
-            unit: if unit.is_empty() { "1".into() } else { unit.into() },
+            unit: if unit.is_empty() {
+                "1".into()
+            } else {
+                unit.into()
+            },
         }
     }
 }
@@ -193,7 +197,10 @@ fn root_magnitudes(curves: &[Curve]) -> Vec<f64> {
 }
 
 /// The frequencies of a sweep (see the module docs).
-pub fn frequency_grid(curves: &[Curve], options: &FrequencyOptions) -> Result<Vec<f64>, FigureError> {
+pub fn frequency_grid(
+    curves: &[Curve],
+    options: &FrequencyOptions,
+) -> Result<Vec<f64>, FigureError> {
     if !(2..=MAX_POINTS).contains(&options.points) {
         return Err(FigureError::BadPoints {
             points: options.points,
@@ -326,7 +333,11 @@ pub fn nyquist_figure(
         for &k in members {
             let colour = PALETTE[k % PALETTE.len()];
             let v = FrequencyResponse::new(&curves[k].function).eval(&ws);
-            let mut norms: Vec<f64> = v.iter().map(|z| z.norm()).filter(|m| m.is_finite()).collect();
+            let mut norms: Vec<f64> = v
+                .iter()
+                .map(|z| z.norm())
+                .filter(|m| m.is_finite())
+                .collect();
             norms.sort_by(f64::total_cmp);
             let cap = norms
                 .get(norms.len() * 9 / 10)
@@ -360,7 +371,10 @@ pub fn distinct_roots(roots: &[Complex64]) -> Vec<(Complex64, usize)> {
             continue;
         }
         let tol = 1e-6 * r.norm().max(1e-9);
-        match out.iter_mut().find(|(q, _)| (*q - r).norm() <= tol.max(1e-6 * q.norm())) {
+        match out
+            .iter_mut()
+            .find(|(q, _)| (*q - r).norm() <= tol.max(1e-6 * q.norm()))
+        {
             Some((_, m)) => *m += 1,
             None => out.push((r, 1)),
         }
@@ -384,7 +398,12 @@ pub fn pole_zero_figure(title: &str, curves: &[Curve]) -> Figure {
                 continue;
             }
             all.extend(d.iter().map(|(z, _)| *z));
-            sets.push((format!("{what} of {}", c.name), marker, PALETTE[k % PALETTE.len()], d));
+            sets.push((
+                format!("{what} of {}", c.name),
+                marker,
+                PALETTE[k % PALETTE.len()],
+                d,
+            ));
         }
     }
     let panel = |name: &str, radius: Option<f64>| -> Plot {
@@ -409,7 +428,13 @@ pub fn pole_zero_figure(title: &str, curves: &[Curve]) -> Figure {
             }
             let labels: Vec<String> = pts
                 .iter()
-                .map(|(_, m)| if *m > 1 { format!("x{m}") } else { String::new() })
+                .map(|(_, m)| {
+                    if *m > 1 {
+                        format!("x{m}")
+                    } else {
+                        String::new()
+                    }
+                })
                 .collect();
             plot = plot.series(
                 Series::scatter(
@@ -469,12 +494,13 @@ pub fn step_response(name: &str, f: &Rf, t_end: f64) -> Result<(Vec<f64>, Vec<f6
     }
     let ff = f.map_f64();
     let (num, den) = (ff.num().descending(), ff.den().descending());
-    let (sys, _) = crate::reduction::StateSpace::from_transfer_function(&num, &den).map_err(|e| {
-        FigureError::StateSpace {
-            name: name.into(),
-            reason: e.to_string(),
-        }
-    })?;
+    let (sys, _) =
+        crate::reduction::StateSpace::from_transfer_function(&num, &den).map_err(|e| {
+            FigureError::StateSpace {
+                name: name.into(),
+                reason: e.to_string(),
+            }
+        })?;
     let fastest = f.poles().iter().map(|z| z.norm()).fold(0.0, f64::max);
     let steps = ((t_end * fastest * 4.0).ceil()).clamp(1000.0, 200_000.0) as usize;
     let dt = t_end / steps as f64;
@@ -510,7 +536,11 @@ pub fn step_response(name: &str, f: &Rf, t_end: f64) -> Result<(Vec<f64>, Vec<f6
 /// Step responses over one horizon (`span`, or the longest [`step_horizon`] of the curves), one
 /// panel per unit. The response of `F` to a unit step has the unit of `F` times the input's unit;
 /// the axis says "per unit input".
-pub fn step_figure(title: &str, curves: &[Curve], span: Option<f64>) -> Result<Figure, FigureError> {
+pub fn step_figure(
+    title: &str,
+    curves: &[Curve],
+    span: Option<f64>,
+) -> Result<Figure, FigureError> {
     if curves.is_empty() {
         return Err(FigureError::NoCurves);
     }
@@ -688,8 +718,13 @@ mod tests {
         )
         .unwrap();
         for f in [big, tiny] {
-            let fig = bode_figure("x", &[Curve::new("f", f, "1")], None, &FrequencyOptions::fixed(1e-3, 1e2))
-                .unwrap();
+            let fig = bode_figure(
+                "x",
+                &[Curve::new("f", f, "1")],
+                None,
+                &FrequencyOptions::fixed(1e-3, 1e2),
+            )
+            .unwrap();
             let svg = fig.to_svg();
             assert!(svg.len() < 300_000, "{}", svg.len());
             assert!(!svg.contains("NaN") && !svg.contains("inf"));

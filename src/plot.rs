@@ -56,7 +56,6 @@ const PALETTE: [&str; 10] = [
 const DEFAULT_WIDTH: f64 = 720.0;
 const DEFAULT_HEIGHT: f64 = 420.0;
 
-
 /// How values map onto an axis.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub enum Scale {
@@ -539,7 +538,14 @@ impl Plot {
             let (Some(label), Some(x)) = (&tick.label, frame.px(tick.value)) else {
                 continue;
             };
-            let text = Text::new(x, b + 19.0, Anchor::Middle, TICK_SIZE, label, TextRole::TickLabel);
+            let text = Text::new(
+                x,
+                b + 19.0,
+                Anchor::Middle,
+                TICK_SIZE,
+                label,
+                TextRole::TickLabel,
+            );
             let bx = text.bbox();
             if bx.x0 < last_x + 6.0 || bx.x0 < 0.0 || bx.x1 > w {
                 continue;
@@ -552,7 +558,14 @@ impl Plot {
             let (Some(label), Some(y)) = (&tick.label, frame.py(tick.value)) else {
                 continue;
             };
-            let text = Text::new(l - 9.0, y + 4.0, Anchor::End, TICK_SIZE, label, TextRole::TickLabel);
+            let text = Text::new(
+                l - 9.0,
+                y + 4.0,
+                Anchor::End,
+                TICK_SIZE,
+                label,
+                TextRole::TickLabel,
+            );
             let bx = text.bbox();
             if bx.y1 > last_y - 2.0 || bx.y0 < 0.0 {
                 continue;
@@ -604,7 +617,15 @@ impl Plot {
                 (x1 + 4.0, b - 7.0, Anchor::Start),
                 (x0 - 4.0, b - 7.0, Anchor::End),
             ];
-            let text = place(&candidates, &band.label, BAND_SIZE, TextRole::BandLabel, &area, &placed, &[]);
+            let text = place(
+                &candidates,
+                &band.label,
+                BAND_SIZE,
+                TextRole::BandLabel,
+                &area,
+                &placed,
+                &[],
+            );
             placed.push(text.bbox().rect());
             texts.push(text.colour("#2a5d8f"));
         }
@@ -638,7 +659,15 @@ impl Plot {
                     ]
                 }
             };
-            let text = place(&candidates, &line.label, BAND_SIZE, TextRole::LineLabel, &area, &placed, &[]);
+            let text = place(
+                &candidates,
+                &line.label,
+                BAND_SIZE,
+                TextRole::LineLabel,
+                &area,
+                &placed,
+                &[],
+            );
             placed.push(text.bbox().rect());
             texts.push(text.colour("#444"));
         }
@@ -668,7 +697,15 @@ impl Plot {
                     .filter(|m| !m.contains(px, py))
                     .copied()
                     .collect();
-                let text = place(&candidates, label, BAND_SIZE, TextRole::PointLabel, &canvas, &placed, &others);
+                let text = place(
+                    &candidates,
+                    label,
+                    BAND_SIZE,
+                    TextRole::PointLabel,
+                    &canvas,
+                    &placed,
+                    &others,
+                );
                 let _ = k;
                 placed.push(text.bbox().rect());
                 texts.push(text);
@@ -685,7 +722,9 @@ impl Plot {
                     LegendPosition::BottomRight => (r - legend_w - inset, b - legend_h - inset),
                     LegendPosition::BottomLeft => (l + inset, b - legend_h - inset),
                     LegendPosition::TopCenter => ((l + r - legend_w) / 2.0, t + inset),
-                    LegendPosition::BottomCenter => ((l + r - legend_w) / 2.0, b - legend_h - inset),
+                    LegendPosition::BottomCenter => {
+                        ((l + r - legend_w) / 2.0, b - legend_h - inset)
+                    }
                     _ => (r - legend_w - inset, t + inset),
                 }
             };
@@ -742,7 +781,14 @@ impl Plot {
     }
 
     /// Writes the plot's elements, shifted down by `dy`, using `id` to make clip-path ids unique.
-    fn render(&self, layout: &Layout, out: &mut String, boxes: &mut Vec<TextBox>, id: &str, dy: f64) {
+    fn render(
+        &self,
+        layout: &Layout,
+        out: &mut String,
+        boxes: &mut Vec<TextBox>,
+        id: &str,
+        dy: f64,
+    ) {
         let frame = &layout.frame;
         let (l, t, r, b) = (frame.left, frame.top, frame.right, frame.bottom);
         let _ = writeln!(out, "<g transform=\"translate(0 {})\">", num(dy));
@@ -780,7 +826,10 @@ impl Plot {
         }
         // Grid and ticks.
         for tick in &frame.x.ticks {
-            let Some(x) = frame.px(tick.value).filter(|x| (l - 0.5..=r + 0.5).contains(x)) else {
+            let Some(x) = frame
+                .px(tick.value)
+                .filter(|x| (l - 0.5..=r + 0.5).contains(x))
+            else {
                 continue;
             };
             let (colour, len) = if tick.major {
@@ -799,7 +848,10 @@ impl Plot {
             );
         }
         for tick in &frame.y.ticks {
-            let Some(y) = frame.py(tick.value).filter(|y| (t - 0.5..=b + 0.5).contains(y)) else {
+            let Some(y) = frame
+                .py(tick.value)
+                .filter(|y| (t - 0.5..=b + 0.5).contains(y))
+            else {
                 continue;
             };
             let (colour, len) = if tick.major {
@@ -1028,7 +1080,10 @@ impl Rect {
         (self.x0..=self.x1).contains(&x) && (self.y0..=self.y1).contains(&y)
     }
     fn contains_rect(&self, o: &Rect) -> bool {
-        o.x0 >= self.x0 - 1e-9 && o.x1 <= self.x1 + 1e-9 && o.y0 >= self.y0 - 1e-9 && o.y1 <= self.y1 + 1e-9
+        o.x0 >= self.x0 - 1e-9
+            && o.x1 <= self.x1 + 1e-9
+            && o.y0 >= self.y0 - 1e-9
+            && o.y1 <= self.y1 + 1e-9
     }
     fn grow(&self, d: f64) -> Rect {
         Rect::new(self.x0 - d, self.y0 - d, self.x1 + d, self.y1 + d)
@@ -1108,7 +1163,11 @@ impl Text {
             Anchor::Middle => " text-anchor=\"middle\"",
             Anchor::End => " text-anchor=\"end\"",
         };
-        let weight = if self.bold { " font-weight=\"bold\"" } else { "" };
+        let weight = if self.bold {
+            " font-weight=\"bold\""
+        } else {
+            ""
+        };
         let fill = if self.colour == "black" {
             String::new()
         } else {
@@ -1551,7 +1610,13 @@ fn render_scatter(out: &mut String, frame: &Frame, s: &Series, colour: &str, mar
         let (Some(px), Some(py)) = (frame.px(x), frame.py(y)) else {
             continue;
         };
-        marker_svg(out, marker, px.clamp(-1e6, 1e6), py.clamp(-1e6, 1e6), colour);
+        marker_svg(
+            out,
+            marker,
+            px.clamp(-1e6, 1e6),
+            py.clamp(-1e6, 1e6),
+            colour,
+        );
     }
 }
 
@@ -1741,7 +1806,9 @@ fn linear_ticks(lo: f64, hi: f64, fixed: bool) -> Resolved {
     let last = (hi / step + 1e-9).floor();
     let count = last - first;
     let values: Vec<f64> = if count.is_finite() && (0.0..=40.0).contains(&count) {
-        (0..=count as i64).map(|k| (first + k as f64) * step).collect()
+        (0..=count as i64)
+            .map(|k| (first + k as f64) * step)
+            .collect()
     } else {
         vec![lo, hi]
     };
@@ -1787,9 +1854,18 @@ fn log_ticks(lo: f64, hi: f64, fixed: bool) -> Resolved {
             let d = e.floor();
             let steps = [0.0, 2f64.log10(), 5f64.log10(), 1.0];
             if down {
-                steps.iter().rev().map(|s| d + s).find(|&v| v <= e + 1e-9).unwrap_or(d)
+                steps
+                    .iter()
+                    .rev()
+                    .map(|s| d + s)
+                    .find(|&v| v <= e + 1e-9)
+                    .unwrap_or(d)
             } else {
-                steps.iter().map(|s| d + s).find(|&v| v >= e - 1e-9).unwrap_or(d + 1.0)
+                steps
+                    .iter()
+                    .map(|s| d + s)
+                    .find(|&v| v >= e - 1e-9)
+                    .unwrap_or(d + 1.0)
             }
         };
         let (na, nb) = (outward(a, true), outward(b, false));
@@ -1993,7 +2069,10 @@ mod tests {
         assert_eq!(r.ticks.len(), 5 * 9 + 1);
         // Data from 0.02 to 20 rad/s is not widened to 0.01..100 (figure 12).
         let r = log_ticks(0.02, 20.0, false);
-        assert!((r.lo - 0.02).abs() < 1e-12 && (r.hi - 20.0).abs() < 1e-9, "{r:?}");
+        assert!(
+            (r.lo - 0.02).abs() < 1e-12 && (r.hi - 20.0).abs() < 1e-9,
+            "{r:?}"
+        );
     }
 
     #[test]
@@ -2020,7 +2099,11 @@ mod tests {
             (5e-324, f64::MAX),
         ] {
             let r = log_ticks(lo, hi, false);
-            assert!(r.ticks.len() < 400, "{lo:e}..{hi:e}: {} ticks", r.ticks.len());
+            assert!(
+                r.ticks.len() < 400,
+                "{lo:e}..{hi:e}: {} ticks",
+                r.ticks.len()
+            );
             assert!(r.lo > 0.0 && r.hi.is_finite() && r.lo < r.hi);
         }
         let r = linear_ticks(-f64::MAX, f64::MAX, false);
@@ -2028,8 +2111,16 @@ mod tests {
         let svg = Plot::new("t")
             .x_axis(Axis::log("x", "u"))
             .y_axis(Axis::log("y", "u"))
-            .series(Series::line("s", vec![1e-3, 1.0, 1e2], vec![1e305, 1e308, f64::MAX]))
-            .series(Series::line("z", vec![1e-3, 1.0, 1e2], vec![1e-240, 1e-300, 5e-324]))
+            .series(Series::line(
+                "s",
+                vec![1e-3, 1.0, 1e2],
+                vec![1e305, 1e308, f64::MAX],
+            ))
+            .series(Series::line(
+                "z",
+                vec![1e-3, 1.0, 1e2],
+                vec![1e-240, 1e-300, 5e-324],
+            ))
             .to_svg();
         assert!(svg.len() < 200_000);
     }
@@ -2066,7 +2157,11 @@ mod tests {
             .x_axis(Axis::linear("time", "s"))
             .y_axis(Axis::linear("v", "m/s"))
             .series(Series::line("rising", xs.clone(), xs.clone()))
-            .series(Series::line("falling", xs.clone(), xs.iter().map(|x| 1.0 - x).collect()))
+            .series(Series::line(
+                "falling",
+                xs.clone(),
+                xs.iter().map(|x| 1.0 - x).collect(),
+            ))
             .series(Series::line("high", xs.clone(), vec![0.9; 101]))
             .series(Series::line("middle", xs.clone(), vec![0.5; 101]))
             .series(Series::line("low", xs.clone(), vec![0.1; 101]));
@@ -2080,7 +2175,10 @@ mod tests {
             .series(Series::line("b", vec![0.0, 0.01], vec![0.0, 0.0]));
         let layout = plot.laid_out(0.0, 0.0);
         let lg = layout.legend.as_ref().unwrap();
-        assert!(lg.x0 < (layout.frame.left + layout.frame.right) / 2.0, "{lg:?}");
+        assert!(
+            lg.x0 < (layout.frame.left + layout.frame.right) / 2.0,
+            "{lg:?}"
+        );
     }
 
     #[test]
@@ -2102,7 +2200,11 @@ mod tests {
             Plot::new("m")
                 .x_axis(Axis::log("frequency", "rad/s"))
                 .y_axis(Axis::log("magnitude", "N m s/rad"))
-                .series(Series::line("Za", vec![0.1, 1.0], vec![1.0 / 3.0, f64::NAN])),
+                .series(Series::line(
+                    "Za",
+                    vec![0.1, 1.0],
+                    vec![1.0 / 3.0, f64::NAN],
+                )),
             Plot::new("p")
                 .x_axis(Axis::log("frequency", "rad/s"))
                 .y_axis(Axis::linear("phase", "deg"))

@@ -50,7 +50,10 @@ fn check(name: &str, fig: &Figure) {
     }
     assert!(!svg.contains("NaN") && !svg.contains("inf"), "{name}");
     let csv = fig.to_csv();
-    assert!(csv.lines().next().unwrap().contains('('), "{name}: {csv:.200}");
+    assert!(
+        csv.lines().next().unwrap().contains('('),
+        "{name}: {csv:.200}"
+    );
     save(name, &svg);
 }
 
@@ -67,7 +70,10 @@ fn rf(num: &[&str], den: &[&str]) -> Rf {
 fn example_curves() -> Vec<(&'static str, Vec<Curve>)> {
     let flagship = cauer::synthesis::synthesize_actuator(&cauer::plant::flagship_parameters())
         .expect("the flagship synthesizes");
-    let zred = rf(&["1.702e5", "2.192e6", "6.498e5"], &["1", "0.7527", "0.4306"]);
+    let zred = rf(
+        &["1.702e5", "2.192e6", "6.498e5"],
+        &["1", "0.7527", "0.4306"],
+    );
     let imp = "N m s/rad";
     // examples/butterworth_filter.bg
     let z = rf(&["2", "2", "2", "1"], &["2", "2", "1"]);
@@ -132,7 +138,10 @@ fn every_frequency_plot_of_the_examples_is_free_of_collisions() {
     let flagship = cauer::synthesis::synthesize_actuator(&cauer::plant::flagship_parameters())
         .expect("the flagship synthesizes");
     let natural = flagship.plant.inv().unwrap();
-    let zred = rf(&["1.702e5", "2.192e6", "6.498e5"], &["1", "0.7527", "0.4306"]);
+    let zred = rf(
+        &["1.702e5", "2.192e6", "6.498e5"],
+        &["1", "0.7527", "0.4306"],
+    );
     for (name, fig) in flagship_figures(
         &natural,
         &flagship.desired,

@@ -188,8 +188,14 @@ fn mechanical_networks_in_ngspice_by_the_force_current_analogy() {
         (Domain::Rotational, "Zrot"),
     ] {
         let netlist = render(&z, Method::Ladder, &domain, FormatArg::Spice, name).unwrap();
-        assert!(netlist.contains(&format!(".subckt {name} p n")), "{netlist}");
-        assert!(netlist.contains("damper c") || netlist.contains("rotary damper c"), "{netlist}");
+        assert!(
+            netlist.contains(&format!(".subckt {name} p n")),
+            "{netlist}"
+        );
+        assert!(
+            netlist.contains("damper c") || netlist.contains("rotary damper c"),
+            "{netlist}"
+        );
         let points = port_impedance(&netlist, name, name);
         let mobility: Vec<(f64, Complex64)> = points
             .iter()
@@ -216,8 +222,14 @@ fn motor_gyrator_couples_shaft_and_winding_in_ngspice() {
         mapping: ElectricalMapping::Motor { kt: rat(100) },
     };
     let netlist = render(&z, Method::Ladder, &domain, FormatArg::Spice, "Zelec").unwrap();
-    assert!(netlist.contains(".subckt Zelec_gy sp sn wp wn"), "{netlist}");
-    assert!(netlist.contains(".subckt Zelec_shaft sp sn wn"), "{netlist}");
+    assert!(
+        netlist.contains(".subckt Zelec_gy sp sn wp wn"),
+        "{netlist}"
+    );
+    assert!(
+        netlist.contains(".subckt Zelec_shaft sp sn wn"),
+        "{netlist}"
+    );
     let shaft = port_impedance_at(&netlist, "Zelec_shaft", "in 0 0", "shaft");
     compare(
         &shaft,

@@ -33,7 +33,10 @@ fn compile(tex: &str, tag: &str) {
     let pdf = dir.join("doc.pdf");
     let ok = out.status.success() && pdf.exists();
     if let Some(gallery) = std::env::var_os("CAUER_GALLERY") {
-        let _ = std::fs::copy(&pdf, std::path::PathBuf::from(gallery).join(format!("{tag}.pdf")));
+        let _ = std::fs::copy(
+            &pdf,
+            std::path::PathBuf::from(gallery).join(format!("{tag}.pdf")),
+        );
     }
     let log = String::from_utf8_lossy(&out.stdout).into_owned();
     let _ = std::fs::remove_dir_all(&dir);

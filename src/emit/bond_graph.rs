@@ -59,6 +59,8 @@ pub struct PlacedNode {
     pub half_w: f64,
     /// Half-height of the label's box.
     pub half_h: f64,
+    /// Where the note goes (centre, baseline), on a side no bond leaves from.
+    pub note_at: (f64, f64),
 }
 
 /// One drawn bond: its end points on the boxes of its nodes.
@@ -93,6 +95,8 @@ pub struct Drawing {
     pub bonds: Vec<PlacedBond>,
     /// The title.
     pub title: String,
+    /// Lines under the drawing (named bonds and ports) with their start point (left, baseline).
+    pub footer: Vec<(String, (f64, f64))>,
 }
 
 /// The label of a node: `kind:name`, or the junction symbol.
@@ -173,7 +177,12 @@ fn bfs(
 }
 
 /// The longest path found from `start` inside `allowed` (an end-to-end path when `start` may move).
-fn spine(adj: &[Vec<usize>], start: usize, fixed_start: bool, allowed: &dyn Fn(usize) -> bool) -> Vec<usize> {
+fn spine(
+    adj: &[Vec<usize>],
+    start: usize,
+    fixed_start: bool,
+    allowed: &dyn Fn(usize) -> bool,
+) -> Vec<usize> {
     let a = if fixed_start {
         start
     } else {
@@ -280,9 +289,8 @@ impl Placer<'_> {
                 if self.placed[v].is_some() {
                     continue;
                 }
-                let allowed = |u: usize| {
-                    is_backbone(&self.graph.nodes[u].kind) && self.placed[u].is_none()
-                };
+                let allowed =
+                    |u: usize| is_backbone(&self.graph.nodes[u].kind) && self.placed[u].is_none();
                 let sub = spine(&self.adj, v, true, &allowed);
                 let end = self.spine_at(&sub, bx, y + 2.0 * LEAF_DY, true);
                 bx = end + LABEL_GAP;
@@ -327,7 +335,8 @@ pub fn layout(graph: &BondGraph, causality: &Causality) -> Drawing {
     let mut x_end: f64 = 0.0;
     // Each connected part of the backbone, top to bottom.
     loop {
-        let Some(start) = (0..n).find(|&k| is_backbone(&graph.nodes[k].kind) && p.placed[k].is_none())
+        let Some(start) =
+            (0..n).find(|&k| is_backbone(&graph.nodes[k].kind) && p.placed[k].is_none())
         else {
             break;
         };
@@ -369,39 +378,117 @@ pub fn layout(graph: &BondGraph, causality: &Causality) -> Drawing {
                 y,
                 half_w: label_w / 2.0 + 4.0,
                 half_h: 0.55 * LABEL_SIZE + 2.0,
+                note_at: (x, y),
             }
         })
         .collect();
     // Shift onto the canvas.
     let title = format!("bond graph `{}` ({} domain)", graph.name, graph.domain);
-    let min_x = nodes.iter().map(|q| q.x - p.label_w(q.node) / 2.0).fold(f64::INFINITY, f64::min);
-    let min_y = nodes.iter().map(|q| q.y - q.half_h).fold(f64::INFINITY, f64::min);
-    let (min_x, min_y) = if nodes.is_empty() { (0.0, 0.0) } else { (min_x, min_y) };
+    let min_x = nodes
+        .iter()
+        .map(|q| q.x - p.label_w(q.node) / 2.0)
+        .fold(f64::INFINITY, f64::min);
+    let min_y = nodes
+        .iter()
+        .map(|q| q.y - q.half_h)
+        .fold(f64::INFINITY, f64::min);
+    let (min_x, min_y) = if nodes.is_empty() {
+        (0.0, 0.0)
+    } else {
+        (min_x, min_y)
+    };
     let top = MARGIN + 30.0;
     for q in &mut nodes {
         q.x += MARGIN - min_x;
         q.y += top - min_y;
     }
-    let max_x = nodes.iter().map(|q| q.x + p.label_w(q.node) / 2.0).fold(0.0, f64::max);
+    let max_x = nodes
+        .iter()
+        .map(|q| q.x + p.label_w(q.node) / 2.0)
+        .fold(0.0, f64::max);
     let max_y = nodes
         .iter()
         .map(|q| q.y + q.half_h + if q.note.is_some() { 16.0 } else { 0.0 })
         .fold(0.0, f64::max);
-    let width = (max_x + MARGIN).max(text_width(&title, 15.0, true) + 2.0 * MARGIN).max(200.0);
+    let width = (max_x + MARGIN)
+        .max(text_width(&title, 15.0, true) + 2.0 * MARGIN)
+        .max(200.0);
     let height = (max_y + MARGIN).max(120.0);
     let _ = x_end;
+    // Notes go on a side of their node that no bond leaves from.
+    let centres: Vec<(f64, f64)> = nodes.iter().map(|q| (q.x, q.y)).collect();
+    for (k, q) in nodes.iter_mut().enumerate() {
+        let dirs: Vec<(f64, f64)> = p.adj[k]
+            .iter()
+            .map(|&v| {
+                let (dx, dy) = (centres[v].0 - q.x, centres[v].1 - q.y);
+                let l = (dx * dx + dy * dy).sqrt().max(1e-9);
+                (dx / l, dy / l)
+            })
+            .collect();
+        let nw = q
+            .note
+            .as_ref()
+            .map(|s| text_width(s, NOTE_SIZE, false))
+            .unwrap_or(0.0);
+        let below = q.half_h + NOTE_SIZE + 1.0;
+        let above = -q.half_h - 4.0;
+        let side = q.half_w + nw / 2.0 + 2.0;
+        let candidates = [
+            ((0.0, below), (0.0, 1.0)),
+            ((0.0, above), (0.0, -1.0)),
+            ((side, below), (0.8, 0.6)),
+            ((-side, below), (-0.8, 0.6)),
+            ((side, above), (0.8, -0.6)),
+            ((-side, above), (-0.8, -0.6)),
+        ];
+        // A candidate is free when no bond of the node passes through its box (sampled every
+        // 2 px over the first 120 px of each bond).
+        let free = |(ox, oy): (f64, f64)| -> bool {
+            let (cx, base) = (q.x + ox, q.y + oy);
+            let bx = [
+                cx - nw / 2.0 - 1.0,
+                base - 0.8 * NOTE_SIZE - 1.0,
+                cx + nw / 2.0 + 1.0,
+                base + 0.25 * NOTE_SIZE + 1.0,
+            ];
+            dirs.iter().all(|d| {
+                (0..60).all(|i| {
+                    let t = 2.0 * i as f64;
+                    let (x, y) = (q.x + t * d.0, q.y + t * d.1);
+                    !(x > bx[0] && x < bx[2] && y > bx[1] && y < bx[3])
+                })
+            })
+        };
+        let pick = candidates
+            .iter()
+            .find(|(o, _)| free(*o))
+            .unwrap_or(&candidates[0]);
+        q.note_at = (q.x + pick.0 .0, q.y + pick.0 .1);
+    }
     // Bonds. Their labels avoid the node labels, the notes and each other.
     let mut occupied: Vec<[f64; 4]> = Vec::new();
     for q in &nodes {
         let w = text_width(&q.label, LABEL_SIZE, false);
-        occupied.push([q.x - w / 2.0 - 2.0, q.y - q.half_h, q.x + w / 2.0 + 2.0, q.y + q.half_h]);
+        occupied.push([
+            q.x - w / 2.0 - 2.0,
+            q.y - q.half_h,
+            q.x + w / 2.0 + 2.0,
+            q.y + q.half_h,
+        ]);
         if let Some(note) = &q.note {
             let w = text_width(note, NOTE_SIZE, false);
-            let base = q.y + q.half_h + NOTE_SIZE + 1.0;
-            occupied.push([q.x - w / 2.0 - 2.0, base - 0.8 * NOTE_SIZE - 1.0, q.x + w / 2.0 + 2.0, base + 0.25 * NOTE_SIZE + 1.0]);
+            let (cx, base) = q.note_at;
+            occupied.push([
+                cx - w / 2.0 - 2.0,
+                base - 0.8 * NOTE_SIZE - 1.0,
+                cx + w / 2.0 + 2.0,
+                base + 0.25 * NOTE_SIZE + 1.0,
+            ]);
         }
     }
     let mut bonds = Vec::new();
+    let mut footer = Vec::new();
     for (b, bond) in graph.bonds.iter().enumerate() {
         if bond.from >= n || bond.to >= n {
             continue;
@@ -409,16 +496,22 @@ pub fn layout(graph: &BondGraph, causality: &Causality) -> Drawing {
         let (a, z) = (&nodes[bond.from], &nodes[bond.to]);
         let from = edge_point(a, (z.x, z.y));
         let to = edge_point(z, (a.x, a.y));
-        let mut label = (b + 1).to_string();
+        let label = (b + 1).to_string();
+        let mut named = Vec::new();
         if let Some(name) = &bond.name {
-            label = format!("{label} {name}");
+            named.push(format!("`{name}`"));
         }
         if let Some(port) = graph.ports.iter().find(|p| p.bond == b) {
-            label = format!("{label} [{}]", port.name);
+            named.push(format!("port {}", port.name));
+        }
+        if !named.is_empty() {
+            footer.push(format!("bond {label}: {}", named.join(", ")));
         }
         // The label sits beside the bond, at the first free place: the middle on the side away
         // from the barb, then the other side, then nearer either end.
-        let len = ((to.0 - from.0).powi(2) + (to.1 - from.1).powi(2)).sqrt().max(1e-9);
+        let len = ((to.0 - from.0).powi(2) + (to.1 - from.1).powi(2))
+            .sqrt()
+            .max(1e-9);
         let (nx, ny) = (-(to.1 - from.1) / len, (to.0 - from.0) / len);
         let lw = text_width(&label, NOTE_SIZE, false);
         // Far enough that the box clears the line whatever its direction.
@@ -427,7 +520,7 @@ pub fn layout(graph: &BondGraph, causality: &Causality) -> Drawing {
         let mut first = None;
         'search: for (t, k) in [0.5, 0.35, 0.65, 0.2, 0.8]
             .iter()
-            .flat_map(|t| [1.0, 2.0, 3.0].map(|k| (*t, k)))
+            .flat_map(|t| [1.0, 1.8].map(|k| (*t, k)))
         {
             for side in [-1.0, 1.0] {
                 let (mx, my) = (from.0 + t * (to.0 - from.0), from.1 + t * (to.1 - from.1));
@@ -453,8 +546,17 @@ pub fn layout(graph: &BondGraph, causality: &Causality) -> Drawing {
     }
     // Bond labels beyond the nodes' extent widen the canvas (shifting everything if needed).
     let (mut lo_x, mut lo_y, mut hi_x, mut hi_y) = (f64::INFINITY, f64::INFINITY, 0.0f64, 0.0f64);
-    for b in &bonds {
-        let bx = note_box(&b.label, b.label_at);
+    let notes = nodes.iter().filter_map(|q| {
+        q.note
+            .as_ref()
+            .map(|n| (n.as_str(), (q.note_at.0, q.note_at.1 - 0.36 * NOTE_SIZE)))
+    });
+    for (label, at) in bonds
+        .iter()
+        .map(|b| (b.label.as_str(), b.label_at))
+        .chain(notes)
+    {
+        let bx = note_box(label, at);
         lo_x = lo_x.min(bx[0]);
         lo_y = lo_y.min(bx[1]);
         hi_x = hi_x.max(bx[2]);
@@ -465,14 +567,26 @@ pub fn layout(graph: &BondGraph, causality: &Causality) -> Drawing {
     for q in &mut nodes {
         q.x += dx;
         q.y += dy;
+        q.note_at = (q.note_at.0 + dx, q.note_at.1 + dy);
     }
     for b in &mut bonds {
         b.from = (b.from.0 + dx, b.from.1 + dy);
         b.to = (b.to.0 + dx, b.to.1 + dy);
         b.label_at = (b.label_at.0 + dx, b.label_at.1 + dy);
     }
-    let width = (width + dx).max(hi_x + dx + 8.0);
-    let height = (height + dy).max(hi_y + dy + 8.0);
+    let mut width = (width + dx).max(hi_x + dx + 8.0);
+    let mut height = (height + dy).max(hi_y + dy + 8.0);
+    // The footer: the named bonds and the ports, one line each.
+    let mut footer_lines = Vec::new();
+    let mut fy = height + 4.0;
+    for line in footer {
+        width = width.max(text_width(&line, NOTE_SIZE, false) + 2.0 * MARGIN);
+        footer_lines.push((line, (MARGIN, fy)));
+        fy += NOTE_SIZE + 5.0;
+    }
+    if !footer_lines.is_empty() {
+        height = fy + 8.0;
+    }
     Drawing {
         name: graph.name.clone(),
         width,
@@ -480,6 +594,7 @@ pub fn layout(graph: &BondGraph, causality: &Causality) -> Drawing {
         nodes,
         bonds,
         title,
+        footer: footer_lines,
     }
 }
 
@@ -487,7 +602,12 @@ pub fn layout(graph: &BondGraph, causality: &Causality) -> Drawing {
 fn note_box(label: &str, at: (f64, f64)) -> [f64; 4] {
     let w = text_width(label, NOTE_SIZE, false);
     let base = at.1 + 0.36 * NOTE_SIZE;
-    [at.0 - w / 2.0 - 2.0, base - 0.8 * NOTE_SIZE - 2.0, at.0 + w / 2.0 + 2.0, base + 0.25 * NOTE_SIZE + 2.0]
+    [
+        at.0 - w / 2.0 - 2.0,
+        base - 0.8 * NOTE_SIZE - 2.0,
+        at.0 + w / 2.0 + 2.0,
+        base + 0.25 * NOTE_SIZE + 2.0,
+    ]
 }
 
 fn overlap(a: &[f64; 4], b: &[f64; 4]) -> bool {
@@ -527,10 +647,26 @@ pub fn text_boxes(d: &Drawing) -> Vec<TextBox> {
     };
     out.push(tb(&d.title, d.width / 2.0, 24.0, 15.0, TextRole::Title));
     for n in &d.nodes {
-        out.push(tb(&n.label, n.x, n.y + 0.36 * LABEL_SIZE, LABEL_SIZE, TextRole::PointLabel));
+        out.push(tb(
+            &n.label,
+            n.x,
+            n.y + 0.36 * LABEL_SIZE,
+            LABEL_SIZE,
+            TextRole::PointLabel,
+        ));
         if let Some(note) = &n.note {
-            out.push(tb(note, n.x, n.y + n.half_h + NOTE_SIZE + 1.0, NOTE_SIZE, TextRole::PointLabel));
+            out.push(tb(
+                note,
+                n.note_at.0,
+                n.note_at.1,
+                NOTE_SIZE,
+                TextRole::PointLabel,
+            ));
         }
+    }
+    for (line, (x, y)) in &d.footer {
+        let w = text_width(line, NOTE_SIZE, false);
+        out.push(tb(line, x + w / 2.0, *y, NOTE_SIZE, TextRole::LineLabel));
     }
     for b in &d.bonds {
         out.push(tb(
@@ -576,7 +712,18 @@ pub fn svg(d: &Drawing) -> String {
         let _ = writeln!(
             out,
             r#"<line x1="{:.1}" y1="{:.1}" x2="{:.1}" y2="{:.1}"/><line x1="{:.1}" y1="{:.1}" x2="{:.1}" y2="{:.1}"/><line class="stroke" x1="{:.1}" y1="{:.1}" x2="{:.1}" y2="{:.1}"/>"#,
-            b.from.0, b.from.1, b.to.0, b.to.1, barb.0, barb.1, barb.2, barb.3, stroke.0, stroke.1, stroke.2, stroke.3
+            b.from.0,
+            b.from.1,
+            b.to.0,
+            b.to.1,
+            barb.0,
+            barb.1,
+            barb.2,
+            barb.3,
+            stroke.0,
+            stroke.1,
+            stroke.2,
+            stroke.3
         );
         let _ = writeln!(
             out,
@@ -584,6 +731,13 @@ pub fn svg(d: &Drawing) -> String {
             b.label_at.0,
             b.label_at.1 + 0.36 * NOTE_SIZE,
             escape(&b.label)
+        );
+    }
+    for (line, (x, y)) in &d.footer {
+        let _ = writeln!(
+            out,
+            r#"<text x="{x:.1}" y="{y:.1}" class="bond">{}</text>"#,
+            escape(line)
         );
     }
     for n in &d.nodes {
@@ -604,8 +758,8 @@ pub fn svg(d: &Drawing) -> String {
             let _ = writeln!(
                 out,
                 r#"<text x="{:.1}" y="{:.1}" class="note{warn}" text-anchor="middle">{}</text>"#,
-                n.x,
-                n.y + n.half_h + NOTE_SIZE + 1.0,
+                n.note_at.0,
+                n.note_at.1,
                 escape(note)
             );
         }
@@ -684,11 +838,18 @@ pub fn tikz(d: &Drawing) -> String {
             let _ = writeln!(
                 out,
                 "\\node[note] at ({:.1},{:.1}) {{{}}};",
-                n.x,
-                n.y + n.half_h + 7.0,
+                n.note_at.0,
+                n.note_at.1 - 0.36 * NOTE_SIZE,
                 tex_escape(note)
             );
         }
+    }
+    for (line, (x, y)) in &d.footer {
+        let _ = writeln!(
+            out,
+            "\\node[bondlabel,anchor=base west] at ({x:.1},{y:.1}) {{{}}};",
+            tex_escape(line)
+        );
     }
     out.push_str("\\end{tikzpicture}\n\\end{document}\n");
     out
@@ -739,7 +900,13 @@ pub struct CausalAssignment {
 
 /// The causal assignment as data.
 pub fn causal_assignment(graph: &BondGraph, c: &Causality) -> CausalAssignment {
-    let name = |k: usize| graph.nodes.get(k).map(|n| n.name.clone()).unwrap_or_default();
+    let name = |k: usize| {
+        graph
+            .nodes
+            .get(k)
+            .map(|n| n.name.clone())
+            .unwrap_or_default()
+    };
     let bonds = graph
         .bonds
         .iter()
@@ -833,7 +1000,11 @@ pub fn causality_text(a: &CausalAssignment) -> String {
         for s in &a.storage {
             match &s.state {
                 Some(v) => {
-                    let _ = writeln!(out, "  {} ({}): integral causality, state {v}", s.element, s.kind);
+                    let _ = writeln!(
+                        out,
+                        "  {} ({}): integral causality, state {v}",
+                        s.element, s.kind
+                    );
                 }
                 None => {
                     let _ = writeln!(
@@ -845,7 +1016,11 @@ pub fn causality_text(a: &CausalAssignment) -> String {
             }
         }
     }
-    let states: BTreeSet<&str> = a.storage.iter().filter_map(|s| s.state.as_deref()).collect();
+    let states: BTreeSet<&str> = a
+        .storage
+        .iter()
+        .filter_map(|s| s.state.as_deref())
+        .collect();
     let _ = writeln!(out, "{} state variable(s)", states.len());
     for w in &a.warnings {
         let _ = writeln!(out, "warning: {w}");
@@ -928,7 +1103,13 @@ mod tests {
         let text = causality_text(&a);
         // The source imposes the effort on the first junction.
         assert_eq!(a.bonds[0].effort_to, "j0");
-        assert!(text.contains("I0 (I): integral causality, state p_I0"), "{text}");
-        assert!(text.contains("C1 (C): integral causality, state q_C1"), "{text}");
+        assert!(
+            text.contains("I0 (I): integral causality, state p_I0"),
+            "{text}"
+        );
+        assert!(
+            text.contains("C1 (C): integral causality, state q_C1"),
+            "{text}"
+        );
     }
 }

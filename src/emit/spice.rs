@@ -34,7 +34,13 @@ pub fn spice_number(x: f64) -> String {
 pub fn subckt_name(name: &str) -> String {
     let mut s: String = name
         .chars()
-        .map(|c| if c.is_ascii_alphanumeric() || c == '_' { c } else { '_' })
+        .map(|c| {
+            if c.is_ascii_alphanumeric() || c == '_' {
+                c
+            } else {
+                '_'
+            }
+        })
         .collect();
     if !s.starts_with(|c: char| c.is_ascii_alphabetic()) {
         s.insert(0, 'X');
@@ -135,7 +141,9 @@ pub fn emit(doc: &Document<'_>) -> String {
         out.push_str(&format!("G1 sp sn wp wn {g}\n"));
         out.push_str(&format!("G2 wp wn sp sn -{g}\n"));
         out.push_str(&format!(".ends {n}_gy\n"));
-        out.push_str("* the shaft port of the motor with the network across its winding: V/I = Z\n");
+        out.push_str(
+            "* the shaft port of the motor with the network across its winding: V/I = Z\n",
+        );
         out.push_str(&format!(".subckt {n}_shaft sp sn wn\n"));
         out.push_str(&format!("X1 sp sn wp wn {n}_gy\n"));
         out.push_str(&format!("X2 wp wn {n}\n"));

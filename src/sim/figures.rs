@@ -59,26 +59,24 @@ pub fn maneuver_plots(r: &ManeuverResult) -> Figure {
     .x_axis(time())
     .y_axis(Axis::linear("power", "kW"))
     .series(Series::line("power", t.clone(), col(&|s| s.power / 1e3)));
-    let energy = Plot::new(&format!("actuator energy ({:.1} kJ drawn)", r.energy_j / 1e3))
-        .size(760.0, h)
-        .x_axis(time())
-        .y_axis(Axis::linear("energy", "kJ"))
-        .series(Series::line(
-            "energy drawn",
-            t.clone(),
-            col(&|s| s.energy / 1e3),
-        ))
-        .series(Series::line("net energy", t, col(&|s| s.net_energy / 1e3)));
+    let energy = Plot::new(&format!(
+        "actuator energy ({:.1} kJ drawn)",
+        r.energy_j / 1e3
+    ))
+    .size(760.0, h)
+    .x_axis(time())
+    .y_axis(Axis::linear("energy", "kJ"))
+    .series(Series::line(
+        "energy drawn",
+        t.clone(),
+        col(&|s| s.energy / 1e3),
+    ))
+    .series(Series::line("net energy", t, col(&|s| s.net_energy / 1e3)));
     Figure::stack(vec![planes, pitch, surge, depth, torque, power, energy])
 }
 
 /// The Ragone chart (figure 13) with the requirement at the mass budget marked.
-pub fn ragone_plots(
-    energy_j: f64,
-    power_w: f64,
-    mass_budget_kg: f64,
-    sizing: &[Sizing],
-) -> Figure {
+pub fn ragone_plots(energy_j: f64, power_w: f64, mass_budget_kg: f64, sizing: &[Sizing]) -> Figure {
     let tech = technologies();
     let names: Vec<String> = tech
         .iter()
@@ -154,7 +152,13 @@ pub fn sea_state_plots(results: &[DesignResult]) -> Figure {
         (lo - pad, hi + pad)
     };
     let angles = |r: &DesignResult| r.trace.angle.iter().map(|a| a * DEG).collect::<Vec<f64>>();
-    let powers = |r: &DesignResult| r.trace.motor_power.iter().map(|p| p / 1e3).collect::<Vec<f64>>();
+    let powers = |r: &DesignResult| {
+        r.trace
+            .motor_power
+            .iter()
+            .map(|p| p / 1e3)
+            .collect::<Vec<f64>>()
+    };
     let (alo, ahi) = range(&angles);
     let (plo, phi) = range(&powers);
     let mut panels = Vec::new();
@@ -170,7 +174,10 @@ pub fn sea_state_plots(results: &[DesignResult]) -> Figure {
                 .x_axis(Axis::linear("time", "s"))
                 .y_axis(Axis::linear("angle", "deg").range(alo, ahi))
                 .legend(LegendPosition::Hidden)
-                .series(Series::line(&r.name, r.trace.t.clone(), angles(r)).colour(COLOURS[k % COLOURS.len()])),
+                .series(
+                    Series::line(&r.name, r.trace.t.clone(), angles(r))
+                        .colour(COLOURS[k % COLOURS.len()]),
+                ),
         );
     }
     for (k, r) in results.iter().enumerate() {
@@ -185,7 +192,10 @@ pub fn sea_state_plots(results: &[DesignResult]) -> Figure {
                 .x_axis(Axis::linear("time", "s"))
                 .y_axis(Axis::linear("power", "kW").range(plo, phi))
                 .legend(LegendPosition::Hidden)
-                .series(Series::line(&r.name, r.trace.t.clone(), powers(r)).colour(COLOURS[k % COLOURS.len()])),
+                .series(
+                    Series::line(&r.name, r.trace.t.clone(), powers(r))
+                        .colour(COLOURS[k % COLOURS.len()]),
+                ),
         );
     }
     Figure::stack(panels)
@@ -243,7 +253,12 @@ pub fn maneuver_figure(r: &ManeuverResult) -> String {
 }
 
 /// [`ragone_plots`] as an SVG document.
-pub fn ragone_figure(energy_j: f64, power_w: f64, mass_budget_kg: f64, sizing: &[Sizing]) -> String {
+pub fn ragone_figure(
+    energy_j: f64,
+    power_w: f64,
+    mass_budget_kg: f64,
+    sizing: &[Sizing],
+) -> String {
     ragone_plots(energy_j, power_w, mass_budget_kg, sizing).to_svg()
 }
 
