@@ -198,14 +198,10 @@ fn sea_state_plots_are_free_of_collisions() {
 #[test]
 fn the_bond_graphs_of_the_flagship_are_drawn_without_collisions() {
     use cauer::bondgraph::causality::assign_causality;
-    use cauer::bondgraph::elaborate::{elaborate, ParameterMode};
     use cauer::emit::bond_graph;
     let source = std::fs::read_to_string("examples/submarine_actuator.bg").unwrap();
-    let (model, report) = cauer::cli::bondgraph::check_source("submarine_actuator.bg", &source);
-    assert_eq!(report.errors, 0);
-    let model = model.unwrap();
-    let env = cauer::cli::run::plant_env(&model).unwrap();
-    let (elab, _) = elaborate(&model, ParameterMode::Numeric, env);
+    let loaded = cauer::model::load("submarine_actuator.bg", &source).unwrap();
+    let elab = &loaded.elab;
     for name in ["shaft", "surface"] {
         let g = elab.graph(name).unwrap();
         let c = assign_causality(g);

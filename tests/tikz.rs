@@ -2,12 +2,30 @@
 //! and the motor gyrator) and a bond graph. Skips with a visible message when `pdflatex` is not
 //! installed (Debian: `apt-get install texlive-latex-extra texlive-pictures`).
 
-use cauer::cli::realize::{render, FormatArg};
 use cauer::domain::{Domain, ElectricalMapping, Frame};
+use cauer::emit::Format as FormatArg;
 use cauer::number::{parse_decimal, rat};
 use cauer::poly::{Poly, RationalFunction};
 use cauer::realization::Method;
 use std::process::Command;
+
+/// Realizes `z` in `domain` and renders it, as `cauer realize` does.
+fn render(
+    z: &cauer::poly::RationalFunction<cauer::number::Rational>,
+    method: Method,
+    domain: &Domain,
+    format: FormatArg,
+    name: &str,
+) -> Result<String, Box<dyn std::error::Error>> {
+    let (realization, circuit) = cauer::domain::realize_in(z, method, domain)?;
+    let doc = cauer::emit::Document {
+        name,
+        function: z,
+        realization: &realization,
+        circuit: &circuit,
+    };
+    Ok(cauer::emit::render(&doc, format)?)
+}
 
 fn pdflatex() -> bool {
     let ok = Command::new("pdflatex")
@@ -75,15 +93,8 @@ fn network_and_bond_graph_tikz_compile() {
     }
     // A bond graph (a ladder of 1- and 0-junctions).
     let source = "cauer 1\nmodel m\nbondgraph g domain translational {\n  Se u\n  1 a ; I m = 2 ; R r = 3\n  0 b ; C c = 1\n  bond u -> a ; bond a -> m ; bond a -> r ; bond a -> b ; bond b -> c\n}\n";
-    let (model, report) = cauer::cli::bondgraph::check_source("m.bg", source);
-    assert_eq!(report.errors, 0, "{:?}", report.diagnostics);
-    let model = model.unwrap();
-    let (elab, _) = cauer::bondgraph::elaborate::elaborate(
-        &model,
-        cauer::bondgraph::elaborate::ParameterMode::Numeric,
-        Default::default(),
-    );
-    let g = elab.graph("g").unwrap();
+    let loaded = cauer::model::load("m.bg", source).unwrap();
+    let g = loaded.elab.graph("g").unwrap();
     let c = cauer::bondgraph::causality::assign_causality(g);
     let tex = cauer::emit::bond_graph::tikz(&cauer::emit::bond_graph::layout(g, &c));
     compile(&tex, "bondgraph");

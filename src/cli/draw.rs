@@ -2,15 +2,14 @@
 //! bond graph of a model with its causal strokes and state variables (SVG, or a standalone TikZ
 //! document), or prints its causal assignment as text.
 //!
-//! The drawing and the assignment are library functions ([`crate::emit::bond_graph`]); this
-//! command only loads the model (the functions `cauer state` uses), picks the graph and writes the
+//! The drawing and the assignment are library functions (`cauer::emit::bond_graph`); this
+//! command only loads the model (`cauer::model::load`, as `cauer state` does), picks the graph and writes the
 //! result to stdout or to `--out`.
 
-use super::bondgraph::check_source;
-use crate::bondgraph::causality::assign_causality;
-use crate::bondgraph::elaborate::{elaborate, ParameterMode};
-use crate::emit::bond_graph;
-use anyhow::{anyhow, bail, Context};
+use anyhow::{anyhow, Context};
+use cauer::bondgraph::causality::assign_causality;
+use cauer::emit::bond_graph;
+use cauer::model as crate_model;
 use clap::{Args, ValueEnum};
 use std::path::PathBuf;
 
@@ -49,22 +48,8 @@ pub fn run(args: &DrawArgs) -> anyhow::Result<()> {
     let source = std::fs::read_to_string(&args.file)
         .with_context(|| format!("cannot read {}", args.file.display()))?;
     let file = args.file.display().to_string();
-    let (model, report) = check_source(&file, &source);
-    if report.errors > 0 {
-        let rendered: String = report
-            .diagnostics
-            .iter()
-            .filter(|d| d.severity == "error")
-            .map(|d| d.rendered.clone())
-            .collect();
-        bail!("{rendered}{file} has {} error(s)", report.errors);
-    }
-    let model = model.ok_or_else(|| anyhow!("{file} is not a cauer model"))?;
-    let (elab, _) = elaborate(
-        &model,
-        ParameterMode::Numeric,
-        super::run::plant_env(&model)?,
-    );
+    let loaded = crate_model::load(&file, &source).map_err(|e| anyhow!("{e}"))?;
+    let elab = &loaded.elab;
     let graph = match &args.graph {
         Some(name) => elab.graph(name).ok_or_else(|| {
             let names: Vec<&str> = elab.graphs.iter().map(|g| g.name.as_str()).collect();
