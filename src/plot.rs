@@ -522,7 +522,7 @@ impl Plot {
             .ticks
             .iter()
             .filter_map(|t| t.label.as_ref())
-            .last()
+            .next_back()
             .map(|s| text_width(s, TICK_SIZE, false) / 2.0)
             .unwrap_or(0.0);
         let mut right_margin = (last_half + 6.0).max(16.0);

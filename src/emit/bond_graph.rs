@@ -334,12 +334,9 @@ pub fn layout(graph: &BondGraph, causality: &Causality) -> Drawing {
     let mut y = 0.0;
     let mut x_end: f64 = 0.0;
     // Each connected part of the backbone, top to bottom.
-    loop {
-        let Some(start) =
-            (0..n).find(|&k| is_backbone(&graph.nodes[k].kind) && p.placed[k].is_none())
-        else {
-            break;
-        };
+    while let Some(start) =
+        (0..n).find(|&k| is_backbone(&graph.nodes[k].kind) && p.placed[k].is_none())
+    {
         let allowed = |u: usize| is_backbone(&graph.nodes[u].kind) && p.placed[u].is_none();
         let path = spine(&p.adj, start, false, &allowed);
         let before: Vec<bool> = p.placed.iter().map(|q| q.is_some()).collect();
@@ -614,8 +611,11 @@ fn overlap(a: &[f64; 4], b: &[f64; 4]) -> bool {
     a[0] < b[2] && b[0] < a[2] && a[1] < b[3] && b[1] < a[3]
 }
 
+/// A line segment `(x1, y1, x2, y2)`.
+type Segment = (f64, f64, f64, f64);
+
 /// The half-arrow barb at the head of a bond and the causal stroke, as line segments.
-fn marks(b: &PlacedBond) -> ((f64, f64, f64, f64), (f64, f64, f64, f64)) {
+fn marks(b: &PlacedBond) -> (Segment, Segment) {
     let (x0, y0) = b.from;
     let (x1, y1) = b.to;
     let len = ((x1 - x0).powi(2) + (y1 - y0).powi(2)).sqrt().max(1e-9);
