@@ -36,6 +36,7 @@
 pub mod bondgraph;
 pub mod domain;
 pub mod emit;
+pub mod figures;
 pub mod fit;
 pub mod lang;
 pub mod limits;

@@ -11,6 +11,7 @@
 mod bondgraph;
 mod common;
 mod fit;
+mod draw;
 mod passivity;
 mod realize;
 mod reduce;
@@ -58,6 +59,8 @@ enum Command {
     Fit(fit::FitArgs),
     /// Simulate a maneuver of the 6-DOF submarine or actuator designs in a seaway.
     Simulate(simulate::SimulateArgs),
+    /// Draw a bond graph with its causal strokes (SVG or TikZ), or print its causal assignment.
+    Draw(draw::DrawArgs),
 }
 
 /// The stack of the thread that runs a command. Every recursion over user input is bounded
@@ -115,6 +118,7 @@ fn run_command() -> ExitCode {
         Command::Run(args) => run::run(args),
         Command::Simulate(args) => simulate::run(args),
         Command::Fit(args) => fit::run(args),
+        Command::Draw(args) => draw::run(args),
     };
     match result {
         Ok(()) => ExitCode::SUCCESS,

@@ -1,4 +1,4 @@
-//! `cauer realize EXPR --form ... --domain ... [--kt VALUE] [--format text|json|spice|dot|svg|bg]`:
+//! `cauer realize EXPR --form ... --domain ... [--kt VALUE] [--format text|json|spice|dot|svg|bg|tikz]`:
 //! realizes an impedance as a network, reads it in a domain and prints it.
 //!
 //! The impedance is an expression in `s` (`"(s^2+1)/(s*(s^2+2))"`), or descending coefficient
@@ -54,6 +54,8 @@ pub enum FormatArg {
     Svg,
     /// A `.bg` bond graph.
     Bg,
+    /// A standalone LaTeX document (circuitikz).
+    Tikz,
 }
 
 /// Arguments of `cauer realize`.
@@ -181,6 +183,7 @@ impl From<FormatArg> for emit::Format {
             FormatArg::Dot => emit::Format::Dot,
             FormatArg::Svg => emit::Format::Svg,
             FormatArg::Bg => emit::Format::Bg,
+            FormatArg::Tikz => emit::Format::Tikz,
         }
     }
 }

@@ -1,4 +1,5 @@
-//! Emitters: text, JSON, SPICE, DOT, SVG schematics and `.bg` bond graphs (layer 9).
+//! Emitters: text, JSON, SPICE, DOT, SVG and TikZ schematics, `.bg` bond graphs (layer 9), and
+//! bond-graph drawings ([`bond_graph`]).
 //!
 //! Every emitter takes a [`Document`]: the realized function, the [`Realization`] (method,
 //! verification, notes) and the [`Circuit`] it became in a domain. Each returns a `String`; the CLI
@@ -15,11 +16,13 @@
 //! - Graphviz DOT language reference.
 
 pub mod bg;
+pub mod bond_graph;
 pub mod dot;
 pub mod json;
 pub mod spice;
 pub mod svg;
 pub mod text;
+pub mod tikz;
 
 use crate::domain::{Circuit, Node, Part};
 use crate::number::{format_f64, rational_to_f64, Rational};
@@ -201,6 +204,8 @@ pub enum Format {
     Svg,
     /// A `.bg` bond graph ([`bg`]).
     Bg,
+    /// A standalone LaTeX document with a circuitikz schematic ([`tikz`]).
+    Tikz,
 }
 
 /// Renders `doc` in `format`. Only the `.bg` form can fail (coupled coils have no bond-graph
@@ -216,5 +221,6 @@ pub fn render(doc: &Document<'_>, format: Format) -> Result<String, bg::BgError>
         Format::Dot => dot::emit(doc),
         Format::Svg => svg::emit(doc),
         Format::Bg => bg::emit(doc)?,
+        Format::Tikz => tikz::emit(doc),
     })
 }
