@@ -169,7 +169,6 @@ fn summary(model: &Model) -> String {
                 format!("{kind:?} {}", t.join(" "))
             }
             StepKind::Simulate { scenario } => scenario.to_string(),
-            StepKind::Compare { target, reference } => format!("{} with {reference}", target.name),
         };
         writeln!(out, "step {}: {detail}", s.kind.keyword()).unwrap();
     }

@@ -9,7 +9,7 @@
 //! command writes `fit.svg` (magnitude, phase and error of the data against the fit) and `fit.csv`
 //! (both, at full precision).
 
-use super::realize::{AnalogyArg, DomainArg, FormArg};
+use super::realize::{AnalogyArg, DomainArg};
 use anyhow::{anyhow, bail, Context};
 use cauer::domain::{Domain, ElectricalMapping, Frame};
 use cauer::fit::{
@@ -108,9 +108,10 @@ pub struct FitArgs {
     /// Enforce passivity (residue perturbation) when the fit is not passive.
     #[arg(long)]
     pub passive: bool,
-    /// Realize the fitted one-port with this method.
-    #[arg(long, value_enum)]
-    pub realize: Option<FormArg>,
+    /// Realize the fitted one-port with this method (auto, foster1, foster2, cauer1, cauer2,
+    /// ladder, brune, bott_duffin).
+    #[arg(long, value_name = "FORM")]
+    pub realize: Option<String>,
     /// The domain of the realization.
     #[arg(long, value_enum, default_value = "electrical")]
     pub domain: DomainArg,
@@ -233,9 +234,14 @@ pub fn run(args: &FitArgs) -> anyhow::Result<()> {
     let result = fit::fit(&data, &opts).map_err(|e| anyhow!("{name}: {e}"))?;
     let mut doc = serde_json::to_value(&result)?;
     let mut realized_text = None;
-    if let Some(form) = args.realize {
+    if let Some(form) = &args.realize {
+        let parsed = cauer::realization::Method::parse(form.trim())
+            .map_err(|e| anyhow!("--realize: {e}"))?;
+        if let Some(w) = &parsed.warning {
+            eprintln!("warning: {w}");
+        }
         let dom = domain(args);
-        let r = fit::realize_fit(&result, form.method(), &dom).map_err(|e| anyhow!("{e}"))?;
+        let r = fit::realize_fit(&result, parsed.method, &dom).map_err(|e| anyhow!("{e}"))?;
         let emitted = cauer::emit::Document {
             name: "Z",
             function: &r.function,

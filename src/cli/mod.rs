@@ -10,8 +10,8 @@
 
 mod bondgraph;
 mod common;
-mod fit;
 mod draw;
+mod fit;
 mod passivity;
 mod realize;
 mod reduce;

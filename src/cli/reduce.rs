@@ -493,7 +493,12 @@ mod tests {
         }
         assert_eq!(v["order"], 2);
         assert_eq!(v["A"].as_array().unwrap().len(), 2);
-        assert!(v["hinf_error"]["value"].as_f64().unwrap() <= v["error_bound"].as_f64().unwrap());
+        // One discarded state: the bound 2 sigma_3 is attained at w = 0, up to rounding.
+        let (measured, bound) = (
+            v["hinf_error"]["value"].as_f64().unwrap(),
+            v["error_bound"].as_f64().unwrap(),
+        );
+        assert!(measured <= bound * (1.0 + 1e-9), "{measured} > {bound}");
         assert!(v.get("num").is_none());
         // The order-2 SISO result is tested exactly; it says so.
         assert_eq!(v["passivity"]["test"], "exact_transfer_function");
