@@ -164,7 +164,7 @@ fn every_simulation_plot_is_free_of_collisions() {
         Scenario::EmergencySurfacing(EmergencySurfacing::default()),
     ] {
         let r = maneuver::run(&sc, &ManeuverConfig::default(), &mut |_| {}).unwrap();
-        check(&r.name, &figures::maneuver_plots(&r));
+        check(r.name, &figures::maneuver_plots(&r));
         let storage = requirements::storage_requirement(&[r.energy_j]);
         let sizing = requirements::ragone_selection(storage, r.peak_power_w, 100.0);
         check(
