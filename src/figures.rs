@@ -5,7 +5,7 @@
 //!
 //! Arithmetic: the functions are exact ([`RationalFunction<Rational>`]); every figure is computed
 //! in `f64` (frequency sweeps with [`FrequencyResponse`], roots with the companion matrix, step
-//! responses with the classical fourth-order Runge-Kutta method).
+//! responses with the adaptive Dormand-Prince 5(4) integrator of [`crate::sim::integrator`]).
 //!
 //! # Frequency range
 //! [`FrequencyOptions`] gives the sweep: a fixed range `from .. to` in rad/s, or
@@ -482,9 +482,10 @@ pub fn step_horizon(f: &Rf) -> f64 {
     }
 }
 
-/// The unit-step response of a proper function on a uniform grid up to `t_end`: `(t, y)`, at most
-/// about 1000 samples. The function is put in controllable companion form and integrated with the
-/// classical Runge-Kutta method, with a step small enough for the fastest pole (at most 2e5 steps).
+/// The unit-step response of a proper function on a uniform grid up to `t_end`: `(t, y)`, 1001
+/// samples. The function is put in controllable companion form and integrated with the adaptive
+/// Dormand-Prince 5(4) method of [`crate::sim::integrator`] (relative tolerance `1e-9`), the
+/// integrator of the 6-DOF simulations.
 pub fn step_response(name: &str, f: &Rf, t_end: f64) -> Result<(Vec<f64>, Vec<f64>), FigureError> {
     if !(t_end > 0.0 && t_end <= MAX_HORIZON) {
         return Err(FigureError::BadHorizon { seconds: t_end });
@@ -501,35 +502,39 @@ pub fn step_response(name: &str, f: &Rf, t_end: f64) -> Result<(Vec<f64>, Vec<f6
                 reason: e.to_string(),
             }
         })?;
-    let fastest = f.poles().iter().map(|z| z.norm()).fold(0.0, f64::max);
-    let steps = ((t_end * fastest * 4.0).ceil()).clamp(1000.0, 200_000.0) as usize;
-    let dt = t_end / steps as f64;
+    // The adaptive Dormand-Prince 5(4) integrator of the simulations, sampled at 1001 points.
     let n = sys.order();
-    let deriv = |x: &[f64]| -> Vec<f64> {
-        (0..n)
-            .map(|i| (0..n).map(|j| sys.A[(i, j)] * x[j]).sum::<f64>() + sys.B[(i, 0)])
-            .collect()
+    let times: Vec<f64> = (0..=1000).map(|k| t_end * k as f64 / 1000.0).collect();
+    let output = |x: &nalgebra::DVector<f64>| {
+        (0..n).map(|j| sys.C[(0, j)] * x[j]).sum::<f64>() + sys.D[(0, 0)]
     };
-    let output = |x: &[f64]| (0..n).map(|j| sys.C[(0, j)] * x[j]).sum::<f64>() + sys.D[(0, 0)];
-    let mut x = vec![0.0; n];
-    let stride = (steps / 1000).max(1);
-    let (mut ts, mut ys) = (vec![0.0], vec![output(&x)]);
-    for k in 1..=steps {
-        let k1 = deriv(&x);
-        let x2: Vec<f64> = (0..n).map(|i| x[i] + 0.5 * dt * k1[i]).collect();
-        let k2 = deriv(&x2);
-        let x3: Vec<f64> = (0..n).map(|i| x[i] + 0.5 * dt * k2[i]).collect();
-        let k3 = deriv(&x3);
-        let x4: Vec<f64> = (0..n).map(|i| x[i] + dt * k3[i]).collect();
-        let k4 = deriv(&x4);
-        for i in 0..n {
-            x[i] += dt / 6.0 * (k1[i] + 2.0 * k2[i] + 2.0 * k3[i] + k4[i]);
-        }
-        if k % stride == 0 || k == steps {
-            ts.push(k as f64 * dt);
-            ys.push(output(&x));
-        }
+    if n == 0 {
+        let y = output(&nalgebra::DVector::zeros(0));
+        return Ok((times.clone(), vec![y; times.len()]));
     }
+    let rhs = |_t: f64, x: &nalgebra::DVector<f64>| {
+        nalgebra::DVector::from_fn(n, |i, _| {
+            (0..n).map(|j| sys.A[(i, j)] * x[j]).sum::<f64>() + sys.B[(i, 0)]
+        })
+    };
+    let tol = crate::sim::integrator::Tolerances {
+        rtol: 1e-9,
+        atol: 1e-12,
+        h_max: t_end / 200.0,
+        max_steps: 2_000_000,
+    };
+    let (xs, _) = crate::sim::integrator::integrate_sampled(
+        rhs,
+        0.0,
+        nalgebra::DVector::zeros(n),
+        &times,
+        &tol,
+    )
+    .map_err(|e| FigureError::StateSpace {
+        name: name.into(),
+        reason: e.to_string(),
+    })?;
+    let (ts, ys) = (times, xs.iter().map(output).collect());
     Ok((ts, ys))
 }
 

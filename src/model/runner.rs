@@ -501,6 +501,36 @@ impl<'a> Run<'a> {
         Ok(v)
     }
 
+    /// Adds a figure and the CSV of its series (`NAME.svg` and `NAME.csv`) when figures are
+    /// made. A figure that cannot be drawn is noted in the files as a text file saying why,
+    /// rather than failing a step whose result is already computed.
+    fn figure(
+        &mut self,
+        svg_name: &str,
+        render: impl FnOnce() -> Result<figures::Rendered, crate::figures::FigureError>,
+    ) {
+        if !self.options.figures {
+            return;
+        }
+        let stem = svg_name.trim_end_matches(".svg");
+        match render() {
+            Ok(r) => {
+                self.files.push(OutputFile {
+                    name: format!("{stem}.svg"),
+                    contents: r.svg,
+                });
+                self.files.push(OutputFile {
+                    name: format!("{stem}.csv"),
+                    contents: r.csv,
+                });
+            }
+            Err(e) => self.files.push(OutputFile {
+                name: format!("{stem}.txt"),
+                contents: format!("the figure {stem} could not be drawn: {e}\n"),
+            }),
+        }
+    }
+
     fn file(&mut self, name: String, render: impl FnOnce() -> String) -> String {
         if self.options.figures {
             let contents = render();
@@ -1166,13 +1196,8 @@ fn synthesize(
             ("natural".to_string(), natural.clone()),
             ("desired".to_string(), desired.clone()),
         ];
-        run.file(file, || {
-            figures::bode(
-                &format!("Natural and desired response {entry_name} of `{model}`"),
-                &curves,
-                None,
-            )
-        });
+        let title = format!("Natural and desired response {entry_name} of `{model}`");
+        run.figure(&file, || figures::bode(&title, &curves));
     }
     Ok(StepOut {
         summary: format!(
@@ -1319,12 +1344,9 @@ fn reduce(
         ),
         (format!("{result} (order {order})"), reduced.clone()),
     ];
-    run.file(format!("reduction_{result}.svg"), || {
-        figures::bode(
-            &format!("`{name}` against its reduction `{result}`"),
-            &curves,
-            None,
-        )
+    let title = format!("`{name}` against its reduction `{result}`");
+    run.figure(&format!("reduction_{result}.svg"), || {
+        figures::bode(&title, &curves)
     });
     Ok(StepOut {
         summary: format!(
@@ -1483,17 +1505,21 @@ fn plot(
             ),
         ),
         PlotKind::PoleZero => ("poles", ("pole-zero map", "f64 roots")),
-        PlotKind::Step => ("step", ("step response", "f64, companion form, RK4")),
+        PlotKind::Step => (
+            "step",
+            ("step response", "f64, companion form, Dormand-Prince 5(4)"),
+        ),
     };
     // The step response is computed even without figures: an improper function fails here.
-    let svg = match kind {
-        PlotKind::Bode => figures::bode(&format!("Bode plot of {list}"), &curves, None),
+    let figure = match kind {
+        PlotKind::Bode => figures::bode(&format!("Bode plot of {list}"), &curves),
         PlotKind::Nyquist => figures::nyquist(&format!("Nyquist diagram of {list}"), &curves),
         PlotKind::PoleZero => figures::pole_zero(&format!("Poles and zeros of {list}"), &curves),
-        PlotKind::Step => figures::step(&format!("Step response of {list}"), &curves)
-            .map_err(|e| Fail::at(span, e))?,
-    };
-    let file = run.file(format!("{prefix}_{}.svg", names.join("_")), || svg);
+        PlotKind::Step => figures::step(&format!("Step response of {list}"), &curves),
+    }
+    .map_err(|e| Fail::at(span, e.to_string()))?;
+    let file = format!("{prefix}_{}.svg", names.join("_"));
+    run.figure(&file, || Ok(figure));
     Ok(StepOut {
         summary: format!("{} of {list} ({})", what.0, what.1),
         text: format!("written as {file} with --out\n"),
@@ -1614,9 +1640,9 @@ fn simulate_sea_state(run: &mut Run<'_>) -> Result<StepOut, Fail> {
     if let (Some(natural), Some(desired)) =
         (run.functions.get("natural").cloned(), run.desired.clone())
     {
-        let svg = figures::sea_spectrum(&natural, &desired)
-            .map_err(|e| Fail::at(Span { start: 0, end: 0 }, e))?;
-        run.file("sea-spectrum.svg".into(), || svg);
+        run.figure("sea-spectrum.svg", || {
+            figures::sea_spectrum(&natural, &desired)
+        });
     }
     let mut text = format!(
         "Pierson-Moskowitz sea, Hs = {} m, planes at {} m, u = {} m/s, {} s, seed {}; (a) uses {za_from}, (c) {zred_from}, (b) eq. 45\n",
