@@ -40,10 +40,10 @@ pub use data::{
 pub use passive::{assess, Assessment, Enforcement, Violation};
 pub use vf::{Asymptote, PoleResidue, StartingPoles, Weighting};
 
-use crate::domain::{self, Circuit, Domain, ElectricalMapping};
+use crate::domain::{self, Circuit, Domain};
 use crate::number::Rational;
 use crate::poly::RationalFunction;
-use crate::realization::{self, auto, Method, Realization};
+use crate::realization::{Method, Realization};
 use num_complex::Complex64;
 use serde::ser::SerializeStruct;
 use serde::{Serialize, Serializer};
@@ -619,25 +619,16 @@ pub fn realize_fit(fit: &Fit, method: Method, domain: &Domain) -> Result<FitReal
     }
     let exact = RationalFunction::<Rational>::from_f64_exact(f)
         .map_err(|e| FitError::Numerical(e.to_string()))?;
-    let plain_electrical = matches!(
-        domain,
-        Domain::Electrical {
-            mapping: ElectricalMapping::Impedance
+    let (realization, circuit) = domain::realize_in(&exact, method, domain).map_err(|e| {
+        // The message with its causes: "the realization failed: ...".
+        let mut message = e.to_string();
+        let mut cause = std::error::Error::source(&e);
+        while let Some(c) = cause {
+            message.push_str(&format!(": {c}"));
+            cause = c.source();
         }
-    );
-    let realization = if method == Method::Auto {
-        let pref = if plain_electrical {
-            auto::Preference::Fewest
-        } else {
-            auto::Preference::Transformerless
-        };
-        auto::auto(&exact, pref)
-    } else {
-        realization::realize(&exact, method)
-    }
-    .map_err(|e| FitError::Realization(e.to_string()))?;
-    let circuit = domain::map(&realization.network, domain)
-        .map_err(|e| FitError::Realization(e.to_string()))?;
+        FitError::Realization(message)
+    })?;
     let mut sum = 0.0;
     let mut worst: f64 = 0.0;
     for (w, row) in fit.omega.iter().zip(&fit.data) {
