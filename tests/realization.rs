@@ -12,15 +12,8 @@ fn render(
     domain: &cauer::domain::Domain,
     format: FormatArg,
     name: &str,
-) -> Result<String, Box<dyn std::error::Error>> {
-    let (realization, circuit) = cauer::domain::realize_in(z, method, domain)?;
-    let doc = cauer::emit::Document {
-        name,
-        function: z,
-        realization: &realization,
-        circuit: &circuit,
-    };
-    Ok(cauer::emit::render(&doc, format)?)
+) -> Result<String, cauer::emit::RenderError> {
+    cauer::emit::realize_and_render(z, method, domain, format, name)
 }
 use cauer::domain::{self, Domain, ElectricalMapping, Frame};
 use cauer::number::{parse_decimal, rat, Rational};

@@ -12,19 +12,12 @@ use std::process::Command;
 /// Realizes `z` in `domain` and renders it, as `cauer realize` does.
 fn render(
     z: &cauer::poly::RationalFunction<cauer::number::Rational>,
-    method: Method,
-    domain: &Domain,
+    method: cauer::realization::Method,
+    domain: &cauer::domain::Domain,
     format: FormatArg,
     name: &str,
-) -> Result<String, Box<dyn std::error::Error>> {
-    let (realization, circuit) = cauer::domain::realize_in(z, method, domain)?;
-    let doc = cauer::emit::Document {
-        name,
-        function: z,
-        realization: &realization,
-        circuit: &circuit,
-    };
-    Ok(cauer::emit::render(&doc, format)?)
+) -> Result<String, cauer::emit::RenderError> {
+    cauer::emit::realize_and_render(z, method, domain, format, name)
 }
 
 fn pdflatex() -> bool {

@@ -12,8 +12,8 @@
 use super::common::function_from_text;
 use super::common::out;
 use anyhow::{anyhow, bail};
-use cauer::domain::{self, Domain, ElectricalMapping, Frame};
-use cauer::emit::{self, Document};
+use cauer::domain::{Domain, ElectricalMapping, Frame};
+use cauer::emit;
 use cauer::number::{parse_decimal, Rational};
 use cauer::poly::{Poly, RationalFunction};
 use cauer::realization::Method;
@@ -164,14 +164,13 @@ pub fn render(
     format: FormatArg,
     name: &str,
 ) -> anyhow::Result<String> {
-    let (realization, circuit) = domain::realize_in(z, method, domain)?;
-    let doc = Document {
+    Ok(emit::realize_and_render(
+        z,
+        method,
+        domain,
+        format.into(),
         name,
-        function: z,
-        realization: &realization,
-        circuit: &circuit,
-    };
-    Ok(emit::render(&doc, format.into())?)
+    )?)
 }
 
 impl From<FormatArg> for emit::Format {

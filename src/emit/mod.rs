@@ -224,3 +224,50 @@ pub fn render(doc: &Document<'_>, format: Format) -> Result<String, bg::BgError>
         Format::Tikz => tikz::emit(doc),
     })
 }
+
+/// Why [`realize_and_render`] failed.
+#[derive(Debug)]
+pub enum RenderError {
+    /// The function could not be realized or read in the domain.
+    Realize(crate::domain::RealizeInError),
+    /// The format cannot hold the network (coupled coils in `.bg`).
+    Format(bg::BgError),
+}
+
+impl std::fmt::Display for RenderError {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        match self {
+            RenderError::Realize(_) => write!(f, "the network could not be made"),
+            RenderError::Format(_) => write!(f, "the network cannot be written in this format"),
+        }
+    }
+}
+
+impl std::error::Error for RenderError {
+    fn source(&self) -> Option<&(dyn std::error::Error + 'static)> {
+        match self {
+            RenderError::Realize(e) => Some(e),
+            RenderError::Format(e) => Some(e),
+        }
+    }
+}
+
+/// Realizes `z` with `method`, reads it in `domain` ([`crate::domain::realize_in`]) and renders
+/// it in `format` under the name `name`: what `cauer realize` prints.
+pub fn realize_and_render(
+    z: &RationalFunction<Rational>,
+    method: crate::realization::Method,
+    domain: &crate::domain::Domain,
+    format: Format,
+    name: &str,
+) -> Result<String, RenderError> {
+    let (realization, circuit) =
+        crate::domain::realize_in(z, method, domain).map_err(RenderError::Realize)?;
+    let doc = Document {
+        name,
+        function: z,
+        realization: &realization,
+        circuit: &circuit,
+    };
+    render(&doc, format).map_err(RenderError::Format)
+}
