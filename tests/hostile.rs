@@ -130,7 +130,7 @@ fn sizes_are_limited_before_the_work() {
     expect(
         &["tf", "(s+1)^1001"],
         1,
-        "the exponent of `^` must be an integer",
+        "above the limit of 1000 (`cauer::limits::MAX_EXPONENT`)",
     );
     expect(&["tf", "((s+1)^40)^40"], 1, "cauer::limits::MAX_DEGREE");
     let file = write_temp(

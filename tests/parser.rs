@@ -136,6 +136,7 @@ fn summary(model: &Model) -> String {
                 order,
                 method,
                 result,
+                ..
             } => format!(
                 "{target} to {order} by {method:?} as {result:?}",
                 result = result.as_ref().map(|r| &r.name)

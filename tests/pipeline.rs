@@ -1,7 +1,7 @@
 //! The library pipeline (`cauer::model`): the checker and the runner agree, a failed step keeps
 //! the others, every JSON float round-trips, and the CLI writes what succeeded.
 
-use cauer::lang::builtins::{self, Builtin, RealizeOption, Scenario};
+use cauer::lang::builtins::{self, Builtin, Scenario, StepOptionId};
 use cauer::model::{self, RunOptions, StepOutcome, StepResult};
 use serde_json::Value;
 use std::path::Path;
@@ -45,14 +45,21 @@ fn every_function_of_the_table_is_accepted_by_check_and_evaluated_by_run() {
 
 #[test]
 fn every_realize_option_and_scenario_of_the_table_runs() {
-    for o in builtins::REALIZE_OPTIONS {
+    for o in builtins::REALIZE_OPTIONS
+        .iter()
+        .chain(builtins::REDUCE_OPTIONS)
+    {
         let step = match o.id {
-            RealizeOption::Kt => "realize Z domain electrical kt = 2 as N",
-            RealizeOption::Grounded => {
+            StepOptionId::Kt => "realize Z domain electrical kt = 2 as N",
+            StepOptionId::Grounded => {
                 "realize Z form foster1 domain translational grounded = 1 as N"
             }
+            StepOptionId::Analogy => {
+                "realize Z form foster1 domain electrical analogy = force_current as N"
+            }
+            StepOptionId::StablePart => "reduce Z to order 1 stable_part = 1 as N",
         };
-        let source = format!("cauer 1\nparam Z = 3 + 1/s\n{step}\n");
+        let source = format!("cauer 1\nparam Z = 3 + 1/s + 1/(s+1) + 1/(s+9)\n{step}\n");
         assert_eq!(model::check("t.bg", &source).errors, 0, "{}", o.name);
         let report = run_source(&source);
         assert!(report.succeeded(), "{}: {:#?}", o.name, report.steps);

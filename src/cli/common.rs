@@ -1,8 +1,8 @@
 //! Helpers shared by the commands: reading functions from text, formatting numbers and JSON.
 
-use cauer::lang::{self, BinaryOp, Expr, ExprKind, UnaryOp};
-use cauer::limits::{LimitExceeded, MAX_DEGREE, MAX_EXPONENT};
-use cauer::number::{parse_decimal, Rational};
+use cauer::lang;
+use cauer::limits::MAX_EXPONENT;
+use cauer::number::Rational;
 use cauer::poly::RationalFunction;
 use num_complex::Complex64;
 use serde_json::{json, Value};
@@ -55,99 +55,28 @@ pub fn function_from_text(text: &str, origin: &str) -> anyhow::Result<RationalFu
                 .collect::<String>(),
         )
     })?;
-    eval_in_s(&expr).map_err(|(msg, span)| {
+    cauer::symbolic::eval_in_s(&expr).map_err(|e| {
+        use cauer::symbolic::EvalErrorKind;
+        let msg = match &e.kind {
+            EvalErrorKind::UnknownName { name } => {
+                format!("unknown name `{name}`: an expression here may only use `s` and numbers")
+            }
+            EvalErrorKind::Call { callee } => format!("unknown function `{callee}`"),
+            EvalErrorKind::TooLarge(l) => format!("{l}; the limit bounds time and memory"),
+            EvalErrorKind::NonIntegerExponent => format!(
+                "the exponent of `^` must be an integer from -{MAX_EXPONENT} to {MAX_EXPONENT}"
+            ),
+            _ => e.to_string(),
+        };
         CliError(lang::diagnostic::snippet(
             &format!("error: {msg}"),
             "here",
-            span,
+            e.span,
             origin,
             text,
         ))
         .into()
     })
-}
-
-/// Evaluates an expression in `s` alone (no parameters) to an exact rational function.
-fn eval_in_s(e: &Expr) -> Result<RationalFunction<Rational>, (String, lang::Span)> {
-    match &e.kind {
-        ExprKind::Number(t) => parse_decimal(t)
-            .map(RationalFunction::constant)
-            .map_err(|err| (err.to_string(), e.span)),
-        ExprKind::Name(p) if p.dotted() == "s" => Ok(RationalFunction::s()),
-        ExprKind::Name(p) => Err((
-            format!("unknown name `{p}`: an expression here may only use `s` and numbers"),
-            e.span,
-        )),
-        ExprKind::Call { callee, .. } => Err((format!("unknown function `{callee}`"), e.span)),
-        ExprKind::Unary {
-            op: UnaryOp::Neg,
-            operand,
-        } => Ok(-eval_in_s(operand)?),
-        ExprKind::Binary { op, lhs, rhs } => {
-            let a = eval_in_s(lhs)?;
-            let too_large = |degree: usize| {
-                (
-                    format!(
-                        "{}; the limit bounds time and memory",
-                        LimitExceeded::new(
-                            "the degree in `s` after expansion",
-                            degree,
-                            MAX_DEGREE,
-                            "cauer::limits::MAX_DEGREE",
-                        )
-                    ),
-                    e.span,
-                )
-            };
-            let degree = |f: &RationalFunction<Rational>| {
-                f.num().degree_or_zero().max(f.den().degree_or_zero())
-            };
-            if *op == BinaryOp::Pow {
-                let n = integer_exponent(rhs).ok_or_else(|| {
-                    (
-                        format!(
-                            "the exponent of `^` must be an integer from -{MAX_EXPONENT} to \
-                             {MAX_EXPONENT}"
-                        ),
-                        rhs.span,
-                    )
-                })?;
-                let d = degree(&a).saturating_mul(n.unsigned_abs() as usize);
-                if d > MAX_DEGREE {
-                    return Err(too_large(d));
-                }
-                return a.pow(n).map_err(|err| (err.to_string(), e.span));
-            }
-            let b = eval_in_s(rhs)?;
-            let r = match op {
-                BinaryOp::Add => &a + &b,
-                BinaryOp::Sub => &a - &b,
-                BinaryOp::Mul => &a * &b,
-                BinaryOp::Div => a
-                    .checked_div(&b)
-                    .map_err(|_| ("division by zero".to_string(), rhs.span))?,
-                BinaryOp::Pow => unreachable!("handled above"),
-            };
-            if degree(&r) > MAX_DEGREE {
-                return Err(too_large(degree(&r)));
-            }
-            Ok(r)
-        }
-    }
-}
-
-fn integer_exponent(e: &Expr) -> Option<i32> {
-    match &e.kind {
-        ExprKind::Number(t) => t
-            .parse::<i32>()
-            .ok()
-            .filter(|n| n.unsigned_abs() <= MAX_EXPONENT),
-        ExprKind::Unary {
-            op: UnaryOp::Neg,
-            operand,
-        } => integer_exponent(operand).map(|n| -n),
-        _ => None,
-    }
 }
 
 /// A complex number as a JSON pair `[re, im]`.

@@ -116,7 +116,7 @@ pub struct FitArgs {
     #[arg(long, value_enum, default_value = "electrical")]
     pub domain: DomainArg,
     /// The electrical analogy.
-    #[arg(long, value_enum, default_value = "force-voltage")]
+    #[arg(long, value_enum, default_value = "force_voltage")]
     pub analogy: AnalogyArg,
     /// The port's second terminal is the inertial frame (masses allowed there).
     #[arg(long)]

@@ -33,9 +33,11 @@ pub enum DomainArg {
 /// The electrical analogy (without `--kt`).
 #[derive(Debug, Clone, Copy, PartialEq, Eq, ValueEnum)]
 pub enum AnalogyArg {
-    /// `Z_e = Z`.
+    /// `Z_e = Z` (the `.bg` option `analogy = force_voltage`).
+    #[value(name = "force_voltage", alias = "force-voltage")]
     ForceVoltage,
-    /// `Z_e = 1/Z`.
+    /// `Z_e = 1/Z` (the `.bg` option `analogy = force_current`).
+    #[value(name = "force_current", alias = "force-current")]
     ForceCurrent,
 }
 
@@ -78,7 +80,7 @@ pub struct RealizeArgs {
     #[arg(long, value_enum, default_value = "electrical")]
     pub domain: DomainArg,
     /// The electrical analogy when no motor constant is given.
-    #[arg(long, value_enum, default_value = "force-voltage")]
+    #[arg(long, value_enum, default_value = "force_voltage")]
     pub analogy: AnalogyArg,
     /// Motor (gyrator) constant K_T [N m/A]: the electrical network shows Z_e = K_T^2 / Z.
     #[arg(long)]

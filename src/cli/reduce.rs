@@ -17,27 +17,18 @@
 use super::common::outln;
 use super::common::{function_from_text, print_json};
 use anyhow::Context;
-use cauer::number::{format_f64, Scalar};
+use cauer::lang::ast::ReductionMethod;
+use cauer::number::format_f64;
+use cauer::poly::RationalFunction;
 use cauer::reduction::lradi::{reduce_sparse, AdiOptions};
 use cauer::reduction::sparse::{parse_matrix_market, SparseMatrix, SparseStateSpace};
 use cauer::reduction::{
     reduce_report, reduce_transfer_function, MeasureOptions, OrderChoice, ReduceMethod,
     ReduceOptions, ReductionError, StateSpace,
 };
-use clap::{Args, ValueEnum};
+use clap::Args;
 use serde_json::{json, Value};
 use std::path::{Path, PathBuf};
-
-/// The method flag.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, ValueEnum)]
-pub enum MethodArg {
-    /// Square-root balanced truncation.
-    Balanced,
-    /// Balanced singular perturbation: keeps the DC gain.
-    MatchDc,
-    /// Positive-real balanced truncation: keeps passivity (needs D + D^T > 0).
-    PositiveReal,
-}
 
 /// Arguments of `cauer reduce`.
 #[derive(Args, Debug, Clone)]
@@ -59,10 +50,14 @@ pub struct ReduceArgs {
     /// Choose the first order where sigma_r / sigma_{r+1} >= RATIO (default: the largest ratio).
     #[arg(long, value_name = "RATIO")]
     pub gap: Option<f64>,
-    /// The reduction method.
-    #[arg(long, value_enum, default_value = "balanced")]
-    pub method: MethodArg,
-    /// Reduce the stable part only, keeping poles on or right of the imaginary axis.
+    /// The reduction method: balanced (square-root balanced truncation), match_dc (balanced
+    /// singular perturbation, keeps the DC gain) or pr_balanced (positive-real balanced
+    /// truncation, keeps passivity; needs D + D^T > 0). The names of the `.bg` language; the old
+    /// spellings `match-dc` and `positive-real` are accepted with a warning.
+    #[arg(long, default_value = "balanced")]
+    pub method: String,
+    /// Reduce the stable part only, keeping poles on or right of the imaginary axis (the `.bg`
+    /// option `stable_part = 1`).
     #[arg(long)]
     pub stable_part: bool,
     /// Do not measure the H-infinity error of G - Gr (the a priori bound is still given).
@@ -239,10 +234,14 @@ pub fn options(args: &ReduceArgs) -> anyhow::Result<ReduceOptions> {
         }
         (None, None, None) => OrderChoice::LargestGap,
     };
-    let method = match args.method {
-        MethodArg::Balanced => ReduceMethod::Balanced,
-        MethodArg::MatchDc => ReduceMethod::MatchDc,
-        MethodArg::PositiveReal => ReduceMethod::PositiveReal,
+    let (method, warning) = ReductionMethod::parse(&args.method).map_err(|e| anyhow::anyhow!(e))?;
+    if let Some(w) = warning {
+        eprintln!("warning: {w}");
+    }
+    let method = match method {
+        ReductionMethod::Balanced => ReduceMethod::Balanced,
+        ReductionMethod::MatchDc => ReduceMethod::MatchDc,
+        ReductionMethod::PositiveRealBalanced => ReduceMethod::PositiveReal,
     };
     Ok(ReduceOptions {
         order,
@@ -373,21 +372,13 @@ fn print_text(v: &Value) -> anyhow::Result<()> {
     Ok(())
 }
 
-/// Reduces `num/den` (descending `f64` coefficients) and returns the JSON document of the
-/// command: the entry the lead calls for the `EXPR` form and the reduce step of `cauer run`.
-pub fn reduce_transfer_function_json(
-    num: &[f64],
-    den: &[f64],
-    args: &ReduceArgs,
-) -> anyhow::Result<Value> {
-    let opts = options(args)?;
-    let (sys, _) = StateSpace::from_transfer_function(num, den)?;
-    // The reduced transfer function (with the polynomial part added back) and the report.
-    let (_, n, d) = reduce_transfer_function(num, den, &opts).map_err(hint)?;
-    let report = reduce_report(&sys, &opts, &measure(args)).map_err(hint)?;
-    let mut v = serde_json::to_value(&report)?;
-    v["num"] = json!(n);
-    v["den"] = json!(d);
+/// Reduces the transfer function `g` and returns the JSON document of the command: the report
+/// with the reduced `num` and `den` (descending, the polynomial part added back).
+pub fn reduce_function_json(g: &RationalFunction<f64>, args: &ReduceArgs) -> anyhow::Result<Value> {
+    let r = reduce_transfer_function(g, &options(args)?, &measure(args)).map_err(hint)?;
+    let mut v = serde_json::to_value(&r.report)?;
+    v["num"] = json!(r.function.num().descending());
+    v["den"] = json!(r.function.den().descending());
     Ok(v)
 }
 
@@ -439,9 +430,7 @@ pub fn run(args: &ReduceArgs) -> anyhow::Result<()> {
     } else {
         let expr = args.expr.as_deref().unwrap_or_default();
         let f = function_from_text(expr, "<EXPR>")?;
-        let num: Vec<f64> = f.num().descending().iter().map(|c| c.to_f64()).collect();
-        let den: Vec<f64> = f.den().descending().iter().map(|c| c.to_f64()).collect();
-        reduce_transfer_function_json(&num, &den, args)?
+        reduce_function_json(&f.map_f64(), args)?
     };
     if args.json {
         print_json(&v)
@@ -454,6 +443,15 @@ pub fn run(args: &ReduceArgs) -> anyhow::Result<()> {
 #[cfg(test)]
 mod tests {
     use super::*;
+    use cauer::poly::Poly;
+
+    fn tf_json(num: &[f64], den: &[f64], args: &ReduceArgs) -> anyhow::Result<Value> {
+        let g = RationalFunction::new(
+            Poly::from_descending(num.to_vec()),
+            Poly::from_descending(den.to_vec()),
+        )?;
+        reduce_function_json(&g, args)
+    }
     use clap::Parser;
 
     #[derive(Parser)]
@@ -568,8 +566,7 @@ mod tests {
     #[test]
     fn expression_form_gives_num_and_den() {
         let a = args(&["(s+1)*(s+3)/((s+2)*(s+4)*(s+30))", "--tol", "0.1"]);
-        let v = reduce_transfer_function_json(&[1.0, 4.0, 3.0], &[1.0, 36.0, 188.0, 240.0], &a)
-            .unwrap();
+        let v = tf_json(&[1.0, 4.0, 3.0], &[1.0, 36.0, 188.0, 240.0], &a).unwrap();
         assert!(v["num"].as_array().is_some() && v["den"].as_array().is_some());
         assert!(v["error_bound"].as_f64().unwrap() <= 0.1);
     }
@@ -583,10 +580,10 @@ mod tests {
         assert!(options(&args(&["1/(s+1)", "--gap", "0.5"])).is_err());
         // A pole at the origin is a named error unless --stable-part is given.
         let a = args(&["1/s + 1/(s+1)", "--order", "1"]);
-        let err = reduce_transfer_function_json(&[2.0, 1.0], &[1.0, 1.0, 0.0], &a).unwrap_err();
+        let err = tf_json(&[2.0, 1.0], &[1.0, 1.0, 0.0], &a).unwrap_err();
         assert!(err.to_string().contains("marginally stable"), "{err}");
         let a = args(&["1/s + 1/(s+1)", "--order", "1", "--stable-part"]);
-        let v = reduce_transfer_function_json(&[2.0, 1.0], &[1.0, 1.0, 0.0], &a).unwrap();
+        let v = tf_json(&[2.0, 1.0], &[1.0, 1.0, 0.0], &a).unwrap();
         assert_eq!(v["kept_states"], 1);
     }
 }

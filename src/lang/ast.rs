@@ -796,6 +796,53 @@ pub enum ReductionMethod {
     MatchDc,
 }
 
+impl ReductionMethod {
+    /// Every method under its one name, the spelling of both the `.bg` language (`reduce Z to
+    /// order 2 method pr_balanced`) and the command line (`cauer reduce --method pr_balanced`).
+    pub const NAMES: [(&'static str, ReductionMethod); 3] = [
+        ("balanced", ReductionMethod::Balanced),
+        ("pr_balanced", ReductionMethod::PositiveRealBalanced),
+        ("match_dc", ReductionMethod::MatchDc),
+    ];
+
+    /// Old command-line spellings that are still accepted, with a warning naming the new one.
+    pub const ALIASES: [(&'static str, ReductionMethod); 2] = [
+        ("positive-real", ReductionMethod::PositiveRealBalanced),
+        ("match-dc", ReductionMethod::MatchDc),
+    ];
+
+    /// The canonical name (`pr_balanced`).
+    pub fn name(self) -> &'static str {
+        Self::NAMES
+            .iter()
+            .find(|(_, m)| *m == self)
+            .map(|(n, _)| *n)
+            .expect("every method is in the table")
+    }
+
+    /// Reads a method name: a canonical name (`Ok((method, None))`), an old spelling
+    /// (`Ok((method, Some(warning)))`), or `Err` with the list of names.
+    pub fn parse(text: &str) -> Result<(ReductionMethod, Option<String>), String> {
+        if let Some((_, m)) = Self::NAMES.iter().find(|(n, _)| *n == text) {
+            return Ok((*m, None));
+        }
+        if let Some((old, m)) = Self::ALIASES.iter().find(|(n, _)| *n == text) {
+            let new = m.name();
+            return Ok((
+                *m,
+                Some(format!(
+                    "`{old}` is an old spelling of the reduction method `{new}`; use `{new}`"
+                )),
+            ));
+        }
+        let names: Vec<&str> = Self::NAMES.iter().map(|(n, _)| *n).collect();
+        Err(format!(
+            "unknown reduction method `{text}`: the methods are {}",
+            names.join(", ")
+        ))
+    }
+}
+
 /// A network form for realization.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
 pub enum RealizationForm {
@@ -863,7 +910,7 @@ pub enum StepKind {
         /// The function to expand.
         target: Ident,
     },
-    /// `reduce NAME to order N [method M] [as RESULT]`.
+    /// `reduce NAME to order N [method M] [NAME = EXPR ...] [as RESULT]`.
     Reduce {
         /// The function to reduce.
         target: Ident,
@@ -871,6 +918,9 @@ pub enum StepKind {
         order: u32,
         /// The method, balanced truncation when not written.
         method: Option<ReductionMethod>,
+        /// Further named options, such as `stable_part = 1`
+        /// ([`crate::lang::builtins::REDUCE_OPTIONS`]).
+        options: Vec<Argument>,
         /// The name given to the reduced function.
         result: Option<Ident>,
     },

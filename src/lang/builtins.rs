@@ -193,52 +193,92 @@ pub fn function_names() -> Vec<&'static str> {
     FUNCTIONS.iter().map(|f| f.name).collect()
 }
 
-/// Which option of `realize` an entry of [`REALIZE_OPTIONS`] is.
+/// Which named option of a step an entry of [`REALIZE_OPTIONS`] or [`REDUCE_OPTIONS`] is.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
-pub enum RealizeOption {
-    /// `kt = VALUE`: the motor constant of an electrical realization behind a gyrator.
+pub enum StepOptionId {
+    /// `kt = VALUE` (realize): the motor constant of an electrical realization behind a gyrator.
     Kt,
-    /// `grounded = 1`: the translational port's second terminal is the inertial frame.
+    /// `grounded = 1` (realize): the translational port's second terminal is the inertial frame.
     Grounded,
+    /// `analogy = force_voltage | force_current` (realize): how a mechanical impedance reads as
+    /// an electrical one when no motor constant is given.
+    Analogy,
+    /// `stable_part = 1` (reduce): reduce the stable part only and keep the poles on or right
+    /// of the imaginary axis as they are.
+    StablePart,
 }
 
-/// A named option of a step, with the dimension of its value.
+/// A named option of a step: a quantity of a dimension, a flag (`= 1`), or one of a few words.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub struct StepOption {
     /// Which option.
-    pub id: RealizeOption,
-    /// The name, as written before `=`.
+    pub id: StepOptionId,
+    /// The name, as written before `=` (and, with `-` for `_`, as the command line's flag).
     pub name: &'static str,
-    /// The dimension of its value.
+    /// The dimension of its value (dimensionless for a flag or a word).
     pub dimension: Dimension,
-    /// Its unit as written in the documentation (empty for a flag).
+    /// Its unit as written in the documentation (empty for a flag or a word).
     pub unit: &'static str,
+    /// The words its value may be, when it is a word (`analogy = force_current`); empty when it
+    /// is a number.
+    pub words: &'static [&'static str],
     /// What it means.
     pub doc: &'static str,
 }
 
+/// The words of the `analogy` option: `force_voltage` reads a mechanical impedance as
+/// `Z_e = Z` ([`crate::domain::ElectricalMapping::Impedance`]), `force_current` as `Z_e = 1/Z`
+/// ([`crate::domain::ElectricalMapping::Mobility`]).
+pub const ANALOGY_WORDS: &[&str] = &["force_voltage", "force_current"];
+
 /// The named options of `realize`. The checker and the runner both read this table.
 pub const REALIZE_OPTIONS: &[StepOption] = &[
     StepOption {
-        id: RealizeOption::Kt,
+        id: StepOptionId::Kt,
         name: "kt",
         dimension: Dimension::new(1, 2, -2, -1, 0),
         unit: "N*m/A",
+        words: &[],
         doc: "motor constant K_T: the electrical network shows Z_e = K_T^2 / Z",
     },
     StepOption {
-        id: RealizeOption::Grounded,
+        id: StepOptionId::Grounded,
         name: "grounded",
         dimension: Dimension::new(0, 0, 0, 0, 0),
         unit: "",
+        words: &[],
         doc:
             "1 when the translational port's second terminal is the inertial frame (masses allowed)",
     },
+    StepOption {
+        id: StepOptionId::Analogy,
+        name: "analogy",
+        dimension: Dimension::new(0, 0, 0, 0, 0),
+        unit: "",
+        words: ANALOGY_WORDS,
+        doc: "electrical reading without a motor constant: force_voltage (Z_e = Z, the default) \
+              or force_current (Z_e = 1/Z, the dual network)",
+    },
 ];
+
+/// The named options of `reduce`. The checker and the runner both read this table.
+pub const REDUCE_OPTIONS: &[StepOption] = &[StepOption {
+    id: StepOptionId::StablePart,
+    name: "stable_part",
+    dimension: Dimension::new(0, 0, 0, 0, 0),
+    unit: "",
+    words: &[],
+    doc: "1 to reduce the stable part only and keep the poles on or right of the imaginary axis",
+}];
 
 /// The `realize` option named `name`.
 pub fn realize_option(name: &str) -> Option<&'static StepOption> {
     REALIZE_OPTIONS.iter().find(|o| o.name == name)
+}
+
+/// The `reduce` option named `name`.
+pub fn reduce_option(name: &str) -> Option<&'static StepOption> {
+    REDUCE_OPTIONS.iter().find(|o| o.name == name)
 }
 
 /// Which simulation an entry of [`SCENARIOS`] is.

@@ -1461,8 +1461,14 @@ impl<'m> Checker<'m> {
                 | StepKind::Reduce { target, .. }
                 | StepKind::Realize { target, .. } => {
                     self.result_target(target, &results);
-                    if let StepKind::Realize { options, .. } = &step.kind {
-                        self.realize_options(options);
+                    match &step.kind {
+                        StepKind::Realize { options, .. } => {
+                            self.step_options("realize", builtins::REALIZE_OPTIONS, options)
+                        }
+                        StepKind::Reduce { options, .. } => {
+                            self.step_options("reduce", builtins::REDUCE_OPTIONS, options)
+                        }
+                        _ => {}
                     }
                 }
                 StepKind::Plot { targets, .. } => {
@@ -1523,56 +1529,83 @@ impl<'m> Checker<'m> {
         self.unknown_item(target, "result of an earlier step", results.to_vec(), None);
     }
 
-    fn realize_options(&mut self, options: &[Argument]) {
+    /// Checks the named options of a step (`realize Z kt = 100`, `reduce Z to order 2
+    /// stable_part = 1`) against the step's table: each name known, a word option one of its
+    /// words, a number of the option's dimension.
+    fn step_options(
+        &mut self,
+        keyword: &str,
+        table: &'static [builtins::StepOption],
+        options: &[Argument],
+    ) {
         for o in options {
             let Some(name) = &o.name else { continue };
-            match builtins::realize_option(&name.name) {
-                Some(option) => {
-                    if let Dim::Known(d) = self.infer(&o.value, Scope::Values) {
-                        if !d.is_compatible(option.dimension) {
-                            self.push(
-                                Diagnostic::new(
-                                    DiagnosticKind::DimensionMismatch {
-                                        what: format!("the option `{name}`"),
-                                        expected: option.dimension.to_string(),
-                                        found: d.to_string(),
-                                    },
-                                    o.value.span,
-                                )
-                                .with_hint(
-                                    if option.unit.is_empty() {
-                                        format!("`{name}` is a pure number")
-                                    } else {
-                                        format!("`{name}` is in {}", option.unit)
-                                    },
-                                ),
-                            );
-                        }
-                    }
-                }
-                None => {
-                    let suggestion =
-                        closest(&name.name, builtins::REALIZE_OPTIONS.iter().map(|o| o.name));
-                    let list: Vec<String> = builtins::REALIZE_OPTIONS
-                        .iter()
-                        .map(|o| format!("`{} = ...` ({})", o.name, o.doc))
-                        .collect();
+            let Some(option) = table.iter().find(|t| t.name == name.name) else {
+                let suggestion = closest(&name.name, table.iter().map(|o| o.name));
+                let list: Vec<String> = table
+                    .iter()
+                    .map(|o| format!("`{} = ...` ({})", o.name, o.doc))
+                    .collect();
+                let fixed = if keyword == "realize" {
+                    "`form`, `domain`, "
+                } else {
+                    "`method`, "
+                };
+                self.push(
+                    Diagnostic::new(
+                        DiagnosticKind::UnknownArgument {
+                            function: keyword.into(),
+                            argument: name.name.clone(),
+                        },
+                        name.span,
+                    )
+                    .with_hint(hint_for(&suggestion).unwrap_or_else(|| {
+                        format!("`{keyword}` takes {fixed}{} and `as`", list.join(", "))
+                    })),
+                );
+                continue;
+            };
+            if !option.words.is_empty() {
+                let word = match &o.value.kind {
+                    ExprKind::Name(path) => Some(path.dotted()),
+                    _ => None,
+                };
+                if !word.as_deref().is_some_and(|w| option.words.contains(&w)) {
+                    let found = word.unwrap_or_else(|| "an expression".into());
+                    let hint = match closest(&found, option.words.iter().copied()) {
+                        Some(s) => format!("did you mean `{s}`?"),
+                        None => format!("choose one of {}", option.words.join(", ")),
+                    };
                     self.push(
                         Diagnostic::new(
-                            DiagnosticKind::UnknownArgument {
-                                function: "realize".into(),
-                                argument: name.name.clone(),
+                            DiagnosticKind::UnknownOption {
+                                what: format!("value of `{}`", option.name),
+                                found,
+                                expected: option.words.iter().map(|w| w.to_string()).collect(),
                             },
-                            name.span,
+                            o.value.span,
                         )
-                        .with_hint(hint_for(&suggestion).unwrap_or_else(
-                            || {
-                                format!(
-                                    "`realize` takes `form`, `domain`, {} and `as`",
-                                    list.join(", ")
-                                )
+                        .with_hint(hint),
+                    );
+                }
+                continue;
+            }
+            if let Dim::Known(d) = self.infer(&o.value, Scope::Values) {
+                if !d.is_compatible(option.dimension) {
+                    self.push(
+                        Diagnostic::new(
+                            DiagnosticKind::DimensionMismatch {
+                                what: format!("the option `{name}`"),
+                                expected: option.dimension.to_string(),
+                                found: d.to_string(),
                             },
-                        )),
+                            o.value.span,
+                        )
+                        .with_hint(if option.unit.is_empty() {
+                            format!("`{name}` is a pure number")
+                        } else {
+                            format!("`{name}` is in {}", option.unit)
+                        }),
                     );
                 }
             }

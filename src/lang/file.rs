@@ -763,21 +763,19 @@ impl Builder<'_> {
                     }
                 };
                 let method = match words.into_iter().next() {
-                    Some(w) => Some(self.option(
-                        w,
-                        "reduction method",
-                        &[
-                            ("balanced", ReductionMethod::Balanced),
-                            ("pr_balanced", ReductionMethod::PositiveRealBalanced),
-                            ("match_dc", ReductionMethod::MatchDc),
-                        ],
-                    )?),
+                    Some(w) => Some(self.option(w, "reduction method", &ReductionMethod::NAMES)?),
                     None => None,
                 };
+                let options = rest
+                    .iter()
+                    .filter(|p| p.as_rule() == Rule::named_arg)
+                    .map(|p| self.named_arg(p.clone()))
+                    .collect();
                 StepKind::Reduce {
                     target,
                     order,
                     method,
+                    options,
                     result: idents.next().map(|p| self.ident(p)),
                 }
             }

@@ -16,13 +16,15 @@ use crate::lang::ast::{
     Argument, BinaryOp, Derivation, Expr, ExprKind, Path, PlotKind, RealizationForm,
     ReductionMethod, Span, Step, StepKind,
 };
-use crate::lang::builtins::{self, RealizeOption, Scenario};
+use crate::lang::builtins::{self, Scenario, StepOptionId};
 use crate::lang::diagnostic::{line_col, render_at, Severity, Snippet};
 use crate::number::{format_f64, Rational, Scalar};
 use crate::poly::{FunctionData, Limit, Poly, RationalFunction};
 use crate::published::{self, Subject};
 use crate::realization::{Method, Realization};
-use crate::reduction::{reduce_transfer_function, OrderChoice, ReduceMethod, ReduceOptions};
+use crate::reduction::{
+    reduce_transfer_function, MeasureOptions, OrderChoice, ReduceMethod, ReduceOptions,
+};
 use crate::symbolic::{eval_expr, SymRational};
 use crate::synthesis::{self, Section, Target, UnknownKind};
 use crate::twoport::{Form, TwoPort};
@@ -135,6 +137,14 @@ pub struct ReductionResult {
     pub function: FunctionData,
     /// Whether that function is positive real (exact test of its rational coefficients).
     pub positive_real_exact: bool,
+    /// The states kept aside, unreduced (`stable_part = 1`: the poles on or right of the
+    /// imaginary axis); not written when none.
+    #[serde(skip_serializing_if = "is_zero_usize")]
+    pub kept_states: usize,
+}
+
+fn is_zero_usize(n: &usize) -> bool {
+    *n == 0
 }
 
 /// The result of `realize`.
@@ -753,11 +763,20 @@ fn execute(run: &mut Run<'_>, step: &Step) -> Result<StepOut, Fail> {
             target,
             order,
             method,
+            options,
             result,
         } => {
             let z = run.function(&target.name, target.span)?;
             let result = reduce_name(target, *order, result);
-            reduce(run, &target.name, &z, *order as usize, *method, &result)
+            reduce(
+                run,
+                &target.name,
+                &z,
+                *order as usize,
+                *method,
+                options,
+                &result,
+            )
         }
         StepKind::Realize {
             target,
@@ -1273,10 +1292,15 @@ fn reduce(
     z: &Rf,
     order: usize,
     method: Option<ReductionMethod>,
+    options: &[Argument],
     result: &str,
 ) -> Result<StepOut, Fail> {
-    let num: Vec<f64> = z.num().descending().iter().map(|c| c.to_f64()).collect();
-    let den: Vec<f64> = z.den().descending().iter().map(|c| c.to_f64()).collect();
+    let mut stable_part_only = false;
+    for (option, value) in step_options(run, "reduce", builtins::REDUCE_OPTIONS, options)? {
+        if let (StepOptionId::StablePart, OptionValue::Number(v)) = (option, value) {
+            stable_part_only = !num_traits::Zero::is_zero(&v);
+        }
+    }
     let method = match method.unwrap_or(ReductionMethod::Balanced) {
         ReductionMethod::Balanced => ReduceMethod::Balanced,
         ReductionMethod::PositiveRealBalanced => ReduceMethod::PositiveReal,
@@ -1285,14 +1309,27 @@ fn reduce(
     let opts = ReduceOptions {
         order: OrderChoice::Fixed(order),
         method,
-        stable_part_only: false,
+        stable_part_only,
     };
-    let (out, rn, rd) = reduce_transfer_function(&num, &den, &opts)?;
-    let reduced_f64 = RationalFunction::new(
-        Poly::from_descending(rn.clone()),
-        Poly::from_descending(rd.clone()),
-    )?;
-    let reduced = Rf::from_f64_exact(&reduced_f64)?;
+    let g = z.map_f64();
+    let reduction =
+        reduce_transfer_function(&g, &opts, &MeasureOptions::default()).map_err(|e| {
+            use crate::reduction::ReductionError::{MarginallyStable, Unstable};
+            let unstable = matches!(e, Unstable { .. } | MarginallyStable { .. });
+            let mut fail = Fail::from(e);
+            if unstable {
+                fail.message
+                    .push_str("; `stable_part = 1` reduces the stable part and keeps the rest");
+            }
+            fail
+        })?;
+    let out = &reduction.report;
+    let hinf = out
+        .hinf_error
+        .ok_or(crate::reduction::ReductionError::HinfNoConvergence { iterations: 0 })?;
+    let rn = reduction.function.num().descending();
+    let rd = reduction.function.den().descending();
+    let reduced = Rf::from_f64_exact(&reduction.function)?;
     run.functions.insert(result.to_string(), reduced.clone());
     run.from_float.insert(result.to_string(), true);
     let exact_pr = crate::passivity::is_positive_real(&reduced);
@@ -1314,9 +1351,9 @@ fn reduce(
     text.push_str(&format!(
         "a priori bound 2*sum(discarded) = {}; achieved H-inf error = {} at w = {} rad/s (certified upper bound {})\n",
         format_f64(out.error_bound, 5),
-        format_f64(out.hinf_error.value, 5),
-        format_f64(out.hinf_error.omega, 4),
-        format_f64(out.hinf_error.upper, 5)
+        format_f64(hinf.value, 5),
+        format_f64(hinf.omega, 4),
+        format_f64(hinf.upper, 5)
     ));
     text.push_str(&format!(
         "{result}(s) = ({}) / ({})\n",
@@ -1352,7 +1389,7 @@ fn reduce(
         summary: format!(
             "reduced `{name}` to order {order} as `{result}` (bound {}, achieved {}; {})",
             format_f64(out.error_bound, 3),
-            format_f64(out.hinf_error.value, 3),
+            format_f64(hinf.value, 3),
             if exact_pr.positive_real {
                 "positive real"
             } else {
@@ -1367,13 +1404,10 @@ fn reduce(
             order,
             hsv: out.hsv.clone(),
             error_bound: out.error_bound,
-            hinf_error: out.hinf_error.value,
-            hinf_error_frequency: out
-                .hinf_error
-                .omega
-                .is_finite()
-                .then_some(out.hinf_error.omega),
-            hinf_error_upper: out.hinf_error.upper,
+            hinf_error: hinf.value,
+            hinf_error_frequency: hinf.omega.is_finite().then_some(hinf.omega),
+            hinf_error_upper: hinf.upper,
+            kept_states: out.kept_states,
             num: rn,
             den: rd,
             function: FunctionData::new(&reduced),
@@ -1385,6 +1419,58 @@ fn reduce(
 // ---------------------------------------------------------------------------------------------
 // realize
 // ---------------------------------------------------------------------------------------------
+
+/// The value of a step's named option: a number, or one of the option's words.
+enum OptionValue {
+    Number(Rational),
+    Word(String),
+}
+
+/// Reads the named options of a step against its table ([`builtins::REALIZE_OPTIONS`],
+/// [`builtins::REDUCE_OPTIONS`]), with the checker's rules: a known name, a word option one of
+/// its words, a number option a constant.
+fn step_options(
+    run: &Run<'_>,
+    keyword: &str,
+    table: &'static [builtins::StepOption],
+    options: &[Argument],
+) -> Result<Vec<(StepOptionId, OptionValue)>, Fail> {
+    let mut out = Vec::with_capacity(options.len());
+    for a in options {
+        let key = a.name.as_ref().map(|n| n.name.as_str()).unwrap_or("");
+        let Some(option) = table.iter().find(|o| o.name == key) else {
+            let names: Vec<&str> = table.iter().map(|o| o.name).collect();
+            return Err(Fail::checkable(
+                a.span,
+                format!(
+                    "unknown option `{key}`: {keyword} takes {}",
+                    names.join(", ")
+                ),
+            ));
+        };
+        let value = if option.words.is_empty() {
+            let v = eval_expr(&a.value, &run.loaded.elab.env)
+                .ok()
+                .and_then(|v| v.as_constant())
+                .ok_or_else(|| Fail::at(a.span, format!("`{key}` must be a number")))?;
+            OptionValue::Number(v)
+        } else {
+            let word = match &a.value.kind {
+                crate::lang::ast::ExprKind::Name(path) => path.dotted(),
+                _ => String::new(),
+            };
+            if !option.words.contains(&word.as_str()) {
+                return Err(Fail::checkable(
+                    a.value.span,
+                    format!("`{key}` is one of {}", option.words.join(", ")),
+                ));
+            }
+            OptionValue::Word(word)
+        };
+        out.push((option.id, value));
+    }
+    Ok(out)
+}
 
 fn realize(
     run: &mut Run<'_>,
@@ -1407,22 +1493,15 @@ fn realize(
     };
     let mut kt = None;
     let mut grounded = false;
-    for a in options {
-        let key = a.name.as_ref().map(|n| n.name.as_str()).unwrap_or("");
-        let Some(option) = builtins::realize_option(key) else {
-            let names: Vec<&str> = builtins::REALIZE_OPTIONS.iter().map(|o| o.name).collect();
-            return Err(Fail::checkable(
-                a.span,
-                format!("unknown option `{key}`: realize takes {}", names.join(", ")),
-            ));
-        };
-        let v = eval_expr(&a.value, &run.loaded.elab.env)
-            .ok()
-            .and_then(|v| v.as_constant())
-            .ok_or_else(|| Fail::at(a.span, format!("`{key}` must be a number")))?;
-        match option.id {
-            RealizeOption::Kt => kt = Some(v),
-            RealizeOption::Grounded => grounded = !num_traits::Zero::is_zero(&v),
+    let mut mobility = false;
+    for (option, value) in step_options(run, "realize", builtins::REALIZE_OPTIONS, options)? {
+        match (option, value) {
+            (StepOptionId::Kt, OptionValue::Number(v)) => kt = Some(v),
+            (StepOptionId::Grounded, OptionValue::Number(v)) => {
+                grounded = !num_traits::Zero::is_zero(&v)
+            }
+            (StepOptionId::Analogy, OptionValue::Word(w)) => mobility = w == "force_current",
+            _ => {}
         }
     }
     let domain = match domain.unwrap_or(crate::lang::ast::Domain::Electrical) {
@@ -1435,9 +1514,10 @@ fn realize(
         },
         crate::lang::ast::Domain::Rotational => Domain::Rotational,
         crate::lang::ast::Domain::Electrical => Domain::Electrical {
-            mapping: match kt {
-                Some(kt) => ElectricalMapping::Motor { kt },
-                None => ElectricalMapping::Impedance,
+            mapping: match (kt, mobility) {
+                (Some(kt), _) => ElectricalMapping::Motor { kt },
+                (None, false) => ElectricalMapping::Impedance,
+                (None, true) => ElectricalMapping::Mobility,
             },
         },
         crate::lang::ast::Domain::Hydraulic => {

@@ -81,7 +81,7 @@ pub use hinf::{hinf_norm, HinfNorm};
 pub use positive_real::{check_positive_real, positive_real_truncation, PositiveRealCheck};
 pub use reduce::{
     reduce, reduce_report, reduce_transfer_function, MeasureOptions, ReduceMethod, ReduceOptions,
-    ReduceOutcome, ReductionReport,
+    ReduceOutcome, ReducedFunction, ReductionReport,
 };
 pub use state_space::StateSpace;
 

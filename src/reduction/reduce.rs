@@ -4,9 +4,8 @@
 //! reduce the stable part only) and returns a [`ReduceOutcome`]: the reduced model, the Hankel
 //! singular values, the a priori bound, the achieved H-infinity error `||G - G_r||_inf`
 //! measured by [`super::hinf`], and the numerical positive-real check of the result
-//! ([`super::positive_real::check_positive_real`]; the lead replaces it by the exact test of the
-//! `passivity` module at integration). [`reduce_transfer_function`] does the same for
-//! `num/den` in descending powers of `s`, keeping the polynomial part of an improper function
+//! ([`super::positive_real::check_positive_real`]). [`reduce_transfer_function`] does the same
+//! for a transfer function `G(s)` ([`crate::poly::RationalFunction`]), keeping the polynomial part of an improper function
 //! aside and adding it back: `G_r = P + N_r / D_r`, so `num_r = P D_r + N_r`.
 //!
 //! With `stable_part_only`, `G = G_s + G_u` ([`super::decompose`]), `G_s` is reduced, and the
@@ -29,6 +28,7 @@ use super::response::{ResponseSum, SchurResponse};
 use super::schur::real_schur;
 use super::state_space::StateSpace;
 use super::ReductionError;
+use crate::poly::{Poly, RationalFunction};
 use serde::Serialize;
 
 /// The reduction method.
@@ -311,16 +311,53 @@ pub fn reduce_report(
     })
 }
 
-/// Reduces `num/den` (descending powers of `s`); returns the outcome and the reduced
-/// `(num, den)` with the polynomial part of an improper function added back.
+/// A reduced transfer function: the report of [`reduce_report`] on a realization of `G(s)`,
+/// and the reduced `G_r(s)` with the polynomial part of an improper `G` added back.
+#[derive(Debug, Clone)]
+pub struct ReducedFunction {
+    /// The reduced model, its Hankel singular values, bounds and what was measured.
+    pub report: ReductionReport,
+    /// `G_r(s)`, `f64` coefficients (the reduction is numerical).
+    pub function: RationalFunction<f64>,
+}
+
+/// Reduces the transfer function `g` (`f64` coefficients): `g` is realized in controllable
+/// canonical form (its polynomial part, when improper, kept aside), reduced by
+/// [`reduce_report`] measuring what `measure` asks for, and converted back.
+///
+/// ```
+/// use cauer::poly::{Poly, RationalFunction};
+/// use cauer::reduction::{
+///     reduce_transfer_function, MeasureOptions, OrderChoice, ReduceMethod, ReduceOptions,
+/// };
+///
+/// // (s + 4)(s + 3) / ((s + 2)(s + 6)(s + 20)) keeps its dominant pole pair at order 2.
+/// let g = RationalFunction::new(
+///     Poly::from_descending(vec![1.0, 7.0, 12.0]),
+///     Poly::from_descending(vec![1.0, 28.0, 172.0, 240.0]),
+/// )?;
+/// let opts = ReduceOptions {
+///     order: OrderChoice::Fixed(2),
+///     method: ReduceMethod::Balanced,
+///     stable_part_only: false,
+/// };
+/// let r = reduce_transfer_function(&g, &opts, &MeasureOptions::default())?;
+/// assert_eq!(r.function.den().degree(), Some(2));
+/// // One state discarded: the error attains the bound 2 sigma_3 (Glover 1984).
+/// let measured = r.report.hinf_error.expect("measured by default");
+/// assert!((measured.value - r.report.error_bound).abs() <= 1e-9 * r.report.error_bound);
+/// # Ok::<(), Box<dyn std::error::Error>>(())
+/// ```
 pub fn reduce_transfer_function(
-    num: &[f64],
-    den: &[f64],
+    g: &RationalFunction<f64>,
     opts: &ReduceOptions,
-) -> Result<(ReduceOutcome, Vec<f64>, Vec<f64>), ReductionError> {
-    let (sys, poly) = StateSpace::from_transfer_function(num, den)?;
-    let out = reduce(&sys, opts)?;
-    let (nr, dr) = out.reduced.to_transfer_function()?;
+    measure: &MeasureOptions,
+) -> Result<ReducedFunction, ReductionError> {
+    let num = g.num().descending();
+    let den = g.den().descending();
+    let (sys, poly) = StateSpace::from_transfer_function(&num, &den)?;
+    let report = reduce_report(&sys, opts, measure)?;
+    let (nr, dr) = report.reduced.to_transfer_function()?;
     let num_r = if poly.is_empty() {
         nr
     } else {
@@ -331,13 +368,35 @@ pub fn reduce_transfer_function(
         }
         prod
     };
-    Ok((out, num_r, dr))
+    let function = RationalFunction::new(Poly::from_descending(num_r), Poly::from_descending(dr))
+        .map_err(|_| ReductionError::ZeroDenominator)?;
+    Ok(ReducedFunction { report, function })
 }
 
 #[cfg(test)]
 mod tests {
     use super::*;
     use crate::reduction::balanced::tests::flagship_za;
+
+    /// `reduce_transfer_function` on descending coefficients, measuring everything; the report
+    /// and the reduced numerator and denominator, descending.
+    pub(super) fn reduce_tf(
+        num: &[f64],
+        den: &[f64],
+        opts: &ReduceOptions,
+    ) -> Result<(ReductionReport, Vec<f64>, Vec<f64>), ReductionError> {
+        let g = RationalFunction::new(
+            Poly::from_descending(num.to_vec()),
+            Poly::from_descending(den.to_vec()),
+        )
+        .map_err(|_| ReductionError::ZeroDenominator)?;
+        let r = reduce_transfer_function(&g, opts, &MeasureOptions::default())?;
+        Ok((
+            r.report,
+            r.function.num().descending(),
+            r.function.den().descending(),
+        ))
+    }
 
     #[test]
     fn flagship_through_the_entry_point() {
@@ -347,18 +406,18 @@ mod tests {
             method: ReduceMethod::Balanced,
             stable_part_only: false,
         };
-        let (out, n2, d2) = reduce_transfer_function(&num, &den, &opts).unwrap();
+        let (out, n2, d2) = reduce_tf(&num, &den, &opts).unwrap();
         assert_eq!(out.order, 2);
         assert_eq!((n2.len(), d2.len()), (3, 3));
-        assert!(out.hinf_error.value <= out.error_bound);
+        assert!(out.hinf_error.unwrap().value <= out.error_bound);
         assert!(out.passivity.unwrap().positive_real);
         let opts = ReduceOptions {
             method: ReduceMethod::PositiveReal,
             ..opts
         };
-        let (out, _, _) = reduce_transfer_function(&num, &den, &opts).unwrap();
+        let (out, _, _) = reduce_tf(&num, &den, &opts).unwrap();
         assert!(out.passivity.unwrap().positive_real);
-        assert!(out.inverse_hinf_error.unwrap() <= out.error_bound);
+        assert!(out.inverse_hinf_error.unwrap().value <= out.error_bound);
     }
 
     #[test]
@@ -379,14 +438,14 @@ mod tests {
             stable_part_only: false,
         };
         assert!(matches!(
-            reduce_transfer_function(&num, &den, &opts),
+            reduce_tf(&num, &den, &opts),
             Err(ReductionError::MarginallyStable { .. })
         ));
         let opts = ReduceOptions {
             stable_part_only: true,
             ..opts
         };
-        let (out, n2, d2) = reduce_transfer_function(&num, &den, &opts).unwrap();
+        let (out, n2, d2) = reduce_tf(&num, &den, &opts).unwrap();
         assert_eq!(out.kept_states, 1);
         assert_eq!(out.reduced.order(), 2);
         assert_eq!(d2.len(), 3);
@@ -432,14 +491,14 @@ mod snapshots {
                 method,
                 stable_part_only: false,
             };
-            let (o, n2, d2) = reduce_transfer_function(&num, &den, &opts).unwrap();
+            let (o, n2, d2) = super::tests::reduce_tf(&num, &den, &opts).unwrap();
             out.push_str(&format!(
                 "{method:?}\n  hsv [{}]\n  num [{}]\n  den [{}]\n  bound {:.4e} hinf_error {:.4e} positive_real {}\n",
                 fmt(&o.hsv),
                 fmt(&n2),
                 fmt(&d2),
                 o.error_bound,
-                o.hinf_error.value,
+                o.hinf_error.unwrap().value,
                 o.passivity.as_ref().map(|p| p.positive_real).unwrap_or(false)
             ));
         }

@@ -9,7 +9,8 @@
 use super::{SymRational, SymbolicError, S};
 use crate::lang::ast::{BinaryOp, Expr, ExprKind, Span, UnaryOp};
 use crate::limits::{LimitExceeded, MAX_DEGREE, MAX_EXPONENT, MAX_TERMS};
-use crate::number::parse_decimal;
+use crate::number::{parse_decimal, Rational};
+use crate::poly::RationalFunction;
 use num_traits::{One, ToPrimitive};
 use std::collections::BTreeMap;
 use std::fmt;
@@ -301,6 +302,101 @@ fn check_power(f: &SymRational, n: u64) -> Result<(), LimitExceeded> {
         ));
     }
     Ok(())
+}
+
+/// Evaluates an expression in `s` alone (numbers, `s`, `+ - * / ^`, unary minus) to an exact
+/// univariate rational function: the fast path of [`eval_expr`] for the command line's
+/// `cauer tf "..."`, with the same errors and the same limits ([`MAX_DEGREE`] after expansion,
+/// [`MAX_EXPONENT`]). Any other name is [`EvalErrorKind::UnknownName`], a call
+/// [`EvalErrorKind::Call`].
+///
+/// ```
+/// use cauer::lang::parse_expr;
+/// use cauer::symbolic::eval_in_s;
+///
+/// let e = parse_expr("(s^2+1)*(s^2+3)/(s*(s^2+2))").unwrap();
+/// let z = eval_in_s(&e)?;
+/// assert_eq!((z.num().degree(), z.den().degree()), (Some(4), Some(3)));
+/// assert!(eval_in_s(&parse_expr("1/(s-s)").unwrap()).is_err());
+/// # Ok::<(), cauer::symbolic::EvalError>(())
+/// ```
+pub fn eval_in_s(expr: &Expr) -> Result<RationalFunction<Rational>, EvalError> {
+    let err = |kind| EvalError {
+        kind,
+        span: expr.span,
+    };
+    let degree =
+        |f: &RationalFunction<Rational>| f.num().degree_or_zero().max(f.den().degree_or_zero());
+    let too_large = |d: usize| {
+        err(EvalErrorKind::TooLarge(LimitExceeded::new(
+            "the degree in `s` after expansion",
+            d,
+            MAX_DEGREE,
+            "cauer::limits::MAX_DEGREE",
+        )))
+    };
+    match &expr.kind {
+        ExprKind::Number(text) => parse_decimal(text)
+            .map(RationalFunction::constant)
+            .map_err(|_| err(EvalErrorKind::BadNumber { text: text.clone() })),
+        ExprKind::Name(p) if p.dotted() == S => Ok(RationalFunction::s()),
+        ExprKind::Name(p) if p.dotted() == "inf" => Err(err(EvalErrorKind::Infinity)),
+        ExprKind::Name(p) => Err(err(EvalErrorKind::UnknownName { name: p.dotted() })),
+        ExprKind::Call { callee, .. } => Err(err(EvalErrorKind::Call {
+            callee: callee.dotted(),
+        })),
+        ExprKind::Unary {
+            op: UnaryOp::Neg,
+            operand,
+        } => Ok(-eval_in_s(operand)?),
+        ExprKind::Binary { op, lhs, rhs } => {
+            let a = eval_in_s(lhs)?;
+            if *op == BinaryOp::Pow {
+                let b = eval_in_s(rhs)?;
+                let n = (b.den().degree_or_zero() == 0 && b.num().degree_or_zero() == 0)
+                    .then(|| b.num().coeff(0) / b.den().coeff(0))
+                    .filter(|c| c.denom().is_one())
+                    .and_then(|c| c.numer().to_i64())
+                    .ok_or(EvalError {
+                        kind: EvalErrorKind::NonIntegerExponent,
+                        span: rhs.span,
+                    })?;
+                if n.unsigned_abs() > u64::from(MAX_EXPONENT) {
+                    return Err(EvalError {
+                        kind: EvalErrorKind::TooLarge(LimitExceeded::new(
+                            "the exponent",
+                            n,
+                            MAX_EXPONENT,
+                            "cauer::limits::MAX_EXPONENT",
+                        )),
+                        span: rhs.span,
+                    });
+                }
+                let d = degree(&a).saturating_mul(n.unsigned_abs() as usize);
+                if d > MAX_DEGREE {
+                    return Err(too_large(d));
+                }
+                return a
+                    .pow(n as i32)
+                    .map_err(|_| err(EvalErrorKind::DivisionByZero));
+            }
+            let b = eval_in_s(rhs)?;
+            let r = match op {
+                BinaryOp::Add => &a + &b,
+                BinaryOp::Sub => &a - &b,
+                BinaryOp::Mul => &a * &b,
+                BinaryOp::Div => a.checked_div(&b).map_err(|_| EvalError {
+                    kind: EvalErrorKind::DivisionByZero,
+                    span: rhs.span,
+                })?,
+                BinaryOp::Pow => unreachable!("handled above"),
+            };
+            if degree(&r) > MAX_DEGREE {
+                return Err(too_large(degree(&r)));
+            }
+            Ok(r)
+        }
+    }
 }
 
 #[cfg(test)]

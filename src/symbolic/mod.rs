@@ -26,7 +26,7 @@ pub mod expr;
 pub mod mpoly;
 pub mod print;
 
-pub use expr::{eval_expr, Env, EvalError, EvalErrorKind};
+pub use expr::{eval_expr, eval_in_s, Env, EvalError, EvalErrorKind};
 pub use mpoly::{Monomial, MultiPoly};
 
 use crate::number::Rational;
