@@ -81,6 +81,18 @@ fn the_checker_refuses_what_the_runner_cannot_do() {
         ("cauer 1\nparam Z = 1 + 1/s\nrealize Z kx = 2\n", "E024"),
         ("cauer 1\nsimulate full-swep\n", "E020"),
         (
+            "cauer 1\nparam Z = 1 + 1/s\nrealize Z analogy = force_curent\n",
+            "E026",
+        ),
+        (
+            "cauer 1\nparam Z = 1 + 1/s\nreduce Z to order 1 stable = 1\n",
+            "E024",
+        ),
+        (
+            "cauer 1\nparam Z = 1 + 1/s\nreduce Z to order 1 stable_part = 2*s\n",
+            "E051",
+        ),
+        (
             "cauer 1\nparam Z = 1 + 1/s\ncompare Z with report.eq99\n",
             "E020",
         ),
@@ -411,4 +423,38 @@ fn the_repository_refers_to_nothing_outside_it() {
         }
     }
     assert!(offenders.is_empty(), "{offenders:?}");
+}
+
+#[test]
+fn the_analogy_and_stable_part_options_change_the_result() {
+    // force_current realizes Z_e = 1/Z: the series R + C of Z = 3 + 1/s becomes a parallel
+    // G + L, so the network has a resistor of 1/3 ohm and an inductor of 1 H.
+    let source = "cauer 1\nparam Z = 3 + 1/s\n\
+                  realize Z form foster1 domain electrical analogy = force_current as N\n";
+    let report = run_source(source);
+    assert!(report.succeeded(), "{:#?}", report.steps);
+    let json = serde_json::to_string(&report).unwrap();
+    assert!(
+        json.contains("force-current") || json.contains("1/Z"),
+        "{json}"
+    );
+    // Without stable_part the pole at the origin is an error that names the option.
+    let source = "cauer 1\nparam Z = 1/s + 1/(s+1) + 1/(s+10)\nreduce Z to order 1 as R\n";
+    let report = run_source(source);
+    assert!(!report.succeeded());
+    assert!(
+        serde_json::to_string(&report)
+            .unwrap()
+            .contains("`stable_part = 1`"),
+        "{:#?}",
+        report.steps
+    );
+    let source =
+        "cauer 1\nparam Z = 1/s + 1/(s+1) + 1/(s+10)\nreduce Z to order 1 stable_part = 1 as R\n";
+    let report = run_source(source);
+    assert!(report.succeeded(), "{:#?}", report.steps);
+    let json = serde_json::to_value(&report).unwrap();
+    let step = &json["steps"][0]["result"];
+    assert_eq!(step["kept_states"], 1, "{step:#}");
+    assert_eq!(step["den"].as_array().unwrap().len(), 3, "{step:#}");
 }

@@ -1590,6 +1590,20 @@ impl<'m> Checker<'m> {
                 }
                 continue;
             }
+            if mentions_s(&o.value) {
+                self.push(
+                    Diagnostic::new(
+                        DiagnosticKind::DimensionMismatch {
+                            what: format!("the option `{name}`"),
+                            expected: format!("a constant of dimension {}", option.dimension),
+                            found: "a function of `s`".into(),
+                        },
+                        o.value.span,
+                    )
+                    .with_hint(format!("`{name}` is a number, not a function of `s`")),
+                );
+                continue;
+            }
             if let Dim::Known(d) = self.infer(&o.value, Scope::Values) {
                 if !d.is_compatible(option.dimension) {
                     self.push(
