@@ -283,3 +283,50 @@ fn bad_input_is_named() {
         ReductionError::DimensionMismatch { what: "B", .. }
     ));
 }
+
+/// The dense Gramian route agrees with the sparse one (low-rank ADI) on the stiff RC line.
+/// Before the fix of `lyapunov::hammarling` (the leading block of the residual factor squared
+/// into the subnormal range), the dense route gave sigma_1 = 15.5 instead of 171.2 at n = 400
+/// on nalgebra's Schur form and 11.0 instead of 427.7 at n = 1000.
+#[test]
+fn dense_and_sparse_hankel_singular_values_agree_on_the_rc_line() {
+    use cauer::reduction::lradi::{sparse_balanced_truncation, AdiOptions};
+    use cauer::reduction::lyapunov::gramian_factors;
+    use cauer::reduction::schur::{real_schur, real_schur_francis};
+    use cauer::reduction::sparse::rc_line;
+    for n in [400, 1000] {
+        let rc = rc_line(n);
+        let sparse =
+            sparse_balanced_truncation(&rc, OrderChoice::Fixed(20), &AdiOptions::default())
+                .unwrap();
+        let dense_sys = rc.to_dense();
+        let mut routes = vec![("default", real_schur(&dense_sys.A).unwrap())];
+        if n <= 400 {
+            routes.push(("francis", real_schur_francis(&dense_sys.A).unwrap()));
+        }
+        for (route, schur) in routes {
+            let f = gramian_factors(&schur, &dense_sys.B, &dense_sys.C).unwrap();
+            let mut dense = f.product.singular_values().unwrap();
+            dense.sort_by(|a, b| b.total_cmp(a));
+            // Every value above 1e-8 of the largest (the sparse factors resolve no more).
+            let mut k = 0;
+            while sparse.hsv[k] > 1e-8 * sparse.hsv[0] {
+                let rel = (dense[k] - sparse.hsv[k]).abs() / sparse.hsv[k];
+                let tol = if sparse.hsv[k] > 1e-4 * sparse.hsv[0] {
+                    1e-6
+                } else {
+                    1e-3
+                };
+                assert!(
+                    rel < tol,
+                    "n = {n}, {route}: sigma_{} dense {} sparse {} ({rel:e})",
+                    k + 1,
+                    dense[k],
+                    sparse.hsv[k]
+                );
+                k += 1;
+            }
+            assert!(k >= 8, "n = {n}: {k} values compared");
+        }
+    }
+}

@@ -152,14 +152,26 @@ pub fn hammarling(S: &Mat<f64>, R: &Mat<f64>) -> Result<Mat<f64>, ReductionError
         // The leading block s and r11.
         let sb = |i: usize, j: usize| s[(k + i) * n + k + j];
         let rb = |i: usize, j: usize| r[(k + i) * n + k + j];
-        // Solve s^T x + x s = -r^T r for the symmetric p x p block x.
+        // The leading block of R, normalized by its largest entry `rscale`: the block equation
+        // is homogeneous (x(c r) = c^2 x(r), vb(c r) = c vb(r)), and alpha = r11 vb^{-1} and
+        // shat = vb s vb^{-1} do not depend on the scale. Squaring an unnormalized r11 of size
+        // 1e-160 (the residual of a numerically low-rank Gramian, e.g. a long RC line) lands in
+        // the subnormal range, where x, hence alpha, lose most of their digits, and alpha
+        // multiplies the O(1) trailing row r2 in y = r2 - alpha v2.
+        let rscale = if p == 1 {
+            rb(0, 0).abs()
+        } else {
+            rb(0, 0).abs().max(rb(0, 1).abs()).max(rb(1, 1).abs())
+        };
+        let rn = |i: usize, j: usize| if rscale > 0.0 { rb(i, j) / rscale } else { 0.0 };
+        // Solve s^T x + x s = -rn^T rn for the symmetric p x p block x (of the normalized r).
         let (x00, x01, x11);
         if p == 1 {
             let a = sb(0, 0);
             if a >= -stability_margin(a.abs(), scale) {
                 return Err(stability_error(a, 0.0, scale));
             }
-            x00 = -rb(0, 0) * rb(0, 0) / (2.0 * a);
+            x00 = -rn(0, 0) * rn(0, 0) / (2.0 * a);
             x01 = 0.0;
             x11 = 0.0;
         } else {
@@ -175,7 +187,7 @@ pub fn hammarling(S: &Mat<f64>, R: &Mat<f64>) -> Result<Mat<f64>, ReductionError
                     scale,
                 ));
             }
-            let (r00, r01, r11) = (rb(0, 0), rb(0, 1), rb(1, 1));
+            let (r00, r01, r11) = (rn(0, 0), rn(0, 1), rn(1, 1));
             let w00 = r00 * r00;
             let w01 = r00 * r01;
             let w11 = r01 * r01 + r11 * r11;
@@ -187,7 +199,8 @@ pub fn hammarling(S: &Mat<f64>, R: &Mat<f64>) -> Result<Mat<f64>, ReductionError
             x01 = rhs[1];
             x11 = rhs[2];
         }
-        // Cholesky x = vb^T vb, vb upper triangular, guarded against tiny negative pivots.
+        // Cholesky x = vn^T vn, vn upper triangular, guarded against tiny negative pivots; the
+        // factor of the block itself is vb = rscale vn.
         let v00 = x00.max(0.0).sqrt();
         let (v01, v11) = if p == 2 {
             let v01 = if v00 > 0.0 { x01 / v00 } else { 0.0 };
@@ -195,10 +208,10 @@ pub fn hammarling(S: &Mat<f64>, R: &Mat<f64>) -> Result<Mat<f64>, ReductionError
         } else {
             (0.0, 0.0)
         };
-        v[k * n + k] = v00;
+        v[k * n + k] = rscale * v00;
         if p == 2 {
-            v[k * n + k + 1] = v01;
-            v[(k + 1) * n + k + 1] = v11;
+            v[k * n + k + 1] = rscale * v01;
+            v[(k + 1) * n + k + 1] = rscale * v11;
         }
         let singular = v00 <= 0.0 || (p == 2 && v11 <= 1e-150 * v00);
         if m == 0 {
@@ -210,7 +223,8 @@ pub fn hammarling(S: &Mat<f64>, R: &Mat<f64>) -> Result<Mat<f64>, ReductionError
                 y[i * m..(i + 1) * m].copy_from_slice(&r[(k + i) * n + o..(k + i) * n + n]);
             }
         } else {
-            // vinv = vb^{-1} (upper triangular), alpha = r11 vinv, shat = vb s vinv.
+            // vinv = vn^{-1} (upper triangular), alpha = rn vinv, shat = vn s vinv (all of the
+            // normalized block), and vbm = vb = rscale vn.
             let (i00, i01, i11) = if p == 2 {
                 (1.0 / v00, -v01 / (v00 * v11), 1.0 / v11)
             } else {
@@ -219,12 +233,13 @@ pub fn hammarling(S: &Mat<f64>, R: &Mat<f64>) -> Result<Mat<f64>, ReductionError
             let mut alpha = [0.0; 4];
             let mut shat = [0.0; 4];
             let vinv = [i00, i01, 0.0, i11];
-            let vbm = [v00, v01, 0.0, v11];
+            let vnm = [v00, v01, 0.0, v11];
+            let vbm = [rscale * v00, rscale * v01, 0.0, rscale * v11];
             let r11 = [
-                rb(0, 0),
-                if p == 2 { rb(0, 1) } else { 0.0 },
+                rn(0, 0),
+                if p == 2 { rn(0, 1) } else { 0.0 },
                 0.0,
-                if p == 2 { rb(1, 1) } else { 0.0 },
+                if p == 2 { rn(1, 1) } else { 0.0 },
             ];
             let s11 = [
                 sb(0, 0),
@@ -240,7 +255,7 @@ pub fn hammarling(S: &Mat<f64>, R: &Mat<f64>) -> Result<Mat<f64>, ReductionError
                         acc_a += r11[i * 2 + l] * vinv[l * 2 + j];
                         let mut vs = 0.0;
                         for q in 0..p {
-                            vs += vbm[i * 2 + q] * s11[q * 2 + l];
+                            vs += vnm[i * 2 + q] * s11[q * 2 + l];
                         }
                         acc_s += vs * vinv[l * 2 + j];
                     }
@@ -482,6 +497,38 @@ mod tests {
             assert!(res < 1e-12, "Hammarling Q n = {n}: {res:e}");
             // The factor agrees with the Bartels-Stewart solution.
             assert!((&p - &x).norm_max() <= 1e-9 * x.norm_max(), "n = {n}");
+        }
+    }
+
+    /// The regression of the dense route on long RC lines: a diagonal `S` holding the
+    /// eigenvalues of the RC line of order 400 (from -4 to -1.5e-5), the fast ones first, and
+    /// `R = b^T` its input in the eigenbasis. The leading entry of `R` shrinks below 1e-160
+    /// while the slow entries stay of order 0.1, so squaring it unnormalized lost the digits of
+    /// `alpha` and `sigma_1` came out 11.0 instead of 427.7 at n = 1000. The exact solution is
+    /// the Cauchy-like matrix `X_ij = -b_i b_j / (s_i + s_j)`.
+    #[test]
+    fn hammarling_keeps_its_digits_when_the_residual_underflows() {
+        let sys = crate::reduction::sparse::rc_line(400).to_dense();
+        let evd = sys.A.self_adjoint_eigen(faer::Side::Lower).unwrap();
+        let (u, s) = (evd.U(), evd.S().column_vector());
+        let n = s.nrows();
+        let b = u.transpose() * &sys.B;
+        for fast_first in [true, false] {
+            // faer sorts the eigenvalues ascending: -4 first.
+            let idx: Vec<usize> = if fast_first {
+                (0..n).collect()
+            } else {
+                (0..n).rev().collect()
+            };
+            let sd = Mat::from_fn(n, n, |i, j| if i == j { s[idx[i]] } else { 0.0 });
+            let r = Mat::from_fn(1, n, |_, j| b[(idx[j], 0)]);
+            let v = hammarling(&sd, &r).unwrap();
+            let x = v.transpose() * &v;
+            let want = Mat::from_fn(n, n, |i, j| {
+                -r[(0, i)] * r[(0, j)] / (sd[(i, i)] + sd[(j, j)])
+            });
+            let err = (&x - &want).norm_max() / want.norm_max();
+            assert!(err < 1e-10, "fast first {fast_first}: {err:e}");
         }
     }
 
