@@ -16,7 +16,15 @@ it reports medians of:
 - AB13DD (the L-infinity norm of the error system G - Gr, tol 1e-10), in process;
 - `cauer reduce --ss FILE --order r --json` and the same with `--no-hinf`, as processes
   (including process start, JSON reading and writing);
-and the relative difference between cauer's measured error and AB13DD's.
+and the relative difference between cauer's measured error and AB13DD's on the same G - Gr.
+
+Both are then compared with a reference: `sigma_max(G(jw) - Gr(jw))` at cauer's and at AB13DD's
+peak frequency (the larger of the two), each `(jw I - A)^{-1} B` solved in double precision and
+refined three times with residuals in extended precision (`numpy.longdouble`, 64-bit mantissa on
+x86) and `G - Gr` formed in extended precision. The error system subtracts two responses of
+similar size (`|G| / |G - Gr|` is about 5e4 on the bench system of order 400), so any method
+that evaluates them in double precision, AB13DD included, carries an error of about
+`eps cond |G| / |G - Gr|` in the norm; the reference does not.
 
 The slycot times exclude Python's start-up and `import slycot` (about 0.3 s), which favours
 slycot; the cauer times include everything a user waits for.
@@ -115,6 +123,24 @@ def slycot_times(a, b, c, d, r, repeats):
     return t_bt, t_h, gpeak, fpeak, hsv
 
 
+def refined_sigma(a, b, c, d, ar, br, cr, dr, w):
+    """sigma_max(G(jw) - Gr(jw)) with extended-precision residuals (see the module docs)."""
+    ld = np.clongdouble
+
+    def response(a, b, c, d):
+        n = a.shape[0]
+        m = 1j * w * np.eye(n) - a
+        x = np.linalg.solve(m, b.astype(complex))
+        xl = x.astype(ld)
+        for _ in range(3):
+            res = b.astype(ld) - m.astype(ld) @ xl
+            xl = xl + np.linalg.solve(m, res.astype(complex)).astype(ld)
+        return d.astype(ld) + c.astype(ld) @ xl
+
+    e = response(a, b, c, d) - response(ar, br, cr, dr)
+    return float(np.linalg.svd(e.astype(complex), compute_uv=False)[0])
+
+
 def cauer_time(path, r, extra, repeats):
     cmd = [CAUER, "reduce", "--ss", path, "--order", str(r), "--json"] + extra
     ts = []
@@ -146,8 +172,9 @@ def main():
                 json.dump(generate(n, 1000 + n), f)
         paths.append(p)
     print("| n | AB09AD | AB13DD | AB09AD + AB13DD | cauer reduce --no-hinf | cauer reduce | "
-          "ratio | error (cauer) | error (AB13DD, its Gr) | rel. diff, same G - Gr |")
-    print("|---|---|---|---|---|---|---|---|---|---|")
+          "ratio | error (cauer) | error (AB13DD, its Gr) | rel. diff, same G - Gr | "
+          "cauer vs reference | AB13DD vs reference |")
+    print("|---|---|---|---|---|---|---|---|---|---|---|---|")
     for path in paths:
         d, (a, b, c, dd) = load(path)
         n = a.shape[0]
@@ -167,12 +194,21 @@ def main():
         ae[n:, n:] = ar
         be = np.vstack([b, br])
         ce = np.hstack([c, -cr])
-        gpeak_same, _ = slycot.ab13dd("C", "I", "N", "D", n + nr, 1, 1, ae, np.eye(n + nr), be, ce,
-                                      np.zeros((1, 1)), 1e-10)
+        gpeak_same, fpeak_same = slycot.ab13dd("C", "I", "N", "D", n + nr, 1, 1, ae, np.eye(n + nr),
+                                               be, ce, dd - np.array(out["D"], dtype=float), 1e-10)
         rel = abs(err - gpeak_same) / gpeak_same
+        w_c = out["hinf_error"]["omega"]
+        dr = np.array(out["D"], dtype=float)
+        ref = max(
+            refined_sigma(a, b, c, dd, ar, br, cr, dr, w)
+            for w in (w_c, fpeak_same)
+            if w is not None and np.isfinite(w)
+        )
+        rel_c = abs(err - ref) / ref
+        rel_s = abs(gpeak_same - ref) / ref
         print(f"| {n} | {t_bt*1e3:.1f} ms | {t_h*1e3:.1f} ms | {(t_bt+t_h)*1e3:.1f} ms | "
               f"{t_nh*1e3:.1f} ms | {t_c*1e3:.1f} ms | {t_c/(t_bt+t_h):.2f} | {err:.12e} | "
-              f"{gpeak:.12e} | {rel:.1e} |", flush=True)
+              f"{gpeak:.12e} | {rel:.1e} | {rel_c:.1e} | {rel_s:.1e} |", flush=True)
 
 
 if __name__ == "__main__":

@@ -32,6 +32,9 @@
 //! of order n x n is formed. The bound `2 sum_{i>r} sigma_i` is evaluated on the computed values
 //! (approximate: the values beyond the factors' rank are not known; the report says so).
 //!
+//! A numerically singular `A` (the solution of `A x = v` beyond `|v| / (eps |A|)` by a factor
+//! 1e-3) is [`ReductionError::MarginallyStable`] with the Rayleigh quotient of `x` as the pole;
+//! Ritz values all on or right of the axis are [`ReductionError::Unstable`] (or marginal).
 //! A shift that makes `A + p I` singular is [`ReductionError::SingularShift`]; a residual
 //! still above the tolerance after `max_steps` is [`ReductionError::AdiNoConvergence`] with the
 //! steps and the residual.
@@ -453,6 +456,24 @@ pub fn gramian_factors_lradi(
         v0 = Mat::from_fn(n, 1, |_, _| 1.0);
     }
     let a = &sys.A;
+    // A (numerically) singular A, a pole at the origin, leaves the sparse LU without an error
+    // but with a solution of A x = v0 far beyond |v0| / (eps |A|); the Rayleigh quotient
+    // x^T A x / x^T x = x^T v0 / x^T x estimates the eigenvalue nearest the origin.
+    {
+        let mut x = v0.clone();
+        lu0.solve_in_place_with_conj(Conj::No, x.as_mut());
+        let anorm = a.val().iter().fold(0.0f64, |m, v| m.max(v.abs()));
+        let (xn, vn) = (x.norm_l2(), v0.norm_l2());
+        if !xn.is_finite() || anorm * xn > 1e-3 / f64::EPSILON * vn {
+            let re = if xn.is_finite() && xn > 0.0 {
+                let xv: f64 = (0..n).map(|i| x[(i, 0)] * v0[(i, 0)]).sum();
+                xv / (xn * xn)
+            } else {
+                0.0
+            };
+            return Err(ReductionError::MarginallyStable { re, im: 0.0 });
+        }
+    }
     let plus = ritz_values(&|x| spmm(a, x), &v0, opts.arnoldi_steps);
     let minus = ritz_values(
         &|x| {
@@ -669,6 +690,44 @@ mod tests {
             let (a, b) = (tr.hsv[k], dense.hsv[k]);
             assert!((a - b).abs() <= 1e-6 * dense.hsv[0], "hsv {k}: {a} vs {b}");
         }
+    }
+
+    #[test]
+    fn singular_and_unstable_sparse_systems_are_named() {
+        // The RC line with its last node floating (no resistor to ground): A is singular, a
+        // pole at the origin; the error names it (before this check the iteration ran its 400
+        // steps and reported a residual of 2e-2).
+        let n = 50;
+        let mut t = Vec::new();
+        for i in 0..n {
+            let deg = usize::from(i > 0) + usize::from(i + 1 < n);
+            t.push((i, i, -(deg as f64)));
+            if i + 1 < n {
+                t.push((i, i + 1, 1.0));
+                t.push((i + 1, i, 1.0));
+            }
+        }
+        let a = crate::reduction::sparse::SparseMatrix::from_triplets(n, t).unwrap();
+        let b = Mat::from_fn(n, 1, |i, _| if i == 0 { 1.0 } else { 0.0 });
+        let c = Mat::from_fn(1, n, |_, j| if j == 0 { 1.0 } else { 0.0 });
+        let sys = SparseStateSpace::new(&a, b.clone(), c.clone(), Mat::zeros(1, 1)).unwrap();
+        let e = sparse_balanced_truncation(&sys, OrderChoice::Fixed(4), &AdiOptions::default())
+            .unwrap_err();
+        assert!(
+            matches!(e, ReductionError::MarginallyStable { re, im }
+                if re.abs() < 1e-10 && im == 0.0),
+            "{e}"
+        );
+        // Every diagonal entry positive: all poles in the right half plane.
+        let t: Vec<_> = (0..n).map(|i| (i, i, 1.0 + i as f64)).collect();
+        let a = crate::reduction::sparse::SparseMatrix::from_triplets(n, t).unwrap();
+        let sys = SparseStateSpace::new(&a, b, c, Mat::zeros(1, 1)).unwrap();
+        let e = sparse_balanced_truncation(&sys, OrderChoice::Fixed(4), &AdiOptions::default())
+            .unwrap_err();
+        assert!(
+            matches!(e, ReductionError::Unstable { re, .. } if re > 0.0),
+            "{e}"
+        );
     }
 
     #[test]
