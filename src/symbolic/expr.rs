@@ -167,25 +167,7 @@ pub fn eval_expr(expr: &Expr, env: &Env) -> Result<SymRational, EvalError> {
                     Ok(r)
                 }
                 BinaryOp::Pow => {
-                    let n = b
-                        .as_constant()
-                        .filter(|c| c.denom().is_one())
-                        .and_then(|c| c.numer().to_i64())
-                        .ok_or(EvalError {
-                            kind: EvalErrorKind::NonIntegerExponent,
-                            span: rhs.span,
-                        })?;
-                    if n.unsigned_abs() > u64::from(MAX_EXPONENT) {
-                        return Err(EvalError {
-                            kind: EvalErrorKind::TooLarge(LimitExceeded::new(
-                                "the exponent",
-                                n,
-                                MAX_EXPONENT,
-                                "cauer::limits::MAX_EXPONENT",
-                            )),
-                            span: rhs.span,
-                        });
-                    }
+                    let n = exponent(b.as_constant(), rhs.span)?;
                     check_power(&a, n.unsigned_abs())
                         .map_err(|l| err(EvalErrorKind::TooLarge(l)))?;
                     a.pow(n).map_err(|e| match e {
@@ -199,6 +181,30 @@ pub fn eval_expr(expr: &Expr, env: &Env) -> Result<SymRational, EvalError> {
             callee: callee.dotted(),
         })),
     }
+}
+
+/// The exponent of `^`: the value of its right operand, which must be an integer constant of
+/// at most [`MAX_EXPONENT`] in magnitude (the limit is checked before any power is formed).
+fn exponent(value: Option<Rational>, span: Span) -> Result<i64, EvalError> {
+    let n = value
+        .filter(|c| c.denom().is_one())
+        .and_then(|c| c.numer().to_i64())
+        .ok_or(EvalError {
+            kind: EvalErrorKind::NonIntegerExponent,
+            span,
+        })?;
+    if n.unsigned_abs() > u64::from(MAX_EXPONENT) {
+        return Err(EvalError {
+            kind: EvalErrorKind::TooLarge(LimitExceeded::new(
+                "the exponent",
+                n,
+                MAX_EXPONENT,
+                "cauer::limits::MAX_EXPONENT",
+            )),
+            span,
+        });
+    }
+    Ok(n)
 }
 
 /// The largest degree of `f` in any one variable, numerator or denominator.
@@ -353,25 +359,9 @@ pub fn eval_in_s(expr: &Expr) -> Result<RationalFunction<Rational>, EvalError> {
             let a = eval_in_s(lhs)?;
             if *op == BinaryOp::Pow {
                 let b = eval_in_s(rhs)?;
-                let n = (b.den().degree_or_zero() == 0 && b.num().degree_or_zero() == 0)
-                    .then(|| b.num().coeff(0) / b.den().coeff(0))
-                    .filter(|c| c.denom().is_one())
-                    .and_then(|c| c.numer().to_i64())
-                    .ok_or(EvalError {
-                        kind: EvalErrorKind::NonIntegerExponent,
-                        span: rhs.span,
-                    })?;
-                if n.unsigned_abs() > u64::from(MAX_EXPONENT) {
-                    return Err(EvalError {
-                        kind: EvalErrorKind::TooLarge(LimitExceeded::new(
-                            "the exponent",
-                            n,
-                            MAX_EXPONENT,
-                            "cauer::limits::MAX_EXPONENT",
-                        )),
-                        span: rhs.span,
-                    });
-                }
+                let constant = (b.den().degree_or_zero() == 0 && b.num().degree_or_zero() == 0)
+                    .then(|| b.num().coeff(0) / b.den().coeff(0));
+                let n = exponent(constant, rhs.span)?;
                 let d = degree(&a).saturating_mul(n.unsigned_abs() as usize);
                 if d > MAX_DEGREE {
                     return Err(too_large(d));
