@@ -231,6 +231,16 @@ pub fn auto_range(curves: &[Curve]) -> (f64, f64) {
     (10f64.powf(a), 10f64.powf(b))
 }
 
+/// An axis of function values in `unit`; a dimensionless one (`1`) says so in its title
+/// instead of showing `(1)`.
+fn value_axis(make: fn(&str, &str) -> Axis, quantity: &str, unit: &str) -> Axis {
+    if unit == "1" || unit.is_empty() {
+        make(&format!("{quantity}, dimensionless"), "")
+    } else {
+        make(quantity, unit)
+    }
+}
+
 /// The curves grouped by unit, in order of first appearance.
 fn by_unit(curves: &[Curve]) -> Vec<(String, Vec<usize>)> {
     let mut groups: Vec<(String, Vec<usize>)> = Vec::new();
@@ -271,7 +281,7 @@ pub fn bode_figure(
         let mut mag = Plot::new(name)
             .size(760.0, 340.0)
             .x_axis(freq())
-            .y_axis(Axis::log("magnitude", unit));
+            .y_axis(value_axis(Axis::log, "magnitude", unit));
         for &k in members {
             let m: Vec<f64> = responses[k].iter().map(|z| z.norm()).collect();
             mag = mag.series(
@@ -328,8 +338,8 @@ pub fn nyquist_figure(
         };
         let mut plot = Plot::new(&name)
             .size(760.0, 520.0)
-            .x_axis(Axis::linear("real part", unit))
-            .y_axis(Axis::linear("imaginary part", unit));
+            .x_axis(value_axis(Axis::linear, "real part", unit))
+            .y_axis(value_axis(Axis::linear, "imaginary part", unit));
         for &k in members {
             let colour = PALETTE[k % PALETTE.len()];
             let v = FrequencyResponse::new(&curves[k].function).eval(&ws);
@@ -560,7 +570,7 @@ pub fn step_figure(
         let mut plot = Plot::new(if g == 0 { title } else { "" })
             .size(760.0, 380.0)
             .x_axis(Axis::linear("time", "s"))
-            .y_axis(Axis::linear("response per unit input", unit));
+            .y_axis(value_axis(Axis::linear, "response per unit input", unit));
         for &k in members {
             let (t, y) = step_response(&curves[k].name, &curves[k].function, horizon)?;
             plot = plot.series(
@@ -651,7 +661,7 @@ pub fn flagship_figures(
     let plot = Plot::new("Sea spectrum against the surface response (fig. 12)")
         .size(760.0, 440.0)
         .x_axis(Axis::log("frequency", "rad/s"))
-        .y_axis(Axis::linear("normalized magnitude", "1"))
+        .y_axis(Axis::linear("magnitude normalized to its peak, dimensionless", ""))
         .series(Series::line(
             "PM spectrum, Beaufort 6 (eq. 37)",
             ws.clone(),

@@ -69,6 +69,22 @@ pub fn check(model: &Model) -> Vec<Diagnostic> {
     diagnostics
 }
 
+/// The dimension of every parameter whose dimension the checker infers (from its unit or its
+/// expression), in source order. Parameters written as pure numbers, or whose dimension cannot be
+/// inferred, are left out.
+pub fn parameter_dimensions(model: &Model) -> Vec<(String, Dimension)> {
+    let mut checker = Checker::new(model);
+    checker.run();
+    model
+        .params
+        .iter()
+        .filter_map(|p| match checker.param_dims.get(p.name.name.as_str()) {
+            Some(Dim::Known(d)) => Some((p.name.name.clone(), *d)),
+            _ => None,
+        })
+        .collect()
+}
+
 struct Checker<'m> {
     model: &'m Model,
     diagnostics: Vec<Diagnostic>,

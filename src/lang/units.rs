@@ -357,6 +357,38 @@ fn domain_units(domain: Domain) -> DomainUnits {
     }
 }
 
+/// A dimension as an engineer writes its unit: the name a domain gives it when one does
+/// (`N*m*s/rad` for a rotational impedance, `Ohm`, `N*s/m`), else the base units
+/// ([`Dimension`]'s `Display`, `kg/s`), and `1` when dimensionless.
+pub fn unit_label(d: Dimension) -> String {
+    if d == Dimension::NONE {
+        return "1".into();
+    }
+    for domain in [
+        Domain::Translational,
+        Domain::Rotational,
+        Domain::Electrical,
+        Domain::Hydraulic,
+    ] {
+        let u = domain_units(domain);
+        let t = Dimension::TIME;
+        let dims = [
+            u.effort,
+            u.flow,
+            u.effort / u.flow,
+            u.effort * t / u.flow,
+            u.flow * t / u.effort,
+            u.effort / (u.flow * t),
+            u.effort / u.flow,
+            u.flow / u.effort,
+        ];
+        if let Some(k) = dims.iter().position(|x| *x == d) {
+            return u.names[k].into();
+        }
+    }
+    d.to_string()
+}
+
 /// What a value stands for, which fixes its expected dimension in a domain.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
 pub enum Quantity {

@@ -17,43 +17,53 @@ pub struct Rendered {
     pub csv: String,
 }
 
-fn rendered(f: Figure) -> Rendered {
-    Rendered {
-        svg: f.to_svg(),
-        csv: f.to_csv(),
+impl Rendered {
+    /// The SVG and the CSV of a figure.
+    pub fn of(f: Figure) -> Rendered {
+        Rendered {
+            svg: f.to_svg(),
+            csv: f.to_csv(),
+        }
     }
 }
 
-fn curves(named: &[(String, Rf)]) -> Vec<Curve> {
-    named
-        .iter()
-        .map(|(name, f)| Curve::new(name, f.clone(), ""))
-        .collect()
+fn rendered(f: Figure) -> Rendered {
+    Rendered::of(f)
 }
 
-/// A Bode plot of the named functions over the range their poles and zeros span.
-pub fn bode(title: &str, named: &[(String, Rf)]) -> Result<Rendered, FigureError> {
-    figures::bode_figure(title, &curves(named), None, &FrequencyOptions::default()).map(rendered)
+/// A Bode plot of the curves over `options` (by default the range their poles and zeros span).
+pub fn bode(
+    title: &str,
+    curves: &[Curve],
+    options: &FrequencyOptions,
+) -> Result<Rendered, FigureError> {
+    figures::bode_figure(title, curves, None, options).map(rendered)
 }
 
-/// A Nyquist diagram of the named functions.
-pub fn nyquist(title: &str, named: &[(String, Rf)]) -> Result<Rendered, FigureError> {
-    figures::nyquist_figure(title, &curves(named), &FrequencyOptions::default()).map(rendered)
+/// A Nyquist diagram of the curves.
+pub fn nyquist(
+    title: &str,
+    curves: &[Curve],
+    options: &FrequencyOptions,
+) -> Result<Rendered, FigureError> {
+    figures::nyquist_figure(title, curves, options).map(rendered)
 }
 
-/// The poles and zeros of the named functions.
-pub fn pole_zero(title: &str, named: &[(String, Rf)]) -> Result<Rendered, FigureError> {
-    Ok(rendered(figures::pole_zero_figure(title, &curves(named))))
+/// The poles and zeros of the curves.
+pub fn pole_zero(title: &str, curves: &[Curve]) -> Result<Rendered, FigureError> {
+    Ok(rendered(figures::pole_zero_figure(title, curves)))
 }
 
-/// The unit-step responses of the named functions (proper functions only).
-pub fn step(title: &str, named: &[(String, Rf)]) -> Result<Rendered, FigureError> {
-    figures::step_figure(title, &curves(named), None).map(rendered)
+/// The unit-step responses of the curves (proper functions only), over `span` seconds or the
+/// automatic horizon.
+pub fn step(title: &str, curves: &[Curve], span: Option<f64>) -> Result<Rendered, FigureError> {
+    figures::step_figure(title, curves, span).map(rendered)
 }
 
 /// Figure 12 of the report: the Pierson-Moskowitz spectrum and its shaping filter against the
 /// natural and desired responses.
 pub fn sea_spectrum(natural: &Rf, desired: &Rf) -> Result<Rendered, FigureError> {
+    // The report's figure 12: the natural and desired responses against the spectrum.
     let all =
         figures::flagship_figures(natural, desired, None, None, &FrequencyOptions::default())?;
     all.into_iter()

@@ -16,11 +16,14 @@ use crate::lang::ast::{
     Argument, BinaryOp, Derivation, Expr, ExprKind, Path, PlotKind, RealizationForm,
     ReductionMethod, Span, Step, StepKind,
 };
+use crate::figures::Curve;
 use crate::lang::builtins::{self, RealizeOption, Scenario};
+use crate::lang::units::{self, Quantity};
 use crate::lang::diagnostic::{line_col, render_at, Severity, Snippet};
 use crate::number::{format_f64, Rational, Scalar};
 use crate::poly::{FunctionData, Limit, Poly, RationalFunction};
 use crate::published::{self, Subject};
+use crate::figures::FrequencyOptions;
 use crate::realization::{Method, Realization};
 use crate::reduction::{reduce_transfer_function, OrderChoice, ReduceMethod, ReduceOptions};
 use crate::symbolic::{eval_expr, SymRational};
@@ -309,6 +312,9 @@ pub struct StepRecord {
     /// How it ended.
     #[serde(flatten)]
     pub outcome: StepOutcome,
+    /// The names of the files this step made (with [`RunOptions::figures`]), in order: each
+    /// figure's SVG followed by the CSV of its series, schematics, SPICE netlists, TikZ.
+    pub files: Vec<String>,
     /// Wall time of the step in milliseconds (not serialized, so that `results.json` of two
     /// runs of one model are identical).
     #[serde(skip)]
@@ -460,10 +466,34 @@ pub(super) struct Run<'a> {
     results: BTreeMap<String, StepResult>,
     /// The desired response of the last synthesis, for the sea-state figure.
     desired: Option<Rf>,
+    /// The unit of each named function (`N*m*s/rad`), for the axes of its figures: from the
+    /// checker's dimension of a parameter, the domain of a synthesized unknown or response, the
+    /// function a reduction came from, or the domain a function is realized in.
+    units: BTreeMap<String, String>,
     files: Vec<OutputFile>,
 }
 
 impl<'a> Run<'a> {
+    /// The unit of a named function's values; `1` when it is not known (a dimensionless ratio,
+    /// or a parameter written as pure numbers).
+    fn unit(&self, name: &str) -> String {
+        self.units.get(name).cloned().unwrap_or_else(|| "1".into())
+    }
+
+    /// A curve of a named function with its unit.
+    fn curve(&self, label: &str, name: &str, f: &Rf) -> Curve {
+        Curve::new(label, f.clone(), &self.unit(name))
+    }
+
+    /// The domain of a chain or bond graph, when it names one.
+    fn model_domain(&self, model: &str) -> Option<crate::lang::ast::Domain> {
+        let m = &self.loaded.model;
+        m.chain(model)
+            .and_then(|c| c.domain)
+            .or_else(|| m.bond_graph(model).and_then(|g| g.domain))
+            .map(|d| d.domain)
+    }
+
     /// The value of a named exact function, or of a parameter that is a function of `s` (with
     /// the model's limits, such as `K -> inf`, applied).
     pub(super) fn function(&self, name: &str, span: Span) -> Result<Rf, Fail> {
@@ -572,6 +602,10 @@ pub fn run(loaded: &Loaded, options: &RunOptions) -> RunReport {
         missing: BTreeMap::new(),
         results: BTreeMap::new(),
         desired: None,
+        units: crate::lang::parameter_dimensions(&loaded.model)
+            .into_iter()
+            .map(|(name, d)| (name, units::unit_label(d)))
+            .collect(),
         files: Vec::new(),
     };
     let model = &loaded.model;
@@ -601,6 +635,7 @@ pub fn run(loaded: &Loaded, options: &RunOptions) -> RunReport {
             .trim()
             .to_string();
         let started = std::time::Instant::now();
+        let files_before = run.files.len();
         let outcome = match execute(&mut run, step) {
             Ok(out) => {
                 if let StepResult::Comparison(c) = &out.result {
@@ -653,6 +688,10 @@ pub fn run(loaded: &Loaded, options: &RunOptions) -> RunReport {
             line,
             column,
             outcome,
+            files: run.files[files_before..]
+                .iter()
+                .map(|f| f.name.clone())
+                .collect(),
             elapsed_ms: started.elapsed().as_secs_f64() * 1e3,
         });
     }
@@ -1062,6 +1101,31 @@ fn response_target(
     Ok((target, name, condition))
 }
 
+/// The unit of a response `signal(X)/signal(Y)` in `domain`: an impedance (effort over flow),
+/// an admittance (flow over effort) or `1` (a ratio of like signals).
+fn response_unit(lhs: &Expr, domain: crate::lang::ast::Domain) -> Option<String> {
+    let ExprKind::Binary {
+        op: BinaryOp::Div,
+        lhs: top,
+        rhs: bottom,
+    } = &lhs.kind
+    else {
+        return None;
+    };
+    let signal = |e: &Expr| match &e.kind {
+        ExprKind::Call { callee, .. } => Some(callee.dotted()),
+        _ => None,
+    };
+    Some(
+        match (signal(top)?.as_str(), signal(bottom)?.as_str()) {
+            ("effort", "flow") => Quantity::Impedance.unit_name(domain),
+            ("flow", "effort") => Quantity::Admittance.unit_name(domain),
+            _ => "1",
+        }
+        .to_string(),
+    )
+}
+
 /// The roots of an exact polynomial from its square-free decomposition: rational roots exactly
 /// (a linear square-free factor or a quadratic with a square discriminant), the others
 /// numerically, each with its multiplicity. A double root stays one double root instead of a
@@ -1158,6 +1222,23 @@ fn synthesize(
     };
     run.functions
         .insert(unknown.to_string(), symbol_value.clone());
+    if let Some(d) = run.model_domain(model) {
+        // The section holds an impedance (series) or an admittance (shunt); the unknown's
+        // symbol is that value or its reciprocal.
+        let series = matches!(solution.kind, UnknownKind::SeriesImpedance);
+        let direct = matches!(relation, UnknownIn::Direct);
+        let q = if series == direct {
+            Quantity::Impedance
+        } else {
+            Quantity::Admittance
+        };
+        run.units
+            .insert(unknown.to_string(), q.unit_name(d).to_string());
+        if let Some(u) = response_unit(lhs, d) {
+            run.units.insert("natural".into(), u.clone());
+            run.units.insert("desired".into(), u);
+        }
+    }
     if let Ok(natural) = &natural_or {
         run.functions.insert("natural".to_string(), natural.clone());
     }
@@ -1193,11 +1274,13 @@ fn synthesize(
     if let Ok(natural) = &natural_or {
         let file = format!("responses_{unknown}.svg");
         let curves = [
-            ("natural".to_string(), natural.clone()),
-            ("desired".to_string(), desired.clone()),
+            run.curve("natural", "natural", natural),
+            run.curve("desired", "desired", &desired),
         ];
         let title = format!("Natural and desired response {entry_name} of `{model}`");
-        run.figure(&file, || figures::bode(&title, &curves));
+        run.figure(&file, || {
+            figures::bode(&title, &curves, &FrequencyOptions::default())
+        });
     }
     Ok(StepOut {
         summary: format!(
@@ -1295,6 +1378,9 @@ fn reduce(
     let reduced = Rf::from_f64_exact(&reduced_f64)?;
     run.functions.insert(result.to_string(), reduced.clone());
     run.from_float.insert(result.to_string(), true);
+    if let Some(u) = run.units.get(name).cloned() {
+        run.units.insert(result.to_string(), u);
+    }
     let exact_pr = crate::passivity::is_positive_real(&reduced);
     let lead = rd[0];
     let method_name = match method {
@@ -1338,15 +1424,16 @@ fn reduce(
         }
     ));
     let curves = [
-        (
-            format!("{name} (order {})", z.den().degree_or_zero()),
-            z.clone(),
+        run.curve(
+            &format!("{name} (order {})", z.den().degree_or_zero()),
+            name,
+            z,
         ),
-        (format!("{result} (order {order})"), reduced.clone()),
+        run.curve(&format!("{result} (order {order})"), result, &reduced),
     ];
     let title = format!("`{name}` against its reduction `{result}`");
     run.figure(&format!("reduction_{result}.svg"), || {
-        figures::bode(&title, &curves)
+        figures::bode(&title, &curves, &FrequencyOptions::default())
     });
     Ok(StepOut {
         summary: format!(
@@ -1450,6 +1537,19 @@ fn realize(
         }
     };
     let (realization, circuit) = domain::realize_in(z, method, &domain)?;
+    // A function without a unit of its own is an impedance in the domain it is realized in (a
+    // motor's electrical network realizes a rotational impedance).
+    if !run.units.contains_key(name) {
+        let d = match &domain {
+            Domain::Translational { .. } => crate::lang::ast::Domain::Translational,
+            Domain::Rotational | Domain::Electrical { mapping: ElectricalMapping::Motor { .. } } => {
+                crate::lang::ast::Domain::Rotational
+            }
+            Domain::Electrical { .. } => crate::lang::ast::Domain::Electrical,
+        };
+        run.units
+            .insert(name.to_string(), Quantity::Impedance.unit_name(d).to_string());
+    }
     let doc = crate::emit::Document {
         name: result,
         function: z,
@@ -1462,9 +1562,9 @@ fn realize(
     run.file(format!("{result}_{dname}.svg"), || {
         crate::emit::svg::emit(&doc)
     });
-    if matches!(domain, Domain::Electrical { .. }) {
-        run.file(format!("{result}.cir"), || crate::emit::spice::emit(&doc));
-    }
+    // Every domain gets a netlist: mechanical networks through the force-current analogy (the
+    // mapping is in the netlist's comments), the motor as a gyrator subcircuit.
+    run.file(format!("{result}.cir"), || crate::emit::spice::emit(&doc));
     Ok(StepOut {
         summary: format!("realized `{name}` as `{result}` in the {dname} domain (verified)"),
         text,
@@ -1491,7 +1591,8 @@ fn plot(
 ) -> Result<StepOut, Fail> {
     let mut curves = Vec::new();
     for t in targets {
-        curves.push((t.name.clone(), run.function(&t.name, t.span)?));
+        let f = run.function(&t.name, t.span)?;
+        curves.push(run.curve(&t.name, &t.name, &f));
     }
     let names: Vec<String> = targets.iter().map(|t| t.name.clone()).collect();
     let list = names.join(", ");
@@ -1512,10 +1613,18 @@ fn plot(
     };
     // The step response is computed even without figures: an improper function fails here.
     let figure = match kind {
-        PlotKind::Bode => figures::bode(&format!("Bode plot of {list}"), &curves),
-        PlotKind::Nyquist => figures::nyquist(&format!("Nyquist diagram of {list}"), &curves),
+        PlotKind::Bode => figures::bode(
+            &format!("Bode plot of {list}"),
+            &curves,
+            &FrequencyOptions::default(),
+        ),
+        PlotKind::Nyquist => figures::nyquist(
+            &format!("Nyquist diagram of {list}"),
+            &curves,
+            &FrequencyOptions::default(),
+        ),
         PlotKind::PoleZero => figures::pole_zero(&format!("Poles and zeros of {list}"), &curves),
-        PlotKind::Step => figures::step(&format!("Step response of {list}"), &curves),
+        PlotKind::Step => figures::step(&format!("Step response of {list}"), &curves, None),
     }
     .map_err(|e| Fail::at(span, e.to_string()))?;
     let file = format!("{prefix}_{}.svg", names.join("_"));
@@ -1577,8 +1686,8 @@ fn simulate(run: &mut Run<'_>, scenario: &crate::lang::ast::Ident) -> Result<Ste
             format_f64(c.ratio, 3)
         ));
     }
-    run.file(format!("{}.svg", result.name), || {
-        crate::sim::figures::maneuver_figure(&result)
+    run.figure(&format!("{}.svg", result.name), || {
+        Ok(figures::Rendered::of(crate::sim::figures::maneuver_plots(&result)))
     });
     Ok(StepOut {
         summary: format!(
@@ -1631,11 +1740,15 @@ fn simulate_sea_state(run: &mut Run<'_>) -> Result<StepOut, Fail> {
     for d in &designs {
         results.push(sea_state::simulate(&plant, d, &sea, &mut |_| {})?);
     }
-    run.file("sea-state.svg".into(), || {
-        crate::sim::figures::sea_state_figure(&results)
+    run.figure("sea-state.svg", || {
+        Ok(figures::Rendered::of(crate::sim::figures::sea_state_plots(
+            &results,
+        )))
     });
-    run.file("sea-state-response.svg".into(), || {
-        crate::sim::figures::response_figure(&plant, &designs, &sea)
+    run.figure("sea-state-response.svg", || {
+        Ok(figures::Rendered::of(crate::sim::figures::response_plots(
+            &plant, &designs, &sea,
+        )))
     });
     if let (Some(natural), Some(desired)) =
         (run.functions.get("natural").cloned(), run.desired.clone())
