@@ -18,7 +18,8 @@ use std::time::Instant;
 pub struct RunArgs {
     /// The `.bg` model to run.
     pub file: PathBuf,
-    /// Write report.md, SVG plots and schematics, the SPICE netlist and results.json here.
+    /// Write report.md, report.html, SVG plots with the CSV of their numbers, schematics, SPICE
+    /// netlists and results.json here.
     #[arg(long, value_name = "DIR")]
     pub out: Option<PathBuf>,
     /// Print the JSON document of all results on stdout instead of the text report.
@@ -66,6 +67,10 @@ pub fn run(args: &RunArgs) -> anyhow::Result<()> {
             .map(|f| (f.name.clone(), f.contents.clone()))
             .collect();
         files.push(("report.md".into(), model::render_markdown(&report)));
+        files.push((
+            "report.html".into(),
+            model::render_html(&report, &report.files),
+        ));
         files.push((
             "results.json".into(),
             serde_json::to_string_pretty(&report)? + "\n",

@@ -43,6 +43,7 @@ pub mod derive;
 mod eval;
 pub mod figures;
 mod load;
+pub mod report;
 mod runner;
 mod text;
 
@@ -53,7 +54,8 @@ pub use runner::{
     ReductionResult, RunOptions, RunReport, SeaStateResult, SimulationResult, SplitResult,
     StepOutcome, StepRecord, StepResult, SynthesisResult,
 };
-pub use text::{render_markdown, render_step_text, render_text};
+pub use report::{render_html, render_markdown};
+pub use text::{render_step_text, render_text};
 
 use std::fmt;
 

@@ -1,4 +1,4 @@
-//! Renderings of a run for people: the terminal text and `report.md`.
+//! The terminal rendering of a run (`report.md` and `report.html` are in `report`).
 
 use super::runner::{RunReport, StepOutcome, StepRecord};
 use crate::number::format_f64;
@@ -52,34 +52,4 @@ pub fn render_text(r: &RunReport) -> String {
         text.push_str(&comparison_table(r));
     }
     text
-}
-
-/// `report.md`: the text report, a summary of failures, and the errata of the design report
-/// that the run's comparisons touch (and only those).
-pub fn render_markdown(r: &RunReport) -> String {
-    let mut md = render_text(r);
-    let failed: Vec<&StepRecord> = r.failures().collect();
-    if !failed.is_empty() {
-        md.push_str("## Steps that did not run\n\n");
-        for s in failed {
-            let why = match &s.outcome {
-                StepOutcome::Failed { diagnostic, .. } => diagnostic.message.clone(),
-                StepOutcome::Skipped { reason, .. } => reason.clone(),
-                StepOutcome::Done { .. } => continue,
-            };
-            md.push_str(&format!(
-                "- step {} (line {}): `{}`: {why}\n",
-                s.step, s.line, s.statement
-            ));
-        }
-        md.push('\n');
-    }
-    if !r.errata.is_empty() {
-        md.push_str("## Where the report is inconsistent, and what cauer does\n\n");
-        for (id, text) in &r.errata {
-            md.push_str(&format!("- {id}: {text}.\n"));
-        }
-        md.push_str("\nThe evidence for each item is in `docs/errata.md` of cauer.\n");
-    }
-    md
 }
