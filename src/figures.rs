@@ -32,11 +32,11 @@ use std::fmt;
 
 type Rf = RationalFunction<Rational>;
 
-/// The largest number of frequency points of a sweep.
-pub const MAX_POINTS: usize = 100_000;
+/// The largest number of frequency points of a sweep ([`crate::limits::MAX_FREQUENCY_POINTS`]).
+pub const MAX_POINTS: usize = crate::limits::MAX_FREQUENCY_POINTS;
 
-/// The longest step-response horizon in seconds.
-pub const MAX_HORIZON: f64 = 1e6;
+/// The longest step-response horizon in seconds ([`crate::limits::MAX_STEP_HORIZON`]).
+pub const MAX_HORIZON: f64 = crate::limits::MAX_STEP_HORIZON;
 
 /// A function to draw, with its legend name and the unit of its values.
 #[derive(Debug, Clone, PartialEq)]
@@ -231,14 +231,10 @@ pub fn auto_range(curves: &[Curve]) -> (f64, f64) {
     (10f64.powf(a), 10f64.powf(b))
 }
 
-/// An axis of function values in `unit`; a dimensionless one (`1`) says so in its title
-/// instead of showing `(1)`.
+/// An axis of function values in `unit` (a dimensionless one, `1`, is titled
+/// `dimensionless` by [`Axis::title`]).
 fn value_axis(make: fn(&str, &str) -> Axis, quantity: &str, unit: &str) -> Axis {
-    if unit == "1" || unit.is_empty() {
-        make(&format!("{quantity}, dimensionless"), "")
-    } else {
-        make(quantity, unit)
-    }
+    make(quantity, if unit.is_empty() { "1" } else { unit })
 }
 
 /// The curves grouped by unit, in order of first appearance.
@@ -661,7 +657,7 @@ pub fn flagship_figures(
     let plot = Plot::new("Sea spectrum against the surface response (fig. 12)")
         .size(760.0, 440.0)
         .x_axis(Axis::log("frequency", "rad/s"))
-        .y_axis(Axis::linear("magnitude normalized to its peak, dimensionless", ""))
+        .y_axis(Axis::linear("magnitude normalized to its peak", "1"))
         .series(Series::line(
             "PM spectrum, Beaufort 6 (eq. 37)",
             ws.clone(),

@@ -14,6 +14,14 @@
 //! | [`MAX_TERMS`] | the number of terms of a multivariate polynomial, after expansion | expression evaluation |
 //! | [`MAX_BAND_REJECT_ORDER`] | the order `n` of the band reject of eq. 39 | `synthesis::BandReject`, `plant::BandReject` |
 //! | [`MAX_SIMULATION_STEPS`] | output samples of a simulation (duration / step) | `sim` |
+//! | [`MAX_FREQUENCY_POINTS`] | the points of a frequency sweep (`plot bode Z ... points N`) | the checker, `figures` |
+//! | [`MAX_STEP_HORIZON`] | the time span of a step response in seconds (`plot step Z to T`) | the checker, `figures` |
+
+/// The largest number of frequency points of a sweep.
+pub const MAX_FREQUENCY_POINTS: usize = 100_000;
+
+/// The longest step-response horizon in seconds.
+pub const MAX_STEP_HORIZON: f64 = 1e6;
 
 /// The largest exponent `n` accepted in `x^n` (before nesting; the result is bounded by
 /// [`MAX_DEGREE`]).

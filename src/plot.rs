@@ -106,12 +106,13 @@ impl Axis {
         self
     }
 
-    /// The axis title, "label (unit)" or just "label".
+    /// The axis title, "label (unit)", "label (dimensionless)" for the unit `1`, or just
+    /// "label" without a unit.
     pub fn title(&self) -> String {
-        if self.unit.is_empty() {
-            self.label.clone()
-        } else {
-            format!("{} ({})", self.label, self.unit)
+        match self.unit.as_str() {
+            "" => self.label.clone(),
+            "1" => format!("{} (dimensionless)", self.label),
+            u => format!("{} ({u})", self.label),
         }
     }
 

@@ -342,7 +342,7 @@ fn run_with_a_failed_step_writes_what_succeeded_and_exits_non_zero() {
     let stderr = String::from_utf8_lossy(&out.stderr);
     assert!(stderr.contains("1 of 3 step(s) did not run"), "{stderr}");
     let md = std::fs::read_to_string(out_dir.join("report.md")).unwrap();
-    assert!(md.contains("## Step 2: FAILED"), "{md}");
+    assert!(md.contains("## Step 2: failed"), "{md}");
     assert!(md.contains("m.bg:4:"), "{md}");
     assert!(md.contains("## Step 3: `Z` is NOT positive real"), "{md}");
     let json: Value =
@@ -404,4 +404,99 @@ fn the_repository_refers_to_nothing_outside_it() {
         }
     }
     assert!(offenders.is_empty(), "{offenders:?}");
+}
+
+#[test]
+fn every_plot_option_of_the_table_is_accepted_by_check_and_applied_by_run() {
+    use builtins::PlotOption;
+    for o in builtins::PLOT_OPTIONS {
+        for kind in o.kinds {
+            let clause = match (o.id, *kind) {
+                (PlotOption::From, _) => "from 0.1 to 100".to_string(),
+                (PlotOption::To, "step") => "to 3".to_string(),
+                (PlotOption::To, _) => "from 0.5 to 50".to_string(),
+                (PlotOption::Points, _) => "points 37".to_string(),
+            };
+            let source = format!("cauer 1\nparam Z = 1/(s + 1)\nplot {kind} Z {clause}\n");
+            let check = model::check("t.bg", &source);
+            assert_eq!(check.errors, 0, "{source}: {:#?}", check.diagnostics);
+            let loaded = model::load("t.bg", &source).unwrap();
+            let report = model::run(&loaded, &RunOptions { figures: true });
+            assert!(report.succeeded(), "{source}: {:#?}", report.steps);
+            let csv = report
+                .files
+                .iter()
+                .find(|f| f.name.ends_with(".csv"))
+                .unwrap();
+            let rows: Vec<Vec<f64>> = csv
+                .contents
+                .lines()
+                .skip(1)
+                .map(|l| l.split(',').filter_map(|c| c.parse().ok()).collect())
+                .collect();
+            let first = rows.first().unwrap()[0];
+            let last = rows.last().unwrap()[0];
+            match (o.id, *kind) {
+                // The Nyquist CSV holds Re Z(jw) first: 1/(1 + w^2) at the ends of the sweep.
+                (PlotOption::From, "nyquist") => assert!(
+                    (first - 1.0 / 1.01).abs() < 1e-12 && (last - 1.0 / 10001.0).abs() < 1e-12,
+                    "{source}"
+                ),
+                (PlotOption::To, "nyquist") => {
+                    assert!((last - 1.0 / 2501.0).abs() < 1e-12, "{source}")
+                }
+                (PlotOption::From, _) => assert!(
+                    (first - 0.1).abs() < 1e-12 && (last - 100.0).abs() < 1e-9,
+                    "{source}"
+                ),
+                (PlotOption::To, "step") => assert!((last - 3.0).abs() < 1e-9, "{source}: {last}"),
+                (PlotOption::To, _) => assert!((last - 50.0).abs() < 1e-9, "{source}"),
+                (PlotOption::Points, "bode") => assert_eq!(rows.len(), 37, "{source}"),
+                (PlotOption::Points, _) => assert!(rows.len() >= 37, "{source}"),
+            }
+        }
+    }
+    // Options that do not apply, or are out of range, are E032 in the checker.
+    for bad in [
+        "plot poles Z from 1 to 10",
+        "plot bode Z from 10 to 1",
+        "plot bode Z from 1e-2",
+        "plot bode Z points 1",
+        "plot step Z from 1 to 2",
+        "plot bode Z points 10 points 20",
+    ] {
+        let source = format!("cauer 1\nparam Z = 1/(s + 1)\n{bad}\n");
+        let check = model::check("t.bg", &source);
+        assert!(
+            check.diagnostics.iter().any(|d| d.code == "E032"),
+            "{bad}: {:#?}",
+            check.diagnostics
+        );
+    }
+}
+
+#[test]
+fn derive_causality_and_plot_bondgraph_print_the_assignment_and_draw_it() {
+    let source = std::fs::read_to_string("examples/submarine_actuator.bg").unwrap();
+    let source = format!("{source}\nderive causality of shaft\nplot bondgraph surface\n");
+    let loaded = model::load("t.bg", &source).unwrap();
+    let report = model::run(&loaded, &RunOptions { figures: true });
+    let n = report.steps.len();
+    for (step, stem) in [(n - 2, "causality_shaft"), (n - 1, "bondgraph_surface")] {
+        let s = &report.steps[step];
+        let Some(StepResult::Causality(a)) = s.result() else {
+            panic!("{:#?}", s.outcome)
+        };
+        assert!(!a.bonds.is_empty());
+        let StepOutcome::Done { text, .. } = &s.outcome else {
+            unreachable!()
+        };
+        assert!(text.contains("integral"), "{text}");
+        assert_eq!(s.files, vec![format!("{stem}.svg"), format!("{stem}.tex")]);
+    }
+    let check = model::check(
+        "t.bg",
+        "cauer 1\nchain c {\n  series 1\n}\nplot bondgraph c\n",
+    );
+    assert!(check.diagnostics.iter().any(|d| d.code == "E030"));
 }

@@ -826,6 +826,33 @@ pub enum PlotKind {
     Step,
     /// `poles`: poles and zeros in the s-plane.
     PoleZero,
+    /// `bondgraph`: a drawing of a bond graph with its causal strokes.
+    BondGraph,
+}
+
+impl PlotKind {
+    /// The word of the statement (`bode`).
+    pub fn word(self) -> &'static str {
+        match self {
+            PlotKind::Bode => "bode",
+            PlotKind::Nyquist => "nyquist",
+            PlotKind::Step => "step",
+            PlotKind::PoleZero => "poles",
+            PlotKind::BondGraph => "bondgraph",
+        }
+    }
+}
+
+/// An option of a plot, `from 1e-2`, with its number kept as source text.
+#[derive(Clone, Debug, PartialEq, Eq)]
+pub struct PlotClause {
+    /// The option's word (`from`, `to`, `points`), looked up in
+    /// [`crate::lang::builtins::PLOT_OPTIONS`].
+    pub word: Ident,
+    /// The number as written.
+    pub value: String,
+    /// Where the number is.
+    pub value_span: Span,
 }
 
 /// The statements that ask for work.
@@ -887,12 +914,14 @@ pub enum StepKind {
         /// The name given to the network.
         result: Option<Ident>,
     },
-    /// `plot bode|nyquist|step|poles NAME...`.
+    /// `plot bode|nyquist|step|poles|bondgraph NAME... [from X] [to Y] [points N]`.
     Plot {
         /// The kind of plot.
         kind: PlotKind,
-        /// The functions on the plot.
+        /// The functions on the plot (the bond graph for `bondgraph`).
         targets: Vec<Ident>,
+        /// The options, in source order.
+        options: Vec<PlotClause>,
     },
     /// `simulate SCENARIO`: a named simulation scenario (`full-sweep`).
     Simulate {

@@ -241,6 +241,63 @@ pub fn realize_option(name: &str) -> Option<&'static StepOption> {
     REALIZE_OPTIONS.iter().find(|o| o.name == name)
 }
 
+/// Which option of `plot` an entry of [`PLOT_OPTIONS`] is.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
+pub enum PlotOption {
+    /// `from X`: the lowest frequency of a Bode plot or Nyquist diagram (rad/s).
+    From,
+    /// `to Y`: the highest frequency (rad/s) of a Bode plot or Nyquist diagram, or the end of a
+    /// step response (s).
+    To,
+    /// `points N`: the number of logarithmically spaced frequencies.
+    Points,
+}
+
+/// An option of `plot`: its word, the plot kinds that take it, and its unit.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub struct PlotOptionSpec {
+    /// Which option.
+    pub id: PlotOption,
+    /// The word, as written before its number.
+    pub name: &'static str,
+    /// The plot kinds that take it (`bode`, `nyquist`, `step`).
+    pub kinds: &'static [&'static str],
+    /// Its unit as written in the documentation, per kind where it differs.
+    pub unit: &'static str,
+    /// What it means.
+    pub doc: &'static str,
+}
+
+/// The options of `plot`. The grammar's `plot_word`, the checker and the runner read this table.
+pub const PLOT_OPTIONS: &[PlotOptionSpec] = &[
+    PlotOptionSpec {
+        id: PlotOption::From,
+        name: "from",
+        kinds: &["bode", "nyquist"],
+        unit: "rad/s",
+        doc: "the lowest frequency of the sweep (with `to`; default: a decade below the smallest pole or zero)",
+    },
+    PlotOptionSpec {
+        id: PlotOption::To,
+        name: "to",
+        kinds: &["bode", "nyquist", "step"],
+        unit: "rad/s (bode, nyquist), s (step)",
+        doc: "the highest frequency of the sweep (with `from`), or the end time of a step response (default: eight time constants of the slowest pole)",
+    },
+    PlotOptionSpec {
+        id: PlotOption::Points,
+        name: "points",
+        kinds: &["bode", "nyquist"],
+        unit: "",
+        doc: "the number of logarithmically spaced frequencies (default 400, at most 100000)",
+    },
+];
+
+/// The `plot` option named `name`.
+pub fn plot_option(name: &str) -> Option<&'static PlotOptionSpec> {
+    PLOT_OPTIONS.iter().find(|o| o.name == name)
+}
+
 /// Which simulation an entry of [`SCENARIOS`] is.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
 pub enum Scenario {

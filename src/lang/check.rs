@@ -1481,10 +1481,38 @@ impl<'m> Checker<'m> {
                         self.realize_options(options);
                     }
                 }
-                StepKind::Plot { targets, .. } => {
-                    for t in targets {
-                        self.result_target(t, &results);
+                StepKind::Plot {
+                    kind,
+                    targets,
+                    options,
+                } => {
+                    if *kind == PlotKind::BondGraph {
+                        for t in targets {
+                            match self.item(&t.name) {
+                                Some(Item::Graph(_)) => {}
+                                Some(Item::Chain(_)) => self.push(
+                                    Diagnostic::new(
+                                        DiagnosticKind::WrongItemKind {
+                                            name: t.name.clone(),
+                                            expected: "a bond graph".into(),
+                                            found: "a chain".into(),
+                                        },
+                                        t.span,
+                                    )
+                                    .with_hint("`plot bondgraph` draws a bond graph"),
+                                ),
+                                None => {
+                                    let names = self.model_names();
+                                    self.unknown_item(t, "bond graph", names, None);
+                                }
+                            }
+                        }
+                    } else {
+                        for t in targets {
+                            self.result_target(t, &results);
+                        }
                     }
+                    self.plot_options(*kind, options);
                 }
                 StepKind::Simulate { scenario } => self.scenario(scenario),
                 StepKind::Compare { target, reference } => {
@@ -1494,6 +1522,82 @@ impl<'m> Checker<'m> {
             }
             if let Some(r) = step.kind.result() {
                 results.push(r.name.as_str());
+            }
+        }
+    }
+
+    /// Checks the options of a plot against [`builtins::PLOT_OPTIONS`]: each applies to the
+    /// kind, is given once, has a positive finite value (`points` an integer from 2 to
+    /// [`crate::limits::MAX_FREQUENCY_POINTS`]), and a frequency range has both ends, `from` below `to`.
+    fn plot_options(&mut self, kind: PlotKind, options: &[PlotClause]) {
+        let bad = |option: &PlotClause, reason: String| {
+            Diagnostic::new(
+                DiagnosticKind::BadPlotOption {
+                    option: option.word.name.clone(),
+                    reason,
+                },
+                option.word.span.to(option.value_span),
+            )
+        };
+        let mut seen: HashMap<builtins::PlotOption, &PlotClause> = HashMap::new();
+        for o in options {
+            let Some(spec) = builtins::plot_option(&o.word.name) else {
+                continue;
+            };
+            if !spec.kinds.contains(&kind.word()) {
+                let d = bad(o, format!("`plot {}` takes no `{}`", kind.word(), spec.name))
+                    .with_hint(format!("`{}` applies to `plot {}`", spec.name, spec.kinds.join("`, `plot ")));
+                self.push(d);
+                continue;
+            }
+            if seen.insert(spec.id, o).is_some() {
+                self.push(bad(o, "given twice".into()));
+                continue;
+            }
+            let value: Option<f64> = o.value.parse().ok().filter(|v: &f64| v.is_finite());
+            let ok = match (spec.id, value) {
+                (builtins::PlotOption::Points, Some(v)) => {
+                    v.fract() == 0.0 && (2.0..=crate::limits::MAX_FREQUENCY_POINTS as f64).contains(&v)
+                }
+                (_, Some(v)) => v > 0.0,
+                (_, None) => false,
+            };
+            if !ok {
+                let want = match spec.id {
+                    builtins::PlotOption::Points => {
+                        format!("an integer from 2 to {}", crate::limits::MAX_FREQUENCY_POINTS)
+                    }
+                    _ => format!("a positive number ({})", spec.unit),
+                };
+                self.push(bad(o, format!("`{}` is not {want}", o.value)));
+                seen.remove(&spec.id);
+            }
+        }
+        let from = seen.get(&builtins::PlotOption::From).copied();
+        let to = seen.get(&builtins::PlotOption::To).copied();
+        if matches!(kind, PlotKind::Bode | PlotKind::Nyquist) {
+            match (from, to) {
+                (Some(f), None) | (None, Some(f)) => self.push(
+                    bad(f, "a frequency range needs both `from` and `to`".into())
+                        .with_hint("write `from LOW to HIGH` in rad/s"),
+                ),
+                (Some(f), Some(t)) => {
+                    let (a, b): (f64, f64) =
+                        (f.value.parse().unwrap_or(0.0), t.value.parse().unwrap_or(0.0));
+                    if a >= b {
+                        self.push(bad(t, format!("`to {}` is not above `from {}`", t.value, f.value)));
+                    }
+                }
+                (None, None) => {}
+            }
+        }
+        if let Some(t) = to.filter(|_| kind == PlotKind::Step) {
+            let v: f64 = t.value.parse().unwrap_or(0.0);
+            if v > crate::limits::MAX_STEP_HORIZON {
+                self.push(bad(
+                    t,
+                    format!("the time span is at most {} s", crate::limits::MAX_STEP_HORIZON),
+                ));
             }
         }
     }

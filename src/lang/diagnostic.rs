@@ -154,6 +154,13 @@ pub enum DiagnosticKind {
         /// The words accepted.
         expected: Vec<String>,
     },
+    /// An option of `plot` that does not apply or whose value is out of range.
+    BadPlotOption {
+        /// The option's word (`from`).
+        option: String,
+        /// Why.
+        reason: String,
+    },
     /// A domain name that is not translational, rotational, electrical or hydraulic.
     UnknownDomain {
         /// The word written.
@@ -301,6 +308,7 @@ impl DiagnosticKind {
             UnknownArgument { .. } => "E024",
             MissingArgument { .. } => "E025",
             UnknownOption { .. } => "E026",
+            BadPlotOption { .. } => "E032",
             UnknownDomain { .. } => "E027",
             CyclicParameter { .. } => "E028",
             ReservedName { .. } => "E029",
@@ -438,6 +446,7 @@ impl Diagnostic {
                 format!("`{function}` needs the argument `{argument}`")
             }
             UnknownOption { what, found, .. } => format!("unknown {what} `{found}`"),
+            BadPlotOption { option, reason } => format!("plot option `{option}`: {reason}"),
             UnknownDomain { found } => format!("unknown energy domain `{found}`"),
             CyclicParameter { cycle } => {
                 format!("parameters defined in a circle: {}", cycle.join(" -> "))
@@ -514,6 +523,7 @@ impl Diagnostic {
             UnknownArgument { .. } => "unexpected argument".into(),
             MissingArgument { .. } => "in this call".into(),
             UnknownOption { .. } => "not an option here".into(),
+            BadPlotOption { .. } => "not valid here".into(),
             UnknownDomain { .. } => "no such domain".into(),
             CyclicParameter { .. } => "depends on itself".into(),
             ReservedName { .. } => "reserved name".into(),

@@ -835,11 +835,28 @@ impl Builder<'_> {
                         ("nyquist", PlotKind::Nyquist),
                         ("step", PlotKind::Step),
                         ("poles", PlotKind::PoleZero),
+                        ("bondgraph", PlotKind::BondGraph),
                     ],
                 )?;
+                let mut options = Vec::new();
+                for clause in rest.iter().filter(|p| p.as_rule() == Rule::plot_clause) {
+                    let mut parts = clause.clone().into_inner();
+                    let (Some(word), Some(number)) = (parts.next(), parts.next()) else {
+                        continue;
+                    };
+                    options.push(PlotClause {
+                        word: Ident {
+                            name: word.as_str().to_string(),
+                            span: self.span(&word),
+                        },
+                        value: number.as_str().to_string(),
+                        value_span: self.span(&number),
+                    });
+                }
                 StepKind::Plot {
                     kind,
                     targets: idents.map(|p| self.ident(p)).collect(),
+                    options,
                 }
             }
             Rule::compare_stmt => {

@@ -242,8 +242,11 @@ pub struct Comparison {
 pub enum StepResult {
     /// `derive tmatrix`.
     TransmissionMatrix(Box<derive::TmatrixReport>),
-    /// `derive state` or `derive causality`.
+    /// `derive state`.
     StateEquations(Box<derive::StateReport>),
+    /// `derive causality` or `plot bondgraph`: the causal assignment (every bond's causal
+    /// stroke, every storage element's causality, the warnings).
+    Causality(Box<crate::emit::bond_graph::CausalAssignment>),
     /// `synthesize`.
     Synthesis(Box<SynthesisResult>),
     /// `check passivity`.
@@ -817,7 +820,11 @@ fn execute(run: &mut Run<'_>, step: &Step) -> Result<StepOut, Fail> {
                 &result,
             )
         }
-        StepKind::Plot { kind, targets } => plot(run, *kind, targets, step.span),
+        StepKind::Plot {
+            kind,
+            targets,
+            options,
+        } => plot(run, *kind, targets, options, step.span),
         StepKind::Simulate { scenario } => simulate(run, scenario),
         StepKind::Compare { target, reference } => compare(run, target, reference),
     }
@@ -863,7 +870,7 @@ fn derive_step(
                 result: StepResult::TransmissionMatrix(Box::new(r)),
             })
         }
-        Derivation::StateSpace | Derivation::Causality => {
+        Derivation::StateSpace => {
             let r = derive::state(
                 &loaded.model,
                 &loaded.elab,
@@ -879,7 +886,50 @@ fn derive_step(
                 result: StepResult::StateEquations(Box::new(r)),
             })
         }
+        Derivation::Causality => causality_step(run, target, "causality"),
     }
+}
+
+/// The causal assignment of a bond graph (SCAP), printed as text and drawn (SVG and TikZ) with
+/// figures: `derive causality` (files `causality_NAME.*`) and `plot bondgraph`
+/// (`bondgraph_NAME.*`).
+fn causality_step(
+    run: &mut Run<'_>,
+    target: &crate::lang::ast::Ident,
+    prefix: &str,
+) -> Result<StepOut, Fail> {
+    use crate::emit::bond_graph;
+    let graph = run.loaded.elab.graph(&target.name).ok_or_else(|| {
+        Fail::checkable(
+            target.span,
+            format!("no bond graph named `{}`", target.name),
+        )
+    })?;
+    let causality = crate::bondgraph::causality::assign_causality(graph);
+    let assignment = bond_graph::causal_assignment(graph, &causality);
+    let text = bond_graph::causality_text(&assignment);
+    if run.options.figures {
+        let drawing = bond_graph::layout(graph, &causality);
+        let stem = format!("{prefix}_{}", target.name);
+        run.file(format!("{stem}.svg"), || bond_graph::svg(&drawing));
+        run.file(format!("{stem}.tex"), || bond_graph::tikz(&drawing));
+    }
+    let storage = assignment.storage.len();
+    let integral = assignment
+        .storage
+        .iter()
+        .filter(|s| s.integral)
+        .count();
+    Ok(StepOut {
+        summary: format!(
+            "causal assignment of `{}`: {} bonds, {integral} of {storage} storage elements in integral causality, {} warning(s)",
+            target.name,
+            assignment.bonds.len(),
+            assignment.warnings.len()
+        ),
+        text,
+        result: StepResult::Causality(Box::new(assignment)),
+    })
 }
 
 // ---------------------------------------------------------------------------------------------
@@ -1583,12 +1633,60 @@ fn realize(
 // plot
 // ---------------------------------------------------------------------------------------------
 
+/// The frequency sweep and the step-response span a plot's options ask for
+/// ([`builtins::PLOT_OPTIONS`]; the checker has checked them).
+fn plot_options(
+    options: &[crate::lang::ast::PlotClause],
+) -> Result<(FrequencyOptions, Option<f64>), Fail> {
+    let mut freq = FrequencyOptions::default();
+    let (mut from, mut to) = (None, None);
+    for o in options {
+        let Some(spec) = builtins::plot_option(&o.word.name) else {
+            return Err(Fail::checkable(
+                o.word.span,
+                format!("unknown plot option `{}`", o.word.name),
+            ));
+        };
+        let v: f64 = o.value.parse().map_err(|_| {
+            Fail::checkable(o.value_span, format!("`{}` is not a number", o.value))
+        })?;
+        match spec.id {
+            builtins::PlotOption::From => from = Some(v),
+            builtins::PlotOption::To => to = Some(v),
+            builtins::PlotOption::Points => freq.points = v as usize,
+        }
+    }
+    if let (Some(from), Some(to)) = (from, to) {
+        freq.range = crate::figures::FrequencyRange::Fixed { from, to };
+    }
+    Ok((freq, to))
+}
+
 fn plot(
     run: &mut Run<'_>,
     kind: PlotKind,
     targets: &[crate::lang::ast::Ident],
+    options: &[crate::lang::ast::PlotClause],
     span: Span,
 ) -> Result<StepOut, Fail> {
+    if kind == PlotKind::BondGraph {
+        let mut outs = Vec::new();
+        for t in targets {
+            outs.push(causality_step(run, t, "bondgraph")?);
+        }
+        if outs.len() == 1 {
+            return Ok(outs.remove(0));
+        }
+        let text = outs.iter().map(|o| o.text.as_str()).collect::<Vec<_>>().join("\n");
+        let summary = outs.iter().map(|o| o.summary.as_str()).collect::<Vec<_>>().join("; ");
+        let last = outs.pop().ok_or_else(|| Fail::at(span, "no bond graph to draw"))?;
+        return Ok(StepOut {
+            summary,
+            text,
+            result: last.result,
+        });
+    }
+    let (freq, span_s) = plot_options(options)?;
     let mut curves = Vec::new();
     for t in targets {
         let f = run.function(&t.name, t.span)?;
@@ -1596,35 +1694,50 @@ fn plot(
     }
     let names: Vec<String> = targets.iter().map(|t| t.name.clone()).collect();
     let list = names.join(", ");
-    let (prefix, what) = match kind {
-        PlotKind::Bode => ("bode", ("Bode plot", "f64 sweep, 400 points")),
+    let sweep = format!(
+        "f64 sweep, {} points, {}",
+        freq.points,
+        match freq.range {
+            crate::figures::FrequencyRange::Auto =>
+                "over the decades of the poles and zeros".to_string(),
+            crate::figures::FrequencyRange::Fixed { from, to } => format!(
+                "from {} to {} rad/s",
+                format_f64(from, 6),
+                format_f64(to, 6)
+            ),
+        }
+    );
+    let (prefix, what): (&'static str, (&str, String)) = match kind {
+        PlotKind::Bode => ("bode", ("Bode plot", sweep)),
         PlotKind::Nyquist => (
             "nyquist",
-            (
-                "Nyquist diagram",
-                "f64 sweep, 800 points and the mirror for w < 0",
-            ),
+            ("Nyquist diagram", format!("{sweep}, and the mirror for w < 0")),
         ),
-        PlotKind::PoleZero => ("poles", ("pole-zero map", "f64 roots")),
+        PlotKind::PoleZero => ("poles", ("pole-zero map", "f64 roots".into())),
         PlotKind::Step => (
             "step",
-            ("step response", "f64, companion form, Dormand-Prince 5(4)"),
+            (
+                "step response",
+                format!(
+                    "f64, companion form, Dormand-Prince 5(4), {}",
+                    match span_s {
+                        Some(t) => format!("0 to {} s", format_f64(t, 6)),
+                        None => "over eight time constants of the slowest pole".into(),
+                    }
+                ),
+            ),
         ),
+        PlotKind::BondGraph => return Err(Fail::at(span, "a bond graph is drawn above")),
     };
     // The step response is computed even without figures: an improper function fails here.
     let figure = match kind {
-        PlotKind::Bode => figures::bode(
-            &format!("Bode plot of {list}"),
-            &curves,
-            &FrequencyOptions::default(),
-        ),
-        PlotKind::Nyquist => figures::nyquist(
-            &format!("Nyquist diagram of {list}"),
-            &curves,
-            &FrequencyOptions::default(),
-        ),
+        PlotKind::Bode => figures::bode(&format!("Bode plot of {list}"), &curves, &freq),
+        PlotKind::Nyquist => {
+            figures::nyquist(&format!("Nyquist diagram of {list}"), &curves, &freq)
+        }
         PlotKind::PoleZero => figures::pole_zero(&format!("Poles and zeros of {list}"), &curves),
-        PlotKind::Step => figures::step(&format!("Step response of {list}"), &curves, None),
+        PlotKind::Step => figures::step(&format!("Step response of {list}"), &curves, span_s),
+        PlotKind::BondGraph => return Err(Fail::at(span, "a bond graph is drawn above")),
     }
     .map_err(|e| Fail::at(span, e.to_string()))?;
     let file = format!("{prefix}_{}.svg", names.join("_"));
