@@ -256,3 +256,64 @@ fn motor_gyrator_couples_shaft_and_winding_in_ngspice() {
         &netlist,
     );
 }
+
+#[test]
+fn run_writes_a_netlist_for_every_realized_network_that_ngspice_simulates() {
+    if !ready("run_writes_a_netlist_for_every_realized_network_that_ngspice_simulates") {
+        return;
+    }
+    // Every `realize` step of the examples, in every domain: the netlist `cauer run --out`
+    // writes, simulated by ngspice, has the port impedance of the realized function.
+    let mut checked = 0;
+    for example in ["submarine_actuator", "suspension_strut", "butterworth_filter"] {
+        let path = format!("examples/{example}.bg");
+        let source = std::fs::read_to_string(&path).unwrap();
+        let loaded = cauer::model::load(&path, &source).unwrap();
+        let report = cauer::model::run(&loaded, &cauer::model::RunOptions { figures: true });
+        for n in report.realizations() {
+            let file = format!("{}.cir", n.result);
+            let netlist = &report
+                .files
+                .iter()
+                .find(|f| f.name == file)
+                .unwrap_or_else(|| panic!("{example}: no {file}"))
+                .contents;
+            let name = cauer::emit::spice::subckt_name(&n.result);
+            assert!(netlist.contains(&format!(".subckt {name} p n")), "{netlist}");
+            let z = report
+                .function(&n.target)
+                .or_else(|| {
+                    let v = loaded.elab.env.get(&n.target)?;
+                    let (num, den) = v.to_univariate("s").ok()?;
+                    RationalFunction::new(Poly::from_ascending(num), Poly::from_ascending(den))
+                        .ok()
+                })
+                .unwrap_or_else(|| panic!("{example}: no function {}", n.target));
+            let zf = z.map_f64();
+            let at = |w: f64| zf.eval_complex(Complex64::new(0.0, w));
+            let tag = format!("{example}-{}", n.result);
+            match n.domain {
+                "translational" | "rotational" => {
+                    assert!(netlist.contains("force-current analogy"), "{netlist}");
+                    let mobility: Vec<(f64, Complex64)> = port_impedance(netlist, &name, &tag)
+                        .into_iter()
+                        .map(|(f, v_over_i)| (f, Complex64::new(1.0, 0.0) / v_over_i))
+                        .collect();
+                    compare(&mobility, &at, &tag, netlist);
+                }
+                _ if netlist.contains(&format!(".subckt {name}_shaft")) => {
+                    let shaft = port_impedance_at(
+                        netlist,
+                        &format!("{name}_shaft"),
+                        "in 0 0",
+                        &format!("{tag}-shaft"),
+                    );
+                    compare(&shaft, &at, &tag, netlist);
+                }
+                _ => compare(&port_impedance(netlist, &name, &tag), &at, &tag, netlist),
+            }
+            checked += 1;
+        }
+    }
+    assert!(checked >= 10, "only {checked} networks checked");
+}
