@@ -265,7 +265,11 @@ fn run_writes_a_netlist_for_every_realized_network_that_ngspice_simulates() {
     // Every `realize` step of the examples, in every domain: the netlist `cauer run --out`
     // writes, simulated by ngspice, has the port impedance of the realized function.
     let mut checked = 0;
-    for example in ["submarine_actuator", "suspension_strut", "butterworth_filter"] {
+    for example in [
+        "submarine_actuator",
+        "suspension_strut",
+        "butterworth_filter",
+    ] {
         let path = format!("examples/{example}.bg");
         let source = std::fs::read_to_string(&path).unwrap();
         let loaded = cauer::model::load(&path, &source).unwrap();
@@ -279,14 +283,16 @@ fn run_writes_a_netlist_for_every_realized_network_that_ngspice_simulates() {
                 .unwrap_or_else(|| panic!("{example}: no {file}"))
                 .contents;
             let name = cauer::emit::spice::subckt_name(&n.result);
-            assert!(netlist.contains(&format!(".subckt {name} p n")), "{netlist}");
+            assert!(
+                netlist.contains(&format!(".subckt {name} p n")),
+                "{netlist}"
+            );
             let z = report
                 .function(&n.target)
                 .or_else(|| {
                     let v = loaded.elab.env.get(&n.target)?;
                     let (num, den) = v.to_univariate("s").ok()?;
-                    RationalFunction::new(Poly::from_ascending(num), Poly::from_ascending(den))
-                        .ok()
+                    RationalFunction::new(Poly::from_ascending(num), Poly::from_ascending(den)).ok()
                 })
                 .unwrap_or_else(|| panic!("{example}: no function {}", n.target));
             let zf = z.map_f64();

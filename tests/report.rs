@@ -24,10 +24,18 @@ fn report_md_of_the_flagship() {
     }
     // Every figure is embedded, with the CSV of its numbers beside it.
     for f in r.files.iter().filter(|f| f.name.ends_with(".svg")) {
-        assert!(md.contains(&format!("]({})", f.name)), "{} not embedded", f.name);
+        assert!(
+            md.contains(&format!("]({})", f.name)),
+            "{} not embedded",
+            f.name
+        );
     }
     for f in r.files.iter().filter(|f| f.name.ends_with(".csv")) {
-        assert!(md.contains(&format!("[{0}]({0})", f.name)), "{} not linked", f.name);
+        assert!(
+            md.contains(&format!("[{0}]({0})", f.name)),
+            "{} not linked",
+            f.name
+        );
     }
     // The 24-row C matrix of the state equations is compact: its pattern, then the nonzeros.
     assert!(md.contains("C (24 x 4, 23 nonzero)"), "{md}");
@@ -127,7 +135,10 @@ fn report_html_is_self_contained_and_renders_in_a_headless_browser() {
     assert!(html.starts_with("<!DOCTYPE html>"));
     // Every SVG inline (as a data URI), no external style sheet or script.
     let svgs = r.files.iter().filter(|f| f.name.ends_with(".svg")).count();
-    assert_eq!(html.matches("src=\"data:image/svg+xml;base64,").count(), svgs);
+    assert_eq!(
+        html.matches("src=\"data:image/svg+xml;base64,").count(),
+        svgs
+    );
     assert!(!html.contains("<link") && !html.contains("<script"));
     let Some(browser) = chromium() else {
         eprintln!(
@@ -166,10 +177,18 @@ fn report_html_is_self_contained_and_renders_in_a_headless_browser() {
         .split("IMAGES:")
         .nth(1)
         .and_then(|t| t.split('<').next())
-        .unwrap_or_else(|| panic!("no probe output from {browser}:\n{}", String::from_utf8_lossy(&out.stderr)));
+        .unwrap_or_else(|| {
+            panic!(
+                "no probe output from {browser}:\n{}",
+                String::from_utf8_lossy(&out.stderr)
+            )
+        });
     let flags: Vec<&str> = images.trim().split(',').collect();
     assert_eq!(flags.len(), svgs, "{images}");
-    assert!(flags.iter().all(|f| *f == "true"), "an image did not decode: {images}");
+    assert!(
+        flags.iter().all(|f| *f == "true"),
+        "an image did not decode: {images}"
+    );
     // A screenshot, for people to look at.
     let png = dir.join("report.png");
     let shot = Command::new(browser)
@@ -194,12 +213,16 @@ fn report_html_is_self_contained_and_renders_in_a_headless_browser() {
 
 #[test]
 fn a_failed_step_is_in_the_summary_and_the_list_of_steps_that_did_not_run() {
-    let source = "cauer 1\nparam Z = (s - 1)/(s + 2)\nrealize Z form foster1 as N\ncheck passivity Z\n";
+    let source =
+        "cauer 1\nparam Z = (s - 1)/(s + 2)\nrealize Z form foster1 as N\ncheck passivity Z\n";
     let loaded = model::load("t.bg", source).unwrap();
     let r = model::run(&loaded, &RunOptions { figures: true });
     assert!(matches!(r.steps[0].outcome, StepOutcome::Failed { .. }));
     let md = model::render_markdown(&r);
-    assert!(md.contains("| 1 | `realize Z form foster1 as N` | **failed**"), "{md}");
+    assert!(
+        md.contains("| 1 | `realize Z form foster1 as N` | **failed**"),
+        "{md}"
+    );
     assert!(md.contains("## Steps that did not run"));
     let html = model::render_html(&r, &r.files);
     assert!(html.contains("<strong>failed</strong>"));

@@ -1545,8 +1545,15 @@ impl<'m> Checker<'m> {
                 continue;
             };
             if !spec.kinds.contains(&kind.word()) {
-                let d = bad(o, format!("`plot {}` takes no `{}`", kind.word(), spec.name))
-                    .with_hint(format!("`{}` applies to `plot {}`", spec.name, spec.kinds.join("`, `plot ")));
+                let d = bad(
+                    o,
+                    format!("`plot {}` takes no `{}`", kind.word(), spec.name),
+                )
+                .with_hint(format!(
+                    "`{}` applies to `plot {}`",
+                    spec.name,
+                    spec.kinds.join("`, `plot ")
+                ));
                 self.push(d);
                 continue;
             }
@@ -1557,7 +1564,8 @@ impl<'m> Checker<'m> {
             let value: Option<f64> = o.value.parse().ok().filter(|v: &f64| v.is_finite());
             let ok = match (spec.id, value) {
                 (builtins::PlotOption::Points, Some(v)) => {
-                    v.fract() == 0.0 && (2.0..=crate::limits::MAX_FREQUENCY_POINTS as f64).contains(&v)
+                    v.fract() == 0.0
+                        && (2.0..=crate::limits::MAX_FREQUENCY_POINTS as f64).contains(&v)
                 }
                 (_, Some(v)) => v > 0.0,
                 (_, None) => false,
@@ -1565,7 +1573,10 @@ impl<'m> Checker<'m> {
             if !ok {
                 let want = match spec.id {
                     builtins::PlotOption::Points => {
-                        format!("an integer from 2 to {}", crate::limits::MAX_FREQUENCY_POINTS)
+                        format!(
+                            "an integer from 2 to {}",
+                            crate::limits::MAX_FREQUENCY_POINTS
+                        )
                     }
                     _ => format!("a positive number ({})", spec.unit),
                 };
@@ -1582,10 +1593,15 @@ impl<'m> Checker<'m> {
                         .with_hint("write `from LOW to HIGH` in rad/s"),
                 ),
                 (Some(f), Some(t)) => {
-                    let (a, b): (f64, f64) =
-                        (f.value.parse().unwrap_or(0.0), t.value.parse().unwrap_or(0.0));
+                    let (a, b): (f64, f64) = (
+                        f.value.parse().unwrap_or(0.0),
+                        t.value.parse().unwrap_or(0.0),
+                    );
                     if a >= b {
-                        self.push(bad(t, format!("`to {}` is not above `from {}`", t.value, f.value)));
+                        self.push(bad(
+                            t,
+                            format!("`to {}` is not above `from {}`", t.value, f.value),
+                        ));
                     }
                 }
                 (None, None) => {}
@@ -1596,7 +1612,10 @@ impl<'m> Checker<'m> {
             if v > crate::limits::MAX_STEP_HORIZON {
                 self.push(bad(
                     t,
-                    format!("the time span is at most {} s", crate::limits::MAX_STEP_HORIZON),
+                    format!(
+                        "the time span is at most {} s",
+                        crate::limits::MAX_STEP_HORIZON
+                    ),
                 ));
             }
         }

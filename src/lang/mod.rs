@@ -40,8 +40,8 @@ mod parser;
 pub mod units;
 
 pub use ast::{Argument, BinaryOp, Expr, ExprKind, Ident, Path, Span, UnaryOp};
-pub use diagnostic::{Diagnostic, DiagnosticKind, Severity};
 pub use check::parameter_dimensions;
+pub use diagnostic::{Diagnostic, DiagnosticKind, Severity};
 pub use file::Parsed;
 pub use parser::{MAX_DEPTH, MAX_TREE_DEPTH};
 

@@ -49,12 +49,12 @@ mod text;
 
 pub use crate::poly::FunctionData;
 pub use load::{check, load, load_with, plant_env, CheckReport, DiagnosticReport, Loaded};
+pub use report::{render_html, render_markdown};
 pub use runner::{
     run, Comparison, ComparisonRow, OutputFile, PassivityResult, PlotResult, RealizationResult,
     ReductionResult, RunOptions, RunReport, SeaStateResult, SimulationResult, SplitResult,
     StepOutcome, StepRecord, StepResult, SynthesisResult,
 };
-pub use report::{render_html, render_markdown};
 pub use text::{render_step_text, render_text};
 
 use std::fmt;

@@ -249,7 +249,9 @@ fn describe_file(s: &StepRecord, file: &str) -> String {
     }
     match stem {
         "sea-state" => "Energy and surface angle of each design in the seaway".into(),
-        "sea-state-response" => "Frequency responses of the designs against the sea spectrum".into(),
+        "sea-state-response" => {
+            "Frequency responses of the designs against the sea spectrum".into()
+        }
         "sea-spectrum" => {
             "Sea spectrum and its shaping filter against the surface response (fig. 12)".into()
         }
@@ -395,7 +397,14 @@ fn compact(rows: &[String], cols: &[String]) -> bool {
 /// The nonzero pattern of a matrix as text: one line a row, `x` for a nonzero, `.` for a zero.
 fn pattern(rows: &[String], cols: &[String], entries: &[Vec<String>]) -> String {
     let width = rows.iter().map(|r| r.chars().count()).max().unwrap_or(0);
-    let mut out = format!("{:width$}  {}\n", "", (1..=cols.len()).map(|k| (k % 10).to_string()).collect::<Vec<_>>().join(" "));
+    let mut out = format!(
+        "{:width$}  {}\n",
+        "",
+        (1..=cols.len())
+            .map(|k| (k % 10).to_string())
+            .collect::<Vec<_>>()
+            .join(" ")
+    );
     for (label, row) in rows.iter().zip(entries) {
         let cells: Vec<&str> = row
             .iter()
@@ -469,7 +478,11 @@ fn md_cell(text: &str) -> String {
 fn md_table(header: &[String], rows: &[Vec<String>]) -> String {
     let mut t = format!(
         "| {} |\n|{}|\n",
-        header.iter().map(|h| md_cell(h)).collect::<Vec<_>>().join(" | "),
+        header
+            .iter()
+            .map(|h| md_cell(h))
+            .collect::<Vec<_>>()
+            .join(" | "),
         header.iter().map(|_| "---").collect::<Vec<_>>().join("|")
     );
     for r in rows {
@@ -554,11 +567,14 @@ pub fn render_markdown(r: &RunReport) -> String {
                 caption,
                 data,
             } => {
-                md.push_str(&format!("![{}]({file})\n\n", caption.replace(['[', ']'], "")));
+                md.push_str(&format!(
+                    "![{}]({file})\n\n",
+                    caption.replace(['[', ']'], "")
+                ));
                 match data {
-                    Some(csv) => md.push_str(&format!(
-                        "*{caption}.* The numbers: [{csv}]({csv}).\n\n"
-                    )),
+                    Some(csv) => {
+                        md.push_str(&format!("*{caption}.* The numbers: [{csv}]({csv}).\n\n"))
+                    }
                     None => md.push_str(&format!("*{caption}.*\n\n")),
                 }
             }
@@ -736,12 +752,7 @@ pub fn render_html(r: &RunReport, files: &[OutputFile]) -> String {
                     None => format!("<p>(the figure {} was not made)</p>", esc(&file)),
                 };
                 let link = data
-                    .map(|csv| {
-                        format!(
-                            " The numbers: <a href=\"{0}\">{0}</a>.",
-                            esc(&csv)
-                        )
-                    })
+                    .map(|csv| format!(" The numbers: <a href=\"{0}\">{0}</a>.", esc(&csv)))
                     .unwrap_or_default();
                 h.push_str(&format!(
                     "<figure id=\"figure-{figure_number}\">\n{img}\n<figcaption>Figure {figure_number}: {}. File <a href=\"{1}\">{1}</a>.{link}</figcaption>\n</figure>\n",
@@ -798,12 +809,7 @@ mod tests {
         let rows: Vec<String> = (0..10).map(|k| format!("r{k}")).collect();
         let cols = vec!["a".to_string(), "b".to_string()];
         let entries: Vec<Vec<String>> = (0..10)
-            .map(|k| {
-                vec![
-                    if k == 3 { "1/4".into() } else { "0".into() },
-                    "0".into(),
-                ]
-            })
+            .map(|k| vec![if k == 3 { "1/4".into() } else { "0".into() }, "0".into()])
             .collect();
         assert!(compact(&rows, &cols));
         let p = pattern(&rows, &cols, &entries);

@@ -12,18 +12,18 @@ use super::{derive, figures};
 use crate::bondgraph::elaborate::{elaborate, ParameterMode};
 use crate::bondgraph::tmatrix::{sections_of_graph, Section as SymSection};
 use crate::domain::{self, Circuit, Domain, ElectricalMapping, Frame};
+use crate::figures::Curve;
+use crate::figures::FrequencyOptions;
 use crate::lang::ast::{
     Argument, BinaryOp, Derivation, Expr, ExprKind, Path, PlotKind, RealizationForm,
     ReductionMethod, Span, Step, StepKind,
 };
-use crate::figures::Curve;
 use crate::lang::builtins::{self, RealizeOption, Scenario};
-use crate::lang::units::{self, Quantity};
 use crate::lang::diagnostic::{line_col, render_at, Severity, Snippet};
+use crate::lang::units::{self, Quantity};
 use crate::number::{format_f64, Rational, Scalar};
 use crate::poly::{FunctionData, Limit, Poly, RationalFunction};
 use crate::published::{self, Subject};
-use crate::figures::FrequencyOptions;
 use crate::realization::{Method, Realization};
 use crate::reduction::{reduce_transfer_function, OrderChoice, ReduceMethod, ReduceOptions};
 use crate::symbolic::{eval_expr, SymRational};
@@ -915,11 +915,7 @@ fn causality_step(
         run.file(format!("{stem}.tex"), || bond_graph::tikz(&drawing));
     }
     let storage = assignment.storage.len();
-    let integral = assignment
-        .storage
-        .iter()
-        .filter(|s| s.integral)
-        .count();
+    let integral = assignment.storage.iter().filter(|s| s.integral).count();
     Ok(StepOut {
         summary: format!(
             "causal assignment of `{}`: {} bonds, {integral} of {storage} storage elements in integral causality, {} warning(s)",
@@ -1592,13 +1588,16 @@ fn realize(
     if !run.units.contains_key(name) {
         let d = match &domain {
             Domain::Translational { .. } => crate::lang::ast::Domain::Translational,
-            Domain::Rotational | Domain::Electrical { mapping: ElectricalMapping::Motor { .. } } => {
-                crate::lang::ast::Domain::Rotational
-            }
+            Domain::Rotational
+            | Domain::Electrical {
+                mapping: ElectricalMapping::Motor { .. },
+            } => crate::lang::ast::Domain::Rotational,
             Domain::Electrical { .. } => crate::lang::ast::Domain::Electrical,
         };
-        run.units
-            .insert(name.to_string(), Quantity::Impedance.unit_name(d).to_string());
+        run.units.insert(
+            name.to_string(),
+            Quantity::Impedance.unit_name(d).to_string(),
+        );
     }
     let doc = crate::emit::Document {
         name: result,
@@ -1647,9 +1646,10 @@ fn plot_options(
                 format!("unknown plot option `{}`", o.word.name),
             ));
         };
-        let v: f64 = o.value.parse().map_err(|_| {
-            Fail::checkable(o.value_span, format!("`{}` is not a number", o.value))
-        })?;
+        let v: f64 = o
+            .value
+            .parse()
+            .map_err(|_| Fail::checkable(o.value_span, format!("`{}` is not a number", o.value)))?;
         match spec.id {
             builtins::PlotOption::From => from = Some(v),
             builtins::PlotOption::To => to = Some(v),
@@ -1677,9 +1677,19 @@ fn plot(
         if outs.len() == 1 {
             return Ok(outs.remove(0));
         }
-        let text = outs.iter().map(|o| o.text.as_str()).collect::<Vec<_>>().join("\n");
-        let summary = outs.iter().map(|o| o.summary.as_str()).collect::<Vec<_>>().join("; ");
-        let last = outs.pop().ok_or_else(|| Fail::at(span, "no bond graph to draw"))?;
+        let text = outs
+            .iter()
+            .map(|o| o.text.as_str())
+            .collect::<Vec<_>>()
+            .join("\n");
+        let summary = outs
+            .iter()
+            .map(|o| o.summary.as_str())
+            .collect::<Vec<_>>()
+            .join("; ");
+        let last = outs
+            .pop()
+            .ok_or_else(|| Fail::at(span, "no bond graph to draw"))?;
         return Ok(StepOut {
             summary,
             text,
@@ -1711,7 +1721,10 @@ fn plot(
         PlotKind::Bode => ("bode", ("Bode plot", sweep)),
         PlotKind::Nyquist => (
             "nyquist",
-            ("Nyquist diagram", format!("{sweep}, and the mirror for w < 0")),
+            (
+                "Nyquist diagram",
+                format!("{sweep}, and the mirror for w < 0"),
+            ),
         ),
         PlotKind::PoleZero => ("poles", ("pole-zero map", "f64 roots".into())),
         PlotKind::Step => (
@@ -1800,7 +1813,9 @@ fn simulate(run: &mut Run<'_>, scenario: &crate::lang::ast::Ident) -> Result<Ste
         ));
     }
     run.figure(&format!("{}.svg", result.name), || {
-        Ok(figures::Rendered::of(crate::sim::figures::maneuver_plots(&result)))
+        Ok(figures::Rendered::of(crate::sim::figures::maneuver_plots(
+            &result,
+        )))
     });
     Ok(StepOut {
         summary: format!(
