@@ -164,9 +164,17 @@ fn summary(model: &Model) -> String {
                     result.as_ref().map(|r| &r.name)
                 )
             }
-            StepKind::Plot { kind, targets } => {
+            StepKind::Plot {
+                kind,
+                targets,
+                options,
+            } => {
                 let t: Vec<&str> = targets.iter().map(|t| t.name.as_str()).collect();
-                format!("{kind:?} {}", t.join(" "))
+                let o: Vec<String> = options
+                    .iter()
+                    .map(|o| format!(" {} {}", o.word.name, o.value))
+                    .collect();
+                format!("{kind:?} {}{}", t.join(" "), o.concat())
             }
             StepKind::Simulate { scenario } => scenario.to_string(),
         };

@@ -222,7 +222,11 @@ fn describe_file(s: &StepRecord, file: &str) -> String {
         return "SPICE netlist (`.subckt`, ngspice)".into();
     }
     if file.ends_with(".tex") {
-        return "TikZ (standalone LaTeX)".into();
+        return if matches!(s.result(), Some(StepResult::Realization(_))) {
+            "the schematic as a standalone LaTeX document (circuitikz)".into()
+        } else {
+            "the drawing as a standalone LaTeX document (TikZ)".into()
+        };
     }
     if let Some(StepResult::Realization(n)) = s.result() {
         if stem.starts_with(&n.result) {

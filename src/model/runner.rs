@@ -1614,6 +1614,9 @@ fn realize(
     // Every domain gets a netlist: mechanical networks through the force-current analogy (the
     // mapping is in the netlist's comments), the motor as a gyrator subcircuit.
     run.file(format!("{result}.cir"), || crate::emit::spice::emit(&doc));
+    run.file(format!("{result}_{dname}.tex"), || {
+        crate::emit::tikz::emit(&doc)
+    });
     Ok(StepOut {
         summary: format!("realized `{name}` as `{result}` in the {dname} domain (verified)"),
         text,
