@@ -69,7 +69,11 @@ fn every_figure_has_a_csv_with_units_in_its_header_and_results_json_names_it() {
                 .collect();
             assert_eq!(listed, s.files, "{name} step {}", s.step);
             for svg in s.files.iter().filter(|f| f.ends_with(".svg")) {
-                let is_schematic = matches!(s.result(), Some(StepResult::Realization(_)));
+                // Schematics and bond-graph drawings are no plots of numbers.
+                let is_schematic = matches!(
+                    s.result(),
+                    Some(StepResult::Realization(_) | StepResult::Causality(_))
+                );
                 let csv = svg.replace(".svg", ".csv");
                 if is_schematic {
                     continue;
