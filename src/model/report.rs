@@ -248,8 +248,11 @@ fn describe_file(s: &StepRecord, file: &str) -> String {
     if let Some(rest) = stem.strip_prefix("reduction_") {
         return format!("Bode plot of the reduction `{rest}` against the full model");
     }
-    if stem.starts_with("bondgraph_") {
-        return format!("Bond graph: {summary}");
+    if let Some(StepResult::Causality(a)) = s.result() {
+        return format!(
+            "Bond graph `{}` with its causal strokes and state variables",
+            a.graph
+        );
     }
     match stem {
         "sea-state" => "Energy and surface angle of each design in the seaway".into(),
