@@ -12,12 +12,15 @@ use super::{derive, figures};
 use crate::bondgraph::elaborate::{elaborate, ParameterMode};
 use crate::bondgraph::tmatrix::{sections_of_graph, Section as SymSection};
 use crate::domain::{self, Circuit, Domain, ElectricalMapping, Frame};
+use crate::figures::Curve;
+use crate::figures::FrequencyOptions;
 use crate::lang::ast::{
     Argument, BinaryOp, Derivation, Expr, ExprKind, Path, PlotKind, RealizationForm,
     ReductionMethod, Span, Step, StepKind,
 };
 use crate::lang::builtins::{self, Scenario, StepOptionId};
 use crate::lang::diagnostic::{line_col, render_at, Severity, Snippet};
+use crate::lang::units::{self, Quantity};
 use crate::number::{format_f64, Rational, Scalar};
 use crate::poly::{FunctionData, Limit, Poly, RationalFunction};
 use crate::published::{self, Subject};
@@ -249,8 +252,11 @@ pub struct Comparison {
 pub enum StepResult {
     /// `derive tmatrix`.
     TransmissionMatrix(Box<derive::TmatrixReport>),
-    /// `derive state` or `derive causality`.
+    /// `derive state`.
     StateEquations(Box<derive::StateReport>),
+    /// `derive causality` or `plot bondgraph`: the causal assignment (every bond's causal
+    /// stroke, every storage element's causality, the warnings).
+    Causality(Box<crate::emit::bond_graph::CausalAssignment>),
     /// `synthesize`.
     Synthesis(Box<SynthesisResult>),
     /// `check passivity`.
@@ -319,6 +325,9 @@ pub struct StepRecord {
     /// How it ended.
     #[serde(flatten)]
     pub outcome: StepOutcome,
+    /// The names of the files this step made (with [`RunOptions::figures`]), in order: each
+    /// figure's SVG followed by the CSV of its series, schematics, SPICE netlists, TikZ.
+    pub files: Vec<String>,
     /// Wall time of the step in milliseconds (not serialized, so that `results.json` of two
     /// runs of one model are identical).
     #[serde(skip)]
@@ -470,10 +479,34 @@ pub(super) struct Run<'a> {
     results: BTreeMap<String, StepResult>,
     /// The desired response of the last synthesis, for the sea-state figure.
     desired: Option<Rf>,
+    /// The unit of each named function (`N*m*s/rad`), for the axes of its figures: from the
+    /// checker's dimension of a parameter, the domain of a synthesized unknown or response, the
+    /// function a reduction came from, or the domain a function is realized in.
+    units: BTreeMap<String, String>,
     files: Vec<OutputFile>,
 }
 
 impl<'a> Run<'a> {
+    /// The unit of a named function's values; `1` when it is not known (a dimensionless ratio,
+    /// or a parameter written as pure numbers).
+    fn unit(&self, name: &str) -> String {
+        self.units.get(name).cloned().unwrap_or_else(|| "1".into())
+    }
+
+    /// A curve of a named function with its unit.
+    fn curve(&self, label: &str, name: &str, f: &Rf) -> Curve {
+        Curve::new(label, f.clone(), &self.unit(name))
+    }
+
+    /// The domain of a chain or bond graph, when it names one.
+    fn model_domain(&self, model: &str) -> Option<crate::lang::ast::Domain> {
+        let m = &self.loaded.model;
+        m.chain(model)
+            .and_then(|c| c.domain)
+            .or_else(|| m.bond_graph(model).and_then(|g| g.domain))
+            .map(|d| d.domain)
+    }
+
     /// The value of a named exact function, or of a parameter that is a function of `s` (with
     /// the model's limits, such as `K -> inf`, applied).
     pub(super) fn function(&self, name: &str, span: Span) -> Result<Rf, Fail> {
@@ -582,6 +615,10 @@ pub fn run(loaded: &Loaded, options: &RunOptions) -> RunReport {
         missing: BTreeMap::new(),
         results: BTreeMap::new(),
         desired: None,
+        units: crate::lang::parameter_dimensions(&loaded.model)
+            .into_iter()
+            .map(|(name, d)| (name, units::unit_label(d)))
+            .collect(),
         files: Vec::new(),
     };
     let model = &loaded.model;
@@ -611,6 +648,7 @@ pub fn run(loaded: &Loaded, options: &RunOptions) -> RunReport {
             .trim()
             .to_string();
         let started = std::time::Instant::now();
+        let files_before = run.files.len();
         let outcome = match execute(&mut run, step) {
             Ok(out) => {
                 if let StepResult::Comparison(c) = &out.result {
@@ -663,6 +701,10 @@ pub fn run(loaded: &Loaded, options: &RunOptions) -> RunReport {
             line,
             column,
             outcome,
+            files: run.files[files_before..]
+                .iter()
+                .map(|f| f.name.clone())
+                .collect(),
             elapsed_ms: started.elapsed().as_secs_f64() * 1e3,
         });
     }
@@ -797,7 +839,11 @@ fn execute(run: &mut Run<'_>, step: &Step) -> Result<StepOut, Fail> {
                 &result,
             )
         }
-        StepKind::Plot { kind, targets } => plot(run, *kind, targets, step.span),
+        StepKind::Plot {
+            kind,
+            targets,
+            options,
+        } => plot(run, *kind, targets, options, step.span),
         StepKind::Simulate { scenario } => simulate(run, scenario),
         StepKind::Compare { target, reference } => compare(run, target, reference),
     }
@@ -843,7 +889,7 @@ fn derive_step(
                 result: StepResult::TransmissionMatrix(Box::new(r)),
             })
         }
-        Derivation::StateSpace | Derivation::Causality => {
+        Derivation::StateSpace => {
             let r = derive::state(
                 &loaded.model,
                 &loaded.elab,
@@ -859,7 +905,46 @@ fn derive_step(
                 result: StepResult::StateEquations(Box::new(r)),
             })
         }
+        Derivation::Causality => causality_step(run, target, "causality"),
     }
+}
+
+/// The causal assignment of a bond graph (SCAP), printed as text and drawn (SVG and TikZ) with
+/// figures: `derive causality` (files `causality_NAME.*`) and `plot bondgraph`
+/// (`bondgraph_NAME.*`).
+fn causality_step(
+    run: &mut Run<'_>,
+    target: &crate::lang::ast::Ident,
+    prefix: &str,
+) -> Result<StepOut, Fail> {
+    use crate::emit::bond_graph;
+    let graph = run.loaded.elab.graph(&target.name).ok_or_else(|| {
+        Fail::checkable(
+            target.span,
+            format!("no bond graph named `{}`", target.name),
+        )
+    })?;
+    let causality = crate::bondgraph::causality::assign_causality(graph);
+    let assignment = bond_graph::causal_assignment(graph, &causality);
+    let text = bond_graph::causality_text(&assignment);
+    if run.options.figures {
+        let drawing = bond_graph::layout(graph, &causality);
+        let stem = format!("{prefix}_{}", target.name);
+        run.file(format!("{stem}.svg"), || bond_graph::svg(&drawing));
+        run.file(format!("{stem}.tex"), || bond_graph::tikz(&drawing));
+    }
+    let storage = assignment.storage.len();
+    let integral = assignment.storage.iter().filter(|s| s.integral).count();
+    Ok(StepOut {
+        summary: format!(
+            "causal assignment of `{}`: {} bonds, {integral} of {storage} storage elements in integral causality, {} warning(s)",
+            target.name,
+            assignment.bonds.len(),
+            assignment.warnings.len()
+        ),
+        text,
+        result: StepResult::Causality(Box::new(assignment)),
+    })
 }
 
 // ---------------------------------------------------------------------------------------------
@@ -1081,6 +1166,31 @@ fn response_target(
     Ok((target, name, condition))
 }
 
+/// The unit of a response `signal(X)/signal(Y)` in `domain`: an impedance (effort over flow),
+/// an admittance (flow over effort) or `1` (a ratio of like signals).
+fn response_unit(lhs: &Expr, domain: crate::lang::ast::Domain) -> Option<String> {
+    let ExprKind::Binary {
+        op: BinaryOp::Div,
+        lhs: top,
+        rhs: bottom,
+    } = &lhs.kind
+    else {
+        return None;
+    };
+    let signal = |e: &Expr| match &e.kind {
+        ExprKind::Call { callee, .. } => Some(callee.dotted()),
+        _ => None,
+    };
+    Some(
+        match (signal(top)?.as_str(), signal(bottom)?.as_str()) {
+            ("effort", "flow") => Quantity::Impedance.unit_name(domain),
+            ("flow", "effort") => Quantity::Admittance.unit_name(domain),
+            _ => "1",
+        }
+        .to_string(),
+    )
+}
+
 /// The roots of an exact polynomial from its square-free decomposition: rational roots exactly
 /// (a linear square-free factor or a quadratic with a square discriminant), the others
 /// numerically, each with its multiplicity. A double root stays one double root instead of a
@@ -1177,6 +1287,23 @@ fn synthesize(
     };
     run.functions
         .insert(unknown.to_string(), symbol_value.clone());
+    if let Some(d) = run.model_domain(model) {
+        // The section holds an impedance (series) or an admittance (shunt); the unknown's
+        // symbol is that value or its reciprocal.
+        let series = matches!(solution.kind, UnknownKind::SeriesImpedance);
+        let direct = matches!(relation, UnknownIn::Direct);
+        let q = if series == direct {
+            Quantity::Impedance
+        } else {
+            Quantity::Admittance
+        };
+        run.units
+            .insert(unknown.to_string(), q.unit_name(d).to_string());
+        if let Some(u) = response_unit(lhs, d) {
+            run.units.insert("natural".into(), u.clone());
+            run.units.insert("desired".into(), u);
+        }
+    }
     if let Ok(natural) = &natural_or {
         run.functions.insert("natural".to_string(), natural.clone());
     }
@@ -1212,11 +1339,13 @@ fn synthesize(
     if let Ok(natural) = &natural_or {
         let file = format!("responses_{unknown}.svg");
         let curves = [
-            ("natural".to_string(), natural.clone()),
-            ("desired".to_string(), desired.clone()),
+            run.curve("natural", "natural", natural),
+            run.curve("desired", "desired", &desired),
         ];
         let title = format!("Natural and desired response {entry_name} of `{model}`");
-        run.figure(&file, || figures::bode(&title, &curves));
+        run.figure(&file, || {
+            figures::bode(&title, &curves, &FrequencyOptions::default())
+        });
     }
     Ok(StepOut {
         summary: format!(
@@ -1332,6 +1461,9 @@ fn reduce(
     let reduced = Rf::from_f64_exact(&reduction.function)?;
     run.functions.insert(result.to_string(), reduced.clone());
     run.from_float.insert(result.to_string(), true);
+    if let Some(u) = run.units.get(name).cloned() {
+        run.units.insert(result.to_string(), u);
+    }
     let exact_pr = crate::passivity::is_positive_real(&reduced);
     let lead = rd[0];
     let method_name = match method {
@@ -1375,15 +1507,16 @@ fn reduce(
         }
     ));
     let curves = [
-        (
-            format!("{name} (order {})", z.den().degree_or_zero()),
-            z.clone(),
+        run.curve(
+            &format!("{name} (order {})", z.den().degree_or_zero()),
+            name,
+            z,
         ),
-        (format!("{result} (order {order})"), reduced.clone()),
+        run.curve(&format!("{result} (order {order})"), result, &reduced),
     ];
     let title = format!("`{name}` against its reduction `{result}`");
     run.figure(&format!("reduction_{result}.svg"), || {
-        figures::bode(&title, &curves)
+        figures::bode(&title, &curves, &FrequencyOptions::default())
     });
     Ok(StepOut {
         summary: format!(
@@ -1530,6 +1663,22 @@ fn realize(
         }
     };
     let (realization, circuit) = domain::realize_in(z, method, &domain)?;
+    // A function without a unit of its own is an impedance in the domain it is realized in (a
+    // motor's electrical network realizes a rotational impedance).
+    if !run.units.contains_key(name) {
+        let d = match &domain {
+            Domain::Translational { .. } => crate::lang::ast::Domain::Translational,
+            Domain::Rotational
+            | Domain::Electrical {
+                mapping: ElectricalMapping::Motor { .. },
+            } => crate::lang::ast::Domain::Rotational,
+            Domain::Electrical { .. } => crate::lang::ast::Domain::Electrical,
+        };
+        run.units.insert(
+            name.to_string(),
+            Quantity::Impedance.unit_name(d).to_string(),
+        );
+    }
     let doc = crate::emit::Document {
         name: result,
         function: z,
@@ -1542,9 +1691,12 @@ fn realize(
     run.file(format!("{result}_{dname}.svg"), || {
         crate::emit::svg::emit(&doc)
     });
-    if matches!(domain, Domain::Electrical { .. }) {
-        run.file(format!("{result}.cir"), || crate::emit::spice::emit(&doc));
-    }
+    // Every domain gets a netlist: mechanical networks through the force-current analogy (the
+    // mapping is in the netlist's comments), the motor as a gyrator subcircuit.
+    run.file(format!("{result}.cir"), || crate::emit::spice::emit(&doc));
+    run.file(format!("{result}_{dname}.tex"), || {
+        crate::emit::tikz::emit(&doc)
+    });
     Ok(StepOut {
         summary: format!("realized `{name}` as `{result}` in the {dname} domain (verified)"),
         text,
@@ -1563,39 +1715,125 @@ fn realize(
 // plot
 // ---------------------------------------------------------------------------------------------
 
+/// The frequency sweep and the step-response span a plot's options ask for
+/// ([`builtins::PLOT_OPTIONS`]; the checker has checked them).
+fn plot_options(
+    options: &[crate::lang::ast::PlotClause],
+) -> Result<(FrequencyOptions, Option<f64>), Fail> {
+    let mut freq = FrequencyOptions::default();
+    let (mut from, mut to) = (None, None);
+    for o in options {
+        let Some(spec) = builtins::plot_option(&o.word.name) else {
+            return Err(Fail::checkable(
+                o.word.span,
+                format!("unknown plot option `{}`", o.word.name),
+            ));
+        };
+        let v: f64 = o
+            .value
+            .parse()
+            .map_err(|_| Fail::checkable(o.value_span, format!("`{}` is not a number", o.value)))?;
+        match spec.id {
+            builtins::PlotOption::From => from = Some(v),
+            builtins::PlotOption::To => to = Some(v),
+            builtins::PlotOption::Points => freq.points = v as usize,
+        }
+    }
+    if let (Some(from), Some(to)) = (from, to) {
+        freq.range = crate::figures::FrequencyRange::Fixed { from, to };
+    }
+    Ok((freq, to))
+}
+
 fn plot(
     run: &mut Run<'_>,
     kind: PlotKind,
     targets: &[crate::lang::ast::Ident],
+    options: &[crate::lang::ast::PlotClause],
     span: Span,
 ) -> Result<StepOut, Fail> {
+    if kind == PlotKind::BondGraph {
+        let mut outs = Vec::new();
+        for t in targets {
+            outs.push(causality_step(run, t, "bondgraph")?);
+        }
+        if outs.len() == 1 {
+            return Ok(outs.remove(0));
+        }
+        let text = outs
+            .iter()
+            .map(|o| o.text.as_str())
+            .collect::<Vec<_>>()
+            .join("\n");
+        let summary = outs
+            .iter()
+            .map(|o| o.summary.as_str())
+            .collect::<Vec<_>>()
+            .join("; ");
+        let last = outs
+            .pop()
+            .ok_or_else(|| Fail::at(span, "no bond graph to draw"))?;
+        return Ok(StepOut {
+            summary,
+            text,
+            result: last.result,
+        });
+    }
+    let (freq, span_s) = plot_options(options)?;
     let mut curves = Vec::new();
     for t in targets {
-        curves.push((t.name.clone(), run.function(&t.name, t.span)?));
+        let f = run.function(&t.name, t.span)?;
+        curves.push(run.curve(&t.name, &t.name, &f));
     }
     let names: Vec<String> = targets.iter().map(|t| t.name.clone()).collect();
     let list = names.join(", ");
-    let (prefix, what) = match kind {
-        PlotKind::Bode => ("bode", ("Bode plot", "f64 sweep, 400 points")),
+    let sweep = format!(
+        "f64 sweep, {} points, {}",
+        freq.points,
+        match freq.range {
+            crate::figures::FrequencyRange::Auto =>
+                "over the decades of the poles and zeros".to_string(),
+            crate::figures::FrequencyRange::Fixed { from, to } => format!(
+                "from {} to {} rad/s",
+                format_f64(from, 6),
+                format_f64(to, 6)
+            ),
+        }
+    );
+    let (prefix, what): (&'static str, (&str, String)) = match kind {
+        PlotKind::Bode => ("bode", ("Bode plot", sweep)),
         PlotKind::Nyquist => (
             "nyquist",
             (
                 "Nyquist diagram",
-                "f64 sweep, 800 points and the mirror for w < 0",
+                format!("{sweep}, and the mirror for w < 0"),
             ),
         ),
-        PlotKind::PoleZero => ("poles", ("pole-zero map", "f64 roots")),
+        PlotKind::PoleZero => ("poles", ("pole-zero map", "f64 roots".into())),
         PlotKind::Step => (
             "step",
-            ("step response", "f64, companion form, Dormand-Prince 5(4)"),
+            (
+                "step response",
+                format!(
+                    "f64, companion form, Dormand-Prince 5(4), {}",
+                    match span_s {
+                        Some(t) => format!("0 to {} s", format_f64(t, 6)),
+                        None => "over eight time constants of the slowest pole".into(),
+                    }
+                ),
+            ),
         ),
+        PlotKind::BondGraph => return Err(Fail::at(span, "a bond graph is drawn above")),
     };
     // The step response is computed even without figures: an improper function fails here.
     let figure = match kind {
-        PlotKind::Bode => figures::bode(&format!("Bode plot of {list}"), &curves),
-        PlotKind::Nyquist => figures::nyquist(&format!("Nyquist diagram of {list}"), &curves),
+        PlotKind::Bode => figures::bode(&format!("Bode plot of {list}"), &curves, &freq),
+        PlotKind::Nyquist => {
+            figures::nyquist(&format!("Nyquist diagram of {list}"), &curves, &freq)
+        }
         PlotKind::PoleZero => figures::pole_zero(&format!("Poles and zeros of {list}"), &curves),
-        PlotKind::Step => figures::step(&format!("Step response of {list}"), &curves),
+        PlotKind::Step => figures::step(&format!("Step response of {list}"), &curves, span_s),
+        PlotKind::BondGraph => return Err(Fail::at(span, "a bond graph is drawn above")),
     }
     .map_err(|e| Fail::at(span, e.to_string()))?;
     let file = format!("{prefix}_{}.svg", names.join("_"));
@@ -1657,8 +1895,10 @@ fn simulate(run: &mut Run<'_>, scenario: &crate::lang::ast::Ident) -> Result<Ste
             format_f64(c.ratio, 3)
         ));
     }
-    run.file(format!("{}.svg", result.name), || {
-        crate::sim::figures::maneuver_figure(&result)
+    run.figure(&format!("{}.svg", result.name), || {
+        Ok(figures::Rendered::of(crate::sim::figures::maneuver_plots(
+            &result,
+        )))
     });
     Ok(StepOut {
         summary: format!(
@@ -1711,11 +1951,15 @@ fn simulate_sea_state(run: &mut Run<'_>) -> Result<StepOut, Fail> {
     for d in &designs {
         results.push(sea_state::simulate(&plant, d, &sea, &mut |_| {})?);
     }
-    run.file("sea-state.svg".into(), || {
-        crate::sim::figures::sea_state_figure(&results)
+    run.figure("sea-state.svg", || {
+        Ok(figures::Rendered::of(crate::sim::figures::sea_state_plots(
+            &results,
+        )))
     });
-    run.file("sea-state-response.svg".into(), || {
-        crate::sim::figures::response_figure(&plant, &designs, &sea)
+    run.figure("sea-state-response.svg", || {
+        Ok(figures::Rendered::of(crate::sim::figures::response_plots(
+            &plant, &designs, &sea,
+        )))
     });
     if let (Some(natural), Some(desired)) =
         (run.functions.get("natural").cloned(), run.desired.clone())
