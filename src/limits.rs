@@ -14,6 +14,7 @@
 //! | [`MAX_TERMS`] | the number of terms of a multivariate polynomial, after expansion | expression evaluation |
 //! | [`MAX_BAND_REJECT_ORDER`] | the order `n` of the band reject of eq. 39 | `synthesis::BandReject`, `plant::BandReject` |
 //! | [`MAX_SIMULATION_STEPS`] | output samples of a simulation (duration / step) | `sim` |
+//! | [`MAX_DIAGNOSTICS_SHOWN`] | diagnostics printed as text (the rest are counted; `--json` lists all) | `model::render_diagnostics` |
 
 /// The largest exponent `n` accepted in `x^n` (before nesting; the result is bounded by
 /// [`MAX_DEGREE`]).
@@ -33,6 +34,10 @@ pub const MAX_BAND_REJECT_ORDER: u32 = 50;
 /// The largest number of output samples of one simulation run (the duration divided by the
 /// output step).
 pub const MAX_SIMULATION_STEPS: usize = 2_000_000;
+
+/// The largest number of diagnostics printed as text for one source; the rest are counted in
+/// one closing line (`... and N more`). `cauer check --json` lists every diagnostic.
+pub const MAX_DIAGNOSTICS_SHOWN: usize = 100;
 
 /// A limit that an input exceeds, with what was measured.
 #[derive(Debug, Clone, PartialEq, Eq)]

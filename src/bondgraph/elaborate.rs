@@ -136,7 +136,22 @@ impl ElabDiagnostic {
     /// Renders like the parser's diagnostics: message, `--> file:line:col`, the source line with
     /// the span underlined, and the hint.
     pub fn render(&self, file_name: &str, source: &str) -> String {
-        crate::lang::diagnostic::render_at(
+        self.render_with(
+            file_name,
+            source,
+            &crate::lang::diagnostic::LineIndex::new(source),
+        )
+    }
+
+    /// [`ElabDiagnostic::render`] with a line index of `source` built once for many
+    /// diagnostics.
+    pub fn render_with(
+        &self,
+        file_name: &str,
+        source: &str,
+        lines: &crate::lang::diagnostic::LineIndex,
+    ) -> String {
+        crate::lang::diagnostic::render_at_with(
             &crate::lang::diagnostic::Snippet {
                 severity: self.severity(),
                 code: self.code(),
@@ -147,6 +162,7 @@ impl ElabDiagnostic {
             },
             file_name,
             source,
+            lines,
         )
     }
 }

@@ -89,9 +89,7 @@ pub fn run_check(args: &CheckArgs) -> anyhow::Result<()> {
     if args.json {
         print_json(&serde_json::to_value(&report)?)?;
     } else {
-        for d in &report.diagnostics {
-            eprint!("{}", d.rendered);
-        }
+        eprint!("{}", model::render_diagnostics(&report.diagnostics));
         println!(
             "{file}: {} error(s), {} warning(s)",
             report.errors, report.warnings

@@ -555,7 +555,13 @@ impl Diagnostic {
     /// that refers to an earlier place (a duplicate's first declaration) adds a `= note:` line
     /// with its location. The result ends with a newline.
     pub fn render(&self, file_name: &str, source: &str) -> String {
-        let mut out = render_at(
+        self.render_with(file_name, source, &LineIndex::new(source))
+    }
+
+    /// [`Diagnostic::render`] with a [`LineIndex`] of `source` built once for many diagnostics
+    /// (each then costs time proportional to its own output, not to the file).
+    pub fn render_with(&self, file_name: &str, source: &str, lines: &LineIndex) -> String {
+        let mut out = render_at_with(
             &Snippet {
                 severity: self.severity(),
                 code: self.code(),
@@ -566,10 +572,11 @@ impl Diagnostic {
             },
             file_name,
             source,
+            lines,
         );
-        let pad = " ".repeat(self.line_col(source).0.to_string().len());
+        let pad = " ".repeat(lines.line_col(source, self.span.start).0.to_string().len());
         if let Some(first) = self.related() {
-            let (l, c) = line_col(source, first.start);
+            let (l, c) = lines.line_col(source, first.start);
             out.push_str(&format!("{pad} = note: first at {file_name}:{l}:{c}\n"));
         }
         if let Some(hint) = &self.hint {
@@ -629,14 +636,24 @@ pub struct Snippet<'a> {
 /// reports a located problem (the checker, the elaborator, the model runner) renders through
 /// this one function. The result ends with a newline.
 pub fn render_at(s: &Snippet<'_>, file_name: &str, source: &str) -> String {
+    render_at_with(s, file_name, source, &LineIndex::new(source))
+}
+
+/// [`render_at`] with a [`LineIndex`] of `source` built once for many diagnostics.
+pub fn render_at_with(
+    s: &Snippet<'_>,
+    file_name: &str,
+    source: &str,
+    lines: &LineIndex,
+) -> String {
     let severity = match s.severity {
         Severity::Error => "error",
         Severity::Warning => "warning",
     };
     let header = format!("{severity}[{}]: {}", s.code, s.message);
-    let mut out = snippet(&header, s.label, s.span, file_name, source);
+    let mut out = snippet_with(&header, s.label, s.span, file_name, source, lines);
     if let Some(hint) = s.hint {
-        let pad = " ".repeat(line_col(source, s.span.start).0.to_string().len());
+        let pad = " ".repeat(lines.line_col(source, s.span.start).0.to_string().len());
         out.push_str(&format!("{pad} = hint: {hint}\n"));
     }
     out
@@ -648,12 +665,28 @@ pub fn render_at(s: &Snippet<'_>, file_name: &str, source: &str) -> String {
 /// many diagnostics on one long line stays proportional to their number. Each line ends with a
 /// newline.
 pub fn snippet(header: &str, label: &str, span: Span, file_name: &str, source: &str) -> String {
+    snippet_with(
+        header,
+        label,
+        span,
+        file_name,
+        source,
+        &LineIndex::new(source),
+    )
+}
+
+/// [`snippet`] with a [`LineIndex`] of `source` built once for many diagnostics.
+pub fn snippet_with(
+    header: &str,
+    label: &str,
+    span: Span,
+    file_name: &str,
+    source: &str,
+    lines: &LineIndex,
+) -> String {
     let start = clamp_to_char_boundary(source, span.start);
-    let (line, col) = line_col(source, start);
-    let line_start = source[..start].rfind('\n').map_or(0, |i| i + 1);
-    let line_end = source[start..]
-        .find('\n')
-        .map_or(source.len(), |i| start + i);
+    let (line, col) = lines.line_col(source, start);
+    let (line_start, line_end) = lines.line_bounds(source, start);
     let end = clamp_to_char_boundary(source, span.end.clamp(start, line_end));
     let from = nth_char_before(source, line_start, start, QUOTE_BEFORE);
     let to = nth_char_after(source, start, line_end, QUOTE_AFTER);
@@ -691,6 +724,69 @@ pub fn snippet(header: &str, label: &str, span: Span, file_name: &str, source: &
         out.push_str(&format!("{pad} | {lead}{carets} {label}\n"));
     }
     out
+}
+
+/// The byte offsets where the lines of a source begin, for locating many diagnostics in one
+/// source: [`LineIndex::line_col`] finds the line of an offset by binary search (`O(log n)`)
+/// and counts characters only within that line, where [`line_col`] scans the file from its
+/// start. Build it once per source ([`LineIndex::new`] is one pass) and pass it to
+/// [`Diagnostic::render_with`], [`render_at_with`] and [`snippet_with`].
+#[derive(Debug, Clone, PartialEq, Eq)]
+pub struct LineIndex {
+    /// The byte offset of the start of each line; the first is 0.
+    starts: Vec<usize>,
+    /// The length of the source the index was built for.
+    len: usize,
+}
+
+impl LineIndex {
+    /// The index of `source`.
+    pub fn new(source: &str) -> Self {
+        let mut starts = vec![0];
+        starts.extend(
+            source
+                .bytes()
+                .enumerate()
+                .filter(|(_, b)| *b == b'\n')
+                .map(|(i, _)| i + 1),
+        );
+        LineIndex {
+            starts,
+            len: source.len(),
+        }
+    }
+
+    /// The number of lines (a final newline starts an empty last line).
+    pub fn lines(&self) -> usize {
+        self.starts.len()
+    }
+
+    /// The 0-based line of a byte offset (clamped to the source).
+    fn line_of(&self, offset: usize) -> usize {
+        let offset = offset.min(self.len);
+        self.starts.partition_point(|&s| s <= offset) - 1
+    }
+
+    /// The 1-based line and column (in characters) of byte `offset` in `source`, which must be
+    /// the text the index was built from; the same as [`line_col`].
+    pub fn line_col(&self, source: &str, offset: usize) -> (usize, usize) {
+        let offset = clamp_to_char_boundary(source, offset);
+        let line = self.line_of(offset);
+        let start = self.starts[line].min(offset);
+        (line + 1, count_chars(&source[start..offset]) + 1)
+    }
+
+    /// The byte range of the line holding `offset`, without its newline.
+    pub fn line_bounds(&self, source: &str, offset: usize) -> (usize, usize) {
+        let line = self.line_of(offset.min(source.len()));
+        let start = self.starts[line].min(source.len());
+        let end = self
+            .starts
+            .get(line + 1)
+            .map_or(source.len(), |&next| next - 1)
+            .min(source.len());
+        (start, end.max(start))
+    }
 }
 
 /// The largest char boundary of `source` not after `offset`.
@@ -771,6 +867,12 @@ mod tests {
         // An offset inside a character or past the end does not panic.
         assert_eq!(line_col(source, 4), (2, 1));
         assert_eq!(line_col(source, 100), (2, 7));
+        let index = LineIndex::new(source);
+        for offset in 0..=12 {
+            assert_eq!(index.line_col(source, offset), line_col(source, offset), "{offset}");
+        }
+        assert_eq!(index.line_bounds(source, 4), (3, source.len()));
+        assert_eq!(index.line_bounds(source, 1), (0, 2));
     }
 
     #[test]

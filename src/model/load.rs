@@ -3,6 +3,7 @@
 use super::ModelError;
 use crate::bondgraph::elaborate::{elaborate, ElabDiagnostic, Elaborated, ParameterMode};
 use crate::lang::ast::Model;
+use crate::lang::diagnostic::LineIndex;
 use crate::number::{rational_from_f64, Scalar};
 use crate::symbolic::{eval_expr, Env, SymRational};
 use serde::Serialize;
@@ -54,8 +55,13 @@ fn severity_word(error: bool) -> &'static str {
     }
 }
 
-fn elab_report(d: &ElabDiagnostic, file: &str, source: &str) -> DiagnosticReport {
-    let (line, column) = crate::lang::diagnostic::line_col(source, d.span.start);
+fn elab_report(
+    d: &ElabDiagnostic,
+    file: &str,
+    source: &str,
+    lines: &LineIndex,
+) -> DiagnosticReport {
+    let (line, column) = lines.line_col(source, d.span.start);
     DiagnosticReport {
         severity: severity_word(d.is_error()),
         code: d.code().to_string(),
@@ -63,8 +69,31 @@ fn elab_report(d: &ElabDiagnostic, file: &str, source: &str) -> DiagnosticReport
         line,
         column,
         hint: d.hint.clone(),
-        rendered: d.render(file, source),
+        rendered: d.render_with(file, source, lines),
     }
+}
+
+/// The rendered text of `diagnostics`, the first [`crate::limits::MAX_DIAGNOSTICS_SHOWN`] in
+/// full and the rest counted in a closing line, so that a file of 80,000 errors prints a page,
+/// not megabytes.
+pub fn render_diagnostics<'a>(diagnostics: impl IntoIterator<Item = &'a DiagnosticReport>) -> String {
+    use crate::limits::MAX_DIAGNOSTICS_SHOWN;
+    let mut out = String::new();
+    let mut more = 0usize;
+    for (k, d) in diagnostics.into_iter().enumerate() {
+        if k < MAX_DIAGNOSTICS_SHOWN {
+            out.push_str(&d.rendered);
+        } else {
+            more += 1;
+        }
+    }
+    if more > 0 {
+        out.push_str(&format!(
+            "... and {more} more diagnostic(s) not shown (the first {MAX_DIAGNOSTICS_SHOWN} are, \
+             `cauer::limits::MAX_DIAGNOSTICS_SHOWN`; `cauer check --json` lists all)\n"
+        ));
+    }
+    out
 }
 
 /// A model without errors: its syntax tree and its elaboration.
@@ -74,6 +103,8 @@ pub struct Loaded {
     pub file: String,
     /// The source text.
     pub source: String,
+    /// The line index of `source`, for locating any number of messages in it.
+    pub lines: LineIndex,
     /// The syntax tree.
     pub model: Model,
     /// The elaborated bond graphs and chains, with the parameters as exact values (or symbols,
@@ -97,11 +128,14 @@ pub fn check(file: &str, source: &str) -> CheckReport {
 
 fn check_parts(file: &str, source: &str) -> (Option<Model>, CheckReport) {
     let parsed = crate::lang::analyze(source);
+    // One line index for every diagnostic: locating each one then costs `O(log n)`, not a scan
+    // of the file (20,000 dangling bonds were quadratic).
+    let lines = LineIndex::new(source);
     let mut diagnostics: Vec<DiagnosticReport> = parsed
         .diagnostics
         .iter()
         .map(|d| {
-            let (line, column) = d.line_col(source);
+            let (line, column) = lines.line_col(source, d.span.start);
             DiagnosticReport {
                 severity: severity_word(d.is_error()),
                 code: d.code().to_string(),
@@ -109,7 +143,7 @@ fn check_parts(file: &str, source: &str) -> (Option<Model>, CheckReport) {
                 line,
                 column,
                 hint: d.hint.clone(),
-                rendered: d.render(file, source),
+                rendered: d.render_with(file, source, &lines),
             }
         })
         .collect();
@@ -117,7 +151,7 @@ fn check_parts(file: &str, source: &str) -> (Option<Model>, CheckReport) {
         match plant_env(model) {
             Ok(env) => {
                 let (_, elab) = elaborate(model, ParameterMode::Numeric, env);
-                diagnostics.extend(elab.iter().map(|d| elab_report(d, file, source)));
+                diagnostics.extend(elab.iter().map(|d| elab_report(d, file, source, &lines)));
             }
             Err(d) => diagnostics.push(d.report(file, source)),
         }
@@ -153,12 +187,7 @@ pub fn load_with(file: &str, source: &str, mode: ParameterMode) -> Result<Loaded
         return Err(ModelError::Invalid {
             file: file.to_string(),
             errors: report.errors,
-            rendered: report
-                .diagnostics
-                .iter()
-                .filter(|d| d.is_error())
-                .map(|d| d.rendered.clone())
-                .collect(),
+            rendered: render_diagnostics(report.diagnostics.iter().filter(|d| d.is_error())),
         });
     }
     let Some(model) = model else {
@@ -172,14 +201,16 @@ pub fn load_with(file: &str, source: &str, mode: ParameterMode) -> Result<Loaded
         rendered: d.report(file, source).rendered,
     })?;
     let (elab, diags) = elaborate(&model, mode, env);
+    let lines = LineIndex::new(source);
     let warnings = diags
         .iter()
         .filter(|d| !d.is_error())
-        .map(|d| elab_report(d, file, source))
+        .map(|d| elab_report(d, file, source, &lines))
         .collect();
     Ok(Loaded {
         file: file.to_string(),
         source: source.to_string(),
+        lines,
         model,
         elab,
         warnings,

@@ -47,7 +47,9 @@ mod runner;
 mod text;
 
 pub use crate::poly::FunctionData;
-pub use load::{check, load, load_with, plant_env, CheckReport, DiagnosticReport, Loaded};
+pub use load::{
+    check, load, load_with, plant_env, render_diagnostics, CheckReport, DiagnosticReport, Loaded,
+};
 pub use runner::{
     run, Comparison, ComparisonRow, OutputFile, PassivityResult, PlotResult, RealizationResult,
     ReductionResult, RunOptions, RunReport, SeaStateResult, SimulationResult, SplitResult,

@@ -17,7 +17,7 @@ use crate::lang::ast::{
     ReductionMethod, Span, Step, StepKind,
 };
 use crate::lang::builtins::{self, RealizeOption, Scenario};
-use crate::lang::diagnostic::{line_col, render_at, Severity, Snippet};
+use crate::lang::diagnostic::{render_at_with, Severity, Snippet};
 use crate::number::{format_f64, Rational, Scalar};
 use crate::poly::{FunctionData, Limit, Poly, RationalFunction};
 use crate::published::{self, Subject};
@@ -593,7 +593,7 @@ pub fn run(loaded: &Loaded, options: &RunOptions) -> RunReport {
     let mut comparisons = Vec::new();
     let mut errata: Vec<(&'static str, &'static str)> = Vec::new();
     for (i, step) in model.steps.iter().enumerate() {
-        let (line, column) = line_col(&loaded.source, step.span.start);
+        let (line, column) = loaded.lines.line_col(&loaded.source, step.span.start);
         let statement = loaded
             .source
             .get(step.span.start..step.span.end)
@@ -704,8 +704,8 @@ fn realize_name(
 }
 
 fn step_diagnostic(loaded: &Loaded, span: Span, message: &str) -> DiagnosticReport {
-    let (line, column) = line_col(&loaded.source, span.start);
-    let rendered = render_at(
+    let (line, column) = loaded.lines.line_col(&loaded.source, span.start);
+    let rendered = render_at_with(
         &Snippet {
             severity: Severity::Error,
             code: "R001",
@@ -716,6 +716,7 @@ fn step_diagnostic(loaded: &Loaded, span: Span, message: &str) -> DiagnosticRepo
         },
         &loaded.file,
         &loaded.source,
+        &loaded.lines,
     );
     DiagnosticReport {
         severity: "error",

@@ -246,8 +246,11 @@ impl<T: Scalar> Poly<T> {
             if n & 1 == 1 {
                 result = &result * &base;
             }
-            base = &base * &base;
             n >>= 1;
+            // The square after the last bit is not needed (it would be the largest product).
+            if n > 0 {
+                base = &base * &base;
+            }
         }
         result
     }
@@ -444,6 +447,22 @@ impl<T: Scalar> Mul for &Poly<T> {
         if self.is_zero() || rhs.is_zero() {
             return Poly::zero();
         }
+        // Exact coefficients: multiply over the integers and divide once per coefficient. Each
+        // product and sum of big rationals normalizes by a gcd, whose cost dominated products
+        // such as `(2 s + 1)^999`; the integer form needs one gcd per result coefficient.
+        if T::EXACT {
+            let any_a = self as &dyn std::any::Any;
+            let any_b = rhs as &dyn std::any::Any;
+            if let (Some(a), Some(b)) = (
+                any_a.downcast_ref::<Poly<Rational>>(),
+                any_b.downcast_ref::<Poly<Rational>>(),
+            ) {
+                let boxed: Box<dyn std::any::Any> = Box::new(mul_rational(a, b));
+                if let Ok(p) = boxed.downcast::<Poly<T>>() {
+                    return *p;
+                }
+            }
+        }
         let mut coeffs = vec![T::zero(); self.coeffs.len() + rhs.coeffs.len() - 1];
         for (i, a) in self.coeffs.iter().enumerate() {
             if a.is_zero() {
@@ -455,6 +474,56 @@ impl<T: Scalar> Mul for &Poly<T> {
         }
         Poly::from_ascending(coeffs)
     }
+}
+
+/// The coefficients of `p` as integers over one common denominator: `p = (1/d) sum n_k s^k`.
+fn over_common_denominator(p: &Poly<Rational>) -> (Vec<BigInt>, BigInt) {
+    let d = p
+        .coeffs
+        .iter()
+        .fold(BigInt::one(), |d, c| d.lcm(c.denom()));
+    let n = p
+        .coeffs
+        .iter()
+        .map(|c| {
+            if c.denom() == &d {
+                c.numer().clone()
+            } else {
+                c.numer() * (&d / c.denom())
+            }
+        })
+        .collect();
+    (n, d)
+}
+
+/// The exact product of two polynomials with rational coefficients, computed over the integers
+/// (see the `Mul` implementation).
+fn mul_rational(a: &Poly<Rational>, b: &Poly<Rational>) -> Poly<Rational> {
+    let (na, da) = over_common_denominator(a);
+    let (nb, db) = over_common_denominator(b);
+    let mut acc = vec![BigInt::zero(); na.len() + nb.len() - 1];
+    for (i, x) in na.iter().enumerate() {
+        if x.is_zero() {
+            continue;
+        }
+        for (j, y) in nb.iter().enumerate() {
+            if !y.is_zero() {
+                acc[i + j] += x * y;
+            }
+        }
+    }
+    let d = da * db;
+    let coeffs = acc
+        .into_iter()
+        .map(|n| {
+            if d.is_one() {
+                Rational::from_integer(n)
+            } else {
+                Rational::new(n, d.clone())
+            }
+        })
+        .collect();
+    Poly::from_ascending(coeffs)
 }
 
 impl<T: Scalar> Neg for &Poly<T> {

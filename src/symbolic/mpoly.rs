@@ -2,8 +2,18 @@
 //!
 //! A polynomial is a finite sum of terms `c * x1^k1 * ... * xn^kn` with exact rational coefficients
 //! `c != 0`. Variables are plain names (`s`, `Js`, `stern.stiffness`); the Laplace variable `s` is
-//! just one of them. Terms are kept in a `BTreeMap` keyed by [`Monomial`], so equal polynomials have
-//! equal representations and `==` is structural equality.
+//! just one of them. A polynomial stores its variables once, sorted by name, and its terms in a
+//! `BTreeMap` keyed by integer exponent vectors aligned with them (the exponent of the `i`-th
+//! variable at index `i`); only variables that occur are kept, so equal polynomials have equal
+//! representations and `==` is structural equality. Ordered by the exponent vectors, the map is
+//! in lexicographic order with the alphabetically first variable most significant, so the
+//! leading term is its last entry. [`Monomial`] is the named form of an exponent vector, used
+//! to build and print terms.
+//!
+//! The cost follows the input: a polynomial in one variable (or a constant) is multiplied,
+//! raised to a power, divided and gcd'ed as a dense [`crate::poly::Poly`] (the fast univariate
+//! code); products accumulate over the integers, with one common denominator per factor, so that
+//! a big-rational gcd is taken once per result term, not once per term product.
 //!
 //! Division and the greatest common divisor use the lexicographic monomial order with variables
 //! ordered by name (the alphabetically first variable is the most significant). The gcd is the
@@ -22,9 +32,10 @@
 
 use crate::number::Rational;
 use crate::poly::Poly;
+use num_bigint::BigInt;
 use num_traits::{One, Signed, Zero};
 use std::cmp::Ordering;
-use std::collections::{BTreeMap, BTreeSet};
+use std::collections::{BTreeMap, BTreeSet, HashMap};
 
 /// A power product `x1^k1 * ... * xn^kn`, stored as `(name, exponent)` pairs sorted by name with
 /// every exponent positive. The empty monomial is `1`.
@@ -138,7 +149,21 @@ impl Monomial {
 /// A polynomial in named variables with exact rational coefficients.
 #[derive(Debug, Clone, PartialEq, Eq, Default)]
 pub struct MultiPoly {
-    terms: BTreeMap<Monomial, Rational>,
+    /// The variables that occur, sorted by name.
+    vars: Vec<String>,
+    /// The nonzero coefficients keyed by exponent vectors (one exponent per entry of `vars`).
+    terms: BTreeMap<Vec<u32>, Rational>,
+}
+
+/// The sorted union of two sorted variable lists.
+fn union_vars(a: &[String], b: &[String]) -> Vec<String> {
+    if a == b {
+        return a.to_vec();
+    }
+    let mut out: Vec<String> = a.iter().chain(b.iter()).cloned().collect();
+    out.sort();
+    out.dedup();
+    out
 }
 
 impl MultiPoly {
@@ -154,7 +179,14 @@ impl MultiPoly {
 
     /// A constant polynomial.
     pub fn constant(c: Rational) -> Self {
-        MultiPoly::term(c, Monomial::one())
+        let mut terms = BTreeMap::new();
+        if !c.is_zero() {
+            terms.insert(Vec::new(), c);
+        }
+        MultiPoly {
+            vars: Vec::new(),
+            terms,
+        }
     }
 
     /// The polynomial consisting of the variable `name`.
@@ -164,16 +196,95 @@ impl MultiPoly {
 
     /// A single term `c * m`.
     pub fn term(c: Rational, m: Monomial) -> Self {
-        let mut terms = BTreeMap::new();
-        if !c.is_zero() {
-            terms.insert(m, c);
+        if c.is_zero() {
+            return MultiPoly::zero();
         }
-        MultiPoly { terms }
+        let vars: Vec<String> = m.0.iter().map(|(n, _)| n.clone()).collect();
+        let key: Vec<u32> = m.0.iter().map(|(_, e)| *e).collect();
+        let mut terms = BTreeMap::new();
+        terms.insert(key, c);
+        MultiPoly { vars, terms }
     }
 
-    /// The terms as `(monomial, coefficient)` pairs.
-    pub fn terms(&self) -> impl Iterator<Item = (&Monomial, &Rational)> {
-        self.terms.iter()
+    /// Builds a polynomial from terms over `vars`, dropping the variables that do not occur.
+    fn from_parts(vars: Vec<String>, terms: BTreeMap<Vec<u32>, Rational>) -> Self {
+        let used: Vec<bool> = (0..vars.len())
+            .map(|i| terms.keys().any(|k| k[i] > 0))
+            .collect();
+        if used.iter().all(|u| *u) {
+            return MultiPoly { vars, terms };
+        }
+        let keep: Vec<usize> = (0..vars.len()).filter(|i| used[*i]).collect();
+        let new_vars = keep.iter().map(|i| vars[*i].clone()).collect();
+        let new_terms = terms
+            .into_iter()
+            .map(|(k, c)| (keep.iter().map(|i| k[*i]).collect(), c))
+            .collect();
+        MultiPoly {
+            vars: new_vars,
+            terms: new_terms,
+        }
+    }
+
+    /// The terms re-keyed over `vars`, a sorted superset of the polynomial's variables.
+    fn aligned(&self, vars: &[String]) -> BTreeMap<Vec<u32>, Rational> {
+        if self.vars.as_slice() == vars {
+            return self.terms.clone();
+        }
+        let pos: Vec<usize> = self
+            .vars
+            .iter()
+            .map(|v| vars.binary_search(v).expect("a superset of the variables"))
+            .collect();
+        self.terms
+            .iter()
+            .map(|(k, c)| {
+                let mut key = vec![0u32; vars.len()];
+                for (i, e) in k.iter().enumerate() {
+                    key[pos[i]] = *e;
+                }
+                (key, c.clone())
+            })
+            .collect()
+    }
+
+    /// The index of `name` in the variables.
+    fn index_of(&self, name: &str) -> Option<usize> {
+        self.vars.binary_search_by(|v| v.as_str().cmp(name)).ok()
+    }
+
+    /// The named form of an exponent vector.
+    fn monomial(&self, key: &[u32]) -> Monomial {
+        Monomial(
+            self.vars
+                .iter()
+                .zip(key)
+                .filter(|(_, e)| **e > 0)
+                .map(|(n, e)| (n.clone(), *e))
+                .collect(),
+        )
+    }
+
+    /// The exponent vector of a monomial over the polynomial's variables, or `None` when the
+    /// monomial has a variable the polynomial does not.
+    fn key_of(&self, m: &Monomial) -> Option<Vec<u32>> {
+        let mut key = vec![0u32; self.vars.len()];
+        for (n, e) in &m.0 {
+            key[self.index_of(n)?] = *e;
+        }
+        Some(key)
+    }
+
+    /// The terms as `(monomial, coefficient)` pairs, ordered by the variable names of their
+    /// monomials (`1`, `B1`, `B1*Js`, `B1^2`, `Js`), the order of printing.
+    pub fn terms(&self) -> impl Iterator<Item = (Monomial, &Rational)> {
+        let mut out: Vec<(Monomial, &Rational)> = self
+            .terms
+            .iter()
+            .map(|(k, c)| (self.monomial(k), c))
+            .collect();
+        out.sort_by(|a, b| a.0.cmp(&b.0));
+        out.into_iter()
     }
 
     /// The number of terms (zero for the zero polynomial, see [`MultiPoly::is_zero`]).
@@ -194,22 +305,19 @@ impl MultiPoly {
 
     /// The value when the polynomial is a constant (zero included).
     pub fn as_constant(&self) -> Option<Rational> {
-        match self.terms.len() {
-            0 => Some(Rational::zero()),
-            1 => self
-                .terms
-                .iter()
-                .next()
-                .filter(|(m, _)| m.is_one())
-                .map(|(_, c)| c.clone()),
-            _ => None,
+        if self.terms.is_empty() {
+            return Some(Rational::zero());
         }
+        if !self.vars.is_empty() {
+            return None;
+        }
+        self.terms.values().next().cloned()
     }
 
     /// The single monomial with its coefficient when the polynomial has exactly one term.
-    pub fn as_term(&self) -> Option<(&Monomial, &Rational)> {
+    pub fn as_term(&self) -> Option<(Monomial, &Rational)> {
         if self.terms.len() == 1 {
-            self.terms.iter().next()
+            self.terms.iter().next().map(|(k, c)| (self.monomial(k), c))
         } else {
             None
         }
@@ -217,70 +325,89 @@ impl MultiPoly {
 
     /// The variables that occur, sorted by name.
     pub fn variables(&self) -> BTreeSet<String> {
-        self.terms
-            .keys()
-            .flat_map(|m| m.0.iter().map(|(n, _)| n.clone()))
-            .collect()
+        self.vars.iter().cloned().collect()
     }
 
     /// The degree in `name` (`None` for the zero polynomial).
     pub fn degree_in(&self, name: &str) -> Option<u32> {
-        self.terms.keys().map(|m| m.exponent(name)).max()
+        if self.is_zero() {
+            return None;
+        }
+        match self.index_of(name) {
+            None => Some(0),
+            Some(i) => self.terms.keys().map(|k| k[i]).max(),
+        }
     }
 
     /// The lowest exponent of `name` over all terms (`None` for the zero polynomial).
     pub fn low_degree_in(&self, name: &str) -> Option<u32> {
-        self.terms.keys().map(|m| m.exponent(name)).min()
+        if self.is_zero() {
+            return None;
+        }
+        match self.index_of(name) {
+            None => Some(0),
+            Some(i) => self.terms.keys().map(|k| k[i]).min(),
+        }
     }
 
     /// The coefficient of `name^k`, a polynomial in the other variables.
     pub fn coeff_in(&self, name: &str, k: u32) -> MultiPoly {
-        let mut out = MultiPoly::zero();
-        for (m, c) in &self.terms {
-            if m.exponent(name) == k {
-                out.add_term(m.without(name), c.clone());
-            }
-        }
-        out
+        let Some(i) = self.index_of(name) else {
+            return if k == 0 {
+                self.clone()
+            } else {
+                MultiPoly::zero()
+            };
+        };
+        let mut vars = self.vars.clone();
+        vars.remove(i);
+        let terms = self
+            .terms
+            .iter()
+            .filter(|(key, _)| key[i] == k)
+            .map(|(key, c)| {
+                let mut key = key.clone();
+                key.remove(i);
+                (key, c.clone())
+            })
+            .collect();
+        MultiPoly::from_parts(vars, terms)
     }
 
     /// The polynomial as `sum_k coeff_k * name^k`, coefficients free of `name` (index = power).
     pub fn coefficients_in(&self, name: &str) -> Vec<MultiPoly> {
+        let Some(i) = self.index_of(name) else {
+            return vec![self.clone()];
+        };
         let deg = self.degree_in(name).unwrap_or(0) as usize;
-        let mut out = vec![MultiPoly::zero(); deg + 1];
-        for (m, c) in &self.terms {
-            out[m.exponent(name) as usize].add_term(m.without(name), c.clone());
+        let mut vars = self.vars.clone();
+        vars.remove(i);
+        let mut parts = vec![BTreeMap::new(); deg + 1];
+        for (key, c) in &self.terms {
+            let mut rest = key.clone();
+            let e = rest.remove(i) as usize;
+            parts[e].insert(rest, c.clone());
         }
-        out
-    }
-
-    fn add_term(&mut self, m: Monomial, c: Rational) {
-        if c.is_zero() {
-            return;
-        }
-        let entry = self.terms.entry(m);
-        match entry {
-            std::collections::btree_map::Entry::Vacant(v) => {
-                v.insert(c);
-            }
-            std::collections::btree_map::Entry::Occupied(mut o) => {
-                let sum = o.get().clone() + c;
-                if sum.is_zero() {
-                    o.remove();
-                } else {
-                    *o.get_mut() = sum;
-                }
-            }
-        }
+        parts
+            .into_iter()
+            .map(|t| MultiPoly::from_parts(vars.clone(), t))
+            .collect()
     }
 
     /// The sum.
     pub fn add(&self, other: &MultiPoly) -> MultiPoly {
-        let mut out = self.clone();
-        for (m, c) in &other.terms {
-            out.add_term(m.clone(), c.clone());
+        if other.is_zero() {
+            return self.clone();
         }
-        out
+        if self.is_zero() {
+            return other.clone();
+        }
+        let vars = union_vars(&self.vars, &other.vars);
+        let mut terms = self.aligned(&vars);
+        for (k, c) in other.aligned(&vars) {
+            add_term(&mut terms, k, c);
+        }
+        MultiPoly::from_parts(vars, terms)
     }
 
     /// The difference.
@@ -291,19 +418,49 @@ impl MultiPoly {
     /// The negation.
     pub fn neg(&self) -> MultiPoly {
         MultiPoly {
+            vars: self.vars.clone(),
             terms: self.terms.iter().map(|(m, c)| (m.clone(), -c)).collect(),
         }
     }
 
-    /// The product.
+    /// The product. Univariate factors multiply as dense polynomials; otherwise the products of
+    /// terms accumulate over the integers (see the module documentation).
     pub fn mul(&self, other: &MultiPoly) -> MultiPoly {
-        let mut out = MultiPoly::zero();
-        for (m1, c1) in &self.terms {
-            for (m2, c2) in &other.terms {
-                out.add_term(m1.mul(m2), c1 * c2);
+        if self.is_zero() || other.is_zero() {
+            return MultiPoly::zero();
+        }
+        if let Some(c) = other.as_constant() {
+            return self.scale(&c);
+        }
+        if let Some(c) = self.as_constant() {
+            return other.scale(&c);
+        }
+        if let Some((var, a, b)) = univariate_pair(self, other) {
+            return from_univariate(&(&a * &b), &var);
+        }
+        let vars = union_vars(&self.vars, &other.vars);
+        let (na, da) = integer_terms(&self.aligned(&vars));
+        let (nb, db) = integer_terms(&other.aligned(&vars));
+        let mut acc: HashMap<Vec<u32>, BigInt> = HashMap::with_capacity(na.len() + nb.len());
+        for (ka, ca) in &na {
+            for (kb, cb) in &nb {
+                let key: Vec<u32> = ka.iter().zip(kb).map(|(x, y)| x + y).collect();
+                let p = ca * cb;
+                match acc.entry(key) {
+                    std::collections::hash_map::Entry::Occupied(mut o) => *o.get_mut() += p,
+                    std::collections::hash_map::Entry::Vacant(v) => {
+                        v.insert(p);
+                    }
+                }
             }
         }
-        out
+        let d = da * db;
+        let terms = acc
+            .into_iter()
+            .filter(|(_, n)| !n.is_zero())
+            .map(|(k, n)| (k, over(n, &d)))
+            .collect();
+        MultiPoly::from_parts(vars, terms)
     }
 
     /// The product with a scalar.
@@ -311,24 +468,40 @@ impl MultiPoly {
         if c.is_zero() {
             return MultiPoly::zero();
         }
+        if c.is_one() {
+            return self.clone();
+        }
         MultiPoly {
+            vars: self.vars.clone(),
             terms: self.terms.iter().map(|(m, d)| (m.clone(), d * c)).collect(),
         }
     }
 
     /// The product with a monomial.
     pub fn mul_monomial(&self, m: &Monomial) -> MultiPoly {
-        MultiPoly {
-            terms: self
-                .terms
-                .iter()
-                .map(|(n, c)| (n.mul(m), c.clone()))
-                .collect(),
-        }
+        self.mul(&MultiPoly::term(Rational::one(), m.clone()))
     }
 
-    /// The `n`-th power.
+    /// The `n`-th power (a univariate polynomial through the dense code).
     pub fn pow(&self, n: u32) -> MultiPoly {
+        if n == 0 {
+            return MultiPoly::one();
+        }
+        if let Some(c) = self.as_constant() {
+            return MultiPoly::constant(num_traits::pow(c, n as usize));
+        }
+        if self.vars.len() == 1 {
+            return from_univariate(&to_univariate(self, &self.vars[0]).pow(n), &self.vars[0]);
+        }
+        if let Some((k, c)) = self.terms.iter().next().filter(|_| self.terms.len() == 1) {
+            let key = k.iter().map(|e| e * n).collect();
+            let mut terms = BTreeMap::new();
+            terms.insert(key, num_traits::pow(c.clone(), n as usize));
+            return MultiPoly {
+                vars: self.vars.clone(),
+                terms,
+            };
+        }
         let mut out = MultiPoly::one();
         let mut base = self.clone();
         let mut n = n;
@@ -345,14 +518,19 @@ impl MultiPoly {
     }
 
     /// The leading term in the lexicographic order (`None` for zero).
-    pub fn leading_term(&self) -> Option<(&Monomial, &Rational)> {
-        self.terms.iter().max_by(|a, b| a.0.lex_cmp(b.0))
+    pub fn leading_term(&self) -> Option<(Monomial, &Rational)> {
+        self.terms
+            .iter()
+            .next_back()
+            .map(|(k, c)| (self.monomial(k), c))
     }
 
     /// The leading coefficient in the lexicographic order (zero for the zero polynomial).
     pub fn leading_coefficient(&self) -> Rational {
-        self.leading_term()
-            .map(|(_, c)| c.clone())
+        self.terms
+            .values()
+            .next_back()
+            .cloned()
             .unwrap_or_else(Rational::zero)
     }
 
@@ -361,17 +539,30 @@ impl MultiPoly {
         let mut it = self.terms.keys();
         match it.next() {
             None => Monomial::one(),
-            Some(first) => it.fold(first.clone(), |g, m| g.gcd(m)),
+            Some(first) => {
+                let min = it.fold(first.clone(), |g, k| {
+                    g.iter().zip(k).map(|(a, b)| (*a).min(*b)).collect()
+                });
+                self.monomial(&min)
+            }
         }
     }
 
     /// Divides every term by a monomial that divides all of them.
     pub fn div_monomial(&self, m: &Monomial) -> Option<MultiPoly> {
-        let mut terms = BTreeMap::new();
-        for (n, c) in &self.terms {
-            terms.insert(n.div(m)?, c.clone());
+        if self.is_zero() {
+            return Some(MultiPoly::zero());
         }
-        Some(MultiPoly { terms })
+        let mk = self.key_of(m)?;
+        let mut terms = BTreeMap::new();
+        for (k, c) in &self.terms {
+            let mut key = Vec::with_capacity(k.len());
+            for (a, b) in k.iter().zip(&mk) {
+                key.push(a.checked_sub(*b)?);
+            }
+            terms.insert(key, c.clone());
+        }
+        Some(MultiPoly::from_parts(self.vars.clone(), terms))
     }
 
     /// The exact quotient `self / d`, or `None` when `d` does not divide `self` (or is zero).
@@ -382,29 +573,46 @@ impl MultiPoly {
         if let Some(c) = d.as_constant() {
             return Some(self.scale(&(Rational::one() / c)));
         }
+        if self.is_zero() {
+            return Some(MultiPoly::zero());
+        }
         // Both in one variable: dense division.
         if let Some((var, a, b)) = univariate_pair(self, d) {
             let (q, r) = a.div_rem(&b).ok()?;
             return r.is_zero().then(|| from_univariate(&q, &var));
         }
-        let (lm, lc) = d.leading_term().map(|(m, c)| (m.clone(), c.clone()))?;
-        let mut r = self.clone();
-        let mut q = MultiPoly::zero();
+        // A variable of `d` that `self` lacks: no exact quotient.
+        if d.vars.iter().any(|v| self.index_of(v).is_none()) {
+            return None;
+        }
+        let vars = self.vars.clone();
+        let dk = d.aligned(&vars);
+        let (lm, lc) = dk
+            .iter()
+            .next_back()
+            .map(|(k, c)| (k.clone(), c.clone()))?;
+        let mut r = self.terms.clone();
+        let mut q = BTreeMap::new();
         // Each step removes the leading term of `r`; the loop ends because the lexicographic
         // order is a well-order. A guard bounds the work on pathological inputs.
         let mut guard = 0usize;
-        while let Some((rm, rc)) = r.leading_term().map(|(m, c)| (m.clone(), c.clone())) {
-            let qm = rm.div(&lm)?;
+        while let Some((rm, rc)) = r.iter().next_back().map(|(k, c)| (k.clone(), c.clone())) {
+            let mut qm = Vec::with_capacity(rm.len());
+            for (a, b) in rm.iter().zip(&lm) {
+                qm.push(a.checked_sub(*b)?);
+            }
             let qc = rc / &lc;
-            let t = MultiPoly::term(qc, qm);
-            r = r.sub(&t.mul(d));
-            q = q.add(&t);
+            for (k, c) in &dk {
+                let key = k.iter().zip(&qm).map(|(a, b)| a + b).collect();
+                add_term(&mut r, key, -(&qc * c));
+            }
+            q.insert(qm, qc);
             guard += 1;
             if guard > 100_000 {
                 return None;
             }
         }
-        Some(q)
+        Some(MultiPoly::from_parts(vars, q))
     }
 
     /// The greatest common divisor, normalized to leading coefficient 1 (zero only if both are).
@@ -424,6 +632,9 @@ impl MultiPoly {
 
     /// Substitutes a polynomial for the variable `name`.
     pub fn substitute(&self, name: &str, value: &MultiPoly) -> MultiPoly {
+        if self.index_of(name).is_none() {
+            return self.clone();
+        }
         let powers = self.coefficients_in(name);
         // Horner's scheme in `value`.
         let mut out = MultiPoly::zero();
@@ -435,12 +646,18 @@ impl MultiPoly {
 
     /// The value at rational values for every variable; `None` if one is missing.
     pub fn eval(&self, values: &BTreeMap<String, Rational>) -> Option<Rational> {
+        let xs: Vec<&Rational> = self
+            .vars
+            .iter()
+            .map(|v| values.get(v))
+            .collect::<Option<_>>()?;
         let mut sum = Rational::zero();
-        for (m, c) in &self.terms {
+        for (k, c) in &self.terms {
             let mut t = c.clone();
-            for (n, e) in &m.0 {
-                let v = values.get(n)?;
-                t *= num_traits::pow(v.clone(), *e as usize);
+            for (x, e) in xs.iter().zip(k) {
+                if *e > 0 {
+                    t *= num_traits::pow((*x).clone(), *e as usize);
+                }
             }
             sum += t;
         }
@@ -450,6 +667,53 @@ impl MultiPoly {
     /// Whether the coefficient of the leading term is negative.
     pub fn leading_is_negative(&self) -> bool {
         self.leading_coefficient().is_negative()
+    }
+}
+
+/// Adds `c` to the coefficient of `key`, removing it when the sum is zero.
+fn add_term(terms: &mut BTreeMap<Vec<u32>, Rational>, key: Vec<u32>, c: Rational) {
+    if c.is_zero() {
+        return;
+    }
+    match terms.entry(key) {
+        std::collections::btree_map::Entry::Vacant(v) => {
+            v.insert(c);
+        }
+        std::collections::btree_map::Entry::Occupied(mut o) => {
+            *o.get_mut() += c;
+            if o.get().is_zero() {
+                o.remove();
+            }
+        }
+    }
+}
+
+/// The terms with integer coefficients over one common denominator `d`: `p = (1/d) sum n_k x^k`.
+fn integer_terms(terms: &BTreeMap<Vec<u32>, Rational>) -> (Vec<(Vec<u32>, BigInt)>, BigInt) {
+    use num_integer::Integer;
+    let d = terms
+        .values()
+        .fold(BigInt::one(), |d, c| d.lcm(c.denom()));
+    let n = terms
+        .iter()
+        .map(|(k, c)| {
+            let n = if c.denom() == &d {
+                c.numer().clone()
+            } else {
+                c.numer() * (&d / c.denom())
+            };
+            (k.clone(), n)
+        })
+        .collect();
+    (n, d)
+}
+
+/// `n / d` as a rational, without a gcd when `d` is 1.
+fn over(n: BigInt, d: &BigInt) -> Rational {
+    if d.is_one() {
+        Rational::from_integer(n)
+    } else {
+        Rational::new(n, d.clone())
     }
 }
 
@@ -487,25 +751,18 @@ fn pseudo_rem(a: &MultiPoly, b: &MultiPoly, var: &str) -> MultiPoly {
 
 /// The single variable of `p`, or `None` when it has none or several.
 fn single_variable(p: &MultiPoly) -> Option<&str> {
-    let mut var: Option<&str> = None;
-    for m in p.terms.keys() {
-        for (n, _) in &m.0 {
-            match var {
-                None => var = Some(n),
-                Some(v) if v == n => {}
-                Some(_) => return None,
-            }
-        }
+    match p.vars.as_slice() {
+        [v] => Some(v.as_str()),
+        _ => None,
     }
-    var
 }
 
-/// The dense coefficients of a polynomial in `var` alone.
+/// The dense coefficients of a polynomial in `var` alone (or a constant).
 fn to_univariate(p: &MultiPoly, var: &str) -> Poly<Rational> {
     let deg = p.degree_in(var).unwrap_or(0) as usize;
     let mut c = vec![Rational::zero(); deg + 1];
-    for (m, v) in &p.terms {
-        c[m.exponent(var) as usize] = v.clone();
+    for (k, v) in &p.terms {
+        c[k.first().copied().unwrap_or(0) as usize] = v.clone();
     }
     Poly::from_ascending(c)
 }
@@ -514,10 +771,10 @@ fn from_univariate(p: &Poly<Rational>, var: &str) -> MultiPoly {
     let mut terms = BTreeMap::new();
     for (k, c) in p.ascending().iter().enumerate() {
         if !c.is_zero() {
-            terms.insert(Monomial::var(var, k as u32), c.clone());
+            terms.insert(vec![k as u32], c.clone());
         }
     }
-    MultiPoly { terms }
+    MultiPoly::from_parts(vec![var.to_string()], terms)
 }
 
 /// Both polynomials as dense polynomials in one common variable, when neither has another (a

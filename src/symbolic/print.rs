@@ -106,17 +106,17 @@ fn poly_pieces(p: &MultiPoly, style: Style, ascending: bool) -> Vec<String> {
 /// The pieces of `(g / pm) * s^e`, where `g` and `pm` are free of `s`.
 fn group_pieces(g: &MultiPoly, pm: &Monomial, e: i64, style: Style) -> Vec<String> {
     if let Some((m, c)) = g.as_term() {
-        return vec![term(c, m, pm, e, style)];
+        return vec![term(c, &m, pm, e, style)];
     }
     if e == 0 && pm.is_one() {
         return g
             .terms()
-            .map(|(m, c)| term(c, m, &Monomial::one(), 0, style))
+            .map(|(m, c)| term(c, &m, &Monomial::one(), 0, style))
             .collect();
     }
     let inner = join(
         &g.terms()
-            .map(|(m, c)| term(c, m, &Monomial::one(), 0, style))
+            .map(|(m, c)| term(c, &m, &Monomial::one(), 0, style))
             .collect::<Vec<_>>(),
     );
     let mut numer: Vec<(String, u32)> = Vec::new();
