@@ -870,6 +870,15 @@ pub enum RealizeInError {
     Realization(crate::realization::RealizationError),
     /// The network has no reading in the domain.
     Domain(DomainError),
+    /// The function's degree is above [`crate::limits::MAX_REALIZATION_DEGREE`].
+    TooLarge(crate::limits::LimitExceeded),
+    /// A coefficient of the function or a value of the network is beyond the range of `f64`
+    /// (its magnitude above about 1.8e308 or below about 2.2e-308), so that it would be printed
+    /// as `inf` or `0`.
+    OutOfRange {
+        /// What, with its exact value: `element R1 = 1e400 Ohm`.
+        what: String,
+    },
 }
 
 impl fmt::Display for RealizeInError {
@@ -877,8 +886,83 @@ impl fmt::Display for RealizeInError {
         match self {
             RealizeInError::Realization(_) => write!(f, "the realization failed"),
             RealizeInError::Domain(_) => write!(f, "mapping the network into the domain failed"),
+            RealizeInError::TooLarge(l) => write!(f, "{l}"),
+            RealizeInError::OutOfRange { what } => write!(
+                f,
+                "{what} is beyond the range of f64 (1e-308 to 1e308 in magnitude): rescale the \
+                 function (another unit, or a per-unit value)"
+            ),
         }
     }
+}
+
+/// Whether a nonzero exact value survives the conversion to `f64` (neither `inf` nor `0`).
+fn in_f64_range(x: &crate::number::Rational) -> bool {
+    use num_traits::Zero;
+    if x.is_zero() {
+        return true;
+    }
+    let v = crate::number::rational_to_f64(x);
+    v.is_finite() && v != 0.0 && v.abs() >= f64::MIN_POSITIVE
+}
+
+/// Refuses a function above the degree limit or with a coefficient beyond `f64` (see
+/// [`RealizeInError`]).
+fn check_realizable_size(
+    z: &crate::poly::RationalFunction<crate::number::Rational>,
+) -> Result<(), RealizeInError> {
+    use crate::limits::{LimitExceeded, MAX_REALIZATION_DEGREE};
+    let degree = z.num().degree_or_zero().max(z.den().degree_or_zero());
+    if degree > MAX_REALIZATION_DEGREE {
+        return Err(RealizeInError::TooLarge(LimitExceeded::new(
+            "the degree of the function to realize",
+            degree,
+            MAX_REALIZATION_DEGREE,
+            "cauer::limits::MAX_REALIZATION_DEGREE",
+        )));
+    }
+    for (which, p) in [("numerator", z.num()), ("denominator", z.den())] {
+        for (k, c) in p.ascending().iter().enumerate() {
+            if !in_f64_range(c) {
+                return Err(RealizeInError::OutOfRange {
+                    what: format!(
+                        "the coefficient of s^{k} in the {which}, {}",
+                        crate::number::format_rational(c)
+                    ),
+                });
+            }
+        }
+    }
+    Ok(())
+}
+
+/// Refuses a circuit with a value beyond `f64` (a huge motor constant makes `K_T^2 / c`
+/// overflow; a tiny one underflows).
+fn check_circuit_range(circuit: &Circuit) -> Result<(), RealizeInError> {
+    for p in circuit.root.parts() {
+        if !in_f64_range(&p.value) {
+            return Err(RealizeInError::OutOfRange {
+                what: format!(
+                    "element {} = {}",
+                    p.name,
+                    crate::number::format_rational(&p.value)
+                ),
+            });
+        }
+    }
+    for c in &circuit.couplings {
+        if !in_f64_range(&c.mutual) || !in_f64_range(&c.turns_ratio) {
+            return Err(RealizeInError::OutOfRange {
+                what: format!(
+                    "the coupling of {} and {} (M = {})",
+                    c.primary,
+                    c.secondary,
+                    crate::number::format_rational(&c.mutual)
+                ),
+            });
+        }
+    }
+    Ok(())
 }
 
 impl std::error::Error for RealizeInError {
@@ -886,6 +970,8 @@ impl std::error::Error for RealizeInError {
         match self {
             RealizeInError::Realization(e) => Some(e),
             RealizeInError::Domain(e) => Some(e),
+            RealizeInError::TooLarge(e) => Some(e),
+            RealizeInError::OutOfRange { .. } => None,
         }
     }
 }
@@ -901,6 +987,7 @@ pub fn realize_in(
     domain: &Domain,
 ) -> Result<(crate::realization::Realization, Circuit), RealizeInError> {
     use crate::realization::{self, auto, Method};
+    check_realizable_size(z)?;
     let plain_electrical = matches!(
         domain,
         Domain::Electrical {
@@ -919,5 +1006,6 @@ pub fn realize_in(
     }
     .map_err(RealizeInError::Realization)?;
     let circuit = map(&realization.network, domain).map_err(RealizeInError::Domain)?;
+    check_circuit_range(&circuit)?;
     Ok((realization, circuit))
 }

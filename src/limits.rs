@@ -14,6 +14,11 @@
 //! | [`MAX_TERMS`] | the number of terms of a multivariate polynomial, after expansion | expression evaluation |
 //! | [`MAX_BAND_REJECT_ORDER`] | the order `n` of the band reject of eq. 39 | `synthesis::BandReject`, `plant::BandReject` |
 //! | [`MAX_SIMULATION_STEPS`] | output samples of a simulation (duration / step) | `sim` |
+//! | [`MAX_DECIMAL_EXPONENT`] | the exponent `e` of a literal `1.5e-7` | `number::parse_decimal` |
+//! | [`MAX_SUGGESTIONS`] | "did you mean" searches of one check (later unknown names get the plain hint) | `lang::check` |
+//! | [`MAX_REALIZATION_DEGREE`] | the degree of a function given to a realization method | `domain::realize_in` |
+//! | [`MAX_TWOPORT_DEGREE`] | the degree of a chain's entries, predicted from its sections before the product | `cauer twoport` |
+//! | [`MAX_FIT_SAMPLES`] | frequency samples of a data file for `fit` | `fit::data` |
 //! | [`MAX_DIAGNOSTICS_SHOWN`] | diagnostics printed as text (the rest are counted; `--json` lists all) | `model::render_diagnostics` |
 
 /// The largest exponent `n` accepted in `x^n` (before nesting; the result is bounded by
@@ -38,6 +43,28 @@ pub const MAX_SIMULATION_STEPS: usize = 2_000_000;
 /// The largest number of diagnostics printed as text for one source; the rest are counted in
 /// one closing line (`... and N more`). `cauer check --json` lists every diagnostic.
 pub const MAX_DIAGNOSTICS_SHOWN: usize = 100;
+
+/// The largest magnitude of the exponent of a decimal literal (`1e-4000`). Exact values of
+/// this size are still fast to work with; `f64` ends at 1e308.
+pub const MAX_DECIMAL_EXPONENT: i64 = 4000;
+
+/// The largest number of "did you mean" searches of one check: each compares a name with every
+/// name of the model, so a file of 20,000 unknown names would be quadratic; beyond this number
+/// an unknown name gets the plain hint.
+pub const MAX_SUGGESTIONS: usize = 1000;
+
+/// The largest degree (of numerator or denominator) of a function given to a realization
+/// method; the methods run exact arithmetic on continued fractions and Brune cycles whose cost
+/// grows steeply with it.
+pub const MAX_REALIZATION_DEGREE: usize = 50;
+
+/// The largest degree of an entry of a chain of two-port sections, predicted from the sections
+/// (the sum of their degrees) before the product is formed. The exact cascade normalizes every
+/// entry by a gcd at each section: 100 sections of degree 1 take about a second.
+pub const MAX_TWOPORT_DEGREE: usize = 120;
+
+/// The largest number of frequency samples `fit` reads from one data file.
+pub const MAX_FIT_SAMPLES: usize = 100_000;
 
 /// A limit that an input exceeds, with what was measured.
 #[derive(Debug, Clone, PartialEq, Eq)]

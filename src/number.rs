@@ -151,6 +151,8 @@ pub enum NumberError {
     Malformed { text: String, offset: usize },
     /// The `f64` is NaN or infinite and has no rational value.
     NotFinite { value: f64 },
+    /// The decimal exponent is beyond [`crate::limits::MAX_DECIMAL_EXPONENT`] in magnitude.
+    ExponentTooLarge { text: String },
 }
 
 impl Display for NumberError {
@@ -160,6 +162,11 @@ impl Display for NumberError {
                 write!(f, "malformed number `{text}` at byte {offset}")
             }
             NumberError::NotFinite { value } => write!(f, "{value} has no rational value"),
+            NumberError::ExponentTooLarge { text } => write!(
+                f,
+                "the exponent of `{text}` is beyond +-{} (`cauer::limits::MAX_DECIMAL_EXPONENT`)",
+                crate::limits::MAX_DECIMAL_EXPONENT
+            ),
         }
     }
 }
@@ -239,9 +246,12 @@ pub fn parse_decimal(text: &str) -> Result<Rational, NumberError> {
         if i == digits_start {
             return Err(bad(i));
         }
-        exponent = text[start..i].parse::<i64>().map_err(|_| bad(start))?;
-        if exponent.abs() > 100_000 {
-            return Err(bad(start));
+        let too_large = || NumberError::ExponentTooLarge {
+            text: text.to_string(),
+        };
+        exponent = text[start..i].parse::<i64>().map_err(|_| too_large())?;
+        if exponent.abs() > crate::limits::MAX_DECIMAL_EXPONENT {
+            return Err(too_large());
         }
     }
     if i != bytes.len() {
@@ -254,7 +264,26 @@ pub fn parse_decimal(text: &str) -> Result<Rational, NumberError> {
     let value = if shift >= 0 {
         Rational::from_integer(mantissa * num_traits::pow(ten, shift as usize))
     } else {
-        Rational::new(mantissa, num_traits::pow(ten, (-shift) as usize))
+        // `m / 10^k` in lowest terms without a general gcd (the binary gcd of a small numerator
+        // and a huge power of ten is quadratic in its bits): only the factors 2 and 5 of `m`
+        // can cancel.
+        let k = (-shift) as u64;
+        let mut m = mantissa;
+        let (mut twos, mut fives) = (k, k);
+        if m.is_zero() {
+            return Ok(<Rational as num_traits::Zero>::zero());
+        }
+        let tz = m.trailing_zeros().unwrap_or(0).min(twos);
+        m >>= tz as usize;
+        twos -= tz;
+        let five = BigInt::from(5);
+        while fives > 0 && (&m % &five).is_zero() {
+            m /= &five;
+            fives -= 1;
+        }
+        let den = num_traits::pow(BigInt::from(2), twos as usize)
+            * num_traits::pow(five, fives as usize);
+        Rational::new_raw(m, den)
     };
     Ok(value)
 }

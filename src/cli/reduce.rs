@@ -422,7 +422,7 @@ pub fn run(args: &ReduceArgs) -> anyhow::Result<()> {
     let v = if let Some(path) = &args.ss {
         let text = std::fs::read_to_string(path)
             .with_context(|| format!("cannot read {}", path.display()))?;
-        let f: SsFile = serde_json::from_str(&text)
+        let f: SsFile = serde_json::from_str(text.strip_prefix('\u{feff}').unwrap_or(&text))
             .with_context(|| format!("{} is not a state-space JSON file", path.display()))?;
         let dir = path.parent().map(Path::to_path_buf).unwrap_or_default();
         let read = |name: &str| -> anyhow::Result<String> {

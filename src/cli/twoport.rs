@@ -84,8 +84,49 @@ pub fn run(args: &TwoportArgs) -> anyhow::Result<()> {
         .enumerate()
         .map(|(i, t)| section(t, i))
         .collect::<anyhow::Result<Vec<_>>>()?;
+    // The degree of the entries is at most the sum of the sections' degrees: refuse a chain
+    // above the limit before the product.
+    let degree: usize = sections
+        .iter()
+        .map(|t| {
+            (0..2)
+                .flat_map(|i| (0..2).map(move |j| (i, j)))
+                .map(|(i, j)| {
+                    let e = t.entry(i, j);
+                    e.num().degree_or_zero().max(e.den().degree_or_zero())
+                })
+                .max()
+                .unwrap_or(0)
+        })
+        .sum();
+    if degree > cauer::limits::MAX_TWOPORT_DEGREE {
+        anyhow::bail!(
+            "{}",
+            cauer::limits::LimitExceeded::new(
+                "the degree of the chain's entries",
+                degree,
+                cauer::limits::MAX_TWOPORT_DEGREE,
+                "cauer::limits::MAX_TWOPORT_DEGREE",
+            )
+        );
+    }
+    if let Some(w) = args.at.iter().find(|w| !w.is_finite()) {
+        anyhow::bail!("--at {w}: the frequency must be a finite number of rad/s");
+    }
     let form = args.form;
     let m = TwoPort::chain(&sections)?.to_form(form)?;
+    // The values at s = jW, exactly per entry (a pole is an error, never `NaN` or `inf`).
+    let mut values = Vec::new();
+    for &w in &args.at {
+        let mut v = [[num_complex::Complex64::new(0.0, 0.0); 2]; 2];
+        for (i, j, name) in entry_names(form) {
+            v[i][j] = m
+                .entry(i, j)
+                .value_on_axis(w)
+                .map_err(|e| anyhow::anyhow!("--at {w}: entry {name}: {e}"))?;
+        }
+        values.push(v);
+    }
     let names = entry_names(form);
     if args.json {
         let mut doc = json!({
@@ -103,8 +144,8 @@ pub fn run(args: &TwoportArgs) -> anyhow::Result<()> {
             doc["at"] = args
                 .at
                 .iter()
-                .map(|&w| {
-                    let v = m.eval_jw(w);
+                .zip(&values)
+                .map(|(&w, v)| {
                     json!({
                         "w": w,
                         "matrix": [[complex_json(v[0][0]), complex_json(v[0][1])],
@@ -126,8 +167,7 @@ pub fn run(args: &TwoportArgs) -> anyhow::Result<()> {
             outln!("  {name} = {}", m.entry(i, j));
         }
     } else {
-        for &w in &args.at {
-            let v = m.eval_jw(w);
+        for (&w, v) in args.at.iter().zip(&values) {
             outln!("  at s = j{}:", format_f64(w, 6));
             for (i, j, name) in names {
                 outln!("    {name} = {}", complex_text(v[i][j]));

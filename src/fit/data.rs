@@ -163,11 +163,14 @@ pub enum DataError {
         /// What is wrong.
         what: String,
     },
+    /// The file holds more samples than [`crate::limits::MAX_FIT_SAMPLES`].
+    TooLarge(crate::limits::LimitExceeded),
 }
 
 impl fmt::Display for DataError {
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
         match self {
+            DataError::TooLarge(l) => write!(f, "{l}"),
             DataError::Empty => write!(f, "the file holds no data"),
             DataError::Syntax {
                 at,
@@ -392,6 +395,26 @@ fn parse_header_name(name: &str) -> Option<(PairFormat, bool, String)> {
 
 /// Parses a CSV frequency response (see the module documentation).
 pub fn parse_csv(text: &str, overrides: CsvOverrides) -> Result<FrequencyData, DataError> {
+    // A byte-order mark (as spreadsheet programs write) is not part of the header.
+    let text = text.strip_prefix('\u{feff}').unwrap_or(text);
+    within_sample_limit(parse_csv_text(text, overrides)?)
+}
+
+/// Refuses data above [`crate::limits::MAX_FIT_SAMPLES`] before any fit starts.
+fn within_sample_limit(data: FrequencyData) -> Result<FrequencyData, DataError> {
+    use crate::limits::{LimitExceeded, MAX_FIT_SAMPLES};
+    if data.omega.len() > MAX_FIT_SAMPLES {
+        return Err(DataError::TooLarge(LimitExceeded::new(
+            "the number of frequency samples",
+            data.omega.len(),
+            MAX_FIT_SAMPLES,
+            "cauer::limits::MAX_FIT_SAMPLES",
+        )));
+    }
+    Ok(data)
+}
+
+fn parse_csv_text(text: &str, overrides: CsvOverrides) -> Result<FrequencyData, DataError> {
     let lines: Vec<(usize, &str)> = text
         .lines()
         .enumerate()
@@ -645,6 +668,15 @@ pub fn parse_touchstone(text: &str, ports: Option<usize>) -> Result<FrequencyDat
 /// [`parse_touchstone`] with the parameter the extension implies, used when the option line
 /// does not name one (the option line decides when it does).
 pub fn parse_touchstone_with(
+    text: &str,
+    ports: Option<usize>,
+    default_parameter: Option<Parameter>,
+) -> Result<FrequencyData, DataError> {
+    let text = text.strip_prefix('\u{feff}').unwrap_or(text);
+    within_sample_limit(parse_touchstone_text(text, ports, default_parameter)?)
+}
+
+fn parse_touchstone_text(
     text: &str,
     ports: Option<usize>,
     default_parameter: Option<Parameter>,

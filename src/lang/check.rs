@@ -74,6 +74,8 @@ struct Checker<'m> {
     diagnostics: Vec<Diagnostic>,
     /// Inferred dimension of each parameter.
     param_dims: HashMap<&'m str, Dim>,
+    /// How many "did you mean" searches are left (`limits::MAX_SUGGESTIONS`).
+    suggestions_left: usize,
 }
 
 fn hint_for(suggestion: &Option<String>) -> Option<String> {
@@ -86,7 +88,17 @@ impl<'m> Checker<'m> {
             model,
             diagnostics: Vec::new(),
             param_dims: HashMap::new(),
+            suggestions_left: crate::limits::MAX_SUGGESTIONS,
         }
+    }
+
+    /// Takes one "did you mean" search from the budget; `false` once it is spent.
+    fn may_suggest(&mut self) -> bool {
+        if self.suggestions_left == 0 {
+            return false;
+        }
+        self.suggestions_left -= 1;
+        true
     }
 
     fn push(&mut self, d: Diagnostic) {
@@ -480,9 +492,13 @@ impl<'m> Checker<'m> {
                     }
                 }
             }
-            let mut candidates: Vec<&str> = self.param_names().collect();
-            candidates.extend(builtins::RESERVED);
-            let suggestion = closest(&first.name, candidates);
+            let suggestion = if self.may_suggest() {
+                let mut candidates: Vec<&str> = self.param_names().collect();
+                candidates.extend(builtins::RESERVED);
+                closest(&first.name, candidates)
+            } else {
+                None
+            };
             let hint = hint_for(&suggestion)
                 .unwrap_or_else(|| format!("declare it with `param {} = ...`", first.name));
             self.push(
@@ -987,7 +1003,11 @@ impl<'m> Checker<'m> {
         for b in &g.bonds {
             for end in [&b.from, &b.to] {
                 if !nodes.contains(end.name.as_str()) {
-                    let suggestion = closest(&end.name, nodes.iter().copied());
+                    let suggestion = if self.may_suggest() {
+                        closest(&end.name, nodes.iter().copied())
+                    } else {
+                        None
+                    };
                     let hint = hint_for(&suggestion).unwrap_or_else(|| {
                         format!(
                             "declare `{}` as an element or junction of `{}`",
@@ -1349,7 +1369,11 @@ impl<'m> Checker<'m> {
                 );
             }
             None => {
-                let suggestion = closest(&ident.name, candidates.iter().copied());
+                let suggestion = if self.may_suggest() {
+                    closest(&ident.name, candidates.iter().copied())
+                } else {
+                    None
+                };
                 let hint = hint_for(&suggestion).or(extra).unwrap_or_else(|| {
                     if candidates.is_empty() {
                         format!("this model has no {expected} yet")

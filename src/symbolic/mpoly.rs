@@ -815,6 +815,61 @@ fn numeric_primitive(p: &MultiPoly) -> MultiPoly {
     p.scale(&Rational::new(den, num))
 }
 
+/// `p` as a univariate polynomial in `var` after substituting `point` for the other variables.
+fn image_in(p: &MultiPoly, var: &str, point: &BTreeMap<String, Rational>) -> Poly<Rational> {
+    let deg = p.degree_in(var).unwrap_or(0) as usize;
+    let mut c = vec![Rational::zero(); deg + 1];
+    let at = p.index_of(var);
+    let values: Vec<Option<&Rational>> = p.vars.iter().map(|v| point.get(v)).collect();
+    for (k, coef) in &p.terms {
+        let mut t = coef.clone();
+        for (i, e) in k.iter().enumerate() {
+            if Some(i) != at && *e > 0 {
+                if let Some(x) = values[i] {
+                    t *= num_traits::pow(x.clone(), *e as usize);
+                }
+            }
+        }
+        let e = at.map_or(0, |i| k[i]) as usize;
+        c[e] += t;
+    }
+    Poly::from_ascending(c)
+}
+
+/// Whether `a` and `b`, primitive in `var`, are provably coprime: substituting integers for the
+/// other variables at a point where both leading coefficients in `var` stay nonzero gives
+/// images whose gcd has at least the degree in `var` of the true gcd (the true gcd's leading
+/// coefficient divides both leading coefficients, so its degree is kept). An image gcd of
+/// degree 0 therefore means a gcd free of `var`, which divides the contents, which are 1.
+/// `false` means "not proven", not "not coprime".
+fn coprime_by_evaluation(a: &MultiPoly, b: &MultiPoly, var: &str) -> bool {
+    let others: Vec<String> = union_vars(&a.vars, &b.vars)
+        .into_iter()
+        .filter(|v| v != var)
+        .collect();
+    let (Some(da), Some(db)) = (a.degree_in(var), b.degree_in(var)) else {
+        return false;
+    };
+    const PRIMES: [i64; 12] = [3, 5, 7, 11, 13, 17, 19, 23, 29, 31, 37, 41];
+    for attempt in 0..3 {
+        let point: BTreeMap<String, Rational> = others
+            .iter()
+            .enumerate()
+            .map(|(i, v)| {
+                let x = PRIMES[(i + 5 * attempt) % PRIMES.len()] + 2 * attempt as i64;
+                (v.clone(), Rational::from_integer(BigInt::from(x)))
+            })
+            .collect();
+        let pa = image_in(a, var, &point);
+        let pb = image_in(b, var, &point);
+        if pa.degree() != Some(da as usize) || pb.degree() != Some(db as usize) {
+            continue;
+        }
+        return pa.gcd(&pb).degree() == Some(0);
+    }
+    false
+}
+
 fn gcd_rec(a: &MultiPoly, b: &MultiPoly) -> MultiPoly {
     if a.is_zero() {
         return b.normalized();
@@ -865,6 +920,11 @@ fn gcd_rec(a: &MultiPoly, b: &MultiPoly) -> MultiPoly {
             let mut q = numeric_primitive(&b.exact_div(&cb).unwrap_or(b.clone()));
             if p.degree_in(&var) < q.degree_in(&var) {
                 std::mem::swap(&mut p, &mut q);
+            }
+            // Most pairs met in practice are coprime: one evaluation of the other variables
+            // proves it without the pseudo-remainder sequence, whose cost grows steeply.
+            if coprime_by_evaluation(&p, &q, &var) {
+                return cg.normalized().mul(&mono);
             }
             // Primitive pseudo-remainder sequence.
             loop {
@@ -920,6 +980,21 @@ mod tests {
         let g = a.gcd(&b);
         assert_eq!(g, f.mul(&v("J")).normalized());
         assert!(g1.gcd(&g2).is_one());
+    }
+
+    #[test]
+    fn coprime_pairs_are_settled_by_one_evaluation() {
+        // (K s + 1)^12 and (K + s)^12: coprime, found without the remainder sequence.
+        let a = v("K").mul(&v("s")).add(&c(1)).pow(12);
+        let b = v("K").add(&v("s")).pow(12);
+        assert!(coprime_by_evaluation(&a, &b, "K"));
+        assert!(a.gcd(&b).is_one());
+        // A common factor is not mistaken for none, and is found.
+        let f = v("K").mul(&v("s")).add(&c(3));
+        let a2 = a.mul(&f);
+        let b2 = b.mul(&f);
+        assert!(!coprime_by_evaluation(&a2, &b2, "K"));
+        assert_eq!(a2.gcd(&b2), f.normalized());
     }
 
     #[test]
