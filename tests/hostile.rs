@@ -370,3 +370,139 @@ proptest! {
         }
     }
 }
+
+/// The stderr of a run with the temporary folder and the data folder replaced by fixed names,
+/// for snapshots.
+fn stable(text: &str) -> String {
+    let dir = std::env::temp_dir().join(format!("cauer-hostile-{}", std::process::id()));
+    text.replace(dir.to_str().unwrap(), "<TMP>")
+}
+
+#[test]
+fn many_diagnostics_are_linear_and_capped() {
+    // 20,000 dangling bonds (80,000 errors): one line index locates them all, and the text
+    // shows the first `MAX_DIAGNOSTICS_SHOWN` with a count of the rest.
+    let bonds: String = (0..20_000)
+        .map(|k| format!("  bond a{k} -> b{k}\n"))
+        .collect();
+    let file = write_temp(
+        "dangling.bg",
+        &format!("cauer 1\nbondgraph g domain translational {{\n{bonds}}}\n"),
+    );
+    let r = run(&["check", file.to_str().unwrap()]);
+    assert_eq!(r.code, Some(1));
+    assert_eq!(r.stderr.matches("error[").count(), 100, "{}", r.stderr.len());
+    let last = r.stderr.lines().last().unwrap_or_default().to_string();
+    insta::assert_snapshot!("dangling_bonds_tail", last);
+    // `--json` lists every diagnostic.
+    let r = run(&["check", "--json", file.to_str().unwrap()]);
+    let v: serde_json::Value = serde_json::from_str(&r.stdout).unwrap();
+    assert_eq!(v["diagnostics"].as_array().map(Vec::len), Some(80_000));
+    // 20,000 unknown names: the "did you mean" searches are budgeted.
+    let params: String = (0..20_000).map(|k| format!("param p{k} = q{k}\n")).collect();
+    let file = write_temp("unknowns.bg", &format!("cauer 1\n{params}"));
+    let r = run(&["check", file.to_str().unwrap()]);
+    assert_eq!(r.code, Some(1));
+    assert!(r.stderr.contains("19900 more diagnostic(s) not shown"), "{}", r.stderr.len());
+}
+
+#[test]
+fn realizations_refuse_values_beyond_f64() {
+    // A motor constant of 1e400 makes K_T^2/c overflow: named, not printed as `inf`.
+    let r = expect(
+        &["realize", "(s+1)/(s+2)", "--kt", "1e400"],
+        1,
+        "beyond the range of f64",
+    );
+    assert!(!r.stdout.contains("inf"));
+    insta::assert_snapshot!("realize_kt_1e400", r.stderr);
+    let r = expect(
+        &["realize", "--num", "1e400,1", "--den", "1,2"],
+        1,
+        "beyond the range of f64",
+    );
+    insta::assert_snapshot!("realize_num_1e400", r.stderr);
+    // Ordinary large values still realize.
+    expect(
+        &["realize", "(s+1)/(s+2)", "--kt", "1e100"],
+        0,
+        "verified: exact",
+    );
+    // The degree is limited before any method runs.
+    let r = expect(
+        &["realize", "(s+1)^51/(s+2)^51"],
+        1,
+        "cauer::limits::MAX_REALIZATION_DEGREE",
+    );
+    insta::assert_snapshot!("realize_degree_limit", r.stderr);
+}
+
+#[test]
+fn twoport_values_are_exact_or_refused() {
+    let r = expect(&["twoport", "series(1/s)", "--at", "0"], 1, "is a pole");
+    insta::assert_snapshot!("twoport_at_pole", r.stderr);
+    expect(
+        &["twoport", "series(s)", "--at", "nan"],
+        1,
+        "must be a finite number",
+    );
+    let r = expect(
+        &["twoport", "series(1/(s+1))", "shunt(s)", "--at", "1e200"],
+        0,
+        "at s = j",
+    );
+    assert!(!r.stdout.contains("NaN") && !r.stdout.contains("inf"));
+    let sections: Vec<String> = (0..150).map(|_| "series(s)".to_string()).collect();
+    let mut args = vec!["twoport"];
+    args.extend(sections.iter().map(String::as_str));
+    let r = expect(&args, 1, "cauer::limits::MAX_TWOPORT_DEGREE");
+    insta::assert_snapshot!("twoport_degree_limit", r.stderr);
+}
+
+#[test]
+fn huge_literals_and_powers_are_bounded() {
+    let r = expect(
+        &["tf", "1e-5000*s+1"],
+        1,
+        "cauer::limits::MAX_DECIMAL_EXPONENT",
+    );
+    insta::assert_snapshot!("decimal_exponent_limit", stable(&r.stderr));
+    // At the limit the exact value is still quick (no big binary gcd on parsing).
+    let r = expect(&["tf", "1e-4000*s+1"], 0, "degree 1");
+    assert!(r.elapsed < Duration::from_secs(10));
+    // `(K*s+1)^999` with a numeric K: a dense univariate power.
+    expect(&["check", "tests/data/hostile/power_999.bg"], 0, "0 error(s)");
+    // A limit of a quotient of powers in two variables: coprime by one evaluation.
+    expect(
+        &["run", "tests/data/hostile/limit_power.bg"],
+        0,
+        "positive real",
+    );
+}
+
+#[test]
+fn data_files_with_a_byte_order_mark() {
+    expect(
+        &["fit", "tests/data/hostile/bom.csv", "--order", "1"],
+        0,
+        "",
+    );
+    expect(
+        &["reduce", "--ss", "tests/data/hostile/bom_ss.json", "--order", "1"],
+        0,
+        "",
+    );
+    // Too many samples are refused before the fit.
+    let mut csv = String::from("w,re,im\n");
+    for i in 0..100_001 {
+        let w = 0.01 * (1.0 + i as f64 * 1e-3);
+        csv.push_str(&format!("{w},1,0\n"));
+    }
+    let file = write_temp("many.csv", &csv);
+    let r = expect(
+        &["fit", file.to_str().unwrap(), "--order", "2"],
+        1,
+        "cauer::limits::MAX_FIT_SAMPLES",
+    );
+    insta::assert_snapshot!("fit_sample_limit", stable(&r.stderr));
+}
