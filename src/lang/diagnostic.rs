@@ -735,9 +735,15 @@ pub fn snippet_with(
 pub struct LineIndex {
     /// The byte offset of the start of each line; the first is 0.
     starts: Vec<usize>,
+    /// The number of characters before byte `k * BLOCK`, for every block: a column on a long
+    /// line is then counted in `O(BLOCK)`, not from the start of the line.
+    block_chars: Vec<usize>,
     /// The length of the source the index was built for.
     len: usize,
 }
+
+/// The block size of [`LineIndex`]'s character counts, in bytes.
+const BLOCK: usize = 256;
 
 impl LineIndex {
     /// The index of `source`.
@@ -750,10 +756,29 @@ impl LineIndex {
                 .filter(|(_, b)| *b == b'\n')
                 .map(|(i, _)| i + 1),
         );
+        let mut block_chars = Vec::with_capacity(source.len() / BLOCK + 1);
+        let mut chars = 0;
+        for block in source.as_bytes().chunks(BLOCK) {
+            block_chars.push(chars);
+            chars += block.iter().filter(|b| (*b & 0xC0) != 0x80).count();
+        }
+        block_chars.push(chars);
         LineIndex {
             starts,
+            block_chars,
             len: source.len(),
         }
+    }
+
+    /// The number of characters of `source` before byte `offset`.
+    fn chars_before(&self, source: &str, offset: usize) -> usize {
+        let offset = offset.min(source.len());
+        let block = offset / BLOCK;
+        let base = self.block_chars.get(block).copied().unwrap_or(0);
+        base + source.as_bytes()[block * BLOCK..offset]
+            .iter()
+            .filter(|b| (*b & 0xC0) != 0x80)
+            .count()
     }
 
     /// The number of lines (a final newline starts an empty last line).
@@ -773,7 +798,10 @@ impl LineIndex {
         let offset = clamp_to_char_boundary(source, offset);
         let line = self.line_of(offset);
         let start = self.starts[line].min(offset);
-        (line + 1, count_chars(&source[start..offset]) + 1)
+        (
+            line + 1,
+            self.chars_before(source, offset) - self.chars_before(source, start) + 1,
+        )
     }
 
     /// The byte range of the line holding `offset`, without its newline.
@@ -873,6 +901,12 @@ mod tests {
         }
         assert_eq!(index.line_bounds(source, 4), (3, source.len()));
         assert_eq!(index.line_bounds(source, 1), (0, 2));
+        // Columns across the blocks of the character counts, with multi-byte characters.
+        let long = format!("x\n{}", "aμ".repeat(500));
+        let index = LineIndex::new(&long);
+        for offset in (0..long.len()).filter(|o| long.is_char_boundary(*o)) {
+            assert_eq!(index.line_col(&long, offset), line_col(&long, offset), "{offset}");
+        }
     }
 
     #[test]

@@ -15,7 +15,6 @@ use crate::bondgraph::{
 use crate::lang::ast::{Derivation, Model, StepKind};
 use crate::number::format_f64;
 use crate::symbolic::{LimitPoint, SymMatrix2, SymRational};
-use num_complex::Complex64;
 use serde::Serialize;
 
 /// Which description a transmission matrix comes from.
@@ -151,12 +150,22 @@ pub fn tmatrix(
     let at = match at {
         None => None,
         Some(w) => {
-            let s = Complex64::new(0.0, w);
+            // Exactly per entry, at the rational value of `w`: a pole on the axis, a frequency
+            // that is not finite and a value beyond `f64` are errors, never `NaN` or `inf`.
             let mut e = [[[0.0; 2]; 2]; 2];
             for (k, x) in m.m.iter().enumerate() {
-                let z = x
-                    .eval_complex(s)
-                    .map_err(|err| ModelError::compute(format!("evaluating at s = j{w}"), err))?;
+                let context = || format!("evaluating at s = j{w}");
+                let (n, d) = x
+                    .to_univariate(crate::symbolic::S)
+                    .map_err(|err| ModelError::compute(context(), err))?;
+                let f = crate::poly::RationalFunction::new(
+                    crate::poly::Poly::from_ascending(n),
+                    crate::poly::Poly::from_ascending(d),
+                )
+                .map_err(|err| ModelError::compute(context(), err))?;
+                let z = f
+                    .value_on_axis(w)
+                    .map_err(|err| ModelError::compute(context(), err))?;
                 e[k / 2][k % 2] = [z.re, z.im];
             }
             Some(FrequencyPoint { w, entries: e })
