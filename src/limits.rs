@@ -56,7 +56,7 @@ pub const MAX_SUGGESTIONS: usize = 1000;
 /// The largest degree (of numerator or denominator) of a function given to a realization
 /// method; the methods run exact arithmetic on continued fractions and Brune cycles whose cost
 /// grows steeply with it.
-pub const MAX_REALIZATION_DEGREE: usize = 50;
+pub const MAX_REALIZATION_DEGREE: usize = 20;
 
 /// The largest degree of an entry of a chain of two-port sections, predicted from the sections
 /// (the sum of their degrees) before the product is formed. The exact cascade normalizes every

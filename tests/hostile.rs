@@ -430,7 +430,7 @@ fn realizations_refuse_values_beyond_f64() {
     );
     // The degree is limited before any method runs.
     let r = expect(
-        &["realize", "(s+1)^51/(s+2)^51"],
+        &["realize", "(s+1)^21/(s+2)^21"],
         1,
         "cauer::limits::MAX_REALIZATION_DEGREE",
     );

@@ -76,6 +76,8 @@ struct Checker<'m> {
     param_dims: HashMap<&'m str, Dim>,
     /// How many "did you mean" searches are left (`limits::MAX_SUGGESTIONS`).
     suggestions_left: usize,
+    /// The parameter names, for lookups in constant time (a file of 20,000 parameters).
+    param_set: HashSet<&'m str>,
 }
 
 fn hint_for(suggestion: &Option<String>) -> Option<String> {
@@ -89,6 +91,7 @@ impl<'m> Checker<'m> {
             diagnostics: Vec::new(),
             param_dims: HashMap::new(),
             suggestions_left: crate::limits::MAX_SUGGESTIONS,
+            param_set: model.params.iter().map(|p| p.name.name.as_str()).collect(),
         }
     }
 
@@ -481,7 +484,7 @@ impl<'m> Checker<'m> {
             if let Some(d) = self.param_dims.get(first.name.as_str()) {
                 return *d;
             }
-            if self.model.param(&first.name).is_some() {
+            if self.param_set.contains(first.name.as_str()) {
                 // A parameter in a cycle, already reported.
                 return Dim::Opaque;
             }

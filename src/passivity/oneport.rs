@@ -263,7 +263,8 @@ pub struct PositiveRealReport {
     /// The Routh array of the denominator with its imaginary-axis factor removed.
     pub denominator_routh: RouthTable,
     /// The report's quick screen: the Routh array of `N + D` (`None` when `N + D = 0`, that is
-    /// `Z = -1`).
+    /// `Z = -1`, and above degree 16 when `N + D` is not strictly Hurwitz by interlacing: the
+    /// screen has failed and its exact array could be very costly).
     pub screen: Option<RouthTable>,
     /// Frequencies (as `w^2` locations) where `Re Z(jw)` touches zero: even-multiplicity roots.
     pub touches_zero: Vec<AxisPoint>,
@@ -563,8 +564,15 @@ pub fn positive_real_parts(
         }
     }
 
-    // The quick screen: N + D strictly Hurwitz.
-    let screen = hurwitz_test(&to_rationals(&add(&n, &d))).ok();
+    // The quick screen: N + D strictly Hurwitz. Above the table degree only the interlacing
+    // certificate is tried: an exact array of a large `N + D` with rows of zeros (`s^22 + 1`)
+    // grows without bound, and the screen is only a necessary condition.
+    let sum = to_rationals(&add(&n, &d));
+    let screen = if sum.len() > super::routh::ROUTH_TABLE_MAX_DEGREE + 1 {
+        super::routh::interlacing_table(&sum)
+    } else {
+        hurwitz_test(&sum).ok()
+    };
 
     Ok(PositiveRealReport {
         positive_real: reasons.is_empty(),

@@ -298,19 +298,28 @@ pub fn hurwitz_test(p: &[Rational]) -> Result<RouthTable, RouthError> {
         return Err(RouthError::ZeroPolynomial);
     }
     if p.len() - 1 > ROUTH_TABLE_MAX_DEGREE {
-        if let Some(cert) = hermite_biehler(&realroot::integer_primitive(&p)) {
-            return Ok(RouthTable {
-                rows: Vec::new(),
-                events: Vec::new(),
-                right_half_plane_roots: 0,
-                imaginary_axis_roots: 0,
-                multiple_imaginary_axis_root: false,
-                class: HurwitzClass::StrictlyHurwitz,
-                interlacing: Some(cert),
-            });
+        if let Some(table) = interlacing_table(&p) {
+            return Ok(table);
         }
     }
     routh_array(&p)
+}
+
+/// The Hermite-Biehler certificate of `p` (ascending, trimmed) as a table without rows, or
+/// `None` when `p` is not strictly Hurwitz by interlacing. Its cost is that of two real-root
+/// isolations, whatever the roots of `p`; an exact Routh array of a large polynomial with rows
+/// of zeros (`s^22 + 1`) is not bounded that way.
+pub fn interlacing_table(p: &[Rational]) -> Option<RouthTable> {
+    let cert = hermite_biehler(&realroot::integer_primitive(p))?;
+    Some(RouthTable {
+        rows: Vec::new(),
+        events: Vec::new(),
+        right_half_plane_roots: 0,
+        imaginary_axis_roots: 0,
+        multiple_imaginary_axis_root: false,
+        class: HurwitzClass::StrictlyHurwitz,
+        interlacing: Some(cert),
+    })
 }
 
 /// The Hermite-Biehler certificate of an integer polynomial (ascending), or `None` if `p` is

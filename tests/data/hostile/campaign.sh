@@ -160,8 +160,11 @@ run 3 "simulate full-sweep --hold 1e9" simulate full-sweep --hold 1e9
 run 3 "reduce --order 1000000" reduce "1/((s+1)*(s+2)*(s+3))" --order 1000000
 run 3 "reduce degree-900 denominator" reduce "1/(s+1)^900" --order 2
 run 3 "realize degree 800" realize "(s+1)^800/(s+2)^800"
-run 3 "realize degree 50 (at the limit)" realize "(s+1)^50/(s+2)^50"
-run 3 "realize RC ladder of degree 40" realize "$(awk 'BEGIN{printf "("; for(k=1;k<=40;k++){if(k>1)printf "*"; printf "(s+%d)",2*k-1}; printf ")/("; for(k=1;k<=40;k++){if(k>1)printf "*"; printf "(s+%d)",2*k}; printf ")"}')"
+run 3 "realize degree 20 (at the limit)" realize "(s+1)^20/(s+2)^20"
+run 3 "realize RC function of degree 20" realize "$(awk 'BEGIN{printf "("; for(k=1;k<=20;k++){if(k>1)printf "*"; printf "(s+%d)",2*k-1}; printf ")/("; for(k=1;k<=20;k++){if(k>1)printf "*"; printf "(s+%d)",2*k}; printf ")"}')"
+run 3 "realize RC function of degree 40" realize "$(awk 'BEGIN{printf "("; for(k=1;k<=40;k++){if(k>1)printf "*"; printf "(s+%d)",2*k-1}; printf ")/("; for(k=1;k<=40;k++){if(k>1)printf "*"; printf "(s+%d)",2*k}; printf ")"}')"
+run 4 "passivity s^22" passivity "s^22"
+run 4 "passivity (s^30+1)/(s^2+1)" passivity "(s^30+1)/(s^2+1)"
 run 3 "twoport 120 sections (at the limit)" twoport $(for k in $(seq 1 60); do printf 'series(s) shunt(1) '; done)
 run 3 "twoport 5000 sections" twoport $(for k in $(seq 1 2500); do printf 'series(s) shunt(1) '; done)
 {
