@@ -281,8 +281,8 @@ pub fn parse_decimal(text: &str) -> Result<Rational, NumberError> {
             m /= &five;
             fives -= 1;
         }
-        let den = num_traits::pow(BigInt::from(2), twos as usize)
-            * num_traits::pow(five, fives as usize);
+        let den =
+            num_traits::pow(BigInt::from(2), twos as usize) * num_traits::pow(five, fives as usize);
         Rational::new_raw(m, den)
     };
     Ok(value)

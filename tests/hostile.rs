@@ -391,7 +391,12 @@ fn many_diagnostics_are_linear_and_capped() {
     );
     let r = run(&["check", file.to_str().unwrap()]);
     assert_eq!(r.code, Some(1));
-    assert_eq!(r.stderr.matches("error[").count(), 100, "{}", r.stderr.len());
+    assert_eq!(
+        r.stderr.matches("error[").count(),
+        100,
+        "{}",
+        r.stderr.len()
+    );
     let last = r.stderr.lines().last().unwrap_or_default().to_string();
     insta::assert_snapshot!("dangling_bonds_tail", last);
     // `--json` lists every diagnostic.
@@ -399,11 +404,17 @@ fn many_diagnostics_are_linear_and_capped() {
     let v: serde_json::Value = serde_json::from_str(&r.stdout).unwrap();
     assert_eq!(v["diagnostics"].as_array().map(Vec::len), Some(80_000));
     // 20,000 unknown names: the "did you mean" searches are budgeted.
-    let params: String = (0..20_000).map(|k| format!("param p{k} = q{k}\n")).collect();
+    let params: String = (0..20_000)
+        .map(|k| format!("param p{k} = q{k}\n"))
+        .collect();
     let file = write_temp("unknowns.bg", &format!("cauer 1\n{params}"));
     let r = run(&["check", file.to_str().unwrap()]);
     assert_eq!(r.code, Some(1));
-    assert!(r.stderr.contains("19900 more diagnostic(s) not shown"), "{}", r.stderr.len());
+    assert!(
+        r.stderr.contains("19900 more diagnostic(s) not shown"),
+        "{}",
+        r.stderr.len()
+    );
 }
 
 #[test]
@@ -471,7 +482,11 @@ fn huge_literals_and_powers_are_bounded() {
     let r = expect(&["tf", "1e-4000*s+1"], 0, "degree 1");
     assert!(r.elapsed < Duration::from_secs(10));
     // `(K*s+1)^999` with a numeric K: a dense univariate power.
-    expect(&["check", "tests/data/hostile/power_999.bg"], 0, "0 error(s)");
+    expect(
+        &["check", "tests/data/hostile/power_999.bg"],
+        0,
+        "0 error(s)",
+    );
     // A limit of a quotient of powers in two variables: coprime by one evaluation.
     expect(
         &["run", "tests/data/hostile/limit_power.bg"],
@@ -488,7 +503,13 @@ fn data_files_with_a_byte_order_mark() {
         "",
     );
     expect(
-        &["reduce", "--ss", "tests/data/hostile/bom_ss.json", "--order", "1"],
+        &[
+            "reduce",
+            "--ss",
+            "tests/data/hostile/bom_ss.json",
+            "--order",
+            "1",
+        ],
         0,
         "",
     );

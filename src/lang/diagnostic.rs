@@ -640,12 +640,7 @@ pub fn render_at(s: &Snippet<'_>, file_name: &str, source: &str) -> String {
 }
 
 /// [`render_at`] with a [`LineIndex`] of `source` built once for many diagnostics.
-pub fn render_at_with(
-    s: &Snippet<'_>,
-    file_name: &str,
-    source: &str,
-    lines: &LineIndex,
-) -> String {
+pub fn render_at_with(s: &Snippet<'_>, file_name: &str, source: &str, lines: &LineIndex) -> String {
     let severity = match s.severity {
         Severity::Error => "error",
         Severity::Warning => "warning",
@@ -897,7 +892,11 @@ mod tests {
         assert_eq!(line_col(source, 100), (2, 7));
         let index = LineIndex::new(source);
         for offset in 0..=12 {
-            assert_eq!(index.line_col(source, offset), line_col(source, offset), "{offset}");
+            assert_eq!(
+                index.line_col(source, offset),
+                line_col(source, offset),
+                "{offset}"
+            );
         }
         assert_eq!(index.line_bounds(source, 4), (3, source.len()));
         assert_eq!(index.line_bounds(source, 1), (0, 2));
@@ -905,7 +904,11 @@ mod tests {
         let long = format!("x\n{}", "aμ".repeat(500));
         let index = LineIndex::new(&long);
         for offset in (0..long.len()).filter(|o| long.is_char_boundary(*o)) {
-            assert_eq!(index.line_col(&long, offset), line_col(&long, offset), "{offset}");
+            assert_eq!(
+                index.line_col(&long, offset),
+                line_col(&long, offset),
+                "{offset}"
+            );
         }
     }
 

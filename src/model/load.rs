@@ -76,7 +76,9 @@ fn elab_report(
 /// The rendered text of `diagnostics`, the first [`crate::limits::MAX_DIAGNOSTICS_SHOWN`] in
 /// full and the rest counted in a closing line, so that a file of 80,000 errors prints a page,
 /// not megabytes.
-pub fn render_diagnostics<'a>(diagnostics: impl IntoIterator<Item = &'a DiagnosticReport>) -> String {
+pub fn render_diagnostics<'a>(
+    diagnostics: impl IntoIterator<Item = &'a DiagnosticReport>,
+) -> String {
     use crate::limits::MAX_DIAGNOSTICS_SHOWN;
     let mut out = String::new();
     let mut more = 0usize;

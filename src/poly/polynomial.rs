@@ -478,10 +478,7 @@ impl<T: Scalar> Mul for &Poly<T> {
 
 /// The coefficients of `p` as integers over one common denominator: `p = (1/d) sum n_k s^k`.
 fn over_common_denominator(p: &Poly<Rational>) -> (Vec<BigInt>, BigInt) {
-    let d = p
-        .coeffs
-        .iter()
-        .fold(BigInt::one(), |d, c| d.lcm(c.denom()));
+    let d = p.coeffs.iter().fold(BigInt::one(), |d, c| d.lcm(c.denom()));
     let n = p
         .coeffs
         .iter()

@@ -587,10 +587,7 @@ impl MultiPoly {
         }
         let vars = self.vars.clone();
         let dk = d.aligned(&vars);
-        let (lm, lc) = dk
-            .iter()
-            .next_back()
-            .map(|(k, c)| (k.clone(), c.clone()))?;
+        let (lm, lc) = dk.iter().next_back().map(|(k, c)| (k.clone(), c.clone()))?;
         let mut r = self.terms.clone();
         let mut q = BTreeMap::new();
         // Each step removes the leading term of `r`; the loop ends because the lexicographic
@@ -691,9 +688,7 @@ fn add_term(terms: &mut BTreeMap<Vec<u32>, Rational>, key: Vec<u32>, c: Rational
 /// The terms with integer coefficients over one common denominator `d`: `p = (1/d) sum n_k x^k`.
 fn integer_terms(terms: &BTreeMap<Vec<u32>, Rational>) -> (Vec<(Vec<u32>, BigInt)>, BigInt) {
     use num_integer::Integer;
-    let d = terms
-        .values()
-        .fold(BigInt::one(), |d, c| d.lcm(c.denom()));
+    let d = terms.values().fold(BigInt::one(), |d, c| d.lcm(c.denom()));
     let n = terms
         .iter()
         .map(|(k, c)| {
