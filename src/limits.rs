@@ -17,7 +17,7 @@
 //! | [`MAX_DECIMAL_EXPONENT`] | the exponent `e` of a literal `1.5e-7` | `number::parse_decimal` |
 //! | [`MAX_SUGGESTIONS`] | "did you mean" searches of one check (later unknown names get the plain hint) | `lang::check` |
 //! | [`MAX_REALIZATION_DEGREE`] | the degree of a function given to a realization method | `domain::realize_in` |
-//! | [`MAX_TWOPORT_DEGREE`] | the degree of a chain's entries, predicted from its sections before the product | `cauer twoport` |
+//! | [`MAX_TWOPORT_DEGREE`] | the degree of a chain's entries, predicted from its sections before the product | `cauer twoport`, `bondgraph::chain_transmission` |
 //! | [`MAX_FIT_SAMPLES`] | frequency samples of a data file for `fit` | `fit::data` |
 //! | [`MAX_DIAGNOSTICS_SHOWN`] | diagnostics printed as text (the rest are counted; `--json` lists all) | `model::render_diagnostics` |
 

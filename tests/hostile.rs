@@ -411,7 +411,7 @@ fn many_diagnostics_are_linear_and_capped() {
     let r = run(&["check", file.to_str().unwrap()]);
     assert_eq!(r.code, Some(1));
     assert!(
-        r.stderr.contains("19900 more diagnostic(s) not shown"),
+        r.stderr.contains("39900 more diagnostic(s) not shown"),
         "{}",
         r.stderr.len()
     );

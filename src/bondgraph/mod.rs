@@ -57,6 +57,8 @@ pub enum BondGraphError {
     Symbolic(SymbolicError),
     /// An `I` or `C` element of value zero, whose state equation would divide by zero.
     ZeroStorage { element: String },
+    /// A chain whose entries would exceed [`crate::limits::MAX_TWOPORT_DEGREE`].
+    TooLarge(crate::limits::LimitExceeded),
 }
 
 impl fmt::Display for BondGraphError {
@@ -88,6 +90,7 @@ impl fmt::Display for BondGraphError {
                 "`{element}` has the value 0: its state equation would divide by zero (give it a \
                  nonzero value, or remove it)"
             ),
+            BondGraphError::TooLarge(l) => write!(f, "{l}"),
         }
     }
 }

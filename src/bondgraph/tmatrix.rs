@@ -68,9 +68,38 @@ impl Section {
 
 /// The product of the sections' transmission matrices, first section first.
 pub fn chain_transmission(sections: &[Section]) -> Result<SymMatrix2, BondGraphError> {
+    use crate::limits::{LimitExceeded, MAX_TWOPORT_DEGREE};
+    let factors = sections
+        .iter()
+        .map(|s| s.transmission())
+        .collect::<Result<Vec<_>, _>>()?;
+    // The degree in `s` of the product is at most the sum of the factors' degrees: refuse a
+    // chain above the limit before the exact products (each normalized by a gcd).
+    let degree: usize = factors
+        .iter()
+        .map(|t| {
+            t.m.iter()
+                .map(|x| {
+                    let d = |p: &crate::symbolic::MultiPoly| {
+                        p.degree_in(crate::symbolic::S).unwrap_or(0) as usize
+                    };
+                    d(x.num()).max(d(x.den()))
+                })
+                .max()
+                .unwrap_or(0)
+        })
+        .sum();
+    if degree > MAX_TWOPORT_DEGREE {
+        return Err(BondGraphError::TooLarge(LimitExceeded::new(
+            "the degree in `s` of the chain's entries",
+            degree,
+            MAX_TWOPORT_DEGREE,
+            "cauer::limits::MAX_TWOPORT_DEGREE",
+        )));
+    }
     let mut m = SymMatrix2::identity();
-    for s in sections {
-        m = m.mul(&s.transmission()?);
+    for t in &factors {
+        m = m.mul(t);
     }
     Ok(m)
 }

@@ -129,7 +129,7 @@ pub fn eval_expr(expr: &Expr, env: &Env) -> Result<SymRational, EvalError> {
     match &expr.kind {
         ExprKind::Number(text) => parse_decimal(text)
             .map(SymRational::constant)
-            .map_err(|_| err(EvalErrorKind::BadNumber { text: text.clone() })),
+            .map_err(|e| err(number_error(e, text))),
         ExprKind::Name(path) => {
             let name = path.dotted();
             if name == S {
@@ -198,6 +198,24 @@ pub fn eval_expr(expr: &Expr, env: &Env) -> Result<SymRational, EvalError> {
         ExprKind::Call { callee, .. } => Err(err(EvalErrorKind::Call {
             callee: callee.dotted(),
         })),
+    }
+}
+
+/// The evaluation error of a literal that does not parse: a decimal exponent beyond the limit
+/// names the limit, anything else is malformed.
+fn number_error(e: crate::number::NumberError, text: &str) -> EvalErrorKind {
+    match e {
+        crate::number::NumberError::ExponentTooLarge { .. } => {
+            EvalErrorKind::TooLarge(LimitExceeded::new(
+                format!("the decimal exponent of `{text}`"),
+                "larger",
+                format!("+-{}", crate::limits::MAX_DECIMAL_EXPONENT),
+                "cauer::limits::MAX_DECIMAL_EXPONENT",
+            ))
+        }
+        _ => EvalErrorKind::BadNumber {
+            text: text.to_string(),
+        },
     }
 }
 
@@ -338,7 +356,7 @@ pub fn eval_in_s(expr: &Expr) -> Result<RationalFunction<Rational>, EvalError> {
     match &expr.kind {
         ExprKind::Number(text) => parse_decimal(text)
             .map(RationalFunction::constant)
-            .map_err(|_| err(EvalErrorKind::BadNumber { text: text.clone() })),
+            .map_err(|e| err(number_error(e, text))),
         ExprKind::Name(p) if p.dotted() == S => Ok(RationalFunction::s()),
         ExprKind::Name(p) if p.dotted() == "inf" => Err(err(EvalErrorKind::Infinity)),
         ExprKind::Name(p) => Err(err(EvalErrorKind::UnknownName { name: p.dotted() })),

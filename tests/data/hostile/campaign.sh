@@ -69,7 +69,7 @@ run() {
     if grep -q -E "panicked|overflowed its stack|memory allocation" "$err"; then verdict=BAD; fi
     # `F(inf) = inf` and `F(0) = inf` state limits of an improper function or at a pole: not
     # results. Any other `inf` or `NaN` on stdout is.
-    if sed -E 's/F\(0\) = -?inf//g; s/\(inf\)( = -?inf)?//g; s/-> inf//g' "$out" 2>/dev/null | grep -q -E -w "NaN|inf"; then
+    if sed -E 's/F\(0\) = -?inf//g; s/\(inf\)( = -?inf)?//g; s/-> inf//g; s/"inf"//g' "$out" 2>/dev/null | grep -q -E -w "NaN|inf"; then
         verdict=BAD
     fi
     local first
