@@ -468,6 +468,33 @@ fn twoport_values_are_exact_or_refused() {
     args.extend(sections.iter().map(String::as_str));
     let r = expect(&args, 1, "cauer::limits::MAX_TWOPORT_DEGREE");
     insta::assert_snapshot!("twoport_degree_limit", r.stderr);
+    // The same limit for a chain of a `.bg` file, and `--at` exactly per entry there too.
+    let sections: String = (0..200).map(|_| " series L*s\n shunt G\n").collect();
+    let file = write_temp(
+        "long_chain.bg",
+        &format!(
+            "cauer 1\nparam L = 1 H\nparam G = 1 S\nchain c domain electrical {{\n{sections}}}\n"
+        ),
+    );
+    expect(
+        &["tmatrix", file.to_str().unwrap()],
+        1,
+        "cauer::limits::MAX_TWOPORT_DEGREE",
+    );
+    let file = write_temp(
+        "pole_chain.bg",
+        "cauer 1\nparam C = 1 F\nparam G = 1 S\nchain c domain electrical {\n series 1/(C*s)\n shunt G\n}\n",
+    );
+    expect(
+        &["tmatrix", file.to_str().unwrap(), "--at", "0"],
+        1,
+        "is a pole",
+    );
+    expect(
+        &["tmatrix", file.to_str().unwrap(), "--at", "nan"],
+        1,
+        "finite",
+    );
 }
 
 #[test]
