@@ -970,7 +970,7 @@ impl std::error::Error for RealizeInError {
         match self {
             RealizeInError::Realization(e) => Some(e),
             RealizeInError::Domain(e) => Some(e),
-            RealizeInError::TooLarge(e) => Some(e),
+            RealizeInError::TooLarge(_) => None,
             RealizeInError::OutOfRange { .. } => None,
         }
     }

@@ -398,7 +398,7 @@ fn many_diagnostics_are_linear_and_capped() {
         r.stderr.len()
     );
     let last = r.stderr.lines().last().unwrap_or_default().to_string();
-    insta::assert_snapshot!("dangling_bonds_tail", last);
+    insta::assert_snapshot!("dangling_bonds_tail", stable(&last));
     // `--json` lists every diagnostic.
     let r = run(&["check", "--json", file.to_str().unwrap()]);
     let v: serde_json::Value = serde_json::from_str(&r.stdout).unwrap();
