@@ -20,6 +20,14 @@
 //! | [`MAX_TWOPORT_DEGREE`] | the degree of a chain's entries, predicted from its sections before the product | `cauer twoport`, `bondgraph::chain_transmission` |
 //! | [`MAX_FIT_SAMPLES`] | frequency samples of a data file for `fit` | `fit::data` |
 //! | [`MAX_DIAGNOSTICS_SHOWN`] | diagnostics printed as text (the rest are counted; `--json` lists all) | `model::render_diagnostics` |
+//! | [`MAX_FREQUENCY_POINTS`] | the points of a frequency sweep (`plot bode Z ... points N`) | the checker, `figures` |
+//! | [`MAX_STEP_HORIZON`] | the time span of a step response in seconds (`plot step Z to T`) | the checker, `figures` |
+
+/// The largest number of frequency points of a sweep.
+pub const MAX_FREQUENCY_POINTS: usize = 100_000;
+
+/// The longest step-response horizon in seconds.
+pub const MAX_STEP_HORIZON: f64 = 1e6;
 
 /// The largest exponent `n` accepted in `x^n` (before nesting; the result is bounded by
 /// [`MAX_DEGREE`]).
