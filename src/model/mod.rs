@@ -48,7 +48,9 @@ mod runner;
 mod text;
 
 pub use crate::poly::FunctionData;
-pub use load::{check, load, load_with, plant_env, CheckReport, DiagnosticReport, Loaded};
+pub use load::{
+    check, load, load_with, plant_env, render_diagnostics, CheckReport, DiagnosticReport, Loaded,
+};
 pub use report::{render_html, render_markdown};
 pub use runner::{
     run, Comparison, ComparisonRow, OutputFile, PassivityResult, PlotResult, RealizationResult,

@@ -19,7 +19,7 @@ use crate::lang::ast::{
     ReductionMethod, Span, Step, StepKind,
 };
 use crate::lang::builtins::{self, Scenario, StepOptionId};
-use crate::lang::diagnostic::{line_col, render_at, Severity, Snippet};
+use crate::lang::diagnostic::{render_at_with, Severity, Snippet};
 use crate::lang::units::{self, Quantity};
 use crate::number::{format_f64, Rational, Scalar};
 use crate::poly::{FunctionData, Limit, Poly, RationalFunction};
@@ -640,7 +640,7 @@ pub fn run(loaded: &Loaded, options: &RunOptions) -> RunReport {
     let mut comparisons = Vec::new();
     let mut errata: Vec<(&'static str, &'static str)> = Vec::new();
     for (i, step) in model.steps.iter().enumerate() {
-        let (line, column) = line_col(&loaded.source, step.span.start);
+        let (line, column) = loaded.lines.line_col(&loaded.source, step.span.start);
         let statement = loaded
             .source
             .get(step.span.start..step.span.end)
@@ -756,8 +756,8 @@ fn realize_name(
 }
 
 fn step_diagnostic(loaded: &Loaded, span: Span, message: &str) -> DiagnosticReport {
-    let (line, column) = line_col(&loaded.source, span.start);
-    let rendered = render_at(
+    let (line, column) = loaded.lines.line_col(&loaded.source, span.start);
+    let rendered = render_at_with(
         &Snippet {
             severity: Severity::Error,
             code: "R001",
@@ -768,6 +768,7 @@ fn step_diagnostic(loaded: &Loaded, span: Span, message: &str) -> DiagnosticRepo
         },
         &loaded.file,
         &loaded.source,
+        &loaded.lines,
     );
     DiagnosticReport {
         severity: "error",
