@@ -62,7 +62,9 @@ impl<T: Scalar> RationalFunction<T> {
                 den: Poly::one(),
             };
         }
-        let (num, den) = if T::EXACT {
+        // A constant numerator or denominator has no common factor with the other side: no gcd
+        // (the common case of polynomials, `p/1`, in long sums and products).
+        let (num, den) = if T::EXACT && num.degree_or_zero() > 0 && den.degree_or_zero() > 0 {
             let g = num.gcd(&den);
             if g.degree_or_zero() > 0 {
                 (
