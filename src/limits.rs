@@ -14,6 +14,8 @@
 //! | [`MAX_TERMS`] | the number of terms of a multivariate polynomial, after expansion | expression evaluation |
 //! | [`MAX_BAND_REJECT_ORDER`] | the order `n` of the band reject of eq. 39 | `synthesis::BandReject`, `plant::BandReject` |
 //! | [`MAX_SIMULATION_STEPS`] | output samples of a simulation (duration / step) | `sim` |
+//! | [`MAX_FIT_ORDER`] | the number of poles of a vector fit | `fit::fit`, the `.bg` checker |
+//! | [`MAX_DATA_BYTES`] | the size of a data file read for `fit` | the data sources of `cauer run` and `cauer fit` |
 
 /// The largest exponent `n` accepted in `x^n` (before nesting; the result is bounded by
 /// [`MAX_DEGREE`]).
@@ -33,6 +35,14 @@ pub const MAX_BAND_REJECT_ORDER: u32 = 50;
 /// The largest number of output samples of one simulation run (the duration divided by the
 /// output step).
 pub const MAX_SIMULATION_STEPS: usize = 2_000_000;
+
+/// The largest number of poles of a vector fit (each relocation solves a least-squares problem
+/// with two real rows a frequency and about twice this many columns).
+pub const MAX_FIT_ORDER: usize = 200;
+
+/// The largest data file (bytes) a front end reads for a fit: a million samples of a two-port
+/// in full precision fit well below it.
+pub const MAX_DATA_BYTES: u64 = 64 * 1024 * 1024;
 
 /// A limit that an input exceeds, with what was measured.
 #[derive(Debug, Clone, PartialEq, Eq)]

@@ -1,7 +1,8 @@
 //! Helpers shared by the commands: reading functions from text, formatting numbers and JSON.
 
 use cauer::lang::{self, BinaryOp, Expr, ExprKind, UnaryOp};
-use cauer::limits::{LimitExceeded, MAX_DEGREE, MAX_EXPONENT};
+use cauer::limits::{LimitExceeded, MAX_DATA_BYTES, MAX_DEGREE, MAX_EXPONENT};
+use cauer::model::{DataSource, DataSourceError};
 use cauer::number::{parse_decimal, Rational};
 use cauer::poly::RationalFunction;
 use num_complex::Complex64;
@@ -252,6 +253,68 @@ pub fn read_source(path: &Path) -> anyhow::Result<(String, String)> {
         .map(str::to_string)
         .unwrap_or(source);
     Ok((path.display().to_string(), source))
+}
+
+/// Reads a data file for a fit, refusing one larger than [`cauer::limits::MAX_DATA_BYTES`]; `path`
+/// is the name as written (for messages), `file` where it is.
+pub fn read_data_file(path: &str, file: &Path) -> Result<String, DataSourceError> {
+    let meta = match std::fs::metadata(file) {
+        Ok(m) => m,
+        Err(e) if e.kind() == std::io::ErrorKind::NotFound => {
+            return Err(DataSourceError::NotFound {
+                path: path.into(),
+                looked_at: Some(file.display().to_string()),
+            })
+        }
+        Err(e) => {
+            return Err(DataSourceError::Unreadable {
+                path: path.into(),
+                reason: e.to_string(),
+            })
+        }
+    };
+    if !meta.is_file() {
+        return Err(DataSourceError::Unreadable {
+            path: path.into(),
+            reason: "not a regular file".into(),
+        });
+    }
+    if meta.len() > MAX_DATA_BYTES {
+        return Err(DataSourceError::TooLarge {
+            path: path.into(),
+            bytes: meta.len(),
+            limit: MAX_DATA_BYTES,
+        });
+    }
+    std::fs::read_to_string(file).map_err(|e| DataSourceError::Unreadable {
+        path: path.into(),
+        reason: e.to_string(),
+    })
+}
+
+/// The data source of `cauer run`: paths relative to the model file's directory (an absolute
+/// path is taken as it is).
+pub struct ModelDirectory {
+    /// The model file's directory.
+    pub dir: std::path::PathBuf,
+}
+
+impl ModelDirectory {
+    /// The directory of the model file `model`.
+    pub fn of(model: &Path) -> ModelDirectory {
+        ModelDirectory {
+            dir: model
+                .parent()
+                .map(Path::to_path_buf)
+                .unwrap_or_default(),
+        }
+    }
+}
+
+impl DataSource for ModelDirectory {
+    fn read(&self, path: &str) -> Result<String, DataSourceError> {
+        read_data_file(path, &self.dir.join(path))
+    }
 }
 
 /// Writes `files` (name, contents) into `dir`, which is created if needed. Each file is written

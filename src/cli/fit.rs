@@ -17,11 +17,8 @@ use cauer::fit::{
     StartingPoles, Weighting,
 };
 use cauer::number::format_f64;
-use cauer::plot::{Axis, Figure, Plot, Series};
 use clap::{Args, ValueEnum};
-use num_complex::Complex64;
 use serde_json::{json, Value};
-use std::fmt::Write as _;
 use std::path::PathBuf;
 
 /// The weighting of the samples.
@@ -208,9 +205,8 @@ fn domain(args: &FitArgs) -> Domain {
 
 /// Runs `cauer fit`.
 pub fn run(args: &FitArgs) -> anyhow::Result<()> {
-    let text = std::fs::read_to_string(&args.file)
-        .with_context(|| format!("reading {}", args.file.display()))?;
     let name = args.file.to_string_lossy().to_string();
+    let text = super::common::read_data_file(&name, &args.file)?;
     let csv = CsvOverrides {
         frequency: args.freq_unit.map(|u| match u {
             FreqUnitArg::Hz => FrequencyUnit::Hz,
@@ -259,16 +255,16 @@ pub fn run(args: &FitArgs) -> anyhow::Result<()> {
     }
     if let Some(dir) = &args.out {
         std::fs::create_dir_all(dir).with_context(|| format!("creating {}", dir.display()))?;
-        let svg = plot_svg(&result);
+        let svg = fit::figure::figure(&result).to_svg();
         std::fs::write(dir.join("fit.svg"), svg)
             .with_context(|| format!("writing {}", dir.join("fit.svg").display()))?;
-        std::fs::write(dir.join("fit.csv"), csv_text(&result))
+        std::fs::write(dir.join("fit.csv"), fit::figure::csv(&result))
             .with_context(|| format!("writing {}", dir.join("fit.csv").display()))?;
     }
     if args.json {
         return super::common::print_json(&doc);
     }
-    print!("{}", text_report(&result, &doc));
+    print!("{}", fit::render_text(&result));
     if let Some(t) = realized_text {
         println!("network:");
         print!("{t}");
@@ -287,189 +283,3 @@ fn fmt(v: &Value) -> String {
     v.as_f64().map_or("-".into(), |x| format_f64(x, 4))
 }
 
-fn text_report(r: &fit::Fit, doc: &Value) -> String {
-    let mut out = String::new();
-    let _ = writeln!(
-        out,
-        "order {} ({} ports, {} asymptote, {} weighting), {} iterations{}",
-        r.model.order(),
-        r.model.ports,
-        doc["asymptote"].as_str().unwrap_or("?"),
-        r.weighting,
-        r.iterations,
-        if r.converged {
-            ""
-        } else {
-            " (poles not settled)"
-        }
-    );
-    let _ = writeln!(
-        out,
-        "relative error over the data: rms {} max {}",
-        format_f64(r.rms_error, 4),
-        format_f64(r.max_error, 4)
-    );
-    let _ = writeln!(out, "poles:");
-    for p in &r.model.poles {
-        let _ = writeln!(out, "  {}", cauer::number::complex_text(*p));
-    }
-    if let Some(f) = &r.function {
-        let _ = writeln!(out, "function: {f}");
-    }
-    let _ = writeln!(
-        out,
-        "passivity ({}): {}",
-        r.passivity.test,
-        if r.passivity.positive_real {
-            "passive"
-        } else {
-            "NOT passive"
-        }
-    );
-    for reason in &r.passivity.reasons {
-        let _ = writeln!(out, "  {reason}");
-    }
-    if let Some(b) = &r.passivity_before {
-        let _ = writeln!(
-            out,
-            "before enforcement ({}): {}",
-            b.test,
-            if b.positive_real {
-                "passive"
-            } else {
-                "NOT passive"
-            }
-        );
-        for reason in &b.reasons {
-            let _ = writeln!(out, "  {reason}");
-        }
-    }
-    if let Some(e) = &r.enforcement {
-        let _ = writeln!(
-            out,
-            "enforcement: {} rounds, rms error {} -> {} (added {}), max model change {}",
-            e.rounds,
-            format_f64(e.rms_error_before, 4),
-            format_f64(e.rms_error_after, 4),
-            format_f64(e.added_error, 3),
-            format_f64(e.max_change, 3)
-        );
-    }
-    out
-}
-
-fn fitted(r: &fit::Fit) -> Vec<Vec<Complex64>> {
-    r.omega
-        .iter()
-        .map(|w| r.model.eval(Complex64::new(0.0, *w)))
-        .collect()
-}
-
-/// The CSV of the data and the fit: `w`, then for each entry `re,im` of the data and of the fit.
-fn csv_text(r: &fit::Fit) -> String {
-    let p = r.model.ports;
-    let suffix = |i: usize| {
-        if p == 1 {
-            String::new()
-        } else {
-            format!("{}{}", i / p + 1, i % p + 1)
-        }
-    };
-    let mut out = String::from("w");
-    for i in 0..p * p {
-        let s = suffix(i);
-        let _ = write!(out, ",re{s},im{s},fit_re{s},fit_im{s}");
-    }
-    out.push('\n');
-    for (k, m) in fitted(r).iter().enumerate() {
-        let _ = write!(out, "{:?}", r.omega[k]);
-        for (d, f) in r.data[k].iter().zip(m) {
-            let _ = write!(out, ",{:?},{:?},{:?},{:?}", d.re, d.im, f.re, f.im);
-        }
-        out.push('\n');
-    }
-    out
-}
-
-/// Magnitude, phase and relative error of the data against the fit.
-fn plot_svg(r: &fit::Fit) -> String {
-    let m = fitted(r);
-    let w = r.omega.clone();
-    let p = r.model.ports;
-    let mut mag = Plot::new("Magnitude: data and fit")
-        .x_axis(Axis::log("frequency", "rad/s"))
-        .y_axis(Axis::log("|H|", ""));
-    let mut phase = Plot::new("Phase")
-        .x_axis(Axis::log("frequency", "rad/s"))
-        .y_axis(Axis::linear("phase", "deg"));
-    let mut err = Plot::new("Relative error |H_fit - H| / |H|")
-        .x_axis(Axis::log("frequency", "rad/s"))
-        .y_axis(Axis::log("error", ""));
-    for i in 0..p * p {
-        let tag = if p == 1 {
-            String::new()
-        } else {
-            format!(" {}{}", i / p + 1, i % p + 1)
-        };
-        let data: Vec<Complex64> = r.data.iter().map(|row| row[i]).collect();
-        let fit: Vec<Complex64> = m.iter().map(|row| row[i]).collect();
-        mag = mag
-            .series(Series::scatter(
-                &format!("data{tag}"),
-                w.clone(),
-                data.iter().map(|z| z.norm()).collect(),
-            ))
-            .series(Series::line(
-                &format!("fit{tag}"),
-                w.clone(),
-                fit.iter().map(|z| z.norm()).collect(),
-            ));
-        phase = phase
-            .series(Series::scatter(
-                &format!("data{tag}"),
-                w.clone(),
-                data.iter().map(|z| z.arg().to_degrees()).collect(),
-            ))
-            .series(Series::line(
-                &format!("fit{tag}"),
-                w.clone(),
-                fit.iter().map(|z| z.arg().to_degrees()).collect(),
-            ));
-        err = err.series(Series::line(
-            &format!("error{tag}"),
-            w.clone(),
-            data.iter()
-                .zip(&fit)
-                .map(|(d, f)| (d - f).norm() / d.norm().max(f64::MIN_POSITIVE))
-                .collect(),
-        ));
-    }
-    Figure::stack(vec![mag, phase, err]).to_svg()
-}
-
-#[cfg(test)]
-mod tests {
-    use super::*;
-
-    #[test]
-    fn csv_round_trips_floats() {
-        let data = cauer::fit::FrequencyData::one_port(
-            vec![1.0, 2.0, 3.0, 4.0, 5.0, 6.0],
-            (1..=6)
-                .map(|k| Complex64::new(1.0, 0.0) / Complex64::new(1.0, k as f64))
-                .collect(),
-        )
-        .unwrap();
-        let r = cauer::fit::fit(
-            &data,
-            &FitOptions {
-                order: OrderChoice::Fixed(1),
-                ..FitOptions::default()
-            },
-        )
-        .unwrap();
-        let text = csv_text(&r);
-        assert!(text.starts_with("w,re,im,fit_re,fit_im\n1.0,"));
-        assert!(plot_svg(&r).starts_with("<svg"));
-    }
-}

@@ -1,5 +1,5 @@
-//! `cauer run FILE`: loads a `.bg` model, runs its steps with [`cauer::model::run`] and renders
-//! the result.
+//! `cauer run FILE`: loads a `.bg` model, runs its steps with [`cauer::model::run_with`] (data
+//! files of `fit` steps read relative to the model file's directory) and renders the result.
 //!
 //! Every step prints a progress line on stderr and a section of the report on stdout; with
 //! `--out DIR` the run also writes `report.md`, the figures, schematics and netlists, and
@@ -41,7 +41,9 @@ pub fn run(args: &RunArgs) -> anyhow::Result<()> {
     let options = RunOptions {
         figures: args.out.is_some(),
     };
-    let report = model::run(&loaded, &options);
+    // `fit` steps read their data files relative to the model file's directory.
+    let data = super::common::ModelDirectory::of(&args.file);
+    let report = model::run_with(&loaded, &options, &data);
     if progress {
         let n = report.steps.len();
         for s in &report.steps {

@@ -29,6 +29,7 @@
 //! - B. Gustavsen and A. Semlyen, IEEE Trans. Power Systems 16 (2001) (residue perturbation).
 
 pub mod data;
+pub mod figure;
 mod lsq;
 pub mod passive;
 pub mod vf;
@@ -41,7 +42,8 @@ pub use passive::{assess, Assessment, Enforcement, Violation};
 pub use vf::{Asymptote, PoleResidue, StartingPoles, Weighting};
 
 use crate::domain::{self, Circuit, Domain};
-use crate::number::Rational;
+use crate::number::{format_f64, Rational};
+use std::fmt::Write as _;
 use crate::poly::RationalFunction;
 use crate::realization::{Method, Realization};
 use num_complex::Complex64;
@@ -159,6 +161,8 @@ pub enum FitError {
     },
     /// The realization failed.
     Realization(String),
+    /// A resource limit (the order above [`crate::limits::MAX_FIT_ORDER`]).
+    Limit(crate::limits::LimitExceeded),
 }
 
 impl fmt::Display for FitError {
@@ -213,6 +217,7 @@ impl fmt::Display for FitError {
                 reasons.join("; ")
             ),
             FitError::Realization(e) => write!(f, "realization failed: {e}"),
+            FitError::Limit(e) => write!(f, "{e}"),
         }
     }
 }
@@ -332,14 +337,7 @@ impl Serialize for Fit {
         st.serialize_field("rms_abs_error", &self.rms_abs_error)?;
         st.serialize_field("iterations", &self.iterations)?;
         st.serialize_field("converged", &self.converged)?;
-        st.serialize_field(
-            "asymptote",
-            match self.asymptote {
-                Asymptote::StrictlyProper => "strictly_proper",
-                Asymptote::Proper => "proper",
-                Asymptote::Improper => "improper",
-            },
-        )?;
+        st.serialize_field("asymptote", self.asymptote.name())?;
         st.serialize_field("weighting", self.weighting)?;
         st.serialize_field("trials", &self.trials)?;
         st.serialize_field("passivity", &self.passivity)?;
@@ -462,6 +460,14 @@ pub fn fit(data: &FrequencyData, options: &FitOptions) -> Result<Fit, FitError> 
     let result = match options.order {
         OrderChoice::Fixed(0) => return Err(FitError::ZeroOrder),
         OrderChoice::Fixed(n) => {
+            if n > crate::limits::MAX_FIT_ORDER {
+                return Err(FitError::Limit(crate::limits::LimitExceeded::new(
+                    "the fit order",
+                    n,
+                    crate::limits::MAX_FIT_ORDER,
+                    "cauer::limits::MAX_FIT_ORDER",
+                )));
+            }
             if n > limit {
                 return Err(FitError::OrderTooHigh {
                     order: n,
@@ -477,7 +483,10 @@ pub fn fit(data: &FrequencyData, options: &FitOptions) -> Result<Fit, FitError> 
             if !(tol > 0.0 && tol.is_finite()) {
                 return Err(FitError::BadTolerance(tol));
             }
-            let top = max_order.min(limit).max(1);
+            let top = max_order
+                .min(limit)
+                .min(crate::limits::MAX_FIT_ORDER)
+                .max(1);
             let mut best: Option<(f64, vf::VfResult)> = None;
             let mut found = None;
             for n in 1..=top {
@@ -644,6 +653,79 @@ pub fn realize_fit(fit: &Fit, method: Method, domain: &Domain) -> Result<FitReal
         data_rms_error: (sum / fit.omega.len().max(1) as f64).sqrt(),
         data_max_error: worst,
     })
+}
+
+/// The fit in words for people: order, errors, poles, function, passivity (with the test used)
+/// and the enforcement, one item a line.
+pub fn render_text(r: &Fit) -> String {
+    let mut out = String::new();
+    let _ = writeln!(
+        out,
+        "order {} ({}-port, {} asymptote, {} weighting), {} iterations{}",
+        r.model.order(),
+        r.model.ports,
+        r.asymptote.name(),
+        r.weighting,
+        r.iterations,
+        if r.converged {
+            ""
+        } else {
+            " (poles not settled)"
+        }
+    );
+    let _ = writeln!(
+        out,
+        "relative error over the data: rms {} max {}",
+        format_f64(r.rms_error, 4),
+        format_f64(r.max_error, 4)
+    );
+    let _ = writeln!(out, "poles:");
+    for p in &r.model.poles {
+        let _ = writeln!(out, "  {}", crate::number::complex_text(*p));
+    }
+    if let Some(f) = &r.function {
+        let _ = writeln!(out, "function: {f}");
+    }
+    let _ = writeln!(
+        out,
+        "passivity ({}): {}",
+        r.passivity.test,
+        if r.passivity.positive_real {
+            "passive"
+        } else {
+            "NOT passive"
+        }
+    );
+    for reason in &r.passivity.reasons {
+        let _ = writeln!(out, "  {reason}");
+    }
+    if let Some(b) = &r.passivity_before {
+        let _ = writeln!(
+            out,
+            "before enforcement ({}): {}",
+            b.test,
+            if b.positive_real {
+                "passive"
+            } else {
+                "NOT passive"
+            }
+        );
+        for reason in &b.reasons {
+            let _ = writeln!(out, "  {reason}");
+        }
+    }
+    if let Some(e) = &r.enforcement {
+        let _ = writeln!(
+            out,
+            "enforcement: {} rounds, rms error {} -> {} (added {}), max model change {}",
+            e.rounds,
+            format_f64(e.rms_error_before, 4),
+            format_f64(e.rms_error_after, 4),
+            format_f64(e.added_error, 3),
+            format_f64(e.max_change, 3)
+        );
+    }
+    out
 }
 
 #[cfg(test)]

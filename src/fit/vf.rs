@@ -62,6 +62,15 @@ impl Asymptote {
             Asymptote::Improper => 2,
         }
     }
+
+    /// The name used in JSON and reports (`strictly_proper`, `proper`, `improper`).
+    pub fn name(self) -> &'static str {
+        match self {
+            Asymptote::StrictlyProper => "strictly_proper",
+            Asymptote::Proper => "proper",
+            Asymptote::Improper => "improper",
+        }
+    }
 }
 
 /// How the poles start.

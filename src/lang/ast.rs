@@ -907,6 +907,59 @@ pub enum StepKind {
         /// The reference as written, `report.eq44`.
         reference: Path,
     },
+    /// `fit NAME from "FILE" [order N | tol E] [passive] [as RESULT]`: a rational model fitted
+    /// to the measured frequency response in `FILE` by vector fitting.
+    Fit {
+        /// The data set's name; the fitted function's too unless `as RESULT` is written.
+        name: Ident,
+        /// The data file as written between the quotes (a path relative to the model file).
+        file: DataFile,
+        /// The options in source order (the checker reports a repeated or conflicting one).
+        options: Vec<FitOption>,
+        /// The name given to the fitted function.
+        result: Option<Ident>,
+    },
+}
+
+/// The data file of a `fit` statement.
+#[derive(Clone, Debug, PartialEq, Eq)]
+pub struct DataFile {
+    /// The path without its quotes.
+    pub path: String,
+    /// The span of the string, quotes included.
+    pub span: Span,
+}
+
+/// An option of a `fit` statement.
+#[derive(Clone, Debug, PartialEq, Eq)]
+pub struct FitOption {
+    /// Which option.
+    pub kind: FitOptionKind,
+    /// The span of the option, keyword and value.
+    pub span: Span,
+}
+
+/// The options of a `fit` statement.
+#[derive(Clone, Debug, PartialEq, Eq)]
+pub enum FitOptionKind {
+    /// `order N`: exactly `N` poles.
+    Order(u32),
+    /// `tol E`: the lowest order whose relative rms error is at most `E`; the literal as written
+    /// (the checker validates it, the runner reads it).
+    Tolerance(String),
+    /// `passive`: enforce passivity when the fitted model is not passive.
+    Passive,
+}
+
+impl FitOptionKind {
+    /// The option's keyword.
+    pub fn keyword(&self) -> &'static str {
+        match self {
+            FitOptionKind::Order(_) => "order",
+            FitOptionKind::Tolerance(_) => "tol",
+            FitOptionKind::Passive => "passive",
+        }
+    }
 }
 
 impl StepKind {
@@ -922,6 +975,7 @@ impl StepKind {
             StepKind::Plot { .. } => "plot",
             StepKind::Simulate { .. } => "simulate",
             StepKind::Compare { .. } => "compare",
+            StepKind::Fit { .. } => "fit",
         }
     }
 
@@ -931,6 +985,7 @@ impl StepKind {
         match self {
             StepKind::Synthesize { unknown, .. } => Some(unknown),
             StepKind::Reduce { result, .. } | StepKind::Realize { result, .. } => result.as_ref(),
+            StepKind::Fit { name, result, .. } => Some(result.as_ref().unwrap_or(name)),
             _ => None,
         }
     }

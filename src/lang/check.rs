@@ -174,6 +174,11 @@ impl<'m> Checker<'m> {
                 }
                 _ => None,
             }))
+            // A fit names its data set and, with `as`, its function too.
+            .chain(m.steps.iter().flat_map(|s| match &s.kind {
+                StepKind::Fit { name, result, .. } => vec![name].into_iter().chain(result),
+                _ => vec![].into_iter().chain(&None),
+            }))
             .collect();
         let mut sorted = names;
         sorted.sort_by_key(|i| i.span.start);
@@ -1475,6 +1480,7 @@ impl<'m> Checker<'m> {
                     self.result_target(target, &results);
                     self.reference(reference);
                 }
+                StepKind::Fit { file, options, .. } => self.fit_options(file, options),
             }
             if let Some(r) = step.kind.result() {
                 results.push(r.name.as_str());
@@ -1521,6 +1527,100 @@ impl<'m> Checker<'m> {
             return;
         }
         self.unknown_item(target, "result of an earlier step", results.to_vec(), None);
+    }
+
+    /// Checks a `fit` statement's file name and options: `order` and `tol` exclude each other,
+    /// no option is repeated, the order is between 1 and [`crate::limits::MAX_FIT_ORDER`], the
+    /// tolerance is a positive number below 1.
+    fn fit_options(&mut self, file: &DataFile, options: &[FitOption]) {
+        if file.path.trim().is_empty() {
+            self.push(
+                Diagnostic::new(
+                    DiagnosticKind::InvalidValue {
+                        what: "the data file".into(),
+                        found: file.path.clone(),
+                        expected: "a file name".into(),
+                    },
+                    file.span,
+                )
+                .with_hint("write the data file's path relative to the model file, as in `from \"strut.csv\"`"),
+            );
+        }
+        let mut seen: Vec<&FitOption> = Vec::new();
+        for option in options {
+            let clash = seen.iter().find(|o| {
+                o.kind.keyword() == option.kind.keyword()
+                    || matches!(
+                        (&o.kind, &option.kind),
+                        (FitOptionKind::Order(_), FitOptionKind::Tolerance(_))
+                            | (FitOptionKind::Tolerance(_), FitOptionKind::Order(_))
+                    )
+            });
+            if let Some(first) = clash {
+                let hint = if first.kind.keyword() == option.kind.keyword() {
+                    "remove one of them".to_string()
+                } else {
+                    "give the number of poles (`order N`) or an error target (`tol E`), not both"
+                        .to_string()
+                };
+                self.push(
+                    Diagnostic::new(
+                        DiagnosticKind::ConflictingOption {
+                            option: option.kind.keyword().into(),
+                            with: first.kind.keyword().into(),
+                            first: first.span,
+                        },
+                        option.span,
+                    )
+                    .with_hint(hint),
+                );
+                continue;
+            }
+            seen.push(option);
+            match &option.kind {
+                FitOptionKind::Order(n) => {
+                    if *n == 0 || *n as usize > crate::limits::MAX_FIT_ORDER {
+                        self.push(
+                            Diagnostic::new(
+                                DiagnosticKind::InvalidValue {
+                                    what: "the fit order".into(),
+                                    found: n.to_string(),
+                                    expected: format!(
+                                        "between 1 and {} (`cauer::limits::MAX_FIT_ORDER`)",
+                                        crate::limits::MAX_FIT_ORDER
+                                    ),
+                                },
+                                option.span,
+                            )
+                            .with_hint("the order is the number of poles of the fitted model"),
+                        );
+                    }
+                }
+                FitOptionKind::Tolerance(text) => {
+                    // The literal is read as the runner reads it, the nearest `f64`.
+                    let ok = text
+                        .parse::<f64>()
+                        .is_ok_and(|t| t.is_finite() && t > 0.0 && t < 1.0);
+                    if !ok {
+                        self.push(
+                            Diagnostic::new(
+                                DiagnosticKind::InvalidValue {
+                                    what: "the fit tolerance".into(),
+                                    found: text.clone(),
+                                    expected: "a positive number below 1".into(),
+                                },
+                                option.span,
+                            )
+                            .with_hint(
+                                "the tolerance is the relative rms error to reach, such as \
+                                 `tol 1e-3`",
+                            ),
+                        );
+                    }
+                }
+                FitOptionKind::Passive => {}
+            }
+        }
     }
 
     fn realize_options(&mut self, options: &[Argument]) {

@@ -274,6 +274,25 @@ pub enum DiagnosticKind {
         /// The largest exponent accepted.
         limit: i32,
     },
+    /// An option given twice, or two options that exclude each other (`order` and `tol`).
+    ConflictingOption {
+        /// The option written second.
+        option: String,
+        /// The option it conflicts with (itself when repeated).
+        with: String,
+        /// Where that one is.
+        first: Span,
+    },
+    /// An option or operand whose value is out of its range (a zero order, a negative
+    /// tolerance, an empty file name).
+    InvalidValue {
+        /// What the value is, such as `the fit tolerance`.
+        what: String,
+        /// The value as written.
+        found: String,
+        /// What it must be, such as `a positive number below 1`.
+        expected: String,
+    },
 }
 
 impl DiagnosticKind {
@@ -321,6 +340,8 @@ impl DiagnosticKind {
             IncompatibleTerms { .. } => "E052",
             NumberTooLarge { .. } => "E053",
             UnitExponentTooLarge { .. } => "E054",
+            ConflictingOption { .. } => "E055",
+            InvalidValue { .. } => "E056",
         }
     }
 
@@ -486,6 +507,17 @@ impl Diagnostic {
             UnitExponentTooLarge { limit } => {
                 format!("the unit of this power has an exponent beyond {limit}")
             }
+            ConflictingOption { option, with, .. } if option == with => {
+                format!("option `{option}` is given twice")
+            }
+            ConflictingOption { option, with, .. } => {
+                format!("options `{with}` and `{option}` exclude each other")
+            }
+            InvalidValue {
+                what,
+                found,
+                expected,
+            } => format!("{what} must be {expected}, not `{found}`"),
         }
     }
 
@@ -532,6 +564,8 @@ impl Diagnostic {
             IncompatibleTerms { .. } => "mixed dimensions".into(),
             NumberTooLarge { .. } => "too large".into(),
             UnitExponentTooLarge { .. } => "unit exponent too large".into(),
+            ConflictingOption { .. } => "conflicting option".into(),
+            InvalidValue { .. } => "out of range".into(),
         }
     }
 
@@ -583,7 +617,8 @@ impl Diagnostic {
     pub fn related(&self) -> Option<Span> {
         match &self.kind {
             DiagnosticKind::DuplicateName { first, .. }
-            | DiagnosticKind::PortUsedTwice { first, .. } => Some(*first),
+            | DiagnosticKind::PortUsedTwice { first, .. }
+            | DiagnosticKind::ConflictingOption { first, .. } => Some(*first),
             _ => None,
         }
     }

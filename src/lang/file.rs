@@ -168,6 +168,7 @@ const STATEMENT_KEYWORDS: &[&str] = &[
     "plot",
     "simulate",
     "compare",
+    "fit",
 ];
 
 /// How each statement is written, for the hint of a syntax error.
@@ -199,6 +200,7 @@ fn usage(keyword: &str) -> Option<&'static str> {
         "plot" => "write `plot bode|nyquist|step|poles NAME...`",
         "simulate" => "write `simulate SCENARIO`",
         "compare" => "write `compare NAME with report.KEY`, as in `compare Za with report.eq44`",
+        "fit" => "write `fit NAME from \"FILE\" [order N | tol E] [passive] [as RESULT]`",
         _ => return None,
     })
 }
@@ -850,6 +852,54 @@ impl Builder<'_> {
                     reference: build_path(path.clone(), self.offset),
                 }
             }
+            Rule::fit_stmt => {
+                let name = self.ident(idents.next()?);
+                let string = find(&rest, Rule::string)?;
+                let text = string.as_str();
+                let file = DataFile {
+                    path: text[1..text.len() - 1].to_string(),
+                    span: self.span(&string),
+                };
+                let mut options = Vec::new();
+                for option in rest.iter().filter(|p| p.as_rule() == Rule::fit_option) {
+                    let option_span = self.span(option);
+                    let mut parts = option.clone().into_inner();
+                    let keyword = parts.next()?;
+                    let kind = match keyword.as_rule() {
+                        Rule::kw_order => {
+                            let int = parts.next()?;
+                            match int.as_str().parse::<u32>() {
+                                Ok(n) => FitOptionKind::Order(n),
+                                Err(_) => {
+                                    let span = self.span(&int);
+                                    self.diagnostics.push(
+                                        Diagnostic::new(
+                                            DiagnosticKind::NumberTooLarge {
+                                                text: int.as_str().into(),
+                                            },
+                                            span,
+                                        )
+                                        .with_hint("the order is a small whole number"),
+                                    );
+                                    return None;
+                                }
+                            }
+                        }
+                        Rule::kw_tol => FitOptionKind::Tolerance(parts.next()?.as_str().into()),
+                        _ => FitOptionKind::Passive,
+                    };
+                    options.push(FitOption {
+                        kind,
+                        span: option_span,
+                    });
+                }
+                StepKind::Fit {
+                    name,
+                    file,
+                    options,
+                    result: idents.next().map(|p| self.ident(p)),
+                }
+            }
             Rule::simulate_stmt => {
                 let scenario = rest.iter().find(|p| p.as_rule() == Rule::scenario)?;
                 StepKind::Simulate {
@@ -921,6 +971,11 @@ fn describe(rule: &Rule) -> String {
         kw_simulate => "`simulate`".into(),
         kw_compare => "`compare`".into(),
         kw_with => "`with`".into(),
+        kw_fit => "`fit`".into(),
+        kw_from => "`from`".into(),
+        kw_tol => "`tol`".into(),
+        kw_passive => "`passive`".into(),
+        fit_option => "an option (`order N`, `tol E`, `passive`)".into(),
         EOI => "end of statement".into(),
         other => super::parser::describe_rule(other),
     }

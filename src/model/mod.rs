@@ -13,6 +13,8 @@
 //!   reduce, realize, compare, plot, simulate) in order over named results and returns a
 //!   [`RunReport`]: one [`StepRecord`] a step, with its typed result or its located failure. A
 //!   step that fails does not stop the run: the steps that do not depend on it still run.
+//!   [`run_with`] also takes the [`DataSource`] that `fit` steps read their data files from (the
+//!   library reads no file itself).
 //!
 //! Which arithmetic each step uses: `derive`, `synthesize`, `check passivity`, `expand`,
 //! `realize` and `compare` are exact (big rationals); `reduce` is numerical (`f64`; its result
@@ -39,6 +41,7 @@
 //! assert_eq!(network.realization.network.element_count(), 1);
 //! ```
 
+mod data;
 pub mod derive;
 mod eval;
 pub mod figures;
@@ -48,8 +51,9 @@ mod text;
 
 pub use crate::poly::FunctionData;
 pub use load::{check, load, load_with, plant_env, CheckReport, DiagnosticReport, Loaded};
+pub use data::{DataSource, DataSourceError, NoData};
 pub use runner::{
-    run, Comparison, ComparisonRow, OutputFile, PassivityResult, PlotResult, RealizationResult,
+    run, run_with, Comparison, FitResult, ComparisonRow, OutputFile, PassivityResult, PlotResult, RealizationResult,
     ReductionResult, RunOptions, RunReport, SeaStateResult, SimulationResult, SplitResult,
     StepOutcome, StepRecord, StepResult, SynthesisResult,
 };

@@ -6,6 +6,11 @@
 //! marks the names it would have bound as missing: a later step that needs one of them is
 //! skipped (saying which step it depended on), and every other step still runs.
 
+mod fit;
+
+pub use fit::FitResult;
+
+use super::data::{DataSource, NoData};
 use super::eval::eval_response;
 use super::load::{DiagnosticReport, Loaded};
 use super::{derive, figures};
@@ -259,6 +264,8 @@ pub enum StepResult {
     SeaState(Box<SeaStateResult>),
     /// `compare`.
     Comparison(Box<Comparison>),
+    /// `fit`.
+    Fit(Box<FitResult>),
 }
 
 /// How a step ended.
@@ -379,6 +386,7 @@ impl RunReport {
     pub fn function(&self, name: &str) -> Option<Rf> {
         self.steps.iter().find_map(|s| match s.result() {
             Some(StepResult::Synthesis(r)) if r.unknown == name => Some(r.exact.clone()),
+            Some(StepResult::Fit(r)) if r.result == name => r.exact.clone(),
             Some(StepResult::Reduction(r)) if r.result == name => {
                 let f = RationalFunction::new(
                     Poly::from_descending(r.num.clone()),
@@ -450,6 +458,8 @@ struct StepOut {
 pub(super) struct Run<'a> {
     loaded: &'a Loaded,
     options: &'a RunOptions,
+    /// Where `fit` steps get their data files.
+    data: &'a dyn DataSource,
     /// Named exact functions: synthesized unknowns, reduced models, natural responses.
     functions: BTreeMap<String, Rf>,
     /// Named functions that came from floating-point computation (reduced models).
@@ -484,6 +494,15 @@ impl<'a> Run<'a> {
                     format!("parameter `{name}` is not a function of s alone: {why}"),
                 )
             });
+        }
+        if let Some(StepResult::Fit(f)) = self.results.get(name) {
+            return Err(Fail::at(
+                span,
+                format!(
+                    "`{name}` is a {}-port fit: only a one-port fit is a function of s",
+                    f.fit.model.ports
+                ),
+            ));
         }
         Err(Fail::checkable(
             span,
@@ -564,9 +583,16 @@ fn univariate(v: &SymRational) -> Result<Rf, String> {
 /// assert_eq!(report.steps.len(), 2);
 /// ```
 pub fn run(loaded: &Loaded, options: &RunOptions) -> RunReport {
+    run_with(loaded, options, &NoData)
+}
+
+/// [`run`] with a source of the data files that `fit` steps name (see
+/// [`DataSource`](super::DataSource)); the runner itself reads no file.
+pub fn run_with(loaded: &Loaded, options: &RunOptions, data: &dyn DataSource) -> RunReport {
     let mut run = Run {
         loaded,
         options,
+        data,
         functions: BTreeMap::new(),
         from_float: BTreeMap::new(),
         missing: BTreeMap::new(),
@@ -678,6 +704,7 @@ fn made_by(step: &Step) -> Vec<String> {
             ..
         } => vec![reduce_name(target, *order, result)],
         StepKind::Realize { target, result, .. } => vec![realize_name(target, result)],
+        StepKind::Fit { name, result, .. } => vec![result.as_ref().unwrap_or(name).name.clone()],
         _ => Vec::new(),
     }
 }
@@ -781,6 +808,15 @@ fn execute(run: &mut Run<'_>, step: &Step) -> Result<StepOut, Fail> {
         StepKind::Plot { kind, targets } => plot(run, *kind, targets, step.span),
         StepKind::Simulate { scenario } => simulate(run, scenario),
         StepKind::Compare { target, reference } => compare(run, target, reference),
+        StepKind::Fit {
+            name,
+            file,
+            options,
+            result,
+        } => {
+            let result = result.as_ref().unwrap_or(name).name.clone();
+            fit::fit_step(run, name, file, options, &result)
+        }
     }
 }
 
