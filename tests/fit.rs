@@ -243,3 +243,217 @@ mod properties {
         }
     }
 }
+
+// ---------------------------------------------------------------------------------------------
+// The `.bg` statement `fit NAME from "FILE" [order N | tol E] [passive] [as RESULT]`
+// ---------------------------------------------------------------------------------------------
+
+use cauer::model::{self, RunOptions, StepOutcome, StepResult};
+use std::collections::BTreeMap;
+
+fn files(entries: &[(&str, &str)]) -> BTreeMap<String, String> {
+    entries
+        .iter()
+        .map(|(k, v)| (k.to_string(), v.to_string()))
+        .collect()
+}
+
+fn run_with(source: &str, data: &BTreeMap<String, String>) -> model::RunReport {
+    let loaded = model::load("m.bg", source).unwrap_or_else(|e| panic!("{e}"));
+    model::run_with(&loaded, &RunOptions { figures: true }, data)
+}
+
+fn codes(source: &str) -> Vec<(String, usize, usize)> {
+    model::check("m.bg", source)
+        .diagnostics
+        .iter()
+        .filter(|d| d.is_error())
+        .map(|d| (d.code.clone(), d.line, d.column))
+        .collect()
+}
+
+#[test]
+fn the_fit_statement_fits_certifies_and_realizes() {
+    let source = "cauer 1\nfit strut from \"strut.csv\" tol 0.02 passive as Zs\n\
+                  check passivity Zs\nrealize Zs domain translational as N\nplot bode Zs\n";
+    let report = run_with(source, &files(&[("strut.csv", CSV)]));
+    assert!(report.succeeded(), "{}", model::render_text(&report));
+    let Some(StepResult::Fit(f)) = report.steps[0].result() else {
+        panic!("not a fit result")
+    };
+    assert_eq!((f.data.as_str(), f.result.as_str()), ("strut", "Zs"));
+    assert_eq!(f.fit.model.order(), 1);
+    assert_eq!(f.fit.passivity.test, "exact");
+    assert!(f.fit.passivity.positive_real);
+    // The typed result serializes with the fields of `cauer fit --json`.
+    let v = serde_json::to_value(&report.steps[0]).unwrap();
+    for key in [
+        "poles",
+        "function",
+        "rms_error",
+        "max_error",
+        "passivity",
+        "enforcement",
+    ] {
+        assert!(v["result"].get(key).is_some(), "{key} missing: {v}");
+    }
+    assert_eq!(v["result"]["kind"], "fit");
+    // The function later steps use is the fit's, exactly.
+    let zs = report.function("Zs").unwrap();
+    assert_eq!(zs.den().degree(), Some(1));
+    // The network's element values are near the true strut's (c1 50, b 2, k 400, c2 30).
+    let n = report.realization("N").unwrap();
+    let mut values: Vec<f64> = n
+        .circuit
+        .root
+        .parts()
+        .iter()
+        .map(|p| cauer::number::rational_to_f64(&p.value))
+        .collect();
+    values.sort_by(f64::total_cmp);
+    let truth = [2.0, 30.0, 50.0, 400.0];
+    for (v, t) in values.iter().zip(truth) {
+        assert!((v - t).abs() < 0.03 * t, "{values:?}");
+    }
+    // `--out` gets the data-vs-fit figure and its CSV.
+    let names: Vec<&str> = report.files.iter().map(|f| f.name.as_str()).collect();
+    assert!(names.contains(&"fit_Zs.svg") && names.contains(&"fit_Zs.csv"), "{names:?}");
+    let csv = &report.files.iter().find(|f| f.name == "fit_Zs.csv").unwrap().contents;
+    assert!(csv.starts_with("w,re,im,fit_re,fit_im\n"));
+    assert_eq!(csv.lines().count(), 101);
+}
+
+#[test]
+fn without_as_the_data_name_is_the_function() {
+    let source = "cauer 1\nfit Z from \"z.z1p\" order 1\nexpand Z\n";
+    let report = run_with(source, &files(&[("z.z1p", Z1P)]));
+    assert!(report.succeeded(), "{}", model::render_text(&report));
+}
+
+#[test]
+fn the_checker_validates_the_fit_options() {
+    let cases = [
+        ("fit d from \"d.csv\" order 3 tol 1e-3", "E055", 28),
+        ("fit d from \"d.csv\" passive passive", "E055", 28),
+        ("fit d from \"d.csv\" order 0", "E056", 20),
+        ("fit d from \"d.csv\" order 201", "E056", 20),
+        ("fit d from \"d.csv\" tol 2", "E056", 20),
+        ("fit d from \"d.csv\" tol 0", "E056", 20),
+        ("fit d from \"\"", "E056", 12),
+        ("fit d from \"d.csv\" order 99999999999", "E053", 26),
+        ("fit d from d.csv", "E001", 12),
+        ("fit d \"d.csv\"", "E001", 7),
+    ];
+    for (statement, code, column) in cases {
+        let source = format!("cauer 1\n{statement}\n");
+        assert_eq!(
+            codes(&source),
+            vec![(code.to_string(), 2, column)],
+            "{statement}"
+        );
+    }
+    // A fit's names are declared like any other: twice is an error, and a later step needs the
+    // result, not the data set's name, when `as` is given.
+    assert_eq!(
+        codes("cauer 1\nparam Z = 1/s\nfit Z from \"d.csv\"\n")[0].0,
+        "E021"
+    );
+    assert_eq!(
+        codes("cauer 1\nfit d from \"d.csv\" as Z\ncheck passivity d\n")[0],
+        ("E022".to_string(), 3, 17)
+    );
+    assert!(codes("cauer 1\nfit d from \"d.csv\" as Z\ncheck passivity Z\n").is_empty());
+}
+
+/// The failed step's diagnostic: (line, column, message).
+fn failure(report: &model::RunReport, step: usize) -> (usize, usize, String) {
+    match &report.steps[step].outcome {
+        StepOutcome::Failed {
+            diagnostic,
+            checkable,
+        } => {
+            assert!(!checkable, "{diagnostic:?}");
+            (diagnostic.line, diagnostic.column, diagnostic.message.clone())
+        }
+        other => panic!("step {step} did not fail: {other:?}"),
+    }
+}
+
+#[test]
+fn data_errors_are_located_at_the_file_name_and_dependents_are_skipped() {
+    let source = "cauer 1\n# a comment\nfit d from \"d.csv\" order 1 as Z\nrealize Z as N\n";
+    // No file: located at the string, line 3, column 12.
+    let report = run_with(source, &files(&[]));
+    let (line, column, message) = failure(&report, 0);
+    assert_eq!((line, column), (3, 12));
+    assert!(message.contains("data file \"d.csv\" not found"), "{message}");
+    assert!(matches!(report.steps[1].outcome, StepOutcome::Skipped { depends_on: 1, .. }));
+    // No data source at all (`model::run`).
+    let loaded = model::load("m.bg", source).unwrap();
+    let report = model::run(&loaded, &RunOptions { figures: false });
+    assert!(failure(&report, 0).2.contains("no data source"), "{}", failure(&report, 0).2);
+    // Malformed data: the data file's own line and column are in the message.
+    for (text, expect) in [
+        ("w,re,im\n1,2,3\n2,x,3\n", "line 3, column 3: expected a number"),
+        ("w,re,im\n1,2,3\n1,2,3\n", "line 3, column 1: the frequency 1 does not increase"),
+        ("w,re,im\n1,2,3\n2,NaN,3\n", "`NaN` is not a finite number"),
+        ("w,re,im\n-1,2,3\n", "the frequency -1 is not positive"),
+        ("w,re,im\n1,2,3\n", "fewer than the"),
+        ("", "the file holds no data"),
+    ] {
+        let report = run_with(source, &files(&[("d.csv", text)]));
+        let (line, column, message) = failure(&report, 0);
+        assert_eq!((line, column), (3, 12), "{message}");
+        assert!(message.contains(expect), "{text:?}: {message}");
+    }
+    // A Touchstone file whose records do not match its port count.
+    let report = run_with(
+        "cauer 1\nfit d from \"d.s2p\"\n",
+        &files(&[("d.s2p", "# Hz S RI\n1 1 0 2 0 3\n")]),
+    );
+    let message = failure(&report, 0).2;
+    assert!(message.contains("a record of a 2-port holds 9 numbers"), "{message}");
+    // An order the data cannot determine, and a tolerance no order meets.
+    let short: String = std::iter::once("w,re,im\n".to_string())
+        .chain((1..=5).map(|k| format!("{k},{},1\n", 1.0 / k as f64)))
+        .collect();
+    let report = run_with(
+        "cauer 1\nfit d from \"d.csv\" order 20\n",
+        &files(&[("d.csv", &short)]),
+    );
+    let message = failure(&report, 0).2;
+    assert!(message.contains("order 20 is too high for 5 frequencies"), "{message}");
+    let report = run_with(
+        "cauer 1\nfit d from \"d.csv\" tol 1e-12\n",
+        &files(&[("d.csv", CSV)]),
+    );
+    let message = failure(&report, 0).2;
+    assert!(
+        message.contains("reaches the tolerance") && message.contains("iterations at order"),
+        "{message}"
+    );
+}
+
+#[test]
+fn a_two_port_fit_is_not_a_function() {
+    // Z of a two-port with one shared pole.
+    let mut text = String::from("w,re11,im11,re12,im12,re21,im21,re22,im22\n");
+    for k in 0..40 {
+        let w = 10f64.powf(-1.0 + 3.0 * k as f64 / 39.0);
+        let z = num_complex::Complex64::new(1.0, 0.0) / num_complex::Complex64::new(1.0, w);
+        let zs = [2.0 * z + 1.0, z, z, 3.0 * z + 1.0];
+        text.push_str(&format!("{w:?}"));
+        for v in zs {
+            text.push_str(&format!(",{:?},{:?}", v.re, v.im));
+        }
+        text.push('\n');
+    }
+    let report = run_with(
+        "cauer 1\nfit d from \"d.csv\" order 1\nrealize d as N\n",
+        &files(&[("d.csv", &text)]),
+    );
+    assert!(matches!(report.steps[0].outcome, StepOutcome::Done { .. }));
+    let (line, column, message) = failure(&report, 1);
+    assert_eq!((line, column), (3, 9));
+    assert!(message.contains("is a 2-port fit"), "{message}");
+}

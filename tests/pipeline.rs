@@ -94,7 +94,17 @@ fn the_checker_refuses_what_the_runner_cannot_do() {
 /// model in the docs.
 fn repository_models() -> Vec<(String, String)> {
     let mut out = Vec::new();
-    for dir in ["tests/data/ok", "examples"] {
+    // The examples with data of their own are in directories (`examples/fit_strut/`).
+    let example_dirs = std::fs::read_dir("examples")
+        .unwrap()
+        .map(|e| e.unwrap().path())
+        .filter(|p| p.is_dir());
+    let dirs: Vec<std::path::PathBuf> = ["tests/data/ok", "examples"]
+        .iter()
+        .map(std::path::PathBuf::from)
+        .chain(example_dirs)
+        .collect();
+    for dir in dirs {
         let mut paths: Vec<_> = std::fs::read_dir(dir)
             .unwrap()
             .map(|e| e.unwrap().path())
@@ -146,7 +156,22 @@ fn every_model_that_check_accepts_runs_or_fails_only_where_check_cannot_know() {
             continue;
         }
         let loaded = model::load(name, source).unwrap_or_else(|e| panic!("{name}: {e}"));
-        let report = model::run(&loaded, &RunOptions { figures: false });
+        // `fit` steps read their data relative to the model file (a docs block's is `docs/`).
+        let dir = Path::new(name.split(':').next().unwrap_or(name))
+            .parent()
+            .unwrap_or(Path::new("."))
+            .to_path_buf();
+        let data = |path: &str| {
+            std::fs::read_to_string(dir.join(path)).map_err(|e| model::DataSourceError::Unreadable {
+                path: path.to_string(),
+                reason: e.to_string(),
+            })
+        };
+        let report = model::run_with(&loaded, &RunOptions { figures: false }, &data);
+        if source.contains("\nfit ") {
+            // A fit in the repository has its data: it runs.
+            assert!(report.succeeded(), "{name}: {}", model::render_text(&report));
+        }
         for step in &report.steps {
             match &step.outcome {
                 StepOutcome::Done { .. } | StepOutcome::Skipped { .. } => {}
