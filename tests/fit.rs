@@ -457,3 +457,86 @@ fn a_two_port_fit_is_not_a_function() {
     assert_eq!((line, column), (3, 9));
     assert!(message.contains("is a 2-port fit"), "{message}");
 }
+
+// ---------------------------------------------------------------------------------------------
+// Passivity above the exact test's degree: the Hamiltonian test, bands, enforcement
+// ---------------------------------------------------------------------------------------------
+
+/// `1 + sum_k g_k 2 z w_k s / (s^2 + 2 z w_k s + w_k^2)` (parallel RLC branches in series with a
+/// 1 ohm resistor) sampled at 800 frequencies from 0.3 to 3000 rad/s, as an impedance.
+fn resonances(branches: &[(f64, f64)]) -> fit::FrequencyData {
+    let zeta = 0.05;
+    let omega = cauer::poly::logspace(0.3, 3000.0, 800);
+    let values = omega
+        .iter()
+        .map(|w| {
+            let s = num_complex::Complex64::new(0.0, *w);
+            branches
+                .iter()
+                .map(|(g, wk)| *g * 2.0 * zeta * wk * s / (s * s + 2.0 * zeta * wk * s + wk * wk))
+                .sum::<num_complex::Complex64>()
+                + 1.0
+        })
+        .collect();
+    let mut d = fit::FrequencyData::one_port(omega, values).unwrap();
+    d.parameter = fit::Parameter::Z;
+    d
+}
+
+fn spread(n: usize) -> Vec<(f64, f64)> {
+    (0..n)
+        .map(|k| (1.0, 10f64.powf(3.0 * k as f64 / (n - 1) as f64)))
+        .collect()
+}
+
+#[test]
+fn above_degree_40_the_hamiltonian_test_decides() {
+    // 22 resonances: degree 44, passive (Re Z >= 1).
+    let data = resonances(&spread(22));
+    let opts = FitOptions {
+        order: OrderChoice::Fixed(44),
+        ..FitOptions::default()
+    };
+    let f = fit::fit(&data, &opts).unwrap();
+    assert!(f.rms_error < 1e-6, "{}", f.rms_error);
+    assert_eq!(f.model.order(), 44);
+    assert_eq!(f.passivity.test, "hamiltonian", "{:?}", f.passivity);
+    assert!(f.passivity.positive_real, "{:?}", f.passivity.reasons);
+    assert!(f.passivity.violations.is_empty());
+    // The smallest eigenvalue of the Hermitian part is the resistor's 1, approached between
+    // resonances and at the ends of the axis.
+    assert!(f.passivity.min_eigenvalue > 0.99 && f.passivity.min_eigenvalue < 1.01);
+}
+
+#[test]
+fn a_non_passive_fit_above_degree_40_gets_its_band_and_is_enforced_and_recertified() {
+    // The same plus a branch of negative gain at 20 rad/s (between two positive ones):
+    // Re Z < 0 near 20 rad/s. Degree 46.
+    let mut branches = spread(22);
+    branches.push((-3.0, 20.0));
+    let data = resonances(&branches);
+    let opts = FitOptions {
+        order: OrderChoice::Fixed(46),
+        enforce_passivity: true,
+        ..FitOptions::default()
+    };
+    let f = fit::fit(&data, &opts).unwrap();
+    let before = f.passivity_before.as_ref().expect("enforcement ran");
+    assert_eq!(before.test, "hamiltonian");
+    assert!(!before.positive_real);
+    // One violation band, around 20 rad/s, with edges where Re Z crosses zero.
+    assert_eq!(before.violations.len(), 1, "{:?}", before.violations);
+    let band = &before.violations[0];
+    assert!(
+        band.omega_lo < 20.0 && band.omega_hi > 20.0 && band.omega_hi < 25.0 && band.omega_lo > 16.0,
+        "{band:?}"
+    );
+    assert!(band.worst < -0.5, "{band:?}");
+    let z = |w: f64| f.model.eval(num_complex::Complex64::new(0.0, w))[0].re;
+    // The enforced model is re-certified by the same test, and the enforcement's cost reported.
+    assert_eq!(f.passivity.test, "hamiltonian");
+    assert!(f.passivity.positive_real, "{:?}", f.passivity.reasons);
+    let e = f.enforcement.as_ref().unwrap();
+    assert!(e.passive && e.added_error > 0.0, "{e:?}");
+    assert!(z(band.omega_worst) >= 0.0);
+}

@@ -460,6 +460,13 @@ pub fn fit(data: &FrequencyData, options: &FitOptions) -> Result<Fit, FitError> 
     let result = match options.order {
         OrderChoice::Fixed(0) => return Err(FitError::ZeroOrder),
         OrderChoice::Fixed(n) => {
+            if n > limit {
+                return Err(FitError::OrderTooHigh {
+                    order: n,
+                    max: limit,
+                    points: k,
+                });
+            }
             if n > crate::limits::MAX_FIT_ORDER {
                 return Err(FitError::Limit(crate::limits::LimitExceeded::new(
                     "the fit order",
@@ -467,13 +474,6 @@ pub fn fit(data: &FrequencyData, options: &FitOptions) -> Result<Fit, FitError> 
                     crate::limits::MAX_FIT_ORDER,
                     "cauer::limits::MAX_FIT_ORDER",
                 )));
-            }
-            if n > limit {
-                return Err(FitError::OrderTooHigh {
-                    order: n,
-                    max: limit,
-                    points: k,
-                });
             }
             // Poles that keep moving (noise fitted by surplus poles) still give a usable model:
             // it is returned with `converged = false` and the iterations run.
@@ -808,6 +808,24 @@ mod tests {
                     ..
                 }
             ),
+            "{e}"
+        );
+        // An order the data could determine but above the resource limit.
+        let many = FrequencyData::one_port(
+            crate::poly::logspace(0.1, 10.0, 400),
+            vec![Complex64::new(1.0, 0.0); 400],
+        )
+        .unwrap();
+        let e = fit(
+            &many,
+            &FitOptions {
+                order: OrderChoice::Fixed(crate::limits::MAX_FIT_ORDER + 1),
+                ..FitOptions::default()
+            },
+        )
+        .unwrap_err();
+        assert!(
+            matches!(e, FitError::Limit(_)) && e.to_string().contains("MAX_FIT_ORDER"),
             "{e}"
         );
         let tiny = FrequencyData::one_port(vec![1.0], vec![Complex64::new(1.0, 0.0)]).unwrap();

@@ -5,12 +5,19 @@
 //! - A **one-port immittance** of degree at most [`EXACT_MAX_DEGREE`] is tested exactly: its `f64`
 //!   coefficients are taken as the rationals they are and [`crate::passivity::is_positive_real_f64`]
 //!   decides positive realness with a certificate (`test = "exact"`).
-//! - Otherwise the test is **sampled** (`test = "sampled"`): the smallest eigenvalue of the
-//!   Hermitian part `G(w) = (H(jw) + H(jw)^H) / 2` (immittance) or of `I - S(jw)^H S(jw)`
-//!   (scattering) on a logarithmic grid three decades beyond the data on each side, refined at
-//!   the poles' frequencies, plus `w = 0` and `w = infinity`. It names itself and is not a proof;
-//!   a Hamiltonian test (the imaginary eigenvalues of the Popov Hamiltonian locate every crossing)
-//!   can replace [`sampled_check`] behind the same [`Assessment`] without other changes.
+//! - A **larger or multiport immittance** gets the **Hamiltonian test** (`test = "hamiltonian"`,
+//!   or `"popov_pencil"` when `D + D^T` is singular): the model's proper part is realized as a
+//!   real block-diagonal state space ([`state_space`]) and [`crate::reduction::popov`] finds
+//!   every frequency where `G(jw) + G(jw)^H` is singular as an imaginary eigenvalue of the Popov
+//!   Hamiltonian; the smallest eigenvalue between consecutive crossings decides each interval,
+//!   so the violation bands' edges are located, not sampled. The `e s` term is imaginary on the
+//!   axis and only needs `e >= 0`.
+//! - **Scattering parameters** (and a model where the Hamiltonian test does not apply, such as
+//!   one with a pole on the axis) get the **sampled** test (`test = "sampled"`): the smallest
+//!   eigenvalue of the Hermitian part `G(w) = (H(jw) + H(jw)^H) / 2` (immittance) or of
+//!   `I - S(jw)^H S(jw)` (scattering) on a logarithmic grid three decades beyond the data on
+//!   each side, refined at the poles' frequencies, plus `w = 0` and `w = infinity`. It names
+//!   itself and is not a proof.
 //!
 //! # Enforcement (immittance)
 //! Residue perturbation (Gustavsen and Semlyen 2001): with the poles fixed, the residues and the
@@ -36,6 +43,9 @@
 use super::data::Parameter;
 use super::vf::{PoleResidue, Weighting};
 use crate::passivity::{is_positive_real_f64, FailureReason, PositiveRealReport};
+use crate::reduction::popov::{state_space_passivity, PassivityTest};
+use crate::reduction::{ReductionError, StateSpace};
+use faer::Mat;
 use num_complex::Complex64;
 use serde::Serialize;
 
@@ -62,7 +72,7 @@ pub struct Violation {
 pub struct Assessment {
     /// Whether the model is passive (positive real for an immittance, bounded real for `S`).
     pub positive_real: bool,
-    /// `exact` or `sampled`.
+    /// `exact`, `hamiltonian`, `popov_pencil` or `sampled`.
     pub test: &'static str,
     /// Why it is not (the exact test's reasons, or the sampled violations in words).
     pub reasons: Vec<String>,
@@ -325,10 +335,126 @@ pub fn sampled_check(model: &PoleResidue, parameter: Parameter, omega: &[f64]) -
     }
 }
 
-/// Assesses the passivity of a fitted model (exact for a modest one-port immittance).
+/// The state-space realization `G(s) = C (sI - A)^{-1} B + D` of the model's proper part (the
+/// `e s` term is left out: it is purely imaginary on the axis). Each input `j` has a copy of the
+/// poles: a real pole `a` is the state `x' = a x + u_j` with output row `r_{ij}`; a pair
+/// `a = sigma + j omega`, `conj a` with residues `r`, `conj r` is the real block
+/// `[[sigma, omega], [-omega, sigma]]` with input column `[2, 0]` and output row
+/// `[Re r_{ij}, Im r_{ij}]`, since `r/(s - a) + conj r/(s - conj a) = 2 Re(r (s - conj a)) / |s - a|^2`
+/// for real `s`. The order is `ports * N`.
+pub fn state_space(model: &PoleResidue) -> Result<StateSpace, ReductionError> {
+    let p = model.ports;
+    let n = model.order();
+    let ns = n * p;
+    let mut a = Mat::<f64>::zeros(ns, ns);
+    let mut b = Mat::<f64>::zeros(ns, p);
+    let mut c = Mat::<f64>::zeros(p, ns);
+    let d = Mat::<f64>::from_fn(p, p, |i, j| model.d[i * p + j]);
+    for j in 0..p {
+        let base = j * n;
+        let mut m = 0;
+        while m < n {
+            let pole = model.poles[m];
+            let k = base + m;
+            if pole.im != 0.0 && m + 1 < n {
+                a[(k, k)] = pole.re;
+                a[(k, k + 1)] = pole.im;
+                a[(k + 1, k)] = -pole.im;
+                a[(k + 1, k + 1)] = pole.re;
+                b[(k, j)] = 2.0;
+                for i in 0..p {
+                    let r = model.residues[i * p + j][m];
+                    c[(i, k)] = r.re;
+                    c[(i, k + 1)] = r.im;
+                }
+                m += 2;
+            } else {
+                a[(k, k)] = pole.re;
+                b[(k, j)] = 1.0;
+                for i in 0..p {
+                    c[(i, k)] = model.residues[i * p + j][m].re;
+                }
+                m += 1;
+            }
+        }
+    }
+    StateSpace::new(a, b, c, d)
+}
+
+/// The Hamiltonian test of an immittance model (see the module documentation): `None` when it
+/// does not apply (poles on the axis, a numerical failure), so the caller falls back to sampling.
+pub fn hamiltonian_check(model: &PoleResidue, parameter: Parameter) -> Option<Assessment> {
+    if !parameter.is_immittance() {
+        return None;
+    }
+    let sys = state_space(model).ok()?;
+    let v = state_space_passivity(&sys).ok()?;
+    // The Popov function is `G + G^H`, twice the Hermitian part this module reports.
+    let violations: Vec<Violation> = v
+        .bands
+        .iter()
+        .map(|b| Violation {
+            omega_lo: b.from,
+            omega_hi: b.to,
+            omega_worst: b.omega,
+            worst: b.min_eigenvalue / 2.0,
+        })
+        .collect();
+    let mut reasons: Vec<String> = violations
+        .iter()
+        .map(|b| {
+            format!(
+                "the smallest eigenvalue is {:.3e} at w = {:.6e} rad/s (band {:.4e}..{:.4e}, \
+                 edges from the Hamiltonian's imaginary eigenvalues)",
+                b.worst, b.omega_worst, b.omega_lo, b.omega_hi
+            )
+        })
+        .collect();
+    if !v.stable {
+        reasons.push("a pole is not in the open left half plane".into());
+    }
+    if v.feedthrough_min_eigenvalue < 0.0 && violations.iter().all(|b| b.omega_hi.is_finite()) {
+        reasons.push(format!(
+            "the smallest eigenvalue at infinity is {:.3e}",
+            v.feedthrough_min_eigenvalue / 2.0
+        ));
+    }
+    if model.ports == 1 && model.e[0] < 0.0 {
+        reasons.push(format!(
+            "the coefficient of s is negative ({:.3e})",
+            model.e[0]
+        ));
+    }
+    if !v.positive_real && reasons.is_empty() {
+        reasons.push(v.why.clone());
+    }
+    Some(Assessment {
+        positive_real: v.positive_real && reasons.is_empty(),
+        test: match v.test {
+            PassivityTest::PopovPencil => "popov_pencil",
+            _ => "hamiltonian",
+        },
+        reasons,
+        violations,
+        min_eigenvalue: v.min_eigenvalue / 2.0,
+        min_omega: v.omega.is_finite().then_some(v.omega),
+        exact: None,
+    })
+}
+
+/// Assesses the passivity of a fitted model: exact for a one-port immittance of degree at most
+/// [`EXACT_MAX_DEGREE`], the Hamiltonian test for a larger or multiport immittance, sampled for
+/// scattering parameters (and where the Hamiltonian test does not apply).
 pub fn assess(model: &PoleResidue, parameter: Parameter, omega: &[f64]) -> Assessment {
+    let small_one_port =
+        model.ports == 1 && parameter.is_immittance() && model.order() <= EXACT_MAX_DEGREE;
+    if !small_one_port {
+        if let Some(a) = hamiltonian_check(model, parameter) {
+            return a;
+        }
+    }
     let mut sampled = sampled_check(model, parameter, omega);
-    if model.ports == 1 && parameter.is_immittance() && model.order() <= EXACT_MAX_DEGREE {
+    if small_one_port {
         let f = model.entry_function(0);
         if let Ok(report) = is_positive_real_f64(&f) {
             sampled.test = "exact";
@@ -549,7 +675,8 @@ pub fn enforce(
         // witnesses, and infinity.
         for v in &assessment.violations {
             for x in [v.omega_worst, v.omega_lo, v.omega_hi] {
-                if !points.contains(&Some(x)) {
+                // A band reaching infinity is constrained at infinity (below).
+                if x.is_finite() && !points.contains(&Some(x)) {
                     points.push(Some(x));
                 }
             }
