@@ -930,6 +930,69 @@ impl FrequencyData {
         })
     }
 
+    /// Checks data built by hand (its fields are public) as a file is checked: at least one port,
+    /// one row of `ports^2` finite values a frequency, frequencies positive, finite and
+    /// increasing, one finite non-negative weight a frequency. The sample index stands for the
+    /// line (`line k` is sample `k`, 1-based).
+    pub fn validate(&self) -> Result<(), DataError> {
+        let shape = |what: String| Err(DataError::Shape { what });
+        if self.ports == 0 {
+            return shape("zero ports".into());
+        }
+        if self.values.len() != self.omega.len() {
+            return shape(format!(
+                "{} frequencies but {} rows of values",
+                self.omega.len(),
+                self.values.len()
+            ));
+        }
+        let mut previous = None;
+        for (k, (&w, row)) in self.omega.iter().zip(&self.values).enumerate() {
+            let at = Location {
+                line: k + 1,
+                column: 1,
+            };
+            if row.len() != self.ports * self.ports {
+                return shape(format!(
+                    "sample {} has {} values, a {}-port needs {}",
+                    k + 1,
+                    row.len(),
+                    self.ports,
+                    self.ports * self.ports
+                ));
+            }
+            if !w.is_finite() || row.iter().any(|v| !v.re.is_finite() || !v.im.is_finite()) {
+                return Err(DataError::NotFinite {
+                    at,
+                    found: format!("sample {}", k + 1),
+                });
+            }
+            check_frequency(w, previous, at)?;
+            previous = Some(w);
+        }
+        if let Some(weights) = &self.weights {
+            if weights.len() != self.omega.len() {
+                return shape(format!(
+                    "{} frequencies but {} weights",
+                    self.omega.len(),
+                    weights.len()
+                ));
+            }
+            for (k, &value) in weights.iter().enumerate() {
+                if !(value.is_finite() && value >= 0.0) {
+                    return Err(DataError::BadWeight {
+                        at: Location {
+                            line: k + 1,
+                            column: 1,
+                        },
+                        value,
+                    });
+                }
+            }
+        }
+        Ok(())
+    }
+
     /// The number of frequencies.
     pub fn len(&self) -> usize {
         self.omega.len()

@@ -432,6 +432,7 @@ pub fn fit(data: &FrequencyData, options: &FitOptions) -> Result<Fit, FitError> 
     if data.is_empty() {
         return Err(FitError::Data(DataError::Empty));
     }
+    data.validate()?;
     let asym = options.asymptote.unwrap_or_else(|| choose_asymptote(data));
     let (weighting, weighting_name) = choose_weighting(data, &options.weighting);
     let k = data.len();
@@ -828,6 +829,22 @@ mod tests {
             matches!(e, FitError::Limit(_)) && e.to_string().contains("MAX_FIT_ORDER"),
             "{e}"
         );
+        // Data built by hand is checked like a file.
+        let mut bad = sampled(spring_damper_inerter);
+        bad.values[3] = vec![Complex64::new(1.0, 0.0); 2];
+        assert!(matches!(fit(&bad, &FitOptions::default()), Err(FitError::Data(DataError::Shape { .. }))));
+        let mut bad = sampled(spring_damper_inerter);
+        bad.omega[5] = bad.omega[4];
+        assert!(matches!(
+            fit(&bad, &FitOptions::default()),
+            Err(FitError::Data(DataError::NonIncreasingFrequency { at: Location { line: 6, .. }, .. }))
+        ));
+        let mut bad = sampled(spring_damper_inerter);
+        bad.values[0][0].im = f64::NAN;
+        assert!(matches!(fit(&bad, &FitOptions::default()), Err(FitError::Data(DataError::NotFinite { .. }))));
+        let mut bad = sampled(spring_damper_inerter);
+        bad.weights = Some(vec![1.0; 3]);
+        assert!(matches!(fit(&bad, &FitOptions::default()), Err(FitError::Data(DataError::Shape { .. }))));
         let tiny = FrequencyData::one_port(vec![1.0], vec![Complex64::new(1.0, 0.0)]).unwrap();
         let e = fit(&tiny, &FitOptions::default()).unwrap_err();
         assert!(matches!(e, FitError::TooFewPoints { points: 1, .. }), "{e}");
