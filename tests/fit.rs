@@ -317,8 +317,16 @@ fn the_fit_statement_fits_certifies_and_realizes() {
     }
     // `--out` gets the data-vs-fit figure and its CSV.
     let names: Vec<&str> = report.files.iter().map(|f| f.name.as_str()).collect();
-    assert!(names.contains(&"fit_Zs.svg") && names.contains(&"fit_Zs.csv"), "{names:?}");
-    let csv = &report.files.iter().find(|f| f.name == "fit_Zs.csv").unwrap().contents;
+    assert!(
+        names.contains(&"fit_Zs.svg") && names.contains(&"fit_Zs.csv"),
+        "{names:?}"
+    );
+    let csv = &report
+        .files
+        .iter()
+        .find(|f| f.name == "fit_Zs.csv")
+        .unwrap()
+        .contents;
     assert!(csv.starts_with("w,re,im,fit_re,fit_im\n"));
     assert_eq!(csv.lines().count(), 101);
 }
@@ -373,7 +381,11 @@ fn failure(report: &model::RunReport, step: usize) -> (usize, usize, String) {
             checkable,
         } => {
             assert!(!checkable, "{diagnostic:?}");
-            (diagnostic.line, diagnostic.column, diagnostic.message.clone())
+            (
+                diagnostic.line,
+                diagnostic.column,
+                diagnostic.message.clone(),
+            )
         }
         other => panic!("step {step} did not fail: {other:?}"),
     }
@@ -386,16 +398,32 @@ fn data_errors_are_located_at_the_file_name_and_dependents_are_skipped() {
     let report = run_with(source, &files(&[]));
     let (line, column, message) = failure(&report, 0);
     assert_eq!((line, column), (3, 12));
-    assert!(message.contains("data file \"d.csv\" not found"), "{message}");
-    assert!(matches!(report.steps[1].outcome, StepOutcome::Skipped { depends_on: 1, .. }));
+    assert!(
+        message.contains("data file \"d.csv\" not found"),
+        "{message}"
+    );
+    assert!(matches!(
+        report.steps[1].outcome,
+        StepOutcome::Skipped { depends_on: 1, .. }
+    ));
     // No data source at all (`model::run`).
     let loaded = model::load("m.bg", source).unwrap();
     let report = model::run(&loaded, &RunOptions { figures: false });
-    assert!(failure(&report, 0).2.contains("no data source"), "{}", failure(&report, 0).2);
+    assert!(
+        failure(&report, 0).2.contains("no data source"),
+        "{}",
+        failure(&report, 0).2
+    );
     // Malformed data: the data file's own line and column are in the message.
     for (text, expect) in [
-        ("w,re,im\n1,2,3\n2,x,3\n", "line 3, column 3: expected a number"),
-        ("w,re,im\n1,2,3\n1,2,3\n", "line 3, column 1: the frequency 1 does not increase"),
+        (
+            "w,re,im\n1,2,3\n2,x,3\n",
+            "line 3, column 3: expected a number",
+        ),
+        (
+            "w,re,im\n1,2,3\n1,2,3\n",
+            "line 3, column 1: the frequency 1 does not increase",
+        ),
         ("w,re,im\n1,2,3\n2,NaN,3\n", "`NaN` is not a finite number"),
         ("w,re,im\n-1,2,3\n", "the frequency -1 is not positive"),
         ("w,re,im\n1,2,3\n", "fewer than the"),
@@ -412,7 +440,10 @@ fn data_errors_are_located_at_the_file_name_and_dependents_are_skipped() {
         &files(&[("d.s2p", "# Hz S RI\n1 1 0 2 0 3\n")]),
     );
     let message = failure(&report, 0).2;
-    assert!(message.contains("a record of a 2-port holds 9 numbers"), "{message}");
+    assert!(
+        message.contains("a record of a 2-port holds 9 numbers"),
+        "{message}"
+    );
     // An order the data cannot determine, and a tolerance no order meets.
     let short: String = std::iter::once("w,re,im\n".to_string())
         .chain((1..=5).map(|k| format!("{k},{},1\n", 1.0 / k as f64)))
@@ -422,7 +453,10 @@ fn data_errors_are_located_at_the_file_name_and_dependents_are_skipped() {
         &files(&[("d.csv", &short)]),
     );
     let message = failure(&report, 0).2;
-    assert!(message.contains("order 20 is too high for 5 frequencies"), "{message}");
+    assert!(
+        message.contains("order 20 is too high for 5 frequencies"),
+        "{message}"
+    );
     let report = run_with(
         "cauer 1\nfit d from \"d.csv\" tol 1e-12\n",
         &files(&[("d.csv", CSV)]),
@@ -528,7 +562,10 @@ fn a_non_passive_fit_above_degree_40_gets_its_band_and_is_enforced_and_recertifi
     assert_eq!(before.violations.len(), 1, "{:?}", before.violations);
     let band = &before.violations[0];
     assert!(
-        band.omega_lo < 20.0 && band.omega_hi > 20.0 && band.omega_hi < 25.0 && band.omega_lo > 16.0,
+        band.omega_lo < 20.0
+            && band.omega_hi > 20.0
+            && band.omega_hi < 25.0
+            && band.omega_lo > 16.0,
         "{band:?}"
     );
     assert!(band.worst < -0.5, "{band:?}");

@@ -162,15 +162,21 @@ fn every_model_that_check_accepts_runs_or_fails_only_where_check_cannot_know() {
             .unwrap_or(Path::new("."))
             .to_path_buf();
         let data = |path: &str| {
-            std::fs::read_to_string(dir.join(path)).map_err(|e| model::DataSourceError::Unreadable {
-                path: path.to_string(),
-                reason: e.to_string(),
+            std::fs::read_to_string(dir.join(path)).map_err(|e| {
+                model::DataSourceError::Unreadable {
+                    path: path.to_string(),
+                    reason: e.to_string(),
+                }
             })
         };
         let report = model::run_with(&loaded, &RunOptions { figures: false }, &data);
         if source.contains("\nfit ") {
             // A fit in the repository has its data: it runs.
-            assert!(report.succeeded(), "{name}: {}", model::render_text(&report));
+            assert!(
+                report.succeeded(),
+                "{name}: {}",
+                model::render_text(&report)
+            );
         }
         for step in &report.steps {
             match &step.outcome {

@@ -303,10 +303,7 @@ impl ModelDirectory {
     /// The directory of the model file `model`.
     pub fn of(model: &Path) -> ModelDirectory {
         ModelDirectory {
-            dir: model
-                .parent()
-                .map(Path::to_path_buf)
-                .unwrap_or_default(),
+            dir: model.parent().map(Path::to_path_buf).unwrap_or_default(),
         }
     }
 }

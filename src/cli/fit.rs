@@ -282,4 +282,3 @@ pub fn run(args: &FitArgs) -> anyhow::Result<()> {
 fn fmt(v: &Value) -> String {
     v.as_f64().map_or("-".into(), |x| format_f64(x, 4))
 }
-

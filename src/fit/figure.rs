@@ -128,7 +128,13 @@ mod tests {
         let text = csv(&r);
         assert!(text.starts_with("w,re,im,fit_re,fit_im\n1.0,"), "{text}");
         // Every value reads back to the same float.
-        let row: Vec<f64> = text.lines().nth(1).unwrap().split(',').map(|x| x.parse().unwrap()).collect();
+        let row: Vec<f64> = text
+            .lines()
+            .nth(1)
+            .unwrap()
+            .split(',')
+            .map(|x| x.parse().unwrap())
+            .collect();
         assert_eq!(row[1], r.data[0][0].re);
         assert!(figure(&r).to_svg().starts_with("<svg"));
     }

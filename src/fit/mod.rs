@@ -43,13 +43,13 @@ pub use vf::{Asymptote, PoleResidue, StartingPoles, Weighting};
 
 use crate::domain::{self, Circuit, Domain};
 use crate::number::{format_f64, Rational};
-use std::fmt::Write as _;
 use crate::poly::RationalFunction;
 use crate::realization::{Method, Realization};
 use num_complex::Complex64;
 use serde::ser::SerializeStruct;
 use serde::{Serialize, Serializer};
 use std::fmt;
+use std::fmt::Write as _;
 
 /// The highest order tried by [`OrderChoice::Tolerance`] unless the data limit is lower.
 pub const DEFAULT_MAX_ORDER: usize = 30;
@@ -832,19 +832,31 @@ mod tests {
         // Data built by hand is checked like a file.
         let mut bad = sampled(spring_damper_inerter);
         bad.values[3] = vec![Complex64::new(1.0, 0.0); 2];
-        assert!(matches!(fit(&bad, &FitOptions::default()), Err(FitError::Data(DataError::Shape { .. }))));
+        assert!(matches!(
+            fit(&bad, &FitOptions::default()),
+            Err(FitError::Data(DataError::Shape { .. }))
+        ));
         let mut bad = sampled(spring_damper_inerter);
         bad.omega[5] = bad.omega[4];
         assert!(matches!(
             fit(&bad, &FitOptions::default()),
-            Err(FitError::Data(DataError::NonIncreasingFrequency { at: Location { line: 6, .. }, .. }))
+            Err(FitError::Data(DataError::NonIncreasingFrequency {
+                at: Location { line: 6, .. },
+                ..
+            }))
         ));
         let mut bad = sampled(spring_damper_inerter);
         bad.values[0][0].im = f64::NAN;
-        assert!(matches!(fit(&bad, &FitOptions::default()), Err(FitError::Data(DataError::NotFinite { .. }))));
+        assert!(matches!(
+            fit(&bad, &FitOptions::default()),
+            Err(FitError::Data(DataError::NotFinite { .. }))
+        ));
         let mut bad = sampled(spring_damper_inerter);
         bad.weights = Some(vec![1.0; 3]);
-        assert!(matches!(fit(&bad, &FitOptions::default()), Err(FitError::Data(DataError::Shape { .. }))));
+        assert!(matches!(
+            fit(&bad, &FitOptions::default()),
+            Err(FitError::Data(DataError::Shape { .. }))
+        ));
         let tiny = FrequencyData::one_port(vec![1.0], vec![Complex64::new(1.0, 0.0)]).unwrap();
         let e = fit(&tiny, &FitOptions::default()).unwrap_err();
         assert!(matches!(e, FitError::TooFewPoints { points: 1, .. }), "{e}");

@@ -50,12 +50,12 @@ mod runner;
 mod text;
 
 pub use crate::poly::FunctionData;
-pub use load::{check, load, load_with, plant_env, CheckReport, DiagnosticReport, Loaded};
 pub use data::{DataSource, DataSourceError, NoData};
+pub use load::{check, load, load_with, plant_env, CheckReport, DiagnosticReport, Loaded};
 pub use runner::{
-    run, run_with, Comparison, FitResult, ComparisonRow, OutputFile, PassivityResult, PlotResult, RealizationResult,
-    ReductionResult, RunOptions, RunReport, SeaStateResult, SimulationResult, SplitResult,
-    StepOutcome, StepRecord, StepResult, SynthesisResult,
+    run, run_with, Comparison, ComparisonRow, FitResult, OutputFile, PassivityResult, PlotResult,
+    RealizationResult, ReductionResult, RunOptions, RunReport, SeaStateResult, SimulationResult,
+    SplitResult, StepOutcome, StepRecord, StepResult, SynthesisResult,
 };
 pub use text::{render_markdown, render_step_text, render_text};
 

@@ -66,7 +66,9 @@ pub(crate) fn options_of(options: &[FitOption]) -> Result<FitOptions, Fail> {
                     .ok_or_else(|| {
                         Fail::checkable(
                             o.span,
-                            format!("the fit tolerance must be a positive number below 1, not `{text}`"),
+                            format!(
+                                "the fit tolerance must be a positive number below 1, not `{text}`"
+                            ),
                         )
                     })?;
                 out.order = OrderChoice::Tolerance {
