@@ -169,6 +169,21 @@ fn summary(model: &Model) -> String {
                 format!("{kind:?} {}", t.join(" "))
             }
             StepKind::Simulate { scenario } => scenario.to_string(),
+            StepKind::Fit {
+                name,
+                file,
+                options,
+                result,
+            } => {
+                let options: Vec<String> =
+                    options.iter().map(|o| format!("{:?}", o.kind)).collect();
+                format!(
+                    "{name} from {:?} [{}] as {:?}",
+                    file.path,
+                    options.join(", "),
+                    result.as_ref().map(|r| &r.name)
+                )
+            }
         };
         writeln!(out, "step {}: {detail}", s.kind.keyword()).unwrap();
     }

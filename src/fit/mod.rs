@@ -484,10 +484,7 @@ pub fn fit(data: &FrequencyData, options: &FitOptions) -> Result<Fit, FitError> 
             if !(tol > 0.0 && tol.is_finite()) {
                 return Err(FitError::BadTolerance(tol));
             }
-            let top = max_order
-                .min(limit)
-                .min(crate::limits::MAX_FIT_ORDER)
-                .max(1);
+            let top = max_order.min(limit).clamp(1, crate::limits::MAX_FIT_ORDER);
             let mut best: Option<(f64, vf::VfResult)> = None;
             let mut found = None;
             for n in 1..=top {
