@@ -201,7 +201,8 @@ pub struct VfResult {
     pub model: PoleResidue,
     /// Pole-relocation iterations run.
     pub iterations: usize,
-    /// Whether the poles settled (relative change below the tolerance).
+    /// Whether the relocation stopped by itself: the poles settled (relative change below the
+    /// tolerance) or the fit error stagnated (see [`STAGNATION`]).
     pub converged: bool,
     /// The largest relative pole change in the last iteration.
     pub last_pole_change: f64,
@@ -572,6 +573,33 @@ fn residues(
     model
 }
 
+/// The relative improvement of the weighted residual below which an iteration counts as no
+/// progress: after [`STAGNATION_ITERATIONS`] such iterations in a row the relocation stops with
+/// the best model seen. Poles that never settle to the pole tolerance (a double pole split in
+/// two, noise fitted by the last poles) then stop in a few iterations instead of the limit.
+pub const STAGNATION: f64 = 1e-3;
+
+/// See [`STAGNATION`].
+pub const STAGNATION_ITERATIONS: usize = 3;
+
+/// The weighted least-squares residual `sum_k sum_i (w_ki |H_fit,i(s_k) - H_ki|)^2` of a model on
+/// the (scaled) samples.
+fn weighted_residual(
+    model: &PoleResidue,
+    s: &[Complex64],
+    h: &[Vec<Complex64>],
+    w: &[Vec<f64>],
+) -> f64 {
+    let mut sum = 0.0;
+    for ((sk, row), wk) in s.iter().zip(h).zip(w) {
+        let m = model.eval(*sk);
+        for ((a, b), wi) in m.iter().zip(row).zip(wk) {
+            sum += (wi * (a - b).norm()).powi(2);
+        }
+    }
+    sum
+}
+
 /// The unknowns of the pole identification of one entry at `order` poles.
 pub fn unknowns(order: usize, asym: Asymptote) -> usize {
     2 * order + asym.unknowns() + 1
@@ -580,7 +608,8 @@ pub fn unknowns(order: usize, asym: Asymptote) -> usize {
 /// Fits `order` poles to the samples `h[k]` (row-major entries) at `omega[k]` (rad/s).
 ///
 /// `max_iterations` bounds the pole relocations; the fit stops earlier once the largest relative
-/// pole change falls below `pole_tolerance`.
+/// pole change falls below `pole_tolerance`, or once the weighted residual has stagnated (see
+/// [`STAGNATION`]; the best model seen is returned).
 #[allow(clippy::too_many_arguments)]
 pub fn vector_fit(
     omega: &[f64],
@@ -613,6 +642,11 @@ pub fn vector_fit(
     let w = weights(h, weighting);
     let mut iterations = 0;
     let mut change = f64::INFINITY;
+    // The best model so far by its weighted residual, and the iterations since it last improved
+    // by more than `STAGNATION`.
+    let mut best: Option<(f64, PoleResidue)> = None;
+    let mut stale = 0;
+    let mut stagnated = false;
     while iterations < max_iterations {
         let next = relocate(&s, h, &w, &poles, asym)?;
         iterations += 1;
@@ -621,12 +655,35 @@ pub fn vector_fit(
         if change < pole_tolerance {
             break;
         }
+        let model = residues(&s, h, &w, &poles, asym, ports);
+        let r = weighted_residual(&model, &s, h, &w);
+        match &best {
+            Some((b, _)) if !(r < *b * (1.0 - STAGNATION)) => {
+                stale += 1;
+                if r < *b {
+                    best = Some((r, model));
+                }
+            }
+            _ => {
+                stale = 0;
+                best = Some((r, model));
+            }
+        }
+        if stale >= STAGNATION_ITERATIONS {
+            stagnated = true;
+            break;
+        }
     }
-    let model = residues(&s, h, &w, &poles, asym, ports).scaled(w0);
+    let settled = change < pole_tolerance;
+    let model = match best {
+        Some((_, m)) if !settled => m,
+        _ => residues(&s, h, &w, &poles, asym, ports),
+    }
+    .scaled(w0);
     Ok(VfResult {
         model,
         iterations,
-        converged: change < pole_tolerance,
+        converged: settled || stagnated,
         last_pole_change: change,
     })
 }
@@ -667,6 +724,42 @@ mod tests {
             .iter()
             .map(|w| vec![f(Complex64::new(0.0, *w))])
             .collect()
+    }
+
+    #[test]
+    fn double_poles_stop_on_stagnation_with_the_best_model() {
+        // H(s) = 1/((s + 0.6)^2 (s + 0.8)^2) + 0.1: the double poles split and never settle to
+        // 1e-12, so the relocation stops on stagnation long before the limit of 200.
+        let f = |s: Complex64| ((s + 0.6) * (s + 0.6) * (s + 0.8) * (s + 0.8)).inv() + 0.1;
+        let omega = crate::poly::logspace(0.01, 100.0, 200);
+        let h = sample(f, &omega);
+        let run = |limit| {
+            vector_fit(
+                &omega,
+                &h,
+                1,
+                4,
+                &StartingPoles::Real,
+                &Weighting::Uniform,
+                Asymptote::Proper,
+                limit,
+                1e-12,
+            )
+            .unwrap()
+        };
+        let fit = run(200);
+        assert!(
+            fit.converged && fit.iterations < 30,
+            "{} iterations",
+            fit.iterations
+        );
+        let err = |m: &PoleResidue| {
+            omega
+                .iter()
+                .map(|w| (m.eval(Complex64::new(0.0, *w))[0] - f(Complex64::new(0.0, *w))).norm())
+                .fold(0.0, f64::max)
+        };
+        assert!(err(&fit.model) < 1e-9, "{}", err(&fit.model));
     }
 
     #[test]
