@@ -658,7 +658,7 @@ pub fn vector_fit(
         let model = residues(&s, h, &w, &poles, asym, ports);
         let r = weighted_residual(&model, &s, h, &w);
         match &best {
-            Some((b, _)) if !(r < *b * (1.0 - STAGNATION)) => {
+            Some((b, _)) if r.is_nan() || r >= *b * (1.0 - STAGNATION) => {
                 stale += 1;
                 if r < *b {
                     best = Some((r, model));
