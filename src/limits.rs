@@ -16,6 +16,14 @@
 //! | [`MAX_SIMULATION_STEPS`] | output samples of a simulation (duration / step) | `sim` |
 //! | [`MAX_FIT_ORDER`] | the number of poles of a vector fit | `fit::fit`, the `.bg` checker |
 //! | [`MAX_DATA_BYTES`] | the size of a data file read for `fit` | the data sources of `cauer run` and `cauer fit` |
+//! | [`MAX_FREQUENCY_POINTS`] | the points of a frequency sweep (`plot bode Z ... points N`) | the checker, `figures` |
+//! | [`MAX_STEP_HORIZON`] | the time span of a step response in seconds (`plot step Z to T`) | the checker, `figures` |
+
+/// The largest number of frequency points of a sweep.
+pub const MAX_FREQUENCY_POINTS: usize = 100_000;
+
+/// The longest step-response horizon in seconds.
+pub const MAX_STEP_HORIZON: f64 = 1e6;
 
 /// The largest exponent `n` accepted in `x^n` (before nesting; the result is bounded by
 /// [`MAX_DEGREE`]).

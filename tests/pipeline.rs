@@ -81,6 +81,18 @@ fn the_checker_refuses_what_the_runner_cannot_do() {
         ("cauer 1\nparam Z = 1 + 1/s\nrealize Z kx = 2\n", "E024"),
         ("cauer 1\nsimulate full-swep\n", "E020"),
         (
+            "cauer 1\nparam Z = 1 + 1/s\nrealize Z analogy = force_curent\n",
+            "E026",
+        ),
+        (
+            "cauer 1\nparam Z = 1 + 1/s\nreduce Z to order 1 stable = 1\n",
+            "E024",
+        ),
+        (
+            "cauer 1\nparam Z = 1 + 1/s\nreduce Z to order 1 stable_part = 2*s\n",
+            "E051",
+        ),
+        (
             "cauer 1\nparam Z = 1 + 1/s\ncompare Z with report.eq99\n",
             "E020",
         ),
@@ -380,7 +392,7 @@ fn run_with_a_failed_step_writes_what_succeeded_and_exits_non_zero() {
     let stderr = String::from_utf8_lossy(&out.stderr);
     assert!(stderr.contains("1 of 3 step(s) did not run"), "{stderr}");
     let md = std::fs::read_to_string(out_dir.join("report.md")).unwrap();
-    assert!(md.contains("## Step 2: FAILED"), "{md}");
+    assert!(md.contains("## Step 2: failed"), "{md}");
     assert!(md.contains("m.bg:4:"), "{md}");
     assert!(md.contains("## Step 3: `Z` is NOT positive real"), "{md}");
     let json: Value =
@@ -442,4 +454,133 @@ fn the_repository_refers_to_nothing_outside_it() {
         }
     }
     assert!(offenders.is_empty(), "{offenders:?}");
+}
+
+#[test]
+fn the_analogy_and_stable_part_options_change_the_result() {
+    // force_current realizes Z_e = 1/Z: the series R + C of Z = 3 + 1/s becomes a parallel
+    // G + L, so the network has a resistor of 1/3 ohm and an inductor of 1 H.
+    let source = "cauer 1\nparam Z = 3 + 1/s\n\
+                  realize Z form foster1 domain electrical analogy = force_current as N\n";
+    let report = run_source(source);
+    assert!(report.succeeded(), "{:#?}", report.steps);
+    let json = serde_json::to_string(&report).unwrap();
+    assert!(
+        json.contains("force-current") || json.contains("1/Z"),
+        "{json}"
+    );
+    // Without stable_part the pole at the origin is an error that names the option.
+    let source = "cauer 1\nparam Z = 1/s + 1/(s+1) + 1/(s+10)\nreduce Z to order 1 as R\n";
+    let report = run_source(source);
+    assert!(!report.succeeded());
+    assert!(
+        serde_json::to_string(&report)
+            .unwrap()
+            .contains("`stable_part = 1`"),
+        "{:#?}",
+        report.steps
+    );
+    let source =
+        "cauer 1\nparam Z = 1/s + 1/(s+1) + 1/(s+10)\nreduce Z to order 1 stable_part = 1 as R\n";
+    let report = run_source(source);
+    assert!(report.succeeded(), "{:#?}", report.steps);
+    let json = serde_json::to_value(&report).unwrap();
+    let step = &json["steps"][0]["result"];
+    assert_eq!(step["kept_states"], 1, "{step:#}");
+    assert_eq!(step["den"].as_array().unwrap().len(), 3, "{step:#}");
+}
+
+#[test]
+fn every_plot_option_of_the_table_is_accepted_by_check_and_applied_by_run() {
+    use builtins::PlotOption;
+    for o in builtins::PLOT_OPTIONS {
+        for kind in o.kinds {
+            let clause = match (o.id, *kind) {
+                (PlotOption::From, _) => "from 0.1 to 100".to_string(),
+                (PlotOption::To, "step") => "to 3".to_string(),
+                (PlotOption::To, _) => "from 0.5 to 50".to_string(),
+                (PlotOption::Points, _) => "points 37".to_string(),
+            };
+            let source = format!("cauer 1\nparam Z = 1/(s + 1)\nplot {kind} Z {clause}\n");
+            let check = model::check("t.bg", &source);
+            assert_eq!(check.errors, 0, "{source}: {:#?}", check.diagnostics);
+            let loaded = model::load("t.bg", &source).unwrap();
+            let report = model::run(&loaded, &RunOptions { figures: true });
+            assert!(report.succeeded(), "{source}: {:#?}", report.steps);
+            let csv = report
+                .files
+                .iter()
+                .find(|f| f.name.ends_with(".csv"))
+                .unwrap();
+            let rows: Vec<Vec<f64>> = csv
+                .contents
+                .lines()
+                .skip(1)
+                .map(|l| l.split(',').filter_map(|c| c.parse().ok()).collect())
+                .collect();
+            let first = rows.first().unwrap()[0];
+            let last = rows.last().unwrap()[0];
+            match (o.id, *kind) {
+                // The Nyquist CSV holds Re Z(jw) first: 1/(1 + w^2) at the ends of the sweep.
+                (PlotOption::From, "nyquist") => assert!(
+                    (first - 1.0 / 1.01).abs() < 1e-12 && (last - 1.0 / 10001.0).abs() < 1e-12,
+                    "{source}"
+                ),
+                (PlotOption::To, "nyquist") => {
+                    assert!((last - 1.0 / 2501.0).abs() < 1e-12, "{source}")
+                }
+                (PlotOption::From, _) => assert!(
+                    (first - 0.1).abs() < 1e-12 && (last - 100.0).abs() < 1e-9,
+                    "{source}"
+                ),
+                (PlotOption::To, "step") => assert!((last - 3.0).abs() < 1e-9, "{source}: {last}"),
+                (PlotOption::To, _) => assert!((last - 50.0).abs() < 1e-9, "{source}"),
+                (PlotOption::Points, "bode") => assert_eq!(rows.len(), 37, "{source}"),
+                (PlotOption::Points, _) => assert!(rows.len() >= 37, "{source}"),
+            }
+        }
+    }
+    // Options that do not apply, or are out of range, are E032 in the checker.
+    for bad in [
+        "plot poles Z from 1 to 10",
+        "plot bode Z from 10 to 1",
+        "plot bode Z from 1e-2",
+        "plot bode Z points 1",
+        "plot step Z from 1 to 2",
+        "plot bode Z points 10 points 20",
+    ] {
+        let source = format!("cauer 1\nparam Z = 1/(s + 1)\n{bad}\n");
+        let check = model::check("t.bg", &source);
+        assert!(
+            check.diagnostics.iter().any(|d| d.code == "E032"),
+            "{bad}: {:#?}",
+            check.diagnostics
+        );
+    }
+}
+
+#[test]
+fn derive_causality_and_plot_bondgraph_print_the_assignment_and_draw_it() {
+    let source = std::fs::read_to_string("examples/submarine_actuator.bg").unwrap();
+    let source = format!("{source}\nderive causality of shaft\nplot bondgraph surface\n");
+    let loaded = model::load("t.bg", &source).unwrap();
+    let report = model::run(&loaded, &RunOptions { figures: true });
+    let n = report.steps.len();
+    for (step, stem) in [(n - 2, "causality_shaft"), (n - 1, "bondgraph_surface")] {
+        let s = &report.steps[step];
+        let Some(StepResult::Causality(a)) = s.result() else {
+            panic!("{:#?}", s.outcome)
+        };
+        assert!(!a.bonds.is_empty());
+        let StepOutcome::Done { text, .. } = &s.outcome else {
+            unreachable!()
+        };
+        assert!(text.contains("integral"), "{text}");
+        assert_eq!(s.files, vec![format!("{stem}.svg"), format!("{stem}.tex")]);
+    }
+    let check = model::check(
+        "t.bg",
+        "cauer 1\nchain c {\n  series 1\n}\nplot bondgraph c\n",
+    );
+    assert!(check.diagnostics.iter().any(|d| d.code == "E030"));
 }

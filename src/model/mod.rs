@@ -46,18 +46,20 @@ pub mod derive;
 mod eval;
 pub mod figures;
 mod load;
+pub mod report;
 mod runner;
 mod text;
 
 pub use crate::poly::FunctionData;
 pub use data::{DataSource, DataSourceError, NoData};
 pub use load::{check, load, load_with, plant_env, CheckReport, DiagnosticReport, Loaded};
+pub use report::{render_html, render_markdown};
 pub use runner::{
     run, run_with, Comparison, ComparisonRow, FitResult, OutputFile, PassivityResult, PlotResult,
     RealizationResult, ReductionResult, RunOptions, RunReport, SeaStateResult, SimulationResult,
     SplitResult, StepOutcome, StepRecord, StepResult, SynthesisResult,
 };
-pub use text::{render_markdown, render_step_text, render_text};
+pub use text::{render_step_text, render_text};
 
 use std::fmt;
 
