@@ -20,6 +20,8 @@
 //! | [`MAX_TWOPORT_DEGREE`] | the degree of a chain's entries, predicted from its sections before the product | `cauer twoport`, `bondgraph::chain_transmission` |
 //! | [`MAX_FIT_SAMPLES`] | frequency samples of a data file for `fit` | `fit::data` |
 //! | [`MAX_DIAGNOSTICS_SHOWN`] | diagnostics printed as text (the rest are counted; `--json` lists all) | `model::render_diagnostics` |
+//! | [`MAX_FIT_ORDER`] | the number of poles of a vector fit | `fit::fit`, the `.bg` checker |
+//! | [`MAX_DATA_BYTES`] | the size of a data file read for `fit` | the data sources of `cauer run` and `cauer fit` |
 //! | [`MAX_FREQUENCY_POINTS`] | the points of a frequency sweep (`plot bode Z ... points N`) | the checker, `figures` |
 //! | [`MAX_STEP_HORIZON`] | the time span of a step response in seconds (`plot step Z to T`) | the checker, `figures` |
 
@@ -73,6 +75,14 @@ pub const MAX_TWOPORT_DEGREE: usize = 120;
 
 /// The largest number of frequency samples `fit` reads from one data file.
 pub const MAX_FIT_SAMPLES: usize = 100_000;
+
+/// The largest number of poles of a vector fit (each relocation solves a least-squares problem
+/// with two real rows a frequency and about twice this many columns).
+pub const MAX_FIT_ORDER: usize = 200;
+
+/// The largest data file (bytes) a front end reads for a fit: a million samples of a two-port
+/// in full precision fit well below it.
+pub const MAX_DATA_BYTES: u64 = 64 * 1024 * 1024;
 
 /// A limit that an input exceeds, with what was measured.
 #[derive(Debug, Clone, PartialEq, Eq)]

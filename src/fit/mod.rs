@@ -29,6 +29,7 @@
 //! - B. Gustavsen and A. Semlyen, IEEE Trans. Power Systems 16 (2001) (residue perturbation).
 
 pub mod data;
+pub mod figure;
 mod lsq;
 pub mod passive;
 pub mod vf;
@@ -41,13 +42,14 @@ pub use passive::{assess, Assessment, Enforcement, Violation};
 pub use vf::{Asymptote, PoleResidue, StartingPoles, Weighting};
 
 use crate::domain::{self, Circuit, Domain};
-use crate::number::Rational;
+use crate::number::{format_f64, Rational};
 use crate::poly::RationalFunction;
 use crate::realization::{Method, Realization};
 use num_complex::Complex64;
 use serde::ser::SerializeStruct;
 use serde::{Serialize, Serializer};
 use std::fmt;
+use std::fmt::Write as _;
 
 /// The highest order tried by [`OrderChoice::Tolerance`] unless the data limit is lower.
 pub const DEFAULT_MAX_ORDER: usize = 30;
@@ -159,6 +161,8 @@ pub enum FitError {
     },
     /// The realization failed.
     Realization(String),
+    /// A resource limit (the order above [`crate::limits::MAX_FIT_ORDER`]).
+    Limit(crate::limits::LimitExceeded),
 }
 
 impl fmt::Display for FitError {
@@ -213,6 +217,7 @@ impl fmt::Display for FitError {
                 reasons.join("; ")
             ),
             FitError::Realization(e) => write!(f, "realization failed: {e}"),
+            FitError::Limit(e) => write!(f, "{e}"),
         }
     }
 }
@@ -332,14 +337,7 @@ impl Serialize for Fit {
         st.serialize_field("rms_abs_error", &self.rms_abs_error)?;
         st.serialize_field("iterations", &self.iterations)?;
         st.serialize_field("converged", &self.converged)?;
-        st.serialize_field(
-            "asymptote",
-            match self.asymptote {
-                Asymptote::StrictlyProper => "strictly_proper",
-                Asymptote::Proper => "proper",
-                Asymptote::Improper => "improper",
-            },
-        )?;
+        st.serialize_field("asymptote", self.asymptote.name())?;
         st.serialize_field("weighting", self.weighting)?;
         st.serialize_field("trials", &self.trials)?;
         st.serialize_field("passivity", &self.passivity)?;
@@ -434,6 +432,7 @@ pub fn fit(data: &FrequencyData, options: &FitOptions) -> Result<Fit, FitError> 
     if data.is_empty() {
         return Err(FitError::Data(DataError::Empty));
     }
+    data.validate()?;
     let asym = options.asymptote.unwrap_or_else(|| choose_asymptote(data));
     let (weighting, weighting_name) = choose_weighting(data, &options.weighting);
     let k = data.len();
@@ -469,6 +468,14 @@ pub fn fit(data: &FrequencyData, options: &FitOptions) -> Result<Fit, FitError> 
                     points: k,
                 });
             }
+            if n > crate::limits::MAX_FIT_ORDER {
+                return Err(FitError::Limit(crate::limits::LimitExceeded::new(
+                    "the fit order",
+                    n,
+                    crate::limits::MAX_FIT_ORDER,
+                    "cauer::limits::MAX_FIT_ORDER",
+                )));
+            }
             // Poles that keep moving (noise fitted by surplus poles) still give a usable model:
             // it is returned with `converged = false` and the iterations run.
             run(n)?
@@ -477,7 +484,7 @@ pub fn fit(data: &FrequencyData, options: &FitOptions) -> Result<Fit, FitError> 
             if !(tol > 0.0 && tol.is_finite()) {
                 return Err(FitError::BadTolerance(tol));
             }
-            let top = max_order.min(limit).max(1);
+            let top = max_order.min(limit).clamp(1, crate::limits::MAX_FIT_ORDER);
             let mut best: Option<(f64, vf::VfResult)> = None;
             let mut found = None;
             for n in 1..=top {
@@ -646,6 +653,79 @@ pub fn realize_fit(fit: &Fit, method: Method, domain: &Domain) -> Result<FitReal
     })
 }
 
+/// The fit in words for people: order, errors, poles, function, passivity (with the test used)
+/// and the enforcement, one item a line.
+pub fn render_text(r: &Fit) -> String {
+    let mut out = String::new();
+    let _ = writeln!(
+        out,
+        "order {} ({}-port, {} asymptote, {} weighting), {} iterations{}",
+        r.model.order(),
+        r.model.ports,
+        r.asymptote.name(),
+        r.weighting,
+        r.iterations,
+        if r.converged {
+            ""
+        } else {
+            " (poles not settled)"
+        }
+    );
+    let _ = writeln!(
+        out,
+        "relative error over the data: rms {} max {}",
+        format_f64(r.rms_error, 4),
+        format_f64(r.max_error, 4)
+    );
+    let _ = writeln!(out, "poles:");
+    for p in &r.model.poles {
+        let _ = writeln!(out, "  {}", crate::number::complex_text(*p));
+    }
+    if let Some(f) = &r.function {
+        let _ = writeln!(out, "function: {f}");
+    }
+    let _ = writeln!(
+        out,
+        "passivity ({}): {}",
+        r.passivity.test,
+        if r.passivity.positive_real {
+            "passive"
+        } else {
+            "NOT passive"
+        }
+    );
+    for reason in &r.passivity.reasons {
+        let _ = writeln!(out, "  {reason}");
+    }
+    if let Some(b) = &r.passivity_before {
+        let _ = writeln!(
+            out,
+            "before enforcement ({}): {}",
+            b.test,
+            if b.positive_real {
+                "passive"
+            } else {
+                "NOT passive"
+            }
+        );
+        for reason in &b.reasons {
+            let _ = writeln!(out, "  {reason}");
+        }
+    }
+    if let Some(e) = &r.enforcement {
+        let _ = writeln!(
+            out,
+            "enforcement: {} rounds, rms error {} -> {} (added {}), max model change {}",
+            e.rounds,
+            format_f64(e.rms_error_before, 4),
+            format_f64(e.rms_error_after, 4),
+            format_f64(e.added_error, 3),
+            format_f64(e.max_change, 3)
+        );
+    }
+    out
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -728,6 +808,52 @@ mod tests {
             ),
             "{e}"
         );
+        // An order the data could determine but above the resource limit.
+        let many = FrequencyData::one_port(
+            crate::poly::logspace(0.1, 10.0, 400),
+            vec![Complex64::new(1.0, 0.0); 400],
+        )
+        .unwrap();
+        let e = fit(
+            &many,
+            &FitOptions {
+                order: OrderChoice::Fixed(crate::limits::MAX_FIT_ORDER + 1),
+                ..FitOptions::default()
+            },
+        )
+        .unwrap_err();
+        assert!(
+            matches!(e, FitError::Limit(_)) && e.to_string().contains("MAX_FIT_ORDER"),
+            "{e}"
+        );
+        // Data built by hand is checked like a file.
+        let mut bad = sampled(spring_damper_inerter);
+        bad.values[3] = vec![Complex64::new(1.0, 0.0); 2];
+        assert!(matches!(
+            fit(&bad, &FitOptions::default()),
+            Err(FitError::Data(DataError::Shape { .. }))
+        ));
+        let mut bad = sampled(spring_damper_inerter);
+        bad.omega[5] = bad.omega[4];
+        assert!(matches!(
+            fit(&bad, &FitOptions::default()),
+            Err(FitError::Data(DataError::NonIncreasingFrequency {
+                at: Location { line: 6, .. },
+                ..
+            }))
+        ));
+        let mut bad = sampled(spring_damper_inerter);
+        bad.values[0][0].im = f64::NAN;
+        assert!(matches!(
+            fit(&bad, &FitOptions::default()),
+            Err(FitError::Data(DataError::NotFinite { .. }))
+        ));
+        let mut bad = sampled(spring_damper_inerter);
+        bad.weights = Some(vec![1.0; 3]);
+        assert!(matches!(
+            fit(&bad, &FitOptions::default()),
+            Err(FitError::Data(DataError::Shape { .. }))
+        ));
         let tiny = FrequencyData::one_port(vec![1.0], vec![Complex64::new(1.0, 0.0)]).unwrap();
         let e = fit(&tiny, &FitOptions::default()).unwrap_err();
         assert!(matches!(e, FitError::TooFewPoints { points: 1, .. }), "{e}");
