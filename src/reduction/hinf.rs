@@ -28,6 +28,14 @@
 //! bound is returned with it, so a misjudged imaginary eigenvalue can only stop the iteration
 //! early, never overstate the norm.
 //!
+//! 4. **Refine.** At the peak frequency the response is evaluated once more by
+//!    [`ResponseSum::eval_refined`] (iterative refinement with compensated residuals on the
+//!    original matrices, the difference of an error system formed in double-double), and that
+//!    value is returned: for an error system `G - G_r` whose two terms nearly cancel, the
+//!    double-precision value is only accurate to `eps cond(A) |G| / |G - G_r|` relative. The
+//!    upper bound is scaled by the same ratio when the refined value is larger, so that
+//!    `upper >= value` always holds.
+//!
 //! # References
 //! - S. Boyd, V. Balakrishnan, P. Kabamba, "A bisection method for computing the H-infinity norm
 //!   of a transfer matrix and related problems", Math. Control Signals Systems 2 (1989).
@@ -260,14 +268,48 @@ pub fn hinf_norm_with(
             iterations: 0,
         });
     }
+    let (lb, omega, upper, iterations) = level_set(sys, resp, d_norm, rel_tol)?;
+    Ok(refine_peak(resp, lb, omega, upper, iterations))
+}
+
+/// The number of refinement steps at the peak (each `O(n^2)` an input; two usually suffice).
+const REFINE_STEPS: usize = 3;
+
+/// Step 4 of the module documentation: the refined value at the peak, the upper bound kept
+/// above it.
+fn refine_peak(resp: &ResponseSum, lb: f64, omega: f64, upper: f64, iterations: usize) -> HinfNorm {
+    let plain = HinfNorm {
+        value: lb,
+        omega,
+        upper,
+        iterations,
+    };
+    if !omega.is_finite() || lb <= 0.0 {
+        return plain;
+    }
+    let v = resp.sigma_max_refined(omega, REFINE_STEPS);
+    if !v.is_finite() {
+        return plain;
+    }
+    HinfNorm {
+        value: v,
+        omega,
+        upper: upper * (v / lb).max(1.0),
+        iterations,
+    }
+}
+
+/// Steps 1 to 3 of the module documentation: `(lower bound, its frequency, certified upper
+/// bound, Hamiltonians solved)`, all in double precision.
+fn level_set(
+    sys: &StateSpace,
+    resp: &ResponseSum,
+    d_norm: f64,
+    rel_tol: f64,
+) -> Result<(f64, f64, f64, usize), ReductionError> {
     let (mut lb, mut omega) = estimate(resp, d_norm);
     if lb == 0.0 {
-        return Ok(HinfNorm {
-            value: 0.0,
-            omega: 0.0,
-            upper: 0.0,
-            iterations: 0,
-        });
+        return Ok((0.0, 0.0, 0.0, 0));
     }
     let try_w = |w: f64, lb: &mut f64, omega: &mut f64| {
         let s = resp.sigma_max(w);
@@ -280,12 +322,7 @@ pub fn hinf_norm_with(
         let gamma = (1.0 + 2.0 * rel_tol) * lb;
         let ws = imaginary_eigenvalues(&hamiltonian(sys, gamma))?;
         if ws.is_empty() {
-            return Ok(HinfNorm {
-                value: lb,
-                omega,
-                upper: gamma,
-                iterations: it,
-            });
+            return Ok((lb, omega, gamma, it));
         }
         let old = lb;
         for &w in &ws {
@@ -313,12 +350,7 @@ pub fn hinf_norm_with(
         }
         if lb <= old * (1.0 + 0.5 * rel_tol) {
             // The imaginary eigenvalues were spurious or the level is already within tolerance.
-            return Ok(HinfNorm {
-                value: lb,
-                omega,
-                upper: gamma,
-                iterations: it,
-            });
+            return Ok((lb, omega, gamma, it));
         }
     }
     Err(ReductionError::HinfNoConvergence { iterations: 60 })
@@ -359,5 +391,112 @@ mod tests {
         let (sys, _) = StateSpace::from_transfer_function(&[2.0, 1.0], &[1.0, 1.0]).unwrap();
         let h = hinf_norm(&sys, 1e-10).unwrap();
         assert!((h.value - 2.0).abs() < 1e-8, "{}", h.value);
+    }
+
+    fn lcg(seed: &mut u64) -> f64 {
+        *seed = seed
+            .wrapping_mul(6364136223846793005)
+            .wrapping_add(1442695040888963407);
+        ((*seed >> 11) as f64 / (1u64 << 53) as f64) * 2.0 - 1.0
+    }
+
+    /// `G = H + delta / (s + 1)` and `G_r = H` in other coordinates (a permutation and a
+    /// power-of-two scaling, so both realize the same `H` exactly), with
+    /// `delta = 1e-5 |H(0)|`: the error system is exactly `delta / (s + 1)`, which the
+    /// double-precision evaluation misses by `eps cond |H| / delta`.
+    #[test]
+    fn refined_error_of_a_nearly_cancelling_difference() {
+        let n = 40;
+        let mut seed = 7;
+        let mut ah = Mat::<f64>::zeros(n, n);
+        for i in 0..n {
+            ah[(i, i)] = -(0.002 + 0.05 * i as f64);
+            for j in i + 1..n {
+                ah[(i, j)] = 3.0 * lcg(&mut seed);
+            }
+        }
+        // A dense (not triangular) A, by an exact similarity with a permutation.
+        let perm: Vec<usize> = (0..n).map(|i| (7 * i + 3) % n).collect();
+        let ah = Mat::from_fn(n, n, |i, j| ah[(perm[i], perm[j])]);
+        let bh = Mat::from_fn(n, 1, |_, _| lcg(&mut seed));
+        let ch = Mat::from_fn(1, n, |_, _| lcg(&mut seed));
+        let h = StateSpace {
+            A: ah.clone(),
+            B: bh.clone(),
+            C: ch.clone(),
+            D: Mat::zeros(1, 1),
+        };
+        let h0 = h.eval(faer::c64::new(0.0, 0.0))[(0, 0)].norm();
+        let delta = 1e-5 * h0;
+        let g = StateSpace {
+            A: Mat::from_fn(n + 1, n + 1, |i, j| match (i < n, j < n) {
+                (true, true) => ah[(i, j)],
+                _ if i == n && j == n => -1.0,
+                _ => 0.0,
+            }),
+            B: Mat::from_fn(n + 1, 1, |i, _| if i < n { bh[(i, 0)] } else { delta }),
+            C: Mat::from_fn(1, n + 1, |_, j| if j < n { ch[(0, j)] } else { 1.0 }),
+            D: Mat::zeros(1, 1),
+        };
+        // G_r: states reversed and scaled by 2^(i mod 5), exactly.
+        let sc = |i: usize| (1u32 << (i % 5)) as f64;
+        let rv = |i: usize| n - 1 - i;
+        let gr = StateSpace {
+            A: Mat::from_fn(n, n, |i, j| ah[(rv(i), rv(j))] * sc(i) / sc(j)),
+            B: Mat::from_fn(n, 1, |i, _| bh[(rv(i), 0)] * sc(i)),
+            C: Mat::from_fn(1, n, |_, j| ch[(0, rv(j))] / sc(j)),
+            D: Mat::zeros(1, 1),
+        };
+        let resp = ResponseSum::difference(
+            SchurResponse::new(&g).unwrap(),
+            SchurResponse::new(&gr).unwrap(),
+        )
+        .unwrap();
+        let plain = resp.sigma_max(0.0);
+        let refined = resp.sigma_max_refined(0.0, REFINE_STEPS);
+        let (e_plain, e_ref) = ((plain - delta).abs() / delta, (refined - delta).abs() / delta);
+        // The test is only meaningful when double precision is visibly off.
+        assert!(e_plain > 1e-10, "plain error {e_plain:e}");
+        assert!(e_ref < 1e-13, "refined error {e_ref:e} (plain {e_plain:e})");
+        // The whole norm computation returns the refined value at its peak frequency.
+        let err_sys = g.difference(&gr).unwrap();
+        let hn = hinf_norm_with(&err_sys, &resp, 1e-9).unwrap();
+        let want = delta / (1.0 + hn.omega * hn.omega).sqrt();
+        assert!(
+            (hn.value - want).abs() < 1e-13 * delta,
+            "{:e} vs {want:e} at {}",
+            hn.value,
+            hn.omega
+        );
+        assert!(hn.upper >= hn.value);
+        assert!(hn.value <= delta * (1.0 + 1e-13));
+    }
+
+    /// The refined response agrees with the plain one on a well-conditioned MIMO difference.
+    #[test]
+    fn refined_mimo_response_matches_the_plain_one() {
+        let mut seed = 5;
+        let mut mk = |n: usize| StateSpace {
+            A: Mat::from_fn(n, n, |i, j| lcg(&mut seed) - if i == j { 4.0 } else { 0.0 }),
+            B: Mat::from_fn(n, 2, |_, _| lcg(&mut seed)),
+            C: Mat::from_fn(3, n, |_, _| lcg(&mut seed)),
+            D: Mat::from_fn(3, 2, |_, _| lcg(&mut seed)),
+        };
+        let (g1, g2) = (mk(12), mk(5));
+        let resp = ResponseSum::difference(
+            SchurResponse::new(&g1).unwrap(),
+            SchurResponse::new(&g2).unwrap(),
+        )
+        .unwrap();
+        for w in [0.0, 0.7, 3.0, 40.0] {
+            let (a, b) = (resp.eval_jw(w), resp.eval_refined(w, REFINE_STEPS));
+            for i in 0..3 {
+                for j in 0..2 {
+                    assert!((a[(i, j)] - b[(i, j)]).norm() < 1e-12, "w {w}");
+                }
+            }
+            let s = resp.sigma_max_refined(w, REFINE_STEPS);
+            assert!((s - resp.sigma_max(w)).abs() < 1e-12 * s);
+        }
     }
 }

@@ -16,8 +16,29 @@
 //! difference of two of them ([`ResponseSum`]), so that the Schur form of the full-order part
 //! is never recomputed for the error system of order `n + r`.
 //!
+//! **Refined evaluation** ([`ResponseSum::eval_refined`]). An error system subtracts two
+//! responses of similar size (`|G| / |G - G_r|` reaches 5e4 on a random system of order 400),
+//! so the `eps cond(A) |G|` error of a double-precision solve becomes a relative error of
+//! `eps cond(A) |G| / |G - G_r|` in the difference (1e-7 there). At one frequency (the peak
+//! found by [`super::hinf`]) each column `x` of `(sI - A)^{-1} B` is therefore refined by mixed
+//! precision iterative refinement on the *original* `A`:
+//!
+//! $$r_k = B_{:,j} - (sI - A) x_k, \quad (sI - A) d_k = r_k, \quad x_{k+1} = x_k + d_k,$$
+//!
+//! where the residual is computed with compensated (double-double) dot products (Ogita, Rump
+//! and Oishi), `x` is kept as an unevaluated sum of two doubles, and the correction `d_k`
+//! comes from the Schur-form solve `Q (sI - T)^{-1} Q^T r_k` (the inexact inner solver, `O(n^2)`
+//! a step). The outputs `C x + D` and the signed sum over the parts are accumulated in
+//! double-double too, and only the difference is rounded to `f64`. While
+//! `eps cond(sI - A) < 1` each step gains a factor `eps cond` in accuracy, so two or three steps
+//! give `x` to well beyond double precision and the difference to about `eps` relative.
+//!
 //! # References
 //! - A. J. Laub, "Efficient multivariable frequency response computations", IEEE TAC 26 (1981).
+//! - T. Ogita, S. M. Rump, S. Oishi, "Accurate sum and dot product", SIAM J. Sci. Comput. 26
+//!   (2005).
+//! - N. J. Higham, *Accuracy and Stability of Numerical Algorithms*, 2nd ed., SIAM (2002),
+//!   chapter 12 (iterative refinement).
 
 use super::schur::{blocks_of, real_schur, RealSchur};
 use super::state_space::StateSpace;
@@ -42,6 +63,58 @@ pub struct SchurResponse {
     d: Vec<f64>,
     /// The eigenvalues `(re, im)` of `A`, from the diagonal blocks of `T`.
     poles: Vec<(f64, f64)>,
+    /// The original `A`, row-major (the residuals of the refined evaluation use it).
+    a0: Vec<f64>,
+    /// `Q`, row-major.
+    q: Vec<f64>,
+    /// The original `B`, one input column after the other.
+    b0: Vec<f64>,
+    /// The original `C`, row-major.
+    c0: Vec<f64>,
+}
+
+/// `a + b = s + e` exactly (Knuth's TwoSum).
+fn two_sum(a: f64, b: f64) -> (f64, f64) {
+    let s = a + b;
+    let bb = s - a;
+    (s, (a - (s - bb)) + (b - bb))
+}
+
+/// A compensated accumulator (Ogita-Rump-Oishi `Dot2`): the sum of the terms added is
+/// `s + c` with an error of about `eps^2` times the sum of their moduli.
+#[derive(Debug, Clone, Copy, Default)]
+struct Acc {
+    s: f64,
+    c: f64,
+}
+
+impl Acc {
+    /// Adds `x`.
+    fn add(&mut self, x: f64) {
+        let (s, e) = two_sum(self.s, x);
+        self.s = s;
+        self.c += e;
+    }
+
+    /// Adds the exact product `a b` (its rounding error by a fused multiply-add).
+    fn add_prod(&mut self, a: f64, b: f64) {
+        let p = a * b;
+        let ep = a.mul_add(b, -p);
+        let (s, e) = two_sum(self.s, p);
+        self.s = s;
+        self.c += e + ep;
+    }
+
+    /// Adds another accumulator's value.
+    fn add_acc(&mut self, o: &Acc) {
+        self.add(o.s);
+        self.c += o.c;
+    }
+
+    /// The value rounded to `f64`.
+    fn value(&self) -> f64 {
+        self.s + self.c
+    }
 }
 
 impl SchurResponse {
@@ -60,6 +133,10 @@ impl SchurResponse {
             c: (0..p * n).map(|k| cq[(k / n, k % n)]).collect(),
             d: (0..p * m).map(|k| sys.D[(k / m, k % m)]).collect(),
             poles: schur.eigenvalues(),
+            a0: (0..n * n).map(|k| sys.A[(k / n, k % n)]).collect(),
+            q: (0..n * n).map(|k| schur.Q[(k / n, k % n)]).collect(),
+            b0: (0..n * m).map(|k| sys.B[(k % n, k / n)]).collect(),
+            c0: (0..p * n).map(|k| sys.C[(k / n, k % n)]).collect(),
         }
     }
 
@@ -108,6 +185,114 @@ impl SchurResponse {
                 let (r0, r1) = (x[k], x[k + 1]);
                 x[k] = (m11 * r0 + r1 * b) / det;
                 x[k + 1] = (m00 * r1 + r0 * c) / det;
+            }
+        }
+    }
+
+    /// Solves `(sI - A) x = r` through the Schur form: `x = Q (sI - T)^{-1} Q^T r`.
+    fn solve_original(&self, s: c64, r: &[c64], tmp: &mut Vec<c64>, x: &mut [c64]) {
+        let n = self.n;
+        tmp.clear();
+        // Q^T r: column i of Q is the row i of Q^T.
+        tmp.extend((0..n).map(|i| {
+            let (mut re, mut im) = (0.0, 0.0);
+            for (k, rk) in r.iter().enumerate() {
+                let qki = self.q[k * n + i];
+                re += qki * rk.re;
+                im += qki * rk.im;
+            }
+            c64::new(re, im)
+        }));
+        self.solve_in_place(s, tmp);
+        for (i, xi) in x.iter_mut().enumerate() {
+            let row = &self.q[i * n..(i + 1) * n];
+            let (mut re, mut im) = (0.0, 0.0);
+            for (qik, yk) in row.iter().zip(tmp.iter()) {
+                re += qik * yk.re;
+                im += qik * yk.im;
+            }
+            *xi = c64::new(re, im);
+        }
+    }
+
+    /// Adds `sign * G(s)` (with `D`) to `out` (p x m, row-major, real and imaginary parts as
+    /// compensated accumulators), each column of `(sI - A)^{-1} B` refined by at most `steps`
+    /// steps of iterative refinement with compensated residuals on the original `A` (module
+    /// documentation).
+    fn add_refined(&self, s: c64, sign: f64, steps: usize, out: &mut [(Acc, Acc)]) {
+        let (n, m, p) = (self.n, self.m, self.p);
+        for (o, d) in out.iter_mut().zip(&self.d) {
+            o.0.add(sign * d);
+        }
+        if n == 0 {
+            return;
+        }
+        let zero = c64::new(0.0, 0.0);
+        let (mut xh, mut xl) = (vec![zero; n], vec![zero; n]);
+        let (mut r, mut dx, mut tmp) = (vec![zero; n], vec![zero; n], Vec::with_capacity(n));
+        for j in 0..m {
+            let bj = &self.b0[j * n..(j + 1) * n];
+            for (ri, bi) in r.iter_mut().zip(bj) {
+                *ri = c64::new(*bi, 0.0);
+            }
+            self.solve_original(s, &r, &mut tmp, &mut xh);
+            xl.iter_mut().for_each(|x| *x = zero);
+            for _ in 0..steps {
+                // r = b - (sI - A)(xh + xl): the xh part compensated, the small xl part plain.
+                for i in 0..n {
+                    let row = &self.a0[i * n..(i + 1) * n];
+                    let (mut re, mut im) = (Acc::default(), Acc::default());
+                    re.add(bj[i]);
+                    re.add_prod(-s.re, xh[i].re);
+                    re.add_prod(s.im, xh[i].im);
+                    im.add_prod(-s.re, xh[i].im);
+                    im.add_prod(-s.im, xh[i].re);
+                    for (aik, xk) in row.iter().zip(&xh) {
+                        re.add_prod(*aik, xk.re);
+                        im.add_prod(*aik, xk.im);
+                    }
+                    let (mut lre, mut lim) = (0.0, 0.0);
+                    for (aik, xk) in row.iter().zip(&xl) {
+                        lre += aik * xk.re;
+                        lim += aik * xk.im;
+                    }
+                    let sxl = s * xl[i];
+                    re.add(lre - sxl.re);
+                    im.add(lim - sxl.im);
+                    r[i] = c64::new(re.value(), im.value());
+                }
+                self.solve_original(s, &r, &mut tmp, &mut dx);
+                let (mut dmax, mut xmax) = (0.0f64, 0.0f64);
+                for i in 0..n {
+                    let (hre, lre) = two_sum(xh[i].re, dx[i].re);
+                    let (hre, lre) = two_sum(hre, lre + xl[i].re);
+                    let (him, lim) = two_sum(xh[i].im, dx[i].im);
+                    let (him, lim) = two_sum(him, lim + xl[i].im);
+                    xh[i] = c64::new(hre, him);
+                    xl[i] = c64::new(lre, lim);
+                    dmax = dmax.max(dx[i].norm());
+                    xmax = xmax.max(xh[i].norm());
+                }
+                if !(dmax > 1e-30 * xmax) {
+                    // Converged to double-double accuracy (or the correction is not finite).
+                    break;
+                }
+            }
+            for i in 0..p {
+                let row = &self.c0[i * n..(i + 1) * n];
+                let (mut re, mut im) = (Acc::default(), Acc::default());
+                for k in 0..n {
+                    re.add_prod(row[k], xh[k].re);
+                    re.add_prod(row[k], xl[k].re);
+                    im.add_prod(row[k], xh[k].im);
+                    im.add_prod(row[k], xl[k].im);
+                }
+                if sign < 0.0 {
+                    re = Acc { s: -re.s, c: -re.c };
+                    im = Acc { s: -im.s, c: -im.c };
+                }
+                out[i * m + j].0.add_acc(&re);
+                out[i * m + j].1.add_acc(&im);
             }
         }
     }
@@ -220,6 +405,30 @@ impl ResponseSum {
     /// The largest singular value of `G(j omega)`.
     pub fn sigma_max(&self, omega: f64) -> f64 {
         sigma_max_of(&self.eval_jw(omega))
+    }
+
+    /// The response at `s = j omega` with each part refined and the signed sum accumulated in
+    /// double-double before rounding (module documentation; `O(n^2)` a refinement step and
+    /// input, at most `steps` steps). `omega = infinity` gives `D`. The parts' sign must be
+    /// `+1` or `-1`.
+    pub fn eval_refined(&self, omega: f64, steps: usize) -> Mat<c64> {
+        if omega.is_infinite() {
+            return self.eval_jw(omega);
+        }
+        let s = c64::new(0.0, omega);
+        let mut out = vec![(Acc::default(), Acc::default()); self.p * self.m];
+        for (g, sign) in &self.parts {
+            g.add_refined(s, *sign, steps, &mut out);
+        }
+        Mat::from_fn(self.p, self.m, |i, j| {
+            let (re, im) = &out[i * self.m + j];
+            c64::new(re.value(), im.value())
+        })
+    }
+
+    /// The largest singular value of the refined response [`Self::eval_refined`].
+    pub fn sigma_max_refined(&self, omega: f64, steps: usize) -> f64 {
+        sigma_max_of(&self.eval_refined(omega, steps))
     }
 }
 
