@@ -910,9 +910,12 @@ pub enum StepKind {
         /// The function to expand.
         target: Ident,
     },
-    /// `reduce NAME to order N [method M] [NAME = EXPR ...] [as RESULT]`.
+    /// `reduce [state of] NAME to order N [method M] [NAME = EXPR ...] [as RESULT]`.
     Reduce {
-        /// The function to reduce.
+        /// `state of` was written: `target` is a bond graph whose state equations (all its
+        /// inputs, each with its power-conjugate output) are reduced, rather than a function.
+        state: bool,
+        /// The function (or, with `state`, the bond graph) to reduce.
         target: Ident,
         /// The order asked for.
         order: u32,
@@ -980,6 +983,8 @@ impl StepKind {
     pub fn result(&self) -> Option<&Ident> {
         match self {
             StepKind::Synthesize { unknown, .. } => Some(unknown),
+            // A reduced state model is not a function later steps could use.
+            StepKind::Reduce { state: true, .. } => None,
             StepKind::Reduce { result, .. } | StepKind::Realize { result, .. } => result.as_ref(),
             _ => None,
         }

@@ -1456,6 +1456,42 @@ impl<'m> Checker<'m> {
                     self.infer(lhs, Scope::Response(item));
                     self.infer(rhs, Scope::Response(item));
                 }
+                StepKind::Reduce {
+                    state: true,
+                    target,
+                    options,
+                    ..
+                } => {
+                    match self.item(&target.name) {
+                        Some(Item::Graph(_)) => {}
+                        Some(Item::Chain(_)) => {
+                            self.push(
+                                Diagnostic::new(
+                                    DiagnosticKind::WrongItemKind {
+                                        name: target.name.clone(),
+                                        expected: "a bond graph".into(),
+                                        found: "a chain".into(),
+                                    },
+                                    target.span,
+                                )
+                                .with_hint(
+                                    "`reduce state of` reduces the state equations of a bond \
+                                     graph; a chain has none",
+                                ),
+                            );
+                        }
+                        None => {
+                            let names: Vec<&str> = self
+                                .model
+                                .bond_graphs
+                                .iter()
+                                .map(|g| g.name.name.as_str())
+                                .collect();
+                            self.unknown_item(target, "bond graph", names, None);
+                        }
+                    }
+                    self.step_options("reduce", builtins::REDUCE_OPTIONS, options);
+                }
                 StepKind::CheckPassivity { target }
                 | StepKind::Expand { target }
                 | StepKind::Reduce { target, .. }

@@ -193,7 +193,7 @@ fn usage(keyword: &str) -> Option<&'static str> {
         "check" => "write `check passivity NAME`",
         "expand" => "write `expand NAME`",
         "reduce" => {
-            "write `reduce NAME to order N [method balanced|pr_balanced|match_dc] [as RESULT]`"
+            "write `reduce [state of] NAME to order N [method balanced|pr_balanced|match_dc] [as RESULT]`"
         }
         "realize" => "write `realize NAME [form F] [domain D] [option = value] [as RESULT]`",
         "plot" => "write `plot bode|nyquist|step|poles NAME...`",
@@ -744,6 +744,7 @@ impl Builder<'_> {
                 target: self.ident(idents.next()?),
             },
             Rule::reduce_stmt => {
+                let state = rest.iter().any(|p| p.as_rule() == Rule::kw_state);
                 let target = self.ident(idents.next()?);
                 let int = rest.iter().find(|p| p.as_rule() == Rule::int)?;
                 let order = match int.as_str().parse::<u32>() {
@@ -772,6 +773,7 @@ impl Builder<'_> {
                     .map(|p| self.named_arg(p.clone()))
                     .collect();
                 StepKind::Reduce {
+                    state,
                     target,
                     order,
                     method,
@@ -914,6 +916,7 @@ fn describe(rule: &Rule) -> String {
         kw_to => "`to`".into(),
         kw_order => "`order`".into(),
         kw_method => "`method`".into(),
+        kw_state => "`state`".into(),
         kw_realize => "`realize`".into(),
         kw_plot => "`plot`".into(),
         kw_simulate => "`simulate`".into(),

@@ -435,3 +435,106 @@ fn not_found(
         available: available.collect(),
     }
 }
+
+/// The state equations of a bond graph as an `f64` system with power-conjugate port outputs,
+/// for model reduction (`reduce state of GRAPH`).
+///
+/// The inputs are those of [`state`] (the sources and unknown elements, in node order). Each
+/// input is paired with the conjugate variable of its bond, signed so that the product is the
+/// power delivered *into* the rest of the graph: the flow `-sigma f_b` out of an effort source
+/// (or unknown element; `sigma = +1` when the bond points at the source), the effort `e_b` of
+/// a flow source. So `y = C x + D u` is square, and for a graph of passive elements
+/// `G(s) = C (sI - A)^{-1} B + D` is the positive-real immittance matrix the sources see.
+/// The exact rational entries are rounded to the nearest `f64` (the reduction is numerical).
+#[derive(Debug, Clone, Serialize)]
+pub struct PortStateSpace {
+    /// The bond graph's name.
+    pub graph: String,
+    /// The state names (`p_Is`, `q_Ch`).
+    pub states: Vec<String>,
+    /// The input names.
+    pub inputs: Vec<String>,
+    /// The output names (`f_<bond>` or `-f_<bond>` for an effort input, `e_<bond>` for a flow
+    /// input), one for each input.
+    pub outputs: Vec<String>,
+    /// The system, rounded to `f64`.
+    #[serde(skip)]
+    pub system: crate::reduction::StateSpace,
+}
+
+/// Builds the [`PortStateSpace`] of the bond graph `graph` (numeric parameters).
+pub fn port_state_space(
+    model: &Model,
+    elab: &Elaborated,
+    graph: &str,
+) -> Result<PortStateSpace, ModelError> {
+    let report = state(model, elab, Some(graph), false, false, None)?;
+    let g = elab.graph(graph).ok_or_else(|| {
+        not_found(
+            "bond graph",
+            graph,
+            elab.graphs.iter().map(|g| g.name.clone()),
+        )
+    })?;
+    let ss = &report.model;
+    let number = |x: &SymRational, what: &str| -> Result<f64, ModelError> {
+        x.as_constant()
+            .map(|r| crate::number::rational_to_f64(&r))
+            .filter(|v| v.is_finite())
+            .ok_or_else(|| {
+                ModelError::Unsupported(format!(
+                    "an entry of {what} of `{graph}` is not a finite number ({}): give every parameter a value",
+                    x.to_plain()
+                ))
+            })
+    };
+    // The output row, its sign and its name for each input.
+    let mut rows = Vec::with_capacity(ss.inputs.len());
+    for name in &ss.inputs {
+        let node = g.nodes.iter().position(|n| &n.name == name).ok_or_else(|| {
+            ModelError::Unsupported(format!("input `{name}` is not a node of `{graph}`"))
+        })?;
+        let b = g
+            .bonds
+            .iter()
+            .position(|b| b.from == node || b.to == node)
+            .ok_or_else(|| {
+                ModelError::Unsupported(format!("input `{name}` of `{graph}` has no bond"))
+            })?;
+        let into_source = g.bonds[b].to == node;
+        let (row, sign) = match g.nodes[node].kind {
+            NodeKind::Sf => (StateSpace::output_row(Signal::Effort(b)), 1.0),
+            _ if into_source => (StateSpace::output_row(Signal::Flow(b)), -1.0),
+            _ => (StateSpace::output_row(Signal::Flow(b)), 1.0),
+        };
+        let label = if sign < 0.0 {
+            format!("-{}", ss.outputs[row])
+        } else {
+            ss.outputs[row].clone()
+        };
+        rows.push((row, sign, label));
+    }
+    let (n, m) = (ss.states.len(), ss.inputs.len());
+    let mat = |rows_: usize, cols: usize, f: &dyn Fn(usize, usize) -> Result<f64, ModelError>| {
+        let mut out = faer::Mat::<f64>::zeros(rows_, cols);
+        for i in 0..rows_ {
+            for j in 0..cols {
+                out[(i, j)] = f(i, j)?;
+            }
+        }
+        Ok::<_, ModelError>(out)
+    };
+    let system = crate::reduction::StateSpace {
+        A: mat(n, n, &|i, j| number(&ss.a[i][j], "A"))?,
+        B: mat(n, m, &|i, j| number(&ss.b[i][j], "B"))?,
+        C: mat(m, n, &|i, j| Ok(rows[i].1 * number(&ss.c[rows[i].0][j], "C")?))?,
+        D: mat(m, m, &|i, j| Ok(rows[i].1 * number(&ss.d[rows[i].0][j], "D")?))?,
+    };
+    Ok(PortStateSpace {
+        graph: graph.to_string(),
+        states: report.states.clone(),
+        inputs: ss.inputs.clone(),
+        outputs: rows.into_iter().map(|r| r.2).collect(),
+        system,
+    })
+}

@@ -143,6 +143,29 @@ pub struct ReductionResult {
     pub kept_states: usize,
 }
 
+/// The result of `reduce state of GRAPH`: the bond graph's state equations, each input with its
+/// power-conjugate output ([`derive::PortStateSpace`]), reduced by
+/// [`crate::reduction::reduce_report`].
+#[derive(Clone, Debug, Serialize)]
+pub struct StateReductionResult {
+    /// The bond graph.
+    pub target: String,
+    /// The name given to the reduced model.
+    pub result: String,
+    /// The method in words.
+    pub method_name: &'static str,
+    /// The full model's states.
+    pub states: Vec<String>,
+    /// The inputs (columns of `B` and `D`).
+    pub inputs: Vec<String>,
+    /// The outputs (rows of `C` and `D`), one power-conjugate output for each input.
+    pub outputs: Vec<String>,
+    /// The reduction: Hankel singular values, bound, measured error, passivity verdict and the
+    /// reduced `A`, `B`, `C`, `D`.
+    #[serde(flatten)]
+    pub report: crate::reduction::ReductionReport,
+}
+
 fn is_zero_usize(n: &usize) -> bool {
     *n == 0
 }
@@ -259,6 +282,8 @@ pub enum StepResult {
     PartialFractions(Box<SplitResult>),
     /// `reduce`.
     Reduction(Box<ReductionResult>),
+    /// `reduce state of`.
+    StateReduction(Box<StateReductionResult>),
     /// `realize`.
     Realization(Box<RealizationResult>),
     /// `plot`.
@@ -681,6 +706,8 @@ pub fn run(loaded: &Loaded, options: &RunOptions) -> RunReport {
 fn made_by(step: &Step) -> Vec<String> {
     match &step.kind {
         StepKind::Synthesize { unknown, .. } => vec![unknown.name.clone(), "natural".into()],
+        // A reduced state model is not a function later steps could use.
+        StepKind::Reduce { state: true, .. } => Vec::new(),
         StepKind::Reduce {
             target,
             order,
@@ -760,6 +787,18 @@ fn execute(run: &mut Run<'_>, step: &Step) -> Result<StepOut, Fail> {
             expand(&target.name, &z)
         }
         StepKind::Reduce {
+            state: true,
+            target,
+            order,
+            method,
+            options,
+            result,
+        } => {
+            let result = reduce_name(target, *order, result);
+            reduce_state(run, target, *order as usize, *method, options, &result)
+        }
+        StepKind::Reduce {
+            state: false,
             target,
             order,
             method,
@@ -1286,15 +1325,13 @@ fn expand(name: &str, z: &Rf) -> Result<StepOut, Fail> {
 // reduce
 // ---------------------------------------------------------------------------------------------
 
-fn reduce(
-    run: &mut Run<'_>,
-    name: &str,
-    z: &Rf,
+/// The options of a `reduce` step (shared by the function and the `state of` forms).
+fn reduce_options(
+    run: &Run<'_>,
     order: usize,
     method: Option<ReductionMethod>,
     options: &[Argument],
-    result: &str,
-) -> Result<StepOut, Fail> {
+) -> Result<ReduceOptions, Fail> {
     let mut stable_part_only = false;
     for (option, value) in step_options(run, "reduce", builtins::REDUCE_OPTIONS, options)? {
         if let (StepOptionId::StablePart, OptionValue::Number(v)) = (option, value) {
@@ -1306,23 +1343,153 @@ fn reduce(
         ReductionMethod::PositiveRealBalanced => ReduceMethod::PositiveReal,
         ReductionMethod::MatchDc => ReduceMethod::MatchDc,
     };
-    let opts = ReduceOptions {
+    Ok(ReduceOptions {
         order: OrderChoice::Fixed(order),
         method,
         stable_part_only,
+    })
+}
+
+/// A reduction error, with the hint for an unstable system.
+fn reduce_fail(e: crate::reduction::ReductionError) -> Fail {
+    use crate::reduction::ReductionError::{MarginallyStable, Unstable};
+    let unstable = matches!(e, Unstable { .. } | MarginallyStable { .. });
+    let mut fail = Fail::from(e);
+    if unstable {
+        fail.message
+            .push_str("; `stable_part = 1` reduces the stable part and keeps the rest");
+    }
+    fail
+}
+
+fn reduce_method_name(method: ReduceMethod) -> &'static str {
+    match method {
+        ReduceMethod::Balanced => "square-root balanced truncation",
+        ReduceMethod::MatchDc => "balanced singular perturbation",
+        ReduceMethod::PositiveReal => "positive-real balanced truncation",
+    }
+}
+
+/// `reduce state of GRAPH to order N`: the bond graph's port state equations, reduced (MIMO).
+fn reduce_state(
+    run: &mut Run<'_>,
+    target: &crate::lang::ast::Ident,
+    order: usize,
+    method: Option<ReductionMethod>,
+    options: &[Argument],
+    result: &str,
+) -> Result<StepOut, Fail> {
+    let opts = reduce_options(run, order, method, options)?;
+    let loaded = run.loaded;
+    let name = &target.name;
+    let ports =
+        derive::port_state_space(&loaded.model, &loaded.elab, name).map_err(|e| Fail {
+            span: Some(target.span),
+            ..Fail::from(e)
+        })?;
+    let report = crate::reduction::reduce_report(&ports.system, &opts, &MeasureOptions::default())
+        .map_err(reduce_fail)?;
+    let method_name = reduce_method_name(opts.method);
+    let hinf = report.hinf_error;
+    let verdict = match (&report.passivity, &report.passivity_not_tested) {
+        (Some(v), _) if v.positive_real => format!("positive real ({})", v.why),
+        (Some(v), _) => format!("NOT positive real ({})", v.why),
+        (None, Some(why)) => format!("not tested: {why}"),
+        (None, None) => "not tested".to_string(),
     };
+    let text = render_state_reduction(&ports, &report, method_name, result, &verdict);
+    Ok(StepOut {
+        summary: format!(
+            "reduced the state equations of `{name}` ({} states, {} inputs) to order {} as `{result}` (bound {}, achieved {}; {})",
+            ports.states.len(),
+            ports.inputs.len(),
+            report.order,
+            format_f64(report.error_bound, 3),
+            hinf.map_or("not measured".to_string(), |h| format_f64(h.value, 3)),
+            match &report.passivity {
+                Some(v) if v.positive_real => "positive real",
+                Some(_) => "not positive real",
+                None => "passivity not tested",
+            }
+        ),
+        text,
+        result: StepResult::StateReduction(Box::new(StateReductionResult {
+            target: name.clone(),
+            result: result.to_string(),
+            method_name,
+            states: ports.states,
+            inputs: ports.inputs,
+            outputs: ports.outputs,
+            report,
+        })),
+    })
+}
+
+/// The text section of `reduce state of`.
+fn render_state_reduction(
+    ports: &derive::PortStateSpace,
+    report: &crate::reduction::ReductionReport,
+    method_name: &str,
+    result: &str,
+    verdict: &str,
+) -> String {
+    let list = |v: &[f64], digits: usize| {
+        v.iter()
+            .map(|x| format_f64(*x, digits))
+            .collect::<Vec<_>>()
+            .join(", ")
+    };
+    let mut text = format!(
+        "{method_name} of the state equations of `{}` ({} states) to order {} as `{result}` (f64)\n",
+        ports.graph,
+        ports.states.len(),
+        report.order
+    );
+    text.push_str(&format!(
+        "u = ({}); y = ({}) (each input with its power-conjugate output)\n",
+        ports.inputs.join(", "),
+        ports.outputs.join(", ")
+    ));
+    text.push_str(&format!("Hankel singular values: [{}]\n", list(&report.hsv, 5)));
+    text.push_str(&format!(
+        "a priori bound = {}",
+        format_f64(report.error_bound, 5)
+    ));
+    match &report.hinf_error {
+        Some(h) => text.push_str(&format!(
+            "; achieved H-inf error = {} at w = {} rad/s (certified upper bound {})\n",
+            format_f64(h.value, 5),
+            format_f64(h.omega, 4),
+            format_f64(h.upper, 5)
+        )),
+        None => text.push('\n'),
+    }
+    let r = &report.reduced;
+    for (label, m) in [("A", &r.A), ("B", &r.B), ("C", &r.C), ("D", &r.D)] {
+        text.push_str(&format!("{label}_{result} ({} x {}):\n", m.nrows(), m.ncols()));
+        for i in 0..m.nrows() {
+            let row: Vec<f64> = (0..m.ncols()).map(|j| m[(i, j)]).collect();
+            text.push_str(&format!("  [{}]\n", list(&row, 6)));
+        }
+    }
+    text.push_str(&format!("passivity of `{result}`: {verdict}\n"));
+    text
+}
+
+fn reduce(
+    run: &mut Run<'_>,
+    name: &str,
+    z: &Rf,
+    order: usize,
+    method: Option<ReductionMethod>,
+    options: &[Argument],
+    result: &str,
+) -> Result<StepOut, Fail> {
+    let opts = reduce_options(run, order, method, options)?;
+    let method = opts.method;
     let g = z.map_f64();
     let reduction =
-        reduce_transfer_function(&g, &opts, &MeasureOptions::default()).map_err(|e| {
-            use crate::reduction::ReductionError::{MarginallyStable, Unstable};
-            let unstable = matches!(e, Unstable { .. } | MarginallyStable { .. });
-            let mut fail = Fail::from(e);
-            if unstable {
-                fail.message
-                    .push_str("; `stable_part = 1` reduces the stable part and keeps the rest");
-            }
-            fail
-        })?;
+        reduce_transfer_function(&g, &opts, &MeasureOptions::default()).map_err(reduce_fail)?;
     let out = &reduction.report;
     let hinf = out
         .hinf_error
@@ -1334,11 +1501,7 @@ fn reduce(
     run.from_float.insert(result.to_string(), true);
     let exact_pr = crate::passivity::is_positive_real(&reduced);
     let lead = rd[0];
-    let method_name = match method {
-        ReduceMethod::Balanced => "square-root balanced truncation",
-        ReduceMethod::MatchDc => "balanced singular perturbation",
-        ReduceMethod::PositiveReal => "positive-real balanced truncation",
-    };
+    let method_name = reduce_method_name(method);
     let mut text = format!("{method_name} of `{name}` to order {order} (f64)\n");
     text.push_str(&format!(
         "Hankel singular values: [{}]\n",
