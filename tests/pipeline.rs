@@ -458,3 +458,59 @@ fn the_analogy_and_stable_part_options_change_the_result() {
     assert_eq!(step["kept_states"], 1, "{step:#}");
     assert_eq!(step["den"].as_array().unwrap().len(), 3, "{step:#}");
 }
+
+/// `reduce state of GRAPH`: the checker wants a bond graph, the runner reduces the two-port's
+/// state equations (two inputs, two outputs) and reports the reduced matrices, the bound, the
+/// measured error and the passivity verdict.
+#[test]
+fn reduce_state_of_a_bond_graph_reduces_its_port_state_equations() {
+    let graph = "cauer 1
+bondgraph lad domain electrical {
+  Se V1 ; 1 a ; R R1 = 1 ; I L1 = 1 ; 0 b ; C C1 = 1 ; 1 c ; R R2 = 2 ; I L2 = 1/2
+  0 d ; C C2 = 2 ; 1 e ; I L3 = 1 ; R R3 = 1 ; Se V2
+  bond V1 -> a ; bond a -> R1 ; bond a -> L1 ; bond a -> b ; bond b -> C1 ; bond b -> c
+  bond c -> R2 ; bond c -> L2 ; bond c -> d ; bond d -> C2 ; bond d -> e ; bond e -> L3
+  bond e -> R3 ; bond e -> V2
+}
+chain ch domain electrical {
+  series 1
+}
+param Z = 1 + 1/s
+";
+    let source = format!("{graph}derive state of lad\nreduce state of lad to order 2 as Lr\n");
+    let check = model::check("t.bg", &source);
+    assert!(
+        check.diagnostics.iter().all(|d| !d.is_error()),
+        "{:#?}",
+        check.diagnostics
+    );
+    let report = run_source(&source);
+    assert!(report.succeeded(), "{:#?}", report.steps);
+    let json = serde_json::to_value(&report).unwrap();
+    let step = &json["steps"][1]["result"];
+    assert_eq!(step["kind"], "state_reduction", "{step:#}");
+    assert_eq!(step["inputs"], serde_json::json!(["V1", "V2"]), "{step:#}");
+    assert_eq!(step["hsv"].as_array().unwrap().len(), 5, "{step:#}");
+    assert_eq!(step["A"].as_array().unwrap().len(), 2, "{step:#}");
+    assert_eq!(step["D"].as_array().unwrap().len(), 2, "{step:#}");
+    let measured = step["hinf_error"]["value"].as_f64().unwrap();
+    let bound = step["error_bound"].as_f64().unwrap();
+    assert!(measured > 0.0 && measured <= bound * (1.0 + 1e-9), "{step:#}");
+    assert!(step["hinf_error"]["upper"].as_f64().unwrap() >= measured);
+    assert!(step["passivity"]["positive_real"].is_boolean(), "{step:#}");
+    let text = model::render_text(&report);
+    assert!(text.contains("A_Lr (2 x 2)"), "{text}");
+    // The target of `reduce state of` is a bond graph: a chain or a function is refused.
+    for target in ["ch", "Z", "nothing"] {
+        let source = format!("{graph}reduce state of {target} to order 1\n");
+        let check = model::check("t.bg", &source);
+        assert!(
+            check
+                .diagnostics
+                .iter()
+                .any(|d| d.is_error() && d.message.contains("bond graph")),
+            "{target}: {:#?}",
+            check.diagnostics
+        );
+    }
+}

@@ -330,3 +330,55 @@ fn dense_and_sparse_hankel_singular_values_agree_on_the_rc_line() {
         }
     }
 }
+
+/// A two-port RLC ladder as a bond graph: a voltage source at each end (the one at port 2 with
+/// its bond pointing into it), five storage elements.
+const LADDER_BG: &str = "cauer 1
+bondgraph lad domain electrical {
+  Se V1 ; 1 a ; R R1 = 1 ; I L1 = 1 ; 0 b ; C C1 = 1 ; 1 c ; R R2 = 2 ; I L2 = 1/2
+  0 d ; C C2 = 2 ; 1 e ; I L3 = 1 ; R R3 = 1 ; Se V2
+  bond V1 -> a ; bond a -> R1 ; bond a -> L1 ; bond a -> b ; bond b -> C1 ; bond b -> c
+  bond c -> R2 ; bond c -> L2 ; bond c -> d ; bond d -> C2 ; bond d -> e ; bond e -> L3
+  bond e -> R3 ; bond e -> V2
+}
+";
+
+/// The port state equations of a bond graph two-port (`reduce state of`): square, with the
+/// power-conjugate outputs signed so that the admittance matrix of a passive graph is positive
+/// real (the flow at port 2 is taken out of the source although its bond points into it), and
+/// their MIMO reduction with a measured error within the bound.
+#[test]
+fn a_bond_graph_two_port_is_reduced_as_a_mimo_system() {
+    let loaded = cauer::model::load("lad.bg", LADDER_BG).unwrap_or_else(|e| panic!("{e}"));
+    let ports =
+        cauer::model::derive::port_state_space(&loaded.model, &loaded.elab, "lad").unwrap();
+    assert_eq!(ports.inputs, ["V1", "V2"]);
+    assert_eq!(ports.states.len(), 5);
+    assert!(ports.outputs[1].starts_with('-'), "{:?}", ports.outputs);
+    let sys = &ports.system;
+    // At DC the inductors short the capacitors' branches out: Y(0) is the conductance matrix
+    // of the resistive path R1 + R2 + R3 = 4 ohm between the ports, with both flows entering.
+    let y0 = sys.dc_gain();
+    let g = 1.0 / 4.0;
+    for (i, j, want) in [(0, 0, g), (0, 1, -g), (1, 0, -g), (1, 1, g)] {
+        assert!((y0[(i, j)] - want).abs() < 1e-12, "Y0[{i},{j}] = {}", y0[(i, j)]);
+    }
+    let full = passivity_verdict(sys).unwrap();
+    assert!(full.positive_real, "{full:?}");
+    let opts = ReduceOptions {
+        order: OrderChoice::Fixed(3),
+        method: ReduceMethod::Balanced,
+        stable_part_only: false,
+    };
+    let rep = reduce_report(sys, &opts, &MeasureOptions::default()).unwrap();
+    assert_eq!(rep.hsv.len(), 5);
+    assert_eq!((rep.reduced.A.nrows(), rep.reduced.B.ncols()), (3, 2));
+    assert_eq!(rep.reduced.C.nrows(), 2);
+    let h = rep.hinf_error.unwrap();
+    assert!(h.value <= rep.error_bound * (1.0 + 1e-9) && h.upper >= h.value);
+    // The measured error is the largest singular value of the 2 x 2 difference at its peak.
+    let err = sys.difference(&rep.reduced).unwrap();
+    let dense = sigma_max_dense(&err, h.omega);
+    assert!((dense - h.value).abs() <= 1e-9 * h.value, "{dense} vs {}", h.value);
+    assert!(rep.passivity.is_some(), "{:?}", rep.passivity_not_tested);
+}

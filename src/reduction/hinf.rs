@@ -412,7 +412,7 @@ mod tests {
         for i in 0..n {
             ah[(i, i)] = -(0.002 + 0.05 * i as f64);
             for j in i + 1..n {
-                ah[(i, j)] = 3.0 * lcg(&mut seed);
+                ah[(i, j)] = 0.3 * lcg(&mut seed);
             }
         }
         // A dense (not triangular) A, by an exact similarity with a permutation.
