@@ -263,17 +263,17 @@ impl SchurResponse {
                 }
                 self.solve_original(s, &r, &mut tmp, &mut dx);
                 let (mut dmax, mut xmax) = (0.0f64, 0.0f64);
-                for i in 0..n {
-                    let (hre, lre) = two_sum(xh[i].re, dx[i].re);
-                    let (hre, lre) = two_sum(hre, lre + xl[i].re);
-                    let (him, lim) = two_sum(xh[i].im, dx[i].im);
-                    let (him, lim) = two_sum(him, lim + xl[i].im);
-                    xh[i] = c64::new(hre, him);
-                    xl[i] = c64::new(lre, lim);
-                    dmax = dmax.max(dx[i].norm());
-                    xmax = xmax.max(xh[i].norm());
+                for ((h, l), d) in xh.iter_mut().zip(xl.iter_mut()).zip(&dx) {
+                    let (hre, lre) = two_sum(h.re, d.re);
+                    let (hre, lre) = two_sum(hre, lre + l.re);
+                    let (him, lim) = two_sum(h.im, d.im);
+                    let (him, lim) = two_sum(him, lim + l.im);
+                    *h = c64::new(hre, him);
+                    *l = c64::new(lre, lim);
+                    dmax = dmax.max(d.norm());
+                    xmax = xmax.max(h.norm());
                 }
-                if !(dmax > 1e-30 * xmax) {
+                if dmax <= 1e-30 * xmax || !dmax.is_finite() {
                     // Converged to double-double accuracy (or the correction is not finite).
                     break;
                 }
@@ -281,11 +281,11 @@ impl SchurResponse {
             for i in 0..p {
                 let row = &self.c0[i * n..(i + 1) * n];
                 let (mut re, mut im) = (Acc::default(), Acc::default());
-                for k in 0..n {
-                    re.add_prod(row[k], xh[k].re);
-                    re.add_prod(row[k], xl[k].re);
-                    im.add_prod(row[k], xh[k].im);
-                    im.add_prod(row[k], xl[k].im);
+                for ((ck, h), l) in row.iter().zip(&xh).zip(&xl) {
+                    re.add_prod(*ck, h.re);
+                    re.add_prod(*ck, l.re);
+                    im.add_prod(*ck, h.im);
+                    im.add_prod(*ck, l.im);
                 }
                 if sign < 0.0 {
                     re = Acc { s: -re.s, c: -re.c };
