@@ -495,7 +495,10 @@ param Z = 1 + 1/s
     assert_eq!(step["D"].as_array().unwrap().len(), 2, "{step:#}");
     let measured = step["hinf_error"]["value"].as_f64().unwrap();
     let bound = step["error_bound"].as_f64().unwrap();
-    assert!(measured > 0.0 && measured <= bound * (1.0 + 1e-9), "{step:#}");
+    assert!(
+        measured > 0.0 && measured <= bound * (1.0 + 1e-9),
+        "{step:#}"
+    );
     assert!(step["hinf_error"]["upper"].as_f64().unwrap() >= measured);
     assert!(step["passivity"]["positive_real"].is_boolean(), "{step:#}");
     let text = model::render_text(&report);

@@ -350,8 +350,7 @@ bondgraph lad domain electrical {
 #[test]
 fn a_bond_graph_two_port_is_reduced_as_a_mimo_system() {
     let loaded = cauer::model::load("lad.bg", LADDER_BG).unwrap_or_else(|e| panic!("{e}"));
-    let ports =
-        cauer::model::derive::port_state_space(&loaded.model, &loaded.elab, "lad").unwrap();
+    let ports = cauer::model::derive::port_state_space(&loaded.model, &loaded.elab, "lad").unwrap();
     assert_eq!(ports.inputs, ["V1", "V2"]);
     assert_eq!(ports.states.len(), 5);
     assert!(ports.outputs[1].starts_with('-'), "{:?}", ports.outputs);
@@ -361,7 +360,11 @@ fn a_bond_graph_two_port_is_reduced_as_a_mimo_system() {
     let y0 = sys.dc_gain();
     let g = 1.0 / 4.0;
     for (i, j, want) in [(0, 0, g), (0, 1, -g), (1, 0, -g), (1, 1, g)] {
-        assert!((y0[(i, j)] - want).abs() < 1e-12, "Y0[{i},{j}] = {}", y0[(i, j)]);
+        assert!(
+            (y0[(i, j)] - want).abs() < 1e-12,
+            "Y0[{i},{j}] = {}",
+            y0[(i, j)]
+        );
     }
     let full = passivity_verdict(sys).unwrap();
     assert!(full.positive_real, "{full:?}");
@@ -379,6 +382,10 @@ fn a_bond_graph_two_port_is_reduced_as_a_mimo_system() {
     // The measured error is the largest singular value of the 2 x 2 difference at its peak.
     let err = sys.difference(&rep.reduced).unwrap();
     let dense = sigma_max_dense(&err, h.omega);
-    assert!((dense - h.value).abs() <= 1e-9 * h.value, "{dense} vs {}", h.value);
+    assert!(
+        (dense - h.value).abs() <= 1e-9 * h.value,
+        "{dense} vs {}",
+        h.value
+    );
     assert!(rep.passivity.is_some(), "{:?}", rep.passivity_not_tested);
 }

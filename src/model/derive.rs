@@ -491,9 +491,13 @@ pub fn port_state_space(
     // The output row, its sign and its name for each input.
     let mut rows = Vec::with_capacity(ss.inputs.len());
     for name in &ss.inputs {
-        let node = g.nodes.iter().position(|n| &n.name == name).ok_or_else(|| {
-            ModelError::Unsupported(format!("input `{name}` is not a node of `{graph}`"))
-        })?;
+        let node = g
+            .nodes
+            .iter()
+            .position(|n| &n.name == name)
+            .ok_or_else(|| {
+                ModelError::Unsupported(format!("input `{name}` is not a node of `{graph}`"))
+            })?;
         let b = g
             .bonds
             .iter()
@@ -527,8 +531,12 @@ pub fn port_state_space(
     let system = crate::reduction::StateSpace {
         A: mat(n, n, &|i, j| number(&ss.a[i][j], "A"))?,
         B: mat(n, m, &|i, j| number(&ss.b[i][j], "B"))?,
-        C: mat(m, n, &|i, j| Ok(rows[i].1 * number(&ss.c[rows[i].0][j], "C")?))?,
-        D: mat(m, m, &|i, j| Ok(rows[i].1 * number(&ss.d[rows[i].0][j], "D")?))?,
+        C: mat(m, n, &|i, j| {
+            Ok(rows[i].1 * number(&ss.c[rows[i].0][j], "C")?)
+        })?,
+        D: mat(m, m, &|i, j| {
+            Ok(rows[i].1 * number(&ss.d[rows[i].0][j], "D")?)
+        })?,
     };
     Ok(PortStateSpace {
         graph: graph.to_string(),

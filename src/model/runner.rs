@@ -1511,11 +1511,10 @@ fn reduce_state(
     let opts = reduce_options(run, order, method, options)?;
     let loaded = run.loaded;
     let name = &target.name;
-    let ports =
-        derive::port_state_space(&loaded.model, &loaded.elab, name).map_err(|e| Fail {
-            span: Some(target.span),
-            ..Fail::from(e)
-        })?;
+    let ports = derive::port_state_space(&loaded.model, &loaded.elab, name).map_err(|e| Fail {
+        span: Some(target.span),
+        ..Fail::from(e)
+    })?;
     let report = crate::reduction::reduce_report(&ports.system, &opts, &MeasureOptions::default())
         .map_err(reduce_fail)?;
     let method_name = reduce_method_name(opts.method);
@@ -1579,7 +1578,10 @@ fn render_state_reduction(
         ports.inputs.join(", "),
         ports.outputs.join(", ")
     ));
-    text.push_str(&format!("Hankel singular values: [{}]\n", list(&report.hsv, 5)));
+    text.push_str(&format!(
+        "Hankel singular values: [{}]\n",
+        list(&report.hsv, 5)
+    ));
     text.push_str(&format!(
         "a priori bound = {}",
         format_f64(report.error_bound, 5)
@@ -1595,7 +1597,11 @@ fn render_state_reduction(
     }
     let r = &report.reduced;
     for (label, m) in [("A", &r.A), ("B", &r.B), ("C", &r.C), ("D", &r.D)] {
-        text.push_str(&format!("{label}_{result} ({} x {}):\n", m.nrows(), m.ncols()));
+        text.push_str(&format!(
+            "{label}_{result} ({} x {}):\n",
+            m.nrows(),
+            m.ncols()
+        ));
         for i in 0..m.nrows() {
             let row: Vec<f64> = (0..m.ncols()).map(|j| m[(i, j)]).collect();
             text.push_str(&format!("  [{}]\n", list(&row, 6)));

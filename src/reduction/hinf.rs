@@ -454,7 +454,10 @@ mod tests {
         .unwrap();
         let plain = resp.sigma_max(0.0);
         let refined = resp.sigma_max_refined(0.0, REFINE_STEPS);
-        let (e_plain, e_ref) = ((plain - delta).abs() / delta, (refined - delta).abs() / delta);
+        let (e_plain, e_ref) = (
+            (plain - delta).abs() / delta,
+            (refined - delta).abs() / delta,
+        );
         // The test is only meaningful when double precision is visibly off.
         assert!(e_plain > 1e-10, "plain error {e_plain:e}");
         assert!(e_ref < 1e-13, "refined error {e_ref:e} (plain {e_plain:e})");
