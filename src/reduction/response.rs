@@ -80,6 +80,25 @@ fn two_sum(a: f64, b: f64) -> (f64, f64) {
     (s, (a - (s - bb)) + (b - bb))
 }
 
+/// Veltkamp's splitting of `a` into two halves of 26 bits, `a = hi + lo` exactly.
+#[inline(always)]
+fn split(a: f64) -> (f64, f64) {
+    let c = 134_217_729.0 * a;
+    let hi = c - (c - a);
+    (hi, a - hi)
+}
+
+/// `a b = p + e` exactly (Dekker's TwoProduct; plain multiplications and additions, so it is
+/// inlined and vectorized where `f64::mul_add` would be a library call without a compile-time
+/// FMA target feature).
+#[inline(always)]
+fn two_prod(a: f64, b: f64) -> (f64, f64) {
+    let p = a * b;
+    let (ah, al) = split(a);
+    let (bh, bl) = split(b);
+    (p, ((ah * bh - p) + ah * bl + al * bh) + al * bl)
+}
+
 /// A compensated accumulator (Ogita-Rump-Oishi `Dot2`): the sum of the terms added is
 /// `s + c` with an error of about `eps^2` times the sum of their moduli.
 #[derive(Debug, Clone, Copy, Default)]
@@ -96,10 +115,9 @@ impl Acc {
         self.c += e;
     }
 
-    /// Adds the exact product `a b` (its rounding error by a fused multiply-add).
+    /// Adds the exact product `a b` (its rounding error by Dekker's TwoProduct).
     fn add_prod(&mut self, a: f64, b: f64) {
-        let p = a * b;
-        let ep = a.mul_add(b, -p);
+        let (p, ep) = two_prod(a, b);
         let (s, e) = two_sum(self.s, p);
         self.s = s;
         self.c += e + ep;
