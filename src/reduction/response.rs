@@ -32,6 +32,9 @@
 //! double-double too, and only the difference is rounded to `f64`. While
 //! `eps cond(sI - A) < 1` each step gains a factor `eps cond` in accuracy, so two or three steps
 //! give `x` to well beyond double precision and the difference to about `eps` relative.
+//! The exact products of the residuals come from Dekker's TwoProduct (Veltkamp splitting); it
+//! overflows for entries above about `1e300`, and a non-finite refined value is never returned
+//! ([`super::hinf`] keeps the double-precision one then).
 //!
 //! # References
 //! - A. J. Laub, "Efficient multivariable frequency response computations", IEEE TAC 26 (1981).
