@@ -90,6 +90,10 @@ struct Checker<'m> {
     diagnostics: Vec<Diagnostic>,
     /// Inferred dimension of each parameter.
     param_dims: HashMap<&'m str, Dim>,
+    /// How many "did you mean" searches are left (`limits::MAX_SUGGESTIONS`).
+    suggestions_left: usize,
+    /// The parameter names, for lookups in constant time (a file of 20,000 parameters).
+    param_set: HashSet<&'m str>,
 }
 
 fn hint_for(suggestion: &Option<String>) -> Option<String> {
@@ -102,7 +106,18 @@ impl<'m> Checker<'m> {
             model,
             diagnostics: Vec::new(),
             param_dims: HashMap::new(),
+            suggestions_left: crate::limits::MAX_SUGGESTIONS,
+            param_set: model.params.iter().map(|p| p.name.name.as_str()).collect(),
         }
+    }
+
+    /// Takes one "did you mean" search from the budget; `false` once it is spent.
+    fn may_suggest(&mut self) -> bool {
+        if self.suggestions_left == 0 {
+            return false;
+        }
+        self.suggestions_left -= 1;
+        true
     }
 
     fn push(&mut self, d: Diagnostic) {
@@ -189,6 +204,11 @@ impl<'m> Checker<'m> {
                     result.as_ref()
                 }
                 _ => None,
+            }))
+            // A fit names its data set and, with `as`, its function too.
+            .chain(m.steps.iter().flat_map(|s| match &s.kind {
+                StepKind::Fit { name, result, .. } => vec![name].into_iter().chain(result),
+                _ => vec![].into_iter().chain(&None),
             }))
             .collect();
         let mut sorted = names;
@@ -485,7 +505,7 @@ impl<'m> Checker<'m> {
             if let Some(d) = self.param_dims.get(first.name.as_str()) {
                 return *d;
             }
-            if self.model.param(&first.name).is_some() {
+            if self.param_set.contains(first.name.as_str()) {
                 // A parameter in a cycle, already reported.
                 return Dim::Opaque;
             }
@@ -496,9 +516,13 @@ impl<'m> Checker<'m> {
                     }
                 }
             }
-            let mut candidates: Vec<&str> = self.param_names().collect();
-            candidates.extend(builtins::RESERVED);
-            let suggestion = closest(&first.name, candidates);
+            let suggestion = if self.may_suggest() {
+                let mut candidates: Vec<&str> = self.param_names().collect();
+                candidates.extend(builtins::RESERVED);
+                closest(&first.name, candidates)
+            } else {
+                None
+            };
             let hint = hint_for(&suggestion)
                 .unwrap_or_else(|| format!("declare it with `param {} = ...`", first.name));
             self.push(
@@ -1003,7 +1027,11 @@ impl<'m> Checker<'m> {
         for b in &g.bonds {
             for end in [&b.from, &b.to] {
                 if !nodes.contains(end.name.as_str()) {
-                    let suggestion = closest(&end.name, nodes.iter().copied());
+                    let suggestion = if self.may_suggest() {
+                        closest(&end.name, nodes.iter().copied())
+                    } else {
+                        None
+                    };
                     let hint = hint_for(&suggestion).unwrap_or_else(|| {
                         format!(
                             "declare `{}` as an element or junction of `{}`",
@@ -1365,7 +1393,11 @@ impl<'m> Checker<'m> {
                 );
             }
             None => {
-                let suggestion = closest(&ident.name, candidates.iter().copied());
+                let suggestion = if self.may_suggest() {
+                    closest(&ident.name, candidates.iter().copied())
+                } else {
+                    None
+                };
                 let hint = hint_for(&suggestion).or(extra).unwrap_or_else(|| {
                     if candidates.is_empty() {
                         format!("this model has no {expected} yet")
@@ -1561,6 +1593,7 @@ impl<'m> Checker<'m> {
                     self.result_target(target, &results);
                     self.reference(reference);
                 }
+                StepKind::Fit { file, options, .. } => self.fit_options(file, options),
             }
             if let Some(r) = step.kind.result() {
                 results.push(r.name.as_str());
@@ -1702,6 +1735,100 @@ impl<'m> Checker<'m> {
             return;
         }
         self.unknown_item(target, "result of an earlier step", results.to_vec(), None);
+    }
+
+    /// Checks a `fit` statement's file name and options: `order` and `tol` exclude each other,
+    /// no option is repeated, the order is between 1 and [`crate::limits::MAX_FIT_ORDER`], the
+    /// tolerance is a positive number below 1.
+    fn fit_options(&mut self, file: &DataFile, options: &[FitOption]) {
+        if file.path.trim().is_empty() {
+            self.push(
+                Diagnostic::new(
+                    DiagnosticKind::InvalidValue {
+                        what: "the data file".into(),
+                        found: file.path.clone(),
+                        expected: "a file name".into(),
+                    },
+                    file.span,
+                )
+                .with_hint("write the data file's path relative to the model file, as in `from \"strut.csv\"`"),
+            );
+        }
+        let mut seen: Vec<&FitOption> = Vec::new();
+        for option in options {
+            let clash = seen.iter().find(|o| {
+                o.kind.keyword() == option.kind.keyword()
+                    || matches!(
+                        (&o.kind, &option.kind),
+                        (FitOptionKind::Order(_), FitOptionKind::Tolerance(_))
+                            | (FitOptionKind::Tolerance(_), FitOptionKind::Order(_))
+                    )
+            });
+            if let Some(first) = clash {
+                let hint = if first.kind.keyword() == option.kind.keyword() {
+                    "remove one of them".to_string()
+                } else {
+                    "give the number of poles (`order N`) or an error target (`tol E`), not both"
+                        .to_string()
+                };
+                self.push(
+                    Diagnostic::new(
+                        DiagnosticKind::ConflictingOption {
+                            option: option.kind.keyword().into(),
+                            with: first.kind.keyword().into(),
+                            first: first.span,
+                        },
+                        option.span,
+                    )
+                    .with_hint(hint),
+                );
+                continue;
+            }
+            seen.push(option);
+            match &option.kind {
+                FitOptionKind::Order(n) => {
+                    if *n == 0 || *n as usize > crate::limits::MAX_FIT_ORDER {
+                        self.push(
+                            Diagnostic::new(
+                                DiagnosticKind::InvalidValue {
+                                    what: "the fit order".into(),
+                                    found: n.to_string(),
+                                    expected: format!(
+                                        "between 1 and {} (`cauer::limits::MAX_FIT_ORDER`)",
+                                        crate::limits::MAX_FIT_ORDER
+                                    ),
+                                },
+                                option.span,
+                            )
+                            .with_hint("the order is the number of poles of the fitted model"),
+                        );
+                    }
+                }
+                FitOptionKind::Tolerance(text) => {
+                    // The literal is read as the runner reads it, the nearest `f64`.
+                    let ok = text
+                        .parse::<f64>()
+                        .is_ok_and(|t| t.is_finite() && t > 0.0 && t < 1.0);
+                    if !ok {
+                        self.push(
+                            Diagnostic::new(
+                                DiagnosticKind::InvalidValue {
+                                    what: "the fit tolerance".into(),
+                                    found: text.clone(),
+                                    expected: "a positive number below 1".into(),
+                                },
+                                option.span,
+                            )
+                            .with_hint(
+                                "the tolerance is the relative rms error to reach, such as \
+                                 `tol 1e-3`",
+                            ),
+                        );
+                    }
+                }
+                FitOptionKind::Passive => {}
+            }
+        }
     }
 
     /// Checks the named options of a step (`realize Z kt = 100`, `reduce Z to order 2

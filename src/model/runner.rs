@@ -6,6 +6,11 @@
 //! marks the names it would have bound as missing: a later step that needs one of them is
 //! skipped (saying which step it depended on), and every other step still runs.
 
+mod fit;
+
+pub use fit::FitResult;
+
+use super::data::{DataSource, NoData};
 use super::eval::eval_response;
 use super::load::{DiagnosticReport, Loaded};
 use super::{derive, figures};
@@ -19,7 +24,7 @@ use crate::lang::ast::{
     ReductionMethod, Span, Step, StepKind,
 };
 use crate::lang::builtins::{self, Scenario, StepOptionId};
-use crate::lang::diagnostic::{line_col, render_at, Severity, Snippet};
+use crate::lang::diagnostic::{render_at_with, Severity, Snippet};
 use crate::lang::units::{self, Quantity};
 use crate::number::{format_f64, Rational, Scalar};
 use crate::poly::{FunctionData, Limit, Poly, RationalFunction};
@@ -300,6 +305,8 @@ pub enum StepResult {
     SeaState(Box<SeaStateResult>),
     /// `compare`.
     Comparison(Box<Comparison>),
+    /// `fit`.
+    Fit(Box<FitResult>),
 }
 
 /// How a step ended.
@@ -423,6 +430,7 @@ impl RunReport {
     pub fn function(&self, name: &str) -> Option<Rf> {
         self.steps.iter().find_map(|s| match s.result() {
             Some(StepResult::Synthesis(r)) if r.unknown == name => Some(r.exact.clone()),
+            Some(StepResult::Fit(r)) if r.result == name => r.exact.clone(),
             Some(StepResult::Reduction(r)) if r.result == name => {
                 let f = RationalFunction::new(
                     Poly::from_descending(r.num.clone()),
@@ -494,6 +502,8 @@ struct StepOut {
 pub(super) struct Run<'a> {
     loaded: &'a Loaded,
     options: &'a RunOptions,
+    /// Where `fit` steps get their data files.
+    data: &'a dyn DataSource,
     /// Named exact functions: synthesized unknowns, reduced models, natural responses.
     functions: BTreeMap<String, Rf>,
     /// Named functions that came from floating-point computation (reduced models).
@@ -552,6 +562,15 @@ impl<'a> Run<'a> {
                     format!("parameter `{name}` is not a function of s alone: {why}"),
                 )
             });
+        }
+        if let Some(StepResult::Fit(f)) = self.results.get(name) {
+            return Err(Fail::at(
+                span,
+                format!(
+                    "`{name}` is a {}-port fit: only a one-port fit is a function of s",
+                    f.fit.model.ports
+                ),
+            ));
         }
         Err(Fail::checkable(
             span,
@@ -632,9 +651,16 @@ fn univariate(v: &SymRational) -> Result<Rf, String> {
 /// assert_eq!(report.steps.len(), 2);
 /// ```
 pub fn run(loaded: &Loaded, options: &RunOptions) -> RunReport {
+    run_with(loaded, options, &NoData)
+}
+
+/// [`run`] with a source of the data files that `fit` steps name (see
+/// [`DataSource`](super::DataSource)); the runner itself reads no file.
+pub fn run_with(loaded: &Loaded, options: &RunOptions, data: &dyn DataSource) -> RunReport {
     let mut run = Run {
         loaded,
         options,
+        data,
         functions: BTreeMap::new(),
         from_float: BTreeMap::new(),
         missing: BTreeMap::new(),
@@ -665,7 +691,7 @@ pub fn run(loaded: &Loaded, options: &RunOptions) -> RunReport {
     let mut comparisons = Vec::new();
     let mut errata: Vec<(&'static str, &'static str)> = Vec::new();
     for (i, step) in model.steps.iter().enumerate() {
-        let (line, column) = line_col(&loaded.source, step.span.start);
+        let (line, column) = loaded.lines.line_col(&loaded.source, step.span.start);
         let statement = loaded
             .source
             .get(step.span.start..step.span.end)
@@ -757,6 +783,7 @@ fn made_by(step: &Step) -> Vec<String> {
             ..
         } => vec![reduce_name(target, *order, result)],
         StepKind::Realize { target, result, .. } => vec![realize_name(target, result)],
+        StepKind::Fit { name, result, .. } => vec![result.as_ref().unwrap_or(name).name.clone()],
         _ => Vec::new(),
     }
 }
@@ -783,8 +810,8 @@ fn realize_name(
 }
 
 fn step_diagnostic(loaded: &Loaded, span: Span, message: &str) -> DiagnosticReport {
-    let (line, column) = line_col(&loaded.source, span.start);
-    let rendered = render_at(
+    let (line, column) = loaded.lines.line_col(&loaded.source, span.start);
+    let rendered = render_at_with(
         &Snippet {
             severity: Severity::Error,
             code: "R001",
@@ -795,6 +822,7 @@ fn step_diagnostic(loaded: &Loaded, span: Span, message: &str) -> DiagnosticRepo
         },
         &loaded.file,
         &loaded.source,
+        &loaded.lines,
     );
     DiagnosticReport {
         severity: "error",
@@ -885,6 +913,15 @@ fn execute(run: &mut Run<'_>, step: &Step) -> Result<StepOut, Fail> {
         } => plot(run, *kind, targets, options, step.span),
         StepKind::Simulate { scenario } => simulate(run, scenario),
         StepKind::Compare { target, reference } => compare(run, target, reference),
+        StepKind::Fit {
+            name,
+            file,
+            options,
+            result,
+        } => {
+            let result = result.as_ref().unwrap_or(name).name.clone();
+            fit::fit_step(run, name, file, options, &result)
+        }
     }
 }
 
