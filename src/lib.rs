@@ -39,6 +39,7 @@ pub mod emit;
 pub mod figures;
 pub mod fit;
 pub mod lang;
+pub mod methods;
 pub mod limits;
 pub mod model;
 pub mod number;

@@ -261,10 +261,10 @@ fn method_names_have_one_spelling_and_old_ones_warn() {
     for (name, m) in Method::NAMES {
         assert_eq!(m.name(), name);
         let p = Method::parse(name).unwrap();
-        assert_eq!((p.method, p.warning), (m, None));
+        assert_eq!((p.value, p.warning), (*m, None));
     }
     let p = Method::parse("bott-duffin").unwrap();
-    assert_eq!(p.method, Method::BottDuffin);
+    assert_eq!(p.value, Method::BottDuffin);
     assert!(p.warning.unwrap().contains("`bott_duffin`"));
     assert!(Method::parse("foster3")
         .unwrap_err()

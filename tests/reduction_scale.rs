@@ -4,7 +4,7 @@
 use cauer::reduction::hinf::sigma_max_dense;
 use cauer::reduction::popov::{passivity_verdict, PassivityTest};
 use cauer::reduction::{
-    reduce_report, MeasureOptions, OrderChoice, ReduceMethod, ReduceOptions, ReductionError,
+    reduce_report, MeasureOptions, OrderChoice, ReductionMethod, ReduceOptions, ReductionError,
     StateSpace,
 };
 use faer::Mat;
@@ -40,7 +40,7 @@ fn rlc_ladder(k: usize, r0: f64) -> StateSpace {
     StateSpace::new(a, b, c, Mat::from_fn(1, 1, |_, _| r0)).unwrap()
 }
 
-fn opts(order: usize, method: ReduceMethod) -> ReduceOptions {
+fn opts(order: usize, method: ReductionMethod) -> ReduceOptions {
     ReduceOptions {
         order: OrderChoice::Fixed(order),
         method,
@@ -55,7 +55,7 @@ fn positive_real_truncation_of_a_ladder_of_order_200_is_positive_real() {
     assert!(full.positive_real, "the ladder itself: {full:?}");
     let rep = reduce_report(
         &sys,
-        &opts(20, ReduceMethod::PositiveReal),
+        &opts(20, ReductionMethod::PositiveRealBalanced),
         &MeasureOptions {
             hinf_error: false,
             passivity: true,
@@ -135,7 +135,7 @@ fn mimo_reduction_with_measured_error() {
         let sys = random_stable(n, m, p, &mut seed);
         let rep = reduce_report(
             &sys,
-            &opts(8, ReduceMethod::Balanced),
+            &opts(8, ReductionMethod::Balanced),
             &MeasureOptions::default(),
         )
         .unwrap();
@@ -167,7 +167,7 @@ fn mimo_reduction_with_measured_error() {
         // Match-DC keeps the DC gain of a MIMO system.
         let dc = reduce_report(
             &sys,
-            &opts(8, ReduceMethod::MatchDc),
+            &opts(8, ReductionMethod::MatchDc),
             &MeasureOptions::default(),
         )
         .unwrap();
@@ -195,7 +195,7 @@ fn bench_system_error_agrees_with_a_dense_sweep() {
     let sys = StateSpace::from_rows(&f.A, &f.B, &f.C, &f.D).unwrap();
     let rep = reduce_report(
         &sys,
-        &opts(12, ReduceMethod::Balanced),
+        &opts(12, ReductionMethod::Balanced),
         &MeasureOptions::default(),
     )
     .unwrap();
@@ -227,7 +227,7 @@ fn bad_input_is_named() {
     .unwrap();
     let e = reduce_report(
         &sys,
-        &opts(1, ReduceMethod::Balanced),
+        &opts(1, ReductionMethod::Balanced),
         &MeasureOptions::default(),
     )
     .unwrap_err();
@@ -239,14 +239,14 @@ fn bad_input_is_named() {
     let sys = random_stable(6, 1, 1, &mut 5);
     let e = reduce_report(
         &sys,
-        &opts(0, ReduceMethod::Balanced),
+        &opts(0, ReductionMethod::Balanced),
         &MeasureOptions::default(),
     )
     .unwrap_err();
     assert_eq!(e, ReductionError::ZeroOrder);
     let e = reduce_report(
         &sys,
-        &opts(7, ReduceMethod::Balanced),
+        &opts(7, ReductionMethod::Balanced),
         &MeasureOptions::default(),
     )
     .unwrap_err();
@@ -370,7 +370,7 @@ fn a_bond_graph_two_port_is_reduced_as_a_mimo_system() {
     assert!(full.positive_real, "{full:?}");
     let opts = ReduceOptions {
         order: OrderChoice::Fixed(3),
-        method: ReduceMethod::Balanced,
+        method: ReductionMethod::Balanced,
         stable_part_only: false,
     };
     let rep = reduce_report(sys, &opts, &MeasureOptions::default()).unwrap();

@@ -101,15 +101,20 @@ pub fn run_check(args: &CheckArgs) -> anyhow::Result<()> {
     Ok(())
 }
 
-/// Runs `cauer tmatrix`.
-pub fn run_tmatrix(args: &TmatrixArgs) -> anyhow::Result<()> {
-    let (file, source) = read_source(&args.file)?;
-    let mode = if args.symbolic {
+/// Reads and loads a model file, with parameters kept symbolic when asked.
+fn load(path: &std::path::Path, symbolic: bool) -> anyhow::Result<model::Loaded> {
+    let (file, source) = read_source(path)?;
+    let mode = if symbolic {
         ParameterMode::Symbolic
     } else {
         ParameterMode::Numeric
     };
-    let loaded = model::load_with(&file, &source, mode).map_err(|e| CliError(e.to_string()))?;
+    Ok(model::load_with(&file, &source, mode).map_err(|e| CliError(e.to_string()))?)
+}
+
+/// Runs `cauer tmatrix`.
+pub fn run_tmatrix(args: &TmatrixArgs) -> anyhow::Result<()> {
+    let loaded = load(&args.file, args.symbolic)?;
     let target = match (&args.chain, &args.graph) {
         (Some(c), _) => Some(derive::Target::Chain(c.clone())),
         (_, Some(g)) => Some(derive::Target::Graph(g.clone())),
@@ -136,13 +141,7 @@ pub fn run_tmatrix(args: &TmatrixArgs) -> anyhow::Result<()> {
 
 /// Runs `cauer state`.
 pub fn run_state(args: &StateArgs) -> anyhow::Result<()> {
-    let (file, source) = read_source(&args.file)?;
-    let mode = if args.symbolic {
-        ParameterMode::Symbolic
-    } else {
-        ParameterMode::Numeric
-    };
-    let loaded = model::load_with(&file, &source, mode).map_err(|e| CliError(e.to_string()))?;
+    let loaded = load(&args.file, args.symbolic)?;
     let transfer = match (&args.input, &args.output) {
         (Some(i), Some(o)) => Some((i.as_str(), o.as_str())),
         _ => None,

@@ -237,7 +237,7 @@ pub fn run(args: &FitArgs) -> anyhow::Result<()> {
             eprintln!("warning: {w}");
         }
         let dom = domain(args);
-        let r = fit::realize_fit(&result, parsed.method, &dom).map_err(|e| anyhow!("{e}"))?;
+        let r = fit::realize_fit(&result, parsed.value, &dom).map_err(|e| anyhow!("{e}"))?;
         let emitted = cauer::emit::Document {
             name: "Z",
             function: &r.function,

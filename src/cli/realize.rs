@@ -202,7 +202,7 @@ pub fn run(args: &RealizeArgs) -> anyhow::Result<()> {
     if let Some(w) = &parsed.warning {
         eprintln!("warning: {w}");
     }
-    let out = render(&z, parsed.method, &domain, format, &args.name)?;
+    let out = render(&z, parsed.value, &domain, format, &args.name)?;
     out!("{out}");
     Ok(())
 }

@@ -17,13 +17,12 @@
 use super::common::outln;
 use super::common::{function_from_text, print_json};
 use anyhow::Context;
-use cauer::lang::ast::ReductionMethod;
 use cauer::number::format_f64;
 use cauer::poly::RationalFunction;
 use cauer::reduction::lradi::{reduce_sparse, AdiOptions};
 use cauer::reduction::sparse::{parse_matrix_market, SparseMatrix, SparseStateSpace};
 use cauer::reduction::{
-    reduce_report, reduce_transfer_function, MeasureOptions, OrderChoice, ReduceMethod,
+    reduce_report, reduce_transfer_function, MeasureOptions, OrderChoice, ReductionMethod,
     ReduceOptions, ReductionError, StateSpace,
 };
 use clap::Args;
@@ -234,15 +233,11 @@ pub fn options(args: &ReduceArgs) -> anyhow::Result<ReduceOptions> {
         }
         (None, None, None) => OrderChoice::LargestGap,
     };
-    let (method, warning) = ReductionMethod::parse(&args.method).map_err(|e| anyhow::anyhow!(e))?;
-    if let Some(w) = warning {
+    let parsed = ReductionMethod::parse(&args.method).map_err(|e| anyhow::anyhow!(e))?;
+    if let Some(w) = parsed.warning {
         eprintln!("warning: {w}");
     }
-    let method = match method {
-        ReductionMethod::Balanced => ReduceMethod::Balanced,
-        ReductionMethod::MatchDc => ReduceMethod::MatchDc,
-        ReductionMethod::PositiveRealBalanced => ReduceMethod::PositiveReal,
-    };
+    let method = parsed.value;
     Ok(ReduceOptions {
         order,
         method,
@@ -395,7 +390,7 @@ pub fn reduce_state_space_json(sys: &StateSpace, args: &ReduceArgs) -> anyhow::R
 pub fn reduce_sparse_json(sys: &SparseStateSpace, args: &ReduceArgs) -> anyhow::Result<Value> {
     let opts = options(args)?;
     anyhow::ensure!(
-        opts.method == ReduceMethod::Balanced && !opts.stable_part_only,
+        opts.method == ReductionMethod::Balanced && !opts.stable_part_only,
         "a sparse A is reduced by balanced truncation only; give --dense for the other methods"
     );
     let adi = AdiOptions {

@@ -784,83 +784,7 @@ pub enum Derivation {
     Causality,
 }
 
-/// A model-reduction method.
-#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
-pub enum ReductionMethod {
-    /// `balanced`: balanced truncation (Moore 1981).
-    Balanced,
-    /// `pr_balanced`: positive-real balanced truncation (Desai and Pal 1984).
-    PositiveRealBalanced,
-    /// `match_dc`: balanced singular perturbation, which keeps the value at `s = 0` (Liu and
-    /// Anderson 1989).
-    MatchDc,
-}
-
-impl ReductionMethod {
-    /// Every method under its one name, the spelling of both the `.bg` language (`reduce Z to
-    /// order 2 method pr_balanced`) and the command line (`cauer reduce --method pr_balanced`).
-    pub const NAMES: [(&'static str, ReductionMethod); 3] = [
-        ("balanced", ReductionMethod::Balanced),
-        ("pr_balanced", ReductionMethod::PositiveRealBalanced),
-        ("match_dc", ReductionMethod::MatchDc),
-    ];
-
-    /// Old command-line spellings that are still accepted, with a warning naming the new one.
-    pub const ALIASES: [(&'static str, ReductionMethod); 2] = [
-        ("positive-real", ReductionMethod::PositiveRealBalanced),
-        ("match-dc", ReductionMethod::MatchDc),
-    ];
-
-    /// The canonical name (`pr_balanced`).
-    pub fn name(self) -> &'static str {
-        Self::NAMES
-            .iter()
-            .find(|(_, m)| *m == self)
-            .map(|(n, _)| *n)
-            .expect("every method is in the table")
-    }
-
-    /// Reads a method name: a canonical name (`Ok((method, None))`), an old spelling
-    /// (`Ok((method, Some(warning)))`), or `Err` with the list of names.
-    pub fn parse(text: &str) -> Result<(ReductionMethod, Option<String>), String> {
-        if let Some((_, m)) = Self::NAMES.iter().find(|(n, _)| *n == text) {
-            return Ok((*m, None));
-        }
-        if let Some((old, m)) = Self::ALIASES.iter().find(|(n, _)| *n == text) {
-            let new = m.name();
-            return Ok((
-                *m,
-                Some(format!(
-                    "`{old}` is an old spelling of the reduction method `{new}`; use `{new}`"
-                )),
-            ));
-        }
-        let names: Vec<&str> = Self::NAMES.iter().map(|(n, _)| *n).collect();
-        Err(format!(
-            "unknown reduction method `{text}`: the methods are {}",
-            names.join(", ")
-        ))
-    }
-}
-
-/// A network form for realization.
-#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
-pub enum RealizationForm {
-    /// `foster1`: series connection of parallel sections (impedance partial fractions).
-    Foster1,
-    /// `foster2`: parallel connection of series sections (admittance partial fractions).
-    Foster2,
-    /// `cauer1`: ladder from continued fraction about infinity.
-    Cauer1,
-    /// `cauer2`: ladder from continued fraction about zero.
-    Cauer2,
-    /// `ladder`: whichever Cauer ladder applies.
-    Ladder,
-    /// `brune`: Brune's cycle with an ideal transformer.
-    Brune,
-    /// `bott_duffin`: the transformerless Bott-Duffin construction.
-    BottDuffin,
-}
+pub use crate::methods::{RealizationMethod, ReductionMethod};
 
 /// A kind of plot.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
@@ -959,7 +883,7 @@ pub enum StepKind {
         /// The function to realize.
         target: Ident,
         /// The network form.
-        form: Option<RealizationForm>,
+        form: Option<RealizationMethod>,
         /// The domain of the network's elements.
         domain: Option<DomainRef>,
         /// Further named options, such as the motor constant `kt = 100`.

@@ -15,6 +15,7 @@
 //!   `docs/language.md` reference describes every statement.
 
 use super::ast::*;
+use crate::methods::Named;
 use super::diagnostic::{closest, Diagnostic, DiagnosticKind};
 use super::parser::{
     build_expr, build_ident, build_path, check_depth, syntax_diagnostic, BgParser, Rule,
@@ -354,6 +355,27 @@ impl Builder<'_> {
             .with_hint(hint),
         );
         None
+    }
+
+    /// An order (`to order 4`, `fit ... order 6`): a whole number that fits in `u32`, or a
+    /// diagnostic.
+    fn order(&mut self, int: &Pair<'_, Rule>) -> Option<u32> {
+        match int.as_str().parse::<u32>() {
+            Ok(n) => Some(n),
+            Err(_) => {
+                let span = self.span(int);
+                self.diagnostics.push(
+                    Diagnostic::new(
+                        DiagnosticKind::NumberTooLarge {
+                            text: int.as_str().into(),
+                        },
+                        span,
+                    )
+                    .with_hint("the order is a small whole number"),
+                );
+                None
+            }
+        }
     }
 
     fn unit(&mut self, pair: Pair<'_, Rule>) -> Unit {
@@ -749,24 +771,9 @@ impl Builder<'_> {
                 let state = rest.iter().any(|p| p.as_rule() == Rule::kw_state);
                 let target = self.ident(idents.next()?);
                 let int = rest.iter().find(|p| p.as_rule() == Rule::int)?;
-                let order = match int.as_str().parse::<u32>() {
-                    Ok(n) => n,
-                    Err(_) => {
-                        let span = self.span(int);
-                        self.diagnostics.push(
-                            Diagnostic::new(
-                                DiagnosticKind::NumberTooLarge {
-                                    text: int.as_str().into(),
-                                },
-                                span,
-                            )
-                            .with_hint("the order is a small whole number"),
-                        );
-                        return None;
-                    }
-                };
+                let order = self.order(int)?;
                 let method = match words.into_iter().next() {
-                    Some(w) => Some(self.option(w, "reduction method", &ReductionMethod::NAMES)?),
+                    Some(w) => Some(self.option(w, "reduction method", ReductionMethod::NAMES)?),
                     None => None,
                 };
                 let options = rest
@@ -796,15 +803,7 @@ impl Builder<'_> {
                                 form = self.option(
                                     p,
                                     "network form",
-                                    &[
-                                        ("foster1", RealizationForm::Foster1),
-                                        ("foster2", RealizationForm::Foster2),
-                                        ("cauer1", RealizationForm::Cauer1),
-                                        ("cauer2", RealizationForm::Cauer2),
-                                        ("ladder", RealizationForm::Ladder),
-                                        ("brune", RealizationForm::Brune),
-                                        ("bott_duffin", RealizationForm::BottDuffin),
-                                    ],
+                                    RealizationMethod::NAMES,
                                 );
                                 ok &= form.is_some();
                             }
@@ -883,25 +882,7 @@ impl Builder<'_> {
                     let mut parts = option.clone().into_inner();
                     let keyword = parts.next()?;
                     let kind = match keyword.as_rule() {
-                        Rule::kw_order => {
-                            let int = parts.next()?;
-                            match int.as_str().parse::<u32>() {
-                                Ok(n) => FitOptionKind::Order(n),
-                                Err(_) => {
-                                    let span = self.span(&int);
-                                    self.diagnostics.push(
-                                        Diagnostic::new(
-                                            DiagnosticKind::NumberTooLarge {
-                                                text: int.as_str().into(),
-                                            },
-                                            span,
-                                        )
-                                        .with_hint("the order is a small whole number"),
-                                    );
-                                    return None;
-                                }
-                            }
-                        }
+                        Rule::kw_order => FitOptionKind::Order(self.order(&parts.next()?)?),
                         Rule::kw_tol => FitOptionKind::Tolerance(parts.next()?.as_str().into()),
                         _ => FitOptionKind::Passive,
                     };

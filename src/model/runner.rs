@@ -20,8 +20,7 @@ use crate::domain::{self, Circuit, Domain, ElectricalMapping, Frame};
 use crate::figures::Curve;
 use crate::figures::FrequencyOptions;
 use crate::lang::ast::{
-    Argument, BinaryOp, Derivation, Expr, ExprKind, Path, PlotKind, RealizationForm,
-    ReductionMethod, Span, Step, StepKind,
+    Argument, BinaryOp, Derivation, Expr, ExprKind, Path, PlotKind, Span, Step, StepKind,
 };
 use crate::lang::builtins::{self, Scenario, StepOptionId};
 use crate::lang::diagnostic::{render_at_with, Severity, Snippet};
@@ -31,7 +30,7 @@ use crate::poly::{FunctionData, Limit, Poly, RationalFunction};
 use crate::published::{self, Subject};
 use crate::realization::{Method, Realization};
 use crate::reduction::{
-    reduce_transfer_function, MeasureOptions, OrderChoice, ReduceMethod, ReduceOptions,
+    reduce_transfer_function, MeasureOptions, OrderChoice, ReductionMethod, ReduceOptions,
 };
 use crate::symbolic::{eval_expr, SymRational};
 use crate::synthesis::{self, Section, Target, UnknownKind};
@@ -1504,11 +1503,7 @@ fn reduce_options(
             stable_part_only = !num_traits::Zero::is_zero(&v);
         }
     }
-    let method = match method.unwrap_or(ReductionMethod::Balanced) {
-        ReductionMethod::Balanced => ReduceMethod::Balanced,
-        ReductionMethod::PositiveRealBalanced => ReduceMethod::PositiveReal,
-        ReductionMethod::MatchDc => ReduceMethod::MatchDc,
-    };
+    let method = method.unwrap_or(ReductionMethod::Balanced);
     Ok(ReduceOptions {
         order: OrderChoice::Fixed(order),
         method,
@@ -1526,14 +1521,6 @@ fn reduce_fail(e: crate::reduction::ReductionError) -> Fail {
             .push_str("; `stable_part = 1` reduces the stable part and keeps the rest");
     }
     fail
-}
-
-fn reduce_method_name(method: ReduceMethod) -> &'static str {
-    match method {
-        ReduceMethod::Balanced => "square-root balanced truncation",
-        ReduceMethod::MatchDc => "balanced singular perturbation",
-        ReduceMethod::PositiveReal => "positive-real balanced truncation",
-    }
 }
 
 /// `reduce state of GRAPH to order N`: the bond graph's port state equations, reduced (MIMO).
@@ -1554,7 +1541,7 @@ fn reduce_state(
     })?;
     let report = crate::reduction::reduce_report(&ports.system, &opts, &MeasureOptions::default())
         .map_err(reduce_fail)?;
-    let method_name = reduce_method_name(opts.method);
+    let method_name = opts.method.description();
     let hinf = report.hinf_error;
     let verdict = match (&report.passivity, &report.passivity_not_tested) {
         (Some(v), _) if v.positive_real => format!("positive real ({})", v.why),
@@ -1676,7 +1663,7 @@ fn reduce(
     }
     let exact_pr = crate::passivity::is_positive_real(&reduced);
     let lead = rd[0];
-    let method_name = reduce_method_name(method);
+    let method_name = method.description();
     let mut text = format!("{method_name} of `{name}` to order {order} (f64)\n");
     text.push_str(&format!(
         "Hankel singular values: [{}]\n",
@@ -1815,21 +1802,12 @@ fn realize(
     run: &mut Run<'_>,
     name: &str,
     z: &Rf,
-    form: Option<RealizationForm>,
+    form: Option<Method>,
     domain: Option<crate::lang::ast::Domain>,
     options: &[Argument],
     result: &str,
 ) -> Result<StepOut, Fail> {
-    let method = match form {
-        None => Method::Auto,
-        Some(RealizationForm::Foster1) => Method::Foster1,
-        Some(RealizationForm::Foster2) => Method::Foster2,
-        Some(RealizationForm::Cauer1) => Method::Cauer1,
-        Some(RealizationForm::Cauer2) => Method::Cauer2,
-        Some(RealizationForm::Ladder) => Method::Ladder,
-        Some(RealizationForm::Brune) => Method::Brune,
-        Some(RealizationForm::BottDuffin) => Method::BottDuffin,
-    };
+    let method = form.unwrap_or(Method::Auto);
     let mut kt = None;
     let mut grounded = false;
     let mut mobility = false;

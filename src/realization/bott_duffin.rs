@@ -167,7 +167,6 @@ fn impedance_form(
         crate::number::fmt_value(&k),
         crate::number::fmt_value(&r0)
     ));
-    let _ = Rational::zero();
     Ok(Network::series(vec![branch_a, branch_b]))
 }
 

@@ -80,7 +80,7 @@ pub use balanced::{
 pub use hinf::{hinf_norm, HinfNorm};
 pub use positive_real::{check_positive_real, positive_real_truncation, PositiveRealCheck};
 pub use reduce::{
-    reduce, reduce_report, reduce_transfer_function, MeasureOptions, ReduceMethod, ReduceOptions,
+    reduce, reduce_report, reduce_transfer_function, MeasureOptions, ReductionMethod, ReduceOptions,
     ReduceOutcome, ReducedFunction, ReductionReport,
 };
 pub use state_space::StateSpace;

@@ -31,17 +31,7 @@ use super::ReductionError;
 use crate::poly::{Poly, RationalFunction};
 use serde::Serialize;
 
-/// The reduction method.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize)]
-#[serde(rename_all = "kebab-case")]
-pub enum ReduceMethod {
-    /// Square-root balanced truncation.
-    Balanced,
-    /// Balanced singular perturbation (matches the DC gain).
-    MatchDc,
-    /// Positive-real balanced truncation (keeps passivity; needs `D + D^T > 0`).
-    PositiveReal,
-}
+pub use crate::methods::ReductionMethod;
 
 /// Options of [`reduce`].
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -49,7 +39,7 @@ pub struct ReduceOptions {
     /// How the order is chosen.
     pub order: OrderChoice,
     /// The method.
-    pub method: ReduceMethod,
+    pub method: ReductionMethod,
     /// Reduce the stable part only and keep the poles on or right of the imaginary axis.
     pub stable_part_only: bool,
 }
@@ -86,7 +76,7 @@ pub enum BoundKind {
 #[derive(Debug, Clone, Serialize)]
 pub struct ReductionReport {
     /// The method.
-    pub method: ReduceMethod,
+    pub method: ReductionMethod,
     /// Order of the reduced stable part.
     pub order: usize,
     /// Order of the minimal realization of the stable part.
@@ -97,7 +87,7 @@ pub struct ReductionReport {
     pub kept_states: usize,
     /// Hankel singular values of the (stable part of the) system, descending.
     pub hsv: Vec<f64>,
-    /// Positive-real characteristic values, for [`ReduceMethod::PositiveReal`].
+    /// Positive-real characteristic values, for [`ReductionMethod::PositiveRealBalanced`].
     #[serde(skip_serializing_if = "Option::is_none")]
     pub pr_values: Option<Vec<f64>>,
     /// The a priori bound.
@@ -126,7 +116,7 @@ pub struct ReduceOutcome {
     pub reduced: StateSpace,
     /// Hankel singular values of the (stable part of the) system, descending.
     pub hsv: Vec<f64>,
-    /// Positive-real characteristic values, for [`ReduceMethod::PositiveReal`].
+    /// Positive-real characteristic values, for [`ReductionMethod::PositiveRealBalanced`].
     pub pr_values: Option<Vec<f64>>,
     /// Order of the reduced stable part.
     pub order: usize,
@@ -196,8 +186,8 @@ pub fn reduce_report(
     };
     let mut inverse_hinf_error = None;
     let (red, hsv, pr_values, order, minimal_order, tol, bound) = match opts.method {
-        ReduceMethod::Balanced | ReduceMethod::MatchDc => {
-            let m = if opts.method == ReduceMethod::Balanced {
+        ReductionMethod::Balanced | ReductionMethod::MatchDc => {
+            let m = if opts.method == ReductionMethod::Balanced {
                 TruncationMethod::Balanced
             } else {
                 TruncationMethod::MatchDc
@@ -218,7 +208,7 @@ pub fn reduce_report(
                 bt.error_bound,
             )
         }
-        ReduceMethod::PositiveReal => {
+        ReductionMethod::PositiveRealBalanced => {
             let hsv = hankel_singular_values(&stable)?;
             let pr = positive_real_truncation(&stable, opts.order)?;
             if measure.hinf_error {
@@ -298,7 +288,7 @@ pub fn reduce_report(
         hsv,
         pr_values,
         error_bound: bound,
-        error_bound_kind: if opts.method == ReduceMethod::PositiveReal {
+        error_bound_kind: if opts.method == ReductionMethod::PositiveRealBalanced {
             BoundKind::InverseHinf
         } else {
             BoundKind::Hinf
@@ -328,7 +318,7 @@ pub struct ReducedFunction {
 /// ```
 /// use cauer::poly::{Poly, RationalFunction};
 /// use cauer::reduction::{
-///     reduce_transfer_function, MeasureOptions, OrderChoice, ReduceMethod, ReduceOptions,
+///     reduce_transfer_function, MeasureOptions, OrderChoice, ReductionMethod, ReduceOptions,
 /// };
 ///
 /// // (s + 4)(s + 3) / ((s + 2)(s + 6)(s + 20)) keeps its dominant pole pair at order 2.
@@ -338,7 +328,7 @@ pub struct ReducedFunction {
 /// )?;
 /// let opts = ReduceOptions {
 ///     order: OrderChoice::Fixed(2),
-///     method: ReduceMethod::Balanced,
+///     method: ReductionMethod::Balanced,
 ///     stable_part_only: false,
 /// };
 /// let r = reduce_transfer_function(&g, &opts, &MeasureOptions::default())?;
@@ -403,7 +393,7 @@ mod tests {
         let (num, den) = flagship_za();
         let opts = ReduceOptions {
             order: OrderChoice::FirstGap(5.0),
-            method: ReduceMethod::Balanced,
+            method: ReductionMethod::Balanced,
             stable_part_only: false,
         };
         let (out, n2, d2) = reduce_tf(&num, &den, &opts).unwrap();
@@ -412,7 +402,7 @@ mod tests {
         assert!(out.hinf_error.unwrap().value <= out.error_bound);
         assert!(out.passivity.unwrap().positive_real);
         let opts = ReduceOptions {
-            method: ReduceMethod::PositiveReal,
+            method: ReductionMethod::PositiveRealBalanced,
             ..opts
         };
         let (out, _, _) = reduce_tf(&num, &den, &opts).unwrap();
@@ -434,7 +424,7 @@ mod tests {
         let den = crate::reduction::balanced_poly_mul(&[1.0, 0.0], &q);
         let opts = ReduceOptions {
             order: OrderChoice::Fixed(1),
-            method: ReduceMethod::Balanced,
+            method: ReductionMethod::Balanced,
             stable_part_only: false,
         };
         assert!(matches!(
@@ -482,9 +472,9 @@ mod snapshots {
         let (num, den) = flagship_za();
         let mut out = String::new();
         for method in [
-            ReduceMethod::Balanced,
-            ReduceMethod::MatchDc,
-            ReduceMethod::PositiveReal,
+            ReductionMethod::Balanced,
+            ReductionMethod::MatchDc,
+            ReductionMethod::PositiveRealBalanced,
         ] {
             let opts = ReduceOptions {
                 order: OrderChoice::Fixed(2),
