@@ -2,6 +2,7 @@
 //! spreads, high degrees, rational and irrational poles; "verified" only within the stated bound;
 //! Bott-Duffin and Brune on minimum functions of degree 6 and 8 built by Gewertz's construction.
 
+use cauer::methods::Named;
 use cauer::number::{rat, ratio, Rational};
 use cauer::poly::{Poly, RationalFunction};
 use cauer::realization::{
@@ -258,10 +259,10 @@ fn bott_duffin_and_brune_at_degree_6_and_8() {
 
 #[test]
 fn method_names_have_one_spelling_and_old_ones_warn() {
-    for (name, m) in Method::NAMES {
+    for &(name, m) in Method::NAMES {
         assert_eq!(m.name(), name);
         let p = Method::parse(name).unwrap();
-        assert_eq!((p.value, p.warning), (*m, None));
+        assert_eq!((p.value, p.warning), (m, None));
     }
     let p = Method::parse("bott-duffin").unwrap();
     assert_eq!(p.value, Method::BottDuffin);

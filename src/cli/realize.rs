@@ -72,7 +72,7 @@ pub struct RealizeArgs {
     #[arg(long, allow_hyphen_values = true)]
     pub den: Option<String>,
     /// The realization method: foster1, foster2, cauer1, cauer2, ladder, brune, bott_duffin or
-    /// auto (the names of `realization::Method::NAMES`, the same as in the `.bg` language; the old
+    /// auto (the names of `methods::RealizationMethod::NAMES`, the same as in the `.bg` language; the old
     /// spelling `bott-duffin` is accepted with a warning).
     #[arg(long, default_value = "auto")]
     pub form: String,
