@@ -389,3 +389,114 @@ fn a_bond_graph_two_port_is_reduced_as_a_mimo_system() {
     );
     assert!(rep.passivity.is_some(), "{:?}", rep.passivity_not_tested);
 }
+
+/// The sparse JSON form `{"n": N, "triplets": [[i, j, v], ..]}` of `A`, as `cauer reduce --ss`
+/// reads it, with dense `B`, `C` and a zero `D` (SISO).
+fn triplet_json(n: usize, triplets: &[(usize, usize, f64)], b: &[f64], c: &[f64]) -> String {
+    serde_json::json!({
+        "A": {"n": n, "triplets": triplets.iter().map(|&(i, j, v)| serde_json::json!([i, j, v])).collect::<Vec<_>>()},
+        "B": b.iter().map(|v| vec![*v]).collect::<Vec<_>>(),
+        "C": [c],
+        "D": [[0.0]],
+    })
+    .to_string()
+}
+
+/// The sparse system of a triplet list (dense `B`, `C`, zero `D`).
+fn sparse_system(
+    n: usize,
+    triplets: &[(usize, usize, f64)],
+    b: &[f64],
+    c: &[f64],
+) -> cauer::reduction::sparse::SparseStateSpace {
+    let a = cauer::reduction::sparse::SparseMatrix::from_triplets(n, triplets.to_vec()).unwrap();
+    cauer::reduction::sparse::SparseStateSpace::new(
+        &a,
+        Mat::from_fn(n, 1, |i, _| b[i]),
+        Mat::from_fn(1, n, |_, j| c[j]),
+        Mat::zeros(1, 1),
+    )
+    .unwrap()
+}
+
+/// A sparse `A` with the eigenvalues `-1` and `a1 = 1` (and `-a1`): the Ritz values give the
+/// shift `p = -1`, and `A + p I` is singular (`-p = 1` is an eigenvalue); with other right-hand
+/// sides the Ritz value is off by rounding, `A + p I` only numerically singular, and the
+/// iteration used to diverge to an infinite residual instead of naming the shift.
+const SINGULAR_SHIFT: [(usize, usize, f64); 4] =
+    [(0, 0, -1.0), (1, 1, 1.0), (2, 2, -1.0), (0, 1, 0.3)];
+
+/// Lightly damped oscillators (damping 1e-7) at frequencies spread over four decades: each ADI
+/// step removes almost nothing from the residual at the frequencies its shift is not at, so 400
+/// steps leave it near 1.
+fn slow_oscillators(n: usize) -> Vec<(usize, usize, f64)> {
+    let mut t = Vec::new();
+    for k in (0..n).step_by(2) {
+        let w = 10f64.powf(-2.0 + 4.0 * k as f64 / n as f64);
+        t.extend([(k, k, -1e-7), (k + 1, k + 1, -1e-7), (k, k + 1, w), (k + 1, k, -w)]);
+    }
+    t
+}
+
+/// A singular ADI shift and a non-convergent ADI iteration are named errors with their data,
+/// in the library and in `cauer reduce --ss` on the sparse JSON form.
+#[test]
+fn singular_shift_and_adi_non_convergence_are_named() {
+    use cauer::reduction::lradi::{sparse_balanced_truncation, AdiOptions};
+    for b0 in [0.3, 0.7, 1.3] {
+        let sys = sparse_system(3, &SINGULAR_SHIFT, &[b0, 0.2, 0.1], &[1.0; 3]);
+        let e = sparse_balanced_truncation(&sys, OrderChoice::Fixed(1), &AdiOptions::default())
+            .unwrap_err();
+        assert!(
+            matches!(e, ReductionError::SingularShift { re, im } if (re + 1.0).abs() < 1e-9 && im == 0.0),
+            "b0 = {b0}: {e}"
+        );
+        assert!(e.to_string().contains("right half plane"), "{e}");
+    }
+    let n = 200;
+    let slow = slow_oscillators(n);
+    let sys = sparse_system(n, &slow, &[1.0; 200], &[1.0; 200]);
+    let opts = AdiOptions::default();
+    let e = sparse_balanced_truncation(&sys, OrderChoice::Fixed(4), &opts).unwrap_err();
+    match e {
+        ReductionError::AdiNoConvergence {
+            gramian,
+            steps,
+            residual,
+        } => {
+            assert_eq!(gramian, "controllability");
+            assert!(steps >= opts.max_steps && steps <= opts.max_steps + 1, "{steps}");
+            assert!(residual.is_finite() && residual > 0.5, "{residual}");
+        }
+        e => panic!("{e}"),
+    }
+    // The same through the command, from the JSON form.
+    let dir = std::path::Path::new(env!("CARGO_TARGET_TMPDIR")).join("reduction_scale");
+    std::fs::create_dir_all(&dir).unwrap();
+    let cases = [
+        (
+            "singular_shift.json",
+            triplet_json(3, &SINGULAR_SHIFT, &[0.7, 0.2, 0.1], &[1.0; 3]),
+            vec!["the ADI shift p = -", "singular", "right half plane", "--stable-part"],
+        ),
+        (
+            "slow_adi.json",
+            triplet_json(n, &slow, &[1.0; 200], &[1.0; 200]),
+            vec!["did not converge in 40", "relative residual 9."],
+        ),
+    ];
+    for (name, text, wants) in cases {
+        let path = dir.join(name);
+        std::fs::write(&path, text).unwrap();
+        let out = std::process::Command::new(env!("CARGO_BIN_EXE_cauer"))
+            .args(["reduce", "--ss", path.to_str().unwrap(), "--order", "1", "--json"])
+            .output()
+            .unwrap();
+        assert_eq!(out.status.code(), Some(1), "{name}");
+        let err = String::from_utf8_lossy(&out.stderr);
+        for want in wants {
+            assert!(err.contains(want), "{name}: {err}");
+        }
+        assert!(out.stdout.is_empty(), "{name}");
+    }
+}

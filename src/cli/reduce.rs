@@ -263,6 +263,9 @@ fn hint(e: ReductionError) -> anyhow::Error {
         ReductionError::Unstable { .. } | ReductionError::MarginallyStable { .. } => {
             anyhow::anyhow!("{e}; hint: --stable-part reduces the stable part and keeps the rest")
         }
+        ReductionError::SingularShift { .. } => anyhow::anyhow!(
+            "{e}; hint: --dense --stable-part reduces the stable part and keeps the rest"
+        ),
         e => e.into(),
     }
 }

@@ -35,7 +35,10 @@
 //! A numerically singular `A` (the solution of `A x = v` beyond `|v| / (eps |A|)` by a factor
 //! 1e-3) is [`ReductionError::MarginallyStable`] with the Rayleigh quotient of `x` as the pole;
 //! Ritz values all on or right of the axis are [`ReductionError::Unstable`] (or marginal).
-//! A shift that makes `A + p I` singular is [`ReductionError::SingularShift`]; a residual
+//! A shift that makes `A + p I` singular, or numerically singular (a solution beyond
+//! `|w| / (eps |A + p I|)` by the factor 1e-3), is [`ReductionError::SingularShift`]: shifts
+//! lie in the open left half plane, so `-p` is then an eigenvalue of `A` in the right half
+//! plane, which Ritz values on both sides of the axis do not rule out; a residual
 //! still above the tolerance after `max_steps` is [`ReductionError::AdiNoConvergence`] with the
 //! steps and the residual.
 //!
@@ -114,6 +117,11 @@ pub struct SparseTruncation {
     pub adi: Vec<AdiReport>,
 }
 
+/// The growth factor (relative to `1 / eps`) beyond which the solution of a shifted system
+/// counts as that of a singular matrix; the same as the test of a singular `A` in
+/// [`gramian_factors_lradi`].
+const SINGULAR_GROWTH: f64 = 1e-3;
+
 /// `y = A x` for a sparse A and dense x (n x k).
 fn spmm(a: &SparseColMat<usize, f64>, x: &Mat<f64>) -> Mat<f64> {
     let n = a.nrows();
@@ -139,6 +147,8 @@ struct Shifted {
     pattern: SparseColMat<usize, f64>,
     diag: Vec<usize>,
     symbolic: SymbolicLu<usize>,
+    /// `max |a_ij|`, the scale of the growth test of [`Shifted::check_growth`].
+    anorm: f64,
 }
 
 impl Shifted {
@@ -172,7 +182,21 @@ impl Shifted {
             pattern,
             diag,
             symbolic,
+            anorm: v.iter().fold(0.0f64, |m, x| m.max(x.abs())),
         })
+    }
+
+    /// Checks the solution `v` of `(A + p I) v = w` (or the transposed system): a non-finite
+    /// `v`, or one beyond `|w| / (eps |A + p I|)` by the factor [`SINGULAR_GROWTH`], means
+    /// that `A + p I` is numerically singular ([`ReductionError::SingularShift`]). For a stable
+    /// `A` and `Re p < 0` it never is: `-p` would be an eigenvalue of `A` in the right half
+    /// plane.
+    fn check_growth(&self, p: c64, vmax: f64, wmax: f64) -> Result<(), ReductionError> {
+        let scale = self.anorm + p.norm();
+        if !vmax.is_finite() || scale * vmax > SINGULAR_GROWTH / f64::EPSILON * wmax {
+            return Err(ReductionError::SingularShift { re: p.re, im: p.im });
+        }
+        Ok(())
     }
 
     fn real_lu(&self, p: f64) -> Result<Lu<usize, f64>, ReductionError> {
@@ -341,9 +365,7 @@ fn lradi(
             } else {
                 lu.solve_in_place_with_conj(Conj::No, v.as_mut());
             }
-            if !v.norm_max().is_finite() {
-                return Err(ReductionError::SingularShift { re: p.re, im: 0.0 });
-            }
+            shifted.check_growth(p, v.norm_max(), w.norm_max())?;
             w -= &v * (2.0 * p.re);
             cols.push(&v * (-2.0 * p.re).sqrt());
             steps += 1;
@@ -358,9 +380,7 @@ fn lradi(
             }
             let vr = Mat::from_fn(n, k, |i, j| v[(i, j)].re);
             let vi = Mat::from_fn(n, k, |i, j| v[(i, j)].im);
-            if !(vr.norm_max().is_finite() && vi.norm_max().is_finite()) {
-                return Err(ReductionError::SingularShift { re: p.re, im: p.im });
-            }
+            shifted.check_growth(p, vr.norm_max().max(vi.norm_max()), w.norm_max())?;
             let gamma = 2.0 * (-p.re).sqrt();
             let delta = p.re / p.im;
             let u = &vr + &vi * delta;
@@ -462,9 +482,8 @@ pub fn gramian_factors_lradi(
     {
         let mut x = v0.clone();
         lu0.solve_in_place_with_conj(Conj::No, x.as_mut());
-        let anorm = a.val().iter().fold(0.0f64, |m, v| m.max(v.abs()));
         let (xn, vn) = (x.norm_l2(), v0.norm_l2());
-        if !xn.is_finite() || anorm * xn > 1e-3 / f64::EPSILON * vn {
+        if !xn.is_finite() || shifted.anorm * xn > SINGULAR_GROWTH / f64::EPSILON * vn {
             let re = if xn.is_finite() && xn > 0.0 {
                 let xv: f64 = (0..n).map(|i| x[(i, 0)] * v0[(i, 0)]).sum();
                 xv / (xn * xn)

@@ -195,7 +195,8 @@ pub enum ReductionError {
     },
     /// The requested reduced order is zero.
     ZeroOrder,
-    /// A shift of the low-rank ADI iteration makes `A + p I` singular.
+    /// A shift of the low-rank ADI iteration makes `A + p I` (numerically) singular, so `-p`
+    /// is (nearly) an eigenvalue of `A` in the right half plane.
     SingularShift {
         /// Real part of the shift.
         re: f64,
@@ -298,9 +299,12 @@ impl fmt::Display for ReductionError {
             Self::ZeroOrder => write!(f, "the reduced order must be at least 1"),
             Self::SingularShift { re, im } => write!(
                 f,
-                "the ADI shift {re} {} {}j makes A + p I singular",
-                if *im < 0.0 { '-' } else { '+' },
-                im.abs()
+                "the ADI shift p = {re} {sign} {}j makes A + p I (numerically) singular: -p = {} {} {}j is (nearly) an eigenvalue of A in the right half plane, so A is not stable",
+                im.abs(),
+                -re,
+                if *im > 0.0 { '-' } else { '+' },
+                im.abs(),
+                sign = if *im < 0.0 { '-' } else { '+' },
             ),
             Self::AdiNoConvergence {
                 gramian,
