@@ -549,6 +549,73 @@ param Z = 1 + 1/s
     }
 }
 
+/// `reduce state of GRAPH ... as NAME` of a one-input graph binds `NAME` to the reduced
+/// model's transfer function (here the admittance the source sees), which `plot bode` and
+/// `check passivity` take; the reduced model of a two-input graph is refused as a function by
+/// the checker, with the number of inputs.
+#[test]
+fn a_one_input_state_reduction_is_a_function_for_later_steps() {
+    let graph = "cauer 1
+bondgraph lad domain electrical {
+  Se V1 ; 1 a ; R R1 = 1 ; I L1 = 1 ; 0 b ; C C1 = 1 ; 1 c ; R R2 = 2 ; I L2 = 1/2
+  0 d ; C C2 = 2 ; 1 e ; I L3 = 1 ; R R3 = 1
+  bond V1 -> a ; bond a -> R1 ; bond a -> L1 ; bond a -> b ; bond b -> C1 ; bond b -> c
+  bond c -> R2 ; bond c -> L2 ; bond c -> d ; bond d -> C2 ; bond d -> e ; bond e -> L3
+  bond e -> R3
+}
+";
+    let source = format!(
+        "{graph}reduce state of lad to order 2 as Yr\nplot bode Yr\ncheck passivity Yr\nexpand Yr\n"
+    );
+    let check = model::check("t.bg", &source);
+    assert_eq!(check.errors, 0, "{:#?}", check.diagnostics);
+    let report = run_source(&source);
+    assert!(report.succeeded(), "{:#?}", report.steps);
+    let json = serde_json::to_value(&report).unwrap();
+    let step = &json["steps"][0]["result"];
+    assert_eq!(step["kind"], "state_reduction", "{step:#}");
+    // The bound function is the transfer function of the reduced A, B, C, D.
+    let f = report.function("Yr").expect("Yr is bound");
+    let den = step["function"]["den"].as_array().unwrap();
+    assert_eq!(den.len(), 3, "{step:#}");
+    let a = &step["A"];
+    let get = |m: &Value, i: usize, j: usize| m[i][j].as_f64().unwrap();
+    for w in [0.1, 1.0, 7.0] {
+        let s = num_complex::Complex64::new(0.0, w);
+        // C (sI - A)^{-1} B + D for the 2x2 reduced model, by Cramer's rule.
+        let (a11, a12, a21, a22) = (get(a, 0, 0), get(a, 0, 1), get(a, 1, 0), get(a, 1, 1));
+        let det = (s - a11) * (s - a22) - a12 * a21;
+        let (b1, b2) = (get(&step["B"], 0, 0), get(&step["B"], 1, 0));
+        let x1 = ((s - a22) * b1 + a12 * b2) / det;
+        let x2 = (a21 * b1 + (s - a11) * b2) / det;
+        let g = get(&step["C"], 0, 0) * x1 + get(&step["C"], 0, 1) * x2 + get(&step["D"], 0, 0);
+        let fv = f.map_f64().eval_complex(s);
+        assert!((fv - g).norm() < 1e-9 * g.norm(), "w {w}: {fv} vs {g}");
+    }
+    // The passive ladder's reduced admittance is positive real, and `check passivity` says so.
+    assert_eq!(step["passivity"]["positive_real"], true, "{step:#}");
+    assert!(matches!(
+        report.steps[2].outcome,
+        StepOutcome::Done { .. }
+    ));
+    // A two-input graph: the reduced model is no function, and the checker says why.
+    let two = graph
+        .replace("R R3 = 1\n", "R R3 = 1 ; Se V2\n")
+        .replace("bond e -> R3\n", "bond e -> R3 ; bond e -> V2\n");
+    let source = format!("{two}reduce state of lad to order 2 as Lr\nplot bode Lr\n");
+    let check = model::check("t.bg", &source);
+    let e = check
+        .diagnostics
+        .iter()
+        .find(|d| d.is_error())
+        .expect("an error");
+    assert!(
+        e.message.contains("`Lr` is the reduced state model of `lad`, which has 2 inputs"),
+        "{:#?}",
+        check.diagnostics
+    );
+}
+
 #[test]
 fn every_plot_option_of_the_table_is_accepted_by_check_and_applied_by_run() {
     use builtins::PlotOption;

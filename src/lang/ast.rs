@@ -1062,12 +1062,11 @@ impl StepKind {
     }
 
     /// The name the step gives to its result, if any (`as Zred`, or the unknown a synthesis
-    /// solves for).
+    /// solves for). The result of `reduce state of GRAPH ... as NAME` is a function of `s`
+    /// when the graph has one input; the checker refuses a multi-input one as a function.
     pub fn result(&self) -> Option<&Ident> {
         match self {
             StepKind::Synthesize { unknown, .. } => Some(unknown),
-            // A reduced state model is not a function later steps could use.
-            StepKind::Reduce { state: true, .. } => None,
             StepKind::Reduce { result, .. } | StepKind::Realize { result, .. } => result.as_ref(),
             StepKind::Fit { name, result, .. } => Some(result.as_ref().unwrap_or(name)),
             _ => None,

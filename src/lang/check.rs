@@ -94,6 +94,10 @@ struct Checker<'m> {
     suggestions_left: usize,
     /// The parameter names, for lookups in constant time (a file of 20,000 parameters).
     param_set: HashSet<&'m str>,
+    /// The `as` results of `reduce state of GRAPH` so far, with the number of inputs of the
+    /// graph's state equations and its name: a one-input result is a function of `s`, a
+    /// multi-input one is not.
+    state_models: HashMap<&'m str, (usize, &'m str)>,
 }
 
 fn hint_for(suggestion: &Option<String>) -> Option<String> {
@@ -108,6 +112,7 @@ impl<'m> Checker<'m> {
             param_dims: HashMap::new(),
             suggestions_left: crate::limits::MAX_SUGGESTIONS,
             param_set: model.params.iter().map(|p| p.name.name.as_str()).collect(),
+            state_models: HashMap::new(),
         }
     }
 
@@ -1508,10 +1513,30 @@ impl<'m> Checker<'m> {
                     state: true,
                     target,
                     options,
+                    result,
                     ..
                 } => {
                     match self.item(&target.name) {
-                        Some(Item::Graph(_)) => {}
+                        Some(Item::Graph(g)) => {
+                            if let Some(r) = result {
+                                // The inputs of its state equations (`derive state of`): the
+                                // sources and the unknown elements.
+                                let inputs = g
+                                    .elements
+                                    .iter()
+                                    .filter(|e| {
+                                        matches!(
+                                            e.kind,
+                                            ElementKind::EffortSource
+                                                | ElementKind::FlowSource
+                                                | ElementKind::Unknown(_)
+                                        )
+                                    })
+                                    .count();
+                                self.state_models
+                                    .insert(r.name.as_str(), (inputs, g.name.name.as_str()));
+                            }
+                        }
                         Some(Item::Chain(_)) => {
                             self.push(
                                 Diagnostic::new(
@@ -1698,6 +1723,28 @@ impl<'m> Checker<'m> {
 
     /// Checks that a step's target is the result of an earlier step.
     fn result_target(&mut self, target: &Ident, results: &[&'m str]) {
+        if let Some(&(inputs, graph)) = self.state_models.get(target.name.as_str()) {
+            if inputs != 1 && results.contains(&target.name.as_str()) {
+                self.push(
+                    Diagnostic::new(
+                        DiagnosticKind::WrongItemKind {
+                            name: target.name.clone(),
+                            expected: "a function of s".into(),
+                            found: format!(
+                                "the reduced state model of `{graph}`, which has {inputs} inputs"
+                            ),
+                        },
+                        target.span,
+                    )
+                    .with_hint(
+                        "only a reduced state model with one input and one output is a \
+                         function of s (its transfer function); a multi-input one is a matrix \
+                         of functions, which later steps do not take",
+                    ),
+                );
+                return;
+            }
+        }
         // A parameter may be a function of `s` (`param Z = k/s + c`): a valid target too.
         if results.contains(&target.name.as_str()) || self.model.param(&target.name).is_some() {
             return;

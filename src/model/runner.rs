@@ -172,6 +172,14 @@ pub struct StateReductionResult {
     /// reduced `A`, `B`, `C`, `D`.
     #[serde(flatten)]
     pub report: crate::reduction::ReductionReport,
+    /// With one input and one output, the reduced model's transfer function
+    /// `C (sI - A)^{-1} B + D` (`f64` coefficients taken exactly), which later steps use under
+    /// the result's name; `None` (not written) for a multi-input model.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub function: Option<FunctionData>,
+    /// That function, exact (for Rust users).
+    #[serde(skip)]
+    pub exact: Option<Rf>,
 }
 
 fn is_zero_usize(n: &usize) -> bool {
@@ -431,6 +439,7 @@ impl RunReport {
         self.steps.iter().find_map(|s| match s.result() {
             Some(StepResult::Synthesis(r)) if r.unknown == name => Some(r.exact.clone()),
             Some(StepResult::Fit(r)) if r.result == name => r.exact.clone(),
+            Some(StepResult::StateReduction(r)) if r.result == name => r.exact.clone(),
             Some(StepResult::Reduction(r)) if r.result == name => {
                 let f = RationalFunction::new(
                     Poly::from_descending(r.num.clone()),
@@ -562,6 +571,16 @@ impl<'a> Run<'a> {
                     format!("parameter `{name}` is not a function of s alone: {why}"),
                 )
             });
+        }
+        if let Some(StepResult::StateReduction(r)) = self.results.get(name) {
+            return Err(Fail::checkable(
+                span,
+                format!(
+                    "`{name}` is the reduced state model of `{}`, which has {} inputs: only a one-input one-output model is a function of s",
+                    r.target,
+                    r.inputs.len()
+                ),
+            ));
         }
         if let Some(StepResult::Fit(f)) = self.results.get(name) {
             return Err(Fail::at(
@@ -774,8 +793,6 @@ pub fn run_with(loaded: &Loaded, options: &RunOptions, data: &dyn DataSource) ->
 fn made_by(step: &Step) -> Vec<String> {
     match &step.kind {
         StepKind::Synthesize { unknown, .. } => vec![unknown.name.clone(), "natural".into()],
-        // A reduced state model is not a function later steps could use.
-        StepKind::Reduce { state: true, .. } => Vec::new(),
         StepKind::Reduce {
             target,
             order,
@@ -1562,7 +1579,17 @@ fn reduce_state(
         (None, Some(why)) => format!("not tested: {why}"),
         (None, None) => "not tested".to_string(),
     };
-    let text = render_state_reduction(&ports, &report, method_name, result, &verdict);
+    let mut text = render_state_reduction(&ports, &report, method_name, result, &verdict);
+    let exact = bind_state_function(run, name, &ports, &report.reduced, result)?;
+    if let Some(f) = &exact {
+        let d = FunctionData::new(f);
+        text.push_str(&format!(
+            "{result}(s) = {} = ({}) / ({}) (the reduced model's transfer function, a function of s for later steps)\n",
+            ports.outputs[0].clone() + " / " + &ports.inputs[0],
+            d.num.iter().map(|c| format_f64(*c, 6)).collect::<Vec<_>>().join(", "),
+            d.den.iter().map(|c| format_f64(*c, 6)).collect::<Vec<_>>().join(", ")
+        ));
+    }
     Ok(StepOut {
         summary: format!(
             "reduced the state equations of `{name}` ({} states, {} inputs) to order {} as `{result}` (bound {}, achieved {}; {})",
@@ -1586,8 +1613,42 @@ fn reduce_state(
             inputs: ports.inputs,
             outputs: ports.outputs,
             report,
+            function: exact.as_ref().map(FunctionData::new),
+            exact,
         })),
     })
+}
+
+/// Binds the transfer function of a one-input one-output reduced state model to `result`, as
+/// a function of `s` for later steps (`plot bode`, `check passivity`, `realize`), with the unit
+/// of its immittance: an admittance when the input is an effort (its output a flow), an
+/// impedance when it is a flow. A multi-input model binds nothing.
+fn bind_state_function(
+    run: &mut Run<'_>,
+    graph: &str,
+    ports: &derive::PortStateSpace,
+    reduced: &crate::reduction::StateSpace,
+    result: &str,
+) -> Result<Option<Rf>, Fail> {
+    if reduced.inputs() != 1 || reduced.outputs() != 1 {
+        return Ok(None);
+    }
+    let (num, den) = reduced.to_transfer_function().map_err(reduce_fail)?;
+    let f = RationalFunction::new(Poly::from_descending(num), Poly::from_descending(den))?;
+    let exact = Rf::from_f64_exact(&f)?;
+    run.functions.insert(result.to_string(), exact.clone());
+    run.from_float.insert(result.to_string(), true);
+    if let Some(d) = run.model_domain(graph) {
+        // The output of an effort input is the flow into the graph, and conversely.
+        let q = if ports.outputs[0].starts_with('e') {
+            Quantity::Impedance
+        } else {
+            Quantity::Admittance
+        };
+        run.units
+            .insert(result.to_string(), q.unit_name(d).to_string());
+    }
+    Ok(Some(exact))
 }
 
 /// The text section of `reduce state of`.
