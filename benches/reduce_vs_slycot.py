@@ -11,7 +11,7 @@ SLICOT is called through slycot (install it for this script only, e.g. in a venv
 (`SIZES="200 400"` restricts the shipped systems that are run.)
 
 For each system `benches/data/ss_n{n}.json` (and `target/bench-data/ss_n800.json` when generated)
-it reports medians of:
+it reports medians (wall time, and CPU time user + sys in a second table) of:
 - AB09AD (balanced truncation to r = n/4, square-root method, no equilibration), in process;
 - AB13DD (the L-infinity norm of the error system G - Gr, tol 1e-10), in process;
 - `cauer reduce --ss FILE --order r --json` and the same with `--no-hinf`, as processes
@@ -32,6 +32,7 @@ slycot; the cauer times include everything a user waits for.
 
 import json
 import os
+import resource
 import statistics
 import subprocess
 import sys
@@ -88,13 +89,23 @@ def generate(n, seed):
     }
 
 
-def median_time(f, repeats):
+# CPU time (user + sys) of each timed call, next to its wall time: on a loaded machine the wall
+# time swings with the load, the CPU time much less. The medians are kept by label.
+CPU = {}
+
+
+def median_time(f, repeats, label=None):
     ts = []
+    cs = []
     out = None
     for _ in range(repeats):
+        c0 = time.process_time()
         t0 = time.perf_counter()
         out = f()
         ts.append(time.perf_counter() - t0)
+        cs.append(time.process_time() - c0)
+    if label:
+        CPU[label] = statistics.median(cs)
     return statistics.median(ts), out
 
 
@@ -106,7 +117,7 @@ def slycot_times(a, b, c, d, r, repeats):
     def bt():
         return slycot.ab09ad("C", "B", "N", n, 1, 1, a.copy(), b.copy(), c.copy(), nr=r, tol=0.0)
 
-    t_bt, (nr, ar, br, cr, hsv) = median_time(bt, repeats)
+    t_bt, (nr, ar, br, cr, hsv) = median_time(bt, repeats, "ab09ad")
     ne = n + nr
     ae = np.zeros((ne, ne))
     ae[:n, :n] = a
@@ -119,7 +130,7 @@ def slycot_times(a, b, c, d, r, repeats):
     def hinf():
         return slycot.ab13dd("C", "I", "N", "D", ne, 1, 1, ae, e, be, ce, de, 1e-10)
 
-    t_h, (gpeak, fpeak) = median_time(hinf, max(1, repeats // 2))
+    t_h, (gpeak, fpeak) = median_time(hinf, max(1, repeats // 2), "ab13dd")
     return t_bt, t_h, gpeak, fpeak, hsv
 
 
@@ -141,17 +152,26 @@ def refined_sigma(a, b, c, d, ar, br, cr, dr, w):
     return float(np.linalg.svd(e.astype(complex), compute_uv=False)[0])
 
 
-def cauer_time(path, r, extra, repeats):
+def children_cpu():
+    r = resource.getrusage(resource.RUSAGE_CHILDREN)
+    return r.ru_utime + r.ru_stime
+
+
+def cauer_time(path, r, extra, repeats, label):
     cmd = [CAUER, "reduce", "--ss", path, "--order", str(r), "--json"] + extra
     ts = []
+    cs = []
     out = None
     for _ in range(repeats):
+        c0 = children_cpu()
         t0 = time.perf_counter()
         p = subprocess.run(cmd, capture_output=True, text=True)
         ts.append(time.perf_counter() - t0)
+        cs.append(children_cpu() - c0)
         if p.returncode != 0:
             raise SystemExit(f"cauer failed: {p.stderr}")
         out = json.loads(p.stdout)
+    CPU[label] = statistics.median(cs)
     return statistics.median(ts), out
 
 
@@ -175,14 +195,15 @@ def main():
           "ratio | error (cauer) | error (AB13DD, its Gr) | rel. diff, same G - Gr | "
           "cauer vs reference | AB13DD vs reference |")
     print("|---|---|---|---|---|---|---|---|---|---|---|---|")
+    cpu_rows = []
     for path in paths:
         d, (a, b, c, dd) = load(path)
         n = a.shape[0]
         r = d.get("r_for_balred", n // 4)
         reps = 9 if n <= 200 else 5 if n <= 400 else 3
         t_bt, t_h, gpeak, fpeak, _ = slycot_times(a, b, c, dd, r, reps)
-        t_nh, _ = cauer_time(path, r, ["--no-hinf"], reps)
-        t_c, out = cauer_time(path, r, [], reps)
+        t_nh, _ = cauer_time(path, r, ["--no-hinf"], reps, "no_hinf")
+        t_c, out = cauer_time(path, r, [], reps, "reduce")
         err = out["hinf_error"]["value"] if isinstance(out["hinf_error"], dict) else out["hinf_error"]
         # AB13DD on cauer's own error system, so that only the norm computations differ.
         import slycot
@@ -209,6 +230,19 @@ def main():
         print(f"| {n} | {t_bt*1e3:.1f} ms | {t_h*1e3:.1f} ms | {(t_bt+t_h)*1e3:.1f} ms | "
               f"{t_nh*1e3:.1f} ms | {t_c*1e3:.1f} ms | {t_c/(t_bt+t_h):.2f} | {err:.12e} | "
               f"{gpeak:.12e} | {rel:.1e} | {rel_c:.1e} | {rel_s:.1e} |", flush=True)
+        cpu_rows.append(
+            f"| {n} | {CPU['ab09ad']*1e3:.1f} ms | {CPU['ab13dd']*1e3:.1f} ms | "
+            f"{CPU['no_hinf']*1e3:.1f} ms | {CPU['reduce']*1e3:.1f} ms | "
+            f"{CPU['reduce']/(CPU['ab09ad']+CPU['ab13dd']):.2f} | "
+            f"{CPU['no_hinf']/CPU['ab09ad']:.2f} | {t_nh/t_bt:.2f} |"
+        )
+    print()
+    print(f"CPU time (user + sys, medians), load average {os.getloadavg()[0]:.1f} at the end:")
+    print("| n | AB09AD | AB13DD | cauer --no-hinf | cauer reduce | cauer / (AB09AD + AB13DD) | "
+          "--no-hinf / AB09AD | the same, wall |")
+    print("|---|---|---|---|---|---|---|---|")
+    for row in cpu_rows:
+        print(row)
 
 
 if __name__ == "__main__":
