@@ -594,10 +594,7 @@ bondgraph lad domain electrical {
     }
     // The passive ladder's reduced admittance is positive real, and `check passivity` says so.
     assert_eq!(step["passivity"]["positive_real"], true, "{step:#}");
-    assert!(matches!(
-        report.steps[2].outcome,
-        StepOutcome::Done { .. }
-    ));
+    assert!(matches!(report.steps[2].outcome, StepOutcome::Done { .. }));
     // A two-input graph: the reduced model is no function, and the checker says why.
     let two = graph
         .replace("R R3 = 1\n", "R R3 = 1 ; Se V2\n")
@@ -610,7 +607,8 @@ bondgraph lad domain electrical {
         .find(|d| d.is_error())
         .expect("an error");
     assert!(
-        e.message.contains("`Lr` is the reduced state model of `lad`, which has 2 inputs"),
+        e.message
+            .contains("`Lr` is the reduced state model of `lad`, which has 2 inputs"),
         "{:#?}",
         check.diagnostics
     );

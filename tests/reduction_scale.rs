@@ -433,7 +433,12 @@ fn slow_oscillators(n: usize) -> Vec<(usize, usize, f64)> {
     let mut t = Vec::new();
     for k in (0..n).step_by(2) {
         let w = 10f64.powf(-2.0 + 4.0 * k as f64 / n as f64);
-        t.extend([(k, k, -1e-7), (k + 1, k + 1, -1e-7), (k, k + 1, w), (k + 1, k, -w)]);
+        t.extend([
+            (k, k, -1e-7),
+            (k + 1, k + 1, -1e-7),
+            (k, k + 1, w),
+            (k + 1, k, -w),
+        ]);
     }
     t
 }
@@ -465,7 +470,10 @@ fn singular_shift_and_adi_non_convergence_are_named() {
             residual,
         } => {
             assert_eq!(gramian, "controllability");
-            assert!(steps >= opts.max_steps && steps <= opts.max_steps + 1, "{steps}");
+            assert!(
+                steps >= opts.max_steps && steps <= opts.max_steps + 1,
+                "{steps}"
+            );
             assert!(residual.is_finite() && residual > 0.5, "{residual}");
         }
         e => panic!("{e}"),
@@ -477,7 +485,12 @@ fn singular_shift_and_adi_non_convergence_are_named() {
         (
             "singular_shift.json",
             triplet_json(3, &SINGULAR_SHIFT, &[0.7, 0.2, 0.1], &[1.0; 3]),
-            vec!["the ADI shift p = -", "singular", "right half plane", "--stable-part"],
+            vec![
+                "the ADI shift p = -",
+                "singular",
+                "right half plane",
+                "--stable-part",
+            ],
         ),
         (
             "slow_adi.json",
@@ -489,7 +502,14 @@ fn singular_shift_and_adi_non_convergence_are_named() {
         let path = dir.join(name);
         std::fs::write(&path, text).unwrap();
         let out = std::process::Command::new(env!("CARGO_BIN_EXE_cauer"))
-            .args(["reduce", "--ss", path.to_str().unwrap(), "--order", "1", "--json"])
+            .args([
+                "reduce",
+                "--ss",
+                path.to_str().unwrap(),
+                "--order",
+                "1",
+                "--json",
+            ])
             .output()
             .unwrap();
         assert_eq!(out.status.code(), Some(1), "{name}");
