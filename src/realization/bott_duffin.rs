@@ -36,7 +36,7 @@ use super::{
 };
 use crate::number::Rational;
 use crate::poly::algebraic::{real_roots, RealNumber};
-use num_traits::{One, Signed, Zero};
+use num_traits::{One, Signed};
 
 /// The Bott-Duffin step on the minimum function `zm` at `u = w1^2` with `L1 = X1 / w1`.
 pub(crate) fn cycle(
