@@ -13,7 +13,7 @@
 //! | [`MAX_DEGREE`] | the degree of any polynomial built from an expression, after expansion, in `s` or any parameter (so exponents after nesting: `((s^10)^10)^10`) | expression evaluation |
 //! | [`MAX_TERMS`] | the number of terms of a multivariate polynomial, after expansion | expression evaluation |
 //! | [`MAX_BAND_REJECT_ORDER`] | the order `n` of the band reject of eq. 39 | `synthesis::BandReject`, `plant::BandReject` |
-//! | [`MAX_SIMULATION_STEPS`] | output samples of a simulation (duration / step) | `sim` |
+//! | [`MAX_SIMULATION_STEPS`] | integration steps and output samples of a simulation (its length, whichever option sets it: `--duration`, `--hold`, a surfacing's longest run, over the step or the sample interval) | `sim::maneuver::check_size`, `sim::sea_state::SeaState::check_size` |
 //! | [`MAX_DECIMAL_EXPONENT`] | the exponent `e` of a literal `1.5e-7` | `number::parse_decimal` |
 //! | [`MAX_SUGGESTIONS`] | "did you mean" searches of one check (later unknown names get the plain hint) | `lang::check` |
 //! | [`MAX_REALIZATION_DEGREE`] | the degree of a function given to a realization method | `domain::realize_in` |
@@ -23,7 +23,14 @@
 //! | [`MAX_FIT_ORDER`] | the number of poles of a vector fit | `fit::fit`, the `.bg` checker |
 //! | [`MAX_DATA_BYTES`] | the size of a data file read for `fit` | the data sources of `cauer run` and `cauer fit` |
 //! | [`MAX_FREQUENCY_POINTS`] | the points of a frequency sweep (`plot bode Z ... points N`) | the checker, `figures` |
+//! | [`MAX_POLE_MULTIPLICITY`] | the multiplicity of a pole of an exact function to reduce, from its square-free decomposition | `reduction::exact_stability` |
 //! | [`MAX_STEP_HORIZON`] | the time span of a step response in seconds (`plot step Z to T`) | the checker, `figures` |
+
+/// The largest multiplicity of a pole of an exact function given to the numerical reduction: an
+/// `f64` state space of a pole of multiplicity `m` has eigenvalues scattered about it by about
+/// `eps^(1/m)` relative (0.1 at `m = 16`), so a higher multiplicity is refused with this name
+/// (`reduction::exact_stability`) rather than reduced as other poles than the function's.
+pub const MAX_POLE_MULTIPLICITY: usize = 16;
 
 /// The largest number of frequency points of a sweep.
 pub const MAX_FREQUENCY_POINTS: usize = 100_000;

@@ -90,7 +90,7 @@ pub fn run_check(args: &CheckArgs) -> anyhow::Result<()> {
         print_json(&serde_json::to_value(&report)?)?;
     } else {
         eprint!("{}", model::render_diagnostics(&report.diagnostics));
-        println!(
+        super::common::outln!(
             "{file}: {} error(s), {} warning(s)",
             report.errors, report.warnings
         );

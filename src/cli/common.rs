@@ -272,30 +272,43 @@ pub fn write_outputs(dir: &Path, files: &[(String, String)]) -> anyhow::Result<u
                 &written,
                 format!(
                     "the file name `{}...` is longer than 200 bytes",
-                    &name[..40]
+                    name.chars().take(40).collect::<String>()
                 ),
             ));
         }
-        let path = dir.join(name);
-        if let Ok(meta) = std::fs::symlink_metadata(&path) {
-            if !meta.file_type().is_file() {
-                return Err(fail(
-                    &written,
-                    format!(
-                        "{} exists and is not a regular file (a link or a folder); remove it first",
-                        path.display()
-                    ),
-                ));
-            }
-        }
-        let tmp = dir.join(format!(".{name}.tmp"));
-        std::fs::write(&tmp, contents)
-            .and_then(|()| std::fs::rename(&tmp, &path))
-            .map_err(|e| {
-                let _ = std::fs::remove_file(&tmp);
-                fail(&written, format!("cannot write {}: {e}", path.display()))
-            })?;
+        write_file(&dir.join(name), contents).map_err(|why| fail(&written, why))?;
         written.push(name);
     }
     Ok(written.len())
+}
+
+/// Writes one file: refused when `path` exists and is not a regular file (a symbolic link, which
+/// could point outside the folder, or a folder); else written to a temporary name beside it,
+/// created new (a link planted under that name is removed first, never followed), and renamed
+/// into place. The error is a sentence naming the path.
+pub fn write_file(path: &Path, contents: &str) -> Result<(), String> {
+    use std::io::Write as _;
+    if let Ok(meta) = std::fs::symlink_metadata(path) {
+        if !meta.file_type().is_file() {
+            return Err(format!(
+                "{} exists and is not a regular file (a link or a folder); remove it first",
+                path.display()
+            ));
+        }
+    }
+    let name = path.file_name().map(|n| n.to_string_lossy()).unwrap_or_default();
+    let tmp = path.with_file_name(format!(".{name}.tmp"));
+    if std::fs::symlink_metadata(&tmp).is_ok() {
+        let _ = std::fs::remove_file(&tmp);
+    }
+    std::fs::OpenOptions::new()
+        .write(true)
+        .create_new(true)
+        .open(&tmp)
+        .and_then(|mut f| f.write_all(contents.as_bytes()))
+        .and_then(|()| std::fs::rename(&tmp, path))
+        .map_err(|e| {
+            let _ = std::fs::remove_file(&tmp);
+            format!("cannot write {}: {e}", path.display())
+        })
 }

@@ -80,9 +80,8 @@ pub fn run(args: &DrawArgs) -> anyhow::Result<()> {
         }
     };
     match &args.out {
-        Some(path) => std::fs::write(path, text)
-            .with_context(|| format!("cannot write {}", path.display()))?,
-        None => print!("{text}"),
+        Some(path) => super::common::write_file(path, &text).map_err(|e| anyhow::anyhow!(e))?,
+        None => super::common::print_text(&text)?,
     }
     Ok(())
 }

@@ -9,8 +9,9 @@
 //! command writes `fit.svg` (magnitude, phase and error of the data against the fit) and `fit.csv`
 //! (both, at full precision).
 
+use super::common::{out, outln};
 use super::realize::{AnalogyArg, DomainArg};
-use anyhow::{anyhow, bail, Context};
+use anyhow::{anyhow, bail};
 use cauer::domain::{Domain, ElectricalMapping, Frame};
 use cauer::fit::{
     self, Asymptote, CsvOverrides, FitOptions, FrequencyUnit, OrderChoice, PairFormat, Parameter,
@@ -254,22 +255,22 @@ pub fn run(args: &FitArgs) -> anyhow::Result<()> {
         realized_text = Some(cauer::emit::text::emit(&emitted));
     }
     if let Some(dir) = &args.out {
-        std::fs::create_dir_all(dir).with_context(|| format!("creating {}", dir.display()))?;
         let svg = fit::figure::figure(&result).to_svg();
-        std::fs::write(dir.join("fit.svg"), svg)
-            .with_context(|| format!("writing {}", dir.join("fit.svg").display()))?;
-        std::fs::write(dir.join("fit.csv"), fit::figure::csv(&result))
-            .with_context(|| format!("writing {}", dir.join("fit.csv").display()))?;
+        let files = [
+            ("fit.svg".to_string(), svg),
+            ("fit.csv".to_string(), fit::figure::csv(&result)),
+        ];
+        super::common::write_outputs(dir, &files)?;
     }
     if args.json {
         return super::common::print_json(&doc);
     }
-    print!("{}", fit::render_text(&result));
+    out!("{}", fit::render_text(&result));
     if let Some(t) = realized_text {
-        println!("network:");
-        print!("{t}");
+        outln!("network:");
+        out!("{t}");
         if let Some(e) = doc.get("network_data_error") {
-            println!(
+            outln!(
                 "network against the data: rms {} max {}",
                 fmt(&e["rms_error"]),
                 fmt(&e["max_error"])

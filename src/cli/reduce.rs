@@ -18,13 +18,13 @@ use super::common::outln;
 use super::common::{function_from_text, print_json};
 use anyhow::Context;
 use cauer::lang::ast::ReductionMethod;
-use cauer::number::format_f64;
+use cauer::number::{format_f64, Rational};
 use cauer::poly::RationalFunction;
 use cauer::reduction::lradi::{reduce_sparse, AdiOptions};
 use cauer::reduction::sparse::{parse_matrix_market, SparseMatrix, SparseStateSpace};
 use cauer::reduction::{
-    reduce_report, reduce_transfer_function, MeasureOptions, OrderChoice, ReduceMethod,
-    ReduceOptions, ReductionError, StateSpace,
+    reduce_exact_function, reduce_report, reduce_transfer_function, MeasureOptions, OrderChoice,
+    ReduceMethod, ReduceOptions, ReducedFunction, ReductionError, StateSpace,
 };
 use clap::Args;
 use serde_json::{json, Value};
@@ -260,7 +260,9 @@ fn measure(args: &ReduceArgs) -> MeasureOptions {
 /// Adds the `--stable-part` hint to an unstable or marginal system's error.
 fn hint(e: ReductionError) -> anyhow::Error {
     match e {
-        ReductionError::Unstable { .. } | ReductionError::MarginallyStable { .. } => {
+        ReductionError::Unstable { .. }
+        | ReductionError::MarginallyStable { .. }
+        | ReductionError::NotStable { .. } => {
             anyhow::anyhow!("{e}; hint: --stable-part reduces the stable part and keeps the rest")
         }
         e => e.into(),
@@ -374,8 +376,17 @@ fn print_text(v: &Value) -> anyhow::Result<()> {
 
 /// Reduces the transfer function `g` and returns the JSON document of the command: the report
 /// with the reduced `num` and `den` (descending, the polynomial part added back).
+#[cfg(test)]
 pub fn reduce_function_json(g: &RationalFunction<f64>, args: &ReduceArgs) -> anyhow::Result<Value> {
-    let r = reduce_transfer_function(g, &options(args)?, &measure(args)).map_err(hint)?;
+    function_json(reduce_transfer_function(g, &options(args)?, &measure(args)).map_err(hint)?)
+}
+
+/// As [`reduce_function_json`] for exact coefficients: the poles are classified exactly first.
+pub fn reduce_exact_json(g: &RationalFunction<Rational>, args: &ReduceArgs) -> anyhow::Result<Value> {
+    function_json(reduce_exact_function(g, &options(args)?, &measure(args)).map_err(hint)?)
+}
+
+fn function_json(r: ReducedFunction) -> anyhow::Result<Value> {
     let mut v = serde_json::to_value(&r.report)?;
     v["num"] = json!(r.function.num().descending());
     v["den"] = json!(r.function.den().descending());
@@ -430,7 +441,7 @@ pub fn run(args: &ReduceArgs) -> anyhow::Result<()> {
     } else {
         let expr = args.expr.as_deref().unwrap_or_default();
         let f = function_from_text(expr, "<EXPR>")?;
-        reduce_function_json(&f.map_f64(), args)?
+        reduce_exact_json(&f, args)?
     };
     if args.json {
         print_json(&v)

@@ -58,7 +58,8 @@ pub struct SimulateArgs {
     /// Starting depth of a maneuver, m.
     #[arg(long, default_value_t = 150.0)]
     pub depth: f64,
-    /// Hold time at each extreme of the full sweep, s.
+    /// Hold time at each extreme of the full sweep, s (the run is 4 sweeps, 2 holds and a coast;
+    /// its steps of 0.25 s and samples are limited by cauer::limits::MAX_SIMULATION_STEPS).
     #[arg(long, default_value_t = 10.0)]
     pub hold: f64,
     /// Blown buoyancy of the emergency surfacing as a fraction of the weight.
@@ -201,7 +202,7 @@ pub fn run(args: &SimulateArgs) -> anyhow::Result<()> {
 
 fn write_svg(dir: &Path, name: &str, svg: &str) -> anyhow::Result<PathBuf> {
     let path = dir.join(name);
-    std::fs::write(&path, svg).with_context(|| format!("cannot write {}", path.display()))?;
+    super::common::write_file(&path, svg).map_err(|e| anyhow::anyhow!(e))?;
     Ok(path)
 }
 

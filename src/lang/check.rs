@@ -30,6 +30,7 @@ use super::ast::*;
 use super::builtins::{self, Params};
 use super::diagnostic::{closest, Diagnostic, DiagnosticKind};
 use super::units::{self, strip_prefix, unit_dimension, Dimension, Quantity, UnitError};
+use crate::number::Rational;
 use std::collections::{HashMap, HashSet};
 
 /// The dimension of an expression as far as it can be inferred.
@@ -757,6 +758,9 @@ impl<'m> Checker<'m> {
                     }
                     self.infer(&arg.value, Scope::Values);
                 }
+                if f.id == builtins::Builtin::BandReject {
+                    self.band_reject_order(args);
+                }
                 for e in expected {
                     if !seen.contains(e) && args.iter().all(|a| a.name.is_some()) {
                         self.push(
@@ -773,6 +777,51 @@ impl<'m> Checker<'m> {
                 }
             }
         }
+    }
+
+    /// Checks the order `n` of `bandreject(...)` when it is a literal or a parameter whose value
+    /// is one: a positive integer at most [`crate::limits::MAX_BAND_REJECT_ORDER`] (the runner
+    /// would refuse it too, after the other steps; the checker says so before any work).
+    fn band_reject_order(&mut self, args: &[Argument]) {
+        let Some(arg) = args
+            .iter()
+            .find(|a| a.name.as_ref().is_some_and(|n| n.name == "n"))
+        else {
+            return;
+        };
+        let mut value = &arg.value;
+        // Follow a chain of parameters that stand for one another (`param N = 4`, `n = N`).
+        for _ in 0..16 {
+            match &value.kind {
+                ExprKind::Name(p) => match self.model.param(&p.dotted()) {
+                    Some(param) if param.binding == Binding::Equals => value = &param.value,
+                    _ => return,
+                },
+                _ => break,
+            }
+        }
+        let Some(n) = rational_literal(value) else {
+            return;
+        };
+        let limit = crate::limits::MAX_BAND_REJECT_ORDER;
+        if n.is_integer() && n >= Rational::from_integer(1.into()) && n <= Rational::from_integer(limit.into()) {
+            return;
+        }
+        self.push(
+            Diagnostic::new(
+                DiagnosticKind::InvalidValue {
+                    what: "the band-reject order `n`".into(),
+                    found: value.to_string(),
+                    expected: format!(
+                        "an integer from 1 to {limit} (`cauer::limits::MAX_BAND_REJECT_ORDER`)"
+                    ),
+                },
+                arg.span,
+            )
+            .with_hint(format!(
+                "BR(s) has degree 4 n; the limit bounds the exact arithmetic of the synthesis (raise `cauer::limits::MAX_BAND_REJECT_ORDER` and rebuild for more than {limit})"
+            )),
+        );
     }
 
     /// Checks that a value has the dimension of `quantity` in `domain` (when both are known).
@@ -2062,6 +2111,18 @@ fn simple_names<'e>(expr: &'e Expr, out: &mut Vec<&'e Ident>) {
                 simple_names(&a.value, out);
             }
         }
+    }
+}
+
+/// The exact value of a numeric literal, possibly negated (`4`, `1e30`, `-2.5`).
+fn rational_literal(expr: &Expr) -> Option<Rational> {
+    match &expr.kind {
+        ExprKind::Number(t) => crate::number::parse_decimal(t).ok(),
+        ExprKind::Unary {
+            op: UnaryOp::Neg,
+            operand,
+        } => rational_literal(operand).map(|n| -n),
+        _ => None,
     }
 }
 

@@ -31,7 +31,7 @@ use crate::poly::{FunctionData, Limit, Poly, RationalFunction};
 use crate::published::{self, Subject};
 use crate::realization::{Method, Realization};
 use crate::reduction::{
-    reduce_transfer_function, MeasureOptions, OrderChoice, ReduceMethod, ReduceOptions,
+    reduce_exact_function, MeasureOptions, OrderChoice, ReduceMethod, ReduceOptions,
 };
 use crate::symbolic::{eval_expr, SymRational};
 use crate::synthesis::{self, Section, Target, UnknownKind};
@@ -1518,8 +1518,8 @@ fn reduce_options(
 
 /// A reduction error, with the hint for an unstable system.
 fn reduce_fail(e: crate::reduction::ReductionError) -> Fail {
-    use crate::reduction::ReductionError::{MarginallyStable, Unstable};
-    let unstable = matches!(e, Unstable { .. } | MarginallyStable { .. });
+    use crate::reduction::ReductionError::{MarginallyStable, NotStable, Unstable};
+    let unstable = matches!(e, Unstable { .. } | MarginallyStable { .. } | NotStable { .. });
     let mut fail = Fail::from(e);
     if unstable {
         fail.message
@@ -1659,9 +1659,8 @@ fn reduce(
 ) -> Result<StepOut, Fail> {
     let opts = reduce_options(run, order, method, options)?;
     let method = opts.method;
-    let g = z.map_f64();
     let reduction =
-        reduce_transfer_function(&g, &opts, &MeasureOptions::default()).map_err(reduce_fail)?;
+        reduce_exact_function(z, &opts, &MeasureOptions::default()).map_err(reduce_fail)?;
     let out = &reduction.report;
     let hinf = out
         .hinf_error

@@ -59,6 +59,7 @@
 
 pub mod balanced;
 pub mod decompose;
+pub mod exact;
 pub mod hinf;
 pub mod lradi;
 pub mod lyapunov;
@@ -77,6 +78,7 @@ pub mod sylvester;
 pub use balanced::{
     balanced_truncation, hankel_singular_values, BalancedTruncation, OrderChoice, TruncationMethod,
 };
+pub use exact::{exact_stability, reduce_exact_function, ExactStability};
 pub use hinf::{hinf_norm, HinfNorm};
 pub use positive_real::{check_positive_real, positive_real_truncation, PositiveRealCheck};
 pub use reduce::{
@@ -232,6 +234,26 @@ pub enum ReductionError {
         /// Which factorization.
         what: &'static str,
     },
+    /// An input exceeds a resource limit of [`crate::limits`] (see [`exact`]).
+    Limit(crate::limits::LimitExceeded),
+    /// The exact denominator has roots in the closed right half plane (exact Routh-Hurwitz
+    /// test, [`exact::exact_stability`]).
+    NotStable {
+        /// Roots in the open right half plane, with multiplicity.
+        right_half_plane: usize,
+        /// Roots on the imaginary axis, with multiplicity.
+        imaginary_axis: usize,
+    },
+    /// The exact test proves the system stable, but the `f64` eigenvalue test cannot tell one
+    /// of its poles from the imaginary axis.
+    IllConditioned {
+        /// Real part of the pole as computed.
+        re: f64,
+        /// Imaginary part of the pole as computed.
+        im: f64,
+        /// Why, in words.
+        reason: String,
+    },
 }
 
 impl fmt::Display for ReductionError {
@@ -318,6 +340,20 @@ impl fmt::Display for ReductionError {
                 write!(f, "matrix market text, line {line}: {message}")
             }
             Self::Factorization { what } => write!(f, "the {what} factorization failed"),
+            Self::Limit(e) => write!(f, "{e}"),
+            Self::NotStable {
+                right_half_plane,
+                imaginary_axis,
+            } => write!(
+                f,
+                "the system is not stable: its exact denominator has {right_half_plane} root(s) in the right half plane and {imaginary_axis} on the imaginary axis (exact Routh-Hurwitz test; reduce the stable part only)"
+            ),
+            Self::IllConditioned { re, im, reason } => write!(
+                f,
+                "the system is stable (exact Routh-Hurwitz test of its exact denominator), but in f64 its pole {re:e} {} {:e}j cannot be told from the imaginary axis: {reason}",
+                if *im < 0.0 { '-' } else { '+' },
+                im.abs()
+            ),
         }
     }
 }

@@ -438,12 +438,48 @@ impl System<'_> {
     }
 }
 
-/// Runs a maneuver. `progress` is called with the fraction of the planned duration done.
+/// Refuses, before any work, a maneuver whose planned length (the holds and coast of a full
+/// sweep, the longest run of a surfacing) is not a finite number of seconds, or whose
+/// integration steps (`duration / h_max`) or stored samples (`duration / sample_interval`) would
+/// exceed [`crate::limits::MAX_SIMULATION_STEPS`].
+pub fn check_size(scenario: &Scenario, config: &ManeuverConfig) -> Result<(), SimError> {
+    let t_end = scenario.duration(&config.actuator);
+    if !(t_end.is_finite() && t_end > 0.0) {
+        return Err(SimError::InvalidDesign {
+            reason: format!(
+                "the planned length of `{}` must be a finite number > 0 s, got {t_end}",
+                scenario.name()
+            ),
+        });
+    }
+    let limit = crate::limits::MAX_SIMULATION_STEPS as f64;
+    let h_max = config.tolerances.h_max.clamp(1e-6, 1e6);
+    let dt = config.sample_interval.max(1e-3);
+    let steps = t_end / h_max;
+    let samples = t_end / dt;
+    if steps > limit || samples > limit {
+        let longest = (limit * h_max).min(limit * dt);
+        return Err(SimError::InvalidDesign {
+            reason: format!(
+                "a `{}` run of {t_end} s is above the limit of {} integration steps of {h_max} s \
+                 or samples of {dt} s (at most {longest:.0} s here; \
+                 `cauer::limits::MAX_SIMULATION_STEPS`)",
+                scenario.name(),
+                crate::limits::MAX_SIMULATION_STEPS
+            ),
+        });
+    }
+    Ok(())
+}
+
+/// Runs a maneuver. `progress` is called with the fraction of the planned duration done. The
+/// size is checked first ([`check_size`]).
 pub fn run(
     scenario: &Scenario,
     config: &ManeuverConfig,
     progress: &mut dyn FnMut(f64),
 ) -> Result<ManeuverResult, SimError> {
+    check_size(scenario, config)?;
     let mut sub = config.submarine.clone();
     sub.cruise_speed = scenario.speed();
     let system = System {
@@ -522,6 +558,28 @@ pub fn run(
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn a_maneuver_longer_than_the_limit_is_refused_before_the_work() {
+        let config = ManeuverConfig::default();
+        for hold in [1e9, f64::INFINITY, f64::NAN] {
+            let s = Scenario::FullSweep(FullSweep {
+                hold,
+                ..FullSweep::default()
+            });
+            let err = run(&s, &config, &mut |_| {}).unwrap_err().to_string();
+            assert!(
+                err.contains("MAX_SIMULATION_STEPS") || err.contains("finite"),
+                "{hold}: {err}"
+            );
+        }
+        let s = Scenario::EmergencySurfacing(EmergencySurfacing {
+            max_time: 1e12,
+            ..EmergencySurfacing::default()
+        });
+        assert!(check_size(&s, &config).is_err());
+        assert!(check_size(&Scenario::FullSweep(FullSweep::default()), &config).is_ok());
+    }
 
     #[test]
     fn servo_respects_rate_and_angle_limits() {

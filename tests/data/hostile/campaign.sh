@@ -14,7 +14,7 @@
 #
 # The verdict is `BAD` when the command timed out (exit 124), was killed (137, the memory
 # limit), aborted or panicked (134, 101, or `panicked` / `overflowed` in stderr), or printed a
-# number that is not finite (`NaN`, `inf`) on stdout; `ok` otherwise (a refusal with exit status
+# number that is not finite (`NaN`, `inf`) on stdout, or printed what `FORBID` forbids; `ok` otherwise (a refusal with exit status
 # 1 or 2 is ok: it is a named error). The last lines count the inputs, the bad ones and the
 # worst time and memory. Exit status: 0 when no input is bad, 1 otherwise.
 #
@@ -72,6 +72,9 @@ run() {
     if sed -E 's/F\(0\) = -?inf//g; s/\(inf\)( = -?inf)?//g; s/-> inf//g; s/"inf"//g' "$out" 2>/dev/null | grep -q -E -w "NaN|inf"; then
         verdict=BAD
     fi
+    # `FORBID=REGEX run ...`: a case whose output must not match REGEX (a wrong verdict that the
+    # exit status cannot show, such as an exactly stable pole called marginal).
+    if [ -n "${FORBID:-}" ] && cat "$out" "$err" | grep -q -E "$FORBID"; then verdict=BAD; fi
     local first
     first=$(grep -v '^\s*$' "$err" | head -1 | cut -c1-110)
     printf '%-2s | %-44s | %4s | %6s | %6s | %-3s | %s\n' "$family" "$name" "$code" "$secs" "$mem" "$verdict" "$first"
@@ -158,7 +161,7 @@ run 3 "simulate sea-state --duration 1e12" simulate sea-state --duration 1e12
 run 3 "simulate sea-state --duration 1e308" simulate sea-state --duration 1e308
 run 3 "simulate full-sweep --hold 1e9" simulate full-sweep --hold 1e9
 run 3 "reduce --order 1000000" reduce "1/((s+1)*(s+2)*(s+3))" --order 1000000
-run 3 "reduce degree-900 denominator" reduce "1/(s+1)^900" --order 2
+FORBID="marginally|imaginary axis" run 3 "reduce degree-900 denominator" reduce "1/(s+1)^900" --order 2
 run 3 "realize degree 800" realize "(s+1)^800/(s+2)^800"
 run 3 "realize degree 20 (at the limit)" realize "(s+1)^20/(s+2)^20"
 run 3 "realize RC function of degree 20" realize "$(awk 'BEGIN{printf "("; for(k=1;k<=20;k++){if(k>1)printf "*"; printf "(s+%d)",2*k-1}; printf ")/("; for(k=1;k<=20;k++){if(k>1)printf "*"; printf "(s+%d)",2*k}; printf ")"}')"
@@ -263,7 +266,7 @@ run 6 "realize 1e-300*(s+1)/(s+2) spice" realize "1e-300*(s+1)/(s+2)" --format s
 run 6 "realize --num 1e400" realize --num 1e400,1 --den 1,2
 run 6 "realize --num nan" realize --num nan,1 --den 1,2
 run 6 "realize not positive real" realize "(s-1)/(s+2)"
-run 6 "reduce 1/((s+1e-8)*(s+1e8))" reduce "1/((s+1e-8)*(s+1e8))" --order 1
+FORBID="marginally|imaginary axis" run 6 "reduce 1/((s+1e-8)*(s+1e8))" reduce "1/((s+1e-8)*(s+1e8))" --order 1
 run 6 "reduce 1/((s+1)*(s+1e12)) --order 1" reduce "1/((s+1)*(s+1e12))" --order 1
 run 6 "reduce 1/(s*(s+1)) --order 1" reduce "1/(s*(s+1))" --order 1
 run 6 "reduce 1/((s-1)*(s+2)) --order 1" reduce "1/((s-1)*(s+2))" --order 1
@@ -375,6 +378,7 @@ printf '\xef\xbb\xbf\xef\xbb\xbfcauer 1\n' >"$W/bom2.bg"
 run 11 "check two BOMs" check "$W/bom2.bg"
 run 11 "tf with a BOM" tf "$(printf '\xef\xbb\xbfs+1')"
 printf '\xef\xbb\xbf{"A": [[-1]], "B": [[1]], "C": [[1]], "D": [[0]]}' >"$W/bom_ss.json"
+printf '{"A": [[-1e308, 1e308], [0, -1]], "B": [[1e308], [1]], "C": [[1e308, 1]], "D": [[0]]}' >"$W/huge_ss.json"
 run 11 "reduce --ss JSON with BOM" reduce --ss "$W/bom_ss.json" --order 1
 
 # ---- 12. Exit statuses -----------------------------------------------------------------------
@@ -388,6 +392,198 @@ run 12 "run with a not-PR verdict" run "$W/notpr.bg"
 run 12 "check missing file (2?)" check "$W/does_not_exist.bg"
 run 12 "tf bad usage" tf
 run 12 "fit missing file" fit "$W/does_not_exist.csv"
+
+# ---- Second pass: new inputs of every family -------------------------------------------------
+# 1. Depth: long chains of parameters, nested sums, deep calls.
+{
+    printf 'cauer 1\nparam p0 = s + 1\n'
+    for k in $(seq 1 5000); do printf 'param p%d = p%d + 1\n' $k $((k - 1)); done
+    printf 'param Z = 1/p5000\ncheck passivity Z\n'
+} | bg param_chain
+run 1 "check 5000 chained parameters" check "$W/param_chain.bg"
+run 1 "run 5000 chained parameters" run "$W/param_chain.bg"
+run 1 "tf 5000 nested sums (s+(s+(...)))" tf "$(rep 5000 '(s+' '')1$(rep 5000 ')' '')"
+run 1 "tf 3000 nested quotients" tf "$(rep 3000 '1/(1+' '')s$(rep 3000 ')' '')"
+printf 'cauer 1\nparam a = %ss\n' "$(rep 50000 - '')" | bg deep_neg
+run 1 "check 50000 unary minus" check "$W/deep_neg.bg"
+run 1 "tf 10000 powers ^1 chained" tf "$(rep 10000 '(' '')s$(rep 10000 ')^1' '')"
+run 1 "twoport 5000-deep parentheses" twoport "series($(rep 5000 '(' '')s$(rep 5000 ')' ''))"
+
+# 2. Plots: extreme ranges and points.
+printf 'cauer 1\nparam Z = (s+1)/(s+2)\nplot bode Z from 1e-300 to 1e300\n' | bg plot_range
+run 2 "run plot bode from 1e-300 to 1e300" run "$W/plot_range.bg" --out "$W/plot_range_out" -q
+printf 'cauer 1\nparam Z = (s+1)/(s+2)\nplot bode Z from 1e-320 to 1e-310\n' | bg plot_denormal
+run 2 "run plot bode over denormals" run "$W/plot_denormal.bg" --out "$W/plot_denormal_out" -q
+printf 'cauer 1\nparam Z = (s+1)/(s+2)\nplot bode Z points 100001\n' | bg plot_points
+run 2 "check plot points 100001" check "$W/plot_points.bg"
+printf 'cauer 1\nparam Z = 1/(s^2+1e-300*s+1)\nplot step Z to 1000000\n' | bg plot_step_long
+run 2 "run step of a lossless-ish pole to 1e6 s" run "$W/plot_step_long.bg" --out "$W/plot_step_long_out" -q
+printf 'cauer 1\nparam Z = 1e-300*(s+1)/(s+2)\nplot nyquist Z\n' | bg plot_tiny
+run 2 "run nyquist of 1e-300 (s+1)/(s+2)" run "$W/plot_tiny.bg" --out "$W/plot_tiny_out" -q
+printf 'cauer 1\nparam Z = s^900/(s+1)^900\nplot bode Z\n' | bg plot_900
+run 2 "run bode of s^900/(s+1)^900" run "$W/plot_900.bg" --out "$W/plot_900_out" -q
+
+# 3. Sizes after nesting and inlining.
+run 3 "tf ((s^2+1)^30)^30" tf "((s^2+1)^30)^30"
+run 3 "tf (s^500)*(s^500)*s" tf "(s^500)*(s^500)*s"
+run 3 "tf 1/(1/(s^999))^2" tf "1/(1/(s^999))^2"
+{
+    printf 'cauer 1\nparam p0 = s + 1\n'
+    for k in $(seq 1 12); do printf 'param p%d = p%d^2\n' $k $((k - 1)); done
+} | bg squaring
+run 3 "check 12 squarings (degree 4096)" check "$W/squaring.bg"
+printf 'cauer 1\nparam a\nparam b\nparam Z = ((a*s+b)^40)^40\n' | bg sym_nest
+run 3 "check ((a s + b)^40)^40 in parameters" check "$W/sym_nest.bg"
+br() {
+    printf 'cauer 1\n%smodel m\nchain c domain rotational {\n shunt unknown Ya\n series 1 + s\n}\nsynthesize Ya in c such that effort(port1)/flow(port1) = bandreject(tau1 = 0.1, tau2 = 5, alpha = 6, n = %s)\n' "$3" "$2" | bg "br_$1"
+    run 3 "check bandreject n = $2 $3" check "$W/br_$1.bg"
+}
+br a 0 ""
+br b 2.5 ""
+br c -3 ""
+br d 51 ""
+br e N 'param N = 1e6\n'
+br f 1e99 ""
+run 3 "simulate full-sweep --hold 1e300" simulate full-sweep --hold 1e300
+run 3 "simulate full-sweep --hold 1e6" simulate full-sweep --hold 1e6
+run 3 "simulate full-sweep --hold inf" simulate full-sweep --hold inf
+run 3 "simulate full-sweep --sample-interval 1e-300" simulate full-sweep --sample-interval 1e-300
+run 3 "simulate sea-state --components 100000 --duration 600" simulate sea-state --components 100000
+run 3 "simulate sea-state --sample-interval 1e-300" simulate sea-state --sample-interval 1e-300
+run 3 "twoport series((s+1)^999) twice" twoport "series((s+1)^999)" "series((s+1)^999)"
+run 3 "pfe 1/(s+1)^1000" pfe "1/(s+1)^1000"
+run 3 "passivity (s+1)^1000/(s+2)^1000" passivity "(s+1)^1000/(s+2)^1000"
+
+# 4. Cost on ordinary inputs of larger size.
+run 4 "passivity 1/(s^30+s+1)" passivity "1/(s^30+s+1)"
+run 4 "pfe 1/(s^60+1)" pfe "1/(s^60+1)"
+run 4 "tf (s^2+s+1)^300" tf "(s^2+s+1)^300"
+FORBID="marginally|imaginary axis" run 4 "reduce 1/((s+1)^16*(s+2)^16)" reduce "1/((s+1)^16*(s+2)^16)" --order 2
+run 4 "reduce 1/(s+1)^17 (over the multiplicity limit)" reduce "1/(s+1)^17" --order 2
+run 4 "passivity product of 200 first orders" passivity "$(awk 'BEGIN{printf "("; for(k=1;k<=100;k++){if(k>1)printf "*"; printf "(s+%d)",2*k-1}; printf ")/("; for(k=1;k<=100;k++){if(k>1)printf "*"; printf "(s+%d)",2*k}; printf ")"}')"
+printf 'cauer 1\nparam K = 2\nparam Z = (K*s+1)^16/(s+K)^16\ncheck passivity Z\n' | bg gcd16
+run 4 "run (K s + 1)^16/(s + K)^16" run "$W/gcd16.bg"
+
+# 5. Diagnostics of long names and long lines.
+run 5 "tf 100000-character unknown function" tf "$(rep 100000 x '')(s)"
+run 5 "tf 100000-character unknown name" tf "$(rep 100000 y '')+s"
+printf 'cauer 1\nparam a = s\r\n%s\r\n' "$(rep 5000 'param b = ) ' '')" | bg crlf_errors
+run 5 "check 5000 errors on a CRLF line" check "$W/crlf_errors.bg"
+printf 'cauer 1\nparam Z = %s)\n' "$(rep 200000 's+' '')s" | bg long_valid_line
+run 5 "check error at the end of a 400 KB line" check "$W/long_valid_line.bg"
+printf 'cauer 1\nparam %s = 1\nparam b = %s\n' "$(rep 100000 q '')" "$(rep 99999 q '')" | bg near_name
+run 5 "check 100000-character name, near miss" check "$W/near_name.bg"
+
+# 6. Non-finite and wrong results.
+run 6 "tf 1/(s^2+1e-300) --at 1e-160" tf "1/(s^2+1e-300)" --at 1e-160
+run 6 "tf (s+1)^999/(s+2)^999 --at 1e5" tf "(s+1)^999/(s+2)^999" --at 1e5
+run 6 "tf 1e-320*s" tf "1e-320*s"
+run 6 "tf --at 1e400" tf "s" --at 1e400
+run 6 "tf --at=-inf" tf "s" --at=-inf
+run 6 "tf --at 4.9e-324" tf "1/s" --at 4.9e-324
+run 6 "realize 1e300*s" realize "1e300*s"
+run 6 "realize (s+1e300)/(s+1e-300)" realize "(s+1e300)/(s+1e-300)"
+run 6 "realize 1e-320*s (denormal element)" realize "1e-320*s"
+run 6 "realize 1e200*(s+1)/(s+2) spice" realize "1e200*(s+1)/(s+2)" --format spice
+run 6 "realize --kt 1e-400" realize "(s+1)/(s+2)" --kt 1e-400
+run 6 "realize --kt 1e-200" realize "(s+1)/(s+2)" --kt 1e-200
+run 6 "realize --kt inf" realize "(s+1)/(s+2)" --kt inf
+run 6 "realize --den 0,0" realize --num 1 --den 0,0
+run 6 "twoport series(1e308*s) shunt(1e308*s) --at 1e10" twoport "series(1e308*s)" "shunt(1e308*s)" --at 1e10
+run 6 "passivity 1e308*s+1e-308/s" passivity "1e308*s+1e-308/s"
+run 6 "pfe 1/(s*(s+1e-300))" pfe "1/(s*(s+1e-300))"
+FORBID="marginally|imaginary axis|positive real .*: yes" run 6 "reduce 1/((s-1e-9)*(s+1e9))" reduce "1/((s-1e-9)*(s+1e9))" --order 1
+FORBID="marginally|imaginary axis" run 6 "reduce 1/(s^2+1e-20*s+1)*(s+2)" reduce "1/((s^2+1e-20*s+1)*(s+2))" --order 1
+run 6 "reduce 1/(s^2+1) exactly marginal" reduce "1/((s^2+1)*(s+1))" --order 1
+run 6 "reduce --ss with 1e308 entries" reduce --ss "$W/huge_ss.json" --order 1
+run 6 "simulate sea-state --hs 1e300" simulate sea-state --hs 1e300
+run 6 "simulate sea-state --za 1,1e308/1,1" simulate sea-state --za "1,1e308/1,1" --duration 60
+awk 'BEGIN{print "w,re,im"; for(i=0;i<40;i++){w=0.1*exp(i*0.1); printf "%.17g,inf,%.17g\n", w, -w}}' >"$W/inf.csv"
+run 6 "fit data with inf" fit "$W/inf.csv" --order 2
+printf 'cauer 1\nbondgraph g domain translational {\n Se F\n 1 v\n I m = 1e308\n C k = 1e-308\n R r = 1e308\n bond F -> v ; bond v -> m ; bond v -> k ; bond v -> r\n}\nderive state of g\n' | bg huge_elems
+run 6 "state with elements 1e308 and 1e-308" state "$W/huge_elems.bg"
+printf 'cauer 1\nmodel m\nparam Z = 1e300*(s+1)/(s+2)\nrealize Z as N\n' | bg realize_huge
+run 6 "run realize 1e300 (s+1)/(s+2)" run "$W/realize_huge.bg"
+
+# 7. Limits of parameters in every step that takes a function.
+printf 'cauer 1\nparam K -> inf\nparam Z = (K*s+1)/(K+s)/(s+2)\nreduce Z to order 1\nplot bode Z\npfe Z\n' | bg limit_steps
+run 7 "run K -> inf in reduce, plot, pfe" run "$W/limit_steps.bg" --out "$W/limit_steps_out" -q
+printf 'cauer 1\nparam K -> 0\nparam Z = (K*s+1)/(s+1)\nrealize Z as N\n' | bg limit_zero2
+run 7 "run K -> 0 in realize" run "$W/limit_zero2.bg"
+printf 'cauer 1\nparam K -> inf\nparam J = K^2\nparam Z = (J*s+1)/(J+s)\ncheck passivity Z\n' | bg limit_derived
+run 7 "run a parameter derived from a limit" run "$W/limit_derived.bg"
+
+# 8. Located errors.
+printf 'cauer 1\nplant stern = hydro.control_surface(rho = 1010, area = 0, height = 2.5, arm = 0.15, speed = 8)\nparam kh = stern.stiffness\nparam Z = kh/s + 1\ncheck passivity Z\n' | bg plant_area
+run 8 "check plant area = 0" check "$W/plant_area.bg"
+printf 'cauer 1\nmodel m\nchain c domain rotational {\n shunt unknown Ya\n series 1 + s\n}\nsynthesize Ya in c such that effort(port1)/flow(port1) = bandreject(tau1 = -1, tau2 = 5, alpha = 6, n = 2)\n' | bg br_neg
+run 8 "run bandreject tau1 = -1" run "$W/br_neg.bg"
+printf 'cauer 1\nsimulate no_such_scenario\n' | bg sim_unknown
+run 8 "check simulate of an unknown scenario" check "$W/sim_unknown.bg"
+printf 'cauer 1\nparam Z = s^2/(s+1)\nrealize Z as N\n' | bg realize_improper
+run 8 "run realize of a non-PR function" run "$W/realize_improper.bg"
+
+# 9. --out into folders with links.
+mkdir -p "$W/out_tmp_link"
+ln -s ../outside.txt "$W/out_tmp_link/.report.md.tmp"
+run 9 "run --out with a planted .report.md.tmp link" run "$W/out_model.bg" --out "$W/out_tmp_link" -q
+if [ "$(cat "$W/outside.txt")" != "outside" ]; then echo "9  | BAD: a planted temporary link was followed"; bad=$((bad + 1)); fi
+mkdir -p "$W/fit_link"
+ln -s ../outside.txt "$W/fit_link/fit.svg"
+run 9 "fit --out with fit.svg -> ../outside" fit "$W/small.csv" --order 2 --out "$W/fit_link"
+if [ "$(cat "$W/outside.txt")" != "outside" ]; then echo "9  | BAD: fit overwrote the file outside the folder"; bad=$((bad + 1)); fi
+mkdir -p "$W/sim_link2"
+ln -s ../outside.txt "$W/sim_link2/full-sweep.svg"
+run 9 "simulate --out with full-sweep.svg -> ../outside" simulate full-sweep --out "$W/sim_link2"
+if [ "$(cat "$W/outside.txt")" != "outside" ]; then echo "9  | BAD: simulate overwrote the file outside the folder"; bad=$((bad + 1)); fi
+ln -s outside.txt "$W/draw_link.svg"
+run 9 "draw --out onto a symlink" draw "$W/bom_state.bg" --out "$W/draw_link.svg"
+if [ "$(cat "$W/outside.txt")" != "outside" ]; then echo "9  | BAD: draw followed a link"; bad=$((bad + 1)); fi
+ln -s "$W/nowhere" "$W/out_dangling"
+run 9 "run --out that is a dangling link" run "$W/out_model.bg" --out "$W/out_dangling" -q
+printf 'cauer 1\nmodel m\nparam Z = (s+1)/(s+2)\nrealize Z as %s\n' "$(rep 150 'é' '')" | bg out_unicode
+run 9 "run --out with a 300-byte Unicode result name" run "$W/out_unicode.bg" --out "$W/out_unicode_dir" -q
+
+# 10. A closed stdout, for every subcommand.
+run 10 "check | head -c 1" --pipe check "$W/out_model.bg"
+run 10 "draw | head -c 1" --pipe draw "$W/bom_state.bg"
+run 10 "draw --format tikz | head -c 1" --pipe draw "$W/bom_state.bg" --format tikz
+run 10 "simulate emergency-surfacing | head -c 1" --pipe simulate emergency-surfacing
+run 10 "simulate sea-state | head -c 1" --pipe simulate sea-state --duration 60
+run 10 "pfe --json | head -c 1" --pipe pfe "1/((s+1)^9*(s+2)^9)" --json
+run 10 "passivity not PR | head -c 1" --pipe passivity "(s-1)/(s+2)"
+run 10 "reduce --json | head -c 1" --pipe reduce "1/((s+1)*(s+2)*(s+3))" --order 1 --json
+run 10 "fit --json | head -c 1" --pipe fit "$W/small.csv" --order 2 --json
+run 10 "state --json | head -c 1" --pipe state "$W/bom_state.bg" --json
+run 10 "tmatrix --json | head -c 1" --pipe tmatrix "$W/bom_chain.bg" --json
+run 10 "twoport --json | head -c 1" --pipe twoport "series(s)" --json
+run 10 "--help | head -c 1" --pipe --help
+run 10 "tf --help | head -c 1" --pipe tf --help
+run 10 "--version | head -c 1" --pipe --version
+
+# 11. Byte-order marks and line ends.
+printf 'cauer 1\r\nparam Z = (s+1)/(s+2)\r\ncheck passivity Z\r\n' >"$W/crlf.bg"
+run 11 "run CRLF only" run "$W/crlf.bg"
+printf 'cauer 1\rparam Z = (s+1)/(s+2)\rcheck passivity Z\r' >"$W/cr.bg"
+run 11 "check CR-only line ends" check "$W/cr.bg"
+printf 'cauer 1\nparam Z = (s+1)/(s+2)\n\xef\xbb\xbfcheck passivity Z\n' >"$W/bom_mid.bg"
+run 11 "check a BOM in the middle" check "$W/bom_mid.bg"
+printf '\xff\xfec\x00a\x00u\x00e\x00r\x00 \x001\x00\n\x00' >"$W/utf16.bg"
+run 11 "check UTF-16 file" check "$W/utf16.bg"
+printf '\xef\xbb\xbfw,re,im\r\n' >"$W/bom_crlf.csv"
+awk 'BEGIN{for(i=0;i<50;i++){w=0.1*exp(i*0.1); printf "%.17g,%.17g,%.17g\r\n", w, 1/(1+w*w), -w/(1+w*w)}}' >>"$W/bom_crlf.csv"
+run 11 "fit CSV with BOM and CRLF" fit "$W/bom_crlf.csv" --order 1
+printf '\xef\xbb\xbfcauer 1\r\nbondgraph g domain translational {\r\n Se F\r\n 1 v\r\n I m = 1\r\n bond F -> v ; bond v -> m\r\n}\r\n' >"$W/bom_crlf_draw.bg"
+run 11 "draw BOM + CRLF" draw "$W/bom_crlf_draw.bg"
+
+# 12. Exit statuses of passivity.
+run 12 "passivity lossless (s^2+1)/s (0)" passivity "(s^2+1)/s"
+run 12 "passivity -1 (1)" passivity "-1"
+run 12 "passivity empty (2)" passivity ""
+run 12 "passivity --json error (2)" passivity --json "1/(s-s)"
+run 12 "passivity --matrix PR (0)" passivity --matrix "2" "1" "1" "2"
+run 12 "passivity not PR | head (1)" --pipe passivity "s^3"
+run 12 "passivity unknown name (2)" passivity "x+s"
 
 echo
 echo "inputs: $total, bad: $bad"
