@@ -554,3 +554,120 @@ fn data_files_with_a_byte_order_mark() {
     );
     insta::assert_snapshot!("fit_sample_limit", stable(&r.stderr));
 }
+
+/// The exit status and stderr of a corpus case, for its snapshot; progress lines of `run`
+/// (which carry timings) are left out.
+fn corpus_report(r: &Run) -> String {
+    let stderr: Vec<&str> = r.stderr.lines().filter(|l| !l.starts_with('[')).collect();
+    format!(
+        "exit: {:?}\n--- stderr\n{}\n",
+        r.code,
+        stable(&stderr.join("\n"))
+    )
+}
+
+/// Every file of `tests/data/hostile/corpus/`: `check_*.bg` under `cauer check`, `run_*.bg` under
+/// `cauer run`, each with its snapshot (`corpus__NAME`); none may panic, hang, or print NaN.
+#[test]
+fn corpus_files() {
+    let dir = "tests/data/hostile/corpus";
+    let mut files: Vec<_> = std::fs::read_dir(dir)
+        .unwrap()
+        .map(|e| e.unwrap().path())
+        .filter(|p| p.extension().is_some_and(|e| e == "bg"))
+        .collect();
+    files.sort();
+    assert!(files.len() >= 6, "{files:?}");
+    for path in files {
+        let stem = path.file_stem().unwrap().to_string_lossy().to_string();
+        let command = if stem.starts_with("check_") {
+            "check"
+        } else {
+            "run"
+        };
+        let shown = format!("{dir}/{stem}.bg");
+        let r = run(&[command, &shown]);
+        assert!(
+            matches!(r.code, Some(0..=2)),
+            "{shown}: {:?} {}",
+            r.code,
+            r.stderr
+        );
+        assert!(!r.stdout.contains("NaN"), "{shown}: {}", r.stdout);
+        insta::assert_snapshot!(format!("corpus__{stem}"), corpus_report(&r));
+    }
+}
+
+/// Every line of `tests/data/hostile/corpus/commands.txt`: a command line with its snapshot
+/// (`corpus__NAME`); none may panic, hang, or print a non-finite number.
+#[test]
+fn corpus_commands() {
+    let text = std::fs::read_to_string("tests/data/hostile/corpus/commands.txt").unwrap();
+    let mut count = 0;
+    for line in text
+        .lines()
+        .filter(|l| !l.starts_with('#') && !l.trim().is_empty())
+    {
+        let mut parts = line.split(" | ");
+        let name = parts.next().unwrap().trim().to_string();
+        let args: Vec<&str> = parts.map(str::trim).collect();
+        let r = run(&args);
+        assert!(
+            matches!(r.code, Some(0..=2)),
+            "{name}: {:?} {}",
+            r.code,
+            r.stderr
+        );
+        for bad in ["NaN", "inf "] {
+            assert!(!r.stdout.contains(bad), "{name}: {}", r.stdout);
+        }
+        insta::assert_snapshot!(format!("corpus__{name}"), corpus_report(&r));
+        count += 1;
+    }
+    assert!(count >= 16, "{count} commands");
+}
+
+#[test]
+fn pole_classification_is_exact_before_the_reduction() {
+    // An exactly stable pole next to a fast one is never called marginal.
+    let r = run(&["reduce", "1/((s+1e-8)*(s+1e8))", "--order", "1"]);
+    assert!(!r.stderr.contains("marginally stable"), "{}", r.stderr);
+    assert!(
+        r.code == Some(0) || r.stderr.contains("the system is stable (exact"),
+        "{}",
+        r.stderr
+    );
+    // A pole of multiplicity 900 is a named limit, not a bogus pole on the axis.
+    let r = expect(
+        &["reduce", "1/(s+1)^900", "--order", "2"],
+        1,
+        "cauer::limits::MAX_POLE_MULTIPLICITY",
+    );
+    assert!(!r.stderr.contains("imaginary axis"), "{}", r.stderr);
+    // Multiplicities up to the limit reduce.
+    expect(
+        &["reduce", "1/((s+1)^16*(s+2)^16)", "--order", "2"],
+        0,
+        "order: 2",
+    );
+    // A right-half-plane pole too small for the numerical test is found exactly.
+    expect(
+        &["reduce", "1/((s-1e-9)*(s+1e9))", "--order", "1"],
+        1,
+        "1 root(s) in the right half plane",
+    );
+}
+
+#[test]
+fn simulation_lengths_are_limited_before_the_work() {
+    for hold in ["1e9", "1e300", "inf"] {
+        let r = run(&["simulate", "full-sweep", "--hold", hold]);
+        assert_eq!(r.code, Some(1), "{hold}: {}", r.stderr);
+        assert!(
+            r.stderr.contains("MAX_SIMULATION_STEPS") || r.stderr.contains("finite"),
+            "{hold}: {}",
+            r.stderr
+        );
+        assert!(!r.stderr.contains("underflow"), "{}", r.stderr);
+    }
+}

@@ -92,7 +92,8 @@ pub fn run_check(args: &CheckArgs) -> anyhow::Result<()> {
         eprint!("{}", model::render_diagnostics(&report.diagnostics));
         super::common::outln!(
             "{file}: {} error(s), {} warning(s)",
-            report.errors, report.warnings
+            report.errors,
+            report.warnings
         );
     }
     if report.errors > 0 {

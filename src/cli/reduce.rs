@@ -23,8 +23,8 @@ use cauer::poly::RationalFunction;
 use cauer::reduction::lradi::{reduce_sparse, AdiOptions};
 use cauer::reduction::sparse::{parse_matrix_market, SparseMatrix, SparseStateSpace};
 use cauer::reduction::{
-    reduce_exact_function, reduce_report, reduce_transfer_function, MeasureOptions, OrderChoice,
-    ReduceMethod, ReduceOptions, ReducedFunction, ReductionError, StateSpace,
+    reduce_exact_function, reduce_report, MeasureOptions, OrderChoice, ReduceMethod, ReduceOptions,
+    ReducedFunction, ReductionError, StateSpace,
 };
 use clap::Args;
 use serde_json::{json, Value};
@@ -378,11 +378,15 @@ fn print_text(v: &Value) -> anyhow::Result<()> {
 /// with the reduced `num` and `den` (descending, the polynomial part added back).
 #[cfg(test)]
 pub fn reduce_function_json(g: &RationalFunction<f64>, args: &ReduceArgs) -> anyhow::Result<Value> {
-    function_json(reduce_transfer_function(g, &options(args)?, &measure(args)).map_err(hint)?)
+    let r = cauer::reduction::reduce_transfer_function(g, &options(args)?, &measure(args));
+    function_json(r.map_err(hint)?)
 }
 
 /// As [`reduce_function_json`] for exact coefficients: the poles are classified exactly first.
-pub fn reduce_exact_json(g: &RationalFunction<Rational>, args: &ReduceArgs) -> anyhow::Result<Value> {
+pub fn reduce_exact_json(
+    g: &RationalFunction<Rational>,
+    args: &ReduceArgs,
+) -> anyhow::Result<Value> {
     function_json(reduce_exact_function(g, &options(args)?, &measure(args)).map_err(hint)?)
 }
 

@@ -804,7 +804,10 @@ impl<'m> Checker<'m> {
             return;
         };
         let limit = crate::limits::MAX_BAND_REJECT_ORDER;
-        if n.is_integer() && n >= Rational::from_integer(1.into()) && n <= Rational::from_integer(limit.into()) {
+        if n.is_integer()
+            && n >= Rational::from_integer(1.into())
+            && n <= Rational::from_integer(limit.into())
+        {
             return;
         }
         self.push(

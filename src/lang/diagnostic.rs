@@ -966,7 +966,61 @@ mod tests {
     }
 }
 
+/// The Levenshtein distance between `a` and `b` when it is at most `limit`, else `None`,
+/// counted in characters. Only the band `|i - j| <= limit` of the table is filled (a path that
+/// leaves it costs more than `limit`), so the cost is `O(len * limit)`: two 100,000-character
+/// names compare in a millisecond.
+#[cfg(test)]
+fn edit_distance_within(a: &str, b: &str, limit: usize) -> Option<usize> {
+    let a: Vec<char> = a.chars().collect();
+    let b: Vec<char> = b.chars().collect();
+    banded_distance(&a, &b, limit, &mut Vec::new(), &mut Vec::new())
+}
+
+/// [`edit_distance_within`] on characters, with the two rows of the table passed in so that a
+/// search over many candidates allocates them once.
+fn banded_distance(
+    a: &[char],
+    b: &[char],
+    limit: usize,
+    prev: &mut Vec<usize>,
+    cur: &mut Vec<usize>,
+) -> Option<usize> {
+    if a.len().abs_diff(b.len()) > limit {
+        return None;
+    }
+    let (n, m) = (a.len(), b.len());
+    let big = limit + 1;
+    // `prev` is row i - 1 of the table, `cur` row i; cells just outside the band are `big`.
+    prev.clear();
+    prev.extend((0..=m).map(|j| j.min(big)));
+    cur.clear();
+    cur.resize(m + 1, big);
+    for i in 1..=n {
+        let (lo, hi) = (i.saturating_sub(limit), (i + limit).min(m));
+        if lo == 0 {
+            cur[0] = i.min(big);
+        } else {
+            cur[lo - 1] = big;
+        }
+        for j in lo.max(1)..=hi {
+            let cost = usize::from(a[i - 1] != b[j - 1]);
+            cur[j] = (prev[j - 1] + cost)
+                .min(prev[j] + 1)
+                .min(cur[j - 1] + 1)
+                .min(big);
+        }
+        if hi < m {
+            cur[hi + 1] = big;
+        }
+        std::mem::swap(prev, cur);
+    }
+    let d = prev[m];
+    (d <= limit).then_some(d)
+}
+
 /// The Levenshtein distance between `a` and `b`, counted in characters.
+#[cfg(test)]
 fn edit_distance(a: &str, b: &str) -> usize {
     let b: Vec<char> = b.chars().collect();
     let mut row: Vec<usize> = (0..=b.len()).collect();
@@ -991,14 +1045,18 @@ pub(crate) fn closest<'a>(
 ) -> Option<String> {
     let len = word.chars().count();
     let limit = (len / 2).clamp(1, 3);
-    let lower = word.to_lowercase();
+    let lower: Vec<char> = word.to_lowercase().chars().collect();
+    let (mut chars, mut prev, mut cur) = (Vec::new(), Vec::new(), Vec::new());
     candidates
         .into_iter()
         // The distance is at least the difference in length: skipping those keeps the cost
         // proportional to the candidates' lengths, whatever the length of `word`.
-        .filter(|c| c.chars().count().abs_diff(len) <= limit)
-        .map(|c| (edit_distance(&lower, &c.to_lowercase()), c))
-        .filter(|(d, c)| *d <= limit && *c != word)
+        .filter(|c| c.chars().count().abs_diff(len) <= limit && *c != word)
+        .filter_map(|c| {
+            chars.clear();
+            chars.extend(c.chars().flat_map(char::to_lowercase));
+            banded_distance(&lower, &chars, limit, &mut prev, &mut cur).map(|d| (d, c))
+        })
         .min_by_key(|(d, _)| *d)
         .map(|(_, c)| c.to_string())
 }
@@ -1010,6 +1068,25 @@ mod suggestion_tests {
     #[test]
     fn close_words_are_suggested() {
         assert_eq!(edit_distance("kitten", "sitting"), 3);
+        // The banded distance agrees with the full one within its limit.
+        for (a, b) in [
+            ("kitten", "sitting"),
+            ("abc", "abd"),
+            ("", "ab"),
+            ("ab", "ba"),
+            ("flaw", "lawn"),
+        ] {
+            for limit in 0..5 {
+                let d = edit_distance(a, b);
+                assert_eq!(
+                    edit_distance_within(a, b, limit),
+                    (d <= limit).then_some(d),
+                    "{a} {b} {limit}"
+                );
+            }
+        }
+        let long = "q".repeat(100_000);
+        assert_eq!(edit_distance_within(&long, &long[1..], 3), Some(1));
         assert_eq!(closest("parm", ["param", "plant"]), Some("param".into()));
         assert_eq!(closest("bnod", ["bond", "port"]), Some("bond".into()));
         assert_eq!(closest("xyz", ["param", "plant"]), None);

@@ -1519,7 +1519,10 @@ fn reduce_options(
 /// A reduction error, with the hint for an unstable system.
 fn reduce_fail(e: crate::reduction::ReductionError) -> Fail {
     use crate::reduction::ReductionError::{MarginallyStable, NotStable, Unstable};
-    let unstable = matches!(e, Unstable { .. } | MarginallyStable { .. } | NotStable { .. });
+    let unstable = matches!(
+        e,
+        Unstable { .. } | MarginallyStable { .. } | NotStable { .. }
+    );
     let mut fail = Fail::from(e);
     if unstable {
         fail.message

@@ -23,10 +23,12 @@
 //!   cannot reduce it.
 //!
 //! The exact tests run on the denominator only; their cost is that of a gcd and a Routh array
-//! (or its Hermite-Biehler certificate) of the degree of the function.
+//! (or its Hermite-Biehler certificate) of the degree of the function. The half planes are
+//! decided exactly up to degree [`EXACT_HURWITZ_MAX_DEGREE`]; above it the numerical eigenvalue
+//! test alone decides, as for a state-space input.
 
-use super::{reduce_transfer_function, MeasureOptions, ReduceOptions, ReducedFunction};
 use super::{lyapunov::stability_margin, ReductionError};
+use super::{reduce_transfer_function, MeasureOptions, ReduceOptions, ReducedFunction};
 use crate::limits::{LimitExceeded, MAX_POLE_MULTIPLICITY};
 use crate::number::Rational;
 use crate::passivity::routh::{hurwitz_test, HurwitzClass};
@@ -44,17 +46,32 @@ pub struct ExactStability {
     pub right_half_plane: usize,
     /// Poles on the imaginary axis (0 included), with multiplicity.
     pub imaginary_axis: usize,
+    /// Whether the half planes were decided (the degree is at most
+    /// [`EXACT_HURWITZ_MAX_DEGREE`]); when not, the counts are 0 and the numerical test decides.
+    pub decided: bool,
 }
+
+/// The largest degree of a denominator whose half planes [`exact_stability`] decides exactly.
+/// The exact Routh array (or its Hermite-Biehler certificate) of a product of 200 first-order
+/// factors takes longer than the reduction's budget of seconds; up to this degree it takes
+/// milliseconds.
+pub const EXACT_HURWITZ_MAX_DEGREE: usize = 40;
 
 impl ExactStability {
     /// Whether every pole lies in the open left half plane.
     pub fn is_stable(&self) -> bool {
-        self.right_half_plane == 0 && self.imaginary_axis == 0
+        self.decided && self.right_half_plane == 0 && self.imaginary_axis == 0
+    }
+
+    /// Whether some pole is proven to lie on or right of the imaginary axis.
+    pub fn is_not_stable(&self) -> bool {
+        self.right_half_plane > 0 || self.imaginary_axis > 0
     }
 }
 
 /// Decides the multiplicities and the half planes of the roots of `den` exactly, refusing a
-/// multiplicity above [`MAX_POLE_MULTIPLICITY`] before the Routh test.
+/// multiplicity above [`MAX_POLE_MULTIPLICITY`] before the Routh test; the half planes only up
+/// to [`EXACT_HURWITZ_MAX_DEGREE`].
 pub fn exact_stability(den: &Poly<Rational>) -> Result<ExactStability, ReductionError> {
     let (mut max_multiplicity, mut multiple_factor_degree) = (0, 0);
     if den.degree_or_zero() > 0 {
@@ -85,6 +102,15 @@ pub fn exact_stability(den: &Poly<Rational>) -> Result<ExactStability, Reduction
         )));
     }
     let (mut right_half_plane, mut imaginary_axis) = (0, 0);
+    if den.degree_or_zero() > EXACT_HURWITZ_MAX_DEGREE {
+        return Ok(ExactStability {
+            max_multiplicity,
+            multiple_factor_degree,
+            right_half_plane,
+            imaginary_axis,
+            decided: false,
+        });
+    }
     if den.degree_or_zero() > 0 {
         let table = hurwitz_test(den.ascending()).map_err(|_| ReductionError::ZeroDenominator)?;
         if table.class != HurwitzClass::StrictlyHurwitz {
@@ -101,6 +127,7 @@ pub fn exact_stability(den: &Poly<Rational>) -> Result<ExactStability, Reduction
         multiple_factor_degree,
         right_half_plane,
         imaginary_axis,
+        decided: true,
     })
 }
 
@@ -135,7 +162,7 @@ pub fn reduce_exact_function(
     measure: &MeasureOptions,
 ) -> Result<ReducedFunction, ReductionError> {
     let stability = exact_stability(g.den())?;
-    if !stability.is_stable() && !opts.stable_part_only {
+    if stability.is_not_stable() && !opts.stable_part_only {
         return Err(ReductionError::NotStable {
             right_half_plane: stability.right_half_plane,
             imaginary_axis: stability.imaginary_axis,
@@ -231,7 +258,8 @@ mod tests {
         }
         let err = exact_stability(&den).unwrap_err();
         assert!(
-            err.to_string().contains("cauer::limits::MAX_POLE_MULTIPLICITY"),
+            err.to_string()
+                .contains("cauer::limits::MAX_POLE_MULTIPLICITY"),
             "{err}"
         );
         // At the limit the multiplicity is accepted and the pole is stable.
@@ -258,7 +286,13 @@ mod tests {
         let g = RationalFunction::new(Poly::constant(q(1)), den).unwrap();
         let err = reduce_exact_function(&g, &opts(1), &MeasureOptions::default()).unwrap_err();
         assert!(
-            matches!(err, ReductionError::NotStable { right_half_plane: 1, .. }),
+            matches!(
+                err,
+                ReductionError::NotStable {
+                    right_half_plane: 1,
+                    ..
+                }
+            ),
             "{err}"
         );
     }

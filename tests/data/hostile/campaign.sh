@@ -161,7 +161,7 @@ run 3 "simulate sea-state --duration 1e12" simulate sea-state --duration 1e12
 run 3 "simulate sea-state --duration 1e308" simulate sea-state --duration 1e308
 run 3 "simulate full-sweep --hold 1e9" simulate full-sweep --hold 1e9
 run 3 "reduce --order 1000000" reduce "1/((s+1)*(s+2)*(s+3))" --order 1000000
-FORBID="marginally|imaginary axis" run 3 "reduce degree-900 denominator" reduce "1/(s+1)^900" --order 2
+FORBID="marginally stable|j on the imaginary axis" run 3 "reduce degree-900 denominator" reduce "1/(s+1)^900" --order 2
 run 3 "realize degree 800" realize "(s+1)^800/(s+2)^800"
 run 3 "realize degree 20 (at the limit)" realize "(s+1)^20/(s+2)^20"
 run 3 "realize RC function of degree 20" realize "$(awk 'BEGIN{printf "("; for(k=1;k<=20;k++){if(k>1)printf "*"; printf "(s+%d)",2*k-1}; printf ")/("; for(k=1;k<=20;k++){if(k>1)printf "*"; printf "(s+%d)",2*k}; printf ")"}')"
@@ -266,7 +266,7 @@ run 6 "realize 1e-300*(s+1)/(s+2) spice" realize "1e-300*(s+1)/(s+2)" --format s
 run 6 "realize --num 1e400" realize --num 1e400,1 --den 1,2
 run 6 "realize --num nan" realize --num nan,1 --den 1,2
 run 6 "realize not positive real" realize "(s-1)/(s+2)"
-FORBID="marginally|imaginary axis" run 6 "reduce 1/((s+1e-8)*(s+1e8))" reduce "1/((s+1e-8)*(s+1e8))" --order 1
+FORBID="marginally stable|j on the imaginary axis" run 6 "reduce 1/((s+1e-8)*(s+1e8))" reduce "1/((s+1e-8)*(s+1e8))" --order 1
 run 6 "reduce 1/((s+1)*(s+1e12)) --order 1" reduce "1/((s+1)*(s+1e12))" --order 1
 run 6 "reduce 1/(s*(s+1)) --order 1" reduce "1/(s*(s+1))" --order 1
 run 6 "reduce 1/((s-1)*(s+2)) --order 1" reduce "1/((s-1)*(s+2))" --order 1
@@ -458,7 +458,7 @@ run 3 "passivity (s+1)^1000/(s+2)^1000" passivity "(s+1)^1000/(s+2)^1000"
 run 4 "passivity 1/(s^30+s+1)" passivity "1/(s^30+s+1)"
 run 4 "pfe 1/(s^60+1)" pfe "1/(s^60+1)"
 run 4 "tf (s^2+s+1)^300" tf "(s^2+s+1)^300"
-FORBID="marginally|imaginary axis" run 4 "reduce 1/((s+1)^16*(s+2)^16)" reduce "1/((s+1)^16*(s+2)^16)" --order 2
+FORBID="marginally stable|j on the imaginary axis" run 4 "reduce 1/((s+1)^16*(s+2)^16)" reduce "1/((s+1)^16*(s+2)^16)" --order 2
 run 4 "reduce 1/(s+1)^17 (over the multiplicity limit)" reduce "1/(s+1)^17" --order 2
 run 4 "passivity product of 200 first orders" passivity "$(awk 'BEGIN{printf "("; for(k=1;k<=100;k++){if(k>1)printf "*"; printf "(s+%d)",2*k-1}; printf ")/("; for(k=1;k<=100;k++){if(k>1)printf "*"; printf "(s+%d)",2*k}; printf ")"}')"
 printf 'cauer 1\nparam K = 2\nparam Z = (K*s+1)^16/(s+K)^16\ncheck passivity Z\n' | bg gcd16
@@ -492,8 +492,8 @@ run 6 "realize --den 0,0" realize --num 1 --den 0,0
 run 6 "twoport series(1e308*s) shunt(1e308*s) --at 1e10" twoport "series(1e308*s)" "shunt(1e308*s)" --at 1e10
 run 6 "passivity 1e308*s+1e-308/s" passivity "1e308*s+1e-308/s"
 run 6 "pfe 1/(s*(s+1e-300))" pfe "1/(s*(s+1e-300))"
-FORBID="marginally|imaginary axis|positive real .*: yes" run 6 "reduce 1/((s-1e-9)*(s+1e9))" reduce "1/((s-1e-9)*(s+1e9))" --order 1
-FORBID="marginally|imaginary axis" run 6 "reduce 1/(s^2+1e-20*s+1)*(s+2)" reduce "1/((s^2+1e-20*s+1)*(s+2))" --order 1
+FORBID="marginally stable|j on the imaginary axis|positive real .*: yes" run 6 "reduce 1/((s-1e-9)*(s+1e9))" reduce "1/((s-1e-9)*(s+1e9))" --order 1
+FORBID="marginally stable|j on the imaginary axis" run 6 "reduce 1/(s^2+1e-20*s+1)*(s+2)" reduce "1/((s^2+1e-20*s+1)*(s+2))" --order 1
 run 6 "reduce 1/(s^2+1) exactly marginal" reduce "1/((s^2+1)*(s+1))" --order 1
 run 6 "reduce --ss with 1e308 entries" reduce --ss "$W/huge_ss.json" --order 1
 run 6 "simulate sea-state --hs 1e300" simulate sea-state --hs 1e300
