@@ -374,15 +374,9 @@ fn print_text(v: &Value) -> anyhow::Result<()> {
     Ok(())
 }
 
-/// Reduces the transfer function `g` and returns the JSON document of the command: the report
-/// with the reduced `num` and `den` (descending, the polynomial part added back).
-#[cfg(test)]
-pub fn reduce_function_json(g: &RationalFunction<f64>, args: &ReduceArgs) -> anyhow::Result<Value> {
-    let r = cauer::reduction::reduce_transfer_function(g, &options(args)?, &measure(args));
-    function_json(r.map_err(hint)?)
-}
-
-/// As [`reduce_function_json`] for exact coefficients: the poles are classified exactly first.
+/// Reduces the exact function `g` and returns the JSON document of the command: the report with
+/// the reduced `num` and `den` (descending, the polynomial part added back). The poles are
+/// classified exactly first (`reduction::exact`).
 pub fn reduce_exact_json(
     g: &RationalFunction<Rational>,
     args: &ReduceArgs,
@@ -465,7 +459,8 @@ mod tests {
             Poly::from_descending(num.to_vec()),
             Poly::from_descending(den.to_vec()),
         )?;
-        reduce_function_json(&g, args)
+        let r = cauer::reduction::reduce_transfer_function(&g, &options(args)?, &measure(args));
+        function_json(r.map_err(hint)?)
     }
     use clap::Parser;
 
