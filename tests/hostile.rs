@@ -558,7 +558,11 @@ fn data_files_with_a_byte_order_mark() {
 /// The exit status and stderr of a corpus case, for its snapshot; progress lines of `run`
 /// (which carry timings) are left out.
 fn corpus_report(r: &Run) -> String {
-    let stderr: Vec<&str> = r.stderr.lines().filter(|l| !l.starts_with('[')).collect();
+    let stderr: Vec<&str> = r
+        .stderr
+        .lines()
+        .filter(|l| !l.starts_with('[') && !l.starts_with("done in"))
+        .collect();
     format!(
         "exit: {:?}\n--- stderr\n{}\n",
         r.code,
