@@ -269,7 +269,10 @@ mod tests {
     fn unknown_names_list_the_canonical_ones() {
         let e = RealizationMethod::parse("foster3").unwrap_err();
         assert!(e.to_string().contains("foster1, foster2"), "{e}");
-        assert!(RealizationMethod::parse("Foster1").is_err(), "case is significant");
+        assert!(
+            RealizationMethod::parse("Foster1").is_err(),
+            "case is significant"
+        );
     }
 
     #[test]

@@ -4,7 +4,7 @@
 use cauer::reduction::hinf::sigma_max_dense;
 use cauer::reduction::popov::{passivity_verdict, PassivityTest};
 use cauer::reduction::{
-    reduce_report, MeasureOptions, OrderChoice, ReductionMethod, ReduceOptions, ReductionError,
+    reduce_report, MeasureOptions, OrderChoice, ReduceOptions, ReductionError, ReductionMethod,
     StateSpace,
 };
 use faer::Mat;

@@ -15,11 +15,11 @@
 //!   `docs/language.md` reference describes every statement.
 
 use super::ast::*;
-use crate::methods::Named;
 use super::diagnostic::{closest, Diagnostic, DiagnosticKind};
 use super::parser::{
     build_expr, build_ident, build_path, check_depth, syntax_diagnostic, BgParser, Rule,
 };
+use crate::methods::Named;
 use pest::iterators::Pair;
 use pest::Parser;
 
@@ -800,11 +800,7 @@ impl Builder<'_> {
                     for p in option.clone().into_inner() {
                         match p.as_rule() {
                             Rule::option_word => {
-                                form = self.option(
-                                    p,
-                                    "network form",
-                                    RealizationMethod::NAMES,
-                                );
+                                form = self.option(p, "network form", RealizationMethod::NAMES);
                                 ok &= form.is_some();
                             }
                             Rule::domain_clause => {
