@@ -29,8 +29,10 @@
 //! N s/m, and the rotational ones N m s/rad (errata E9).
 //!
 //! # Electrical
-//! - [`ElectricalMapping::Impedance`] (the force-voltage analogy, or a function that is itself an
-//!   electrical impedance): `Z_e = Z`, the same topology, `R`, `L = L`, `C = C`.
+//! - [`ElectricalMapping::Impedance`] (a function that is itself an electrical impedance) and
+//!   [`ElectricalMapping::ForceVoltage`] (a mechanical impedance read by the force-voltage
+//!   analogy): `Z_e = Z`, the same topology, `R`, `L = L`, `C = C`. The two differ only in the
+//!   words of the port relation: the analogy is named only where one applies.
 //! - [`ElectricalMapping::Mobility`] (the force-current analogy): `Z_e = 1 / Z`, the dual network:
 //!   series and parallel swap, a damper `c` becomes `R = 1/c`, a spring `k` an inductor `L = 1/k`,
 //!   an inerter `b` a capacitor `C = b`; mechanical parallel stays electrical parallel.
@@ -74,8 +76,11 @@ pub enum Frame {
 /// How an impedance is read as an electrical network.
 #[derive(Debug, Clone, PartialEq)]
 pub enum ElectricalMapping {
-    /// `Z_e = Z` (force-voltage analogy, or an electrical impedance to begin with).
+    /// `Z_e = Z` for an electrical impedance to begin with.
     Impedance,
+    /// `Z_e = Z` for a mechanical impedance read by the force-voltage analogy (force as voltage,
+    /// velocity as current): the same network as [`ElectricalMapping::Impedance`].
+    ForceVoltage,
     /// `Z_e = 1 / Z` (force-current, mobility analogy).
     Mobility,
     /// `Z_e = K_T^2 / Z` behind a motor gyrator of constant `K_T` [N m/A].
@@ -123,7 +128,8 @@ impl Domain {
             Domain::Translational { .. } => "Z = F / v (force-velocity impedance analogy)".into(),
             Domain::Rotational => "Z = T / w (torque over angular velocity)".into(),
             Domain::Electrical { mapping } => match mapping {
-                ElectricalMapping::Impedance => "Z_e = Z (force-voltage analogy)".into(),
+                ElectricalMapping::Impedance => "Z_e = Z (an electrical impedance)".into(),
+                ElectricalMapping::ForceVoltage => "Z_e = Z (force-voltage analogy)".into(),
                 ElectricalMapping::Mobility => "Z_e = 1 / Z (force-current analogy)".into(),
                 ElectricalMapping::Motor { kt } => format!(
                     "Z_e = K_T^2 / Z behind a motor gyrator, K_T = {} N m/A",
@@ -418,7 +424,8 @@ pub fn map(network: &Network, domain: &Domain) -> Result<Circuit, DomainError> {
             notes.push("torque-angular velocity impedance analogy: Z = T/w; rotary inerters are flywheels driven through a ball screw or gear".into());
         }
         Domain::Electrical { mapping } => match mapping {
-            ElectricalMapping::Impedance => notes.push("electrical impedance Z_e = Z: same topology (force-voltage analogy)".into()),
+            ElectricalMapping::Impedance => notes.push("electrical impedance Z_e = Z: the canonical topology".into()),
+            ElectricalMapping::ForceVoltage => notes.push("electrical impedance Z_e = Z: same topology (force-voltage analogy)".into()),
             ElectricalMapping::Mobility => notes.push("force-current analogy Z_e = 1/Z: the dual network (R = 1/c, L = 1/k, C = b)".into()),
             ElectricalMapping::Motor { .. } => notes.push("behind a motor gyrator: Z_e = K_T^2/Z, the dual network scaled by K_T^2 (R = K_T^2/c, L = K_T^2/k, C = b/K_T^2); eq. 58 of the report is wrong (errata E6)".into()),
         },
@@ -481,7 +488,10 @@ impl Builder<'_> {
     fn dualizes(&self) -> bool {
         match self.domain {
             Domain::Translational { .. } | Domain::Rotational => true,
-            Domain::Electrical { mapping } => !matches!(mapping, ElectricalMapping::Impedance),
+            Domain::Electrical { mapping } => !matches!(
+                mapping,
+                ElectricalMapping::Impedance | ElectricalMapping::ForceVoltage
+            ),
         }
     }
 
@@ -528,7 +538,7 @@ impl Builder<'_> {
                         ElementKind::Inductance => same(self, PartKind::RotaryInerter),
                     },
                     (Domain::Electrical { mapping }, k) => match mapping {
-                        ElectricalMapping::Impedance => match k {
+                        ElectricalMapping::Impedance | ElectricalMapping::ForceVoltage => match k {
                             ElementKind::Resistance => same(self, PartKind::Resistor),
                             ElementKind::Inductance => same(self, PartKind::Inductor),
                             ElementKind::Capacitance => same(self, PartKind::Capacitor),

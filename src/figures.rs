@@ -369,6 +369,31 @@ pub fn nyquist_figure(
     Ok(Figure::stack(panels))
 }
 
+/// The numbers behind [`nyquist_figure`] as CSV: the frequency `omega (rad/s)` of the sweep, then
+/// the real and imaginary parts of each curve in its unit (every point of the sweep, also those
+/// the diagram leaves out; an empty cell where the value is not finite, at a pole on the axis).
+pub fn nyquist_csv(curves: &[Curve], options: &FrequencyOptions) -> Result<String, FigureError> {
+    if curves.is_empty() {
+        return Err(FigureError::NoCurves);
+    }
+    let ws = frequency_grid(curves, options)?;
+    let parts: Vec<(Vec<f64>, Vec<f64>)> = curves
+        .iter()
+        .map(|c| {
+            let v = FrequencyResponse::new(&c.function).eval(&ws);
+            (v.iter().map(|z| z.re).collect(), v.iter().map(|z| z.im).collect())
+        })
+        .collect();
+    let mut columns: Vec<(String, &[f64])> = vec![("omega (rad/s)".into(), &ws)];
+    for (c, (re, im)) in curves.iter().zip(&parts) {
+        for (part, values) in [("real part", re), ("imaginary part", im)] {
+            let axis = value_axis(Axis::linear, &format!("{part} {}", c.name), &c.unit);
+            columns.push((axis.title(), values));
+        }
+    }
+    Ok(crate::plot::csv_table(&columns))
+}
+
 /// Roots grouped by coincidence (within `1e-6` relative): each distinct root and its multiplicity.
 pub fn distinct_roots(roots: &[Complex64]) -> Vec<(Complex64, usize)> {
     let mut out: Vec<(Complex64, usize)> = Vec::new();

@@ -20,8 +20,9 @@
 //!
 //! # Ticks
 //! Linear axes use the "nice numbers" rule: the step is 1, 2 or 5 times a power of ten giving 4 to
-//! 10 ticks; the range is widened to whole steps only when that adds at most 8% of the span, else
-//! it stays at the data (an axis fits its data: a 61 s history ends at 61 s, not 80 s).
+//! 10 ticks. An ordinate (and the abscissa of markers) is widened to whole steps only when that adds
+//! at most 8% of the span, else it stays at the data; the abscissa of lines (a time history, a
+//! sweep) always ends at its data (a 58 s history ends at 58 s, not 60 s).
 //! Logarithmic axes work on exponents clamped to `10^-307 .. 10^307`, so that any input (`1e308`,
 //! `1e-300`) costs a bounded number of ticks; each end moves out to the next 1, 2 or 5 times a
 //! power of ten (to a whole decade when that adds at most 10%). Decades are labelled, 2 and 5 too
@@ -825,50 +826,40 @@ impl Plot {
                 num(b - t)
             );
         }
-        // Grid and ticks.
+        // Grid and ticks: a grid line across the frame and a tick mark outside it, for the
+        // x ticks below the frame and the y ticks left of it.
+        let grid = |out: &mut String, major: bool, (x1, y1, x2, y2): (f64, f64, f64, f64), mark: (f64, f64, f64, f64)| {
+            let (colour, _) = tick_style(major);
+            let _ = writeln!(
+                out,
+                "<line x1=\"{}\" y1=\"{}\" x2=\"{}\" y2=\"{}\" stroke=\"{colour}\" stroke-width=\"1\"/>\n<line x1=\"{}\" y1=\"{}\" x2=\"{}\" y2=\"{}\" stroke=\"black\" stroke-width=\"1\"/>",
+                num(x1),
+                num(y1),
+                num(x2),
+                num(y2),
+                num(mark.0),
+                num(mark.1),
+                num(mark.2),
+                num(mark.3)
+            );
+        };
         for tick in &frame.x.ticks {
-            let Some(x) = frame
+            if let Some(x) = frame
                 .px(tick.value)
                 .filter(|x| (l - 0.5..=r + 0.5).contains(x))
-            else {
-                continue;
-            };
-            let (colour, len) = if tick.major {
-                ("#d0d0d0", 6.0)
-            } else {
-                ("#ececec", 3.0)
-            };
-            let _ = writeln!(
-                out,
-                "<line x1=\"{x}\" y1=\"{}\" x2=\"{x}\" y2=\"{}\" stroke=\"{colour}\" stroke-width=\"1\"/>\n<line x1=\"{x}\" y1=\"{}\" x2=\"{x}\" y2=\"{}\" stroke=\"black\" stroke-width=\"1\"/>",
-                num(t),
-                num(b),
-                num(b),
-                num(b + len),
-                x = num(x)
-            );
+            {
+                let len = tick_style(tick.major).1;
+                grid(&mut out, tick.major, (x, t, x, b), (x, b, x, b + len));
+            }
         }
         for tick in &frame.y.ticks {
-            let Some(y) = frame
+            if let Some(y) = frame
                 .py(tick.value)
                 .filter(|y| (t - 0.5..=b + 0.5).contains(y))
-            else {
-                continue;
-            };
-            let (colour, len) = if tick.major {
-                ("#d0d0d0", 6.0)
-            } else {
-                ("#ececec", 3.0)
-            };
-            let _ = writeln!(
-                out,
-                "<line x1=\"{}\" y1=\"{y}\" x2=\"{}\" y2=\"{y}\" stroke=\"{colour}\" stroke-width=\"1\"/>\n<line x1=\"{}\" y1=\"{y}\" x2=\"{}\" y2=\"{y}\" stroke=\"black\" stroke-width=\"1\"/>",
-                num(l),
-                num(r),
-                num(l - len),
-                num(l),
-                y = num(y)
-            );
+            {
+                let len = tick_style(tick.major).1;
+                grid(&mut out, tick.major, (l, y, r, y), (l - len, y, l, y));
+            }
         }
         // Reference lines.
         for line in &self.lines {
@@ -1425,23 +1416,38 @@ impl Figure {
                 columns.push((named(&p.y, s), &s.ys[..n]));
             }
         }
-        let mut out = String::new();
-        let header: Vec<String> = columns.iter().map(|(h, _)| csv_field(h)).collect();
-        out.push_str(&header.join(","));
+        csv_table(&columns)
+    }
+}
+
+/// A CSV table of named columns (a header line, then one row a value): floats at full precision
+/// (shortest round-trip form), an empty cell where a value is not finite or a column is shorter.
+pub fn csv_table(columns: &[(String, &[f64])]) -> String {
+    let mut out = String::new();
+    let header: Vec<String> = columns.iter().map(|(h, _)| csv_field(h)).collect();
+    out.push_str(&header.join(","));
+    out.push('\n');
+    let rows = columns.iter().map(|(_, c)| c.len()).max().unwrap_or(0);
+    for i in 0..rows {
+        let row: Vec<String> = columns
+            .iter()
+            .map(|(_, c)| match c.get(i) {
+                Some(v) if v.is_finite() => format!("{v:?}"),
+                _ => String::new(),
+            })
+            .collect();
+        out.push_str(&row.join(","));
         out.push('\n');
-        let rows = columns.iter().map(|(_, c)| c.len()).max().unwrap_or(0);
-        for i in 0..rows {
-            let row: Vec<String> = columns
-                .iter()
-                .map(|(_, c)| match c.get(i) {
-                    Some(v) if v.is_finite() => format!("{v:?}"),
-                    _ => String::new(),
-                })
-                .collect();
-            out.push_str(&row.join(","));
-            out.push('\n');
-        }
-        out
+    }
+    out
+}
+
+/// The grid colour and the tick-mark length of a major or minor tick.
+fn tick_style(major: bool) -> (&'static str, f64) {
+    if major {
+        ("#d0d0d0", 6.0)
+    } else {
+        ("#ececec", 3.0)
     }
 }
 
@@ -1516,7 +1522,13 @@ fn resolve_axes(plot: &Plot) -> (Resolved, Resolved) {
                 .map(|l| l.value)
                 .filter(|&v| plot.y.accepts(v)),
         );
-    (resolve(&plot.x, xs, false), resolve(&plot.y, ys, true))
+    // An abscissa of lines (a time history, a sweep) fits its data exactly; markers need room,
+    // so an abscissa of markers may widen to whole steps like an ordinate.
+    let markers = plot.series.iter().any(|s| s.kind == SeriesKind::Scatter);
+    (
+        resolve(&plot.x, xs, false, markers),
+        resolve(&plot.y, ys, true, true),
+    )
 }
 
 impl<'a> Frame<'a> {
@@ -1695,8 +1707,9 @@ fn svg_open(out: &mut String, width: f64, height: f64) {
 }
 
 /// Resolves an axis range and its ticks from the drawable data values. `pad` leaves a little room
-/// beyond the data on a linear axis (for ordinates), except at a bound that is exactly zero.
-fn resolve(axis: &Axis, values: impl Iterator<Item = f64>, pad: bool) -> Resolved {
+/// beyond the data on a linear axis (for ordinates), except at a bound that is exactly zero;
+/// `widen` lets a linear axis grow to whole tick steps (see [`linear_ticks`]).
+fn resolve(axis: &Axis, values: impl Iterator<Item = f64>, pad: bool, widen: bool) -> Resolved {
     let (mut lo, mut hi) = (f64::INFINITY, f64::NEG_INFINITY);
     for v in values {
         lo = lo.min(v);
@@ -1704,20 +1717,20 @@ fn resolve(axis: &Axis, values: impl Iterator<Item = f64>, pad: bool) -> Resolve
     }
     match axis.scale {
         Scale::Linear => {
-            let (lo, hi, fixed) = match axis.range {
-                Some((a, b)) if a.is_finite() && b.is_finite() => (a, b, true),
+            let (lo, hi, widen) = match axis.range {
+                Some((a, b)) if a.is_finite() && b.is_finite() => (a, b, false),
                 _ if lo.is_finite() => {
                     let p = if pad { 0.03 * (hi - lo) } else { 0.0 };
                     let p = if p.is_finite() { p } else { 0.0 };
                     (
                         if lo == 0.0 { lo } else { lo - p },
                         if hi == 0.0 { hi } else { hi + p },
-                        false,
+                        widen,
                     )
                 }
-                _ => (0.0, 1.0, false),
+                _ => (0.0, 1.0, true),
             };
-            linear_ticks(lo, hi, fixed)
+            linear_ticks(lo, hi, widen)
         }
         Scale::Log10 => {
             let (lo, hi, fixed) = match axis.range {
@@ -1760,9 +1773,9 @@ fn nice(x: f64, round: bool) -> f64 {
 const LINEAR_LIMIT: f64 = 1e300;
 
 /// Ticks of a linear axis. The step is a nice number (1, 2 or 5 times a power of ten) giving 4 to
-/// 10 ticks; unless `fixed`, the range is widened to whole steps when that adds at most 8% of the
+/// 10 ticks; with `widen`, the range is widened to whole steps when that adds at most 8% of the
 /// span, and otherwise kept at the data with the ticks inside it (an axis fits its data).
-fn linear_ticks(lo: f64, hi: f64, fixed: bool) -> Resolved {
+fn linear_ticks(lo: f64, hi: f64, widen: bool) -> Resolved {
     let clamp = |v: f64| {
         if v.is_nan() {
             0.0
@@ -1799,7 +1812,7 @@ fn linear_ticks(lo: f64, hi: f64, fixed: bool) -> Resolved {
             (step, (lo / step).floor() * step, (hi / step).ceil() * step)
         }
     };
-    if !fixed && (whi - wlo - span) <= 0.08 * (whi - wlo) {
+    if widen && (whi - wlo - span) <= 0.08 * (whi - wlo) {
         lo = wlo;
         hi = whi;
     }
@@ -1975,8 +1988,8 @@ fn num(v: f64) -> String {
     }
 }
 
-/// Escapes text for SVG character data and attributes.
-fn escape(text: &str) -> String {
+/// Escapes text for SVG (and HTML) character data and attributes.
+pub fn escape(text: &str) -> String {
     let mut out = String::with_capacity(text.len());
     for c in text.chars() {
         match c {
@@ -2028,7 +2041,7 @@ mod tests {
 
     #[test]
     fn linear_ticks_widen_to_whole_steps() {
-        let r = linear_ticks(0.13, 9.7, false);
+        let r = linear_ticks(0.13, 9.7, true);
         assert_eq!((r.lo, r.hi), (0.0, 10.0));
         let values: Vec<f64> = r.ticks.iter().map(|t| t.value).collect();
         assert_eq!(values, vec![0.0, 2.0, 4.0, 6.0, 8.0, 10.0]);
@@ -2039,7 +2052,7 @@ mod tests {
     #[test]
     fn linear_axes_fit_the_data() {
         // A 61 s history ends at 61 s, with ticks every 10 s inside.
-        let r = linear_ticks(0.0, 61.0, false);
+        let r = linear_ticks(0.0, 61.0, true);
         assert_eq!((r.lo, r.hi), (0.0, 61.0));
         let values: Vec<f64> = r.ticks.iter().map(|t| t.value).collect();
         assert_eq!(values, vec![0.0, 10.0, 20.0, 30.0, 40.0, 50.0, 60.0]);
@@ -2047,7 +2060,7 @@ mod tests {
 
     #[test]
     fn linear_ticks_of_negative_small_ranges() {
-        let r = linear_ticks(-0.61, 0.35, false);
+        let r = linear_ticks(-0.61, 0.35, true);
         assert!(r.lo <= -0.61 && r.hi >= 0.35);
         let labels: Vec<String> = r.ticks.iter().map(|t| t.label.clone().unwrap()).collect();
         assert!(labels.contains(&"0".to_string()), "{labels:?}");
@@ -2056,7 +2069,7 @@ mod tests {
 
     #[test]
     fn degenerate_range_is_padded() {
-        let r = linear_ticks(5.0, 5.0, false);
+        let r = linear_ticks(5.0, 5.0, true);
         assert!(r.lo < 5.0 && r.hi > 5.0);
     }
 
@@ -2107,7 +2120,7 @@ mod tests {
             );
             assert!(r.lo > 0.0 && r.hi.is_finite() && r.lo < r.hi);
         }
-        let r = linear_ticks(-f64::MAX, f64::MAX, false);
+        let r = linear_ticks(-f64::MAX, f64::MAX, true);
         assert!(r.ticks.len() <= 41 && r.lo.is_finite() && r.hi.is_finite());
         let svg = Plot::new("t")
             .x_axis(Axis::log("x", "u"))

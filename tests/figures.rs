@@ -225,3 +225,49 @@ fn the_bond_graphs_of_the_flagship_are_drawn_without_collisions() {
         }
     }
 }
+
+/// The flagship's Bode plot rendered to PNG (the cargo feature `png`): the size is the SVG's
+/// times the scale, and the picture is not blank: white background, black text and axes, and the
+/// two curves' colours.
+#[cfg(feature = "png")]
+#[test]
+fn the_flagship_bode_plot_renders_to_a_png() {
+    let (_, curves) = example_curves().remove(0);
+    let fig = bode_figure(
+        "Za and Zred",
+        &curves,
+        None,
+        &FrequencyOptions::default(),
+    )
+    .unwrap();
+    let (w, h) = fig.size();
+    let png = cauer::emit::png::svg_to_png(&fig.to_svg(), 2.0).unwrap();
+    let decoder = png::Decoder::new(std::io::Cursor::new(png));
+    let mut reader = decoder.read_info().unwrap();
+    let mut pixels = vec![0; reader.output_buffer_size().unwrap()];
+    let info = reader.next_frame(&mut pixels).unwrap();
+    assert_eq!(
+        (info.width, info.height),
+        ((2.0 * w).ceil() as u32, (2.0 * h).ceil() as u32)
+    );
+    assert_eq!(info.color_type, png::ColorType::Rgba);
+    let mut colours = std::collections::BTreeMap::<[u8; 3], usize>::new();
+    for p in pixels[..info.buffer_size()].chunks(4) {
+        *colours.entry([p[0], p[1], p[2]]).or_default() += 1;
+    }
+    let count = |c: [u8; 3]| colours.get(&c).copied().unwrap_or(0);
+    let total = (info.width * info.height) as usize;
+    assert!(count([255, 255, 255]) > total / 2, "a white background");
+    // Text and axes: dark pixels; the curves: the palette's blue (#1f77b4) and red (#d62728).
+    let near = |c: [u8; 3]| {
+        colours
+            .iter()
+            .filter(|(k, _)| k.iter().zip(c).all(|(a, b)| a.abs_diff(b) < 40))
+            .map(|(_, n)| n)
+            .sum::<usize>()
+    };
+    assert!(near([0, 0, 0]) > 2000, "dark text: {}", near([0, 0, 0]));
+    assert!(near([0x1f, 0x77, 0xb4]) > 500, "the blue curve");
+    assert!(near([0xd6, 0x27, 0x28]) > 500, "the red curve");
+    assert!(colours.len() > 20, "{} colours", colours.len());
+}

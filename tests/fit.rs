@@ -117,12 +117,11 @@ fn order_too_high_is_named() {
     );
 }
 
-#[test]
-fn noiseless_simple_poles_are_recovered_to_1e_8() {
-    // Poles -0.5, -30, -2 +- 15j, -0.8 +- 3j (benches/fit_vs_skrf.py writes the file).
-    let text = include_str!("../benches/data/simple6.csv");
-    let f = fit::fit_contents(
-        "simple6.csv",
+/// A fit of order 6 from two real starting poles and two pairs (the cases the benchmarks compare
+/// with scikit-rf).
+fn fit_order6(name: &str, text: &str) -> fit::Fit {
+    fit::fit_contents(
+        name,
         text,
         &FitOptions {
             order: OrderChoice::Fixed(6),
@@ -130,7 +129,14 @@ fn noiseless_simple_poles_are_recovered_to_1e_8() {
             ..FitOptions::default()
         },
     )
-    .unwrap();
+    .unwrap()
+}
+
+#[test]
+fn noiseless_simple_poles_are_recovered_to_1e_8() {
+    // Poles -0.5, -30, -2 +- 15j, -0.8 +- 3j (benches/fit_vs_skrf.py writes the file).
+    let text = include_str!("../benches/data/simple6.csv");
+    let f = fit_order6("simple6.csv", text);
     let truth = [
         num_complex::Complex64::new(-0.5, 0.0),
         num_complex::Complex64::new(-30.0, 0.0),
@@ -154,16 +160,7 @@ fn noiseless_simple_poles_are_recovered_to_1e_8() {
 #[test]
 fn a_two_port_shares_its_poles() {
     let text = include_str!("../benches/data/ring_slot.s2p");
-    let f = fit::fit_contents(
-        "ring_slot.s2p",
-        text,
-        &FitOptions {
-            order: OrderChoice::Fixed(6),
-            start: fit::StartingPoles::Mixed { real: 2, pairs: 2 },
-            ..FitOptions::default()
-        },
-    )
-    .unwrap();
+    let f = fit_order6("ring_slot.s2p", text);
     assert_eq!(f.model.ports, 2);
     assert_eq!(f.model.residues.len(), 4);
     assert_eq!(f.parameter, fit::Parameter::S);

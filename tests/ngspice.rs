@@ -7,16 +7,8 @@
 
 use cauer::emit::Format as FormatArg;
 
-/// Realizes `z` in `domain` and renders it, as `cauer realize` does.
-fn render(
-    z: &cauer::poly::RationalFunction<cauer::number::Rational>,
-    method: cauer::realization::Method,
-    domain: &cauer::domain::Domain,
-    format: FormatArg,
-    name: &str,
-) -> Result<String, cauer::emit::RenderError> {
-    cauer::emit::realize_and_render(z, method, domain, format, name)
-}
+mod common;
+use common::{render, zred};
 use cauer::domain::{Domain, ElectricalMapping};
 use cauer::number::{parse_decimal, rat};
 use cauer::poly::{Poly, RationalFunction};
@@ -129,12 +121,7 @@ fn flagship_electrical_network_in_ngspice() {
     if !ready("flagship_electrical_network_in_ngspice") {
         return;
     }
-    let d = |s: &str| parse_decimal(s).unwrap();
-    let z = RationalFunction::new(
-        Poly::from_descending(vec![d("1.702e5"), d("2.192e6"), d("6.498e5")]),
-        Poly::from_descending(vec![d("1"), d("0.7527"), d("0.4306")]),
-    )
-    .unwrap();
+    let z = zred();
     let kt = 100.0;
     let domain = Domain::Electrical {
         mapping: ElectricalMapping::Motor { kt: rat(100) },
@@ -150,16 +137,6 @@ fn flagship_electrical_network_in_ngspice() {
             "f = {f} Hz: ngspice {z_spice}, K_T^2/Zred {want}, relative error {err:.2e}"
         );
     }
-}
-
-/// Zred of the flagship (eq. 53 as this crate reproduces it).
-fn zred() -> RationalFunction<cauer::number::Rational> {
-    let d = |s: &str| parse_decimal(s).unwrap();
-    RationalFunction::new(
-        Poly::from_descending(vec![d("1.702e5"), d("2.192e6"), d("6.498e5")]),
-        Poly::from_descending(vec![d("1"), d("0.7527"), d("0.4306")]),
-    )
-    .unwrap()
 }
 
 /// Checks `want(w)` against ngspice at every frequency of the sweep (at least 20) to 1e-6.

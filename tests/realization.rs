@@ -5,16 +5,8 @@
 
 use cauer::emit::Format as FormatArg;
 
-/// Realizes `z` in `domain` and renders it, as `cauer realize` does.
-fn render(
-    z: &cauer::poly::RationalFunction<cauer::number::Rational>,
-    method: cauer::realization::Method,
-    domain: &cauer::domain::Domain,
-    format: FormatArg,
-    name: &str,
-) -> Result<String, cauer::emit::RenderError> {
-    cauer::emit::realize_and_render(z, method, domain, format, name)
-}
+mod common;
+use common::{render, zred};
 use cauer::domain::{self, Domain, ElectricalMapping, Frame};
 use cauer::number::{parse_decimal, rat, Rational};
 use cauer::poly::{Poly, RationalFunction};
@@ -25,16 +17,6 @@ fn rfi(num: &[i64], den: &[i64]) -> RationalFunction<Rational> {
     RationalFunction::new(
         Poly::from_descending(num.iter().map(|&x| rat(x)).collect()),
         Poly::from_descending(den.iter().map(|&x| rat(x)).collect()),
-    )
-    .unwrap()
-}
-
-/// Eq. 53 with its printed decimals taken exactly.
-fn flagship() -> RationalFunction<Rational> {
-    let d = |s: &str| parse_decimal(s).unwrap();
-    RationalFunction::new(
-        Poly::from_descending(vec![d("1.702e5"), d("2.192e6"), d("6.498e5")]),
-        Poly::from_descending(vec![d("1"), d("0.7527"), d("0.4306")]),
     )
     .unwrap()
 }
@@ -171,7 +153,7 @@ fn brune_and_bott_duffin_with_an_irrational_minimum_are_verified_to_a_tolerance(
 
 #[test]
 fn flagship_in_every_domain() {
-    let z = flagship();
+    let z = zred();
     let domains = [
         (
             "translational",
@@ -222,7 +204,7 @@ fn flagship_in_every_domain() {
 #[test]
 fn flagship_eq54_and_the_corrected_eq58() {
     // Eq. 54: b11 = 1.70e5, k12 = 2.06e6, b12 = 4.36e6, m21 = 6.917e6, b21 = 1.932e6.
-    let r = realize(&flagship(), Method::Ladder).unwrap();
+    let r = realize(&zred(), Method::Ladder).unwrap();
     let tr = domain::map(
         &r.network,
         &Domain::Translational {
@@ -274,7 +256,7 @@ fn flagship_eq54_and_the_corrected_eq58() {
     for (a, b) in e.iter().zip(want) {
         assert!((a - b).abs() / b < 1e-12, "{a} vs {b}");
     }
-    let zf = flagship().map_f64();
+    let zf = zred().map_f64();
     for w in [0.01, 0.3, 1.0, 7.0, 100.0] {
         let s = num_complex::Complex64::new(0.0, w);
         let ze = el.port_impedance_at(s);
@@ -397,7 +379,7 @@ fn flagship_as_floating_input_is_verified_to_the_stated_tolerance() {
 
 #[test]
 fn emitted_bond_graphs_read_back_without_diagnostics() {
-    let z = flagship();
+    let z = zred();
     for d in [
         Domain::Translational {
             frame: Frame::Floating,

@@ -9,16 +9,8 @@ use cauer::poly::{Poly, RationalFunction};
 use cauer::realization::Method;
 use std::process::Command;
 
-/// Realizes `z` in `domain` and renders it, as `cauer realize` does.
-fn render(
-    z: &cauer::poly::RationalFunction<cauer::number::Rational>,
-    method: cauer::realization::Method,
-    domain: &cauer::domain::Domain,
-    format: FormatArg,
-    name: &str,
-) -> Result<String, cauer::emit::RenderError> {
-    cauer::emit::realize_and_render(z, method, domain, format, name)
-}
+mod common;
+use common::{render, zred};
 
 fn pdflatex() -> bool {
     let ok = Command::new("pdflatex")
@@ -59,12 +51,7 @@ fn network_and_bond_graph_tikz_compile() {
     if !pdflatex() {
         return;
     }
-    let d = |s: &str| parse_decimal(s).unwrap();
-    let z = RationalFunction::new(
-        Poly::from_descending(vec![d("1.702e5"), d("2.192e6"), d("6.498e5")]),
-        Poly::from_descending(vec![d("1"), d("0.7527"), d("0.4306")]),
-    )
-    .unwrap();
+    let z = zred();
     for (domain, tag) in [
         (
             Domain::Electrical {

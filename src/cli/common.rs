@@ -248,7 +248,7 @@ impl DataSource for ModelDirectory {
 /// a name that is not a plain file name, or a path in `dir` that is a symbolic link or not a
 /// regular file, is refused, so nothing is written outside `dir`. On failure the error says
 /// which files were already written. Returns how many were written.
-pub fn write_outputs(dir: &Path, files: &[(String, String)]) -> anyhow::Result<usize> {
+pub fn write_outputs<C: AsRef<[u8]>>(dir: &Path, files: &[(String, C)]) -> anyhow::Result<usize> {
     std::fs::create_dir_all(dir)
         .map_err(|e| CliError(format!("error: cannot create {}: {e}", dir.display())))?;
     let mut written: Vec<&str> = Vec::new();
@@ -289,7 +289,7 @@ pub fn write_outputs(dir: &Path, files: &[(String, String)]) -> anyhow::Result<u
             }
         }
         let tmp = dir.join(format!(".{name}.tmp"));
-        std::fs::write(&tmp, contents)
+        std::fs::write(&tmp, contents.as_ref())
             .and_then(|()| std::fs::rename(&tmp, &path))
             .map_err(|e| {
                 let _ = std::fs::remove_file(&tmp);
@@ -298,4 +298,35 @@ pub fn write_outputs(dir: &Path, files: &[(String, String)]) -> anyhow::Result<u
         written.push(name);
     }
     Ok(written.len())
+}
+
+/// Refuses `--png` in a build without PNG rendering (the cargo feature `png`), before any work.
+pub fn require_png(png: bool) -> anyhow::Result<()> {
+    if png && !cauer::emit::png::ENABLED {
+        return Err(CliError(format!("error: --png: {}", cauer::emit::png::PngError::Disabled)).into());
+    }
+    Ok(())
+}
+
+/// Writes an SVG file and, with `png`, its PNG rendering beside it (`x.svg`, `x.png`); returns
+/// the paths written.
+pub fn write_svg(path: &Path, svg: &str, png: bool) -> anyhow::Result<Vec<std::path::PathBuf>> {
+    let rendering = if png {
+        Some(
+            cauer::emit::png::svg_to_png(svg, cauer::emit::png::DEFAULT_SCALE)
+                .map_err(|e| CliError(format!("error: {}: {e}", path.display())))?,
+        )
+    } else {
+        None
+    };
+    let mut written = vec![path.to_path_buf()];
+    std::fs::write(path, svg)
+        .map_err(|e| CliError(format!("error: cannot write {}: {e}", path.display())))?;
+    if let Some(bytes) = rendering {
+        let png_path = path.with_extension("png");
+        std::fs::write(&png_path, bytes)
+            .map_err(|e| CliError(format!("error: cannot write {}: {e}", png_path.display())))?;
+        written.push(png_path);
+    }
+    Ok(written)
 }

@@ -41,10 +41,18 @@ pub struct DrawArgs {
     /// Print the causal assignment as one JSON document.
     #[arg(long)]
     pub json: bool,
+    /// With --out and the SVG format: also write a PNG beside the SVG (FILE with the extension
+    /// .png), rendered in Rust with embedded fonts.
+    #[arg(long, requires = "out")]
+    pub png: bool,
 }
 
 /// Runs `cauer draw`.
 pub fn run(args: &DrawArgs) -> anyhow::Result<()> {
+    super::common::require_png(args.png)?;
+    if args.png && (args.json || args.format != DrawFormat::Svg) {
+        return Err(anyhow!("--png needs the SVG format (--format svg, without --json)"));
+    }
     let source = std::fs::read_to_string(&args.file)
         .with_context(|| format!("cannot read {}", args.file.display()))?;
     let file = args.file.display().to_string();
@@ -80,6 +88,9 @@ pub fn run(args: &DrawArgs) -> anyhow::Result<()> {
         }
     };
     match &args.out {
+        Some(path) if args.png => {
+            super::common::write_svg(path, &text, true)?;
+        }
         Some(path) => std::fs::write(path, text)
             .with_context(|| format!("cannot write {}", path.display()))?,
         None => print!("{text}"),

@@ -113,8 +113,9 @@ pub struct FitArgs {
     #[arg(long, value_enum, default_value = "electrical")]
     pub domain: DomainArg,
     /// The electrical analogy.
-    #[arg(long, value_enum, default_value = "force_voltage")]
-    pub analogy: AnalogyArg,
+    /// Without it, `Z_e = Z` (the data is taken as an electrical impedance).
+    #[arg(long, value_enum)]
+    pub analogy: Option<AnalogyArg>,
     /// The port's second terminal is the inertial frame (masses allowed there).
     #[arg(long)]
     pub grounded: bool,
@@ -145,6 +146,9 @@ pub struct FitArgs {
     /// Write fit.svg and fit.csv into this directory.
     #[arg(long)]
     pub out: Option<PathBuf>,
+    /// With --out: also write fit.png beside fit.svg (rendered in Rust with embedded fonts).
+    #[arg(long, requires = "out")]
+    pub png: bool,
 }
 
 fn options(args: &FitArgs) -> anyhow::Result<FitOptions> {
@@ -187,10 +191,9 @@ fn options(args: &FitArgs) -> anyhow::Result<FitOptions> {
 fn domain(args: &FitArgs) -> Domain {
     match args.domain {
         DomainArg::Electrical => Domain::Electrical {
-            mapping: match args.analogy {
-                AnalogyArg::ForceVoltage => ElectricalMapping::Impedance,
-                AnalogyArg::ForceCurrent => ElectricalMapping::Mobility,
-            },
+            mapping: args
+                .analogy
+                .map_or(ElectricalMapping::Impedance, AnalogyArg::mapping),
         },
         DomainArg::Translational => Domain::Translational {
             frame: if args.grounded {
@@ -205,6 +208,7 @@ fn domain(args: &FitArgs) -> Domain {
 
 /// Runs `cauer fit`.
 pub fn run(args: &FitArgs) -> anyhow::Result<()> {
+    super::common::require_png(args.png)?;
     let name = args.file.to_string_lossy().to_string();
     let text = super::common::read_data_file(&name, &args.file)?;
     let csv = CsvOverrides {
@@ -256,8 +260,7 @@ pub fn run(args: &FitArgs) -> anyhow::Result<()> {
     if let Some(dir) = &args.out {
         std::fs::create_dir_all(dir).with_context(|| format!("creating {}", dir.display()))?;
         let svg = fit::figure::figure(&result).to_svg();
-        std::fs::write(dir.join("fit.svg"), svg)
-            .with_context(|| format!("writing {}", dir.join("fit.svg").display()))?;
+        super::common::write_svg(&dir.join("fit.svg"), &svg, args.png)?;
         std::fs::write(dir.join("fit.csv"), fit::figure::csv(&result))
             .with_context(|| format!("writing {}", dir.join("fit.csv").display()))?;
     }

@@ -41,6 +41,16 @@ pub enum AnalogyArg {
     ForceCurrent,
 }
 
+impl AnalogyArg {
+    /// The library's mapping of this analogy.
+    pub fn mapping(self) -> ElectricalMapping {
+        match self {
+            AnalogyArg::ForceVoltage => ElectricalMapping::ForceVoltage,
+            AnalogyArg::ForceCurrent => ElectricalMapping::Mobility,
+        }
+    }
+}
+
 /// The output format.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, ValueEnum)]
 pub enum FormatArg {
@@ -80,8 +90,9 @@ pub struct RealizeArgs {
     #[arg(long, value_enum, default_value = "electrical")]
     pub domain: DomainArg,
     /// The electrical analogy when no motor constant is given.
-    #[arg(long, value_enum, default_value = "force_voltage")]
-    pub analogy: AnalogyArg,
+    /// Without it, `Z_e = Z` (the function is taken as an electrical impedance).
+    #[arg(long, value_enum)]
+    pub analogy: Option<AnalogyArg>,
     /// Motor (gyrator) constant K_T [N m/A]: the electrical network shows Z_e = K_T^2 / Z.
     #[arg(long)]
     pub kt: Option<String>,
@@ -135,8 +146,8 @@ pub fn domain_of(args: &RealizeArgs) -> anyhow::Result<Domain> {
         DomainArg::Electrical => Domain::Electrical {
             mapping: match (kt, args.analogy) {
                 (Some(kt), _) => ElectricalMapping::Motor { kt },
-                (None, AnalogyArg::ForceVoltage) => ElectricalMapping::Impedance,
-                (None, AnalogyArg::ForceCurrent) => ElectricalMapping::Mobility,
+                (None, None) => ElectricalMapping::Impedance,
+                (None, Some(a)) => a.mapping(),
             },
         },
         d => {

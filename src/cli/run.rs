@@ -28,11 +28,15 @@ pub struct RunArgs {
     /// No progress lines on stderr.
     #[arg(long, short)]
     pub quiet: bool,
+    /// With --out: also write a PNG beside each SVG (rendered in Rust with embedded fonts).
+    #[arg(long, requires = "out")]
+    pub png: bool,
 }
 
 /// Runs `cauer run`.
 pub fn run(args: &RunArgs) -> anyhow::Result<()> {
     let started = Instant::now();
+    super::common::require_png(args.png)?;
     let (file, source) = super::common::read_source(&args.file)?;
     let loaded = model::load(&file, &source).map_err(|e| CliError(e.to_string()))?;
     let progress = !args.quiet;
@@ -44,7 +48,12 @@ pub fn run(args: &RunArgs) -> anyhow::Result<()> {
     };
     // `fit` steps read their data files relative to the model file's directory.
     let data = super::common::ModelDirectory::of(&args.file);
-    let report = model::run_with(&loaded, &options, &data);
+    let mut report = model::run_with(&loaded, &options, &data);
+    if args.png {
+        report
+            .render_pngs(cauer::emit::png::DEFAULT_SCALE)
+            .map_err(|e| CliError(format!("error: --png: {e}")))?;
+    }
     if progress {
         let n = report.steps.len();
         for s in &report.steps {
@@ -63,19 +72,19 @@ pub fn run(args: &RunArgs) -> anyhow::Result<()> {
         }
     }
     if let Some(dir) = &args.out {
-        let mut files: Vec<(String, String)> = report
+        let mut files: Vec<(String, Vec<u8>)> = report
             .files
             .iter()
-            .map(|f| (f.name.clone(), f.contents.clone()))
+            .map(|f| (f.name.clone(), f.bytes().to_vec()))
             .collect();
-        files.push(("report.md".into(), model::render_markdown(&report)));
+        files.push(("report.md".into(), model::render_markdown(&report).into()));
         files.push((
             "report.html".into(),
-            model::render_html(&report, &report.files),
+            model::render_html(&report, &report.files).into(),
         ));
         files.push((
             "results.json".into(),
-            serde_json::to_string_pretty(&report)? + "\n",
+            (serde_json::to_string_pretty(&report)? + "\n").into(),
         ));
         let written = write_outputs(dir, &files)?;
         if progress {

@@ -49,6 +49,9 @@ pub struct SimulateArgs {
     /// Print one JSON document on stdout.
     #[arg(long)]
     pub json: bool,
+    /// With --out: also write a PNG beside each SVG (rendered in Rust with embedded fonts).
+    #[arg(long, requires = "out")]
+    pub png: bool,
     /// Cruise speed, m/s.
     #[arg(long, default_value_t = 8.0)]
     pub speed: f64,
@@ -186,6 +189,7 @@ fn check_positive(name: &str, v: f64) -> anyhow::Result<f64> {
 
 /// Runs `cauer simulate`.
 pub fn run(args: &SimulateArgs) -> anyhow::Result<()> {
+    super::common::require_png(args.png)?;
     check_positive("speed", args.speed)?;
     check_positive("sample-interval", args.sample_interval)?;
     check_positive("mass-budget", args.mass_budget)?;
@@ -199,10 +203,8 @@ pub fn run(args: &SimulateArgs) -> anyhow::Result<()> {
     }
 }
 
-fn write_svg(dir: &Path, name: &str, svg: &str) -> anyhow::Result<PathBuf> {
-    let path = dir.join(name);
-    std::fs::write(&path, svg).with_context(|| format!("cannot write {}", path.display()))?;
-    Ok(path)
+fn write_svg(dir: &Path, name: &str, svg: &str, png: bool) -> anyhow::Result<Vec<PathBuf>> {
+    super::common::write_svg(&dir.join(name), svg, png)
 }
 
 fn run_maneuver(args: &SimulateArgs) -> anyhow::Result<()> {
@@ -253,15 +255,17 @@ fn run_maneuver(args: &SimulateArgs) -> anyhow::Result<()> {
     let sizing = requirements::ragone_selection(storage, result.peak_power_w, args.mass_budget);
     let mut files = Vec::new();
     if let Some(dir) = &args.out {
-        files.push(write_svg(
+        files.extend(write_svg(
             dir,
             &format!("{}.svg", result.name),
             &figures::maneuver_figure(&result),
+            args.png,
         )?);
-        files.push(write_svg(
+        files.extend(write_svg(
             dir,
             &format!("{}-ragone.svg", result.name),
             &figures::ragone_figure(storage, result.peak_power_w, args.mass_budget, &sizing),
+            args.png,
         )?);
     }
     if args.json {
@@ -457,15 +461,17 @@ fn run_sea_state(args: &SimulateArgs) -> anyhow::Result<()> {
     }
     let mut files = Vec::new();
     if let Some(dir) = &args.out {
-        files.push(write_svg(
+        files.extend(write_svg(
             dir,
             "sea-state.svg",
             &figures::sea_state_figure(&results),
+            args.png,
         )?);
-        files.push(write_svg(
+        files.extend(write_svg(
             dir,
             "sea-state-response.svg",
             &figures::response_figure(&plant, &designs, &sea),
+            args.png,
         )?);
     }
     if args.json {

@@ -227,7 +227,7 @@ pub struct StepOption {
 }
 
 /// The words of the `analogy` option: `force_voltage` reads a mechanical impedance as
-/// `Z_e = Z` ([`crate::domain::ElectricalMapping::Impedance`]), `force_current` as `Z_e = 1/Z`
+/// `Z_e = Z` ([`crate::domain::ElectricalMapping::ForceVoltage`]), `force_current` as `Z_e = 1/Z`
 /// ([`crate::domain::ElectricalMapping::Mobility`]).
 pub const ANALOGY_WORDS: &[&str] = &["force_voltage", "force_current"];
 

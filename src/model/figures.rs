@@ -46,7 +46,11 @@ pub fn nyquist(
     curves: &[Curve],
     options: &FrequencyOptions,
 ) -> Result<Rendered, FigureError> {
-    figures::nyquist_figure(title, curves, options).map(rendered)
+    let figure = figures::nyquist_figure(title, curves, options)?;
+    Ok(Rendered {
+        svg: figure.to_svg(),
+        csv: figures::nyquist_csv(curves, options)?,
+    })
 }
 
 /// The poles and zeros of the curves.

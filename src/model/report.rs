@@ -482,6 +482,46 @@ fn md_cell(text: &str) -> String {
     text.replace('|', "\\|").replace('\n', " ")
 }
 
+/// A matrix block as the report shows it, in Markdown or HTML: a sentence (Markdown inline
+/// code), the nonzero pattern of a large matrix, and a table (the nonzero entries of a large
+/// matrix, else the whole matrix).
+struct MatrixView {
+    intro: String,
+    pattern: Option<String>,
+    head: Vec<String>,
+    body: Vec<Vec<String>>,
+}
+
+fn matrix_view(
+    name: &str,
+    rows: &[String],
+    cols: &[String],
+    entries: &[Vec<String>],
+) -> MatrixView {
+    if compact(rows, cols) {
+        let nz = nonzeros(rows, cols, entries);
+        MatrixView {
+            intro: format!(
+                "{name} ({} x {}, {} nonzero): the pattern (`x` nonzero), then the nonzero entries.",
+                rows.len(),
+                cols.len(),
+                nz.len()
+            ),
+            pattern: Some(pattern(rows, cols, entries)),
+            head: vec!["row".into(), "column".into(), "value".into()],
+            body: nz,
+        }
+    } else {
+        let (head, body) = full_table(rows, cols, entries);
+        MatrixView {
+            intro: format!("{name} ({} x {}):", rows.len(), cols.len()),
+            pattern: None,
+            head,
+            body,
+        }
+    }
+}
+
 fn md_table(header: &[String], rows: &[Vec<String>]) -> String {
     let mut t = format!(
         "| {} |\n|{}|\n",
@@ -545,27 +585,13 @@ pub fn render_markdown(r: &RunReport) -> String {
                 cols,
                 entries,
             } => {
-                if compact(&rows, &cols) {
-                    let nz = nonzeros(&rows, &cols, &entries);
-                    md.push_str(&format!(
-                        "{name} ({} x {}, {} nonzero): the pattern (`x` nonzero), then the nonzero entries.\n\n",
-                        rows.len(),
-                        cols.len(),
-                        nz.len()
-                    ));
-                    let p = pattern(&rows, &cols, &entries);
+                let v = matrix_view(&name, &rows, &cols, &entries);
+                md.push_str(&format!("{}\n\n", v.intro));
+                if let Some(p) = &v.pattern {
                     md.push_str(&format!("```text\n{p}\n```\n\n"));
-                    if !nz.is_empty() {
-                        md.push_str(&md_table(
-                            &["row".into(), "column".into(), "value".into()],
-                            &nz,
-                        ));
-                        md.push('\n');
-                    }
-                } else {
-                    md.push_str(&format!("{name} ({} x {}):\n\n", rows.len(), cols.len()));
-                    let (h, body) = full_table(&rows, &cols, &entries);
-                    md.push_str(&md_table(&h, &body));
+                }
+                if !v.body.is_empty() {
+                    md.push_str(&md_table(&v.head, &v.body));
                     md.push('\n');
                 }
             }
@@ -600,19 +626,9 @@ pub fn render_markdown(r: &RunReport) -> String {
 // HTML
 // ---------------------------------------------------------------------------------------------
 
-/// Escapes text for HTML.
+/// Escapes text for HTML (the escaping of SVG text, [`crate::plot::escape`]).
 fn esc(text: &str) -> String {
-    let mut out = String::with_capacity(text.len());
-    for c in text.chars() {
-        match c {
-            '&' => out.push_str("&amp;"),
-            '<' => out.push_str("&lt;"),
-            '>' => out.push_str("&gt;"),
-            '"' => out.push_str("&quot;"),
-            _ => out.push(c),
-        }
-    }
-    out
+    crate::plot::escape(text)
 }
 
 /// Text with `code` spans and `**bold**` as HTML.
@@ -714,33 +730,14 @@ pub fn render_html(r: &RunReport, files: &[OutputFile]) -> String {
                 cols,
                 entries,
             } => {
-                if compact(&rows, &cols) {
-                    let nz = nonzeros(&rows, &cols, &entries);
-                    h.push_str(&format!(
-                        "<p>{} ({} x {}, {} nonzero): the pattern (<code>x</code> nonzero), then the nonzero entries.</p>\n<pre>{}</pre>\n",
-                        esc(&name),
-                        rows.len(),
-                        cols.len(),
-                        nz.len(),
-                        esc(&pattern(&rows, &cols, &entries))
-                    ));
-                    if !nz.is_empty() {
-                        h.push_str("<div class=\"matrix\">\n");
-                        h.push_str(&html_table(
-                            &["row".into(), "column".into(), "value".into()],
-                            &nz,
-                        ));
-                        h.push_str("</div>\n");
-                    }
-                } else {
-                    h.push_str(&format!(
-                        "<p>{} ({} x {}):</p>\n<div class=\"matrix\">\n",
-                        esc(&name),
-                        rows.len(),
-                        cols.len()
-                    ));
-                    let (head, body) = full_table(&rows, &cols, &entries);
-                    h.push_str(&html_table(&head, &body));
+                let v = matrix_view(&name, &rows, &cols, &entries);
+                h.push_str(&format!("<p>{}</p>\n", inline(&v.intro)));
+                if let Some(p) = &v.pattern {
+                    h.push_str(&format!("<pre>{}</pre>\n", esc(p)));
+                }
+                if !v.body.is_empty() {
+                    h.push_str("<div class=\"matrix\">\n");
+                    h.push_str(&html_table(&v.head, &v.body));
                     h.push_str("</div>\n");
                 }
             }
@@ -754,7 +751,7 @@ pub fn render_html(r: &RunReport, files: &[OutputFile]) -> String {
                     Some(f) => format!(
                         "<img alt=\"{}\" src=\"data:image/svg+xml;base64,{}\">",
                         esc(&caption),
-                        base64(f.contents.as_bytes())
+                        base64(f.bytes())
                     ),
                     None => format!("<p>(the figure {} was not made)</p>", esc(&file)),
                 };

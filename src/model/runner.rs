@@ -55,14 +55,34 @@ impl Default for RunOptions {
     }
 }
 
-/// A file a run produced (an SVG figure or schematic, a SPICE netlist), for a front end to write.
+/// A file a run produced (an SVG figure or schematic, a SPICE netlist, a PNG rendering), for a
+/// front end to write.
 #[derive(Clone, Debug, Serialize)]
 pub struct OutputFile {
     /// The file name, without a directory (`bode_Za_Zred.svg`).
     pub name: String,
-    /// The contents.
+    /// The contents of a text file; empty for a binary one.
     #[serde(skip)]
     pub contents: String,
+    /// The contents of a binary file (a PNG from [`RunReport::render_pngs`]).
+    #[serde(skip)]
+    pub binary: Option<Vec<u8>>,
+}
+
+impl OutputFile {
+    /// A text file.
+    pub fn text(name: String, contents: String) -> Self {
+        OutputFile {
+            name,
+            contents,
+            binary: None,
+        }
+    }
+
+    /// The bytes to write.
+    pub fn bytes(&self) -> &[u8] {
+        self.binary.as_deref().unwrap_or(self.contents.as_bytes())
+    }
 }
 
 /// The result of a `synthesize` step.
@@ -396,6 +416,48 @@ pub struct RunReport {
 }
 
 impl RunReport {
+    /// Renders a PNG beside every SVG file of the run ([`crate::emit::png::svg_to_png`] at
+    /// `scale` pixels per SVG unit): `x.png` follows `x.svg` in [`RunReport::files`] and in the
+    /// file list of the step that made it, so `results.json` names it. Returns how many PNGs
+    /// were made; the first rendering that fails ends it with that error (a build without the
+    /// cargo feature `png` fails at once, before any file is added).
+    pub fn render_pngs(&mut self, scale: f32) -> Result<usize, crate::emit::png::PngError> {
+        if !crate::emit::png::ENABLED {
+            return Err(crate::emit::png::PngError::Disabled);
+        }
+        let mut files = Vec::with_capacity(self.files.len());
+        let mut made = Vec::new();
+        for f in std::mem::take(&mut self.files) {
+            let png = match f.name.strip_suffix(".svg") {
+                Some(stem) if f.binary.is_none() => Some(OutputFile {
+                    name: format!("{stem}.png"),
+                    contents: String::new(),
+                    binary: Some(crate::emit::png::svg_to_png(&f.contents, scale)?),
+                }),
+                _ => None,
+            };
+            files.push(f);
+            if let Some(png) = png {
+                made.push(png.name.clone());
+                files.push(png);
+            }
+        }
+        self.files = files;
+        for step in &mut self.steps {
+            let mut names = Vec::with_capacity(step.files.len());
+            for name in std::mem::take(&mut step.files) {
+                let png = name
+                    .strip_suffix(".svg")
+                    .map(|stem| format!("{stem}.png"))
+                    .filter(|p| made.contains(p));
+                names.push(name);
+                names.extend(png);
+            }
+            step.files = names;
+        }
+        Ok(made.len())
+    }
+
     /// Whether every step ran.
     pub fn succeeded(&self) -> bool {
         self.steps
@@ -602,29 +664,22 @@ impl<'a> Run<'a> {
         let stem = svg_name.trim_end_matches(".svg");
         match render() {
             Ok(r) => {
-                self.files.push(OutputFile {
-                    name: format!("{stem}.svg"),
-                    contents: r.svg,
-                });
-                self.files.push(OutputFile {
-                    name: format!("{stem}.csv"),
-                    contents: r.csv,
-                });
+                self.files
+                    .push(OutputFile::text(format!("{stem}.svg"), r.svg));
+                self.files
+                    .push(OutputFile::text(format!("{stem}.csv"), r.csv));
             }
-            Err(e) => self.files.push(OutputFile {
-                name: format!("{stem}.txt"),
-                contents: format!("the figure {stem} could not be drawn: {e}\n"),
-            }),
+            Err(e) => self.files.push(OutputFile::text(
+                format!("{stem}.txt"),
+                format!("the figure {stem} could not be drawn: {e}\n"),
+            )),
         }
     }
 
     fn file(&mut self, name: String, render: impl FnOnce() -> String) -> String {
         if self.options.figures {
             let contents = render();
-            self.files.push(OutputFile {
-                name: name.clone(),
-                contents,
-            });
+            self.files.push(OutputFile::text(name.clone(), contents));
         }
         name
     }
@@ -1833,13 +1888,26 @@ fn realize(
     let mut kt = None;
     let mut grounded = false;
     let mut mobility = false;
+    // A function in a mechanical impedance unit, or an explicit `analogy = force_voltage`, is
+    // read by the force-voltage analogy; an electrical function is an impedance as it is.
+    let mut force_voltage = run.units.get(name).is_some_and(|u| {
+        [
+            crate::lang::ast::Domain::Translational,
+            crate::lang::ast::Domain::Rotational,
+        ]
+        .iter()
+        .any(|&d| Quantity::Impedance.unit_name(d) == u)
+    });
     for (option, value) in step_options(run, "realize", builtins::REALIZE_OPTIONS, options)? {
         match (option, value) {
             (StepOptionId::Kt, OptionValue::Number(v)) => kt = Some(v),
             (StepOptionId::Grounded, OptionValue::Number(v)) => {
                 grounded = !num_traits::Zero::is_zero(&v)
             }
-            (StepOptionId::Analogy, OptionValue::Word(w)) => mobility = w == "force_current",
+            (StepOptionId::Analogy, OptionValue::Word(w)) => {
+                mobility = w == "force_current";
+                force_voltage |= w == "force_voltage";
+            }
             _ => {}
         }
     }
@@ -1855,6 +1923,7 @@ fn realize(
         crate::lang::ast::Domain::Electrical => Domain::Electrical {
             mapping: match (kt, mobility) {
                 (Some(kt), _) => ElectricalMapping::Motor { kt },
+                (None, false) if force_voltage => ElectricalMapping::ForceVoltage,
                 (None, false) => ElectricalMapping::Impedance,
                 (None, true) => ElectricalMapping::Mobility,
             },

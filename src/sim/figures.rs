@@ -159,44 +159,37 @@ pub fn sea_state_plots(results: &[DesignResult]) -> Figure {
             .map(|p| p / 1e3)
             .collect::<Vec<f64>>()
     };
-    let (alo, ahi) = range(&angles);
-    let (plo, phi) = range(&powers);
+    // One panel a design for each quantity, every panel of a quantity on one range.
+    let quantities: [(&str, &str, &str, &dyn Fn(&DesignResult) -> Vec<f64>); 2] = [
+        (
+            "surface angle in a Pierson-Moskowitz sea",
+            "angle",
+            "deg",
+            &angles,
+        ),
+        ("motor power", "power", "kW", &powers),
+    ];
     let mut panels = Vec::new();
-    for (k, r) in results.iter().enumerate() {
-        let title = if k == 0 {
-            format!("surface angle in a Pierson-Moskowitz sea: {}", r.name)
-        } else {
-            r.name.clone()
-        };
-        panels.push(
-            Plot::new(&title)
-                .size(760.0, 190.0)
-                .x_axis(Axis::linear("time", "s"))
-                .y_axis(Axis::linear("angle", "deg").range(alo, ahi))
-                .legend(LegendPosition::Hidden)
-                .series(
-                    Series::line(&r.name, r.trace.t.clone(), angles(r))
-                        .colour(COLOURS[k % COLOURS.len()]),
-                ),
-        );
-    }
-    for (k, r) in results.iter().enumerate() {
-        let title = if k == 0 {
-            format!("motor power: {}", r.name)
-        } else {
-            r.name.clone()
-        };
-        panels.push(
-            Plot::new(&title)
-                .size(760.0, 190.0)
-                .x_axis(Axis::linear("time", "s"))
-                .y_axis(Axis::linear("power", "kW").range(plo, phi))
-                .legend(LegendPosition::Hidden)
-                .series(
-                    Series::line(&r.name, r.trace.t.clone(), powers(r))
-                        .colour(COLOURS[k % COLOURS.len()]),
-                ),
-        );
+    for (heading, quantity, unit, values) in quantities {
+        let (lo, hi) = range(values);
+        for (k, r) in results.iter().enumerate() {
+            let title = if k == 0 {
+                format!("{heading}: {}", r.name)
+            } else {
+                r.name.clone()
+            };
+            panels.push(
+                Plot::new(&title)
+                    .size(760.0, 190.0)
+                    .x_axis(Axis::linear("time", "s"))
+                    .y_axis(Axis::linear(quantity, unit).range(lo, hi))
+                    .legend(LegendPosition::Hidden)
+                    .series(
+                        Series::line(&r.name, r.trace.t.clone(), values(r))
+                            .colour(COLOURS[k % COLOURS.len()]),
+                    ),
+            );
+        }
     }
     Figure::stack(panels)
 }
