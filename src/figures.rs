@@ -55,10 +55,11 @@ impl Curve {
         Curve {
             name: name.to_string(),
             function,
+            // `N*m*s/rad` (the checker's spelling) is shown as `N m s/rad`.
             unit: if unit.is_empty() {
                 "1".into()
             } else {
-                unit.into()
+                unit.replace('*', " ")
             },
         }
     }
@@ -299,7 +300,7 @@ pub fn bode_figure(
         phase = phase.legend(LegendPosition::Hidden);
     }
     for (k, c) in curves.iter().enumerate() {
-        let p: Vec<f64> = responses[k].iter().map(|z| z.arg().to_degrees()).collect();
+        let p = unwrapped_phase(&responses[k]);
         phase = phase.series(
             Series::line(&c.name, ws.clone(), p)
                 .dash(DASHES[k % DASHES.len()])
@@ -311,6 +312,33 @@ pub fn bode_figure(
     }
     panels.push(phase);
     Ok(Figure::stack(panels))
+}
+
+/// The phase of a sweep in degrees, continuous along it: a jump of more than 180 degrees between
+/// neighbouring points is a wrap of `arg` at -180/+180 and is undone by a whole turn, so that a
+/// phase falling past -180 degrees is drawn as one curve instead of a vertical line. The first
+/// point keeps its principal value in (-180, 180].
+fn unwrapped_phase(response: &[Complex64]) -> Vec<f64> {
+    let mut turns = 0.0;
+    let mut last: Option<f64> = None;
+    response
+        .iter()
+        .map(|z| {
+            let p = z.arg().to_degrees();
+            if let Some(prev) = last.filter(|v| v.is_finite()).filter(|_| p.is_finite()) {
+                let d = p - prev;
+                if d > 180.0 {
+                    turns -= 360.0;
+                } else if d < -180.0 {
+                    turns += 360.0;
+                }
+            }
+            if p.is_finite() {
+                last = Some(p);
+            }
+            p + turns
+        })
+        .collect()
 }
 
 /// The Nyquist diagram: `F(jw)` over the sweep (solid) and its mirror image for negative
@@ -381,7 +409,10 @@ pub fn nyquist_csv(curves: &[Curve], options: &FrequencyOptions) -> Result<Strin
         .iter()
         .map(|c| {
             let v = FrequencyResponse::new(&c.function).eval(&ws);
-            (v.iter().map(|z| z.re).collect(), v.iter().map(|z| z.im).collect())
+            (
+                v.iter().map(|z| z.re).collect(),
+                v.iter().map(|z| z.im).collect(),
+            )
         })
         .collect();
     let mut columns: Vec<(String, &[f64])> = vec![("omega (rad/s)".into(), &ws)];

@@ -20,9 +20,10 @@
 //!
 //! # Ticks
 //! Linear axes use the "nice numbers" rule: the step is 1, 2 or 5 times a power of ten giving 4 to
-//! 10 ticks. An ordinate (and the abscissa of markers) is widened to whole steps only when that adds
-//! at most 8% of the span, else it stays at the data; the abscissa of lines (a time history, a
-//! sweep) always ends at its data (a 58 s history ends at 58 s, not 60 s).
+//! 10 ticks. An ordinate (and the abscissa of markers or of a parametric curve) is widened to whole
+//! steps only when that adds at most 8% of the span, else it stays at the data; an abscissa that
+//! increases along every line (a time history, a sweep) always ends at its data (a 58 s history
+//! ends at 58 s, not 60 s).
 //! Logarithmic axes work on exponents clamped to `10^-307 .. 10^307`, so that any input (`1e308`,
 //! `1e-300`) costs a bounded number of ticks; each end moves out to the next 1, 2 or 5 times a
 //! power of ten (to a whole decade when that adds at most 10%). Decades are labelled, 2 and 5 too
@@ -828,7 +829,10 @@ impl Plot {
         }
         // Grid and ticks: a grid line across the frame and a tick mark outside it, for the
         // x ticks below the frame and the y ticks left of it.
-        let grid = |out: &mut String, major: bool, (x1, y1, x2, y2): (f64, f64, f64, f64), mark: (f64, f64, f64, f64)| {
+        let grid = |out: &mut String,
+                    major: bool,
+                    (x1, y1, x2, y2): (f64, f64, f64, f64),
+                    mark: (f64, f64, f64, f64)| {
             let (colour, _) = tick_style(major);
             let _ = writeln!(
                 out,
@@ -849,7 +853,7 @@ impl Plot {
                 .filter(|x| (l - 0.5..=r + 0.5).contains(x))
             {
                 let len = tick_style(tick.major).1;
-                grid(&mut out, tick.major, (x, t, x, b), (x, b, x, b + len));
+                grid(out, tick.major, (x, t, x, b), (x, b, x, b + len));
             }
         }
         for tick in &frame.y.ticks {
@@ -858,7 +862,7 @@ impl Plot {
                 .filter(|y| (t - 0.5..=b + 0.5).contains(y))
             {
                 let len = tick_style(tick.major).1;
-                grid(&mut out, tick.major, (l, y, r, y), (l - len, y, l, y));
+                grid(out, tick.major, (l, y, r, y), (l - len, y, l, y));
             }
         }
         // Reference lines.
@@ -1522,11 +1526,15 @@ fn resolve_axes(plot: &Plot) -> (Resolved, Resolved) {
                 .map(|l| l.value)
                 .filter(|&v| plot.y.accepts(v)),
         );
-    // An abscissa of lines (a time history, a sweep) fits its data exactly; markers need room,
-    // so an abscissa of markers may widen to whole steps like an ordinate.
-    let markers = plot.series.iter().any(|s| s.kind == SeriesKind::Scatter);
+    // An abscissa that is an independent variable (it increases along every line: a time
+    // history, a sweep) fits its data exactly; markers need room, and a parametric curve (a
+    // Nyquist diagram) is a shape, so those abscissae may widen to whole steps like an ordinate.
+    let independent = plot
+        .series
+        .iter()
+        .all(|s| s.kind == SeriesKind::Line && s.xs.windows(2).all(|w| !(w[1] < w[0])));
     (
-        resolve(&plot.x, xs, false, markers),
+        resolve(&plot.x, xs, false, !independent),
         resolve(&plot.y, ys, true, true),
     )
 }

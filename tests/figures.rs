@@ -233,13 +233,7 @@ fn the_bond_graphs_of_the_flagship_are_drawn_without_collisions() {
 #[test]
 fn the_flagship_bode_plot_renders_to_a_png() {
     let (_, curves) = example_curves().remove(0);
-    let fig = bode_figure(
-        "Za and Zred",
-        &curves,
-        None,
-        &FrequencyOptions::default(),
-    )
-    .unwrap();
+    let fig = bode_figure("Za and Zred", &curves, None, &FrequencyOptions::default()).unwrap();
     let (w, h) = fig.size();
     let png = cauer::emit::png::svg_to_png(&fig.to_svg(), 2.0).unwrap();
     let decoder = png::Decoder::new(std::io::Cursor::new(png));

@@ -8,11 +8,11 @@
 use cauer::emit::Format as FormatArg;
 
 mod common;
-use common::{render, zred};
 use cauer::domain::{Domain, ElectricalMapping};
 use cauer::number::{parse_decimal, rat};
 use cauer::poly::{Poly, RationalFunction};
 use cauer::realization::Method;
+use common::{render, zred};
 use num_complex::Complex64;
 use std::process::Command;
 

@@ -6,11 +6,11 @@
 use cauer::emit::Format as FormatArg;
 
 mod common;
-use common::{render, zred};
 use cauer::domain::{self, Domain, ElectricalMapping, Frame};
 use cauer::number::{parse_decimal, rat, Rational};
 use cauer::poly::{Poly, RationalFunction};
 use cauer::realization::{realize, same_function, Method, Network};
+use common::{render, zred};
 use proptest::prelude::*;
 
 fn rfi(num: &[i64], den: &[i64]) -> RationalFunction<Rational> {

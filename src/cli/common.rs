@@ -303,7 +303,11 @@ pub fn write_outputs<C: AsRef<[u8]>>(dir: &Path, files: &[(String, C)]) -> anyho
 /// Refuses `--png` in a build without PNG rendering (the cargo feature `png`), before any work.
 pub fn require_png(png: bool) -> anyhow::Result<()> {
     if png && !cauer::emit::png::ENABLED {
-        return Err(CliError(format!("error: --png: {}", cauer::emit::png::PngError::Disabled)).into());
+        return Err(CliError(format!(
+            "error: --png: {}",
+            cauer::emit::png::PngError::Disabled
+        ))
+        .into());
     }
     Ok(())
 }

@@ -51,7 +51,9 @@ pub struct DrawArgs {
 pub fn run(args: &DrawArgs) -> anyhow::Result<()> {
     super::common::require_png(args.png)?;
     if args.png && (args.json || args.format != DrawFormat::Svg) {
-        return Err(anyhow!("--png needs the SVG format (--format svg, without --json)"));
+        return Err(anyhow!(
+            "--png needs the SVG format (--format svg, without --json)"
+        ));
     }
     let source = std::fs::read_to_string(&args.file)
         .with_context(|| format!("cannot read {}", args.file.display()))?;

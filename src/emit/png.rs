@@ -184,7 +184,10 @@ mod tests {
         let (w, h, text_pixels) = decode(&svg_to_png(with_text, 2.0).unwrap());
         assert_eq!((w, h), (160, 60));
         let (_, _, blank_pixels) = decode(&svg_to_png(blank, 2.0).unwrap());
-        assert!(blank_pixels.iter().all(|&b| b == 255), "a blank page is white");
+        assert!(
+            blank_pixels.iter().all(|&b| b == 255),
+            "a blank page is white"
+        );
         let dark = text_pixels.chunks(4).filter(|p| p[0] < 128).count();
         assert!(dark > 100, "the text drew {dark} dark pixels");
     }

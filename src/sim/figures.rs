@@ -97,7 +97,17 @@ pub fn ragone_plots(energy_j: f64, power_w: f64, mass_budget_kg: f64, sizing: &[
     let p_req = power_w / mass_budget_kg;
     // The line p = (P/E) e: devices above it can deliver the power at the stored energy.
     let ratio = p_req / e_req;
-    let es = vec![0.01, 1000.0];
+    // The axes run over the technologies (0.01 .. 1000 Wh/kg, 1 .. 1e6 W/kg) and down to a decade
+    // that holds the requirement with room for its marker.
+    let below = |v: f64, lo: f64| {
+        if v.is_finite() && v > 0.0 {
+            lo.min(10f64.powf((v / 2.0).log10().floor()))
+        } else {
+            lo
+        }
+    };
+    let (e_lo, p_lo) = (below(e_req, 0.01), below(p_req, 1.0));
+    let es = vec![e_lo, 1000.0];
     let plot = Plot::new(&format!(
         "Ragone chart: {:.0} kJ at {:.1} kW within {:.0} kg",
         energy_j / 1e3,
@@ -105,8 +115,8 @@ pub fn ragone_plots(energy_j: f64, power_w: f64, mass_budget_kg: f64, sizing: &[
         mass_budget_kg
     ))
     .size(760.0, 520.0)
-    .x_axis(Axis::log("specific energy", "Wh/kg").range(0.01, 1000.0))
-    .y_axis(Axis::log("specific power", "W/kg").range(1.0, 1e6))
+    .x_axis(Axis::log("specific energy", "Wh/kg").range(e_lo, 1000.0))
+    .y_axis(Axis::log("specific power", "W/kg").range(p_lo, 1e6))
     .legend(LegendPosition::BottomRight)
     .series(
         Series::scatter(
