@@ -577,10 +577,11 @@ fn every_plot_option_of_the_table_is_accepted_by_check_and_applied_by_run() {
                 .skip(1)
                 .map(|l| l.split(',').filter_map(|c| c.parse().ok()).collect())
                 .collect();
-            let first = rows.first().unwrap()[0];
-            let last = rows.last().unwrap()[0];
+            // The Nyquist CSV holds omega, then Re Z(jw): 1/(1 + w^2) at the ends of the sweep.
+            let col = usize::from(*kind == "nyquist");
+            let first = rows.first().unwrap()[col];
+            let last = rows.last().unwrap()[col];
             match (o.id, *kind) {
-                // The Nyquist CSV holds Re Z(jw) first: 1/(1 + w^2) at the ends of the sweep.
                 (PlotOption::From, "nyquist") => assert!(
                     (first - 1.0 / 1.01).abs() < 1e-12 && (last - 1.0 / 10001.0).abs() < 1e-12,
                     "{source}"

@@ -162,7 +162,12 @@ fn flagship_in_every_domain() {
             },
         ),
         ("rotational", Domain::Rotational),
-        ("electrical_fv", ELECTRICAL),
+        (
+            "electrical_fv",
+            Domain::Electrical {
+                mapping: ElectricalMapping::ForceVoltage,
+            },
+        ),
         (
             "electrical_fc",
             Domain::Electrical {
