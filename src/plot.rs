@@ -1529,10 +1529,12 @@ fn resolve_axes(plot: &Plot) -> (Resolved, Resolved) {
     // An abscissa that is an independent variable (it increases along every line: a time
     // history, a sweep) fits its data exactly; markers need room, and a parametric curve (a
     // Nyquist diagram) is a shape, so those abscissae may widen to whole steps like an ordinate.
-    let independent = plot
-        .series
-        .iter()
-        .all(|s| s.kind == SeriesKind::Line && s.xs.windows(2).all(|w| !(w[1] < w[0])));
+    let independent = plot.series.iter().all(|s| {
+        s.kind == SeriesKind::Line
+            && s.xs
+                .windows(2)
+                .all(|w| w[1].partial_cmp(&w[0]) != Some(std::cmp::Ordering::Less))
+    });
     (
         resolve(&plot.x, xs, false, !independent),
         resolve(&plot.y, ys, true, true),

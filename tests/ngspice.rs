@@ -9,7 +9,7 @@ use cauer::emit::Format as FormatArg;
 
 mod common;
 use cauer::domain::{Domain, ElectricalMapping};
-use cauer::number::{parse_decimal, rat};
+use cauer::number::rat;
 use cauer::poly::{Poly, RationalFunction};
 use cauer::realization::Method;
 use common::{render, zred};

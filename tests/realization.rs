@@ -7,7 +7,7 @@ use cauer::emit::Format as FormatArg;
 
 mod common;
 use cauer::domain::{self, Domain, ElectricalMapping, Frame};
-use cauer::number::{parse_decimal, rat, Rational};
+use cauer::number::{rat, Rational};
 use cauer::poly::{Poly, RationalFunction};
 use cauer::realization::{realize, same_function, Method, Network};
 use common::{render, zred};

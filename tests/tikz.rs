@@ -4,8 +4,7 @@
 
 use cauer::domain::{Domain, ElectricalMapping, Frame};
 use cauer::emit::Format as FormatArg;
-use cauer::number::{parse_decimal, rat};
-use cauer::poly::{Poly, RationalFunction};
+use cauer::number::rat;
 use cauer::realization::Method;
 use std::process::Command;
 

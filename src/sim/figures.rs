@@ -170,7 +170,8 @@ pub fn sea_state_plots(results: &[DesignResult]) -> Figure {
             .collect::<Vec<f64>>()
     };
     // One panel a design for each quantity, every panel of a quantity on one range.
-    let quantities: [(&str, &str, &str, &dyn Fn(&DesignResult) -> Vec<f64>); 2] = [
+    type Values<'a> = &'a dyn Fn(&DesignResult) -> Vec<f64>;
+    let quantities: [(&str, &str, &str, Values); 2] = [
         (
             "surface angle in a Pierson-Moskowitz sea",
             "angle",
