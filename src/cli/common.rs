@@ -248,7 +248,7 @@ impl DataSource for ModelDirectory {
 /// a name that is not a plain file name, or a path in `dir` that is a symbolic link or not a
 /// regular file, is refused, so nothing is written outside `dir`. On failure the error says
 /// which files were already written. Returns how many were written.
-pub fn write_outputs(dir: &Path, files: &[(String, String)]) -> anyhow::Result<usize> {
+pub fn write_outputs<C: AsRef<[u8]>>(dir: &Path, files: &[(String, C)]) -> anyhow::Result<usize> {
     std::fs::create_dir_all(dir)
         .map_err(|e| CliError(format!("error: cannot create {}: {e}", dir.display())))?;
     let mut written: Vec<&str> = Vec::new();
@@ -276,7 +276,7 @@ pub fn write_outputs(dir: &Path, files: &[(String, String)]) -> anyhow::Result<u
                 ),
             ));
         }
-        write_file(&dir.join(name), contents).map_err(|why| fail(&written, why))?;
+        write_file(&dir.join(name), contents.as_ref()).map_err(|why| fail(&written, why))?;
         written.push(name);
     }
     Ok(written.len())
@@ -286,7 +286,7 @@ pub fn write_outputs(dir: &Path, files: &[(String, String)]) -> anyhow::Result<u
 /// could point outside the folder, or a folder); else written to a temporary name beside it,
 /// created new (a link planted under that name is removed first, never followed), and renamed
 /// into place. The error is a sentence naming the path.
-pub fn write_file(path: &Path, contents: &str) -> Result<(), String> {
+pub fn write_file(path: &Path, contents: &[u8]) -> Result<(), String> {
     use std::io::Write as _;
     if let Ok(meta) = std::fs::symlink_metadata(path) {
         if !meta.file_type().is_file() {
@@ -308,10 +308,43 @@ pub fn write_file(path: &Path, contents: &str) -> Result<(), String> {
         .write(true)
         .create_new(true)
         .open(&tmp)
-        .and_then(|mut f| f.write_all(contents.as_bytes()))
+        .and_then(|mut f| f.write_all(contents))
         .and_then(|()| std::fs::rename(&tmp, path))
         .map_err(|e| {
             let _ = std::fs::remove_file(&tmp);
             format!("cannot write {}: {e}", path.display())
         })
+}
+
+/// Refuses `--png` in a build without PNG rendering (the cargo feature `png`), before any work.
+pub fn require_png(png: bool) -> anyhow::Result<()> {
+    if png && !cauer::emit::png::ENABLED {
+        return Err(CliError(format!(
+            "error: --png: {}",
+            cauer::emit::png::PngError::Disabled
+        ))
+        .into());
+    }
+    Ok(())
+}
+
+/// Writes an SVG file and, with `png`, its PNG rendering beside it (`x.svg`, `x.png`); returns
+/// the paths written.
+pub fn write_svg(path: &Path, svg: &str, png: bool) -> anyhow::Result<Vec<std::path::PathBuf>> {
+    let rendering = if png {
+        Some(
+            cauer::emit::png::svg_to_png(svg, cauer::emit::png::DEFAULT_SCALE)
+                .map_err(|e| CliError(format!("error: {}: {e}", path.display())))?,
+        )
+    } else {
+        None
+    };
+    let mut written = vec![path.to_path_buf()];
+    write_file(path, svg.as_bytes()).map_err(|why| CliError(format!("error: {why}")))?;
+    if let Some(bytes) = rendering {
+        let png_path = path.with_extension("png");
+        write_file(&png_path, &bytes).map_err(|why| CliError(format!("error: {why}")))?;
+        written.push(png_path);
+    }
+    Ok(written)
 }
