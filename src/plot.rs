@@ -1745,7 +1745,9 @@ fn resolve(axis: &Axis, values: impl Iterator<Item = f64>, pad: bool, widen: boo
         Scale::Log10 => {
             let (lo, hi, fixed) = match axis.range {
                 Some((a, b)) if a > 0.0 && b.is_finite() && b > 0.0 => (a, b, true),
-                _ if lo.is_finite() => (lo, hi, false),
+                // An abscissa that must not widen (an independent variable) ends at its data,
+                // as a linear one does; otherwise the range grows to whole decades or steps.
+                _ if lo.is_finite() => (lo, hi, !widen),
                 _ => (1.0, 10.0, false),
             };
             log_ticks(lo, hi, fixed)
@@ -2081,6 +2083,26 @@ mod tests {
     fn degenerate_range_is_padded() {
         let r = linear_ticks(5.0, 5.0, true);
         assert!(r.lo < 5.0 && r.hi > 5.0);
+    }
+
+    #[test]
+    fn a_log_sweep_abscissa_ends_at_its_data() {
+        // A sweep from 1e-2 to 10^1.5 rad/s (the sea-state response): the frequency axis ends at
+        // 31.6, not at the next decade; the magnitude axis may still widen.
+        let w: Vec<f64> = (0..50)
+            .map(|k| 10f64.powf(-2.0 + 3.5 * k as f64 / 49.0))
+            .collect();
+        let plot = Plot::new("sweep")
+            .x_axis(Axis::log("frequency", "rad/s"))
+            .y_axis(Axis::log("magnitude", "1"))
+            .series(Series::line(
+                "H",
+                w.clone(),
+                w.iter().map(|x| 1.0 / (1.0 + x)).collect(),
+            ));
+        let (x, _) = resolve_axes(&plot);
+        assert!((x.lo - 0.01).abs() < 1e-12, "{}", x.lo);
+        assert!((x.hi - 10f64.powf(1.5)).abs() < 1e-9, "{}", x.hi);
     }
 
     #[test]
