@@ -43,6 +43,7 @@ pub struct DrawArgs {
     pub json: bool,
     /// With --out and the SVG format: also write a PNG beside the SVG (FILE with the extension
     /// .png), rendered in Rust with embedded fonts.
+    /// Needs a build with the cargo feature `png` (`cargo build --release --features png`).
     #[arg(long, requires = "out")]
     pub png: bool,
 }

@@ -148,6 +148,7 @@ pub struct FitArgs {
     #[arg(long)]
     pub out: Option<PathBuf>,
     /// With --out: also write fit.png beside fit.svg (rendered in Rust with embedded fonts).
+    /// Needs a build with the cargo feature `png` (`cargo build --release --features png`).
     #[arg(long, requires = "out")]
     pub png: bool,
 }

@@ -29,6 +29,7 @@ pub struct RunArgs {
     #[arg(long, short)]
     pub quiet: bool,
     /// With --out: also write a PNG beside each SVG (rendered in Rust with embedded fonts).
+    /// Needs a build with the cargo feature `png` (`cargo build --release --features png`).
     #[arg(long, requires = "out")]
     pub png: bool,
 }

@@ -50,6 +50,7 @@ pub struct SimulateArgs {
     #[arg(long)]
     pub json: bool,
     /// With --out: also write a PNG beside each SVG (rendered in Rust with embedded fonts).
+    /// Needs a build with the cargo feature `png` (`cargo build --release --features png`).
     #[arg(long, requires = "out")]
     pub png: bool,
     /// Cruise speed, m/s.
