@@ -600,7 +600,7 @@ impl Plot {
         let area = Rect::new(l, t, r, b);
         let canvas = Rect::new(0.0, 0.0, w, h);
         // Band labels, then reference-line labels, then point labels: each at the first of its
-        // candidate positions that is free.
+        // candidate positions that is free (band and line labels also clear of the curves).
         let mut placed: Vec<Rect> = texts.iter().map(|x| x.bbox().rect()).collect();
         for band in &self.bands {
             if band.label.is_empty() {
@@ -614,13 +614,19 @@ impl Plot {
                 continue;
             }
             let cx = (x0 + x1) / 2.0;
+            // Inside the band first (centred, then at its edges, bottom before top), then
+            // beside it.
             let candidates = [
                 (cx, b - 7.0, Anchor::Middle),
                 (cx, t + 14.0, Anchor::Middle),
+                (x0 + 4.0, b - 7.0, Anchor::Start),
+                (x0 + 4.0, t + 14.0, Anchor::Start),
+                (x1 - 4.0, b - 7.0, Anchor::End),
+                (x1 - 4.0, t + 14.0, Anchor::End),
                 (x1 + 4.0, b - 7.0, Anchor::Start),
                 (x0 - 4.0, b - 7.0, Anchor::End),
             ];
-            let text = place(
+            let text = place_clear_of(
                 &candidates,
                 &band.label,
                 BAND_SIZE,
@@ -628,6 +634,7 @@ impl Plot {
                 &area,
                 &placed,
                 &[],
+                &points,
             );
             placed.push(text.bbox().rect());
             texts.push(text.colour("#2a5d8f"));
@@ -662,7 +669,7 @@ impl Plot {
                     ]
                 }
             };
-            let text = place(
+            let text = place_clear_of(
                 &candidates,
                 &line.label,
                 BAND_SIZE,
@@ -670,6 +677,7 @@ impl Plot {
                 &area,
                 &placed,
                 &[],
+                &points,
             );
             placed.push(text.bbox().rect());
             texts.push(text.colour("#444"));
@@ -1196,16 +1204,49 @@ fn place(
     placed: &[Rect],
     obstacles: &[Rect],
 ) -> Text {
+    place_clear_of(
+        candidates,
+        content,
+        size,
+        role,
+        within,
+        placed,
+        obstacles,
+        &[],
+    )
+}
+
+/// [`place`], also keeping the text clear of the drawn lines (`points`, in pixels): the first
+/// candidate free of text, obstacles and lines; else the first free of text and obstacles (a
+/// label may cross a curve rather than another label); else the first candidate.
+#[allow(clippy::too_many_arguments)]
+fn place_clear_of(
+    candidates: &[(f64, f64, Anchor)],
+    content: &str,
+    size: f64,
+    role: TextRole,
+    within: &Rect,
+    placed: &[Rect],
+    obstacles: &[Rect],
+    points: &[(f64, f64)],
+) -> Text {
     let make = |&(x, y, a): &(f64, f64, Anchor)| Text::new(x, y, a, size, content, role);
-    candidates
+    let free = |t: &Text| {
+        let r = t.bbox().rect();
+        within.contains_rect(&r)
+            && !placed.iter().any(|p| p.overlaps(&r.grow(1.0)))
+            && !obstacles.iter().any(|p| p.overlaps(&r))
+    };
+    let clear = |t: &Text| {
+        let r = t.bbox().rect().grow(2.0);
+        !points.iter().any(|&(x, y)| r.contains(x, y))
+    };
+    let texts: Vec<Text> = candidates.iter().map(make).collect();
+    texts
         .iter()
-        .map(make)
-        .find(|t| {
-            let r = t.bbox().rect();
-            within.contains_rect(&r)
-                && !placed.iter().any(|p| p.overlaps(&r.grow(1.0)))
-                && !obstacles.iter().any(|p| p.overlaps(&r))
-        })
+        .position(|t| free(t) && clear(t))
+        .or_else(|| texts.iter().position(free))
+        .map(|k| texts[k].clone())
         .unwrap_or_else(|| make(&candidates[0]))
 }
 
@@ -2383,6 +2424,48 @@ mod tests {
             proptest::prop_assert!(balanced(&svg));
             proptest::prop_assert!(!svg.contains("NaN") && !svg.contains("inf"));
         }
+    }
+
+    /// A band label keeps clear of a curve that crosses its preferred place (the bottom of the
+    /// band), as the sea-state spectrum's foot crossed "sea-state band".
+    #[test]
+    fn a_band_label_keeps_clear_of_the_curves() {
+        // A curve near the bottom of the plot across the whole band.
+        let xs: Vec<f64> = (0..200).map(|k| 0.1 * 1.02f64.powi(k)).collect();
+        let ys: Vec<f64> = xs.iter().map(|_| 0.02).collect();
+        let plot = Plot::new("band over a low curve")
+            .x_axis(Axis::log("frequency", "rad/s"))
+            .y_axis(Axis::linear("spectrum", "m^2 s"))
+            .band(0.3, 1.2, "sea-state band")
+            .series(Series::line("S", xs, ys))
+            .series(Series::line("T", vec![0.1, 5.0], vec![0.0, 1.0]));
+        let label = plot
+            .text_boxes()
+            .into_iter()
+            .find(|t| t.role == TextRole::BandLabel)
+            .expect("the band has a label");
+        let (l, r) = plot.natural_margins();
+        let layout = plot.laid_out(l, r);
+        let (points, _) = data_pixels(&plot, &layout.frame);
+        assert!(!points.is_empty());
+        let hits = points
+            .iter()
+            .filter(|&&(x, y)| label.rect().contains(x, y))
+            .count();
+        assert_eq!(hits, 0, "the label {label:?} lies on {hits} curve pixels");
+        // The preferred place, at the bottom of the band, is on the curve: the test means it.
+        let f = &layout.frame;
+        let (x0, x1) = (f.px_clamped(0.3).unwrap(), f.px_clamped(1.2).unwrap());
+        let bottom = Text::new(
+            (x0 + x1) / 2.0,
+            f.bottom - 7.0,
+            Anchor::Middle,
+            BAND_SIZE,
+            "sea-state band",
+            TextRole::BandLabel,
+        );
+        let r = bottom.bbox().rect();
+        assert!(points.iter().any(|&(x, y)| r.contains(x, y)));
     }
 
     #[test]
