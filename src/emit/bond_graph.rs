@@ -614,8 +614,64 @@ fn overlap(a: &[f64; 4], b: &[f64; 4]) -> bool {
 /// A line segment `(x1, y1, x2, y2)`.
 type Segment = (f64, f64, f64, f64);
 
-/// The half-arrow barb at the head of a bond and the causal stroke, as line segments.
-fn marks(b: &PlacedBond) -> (Segment, Segment) {
+/// The half-length of a causal stroke, px, where no other stroke is near.
+const STROKE_HALF: f64 = 7.0;
+
+/// The shortest half-length a stroke is shortened to, px.
+const STROKE_HALF_MIN: f64 = 3.5;
+
+/// The distance from point `p` to segment `s`.
+fn point_segment_distance(p: (f64, f64), s: Segment) -> f64 {
+    let (dx, dy) = (s.2 - s.0, s.3 - s.1);
+    let len2 = dx * dx + dy * dy;
+    let t = if len2 > 0.0 {
+        (((p.0 - s.0) * dx + (p.1 - s.1) * dy) / len2).clamp(0.0, 1.0)
+    } else {
+        0.0
+    };
+    ((p.0 - s.0 - t * dx).powi(2) + (p.1 - s.1 - t * dy).powi(2)).sqrt()
+}
+
+/// The distance between two segments: zero when they cross, else the least distance from an
+/// end point of one to the other.
+fn segment_distance(a: Segment, b: Segment) -> f64 {
+    let cross = |o: (f64, f64), p: (f64, f64), q: (f64, f64)| {
+        (p.0 - o.0) * (q.1 - o.1) - (p.1 - o.1) * (q.0 - o.0)
+    };
+    let (a0, a1, b0, b1) = ((a.0, a.1), (a.2, a.3), (b.0, b.1), (b.2, b.3));
+    let (d1, d2) = (cross(b0, b1, a0), cross(b0, b1, a1));
+    let (d3, d4) = (cross(a0, a1, b0), cross(a0, a1, b1));
+    if d1 * d2 < 0.0 && d3 * d4 < 0.0 {
+        return 0.0;
+    }
+    point_segment_distance(a0, b)
+        .min(point_segment_distance(a1, b))
+        .min(point_segment_distance(b0, a))
+        .min(point_segment_distance(b1, a))
+}
+
+/// The half-length of every bond's causal stroke: [`STROKE_HALF`], except where two strokes at
+/// one node would meet (two bonds leaving a junction at a small angle, whose strokes crossed in a
+/// caret): both are shortened together, down to [`STROKE_HALF_MIN`], until they are 2 px apart.
+fn stroke_half_lengths(d: &Drawing) -> Vec<f64> {
+    let mut half = vec![STROKE_HALF; d.bonds.len()];
+    for i in 0..d.bonds.len() {
+        for j in i + 1..d.bonds.len() {
+            while half[i].min(half[j]) > STROKE_HALF_MIN
+                && segment_distance(marks(&d.bonds[i], half[i]).1, marks(&d.bonds[j], half[j]).1)
+                    < 2.0
+            {
+                half[i] = (half[i] - 0.5).max(STROKE_HALF_MIN);
+                half[j] = (half[j] - 0.5).max(STROKE_HALF_MIN);
+            }
+        }
+    }
+    half
+}
+
+/// The half-arrow barb at the head of a bond and the causal stroke (of half-length `half`), as
+/// line segments.
+fn marks(b: &PlacedBond, half: f64) -> (Segment, Segment) {
     let (x0, y0) = b.from;
     let (x1, y1) = b.to;
     let len = ((x1 - x0).powi(2) + (y1 - y0).powi(2)).sqrt().max(1e-9);
@@ -627,7 +683,12 @@ fn marks(b: &PlacedBond) -> (Segment, Segment) {
         End::To => (x1, y1),
         End::From => (x0, y0),
     };
-    let stroke = (sx - 7.0 * nx, sy - 7.0 * ny, sx + 7.0 * nx, sy + 7.0 * ny);
+    let stroke = (
+        sx - half * nx,
+        sy - half * ny,
+        sx + half * nx,
+        sy + half * ny,
+    );
     (barb, stroke)
 }
 
@@ -707,8 +768,9 @@ pub fn svg(d: &Drawing) -> String {
         d.width / 2.0,
         escape(&d.title)
     );
-    for b in &d.bonds {
-        let (barb, stroke) = marks(b);
+    let halves = stroke_half_lengths(d);
+    for (b, &half) in d.bonds.iter().zip(&halves) {
+        let (barb, stroke) = marks(b, half);
         let _ = writeln!(
             out,
             r#"<line x1="{:.1}" y1="{:.1}" x2="{:.1}" y2="{:.1}"/><line x1="{:.1}" y1="{:.1}" x2="{:.1}" y2="{:.1}"/><line class="stroke" x1="{:.1}" y1="{:.1}" x2="{:.1}" y2="{:.1}"/>"#,
@@ -801,8 +863,9 @@ pub fn tikz(d: &Drawing) -> String {
         20.0,
         tex_escape(&d.title)
     );
-    for b in &d.bonds {
-        let (barb, stroke) = marks(b);
+    let halves = stroke_half_lengths(d);
+    for (b, &half) in d.bonds.iter().zip(&halves) {
+        let (barb, stroke) = marks(b, half);
         let _ = writeln!(
             out,
             "\\draw[bond] ({:.1},{:.1}) -- ({:.1},{:.1}) -- ({:.1},{:.1});",
@@ -1093,6 +1156,58 @@ mod tests {
         assert!(svg.contains("state p_I0") && svg.contains("state q_C1"));
         let tikz = tikz(&d);
         assert!(tikz.contains("\\documentclass[tikz") && tikz.contains("state p\\_I0"));
+    }
+
+    /// Two bonds that leave a junction at a small angle: their causal strokes are shortened so
+    /// that they do not meet (on the flagship they crossed in a caret at the top of the
+    /// 1-junction).
+    #[test]
+    fn causal_strokes_at_one_junction_do_not_meet() {
+        let mut g = BondGraph::new("star", Domain::Rotational);
+        g.add("u", NodeKind::Se).unwrap();
+        g.add("j", NodeKind::One).unwrap();
+        g.bond("u", "j").unwrap();
+        for k in 0..5 {
+            g.add(&format!("R{k}"), NodeKind::R(one())).unwrap();
+            g.bond("j", &format!("R{k}")).unwrap();
+        }
+        g.add("I", NodeKind::I(one())).unwrap();
+        g.bond("j", "I").unwrap();
+        let d = layout(&g, &assign_causality(&g));
+        let halves = stroke_half_lengths(&d);
+        let full = vec![STROKE_HALF; d.bonds.len()];
+        let mut met_before = 0;
+        for i in 0..d.bonds.len() {
+            for j in i + 1..d.bonds.len() {
+                let (a, b) = (
+                    marks(&d.bonds[i], halves[i]).1,
+                    marks(&d.bonds[j], halves[j]).1,
+                );
+                assert!(
+                    segment_distance(a, b) >= 2.0 || halves[i].min(halves[j]) <= STROKE_HALF_MIN,
+                    "strokes of bonds {i} and {j} meet"
+                );
+                let (a, b) = (marks(&d.bonds[i], full[i]).1, marks(&d.bonds[j], full[j]).1);
+                if segment_distance(a, b) < 2.0 {
+                    met_before += 1;
+                }
+            }
+        }
+        assert!(
+            met_before > 0,
+            "no two full-length strokes met: the test means nothing"
+        );
+        assert!(halves.iter().all(|&h| h >= STROKE_HALF_MIN));
+    }
+
+    #[test]
+    fn segment_distance_is_zero_for_crossing_segments() {
+        assert_eq!(
+            segment_distance((0.0, 0.0, 2.0, 2.0), (0.0, 2.0, 2.0, 0.0)),
+            0.0
+        );
+        assert!((segment_distance((0.0, 0.0, 1.0, 0.0), (0.0, 3.0, 1.0, 3.0)) - 3.0).abs() < 1e-12);
+        assert!((segment_distance((0.0, 0.0, 1.0, 0.0), (2.0, 0.0, 3.0, 0.0)) - 1.0).abs() < 1e-12);
     }
 
     #[test]
