@@ -626,7 +626,7 @@ impl Plot {
                 (x1 + 4.0, b - 7.0, Anchor::Start),
                 (x0 - 4.0, b - 7.0, Anchor::End),
             ];
-            let text = place_clear_of(
+            let text = place(
                 &candidates,
                 &band.label,
                 BAND_SIZE,
@@ -669,7 +669,7 @@ impl Plot {
                     ]
                 }
             };
-            let text = place_clear_of(
+            let text = place(
                 &candidates,
                 &line.label,
                 BAND_SIZE,
@@ -716,6 +716,7 @@ impl Plot {
                     &canvas,
                     &placed,
                     &others,
+                    &points,
                 );
                 let _ = k;
                 placed.push(text.bbox().rect());
@@ -1193,34 +1194,12 @@ impl Text {
     }
 }
 
-/// Places a text at the first candidate whose box lies inside `within` and overlaps neither the
-/// boxes placed so far nor the obstacles; the first candidate when none is free.
-fn place(
-    candidates: &[(f64, f64, Anchor)],
-    content: &str,
-    size: f64,
-    role: TextRole,
-    within: &Rect,
-    placed: &[Rect],
-    obstacles: &[Rect],
-) -> Text {
-    place_clear_of(
-        candidates,
-        content,
-        size,
-        role,
-        within,
-        placed,
-        obstacles,
-        &[],
-    )
-}
-
-/// [`place`], also keeping the text clear of the drawn lines (`points`, in pixels): the first
-/// candidate free of text, obstacles and lines; else the first free of text and obstacles (a
-/// label may cross a curve rather than another label); else the first candidate.
+/// Places a text at the first candidate whose box lies inside `within`, overlaps neither the
+/// boxes placed so far nor the obstacles, and keeps clear of the drawn lines (`points`, in
+/// pixels); else at the first candidate free of text and obstacles (a label may cross a curve
+/// rather than another label); else at the first candidate.
 #[allow(clippy::too_many_arguments)]
-fn place_clear_of(
+fn place(
     candidates: &[(f64, f64, Anchor)],
     content: &str,
     size: f64,
