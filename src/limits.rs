@@ -15,15 +15,16 @@
 //! | [`MAX_BAND_REJECT_ORDER`] | the order `n` of the band reject of eq. 39 | `synthesis::BandReject`, `plant::BandReject` |
 //! | [`MAX_SIMULATION_STEPS`] | integration steps and output samples of a simulation (its length, whichever option sets it: `--duration`, `--hold`, a surfacing's longest run, over the step or the sample interval) | `sim::maneuver::check_size`, `sim::sea_state::SeaState::check_size` |
 //! | [`MAX_DECIMAL_EXPONENT`] | the exponent `e` of a literal `1.5e-7` | `number::parse_decimal` |
-//! | [`MAX_SUGGESTIONS`] | "did you mean" searches of one check (later unknown names get the plain hint) | `lang::check` |
+//! | [`MAX_SUGGESTION_WORK`] | the characters compared by the "did you mean" searches of one check, made only for the diagnostics shown (the others, and those past the budget, get the plain hint) | `lang::check` |
 //! | [`MAX_REALIZATION_DEGREE`] | the degree of a function given to a realization method | `domain::realize_in` |
 //! | [`MAX_TWOPORT_DEGREE`] | the degree of a chain's entries, predicted from its sections before the product | `cauer twoport`, `bondgraph::chain_transmission` |
 //! | [`MAX_FIT_SAMPLES`] | frequency samples of a data file for `fit` | `fit::data` |
-//! | [`MAX_DIAGNOSTICS_SHOWN`] | diagnostics printed as text (the rest are counted; `--json` lists all) | `model::render_diagnostics` |
+//! | [`MAX_DIAGNOSTICS_SHOWN`] | diagnostics reported for one source, as text or `--json` (the rest are counted: `... and N more`, `"omitted": N`) | `model::check`, `model::render_diagnostics` |
 //! | [`MAX_FIT_ORDER`] | the number of poles of a vector fit | `fit::fit`, the `.bg` checker |
 //! | [`MAX_DATA_BYTES`] | the size of a data file read for `fit` | the data sources of `cauer run` and `cauer fit` |
 //! | [`MAX_FREQUENCY_POINTS`] | the points of a frequency sweep (`plot bode Z ... points N`) | the checker, `figures` |
 //! | [`MAX_POLE_MULTIPLICITY`] | the multiplicity of a pole of an exact function to reduce, from its square-free decomposition | `reduction::exact_stability` |
+//! | [`MAX_POSITIVITY_COST`] | the estimated cost (degree × max(degree, coefficient bits)) of an exact positive-real test | `passivity::check_positivity_cost`: `cauer passivity`, `pfe`, the runner's `check ... positive real` |
 //! | [`MAX_STEP_HORIZON`] | the time span of a step response in seconds (`plot step Z to T`) | the checker, `figures` |
 
 /// The largest multiplicity of a pole of an exact function given to the numerical reduction: an
@@ -31,6 +32,13 @@
 /// `eps^(1/m)` relative (0.1 at `m = 16`), so a higher multiplicity is refused with this name
 /// (`reduction::exact_stability`) rather than reduced as other poles than the function's.
 pub const MAX_POLE_MULTIPLICITY: usize = 16;
+
+/// The largest estimated cost of an exact positive-real test: the degree `n` of the function
+/// times the larger of `n` and the bit size of its largest integer coefficient
+/// (`passivity::positivity_cost`). The test's time grows about as the square of this estimate;
+/// at this limit it takes about 2 s in a release build (`(s+1)^100/(s+2)^100`, cost 16,000,
+/// about 1.2 s; `1/(s+1)^150`, cost 22,500, about 2.2 s; `(s+1)^200/(s+2)^200` over 20 s).
+pub const MAX_POSITIVITY_COST: usize = 20_000;
 
 /// The largest number of frequency points of a sweep.
 pub const MAX_FREQUENCY_POINTS: usize = 100_000;
@@ -57,18 +65,22 @@ pub const MAX_BAND_REJECT_ORDER: u32 = 50;
 /// output step).
 pub const MAX_SIMULATION_STEPS: usize = 2_000_000;
 
-/// The largest number of diagnostics printed as text for one source; the rest are counted in
-/// one closing line (`... and N more`). `cauer check --json` lists every diagnostic.
+/// The largest number of diagnostics reported for one source (like gcc's `-fmax-errors`): the
+/// first ones in source order are located, rendered and listed, as text or by
+/// `cauer check --json`; the rest are only counted, in a closing line (`... and N more`) or the
+/// report's `omitted`. The error and warning counts and the exit status count all of them.
 pub const MAX_DIAGNOSTICS_SHOWN: usize = 100;
 
 /// The largest magnitude of the exponent of a decimal literal (`1e-4000`). Exact values of
 /// this size are still fast to work with; `f64` ends at 1e308.
 pub const MAX_DECIMAL_EXPONENT: i64 = 4000;
 
-/// The largest number of "did you mean" searches of one check: each compares a name with every
-/// name of the model, so a file of 20,000 unknown names would be quadratic; beyond this number
-/// an unknown name gets the plain hint.
-pub const MAX_SUGGESTIONS: usize = 1000;
+/// The most work of the "did you mean" searches of one check, in characters of the candidate
+/// names compared (each candidate costs its length plus one). A search compares a name with
+/// every name of the model, so a search for each of 20,000 unknown names would be quadratic;
+/// the searches are made only for the [`MAX_DIAGNOSTICS_SHOWN`] diagnostics reported, and
+/// stop (the plain hint) once this budget is spent: about 0.1 s of work.
+pub const MAX_SUGGESTION_WORK: usize = 4_000_000;
 
 /// The largest degree (of numerator or denominator) of a function given to a realization
 /// method; the methods run exact arithmetic on continued fractions and Brune cycles whose cost

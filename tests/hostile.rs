@@ -380,7 +380,8 @@ fn stable(text: &str) -> String {
 
 #[test]
 fn many_diagnostics_are_linear_and_capped() {
-    // 20,000 dangling bonds (80,000 errors): one line index locates them all, and the text
+    // 20,000 dangling bonds (40,000 errors; the elaboration is skipped once the checker fills
+    // the report): one line index locates them all, and the text
     // shows the first `MAX_DIAGNOSTICS_SHOWN` with a count of the rest.
     let bonds: String = (0..20_000)
         .map(|k| format!("  bond a{k} -> b{k}\n"))
@@ -399,21 +400,53 @@ fn many_diagnostics_are_linear_and_capped() {
     );
     let last = r.stderr.lines().last().unwrap_or_default().to_string();
     insta::assert_snapshot!("dangling_bonds_tail", stable(&last));
-    // `--json` lists every diagnostic.
+    // `--json` lists the same first `MAX_DIAGNOSTICS_SHOWN` and counts the rest.
     let r = run(&["check", "--json", file.to_str().unwrap()]);
-    let v: serde_json::Value = serde_json::from_str(&r.stdout).unwrap();
-    assert_eq!(v["diagnostics"].as_array().map(Vec::len), Some(80_000));
-    // 20,000 unknown names: the "did you mean" searches are budgeted.
-    let params: String = (0..20_000)
-        .map(|k| format!("param p{k} = q{k}\n"))
-        .collect();
-    let file = write_temp("unknowns.bg", &format!("cauer 1\n{params}"));
-    let r = run(&["check", file.to_str().unwrap()]);
     assert_eq!(r.code, Some(1));
-    assert!(
-        r.stderr.contains("39900 more diagnostic(s) not shown"),
+    let v: serde_json::Value = serde_json::from_str(&r.stdout).unwrap();
+    assert_eq!(v["diagnostics"].as_array().map(Vec::len), Some(100));
+    assert_eq!(v["errors"], 40_000);
+    assert_eq!(v["omitted"], 39_900);
+    // 20,000 and 200,000 unknown names: the "did you mean" searches are made only for the
+    // diagnostics shown, within a budget; the first ones shown get theirs, in source order.
+    for n in [20_000usize, 200_000] {
+        let params: String = (0..n).map(|k| format!("param p{k} = q{k}\n")).collect();
+        let file = write_temp("unknowns.bg", &format!("cauer 1\n{params}"));
+        let r = run(&["check", file.to_str().unwrap()]);
+        assert_eq!(r.code, Some(1));
+        assert!(
+            r.stderr.contains(&format!(
+                "... and {} more diagnostic(s) not shown (limit \
+                 `cauer::limits::MAX_DIAGNOSTICS_SHOWN` = 100)",
+                n - 100
+            )),
+            "{}",
+            r.stderr.len()
+        );
+        assert!(r.stderr.contains(&format!("has {n} error(s)")));
+        assert_eq!(r.stderr.matches("error[").count(), 100);
+        let first = r.stderr.find("unknown parameter `q0`").unwrap();
+        let hint = r.stderr.find("did you mean `p0`?").unwrap();
+        assert!(first < hint && hint < r.stderr.find("`q1`").unwrap());
+        let r = run(&["check", "--json", file.to_str().unwrap()]);
+        let v: serde_json::Value = serde_json::from_str(&r.stdout).unwrap();
+        assert_eq!(v["diagnostics"].as_array().map(Vec::len), Some(100));
+        assert_eq!(v["omitted"], n - 100);
+        assert_eq!(v["diagnostics"][0]["hint"], "did you mean `p0`?");
+    }
+    // Unknown plants are searched in the same way: the plain hint past the budget.
+    let plants: String = (0..5_000)
+        .map(|k| format!("plant h{k} = hydro.control_surface(rho = 1010, area = 3, height = 2.5, arm = 0.15, speed = 8)\nparam k{k} = g{k}.stiffness\n"))
+        .collect();
+    let file = write_temp("plants.bg", &format!("cauer 1\n{plants}"));
+    let r = run(&["check", "--json", file.to_str().unwrap()]);
+    assert_eq!(r.code, Some(1));
+    let v: serde_json::Value = serde_json::from_str(&r.stdout).unwrap();
+    assert_eq!(v["diagnostics"].as_array().map(Vec::len), Some(100));
+    assert_eq!(
+        v["diagnostics"][0]["message"], "unknown plant `g0`",
         "{}",
-        r.stderr.len()
+        v["diagnostics"][0]
     );
 }
 

@@ -89,7 +89,10 @@ pub fn run_check(args: &CheckArgs) -> anyhow::Result<()> {
     if args.json {
         print_json(&serde_json::to_value(&report)?)?;
     } else {
-        eprint!("{}", model::render_diagnostics(&report.diagnostics));
+        eprint!(
+            "{}",
+            model::render_diagnostics(&report.diagnostics, report.omitted)
+        );
         super::common::outln!(
             "{file}: {} error(s), {} warning(s)",
             report.errors,

@@ -155,6 +155,7 @@ pub fn run_passivity(args: &PassivityArgs) -> anyhow::Result<()> {
         .into());
     }
     let z = read(&args.exprs[0], "<EXPR>")?;
+    cauer::passivity::check_positivity_cost(&z)?;
     let report = if args.as_f64 {
         is_positive_real_f64(&z.map_f64())?
     } else {
@@ -183,7 +184,7 @@ fn verdict(positive_real: bool) -> anyhow::Result<()> {
 /// Runs `cauer pfe`.
 pub fn run_pfe(args: &PfeArgs) -> anyhow::Result<()> {
     let z = function_from_text(&args.expr, "<EXPR>")?;
-    let split = split_passive(&z);
+    let split = split_passive(&z)?;
     if args.json {
         let mut doc = serde_json::to_value(&split)?;
         doc["function"] = function_json(&z);
@@ -294,7 +295,7 @@ fn run_flagship(json_out: bool) -> anyhow::Result<()> {
     let cert = is_positive_real(za);
     let lit = eq44_literal();
     let lit_cert = is_positive_real(&lit);
-    let split = split_passive(za);
+    let split = split_passive(za)?;
     // Normalized comparison with eq. 44 (b4 scaled out).
     let compare: Vec<(String, f64, f64)> = {
         let names_n = ["a4", "a3", "a2", "a1", "a0"];

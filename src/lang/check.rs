@@ -28,7 +28,7 @@
 
 use super::ast::*;
 use super::builtins::{self, Params};
-use super::diagnostic::{closest, Diagnostic, DiagnosticKind};
+use super::diagnostic::{closest, closest_within, Diagnostic, DiagnosticKind};
 use super::units::{self, strip_prefix, unit_dimension, Dimension, Quantity, UnitError};
 use crate::number::Rational;
 use std::collections::{HashMap, HashSet};
@@ -62,12 +62,77 @@ enum Item<'m> {
 }
 
 /// Runs every check on `model` and returns the diagnostics in source order.
+///
+/// The "did you mean" searches over the model's own names (parameters, plants, the nodes of a
+/// graph) are put off until the diagnostics are sorted, and made only for the first
+/// [`crate::limits::MAX_DIAGNOSTICS_SHOWN`] of them (the ones a report shows), within a total
+/// of [`crate::limits::MAX_SUGGESTION_WORK`] characters compared: a file of 200,000 unknown
+/// names is then checked in linear time.
 pub fn check(model: &Model) -> Vec<Diagnostic> {
     let mut checker = Checker::new(model);
     checker.run();
-    let mut diagnostics = checker.diagnostics;
-    diagnostics.sort_by_key(|d| (d.span.start, d.span.end));
-    diagnostics
+    let Checker {
+        mut diagnostics,
+        deferred,
+        ..
+    } = checker;
+    let mut order: Vec<usize> = (0..diagnostics.len()).collect();
+    order.sort_by_key(|&k| (diagnostics[k].span.start, diagnostics[k].span.end));
+    let mut pending: HashMap<usize, Deferred<'_>> =
+        deferred.into_iter().map(|d| (d.index, d)).collect();
+    let mut budget = crate::limits::MAX_SUGGESTION_WORK;
+    for &k in order.iter().take(crate::limits::MAX_DIAGNOSTICS_SHOWN) {
+        if let Some(d) = pending.remove(&k) {
+            let suggestion = match d.pool {
+                Pool::Params => {
+                    let candidates = model
+                        .params
+                        .iter()
+                        .map(|p| p.name.name.as_str())
+                        .chain(builtins::RESERVED.iter().copied());
+                    closest_within(&d.word, candidates, &mut budget)
+                }
+                Pool::Plants => closest_within(
+                    &d.word,
+                    model.plants.iter().map(|p| p.name.name.as_str()),
+                    &mut budget,
+                ),
+                Pool::Nodes(g) => closest_within(&d.word, graph_nodes(g), &mut budget),
+            };
+            if let Some(s) = suggestion {
+                diagnostics[k].set_suggestion(s);
+            }
+        }
+    }
+    let mut slots: Vec<Option<Diagnostic>> = diagnostics.into_iter().map(Some).collect();
+    order.iter().filter_map(|&k| slots[k].take()).collect()
+}
+
+/// The element and junction names of `g`, in source order.
+fn graph_nodes(g: &BondGraph) -> impl Iterator<Item = &str> {
+    g.elements
+        .iter()
+        .map(|e| e.name.name.as_str())
+        .chain(g.junctions.iter().map(|j| j.name.name.as_str()))
+}
+
+/// The names a put-off "did you mean" search compares with.
+#[derive(Clone, Copy)]
+enum Pool<'m> {
+    /// The parameters and the reserved names.
+    Params,
+    /// The plants.
+    Plants,
+    /// The elements and junctions of a graph.
+    Nodes(&'m BondGraph),
+}
+
+/// A "did you mean" search for the diagnostic at `index` of the checker's list, made only if
+/// that diagnostic is among those shown (see [`check`]).
+struct Deferred<'m> {
+    index: usize,
+    word: String,
+    pool: Pool<'m>,
 }
 
 /// The dimension of every parameter whose dimension the checker infers (from its unit or its
@@ -91,8 +156,12 @@ struct Checker<'m> {
     diagnostics: Vec<Diagnostic>,
     /// Inferred dimension of each parameter.
     param_dims: HashMap<&'m str, Dim>,
-    /// How many "did you mean" searches are left (`limits::MAX_SUGGESTIONS`).
-    suggestions_left: usize,
+    /// The "did you mean" searches over the model's names, put off until the diagnostics are
+    /// sorted (see [`check`]).
+    deferred: Vec<Deferred<'m>>,
+    /// What is left of [`crate::limits::MAX_SUGGESTION_WORK`] for the searches made at once
+    /// (over the graphs, chains and results a step names).
+    search_budget: usize,
     /// The parameter names, for lookups in constant time (a file of 20,000 parameters).
     param_set: HashSet<&'m str>,
     /// The `as` results of `reduce state of GRAPH` so far, with the number of inputs of the
@@ -111,22 +180,24 @@ impl<'m> Checker<'m> {
             model,
             diagnostics: Vec::new(),
             param_dims: HashMap::new(),
-            suggestions_left: crate::limits::MAX_SUGGESTIONS,
+            deferred: Vec::new(),
+            search_budget: crate::limits::MAX_SUGGESTION_WORK,
             param_set: model.params.iter().map(|p| p.name.name.as_str()).collect(),
             state_models: HashMap::new(),
         }
     }
 
-    /// Takes one "did you mean" search from the budget; `false` once it is spent.
-    fn may_suggest(&mut self) -> bool {
-        if self.suggestions_left == 0 {
-            return false;
-        }
-        self.suggestions_left -= 1;
-        true
+    fn push(&mut self, d: Diagnostic) {
+        self.diagnostics.push(d);
     }
 
-    fn push(&mut self, d: Diagnostic) {
+    /// Pushes `d`, whose suggestion is left to a search of `word` in `pool` after the checks.
+    fn push_deferred(&mut self, d: Diagnostic, word: &str, pool: Pool<'m>) {
+        self.deferred.push(Deferred {
+            index: self.diagnostics.len(),
+            word: word.to_string(),
+            pool,
+        });
         self.diagnostics.push(d);
     }
 
@@ -220,10 +291,6 @@ impl<'m> Checker<'m> {
         let mut sorted = names;
         sorted.sort_by_key(|i| i.span.start);
         self.unique(sorted);
-    }
-
-    fn param_names(&self) -> impl Iterator<Item = &'m str> + '_ {
-        self.model.params.iter().map(|p| p.name.name.as_str())
     }
 
     // -----------------------------------------------------------------------------------------
@@ -522,50 +589,40 @@ impl<'m> Checker<'m> {
                     }
                 }
             }
-            let suggestion = if self.may_suggest() {
-                let mut candidates: Vec<&str> = self.param_names().collect();
-                candidates.extend(builtins::RESERVED);
-                closest(&first.name, candidates)
-            } else {
-                None
-            };
-            let hint = hint_for(&suggestion)
-                .unwrap_or_else(|| format!("declare it with `param {} = ...`", first.name));
-            self.push(
+            let hint = format!("declare it with `param {} = ...`", first.name);
+            self.push_deferred(
                 Diagnostic::new(
                     DiagnosticKind::UnknownName {
                         name: first.name.clone(),
                         what: "parameter".into(),
-                        suggestion,
+                        suggestion: None,
                     },
                     first.span,
                 )
                 .with_hint(hint),
+                &first.name,
+                Pool::Params,
             );
             return Dim::Opaque;
         }
         // A dotted name reads an output of a plant: `stern.stiffness`.
         let Some(plant) = self.model.plant(&first.name) else {
-            let suggestion = closest(
-                &first.name,
-                self.model.plants.iter().map(|p| p.name.name.as_str()),
+            let hint = format!(
+                "declare it with `plant {} = hydro.control_surface(...)`",
+                first.name
             );
-            let hint = hint_for(&suggestion).unwrap_or_else(|| {
-                format!(
-                    "declare it with `plant {} = hydro.control_surface(...)`",
-                    first.name
-                )
-            });
-            self.push(
+            self.push_deferred(
                 Diagnostic::new(
                     DiagnosticKind::UnknownName {
                         name: first.name.clone(),
                         what: "plant".into(),
-                        suggestion,
+                        suggestion: None,
                     },
                     first.span,
                 )
                 .with_hint(hint),
+                &first.name,
+                Pool::Plants,
             );
             return Dim::Opaque;
         };
@@ -1075,35 +1132,25 @@ impl<'m> Checker<'m> {
         }
 
         // Bonds join existing nodes.
-        let nodes: HashSet<&str> = g
-            .elements
-            .iter()
-            .map(|e| e.name.name.as_str())
-            .chain(g.junctions.iter().map(|j| j.name.name.as_str()))
-            .collect();
+        let nodes: HashSet<&str> = graph_nodes(g).collect();
         for b in &g.bonds {
             for end in [&b.from, &b.to] {
                 if !nodes.contains(end.name.as_str()) {
-                    let suggestion = if self.may_suggest() {
-                        closest(&end.name, nodes.iter().copied())
-                    } else {
-                        None
-                    };
-                    let hint = hint_for(&suggestion).unwrap_or_else(|| {
-                        format!(
-                            "declare `{}` as an element or junction of `{}`",
-                            end, g.name
-                        )
-                    });
-                    self.push(
+                    let hint = format!(
+                        "declare `{}` as an element or junction of `{}`",
+                        end, g.name
+                    );
+                    self.push_deferred(
                         Diagnostic::new(
                             DiagnosticKind::DanglingBond {
                                 name: end.name.clone(),
-                                suggestion,
+                                suggestion: None,
                             },
                             end.span,
                         )
                         .with_hint(hint),
+                        &end.name,
+                        Pool::Nodes(g),
                     );
                 }
             }
@@ -1450,11 +1497,11 @@ impl<'m> Checker<'m> {
                 );
             }
             None => {
-                let suggestion = if self.may_suggest() {
-                    closest(&ident.name, candidates.iter().copied())
-                } else {
-                    None
-                };
+                let suggestion = closest_within(
+                    &ident.name,
+                    candidates.iter().copied(),
+                    &mut self.search_budget,
+                );
                 let hint = hint_for(&suggestion).or(extra).unwrap_or_else(|| {
                     if candidates.is_empty() {
                         format!("this model has no {expected} yet")

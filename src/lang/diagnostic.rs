@@ -406,6 +406,19 @@ impl Diagnostic {
         self
     }
 
+    /// Records `name` as the "did you mean" of an unknown name or a dangling bond, with the hint
+    /// that says it (other kinds are left as they are).
+    pub fn set_suggestion(&mut self, name: String) {
+        match &mut self.kind {
+            DiagnosticKind::UnknownName { suggestion, .. }
+            | DiagnosticKind::DanglingBond { suggestion, .. } => {
+                self.hint = Some(format!("did you mean `{name}`?"));
+                *suggestion = Some(name);
+            }
+            _ => {}
+        }
+    }
+
     /// The stable code, such as `E001`.
     pub fn code(&self) -> &'static str {
         self.kind.code()
@@ -1061,6 +1074,36 @@ pub(crate) fn closest<'a>(
         .map(|(_, c)| c.to_string())
 }
 
+/// [`closest`] within a budget of work: each candidate examined costs its length in characters
+/// plus one, taken from `budget`; once the budget is spent the search stops and returns `None`
+/// (the plain hint), so that any number of searches over any number of names costs at most the
+/// budget in total (`limits::MAX_SUGGESTION_WORK`).
+pub(crate) fn closest_within<'a>(
+    word: &str,
+    candidates: impl IntoIterator<Item = &'a str>,
+    budget: &mut usize,
+) -> Option<String> {
+    let mut spent = false;
+    let bounded = candidates.into_iter().take_while(|c| {
+        let cost = c.len() + 1;
+        if cost > *budget {
+            spent = true;
+            *budget = 0;
+            return false;
+        }
+        *budget -= cost;
+        true
+    });
+    let found = closest(word, bounded);
+    // A search cut short may have missed a closer name: it suggests nothing rather than a worse
+    // one.
+    if spent {
+        None
+    } else {
+        found
+    }
+}
+
 #[cfg(test)]
 mod suggestion_tests {
     use super::*;
@@ -1092,5 +1135,25 @@ mod suggestion_tests {
         assert_eq!(closest("xyz", ["param", "plant"]), None);
         // Case alone is a typo worth pointing out.
         assert_eq!(closest("se", ["Se", "Sf"]), Some("Se".into()));
+    }
+
+    #[test]
+    fn a_search_within_a_budget_stops_when_it_is_spent() {
+        // "param" and "plant" cost 6 each.
+        let mut budget = 12;
+        assert_eq!(
+            closest_within("parm", ["param", "plant"], &mut budget),
+            Some("param".into())
+        );
+        assert_eq!(budget, 0);
+        // Nothing is left: the plain hint, and the budget stays spent.
+        assert_eq!(closest_within("parm", ["param"], &mut budget), None);
+        // A search cut short suggests nothing, not the best of what it saw.
+        let mut budget = 8;
+        assert_eq!(
+            closest_within("plan", ["param", "plant"], &mut budget),
+            None
+        );
+        assert_eq!(budget, 0);
     }
 }

@@ -39,11 +39,16 @@ impl DiagnosticReport {
 pub struct CheckReport {
     /// The file name as given.
     pub file: String,
-    /// The diagnostics: the parser's and checker's first, then the elaborator's.
+    /// The diagnostics: the parser's and checker's first (in source order), then the
+    /// elaborator's; at most [`crate::limits::MAX_DIAGNOSTICS_SHOWN`] of them.
     pub diagnostics: Vec<DiagnosticReport>,
-    /// How many are errors.
+    /// How many diagnostics there were beyond [`crate::limits::MAX_DIAGNOSTICS_SHOWN`]: counted in
+    /// `errors` and `warnings`, not listed. (When the parser and checker alone report that many,
+    /// the elaboration is skipped and its diagnostics are not counted.)
+    pub omitted: usize,
+    /// How many are errors (listed or omitted).
     pub errors: usize,
-    /// How many are warnings.
+    /// How many are warnings (listed or omitted).
     pub warnings: usize,
 }
 
@@ -73,15 +78,16 @@ fn elab_report(
     }
 }
 
-/// The rendered text of `diagnostics`, the first [`crate::limits::MAX_DIAGNOSTICS_SHOWN`] in
-/// full and the rest counted in a closing line, so that a file of 80,000 errors prints a page,
-/// not megabytes.
+/// The rendered text of `diagnostics`, followed by a line that counts the `omitted` ones, if
+/// any; the list is cut at [`crate::limits::MAX_DIAGNOSTICS_SHOWN`] (those beyond are counted
+/// too), so that a file of 80,000 errors prints a page, not megabytes.
 pub fn render_diagnostics<'a>(
     diagnostics: impl IntoIterator<Item = &'a DiagnosticReport>,
+    omitted: usize,
 ) -> String {
     use crate::limits::MAX_DIAGNOSTICS_SHOWN;
     let mut out = String::new();
-    let mut more = 0usize;
+    let mut more = omitted;
     for (k, d) in diagnostics.into_iter().enumerate() {
         if k < MAX_DIAGNOSTICS_SHOWN {
             out.push_str(&d.rendered);
@@ -91,8 +97,8 @@ pub fn render_diagnostics<'a>(
     }
     if more > 0 {
         out.push_str(&format!(
-            "... and {more} more diagnostic(s) not shown (the first {MAX_DIAGNOSTICS_SHOWN} are, \
-             `cauer::limits::MAX_DIAGNOSTICS_SHOWN`; `cauer check --json` lists all)\n"
+            "... and {more} more diagnostic(s) not shown (limit \
+             `cauer::limits::MAX_DIAGNOSTICS_SHOWN` = {MAX_DIAGNOSTICS_SHOWN})\n"
         ));
     }
     out
@@ -129,13 +135,18 @@ pub fn check(file: &str, source: &str) -> CheckReport {
 }
 
 fn check_parts(file: &str, source: &str) -> (Option<Model>, CheckReport) {
+    use crate::limits::MAX_DIAGNOSTICS_SHOWN;
     let parsed = crate::lang::analyze(source);
     // One line index for every diagnostic: locating each one then costs `O(log n)`, not a scan
     // of the file (20,000 dangling bonds were quadratic).
     let lines = LineIndex::new(source);
+    let mut errors = parsed.diagnostics.iter().filter(|d| d.is_error()).count();
+    let mut total = parsed.diagnostics.len();
+    // Only the first `MAX_DIAGNOSTICS_SHOWN` are located and rendered; the rest are counted.
     let mut diagnostics: Vec<DiagnosticReport> = parsed
         .diagnostics
         .iter()
+        .take(MAX_DIAGNOSTICS_SHOWN)
         .map(|d| {
             let (line, column) = lines.line_col(source, d.span.start);
             DiagnosticReport {
@@ -149,24 +160,41 @@ fn check_parts(file: &str, source: &str) -> (Option<Model>, CheckReport) {
             }
         })
         .collect();
-    if let Some(model) = &parsed.model {
+    // When the parser and checker already fill the report, the elaboration (whose diagnostics
+    // would all be omitted) is skipped: its cost grows with the file, and its errors are mostly
+    // the checker's again (an unknown name is `E020` and `B001`).
+    let elaborate_too = diagnostics.len() < MAX_DIAGNOSTICS_SHOWN;
+    if let Some(model) = parsed.model.as_ref().filter(|_| elaborate_too) {
         match plant_env(model) {
             Ok(env) => {
                 let (_, elab) = elaborate(model, ParameterMode::Numeric, env);
-                diagnostics.extend(elab.iter().map(|d| elab_report(d, file, source, &lines)));
+                errors += elab.iter().filter(|d| d.is_error()).count();
+                total += elab.len();
+                let room = MAX_DIAGNOSTICS_SHOWN.saturating_sub(diagnostics.len());
+                diagnostics.extend(
+                    elab.iter()
+                        .take(room)
+                        .map(|d| elab_report(d, file, source, &lines)),
+                );
             }
-            Err(d) => diagnostics.push(d.report(file, source)),
+            Err(d) => {
+                errors += 1;
+                total += 1;
+                if diagnostics.len() < MAX_DIAGNOSTICS_SHOWN {
+                    diagnostics.push(d.report(file, source));
+                }
+            }
         }
     }
-    let errors = diagnostics.iter().filter(|d| d.is_error()).count();
-    let warnings = diagnostics.len() - errors;
+    let omitted = total - diagnostics.len();
     (
         parsed.model,
         CheckReport {
             file: file.to_string(),
             diagnostics,
+            omitted,
             errors,
-            warnings,
+            warnings: total - errors,
         },
     )
 }
@@ -189,7 +217,10 @@ pub fn load_with(file: &str, source: &str, mode: ParameterMode) -> Result<Loaded
         return Err(ModelError::Invalid {
             file: file.to_string(),
             errors: report.errors,
-            rendered: render_diagnostics(report.diagnostics.iter().filter(|d| d.is_error())),
+            rendered: {
+                let shown = report.diagnostics.iter().filter(|d| d.is_error());
+                render_diagnostics(shown.clone(), report.errors - shown.count())
+            },
         });
     }
     let Some(model) = model else {

@@ -1521,6 +1521,7 @@ fn synthesize(
 // ---------------------------------------------------------------------------------------------
 
 fn passivity(run: &mut Run<'_>, name: &str, z: &Rf) -> Result<StepOut, Fail> {
+    crate::passivity::check_positivity_cost(z)?;
     let report = crate::passivity::is_positive_real(z);
     let from_float = run.from_float.get(name).copied().unwrap_or(false);
     let mut text = crate::passivity::render::report_text(z, &report);
@@ -1546,7 +1547,7 @@ fn passivity(run: &mut Run<'_>, name: &str, z: &Rf) -> Result<StepOut, Fail> {
 }
 
 fn expand(name: &str, z: &Rf) -> Result<StepOut, Fail> {
-    let split = synthesis::split_passive(z);
+    let split = synthesis::split_passive(z)?;
     let text = synthesis::render::split_text(&split);
     Ok(StepOut {
         summary: format!("partial fractions of `{name}` (exact) and its passive/active split"),
@@ -2438,7 +2439,7 @@ fn compare(
         }
         Subject::PassivePart => {
             let f = run.function(name, target.span)?;
-            let split = synthesis::split_passive(&f);
+            let split = synthesis::split_passive(&f)?;
             let found = passive_parameters(&split);
             for (k, v) in r.values.iter().enumerate() {
                 let value = found

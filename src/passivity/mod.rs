@@ -45,8 +45,49 @@ pub use oneport::{
 pub use routh::{routh_array, HurwitzClass, RouthError, RouthEvent, RouthTable};
 pub use twoport::{is_positive_real_matrix, TwoPortFailure, TwoPortPassivityReport};
 
+use crate::limits::{LimitExceeded, MAX_POSITIVITY_COST};
 use crate::number::{rational_from_f64, Rational};
 use crate::poly::{Poly, RationalFunction};
+
+/// The estimated cost of the exact positive-real test of `z`: its degree `n` (the larger of
+/// numerator and denominator) times the larger of `n` and the bit size `b` of its largest integer
+/// coefficient (numerator and denominator each scaled to coprime integers). The Routh arrays,
+/// the square-free decomposition and the root isolation of the degree-`2n` real-part polynomial
+/// work on numbers of about `n + b` bits, and their time grows about as the square of this
+/// estimate: `(s+1)^100/(s+2)^100` (cost 16,000) takes about a second in a release build,
+/// `(s+1)^200/(s+2)^200` (cost 64,000) twenty.
+pub fn positivity_cost(z: &RationalFunction<Rational>) -> usize {
+    let bits = |p: &Poly<Rational>| {
+        p.to_integer_primitive()
+            .iter()
+            .map(|c| c.bits() as usize)
+            .max()
+            .unwrap_or(0)
+    };
+    let n = z.num().degree_or_zero().max(z.den().degree_or_zero());
+    let b = bits(z.num()).max(bits(z.den()));
+    n.saturating_mul(n.max(b))
+}
+
+/// Refuses `z` before its exact positive-real test when [`positivity_cost`] is above
+/// [`MAX_POSITIVITY_COST`], saying its degree and coefficient size.
+pub fn check_positivity_cost(z: &RationalFunction<Rational>) -> Result<(), LimitExceeded> {
+    let cost = positivity_cost(z);
+    if cost <= MAX_POSITIVITY_COST {
+        return Ok(());
+    }
+    let n = z.num().degree_or_zero().max(z.den().degree_or_zero());
+    Err(LimitExceeded::new(
+        format!(
+            "the cost of the exact positive-real test of a function of degree {n} \
+             (degree times the larger of degree and coefficient bits; lower the degree, or \
+             cancel or reduce it first)"
+        ),
+        cost,
+        MAX_POSITIVITY_COST,
+        "cauer::limits::MAX_POSITIVITY_COST",
+    ))
+}
 
 /// Decides exactly whether the impedance `z` is positive real.
 ///

@@ -244,7 +244,7 @@ mod tests {
         let za = synthesize_actuator(&crate::plant::flagship_parameters())
             .unwrap()
             .actuator;
-        let split = split_passive(&za);
+        let split = split_passive(&za).unwrap();
         assert!(split.expansion.exact);
         assert_eq!(split.terms.len(), 5);
         let close = |x: &Rational, want: f64| (rational_to_f64(x) / want - 1.0).abs() < 5e-3;

@@ -31,7 +31,8 @@
 //!   Euclid, partial fractions).
 
 use crate::number::{rat, rational_to_f64, Rational};
-use crate::passivity::{is_positive_real, FailureReason};
+use crate::limits::LimitExceeded;
+use crate::passivity::{check_positivity_cost, is_positive_real, FailureReason};
 use crate::poly::{realroot, Poly, RationalFunction};
 use num_bigint::BigInt;
 use num_complex::Complex64;
@@ -454,6 +455,11 @@ pub struct PassiveSplit {
 
 /// Expands `z` in partial fractions and classifies each term as passive or not (C.3).
 ///
+/// A term whose exact positive-real test would cost more than
+/// [`crate::limits::MAX_POSITIVITY_COST`] ([`crate::passivity::positivity_cost`]) is classified
+/// by its degrees when they decide (`1/(s+1)^1000` is not positive real: its degrees differ by
+/// 1000); otherwise the split is refused with that limit before the test.
+///
 /// `Z = (s^2 + 2 s - 1) / (s^2 - 1) = 1 + 1/(s - 1) + 1/(s + 1)` has a pole in the right half
 /// plane; the split keeps `1 + 1/(s + 1)` as the passive part and `1/(s - 1)` as the rest:
 ///
@@ -470,24 +476,29 @@ pub struct PassiveSplit {
 /// assert!(expansion.exact);
 /// assert_eq!(expansion.terms.len(), 3);
 /// assert_eq!(expansion.sum(), z);
-/// let split = split_passive(&z);
+/// let split = split_passive(&z).unwrap();
 /// assert_eq!(split.passive, f(&[1, 2], &[1, 1]));
 /// assert_eq!(split.active, f(&[1], &[1, -1]));
 /// assert_eq!(&split.passive + &split.active, z);
 /// assert!(is_positive_real(&split.passive).positive_real);
 /// ```
-pub fn split_passive(z: &RationalFunction<Rational>) -> PassiveSplit {
+pub fn split_passive(z: &RationalFunction<Rational>) -> Result<PassiveSplit, LimitExceeded> {
     let expansion = partial_fractions(z);
     let mut terms = Vec::new();
     let mut passive = RationalFunction::zero();
     let mut active = RationalFunction::zero();
     for t in &expansion.terms {
         let f = t.to_function();
-        let report = is_positive_real(&f);
-        let verdict = if !report.positive_real {
-            TermVerdict::Active {
-                reasons: report.reasons.clone(),
+        let (positive_real, reasons) = match check_positivity_cost(&f) {
+            Ok(()) => {
+                let report = is_positive_real(&f);
+                (report.positive_real, report.reasons)
             }
+            // A term too large for the exact test may still be decided by its degrees alone.
+            Err(limit) => (false, vec![degree_reason(t).ok_or(limit)?]),
+        };
+        let verdict = if !positive_real {
+            TermVerdict::Active { reasons }
         } else {
             match t {
                 PfeTerm::Monomial {
@@ -515,7 +526,7 @@ pub fn split_passive(z: &RationalFunction<Rational>) -> PassiveSplit {
                 _ => TermVerdict::PositiveReal,
             }
         };
-        let is_passive = report.positive_real;
+        let is_passive = positive_real;
         if is_passive {
             passive = &passive + &f;
         } else {
@@ -527,12 +538,36 @@ pub fn split_passive(z: &RationalFunction<Rational>) -> PassiveSplit {
             verdict,
         });
     }
-    PassiveSplit {
+    Ok(PassiveSplit {
         expansion,
         terms,
         passive,
         active,
-    }
+    })
+}
+
+/// The exact reason a term is not positive real that its degrees give alone, without the test:
+/// `r / phi^k` with `k deg phi >= 2` (and `s^k` with `k >= 2`) has degrees differing by more than
+/// one. `None` when the degrees do not decide.
+fn degree_reason(t: &PfeTerm) -> Option<FailureReason> {
+    let (numerator_degree, denominator_degree) = match t {
+        PfeTerm::Monomial { power, .. } => (*power, 0),
+        PfeTerm::RealPole { order, .. } => (0, *order),
+        PfeTerm::Quadratic { b, order, .. } => (usize::from(!b.is_zero()), 2 * order),
+        PfeTerm::Unfactored {
+            numerator,
+            factor,
+            multiplicity,
+            ..
+        } => (
+            numerator.degree_or_zero(),
+            factor.degree_or_zero() * multiplicity,
+        ),
+    };
+    (numerator_degree.abs_diff(denominator_degree) > 1).then_some(FailureReason::DegreeDifference {
+        numerator_degree,
+        denominator_degree,
+    })
 }
 
 /// A float view of a term's main numbers, for display: `(pole or factor root, coefficient)`.
@@ -628,7 +663,7 @@ mod tests {
     fn split_into_passive_and_active_terms() {
         // 1 + 2/(s + 1) - 1/(s + 3): the last term is active.
         let z = &(&f(&[1], &[1]) + &f(&[2], &[1, 1])) - &f(&[1], &[3, 1]);
-        let s = split_passive(&z);
+        let s = split_passive(&z).unwrap();
         assert_eq!(s.terms.len(), 3);
         assert_eq!(s.terms.iter().filter(|t| t.passive).count(), 2);
         assert_eq!(&s.passive + &s.active, z);
