@@ -667,12 +667,13 @@ fn corpus_commands() {
 #[test]
 fn pole_classification_is_exact_before_the_reduction() {
     // An exactly stable pole next to a fast one is never called marginal.
-    let r = run(&["reduce", "1/((s+1e-8)*(s+1e8))", "--order", "1"]);
+    let r = expect(&["reduce", "1/((s+1e-8)*(s+1e8))", "--order", "1"], 0, "order: 1");
     assert!(!r.stderr.contains("marginally stable"), "{}", r.stderr);
-    assert!(
-        r.code == Some(0) || r.stderr.contains("the system is stable (exact"),
-        "{}",
-        r.stderr
+    // Twelve decades apart with a pole between: the per-pole test passes all three.
+    expect(
+        &["reduce", "1e6/((s+1e-8)*(s+1)*(s+1e6))", "--order", "2"],
+        0,
+        "order: 2",
     );
     // A pole of multiplicity 900 is a named limit, not a bogus pole on the axis.
     let r = expect(

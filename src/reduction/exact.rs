@@ -15,19 +15,21 @@
 //!   function's;
 //! - a denominator that is not strictly Hurwitz is [`ReductionError::NotStable`] with the exact
 //!   counts (unless the stable part alone is reduced, which the numerical decomposition does);
-//! - a strictly Hurwitz denominator is never called marginal or unstable: when the numerical
-//!   eigenvalue test (whose margin is the rounding error `64 eps |A|` of the eigenvalue solver,
-//!   [`crate::reduction::lyapunov::stability_margin`]) cannot tell a pole from the axis, as in
-//!   `1/((s + 1e-8)(s + 1e8))` where that margin is `1.4e-6`, the error is
-//!   [`ReductionError::IllConditioned`], which says that the system is stable and why `f64`
-//!   cannot reduce it.
+//! - a strictly Hurwitz denominator is never called marginal or unstable. Its sign being known,
+//!   the numerical eigenvalue test is made per pole, relative to the pole
+//!   (`Re p < -STABILITY_TOL |p|`, [`crate::reduction::lyapunov::with_proven_stability`]) rather
+//!   than against the solver's absolute rounding error `64 eps |A|`: `1/((s + 1e-8)(s + 1e8))`,
+//!   whose slow pole is below that absolute margin (`1.4e-6`), is reduced, and its order-1 model
+//!   keeps the dominant pole `-1e-8`. When even the relative test cannot tell a computed pole
+//!   from the axis, the error is [`ReductionError::IllConditioned`], which says that the system
+//!   is stable and why `f64` cannot reduce it.
 //!
 //! The exact tests run on the denominator only; their cost is that of a gcd and a Routh array
 //! (or its Hermite-Biehler certificate) of the degree of the function. The half planes are
 //! decided exactly up to degree [`EXACT_HURWITZ_MAX_DEGREE`]; above it the numerical eigenvalue
 //! test alone decides, as for a state-space input.
 
-use super::{lyapunov::stability_margin, ReductionError};
+use super::ReductionError;
 use super::{reduce_transfer_function, MeasureOptions, ReduceOptions, ReducedFunction};
 use crate::limits::{LimitExceeded, MAX_POLE_MULTIPLICITY};
 use crate::number::Rational;
@@ -169,7 +171,14 @@ pub fn reduce_exact_function(
         });
     }
     let gf = g.map_f64();
-    match reduce_transfer_function(&gf, opts, measure) {
+    // Proven stable exactly: the f64 test of each pole is relative to the pole (a slow pole
+    // beside a fast one is not refused for the fast one's scale).
+    let reduced = if stability.is_stable() {
+        super::lyapunov::with_proven_stability(|| reduce_transfer_function(&gf, opts, measure))
+    } else {
+        reduce_transfer_function(&gf, opts, measure)
+    };
+    match reduced {
         Err(ReductionError::MarginallyStable { re, im } | ReductionError::Unstable { re, im })
             if stability.is_stable() =>
         {
@@ -178,11 +187,11 @@ pub fn reduce_exact_function(
                 re,
                 im,
                 reason: format!(
-                    "its distance from the axis is below the rounding margin of the eigenvalue \
-                     solver for this state matrix (about {:.3e}; the poles range in modulus from \
-                     about {small:.3e} to {large:.3e} rad/s); reduce the slow and the fast part \
-                     separately, or rescale time",
-                    stability_margin(0.0, large.max(1.0))
+                    "its distance from the axis is below the relative margin {:e} of its modulus \
+                     (`STABILITY_TOL`; the poles range in modulus from about {small:.3e} to \
+                     {large:.3e} rad/s); reduce the slow and the fast part separately, or rescale \
+                     time",
+                    super::lyapunov::STABILITY_TOL
                 ),
             })
         }
@@ -235,19 +244,46 @@ mod tests {
     fn a_slow_stable_pole_is_never_called_marginal() {
         // 1/((s + 1e-8)(s + 1e8)), exactly.
         let small = Rational::new(1.into(), 100_000_000.into());
-        let den = &linear(small) * &linear(q(100_000_000));
+        let den = &linear(small.clone()) * &linear(q(100_000_000));
         let g = RationalFunction::new(Poly::constant(q(1)), den).unwrap();
         let s = exact_stability(g.den()).unwrap();
         assert!(s.is_stable());
-        match reduce_exact_function(&g, &opts(1), &MeasureOptions::default()) {
-            Ok(r) => assert_eq!(r.function.den().degree(), Some(1)),
-            Err(e) => {
-                let text = e.to_string();
-                assert!(matches!(e, ReductionError::IllConditioned { .. }), "{text}");
-                assert!(text.contains("stable (exact"), "{text}");
-                assert!(!text.contains("marginally"), "{text}");
-            }
+        // Proven stable, it is reduced (the f64 test is relative to each pole), and the order-1
+        // model keeps the dominant pole -1e-8 with the DC gain 1 of G.
+        let r = reduce_exact_function(&g, &opts(1), &MeasureOptions::default()).unwrap();
+        let den = r.function.den().ascending().to_vec();
+        assert_eq!(den.len(), 2);
+        let pole = -den[0] / den[1];
+        assert!((pole / -1e-8 - 1.0).abs() < 1e-6, "{pole:e}");
+        let dc = r.function.eval_jw(0.0);
+        assert!((dc.re - 1.0).abs() < 1e-6 && dc.im == 0.0, "{dc}");
+        // The balanced-truncation bound 2 sigma_2 covers the error, which is about 1e-16 of
+        // the norm |G|_inf = 1 (the fast pole's share).
+        let bound = r.report.error_bound;
+        assert!(bound < 1e-6, "{bound:e}");
+        for w in [0.0, 1e-9, 1e-8, 1e-6, 1.0, 1e8, 1e10] {
+            let e = (g.map_f64().eval_jw(w) - r.function.eval_jw(w)).norm();
+            assert!(e <= bound * (1.0 + 1e-6) + 1e-12, "{w}: {e:e} > {bound:e}");
         }
+        // Three poles over twelve decades reduce to the two slow ones.
+        let den = &(&linear(small.clone()) * &linear(q(1))) * &linear(q(1_000_000));
+        let g = RationalFunction::new(Poly::constant(q(1_000_000)), den).unwrap();
+        let r = reduce_exact_function(&g, &opts(2), &MeasureOptions::default()).unwrap();
+        let mut poles: Vec<f64> = crate::poly::roots(r.function.den())
+            .iter()
+            .map(|p| p.re)
+            .collect();
+        poles.sort_by(f64::total_cmp);
+        assert!((poles[0] + 1.0).abs() < 1e-6 && (poles[1] / -1e-8 - 1.0).abs() < 1e-6);
+        // The margin is relative, not absent: a pole 1e-20 of its modulus from the axis is
+        // still refused, as ill-conditioned (stable, exactly).
+        let den = &Poly::from_ascending(vec![q(1), Rational::new(1.into(), 10.into()).pow(20), q(1)])
+            * &linear(q(2));
+        let g = RationalFunction::new(Poly::constant(q(1)), den).unwrap();
+        let e = reduce_exact_function(&g, &opts(1), &MeasureOptions::default()).unwrap_err();
+        let text = e.to_string();
+        assert!(matches!(e, ReductionError::IllConditioned { .. }), "{text}");
+        assert!(text.contains("stable (exact") && text.contains("STABILITY_TOL"), "{text}");
     }
 
     #[test]

@@ -53,8 +53,36 @@ pub const STABILITY_TOL: f64 = 1e-10;
 /// `scale` must be to count as stable: `STABILITY_TOL` relative to the eigenvalue itself, and at
 /// least the absolute error `64 eps |A|` of a backward-stable eigenvalue solver. The test is per
 /// pole: in `1/((s+1)(s+1e10))` the pole `-1` is far from the axis although `|A| = 1e10`.
+///
+/// Inside [`with_proven_stability`] (the exact Routh-Hurwitz test has shown every pole to be in
+/// the open left half plane) only the relative margin applies: the absolute term guards the sign
+/// of an eigenvalue that rounding could move across the axis, and that sign is known. So
+/// `1/((s+1e-8)(s+1e8))`, whose pole `-1e-8` is below `64 eps 1e8 = 1.4e-6`, is reduced.
 pub fn stability_margin(modulus: f64, scale: f64) -> f64 {
-    (STABILITY_TOL * modulus).max(64.0 * f64::EPSILON * scale)
+    if PROVEN_STABLE.with(std::cell::Cell::get) {
+        STABILITY_TOL * modulus
+    } else {
+        (STABILITY_TOL * modulus).max(64.0 * f64::EPSILON * scale)
+    }
+}
+
+thread_local! {
+    /// Whether the system being reduced on this thread was proven stable exactly.
+    static PROVEN_STABLE: std::cell::Cell<bool> = const { std::cell::Cell::new(false) };
+}
+
+/// Runs `f` with the per-pole relative stability margin of [`stability_margin`], for a system
+/// whose exact denominator the Routh-Hurwitz test has proven stable (the margin is restored
+/// afterwards, also when `f` unwinds).
+pub(crate) fn with_proven_stability<T>(f: impl FnOnce() -> T) -> T {
+    struct Restore(bool);
+    impl Drop for Restore {
+        fn drop(&mut self) {
+            PROVEN_STABLE.with(|c| c.set(self.0));
+        }
+    }
+    let _restore = Restore(PROVEN_STABLE.with(|c| c.replace(true)));
+    f()
 }
 
 /// Checks that all eigenvalues of a Schur form lie in the open left half plane.
