@@ -25,6 +25,7 @@
 //! | [`MAX_FREQUENCY_POINTS`] | the points of a frequency sweep (`plot bode Z ... points N`) | the checker, `figures` |
 //! | [`MAX_POLE_MULTIPLICITY`] | the multiplicity of a pole of an exact function to reduce, from its square-free decomposition | `reduction::exact_stability` |
 //! | [`MAX_POSITIVITY_COST`] | the estimated cost (degree × max(degree, coefficient bits)) of an exact positive-real test | `passivity::check_positivity_cost`: `cauer passivity`, `pfe`, the runner's `check ... positive real` |
+//! | [`MAX_PFE_COST`] | the estimated cost (degree × max(degree, coefficient bits)) of a partial-fraction expansion of a denominator with more than one distinct factor | `synthesis::partial_fractions` |
 //! | [`MAX_STEP_HORIZON`] | the time span of a step response in seconds (`plot step Z to T`) | the checker, `figures` |
 
 /// The largest multiplicity of a pole of an exact function given to the numerical reduction: an
@@ -39,6 +40,14 @@ pub const MAX_POLE_MULTIPLICITY: usize = 16;
 /// at this limit it takes about 2 s in a release build (`(s+1)^100/(s+2)^100`, cost 16,000,
 /// about 1.2 s; `1/(s+1)^150`, cost 22,500, about 2.2 s; `(s+1)^200/(s+2)^200` over 20 s).
 pub const MAX_POSITIVITY_COST: usize = 20_000;
+
+/// The largest estimated cost of a partial-fraction expansion whose denominator has more than
+/// one distinct factor: its degree `n` times the larger of `n` and the bit size of the largest
+/// integer coefficient of numerator or denominator. The inverses modulo each factor power
+/// (extended Euclid over `Q`) take about 2 s at this limit in a release build
+/// (`1/((s+1)^100*(s+2)^100)`, cost about 50,000). One repeated linear factor, such as
+/// `1/(s+1)^1000`, is expanded by a Taylor shift and not limited.
+pub const MAX_PFE_COST: usize = 60_000;
 
 /// The largest number of frequency points of a sweep.
 pub const MAX_FREQUENCY_POINTS: usize = 100_000;

@@ -363,7 +363,7 @@ proptest! {
         if f.den().degree_or_zero() <= 12 && f.num().degree_or_zero() <= 12 {
             let report = cauer::passivity::is_positive_real(&f);
             let _ = report.positive_real;
-            let pf = cauer::synthesis::partial_fractions(&f);
+            let pf = cauer::synthesis::partial_fractions(&f).unwrap();
             if pf.exact {
                 prop_assert_eq!(pf.sum(), f.clone(), "{}", text);
             }

@@ -31,8 +31,8 @@
 //!   Euclid, partial fractions).
 
 use crate::number::{rat, rational_to_f64, Rational};
-use crate::limits::LimitExceeded;
-use crate::passivity::{check_positivity_cost, is_positive_real, FailureReason};
+use crate::limits::{LimitExceeded, MAX_PFE_COST, MAX_POSITIVITY_COST};
+use crate::passivity::{is_positive_real, FailureReason};
 use crate::poly::{realroot, Poly, RationalFunction};
 use num_bigint::BigInt;
 use num_complex::Complex64;
@@ -293,7 +293,16 @@ fn split_factor(f: &Poly<Rational>) -> (Vec<Rational>, Vec<Poly<Rational>>, Poly
 }
 
 /// The exact partial-fraction expansion of `f`.
-pub fn partial_fractions(f: &RationalFunction<Rational>) -> PartialFractions {
+///
+/// A denominator with more than one distinct factor needs an inverse modulo each factor power
+/// (extended Euclid over `Q`), whose cost grows steeply with the degree and the coefficients: it
+/// is refused before that work when `deg D * max(deg D, bits)` exceeds
+/// [`crate::limits::MAX_PFE_COST`] (`bits` of the largest integer coefficient of `N` or `D`).
+/// A single repeated linear factor `(s - p)^m` needs no inverse: its residues are the Taylor
+/// coefficients of the numerator at `p` ([`taylor_at`]), so `1/(s+1)^1000` expands at once.
+pub fn partial_fractions(
+    f: &RationalFunction<Rational>,
+) -> Result<PartialFractions, LimitExceeded> {
     let (poly, proper) = f.polynomial_part();
     let mut terms = Vec::new();
     for (k, c) in poly.ascending().iter().enumerate() {
@@ -306,7 +315,7 @@ pub fn partial_fractions(f: &RationalFunction<Rational>) -> PartialFractions {
     }
     let mut exact = true;
     if proper.is_zero() {
-        return PartialFractions { terms, exact };
+        return Ok(PartialFractions { terms, exact });
     }
     let r = proper.num().clone();
     let d = proper.den().clone();
@@ -324,6 +333,30 @@ pub fn partial_fractions(f: &RationalFunction<Rational>) -> PartialFractions {
             factors.push((rest, m));
         }
     }
+    if factors.len() > 1 {
+        let bits = |p: &Poly<Rational>| {
+            p.to_integer_primitive()
+                .iter()
+                .map(|c| c.bits() as usize)
+                .max()
+                .unwrap_or(0)
+        };
+        let n = d.degree_or_zero();
+        let cost = n.saturating_mul(n.max(bits(&r)).max(bits(&d)));
+        if cost > MAX_PFE_COST {
+            return Err(LimitExceeded::new(
+                format!(
+                    "the cost of the partial-fraction expansion of a denominator of degree {n} \
+                     with {} distinct factors (degree times the larger of degree and \
+                     coefficient bits; lower the degree of the function)",
+                    factors.len()
+                ),
+                cost,
+                MAX_PFE_COST,
+                "cauer::limits::MAX_PFE_COST",
+            ));
+        }
+    }
     for (phi, m) in factors {
         let phim = phi.pow(m as u32);
         let cofactor = d.div_rem(&phim).expect("factor divides").0;
@@ -333,13 +366,8 @@ pub fn partial_fractions(f: &RationalFunction<Rational>) -> PartialFractions {
         match phi.degree_or_zero() {
             1 => {
                 let pole = -phi.coeff(0);
-                // phi-adic digits of A: A = sum a_j phi^j, a_j constants.
-                let mut digits = Vec::new();
-                for _ in 0..m {
-                    let (q, rr) = a.div_rem(&phi).expect("nonzero");
-                    digits.push(rr.coeff(0));
-                    a = q;
-                }
+                // phi-adic digits of A: A = sum a_j (s - pole)^j, the Taylor coefficients.
+                let digits = taylor_at(&a, &pole, m);
                 for (j, dgt) in digits.into_iter().enumerate() {
                     if !dgt.is_zero() {
                         terms.push(PfeTerm::RealPole {
@@ -391,7 +419,47 @@ pub fn partial_fractions(f: &RationalFunction<Rational>) -> PartialFractions {
             }
         }
     }
-    PartialFractions { terms, exact }
+    Ok(PartialFractions { terms, exact })
+}
+
+/// The first `count` Taylor coefficients of `a` at `p`: `a(s) = sum_j d_j (s - p)^j`, exactly,
+/// in integer arithmetic. With `a = A / L` (`A` integer, `L` the lcm of the denominators) and
+/// `p = u / v`, `B(x) = v^n A(x / v)` has integer coefficients, `C(y) = B(u + y)` is its
+/// integer Taylor shift (`n^2 / 2` multiply-adds, no gcd), and `d_j = C_j v^j / (v^n L)`.
+fn taylor_at(a: &Poly<Rational>, p: &Rational, count: usize) -> Vec<Rational> {
+    use num_integer::Integer;
+    let c = a.ascending();
+    if c.is_empty() {
+        return vec![Rational::zero(); count];
+    }
+    let n = c.len() - 1;
+    let l = c
+        .iter()
+        .fold(BigInt::from(1), |acc, x| acc.lcm(x.denom()));
+    let (u, v) = (p.numer().clone(), p.denom().clone());
+    let mut vpow = vec![BigInt::from(1); n + 1];
+    for k in 1..=n {
+        vpow[k] = &vpow[k - 1] * &v;
+    }
+    let mut b: Vec<BigInt> = (0..=n)
+        .map(|k| c[k].numer() * (&l / c[k].denom()) * &vpow[n - k])
+        .collect();
+    for i in 0..n {
+        for k in (i..n).rev() {
+            let t = &u * &b[k + 1];
+            b[k] += t;
+        }
+    }
+    let den = &vpow[n] * &l;
+    (0..count)
+        .map(|j| {
+            if j <= n {
+                Rational::new(&b[j] * &vpow[j], den.clone())
+            } else {
+                Rational::zero()
+            }
+        })
+        .collect()
 }
 
 /// Why a term is or is not realizable by itself with passive elements.
@@ -455,10 +523,11 @@ pub struct PassiveSplit {
 
 /// Expands `z` in partial fractions and classifies each term as passive or not (C.3).
 ///
-/// A term whose exact positive-real test would cost more than
-/// [`crate::limits::MAX_POSITIVITY_COST`] ([`crate::passivity::positivity_cost`]) is classified
-/// by its degrees when they decide (`1/(s+1)^1000` is not positive real: its degrees differ by
-/// 1000); otherwise the split is refused with that limit before the test.
+/// The exact positive-real tests of the terms share the budget
+/// [`crate::limits::MAX_POSITIVITY_COST`] (a bound of [`crate::passivity::positivity_cost`] of
+/// each term, summed in order). A term beyond it is classified by its degrees when they decide
+/// (`1/(s+1)^1000` is not positive real: its degrees differ by 1000, and that is its reason);
+/// otherwise the split is refused with that limit before the test.
 ///
 /// `Z = (s^2 + 2 s - 1) / (s^2 - 1) = 1 + 1/(s - 1) + 1/(s + 1)` has a pole in the right half
 /// plane; the split keeps `1 + 1/(s + 1)` as the passive part and `1/(s - 1)` as the rest:
@@ -472,7 +541,7 @@ pub struct PassiveSplit {
 /// let p = |c: &[i64]| Poly::from_descending(c.iter().map(|&x| rat(x)).collect());
 /// let f = |n: &[i64], d: &[i64]| RationalFunction::new(p(n), p(d)).unwrap();
 /// let z = f(&[1, 2, -1], &[1, 0, -1]);
-/// let expansion = partial_fractions(&z);
+/// let expansion = partial_fractions(&z).unwrap();
 /// assert!(expansion.exact);
 /// assert_eq!(expansion.terms.len(), 3);
 /// assert_eq!(expansion.sum(), z);
@@ -483,19 +552,47 @@ pub struct PassiveSplit {
 /// assert!(is_positive_real(&split.passive).positive_real);
 /// ```
 pub fn split_passive(z: &RationalFunction<Rational>) -> Result<PassiveSplit, LimitExceeded> {
-    let expansion = partial_fractions(z);
+    let expansion = partial_fractions(z)?;
     let mut terms = Vec::new();
     let mut passive = RationalFunction::zero();
-    let mut active = RationalFunction::zero();
-    for t in &expansion.terms {
-        let f = t.to_function();
-        let (positive_real, reasons) = match check_positivity_cost(&f) {
-            Ok(()) => {
-                let report = is_positive_real(&f);
+    // The exact tests of all the terms share one budget (`(s+1)^100/(s+2)^100` has 100 terms):
+    // first the terms that only the test decides, refused together before any test if they
+    // exceed it, then, while it lasts, those whose degrees already decide (for their full
+    // reasons; past the budget their reason is the degrees).
+    let costs: Vec<usize> = expansion.terms.iter().map(term_cost).collect();
+    let by_degree: Vec<Option<FailureReason>> = expansion.terms.iter().map(degree_reason).collect();
+    let needed: usize = costs
+        .iter()
+        .zip(&by_degree)
+        .filter(|(_, d)| d.is_none())
+        .map(|(c, _)| *c)
+        .fold(0, usize::saturating_add);
+    if needed > MAX_POSITIVITY_COST {
+        return Err(LimitExceeded::new(
+            format!(
+                "the cost of the exact positive-real tests of the terms of the expansion that \
+                 their degrees do not decide (degree times the larger of degree and coefficient \
+                 bits, summed over {} terms; lower the degree of the function)",
+                by_degree.iter().filter(|d| d.is_none()).count()
+            ),
+            needed,
+            MAX_POSITIVITY_COST,
+            "cauer::limits::MAX_POSITIVITY_COST",
+        ));
+    }
+    let mut budget = MAX_POSITIVITY_COST - needed;
+    for (k, t) in expansion.terms.iter().enumerate() {
+        // The term as a function is formed only to be tested or summed: `(s+2)^k` for each
+        // of a thousand terms would be the whole cost.
+        let (positive_real, reasons) = match &by_degree[k] {
+            Some(reason) if costs[k] > budget => (false, vec![reason.clone()]),
+            decided => {
+                if decided.is_some() {
+                    budget -= costs[k];
+                }
+                let report = is_positive_real(&t.to_function());
                 (report.positive_real, report.reasons)
             }
-            // A term too large for the exact test may still be decided by its degrees alone.
-            Err(limit) => (false, vec![degree_reason(t).ok_or(limit)?]),
         };
         let verdict = if !positive_real {
             TermVerdict::Active { reasons }
@@ -528,9 +625,7 @@ pub fn split_passive(z: &RationalFunction<Rational>) -> Result<PassiveSplit, Lim
         };
         let is_passive = positive_real;
         if is_passive {
-            passive = &passive + &f;
-        } else {
-            active = &active + &f;
+            passive = &passive + &t.to_function();
         }
         terms.push(ClassifiedTerm {
             term: t.clone(),
@@ -538,12 +633,54 @@ pub fn split_passive(z: &RationalFunction<Rational>) -> Result<PassiveSplit, Lim
             verdict,
         });
     }
+    // The expansion is exact, so the active part is the rest: one subtraction rather than a
+    // sum of (possibly a hundred) terms, each normalized by a gcd.
+    let active = z - &passive;
     Ok(PassiveSplit {
         expansion,
         terms,
         passive,
         active,
     })
+}
+
+/// An upper bound of [`crate::passivity::positivity_cost`] of a term, from its parts (without forming the term):
+/// the degree `n` of its denominator times the larger of `n` and a bound of its coefficients'
+/// bits (`(s - u/v)^k` scaled to integers has coefficients below `2^k max(|u|, v)^k`).
+fn term_cost(t: &PfeTerm) -> usize {
+    let rbits = |x: &Rational| (x.numer().bits() + x.denom().bits()) as usize;
+    let pbits = |p: &Poly<Rational>| {
+        p.to_integer_primitive()
+            .iter()
+            .map(|c| c.bits() as usize)
+            .max()
+            .unwrap_or(0)
+    };
+    let (n, b) = match t {
+        PfeTerm::Monomial { coefficient, power } => (*power, rbits(coefficient)),
+        PfeTerm::RealPole {
+            pole,
+            order,
+            residue,
+        } => (*order, order * (1 + rbits(pole)) + rbits(residue)),
+        PfeTerm::Quadratic { b, c, p, q, order } => (
+            2 * order,
+            order * (2 + rbits(p) + rbits(q)) + rbits(b) + rbits(c),
+        ),
+        PfeTerm::Unfactored {
+            numerator,
+            factor,
+            multiplicity,
+            ..
+        } => {
+            let d = factor.degree_or_zero();
+            (
+                d * multiplicity,
+                multiplicity * (d + pbits(factor)) + pbits(numerator),
+            )
+        }
+    };
+    n.saturating_mul(n.max(b))
 }
 
 /// The exact reason a term is not positive real that its degrees give alone, without the test:
@@ -606,7 +743,7 @@ mod tests {
             den,
         )
         .unwrap();
-        let e = partial_fractions(&z);
+        let e = partial_fractions(&z).unwrap();
         assert!(e.exact);
         assert_eq!(e.sum(), z);
         assert!(e
@@ -623,7 +760,7 @@ mod tests {
     fn polynomial_part_and_rational_poles() {
         // (2 s^3 + 3) / (2 s^2 + 3 s + 1) = s - 3/2 + ... with poles -1/2 and -1.
         let z = f(&[3, 0, 0, 2], &[1, 3, 2]);
-        let e = partial_fractions(&z);
+        let e = partial_fractions(&z).unwrap();
         assert_eq!(e.sum(), z);
         let poles: Vec<Rational> = e
             .terms
@@ -640,7 +777,7 @@ mod tests {
     fn irreducible_cubic_falls_back_to_float_residues() {
         // 1 / (s^3 + 2 s + 5): no rational root (+-1, +-5 fail), one real root and a pair.
         let z = f(&[1], &[5, 2, 0, 1]);
-        let e = partial_fractions(&z);
+        let e = partial_fractions(&z).unwrap();
         assert!(!e.exact);
         assert_eq!(e.sum(), z);
         match &e.terms[0] {
@@ -654,7 +791,7 @@ mod tests {
         }
         // An even quartic (s^2 + 1)(s^2 + 2) splits into quadratics.
         let z = f(&[1, 1], &[2, 0, 3, 0, 1]);
-        let e = partial_fractions(&z);
+        let e = partial_fractions(&z).unwrap();
         assert!(e.exact);
         assert_eq!(e.sum(), z);
     }
