@@ -44,10 +44,11 @@ pub const MAX_POSITIVITY_COST: usize = 20_000;
 /// The largest estimated cost of a partial-fraction expansion whose denominator has more than
 /// one distinct factor: its degree `n` times the larger of `n` and the bit size of the largest
 /// integer coefficient of numerator or denominator. The inverses modulo each factor power
-/// (extended Euclid over `Q`) take about 2 s at this limit in a release build
-/// (`1/((s+1)^100*(s+2)^100)`, cost about 50,000). One repeated linear factor, such as
-/// `1/(s+1)^1000`, is expanded by a Taylor shift and not limited.
-pub const MAX_PFE_COST: usize = 60_000;
+/// (extended Euclid over `Q`) take about 2 s at this limit in a release build: three factors
+/// `1/((s+1)^k*(s+2)^k*(s+3))` take 0.35 s at `k = 30` (cost about 5,000), 1.6 s at `k = 50`
+/// (13,000), 6 s at `k = 70` (25,000). One repeated linear factor, such as `1/(s+1)^1000` or
+/// `(s+1)^1000/(s+2)^1000`, is expanded by a Taylor shift and not limited.
+pub const MAX_PFE_COST: usize = 15_000;
 
 /// The largest number of frequency points of a sweep.
 pub const MAX_FREQUENCY_POINTS: usize = 100_000;

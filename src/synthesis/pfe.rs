@@ -733,6 +733,53 @@ mod tests {
     }
 
     #[test]
+    fn taylor_coefficients_are_the_residues_of_a_linear_factor() {
+        // (3s + 1)^7 / (2s + 3)^9: the Taylor shift at -3/2 gives every residue, exactly.
+        let num = Poly::from_ascending(vec![rat(1), rat(3)]).pow(7);
+        let den = Poly::from_ascending(vec![rat(3), rat(2)]).pow(9);
+        let z = RationalFunction::new(num, den).unwrap();
+        let e = partial_fractions(&z).unwrap();
+        assert!(e.exact);
+        // Orders 9 down to 2: the numerator has degree 7 in (s + 3/2).
+        assert_eq!(e.terms.len(), 8);
+        assert_eq!(e.sum(), z);
+        // The Taylor coefficients of s^2 at 1/2: 1/4 + (s - 1/2) + (s - 1/2)^2, then zeros.
+        let a = Poly::from_ascending(vec![rat(0), rat(0), rat(1)]);
+        let half = ratio(1, 2);
+        assert_eq!(
+            taylor_at(&a, &half, 4),
+            vec![ratio(1, 4), rat(1), rat(1), rat(0)]
+        );
+    }
+
+    #[test]
+    fn large_expansions_are_fast_or_a_named_limit() {
+        // One pole of multiplicity 300: one term, decided by its degrees past the test budget.
+        let z = RationalFunction::new(
+            Poly::constant(rat(1)),
+            Poly::from_ascending(vec![rat(1), rat(1)]).pow(300),
+        )
+        .unwrap();
+        let split = split_passive(&z).unwrap();
+        assert_eq!(split.terms.len(), 1);
+        assert!(matches!(
+            &split.terms[0].verdict,
+            TermVerdict::Active { reasons } if reasons == &[FailureReason::DegreeDifference {
+                numerator_degree: 0,
+                denominator_degree: 300,
+            }]
+        ));
+        assert_eq!(split.active, z);
+        // Two distinct factors of multiplicity 120: refused before the inverses.
+        let den = &Poly::from_ascending(vec![rat(1), rat(1)]).pow(120)
+            * &Poly::from_ascending(vec![rat(2), rat(1)]).pow(120);
+        let z = RationalFunction::new(Poly::constant(rat(1)), den).unwrap();
+        let err = partial_fractions(&z).unwrap_err();
+        assert_eq!(err.constant, "cauer::limits::MAX_PFE_COST");
+        assert!(err.what.contains("degree 240 with 2 distinct factors"), "{err}");
+    }
+
+    #[test]
     fn repeated_and_complex_poles() {
         // (s^4 + 1) / ((s + 1)^2 (s^2 + s + 1) s): polynomial part 0, five terms.
         let den = &(&Poly::from_ascending(vec![rat(1), rat(2), rat(1)])
