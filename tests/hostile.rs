@@ -208,6 +208,33 @@ fn passivity_exit_status_is_the_verdict() {
 }
 
 #[test]
+fn exact_algebra_is_fast_or_a_named_limit() {
+    // One pole of multiplicity 1000: a Taylor shift, and the term decided by its degrees.
+    let r = expect(&["pfe", "1/(s+1)^1000"], 0, "differ by more than one");
+    assert!(r.stdout.contains("1/(s + 1)^1000"), "{}", r.stdout.len());
+    // A thousand terms, each with a residue from the Taylor shift.
+    let r = expect(&["pfe", "(s+1)^1000/(s+2)^1000", "--json"], 0, "real_pole");
+    let v: serde_json::Value = serde_json::from_str(&r.stdout).unwrap();
+    assert_eq!(v["terms"].as_array().map(Vec::len), Some(1001));
+    // Several factors of high multiplicity: refused before the extended Euclid.
+    expect(
+        &["pfe", "1/((s+1)^120*(s+2)^120)"],
+        1,
+        "above the limit of 15000 (`cauer::limits::MAX_PFE_COST`)",
+    );
+    // The exact positive-real test: refused by its cost estimate, at any size above it.
+    for k in [150, 1000] {
+        let f = format!("(s+1)^{k}/(s+2)^{k}");
+        let r = expect(&["passivity", &f], 2, "cauer::limits::MAX_POSITIVITY_COST");
+        assert!(r.stderr.contains(&format!("degree {k}")), "{}", r.stderr);
+    }
+    // Below it the test runs (and the verdict is the exit status: the 40th power of a
+    // positive-real function has a phase beyond 90 degrees).
+    expect(&["passivity", "(s+1)^40/(s+2)^40"], 1, "NOT positive real");
+    expect(&["passivity", "(s+1)^10*(s+3)^10/((s+2)^10*(s+3)^10)"], 1, "verdict");
+}
+
+#[test]
 fn exponential_cases_finish() {
     for n in [18, 20, 24] {
         let f = format!("1/(s^{n}+s+1)");
@@ -655,8 +682,10 @@ fn corpus_commands() {
             r.code,
             r.stderr
         );
+        // (`||G - Gr||_inf` names a norm, not a value.)
+        let printed = r.stdout.replace("||_inf", "||");
         for bad in ["NaN", "inf "] {
-            assert!(!r.stdout.contains(bad), "{name}: {}", r.stdout);
+            assert!(!printed.contains(bad), "{name}: {}", r.stdout);
         }
         insta::assert_snapshot!(format!("corpus__{name}"), corpus_report(&r));
         count += 1;
@@ -707,5 +736,81 @@ fn simulation_lengths_are_limited_before_the_work() {
             r.stderr
         );
         assert!(!r.stderr.contains("underflow"), "{}", r.stderr);
+    }
+}
+
+/// The example models, whose lines the `.bg` pipeline fuzz mutates.
+const EXAMPLES: [&str; 4] = [
+    include_str!("../examples/submarine_actuator.bg"),
+    include_str!("../examples/brune_biquadratic.bg"),
+    include_str!("../examples/butterworth_filter.bg"),
+    include_str!("../examples/suspension_strut.bg"),
+];
+
+/// Tokens of the language and hostile values, spliced into lines of an example.
+const SPLICES: [&str; 16] = [
+    "^1000", "1e400", "0", "-", "inf", ")", "(", "{", "}", ";", "\n", "1/(s+1)^20", "x", "s",
+    " as ", ".",
+];
+
+/// An example with line edits: each `(line, op, token)` deletes the line, duplicates it, swaps it
+/// with the next one, or splices a token into it.
+fn mutate_lines(source: &str, edits: &[(usize, u8, usize, usize)]) -> String {
+    let mut lines: Vec<String> = source.lines().map(str::to_string).collect();
+    for &(at, op, token, col) in edits {
+        if lines.is_empty() {
+            break;
+        }
+        let i = at % lines.len();
+        match op % 4 {
+            0 => {
+                lines.remove(i);
+            }
+            1 => {
+                let copy = lines[i].clone();
+                lines.insert(i, copy);
+            }
+            2 if i + 1 < lines.len() => lines.swap(i, i + 1),
+            _ => {
+                let line = &mut lines[i];
+                let mut cut = col % (line.len() + 1);
+                while !line.is_char_boundary(cut) {
+                    cut -= 1;
+                }
+                line.insert_str(cut, SPLICES[token % SPLICES.len()]);
+            }
+        }
+    }
+    lines.join("\n") + "\n"
+}
+
+proptest! {
+    #![proptest_config(ProptestConfig {
+        cases: std::env::var("PROPTEST_CASES").ok().and_then(|v| v.parse().ok()).unwrap_or(12),
+        ..ProptestConfig::default()
+    })]
+
+    /// Mutated examples go through parse, check, load and run (without figures) without a
+    /// panic, and every diagnostic and every failed step is located inside the file.
+    #[test]
+    fn bg_pipeline_fuzz(
+        which in 0usize..EXAMPLES.len(),
+        edits in prop::collection::vec((any::<usize>(), any::<u8>(), any::<usize>(), any::<usize>()), 1..6)
+    ) {
+        let text = mutate_lines(EXAMPLES[which], &edits);
+        let lines = text.lines().count().max(1);
+        let report = cauer::model::check("fuzz.bg", &text);
+        for d in &report.diagnostics {
+            prop_assert!(d.line >= 1 && d.line <= lines + 1 && d.column >= 1, "{d:?}");
+            prop_assert!(d.rendered.contains("fuzz.bg:"), "{}", d.rendered);
+        }
+        if report.errors == 0 {
+            if let Ok(loaded) = cauer::model::load("fuzz.bg", &text) {
+                let run = cauer::model::run(&loaded, &cauer::model::RunOptions { figures: false });
+                for step in run.failures() {
+                    prop_assert!(step.line >= 1 && step.line <= lines + 1, "{step:?}");
+                }
+            }
+        }
     }
 }
