@@ -6,7 +6,9 @@
 //! The proptest fuzz below runs `FUZZ_CASES` cases in `cargo test` (a few seconds). For a longer
 //! campaign set `PROPTEST_CASES`, for example
 //! `PROPTEST_CASES=20000 cargo test --release --test hostile pipeline_fuzz`; a failure is
-//! shrunk to a minimal input and recorded in `tests/hostile.proptest-regressions`. The
+//! shrunk to a minimal input and recorded in `tests/hostile.proptest-regressions`. The same
+//! variable sets the cases of `bg_pipeline_fuzz`, which sends line edits of the example models
+//! through check, load and run (12 cases by default). The
 //! `.bg`-file corpus is in `tests/data/err/` (with snapshots in `tests/snapshots/`, checked by
 //! `tests/parser.rs`); the libFuzzer target of the parser is in `fuzz/`.
 
