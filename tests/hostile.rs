@@ -233,7 +233,11 @@ fn exact_algebra_is_fast_or_a_named_limit() {
     // Below it the test runs (and the verdict is the exit status: the 40th power of a
     // positive-real function has a phase beyond 90 degrees).
     expect(&["passivity", "(s+1)^40/(s+2)^40"], 1, "NOT positive real");
-    expect(&["passivity", "(s+1)^10*(s+3)^10/((s+2)^10*(s+3)^10)"], 1, "verdict");
+    expect(
+        &["passivity", "(s+1)^10*(s+3)^10/((s+2)^10*(s+3)^10)"],
+        1,
+        "verdict",
+    );
 }
 
 #[test]
@@ -698,7 +702,11 @@ fn corpus_commands() {
 #[test]
 fn pole_classification_is_exact_before_the_reduction() {
     // An exactly stable pole next to a fast one is never called marginal.
-    let r = expect(&["reduce", "1/((s+1e-8)*(s+1e8))", "--order", "1"], 0, "order: 1");
+    let r = expect(
+        &["reduce", "1/((s+1e-8)*(s+1e8))", "--order", "1"],
+        0,
+        "order: 1",
+    );
     assert!(!r.stderr.contains("marginally stable"), "{}", r.stderr);
     // Twelve decades apart with a pole between: the per-pole test passes all three.
     expect(
@@ -751,8 +759,22 @@ const EXAMPLES: [&str; 4] = [
 
 /// Tokens of the language and hostile values, spliced into lines of an example.
 const SPLICES: [&str; 16] = [
-    "^1000", "1e400", "0", "-", "inf", ")", "(", "{", "}", ";", "\n", "1/(s+1)^20", "x", "s",
-    " as ", ".",
+    "^1000",
+    "1e400",
+    "0",
+    "-",
+    "inf",
+    ")",
+    "(",
+    "{",
+    "}",
+    ";",
+    "\n",
+    "1/(s+1)^20",
+    "x",
+    "s",
+    " as ",
+    ".",
 ];
 
 /// An example with line edits: each `(line, op, token)` deletes the line, duplicates it, swaps it

@@ -57,16 +57,18 @@ use crate::poly::{Poly, RationalFunction};
 /// estimate: `(s+1)^100/(s+2)^100` (cost 16,000) takes about a second in a release build,
 /// `(s+1)^200/(s+2)^200` (cost 64,000) twenty.
 pub fn positivity_cost(z: &RationalFunction<Rational>) -> usize {
-    let bits = |p: &Poly<Rational>| {
-        p.to_integer_primitive()
-            .iter()
-            .map(|c| c.bits() as usize)
-            .max()
-            .unwrap_or(0)
-    };
     let n = z.num().degree_or_zero().max(z.den().degree_or_zero());
-    let b = bits(z.num()).max(bits(z.den()));
+    let b = coefficient_bits(z.num()).max(coefficient_bits(z.den()));
     n.saturating_mul(n.max(b))
+}
+
+/// The bit size of the largest coefficient of `p` scaled to coprime integers (0 for `p = 0`).
+pub fn coefficient_bits(p: &Poly<Rational>) -> usize {
+    p.to_integer_primitive()
+        .iter()
+        .map(|c| c.bits() as usize)
+        .max()
+        .unwrap_or(0)
 }
 
 /// Refuses `z` before its exact positive-real test when [`positivity_cost`] is above

@@ -277,13 +277,17 @@ mod tests {
         assert!((poles[0] + 1.0).abs() < 1e-6 && (poles[1] / -1e-8 - 1.0).abs() < 1e-6);
         // The margin is relative, not absent: a pole 1e-20 of its modulus from the axis is
         // still refused, as ill-conditioned (stable, exactly).
-        let den = &Poly::from_ascending(vec![q(1), Rational::new(1.into(), 10.into()).pow(20), q(1)])
-            * &linear(q(2));
+        let den =
+            &Poly::from_ascending(vec![q(1), Rational::new(1.into(), 10.into()).pow(20), q(1)])
+                * &linear(q(2));
         let g = RationalFunction::new(Poly::constant(q(1)), den).unwrap();
         let e = reduce_exact_function(&g, &opts(1), &MeasureOptions::default()).unwrap_err();
         let text = e.to_string();
         assert!(matches!(e, ReductionError::IllConditioned { .. }), "{text}");
-        assert!(text.contains("stable (exact") && text.contains("STABILITY_TOL"), "{text}");
+        assert!(
+            text.contains("stable (exact") && text.contains("STABILITY_TOL"),
+            "{text}"
+        );
     }
 
     #[test]

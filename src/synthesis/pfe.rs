@@ -30,9 +30,9 @@
 //! - J. von zur Gathen and J. Gerhard, *Modern Computer Algebra*, sec. 4.1 and 5.11 (extended
 //!   Euclid, partial fractions).
 
-use crate::number::{rat, rational_to_f64, Rational};
 use crate::limits::{LimitExceeded, MAX_PFE_COST, MAX_POSITIVITY_COST};
-use crate::passivity::{is_positive_real, FailureReason};
+use crate::number::{rat, rational_to_f64, Rational};
+use crate::passivity::{coefficient_bits, is_positive_real, FailureReason};
 use crate::poly::{realroot, Poly, RationalFunction};
 use num_bigint::BigInt;
 use num_complex::Complex64;
@@ -334,15 +334,8 @@ pub fn partial_fractions(
         }
     }
     if factors.len() > 1 {
-        let bits = |p: &Poly<Rational>| {
-            p.to_integer_primitive()
-                .iter()
-                .map(|c| c.bits() as usize)
-                .max()
-                .unwrap_or(0)
-        };
         let n = d.degree_or_zero();
-        let cost = n.saturating_mul(n.max(bits(&r)).max(bits(&d)));
+        let cost = n.saturating_mul(n.max(coefficient_bits(&r)).max(coefficient_bits(&d)));
         if cost > MAX_PFE_COST {
             return Err(LimitExceeded::new(
                 format!(
@@ -433,9 +426,7 @@ fn taylor_at(a: &Poly<Rational>, p: &Rational, count: usize) -> Vec<Rational> {
         return vec![Rational::zero(); count];
     }
     let n = c.len() - 1;
-    let l = c
-        .iter()
-        .fold(BigInt::from(1), |acc, x| acc.lcm(x.denom()));
+    let l = c.iter().fold(BigInt::from(1), |acc, x| acc.lcm(x.denom()));
     let (u, v) = (p.numer().clone(), p.denom().clone());
     let mut vpow = vec![BigInt::from(1); n + 1];
     for k in 1..=n {
@@ -644,18 +635,12 @@ pub fn split_passive(z: &RationalFunction<Rational>) -> Result<PassiveSplit, Lim
     })
 }
 
-/// An upper bound of [`crate::passivity::positivity_cost`] of a term, from its parts (without forming the term):
-/// the degree `n` of its denominator times the larger of `n` and a bound of its coefficients'
+/// An upper bound of [`crate::passivity::positivity_cost`] of a term, from its parts (without
+/// forming the term): the degree `n` of its denominator times the larger of `n` and a bound of its coefficients'
 /// bits (`(s - u/v)^k` scaled to integers has coefficients below `2^k max(|u|, v)^k`).
 fn term_cost(t: &PfeTerm) -> usize {
     let rbits = |x: &Rational| (x.numer().bits() + x.denom().bits()) as usize;
-    let pbits = |p: &Poly<Rational>| {
-        p.to_integer_primitive()
-            .iter()
-            .map(|c| c.bits() as usize)
-            .max()
-            .unwrap_or(0)
-    };
+    let pbits = coefficient_bits;
     let (n, b) = match t {
         PfeTerm::Monomial { coefficient, power } => (*power, rbits(coefficient)),
         PfeTerm::RealPole {
@@ -776,7 +761,10 @@ mod tests {
         let z = RationalFunction::new(Poly::constant(rat(1)), den).unwrap();
         let err = partial_fractions(&z).unwrap_err();
         assert_eq!(err.constant, "cauer::limits::MAX_PFE_COST");
-        assert!(err.what.contains("degree 240 with 2 distinct factors"), "{err}");
+        assert!(
+            err.what.contains("degree 240 with 2 distinct factors"),
+            "{err}"
+        );
     }
 
     #[test]
