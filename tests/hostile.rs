@@ -6,7 +6,9 @@
 //! The proptest fuzz below runs `FUZZ_CASES` cases in `cargo test` (a few seconds). For a longer
 //! campaign set `PROPTEST_CASES`, for example
 //! `PROPTEST_CASES=20000 cargo test --release --test hostile pipeline_fuzz`; a failure is
-//! shrunk to a minimal input and recorded in `tests/hostile.proptest-regressions`. The
+//! shrunk to a minimal input and recorded in `tests/hostile.proptest-regressions`. The same
+//! variable sets the cases of `bg_pipeline_fuzz`, which sends line edits of the example models
+//! through check, load and run (12 cases by default). The
 //! `.bg`-file corpus is in `tests/data/err/` (with snapshots in `tests/snapshots/`, checked by
 //! `tests/parser.rs`); the libFuzzer target of the parser is in `fuzz/`.
 
@@ -208,6 +210,37 @@ fn passivity_exit_status_is_the_verdict() {
 }
 
 #[test]
+fn exact_algebra_is_fast_or_a_named_limit() {
+    // One pole of multiplicity 1000: a Taylor shift, and the term decided by its degrees.
+    let r = expect(&["pfe", "1/(s+1)^1000"], 0, "differ by more than one");
+    assert!(r.stdout.contains("1/(s + 1)^1000"), "{}", r.stdout.len());
+    // A thousand terms, each with a residue from the Taylor shift.
+    let r = expect(&["pfe", "(s+1)^1000/(s+2)^1000", "--json"], 0, "real_pole");
+    let v: serde_json::Value = serde_json::from_str(&r.stdout).unwrap();
+    assert_eq!(v["terms"].as_array().map(Vec::len), Some(1001));
+    // Several factors of high multiplicity: refused before the extended Euclid.
+    expect(
+        &["pfe", "1/((s+1)^120*(s+2)^120)"],
+        1,
+        "above the limit of 15000 (`cauer::limits::MAX_PFE_COST`)",
+    );
+    // The exact positive-real test: refused by its cost estimate, at any size above it.
+    for k in [150, 1000] {
+        let f = format!("(s+1)^{k}/(s+2)^{k}");
+        let r = expect(&["passivity", &f], 2, "cauer::limits::MAX_POSITIVITY_COST");
+        assert!(r.stderr.contains(&format!("degree {k}")), "{}", r.stderr);
+    }
+    // Below it the test runs (and the verdict is the exit status: the 40th power of a
+    // positive-real function has a phase beyond 90 degrees).
+    expect(&["passivity", "(s+1)^40/(s+2)^40"], 1, "NOT positive real");
+    expect(
+        &["passivity", "(s+1)^10*(s+3)^10/((s+2)^10*(s+3)^10)"],
+        1,
+        "verdict",
+    );
+}
+
+#[test]
 fn exponential_cases_finish() {
     for n in [18, 20, 24] {
         let f = format!("1/(s^{n}+s+1)");
@@ -363,7 +396,7 @@ proptest! {
         if f.den().degree_or_zero() <= 12 && f.num().degree_or_zero() <= 12 {
             let report = cauer::passivity::is_positive_real(&f);
             let _ = report.positive_real;
-            let pf = cauer::synthesis::partial_fractions(&f);
+            let pf = cauer::synthesis::partial_fractions(&f).unwrap();
             if pf.exact {
                 prop_assert_eq!(pf.sum(), f.clone(), "{}", text);
             }
@@ -380,7 +413,8 @@ fn stable(text: &str) -> String {
 
 #[test]
 fn many_diagnostics_are_linear_and_capped() {
-    // 20,000 dangling bonds (80,000 errors): one line index locates them all, and the text
+    // 20,000 dangling bonds (40,000 errors; the elaboration is skipped once the checker fills
+    // the report): one line index locates them all, and the text
     // shows the first `MAX_DIAGNOSTICS_SHOWN` with a count of the rest.
     let bonds: String = (0..20_000)
         .map(|k| format!("  bond a{k} -> b{k}\n"))
@@ -399,21 +433,53 @@ fn many_diagnostics_are_linear_and_capped() {
     );
     let last = r.stderr.lines().last().unwrap_or_default().to_string();
     insta::assert_snapshot!("dangling_bonds_tail", stable(&last));
-    // `--json` lists every diagnostic.
+    // `--json` lists the same first `MAX_DIAGNOSTICS_SHOWN` and counts the rest.
     let r = run(&["check", "--json", file.to_str().unwrap()]);
-    let v: serde_json::Value = serde_json::from_str(&r.stdout).unwrap();
-    assert_eq!(v["diagnostics"].as_array().map(Vec::len), Some(80_000));
-    // 20,000 unknown names: the "did you mean" searches are budgeted.
-    let params: String = (0..20_000)
-        .map(|k| format!("param p{k} = q{k}\n"))
-        .collect();
-    let file = write_temp("unknowns.bg", &format!("cauer 1\n{params}"));
-    let r = run(&["check", file.to_str().unwrap()]);
     assert_eq!(r.code, Some(1));
-    assert!(
-        r.stderr.contains("39900 more diagnostic(s) not shown"),
+    let v: serde_json::Value = serde_json::from_str(&r.stdout).unwrap();
+    assert_eq!(v["diagnostics"].as_array().map(Vec::len), Some(100));
+    assert_eq!(v["errors"], 40_000);
+    assert_eq!(v["omitted"], 39_900);
+    // 20,000 and 200,000 unknown names: the "did you mean" searches are made only for the
+    // diagnostics shown, within a budget; the first ones shown get theirs, in source order.
+    for n in [20_000usize, 200_000] {
+        let params: String = (0..n).map(|k| format!("param p{k} = q{k}\n")).collect();
+        let file = write_temp("unknowns.bg", &format!("cauer 1\n{params}"));
+        let r = run(&["check", file.to_str().unwrap()]);
+        assert_eq!(r.code, Some(1));
+        assert!(
+            r.stderr.contains(&format!(
+                "... and {} more diagnostic(s) not shown (limit \
+                 `cauer::limits::MAX_DIAGNOSTICS_SHOWN` = 100)",
+                n - 100
+            )),
+            "{}",
+            r.stderr.len()
+        );
+        assert!(r.stderr.contains(&format!("has {n} error(s)")));
+        assert_eq!(r.stderr.matches("error[").count(), 100);
+        let first = r.stderr.find("unknown parameter `q0`").unwrap();
+        let hint = r.stderr.find("did you mean `p0`?").unwrap();
+        assert!(first < hint && hint < r.stderr.find("`q1`").unwrap());
+        let r = run(&["check", "--json", file.to_str().unwrap()]);
+        let v: serde_json::Value = serde_json::from_str(&r.stdout).unwrap();
+        assert_eq!(v["diagnostics"].as_array().map(Vec::len), Some(100));
+        assert_eq!(v["omitted"], n - 100);
+        assert_eq!(v["diagnostics"][0]["hint"], "did you mean `p0`?");
+    }
+    // Unknown plants are searched in the same way: the plain hint past the budget.
+    let plants: String = (0..5_000)
+        .map(|k| format!("plant h{k} = hydro.control_surface(rho = 1010, area = 3, height = 2.5, arm = 0.15, speed = 8)\nparam k{k} = g{k}.stiffness\n"))
+        .collect();
+    let file = write_temp("plants.bg", &format!("cauer 1\n{plants}"));
+    let r = run(&["check", "--json", file.to_str().unwrap()]);
+    assert_eq!(r.code, Some(1));
+    let v: serde_json::Value = serde_json::from_str(&r.stdout).unwrap();
+    assert_eq!(v["diagnostics"].as_array().map(Vec::len), Some(100));
+    assert_eq!(
+        v["diagnostics"][0]["message"], "unknown plant `g0`",
         "{}",
-        r.stderr.len()
+        v["diagnostics"][0]
     );
 }
 
@@ -622,8 +688,10 @@ fn corpus_commands() {
             r.code,
             r.stderr
         );
+        // (`||G - Gr||_inf` names a norm, not a value.)
+        let printed = r.stdout.replace("||_inf", "||");
         for bad in ["NaN", "inf "] {
-            assert!(!r.stdout.contains(bad), "{name}: {}", r.stdout);
+            assert!(!printed.contains(bad), "{name}: {}", r.stdout);
         }
         insta::assert_snapshot!(format!("corpus__{name}"), corpus_report(&r));
         count += 1;
@@ -634,12 +702,17 @@ fn corpus_commands() {
 #[test]
 fn pole_classification_is_exact_before_the_reduction() {
     // An exactly stable pole next to a fast one is never called marginal.
-    let r = run(&["reduce", "1/((s+1e-8)*(s+1e8))", "--order", "1"]);
+    let r = expect(
+        &["reduce", "1/((s+1e-8)*(s+1e8))", "--order", "1"],
+        0,
+        "order: 1",
+    );
     assert!(!r.stderr.contains("marginally stable"), "{}", r.stderr);
-    assert!(
-        r.code == Some(0) || r.stderr.contains("the system is stable (exact"),
-        "{}",
-        r.stderr
+    // Twelve decades apart with a pole between: the per-pole test passes all three.
+    expect(
+        &["reduce", "1e6/((s+1e-8)*(s+1)*(s+1e6))", "--order", "2"],
+        0,
+        "order: 2",
     );
     // A pole of multiplicity 900 is a named limit, not a bogus pole on the axis.
     let r = expect(
@@ -673,5 +746,95 @@ fn simulation_lengths_are_limited_before_the_work() {
             r.stderr
         );
         assert!(!r.stderr.contains("underflow"), "{}", r.stderr);
+    }
+}
+
+/// The example models, whose lines the `.bg` pipeline fuzz mutates.
+const EXAMPLES: [&str; 4] = [
+    include_str!("../examples/submarine_actuator.bg"),
+    include_str!("../examples/brune_biquadratic.bg"),
+    include_str!("../examples/butterworth_filter.bg"),
+    include_str!("../examples/suspension_strut.bg"),
+];
+
+/// Tokens of the language and hostile values, spliced into lines of an example.
+const SPLICES: [&str; 16] = [
+    "^1000",
+    "1e400",
+    "0",
+    "-",
+    "inf",
+    ")",
+    "(",
+    "{",
+    "}",
+    ";",
+    "\n",
+    "1/(s+1)^20",
+    "x",
+    "s",
+    " as ",
+    ".",
+];
+
+/// An example with line edits: each `(line, op, token)` deletes the line, duplicates it, swaps it
+/// with the next one, or splices a token into it.
+fn mutate_lines(source: &str, edits: &[(usize, u8, usize, usize)]) -> String {
+    let mut lines: Vec<String> = source.lines().map(str::to_string).collect();
+    for &(at, op, token, col) in edits {
+        if lines.is_empty() {
+            break;
+        }
+        let i = at % lines.len();
+        match op % 4 {
+            0 => {
+                lines.remove(i);
+            }
+            1 => {
+                let copy = lines[i].clone();
+                lines.insert(i, copy);
+            }
+            2 if i + 1 < lines.len() => lines.swap(i, i + 1),
+            _ => {
+                let line = &mut lines[i];
+                let mut cut = col % (line.len() + 1);
+                while !line.is_char_boundary(cut) {
+                    cut -= 1;
+                }
+                line.insert_str(cut, SPLICES[token % SPLICES.len()]);
+            }
+        }
+    }
+    lines.join("\n") + "\n"
+}
+
+proptest! {
+    #![proptest_config(ProptestConfig {
+        cases: std::env::var("PROPTEST_CASES").ok().and_then(|v| v.parse().ok()).unwrap_or(12),
+        ..ProptestConfig::default()
+    })]
+
+    /// Mutated examples go through parse, check, load and run (without figures) without a
+    /// panic, and every diagnostic and every failed step is located inside the file.
+    #[test]
+    fn bg_pipeline_fuzz(
+        which in 0usize..EXAMPLES.len(),
+        edits in prop::collection::vec((any::<usize>(), any::<u8>(), any::<usize>(), any::<usize>()), 1..6)
+    ) {
+        let text = mutate_lines(EXAMPLES[which], &edits);
+        let lines = text.lines().count().max(1);
+        let report = cauer::model::check("fuzz.bg", &text);
+        for d in &report.diagnostics {
+            prop_assert!(d.line >= 1 && d.line <= lines + 1 && d.column >= 1, "{d:?}");
+            prop_assert!(d.rendered.contains("fuzz.bg:"), "{}", d.rendered);
+        }
+        if report.errors == 0 {
+            if let Ok(loaded) = cauer::model::load("fuzz.bg", &text) {
+                let run = cauer::model::run(&loaded, &cauer::model::RunOptions { figures: false });
+                for step in run.failures() {
+                    prop_assert!(step.line >= 1 && step.line <= lines + 1, "{step:?}");
+                }
+            }
+        }
     }
 }

@@ -30,8 +30,9 @@
 //! - J. von zur Gathen and J. Gerhard, *Modern Computer Algebra*, sec. 4.1 and 5.11 (extended
 //!   Euclid, partial fractions).
 
+use crate::limits::{LimitExceeded, MAX_PFE_COST, MAX_POSITIVITY_COST};
 use crate::number::{rat, rational_to_f64, Rational};
-use crate::passivity::{is_positive_real, FailureReason};
+use crate::passivity::{coefficient_bits, is_positive_real, FailureReason};
 use crate::poly::{realroot, Poly, RationalFunction};
 use num_bigint::BigInt;
 use num_complex::Complex64;
@@ -292,7 +293,16 @@ fn split_factor(f: &Poly<Rational>) -> (Vec<Rational>, Vec<Poly<Rational>>, Poly
 }
 
 /// The exact partial-fraction expansion of `f`.
-pub fn partial_fractions(f: &RationalFunction<Rational>) -> PartialFractions {
+///
+/// A denominator with more than one distinct factor needs an inverse modulo each factor power
+/// (extended Euclid over `Q`), whose cost grows steeply with the degree and the coefficients: it
+/// is refused before that work when `deg D * max(deg D, bits)` exceeds
+/// [`crate::limits::MAX_PFE_COST`] (`bits` of the largest integer coefficient of `N` or `D`).
+/// A single repeated linear factor `(s - p)^m` needs no inverse: its residues are the Taylor
+/// coefficients of the numerator at `p` ([`taylor_at`]), so `1/(s+1)^1000` expands at once.
+pub fn partial_fractions(
+    f: &RationalFunction<Rational>,
+) -> Result<PartialFractions, LimitExceeded> {
     let (poly, proper) = f.polynomial_part();
     let mut terms = Vec::new();
     for (k, c) in poly.ascending().iter().enumerate() {
@@ -305,7 +315,7 @@ pub fn partial_fractions(f: &RationalFunction<Rational>) -> PartialFractions {
     }
     let mut exact = true;
     if proper.is_zero() {
-        return PartialFractions { terms, exact };
+        return Ok(PartialFractions { terms, exact });
     }
     let r = proper.num().clone();
     let d = proper.den().clone();
@@ -323,6 +333,23 @@ pub fn partial_fractions(f: &RationalFunction<Rational>) -> PartialFractions {
             factors.push((rest, m));
         }
     }
+    if factors.len() > 1 {
+        let n = d.degree_or_zero();
+        let cost = n.saturating_mul(n.max(coefficient_bits(&r)).max(coefficient_bits(&d)));
+        if cost > MAX_PFE_COST {
+            return Err(LimitExceeded::new(
+                format!(
+                    "the cost of the partial-fraction expansion of a denominator of degree {n} \
+                     with {} distinct factors (degree times the larger of degree and \
+                     coefficient bits; lower the degree of the function)",
+                    factors.len()
+                ),
+                cost,
+                MAX_PFE_COST,
+                "cauer::limits::MAX_PFE_COST",
+            ));
+        }
+    }
     for (phi, m) in factors {
         let phim = phi.pow(m as u32);
         let cofactor = d.div_rem(&phim).expect("factor divides").0;
@@ -332,13 +359,8 @@ pub fn partial_fractions(f: &RationalFunction<Rational>) -> PartialFractions {
         match phi.degree_or_zero() {
             1 => {
                 let pole = -phi.coeff(0);
-                // phi-adic digits of A: A = sum a_j phi^j, a_j constants.
-                let mut digits = Vec::new();
-                for _ in 0..m {
-                    let (q, rr) = a.div_rem(&phi).expect("nonzero");
-                    digits.push(rr.coeff(0));
-                    a = q;
-                }
+                // phi-adic digits of A: A = sum a_j (s - pole)^j, the Taylor coefficients.
+                let digits = taylor_at(&a, &pole, m);
                 for (j, dgt) in digits.into_iter().enumerate() {
                     if !dgt.is_zero() {
                         terms.push(PfeTerm::RealPole {
@@ -390,7 +412,45 @@ pub fn partial_fractions(f: &RationalFunction<Rational>) -> PartialFractions {
             }
         }
     }
-    PartialFractions { terms, exact }
+    Ok(PartialFractions { terms, exact })
+}
+
+/// The first `count` Taylor coefficients of `a` at `p`: `a(s) = sum_j d_j (s - p)^j`, exactly,
+/// in integer arithmetic. With `a = A / L` (`A` integer, `L` the lcm of the denominators) and
+/// `p = u / v`, `B(x) = v^n A(x / v)` has integer coefficients, `C(y) = B(u + y)` is its
+/// integer Taylor shift (`n^2 / 2` multiply-adds, no gcd), and `d_j = C_j v^j / (v^n L)`.
+fn taylor_at(a: &Poly<Rational>, p: &Rational, count: usize) -> Vec<Rational> {
+    use num_integer::Integer;
+    let c = a.ascending();
+    if c.is_empty() {
+        return vec![Rational::zero(); count];
+    }
+    let n = c.len() - 1;
+    let l = c.iter().fold(BigInt::from(1), |acc, x| acc.lcm(x.denom()));
+    let (u, v) = (p.numer().clone(), p.denom().clone());
+    let mut vpow = vec![BigInt::from(1); n + 1];
+    for k in 1..=n {
+        vpow[k] = &vpow[k - 1] * &v;
+    }
+    let mut b: Vec<BigInt> = (0..=n)
+        .map(|k| c[k].numer() * (&l / c[k].denom()) * &vpow[n - k])
+        .collect();
+    for i in 0..n {
+        for k in (i..n).rev() {
+            let t = &u * &b[k + 1];
+            b[k] += t;
+        }
+    }
+    let den = &vpow[n] * &l;
+    (0..count)
+        .map(|j| {
+            if j <= n {
+                Rational::new(&b[j] * &vpow[j], den.clone())
+            } else {
+                Rational::zero()
+            }
+        })
+        .collect()
 }
 
 /// Why a term is or is not realizable by itself with passive elements.
@@ -454,6 +514,12 @@ pub struct PassiveSplit {
 
 /// Expands `z` in partial fractions and classifies each term as passive or not (C.3).
 ///
+/// The exact positive-real tests of the terms share the budget
+/// [`crate::limits::MAX_POSITIVITY_COST`] (a bound of [`crate::passivity::positivity_cost`] of
+/// each term, summed in order). A term beyond it is classified by its degrees when they decide
+/// (`1/(s+1)^1000` is not positive real: its degrees differ by 1000, and that is its reason);
+/// otherwise the split is refused with that limit before the test.
+///
 /// `Z = (s^2 + 2 s - 1) / (s^2 - 1) = 1 + 1/(s - 1) + 1/(s + 1)` has a pole in the right half
 /// plane; the split keeps `1 + 1/(s + 1)` as the passive part and `1/(s - 1)` as the rest:
 ///
@@ -466,28 +532,61 @@ pub struct PassiveSplit {
 /// let p = |c: &[i64]| Poly::from_descending(c.iter().map(|&x| rat(x)).collect());
 /// let f = |n: &[i64], d: &[i64]| RationalFunction::new(p(n), p(d)).unwrap();
 /// let z = f(&[1, 2, -1], &[1, 0, -1]);
-/// let expansion = partial_fractions(&z);
+/// let expansion = partial_fractions(&z).unwrap();
 /// assert!(expansion.exact);
 /// assert_eq!(expansion.terms.len(), 3);
 /// assert_eq!(expansion.sum(), z);
-/// let split = split_passive(&z);
+/// let split = split_passive(&z).unwrap();
 /// assert_eq!(split.passive, f(&[1, 2], &[1, 1]));
 /// assert_eq!(split.active, f(&[1], &[1, -1]));
 /// assert_eq!(&split.passive + &split.active, z);
 /// assert!(is_positive_real(&split.passive).positive_real);
 /// ```
-pub fn split_passive(z: &RationalFunction<Rational>) -> PassiveSplit {
-    let expansion = partial_fractions(z);
+pub fn split_passive(z: &RationalFunction<Rational>) -> Result<PassiveSplit, LimitExceeded> {
+    let expansion = partial_fractions(z)?;
     let mut terms = Vec::new();
     let mut passive = RationalFunction::zero();
-    let mut active = RationalFunction::zero();
-    for t in &expansion.terms {
-        let f = t.to_function();
-        let report = is_positive_real(&f);
-        let verdict = if !report.positive_real {
-            TermVerdict::Active {
-                reasons: report.reasons.clone(),
+    // The exact tests of all the terms share one budget (`(s+1)^100/(s+2)^100` has 100 terms):
+    // first the terms that only the test decides, refused together before any test if they
+    // exceed it, then, while it lasts, those whose degrees already decide (for their full
+    // reasons; past the budget their reason is the degrees).
+    let costs: Vec<usize> = expansion.terms.iter().map(term_cost).collect();
+    let by_degree: Vec<Option<FailureReason>> = expansion.terms.iter().map(degree_reason).collect();
+    let needed: usize = costs
+        .iter()
+        .zip(&by_degree)
+        .filter(|(_, d)| d.is_none())
+        .map(|(c, _)| *c)
+        .fold(0, usize::saturating_add);
+    if needed > MAX_POSITIVITY_COST {
+        return Err(LimitExceeded::new(
+            format!(
+                "the cost of the exact positive-real tests of the terms of the expansion that \
+                 their degrees do not decide (degree times the larger of degree and coefficient \
+                 bits, summed over {} terms; lower the degree of the function)",
+                by_degree.iter().filter(|d| d.is_none()).count()
+            ),
+            needed,
+            MAX_POSITIVITY_COST,
+            "cauer::limits::MAX_POSITIVITY_COST",
+        ));
+    }
+    let mut budget = MAX_POSITIVITY_COST - needed;
+    for (k, t) in expansion.terms.iter().enumerate() {
+        // The term as a function is formed only to be tested or summed: `(s+2)^k` for each
+        // of a thousand terms would be the whole cost.
+        let (positive_real, reasons) = match &by_degree[k] {
+            Some(reason) if costs[k] > budget => (false, vec![reason.clone()]),
+            decided => {
+                if decided.is_some() {
+                    budget -= costs[k];
+                }
+                let report = is_positive_real(&t.to_function());
+                (report.positive_real, report.reasons)
             }
+        };
+        let verdict = if !positive_real {
+            TermVerdict::Active { reasons }
         } else {
             match t {
                 PfeTerm::Monomial {
@@ -515,11 +614,9 @@ pub fn split_passive(z: &RationalFunction<Rational>) -> PassiveSplit {
                 _ => TermVerdict::PositiveReal,
             }
         };
-        let is_passive = report.positive_real;
+        let is_passive = positive_real;
         if is_passive {
-            passive = &passive + &f;
-        } else {
-            active = &active + &f;
+            passive = &passive + &t.to_function();
         }
         terms.push(ClassifiedTerm {
             term: t.clone(),
@@ -527,12 +624,72 @@ pub fn split_passive(z: &RationalFunction<Rational>) -> PassiveSplit {
             verdict,
         });
     }
-    PassiveSplit {
+    // The expansion is exact, so the active part is the rest: one subtraction rather than a
+    // sum of (possibly a hundred) terms, each normalized by a gcd.
+    let active = z - &passive;
+    Ok(PassiveSplit {
         expansion,
         terms,
         passive,
         active,
-    }
+    })
+}
+
+/// An upper bound of [`crate::passivity::positivity_cost`] of a term, from its parts (without
+/// forming the term): the degree `n` of its denominator times the larger of `n` and a bound of its coefficients'
+/// bits (`(s - u/v)^k` scaled to integers has coefficients below `2^k max(|u|, v)^k`).
+fn term_cost(t: &PfeTerm) -> usize {
+    let rbits = |x: &Rational| (x.numer().bits() + x.denom().bits()) as usize;
+    let pbits = coefficient_bits;
+    let (n, b) = match t {
+        PfeTerm::Monomial { coefficient, power } => (*power, rbits(coefficient)),
+        PfeTerm::RealPole {
+            pole,
+            order,
+            residue,
+        } => (*order, order * (1 + rbits(pole)) + rbits(residue)),
+        PfeTerm::Quadratic { b, c, p, q, order } => (
+            2 * order,
+            order * (2 + rbits(p) + rbits(q)) + rbits(b) + rbits(c),
+        ),
+        PfeTerm::Unfactored {
+            numerator,
+            factor,
+            multiplicity,
+            ..
+        } => {
+            let d = factor.degree_or_zero();
+            (
+                d * multiplicity,
+                multiplicity * (d + pbits(factor)) + pbits(numerator),
+            )
+        }
+    };
+    n.saturating_mul(n.max(b))
+}
+
+/// The exact reason a term is not positive real that its degrees give alone, without the test:
+/// `r / phi^k` with `k deg phi >= 2` (and `s^k` with `k >= 2`) has degrees differing by more than
+/// one. `None` when the degrees do not decide.
+fn degree_reason(t: &PfeTerm) -> Option<FailureReason> {
+    let (numerator_degree, denominator_degree) = match t {
+        PfeTerm::Monomial { power, .. } => (*power, 0),
+        PfeTerm::RealPole { order, .. } => (0, *order),
+        PfeTerm::Quadratic { b, order, .. } => (usize::from(!b.is_zero()), 2 * order),
+        PfeTerm::Unfactored {
+            numerator,
+            factor,
+            multiplicity,
+            ..
+        } => (
+            numerator.degree_or_zero(),
+            factor.degree_or_zero() * multiplicity,
+        ),
+    };
+    (numerator_degree.abs_diff(denominator_degree) > 1).then_some(FailureReason::DegreeDifference {
+        numerator_degree,
+        denominator_degree,
+    })
 }
 
 /// A float view of a term's main numbers, for display: `(pole or factor root, coefficient)`.
@@ -561,6 +718,56 @@ mod tests {
     }
 
     #[test]
+    fn taylor_coefficients_are_the_residues_of_a_linear_factor() {
+        // (3s + 1)^7 / (2s + 3)^9: the Taylor shift at -3/2 gives every residue, exactly.
+        let num = Poly::from_ascending(vec![rat(1), rat(3)]).pow(7);
+        let den = Poly::from_ascending(vec![rat(3), rat(2)]).pow(9);
+        let z = RationalFunction::new(num, den).unwrap();
+        let e = partial_fractions(&z).unwrap();
+        assert!(e.exact);
+        // Orders 9 down to 2: the numerator has degree 7 in (s + 3/2).
+        assert_eq!(e.terms.len(), 8);
+        assert_eq!(e.sum(), z);
+        // The Taylor coefficients of s^2 at 1/2: 1/4 + (s - 1/2) + (s - 1/2)^2, then zeros.
+        let a = Poly::from_ascending(vec![rat(0), rat(0), rat(1)]);
+        let half = ratio(1, 2);
+        assert_eq!(
+            taylor_at(&a, &half, 4),
+            vec![ratio(1, 4), rat(1), rat(1), rat(0)]
+        );
+    }
+
+    #[test]
+    fn large_expansions_are_fast_or_a_named_limit() {
+        // One pole of multiplicity 300: one term, decided by its degrees past the test budget.
+        let z = RationalFunction::new(
+            Poly::constant(rat(1)),
+            Poly::from_ascending(vec![rat(1), rat(1)]).pow(300),
+        )
+        .unwrap();
+        let split = split_passive(&z).unwrap();
+        assert_eq!(split.terms.len(), 1);
+        assert!(matches!(
+            &split.terms[0].verdict,
+            TermVerdict::Active { reasons } if reasons == &[FailureReason::DegreeDifference {
+                numerator_degree: 0,
+                denominator_degree: 300,
+            }]
+        ));
+        assert_eq!(split.active, z);
+        // Two distinct factors of multiplicity 120: refused before the inverses.
+        let den = &Poly::from_ascending(vec![rat(1), rat(1)]).pow(120)
+            * &Poly::from_ascending(vec![rat(2), rat(1)]).pow(120);
+        let z = RationalFunction::new(Poly::constant(rat(1)), den).unwrap();
+        let err = partial_fractions(&z).unwrap_err();
+        assert_eq!(err.constant, "cauer::limits::MAX_PFE_COST");
+        assert!(
+            err.what.contains("degree 240 with 2 distinct factors"),
+            "{err}"
+        );
+    }
+
+    #[test]
     fn repeated_and_complex_poles() {
         // (s^4 + 1) / ((s + 1)^2 (s^2 + s + 1) s): polynomial part 0, five terms.
         let den = &(&Poly::from_ascending(vec![rat(1), rat(2), rat(1)])
@@ -571,7 +778,7 @@ mod tests {
             den,
         )
         .unwrap();
-        let e = partial_fractions(&z);
+        let e = partial_fractions(&z).unwrap();
         assert!(e.exact);
         assert_eq!(e.sum(), z);
         assert!(e
@@ -588,7 +795,7 @@ mod tests {
     fn polynomial_part_and_rational_poles() {
         // (2 s^3 + 3) / (2 s^2 + 3 s + 1) = s - 3/2 + ... with poles -1/2 and -1.
         let z = f(&[3, 0, 0, 2], &[1, 3, 2]);
-        let e = partial_fractions(&z);
+        let e = partial_fractions(&z).unwrap();
         assert_eq!(e.sum(), z);
         let poles: Vec<Rational> = e
             .terms
@@ -605,7 +812,7 @@ mod tests {
     fn irreducible_cubic_falls_back_to_float_residues() {
         // 1 / (s^3 + 2 s + 5): no rational root (+-1, +-5 fail), one real root and a pair.
         let z = f(&[1], &[5, 2, 0, 1]);
-        let e = partial_fractions(&z);
+        let e = partial_fractions(&z).unwrap();
         assert!(!e.exact);
         assert_eq!(e.sum(), z);
         match &e.terms[0] {
@@ -619,7 +826,7 @@ mod tests {
         }
         // An even quartic (s^2 + 1)(s^2 + 2) splits into quadratics.
         let z = f(&[1, 1], &[2, 0, 3, 0, 1]);
-        let e = partial_fractions(&z);
+        let e = partial_fractions(&z).unwrap();
         assert!(e.exact);
         assert_eq!(e.sum(), z);
     }
@@ -628,7 +835,7 @@ mod tests {
     fn split_into_passive_and_active_terms() {
         // 1 + 2/(s + 1) - 1/(s + 3): the last term is active.
         let z = &(&f(&[1], &[1]) + &f(&[2], &[1, 1])) - &f(&[1], &[3, 1]);
-        let s = split_passive(&z);
+        let s = split_passive(&z).unwrap();
         assert_eq!(s.terms.len(), 3);
         assert_eq!(s.terms.iter().filter(|t| t.passive).count(), 2);
         assert_eq!(&s.passive + &s.active, z);
