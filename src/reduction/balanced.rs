@@ -48,7 +48,7 @@
 //! - K. Glover, Int. J. Control 39 (1984); D. Enns, "Model reduction with balanced
 //!   realizations: an error bound and a frequency weighted generalization", CDC (1984).
 
-use super::lyapunov::gramian_factors;
+use super::lyapunov::{gramian_factors, GramianFactors};
 use super::schur::real_schur;
 use super::state_space::StateSpace;
 use super::ReductionError;
@@ -203,16 +203,53 @@ pub(crate) fn sorted_svd(m: &Mat<f64>) -> Result<SortedSvd, ReductionError> {
     })
 }
 
-/// The projections `(T_L, T_R)` of order r from the Gramian factors and the SVD of their product.
-pub(crate) fn projections(
-    lo: &Mat<f64>,
-    lc: &Mat<f64>,
+/// The balanced model of order `r` in the Schur basis `A = U T U^T`: with
+/// `R_o S_c = W Sigma Z^T` ([`GramianFactors`]), the projections are
+/// `T_L = R_o^T W_r Sigma_r^{-1/2}` and `T_R = S_c Z_r Sigma_r^{-1/2}` (so `T_L^T T_R = I_r`;
+/// in the original coordinates they are `U T_L` and `U T_R`), and the model is
+/// `(T_L^T T T_R, T_L^T U^T B, C U T_R, D)`. Both triangular factors are applied as such.
+pub(crate) fn project(
+    schur: &super::schur::RealSchur,
+    f: &GramianFactors,
     svd: &SortedSvd,
     r: usize,
-) -> (Mat<f64>, Mat<f64>) {
-    let wr = Mat::from_fn(svd.w.nrows(), r, |i, j| svd.w[(i, j)] / svd.s[j].sqrt());
-    let vr = Mat::from_fn(svd.v.nrows(), r, |i, j| svd.v[(i, j)] / svd.s[j].sqrt());
-    (lo * wr, lc * vr)
+    d: &Mat<f64>,
+) -> StateSpace {
+    use faer::linalg::matmul::triangular::{matmul, BlockStructure};
+    let n = f.ro.nrows();
+    let wr = Mat::from_fn(n, r, |i, j| svd.w[(i, j)] / svd.s[j].sqrt());
+    let zr = Mat::from_fn(n, r, |i, j| svd.v[(i, j)] / svd.s[j].sqrt());
+    let mut tl = Mat::<f64>::zeros(n, r);
+    let mut tr = Mat::<f64>::zeros(n, r);
+    matmul(
+        tl.as_mut(),
+        BlockStructure::Rectangular,
+        faer::Accum::Replace,
+        f.ro.transpose(),
+        BlockStructure::TriangularLower,
+        wr.as_ref(),
+        BlockStructure::Rectangular,
+        1.0,
+        faer::Par::Seq,
+    );
+    matmul(
+        tr.as_mut(),
+        BlockStructure::Rectangular,
+        faer::Accum::Replace,
+        f.sc.as_ref(),
+        BlockStructure::TriangularUpper,
+        zr.as_ref(),
+        BlockStructure::Rectangular,
+        1.0,
+        faer::Par::Seq,
+    );
+    let tlt = tl.transpose();
+    StateSpace {
+        A: tlt * (&schur.T * &tr),
+        B: tlt * &f.ub,
+        C: &f.cu * &tr,
+        D: d.clone(),
+    }
 }
 
 /// The balanced minimal realization (all states with a Hankel singular value above the rank
@@ -325,19 +362,10 @@ pub fn balanced_truncation_on(
         TruncationMethod::Balanced => r,
         TruncationMethod::MatchDc => nmin,
     };
-    let (tl, tr) = projections(&f.lo, &f.lc, &svd, keep);
-    let tlt = tl.transpose();
-    let ab = tlt * &sys.A * &tr;
-    let bb = tlt * &sys.B;
-    let cb = &sys.C * &tr;
+    let full = project(schur, &f, &svd, keep, &sys.D);
     let reduced = match method {
-        TruncationMethod::Balanced => StateSpace {
-            A: ab,
-            B: bb,
-            C: cb,
-            D: sys.D.clone(),
-        },
-        TruncationMethod::MatchDc => residualize(&ab, &bb, &cb, &sys.D, r)?,
+        TruncationMethod::Balanced => full,
+        TruncationMethod::MatchDc => residualize(&full.A, &full.B, &full.C, &sys.D, r)?,
     };
     Ok(BalancedTruncation {
         reduced,

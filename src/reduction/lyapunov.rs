@@ -94,7 +94,7 @@ pub fn solve_lyapunov(A: &Mat<f64>, W: &Mat<f64>) -> Result<Mat<f64>, ReductionE
 /// As [`solve_lyapunov`], given the real Schur form of `A`.
 #[allow(non_snake_case)]
 pub fn solve_lyapunov_schur(schur: &RealSchur, W: &Mat<f64>) -> Result<Mat<f64>, ReductionError> {
-    let (u, t) = (&schur.Q, &schur.T);
+    let (u, t) = (schur.q(), &schur.T);
     let rhs = -(u.transpose() * W * u);
     let t2 = flip_transpose(t);
     let y = solve_quasi_triangular_sylvester(t, &t2, &reverse_columns(&rhs))?;
@@ -375,17 +375,35 @@ fn stability_error(re: f64, im: f64, scale: f64) -> ReductionError {
     }
 }
 
-/// The Cholesky factors of both Gramians from one Schur form: `(L_c, L_o)` with
-/// `P = L_c L_c^T` and `Q = L_o L_o^T`, together with the triangular factors
-/// `(V_c, V_o)` (so that `L_o^T L_c = V_o J V_c^T`).
+/// The Cholesky factors of both Gramians in the Schur basis of one Schur form `A = U T U^T`:
+/// the Gramians are `P = U S_c S_c^T U^T` and `Q = U R_o^T R_o U^T` with `S_c` and `R_o`
+/// upper triangular (SLICOT's arrangement in AB09AD), so `L_c = U S_c` and `L_o = U R_o^T`.
+/// `R_o` is Hammarling's factor for `T^T X + X T + (C U)^T (C U) = 0`; `S_c = J V_c^T J` with
+/// `V_c` Hammarling's factor for `T'' = J T^T J` and `R = B^T U J` (then
+/// `T (J V_c^T V_c J) + (J V_c^T V_c J) T^T + U^T B B^T U = 0`).
 #[derive(Debug, Clone)]
 pub struct GramianFactors {
-    /// `P = L_c L_c^T`.
-    pub lc: Mat<f64>,
-    /// `Q = L_o L_o^T`.
-    pub lo: Mat<f64>,
-    /// `L_o^T L_c`, whose singular values are the Hankel singular values.
+    /// `S_c`, upper triangular: `P = U S_c S_c^T U^T`.
+    pub sc: Mat<f64>,
+    /// `R_o`, upper triangular: `Q = U R_o^T R_o U^T`.
+    pub ro: Mat<f64>,
+    /// `R_o S_c = L_o^T L_c` (upper triangular), whose singular values are the Hankel singular
+    /// values.
     pub product: Mat<f64>,
+    /// `U^T B`.
+    pub ub: Mat<f64>,
+    /// `C U`.
+    pub cu: Mat<f64>,
+}
+
+impl GramianFactors {
+    /// `(L_c, L_o) = (U S_c, U R_o^T)` in the original coordinates.
+    pub fn original(&self, schur: &RealSchur) -> (Mat<f64>, Mat<f64>) {
+        (
+            schur.q_mul(&self.sc),
+            schur.q_mul(&self.ro.transpose().to_owned()),
+        )
+    }
 }
 
 /// Computes [`GramianFactors`] of `(A, B, C)` by Hammarling's method on one Schur form.
@@ -396,23 +414,36 @@ pub fn gramian_factors(
     C: &Mat<f64>,
 ) -> Result<GramianFactors, ReductionError> {
     check_stable(schur)?;
-    let (u, t) = (&schur.Q, &schur.T);
-    let vo = hammarling(t, &(C * u))?;
-    let t2 = flip_transpose(t);
-    let bt = reverse_columns(&(B.transpose() * u));
-    let vc = hammarling(&t2, &bt)?;
-    // L_c = U J V_c^T, L_o = U V_o^T.
-    let jvct = reverse_rows(&vc.transpose().to_owned());
-    let lc = u * &jvct;
-    let lo = u * vo.transpose();
-    let product = &vo * &jvct;
-    Ok(GramianFactors { lc, lo, product })
-}
-
-/// `J M`: the rows of `M` in reverse order.
-pub(crate) fn reverse_rows(m: &Mat<f64>) -> Mat<f64> {
-    let n = m.nrows();
-    Mat::from_fn(n, m.ncols(), |i, j| m[(n - 1 - i, j)])
+    let t = &schur.T;
+    let cu = schur.mul_q(C);
+    let ub = schur.qt_mul(B);
+    let ro = hammarling(t, &cu)?;
+    let vc = hammarling(
+        &flip_transpose(t),
+        &reverse_columns(&ub.transpose().to_owned()),
+    )?;
+    let sc = flip_transpose(&vc);
+    drop(vc);
+    let n = t.nrows();
+    let mut product = Mat::<f64>::zeros(n, n);
+    faer::linalg::matmul::triangular::matmul(
+        product.as_mut(),
+        faer::linalg::matmul::triangular::BlockStructure::TriangularUpper,
+        faer::Accum::Replace,
+        ro.as_ref(),
+        faer::linalg::matmul::triangular::BlockStructure::TriangularUpper,
+        sc.as_ref(),
+        faer::linalg::matmul::triangular::BlockStructure::TriangularUpper,
+        1.0,
+        faer::Par::Seq,
+    );
+    Ok(GramianFactors {
+        sc,
+        ro,
+        product,
+        ub,
+        cu,
+    })
 }
 
 #[cfg(test)]
@@ -487,10 +518,11 @@ mod tests {
             let res = rel_residual(&a, &x, &w);
             assert!(res < 1e-12, "Bartels-Stewart n = {n}: {res:e}");
             let f = gramian_factors(&schur, &b, &c).unwrap();
-            let p = &f.lc * f.lc.transpose();
+            let (lc, lo) = f.original(&schur);
+            let p = &lc * lc.transpose();
             let res = rel_residual(&a, &p, &w);
             assert!(res < 1e-12, "Hammarling P n = {n}: {res:e}");
-            let q = &f.lo * f.lo.transpose();
+            let q = &lo * lo.transpose();
             let at = a.transpose().to_owned();
             let wq = c.transpose() * &c;
             let res = rel_residual(&at, &q, &wq);

@@ -142,8 +142,9 @@ impl SchurResponse {
     /// Builds the evaluator from a system and the real Schur form of its `A`.
     pub fn from_schur(sys: &StateSpace, schur: &RealSchur) -> Self {
         let (n, m, p) = (sys.order(), sys.inputs(), sys.outputs());
-        let qb = schur.Q.transpose() * &sys.B;
-        let cq = &sys.C * &schur.Q;
+        let qb = schur.qt_mul(&sys.B);
+        let cq = schur.mul_q(&sys.C);
+        let q = schur.q();
         Self {
             n,
             m,
@@ -155,7 +156,7 @@ impl SchurResponse {
             d: (0..p * m).map(|k| sys.D[(k / m, k % m)]).collect(),
             poles: schur.eigenvalues(),
             a0: (0..n * n).map(|k| sys.A[(k / n, k % n)]).collect(),
-            q: (0..n * n).map(|k| schur.Q[(k / n, k % n)]).collect(),
+            q: (0..n * n).map(|k| q[(k / n, k % n)]).collect(),
             b0: (0..n * m).map(|k| sys.B[(k % n, k / n)]).collect(),
             c0: (0..p * n).map(|k| sys.C[(k / n, k % n)]).collect(),
         }

@@ -20,19 +20,83 @@
 //!   algorithm).
 
 use super::ReductionError;
+use faer::linalg::solvers::Qr;
 use faer::Mat;
+use std::sync::OnceLock;
 
 /// A real Schur decomposition `A = Q T Q^T`.
+///
+/// `Q` is held either explicitly or as the Householder factors of a QR factorization (the
+/// eigenvector route): [`RealSchur::q`] forms it on first use, while [`RealSchur::qt_mul`] and
+/// [`RealSchur::mul_q`] apply it to a few columns or rows without forming it.
 #[derive(Debug, Clone)]
 #[allow(non_snake_case)]
 pub struct RealSchur {
-    /// The orthogonal factor.
-    pub Q: Mat<f64>,
     /// The upper quasi-triangular factor.
     pub T: Mat<f64>,
+    /// The orthogonal factor, once formed.
+    q: OnceLock<Mat<f64>>,
+    /// The Householder factors of `Q` (`Q = H_1 H_2 ... H_n`), when `Q` is not explicit.
+    householder: Option<Qr<f64>>,
 }
 
 impl RealSchur {
+    /// A Schur form from an explicit orthogonal `Q` and quasi-triangular `T`.
+    #[allow(non_snake_case)]
+    pub fn new(Q: Mat<f64>, T: Mat<f64>) -> Self {
+        Self {
+            T,
+            q: OnceLock::from(Q),
+            householder: None,
+        }
+    }
+
+    /// The orthogonal factor `Q` (formed from its Householder factors on first use).
+    pub fn q(&self) -> &Mat<f64> {
+        self.q.get_or_init(|| {
+            self.householder
+                .as_ref()
+                .map_or_else(|| Mat::zeros(0, 0), |h| h.compute_Q())
+        })
+    }
+
+    /// `Q^T B`.
+    pub fn qt_mul(&self, b: &Mat<f64>) -> Mat<f64> {
+        match (&self.householder, self.q.get()) {
+            (Some(h), None) => {
+                let mut x = b.clone();
+                apply_householder(h, &mut x, true);
+                x
+            }
+            _ => self.q().transpose() * b,
+        }
+    }
+
+    /// `C Q`.
+    pub fn mul_q(&self, c: &Mat<f64>) -> Mat<f64> {
+        match (&self.householder, self.q.get()) {
+            (Some(h), None) => {
+                // C Q = (Q^T C^T)^T.
+                let mut x = c.transpose().to_owned();
+                apply_householder(h, &mut x, true);
+                x.transpose().to_owned()
+            }
+            _ => c * self.q(),
+        }
+    }
+
+    /// `Q X`.
+    pub fn q_mul(&self, x: &Mat<f64>) -> Mat<f64> {
+        match (&self.householder, self.q.get()) {
+            (Some(h), None) => {
+                let mut y = x.clone();
+                apply_householder(h, &mut y, false);
+                y
+            }
+            _ => self.q() * x,
+        }
+    }
+
     /// The diagonal blocks of `T` as `(start, size)` with size 1 or 2.
     pub fn blocks(&self) -> Vec<(usize, usize)> {
         blocks_of(&self.T)
@@ -59,6 +123,47 @@ impl RealSchur {
             }
         }
         out
+    }
+}
+
+/// Applies `Q` (or `Q^T` when `transpose`) of a Householder QR factorization to `x` in place.
+fn apply_householder(h: &Qr<f64>, x: &mut Mat<f64>, transpose: bool) {
+    use faer::dyn_stack::{MemBuffer, MemStack};
+    use faer::linalg::householder as hh;
+    let (basis, coeff) = (h.Q_basis(), h.Q_coeff());
+    let req = if transpose {
+        hh::apply_block_householder_sequence_transpose_on_the_left_in_place_scratch::<f64>(
+            basis.nrows(),
+            coeff.nrows(),
+            x.ncols(),
+        )
+    } else {
+        hh::apply_block_householder_sequence_on_the_left_in_place_scratch::<f64>(
+            basis.nrows(),
+            coeff.nrows(),
+            x.ncols(),
+        )
+    };
+    let mut buf = MemBuffer::new(req);
+    let stack = MemStack::new(&mut buf);
+    if transpose {
+        hh::apply_block_householder_sequence_transpose_on_the_left_in_place_with_conj(
+            basis,
+            coeff,
+            faer::Conj::No,
+            x.as_mut(),
+            faer::Par::Seq,
+            stack,
+        );
+    } else {
+        hh::apply_block_householder_sequence_on_the_left_in_place_with_conj(
+            basis,
+            coeff,
+            faer::Conj::No,
+            x.as_mut(),
+            faer::Par::Seq,
+            stack,
+        );
     }
 }
 
@@ -98,62 +203,107 @@ pub fn real_schur(a: &Mat<f64>) -> Result<RealSchur, ReductionError> {
     real_schur_francis(a)
 }
 
-/// A real Schur form from faer's eigenvectors: with `V = [.., v_k, .., Re u, Im u, ..]` (one
-/// real column per real eigenvalue, the real and imaginary parts of one eigenvector per
-/// conjugate pair) and `V = Q R` its QR factorization, the leading columns of `Q` span
-/// invariant subspaces, so `T = Q^T A Q` is block upper triangular. `T` is formed explicitly
-/// (so `A = Q T Q^T` holds to rounding) and the entries below its block diagonal, which are
-/// zero in exact arithmetic and of size `cond(V) eps |A|` in floating point, are dropped.
-/// Returns `None` when they exceed `tol |A|_max` (an ill-conditioned eigenbasis, a nearly
-/// defective matrix), when `V` is numerically singular, or when faer fails. This route exists
-/// because faer 0.24 keeps its real Schur form private; its accuracy is checked, not assumed.
+/// A real Schur form from faer's eigenvectors.
+///
+/// With `V = [.., v_k, .., x, y, ..]` faer's eigenvectors in real form (one column per real
+/// eigenvalue, the real and imaginary parts `x + i y` of one eigenvector per conjugate pair
+/// `a + i b`), `A V = V L` holds with `L` block diagonal (`l = [a, b; -b, a]` for a pair).
+/// With `V = Q R` its QR factorization, the leading columns of `Q` span invariant subspaces and
+/// `T = Q^T A Q = R L R^{-1}` is upper quasi-triangular; it is formed from `R` and `L` (one
+/// triangular solve, against two products with `A` for `Q^T A Q`), and `Q` stays in its
+/// Householder factors. faer computes `V = Z X` from its own Schur form `A = Z H Z^T`, with `X`
+/// upper triangular, so `Q` is `Z` up to signs and `T` is `H` up to signs, up to rounding
+/// amplified by the condition of `X`. That rounding is checked, not assumed: the residual
+/// `A Q w - Q T w` on two fixed pseudo-random vectors `w` must stay below `tol` times the
+/// root-mean-square size `|A|_F / sqrt(n)` of an entry of `A`, relative to `|w|` (an
+/// ill-conditioned eigenbasis, a nearly defective matrix, fails it). Returns `None` then, when
+/// `R` is numerically singular, or when faer fails. This route exists because faer 0.24 keeps
+/// its real Schur form private.
 pub fn real_schur_from_eigenvectors(a: &Mat<f64>, tol: f64) -> Option<RealSchur> {
+    use faer::dyn_stack::{MemBuffer, MemStack};
+    use faer::linalg::evd::{evd_real, evd_scratch, ComputeEigenvectors};
     let n = a.nrows();
     if n == 0 {
         return None;
     }
-    let evd = a.eigen().ok()?;
-    let (u, s) = (evd.U(), evd.S().column_vector());
+    let par = faer::Par::Seq;
     let mut v = Mat::<f64>::zeros(n, n);
+    let mut s_re = faer::diag::Diag::<f64>::zeros(n);
+    let mut s_im = faer::diag::Diag::<f64>::zeros(n);
+    let req = evd_scratch::<f64>(
+        n,
+        ComputeEigenvectors::No,
+        ComputeEigenvectors::Yes,
+        par,
+        Default::default(),
+    );
+    evd_real(
+        a.as_ref(),
+        s_re.as_mut(),
+        s_im.as_mut(),
+        None,
+        Some(v.as_mut()),
+        par,
+        MemStack::new(&mut MemBuffer::new(req)),
+        Default::default(),
+    )
+    .ok()?;
+    let (re, im) = (s_re.column_vector(), s_im.column_vector());
     let mut sizes = Vec::with_capacity(n);
     let mut k = 0;
     while k < n {
-        let lam = s[k];
-        if lam.im == 0.0 {
-            for i in 0..n {
-                v[(i, k)] = u[(i, k)].re;
-            }
+        if im[k] == 0.0 {
             sizes.push(1);
             k += 1;
         } else {
             // A conjugate pair occupies k and k + 1.
-            if k + 1 >= n || (s[k + 1].im + lam.im).abs() > 1e-8 * lam.norm() {
+            let modulus = re[k].hypot(im[k]);
+            if k + 1 >= n
+                || (im[k + 1] + im[k]).abs() > 1e-8 * modulus
+                || (re[k + 1] - re[k]).abs() > 1e-8 * modulus
+            {
                 return None;
-            }
-            for i in 0..n {
-                v[(i, k)] = u[(i, k)].re;
-                v[(i, k + 1)] = u[(i, k)].im;
             }
             sizes.push(2);
             k += 2;
         }
     }
-    let qr = v.qr();
+    let qr = Qr::new(v.as_ref());
+    drop(v);
     let r = qr.R();
     let rmax = (0..n).map(|i| r[(i, i)].abs()).fold(0.0, f64::max);
     if (0..n).any(|i| r[(i, i)].is_nan() || r[(i, i)].abs() <= 1e-12 * rmax) {
         return None;
     }
-    let q = qr.compute_Q();
-    let mut t = q.transpose() * a * &q;
-    let scale = a.norm_max().max(f64::MIN_POSITIVE);
-    let mut worst: f64 = 0.0;
+    // M = R L, column by column (L acts on the columns of R from the right).
+    let mut t = Mat::<f64>::zeros(n, n);
     let mut start = 0;
-    for size in sizes {
-        // Entries of the block column below its diagonal block.
+    for &size in &sizes {
+        let (a0, b0) = (re[start], im[start]);
+        if size == 1 {
+            for i in 0..=start {
+                t[(i, start)] = a0 * r[(i, start)];
+            }
+        } else {
+            for i in 0..=start + 1 {
+                let (x, y) = (r[(i, start)], r[(i, start + 1)]);
+                t[(i, start)] = a0 * x - b0 * y;
+                t[(i, start + 1)] = b0 * x + a0 * y;
+            }
+        }
+        start += size;
+    }
+    // T = M R^{-1}: T R = M, i.e. R^T T^T = M^T, solved in place on the transposed view.
+    faer::linalg::triangular_solve::solve_lower_triangular_in_place(
+        r.transpose(),
+        t.as_mut().transpose_mut(),
+        par,
+    );
+    // Exact zeros below the diagonal blocks (the solve leaves zeros there up to the sign).
+    let mut start = 0;
+    for &size in &sizes {
         for j in start..start + size {
             for i in start + size..n {
-                worst = worst.max(t[(i, j)].abs());
                 t[(i, j)] = 0.0;
             }
         }
@@ -162,20 +312,34 @@ pub fn real_schur_from_eigenvectors(a: &Mat<f64>, tol: f64) -> Option<RealSchur>
         }
         start += size;
     }
-    if worst.is_nan() || worst > tol * scale {
+    let schur = RealSchur {
+        T: t,
+        q: OnceLock::new(),
+        householder: Some(qr),
+    };
+    // The residual A Q w - Q T w on two pseudo-random vectors.
+    let mut seed = 0x9e37_79b9_7f4a_7c15u64;
+    let w = Mat::from_fn(n, 2, |_, _| {
+        seed = seed
+            .wrapping_mul(6364136223846793005)
+            .wrapping_add(1442695040888963407);
+        ((seed >> 11) as f64 / (1u64 << 53) as f64) - 0.5
+    });
+    let qw = schur.q_mul(&w);
+    let res = a * &qw - schur.q_mul(&(&schur.T * &w));
+    let rms = a.norm_l2() / (n as f64).sqrt();
+    let ratio = res.norm_l2() / w.norm_l2();
+    if !(ratio.is_finite() && schur.T.norm_max().is_finite()) || ratio > tol * rms {
         return None;
     }
-    Some(RealSchur { Q: q, T: t })
+    Some(schur)
 }
 
 /// The real Schur form by nalgebra's Hessenberg reduction and Francis double-shift QR.
 pub fn real_schur_francis(a: &Mat<f64>) -> Result<RealSchur, ReductionError> {
     let n = a.nrows();
     if n == 0 {
-        return Ok(RealSchur {
-            Q: Mat::zeros(0, 0),
-            T: Mat::zeros(0, 0),
-        });
+        return Ok(RealSchur::new(Mat::zeros(0, 0), Mat::zeros(0, 0)));
     }
     let m = nalgebra::DMatrix::from_fn(n, n, |i, j| a[(i, j)]);
     let schur = nalgebra::linalg::Schur::try_new(m, f64::EPSILON, 100 * n.max(10))
@@ -202,7 +366,7 @@ pub fn real_schur_francis(a: &Mat<f64>) -> Result<RealSchur, ReductionError> {
             k += 1;
         }
     }
-    Ok(RealSchur { Q: q, T: t })
+    Ok(RealSchur::new(q, t))
 }
 
 #[cfg(test)]
@@ -221,9 +385,9 @@ mod tests {
         });
         let s =
             real_schur_from_eigenvectors(&a, 1e-11).expect("a random matrix has a good eigenbasis");
-        let r = &s.Q * &s.T * s.Q.transpose() - &a;
+        let r = s.q() * &s.T * s.q().transpose() - &a;
         assert!(r.norm_max() < 1e-11 * a.norm_max(), "{}", r.norm_max());
-        let qtq = s.Q.transpose() * &s.Q - Mat::<f64>::identity(n, n);
+        let qtq = s.q().transpose() * s.q() - Mat::<f64>::identity(n, n);
         assert!(qtq.norm_max() < 1e-13);
         // A Jordan block has no eigenbasis; faer's computed eigenvectors are those of a nearby
         // matrix, so the route may still succeed, but only with a small backward error.
@@ -237,11 +401,11 @@ mod tests {
             }
         });
         if let Some(s) = real_schur_from_eigenvectors(&j, 1e-11) {
-            let r = &s.Q * &s.T * s.Q.transpose() - &j;
+            let r = s.q() * &s.T * s.q().transpose() - &j;
             assert!(r.norm_max() < 1e-10, "{}", r.norm_max());
         }
         let s = real_schur(&j).unwrap();
-        assert!((&s.Q * &s.T * s.Q.transpose() - &j).norm_max() < 1e-12);
+        assert!((s.q() * &s.T * s.q().transpose() - &j).norm_max() < 1e-12);
     }
 
     #[test]
@@ -251,9 +415,9 @@ mod tests {
             ((i * 7 + j * 3) % 5) as f64 - 2.0 + if i == j { -1.0 } else { 0.0 }
         });
         let s = real_schur(&a).unwrap();
-        let r = &s.Q * &s.T * s.Q.transpose() - &a;
+        let r = s.q() * &s.T * s.q().transpose() - &a;
         assert!(r.norm_max() < 1e-12 * a.norm_max());
-        let qtq = s.Q.transpose() * &s.Q - Mat::<f64>::identity(n, n);
+        let qtq = s.q().transpose() * s.q() - Mat::<f64>::identity(n, n);
         assert!(qtq.norm_max() < 1e-13);
         for i in 0..n {
             for j in 0..i.saturating_sub(1) {

@@ -456,7 +456,7 @@ impl SmallBalance {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::reduction::balanced::{projections, sorted_svd};
+    use crate::reduction::balanced::{project, sorted_svd};
     use crate::reduction::lyapunov::gramian_factors;
     use crate::reduction::schur::real_schur;
     use faer::c64;
@@ -491,14 +491,7 @@ mod tests {
         let schur = real_schur(&sys.A).unwrap();
         let f = gramian_factors(&schur, &sys.B, &sys.C).unwrap();
         let svd = sorted_svd(&f.product).unwrap();
-        let (tl, tr) = projections(&f.lo, &f.lc, &svd, r);
-        let tlt = tl.transpose();
-        let red = StateSpace {
-            A: tlt * &sys.A * &tr,
-            B: tlt * &sys.B,
-            C: &sys.C * &tr,
-            D: sys.D.clone(),
-        };
+        let red = project(&schur, &f, &svd, r, &sys.D);
         let hsv = (0..sys.order())
             .map(|i| {
                 let s = f.product.singular_values().unwrap();
