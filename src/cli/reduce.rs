@@ -20,7 +20,8 @@ use anyhow::Context;
 use cauer::number::{format_f64, Rational};
 use cauer::poly::RationalFunction;
 use cauer::reduction::lradi::{reduce_sparse, AdiOptions};
-use cauer::reduction::sparse::{parse_matrix_market, SparseMatrix, SparseStateSpace};
+use cauer::reduction::sparse::SparseStateSpace;
+use cauer::reduction::ss_file::{load_model, parse_ss_file, LoadedModel};
 use cauer::reduction::{
     reduce_exact_function, reduce_report, MeasureOptions, OrderChoice, ReduceOptions,
     ReducedFunction, ReductionError, ReductionMethod, StateSpace,
@@ -71,146 +72,6 @@ pub struct ReduceArgs {
     /// Print one JSON document instead of text.
     #[arg(long)]
     pub json: bool,
-}
-
-/// The `A` entry of a state-space file: dense rows, sparse triplets or a Matrix Market file.
-#[derive(Debug, Clone, PartialEq)]
-pub enum AInput {
-    /// Row-major nested arrays.
-    Dense(Vec<Vec<f64>>),
-    /// `{"n": N, "triplets": [[i, j, v], ..]}`.
-    Triplets {
-        /// The order.
-        n: usize,
-        /// The entries.
-        triplets: Vec<(usize, usize, f64)>,
-    },
-    /// A Matrix Market file name, relative to the JSON file.
-    File(String),
-}
-
-impl<'de> serde::Deserialize<'de> for AInput {
-    fn deserialize<D: serde::Deserializer<'de>>(d: D) -> Result<Self, D::Error> {
-        struct V;
-        impl<'de> serde::de::Visitor<'de> for V {
-            type Value = AInput;
-            fn expecting(&self, f: &mut std::fmt::Formatter) -> std::fmt::Result {
-                write!(
-                    f,
-                    "rows of numbers, {{\"n\": N, \"triplets\": [[i, j, v], ..]}} or a Matrix Market file name"
-                )
-            }
-            fn visit_str<E: serde::de::Error>(self, v: &str) -> Result<AInput, E> {
-                Ok(AInput::File(v.to_string()))
-            }
-            fn visit_seq<S: serde::de::SeqAccess<'de>>(
-                self,
-                mut seq: S,
-            ) -> Result<AInput, S::Error> {
-                let mut rows = Vec::new();
-                while let Some(r) = seq.next_element::<Vec<f64>>()? {
-                    rows.push(r);
-                }
-                Ok(AInput::Dense(rows))
-            }
-            fn visit_map<M: serde::de::MapAccess<'de>>(
-                self,
-                mut map: M,
-            ) -> Result<AInput, M::Error> {
-                let (mut n, mut triplets) = (None, None);
-                while let Some(key) = map.next_key::<String>()? {
-                    match key.as_str() {
-                        "n" => n = Some(map.next_value::<usize>()?),
-                        "triplets" => {
-                            triplets = Some(map.next_value::<Vec<(usize, usize, f64)>>()?)
-                        }
-                        _ => {
-                            map.next_value::<serde::de::IgnoredAny>()?;
-                        }
-                    }
-                }
-                Ok(AInput::Triplets {
-                    n: n.ok_or_else(|| serde::de::Error::missing_field("n"))?,
-                    triplets: triplets
-                        .ok_or_else(|| serde::de::Error::missing_field("triplets"))?,
-                })
-            }
-        }
-        d.deserialize_any(V)
-    }
-}
-
-/// A `--ss` file.
-#[derive(serde::Deserialize)]
-#[allow(non_snake_case)]
-pub struct SsFile {
-    /// The state matrix.
-    pub A: AInput,
-    /// Input matrix rows.
-    pub B: Vec<Vec<f64>>,
-    /// Output matrix rows.
-    pub C: Vec<Vec<f64>>,
-    /// Feedthrough rows.
-    pub D: Vec<Vec<f64>>,
-}
-
-/// A model read from a `--ss` file.
-pub enum LoadedModel {
-    /// Dense `A`.
-    Dense(StateSpace),
-    /// Sparse `A`.
-    Sparse(SparseStateSpace),
-}
-
-fn rows_to_mat(
-    what: &'static str,
-    rows: &[Vec<f64>],
-    ncols: usize,
-) -> Result<faer::Mat<f64>, ReductionError> {
-    let nc = rows.first().map_or(ncols, |r| r.len());
-    if let Some(bad) = rows.iter().find(|r| r.len() != nc) {
-        return Err(ReductionError::DimensionMismatch {
-            what,
-            expected: (rows.len(), nc),
-            found: (rows.len(), bad.len()),
-        });
-    }
-    Ok(faer::Mat::from_fn(rows.len(), nc, |i, j| rows[i][j]))
-}
-
-/// Builds the model of a parsed `--ss` file; `read` gives the text of a Matrix Market file
-/// named in it (the caller resolves it relative to the JSON file).
-pub fn load_model(
-    f: &SsFile,
-    read: &dyn Fn(&str) -> anyhow::Result<String>,
-) -> anyhow::Result<LoadedModel> {
-    let sparse = match &f.A {
-        AInput::Dense(rows) => {
-            if let Some(bad) = rows.iter().find(|r| r.len() != rows.len()) {
-                return Err(ReductionError::DimensionMismatch {
-                    what: "A",
-                    expected: (rows.len(), rows.len()),
-                    found: (rows.len(), bad.len()),
-                }
-                .into());
-            }
-            return Ok(LoadedModel::Dense(StateSpace::from_rows(
-                rows, &f.B, &f.C, &f.D,
-            )?));
-        }
-        AInput::Triplets { n, triplets } => SparseMatrix::from_triplets(*n, triplets.clone())?,
-        AInput::File(name) => {
-            let text = read(name)?;
-            parse_matrix_market(&text).with_context(|| format!("in {name}"))?
-        }
-    };
-    let n = sparse.n;
-    let b = rows_to_mat("B", &f.B, 0)?;
-    let d = rows_to_mat("D", &f.D, b.ncols())?;
-    let c = rows_to_mat("C", &f.C, n)?;
-    Ok(LoadedModel::Sparse(SparseStateSpace::new(
-        &sparse, b, c, d,
-    )?))
 }
 
 /// The library options from the flags.
@@ -420,7 +281,7 @@ pub fn run(args: &ReduceArgs) -> anyhow::Result<()> {
     let v = if let Some(path) = &args.ss {
         let text = std::fs::read_to_string(path)
             .with_context(|| format!("cannot read {}", path.display()))?;
-        let f: SsFile = serde_json::from_str(text.strip_prefix('\u{feff}').unwrap_or(&text))
+        let f = parse_ss_file(&text)
             .with_context(|| format!("{} is not a state-space JSON file", path.display()))?;
         let dir = path.parent().map(Path::to_path_buf).unwrap_or_default();
         let read = |name: &str| -> anyhow::Result<String> {
@@ -478,7 +339,7 @@ mod tests {
     fn state_space_file_is_reduced_with_all_fields() {
         let text = r#"{"A": [[-1, 0, 0], [0, -2, 0], [0, 0, -30]], "B": [[1], [1], [1]],
                        "C": [[1, 1, 0.01]], "D": [[0.5]]}"#;
-        let f: SsFile = serde_json::from_str(text).unwrap();
+        let f = parse_ss_file(text).unwrap();
         let no_files = |_: &str| -> anyhow::Result<String> { anyhow::bail!("no files") };
         let LoadedModel::Dense(sys) = load_model(&f, &no_files).unwrap() else {
             panic!("a dense A")
@@ -520,7 +381,7 @@ mod tests {
     fn sparse_inputs_triplets_and_matrix_market() {
         let text = r#"{"A": {"n": 3, "triplets": [[0, 0, -1], [1, 1, -2], [2, 2, -30], [0, 1, 0.5]]},
                        "B": [[1], [1], [1]], "C": [[1, 1, 0.01]], "D": [[0.5]]}"#;
-        let f: SsFile = serde_json::from_str(text).unwrap();
+        let f = parse_ss_file(text).unwrap();
         let no_files = |_: &str| -> anyhow::Result<String> { anyhow::bail!("no files") };
         let LoadedModel::Sparse(sys) = load_model(&f, &no_files).unwrap() else {
             panic!("a sparse A")
@@ -530,7 +391,7 @@ mod tests {
         assert_eq!(v["route"], "sparse-lradi");
         assert_eq!(v["A"].as_array().unwrap().len(), 2);
         let text = r#"{"A": "a.mtx", "B": [[1], [0]], "C": [[1, 0]], "D": [[0]]}"#;
-        let f: SsFile = serde_json::from_str(text).unwrap();
+        let f = parse_ss_file(text).unwrap();
         let mtx = |name: &str| -> anyhow::Result<String> {
             assert_eq!(name, "a.mtx");
             Ok(
@@ -544,11 +405,11 @@ mod tests {
         ));
         // Bad sparse input: an index outside the matrix, a non-square dense A.
         let text = r#"{"A": {"n": 2, "triplets": [[0, 2, 1]]}, "B": [[1], [0]], "C": [[1, 0]], "D": [[0]]}"#;
-        let f: SsFile = serde_json::from_str(text).unwrap();
+        let f = parse_ss_file(text).unwrap();
         let e = load_model(&f, &no_files).err().unwrap();
         assert!(e.to_string().contains("outside the 2x2 matrix"), "{e}");
         let text = r#"{"A": [[-1, 0], [0, -2, 3]], "B": [[1], [0]], "C": [[1, 0]], "D": [[0]]}"#;
-        let f: SsFile = serde_json::from_str(text).unwrap();
+        let f = parse_ss_file(text).unwrap();
         let e = load_model(&f, &no_files).err().unwrap();
         assert!(e.to_string().contains("A has shape"), "{e}");
     }

@@ -283,6 +283,25 @@ pub fn hammarling(S: &Mat<f64>, R: &Mat<f64>) -> Result<Mat<f64>, ReductionError
                 } else {
                     1
                 };
+                if p == 1 && q == 1 {
+                    // One unknown: (shat + s_jj) v = f.
+                    let d = shat[0] + s[jb * n + jb];
+                    if d.abs() <= f64::EPSILON * scale * 1e-3 {
+                        return Err(ReductionError::SingularEquation { pivot: d.abs() });
+                    }
+                    let val = f[jb - o] / d;
+                    v[k * n + jb] = val;
+                    if val != 0.0 {
+                        let start = jb + 1 - o;
+                        let frow = &mut f[start..m];
+                        let srow_tail = &s[jb * n + o + start..jb * n + n];
+                        for (fv, sv) in frow.iter_mut().zip(srow_tail) {
+                            *fv -= val * sv;
+                        }
+                    }
+                    jb += 1;
+                    continue;
+                }
                 let dim = p * q;
                 let mut mat = [0.0; 16];
                 let mut rhs = [0.0; 4];
@@ -355,12 +374,12 @@ pub fn hammarling(S: &Mat<f64>, R: &Mat<f64>) -> Result<Mat<f64>, ReductionError
                 let rd = r[row + o + d];
                 let rho = rd.hypot(yd);
                 let (c, sn) = (rd / rho, yd / rho);
+                // (r, y) <- (c r + sn y, c y - sn r) on the row tails, by faer's SIMD rotation.
                 let rrow = &mut r[row + o + d..row + n];
-                for (a, b) in rrow.iter_mut().zip(yrow[d..].iter_mut()) {
-                    let (x, z) = (*a, *b);
-                    *a = c * x + sn * z;
-                    *b = c * z - sn * x;
-                }
+                faer::linalg::jacobi::JacobiRotation { c, s: -sn }.apply_on_the_left_in_place((
+                    faer::RowMut::from_slice_mut(rrow),
+                    faer::RowMut::from_slice_mut(&mut yrow[d..]),
+                ));
             }
         }
     }

@@ -72,6 +72,7 @@ pub mod schur;
 pub mod sign;
 mod small;
 pub mod sparse;
+pub mod ss_file;
 pub mod state_space;
 pub mod sylvester;
 
