@@ -11,8 +11,9 @@
 //!   declines: nalgebra's `Schur` (Hessenberg reduction and Francis double-shift QR, unblocked),
 //!   cleaned so that entries below the first subdiagonal are zero and subdiagonal entries
 //!   negligible against their diagonal neighbours (LAPACK's deflation test) are zero;
-//! - larger matrices: an orthonormal basis of faer's eigenvectors (fast, blocked), with
-//!   `T = Q^T A Q` formed explicitly and its accuracy checked
+//! - larger matrices: an orthonormal basis `Q` of faer's eigenvectors `V = Q R` (fast,
+//!   blocked), `T = R L R^{-1}` from the block-diagonal eigenvalue matrix `L`, `Q` kept as
+//!   Householder factors, and the residual `A Q - Q T` checked
 //!   ([`real_schur_from_eigenvectors`]); nalgebra's unblocked QR is far too slow at n = 800.
 //!
 //! # References
@@ -185,8 +186,9 @@ pub fn blocks_of(t: &Mat<f64>) -> Vec<(usize, usize)> {
 }
 
 /// From this order on, [`real_schur`] first tries [`real_schur_from_eigenvectors`] (measured
-/// crossover with nalgebra's unblocked QR in release builds: between 50 and 200).
-pub const EIGENVECTOR_SCHUR_MIN_ORDER: usize = 160;
+/// crossover with nalgebra's unblocked QR in release builds, by instruction counts: nalgebra is
+/// cheaper at n = 50, 4.3 M against 6 M instructions, and dearer at n = 100, 27 M against 20 M).
+pub const EIGENVECTOR_SCHUR_MIN_ORDER: usize = 80;
 
 /// Computes the real Schur form of a square matrix.
 ///
@@ -230,12 +232,13 @@ pub fn real_schur_from_eigenvectors(a: &Mat<f64>, tol: f64) -> Option<RealSchur>
     let mut v = Mat::<f64>::zeros(n, n);
     let mut s_re = faer::diag::Diag::<f64>::zeros(n);
     let mut s_im = faer::diag::Diag::<f64>::zeros(n);
+    let params: faer::Spec<faer::linalg::evd::EvdParams, f64> = Default::default();
     let req = evd_scratch::<f64>(
         n,
         ComputeEigenvectors::No,
         ComputeEigenvectors::Yes,
         par,
-        Default::default(),
+        params,
     );
     evd_real(
         a.as_ref(),
@@ -245,7 +248,7 @@ pub fn real_schur_from_eigenvectors(a: &Mat<f64>, tol: f64) -> Option<RealSchur>
         Some(v.as_mut()),
         par,
         MemStack::new(&mut MemBuffer::new(req)),
-        Default::default(),
+        params,
     )
     .ok()?;
     let (re, im) = (s_re.column_vector(), s_im.column_vector());
