@@ -219,30 +219,24 @@ pub(crate) fn project(
     let n = f.ro.nrows();
     let wr = Mat::from_fn(n, r, |i, j| svd.w[(i, j)] / svd.s[j].sqrt());
     let zr = Mat::from_fn(n, r, |i, j| svd.v[(i, j)] / svd.s[j].sqrt());
-    let mut tl = Mat::<f64>::zeros(n, r);
-    let mut tr = Mat::<f64>::zeros(n, r);
-    matmul(
-        tl.as_mut(),
-        BlockStructure::Rectangular,
-        faer::Accum::Replace,
-        f.ro.transpose(),
-        BlockStructure::TriangularLower,
-        wr.as_ref(),
-        BlockStructure::Rectangular,
-        1.0,
-        faer::Par::Seq,
-    );
-    matmul(
-        tr.as_mut(),
-        BlockStructure::Rectangular,
-        faer::Accum::Replace,
-        f.sc.as_ref(),
-        BlockStructure::TriangularUpper,
-        zr.as_ref(),
-        BlockStructure::Rectangular,
-        1.0,
-        faer::Par::Seq,
-    );
+    // A triangular factor times a full n x r block.
+    let tri_mul = |tri: faer::MatRef<'_, f64>, structure: BlockStructure, x: &Mat<f64>| {
+        let mut out = Mat::<f64>::zeros(n, r);
+        matmul(
+            out.as_mut(),
+            BlockStructure::Rectangular,
+            faer::Accum::Replace,
+            tri,
+            structure,
+            x.as_ref(),
+            BlockStructure::Rectangular,
+            1.0,
+            faer::Par::Seq,
+        );
+        out
+    };
+    let tl = tri_mul(f.ro.transpose(), BlockStructure::TriangularLower, &wr);
+    let tr = tri_mul(f.sc.as_ref(), BlockStructure::TriangularUpper, &zr);
     let tlt = tl.transpose();
     StateSpace {
         A: tlt * (&schur.T * &tr),

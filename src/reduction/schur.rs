@@ -132,40 +132,34 @@ fn apply_householder(h: &Qr<f64>, x: &mut Mat<f64>, transpose: bool) {
     use faer::dyn_stack::{MemBuffer, MemStack};
     use faer::linalg::householder as hh;
     let (basis, coeff) = (h.Q_basis(), h.Q_coeff());
-    let req = if transpose {
-        hh::apply_block_householder_sequence_transpose_on_the_left_in_place_scratch::<f64>(
-            basis.nrows(),
-            coeff.nrows(),
-            x.ncols(),
-        )
+    type Apply = fn(
+        faer::MatRef<'_, f64>,
+        faer::MatRef<'_, f64>,
+        faer::Conj,
+        faer::MatMut<'_, f64>,
+        faer::Par,
+        &mut MemStack,
+    );
+    let apply: Apply = if transpose {
+        hh::apply_block_householder_sequence_transpose_on_the_left_in_place_with_conj::<f64>
     } else {
-        hh::apply_block_householder_sequence_on_the_left_in_place_scratch::<f64>(
-            basis.nrows(),
-            coeff.nrows(),
-            x.ncols(),
-        )
+        hh::apply_block_householder_sequence_on_the_left_in_place_with_conj::<f64>
     };
+    // Both directions need the same workspace (a block-size x ncols temporary).
+    let req = hh::apply_block_householder_sequence_on_the_left_in_place_scratch::<f64>(
+        basis.nrows(),
+        coeff.nrows(),
+        x.ncols(),
+    );
     let mut buf = MemBuffer::new(req);
-    let stack = MemStack::new(&mut buf);
-    if transpose {
-        hh::apply_block_householder_sequence_transpose_on_the_left_in_place_with_conj(
-            basis,
-            coeff,
-            faer::Conj::No,
-            x.as_mut(),
-            faer::Par::Seq,
-            stack,
-        );
-    } else {
-        hh::apply_block_householder_sequence_on_the_left_in_place_with_conj(
-            basis,
-            coeff,
-            faer::Conj::No,
-            x.as_mut(),
-            faer::Par::Seq,
-            stack,
-        );
-    }
+    apply(
+        basis,
+        coeff,
+        faer::Conj::No,
+        x.as_mut(),
+        faer::Par::Seq,
+        MemStack::new(&mut buf),
+    );
 }
 
 /// The diagonal blocks `(start, size)` of an upper quasi-triangular matrix.
