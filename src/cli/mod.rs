@@ -12,6 +12,7 @@ mod bondgraph;
 mod common;
 mod draw;
 mod fit;
+mod memory;
 mod passivity;
 mod realize;
 mod reduce;
@@ -70,6 +71,8 @@ const STACK_BYTES: usize = 64 << 20;
 
 /// Runs the command line and returns the process exit code.
 pub fn main() -> ExitCode {
+    // The allocator's defaults stay where glibc refuses a setting.
+    let _ = memory::tune();
     // A command that still uses `println!` panics when stdout is closed; that is a normal end
     // too (the commands themselves write through `common::write_stdout`).
     let default_hook = std::panic::take_hook();
