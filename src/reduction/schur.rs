@@ -15,6 +15,8 @@
 //!   blocked), `T = R L R^{-1}` from the block-diagonal eigenvalue matrix `L`, `Q` kept as
 //!   Householder factors, and the residual `A Q - Q T` checked
 //!   ([`real_schur_from_eigenvectors`]); nalgebra's unblocked QR is far too slow at n = 800.
+//!   From order 150 to 299 faer's multishift QR runs with 12 shifts and a deflation window of
+//!   16 instead of its defaults (32 and about `n / log2 n`), measured faster at order 200.
 //!
 //! # References
 //! - G. H. Golub, C. F. Van Loan, "Matrix Computations", 4th ed., section 7.5 (the practical QR
@@ -226,7 +228,7 @@ pub fn real_schur_from_eigenvectors(a: &Mat<f64>, tol: f64) -> Option<RealSchur>
     let mut v = Mat::<f64>::zeros(n, n);
     let mut s_re = faer::diag::Diag::<f64>::zeros(n);
     let mut s_im = faer::diag::Diag::<f64>::zeros(n);
-    let params: faer::Spec<faer::linalg::evd::EvdParams, f64> = Default::default();
+    let params: faer::Spec<faer::linalg::evd::EvdParams, f64> = evd_params().into();
     let req = evd_scratch::<f64>(
         n,
         ComputeEigenvectors::No,
@@ -332,6 +334,52 @@ pub fn real_schur_from_eigenvectors(a: &Mat<f64>, tol: f64) -> Option<RealSchur>
     Some(schur)
 }
 
+/// From order [`SMALL_SHIFTS_MIN_ORDER`] up to (not including) this one the multishift QR uses
+/// [`SMALL_SHIFTS`] shifts and a deflation window of [`SMALL_WINDOW`]; elsewhere faer's defaults
+/// (which below 150 are already 12 shifts or fewer).
+pub const SMALL_SHIFTS_MAX_ORDER: usize = 300;
+
+/// See [`SMALL_SHIFTS_MAX_ORDER`].
+pub const SMALL_SHIFTS_MIN_ORDER: usize = 150;
+
+/// Shifts per multishift QR sweep below [`SMALL_SHIFTS_MAX_ORDER`] (faer's default is 32 from
+/// order 150, LAPACK's `iparmq` about `n / log2 n`).
+pub const SMALL_SHIFTS: usize = 12;
+
+/// The aggressive early deflation window below [`SMALL_SHIFTS_MAX_ORDER`].
+pub const SMALL_WINDOW: usize = 16;
+
+extern "C" fn shift_count(n: usize, active: usize) -> usize {
+    if (SMALL_SHIFTS_MIN_ORDER..SMALL_SHIFTS_MAX_ORDER).contains(&n) {
+        SMALL_SHIFTS
+    } else {
+        (DEFAULT_SCHUR.recommended_shift_count)(n, active)
+    }
+}
+
+extern "C" fn deflation_window(n: usize, active: usize) -> usize {
+    if (SMALL_SHIFTS_MIN_ORDER..SMALL_SHIFTS_MAX_ORDER).contains(&n) {
+        SMALL_WINDOW
+    } else {
+        (DEFAULT_SCHUR.recommended_deflation_window)(n, active)
+    }
+}
+
+/// faer's default Schur parameters (the fallback of the two functions above).
+static DEFAULT_SCHUR: std::sync::LazyLock<faer::linalg::evd::schur::SchurParams> =
+    std::sync::LazyLock::new(|| <faer::linalg::evd::schur::SchurParams as faer::Auto<f64>>::auto());
+
+/// faer's eigensolver parameters with fewer shifts for orders 150 to 300: measured on the
+/// bench systems of order 200 (`benches/reduce_vs_slycot.py`), the eigendecomposition takes
+/// about 10 % less time with 12 shifts and a window of 16 than with faer's 32 and 26, while at
+/// order 400 and 800 the defaults are as fast as any setting tried.
+fn evd_params() -> faer::linalg::evd::EvdParams {
+    let mut p = <faer::linalg::evd::EvdParams as faer::Auto<f64>>::auto();
+    p.schur.recommended_shift_count = shift_count;
+    p.schur.recommended_deflation_window = deflation_window;
+    p
+}
+
 /// The real Schur form by nalgebra's Hessenberg reduction and Francis double-shift QR.
 pub fn real_schur_francis(a: &Mat<f64>) -> Result<RealSchur, ReductionError> {
     let n = a.nrows();
@@ -403,6 +451,41 @@ mod tests {
         }
         let s = real_schur(&j).unwrap();
         assert!((s.q() * &s.T * s.q().transpose() - &j).norm_max() < 1e-12);
+    }
+
+    /// The tuned shift counts apply from order 150 to 299 only, and the route they tune still
+    /// reconstructs a random matrix of order 200 to rounding.
+    #[test]
+    fn fewer_shifts_in_the_tuned_range_only() {
+        let p = evd_params();
+        let default = &*DEFAULT_SCHUR;
+        assert_eq!((p.schur.recommended_shift_count)(200, 200), SMALL_SHIFTS);
+        assert_eq!(
+            (p.schur.recommended_deflation_window)(200, 200),
+            SMALL_WINDOW
+        );
+        for n in [100, 149, 300, 800] {
+            assert_eq!(
+                (p.schur.recommended_shift_count)(n, n),
+                (default.recommended_shift_count)(n, n)
+            );
+            assert_eq!(
+                (p.schur.recommended_deflation_window)(n, n),
+                (default.recommended_deflation_window)(n, n)
+            );
+        }
+        assert_ne!((default.recommended_shift_count)(200, 200), SMALL_SHIFTS);
+        let n = 200;
+        let mut seed = 11u64;
+        let a = Mat::from_fn(n, n, |_, _| {
+            seed = seed
+                .wrapping_mul(6364136223846793005)
+                .wrapping_add(1442695040888963407);
+            ((seed >> 11) as f64 / (1u64 << 53) as f64) - 0.5
+        });
+        let s = real_schur_from_eigenvectors(&a, 1e-11).expect("a good eigenbasis");
+        let r = s.q() * &s.T * s.q().transpose() - &a;
+        assert!(r.norm_max() < 1e-11 * a.norm_max(), "{}", r.norm_max());
     }
 
     #[test]
