@@ -98,14 +98,24 @@ pub struct BalancedTruncation {
 
 /// The Hankel singular values of a stable system, descending.
 pub fn hankel_singular_values(sys: &StateSpace) -> Result<Vec<f64>, ReductionError> {
+    hankel_singular_values_with(sys, None)
+}
+
+/// [`hankel_singular_values`] on a given Schur form of `sys.A` (computed when `None`).
+pub(crate) fn hankel_singular_values_with(
+    sys: &StateSpace,
+    schur: Option<&super::schur::RealSchur>,
+) -> Result<Vec<f64>, ReductionError> {
     if sys.order() == 0 {
         return Ok(Vec::new());
     }
     if let Some(small) = super::small::balance(sys, false) {
         return Ok(small.hsv);
     }
-    let schur = real_schur(&sys.A)?;
-    let f = gramian_factors(&schur, &sys.B, &sys.C)?;
+    let f = match schur {
+        Some(s) => gramian_factors(s, &sys.B, &sys.C)?,
+        None => gramian_factors(&real_schur(&sys.A)?, &sys.B, &sys.C)?,
+    };
     singular_values(&f.product)
 }
 
@@ -299,6 +309,17 @@ pub fn balanced_truncation(
     choice: OrderChoice,
     method: TruncationMethod,
 ) -> Result<BalancedTruncation, ReductionError> {
+    balanced_truncation_with(sys, choice, method, None)
+}
+
+/// [`balanced_truncation`] whose general route uses a given Schur form of `sys.A` (computed
+/// when `None`); the small fast path is tried first either way.
+pub(crate) fn balanced_truncation_with(
+    sys: &StateSpace,
+    choice: OrderChoice,
+    method: TruncationMethod,
+    schur: Option<&super::schur::RealSchur>,
+) -> Result<BalancedTruncation, ReductionError> {
     let n = sys.order();
     if n == 0 {
         let r = choose_order(&[], 0, choice)?;
@@ -334,8 +355,10 @@ pub fn balanced_truncation(
             method,
         });
     }
-    let schur = real_schur(&sys.A)?;
-    balanced_truncation_on(sys, &schur, choice, method)
+    match schur {
+        Some(s) => balanced_truncation_on(sys, s, choice, method),
+        None => balanced_truncation_on(sys, &real_schur(&sys.A)?, choice, method),
+    }
 }
 
 /// Balanced truncation of a stable system given the real Schur form of its `A` (the general

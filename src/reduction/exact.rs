@@ -17,7 +17,7 @@
 //!   counts (unless the stable part alone is reduced, which the numerical decomposition does);
 //! - a strictly Hurwitz denominator is never called marginal or unstable. Its sign being known,
 //!   the numerical eigenvalue test is made per pole, relative to the pole
-//!   (`Re p < -STABILITY_TOL |p|`, [`crate::reduction::lyapunov::with_proven_stability`]) rather
+//!   (`Re p < -STABILITY_TOL |p|`, [`crate::reduction::schur::RealSchur::with_proven_stability`]) rather
 //!   than against the solver's absolute rounding error `64 eps |A|`: `1/((s + 1e-8)(s + 1e8))`,
 //!   whose slow pole is below that absolute margin (`1.4e-6`), is reduced, and its order-1 model
 //!   keeps the dominant pole `-1e-8`. When even the relative test cannot tell a computed pole
@@ -30,7 +30,7 @@
 //! test alone decides, as for a state-space input.
 
 use super::ReductionError;
-use super::{reduce_transfer_function, MeasureOptions, ReduceOptions, ReducedFunction};
+use super::{MeasureOptions, ReduceOptions, ReducedFunction};
 use crate::limits::{LimitExceeded, MAX_POLE_MULTIPLICITY};
 use crate::number::Rational;
 use crate::passivity::routh::{hurwitz_test, HurwitzClass};
@@ -173,11 +173,8 @@ pub fn reduce_exact_function(
     let gf = g.map_f64();
     // Proven stable exactly: the f64 test of each pole is relative to the pole (a slow pole
     // beside a fast one is not refused for the fast one's scale).
-    let reduced = if stability.is_stable() {
-        super::lyapunov::with_proven_stability(|| reduce_transfer_function(&gf, opts, measure))
-    } else {
-        reduce_transfer_function(&gf, opts, measure)
-    };
+    let reduced =
+        super::reduce::reduce_transfer_function_with(&gf, opts, measure, stability.is_stable());
     match reduced {
         Err(ReductionError::MarginallyStable { re, im } | ReductionError::Unstable { re, im })
             if stability.is_stable() =>

@@ -54,42 +54,26 @@ pub const STABILITY_TOL: f64 = 1e-10;
 /// least the absolute error `64 eps |A|` of a backward-stable eigenvalue solver. The test is per
 /// pole: in `1/((s+1)(s+1e10))` the pole `-1` is far from the axis although `|A| = 1e10`.
 ///
-/// Inside [`with_proven_stability`] (the exact Routh-Hurwitz test has shown every pole to be in
-/// the open left half plane) only the relative margin applies: the absolute term guards the sign
-/// of an eigenvalue that rounding could move across the axis, and that sign is known. So
-/// `1/((s+1e-8)(s+1e8))`, whose pole `-1e-8` is below `64 eps 1e8 = 1.4e-6`, is reduced.
-pub fn stability_margin(modulus: f64, scale: f64) -> f64 {
-    if PROVEN_STABLE.with(std::cell::Cell::get) {
+/// When `proven_stable` (the exact Routh-Hurwitz test has shown every pole to be in the open
+/// left half plane, [`RealSchur::with_proven_stability`]) only the relative margin applies: the
+/// absolute term guards the sign of an eigenvalue that rounding could move across the axis, and
+/// that sign is known. So `1/((s+1e-8)(s+1e8))`, whose pole `-1e-8` is below
+/// `64 eps 1e8 = 1.4e-6`, is reduced.
+pub fn stability_margin(modulus: f64, scale: f64, proven_stable: bool) -> f64 {
+    if proven_stable {
         STABILITY_TOL * modulus
     } else {
         (STABILITY_TOL * modulus).max(64.0 * f64::EPSILON * scale)
     }
 }
 
-thread_local! {
-    /// Whether the system being reduced on this thread was proven stable exactly.
-    static PROVEN_STABLE: std::cell::Cell<bool> = const { std::cell::Cell::new(false) };
-}
-
-/// Runs `f` with the per-pole relative stability margin of [`stability_margin`], for a system
-/// whose exact denominator the Routh-Hurwitz test has proven stable (the margin is restored
-/// afterwards, also when `f` unwinds).
-pub(crate) fn with_proven_stability<T>(f: impl FnOnce() -> T) -> T {
-    struct Restore(bool);
-    impl Drop for Restore {
-        fn drop(&mut self) {
-            PROVEN_STABLE.with(|c| c.set(self.0));
-        }
-    }
-    let _restore = Restore(PROVEN_STABLE.with(|c| c.replace(true)));
-    f()
-}
-
 /// Checks that all eigenvalues of a Schur form lie in the open left half plane.
+/// The margin is that of [`stability_margin`], relative only for a form marked
+/// [`RealSchur::with_proven_stability`].
 pub fn check_stable(schur: &RealSchur) -> Result<(), ReductionError> {
     let scale = schur.T.norm_max().max(1.0);
     for (re, im) in schur.eigenvalues() {
-        let margin = stability_margin(re.hypot(im), scale);
+        let margin = stability_margin(re.hypot(im), scale, schur.proven_stable());
         if re > margin {
             return Err(ReductionError::Unstable { re, im });
         }
@@ -138,6 +122,16 @@ pub fn solve_lyapunov_schur(schur: &RealSchur, W: &Mat<f64>) -> Result<Mat<f64>,
 /// any k x n matrix.
 #[allow(non_snake_case)]
 pub fn hammarling(S: &Mat<f64>, R: &Mat<f64>) -> Result<Mat<f64>, ReductionError> {
+    hammarling_with(S, R, false)
+}
+
+/// [`hammarling`] with the stability margin of [`stability_margin`] for `proven_stable`.
+#[allow(non_snake_case)]
+pub(crate) fn hammarling_with(
+    S: &Mat<f64>,
+    R: &Mat<f64>,
+    proven_stable: bool,
+) -> Result<Mat<f64>, ReductionError> {
     let n = S.nrows();
     if R.ncols() != n {
         return Err(ReductionError::DimensionMismatch {
@@ -196,8 +190,8 @@ pub fn hammarling(S: &Mat<f64>, R: &Mat<f64>) -> Result<Mat<f64>, ReductionError
         let (x00, x01, x11);
         if p == 1 {
             let a = sb(0, 0);
-            if a >= -stability_margin(a.abs(), scale) {
-                return Err(stability_error(a, 0.0, scale));
+            if a >= -stability_margin(a.abs(), scale, proven_stable) {
+                return Err(stability_error(a, 0.0, scale, proven_stable));
             }
             x00 = -rn(0, 0) * rn(0, 0) / (2.0 * a);
             x01 = 0.0;
@@ -206,13 +200,14 @@ pub fn hammarling(S: &Mat<f64>, R: &Mat<f64>) -> Result<Mat<f64>, ReductionError
             let (a, b, c, d) = (sb(0, 0), sb(0, 1), sb(1, 0), sb(1, 1));
             let tr = 0.5 * (a + d);
             let modulus = (a * d - b * c).abs().sqrt();
-            if tr >= -stability_margin(modulus, scale) || a * d - b * c <= 0.0 {
+            if tr >= -stability_margin(modulus, scale, proven_stable) || a * d - b * c <= 0.0 {
                 let disc = 0.25 * (a - d) * (a - d) + b * c;
                 let re = if disc >= 0.0 { tr + disc.sqrt() } else { tr };
                 return Err(stability_error(
                     re,
                     if disc < 0.0 { (-disc).sqrt() } else { 0.0 },
                     scale,
+                    proven_stable,
                 ));
             }
             let (r00, r01, r11) = (rn(0, 0), rn(0, 1), rn(1, 1));
@@ -414,8 +409,8 @@ pub fn hammarling(S: &Mat<f64>, R: &Mat<f64>) -> Result<Mat<f64>, ReductionError
     Ok(Mat::from_fn(n, n, |i, j| v[i * n + j]))
 }
 
-fn stability_error(re: f64, im: f64, scale: f64) -> ReductionError {
-    if re > stability_margin(re.hypot(im), scale) {
+fn stability_error(re: f64, im: f64, scale: f64, proven_stable: bool) -> ReductionError {
+    if re > stability_margin(re.hypot(im), scale, proven_stable) {
         ReductionError::Unstable { re, im }
     } else {
         ReductionError::MarginallyStable { re, im }
@@ -453,7 +448,8 @@ impl GramianFactors {
     }
 }
 
-/// Computes [`GramianFactors`] of `(A, B, C)` by Hammarling's method on one Schur form.
+/// Computes [`GramianFactors`] of `(A, B, C)` by Hammarling's method on one Schur form (with
+/// the stability margin of that form, [`check_stable`]).
 #[allow(non_snake_case)]
 pub fn gramian_factors(
     schur: &RealSchur,
@@ -464,10 +460,12 @@ pub fn gramian_factors(
     let t = &schur.T;
     let cu = schur.mul_q(C);
     let ub = schur.qt_mul(B);
-    let ro = hammarling(t, &cu)?;
-    let vc = hammarling(
+    let proven = schur.proven_stable();
+    let ro = hammarling_with(t, &cu, proven)?;
+    let vc = hammarling_with(
         &flip_transpose(t),
         &reverse_columns(&ub.transpose().to_owned()),
+        proven,
     )?;
     let sc = flip_transpose(&vc);
     drop(vc);
@@ -496,6 +494,30 @@ pub fn gramian_factors(
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    /// A pole at -1e-8 beside one at -1e8 is within the solver's rounding error of the axis
+    /// (64 eps 1e8 = 1.4e-6) unless an exact test has proven it stable; the proof travels with
+    /// the Schur form, so another form of the same matrix keeps the rounding margin.
+    #[test]
+    fn a_proven_form_uses_the_relative_margin_only() {
+        let a = Mat::from_fn(2, 2, |i, j| match (i, j) {
+            (0, 0) => -1e-8,
+            (1, 1) => -1e8,
+            _ => 0.0,
+        });
+        let plain = real_schur(&a).unwrap();
+        assert!(!plain.proven_stable());
+        assert!(matches!(
+            check_stable(&plain),
+            Err(ReductionError::MarginallyStable { .. })
+        ));
+        let proven = real_schur(&a).unwrap().with_proven_stability();
+        check_stable(&proven).unwrap();
+        let b = Mat::from_fn(2, 1, |_, _| 1.0);
+        let f = gramian_factors(&proven, &b, &b.transpose().to_owned()).unwrap();
+        assert!(f.product.norm_max().is_finite());
+        assert!(gramian_factors(&plain, &b, &b.transpose().to_owned()).is_err());
+    }
 
     /// A seeded stable random matrix: shifted so that its spectral abscissa is negative.
     pub(crate) fn lcg(seed: &mut u64) -> f64 {

@@ -16,7 +16,7 @@
 //! See the module [`super`].
 
 use super::balanced::{
-    balanced_truncation, balanced_truncation_on, hankel_singular_values, rank_tolerance,
+    balanced_truncation_on, balanced_truncation_with, hankel_singular_values_with, rank_tolerance,
     OrderChoice, TruncationMethod,
 };
 use super::decompose::{default_margin, parallel, stable_decomposition};
@@ -168,6 +168,20 @@ pub fn reduce_report(
     opts: &ReduceOptions,
     measure: &MeasureOptions,
 ) -> Result<ReductionReport, ReductionError> {
+    reduce_report_with(sys, opts, measure, false)
+}
+
+/// [`reduce_report`]; with `proven_stable` (an exact test has proven every pole of `sys` in the
+/// open left half plane) the Schur form of `sys` is marked so
+/// ([`super::schur::RealSchur::with_proven_stability`]) and its stability tests use the per-pole
+/// relative margin. The reduced model's own tests (its passivity, the error system's norm) keep
+/// the rounding margin: its poles were not proven.
+pub(crate) fn reduce_report_with(
+    sys: &StateSpace,
+    opts: &ReduceOptions,
+    measure: &MeasureOptions,
+    proven_stable: bool,
+) -> Result<ReductionReport, ReductionError> {
     if opts.order == OrderChoice::Fixed(0) {
         return Err(ReductionError::ZeroOrder);
     }
@@ -179,6 +193,11 @@ pub fn reduce_report(
     };
     let schur = if stable.order() > 0 {
         let s = real_schur(&stable.A)?;
+        let s = if proven_stable {
+            s.with_proven_stability()
+        } else {
+            s
+        };
         check_stable(&s)?;
         Some(s)
     } else {
@@ -196,7 +215,7 @@ pub fn reduce_report(
                 Some(s) if stable.order() > super::small::SMALL_ORDER => {
                     balanced_truncation_on(&stable, s, opts.order, m)?
                 }
-                _ => balanced_truncation(&stable, opts.order, m)?,
+                _ => balanced_truncation_with(&stable, opts.order, m, schur.as_ref())?,
             };
             (
                 bt.reduced,
@@ -209,7 +228,7 @@ pub fn reduce_report(
             )
         }
         ReductionMethod::PositiveRealBalanced => {
-            let hsv = hankel_singular_values(&stable)?;
+            let hsv = hankel_singular_values_with(&stable, schur.as_ref())?;
             let pr = positive_real_truncation(&stable, opts.order)?;
             if measure.hinf_error {
                 inverse_hinf_error = Some(hinf_norm(
@@ -343,10 +362,20 @@ pub fn reduce_transfer_function(
     opts: &ReduceOptions,
     measure: &MeasureOptions,
 ) -> Result<ReducedFunction, ReductionError> {
+    reduce_transfer_function_with(g, opts, measure, false)
+}
+
+/// [`reduce_transfer_function`] with the margin of [`reduce_report_with`].
+pub(crate) fn reduce_transfer_function_with(
+    g: &RationalFunction<f64>,
+    opts: &ReduceOptions,
+    measure: &MeasureOptions,
+    proven_stable: bool,
+) -> Result<ReducedFunction, ReductionError> {
     let num = g.num().descending();
     let den = g.den().descending();
     let (sys, poly) = StateSpace::from_transfer_function(&num, &den)?;
-    let report = reduce_report(&sys, opts, measure)?;
+    let report = reduce_report_with(&sys, opts, measure, proven_stable)?;
     let (nr, dr) = report.reduced.to_transfer_function()?;
     let num_r = if poly.is_empty() {
         nr

@@ -41,6 +41,9 @@ pub struct RealSchur {
     q: OnceLock<Mat<f64>>,
     /// The Householder factors of `Q` (`Q = H_1 H_2 ... H_n`), when `Q` is not explicit.
     householder: Option<Qr<f64>>,
+    /// Whether an exact test (Routh-Hurwitz on the rational denominator) has proven every
+    /// eigenvalue to lie in the open left half plane; see [`super::lyapunov::stability_margin`].
+    proven_stable: bool,
 }
 
 impl RealSchur {
@@ -51,7 +54,22 @@ impl RealSchur {
             T,
             q: OnceLock::from(Q),
             householder: None,
+            proven_stable: false,
         }
+    }
+
+    /// Records that an exact test has proven every eigenvalue of the matrix to lie in the open
+    /// left half plane: the stability tests on this form then use the per-pole relative margin
+    /// only ([`super::lyapunov::stability_margin`]). Call it only with such a proof (as
+    /// [`crate::reduction::exact`] does after the Routh-Hurwitz test of the denominator).
+    pub fn with_proven_stability(mut self) -> Self {
+        self.proven_stable = true;
+        self
+    }
+
+    /// Whether [`RealSchur::with_proven_stability`] was applied.
+    pub fn proven_stable(&self) -> bool {
+        self.proven_stable
     }
 
     /// The orthogonal factor `Q` (formed from its Householder factors on first use).
@@ -315,6 +333,7 @@ pub fn real_schur_from_eigenvectors(a: &Mat<f64>, tol: f64) -> Option<RealSchur>
         T: t,
         q: OnceLock::new(),
         householder: Some(qr),
+        proven_stable: false,
     };
     // The residual A Q w - Q T w on two pseudo-random vectors.
     let mut seed = 0x9e37_79b9_7f4a_7c15u64;
