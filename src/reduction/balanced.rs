@@ -82,7 +82,9 @@ pub enum OrderChoice {
 pub struct BalancedTruncation {
     /// The reduced model.
     pub reduced: StateSpace,
-    /// All Hankel singular values of the original system, descending.
+    /// All Hankel singular values of the original system, descending; those below the
+    /// numerical rank of the Gramian product (all under `eps sigma_1`) may be reported as the
+    /// bound `|R_22|_F` they cannot exceed (the rank-revealing route of the SVD).
     pub hsv: Vec<f64>,
     /// The chosen order r.
     pub order: usize,
@@ -189,14 +191,113 @@ pub fn error_bound(hsv: &[f64], r: usize) -> f64 {
     2.0 * hsv.iter().skip(r).sum::<f64>()
 }
 
-/// The SVD `L_o^T L_c = W Sigma V^T` with the singular values sorted descending.
+/// The SVD `L_o^T L_c = W Sigma V^T` with the singular values sorted descending. `w` and `v`
+/// hold the leading singular vectors: all `n` of them, or the first `k` (the numerical rank)
+/// when [`sorted_svd`] took the rank-revealing route.
 pub(crate) struct SortedSvd {
     w: Mat<f64>,
     v: Mat<f64>,
     s: Vec<f64>,
 }
 
+/// From this order on [`sorted_svd`] tries the rank-revealing route.
+pub const RANK_REVEALING_MIN_ORDER: usize = 64;
+
+/// The rank-revealing route is taken when the numerical rank is at most this fraction of the
+/// order (below it the pivoted QR saves less than it costs).
+pub const RANK_REVEALING_MAX_FRACTION: f64 = 0.7;
+
+/// The SVD of the Gramian factor product `M` (square, `n x n`), on its numerical range when
+/// that is small.
+///
+/// The product of two Cholesky factors of Gramians is numerically of low rank: on the bench
+/// systems only 111 of 200 and 253 of 800 singular values exceed `eps sigma_1`. A QR
+/// factorization with column pivoting `M Pi = Q R` exposes it: with `k` the least index whose
+/// trailing block `R_22 = R[k.., k..]` has `|R_22|_F <= eps |r_11|` (and `|r_11| <= sigma_1`),
+/// `M = Q_k R_1 Pi^T + E` with `R_1 = R[..k, ..]` and `|E|_2 <= |R_22|_F <= eps sigma_1`: a
+/// perturbation of the size of the backward error of the full SVD itself (Weyl's inequality
+/// bounds the change of every singular value by it). The thin SVD of the `k x n` block
+/// `R_1 = U Sigma V^T` then gives the leading triplets `W = Q [U; 0]`, `Z = Pi V`, at about a
+/// third of the cost of the full SVD at n = 800. The other `n - k` singular values of `M` are
+/// at most `|R_22|_2` (Weyl again: `R` minus its rank-`k` part is `R_22`), and are reported as
+/// that bound `|R_22|_F`, so that the error bound `2 sum sigma_i` stays an upper bound. Below
+/// [`RANK_REVEALING_MIN_ORDER`], or when `k > RANK_REVEALING_MAX_FRACTION n`, the full SVD runs.
 pub(crate) fn sorted_svd(m: &Mat<f64>) -> Result<SortedSvd, ReductionError> {
+    if let Some(svd) = rank_revealing_svd(m) {
+        return Ok(svd);
+    }
+    full_sorted_svd(m)
+}
+
+/// The rank-revealing route of [`sorted_svd`]; `None` when it does not apply or fails.
+fn rank_revealing_svd(m: &Mat<f64>) -> Option<SortedSvd> {
+    let n = m.nrows();
+    if n < RANK_REVEALING_MIN_ORDER || m.ncols() != n {
+        return None;
+    }
+    let qr = m.col_piv_qr();
+    let r = qr.R();
+    let r00 = r[(0, 0)].abs();
+    if !(r00 > 0.0 && r00.is_finite()) {
+        return None;
+    }
+    // tails[k] = |R[k.., k..]|_F^2: the rows of R from k on, each nonzero from its diagonal on.
+    let mut tails = vec![0.0f64; n + 1];
+    for i in (0..n).rev() {
+        let row: f64 = (i..n).map(|j| r[(i, j)] * r[(i, j)]).sum();
+        tails[i] = tails[i + 1] + row;
+    }
+    if !tails[0].is_finite() {
+        return None;
+    }
+    let delta = f64::EPSILON * r00;
+    let k = (1..=n).find(|&k| tails[k].sqrt() <= delta)?;
+    if k as f64 > RANK_REVEALING_MAX_FRACTION * n as f64 {
+        return None;
+    }
+    let svd = r.get(..k, ..).thin_svd().ok()?;
+    let (u, v) = (svd.U(), svd.V());
+    let sv = svd.S().column_vector();
+    if (1..k).any(|i| sv[i] > sv[i - 1]) || (0..k).any(|i| !sv[i].is_finite()) {
+        return None;
+    }
+    // W = Q [U; 0] (n x k), by the Householder factors of the pivoted QR.
+    let mut w = Mat::<f64>::zeros(n, k);
+    w.as_mut().get_mut(..k, ..).copy_from(u);
+    {
+        use faer::dyn_stack::{MemBuffer, MemStack};
+        use faer::linalg::householder as hh;
+        let (basis, coeff) = (qr.Q_basis(), qr.Q_coeff());
+        let req = hh::apply_block_householder_sequence_on_the_left_in_place_scratch::<f64>(
+            basis.nrows(),
+            coeff.nrows(),
+            k,
+        );
+        hh::apply_block_householder_sequence_on_the_left_in_place_with_conj(
+            basis,
+            coeff,
+            faer::Conj::No,
+            w.as_mut(),
+            faer::Par::Seq,
+            MemStack::new(&mut MemBuffer::new(req)),
+        );
+    }
+    // Z = Pi V: row j of V belongs to the column fwd[j] of M.
+    let (fwd, _) = qr.P().arrays();
+    let mut z = Mat::<f64>::zeros(n, k);
+    for (j, &col) in fwd.iter().enumerate() {
+        for c in 0..k {
+            z[(col, c)] = v[(j, c)];
+        }
+    }
+    let bound = tails[k].sqrt();
+    let mut s: Vec<f64> = (0..k).map(|i| sv[i]).collect();
+    s.resize(n, bound);
+    Some(SortedSvd { w, v: z, s })
+}
+
+/// The full SVD of `m` (every singular vector), sorted descending.
+fn full_sorted_svd(m: &Mat<f64>) -> Result<SortedSvd, ReductionError> {
     let svd = m.thin_svd().map_err(|_| ReductionError::Factorization {
         what: "singular value",
     })?;
@@ -370,7 +471,7 @@ pub fn balanced_truncation_on(
     method: TruncationMethod,
 ) -> Result<BalancedTruncation, ReductionError> {
     let f = gramian_factors(schur, &sys.B, &sys.C)?;
-    let svd = sorted_svd(&f.product)?;
+    let mut svd = sorted_svd(&f.product)?;
     let hsv = svd.s.clone();
     let tol = rank_tolerance(&hsv);
     let nmin = hsv.iter().filter(|&&s| s > tol).count();
@@ -379,6 +480,10 @@ pub fn balanced_truncation_on(
         TruncationMethod::Balanced => r,
         TruncationMethod::MatchDc => nmin,
     };
+    if keep > svd.w.ncols() {
+        // Not reached (the numerical rank bounds the minimal order), kept as a guard.
+        svd = full_sorted_svd(&f.product)?;
+    }
     let full = project(schur, &f, &svd, keep, &sys.D);
     let reduced = match method {
         TruncationMethod::Balanced => full,
@@ -442,6 +547,51 @@ pub fn residualize(
 pub(crate) mod tests {
     use super::*;
     use crate::reduction::hinf::hinf_norm;
+
+    /// The Gramian factor product of a random stable system of order 120 (poles spread over
+    /// four decades, the kind of the bench systems) is numerically of low rank, so the
+    /// rank-revealing SVD applies; it must agree with the full SVD to rounding, reconstruct the
+    /// product on its range, keep orthonormal vectors, and report the tail as a bound below
+    /// `eps sigma_1` and above the full SVD's tail.
+    #[test]
+    fn the_rank_revealing_svd_agrees_with_the_full_svd() {
+        let n = 120;
+        let mut seed = 3u64;
+        let mut rnd = || {
+            seed = seed
+                .wrapping_mul(6364136223846793005)
+                .wrapping_add(1442695040888963407);
+            ((seed >> 11) as f64 / (1u64 << 53) as f64) - 0.5
+        };
+        let q = Mat::from_fn(n, n, |_, _| rnd()).qr().compute_Q();
+        let poles: Vec<f64> = (0..n).map(|_| -(10f64.powf(4.0 * rnd()))).collect();
+        let a = Mat::from_fn(n, n, |i, j| q[(i, j)] * poles[j]) * q.transpose();
+        let b = Mat::from_fn(n, 1, |_, _| rnd());
+        let c = Mat::from_fn(1, n, |_, _| rnd());
+        let schur = real_schur(&a).unwrap();
+        let m = gramian_factors(&schur, &b, &c).unwrap().product;
+        let rr = rank_revealing_svd(&m).expect("numerically of low rank");
+        let k = rr.w.ncols();
+        assert!(k < n * 7 / 10, "numerical rank {k}");
+        let full = full_sorted_svd(&m).unwrap();
+        let s1 = full.s[0];
+        for i in 0..n {
+            assert!(
+                (rr.s[i] - full.s[i]).abs() <= 4.0 * f64::EPSILON * s1,
+                "{i}"
+            );
+        }
+        let tail = rr.s[n - 1];
+        assert!(tail <= f64::EPSILON * s1 && tail >= full.s[k], "{tail}");
+        let rebuilt = Mat::from_fn(n, k, |i, j| rr.w[(i, j)] * rr.s[j]) * rr.v.transpose();
+        let res = (&rebuilt - &m).norm_l2();
+        assert!(res <= 32.0 * f64::EPSILON * s1, "{res} vs {s1}");
+        let eye = Mat::<f64>::identity(k, k);
+        assert!((rr.w.transpose() * &rr.w - &eye).norm_max() < 1e-13);
+        assert!((rr.v.transpose() * &rr.v - &eye).norm_max() < 1e-13);
+        // A matrix of full numerical rank takes the full SVD.
+        assert!(rank_revealing_svd(&q).is_none());
+    }
 
     /// Multiplies descending polynomials.
     pub(crate) fn mul(p: &[f64], q: &[f64]) -> Vec<f64> {

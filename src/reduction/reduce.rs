@@ -85,7 +85,9 @@ pub struct ReductionReport {
     pub rank_tolerance: f64,
     /// Number of states kept aside (poles with `Re >= -margin`).
     pub kept_states: usize,
-    /// Hankel singular values of the (stable part of the) system, descending.
+    /// Hankel singular values of the (stable part of the) system, descending. Values below the
+    /// numerical rank of the Gramian product (all under `eps sigma_1`) may be reported as the
+    /// bound they cannot exceed (see `balanced::sorted_svd`).
     pub hsv: Vec<f64>,
     /// Positive-real characteristic values, for [`ReductionMethod::PositiveRealBalanced`].
     #[serde(skip_serializing_if = "Option::is_none")]
@@ -114,7 +116,9 @@ pub struct ReductionReport {
 pub struct ReduceOutcome {
     /// The reduced model (including the kept unstable or marginal part).
     pub reduced: StateSpace,
-    /// Hankel singular values of the (stable part of the) system, descending.
+    /// Hankel singular values of the (stable part of the) system, descending. Values below the
+    /// numerical rank of the Gramian product (all under `eps sigma_1`) may be reported as the
+    /// bound they cannot exceed (see `balanced::sorted_svd`).
     pub hsv: Vec<f64>,
     /// Positive-real characteristic values, for [`ReductionMethod::PositiveRealBalanced`].
     pub pr_values: Option<Vec<f64>>,

@@ -386,7 +386,7 @@ extern "C" fn deflation_window(n: usize, active: usize) -> usize {
 
 /// faer's default Schur parameters (the fallback of the two functions above).
 static DEFAULT_SCHUR: std::sync::LazyLock<faer::linalg::evd::schur::SchurParams> =
-    std::sync::LazyLock::new(|| <faer::linalg::evd::schur::SchurParams as faer::Auto<f64>>::auto());
+    std::sync::LazyLock::new(<faer::linalg::evd::schur::SchurParams as faer::Auto<f64>>::auto);
 
 /// faer's eigensolver parameters with fewer shifts for orders 150 to 300: measured on the
 /// bench systems of order 200 (`benches/reduce_vs_slycot.py`), the eigendecomposition takes
