@@ -46,7 +46,7 @@ use super::hinf::finite_or_null;
 use super::lyapunov::check_stable;
 use super::response::{ResponseSum, SchurResponse};
 use super::schur::real_schur;
-use super::state_space::{eigenvalues, StateSpace};
+use super::state_space::StateSpace;
 use super::ReductionError;
 use crate::number::{rational_from_f64, Rational};
 use faer::linalg::solvers::DenseSolveCore;
@@ -257,7 +257,7 @@ pub fn state_space_passivity(sys: &StateSpace) -> Result<PassivityVerdict, Reduc
                     String::new()
                 }
             ),
-            eigenvalues(&h)?,
+            super::schur::eigenvalues_tuned(&h)?,
             hs,
         )
     } else {

@@ -399,6 +399,41 @@ fn evd_params() -> faer::linalg::evd::EvdParams {
     p
 }
 
+/// The eigenvalues of a square matrix by faer's eigensolver with the shift counts of
+/// [`evd_params`] (no vectors).
+pub(crate) fn eigenvalues_tuned(a: &Mat<f64>) -> Result<Vec<faer::c64>, ReductionError> {
+    use faer::dyn_stack::{MemBuffer, MemStack};
+    use faer::linalg::evd::{evd_real, evd_scratch, ComputeEigenvectors};
+    let n = a.nrows();
+    if n == 0 {
+        return Ok(Vec::new());
+    }
+    let par = faer::Par::Seq;
+    let params: faer::Spec<faer::linalg::evd::EvdParams, f64> = evd_params().into();
+    let mut s_re = faer::diag::Diag::<f64>::zeros(n);
+    let mut s_im = faer::diag::Diag::<f64>::zeros(n);
+    let req = evd_scratch::<f64>(
+        n,
+        ComputeEigenvectors::No,
+        ComputeEigenvectors::No,
+        par,
+        params,
+    );
+    evd_real(
+        a.as_ref(),
+        s_re.as_mut(),
+        s_im.as_mut(),
+        None,
+        None,
+        par,
+        MemStack::new(&mut MemBuffer::new(req)),
+        params,
+    )
+    .map_err(|_| ReductionError::Factorization { what: "eigenvalue" })?;
+    let (re, im) = (s_re.column_vector(), s_im.column_vector());
+    Ok((0..n).map(|i| faer::c64::new(re[i], im[i])).collect())
+}
+
 /// The real Schur form by nalgebra's Hessenberg reduction and Francis double-shift QR.
 pub fn real_schur_francis(a: &Mat<f64>) -> Result<RealSchur, ReductionError> {
     let n = a.nrows();
