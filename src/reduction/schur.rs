@@ -236,36 +236,13 @@ pub fn real_schur(a: &Mat<f64>) -> Result<RealSchur, ReductionError> {
 /// `R` is numerically singular, or when faer fails. This route exists because faer 0.24 keeps
 /// its real Schur form private.
 pub fn real_schur_from_eigenvectors(a: &Mat<f64>, tol: f64) -> Option<RealSchur> {
-    use faer::dyn_stack::{MemBuffer, MemStack};
-    use faer::linalg::evd::{evd_real, evd_scratch, ComputeEigenvectors};
     let n = a.nrows();
     if n == 0 {
         return None;
     }
     let par = faer::Par::Seq;
     let mut v = Mat::<f64>::zeros(n, n);
-    let mut s_re = faer::diag::Diag::<f64>::zeros(n);
-    let mut s_im = faer::diag::Diag::<f64>::zeros(n);
-    let params: faer::Spec<faer::linalg::evd::EvdParams, f64> = evd_params().into();
-    let req = evd_scratch::<f64>(
-        n,
-        ComputeEigenvectors::No,
-        ComputeEigenvectors::Yes,
-        par,
-        params,
-    );
-    evd_real(
-        a.as_ref(),
-        s_re.as_mut(),
-        s_im.as_mut(),
-        None,
-        Some(v.as_mut()),
-        par,
-        MemStack::new(&mut MemBuffer::new(req)),
-        params,
-    )
-    .ok()?;
-    let (re, im) = (s_re.column_vector(), s_im.column_vector());
+    let (re, im) = evd_tuned(a, Some(v.as_mut()))?;
     let mut sizes = Vec::with_capacity(n);
     let mut k = 0;
     while k < n {
@@ -402,36 +379,51 @@ fn evd_params() -> faer::linalg::evd::EvdParams {
 /// The eigenvalues of a square matrix by faer's eigensolver with the shift counts of
 /// [`evd_params`] (no vectors).
 pub(crate) fn eigenvalues_tuned(a: &Mat<f64>) -> Result<Vec<faer::c64>, ReductionError> {
+    if a.nrows() == 0 {
+        return Ok(Vec::new());
+    }
+    let (re, im) =
+        evd_tuned(a, None).ok_or(ReductionError::Factorization { what: "eigenvalue" })?;
+    Ok(re
+        .iter()
+        .zip(&im)
+        .map(|(&r, &i)| faer::c64::new(r, i))
+        .collect())
+}
+
+/// faer's real eigendecomposition with [`evd_params`]: the real and imaginary parts of the
+/// eigenvalues, and the right eigenvectors in real form written into `right` when given
+/// (`n x n`); `None` when faer fails.
+fn evd_tuned(a: &Mat<f64>, right: Option<faer::MatMut<'_, f64>>) -> Option<(Vec<f64>, Vec<f64>)> {
     use faer::dyn_stack::{MemBuffer, MemStack};
     use faer::linalg::evd::{evd_real, evd_scratch, ComputeEigenvectors};
     let n = a.nrows();
-    if n == 0 {
-        return Ok(Vec::new());
-    }
     let par = faer::Par::Seq;
     let params: faer::Spec<faer::linalg::evd::EvdParams, f64> = evd_params().into();
     let mut s_re = faer::diag::Diag::<f64>::zeros(n);
     let mut s_im = faer::diag::Diag::<f64>::zeros(n);
-    let req = evd_scratch::<f64>(
-        n,
-        ComputeEigenvectors::No,
-        ComputeEigenvectors::No,
-        par,
-        params,
-    );
+    let vectors = if right.is_some() {
+        ComputeEigenvectors::Yes
+    } else {
+        ComputeEigenvectors::No
+    };
+    let req = evd_scratch::<f64>(n, ComputeEigenvectors::No, vectors, par, params);
     evd_real(
         a.as_ref(),
         s_re.as_mut(),
         s_im.as_mut(),
         None,
-        None,
+        right,
         par,
         MemStack::new(&mut MemBuffer::new(req)),
         params,
     )
-    .map_err(|_| ReductionError::Factorization { what: "eigenvalue" })?;
+    .ok()?;
     let (re, im) = (s_re.column_vector(), s_im.column_vector());
-    Ok((0..n).map(|i| faer::c64::new(re[i], im[i])).collect())
+    Some((
+        (0..n).map(|i| re[i]).collect(),
+        (0..n).map(|i| im[i]).collect(),
+    ))
 }
 
 /// The real Schur form by nalgebra's Hessenberg reduction and Francis double-shift QR.
@@ -472,16 +464,20 @@ pub fn real_schur_francis(a: &Mat<f64>) -> Result<RealSchur, ReductionError> {
 mod tests {
     use super::*;
 
-    #[test]
-    fn eigenvector_route_agrees_on_a_random_matrix() {
-        let n = 60;
-        let mut seed = 5u64;
-        let a = Mat::from_fn(n, n, |_, _| {
+    /// An `n x n` matrix of seeded pseudo-random entries in `[-0.5, 0.5)`.
+    fn random_matrix(n: usize, mut seed: u64) -> Mat<f64> {
+        Mat::from_fn(n, n, |_, _| {
             seed = seed
                 .wrapping_mul(6364136223846793005)
                 .wrapping_add(1442695040888963407);
             ((seed >> 11) as f64 / (1u64 << 53) as f64) - 0.5
-        });
+        })
+    }
+
+    #[test]
+    fn eigenvector_route_agrees_on_a_random_matrix() {
+        let n = 60;
+        let a = random_matrix(n, 5);
         let s =
             real_schur_from_eigenvectors(&a, 1e-11).expect("a random matrix has a good eigenbasis");
         let r = s.q() * &s.T * s.q().transpose() - &a;
@@ -530,13 +526,7 @@ mod tests {
         }
         assert_ne!((default.recommended_shift_count)(200, 200), SMALL_SHIFTS);
         let n = 200;
-        let mut seed = 11u64;
-        let a = Mat::from_fn(n, n, |_, _| {
-            seed = seed
-                .wrapping_mul(6364136223846793005)
-                .wrapping_add(1442695040888963407);
-            ((seed >> 11) as f64 / (1u64 << 53) as f64) - 0.5
-        });
+        let a = random_matrix(n, 11);
         let s = real_schur_from_eigenvectors(&a, 1e-11).expect("a good eigenbasis");
         let r = s.q() * &s.T * s.q().transpose() - &a;
         assert!(r.norm_max() < 1e-11 * a.norm_max(), "{}", r.norm_max());
