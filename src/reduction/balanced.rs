@@ -84,7 +84,7 @@ pub struct BalancedTruncation {
     pub reduced: StateSpace,
     /// All Hankel singular values of the original system, descending; those below the
     /// numerical rank of the Gramian product (all under `eps sigma_1`) may be reported as the
-    /// bound `|R_22|_F` they cannot exceed (the rank-revealing route of the SVD).
+    /// bound they cannot exceed (the rank-revealing route of `sorted_svd`).
     pub hsv: Vec<f64>,
     /// The chosen order r.
     pub order: usize,
@@ -219,8 +219,10 @@ pub const RANK_REVEALING_MAX_FRACTION: f64 = 0.7;
 /// bounds the change of every singular value by it). The thin SVD of the `k x n` block
 /// `R_1 = U Sigma V^T` then gives the leading triplets `W = Q [U; 0]`, `Z = Pi V`, at about a
 /// third of the cost of the full SVD at n = 800. The other `n - k` singular values of `M` are
-/// at most `|R_22|_2` (Weyl again: `R` minus its rank-`k` part is `R_22`), and are reported as
-/// that bound `|R_22|_F`, so that the error bound `2 sum sigma_i` stays an upper bound. Below
+/// at most `|R_22|_2` (Weyl again: `R` minus its rank-`k` part is `R_22`) and at most
+/// `sigma_k`; they are reported as `min(|R_22|_F, sigma_k)`, so that the values stay
+/// descending and the error bound `2 sum sigma_i` stays an upper bound (both up to the same
+/// `eps sigma_1`). Below
 /// [`RANK_REVEALING_MIN_ORDER`], or when `k > RANK_REVEALING_MAX_FRACTION n`, the full SVD runs.
 pub(crate) fn sorted_svd(m: &Mat<f64>) -> Result<SortedSvd, ReductionError> {
     if let Some(svd) = rank_revealing_svd(m) {
@@ -290,7 +292,8 @@ fn rank_revealing_svd(m: &Mat<f64>) -> Option<SortedSvd> {
             z[(col, c)] = v[(j, c)];
         }
     }
-    let bound = tails[k].sqrt();
+    // The tail: at most |R_22|_F, and (up to the same eps sigma_1) at most sigma_k.
+    let bound = tails[k].sqrt().min(sv[k - 1]);
     let mut s: Vec<f64> = (0..k).map(|i| sv[i]).collect();
     s.resize(n, bound);
     Some(SortedSvd { w, v: z, s })
@@ -583,6 +586,7 @@ pub(crate) mod tests {
         }
         let tail = rr.s[n - 1];
         assert!(tail <= f64::EPSILON * s1 && tail >= full.s[k], "{tail}");
+        assert!((1..n).all(|i| rr.s[i] <= rr.s[i - 1]), "descending");
         let rebuilt = Mat::from_fn(n, k, |i, j| rr.w[(i, j)] * rr.s[j]) * rr.v.transpose();
         let res = (&rebuilt - &m).norm_l2();
         assert!(res <= 32.0 * f64::EPSILON * s1, "{res} vs {s1}");
