@@ -6,8 +6,10 @@
 //! at n = 200) and are unmapped on free. The settings below keep freed memory in the process,
 //! serve it from one heap for every thread, grow that heap in large steps, and ask the kernel
 //! for transparent huge pages on it (one fault per 2 MiB instead of per 4 KiB). They change
-//! only where memory comes from, never a result, and cost nothing when no large matrix is
-//! allocated: the reserved address space is not touched.
+//! only where memory comes from, never a result. Their cost when no large matrix is allocated
+//! is a few 4 KiB pages touched at start (the heap is grown by a 1 MiB block written once:
+//! `cauer --version` takes 207 page faults against 202 without the settings); the rest of the
+//! reserved address space is not touched.
 
 /// How far the heap grows at each extension, and the region advised for huge pages first.
 #[cfg(all(target_os = "linux", target_env = "gnu"))]

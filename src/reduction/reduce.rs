@@ -16,8 +16,8 @@
 //! See the module [`super`].
 
 use super::balanced::{
-    balanced_truncation_on, balanced_truncation_with, hankel_singular_values_with, rank_tolerance,
-    OrderChoice, TruncationMethod,
+    balanced_truncation_with, hankel_singular_values_with, rank_tolerance, OrderChoice,
+    TruncationMethod,
 };
 use super::decompose::{default_margin, parallel, stable_decomposition};
 use super::hinf::{hinf_norm, hinf_norm_with, HinfNorm};
@@ -215,12 +215,9 @@ pub(crate) fn reduce_report_with(
             } else {
                 TruncationMethod::MatchDc
             };
-            let bt = match &schur {
-                Some(s) if stable.order() > super::small::SMALL_ORDER => {
-                    balanced_truncation_on(&stable, s, opts.order, m)?
-                }
-                _ => balanced_truncation_with(&stable, opts.order, m, schur.as_ref())?,
-            };
+            // The small fast path first (orders up to `small::SMALL_ORDER`), else the general
+            // route on the Schur form computed above.
+            let bt = balanced_truncation_with(&stable, opts.order, m, schur.as_ref())?;
             (
                 bt.reduced,
                 bt.hsv,
