@@ -24,8 +24,9 @@
 //! - K. Zhou, J. C. Doyle, K. Glover, "Robust and Optimal Control", Prentice-Hall (1996),
 //!   section 7.2 (reducing the stable part of an unstable system).
 
+use super::schur::eigenvalues;
 use super::sign::matrix_sign;
-use super::state_space::{eigenvalues, StateSpace};
+use super::state_space::StateSpace;
 use super::ReductionError;
 use faer::linalg::solvers::DenseSolveCore;
 use faer::Mat;

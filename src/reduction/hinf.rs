@@ -45,8 +45,8 @@
 
 use super::lyapunov::check_stable;
 use super::response::{sigma_max_of, ResponseSum, SchurResponse};
-use super::schur::real_schur;
-use super::state_space::{eigenvalues, StateSpace};
+use super::schur::{eigenvalues, real_schur};
+use super::state_space::StateSpace;
 use super::ReductionError;
 use faer::linalg::solvers::DenseSolveCore;
 use faer::Mat;

@@ -257,7 +257,7 @@ pub fn state_space_passivity(sys: &StateSpace) -> Result<PassivityVerdict, Reduc
                     String::new()
                 }
             ),
-            super::schur::eigenvalues_tuned(&h)?,
+            super::schur::eigenvalues(&h)?,
             hs,
         )
     } else {

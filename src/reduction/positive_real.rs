@@ -38,7 +38,8 @@
 
 use super::balanced::{choose_order, OrderChoice};
 use super::riccati::solve_positive_real_riccati;
-use super::state_space::{eigenvalues, StateSpace};
+use super::schur::eigenvalues;
+use super::state_space::StateSpace;
 use super::ReductionError;
 use faer::linalg::solvers::DenseSolveCore;
 use faer::{c64, Mat, Side};

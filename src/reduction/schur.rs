@@ -376,9 +376,10 @@ fn evd_params() -> faer::linalg::evd::EvdParams {
     p
 }
 
-/// The eigenvalues of a square matrix by faer's eigensolver with the shift counts of
-/// [`evd_params`] (no vectors).
-pub(crate) fn eigenvalues_tuned(a: &Mat<f64>) -> Result<Vec<faer::c64>, ReductionError> {
+/// The eigenvalues of a real square matrix (empty for n = 0), by faer's eigensolver with the
+/// shift counts of [`evd_params`] (no vectors). Every eigenvalue computation of the module goes
+/// through it: the poles of a system, the Hamiltonians of the H-infinity and passivity tests.
+pub(crate) fn eigenvalues(a: &Mat<f64>) -> Result<Vec<faer::c64>, ReductionError> {
     if a.nrows() == 0 {
         return Ok(Vec::new());
     }

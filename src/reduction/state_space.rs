@@ -31,6 +31,7 @@
 //! # References
 //! - T. Kailath, "Linear Systems", Prentice-Hall (1980), section 2.1 (companion forms).
 
+use super::schur::eigenvalues;
 use super::ReductionError;
 use faer::{c64, Mat};
 
@@ -110,15 +111,6 @@ pub(crate) fn poly_from_roots(roots: &[c64]) -> Vec<f64> {
         p = next;
     }
     p.into_iter().map(|c| c.re).collect()
-}
-
-/// Eigenvalues of a real square matrix (empty for n = 0).
-pub(crate) fn eigenvalues(a: &Mat<f64>) -> Result<Vec<c64>, ReductionError> {
-    if a.nrows() == 0 {
-        return Ok(Vec::new());
-    }
-    a.eigenvalues()
-        .map_err(|_| ReductionError::Factorization { what: "eigenvalue" })
 }
 
 impl StateSpace {
