@@ -21,6 +21,8 @@
 //!   factors of their solutions directly by Hammarling's method.
 //! - [`balanced`]: Hankel singular values, square-root balanced truncation, the DC-matching
 //!   (singular perturbation) variant, the a priori bound and the choice of the order.
+//! - `decimal`: the reader of the numbers of a `--ss` file's dense `A` (one pass, correctly
+//!   rounded, the same bits as `f64::from_str`).
 //! - `small`: an allocation-free fast path of balanced truncation for small systems whose
 //!   Gramians are well conditioned (it declines otherwise, and the general route runs).
 //! - [`hinf`]: the H-infinity norm by the Hamiltonian level-set method.
@@ -58,6 +60,7 @@
 //!   new results", Int. J. Control 77 (2004).
 
 pub mod balanced;
+mod decimal;
 pub mod decompose;
 pub mod exact;
 pub mod hinf;

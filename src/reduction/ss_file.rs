@@ -6,12 +6,13 @@
 //!
 //! [`parse_ss_file`] reads a dense `A` by a fast path: serde_json checks the syntax of the
 //! whole document and hands over the text of `A` unparsed, whose numbers are then read by
-//! `f64::from_str` (correctly rounded, as serde_json's `float_roundtrip` parser, and several
-//! times faster; the 400x400 `A` of the benchmarks took a quarter of the whole reduction's
-//! instructions). Anything the fast path does not accept (a string or an object inside the
+//! [`super::decimal`] (correctly rounded, the same bits as `f64::from_str` and serde_json's
+//! `float_roundtrip` parser, and several times faster; the 400x400 `A` of the benchmarks once
+//! took a quarter of the whole reduction's instructions). Anything the fast path does not accept (a string or an object inside the
 //! rows, a number out of the `f64` range) sends the whole document through the ordinary serde
 //! route, so every error keeps serde_json's message with its line and column.
 
+use super::decimal::read_json_number;
 use super::sparse::{parse_matrix_market, SparseMatrix, SparseStateSpace};
 use super::state_space::StateSpace;
 use super::ReductionError;
@@ -261,35 +262,6 @@ fn skip_ws(b: &[u8], mut i: usize) -> usize {
     i
 }
 
-/// The length of the JSON number at the start of `b` (`-? (0 | [1-9][0-9]*) (. [0-9]+)?
-/// ([eE] [+-]? [0-9]+)?`), or `None`.
-fn json_number_len(b: &[u8]) -> Option<usize> {
-    let digits = |mut i: usize| {
-        let s = i;
-        while i < b.len() && b[i].is_ascii_digit() {
-            i += 1;
-        }
-        (i > s).then_some(i)
-    };
-    let mut i = usize::from(b.first() == Some(&b'-'));
-    match b.get(i) {
-        Some(b'0') => i += 1,
-        Some(b'1'..=b'9') => i = digits(i)?,
-        _ => return None,
-    }
-    if b.get(i) == Some(&b'.') {
-        i = digits(i + 1)?;
-    }
-    if matches!(b.get(i), Some(b'e' | b'E')) {
-        i += 1;
-        if matches!(b.get(i), Some(b'+' | b'-')) {
-            i += 1;
-        }
-        i = digits(i)?;
-    }
-    Some(i)
-}
-
 /// Reads the JSON array `[[x, ..], ..]` at the start of `text` into rows of finite numbers,
 /// with the length of its text; `None` for anything else (then serde_json decides, and names
 /// the error).
@@ -314,11 +286,7 @@ fn dense_rows(text: &str) -> Option<(Vec<Vec<f64>>, usize)> {
             i += 1;
         } else {
             loop {
-                let len = json_number_len(&b[i..])?;
-                let x: f64 = text[i..i + len].parse().ok()?;
-                if !x.is_finite() {
-                    return None;
-                }
+                let (x, len) = read_json_number(&b[i..])?;
                 row.push(x);
                 i = skip_ws(b, i + len);
                 match b.get(i) {
