@@ -28,7 +28,9 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
     let repeats: usize = args.get(3).map_or(Ok(15), |s| s.parse())?;
     let load = || -> Result<StateSpace, Box<dyn std::error::Error>> {
         let text = std::fs::read_to_string(path)?;
-        match load_model(&parse_ss_file(&text)?, &|_| Err(anyhow::anyhow!("dense only")))? {
+        match load_model(&parse_ss_file(&text)?, &|_| {
+            Err(anyhow::anyhow!("dense only"))
+        })? {
             LoadedModel::Dense(sys) => Ok(sys),
             _ => Err("this example times the dense route; A must be dense rows".into()),
         }
