@@ -550,6 +550,7 @@ pub fn residualize(
 pub(crate) mod tests {
     use super::*;
     use crate::reduction::hinf::hinf_norm;
+    use crate::reduction::lyapunov::tests::lcg;
 
     /// The Gramian factor product of a random stable system of order 120 (poles spread over
     /// four decades, the kind of the bench systems) is numerically of low rank, so the
@@ -560,12 +561,8 @@ pub(crate) mod tests {
     fn the_rank_revealing_svd_agrees_with_the_full_svd() {
         let n = 120;
         let mut seed = 3u64;
-        let mut rnd = || {
-            seed = seed
-                .wrapping_mul(6364136223846793005)
-                .wrapping_add(1442695040888963407);
-            ((seed >> 11) as f64 / (1u64 << 53) as f64) - 0.5
-        };
+        // Uniform in [-0.5, 0.5) (lcg's [-1, 1) halved, exactly).
+        let mut rnd = || lcg(&mut seed) * 0.5;
         let q = Mat::from_fn(n, n, |_, _| rnd()).qr().compute_Q();
         let poles: Vec<f64> = (0..n).map(|_| -(10f64.powf(4.0 * rnd()))).collect();
         let a = Mat::from_fn(n, n, |i, j| q[(i, j)] * poles[j]) * q.transpose();
@@ -756,13 +753,7 @@ pub(crate) mod tests {
 mod random_tests {
     use super::*;
     use crate::reduction::hinf::hinf_norm;
-
-    fn lcg(seed: &mut u64) -> f64 {
-        *seed = seed
-            .wrapping_mul(6364136223846793005)
-            .wrapping_add(1442695040888963407);
-        ((*seed >> 11) as f64 / (1u64 << 53) as f64) * 2.0 - 1.0
-    }
+    use crate::reduction::lyapunov::tests::lcg;
 
     /// A seeded random stable system of order n with m inputs and p outputs.
     pub(crate) fn random_system(n: usize, m: usize, p: usize, seed: &mut u64) -> StateSpace {

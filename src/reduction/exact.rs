@@ -17,9 +17,10 @@
 //!   counts (unless the stable part alone is reduced, which the numerical decomposition does);
 //! - a strictly Hurwitz denominator is never called marginal or unstable. Its sign being known,
 //!   the numerical eigenvalue test is made per pole, relative to the pole
-//!   (`Re p < -STABILITY_TOL |p|`, [`crate::reduction::schur::RealSchur::with_proven_stability`]) rather
-//!   than against the solver's absolute rounding error `64 eps |A|`: `1/((s + 1e-8)(s + 1e8))`,
-//!   whose slow pole is below that absolute margin (`1.4e-6`), is reduced, and its order-1 model
+//!   (`Re p < -STABILITY_TOL |p|`,
+//!   [`crate::reduction::schur::RealSchur::with_proven_stability`]) rather than against the
+//!   solver's absolute rounding error `64 eps |A|`: `1/((s + 1e-8)(s + 1e8))`, whose slow pole
+//!   is below that absolute margin (`1.4e-6`), is reduced, and its order-1 model
 //!   keeps the dominant pole `-1e-8`. When even the relative test cannot tell a computed pole
 //!   from the axis, the error is [`ReductionError::IllConditioned`], which says that the system
 //!   is stable and why `f64` cannot reduce it.

@@ -492,7 +492,7 @@ pub fn gramian_factors(
 }
 
 #[cfg(test)]
-mod tests {
+pub(crate) mod tests {
     use super::*;
 
     /// A pole at -1e-8 beside one at -1e8 is within the solver's rounding error of the axis

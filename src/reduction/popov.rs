@@ -45,7 +45,7 @@
 use super::hinf::finite_or_null;
 use super::lyapunov::check_stable;
 use super::response::{ResponseSum, SchurResponse};
-use super::schur::real_schur;
+use super::schur::{eigenvalues, real_schur};
 use super::state_space::StateSpace;
 use super::ReductionError;
 use crate::number::{rational_from_f64, Rational};
@@ -257,7 +257,7 @@ pub fn state_space_passivity(sys: &StateSpace) -> Result<PassivityVerdict, Reduc
                     String::new()
                 }
             ),
-            super::schur::eigenvalues(&h)?,
+            eigenvalues(&h)?,
             hs,
         )
     } else {

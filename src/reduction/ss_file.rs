@@ -8,9 +8,10 @@
 //! whole document and hands over the text of `A` unparsed, whose numbers are then read by
 //! [`super::decimal`] (correctly rounded, the same bits as `f64::from_str` and serde_json's
 //! `float_roundtrip` parser, and several times faster; the 400x400 `A` of the benchmarks once
-//! took a quarter of the whole reduction's instructions). Anything the fast path does not accept (a string or an object inside the
-//! rows, a number out of the `f64` range) sends the whole document through the ordinary serde
-//! route, so every error keeps serde_json's message with its line and column.
+//! took a quarter of the whole reduction's instructions). Anything the fast path does not
+//! accept (a string or an object inside the rows, a number out of the `f64` range) sends the
+//! whole document through the ordinary serde route, so every error keeps serde_json's message
+//! with its line and column.
 
 use super::decimal::read_json_number;
 use super::sparse::{parse_matrix_market, SparseMatrix, SparseStateSpace};
