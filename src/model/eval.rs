@@ -6,7 +6,7 @@
 //! `match` below is over [`Builtin`], and a function added to the table without an evaluation
 //! here does not compile.
 
-use super::runner::{Fail, Run};
+use super::context::{Fail, Run};
 use crate::lang::ast::{BinaryOp, Expr, ExprKind, UnaryOp};
 use crate::lang::builtins::{self, Builtin};
 use crate::number::{parse_decimal, Rational};
@@ -24,7 +24,7 @@ const MAX_EXPONENT: i64 = 1000;
 /// `natural` is the natural response, or why it does not exist (a series unknown of zero can
 /// short a port, so that the requested form has no natural response); that is an error only
 /// where the expression uses `natural`.
-pub(super) fn eval_response(
+pub(crate) fn eval_response(
     run: &Run<'_>,
     e: &Expr,
     natural: &Result<Rf, String>,

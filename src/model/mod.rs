@@ -41,13 +41,16 @@
 //! assert_eq!(network.realization.network.element_count(), 1);
 //! ```
 
+mod context;
 mod data;
 pub mod derive;
 mod eval;
 pub mod figures;
 mod load;
 pub mod report;
+mod results;
 mod runner;
+pub mod statements;
 mod text;
 
 pub use crate::poly::FunctionData;
@@ -56,11 +59,12 @@ pub use load::{
     check, load, load_with, plant_env, render_diagnostics, CheckReport, DiagnosticReport, Loaded,
 };
 pub use report::{render_html, render_markdown};
-pub use runner::{
-    run, run_with, Comparison, ComparisonRow, FitResult, OutputFile, PassivityResult, PlotResult,
+pub use results::{
+    Comparison, ComparisonRow, FitResult, OutputFile, PassivityResult, PlotResult,
     RealizationResult, ReductionResult, RunOptions, RunReport, SeaStateResult, SimulationResult,
     SplitResult, StepOutcome, StepRecord, StepResult, SynthesisResult,
 };
+pub use runner::{run, run_with};
 pub use text::{render_step_text, render_text};
 
 use std::fmt;

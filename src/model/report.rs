@@ -18,7 +18,7 @@
 //! opens in a browser on its own. Pure functions of the [`RunReport`] and its files; no I/O.
 
 use super::derive::StateReport;
-use super::runner::{OutputFile, RunReport, StepOutcome, StepRecord, StepResult};
+use super::results::{OutputFile, RunReport, StepOutcome, StepRecord, StepResult};
 use crate::number::format_f64;
 
 /// A matrix with more rows or columns than this is shown as its nonzero pattern and a table of

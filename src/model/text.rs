@@ -1,6 +1,6 @@
 //! The terminal rendering of a run (`report.md` and `report.html` are in `report`).
 
-use super::runner::{RunReport, StepOutcome, StepRecord};
+use super::results::{RunReport, StepOutcome, StepRecord};
 use crate::number::format_f64;
 
 /// The section of one step: its summary line and its text, or its failure.

@@ -9,9 +9,11 @@
 //! `realize` and `plot`. Without `order` or `tol` the order is the lowest whose relative rms error
 //! is at most `1e-3`.
 
-use super::{Fail, Run, StepOut, StepResult};
 use crate::fit::{self, Fit, FitOptions, OrderChoice};
 use crate::lang::ast::{DataFile, FitOption, FitOptionKind, Ident};
+use crate::lang::ast::{Step, StepKind};
+use crate::model::context::{Fail, Run, StepOut};
+use crate::model::results::StepResult;
 use crate::number::format_f64;
 use crate::poly::{FunctionData, RationalFunction};
 use serde::Serialize;
@@ -163,4 +165,19 @@ pub(super) fn fit_step(
             fit: fitted,
         })),
     })
+}
+
+/// Runs the statement (the table's `run`).
+pub(super) fn run(run: &mut Run<'_>, step: &Step) -> Result<StepOut, Fail> {
+    let StepKind::Fit {
+        name,
+        file,
+        options,
+        result,
+    } = &step.kind
+    else {
+        return Err(Fail::wrong_statement(step));
+    };
+    let result = result.as_ref().unwrap_or(name).name.clone();
+    fit_step(run, name, file, options, &result)
 }

@@ -1,0 +1,225 @@
+//! The state of a run that every statement's run sees: the loaded model, the named results so
+//! far, the units of named functions, the files made; and `Fail`, why a step failed.
+
+use crate::figures::Curve;
+use crate::lang::ast::{Span, Step};
+use crate::model::data::DataSource;
+use crate::model::figures;
+use crate::model::load::Loaded;
+use crate::number::Rational;
+use crate::poly::{Poly, RationalFunction};
+use crate::symbolic::SymRational;
+use std::collections::BTreeMap;
+
+use crate::model::results::*;
+
+/// An exact rational function of `s`.
+pub(crate) type Rf = RationalFunction<Rational>;
+
+/// Why a step failed, inside the runner.
+#[derive(Debug)]
+pub(crate) struct Fail {
+    pub(crate) span: Option<Span>,
+    pub(crate) message: String,
+    pub(crate) checkable: bool,
+    /// A step this one depends on failed: (reason, step).
+    pub(crate) skipped: Option<usize>,
+}
+
+impl Fail {
+    /// The table sent a step to the run of another statement: a defect of cauer, reported
+    /// as a failure rather than a panic.
+    pub(crate) fn wrong_statement(step: &Step) -> Fail {
+        Fail::at(
+            step.span,
+            format!(
+                "internal error: the statement table sent `{}` to another statement's run",
+                step.kind.keyword()
+            ),
+        )
+    }
+
+    /// A failure located at `span`.
+    pub(crate) fn at(span: Span, message: impl Into<String>) -> Fail {
+        Fail {
+            span: Some(span),
+            message: message.into(),
+            checkable: false,
+            skipped: None,
+        }
+    }
+
+    /// A failure that the checker should have reported (an unknown name or option).
+    pub(crate) fn checkable(span: Span, message: impl Into<String>) -> Fail {
+        Fail {
+            checkable: true,
+            ..Fail::at(span, message)
+        }
+    }
+}
+
+impl<E: std::error::Error> From<E> for Fail {
+    fn from(e: E) -> Fail {
+        let mut message = e.to_string();
+        let mut source = e.source();
+        while let Some(s) = source {
+            message.push_str(&format!(": {s}"));
+            source = s.source();
+        }
+        Fail {
+            span: None,
+            message,
+            checkable: false,
+            skipped: None,
+        }
+    }
+}
+
+/// What one step produced, inside the runner.
+pub(crate) struct StepOut {
+    pub(crate) summary: String,
+    pub(crate) text: String,
+    pub(crate) result: StepResult,
+}
+
+/// The state of a run.
+pub(crate) struct Run<'a> {
+    pub(crate) loaded: &'a Loaded,
+    pub(crate) options: &'a RunOptions,
+    /// Where `fit` steps get their data files.
+    pub(crate) data: &'a dyn DataSource,
+    /// Named exact functions: synthesized unknowns, reduced models, natural responses.
+    pub(crate) functions: BTreeMap<String, Rf>,
+    /// Named functions that came from floating-point computation (reduced models).
+    pub(crate) from_float: BTreeMap<String, bool>,
+    /// Names a failed step would have bound, with that step's index.
+    pub(crate) missing: BTreeMap<String, usize>,
+    /// Named results of earlier steps, for `compare`.
+    pub(crate) results: BTreeMap<String, StepResult>,
+    /// The desired response of the last synthesis, for the sea-state figure.
+    pub(crate) desired: Option<Rf>,
+    /// The unit of each named function (`N*m*s/rad`), for the axes of its figures: from the
+    /// checker's dimension of a parameter, the domain of a synthesized unknown or response, the
+    /// function a reduction came from, or the domain a function is realized in.
+    pub(crate) units: BTreeMap<String, String>,
+    pub(crate) files: Vec<OutputFile>,
+}
+
+impl<'a> Run<'a> {
+    /// The unit of a named function's values; `1` when it is not known (a dimensionless ratio,
+    /// or a parameter written as pure numbers).
+    pub(crate) fn unit(&self, name: &str) -> String {
+        self.units.get(name).cloned().unwrap_or_else(|| "1".into())
+    }
+
+    /// A curve of a named function with its unit.
+    pub(crate) fn curve(&self, label: &str, name: &str, f: &Rf) -> Curve {
+        Curve::new(label, f.clone(), &self.unit(name))
+    }
+
+    /// The domain of a chain or bond graph, when it names one.
+    pub(crate) fn model_domain(&self, model: &str) -> Option<crate::lang::ast::Domain> {
+        let m = &self.loaded.model;
+        m.chain(model)
+            .and_then(|c| c.domain)
+            .or_else(|| m.bond_graph(model).and_then(|g| g.domain))
+            .map(|d| d.domain)
+    }
+
+    /// The value of a named exact function, or of a parameter that is a function of `s` (with
+    /// the model's limits, such as `K -> inf`, applied).
+    pub(crate) fn function(&self, name: &str, span: Span) -> Result<Rf, Fail> {
+        if let Some(f) = self.functions.get(name) {
+            return Ok(f.clone());
+        }
+        if let Some(step) = self.missing.get(name) {
+            return Err(Fail {
+                skipped: Some(*step),
+                ..Fail::at(span, format!("`{name}` was not made: step {step} failed"))
+            });
+        }
+        if let Some(v) = self.loaded.elab.env.get(name) {
+            let v = self.apply_limits(v)?;
+            return univariate(&v).map_err(|why| {
+                Fail::at(
+                    span,
+                    format!("parameter `{name}` is not a function of s alone: {why}"),
+                )
+            });
+        }
+        if let Some(StepResult::StateReduction(r)) = self.results.get(name) {
+            return Err(Fail::checkable(
+                span,
+                format!(
+                    "`{name}` is the reduced state model of `{}`, which has {} inputs: only a one-input one-output model is a function of s",
+                    r.target,
+                    r.inputs.len()
+                ),
+            ));
+        }
+        if let Some(StepResult::Fit(f)) = self.results.get(name) {
+            return Err(Fail::at(
+                span,
+                format!(
+                    "`{name}` is a {}-port fit: only a one-port fit is a function of s",
+                    f.fit.model.ports
+                ),
+            ));
+        }
+        Err(Fail::checkable(
+            span,
+            format!("no function named `{name}`: it must be a parameter, or the result of an earlier synthesize or reduce step"),
+        ))
+    }
+
+    pub(crate) fn apply_limits(&self, v: &SymRational) -> Result<SymRational, Fail> {
+        let mut v = v.clone();
+        for (var, to) in &self.loaded.elab.limits {
+            if v.variables().contains(var) {
+                v = v.limit(var, *to)?;
+            }
+        }
+        Ok(v)
+    }
+
+    /// Adds a figure and the CSV of its series (`NAME.svg` and `NAME.csv`) when figures are
+    /// made. A figure that cannot be drawn is noted in the files as a text file saying why,
+    /// rather than failing a step whose result is already computed.
+    pub(crate) fn figure(
+        &mut self,
+        svg_name: &str,
+        render: impl FnOnce() -> Result<figures::Rendered, crate::figures::FigureError>,
+    ) {
+        if !self.options.figures {
+            return;
+        }
+        let stem = svg_name.trim_end_matches(".svg");
+        match render() {
+            Ok(r) => {
+                self.files
+                    .push(OutputFile::text(format!("{stem}.svg"), r.svg));
+                self.files
+                    .push(OutputFile::text(format!("{stem}.csv"), r.csv));
+            }
+            Err(e) => self.files.push(OutputFile::text(
+                format!("{stem}.txt"),
+                format!("the figure {stem} could not be drawn: {e}\n"),
+            )),
+        }
+    }
+
+    pub(crate) fn file(&mut self, name: String, render: impl FnOnce() -> String) -> String {
+        if self.options.figures {
+            let contents = render();
+            self.files.push(OutputFile::text(name.clone(), contents));
+        }
+        name
+    }
+}
+
+/// A symbolic function with every parameter numeric, as an exact function of `s`.
+pub(crate) fn univariate(v: &SymRational) -> Result<Rf, String> {
+    let (n, d) = v.to_univariate("s").map_err(|e| e.to_string())?;
+    RationalFunction::new(Poly::from_ascending(n), Poly::from_ascending(d))
+        .map_err(|e| e.to_string())
+}

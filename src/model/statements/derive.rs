@@ -1,0 +1,115 @@
+//! The `derive tmatrix|state|causality` statement.
+
+use crate::bondgraph::elaborate::{elaborate, ParameterMode};
+use crate::lang::ast::{Derivation, Step, StepKind};
+use crate::model::derive;
+
+use crate::model::context::{Fail, Run, StepOut};
+use crate::model::results::*;
+
+fn derive_step(
+    run: &mut Run<'_>,
+    derivation: Derivation,
+    target: &crate::lang::ast::Ident,
+    form: Option<crate::twoport::Form>,
+) -> Result<StepOut, Fail> {
+    let loaded = run.loaded;
+    // The whole `source()` chain goes into the message (`Fail::from`), at the target's span.
+    let located = |e: crate::model::ModelError| Fail {
+        span: Some(target.span),
+        ..Fail::from(e)
+    };
+    match derivation {
+        Derivation::TransmissionMatrix => {
+            let form = form.unwrap_or(crate::twoport::Form::Abcd);
+            let which = if loaded.model.chain(&target.name).is_some() {
+                derive::Target::Chain(target.name.clone())
+            } else {
+                derive::Target::Graph(target.name.clone())
+            };
+            // The symbolic matrix keeps the parameter names (eq. 41-42 as printed).
+            let env = crate::model::plant_env(&loaded.model)?;
+            let (sym_elab, _) = elaborate(&loaded.model, ParameterMode::Symbolic, env);
+            let r = derive::tmatrix(&loaded.model, &sym_elab, Some(which), true, form, None)
+                .map_err(located)?;
+            let text = format!(
+                "{}\nLaTeX:\n{}",
+                derive::render_tmatrix(&r, false),
+                derive::render_tmatrix(&r, true)
+            );
+            Ok(StepOut {
+                summary: format!("transmission matrix of `{}` (symbolic, exact)", target.name),
+                text,
+                result: StepResult::TransmissionMatrix(Box::new(r)),
+            })
+        }
+        Derivation::StateSpace => {
+            let r = derive::state(
+                &loaded.model,
+                &loaded.elab,
+                Some(&target.name),
+                false,
+                false,
+                None,
+            )
+            .map_err(located)?;
+            Ok(StepOut {
+                summary: format!("state equations of `{}` (exact)", target.name),
+                text: derive::render_state(&r, false),
+                result: StepResult::StateEquations(Box::new(r)),
+            })
+        }
+        Derivation::Causality => causality_step(run, target, "causality"),
+    }
+}
+
+/// The causal assignment of a bond graph (SCAP), printed as text and drawn (SVG and TikZ) with
+/// figures: `derive causality` (files `causality_NAME.*`) and `plot bondgraph`
+/// (`bondgraph_NAME.*`).
+pub(super) fn causality_step(
+    run: &mut Run<'_>,
+    target: &crate::lang::ast::Ident,
+    prefix: &str,
+) -> Result<StepOut, Fail> {
+    use crate::emit::bond_graph;
+    let graph = run.loaded.elab.graph(&target.name).ok_or_else(|| {
+        Fail::checkable(
+            target.span,
+            format!("no bond graph named `{}`", target.name),
+        )
+    })?;
+    let causality = crate::bondgraph::causality::assign_causality(graph);
+    let assignment = bond_graph::causal_assignment(graph, &causality);
+    let text = bond_graph::causality_text(&assignment);
+    if run.options.figures {
+        let drawing = bond_graph::layout(graph, &causality);
+        let stem = format!("{prefix}_{}", target.name);
+        run.file(format!("{stem}.svg"), || bond_graph::svg(&drawing));
+        run.file(format!("{stem}.tex"), || bond_graph::tikz(&drawing));
+    }
+    let storage = assignment.storage.len();
+    let integral = assignment.storage.iter().filter(|s| s.integral).count();
+    Ok(StepOut {
+        summary: format!(
+            "causal assignment of `{}`: {} bonds, {integral} of {storage} storage elements in integral causality, {} warning(s)",
+            target.name,
+            assignment.bonds.len(),
+            assignment.warnings.len()
+        ),
+        text,
+        result: StepResult::Causality(Box::new(assignment)),
+    })
+}
+
+/// Runs the statement (the table's `run`).
+pub(super) fn run(run: &mut Run<'_>, step: &Step) -> Result<StepOut, Fail> {
+    let StepKind::Derive {
+        derivation,
+        target,
+        form,
+    } = &step.kind
+    else {
+        return Err(Fail::wrong_statement(step));
+    };
+    derive_step(run, *derivation, target, *form)
+}

@@ -1,0 +1,156 @@
+//! The `realize` statement.
+
+use crate::domain::{self, Domain, ElectricalMapping, Frame};
+use crate::lang::ast::{Argument, Span, Step, StepKind};
+use crate::lang::builtins::{self, StepOptionId};
+use crate::lang::units::Quantity;
+use crate::realization::Method;
+
+use super::options::{step_options, OptionValue};
+use crate::lang::ast::Ident;
+use crate::model::context::{Fail, Rf, Run, StepOut};
+use crate::model::results::*;
+
+fn realize(
+    run: &mut Run<'_>,
+    name: &str,
+    z: &Rf,
+    form: Option<Method>,
+    domain: Option<crate::lang::ast::Domain>,
+    options: &[Argument],
+    result: &str,
+) -> Result<StepOut, Fail> {
+    let method = form.unwrap_or(Method::Auto);
+    let mut kt = None;
+    let mut grounded = false;
+    let mut mobility = false;
+    // A function in a mechanical impedance unit, or an explicit `analogy = force_voltage`, is
+    // read by the force-voltage analogy; an electrical function is an impedance as it is.
+    let mut force_voltage = run.units.get(name).is_some_and(|u| {
+        [
+            crate::lang::ast::Domain::Translational,
+            crate::lang::ast::Domain::Rotational,
+        ]
+        .iter()
+        .any(|&d| Quantity::Impedance.unit_name(d) == u)
+    });
+    for (option, value) in step_options(run, "realize", builtins::REALIZE_OPTIONS, options)? {
+        match (option, value) {
+            (StepOptionId::Kt, OptionValue::Number(v)) => kt = Some(v),
+            (StepOptionId::Grounded, OptionValue::Number(v)) => {
+                grounded = !num_traits::Zero::is_zero(&v)
+            }
+            (StepOptionId::Analogy, OptionValue::Word(w)) => {
+                mobility = w == "force_current";
+                force_voltage |= w == "force_voltage";
+            }
+            _ => {}
+        }
+    }
+    let domain = match domain.unwrap_or(crate::lang::ast::Domain::Electrical) {
+        crate::lang::ast::Domain::Translational => Domain::Translational {
+            frame: if grounded {
+                Frame::Grounded
+            } else {
+                Frame::Floating
+            },
+        },
+        crate::lang::ast::Domain::Rotational => Domain::Rotational,
+        crate::lang::ast::Domain::Electrical => Domain::Electrical {
+            mapping: match (kt, mobility) {
+                (Some(kt), _) => ElectricalMapping::Motor { kt },
+                (None, false) if force_voltage => ElectricalMapping::ForceVoltage,
+                (None, false) => ElectricalMapping::Impedance,
+                (None, true) => ElectricalMapping::Mobility,
+            },
+        },
+        crate::lang::ast::Domain::Hydraulic => {
+            return Err(Fail::checkable(
+                options
+                    .first()
+                    .map_or(Span { start: 0, end: 0 }, |a| a.span),
+                "hydraulic networks are not supported by realize",
+            ))
+        }
+    };
+    let (realization, circuit) = domain::realize_in(z, method, &domain)?;
+    // A function without a unit of its own is an impedance in the domain it is realized in (a
+    // motor's electrical network realizes a rotational impedance).
+    if !run.units.contains_key(name) {
+        let d = match &domain {
+            Domain::Translational { .. } => crate::lang::ast::Domain::Translational,
+            Domain::Rotational
+            | Domain::Electrical {
+                mapping: ElectricalMapping::Motor { .. },
+            } => crate::lang::ast::Domain::Rotational,
+            Domain::Electrical { .. } => crate::lang::ast::Domain::Electrical,
+        };
+        run.units.insert(
+            name.to_string(),
+            Quantity::Impedance.unit_name(d).to_string(),
+        );
+    }
+    let doc = crate::emit::Document {
+        name: result,
+        function: z,
+        realization: &realization,
+        circuit: &circuit,
+    };
+    let text = crate::emit::text::emit(&doc);
+    let network = crate::emit::json::emit(&doc);
+    let dname = domain.name();
+    run.file(format!("{result}_{dname}.svg"), || {
+        crate::emit::svg::emit(&doc)
+    });
+    // Every domain gets a netlist: mechanical networks through the force-current analogy (the
+    // mapping is in the netlist's comments), the motor as a gyrator subcircuit.
+    run.file(format!("{result}.cir"), || crate::emit::spice::emit(&doc));
+    run.file(format!("{result}_{dname}.tex"), || {
+        crate::emit::tikz::emit(&doc)
+    });
+    Ok(StepOut {
+        summary: format!("realized `{name}` as `{result}` in the {dname} domain (verified)"),
+        text,
+        result: StepResult::Realization(Box::new(RealizationResult {
+            target: name.to_string(),
+            result: result.to_string(),
+            domain: dname,
+            network,
+            realization,
+            circuit,
+        })),
+    })
+}
+
+/// The name a `realize` step binds: `as RESULT`, or `TARGET_network`.
+pub(crate) fn result_name(target: &Ident, result: &Option<Ident>) -> String {
+    result
+        .as_ref()
+        .map(|r| r.name.clone())
+        .unwrap_or_else(|| format!("{}_network", target.name))
+}
+
+/// Runs the statement (the table's `run`).
+pub(super) fn run(run: &mut Run<'_>, step: &Step) -> Result<StepOut, Fail> {
+    let StepKind::Realize {
+        target,
+        form,
+        domain,
+        options,
+        result,
+    } = &step.kind
+    else {
+        return Err(Fail::wrong_statement(step));
+    };
+    let z = run.function(&target.name, target.span)?;
+    let result = result_name(target, result);
+    realize(
+        run,
+        &target.name,
+        &z,
+        *form,
+        domain.map(|d| d.domain),
+        options,
+        &result,
+    )
+}
