@@ -145,7 +145,7 @@ const LADDER_SECTIONS: [&str; 7] = [
 #[test]
 fn a_parsed_chain_agrees_with_the_twoport_route() {
     let source = std::fs::read_to_string(LADDER_FILE).unwrap();
-    let parsed = cauer::lang::analyze(&source);
+    let parsed = cauer::model::analyze(&source);
     assert!(parsed.diagnostics.is_empty(), "{:?}", parsed.diagnostics);
     let model = parsed.model.unwrap();
     let (elab, diags) = elaborate(&model, ParameterMode::Numeric, Env::new());
@@ -181,7 +181,7 @@ bondgraph lsec domain electrical {
   port p2 = out
 }
 ";
-    let parsed = cauer::lang::analyze(source);
+    let parsed = cauer::model::analyze(source);
     assert!(parsed.diagnostics.is_empty(), "{:?}", parsed.diagnostics);
     let (elab, diags) = elaborate(&parsed.model.unwrap(), ParameterMode::Numeric, Env::new());
     assert!(diags.iter().all(|d| !d.is_error()));

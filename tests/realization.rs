@@ -395,7 +395,7 @@ fn emitted_bond_graphs_read_back_without_diagnostics() {
         },
     ] {
         let src = render(&z, Method::Ladder, &d, FormatArg::Bg, "zred").unwrap();
-        let parsed = cauer::lang::analyze(&src);
+        let parsed = cauer::model::analyze(&src);
         assert!(parsed.model.is_some(), "{src}");
         let msgs: Vec<String> = parsed
             .diagnostics

@@ -172,7 +172,7 @@ impl StateSpace {
 ///   bond F -> v ; bond v -> mass ; bond v -> spring ; bond v -> damper
 /// }
 /// ";
-/// let parsed = cauer::lang::analyze(source);
+/// let parsed = cauer::model::analyze(source);
 /// assert!(parsed.diagnostics.is_empty());
 /// let model = parsed.model.unwrap();
 /// let (elab, diagnostics) = elaborate(&model, ParameterMode::Numeric, Env::new());

@@ -32,7 +32,7 @@
 
 pub mod ast;
 pub mod builtins;
-mod check;
+pub(crate) mod check;
 pub mod diagnostic;
 mod domains;
 mod file;
@@ -63,30 +63,21 @@ pub fn parse(src: &str) -> Parsed {
     file::parse(src)
 }
 
-/// Runs the structural checks on a parsed model and returns the diagnostics in source order:
-/// unknown and duplicate names, reserved names, parameters defined in a circle, dangling bonds,
-/// unbonded elements, a port used twice, a junction with a single bond, a TF/GY without exactly
-/// two bonds, a one-port with more than one bond, unknown built-ins and arguments, dimension
-/// mismatches, a step naming an unknown model item or a result not yet made, an unsupported
-/// language version.
+/// Runs the structural checks of the declarations on a parsed model and returns the
+/// diagnostics in source order: unknown and duplicate names, reserved names, parameters defined
+/// in a circle, dangling bonds, unbonded elements, a port used twice, a junction with a single
+/// bond, a TF/GY without exactly two bonds, a one-port with more than one bond, unknown built-ins
+/// and arguments, dimension mismatches, an unsupported language version.
+///
+/// The steps are checked by their statements ([`crate::model::statements`]), which live above
+/// this layer because each statement's check sits next to its run: [`crate::model::analyze`]
+/// checks a whole file, declarations and steps.
 pub fn check(model: &ast::Model) -> Vec<Diagnostic> {
     check::check(model)
 }
 
-/// Parses and checks `src`: the parse diagnostics followed by the check diagnostics, in source
-/// order. The model is `None` only when the text is not a cauer file.
-///
-/// A step naming a chain that does not exist is located, with a hint:
-///
-/// ```
-/// let source = "cauer 1\nchain c {\n  series 2*s\n}\nderive tmatrix of chian\n";
-/// let parsed = cauer::lang::analyze(source);
-/// assert!(parsed.model.is_some());
-/// let [d] = parsed.diagnostics.as_slice() else { panic!("one diagnostic") };
-/// assert_eq!(d.code(), "E022");
-/// assert_eq!(d.line_col(source), (5, 19));
-/// assert!(d.render("model.bg", source).contains("model.bg:5:19"));
-/// ```
+/// Parses `src` and checks its declarations (not its steps: see [`crate::model::analyze`]), in
+/// source order. The model is `None` only when the text is not a cauer file.
 pub fn analyze(src: &str) -> Parsed {
     let mut parsed = parse(src);
     if let Some(model) = &parsed.model {

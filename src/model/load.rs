@@ -136,7 +136,7 @@ pub fn check(file: &str, source: &str) -> CheckReport {
 
 fn check_parts(file: &str, source: &str) -> (Option<Model>, CheckReport) {
     use crate::limits::MAX_DIAGNOSTICS_SHOWN;
-    let parsed = crate::lang::analyze(source);
+    let parsed = crate::model::statements::analyze(source);
     // One line index for every diagnostic: locating each one then costs `O(log n)`, not a scan
     // of the file (20,000 dangling bonds were quadratic).
     let lines = LineIndex::new(source);

@@ -65,6 +65,7 @@ pub use results::{
     SplitResult, StepOutcome, StepRecord, StepResult, SynthesisResult,
 };
 pub use runner::{run, run_with};
+pub use statements::analyze;
 pub use text::{render_step_text, render_text};
 
 use std::fmt;

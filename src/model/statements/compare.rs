@@ -1,6 +1,8 @@
 //! The `compare` statement.
 
 use crate::lang::ast::{Path, Step, StepKind};
+use crate::lang::check::{hint_for, Checker};
+use crate::lang::diagnostic::{closest, Diagnostic, DiagnosticKind};
 use crate::number::{format_f64, Scalar};
 use crate::published::{self, Subject};
 use crate::synthesis::{self};
@@ -242,4 +244,42 @@ pub(super) fn run(run: &mut Run<'_>, step: &Step) -> Result<StepOut, Fail> {
         return Err(Fail::wrong_statement(step));
     };
     compare(run, target, reference)
+}
+
+/// Checks the statement on the syntax tree (the table's `check`).
+pub(super) fn check<'m>(cx: &mut Checker<'m>, step: &'m Step, results: &[&'m str]) {
+    if let StepKind::Compare { target, reference } = &step.kind {
+        cx.result_target(target, results);
+        check_reference(cx, reference);
+    }
+}
+
+pub(crate) fn check_reference(cx: &mut Checker<'_>, reference: &Path) {
+    let parts: Vec<&str> = reference.parts.iter().map(|p| p.name.as_str()).collect();
+    if let ["report", key] = parts.as_slice() {
+        if crate::published::reference(key).is_some() {
+            return;
+        }
+    }
+    let written = reference.dotted();
+    let key = parts.last().copied().unwrap_or("");
+    let suggestion = closest(key, crate::published::keys()).map(|k| format!("report.{k}"));
+    let keys: Vec<String> = crate::published::keys()
+        .iter()
+        .map(|k| format!("report.{k}"))
+        .collect();
+    cx.push(
+        Diagnostic::new(
+            DiagnosticKind::UnknownName {
+                name: written,
+                what: "published reference".into(),
+                suggestion: suggestion.clone(),
+            },
+            reference.span,
+        )
+        .with_hint(
+            hint_for(&suggestion)
+                .unwrap_or_else(|| format!("the references are {}", keys.join(", "))),
+        ),
+    );
 }

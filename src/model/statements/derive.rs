@@ -2,6 +2,8 @@
 
 use crate::bondgraph::elaborate::{elaborate, ParameterMode};
 use crate::lang::ast::{Derivation, Step, StepKind};
+use crate::lang::check::{Checker, Item};
+use crate::lang::diagnostic::{Diagnostic, DiagnosticKind};
 use crate::model::derive;
 
 use crate::model::context::{Fail, Run, StepOut};
@@ -112,4 +114,38 @@ pub(super) fn run(run: &mut Run<'_>, step: &Step) -> Result<StepOut, Fail> {
         return Err(Fail::wrong_statement(step));
     };
     derive_step(run, *derivation, target, *form)
+}
+
+/// Checks the statement on the syntax tree (the table's `check`).
+pub(super) fn check<'m>(cx: &mut Checker<'m>, step: &'m Step, results: &[&'m str]) {
+    let StepKind::Derive {
+        derivation, target, ..
+    } = &step.kind
+    else {
+        return;
+    };
+    let _ = results;
+    match cx.item(&target.name) {
+        Some(Item::Chain(_)) if *derivation != Derivation::TransmissionMatrix => {
+            cx.push(
+                Diagnostic::new(
+                    DiagnosticKind::WrongItemKind {
+                        name: target.name.clone(),
+                        expected: "a bond graph".into(),
+                        found: "a chain".into(),
+                    },
+                    target.span,
+                )
+                .with_hint(
+                    "state equations and causality come from a bond graph; \
+                     a chain gives `derive tmatrix`",
+                ),
+            );
+        }
+        Some(_) => {}
+        None => {
+            let names = cx.model_names();
+            cx.unknown_item(target, "bond graph or chain", names, None);
+        }
+    }
 }

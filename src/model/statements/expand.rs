@@ -1,6 +1,7 @@
 //! The `expand` statement.
 
 use crate::lang::ast::{Step, StepKind};
+use crate::lang::check::Checker;
 use crate::synthesis::{self};
 
 use crate::model::context::{Fail, Rf, Run, StepOut};
@@ -26,4 +27,11 @@ pub(super) fn run(run: &mut Run<'_>, step: &Step) -> Result<StepOut, Fail> {
     };
     let z = run.function(&target.name, target.span)?;
     expand(&target.name, &z)
+}
+
+/// Checks the statement on the syntax tree (the table's `check`).
+pub(super) fn check<'m>(cx: &mut Checker<'m>, step: &'m Step, results: &[&'m str]) {
+    if let StepKind::Expand { target } = &step.kind {
+        cx.result_target(target, results);
+    }
 }

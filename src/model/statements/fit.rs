@@ -12,6 +12,8 @@
 use crate::fit::{self, Fit, FitOptions, OrderChoice};
 use crate::lang::ast::{DataFile, FitOption, FitOptionKind, Ident};
 use crate::lang::ast::{Step, StepKind};
+use crate::lang::check::Checker;
+use crate::lang::diagnostic::{Diagnostic, DiagnosticKind};
 use crate::model::context::{Fail, Run, StepOut};
 use crate::model::results::StepResult;
 use crate::number::format_f64;
@@ -180,4 +182,108 @@ pub(super) fn run(run: &mut Run<'_>, step: &Step) -> Result<StepOut, Fail> {
     };
     let result = result.as_ref().unwrap_or(name).name.clone();
     fit_step(run, name, file, options, &result)
+}
+
+/// Checks the statement on the syntax tree (the table's `check`).
+pub(super) fn check<'m>(cx: &mut Checker<'m>, step: &'m Step, results: &[&'m str]) {
+    if let StepKind::Fit { file, options, .. } = &step.kind {
+        let _ = results;
+        check_fit_options(cx, file, options);
+    }
+}
+
+/// Checks a `fit` statement's file name and options: `order` and `tol` exclude each other,
+/// no option is repeated, the order is between 1 and [`crate::limits::MAX_FIT_ORDER`], the
+/// tolerance is a positive number below 1.
+pub(crate) fn check_fit_options(cx: &mut Checker<'_>, file: &DataFile, options: &[FitOption]) {
+    if file.path.trim().is_empty() {
+        cx.push(
+            Diagnostic::new(
+                DiagnosticKind::InvalidValue {
+                    what: "the data file".into(),
+                    found: file.path.clone(),
+                    expected: "a file name".into(),
+                },
+                file.span,
+            )
+            .with_hint(
+                "write the data file's path relative to the model file, as in `from \"strut.csv\"`",
+            ),
+        );
+    }
+    let mut seen: Vec<&FitOption> = Vec::new();
+    for option in options {
+        let clash = seen.iter().find(|o| {
+            o.kind.keyword() == option.kind.keyword()
+                || matches!(
+                    (&o.kind, &option.kind),
+                    (FitOptionKind::Order(_), FitOptionKind::Tolerance(_))
+                        | (FitOptionKind::Tolerance(_), FitOptionKind::Order(_))
+                )
+        });
+        if let Some(first) = clash {
+            let hint = if first.kind.keyword() == option.kind.keyword() {
+                "remove one of them".to_string()
+            } else {
+                "give the number of poles (`order N`) or an error target (`tol E`), not both"
+                    .to_string()
+            };
+            cx.push(
+                Diagnostic::new(
+                    DiagnosticKind::ConflictingOption {
+                        option: option.kind.keyword().into(),
+                        with: first.kind.keyword().into(),
+                        first: first.span,
+                    },
+                    option.span,
+                )
+                .with_hint(hint),
+            );
+            continue;
+        }
+        seen.push(option);
+        match &option.kind {
+            FitOptionKind::Order(n) => {
+                if *n == 0 || *n as usize > crate::limits::MAX_FIT_ORDER {
+                    cx.push(
+                        Diagnostic::new(
+                            DiagnosticKind::InvalidValue {
+                                what: "the fit order".into(),
+                                found: n.to_string(),
+                                expected: format!(
+                                    "between 1 and {} (`cauer::limits::MAX_FIT_ORDER`)",
+                                    crate::limits::MAX_FIT_ORDER
+                                ),
+                            },
+                            option.span,
+                        )
+                        .with_hint("the order is the number of poles of the fitted model"),
+                    );
+                }
+            }
+            FitOptionKind::Tolerance(text) => {
+                // The literal is read as the runner reads it, the nearest `f64`.
+                let ok = text
+                    .parse::<f64>()
+                    .is_ok_and(|t| t.is_finite() && t > 0.0 && t < 1.0);
+                if !ok {
+                    cx.push(
+                        Diagnostic::new(
+                            DiagnosticKind::InvalidValue {
+                                what: "the fit tolerance".into(),
+                                found: text.clone(),
+                                expected: "a positive number below 1".into(),
+                            },
+                            option.span,
+                        )
+                        .with_hint(
+                            "the tolerance is the relative rms error to reach, such as \
+                             `tol 1e-3`",
+                        ),
+                    );
+                }
+            }
+            FitOptionKind::Passive => {}
+        }
+    }
 }

@@ -26,6 +26,7 @@ pub(crate) mod simulate;
 pub(crate) mod synthesize;
 
 use crate::lang::ast::{Step, StepKind};
+use crate::lang::check::Checker;
 use crate::model::context::{Fail, Run, StepOut};
 use serde::Serialize;
 
@@ -40,6 +41,9 @@ pub struct Statement {
     pub summary: &'static str,
     /// Whether its computation is exact (big rationals) or numerical (`f64`).
     pub arithmetic: Arithmetic,
+    /// Checks the statement on the syntax tree, given the names the earlier steps make.
+    #[serde(skip)]
+    pub(crate) check: for<'m> fn(&mut Checker<'m>, &'m Step, &[&'m str]),
     /// Runs the statement.
     #[serde(skip)]
     pub(crate) run: fn(&mut Run<'_>, &Step) -> Result<StepOut, Fail>,
@@ -65,6 +69,7 @@ pub static STATEMENTS: [Statement; 11] = [
         syntax: "derive tmatrix|state|causality of MODEL [form abcd|z|y|h|g]",
         summary: "the transmission matrix (or another two-port form) of a chain or two-port bond graph, the state equations of a bond graph, or its causal assignment",
         arithmetic: Arithmetic::Exact,
+        check: derive::check,
         run: derive::run,
     },
     Statement {
@@ -72,6 +77,7 @@ pub static STATEMENTS: [Statement; 11] = [
         syntax: "synthesize UNKNOWN in MODEL such that RESPONSE = EXPR",
         summary: "solves for the unknown element so that the model's response equals the desired one",
         arithmetic: Arithmetic::Exact,
+        check: synthesize::check,
         run: synthesize::run,
     },
     Statement {
@@ -79,6 +85,7 @@ pub static STATEMENTS: [Statement; 11] = [
         syntax: "check passivity FUNCTION",
         summary: "decides whether a function is positive real: a certificate, or the reason with its witness",
         arithmetic: Arithmetic::Exact,
+        check: passivity::check,
         run: passivity::run,
     },
     Statement {
@@ -86,6 +93,7 @@ pub static STATEMENTS: [Statement; 11] = [
         syntax: "expand FUNCTION",
         summary: "partial fractions of a function and its split into a passive and an active part",
         arithmetic: Arithmetic::Exact,
+        check: expand::check,
         run: expand::run,
     },
     Statement {
@@ -93,6 +101,7 @@ pub static STATEMENTS: [Statement; 11] = [
         syntax: "reduce FUNCTION to order N [method METHOD] [OPTION = VALUE ...] [as NAME]",
         summary: "a lower-order model of a function (balanced truncation or another method), with its error bound and passivity",
         arithmetic: Arithmetic::Mixed,
+        check: reduce::check,
         run: reduce::run,
     },
     Statement {
@@ -100,6 +109,7 @@ pub static STATEMENTS: [Statement; 11] = [
         syntax: "reduce state of GRAPH to order N [method METHOD] [OPTION = VALUE ...] [as NAME]",
         summary: "a lower-order model of a bond graph's port state equations (all its inputs, each with its power-conjugate output)",
         arithmetic: Arithmetic::Numerical,
+        check: reduce_state::check,
         run: reduce_state::run,
     },
     Statement {
@@ -107,6 +117,7 @@ pub static STATEMENTS: [Statement; 11] = [
         syntax: "realize FUNCTION [form FORM] [domain DOMAIN] [OPTION = VALUE ...] [as NAME]",
         summary: "a network of springs, dampers and inerters (or their rotary or electrical counterparts) whose impedance is the function, verified by recomputing it",
         arithmetic: Arithmetic::Exact,
+        check: realize::check,
         run: realize::run,
     },
     Statement {
@@ -114,6 +125,7 @@ pub static STATEMENTS: [Statement; 11] = [
         syntax: "plot bode|nyquist|step|poles|bondgraph NAME... [from X] [to Y] [points N]",
         summary: "a figure of functions (Bode, Nyquist, step response, poles and zeros) or the drawing of a bond graph",
         arithmetic: Arithmetic::Numerical,
+        check: plot::check,
         run: plot::run,
     },
     Statement {
@@ -121,6 +133,7 @@ pub static STATEMENTS: [Statement; 11] = [
         syntax: "simulate SCENARIO",
         summary: "a named simulation scenario of the submarine and its actuators",
         arithmetic: Arithmetic::Numerical,
+        check: simulate::check,
         run: simulate::run,
     },
     Statement {
@@ -128,6 +141,7 @@ pub static STATEMENTS: [Statement; 11] = [
         syntax: "compare NAME with report.KEY",
         summary: "puts a result next to the values the design report prints",
         arithmetic: Arithmetic::Exact,
+        check: compare::check,
         run: compare::run,
     },
     Statement {
@@ -135,6 +149,7 @@ pub static STATEMENTS: [Statement; 11] = [
         syntax: "fit NAME from \"FILE\" [order N | tol E] [passive] [as RESULT]",
         summary: "a rational model fitted to measured frequency-response data, certified (or made) passive",
         arithmetic: Arithmetic::Numerical,
+        check: fit::check,
         run: fit::run,
     },
 ];
@@ -155,4 +170,75 @@ pub fn statement_of(kind: &StepKind) -> &'static Statement {
         StepKind::Fit { .. } => 10,
     };
     &STATEMENTS[index]
+}
+
+/// Checks every step of `model` after its declarations, in order: each step sees the results of
+/// the steps before it. Returns the diagnostics of the declarations and the steps in source
+/// order.
+pub fn check_model(model: &crate::lang::ast::Model) -> Vec<crate::lang::Diagnostic> {
+    let mut checker = Checker::new(model);
+    checker.declarations();
+    let mut results: Vec<&str> = Vec::new();
+    for step in &model.steps {
+        (statement_of(&step.kind).check)(&mut checker, step, &results);
+        if let Some(r) = step.kind.result() {
+            results.push(r.name.as_str());
+        }
+    }
+    checker.finish()
+}
+
+/// Parses and checks `src`, declarations and steps: the parse diagnostics followed by the check
+/// diagnostics, in source order. The model is `None` only when the text is not a cauer file.
+///
+/// A step naming a chain that does not exist is located, with a hint:
+///
+/// ```
+/// let source = "cauer 1\nchain c {\n  series 2*s\n}\nderive tmatrix of chian\n";
+/// let parsed = cauer::model::analyze(source);
+/// assert!(parsed.model.is_some());
+/// let [d] = parsed.diagnostics.as_slice() else { panic!("one diagnostic") };
+/// assert_eq!(d.code(), "E022");
+/// assert_eq!(d.line_col(source), (5, 19));
+/// assert!(d.render("model.bg", source).contains("model.bg:5:19"));
+/// ```
+pub fn analyze(src: &str) -> crate::lang::Parsed {
+    let mut parsed = crate::lang::parse(src);
+    if let Some(model) = &parsed.model {
+        parsed.diagnostics.extend(check_model(model));
+        parsed
+            .diagnostics
+            .sort_by_key(|d| (d.span.start, d.span.end));
+    }
+    parsed
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn codes(src: &str) -> Vec<&'static str> {
+        analyze(src).diagnostics.iter().map(|d| d.code()).collect()
+    }
+
+    #[test]
+    fn steps_see_only_earlier_results() {
+        let src = "cauer 1\nchain c domain rotational { shunt unknown Y ; series 1 }\n\
+                   expand Y\nsynthesize Y in c such that flow(port2)/effort(port2) = 1\n\
+                   reduce Y to order 1 as Yr\nplot bode Y Yr\n";
+        assert_eq!(codes(src), ["E022"]);
+    }
+
+    #[test]
+    fn the_table_covers_every_statement_once() {
+        let keywords: Vec<&str> = STATEMENTS.iter().map(|s| s.keyword).collect();
+        let mut unique = keywords.clone();
+        unique.sort();
+        unique.dedup();
+        assert_eq!(unique.len(), keywords.len(), "{keywords:?}");
+        // Each entry's syntax starts with its keyword.
+        for s in &STATEMENTS {
+            assert!(s.syntax.starts_with(s.keyword), "{}", s.syntax);
+        }
+    }
 }

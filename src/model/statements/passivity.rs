@@ -1,6 +1,7 @@
 //! The `check passivity` statement.
 
 use crate::lang::ast::{Step, StepKind};
+use crate::lang::check::Checker;
 use crate::poly::FunctionData;
 
 use crate::model::context::{Fail, Rf, Run, StepOut};
@@ -39,4 +40,11 @@ pub(super) fn run(run: &mut Run<'_>, step: &Step) -> Result<StepOut, Fail> {
     };
     let z = run.function(&target.name, target.span)?;
     passivity(run, &target.name, &z)
+}
+
+/// Checks the statement on the syntax tree (the table's `check`).
+pub(super) fn check<'m>(cx: &mut Checker<'m>, step: &'m Step, results: &[&'m str]) {
+    if let StepKind::CheckPassivity { target } = &step.kind {
+        cx.result_target(target, results);
+    }
 }

@@ -1,8 +1,11 @@
 //! The `plot` statement.
 
 use crate::figures::FrequencyOptions;
+use crate::lang::ast::*;
 use crate::lang::ast::{PlotKind, Span, Step, StepKind};
 use crate::lang::builtins::{self};
+use crate::lang::check::{Checker, Item};
+use crate::lang::diagnostic::{Diagnostic, DiagnosticKind};
 use crate::model::figures;
 use crate::number::format_f64;
 
@@ -154,4 +157,138 @@ pub(super) fn run(run: &mut Run<'_>, step: &Step) -> Result<StepOut, Fail> {
         return Err(Fail::wrong_statement(step));
     };
     plot(run, *kind, targets, options, step.span)
+}
+
+/// Checks the statement on the syntax tree (the table's `check`).
+pub(super) fn check<'m>(cx: &mut Checker<'m>, step: &'m Step, results: &[&'m str]) {
+    let StepKind::Plot {
+        kind,
+        targets,
+        options,
+    } = &step.kind
+    else {
+        return;
+    };
+    if *kind == PlotKind::BondGraph {
+        for t in targets {
+            match cx.item(&t.name) {
+                Some(Item::Graph(_)) => {}
+                Some(Item::Chain(_)) => cx.push(
+                    Diagnostic::new(
+                        DiagnosticKind::WrongItemKind {
+                            name: t.name.clone(),
+                            expected: "a bond graph".into(),
+                            found: "a chain".into(),
+                        },
+                        t.span,
+                    )
+                    .with_hint("`plot bondgraph` draws a bond graph"),
+                ),
+                None => {
+                    let names = cx.model_names();
+                    cx.unknown_item(t, "bond graph", names, None);
+                }
+            }
+        }
+    } else {
+        for t in targets {
+            cx.result_target(t, results);
+        }
+    }
+    check_plot_options(cx, *kind, options);
+}
+
+/// Checks the options of a plot against [`builtins::PLOT_OPTIONS`]: each applies to the
+/// kind, is given once, has a positive finite value (`points` an integer from 2 to
+/// [`crate::limits::MAX_FREQUENCY_POINTS`]), and a frequency range has both ends, `from` below `to`.
+pub(crate) fn check_plot_options(cx: &mut Checker<'_>, kind: PlotKind, options: &[PlotClause]) {
+    let bad = |option: &PlotClause, reason: String| {
+        Diagnostic::new(
+            DiagnosticKind::BadPlotOption {
+                option: option.word.name.clone(),
+                reason,
+            },
+            option.word.span.to(option.value_span),
+        )
+    };
+    let mut seen: std::collections::HashMap<builtins::PlotOption, &PlotClause> =
+        std::collections::HashMap::new();
+    for o in options {
+        let Some(spec) = builtins::plot_option(&o.word.name) else {
+            continue;
+        };
+        if !spec.kinds.contains(&kind.word()) {
+            let d = bad(
+                o,
+                format!("`plot {}` takes no `{}`", kind.word(), spec.name),
+            )
+            .with_hint(format!(
+                "`{}` applies to `plot {}`",
+                spec.name,
+                spec.kinds.join("`, `plot ")
+            ));
+            cx.push(d);
+            continue;
+        }
+        if seen.insert(spec.id, o).is_some() {
+            cx.push(bad(o, "given twice".into()));
+            continue;
+        }
+        let value: Option<f64> = o.value.parse().ok().filter(|v: &f64| v.is_finite());
+        let ok = match (spec.id, value) {
+            (builtins::PlotOption::Points, Some(v)) => {
+                v.fract() == 0.0 && (2.0..=crate::limits::MAX_FREQUENCY_POINTS as f64).contains(&v)
+            }
+            (_, Some(v)) => v > 0.0,
+            (_, None) => false,
+        };
+        if !ok {
+            let want = match spec.id {
+                builtins::PlotOption::Points => {
+                    format!(
+                        "an integer from 2 to {}",
+                        crate::limits::MAX_FREQUENCY_POINTS
+                    )
+                }
+                _ => format!("a positive number ({})", spec.unit),
+            };
+            cx.push(bad(o, format!("`{}` is not {want}", o.value)));
+            seen.remove(&spec.id);
+        }
+    }
+    let from = seen.get(&builtins::PlotOption::From).copied();
+    let to = seen.get(&builtins::PlotOption::To).copied();
+    if matches!(kind, PlotKind::Bode | PlotKind::Nyquist) {
+        match (from, to) {
+            (Some(f), None) | (None, Some(f)) => cx.push(
+                bad(f, "a frequency range needs both `from` and `to`".into())
+                    .with_hint("write `from LOW to HIGH` in rad/s"),
+            ),
+            (Some(f), Some(t)) => {
+                let (a, b): (f64, f64) = (
+                    f.value.parse().unwrap_or(0.0),
+                    t.value.parse().unwrap_or(0.0),
+                );
+                if a >= b {
+                    cx.push(bad(
+                        t,
+                        format!("`to {}` is not above `from {}`", t.value, f.value),
+                    ));
+                }
+            }
+            (None, None) => {}
+        }
+    }
+    if let Some(t) = to.filter(|_| kind == PlotKind::Step) {
+        let v: f64 = t.value.parse().unwrap_or(0.0);
+        if v > crate::limits::MAX_STEP_HORIZON {
+            cx.push(bad(
+                t,
+                format!(
+                    "the time span is at most {} s",
+                    crate::limits::MAX_STEP_HORIZON
+                ),
+            ));
+        }
+    }
 }

@@ -3,6 +3,7 @@
 use crate::domain::{self, Domain, ElectricalMapping, Frame};
 use crate::lang::ast::{Argument, Span, Step, StepKind};
 use crate::lang::builtins::{self, StepOptionId};
+use crate::lang::check::Checker;
 use crate::lang::units::Quantity;
 use crate::realization::Method;
 
@@ -153,4 +154,15 @@ pub(super) fn run(run: &mut Run<'_>, step: &Step) -> Result<StepOut, Fail> {
         options,
         &result,
     )
+}
+
+/// Checks the statement on the syntax tree (the table's `check`).
+pub(super) fn check<'m>(cx: &mut Checker<'m>, step: &'m Step, results: &[&'m str]) {
+    if let StepKind::Realize {
+        target, options, ..
+    } = &step.kind
+    {
+        cx.result_target(target, results);
+        cx.step_options("realize", builtins::REALIZE_OPTIONS, options);
+    }
 }

@@ -3,6 +3,7 @@
 use crate::figures::FrequencyOptions;
 use crate::lang::ast::{Argument, Step, StepKind};
 use crate::lang::builtins::{self, StepOptionId};
+use crate::lang::check::Checker;
 use crate::model::figures;
 use crate::number::format_f64;
 use crate::poly::FunctionData;
@@ -188,4 +189,18 @@ pub(super) fn run(run: &mut Run<'_>, step: &Step) -> Result<StepOut, Fail> {
         options,
         &result,
     )
+}
+
+/// Checks the statement on the syntax tree (the table's `check`).
+pub(super) fn check<'m>(cx: &mut Checker<'m>, step: &'m Step, results: &[&'m str]) {
+    if let StepKind::Reduce {
+        state: false,
+        target,
+        options,
+        ..
+    } = &step.kind
+    {
+        cx.result_target(target, results);
+        cx.step_options("reduce", builtins::REDUCE_OPTIONS, options);
+    }
 }

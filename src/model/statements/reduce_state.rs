@@ -1,6 +1,10 @@
 //! The `reduce state of` statement.
 
+use crate::lang::ast::*;
 use crate::lang::ast::{Argument, Step, StepKind};
+use crate::lang::builtins;
+use crate::lang::check::{Checker, Item};
+use crate::lang::diagnostic::{Diagnostic, DiagnosticKind};
 use crate::lang::units::Quantity;
 use crate::model::derive;
 use crate::number::format_f64;
@@ -182,4 +186,67 @@ pub(super) fn run(run: &mut Run<'_>, step: &Step) -> Result<StepOut, Fail> {
     };
     let result = super::reduce::result_name(target, *order, result);
     reduce_state(run, target, *order as usize, *method, options, &result)
+}
+
+/// Checks the statement on the syntax tree (the table's `check`).
+pub(super) fn check<'m>(cx: &mut Checker<'m>, step: &'m Step, results: &[&'m str]) {
+    let StepKind::Reduce {
+        state: true,
+        target,
+        options,
+        result,
+        ..
+    } = &step.kind
+    else {
+        return;
+    };
+    let _ = results;
+    match cx.item(&target.name) {
+        Some(Item::Graph(g)) => {
+            if let Some(r) = result {
+                // The inputs of its state equations (`derive state of`): the sources and the
+                // unknown elements.
+                let inputs = g
+                    .elements
+                    .iter()
+                    .filter(|e| {
+                        matches!(
+                            e.kind,
+                            ElementKind::EffortSource
+                                | ElementKind::FlowSource
+                                | ElementKind::Unknown(_)
+                        )
+                    })
+                    .count();
+                cx.state_models
+                    .insert(r.name.as_str(), (inputs, g.name.name.as_str()));
+            }
+        }
+        Some(Item::Chain(_)) => {
+            cx.push(
+                Diagnostic::new(
+                    DiagnosticKind::WrongItemKind {
+                        name: target.name.clone(),
+                        expected: "a bond graph".into(),
+                        found: "a chain".into(),
+                    },
+                    target.span,
+                )
+                .with_hint(
+                    "`reduce state of` reduces the state equations of a bond graph; a chain \
+                     has none",
+                ),
+            );
+        }
+        None => {
+            let names: Vec<&str> = cx
+                .model
+                .bond_graphs
+                .iter()
+                .map(|g| g.name.name.as_str())
+                .collect();
+            cx.unknown_item(target, "bond graph", names, None);
+        }
+    }
+    cx.step_options("reduce", builtins::REDUCE_OPTIONS, options);
 }

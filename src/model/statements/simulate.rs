@@ -1,7 +1,10 @@
 //! The `simulate` statement.
 
+use crate::lang::ast::*;
 use crate::lang::ast::{Step, StepKind};
 use crate::lang::builtins::{self, Scenario};
+use crate::lang::check::{hint_for, Checker};
+use crate::lang::diagnostic::{closest, Diagnostic, DiagnosticKind};
 use crate::model::figures;
 use crate::number::format_f64;
 use std::collections::BTreeMap;
@@ -187,4 +190,34 @@ pub(super) fn run(run: &mut Run<'_>, step: &Step) -> Result<StepOut, Fail> {
         return Err(Fail::wrong_statement(step));
     };
     simulate(run, scenario)
+}
+
+/// Checks the statement on the syntax tree (the table's `check`).
+pub(super) fn check<'m>(cx: &mut Checker<'m>, step: &'m Step, results: &[&'m str]) {
+    if let StepKind::Simulate { scenario } = &step.kind {
+        let _ = results;
+        check_scenario(cx, scenario);
+    }
+}
+
+pub(crate) fn check_scenario(cx: &mut Checker<'_>, scenario: &Ident) {
+    if builtins::scenario(&scenario.name).is_some() {
+        return;
+    }
+    let suggestion = closest(&scenario.name, builtins::SCENARIOS.iter().map(|s| s.name));
+    let names: Vec<&str> = builtins::SCENARIOS.iter().map(|s| s.name).collect();
+    cx.push(
+        Diagnostic::new(
+            DiagnosticKind::UnknownName {
+                name: scenario.name.clone(),
+                what: "scenario".into(),
+                suggestion: suggestion.clone(),
+            },
+            scenario.span,
+        )
+        .with_hint(
+            hint_for(&suggestion)
+                .unwrap_or_else(|| format!("the scenarios are {}", names.join(", "))),
+        ),
+    );
 }

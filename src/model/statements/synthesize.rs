@@ -2,7 +2,10 @@
 
 use crate::bondgraph::tmatrix::{sections_of_graph, Section as SymSection};
 use crate::figures::FrequencyOptions;
+use crate::lang::ast::*;
 use crate::lang::ast::{Argument, BinaryOp, Expr, ExprKind, Span, Step, StepKind};
+use crate::lang::check::{chain_unknown, Checker, Item, Scope};
+use crate::lang::diagnostic::{Diagnostic, DiagnosticKind};
 use crate::lang::units::Quantity;
 use crate::model::eval::eval_response;
 use crate::model::figures;
@@ -445,4 +448,101 @@ pub(super) fn run(run: &mut Run<'_>, step: &Step) -> Result<StepOut, Fail> {
         return Err(Fail::wrong_statement(step));
     };
     synthesize(run, &unknown.name, &model.name, lhs, rhs, step.span)
+}
+
+/// Checks the statement on the syntax tree (the table's `check`).
+pub(super) fn check<'m>(cx: &mut Checker<'m>, step: &'m Step, results: &[&'m str]) {
+    let StepKind::Synthesize {
+        unknown,
+        model: target,
+        lhs,
+        rhs,
+    } = &step.kind
+    else {
+        return;
+    };
+    let _ = results;
+    let item = cx.item(&target.name);
+    match item {
+        None => {
+            let names = cx.model_names();
+            cx.unknown_item(target, "bond graph or chain", names, None);
+        }
+        Some(item) => {
+            let (is_unknown, candidates): (bool, Vec<&str>) = match item {
+                Item::Graph(g) => (
+                    g.element(&unknown.name)
+                        .is_some_and(|e| matches!(e.kind, ElementKind::Unknown(_))),
+                    g.elements
+                        .iter()
+                        .filter(|e| matches!(e.kind, ElementKind::Unknown(_)))
+                        .map(|e| e.name.name.as_str())
+                        .collect(),
+                ),
+                Item::Chain(c) => (
+                    chain_unknown(c, &unknown.name),
+                    c.sections
+                        .iter()
+                        .filter_map(|s| match &s.kind {
+                            SectionKind::Series(SectionValue::Unknown(i))
+                            | SectionKind::Shunt(SectionValue::Unknown(i)) => Some(i.name.as_str()),
+                            _ => None,
+                        })
+                        .collect(),
+                ),
+            };
+            if !is_unknown {
+                let extra = Some(format!(
+                    "declare it in `{target}` with `unknown {unknown} impedance`"
+                ));
+                cx.unknown_item(
+                    unknown,
+                    &format!("unknown element of `{target}`"),
+                    candidates,
+                    extra,
+                );
+            }
+        }
+    }
+    check_response_shape(cx, lhs);
+    cx.infer(lhs, Scope::Response(item));
+    cx.infer(rhs, Scope::Response(item));
+}
+
+/// The response of a `synthesize` step is a ratio of two signals, `flow(X)/effort(Y)`,
+/// `effort(X)/flow(Y)`, or a ratio of two flows or two efforts across the ports.
+pub(crate) fn check_response_shape(cx: &mut Checker<'_>, lhs: &Expr) {
+    let signal = |e: &Expr| match &e.kind {
+        ExprKind::Call { callee, args } => {
+            matches!(callee.dotted().as_str(), "flow" | "effort")
+                && args.len() == 1
+                && args[0].name.is_none()
+                && matches!(args[0].value.kind, ExprKind::Name(_))
+        }
+        _ => false,
+    };
+    let ok = match &lhs.kind {
+        ExprKind::Binary {
+            op: BinaryOp::Div,
+            lhs: top,
+            rhs: bottom,
+        } => signal(top) && signal(bottom),
+        _ => false,
+    };
+    if !ok {
+        cx.push(
+            Diagnostic::new(
+                DiagnosticKind::WrongItemKind {
+                    name: lhs.to_string(),
+                    expected: "a ratio of two signals".into(),
+                    found: "another expression".into(),
+                },
+                lhs.span,
+            )
+            .with_hint(
+                "write the response as `flow(X)/effort(Y)`, `effort(X)/flow(Y)`, or a ratio \
+                 of two flows or two efforts, where X and Y name ports of the model",
+            ),
+        );
+    }
 }
