@@ -6,7 +6,9 @@
 use cauer::lang::ast::{
     Binding, ElementKind, JunctionKind, Model, SectionKind, SectionValue, StepKind,
 };
-use cauer::lang::{analyze, check, parse, parse_expr, Expr, ExprKind};
+use cauer::lang::{parse, parse_expr, Expr, ExprKind};
+use cauer::model::analyze;
+use cauer::model::statements::check_model as check;
 use proptest::prelude::*;
 use std::fmt::Write;
 use std::path::Path;

@@ -550,6 +550,45 @@ impl BondGraph {
         })
     }
 
+    /// Which port (1 or 2) a name of a response signal refers to: a port's name, the bond it
+    /// marks, a node at either end of that bond, or `port1`/`port2` (in that order, so that a
+    /// port named `p2` that is port 1 is port 1). The checker and the runner both read this.
+    pub fn port_of(&self, name: &str) -> Option<usize> {
+        for (k, port) in self.ports.iter().enumerate() {
+            if port.name.name == name || port.bond.name == name {
+                return Some(k + 1);
+            }
+        }
+        for (k, port) in self.ports.iter().enumerate() {
+            if let Some(b) = self.bond(&port.bond.name) {
+                if b.from.name == name || b.to.name == name {
+                    return Some(k + 1);
+                }
+            }
+        }
+        match name {
+            "port1" => Some(1),
+            "port2" => Some(2),
+            _ => None,
+        }
+    }
+
+    /// The names that [`BondGraph::port_of`] resolves, for "did you mean" and hints.
+    pub fn port_names(&self) -> Vec<&str> {
+        let mut out = Vec::new();
+        for port in &self.ports {
+            out.push(port.name.name.as_str());
+            out.push(port.bond.name.as_str());
+            if let Some(b) = self.bond(&port.bond.name) {
+                out.push(b.from.name.as_str());
+                out.push(b.to.name.as_str());
+            }
+        }
+        out.sort_unstable();
+        out.dedup();
+        out
+    }
+
     /// The domain of an element: its own if given, else the graph's.
     pub fn domain_of(&self, element: &Element) -> Option<Domain> {
         element.domain.or(self.domain).map(|d| d.domain)
@@ -724,6 +763,18 @@ pub struct Chain {
     pub sections: Vec<Section>,
     /// The span of the whole block.
     pub span: Span,
+}
+
+impl Chain {
+    /// Which port (1 or 2) a name of a response signal refers to: `port1` (or `p1`) and
+    /// `port2` (or `p2`).
+    pub fn port_of(name: &str) -> Option<usize> {
+        match name {
+            "port1" | "p1" => Some(1),
+            "port2" | "p2" => Some(2),
+            _ => None,
+        }
+    }
 }
 
 /// A section of a chain with its span.

@@ -115,6 +115,8 @@ pub enum Builtin {
     Flow,
     /// `effort(X)`: a signal of the response.
     Effort,
+    /// `flow_out(X)`: the flow *leaving* the model at X's port, `-flow(X)`.
+    FlowOut,
     /// `natural` or `natural(MODEL)`: the natural response.
     Natural,
     /// `bandreject(tau1, tau2, alpha, n)` (eq. 39).
@@ -148,14 +150,21 @@ pub const FUNCTIONS: &[BuiltinFunction] = &[
         name: "flow",
         params: Params::Item,
         bare: false,
-        doc: "the flow at a junction, element or bond",
+        doc: "the flow entering the model at the port of a junction, element or bond (the canonical direction of Z, Y, H and G)",
+    },
+    BuiltinFunction {
+        id: Builtin::FlowOut,
+        name: "flow_out",
+        params: Params::Item,
+        bare: false,
+        doc: "the flow leaving the model at the port of a junction, element or bond, -flow(X): a load's velocity or current, a body's velocity in a transmissibility",
     },
     BuiltinFunction {
         id: Builtin::Effort,
         name: "effort",
         params: Params::Item,
         bare: false,
-        doc: "the effort at a junction, element or bond",
+        doc: "the effort at the port of a junction, element or bond",
     },
     BuiltinFunction {
         id: Builtin::Natural,

@@ -27,6 +27,12 @@ pub(crate) struct Fail {
 }
 
 impl Fail {
+    /// The failure with a sentence added to its message (a hint from an earlier step).
+    pub(crate) fn with_note(mut self, note: &str) -> Fail {
+        self.message.push_str(&format!("; hint: {note}"));
+        self
+    }
+
     /// The table sent a step to the run of another statement: a defect of cauer, reported
     /// as a failure rather than a panic.
     pub(crate) fn wrong_statement(step: &Step) -> Fail {
@@ -103,6 +109,9 @@ pub(crate) struct Run<'a> {
     /// function a reduction came from, or the domain a function is realized in.
     pub(crate) units: BTreeMap<String, String>,
     pub(crate) files: Vec<OutputFile>,
+    /// What a later failure of a named function should add: the sign hint of a synthesis whose
+    /// unknown is not positive real but would be with the response negated.
+    pub(crate) hints: BTreeMap<String, String>,
 }
 
 impl<'a> Run<'a> {

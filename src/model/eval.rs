@@ -131,7 +131,7 @@ pub(crate) fn eval_response(
                 Builtin::Natural => natural.clone().map_err(|why| {
                     Fail::at(e.span, format!("the natural response does not exist: {why}"))
                 })?,
-                Builtin::Flow | Builtin::Effort => {
+                Builtin::Flow | Builtin::Effort | Builtin::FlowOut => {
                     return Err(Fail::checkable(
                         callee.span,
                         format!("`{name}(...)` names a signal of the response, on the left of `=`; it has no value in the desired response"),

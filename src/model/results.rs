@@ -66,7 +66,13 @@ pub struct SynthesisResult {
     /// The response solved for, as a canonical-form entry (`H22`).
     pub response: String,
     /// The termination the entry implies (`flow at port 1 held at zero`).
+    /// `1`, or `-1` when the written response is the entry negated (a `flow_out` signal).
+    pub sign: i32,
     pub termination: String,
+    /// When the unknown is not positive real but the negated response would make it so: the
+    /// sentence that says so, with the line to write.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub sign_hint: Option<String>,
     /// The natural response (the unknown's impedance zero), when it exists.
     pub natural: Option<FunctionData>,
     /// The desired response.

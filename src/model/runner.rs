@@ -52,6 +52,7 @@ pub fn run_with(loaded: &Loaded, options: &RunOptions, data: &dyn DataSource) ->
             .map(|(name, d)| (name, units::unit_label(d)))
             .collect(),
         files: Vec::new(),
+        hints: BTreeMap::new(),
     };
     let model = &loaded.model;
     let title = model

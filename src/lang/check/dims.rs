@@ -427,46 +427,100 @@ impl<'m> Checker<'m> {
                     return;
                 };
                 let target = path.dotted();
-                let known = match (f.name, item) {
-                    ("natural", Some(Item::Graph(g))) => target == g.name.name,
-                    ("natural", Some(Item::Chain(c))) => target == c.name.name,
-                    (_, Some(Item::Graph(g))) => {
-                        g.element(&target).is_some()
-                            || g.junction(&target).is_some()
-                            || g.bond(&target).is_some()
-                    }
-                    (_, Some(Item::Chain(c))) => {
-                        c.sections.iter().any(|s| {
-                            matches!(&s.kind, SectionKind::Series(SectionValue::Unknown(i))
-                            | SectionKind::Shunt(SectionValue::Unknown(i)) if i.name == target)
-                        }) || target == "port1"
-                            || target == "port2"
-                    }
-                    (_, None) => true,
-                };
-                if !known {
-                    let (what, candidates): (&str, Vec<&str>) = match item {
-                        Some(Item::Graph(g)) if f.name != "natural" => (
-                            "element, junction or bond",
-                            g.elements
-                                .iter()
-                                .map(|e| e.name.name.as_str())
-                                .chain(g.junctions.iter().map(|j| j.name.name.as_str()))
-                                .collect(),
-                        ),
-                        Some(Item::Chain(_)) if f.name != "natural" => {
-                            ("port of the chain", vec!["port1", "port2"])
-                        }
-                        _ => ("model", vec![]),
+                if f.name == "natural" {
+                    let known = match item {
+                        Some(Item::Graph(g)) => target == g.name.name,
+                        Some(Item::Chain(c)) => target == c.name.name,
+                        None => true,
                     };
-                    let suggestion = closest(&target, candidates);
-                    let hint = hint_for(&suggestion)
-                        .unwrap_or_else(|| format!("`{name}` names a {what} of the model"));
+                    if !known {
+                        self.push(
+                            Diagnostic::new(
+                                DiagnosticKind::UnknownName {
+                                    name: target,
+                                    what: "model".into(),
+                                    suggestion: None,
+                                },
+                                path.span,
+                            )
+                            .with_hint(
+                                "`natural(MODEL)` names the model being synthesized; `natural` \
+                                 alone means the same",
+                            ),
+                        );
+                    }
+                    return;
+                }
+                // A signal: its name must resolve to port 1 or 2 of the model, as the runner
+                // resolves it (`BondGraph::port_of`, `Chain::port_of`).
+                let (on_port, candidates, model_name): (bool, Vec<&str>, &str) = match item {
+                    Some(Item::Graph(g)) => (
+                        g.port_of(&target).is_some(),
+                        g.port_names(),
+                        g.name.name.as_str(),
+                    ),
+                    Some(Item::Chain(c)) => (
+                        Chain::port_of(&target).is_some(),
+                        vec!["port1", "port2"],
+                        c.name.name.as_str(),
+                    ),
+                    None => (true, vec![], ""),
+                };
+                if !on_port {
+                    let exists = match item {
+                        Some(Item::Graph(g)) => {
+                            g.element(&target).is_some()
+                                || g.junction(&target).is_some()
+                                || g.bond(&target).is_some()
+                        }
+                        Some(Item::Chain(c)) => chain_unknown(c, &target),
+                        None => false,
+                    };
+                    let names = candidates
+                        .iter()
+                        .map(|n| format!("`{n}`"))
+                        .collect::<Vec<_>>()
+                        .join(", ");
+                    let no_ports = matches!(item, Some(Item::Graph(g)) if g.ports.is_empty());
+                    if no_ports && !self.first_report(format!("no ports in {model_name}")) {
+                        return;
+                    }
+                    if exists || no_ports {
+                        let found = self
+                            .what_is(&target)
+                            .unwrap_or_else(|| "a name of the model".into());
+                        let hint = if no_ports {
+                            format!(
+                                "`{model_name}` has no ports: a response is a ratio of port signals, so mark the bonds of its ports with `port p1 = BOND` and `port p2 = BOND`"
+                            )
+                        } else {
+                            format!(
+                                "a response is a ratio of port signals, and `{target}` is not on a port's bond; name a port, its bond or a node at either end of it: {names}"
+                            )
+                        };
+                        self.push(
+                            Diagnostic::new(
+                                DiagnosticKind::WrongItemKind {
+                                    name: target,
+                                    expected: format!("on a port of `{model_name}`"),
+                                    found,
+                                },
+                                path.span,
+                            )
+                            .with_hint(hint),
+                        );
+                        return;
+                    }
+                    let suggestion = closest(&target, candidates.iter().copied());
+                    let hint = match &suggestion {
+                        Some(s) => format!("did you mean `{s}`?"),
+                        None => format!("`{name}` names a port of `{model_name}`: {names}"),
+                    };
                     self.push(
                         Diagnostic::new(
                             DiagnosticKind::UnknownName {
                                 name: target,
-                                what: what.into(),
+                                what: format!("port of `{model_name}`"),
                                 suggestion,
                             },
                             path.span,

@@ -184,6 +184,9 @@ pub(crate) struct Checker<'m> {
     /// graph's state equations and its name: a one-input result is a function of `s`, a
     /// multi-input one is not.
     pub(crate) state_models: HashMap<&'m str, (usize, &'m str)>,
+    /// Root causes already reported, so that one cause gives one error (a graph without ports
+    /// is reported at its first signal, not at every one).
+    reported: HashSet<String>,
 }
 
 pub(crate) fn hint_for(suggestion: &Option<String>) -> Option<String> {
@@ -200,7 +203,13 @@ impl<'m> Checker<'m> {
             search_budget: crate::limits::MAX_SUGGESTION_WORK,
             param_set: model.params.iter().map(|p| p.name.name.as_str()).collect(),
             state_models: HashMap::new(),
+            reported: HashSet::new(),
         }
+    }
+
+    /// Whether the root cause `key` is reported for the first time (and marks it reported).
+    pub(crate) fn first_report(&mut self, key: String) -> bool {
+        self.reported.insert(key)
     }
 
     pub(crate) fn push(&mut self, d: Diagnostic) {

@@ -12,6 +12,9 @@ fn passivity(run: &mut Run<'_>, name: &str, z: &Rf) -> Result<StepOut, Fail> {
     let report = crate::passivity::is_positive_real(z);
     let from_float = run.from_float.get(name).copied().unwrap_or(false);
     let mut text = crate::passivity::render::report_text(z, &report);
+    if let (false, Some(h)) = (report.positive_real, run.hints.get(name)) {
+        text.push_str(&format!("hint: {h}\n"));
+    }
     if from_float {
         text.push_str(
             "note: this function came from a floating-point computation; its f64 coefficients were tested exactly as the rationals they are\n",

@@ -145,6 +145,7 @@ pub(super) fn run(run: &mut Run<'_>, step: &Step) -> Result<StepOut, Fail> {
     };
     let z = run.function(&target.name, target.span)?;
     let result = result_name(target, result);
+    let hint = run.hints.get(&target.name).cloned();
     realize(
         run,
         &target.name,
@@ -154,6 +155,10 @@ pub(super) fn run(run: &mut Run<'_>, step: &Step) -> Result<StepOut, Fail> {
         options,
         &result,
     )
+    .map_err(|fail| match hint {
+        Some(h) => fail.with_note(&h),
+        None => fail,
+    })
 }
 
 /// Checks the statement on the syntax tree (the table's `check`).

@@ -134,34 +134,32 @@ fn flatten(sections: &[SymSection], out: &mut Vec<SymSection>) {
     }
 }
 
-/// Which port a name refers to: a port name, `port1`/`port2`, or a node on a port's bond.
+/// Which port a name refers to, as the checker resolves it (`BondGraph::port_of`,
+/// `Chain::port_of`).
 fn port_of(run: &Run<'_>, model: &str, name: &str) -> Option<usize> {
-    match name {
-        "port1" | "p1" => return Some(1),
-        "port2" | "p2" => return Some(2),
-        _ => {}
+    match run.loaded.model.bond_graph(model) {
+        Some(graph) => graph.port_of(name),
+        None => Chain::port_of(name),
     }
-    let graph = run.loaded.model.bond_graph(model)?;
-    for (k, port) in graph.ports.iter().enumerate() {
-        if port.name.name == name {
-            return Some(k + 1);
-        }
-        if let Some(b) = graph.bond(&port.bond.name) {
-            if b.from.name == name || b.to.name == name {
-                return Some(k + 1);
-            }
-        }
-    }
-    None
+}
+
+/// The response a `synthesize` step names: the canonical entry, the sign that relates the
+/// written response to it (`-1` when one signal is `flow_out`, the flow leaving a port), and
+/// the termination.
+pub(crate) struct Response {
+    /// The entry of the canonical form.
+    pub target: Target,
+    /// Its name (`H21`).
+    pub entry: String,
+    /// `1` or `-1`: the written response is `sign` times the entry.
+    pub sign: i32,
+    /// Which signal of which port is held at zero.
+    pub termination: String,
 }
 
 /// The canonical-form entry that a response `signal(X) / signal(Y)` names, its name (`H22`) and
 /// the termination it implies (which signal of which port is held at zero).
-fn response_target(
-    run: &Run<'_>,
-    model: &str,
-    lhs: &Expr,
-) -> Result<(Target, String, String), Fail> {
+fn response_target(run: &Run<'_>, model: &str, lhs: &Expr) -> Result<Response, Fail> {
     let ExprKind::Binary {
         op: BinaryOp::Div,
         lhs: top,
@@ -173,7 +171,7 @@ fn response_target(
             "the response must read `flow(X)/effort(Y)` or `effort(X)/flow(Y)`",
         ));
     };
-    let signal = |e: &Expr| -> Result<(String, usize), Fail> {
+    let signal = |e: &Expr| -> Result<(String, usize, i32), Fail> {
         if let ExprKind::Call { callee, args } = &e.kind {
             if let [Argument {
                 value, name: None, ..
@@ -181,12 +179,16 @@ fn response_target(
             {
                 if let ExprKind::Name(p) = &value.kind {
                     let port = port_of(run, model, &p.dotted()).ok_or_else(|| {
-                        Fail::at(
+                        Fail::checkable(
                             value.span,
                             format!("`{p}` is not on a port of `{model}`: name a port, or an element or junction on a port's bond"),
                         )
                     })?;
-                    return Ok((callee.dotted(), port));
+                    // `flow_out(X)` is the flow leaving the port: the canonical flow negated.
+                    return Ok(match callee.dotted().as_str() {
+                        "flow_out" => ("flow".to_string(), port, -1),
+                        other => (other.to_string(), port, 1),
+                    });
                 }
             }
         }
@@ -195,8 +197,8 @@ fn response_target(
             "expected `flow(NAME)` or `effort(NAME)`",
         ))
     };
-    let (kt, pt) = signal(top)?;
-    let (kb, pb) = signal(bottom)?;
+    let (kt, pt, st) = signal(top)?;
+    let (kb, pb, sb) = signal(bottom)?;
     // Z, Y, H and G take both flows entering their ports. A ratio of signals is the entry of the
     // form whose inputs are the denominator's signal and the other port's held-zero signal:
     // Z (flows in, efforts out), Y (efforts in), H (flow 1 and effort 2 in), G (effort 1 and
@@ -229,8 +231,13 @@ fn response_target(
                 ))
             }
         };
-    let name = format!("{}{}{}", target.form.name(), target.row, target.col);
-    Ok((target, name, condition))
+    let entry = format!("{}{}{}", target.form.name(), target.row, target.col);
+    Ok(Response {
+        target,
+        entry,
+        sign: st * sb,
+        termination: condition,
+    })
 }
 
 /// The unit of a response `signal(X)/signal(Y)` in `domain`: an impedance (effort over flow),
@@ -338,10 +345,21 @@ fn synthesize(
     span: Span,
 ) -> Result<StepOut, Fail> {
     let (sections, relation) = numeric_sections(run, model, unknown, span)?;
-    let (target, entry_name, condition) = response_target(run, model, lhs)?;
-    let natural_or = synthesis::solve::response(&sections, target, None).map_err(|e| e.to_string());
+    let Response {
+        target,
+        entry: entry_name,
+        sign,
+        termination: condition,
+    } = response_target(run, model, lhs)?;
+    // The written response is `sign` times the canonical entry (`flow_out` negates a flow), and
+    // so is its natural response.
+    let signed = |f: Rf| if sign < 0 { -f } else { f };
+    let natural_or = synthesis::solve::response(&sections, target, None)
+        .map(signed)
+        .map_err(|e| e.to_string());
     let desired = eval_response(run, rhs, &natural_or)?;
-    let solution = synthesis::solve(&sections, target, &desired)?;
+    let entry_desired = signed(desired.clone());
+    let solution = synthesis::solve(&sections, target, &entry_desired)?;
     // The unknown's symbol is the solved section value or its reciprocal; later steps refer to
     // it by name. The element's impedance is a series value itself, a shunt value's reciprocal.
     let symbol_value = match relation {
@@ -381,10 +399,19 @@ fn synthesize(
     };
     // Check: the chain with the solution meets the target exactly.
     let achieved = synthesis::solve::response(&sections, target, Some(&impedance))?;
-    let meets = achieved == desired;
+    let meets = achieved == entry_desired;
+    let sign_hint = sign_hint(&sections, target, &entry_desired, &impedance, unknown, lhs, rhs);
+    if let Some(h) = &sign_hint {
+        run.hints.insert(unknown.to_string(), h.clone());
+    }
     let poles = exact_roots(symbol_value.den());
+    let signed_entry = if sign < 0 {
+        format!("-{entry_name} (sign -1: `flow_out` is the flow leaving its port, minus the flow entering it that {entry_name} takes)")
+    } else {
+        format!("{entry_name} (sign +1)")
+    };
     let mut text = format!(
-        "response {entry_name} ({condition}), solved exactly for `{unknown}`\n\
+        "response {lhs} = {signed_entry}, {condition}; solved exactly for `{unknown}`\n\
          natural response (unknown impedance zero): {natural_text}\n\
          desired response: {desired}\n"
     );
@@ -401,6 +428,9 @@ fn synthesize(
         "  poles (exact where rational, with multiplicity): {}\n",
         poles.join(", ")
     ));
+    if let Some(h) = &sign_hint {
+        text.push_str(&format!("warning: {h}\n"));
+    }
     // The figures of a synthesis: the natural and desired responses, and the unknown's
     // impedance, over the band of their critical frequencies.
     if let Ok(natural) = &natural_or {
@@ -424,7 +454,9 @@ fn synthesize(
         result: StepResult::Synthesis(Box::new(SynthesisResult {
             unknown: unknown.to_string(),
             response: entry_name,
+            sign,
             termination: condition,
+            sign_hint,
             natural: natural_or.as_ref().ok().map(FunctionData::new),
             desired: FunctionData::new(&desired),
             value: FunctionData::new(&symbol_value),
@@ -434,6 +466,68 @@ fn synthesize(
             exact: symbol_value,
         })),
     })
+}
+
+/// When the solved unknown's impedance is not positive real but the negated response would make
+/// it so, the sentence that says so and shows the line to write: the common cause is a flow
+/// taken in the other direction (a body velocity is the flow *leaving* its port).
+fn sign_hint(
+    sections: &[Section],
+    target: Target,
+    entry_desired: &Rf,
+    impedance: &Rf,
+    unknown: &str,
+    lhs: &Expr,
+    rhs: &Expr,
+) -> Option<String> {
+    let positive_real = |z: &Rf| {
+        crate::passivity::check_positivity_cost(z).is_ok()
+            && crate::passivity::is_positive_real(z).positive_real
+    };
+    if positive_real(impedance) {
+        return None;
+    }
+    let negated = synthesis::solve(sections, target, &-entry_desired.clone()).ok()?;
+    let z = match negated.kind {
+        UnknownKind::SeriesImpedance => negated.unknown,
+        UnknownKind::ShuntAdmittance => negated.unknown.inv().ok()?,
+    };
+    if !positive_real(&z) {
+        return None;
+    }
+    let flipped = flip_flow_direction(lhs)
+        .map(|l| format!("`{l} = {rhs}`"))
+        .unwrap_or_else(|| format!("`{lhs} = -({rhs})`"));
+    Some(format!(
+        "`{unknown}` is not positive real, but with the response negated it is: a flow is probably taken in the other direction (Z, Y, H and G take flows entering their ports; a body's velocity or a load's current is the flow leaving, `flow_out(X)`); write {flipped}"
+    ))
+}
+
+/// The response with its first flow signal's direction flipped (`flow` to `flow_out` and back).
+fn flip_flow_direction(lhs: &Expr) -> Option<String> {
+    let ExprKind::Binary {
+        op: BinaryOp::Div,
+        lhs: top,
+        rhs: bottom,
+    } = &lhs.kind
+    else {
+        return None;
+    };
+    let flip = |e: &Expr| -> Option<String> {
+        let ExprKind::Call { callee, args } = &e.kind else {
+            return None;
+        };
+        let arg = args.first()?;
+        match callee.dotted().as_str() {
+            "flow" => Some(format!("flow_out({})", arg.value)),
+            "flow_out" => Some(format!("flow({})", arg.value)),
+            _ => None,
+        }
+    };
+    if let Some(t) = flip(top) {
+        return Some(format!("{t}/{bottom}"));
+    }
+    flip(bottom).map(|b| format!("{top}/{b}"))
 }
 
 /// Runs the statement (the table's `run`).
@@ -504,17 +598,109 @@ pub(super) fn check<'m>(cx: &mut Checker<'m>, step: &'m Step, results: &[&'m str
             }
         }
     }
-    check_response_shape(cx, lhs);
+    if check_response_shape(cx, lhs) {
+        check_response_ports(cx, lhs, item);
+    }
     cx.infer(lhs, Scope::Response(item));
     cx.infer(rhs, Scope::Response(item));
+    check_no_signals(cx, rhs);
+}
+
+/// The kind (`flow` for `flow` and `flow_out`, or `effort`) and port of a signal
+/// `KIND(NAME)`, when its name resolves to a port (unresolved names are reported by the
+/// checker's `infer`).
+fn signal_port(e: &Expr, item: Option<Item<'_>>) -> Option<(&'static str, usize)> {
+    let ExprKind::Call { callee, args } = &e.kind else {
+        return None;
+    };
+    let ExprKind::Name(p) = &args.first()?.value.kind else {
+        return None;
+    };
+    let name = p.dotted();
+    let port = match item? {
+        Item::Graph(g) => g.port_of(&name)?,
+        Item::Chain(_) => Chain::port_of(&name)?,
+    };
+    let kind = match callee.dotted().as_str() {
+        "flow" | "flow_out" => "flow",
+        _ => "effort",
+    };
+    Some((kind, port))
+}
+
+/// A ratio of two like signals at one port (`flow(p2)/flow_out(p2)`) is no entry of a
+/// two-port form: the runner would refuse it, so the checker does.
+fn check_response_ports(cx: &mut Checker<'_>, lhs: &Expr, item: Option<Item<'_>>) {
+    let ExprKind::Binary {
+        lhs: top,
+        rhs: bottom,
+        ..
+    } = &lhs.kind
+    else {
+        return;
+    };
+    let (Some((kt, pt)), Some((kb, pb))) = (signal_port(top, item), signal_port(bottom, item))
+    else {
+        return;
+    };
+    if pt == pb && kt == kb {
+        cx.push(
+            Diagnostic::new(
+                DiagnosticKind::WrongItemKind {
+                    name: lhs.to_string(),
+                    expected: "an entry of a two-port form".into(),
+                    found: format!("a ratio of two {kt}s at port {pt}"),
+                },
+                lhs.span,
+            )
+            .with_hint(format!(
+                "at one port a response divides a flow by an effort or an effort by a flow (`effort(port{pt})/flow(port{pt})` is the driving-point impedance); a ratio of two {kt}s takes one at each port"
+            )),
+        );
+    }
+}
+
+/// The desired response (right of `=`) has no signals: `flow(X)` and `effort(X)` name what the
+/// response measures, on the left.
+fn check_no_signals(cx: &mut Checker<'_>, e: &Expr) {
+    match &e.kind {
+        ExprKind::Call { callee, args } => {
+            let name = callee.dotted();
+            if matches!(name.as_str(), "flow" | "effort" | "flow_out") {
+                cx.push(
+                    Diagnostic::new(
+                        DiagnosticKind::WrongItemKind {
+                            name: e.to_string(),
+                            expected: "a value of the desired response".into(),
+                            found: "a signal".into(),
+                        },
+                        e.span,
+                    )
+                    .with_hint(format!(
+                        "`{name}(...)` names a signal of the response, on the left of `=`; the right of `=` is the desired value (numbers, parameters, `s`, `natural`, `bandreject(...)`, ...)"
+                    )),
+                );
+                return;
+            }
+            for a in args {
+                check_no_signals(cx, &a.value);
+            }
+        }
+        ExprKind::Unary { operand, .. } => check_no_signals(cx, operand),
+        ExprKind::Binary { lhs, rhs, .. } => {
+            check_no_signals(cx, lhs);
+            check_no_signals(cx, rhs);
+        }
+        ExprKind::Number(_) | ExprKind::Name(_) => {}
+    }
 }
 
 /// The response of a `synthesize` step is a ratio of two signals, `flow(X)/effort(Y)`,
 /// `effort(X)/flow(Y)`, or a ratio of two flows or two efforts across the ports.
-pub(crate) fn check_response_shape(cx: &mut Checker<'_>, lhs: &Expr) {
+pub(crate) fn check_response_shape(cx: &mut Checker<'_>, lhs: &Expr) -> bool {
     let signal = |e: &Expr| match &e.kind {
         ExprKind::Call { callee, args } => {
-            matches!(callee.dotted().as_str(), "flow" | "effort")
+            matches!(callee.dotted().as_str(), "flow" | "effort" | "flow_out")
                 && args.len() == 1
                 && args[0].name.is_none()
                 && matches!(args[0].value.kind, ExprKind::Name(_))
@@ -545,4 +731,5 @@ pub(crate) fn check_response_shape(cx: &mut Checker<'_>, lhs: &Expr) {
             ),
         );
     }
+    ok
 }
