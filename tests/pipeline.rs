@@ -27,7 +27,7 @@ fn every_function_of_the_table_is_accepted_by_check_and_evaluated_by_run() {
         // Each function in a desired response that the solve can meet: 1 + (something positive).
         let desired = match f.id {
             // The signals are the response itself, on the left of `=`.
-            Builtin::Flow | Builtin::Effort => "1 + 1/s".to_string(),
+            Builtin::Flow | Builtin::Effort | Builtin::FlowOut => "1 + 1/s".to_string(),
             Builtin::Natural => "natural(c) + 1/s".to_string(),
             Builtin::BandReject => {
                 "1 + bandreject(tau1 = 0.1, tau2 = 5, alpha = 6, n = 1)".to_string()

@@ -22,6 +22,9 @@ pub(crate) struct Fail {
     pub(crate) span: Option<Span>,
     pub(crate) message: String,
     pub(crate) checkable: bool,
+    /// The run-time code when the cause decides it (`R020`, a cost limit); otherwise the
+    /// statement's own code.
+    pub(crate) code: Option<&'static str>,
     /// A step this one depends on failed: (reason, step).
     pub(crate) skipped: Option<usize>,
 }
@@ -51,6 +54,7 @@ impl Fail {
             span: Some(span),
             message: message.into(),
             checkable: false,
+            code: None,
             skipped: None,
         }
     }
@@ -64,11 +68,16 @@ impl Fail {
     }
 }
 
-impl<E: std::error::Error> From<E> for Fail {
+impl<E: std::error::Error + 'static> From<E> for Fail {
     fn from(e: E) -> Fail {
+        // A cost limit, here or anywhere down the chain of causes, is `R020`.
+        let mut limit = (&e as &dyn std::any::Any)
+            .downcast_ref::<crate::limits::LimitExceeded>()
+            .is_some();
         let mut message = e.to_string();
         let mut source = e.source();
         while let Some(s) = source {
+            limit |= s.downcast_ref::<crate::limits::LimitExceeded>().is_some();
             message.push_str(&format!(": {s}"));
             source = s.source();
         }
@@ -76,6 +85,7 @@ impl<E: std::error::Error> From<E> for Fail {
             span: None,
             message,
             checkable: false,
+            code: limit.then_some("R020"),
             skipped: None,
         }
     }

@@ -119,8 +119,14 @@ pub fn run_with(loaded: &Loaded, options: &RunOptions, data: &dyn DataSource) ->
                             step.kind.keyword(),
                             fail.message
                         );
+                        let code = if fail.checkable {
+                            "R099"
+                        } else {
+                            fail.code
+                                .unwrap_or(statement_of(&step.kind).run_code)
+                        };
                         StepOutcome::Failed {
-                            diagnostic: step_diagnostic(loaded, span, &message),
+                            diagnostic: step_diagnostic(loaded, span, code, &message),
                             checkable: fail.checkable,
                         }
                     }
@@ -170,12 +176,12 @@ fn made_by(step: &Step) -> Vec<String> {
     }
 }
 
-fn step_diagnostic(loaded: &Loaded, span: Span, message: &str) -> DiagnosticReport {
+fn step_diagnostic(loaded: &Loaded, span: Span, code: &str, message: &str) -> DiagnosticReport {
     let (line, column) = loaded.lines.line_col(&loaded.source, span.start);
     let rendered = render_at_with(
         &Snippet {
             severity: Severity::Error,
-            code: "R001",
+            code,
             message,
             label: "",
             span,
@@ -187,7 +193,7 @@ fn step_diagnostic(loaded: &Loaded, span: Span, message: &str) -> DiagnosticRepo
     );
     DiagnosticReport {
         severity: "error",
-        code: "R001".into(),
+        code: code.into(),
         message: message.to_string(),
         line,
         column,

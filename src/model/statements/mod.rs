@@ -41,6 +41,8 @@ pub struct Statement {
     pub summary: &'static str,
     /// Whether its computation is exact (big rationals) or numerical (`f64`).
     pub arithmetic: Arithmetic,
+    /// The code of its run-time failures (see [`RUN_CODES`]).
+    pub run_code: &'static str,
     /// Checks the statement on the syntax tree, given the names the earlier steps make.
     #[serde(skip)]
     pub(crate) check: for<'m> fn(&mut Checker<'m>, &'m Step, &[&'m str]),
@@ -62,6 +64,35 @@ pub enum Arithmetic {
     Mixed,
 }
 
+/// A run-time failure code: one per cause, each the failure of a step that `check` accepted
+/// and that needed the numbers to fail.
+#[derive(Clone, Copy, Debug, Serialize)]
+pub struct RunCode {
+    /// The code, `R001`.
+    pub code: &'static str,
+    /// The cause, in a few words.
+    pub cause: &'static str,
+}
+
+/// The run-time codes. A statement's own failures carry its [`Statement::run_code`]; a cost
+/// limit anywhere is `R020`; `R099` marks a failure the checker should have reported (a defect of
+/// cauer: the property test over mutated models asserts it never happens).
+pub static RUN_CODES: [RunCode; 13] = [
+    RunCode { code: "R001", cause: "the derivation failed (causality, not a two-port, symbolic values)" },
+    RunCode { code: "R002", cause: "the synthesis has no solution (the unknown is not determined by the response)" },
+    RunCode { code: "R003", cause: "the positive-real test could not be made" },
+    RunCode { code: "R004", cause: "the partial-fraction expansion failed" },
+    RunCode { code: "R005", cause: "the reduction failed (unstable, order too high, numerical)" },
+    RunCode { code: "R006", cause: "the reduction of the state equations failed" },
+    RunCode { code: "R007", cause: "the function is not realizable in the form asked (not positive real, not LC/RC/RL, a negative element)" },
+    RunCode { code: "R008", cause: "the figure could not be made" },
+    RunCode { code: "R009", cause: "the simulation failed" },
+    RunCode { code: "R010", cause: "the comparison with the report could not be made" },
+    RunCode { code: "R011", cause: "the data could not be read or fitted" },
+    RunCode { code: "R020", cause: "a cost limit of `cauer::limits` was reached" },
+    RunCode { code: "R099", cause: "a failure `cauer check` should have reported (a defect of cauer)" },
+];
+
 /// Every statement, in the order the language documentation lists them.
 pub static STATEMENTS: [Statement; 11] = [
     Statement {
@@ -69,6 +100,7 @@ pub static STATEMENTS: [Statement; 11] = [
         syntax: "derive tmatrix|state|causality of MODEL [form abcd|z|y|h|g]",
         summary: "the transmission matrix (or another two-port form) of a chain or two-port bond graph, the state equations of a bond graph, or its causal assignment",
         arithmetic: Arithmetic::Exact,
+        run_code: "R001",
         check: derive::check,
         run: derive::run,
     },
@@ -77,6 +109,7 @@ pub static STATEMENTS: [Statement; 11] = [
         syntax: "synthesize UNKNOWN in MODEL such that RESPONSE = EXPR",
         summary: "solves for the unknown element so that the model's response equals the desired one",
         arithmetic: Arithmetic::Exact,
+        run_code: "R002",
         check: synthesize::check,
         run: synthesize::run,
     },
@@ -85,6 +118,7 @@ pub static STATEMENTS: [Statement; 11] = [
         syntax: "check passivity FUNCTION",
         summary: "decides whether a function is positive real: a certificate, or the reason with its witness",
         arithmetic: Arithmetic::Exact,
+        run_code: "R003",
         check: passivity::check,
         run: passivity::run,
     },
@@ -93,6 +127,7 @@ pub static STATEMENTS: [Statement; 11] = [
         syntax: "expand FUNCTION",
         summary: "partial fractions of a function and its split into a passive and an active part",
         arithmetic: Arithmetic::Exact,
+        run_code: "R004",
         check: expand::check,
         run: expand::run,
     },
@@ -101,6 +136,7 @@ pub static STATEMENTS: [Statement; 11] = [
         syntax: "reduce FUNCTION to order N [method METHOD] [OPTION = VALUE ...] [as NAME]",
         summary: "a lower-order model of a function (balanced truncation or another method), with its error bound and passivity",
         arithmetic: Arithmetic::Mixed,
+        run_code: "R005",
         check: reduce::check,
         run: reduce::run,
     },
@@ -109,6 +145,7 @@ pub static STATEMENTS: [Statement; 11] = [
         syntax: "reduce state of GRAPH to order N [method METHOD] [OPTION = VALUE ...] [as NAME]",
         summary: "a lower-order model of a bond graph's port state equations (all its inputs, each with its power-conjugate output)",
         arithmetic: Arithmetic::Numerical,
+        run_code: "R006",
         check: reduce_state::check,
         run: reduce_state::run,
     },
@@ -117,6 +154,7 @@ pub static STATEMENTS: [Statement; 11] = [
         syntax: "realize FUNCTION [form FORM] [domain DOMAIN] [OPTION = VALUE ...] [as NAME]",
         summary: "a network of springs, dampers and inerters (or their rotary or electrical counterparts) whose impedance is the function, verified by recomputing it",
         arithmetic: Arithmetic::Exact,
+        run_code: "R007",
         check: realize::check,
         run: realize::run,
     },
@@ -125,6 +163,7 @@ pub static STATEMENTS: [Statement; 11] = [
         syntax: "plot bode|nyquist|step|poles|bondgraph NAME... [from X] [to Y] [points N]",
         summary: "a figure of functions (Bode, Nyquist, step response, poles and zeros) or the drawing of a bond graph",
         arithmetic: Arithmetic::Numerical,
+        run_code: "R008",
         check: plot::check,
         run: plot::run,
     },
@@ -133,6 +172,7 @@ pub static STATEMENTS: [Statement; 11] = [
         syntax: "simulate SCENARIO",
         summary: "a named simulation scenario of the submarine and its actuators",
         arithmetic: Arithmetic::Numerical,
+        run_code: "R009",
         check: simulate::check,
         run: simulate::run,
     },
@@ -141,6 +181,7 @@ pub static STATEMENTS: [Statement; 11] = [
         syntax: "compare NAME with report.KEY",
         summary: "puts a result next to the values the design report prints",
         arithmetic: Arithmetic::Exact,
+        run_code: "R010",
         check: compare::check,
         run: compare::run,
     },
@@ -149,6 +190,7 @@ pub static STATEMENTS: [Statement; 11] = [
         syntax: "fit NAME from \"FILE\" [order N | tol E] [passive] [as RESULT]",
         summary: "a rational model fitted to measured frequency-response data, certified (or made) passive",
         arithmetic: Arithmetic::Numerical,
+        run_code: "R011",
         check: fit::check,
         run: fit::run,
     },
