@@ -195,7 +195,10 @@ fn what_check_accepts_run_fails_only_for_numerical_reasons() {
     if let Err(e) = result {
         panic!("{e}");
     }
-    eprintln!("{} of {cases} mutants passed check and were run", accepted.get());
+    eprintln!(
+        "{} of {cases} mutants passed check and were run",
+        accepted.get()
+    );
     // The test means something only if many mutants get past the checker.
     assert!(
         accepted.get() * 4 >= cases as usize,

@@ -347,6 +347,10 @@ impl fmt::Display for Unit {
 /// A whole `.bg` file: header, declarations and the steps to run, each list in source order.
 #[derive(Clone, Debug, Default, PartialEq, Eq)]
 pub struct Model {
+    /// The names of items whose declaration did not parse (a misspelled block keyword, a
+    /// parameter with a syntax error): their error is reported once, and the checker reports no
+    /// follow-on "unknown" error where they are used.
+    pub broken: Vec<String>,
     /// The `cauer 1` header, if present.
     pub header: Option<Header>,
     /// The `model NAME "title"` declaration, if present.

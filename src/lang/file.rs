@@ -1119,9 +1119,14 @@ fn parse_block_head(
                     *found = "`{`".into();
                 }
             }
-            diagnostics.push(d.with_hint(
-                "a block starts with `bondgraph NAME domain DOMAIN {` or `chain NAME domain DOMAIN {`",
-            ));
+            let first = text.split_whitespace().next().unwrap_or("");
+            let hint = match crate::lang::diagnostic::closest(first, ["bondgraph", "chain"]) {
+                Some(k) if k != first => format!(
+                    "did you mean `{k}`? a block starts with `bondgraph NAME domain DOMAIN {{` or `chain NAME domain DOMAIN {{`"
+                ),
+                _ => "a block starts with `bondgraph NAME domain DOMAIN {` or `chain NAME domain DOMAIN {`".to_string(),
+            };
+            diagnostics.push(d.with_hint(hint));
             return None;
         }
     };
@@ -1292,6 +1297,18 @@ pub fn parse(src: &str) -> Parsed {
                 let first = !seen_statement;
                 seen_statement = true;
                 let statement = parse_statement(text, offset, &mut diagnostics);
+                if statement.is_none() && matches!(first_word(text), "param" | "plant") {
+                    // A declaration that did not parse: its uses are not reported again.
+                    if let Some(name) = text.split_whitespace().nth(1) {
+                        let name: String = name
+                            .chars()
+                            .take_while(|c| c.is_ascii_alphanumeric() || *c == '_')
+                            .collect();
+                        if !name.is_empty() {
+                            model.broken.push(name);
+                        }
+                    }
+                }
                 if first && block.is_none() {
                     let is_header = matches!(statement, Some(Statement::Header(_)))
                         || first_word(text) == "cauer";
@@ -1321,6 +1338,18 @@ pub fn parse(src: &str) -> Parsed {
                 }
                 seen_statement = true;
                 let kind = parse_block_head(text, offset, brace, &mut diagnostics);
+                if kind.is_none() {
+                    // The block's name, when its header names one: later uses of it are not
+                    // reported again.
+                    if let Some(name) = text.split_whitespace().nth(1) {
+                        let name = name.trim_end_matches('{');
+                        if !name.is_empty()
+                            && name.chars().all(|c| c.is_ascii_alphanumeric() || c == '_')
+                        {
+                            model.broken.push(name.to_string());
+                        }
+                    }
+                }
                 block = Some(OpenBlock {
                     kind,
                     start: offset,

@@ -168,6 +168,28 @@ fn check_parts(file: &str, source: &str) -> (Option<Model>, CheckReport) {
         match plant_env(model) {
             Ok(env) => {
                 let (_, elab) = elaborate(model, ParameterMode::Numeric, env);
+                // One root cause, one error: an elaboration error where the parser or the
+                // checker already reported one (an unknown name is `E020` there and `B001`
+                // here) is left out, and so is every one of a model whose declarations did not
+                // all parse (the elaboration sees only part of it).
+                let reported: Vec<crate::lang::Span> = parsed
+                    .diagnostics
+                    .iter()
+                    .filter(|d| d.is_error())
+                    .map(|d| d.span)
+                    .collect();
+                let elab: Vec<_> = if model.broken.is_empty() {
+                    elab.into_iter()
+                        .filter(|e| {
+                            !reported.iter().any(|r| {
+                                r.start < e.span.end.max(e.span.start + 1)
+                                    && e.span.start < r.end.max(r.start + 1)
+                            })
+                        })
+                        .collect()
+                } else {
+                    Vec::new()
+                };
                 errors += elab.iter().filter(|d| d.is_error()).count();
                 total += elab.len();
                 let room = MAX_DIAGNOSTICS_SHOWN.saturating_sub(diagnostics.len());

@@ -122,8 +122,7 @@ pub fn run_with(loaded: &Loaded, options: &RunOptions, data: &dyn DataSource) ->
                         let code = if fail.checkable {
                             "R099"
                         } else {
-                            fail.code
-                                .unwrap_or(statement_of(&step.kind).run_code)
+                            fail.code.unwrap_or(statement_of(&step.kind).run_code)
                         };
                         StepOutcome::Failed {
                             diagnostic: step_diagnostic(loaded, span, code, &message),

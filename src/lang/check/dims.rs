@@ -299,6 +299,10 @@ impl<'m> Checker<'m> {
                     }
                 }
             }
+            if self.model.broken.iter().any(|b| *b == first.name) {
+                // Its declaration did not parse, which is reported there.
+                return Dim::Opaque;
+            }
             let hint = format!("declare it with `param {} = ...`", first.name);
             self.push_deferred(
                 Diagnostic::new(

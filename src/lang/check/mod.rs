@@ -385,6 +385,10 @@ impl<'m> Checker<'m> {
         candidates: Vec<&str>,
         extra: Option<String>,
     ) {
+        // A declaration that did not parse is reported where it is; its uses are not.
+        if self.model.broken.iter().any(|b| *b == ident.name) {
+            return;
+        }
         match self.what_is(&ident.name) {
             Some(found) => {
                 let hint =

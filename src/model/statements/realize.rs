@@ -8,7 +8,9 @@ use crate::lang::units::Quantity;
 use crate::realization::Method;
 
 use super::options::{step_options, OptionValue};
+use crate::lang::ast::Domain as AstDomain;
 use crate::lang::ast::Ident;
+use crate::lang::diagnostic::{Diagnostic, DiagnosticKind};
 use crate::model::context::{Fail, Rf, Run, StepOut};
 use crate::model::results::*;
 
@@ -164,10 +166,69 @@ pub(super) fn run(run: &mut Run<'_>, step: &Step) -> Result<StepOut, Fail> {
 /// Checks the statement on the syntax tree (the table's `check`).
 pub(super) fn check<'m>(cx: &mut Checker<'m>, step: &'m Step, results: &[&'m str]) {
     if let StepKind::Realize {
-        target, options, ..
+        target,
+        options,
+        domain,
+        ..
     } = &step.kind
     {
         cx.result_target(target, results);
         cx.step_options("realize", builtins::REALIZE_OPTIONS, options);
+        check_domain_options(cx, domain.as_ref(), options);
+    }
+}
+
+/// No option is silently ignored: `grounded` applies to a translational network (its second
+/// terminal on the inertial frame), `kt` and `analogy` to an electrical one (the default
+/// domain); a hydraulic network is not made at all.
+fn check_domain_options(
+    cx: &mut Checker<'_>,
+    domain: Option<&crate::lang::ast::DomainRef>,
+    options: &[Argument],
+) {
+    let d = domain.map_or(AstDomain::Electrical, |d| d.domain);
+    if d == AstDomain::Hydraulic {
+        if let Some(dr) = domain {
+            cx.push(
+                Diagnostic::new(
+                    DiagnosticKind::InvalidValue {
+                        what: "the domain of `realize`".into(),
+                        found: "hydraulic".into(),
+                        expected: "translational, rotational or electrical".into(),
+                    },
+                    dr.span,
+                )
+                .with_hint(
+                    "realize makes mechanical and electrical networks; a hydraulic impedance can be realized by its electrical analogue (`domain electrical`)",
+                ),
+            );
+        }
+        return;
+    }
+    for o in options {
+        let Some(name) = &o.name else { continue };
+        let applies = match name.name.as_str() {
+            "grounded" => Some((d == AstDomain::Translational, "translational")),
+            "kt" | "analogy" => Some((d == AstDomain::Electrical, "electrical")),
+            _ => None,
+        };
+        if let Some((false, wanted)) = applies {
+            let hint = match name.name.as_str() {
+                "grounded" if d == AstDomain::Rotational => "a rotational network's terminals are two shafts; a flywheel to the frame is the rotary inertia of a one-terminal network, which `grounded` does not make yet: leave the option out, or realize it in the translational domain".to_string(),
+                "grounded" => "an electrical network has no inertial frame: leave the option out".to_string(),
+                other => format!("`{other}` says how a mechanical impedance is read as an electrical network: add `domain electrical`, or leave the option out"),
+            };
+            cx.push(
+                Diagnostic::new(
+                    DiagnosticKind::InvalidValue {
+                        what: format!("the option `{}`", name.name),
+                        found: format!("in the {} domain", d.keyword()),
+                        expected: format!("the {wanted} domain"),
+                    },
+                    o.span,
+                )
+                .with_hint(hint),
+            );
+        }
     }
 }

@@ -400,7 +400,15 @@ fn synthesize(
     // Check: the chain with the solution meets the target exactly.
     let achieved = synthesis::solve::response(&sections, target, Some(&impedance))?;
     let meets = achieved == entry_desired;
-    let sign_hint = sign_hint(&sections, target, &entry_desired, &impedance, unknown, lhs, rhs);
+    let sign_hint = sign_hint(
+        &sections,
+        target,
+        &entry_desired,
+        &impedance,
+        unknown,
+        lhs,
+        rhs,
+    );
     if let Some(h) = &sign_hint {
         run.hints.insert(unknown.to_string(), h.clone());
     }
