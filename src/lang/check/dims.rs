@@ -186,8 +186,11 @@ impl<'m> Checker<'m> {
                 match op {
                     BinaryOp::Add | BinaryOp::Sub => match (l, r) {
                         (Dim::Opaque, _) | (_, Dim::Opaque) => Dim::Opaque,
-                        // A literal in a sum stands for a value in the other term's unit.
-                        (Dim::Free, _) | (_, Dim::Free) => Dim::Free,
+                        // A literal in a sum stands for a value in the other term's unit, and a
+                        // polynomial in `s` with literal coefficients adapts as a whole.
+                        (Dim::Free | Dim::Laplace(_), _) | (_, Dim::Free | Dim::Laplace(_)) => {
+                            Dim::Free
+                        }
                         (Dim::Known(a), Dim::Known(b)) => {
                             if a.is_compatible(b) {
                                 Dim::Known(a)
@@ -214,6 +217,32 @@ impl<'m> Checker<'m> {
                             units::product_dimension(*op == BinaryOp::Mul, Dimension::NONE, b),
                         ),
                         (Dim::Known(a), Dim::Free) if self.has_unit(lhs) => Dim::Known(a),
+                        // `s^k` next to a definite dimension is `(1/s)^k` of it.
+                        (Dim::Laplace(k), Dim::Known(b)) => match laplace_dimension(k) {
+                            Some(l) => Dim::Known(if *op == BinaryOp::Mul { l * b } else { l / b }),
+                            None => Dim::Opaque,
+                        },
+                        (Dim::Known(a), Dim::Laplace(k)) => match laplace_dimension(k) {
+                            Some(l) => Dim::Known(if *op == BinaryOp::Mul { a * l } else { a / l }),
+                            None => Dim::Opaque,
+                        },
+                        // Literals and powers of `s` together stay a literal times a power.
+                        (Dim::Free | Dim::Laplace(_), Dim::Free | Dim::Laplace(_)) => {
+                            let power = |d: Dim| match d {
+                                Dim::Laplace(k) => k,
+                                _ => 0,
+                            };
+                            let k = if *op == BinaryOp::Mul {
+                                power(l).checked_add(power(r))
+                            } else {
+                                power(l).checked_sub(power(r))
+                            };
+                            match k {
+                                Some(0) => Dim::Free,
+                                Some(k) => Dim::Laplace(k),
+                                None => Dim::Opaque,
+                            }
+                        }
                         // A literal stands for a value in an unstated SI unit, so a product
                         // with one adapts too: `3*s` may be an impedance of 3 kg times s.
                         (Dim::Free, _) | (_, Dim::Free) => Dim::Free,
@@ -227,6 +256,17 @@ impl<'m> Checker<'m> {
                             Dim::Opaque => Dim::Opaque,
                             _ => Dim::Free,
                         },
+                        Dim::Laplace(k) => {
+                            match integer_literal(rhs).and_then(|n| k.checked_mul(n)) {
+                                Some(0) => Dim::Free,
+                                Some(p) if laplace_dimension(p).is_some() => Dim::Laplace(p),
+                                Some(_) => {
+                                    self.push(units::exponent_overflow(expr.span));
+                                    Dim::Opaque
+                                }
+                                None => Dim::Opaque,
+                            }
+                        }
                         Dim::Known(d) => match integer_literal(rhs) {
                             Some(n) => match d.powi(n) {
                                 Some(p) => Dim::Known(p),
@@ -281,7 +321,7 @@ impl<'m> Checker<'m> {
         };
         if path.is_simple() {
             match first.name.as_str() {
-                "s" => return Dim::Known(Dimension::TIME.recip()),
+                "s" => return Dim::Laplace(1),
                 "inf" => return Dim::Free,
                 _ => {}
             }
@@ -299,7 +339,7 @@ impl<'m> Checker<'m> {
                     }
                 }
             }
-            if self.model.broken.iter().any(|b| *b == first.name) {
+            if self.model.broken.contains(&first.name) {
                 // Its declaration did not parse, which is reported there.
                 return Dim::Opaque;
             }
@@ -717,4 +757,9 @@ impl<'m> Checker<'m> {
             );
         }
     }
+}
+
+/// The dimension of `s^k`, `(1/s)^k`, when it is representable.
+fn laplace_dimension(k: i32) -> Option<Dimension> {
+    Dimension::TIME.recip().powi(k)
 }

@@ -41,6 +41,10 @@ mod graphs;
 pub(crate) enum Dim {
     /// A pure number, which adapts to what it is added to.
     Free,
+    /// A literal times `s^k` (`k` not zero): `s`, `2*s`, `s^2/3`. It adapts like a number
+    /// (`shunt s` and `shunt 2*s` alike), and takes the dimension `(1/s)^k` in a product with a
+    /// name that has one (`Jm*s`).
+    Laplace(i32),
     /// A definite dimension.
     Known(Dimension),
     /// Not inferable (a call, a non-literal exponent, an error already reported).
@@ -386,7 +390,7 @@ impl<'m> Checker<'m> {
         extra: Option<String>,
     ) {
         // A declaration that did not parse is reported where it is; its uses are not.
-        if self.model.broken.iter().any(|b| *b == ident.name) {
+        if self.model.broken.contains(&ident.name) {
             return;
         }
         match self.what_is(&ident.name) {
@@ -709,6 +713,28 @@ mod tests {
         // A sum of a damper and an inertia does not add up.
         let sum = "cauer 1\nparam J = 2 kg*m^2\nparam B = 3 N*m*s/rad\nparam x = J + B\n";
         assert_eq!(codes(sum), ["E052"]);
+    }
+
+    #[test]
+    fn polynomials_in_s_with_literal_coefficients_adapt_with_or_without_a_unit() {
+        // One rule for `s` and literals: a ratio of polynomials in `s` with number coefficients
+        // adapts to its unit, written or not.
+        let with_unit = "cauer 1\nparam Z1 = (s^2 + s + 1)/(s^2 + s + 4) Ohm\n";
+        assert_eq!(codes(with_unit), Vec::<&str>::new());
+        let without = "cauer 1\nparam Z1 = (s^2 + s + 1)/(s^2 + s + 4)\n";
+        assert_eq!(codes(without), Vec::<&str>::new());
+        // `s` alone and `2*s` alike.
+        let bare = "cauer 1\nchain c domain translational { shunt s ; series 2*s }\n";
+        assert_eq!(codes(bare), Vec::<&str>::new());
+        // Next to a name with a unit, `s` is 1/s: an inertia times s is no translational
+        // impedance, and a damper plus an inerter-times-s adds up.
+        let bad = "cauer 1\nparam J = 2 kg*m^2\nchain c domain translational { series J*s }\n";
+        assert_eq!(codes(bad), ["E051"]);
+        let ok = "cauer 1\nparam b = 2 kg\nparam c = 3 N*s/m\n\
+                  chain q domain translational { series c + b*s }\n";
+        assert_eq!(codes(ok), Vec::<&str>::new());
+        let mixed = "cauer 1\nparam b = 2 kg\nparam c = 3 N*s/m\nparam x = c + b*s^2\n";
+        assert_eq!(codes(mixed), ["E052"]);
     }
 
     #[test]

@@ -142,6 +142,24 @@ pub(super) fn check<'m>(cx: &mut Checker<'m>, step: &'m Step, results: &[&'m str
                 ),
             );
         }
+        Some(Item::Graph(g))
+            if *derivation == Derivation::TransmissionMatrix && g.ports.len() != 2 =>
+        {
+            cx.push(
+                Diagnostic::new(
+                    DiagnosticKind::WrongItemKind {
+                        name: target.name.clone(),
+                        expected: "a two-port bond graph".into(),
+                        found: format!("a bond graph with {} port(s)", g.ports.len()),
+                    },
+                    target.span,
+                )
+                .with_hint(
+                    "a transmission matrix relates two ports: mark them in the graph with \
+                     `port p1 = BOND` and `port p2 = BOND`",
+                ),
+            );
+        }
         Some(_) => {}
         None => {
             let names = cx.model_names();
