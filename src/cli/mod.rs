@@ -11,6 +11,7 @@
 mod bondgraph;
 mod common;
 mod draw;
+mod explain;
 mod fit;
 mod memory;
 mod passivity;
@@ -62,6 +63,8 @@ enum Command {
     Simulate(simulate::SimulateArgs),
     /// Draw a bond graph with its causal strokes (SVG or TikZ), or print its causal assignment.
     Draw(draw::DrawArgs),
+    /// Explain a diagnostic code (`cauer explain E020`), or list every code.
+    Explain(explain::ExplainArgs),
 }
 
 /// The stack of the thread that runs a command. Every recursion over user input is bounded
@@ -122,6 +125,7 @@ fn run_command() -> ExitCode {
         Command::Simulate(args) => simulate::run(args),
         Command::Fit(args) => fit::run(args),
         Command::Draw(args) => draw::run(args),
+        Command::Explain(args) => explain::run(args),
     };
     match result {
         Ok(()) => ExitCode::SUCCESS,

@@ -14,6 +14,8 @@
 //!   of each element in each energy domain.
 //! - [`builtins`]: the signatures of built-in plants and of the functions of step expressions.
 //! - [`diagnostic`]: [`Diagnostic`] (kind with data, span, hint) and its rendering.
+//! - [`explain`]: the long explanation of every diagnostic code of every layer, with an example
+//!   and the fix (`cauer explain E020`).
 //!
 //! # Entry points
 //! [`parse_expr`] parses one expression; [`parse`] a whole file into [`Parsed`] (a model and
@@ -35,6 +37,7 @@ pub mod builtins;
 pub(crate) mod check;
 pub mod diagnostic;
 mod domains;
+pub mod explain;
 mod file;
 mod parser;
 pub mod units;

@@ -1,0 +1,1230 @@
+//! The long explanation of every diagnostic code, as `rustc --explain` gives them:
+//! `cauer explain E020`.
+//!
+//! [`CODES`] is the one table of the codes cauer reports, whichever layer reports them: `E0xx`
+//! and `W047` from the parser and checker ([`super::DiagnosticKind::code`]), `P001` from the
+//! plant statements (`model::load`), `B0xx` from the elaboration of bond graphs and chains
+//! (`bondgraph::elaborate`), and `R0xx` from a step that fails at run time (`model::run`).
+//! Each [`CodeDoc`] says what is wrong, why cauer refuses it, gives a small `.bg` source that
+//! produces the code (a model that passes `cauer check` and fails at run time for an `R` code),
+//! and the fix.
+//!
+//! Adding a code is adding one entry to [`CODES`]: the command line (`cauer explain`, its
+//! list and `--json`), the table of `docs/language.md` ([`markdown_table`]) and the tests read
+//! this table. `tests/explain.rs` fails when a code literal appears in `src/` without an entry,
+//! when an entry's example does not produce its code, and when the documentation's table
+//! differs from [`markdown_table`].
+//!
+//! ```
+//! use cauer::lang::explain::{explain, lookup};
+//!
+//! let doc = explain("e020").unwrap();
+//! assert_eq!(doc.code, "E020");
+//! assert_eq!(doc.title, "unknown name");
+//! // A near miss is answered with the codes it may have meant.
+//! let err = lookup("E02").unwrap_err();
+//! assert_eq!(err.suggestions, ["E002", "E020"]);
+//! ```
+
+use super::diagnostic::{closest, Severity};
+use serde::ser::{Serialize, SerializeStruct, Serializer};
+use std::fmt;
+
+/// The documentation of one diagnostic code.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub struct CodeDoc {
+    /// The code, such as `E020`.
+    pub code: &'static str,
+    /// Whether the code is an error or a warning.
+    pub severity: Severity,
+    /// A short title, lowercase, as in the list of `cauer explain`.
+    pub title: &'static str,
+    /// A typical mistake in a few words or a line of `.bg` (empty when none fits on a line), for
+    /// the table of `docs/language.md`.
+    pub mistake: &'static str,
+    /// What is wrong and why cauer refuses it, in paragraphs separated by blank lines.
+    pub explanation: &'static str,
+    /// A small `.bg` source that produces the code, when one can be written: for a run-time
+    /// code, a model that passes `cauer check` and whose run fails with it.
+    pub example: Option<&'static str>,
+    /// How to fix it, in paragraphs; lines indented by four spaces are `.bg` source.
+    pub fix: &'static str,
+}
+
+impl CodeDoc {
+    /// The layer that reports the code: `check` (`E`, `W`), `plant` (`P`), `elaboration` (`B`)
+    /// or `run` (`R`).
+    pub fn stage(&self) -> &'static str {
+        match self.code.as_bytes().first() {
+            Some(b'P') => "plant",
+            Some(b'B') => "elaboration",
+            Some(b'R') => "run",
+            _ => "check",
+        }
+    }
+
+    /// `error` or `warning`.
+    pub fn severity_word(&self) -> &'static str {
+        match self.severity {
+            Severity::Error => "error",
+            Severity::Warning => "warning",
+        }
+    }
+
+    /// The kind of the code in words, such as `check error` or `run-time error`.
+    pub fn kind(&self) -> String {
+        match self.stage() {
+            "run" => format!("run-time {}", self.severity_word()),
+            stage => format!("{stage} {}", self.severity_word()),
+        }
+    }
+
+    /// The explanation as text for a terminal: the code and title, the explanation, the
+    /// example indented by four spaces, and the fix. Ends with a newline.
+    pub fn render(&self) -> String {
+        let mut out = format!("{}: {}\n({})\n\n", self.code, self.title, self.kind());
+        out.push_str(self.explanation.trim_end());
+        out.push_str("\n\n");
+        if let Some(example) = self.example {
+            if self.stage() == "run" {
+                out.push_str(&format!(
+                    "This model passes `cauer check`; `cauer run` fails with {}:\n\n",
+                    self.code
+                ));
+            } else {
+                out.push_str(&format!("This model gives {}:\n\n", self.code));
+            }
+            for line in example.lines() {
+                if line.is_empty() {
+                    out.push('\n');
+                } else {
+                    out.push_str(&format!("    {line}\n"));
+                }
+            }
+            out.push('\n');
+        }
+        out.push_str(self.fix.trim_end());
+        out.push('\n');
+        out
+    }
+}
+
+impl Serialize for CodeDoc {
+    fn serialize<S: Serializer>(&self, serializer: S) -> Result<S::Ok, S::Error> {
+        let mut s = serializer.serialize_struct("CodeDoc", 8)?;
+        s.serialize_field("code", self.code)?;
+        s.serialize_field("severity", self.severity_word())?;
+        s.serialize_field("stage", self.stage())?;
+        s.serialize_field("title", self.title)?;
+        s.serialize_field("mistake", self.mistake)?;
+        s.serialize_field("explanation", self.explanation)?;
+        s.serialize_field("example", &self.example)?;
+        s.serialize_field("fix", self.fix)?;
+        s.end()
+    }
+}
+
+/// A code that is not in [`CODES`], with the codes it may have meant.
+#[derive(Clone, Debug, PartialEq, Eq)]
+pub struct UnknownCode {
+    /// The code as written.
+    pub code: String,
+    /// Near misses, best first (empty when nothing is close).
+    pub suggestions: Vec<&'static str>,
+}
+
+impl fmt::Display for UnknownCode {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        write!(f, "no diagnostic code `{}`", self.code)?;
+        match self.suggestions.as_slice() {
+            [] => write!(f, " (`cauer explain` lists them all)"),
+            [one] => write!(f, "; did you mean `{one}`?"),
+            many => {
+                let quoted: Vec<String> = many.iter().map(|c| format!("`{c}`")).collect();
+                let (last, rest) = quoted.split_last().expect("two or more");
+                write!(f, "; did you mean {} or {last}?", rest.join(", "))
+            }
+        }
+    }
+}
+
+impl std::error::Error for UnknownCode {}
+
+/// The documentation of `code`, case-insensitive (`e020` is `E020`), surrounding blanks
+/// ignored; `None` if there is no such code.
+pub fn explain(code: &str) -> Option<&'static CodeDoc> {
+    let code = code.trim();
+    CODES.iter().find(|d| d.code.eq_ignore_ascii_case(code))
+}
+
+/// [`explain`], or the codes `code` may have meant: every code with the same number when
+/// `code` is a number (`20`, `020`); for a letter and one or two digits, the codes with a zero
+/// put before or after them (`E02`: `E002`, `E020`); else the closest code by edit distance
+/// (`E0200`: `E020`).
+pub fn lookup(code: &str) -> Result<&'static CodeDoc, UnknownCode> {
+    explain(code).ok_or_else(|| UnknownCode {
+        code: code.to_string(),
+        suggestions: suggestions(code),
+    })
+}
+
+/// The codes `code` may have meant (see [`lookup`]).
+pub fn suggestions(code: &str) -> Vec<&'static str> {
+    let word = code.trim().to_ascii_uppercase();
+    if word.is_empty() {
+        return Vec::new();
+    }
+    if word.len() <= 3 && word.bytes().all(|b| b.is_ascii_digit()) {
+        let number = format!("{word:0>3}");
+        return CODES
+            .iter()
+            .filter(|d| d.code[1..] == number)
+            .map(|d| d.code)
+            .collect();
+    }
+    // Split after the first character, which need not be ASCII.
+    let mut chars = word.chars();
+    let letter = chars.next().unwrap_or(' ');
+    let digits = chars.as_str();
+    if (1..=2).contains(&digits.len()) && digits.bytes().all(|b| b.is_ascii_digit()) {
+        // A letter and one or two digits: a zero left out before or after them.
+        let mut found: Vec<&'static str> = Vec::new();
+        for candidate in [
+            format!("{letter}{digits:0>3}"),
+            format!("{letter}{digits:0<3}"),
+        ] {
+            if let Some(d) = explain(&candidate) {
+                if !found.contains(&d.code) {
+                    found.push(d.code);
+                }
+            }
+        }
+        return found;
+    }
+    closest(&word, CODES.iter().map(|d| d.code))
+        .and_then(|c| explain(&c))
+        .map(|d| vec![d.code])
+        .unwrap_or_default()
+}
+
+/// The table of every code for `docs/language.md`: code, kind, title and a typical mistake,
+/// one row a code in the order of [`CODES`]. Ends with a newline.
+pub fn markdown_table() -> String {
+    let mut out = String::from("| code | kind | title | for example |\n|---|---|---|---|\n");
+    for d in CODES {
+        out.push_str(&format!(
+            "| {} | {} | {} | {} |\n",
+            d.code,
+            d.kind(),
+            d.title,
+            d.mistake
+        ));
+    }
+    out
+}
+
+use Severity::{Error, Warning};
+
+/// Every diagnostic code, in the order of the documentation: the checker's `E` and `W` codes
+/// by number, then `P001`, the elaboration's `B` codes and the run-time `R` codes.
+pub static CODES: &[CodeDoc] = &[
+    CodeDoc {
+        code: "E001",
+        severity: Error,
+        title: "syntax error",
+        mistake: "`param b = 2 *`",
+        explanation: "\
+The text does not follow the grammar of the `.bg` language (`grammar/cauer.pest`): a token is
+missing, or one appears where the grammar does not allow it. The message says what the parser
+expected and what it found; the hint shows how the statement is written.
+
+The parser reads each statement on its own, so an error in one statement does not hide the
+errors of the others: every malformed statement gives its own E001.",
+        example: Some("cauer 1\nparam b = 2 *\n"),
+        fix: "\
+Complete the statement as the hint shows; here the product needs its right operand:
+
+    param b = 2 * 3",
+    },
+    CodeDoc {
+        code: "E002",
+        severity: Error,
+        title: "expression nests too deeply",
+        mistake: "`((((...1))))`, more than 64 levels",
+        explanation: "\
+An expression nests deeper than 64 levels (`lang::MAX_DEPTH`). A level is a pair of
+parentheses, one operator of a chain of `^` (which associates to the right), or one unary minus
+of a run of them. The `^` of separate terms (`s^2 + s^3`) do not add up.
+
+The parser is recursive; the limit keeps any input far from the end of the stack, so that a
+hostile or generated file gives a located error rather than a crash.",
+        example: Some(
+            "cauer 1\nparam a = (((((((((((((((((((((((((((((((((((((((((((((((((((((((((((((((((1)))))))))))))))))))))))))))))))))))))))))))))))))))))))))))))))))\n",
+        ),
+        fix: "\
+Write the expression flatter: remove redundant parentheses, or split it into parameters that
+name its parts:
+
+    param inner = (1 + s)^2
+    param a = inner^2",
+    },
+    CodeDoc {
+        code: "E003",
+        severity: Error,
+        title: "unterminated string",
+        mistake: "`model m \"title`",
+        explanation: "\
+A `\"` opens a string that has no closing `\"` on the same line. Strings appear only as the
+title of a `model` declaration, and they do not span lines.",
+        example: Some("cauer 1\nmodel m \"a title without its quote\n"),
+        fix: "\
+Close the string on the line where it starts:
+
+    model m \"a title with its quote\"",
+    },
+    CodeDoc {
+        code: "E004",
+        severity: Error,
+        title: "block never closed",
+        mistake: "`bondgraph g {` without `}`",
+        explanation: "\
+A `bondgraph` or `chain` block is opened with `{` and the file ends before the `}` that closes
+it. The diagnostic points at the block's header.",
+        example: Some("cauer 1\nchain c {\n  series 1 + s\n"),
+        fix: "\
+Close the block with `}` after its last statement:
+
+    chain c {
+      series 1 + s
+    }",
+    },
+    CodeDoc {
+        code: "E005",
+        severity: Error,
+        title: "`}` that closes no block",
+        mistake: "a `}` at the top level",
+        explanation: "\
+A `}` appears where no block is open: after the `}` of the last block, or at the top level of
+the file. Often a block was closed twice, or its `{` is missing (then E001 or E008 points at the
+header too).",
+        example: Some("cauer 1\nparam a = 1\n}\n"),
+        fix: "Remove the extra `}`, or add the `{` of the block it was meant to close.",
+    },
+    CodeDoc {
+        code: "E006",
+        severity: Error,
+        title: "nested block",
+        mistake: "a `bondgraph` inside a `bondgraph`",
+        explanation: "\
+A `{` opens a block inside another block. Blocks do not nest in the `.bg` language: a bond
+graph or a chain is declared at the top level, and a chain uses another one by name
+(`chain NAME` as a section).",
+        example: Some(
+            "cauer 1\nchain outer {\n  series 1\n  chain inner {\n    shunt s\n  }\n}\n",
+        ),
+        fix: "\
+Declare the inner block at the top level and refer to it by name:
+
+    chain inner {
+      shunt s
+    }
+    chain outer {
+      series 1
+      chain inner
+    }",
+    },
+    CodeDoc {
+        code: "E007",
+        severity: Error,
+        title: "unknown statement",
+        mistake: "`parm a = 1`",
+        explanation: "\
+A statement starts with a word that is no statement keyword. The statements are `cauer`,
+`model`, `param`, `plant`, `bondgraph`, `chain`, the elements, junctions, `bond` and `port`
+inside a bond graph, the sections inside a chain, and the steps (`derive`, `synthesize`,
+`check`, `expand`, `reduce`, `realize`, `plot`, `simulate`, `compare`, `fit`). When a keyword is
+close to the word, the hint names it.",
+        example: Some("cauer 1\nparm a = 1\n"),
+        fix: "\
+Write the keyword the hint suggests:
+
+    param a = 1",
+    },
+    CodeDoc {
+        code: "E008",
+        severity: Error,
+        title: "statement in the wrong place",
+        mistake: "`bond` outside a bond graph, `R` in a chain",
+        explanation: "\
+A statement appears where it does not belong: a `bond`, `port`, element or junction outside a
+`bondgraph` block, a section (`series`, `shunt`, `tf`, `gy`) outside a `chain` block, or a
+top-level statement (`param`, a step) inside a block. The message says where the statement
+belongs.",
+        example: Some("cauer 1\nbond a -> b\n"),
+        fix: "\
+Move the statement into the block it belongs to:
+
+    bondgraph g {
+      Se a
+      R b = 1
+      bond a -> b
+    }",
+    },
+    CodeDoc {
+        code: "E009",
+        severity: Error,
+        title: "expression chains too many operators",
+        mistake: "`1+1+...+1` of 1001 terms",
+        explanation: "\
+An expression's syntax tree would be more than 1000 operators deep (`lang::MAX_TREE_DEPTH`):
+a chain `1+1+...+1` of 1001 terms, or a long product. Such a chain is not nested in the
+text (E002 counts parentheses), but its tree is, because `+ - * /` associate to the left.
+
+Like E002, the limit keeps the recursive layers above the parser (evaluation, printing) far
+from the end of the stack. An example does not fit here: it needs a line of 2001 characters.",
+        example: None,
+        fix: "\
+Split the expression into parameters of fewer operators each, or write it in closed form
+(`1001` rather than `1+1+...+1`, `s^1000` rather than `s*s*...*s`):
+
+    param half1 = 1 + 2 + 3
+    param half2 = 4 + 5 + 6
+    param total = half1 + half2",
+    },
+    CodeDoc {
+        code: "E010",
+        severity: Error,
+        title: "missing `cauer 1` header",
+        mistake: "a file without `cauer 1`, or a BondGraphTools YAML file",
+        explanation: "\
+A `.bg` file must start with the header `cauer 1`, the language version. BondGraphTools also
+uses the extension `.bg`, for YAML files; the header tells the two apart, and a file that looks
+like YAML is reported as such.",
+        example: Some("model m\nparam a = 1\n"),
+        fix: "\
+Make `cauer 1` the first statement (comments and blank lines may come before it):
+
+    cauer 1
+    model m
+    param a = 1",
+    },
+    CodeDoc {
+        code: "E011",
+        severity: Error,
+        title: "unsupported language version",
+        mistake: "`cauer 2`",
+        explanation: "\
+The header names a language version this cauer does not read. There is one version, `1`.",
+        example: Some("cauer 2\nparam a = 1\n"),
+        fix: "\
+Write the version this cauer reads:
+
+    cauer 1",
+    },
+    CodeDoc {
+        code: "E012",
+        severity: Error,
+        title: "header not first",
+        mistake: "a second `cauer 1` after other statements",
+        explanation: "\
+A `cauer` header appears after the first statement. The header states the version of the whole
+file, so it comes once, first.",
+        example: Some("cauer 1\nparam a = 1\ncauer 1\n"),
+        fix: "Keep the first `cauer 1` and remove the later one.",
+    },
+    CodeDoc {
+        code: "E013",
+        severity: Error,
+        title: "model declared twice",
+        mistake: "two `model` statements",
+        explanation: "\
+A file declares its model (`model NAME [\"title\"]`) at most once: the name and title are those
+of the file's report.",
+        example: Some("cauer 1\nmodel first \"one\"\nmodel second \"two\"\n"),
+        fix: "\
+Keep one `model` statement; put a second model in a file of its own.
+
+    model first \"one\"",
+    },
+    CodeDoc {
+        code: "E020",
+        severity: Error,
+        title: "unknown name",
+        mistake: "`Js + Jmm`",
+        explanation: "\
+A name is used but never declared: a parameter, a plant or plant output (`stern.stifness`), a
+bond, a chain, a function of a response, or an element or junction of a bond graph. Names are
+case-sensitive. When a declared name is close to the one written, the hint suggests it.
+
+Parameters may be declared in any order (not in a circle, E028), so the declaration may also
+come later in the file.",
+        example: Some("cauer 1\nparam Js = 20000 kg*m^2\nparam Jt = Js + Jmm\n"),
+        fix: "\
+Correct the spelling, or declare the name:
+
+    param Js = 20000 kg*m^2
+    param Jm = 3200 kg*m^2
+    param Jt = Js + Jm",
+    },
+    CodeDoc {
+        code: "E021",
+        severity: Error,
+        title: "name declared twice",
+        mistake: "two `param a`",
+        explanation: "\
+A name is declared twice in one scope. Parameters, plants, bond graphs, chains and results share
+the top-level scope; the elements and junctions of a bond graph share that graph's scope. The
+note points at the first declaration.",
+        example: Some("cauer 1\nparam a = 1\nparam a = 2\n"),
+        fix: "\
+Rename one of them, or remove the one you did not mean:
+
+    param a = 1
+    param b = 2",
+    },
+    CodeDoc {
+        code: "E022",
+        severity: Error,
+        title: "step names an unknown item, or a result not yet made",
+        mistake: "`derive tmatrix of chian`",
+        explanation: "\
+A step names something that is not in the model: a bond graph or chain that does not exist, or
+a result (`synthesize` defines its unknown, `as` names the others) that no *earlier* step made.
+Steps run in order, so a step can only use the results of the steps above it.",
+        example: Some(
+            "cauer 1\nchain c {\n  shunt unknown Y\n  series 1 + s\n}\nderive tmatrix of chian\n",
+        ),
+        fix: "\
+Name an item of the model, or move the step after the one that makes its result:
+
+    derive tmatrix of c",
+    },
+    CodeDoc {
+        code: "E023",
+        severity: Error,
+        title: "unknown built-in plant",
+        mistake: "`hydro.control_surfase`",
+        explanation: "\
+A `plant` statement names no built-in plant model. The built-ins and their signatures are in
+`src/lang/builtins.rs` (today `hydro.control_surface`).",
+        example: Some("cauer 1\nplant stern = hydro.control_surfase(rho = 1010)\n"),
+        fix: "\
+Name a built-in plant and give its arguments:
+
+    plant stern = hydro.control_surface(rho = 1010, area = 3, height = 2.5, arm = 0.15, speed = 8)",
+    },
+    CodeDoc {
+        code: "E024",
+        severity: Error,
+        title: "unknown argument",
+        mistake: "`bandreject(m = 2)`",
+        explanation: "\
+A call passes an argument that the callee does not take: a plant, a function of a `synthesize`
+response (`bandreject`, `gain`, `leadlag`) or a named option of `realize` or `reduce`. The
+hint lists the arguments it takes.",
+        example: Some(
+            "cauer 1\nplant stern = hydro.control_surface(rho = 1010, area = 3, height = 2.5, arm = 0.15, speed = 8, depth = 100)\n",
+        ),
+        fix: "\
+Remove the argument, or correct its name:
+
+    plant stern = hydro.control_surface(rho = 1010, area = 3, height = 2.5, arm = 0.15, speed = 8)",
+    },
+    CodeDoc {
+        code: "E025",
+        severity: Error,
+        title: "missing argument",
+        mistake: "a plant without `speed`",
+        explanation: "\
+A call leaves out an argument that the callee needs. Plant arguments and the arguments of
+`bandreject` have no defaults: each is a number of the design.",
+        example: Some("cauer 1\nplant stern = hydro.control_surface(rho = 1010, area = 3)\n"),
+        fix: "\
+Give every argument the message names:
+
+    plant stern = hydro.control_surface(rho = 1010, area = 3, height = 2.5, arm = 0.15, speed = 8)",
+    },
+    CodeDoc {
+        code: "E026",
+        severity: Error,
+        title: "unknown option word",
+        mistake: "`method ballanced`, `form cauer3`, `plot bodee`",
+        explanation: "\
+A word that chooses among options is none of them: a reduction method, a realization form, a
+two-port form, a derivation (`tmatrix`, `state`, `causality`), a plot kind, an unknown
+element's immittance (`impedance`, `admittance`) or a simulation scenario. The hint lists the
+words accepted; the same names as the command line's (`cauer realize --form`).",
+        example: Some("cauer 1\nparam Z = (s + 2)/(s + 1)\nrealize Z form cauer3\n"),
+        fix: "\
+Write one of the words the hint lists:
+
+    realize Z form cauer2",
+    },
+    CodeDoc {
+        code: "E027",
+        severity: Error,
+        title: "unknown energy domain",
+        mistake: "`domain thermal`",
+        explanation: "\
+A `domain` names no energy domain. The domains are `translational`, `rotational`,
+`electrical` and `hydraulic`; each fixes what effort and flow are, and so the dimension of
+every element.",
+        example: Some(
+            "cauer 1\nbondgraph g domain thermal {\n  Se T\n  R r = 1\n  bond T -> r\n}\n",
+        ),
+        fix: "\
+Name one of the four domains:
+
+    bondgraph g domain rotational {",
+    },
+    CodeDoc {
+        code: "E028",
+        severity: Error,
+        title: "parameters defined in a circle",
+        mistake: "`a = b`, `b = a`",
+        explanation: "\
+Parameters are defined in terms of each other in a circle (`a` needs `b`, which needs `a`), so
+none of them has a value. The message lists the circle.",
+        example: Some("cauer 1\nparam a = b + 1\nparam b = 2 * a\n"),
+        fix: "\
+Give one parameter of the circle a value that does not use the others:
+
+    param b = 2
+    param a = b + 1",
+    },
+    CodeDoc {
+        code: "E029",
+        severity: Error,
+        title: "reserved name declared",
+        mistake: "`param s = 3`",
+        explanation: "\
+A declaration uses a reserved name: `s` is the Laplace variable and `inf` is infinity, in every
+expression, so neither can name anything else.",
+        example: Some("cauer 1\nparam s = 3\n"),
+        fix: "\
+Choose another name:
+
+    param speed = 3",
+    },
+    CodeDoc {
+        code: "E030",
+        severity: Error,
+        title: "name of the wrong kind",
+        mistake: "`derive state of` a chain, `synthesize` a known element",
+        explanation: "\
+A name exists, but it is the wrong kind of thing for its place: a parameter where a chain is
+needed, a chain where a bond graph is needed (state equations are those of a bond graph), an
+element with a value where `synthesize` needs an unknown, a matrix of functions where a
+function is needed.",
+        example: Some("cauer 1\nparam p = 1\nderive tmatrix of p\n"),
+        fix: "\
+Name an item of the kind the message asks for:
+
+    chain c {
+      series 1 + s
+    }
+    derive tmatrix of c",
+    },
+    CodeDoc {
+        code: "E031",
+        severity: Error,
+        title: "element without its value",
+        mistake: "`R r`",
+        explanation: "\
+An element that needs a value has none: `R`, `C`, `I`, `TF`, `GY`, `MTF` and `MGY` need
+theirs (`R r = 10`). Only sources may go without one (they are then inputs), and an
+`unknown` element is the one to synthesize.",
+        example: Some(
+            "cauer 1\nbondgraph g domain translational {\n  Se F\n  1 v\n  R r\n  bond F -> v ; bond v -> r\n}\n",
+        ),
+        fix: "\
+Give the element its value:
+
+    R r = 10 N*s/m",
+    },
+    CodeDoc {
+        code: "E032",
+        severity: Error,
+        title: "plot option that does not apply or is out of range",
+        mistake: "`plot poles Z from 1 to 10`, `plot bode Z from 10 to 1`, `points 1`",
+        explanation: "\
+An option of `plot` does not apply to the plot kind (a pole-zero map has no frequency range; a
+step response takes `to` alone), or its value is out of range: `from LOW to HIGH` needs
+`0 < LOW < HIGH` and both ends, `points N` at least 2 (and at most the limit of a sweep).",
+        example: Some("cauer 1\nparam Z = 1/(s + 1)\nplot bode Z from 10 to 1\n"),
+        fix: "\
+Give the range in increasing order, in rad/s:
+
+    plot bode Z from 1 to 10",
+    },
+    CodeDoc {
+        code: "E040",
+        severity: Error,
+        title: "dangling bond",
+        mistake: "`bond v -> dampr`",
+        explanation: "\
+A bond names an element or junction that is not declared in its bond graph. Each end of a bond
+is a node of the same `bondgraph` block. When a node's name is close, the hint suggests it.",
+        example: Some(
+            "cauer 1\nbondgraph g domain translational {\n  Se F\n  1 v\n  R damper = 10\n  bond F -> v\n  bond v -> dampr\n}\n",
+        ),
+        fix: "\
+Correct the name, or declare the node:
+
+    bond v -> damper",
+    },
+    CodeDoc {
+        code: "E041",
+        severity: Error,
+        title: "element or junction with no bond",
+        mistake: "an `I m = 1` that no bond touches",
+        explanation: "\
+An element or junction is declared but no bond touches it, so it takes no part in the model;
+it is most often a forgotten `bond` statement.",
+        example: Some(
+            "cauer 1\nbondgraph g domain translational {\n  Se F\n  1 v\n  R r = 10\n  I m = 1\n  bond F -> v ; bond v -> r\n}\n",
+        ),
+        fix: "\
+Bond it, or remove it:
+
+    bond v -> m",
+    },
+    CodeDoc {
+        code: "E042",
+        severity: Error,
+        title: "bond used as a port twice",
+        mistake: "two `port ... = b1`",
+        explanation: "\
+Two `port` statements name the same bond. A port is a bond through which the graph meets its
+surroundings, and the two ports of a two-port are two different bonds. The note points at the
+first port.",
+        example: Some(
+            "cauer 1\nbondgraph g domain electrical {\n  Se V\n  1 i\n  R r = 10\n  bond V -> i as b1\n  bond i -> r as b2\n  port p1 = b1\n  port p2 = b1\n}\n",
+        ),
+        fix: "\
+Make each port a different bond:
+
+    port p1 = b1
+    port p2 = b2",
+    },
+    CodeDoc {
+        code: "E043",
+        severity: Error,
+        title: "junction with a single bond",
+        mistake: "a `0 u` with one bond",
+        explanation: "\
+A junction has a single bond. A 0- or 1-junction joins two or more bonds (common effort, or
+common flow); with one bond it does nothing.",
+        example: Some(
+            "cauer 1\nbondgraph g domain electrical {\n  Se V\n  0 u\n  bond V -> u\n}\n",
+        ),
+        fix: "\
+Bond the elements it should join to it, or bond the element directly and remove the junction:
+
+    bondgraph g domain electrical {
+      Se V
+      0 u
+      R r = 10
+      bond V -> u ; bond u -> r
+    }",
+    },
+    CodeDoc {
+        code: "E044",
+        severity: Error,
+        title: "transformer or gyrator without exactly two bonds",
+        mistake: "a `TF gear = 3` with one bond",
+        explanation: "\
+A `TF`, `GY`, `MTF` or `MGY` is a two-port element: it has exactly two bonds, one in and one
+out, and relates their efforts and flows by its modulus.",
+        example: Some(
+            "cauer 1\nbondgraph g domain rotational {\n  Se T\n  1 w\n  TF gear = 3\n  bond T -> w ; bond w -> gear\n}\n",
+        ),
+        fix: "\
+Give it its second bond:
+
+    bondgraph g domain rotational {
+      Se T
+      1 w
+      TF gear = 3
+      R load = 2
+      bond T -> w ; bond w -> gear ; bond gear -> load
+    }",
+    },
+    CodeDoc {
+        code: "E045",
+        severity: Error,
+        title: "one-port element with more than one bond",
+        mistake: "an `R` bonded to two junctions",
+        explanation: "\
+A one-port element (a source, `R`, `C`, `I`, an `unknown`) has more than one bond. A one-port
+has one pair of effort and flow; where it seems to need two bonds, it sits between two points
+and belongs on the junction that joins them.",
+        example: Some(
+            "cauer 1\nbondgraph g domain translational {\n  Se F\n  1 v1\n  1 v2\n  R r = 2\n  bond F -> v1 ; bond v1 -> r ; bond v2 -> r\n  bond F -> v2\n}\n",
+        ),
+        fix: "\
+Join the bonds at a 0- or 1-junction and bond the element to it once:
+
+    bondgraph g domain translational {
+      Se F
+      1 v
+      R r = 2
+      bond F -> v ; bond v -> r
+    }",
+    },
+    CodeDoc {
+        code: "E046",
+        severity: Error,
+        title: "bond from a node to itself",
+        mistake: "`bond v -> v`",
+        explanation: "\
+A bond joins a node to itself. A bond carries power from one node to another, so its two ends
+are different nodes.",
+        example: Some(
+            "cauer 1\nbondgraph g domain translational {\n  Se F\n  1 v\n  R r = 1\n  bond F -> v ; bond v -> r\n  bond v -> v\n}\n",
+        ),
+        fix: "Remove the bond, or point it at the node you meant.",
+    },
+    CodeDoc {
+        code: "W047",
+        severity: Warning,
+        title: "power does not pass through a transformer or gyrator",
+        mistake: "a `TF` with both bonds pointing in",
+        explanation: "\
+The two bonds of a `TF`, `GY`, `MTF` or `MGY` both point into it, or both out of it. The usual
+convention has power pass through a two-port element: one half-arrow in, one out. The
+direction of a bond sets the sign convention of its power, so the element's law then relates
+the variables with an unexpected sign.
+
+The checker warns, but the elaboration of the bond graph refuses such an element (B003, an
+error), since its equations are written for power passing through: a model with this warning
+does not load today.",
+        example: Some(
+            "cauer 1\nbondgraph g domain rotational {\n  Se T\n  1 w1\n  1 w2\n  TF gear = 3\n  R r = 2\n  bond T -> w1 ; bond w1 -> gear ; bond w2 -> gear ; bond w2 -> r\n}\n",
+        ),
+        fix: "\
+Point one bond into the element and the other out of it:
+
+    bond T -> w1 ; bond w1 -> gear ; bond gear -> w2 ; bond w2 -> r",
+    },
+    CodeDoc {
+        code: "E048",
+        severity: Error,
+        title: "chains containing each other",
+        mistake: "`chain a { chain b }`, `chain b { chain a }`",
+        explanation: "\
+Chains contain each other through their `chain NAME` sections, in a circle, so cascading them
+would never end. The message lists the circle.",
+        example: Some(
+            "cauer 1\nchain a { series 1 ; chain b }\nchain b { shunt s ; chain a }\n",
+        ),
+        fix: "\
+Break the circle: a chain may use chains that do not use it.
+
+    chain a { series 1 ; chain b }
+    chain b { shunt s }",
+    },
+    CodeDoc {
+        code: "E049",
+        severity: Error,
+        title: "bond between energy domains",
+        mistake: "an electrical source bonded to a translational junction",
+        explanation: "\
+A bond joins two nodes of different energy domains, and neither is a transducer. Power moves
+from one domain to another only through a transducer (a `TF` or `GY`, such as a motor's
+gyrator), whose two bonds may be in different domains.",
+        example: Some(
+            "cauer 1\nbondgraph g domain translational {\n  Se V domain electrical\n  1 v\n  R r = 1\n  bond V -> v ; bond v -> r\n}\n",
+        ),
+        fix: "\
+Put a transducer between the domains:
+
+    bondgraph g domain translational {
+      Se V domain electrical
+      1 i domain electrical
+      GY motor = 0.5
+      1 v
+      R r = 1
+      bond V -> i ; bond i -> motor ; bond motor -> v ; bond v -> r
+    }",
+    },
+    CodeDoc {
+        code: "E050",
+        severity: Error,
+        title: "unknown unit",
+        mistake: "`2 mH`",
+        explanation: "\
+A unit symbol is none that cauer knows. The symbols are `kg m s A rad N J W Pa V Ohm S H F C
+Wb Hz` (`ohm` too), combined with `*`, `/` and integer powers. Prefixes are not accepted, so
+that a number means the same thing everywhere: the hint spells a prefixed unit out.",
+        example: Some("cauer 1\nparam L = 2 mH\n"),
+        fix: "\
+Write the value in the SI unit:
+
+    param L = 2e-3 H",
+    },
+    CodeDoc {
+        code: "E051",
+        severity: Error,
+        title: "dimension mismatch",
+        mistake: "a rotary damper in `kg`",
+        explanation: "\
+A value's dimension is not the one its place requires: an element's value in its domain (a
+rotary damper is in `N*m*s/rad`, a spring in `N/m`), a plant argument, a section's impedance or
+admittance. The hint names the expected unit.
+
+Two dimensions are compatible when their kg, m, s and A exponents agree, whatever their radian
+exponents (the radian convention of `docs/language.md`). A bare number literal adapts to its
+place and is not checked.",
+        example: Some(
+            "cauer 1\nparam B = 26000 kg\nbondgraph g domain rotational {\n  Se Td\n  1 w\n  R Rs = B\n  bond Td -> w ; bond w -> Rs\n}\n",
+        ),
+        fix: "\
+Give the value the unit of its place:
+
+    param B = 26000 N*m*s/rad",
+    },
+    CodeDoc {
+        code: "E052",
+        severity: Error,
+        title: "sum of incompatible terms",
+        mistake: "`Js + B1`",
+        explanation: "\
+A sum or difference adds terms of different dimensions, such as an inertia and a damper. Only
+like quantities add: an impedance `B1 + Jm*s` adds a damper and an inertia times `s`, which
+have one dimension.",
+        example: Some(
+            "cauer 1\nparam Js = 20000 kg*m^2\nparam B1 = 2e5 N*m*s/rad\nparam bad = Js + B1\n",
+        ),
+        fix: "\
+Make every term the same quantity, here an impedance:
+
+    param good = Js*s + B1",
+    },
+    CodeDoc {
+        code: "E053",
+        severity: Error,
+        title: "number too large",
+        mistake: "`reduce Y to order 99999999999`",
+        explanation: "\
+An integer is too large for its place: an order, a number of points, or the exponent of a unit.
+The values that bound the work of a step have their own limits (`src/limits.rs`); this code is
+for the integers that do not even fit the type that holds them.",
+        example: Some("cauer 1\nparam Y = 1/(s + 1)\nreduce Y to order 99999999999\n"),
+        fix: "\
+Write an integer in range:
+
+    reduce Y to order 1",
+    },
+    CodeDoc {
+        code: "E054",
+        severity: Error,
+        title: "unit exponent too large",
+        mistake: "`(B^1000)^1000` of a value with a unit",
+        explanation: "\
+A power gives a unit exponent beyond 1000 (`units::MAX_UNIT_EXPONENT`). cauer checks the
+dimension of every expression built from names with units; an exponent beyond the limit would
+leave a dimension unchecked, so it is an error rather than a guess.",
+        example: Some("cauer 1\nparam B = 2 N*s/m\nparam x = (B^1000)^1000\n"),
+        fix: "\
+Use powers whose units stay in range; a power of a quantity with a unit is rarely meant.
+
+    param x = B^2",
+    },
+    CodeDoc {
+        code: "E055",
+        severity: Error,
+        title: "conflicting or repeated option",
+        mistake: "`fit d from \"d.csv\" order 4 tol 1e-3`",
+        explanation: "\
+A step gives an option twice, or two options that exclude each other: a `fit` takes an exact
+`order` or a tolerance `tol` (the lowest order that meets it), not both. The note points at
+the first.",
+        example: Some("cauer 1\nfit d from \"d.csv\" order 4 tol 1e-3\n"),
+        fix: "\
+Keep one of them:
+
+    fit d from \"d.csv\" order 4",
+    },
+    CodeDoc {
+        code: "E056",
+        severity: Error,
+        title: "value out of range",
+        mistake: "`fit d from \"d.csv\" order 0`, `tol 2`, `from \"\"`",
+        explanation: "\
+An option or operand has a value outside its range: an order of 0 or above its limit, a
+tolerance outside (0, 1), an empty file name. The message says what the value must be.",
+        example: Some("cauer 1\nfit d from \"d.csv\" order 0\n"),
+        fix: "\
+Give a value in the range the message names:
+
+    fit d from \"d.csv\" order 4",
+    },
+    CodeDoc {
+        code: "P001",
+        severity: Error,
+        title: "plant statement that cannot be evaluated",
+        mistake: "`speed = 0` for `hydro.control_surface`",
+        explanation: "\
+A `plant` statement cannot be evaluated: an argument is not a number (plant arguments are
+numbers in SI units, evaluated before the parameters), an argument is not named, or the plant
+model refuses the values (a zero speed has no hydrodynamic stiffness). The diagnostic points at
+the argument or the statement.",
+        example: Some(
+            "cauer 1\nplant stern = hydro.control_surface(rho = 1010, area = 3, height = 2.5, arm = 0.15, speed = 0)\n",
+        ),
+        fix: "\
+Pass each argument by name, as a number the plant model accepts:
+
+    plant stern = hydro.control_surface(rho = 1010, area = 3, height = 2.5, arm = 0.15, speed = 8)",
+    },
+    CodeDoc {
+        code: "B001",
+        severity: Error,
+        title: "expression without a value",
+        mistake: "an element value that depends on `s`, a stiffness of 0",
+        explanation: "\
+The elaboration evaluates every parameter and element value exactly, and this one has no value:
+it divides by zero, names something that has no value here, or is an element value that
+depends on `s`. A bond-graph element's value is a constant of the element: its law brings the
+`s` (an `I` is `I s`, a `C` is `1/(C s)`), and an `s` in the value would change the element's
+order silently. A `C ... stiffness 0` has no compliance.",
+        example: Some(
+            "cauer 1\nbondgraph g domain translational {\n  Se F\n  1 v\n  R r = 1 + s\n  bond F -> v ; bond v -> r\n}\n",
+        ),
+        fix: "\
+Write the constant, and use a chain section for an impedance that depends on `s`:
+
+    R r = 1
+    I m = 1",
+    },
+    CodeDoc {
+        code: "B002",
+        severity: Error,
+        title: "bond or port names no node or bond",
+        mistake: "`port p = b3` with no bond `b3`",
+        explanation: "\
+A bond names an element or junction, or a port names a bond, that the bond graph does not
+have. The checker reports the same mistake first (E040 for a bond, E020 for a port's bond);
+this is the elaboration's view of it, located at the same name.",
+        example: Some(
+            "cauer 1\nbondgraph g domain electrical {\n  Se V\n  1 i\n  R r = 10\n  bond V -> i as b1\n  bond i -> r\n  port p1 = b3\n}\n",
+        ),
+        fix: "\
+Name a bond of the graph, naming it with `as` where it is declared:
+
+    bond V -> i as b1
+    port p1 = b1",
+    },
+    CodeDoc {
+        code: "B003",
+        severity: Error,
+        title: "malformed bond graph",
+        mistake: "a `TF` whose bonds both point into it",
+        explanation: "\
+The bond graph cannot be built as written: a node has the wrong number of bonds, two nodes share
+a name, or the bonds of a two-port element (`TF`, `GY`, `MTF`, `MGY`) do not run through it,
+one pointing at it and one leaving it. The equations of a two-port element are written for
+power passing through it, so the elaboration refuses the other directions.
+
+The checker reports the same mistakes first (E043-E045 for the bond counts, E021 for a name,
+W047 for the direction, as a warning); this is the elaboration's view of them, and it is an
+error.",
+        example: Some(
+            "cauer 1\nbondgraph g domain rotational {\n  Se T\n  1 w1\n  1 w2\n  TF gear = 3\n  R r = 2\n  bond T -> w1 ; bond w1 -> gear ; bond w2 -> gear ; bond w2 -> r\n}\n",
+        ),
+        fix: "\
+Point one bond into the element and the other out of it:
+
+    bond T -> w1 ; bond w1 -> gear ; bond gear -> w2 ; bond w2 -> r",
+    },
+    CodeDoc {
+        code: "B004",
+        severity: Error,
+        title: "element without its value (elaboration)",
+        mistake: "`I m`",
+        explanation: "\
+An element that needs a value has none when the bond graph is built. The checker reports the
+same mistake first (E031); this is the elaboration's view of it.",
+        example: Some(
+            "cauer 1\nbondgraph g domain translational {\n  Se F\n  1 v\n  I m\n  bond F -> v ; bond v -> m\n}\n",
+        ),
+        fix: "\
+Give the element its value:
+
+    I m = 250 kg",
+    },
+    CodeDoc {
+        code: "B005",
+        severity: Error,
+        title: "limit other than `inf` or `0`",
+        mistake: "`param K -> 5`",
+        explanation: "\
+A parameter is taken to a limit (`param K -> ...`) other than `inf` or `0`. A limit is applied
+to the simplified expressions that use the parameter (a stiff shaft, `K -> inf`, turns eq. 41
+into eq. 42); a finite, non-zero value is an ordinary parameter, written with `=`.",
+        example: Some("cauer 1\nparam K -> 5 N*m/rad\n"),
+        fix: "\
+Take the parameter to `inf` or `0`, or give it its value with `=`:
+
+    param K -> inf N*m/rad
+    param K2 = 5 N*m/rad",
+    },
+    CodeDoc {
+        code: "B006",
+        severity: Error,
+        title: "sub-chain that cannot be cascaded",
+        mistake: "`chain missing` as a section",
+        explanation: "\
+A `chain NAME` section names a chain that is not declared, or one that contains the chain being
+built. The checker reports the same mistake first (E020 for an unknown chain, E048 for a
+circle); this is the elaboration's view of it.",
+        example: Some("cauer 1\nchain c {\n  series 1 + s\n  chain missing\n}\n"),
+        fix: "\
+Cascade a chain declared in the file that does not contain this one:
+
+    chain half { shunt s }
+    chain c {
+      series 1 + s
+      chain half
+    }",
+    },
+    CodeDoc {
+        code: "B007",
+        severity: Warning,
+        title: "causality remark",
+        mistake: "two inertias on one 1-junction",
+        explanation: "\
+The causal assignment of a bond graph (SCAP, integral causality preferred) found a storage
+element in derivative causality, an algebraic loop, or a conflict. Two inertias on one
+1-junction share one velocity: only one of them can be a state, and the other is in derivative
+causality. The model still works (its state equations have fewer states than storage
+elements), but a derivative causality is often a modelling shortcut worth knowing about.",
+        example: Some(
+            "cauer 1\nbondgraph g domain translational {\n  Se F\n  1 v\n  I m1 = 1\n  I m2 = 2\n  bond F -> v ; bond v -> m1 ; bond v -> m2\n}\n",
+        ),
+        fix: "\
+Lump the rigidly joined elements into one, or put the compliance that separates them into the
+model:
+
+    I m = 3",
+    },
+    CodeDoc {
+        code: "B008",
+        severity: Warning,
+        title: "parameter kept as a symbol",
+        mistake: "`param k = bow.stiffness` with no plant `bow`",
+        explanation: "\
+A parameter's value cannot be computed during elaboration, because it reads a plant output
+(a dotted name) that has no value here; the parameter stays a symbol. Plant outputs are
+evaluated by the plant layer; a dotted name of no plant is also E020.",
+        example: Some("cauer 1\nparam k = bow.stiffness\n"),
+        fix: "\
+Declare the plant whose output the parameter reads, or give a number:
+
+    plant bow = hydro.control_surface(rho = 1010, area = 3, height = 2.5, arm = 0.15, speed = 8)
+    param k = bow.stiffness",
+    },
+    CodeDoc {
+        code: "R001",
+        severity: Error,
+        title: "step failed at run time",
+        mistake: "`realize` of a function that is not positive real",
+        explanation: "\
+A step of a model that `cauer check` accepts failed when it ran, because of a mathematical
+property of its data that only the computation finds: a function that is not positive real
+cannot be realized by a passive network, a step response of an improper function has
+impulses, a synthesis has no solution, a data file cannot be read or fitted. The message says
+why, located at the step or the part of it that failed.
+
+A failed step does not stop the run: the steps that need its result are skipped, the others
+run, and `cauer run` exits with status 1.",
+        example: Some("cauer 1\nparam Z = (s - 1)/(s + 2)\nrealize Z form foster1\n"),
+        fix: "\
+Change the data so that the step's condition holds (here a positive-real function, which
+`check passivity` certifies), or choose a step that applies:
+
+    param Z = (s + 1)/(s + 2)
+    check passivity Z
+    realize Z form foster1",
+    },
+];
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn codes_are_unique_and_well_formed() {
+        for (i, d) in CODES.iter().enumerate() {
+            let (letter, number) = d.code.split_at(1);
+            assert!("EWPBR".contains(letter), "{}", d.code);
+            assert!(
+                number.len() == 3 && number.bytes().all(|b| b.is_ascii_digit()),
+                "{}",
+                d.code
+            );
+            assert_eq!(
+                letter == "W",
+                d.severity == Warning && letter != "B",
+                "{}",
+                d.code
+            );
+            assert!(
+                CODES[..i].iter().all(|e| e.code != d.code),
+                "{} twice",
+                d.code
+            );
+            assert!(!d.title.is_empty() && !d.explanation.is_empty() && !d.fix.is_empty());
+            assert_eq!(d.title, d.title.trim_end_matches('.'), "{}", d.code);
+            assert!(!d.mistake.contains('|'), "{}: a table cell", d.code);
+        }
+    }
+
+    #[test]
+    fn lookup_is_case_insensitive_with_near_misses() {
+        assert_eq!(explain("e020").map(|d| d.code), Some("E020"));
+        assert_eq!(explain(" W047 ").map(|d| d.code), Some("W047"));
+        assert_eq!(explain("E999"), None);
+        assert_eq!(suggestions("20"), ["E020"]);
+        assert_eq!(suggestions("001"), ["E001", "P001", "B001", "R001"]);
+        assert_eq!(suggestions("E02"), ["E002", "E020"]);
+        assert_eq!(suggestions("E0200"), ["E020"]);
+        assert_eq!(suggestions("Q020"), ["E020"]);
+        assert!(suggestions("xyzzy").is_empty());
+        assert!(suggestions("").is_empty());
+        let err = lookup("E0200").unwrap_err();
+        assert_eq!(
+            err.to_string(),
+            "no diagnostic code `E0200`; did you mean `E020`?"
+        );
+        assert_eq!(
+            lookup("E02").unwrap_err().to_string(),
+            "no diagnostic code `E02`; did you mean `E002` or `E020`?"
+        );
+    }
+
+    #[test]
+    fn the_rendering_shows_the_example_and_the_fix() {
+        let text = explain("E020").unwrap().render();
+        assert!(
+            text.starts_with("E020: unknown name\n(check error)\n"),
+            "{text}"
+        );
+        assert!(
+            text.contains("This model gives E020:\n\n    cauer 1\n"),
+            "{text}"
+        );
+        assert!(text.ends_with("    param Jt = Js + Jm\n"), "{text}");
+        let run = explain("R001").unwrap().render();
+        assert!(run.contains("passes `cauer check`"), "{run}");
+    }
+
+    #[test]
+    fn the_table_has_a_row_a_code() {
+        let table = markdown_table();
+        assert_eq!(table.lines().count(), CODES.len() + 2);
+        assert!(table.contains("| E020 | check error | unknown name | `Js + Jmm` |\n"));
+        assert!(table.contains("| R001 | run-time error |"));
+    }
+}
