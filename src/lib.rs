@@ -54,3 +54,16 @@ pub mod sim;
 pub mod symbolic;
 pub mod synthesis;
 pub mod twoport;
+
+// The Rust blocks of the Markdown documentation run as doctests (`cargo test --doc`); the
+// `.bg` blocks are checked by `tests/docs.rs`.
+
+/// The Rust blocks of `docs/library.md`.
+#[cfg(doctest)]
+#[doc = include_str!("../docs/library.md")]
+pub struct LibraryDoc;
+
+/// The Rust blocks of `docs/language.md`.
+#[cfg(doctest)]
+#[doc = include_str!("../docs/language.md")]
+pub struct LanguageDoc;
