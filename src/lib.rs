@@ -58,6 +58,11 @@ pub mod twoport;
 // The Rust blocks of the Markdown documentation run as doctests (`cargo test --doc`); the
 // `.bg` blocks are checked by `tests/docs.rs`.
 
+/// The Rust blocks of `README.md`.
+#[cfg(doctest)]
+#[doc = include_str!("../README.md")]
+pub struct ReadmeDoc;
+
 /// The Rust blocks of `docs/library.md`.
 #[cfg(doctest)]
 #[doc = include_str!("../docs/library.md")]
