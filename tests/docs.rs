@@ -287,10 +287,11 @@ fn the_rule_can_fail() {
     assert!(check_bg_block(&failing).is_err());
     assert!(check_bg_block(&block("bg", "param a = 2 *\n")).is_err());
     assert!(check_bg_block(&block("bg", "cauer 1\nparam a = b\n")).is_err());
-    let marked = block(
-        "bg,fail=R001",
-        "cauer 1\nparam Z = (s - 1)/(s + 2)\nrealize Z form foster1\n",
-    );
+    // The run-time code of the failing step (R001 today; the runner may give each cause its
+    // own code).
+    let code = run_model(&failing).codes.pop().expect("the failed step's code");
+    assert!(code.starts_with('R'), "{code}");
+    let marked = block(&format!("bg,fail={code}"), &failing.text);
     assert!(check_bg_block(&marked).is_ok());
     let wrong_code = block("bg,fail=E020", &marked.text);
     assert!(check_bg_block(&wrong_code).is_err());

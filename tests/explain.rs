@@ -75,13 +75,19 @@ fn the_scan_finds_the_codes_of_every_layer() {
         ("B001", "src/bondgraph/elaborate.rs"),
         ("B008", "src/bondgraph/elaborate.rs"),
         ("P001", "src/model/load.rs"),
-        ("R001", "src/model/runner.rs"),
     ] {
         assert!(
             found.iter().any(|(c, f)| c == code && f == file),
             "{code} not found in {file}"
         );
     }
+    // The runner's codes (R001 today; it may give each cause of a failure its own).
+    assert!(
+        found
+            .iter()
+            .any(|(c, f)| c.starts_with('R') && f.starts_with("src/model/")),
+        "no R code found in src/model/"
+    );
     assert_eq!(
         code_literals("x \"E020\" \"E02\" \"Q020\" \"B0071\""),
         ["E020"]
@@ -315,9 +321,10 @@ fn a_fixed_model_gives_no_such_code() {
     let doc = explain::explain("E020").unwrap();
     let fixed = doc.example.unwrap().replace("Jmm", "Js");
     assert!(example_gives_its_code(doc, &fixed).is_err());
-    let doc = explain::explain("R001").unwrap();
-    let fixed = doc.example.unwrap().replace("s - 1", "s + 1");
-    assert!(example_gives_its_code(doc, &fixed).is_err());
+    // A run-time example whose step succeeds gives no code either.
+    let doc = CODES.iter().find(|d| d.stage() == "run").unwrap();
+    let fixed = "cauer 1\nparam Z = (s + 1)/(s + 2)\nrealize Z form foster1\n";
+    assert!(example_gives_its_code(doc, fixed).is_err());
 }
 
 /// The first and last lines of the generated table in `docs/language.md`.

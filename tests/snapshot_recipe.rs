@@ -13,9 +13,8 @@ fn networks_of(file: &str) {
     let source = std::fs::read_to_string(Path::new(env!("CARGO_MANIFEST_DIR")).join(file)).unwrap();
     let loaded = model::load(file, &source).unwrap_or_else(|e| panic!("{e}"));
     let report = model::run(&loaded, &RunOptions { figures: false });
-    for failure in report.failures() {
-        panic!("step {} did not run: {failure:?}", failure.step);
-    }
+    let failures: Vec<_> = report.failures().collect();
+    assert!(failures.is_empty(), "steps that did not run: {failures:?}");
     let example = Path::new(file).file_stem().unwrap().to_str().unwrap();
     insta::with_settings!({ snapshot_suffix => example }, {
         for r in report.realizations() {
