@@ -289,7 +289,10 @@ fn the_rule_can_fail() {
     assert!(check_bg_block(&block("bg", "cauer 1\nparam a = b\n")).is_err());
     // The run-time code of the failing step (R001 today; the runner may give each cause its
     // own code).
-    let code = run_model(&failing).codes.pop().expect("the failed step's code");
+    let code = run_model(&failing)
+        .codes
+        .pop()
+        .expect("the failed step's code");
     assert!(code.starts_with('R'), "{code}");
     let marked = block(&format!("bg,fail={code}"), &failing.text);
     assert!(check_bg_block(&marked).is_ok());
