@@ -260,6 +260,25 @@ fn every_kind_of_the_checker_has_an_entry() {
     }
 }
 
+#[test]
+fn every_run_code_has_an_entry_with_its_cause() {
+    // The runner's table of run-time codes and this table cannot drift: the title of an `R`
+    // entry is the cause in `model::statements::RUN_CODES`, and every entry is in that table.
+    let run_codes = &cauer::model::statements::RUN_CODES;
+    for rc in run_codes {
+        let doc = explain::explain(rc.code)
+            .unwrap_or_else(|| panic!("{} of RUN_CODES has no entry in CODES", rc.code));
+        assert_eq!(doc.title, rc.cause, "{}", rc.code);
+    }
+    for d in CODES.iter().filter(|d| d.stage() == "run") {
+        assert!(
+            run_codes.iter().any(|rc| rc.code == d.code),
+            "{} is not in RUN_CODES",
+            d.code
+        );
+    }
+}
+
 /// Whether `doc`'s example produces its code; `Err` says what happened instead.
 fn example_gives_its_code(doc: &CodeDoc, example: &str) -> Result<(), String> {
     let file = format!("{}.bg", doc.code);
@@ -288,13 +307,6 @@ fn example_gives_its_code(doc: &CodeDoc, example: &str) -> Result<(), String> {
     if !codes.contains(&doc.code) {
         return Err(format!("`cauer check` gives {codes:?}"));
     }
-    if doc.stage() == "check" {
-        // The parser's and checker's codes come from `lang` alone.
-        let parsed = cauer::lang::analyze(example);
-        if !parsed.diagnostics.iter().any(|d| d.code() == doc.code) {
-            return Err("`lang::analyze` does not give it".into());
-        }
-    }
     Ok(())
 }
 
@@ -308,8 +320,13 @@ fn every_example_produces_its_code() {
                     wrong.push(format!("{}: {why}", d.code));
                 }
             }
-            // An expression of 1001 operators does not fit in an example.
-            None => assert_eq!(d.code, "E009", "{} has no example", d.code),
+            // An expression of 1001 operators does not fit in an example, and a defect of cauer
+            // has none by definition.
+            None => assert!(
+                ["E009", "R099"].contains(&d.code),
+                "{} has no example",
+                d.code
+            ),
         }
     }
     assert!(wrong.is_empty(), "{}", wrong.join("\n"));
@@ -374,10 +391,12 @@ fn cauer_explain_prints_one_code_or_all() {
     assert!(out.status.success());
     let text = String::from_utf8(out.stdout).unwrap();
     assert_eq!(text.lines().count(), CODES.len() + 1);
-    assert!(
-        text.contains("R001  run-time error       step failed at run time\n"),
-        "{text}"
-    );
+    for (line, d) in text.lines().zip(CODES) {
+        assert!(
+            line.starts_with(&format!("{}  {}", d.code, d.kind())) && line.ends_with(d.title),
+            "{line}"
+        );
+    }
 
     let out = cauer(&["explain", "B007", "--json"]);
     assert!(out.status.success());

@@ -1128,25 +1128,225 @@ Declare the plant whose output the parameter reads, or give a number:
     CodeDoc {
         code: "R001",
         severity: Error,
-        title: "step failed at run time",
+        title: "the derivation failed (causality, not a two-port, symbolic values)",
+        mistake: "`derive tmatrix of` a bond graph without ports",
+        explanation: "\
+A `derive` step failed when it ran: the bond graph has no causal assignment the derivation can
+use, it is not a two-port (a transmission matrix needs exactly two `port` statements), or a value
+it needs is still symbolic.
+
+Run-time codes are the failures of steps that `cauer check` accepted: they need the numbers
+(or the whole graph) to be found. A failed step does not stop the run: the steps that need its
+result are skipped, the others run, and `cauer run` exits with status 1.",
+        example: Some(
+            "cauer 1\nbondgraph g domain translational {\n  Se F\n  1 v\n  R r = 1\n  bond F -> v ; bond v -> r\n}\nderive tmatrix of g\n",
+        ),
+        fix: "\
+Mark the graph's two ports on named bonds, or derive what a one-port graph has, its state
+equations:
+
+    derive state of g",
+    },
+    CodeDoc {
+        code: "R002",
+        severity: Error,
+        title: "the synthesis has no solution (the unknown is not determined by the response)",
+        mistake: "a response that does not depend on the unknown",
+        explanation: "\
+A `synthesize` step found no unknown that meets the response: the response does not depend on
+the unknown (every value meets it, or none does), or the equation has no solution. With port 1
+open (its flow held at zero, as for `flow(port2)/effort(port2)`), a series element at port 1
+carries no flow and cannot change what port 2 sees.",
+        example: Some(
+            "cauer 1\nchain c {\n  series unknown Z\n  shunt 1\n}\nsynthesize Z in c such that flow(port2)/effort(port2) = 1\n",
+        ),
+        fix: "\
+Ask for a response that the unknown changes, here the impedance at port 1:
+
+    synthesize Z in c such that effort(port1)/flow(port1) = (s + 2)/(s + 1)",
+    },
+    CodeDoc {
+        code: "R003",
+        severity: Error,
+        title: "the positive-real test could not be made",
+        mistake: "`check passivity` of a function that diverges in its limit",
+        explanation: "\
+A `check passivity` step could not test its function: the function is not a rational function
+of `s` alone once the parameters' limits are applied (a parameter taken to `inf` that does not
+cancel makes it diverge), or it cannot be had. A function that is tested and is not positive
+real is a result (`NOT positive real`), not a failure.",
+        example: Some("cauer 1\nparam K -> inf\nparam Z = K*s\ncheck passivity Z\n"),
+        fix: "\
+Test a function that stays finite in the limit, such as one where the parameter cancels:
+
+    param Z = (K*s + 1)/(K + s)",
+    },
+    CodeDoc {
+        code: "R004",
+        severity: Error,
+        title: "the partial-fraction expansion failed",
+        mistake: "`expand` of a function that diverges in its limit",
+        explanation: "\
+An `expand` step could not expand its function into partial fractions: the function is not a
+rational function of `s` alone once the limits are applied, or the expansion failed.",
+        example: Some("cauer 1\nparam K -> inf\nparam Z = K*s\nexpand Z\n"),
+        fix: "\
+Expand a function that stays finite in the limit:
+
+    param Z = (K*s + 1)/(K + s)",
+    },
+    CodeDoc {
+        code: "R005",
+        severity: Error,
+        title: "the reduction failed (unstable, order too high, numerical)",
+        mistake: "`reduce` of an unstable function",
+        explanation: "\
+A `reduce` step failed: balanced truncation needs a stable system (every pole in the left half
+plane, decided exactly before the numerical work), an order below the order of the minimal
+system, and numbers it can compute with (a pole of high multiplicity scatters in `f64`).",
+        example: Some("cauer 1\nparam Z = 1/(s - 1)\nreduce Z to order 1\n"),
+        fix: "\
+Reduce the stable part and keep the unstable poles as they are, or reduce a stable function:
+
+    param Z = 1/((s - 1)*(s + 2)*(s + 3))
+    reduce Z to order 2 stable_part = 1",
+    },
+    CodeDoc {
+        code: "R006",
+        severity: Error,
+        title: "the reduction of the state equations failed",
+        mistake: "`reduce state of` a graph to an order above its own",
+        explanation: "\
+A `reduce state of GRAPH` step failed: the order asked is not below the order of the graph's
+minimal system, the system is not stable, or the numerical work failed.",
+        example: Some(
+            "cauer 1\nbondgraph g domain translational {\n  Se F\n  1 v\n  I m = 1\n  R r = 2\n  bond F -> v ; bond v -> m ; bond v -> r\n}\nreduce state of g to order 3\n",
+        ),
+        fix: "\
+Ask for an order below the graph's (here it has one state, so there is nothing to reduce);
+`derive state of g` prints its states.",
+    },
+    CodeDoc {
+        code: "R007",
+        severity: Error,
+        title: "the function is not realizable in the form asked (not positive real, not LC/RC/RL, a negative element)",
         mistake: "`realize` of a function that is not positive real",
         explanation: "\
-A step of a model that `cauer check` accepts failed when it ran, because of a mathematical
-property of its data that only the computation finds: a function that is not positive real
-cannot be realized by a passive network, a step response of an improper function has
-impulses, a synthesis has no solution, a data file cannot be read or fitted. The message says
-why, located at the step or the part of it that failed.
-
-A failed step does not stop the run: the steps that need its result are skipped, the others
-run, and `cauer run` exits with status 1.",
+A `realize` step could not build the network: only a positive-real function has a passive
+network, the canonical forms need their kind of function (Foster and Cauer forms an LC, RC or RL
+function), and a step that would need a negative element is refused rather than drawn.
+`check passivity` says whether a function is positive real, with a witness when it is not.",
         example: Some("cauer 1\nparam Z = (s - 1)/(s + 2)\nrealize Z form foster1\n"),
         fix: "\
-Change the data so that the step's condition holds (here a positive-real function, which
-`check passivity` certifies), or choose a step that applies:
+Realize a positive-real function, in a form that applies to it (`auto` chooses one):
 
     param Z = (s + 1)/(s + 2)
     check passivity Z
     realize Z form foster1",
+    },
+    CodeDoc {
+        code: "R008",
+        severity: Error,
+        title: "the figure could not be made",
+        mistake: "`plot step` of an improper function",
+        explanation: "\
+A `plot` step could not compute its figure: the step response of an improper function (more
+zeros than poles) contains impulses, so it has no curve to draw; a sweep that cannot be
+evaluated fails too.",
+        example: Some("cauer 1\nparam Z = s + 1\nplot step Z\n"),
+        fix: "\
+Plot the step response of a proper function, such as the admittance `1/Z`, or another view of
+the same function:
+
+    param Y = 1/(s + 1)
+    plot step Y
+    plot bode Z",
+    },
+    CodeDoc {
+        code: "R009",
+        severity: Error,
+        title: "the simulation failed",
+        mistake: "`simulate sea-state` with an actuator that makes the surface unstable",
+        explanation: "\
+A `simulate` step failed: the integration left the finite numbers (the state became `inf` or
+`NaN`), or a limit of the simulation was reached. `simulate sea-state` drives the control
+surface with this run's `Za` and `Zred` when the model makes them; an actuator that feeds
+energy in (a large negative damper) makes the surface unstable.",
+        example: Some(
+            "cauer 1\nchain c {\n  series unknown Za\n  shunt 1\n}\nsynthesize Za in c such that effort(port1)/flow(port1) = -1e9\nsimulate sea-state\n",
+        ),
+        fix: "\
+Simulate a passive actuator (one that `check passivity` certifies):
+
+    synthesize Za in c such that effort(port1)/flow(port1) = 2
+    check passivity Za
+    simulate sea-state",
+    },
+    CodeDoc {
+        code: "R010",
+        severity: Error,
+        title: "the comparison with the report could not be made",
+        mistake: "`compare` of a function whose degrees differ from the report's",
+        explanation: "\
+A `compare` step could not put its result next to the design report's value: the result is not
+the kind of thing the reference prints (a constant, a function of the same degrees, a
+reduction's Hankel singular values, a realized ladder).",
+        example: Some("cauer 1\nparam Z = 1/(s + 1)\ncompare Z with report.eq44\n"),
+        fix: "\
+Compare a result of the kind the reference prints, such as the synthesized `Za` of
+`examples/submarine_actuator.bg` with eq. 44:
+
+    compare Za with report.eq44",
+    },
+    CodeDoc {
+        code: "R011",
+        severity: Error,
+        title: "the data could not be read or fitted",
+        mistake: "`fit` of a file that is not there",
+        explanation: "\
+A `fit` step could not read its data file (it is missing, too large or malformed; the message
+gives the data file's own line and column) or could not fit it (fewer frequencies than unknowns,
+an order too high for the data, no order meeting the tolerance). `cauer run` reads the file
+relative to the model file's directory; a library caller passes a `DataSource` to
+`model::run_with` (`model::run` passes none, so every `fit` step fails).",
+        example: Some("cauer 1\nfit d from \"missing.csv\" order 2\n"),
+        fix: "\
+Name a data file beside the model, as in `examples/fit_strut/strut.bg`:
+
+    fit strut from \"strut.csv\" tol 0.02 passive as Zs",
+    },
+    CodeDoc {
+        code: "R020",
+        severity: Error,
+        title: "a cost limit of `cauer::limits` was reached",
+        mistake: "`check passivity` of a function of degree 150",
+        explanation: "\
+A step refused its input before the work started, because the work would exceed one of the
+resource limits of `src/limits.rs` (the cost of an exact positive-real test, of a partial-fraction
+expansion, and the others of the table in `docs/language.md`). The message names the limit and
+its constant; every command finishes in bounded time and memory or refuses its input.",
+        example: Some("cauer 1\nparam Z = (s + 1)^150/(s + 2)^150\ncheck passivity Z\n"),
+        fix: "\
+Give the step a smaller problem, here a function of lower degree, or raise the constant in
+`src/limits.rs` and rebuild (the message names it):
+
+    param Z = (s + 1)^10/(s + 2)^10
+    check passivity Z",
+    },
+    CodeDoc {
+        code: "R099",
+        severity: Error,
+        title: "a failure `cauer check` should have reported (a defect of cauer)",
+        mistake: "none: it is a bug of cauer",
+        explanation: "\
+A step failed for a reason that the checker should have found before the run (an unknown name
+or option): `cauer check` accepted a model that the run then refused without computing
+anything. This is a defect of cauer, not of the model; `tests/guarantee.rs` runs mutants of
+every example to assert it never happens, so no example is given here.",
+        example: None,
+        fix: "\
+Report the model and the message as a bug of cauer. The message says what the step missed; the
+model can usually be corrected by that.",
     },
 ];
 
@@ -1216,7 +1416,7 @@ mod tests {
             "{text}"
         );
         assert!(text.ends_with("    param Jt = Js + Jm\n"), "{text}");
-        let run = explain("R001").unwrap().render();
+        let run = explain("R007").unwrap().render();
         assert!(run.contains("passes `cauer check`"), "{run}");
     }
 
@@ -1225,6 +1425,6 @@ mod tests {
         let table = markdown_table();
         assert_eq!(table.lines().count(), CODES.len() + 2);
         assert!(table.contains("| E020 | check error | unknown name | `Js + Jmm` |\n"));
-        assert!(table.contains("| R001 | run-time error |"));
+        assert!(table.contains("| R007 | run-time error |"));
     }
 }
