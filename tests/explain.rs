@@ -304,10 +304,23 @@ fn example_gives_its_code(doc: &CodeDoc, example: &str) -> Result<(), String> {
     }
     let report = cauer::model::check(&file, example);
     let codes: Vec<&str> = report.diagnostics.iter().map(|d| d.code.as_str()).collect();
-    if !codes.contains(&doc.code) {
-        return Err(format!("`cauer check` gives {codes:?}"));
+    if codes.contains(&doc.code) {
+        return Ok(());
     }
-    Ok(())
+    if doc.stage() == "elaboration" {
+        // `cauer check` leaves out an elaboration error where the checker reported one at the
+        // same place; the elaboration itself still gives it.
+        use cauer::bondgraph::elaborate::{elaborate, ParameterMode};
+        let model = cauer::lang::parse(example)
+            .model
+            .ok_or("not a cauer model")?;
+        let env = cauer::model::plant_env(&model).map_err(|e| e.to_string())?;
+        let (_, diagnostics) = elaborate(&model, ParameterMode::Numeric, env);
+        if diagnostics.iter().any(|d| d.code() == doc.code) {
+            return Ok(());
+        }
+    }
+    Err(format!("`cauer check` gives {codes:?}"))
 }
 
 #[test]

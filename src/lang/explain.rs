@@ -1006,7 +1006,10 @@ Write the constant, and use a chain section for an impedance that depends on `s`
         explanation: "\
 A bond names an element or junction, or a port names a bond, that the bond graph does not
 have. The checker reports the same mistake first (E040 for a bond, E020 for a port's bond);
-this is the elaboration's view of it, located at the same name.",
+this is the elaboration's view of it, located at the same name.
+
+`cauer check` reports one error for one mistake: where the checker's error covers the same
+place, it leaves this one out. A library caller of `bondgraph::elaborate::elaborate` sees it.",
         example: Some(
             "cauer 1\nbondgraph g domain electrical {\n  Se V\n  1 i\n  R r = 10\n  bond V -> i as b1\n  bond i -> r\n  port p1 = b3\n}\n",
         ),
@@ -1045,7 +1048,10 @@ Point one bond into the element and the other out of it:
         mistake: "`I m`",
         explanation: "\
 An element that needs a value has none when the bond graph is built. The checker reports the
-same mistake first (E031); this is the elaboration's view of it.",
+same mistake first (E031); this is the elaboration's view of it.
+
+`cauer check` reports one error for one mistake: where the checker's error covers the same
+place, it leaves this one out. A library caller of `bondgraph::elaborate::elaborate` sees it.",
         example: Some(
             "cauer 1\nbondgraph g domain translational {\n  Se F\n  1 v\n  I m\n  bond F -> v ; bond v -> m\n}\n",
         ),
@@ -1078,7 +1084,10 @@ Take the parameter to `inf` or `0`, or give it its value with `=`:
         explanation: "\
 A `chain NAME` section names a chain that is not declared, or one that contains the chain being
 built. The checker reports the same mistake first (E020 for an unknown chain, E048 for a
-circle); this is the elaboration's view of it.",
+circle); this is the elaboration's view of it.
+
+`cauer check` reports one error for one mistake: where the checker's error covers the same
+place, it leaves this one out. A library caller of `bondgraph::elaborate::elaborate` sees it.",
         example: Some("cauer 1\nchain c {\n  series 1 + s\n  chain missing\n}\n"),
         fix: "\
 Cascade a chain declared in the file that does not contain this one:
