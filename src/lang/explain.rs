@@ -1395,7 +1395,8 @@ mod tests {
         assert_eq!(explain("e020").map(|d| d.code), Some("E020"));
         assert_eq!(explain(" W047 ").map(|d| d.code), Some("W047"));
         assert_eq!(explain("E999"), None);
-        assert_eq!(suggestions("20"), ["E020"]);
+        assert_eq!(suggestions("20"), ["E020", "R020"]);
+        assert_eq!(suggestions("47"), ["W047"]);
         assert_eq!(suggestions("001"), ["E001", "P001", "B001", "R001"]);
         assert_eq!(suggestions("E02"), ["E002", "E020"]);
         assert_eq!(suggestions("E0200"), ["E020"]);
