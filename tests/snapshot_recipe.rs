@@ -44,25 +44,20 @@ fn submarine_actuator() {
     networks_of("examples/submarine_actuator.bg");
 }
 
-// The three models below realize a `param`, and `RunReport::function` answers only for the
-// results of `synthesize`, `reduce` and `fit`, so the recipe's `report.function(&r.target)`
-// is `None` for them. Once it answers for parameters too, remove the `ignore`s and write
-// their snapshots (`INSTA_UPDATE=always cargo test --test snapshot_recipe`, then review them).
+// The three models below realize a `param`: `RunReport::function` answers for parameters
+// that are functions of `s` as it does for the results of steps.
 
 #[test]
-#[ignore = "needs RunReport::function for parameters"]
 fn suspension_strut() {
     networks_of("examples/suspension_strut.bg");
 }
 
 #[test]
-#[ignore = "needs RunReport::function for parameters"]
 fn butterworth_filter() {
     networks_of("examples/butterworth_filter.bg");
 }
 
 #[test]
-#[ignore = "needs RunReport::function for parameters"]
 fn brune_biquadratic() {
     networks_of("examples/brune_biquadratic.bg");
 }

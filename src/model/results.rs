@@ -400,6 +400,12 @@ pub struct RunReport {
     pub errata: Vec<(&'static str, &'static str)>,
     /// The files made (figures, schematics, netlists), when [`RunOptions::figures`] is set.
     pub files: Vec<OutputFile>,
+    /// Every parameter that is a function of `s` alone (with the model's limits applied), as
+    /// `realize`, `plot` and the other steps read it.
+    pub parameters: std::collections::BTreeMap<String, FunctionData>,
+    /// The same, exactly, for Rust users.
+    #[serde(skip)]
+    pub parameter_functions: std::collections::BTreeMap<String, Rf>,
 }
 
 impl RunReport {
@@ -475,8 +481,12 @@ impl RunReport {
         })
     }
 
-    /// The exact function bound to `name` by a `synthesize` or `reduce` step.
+    /// The exact function named `name`: a parameter that is a function of `s`, or the result of
+    /// a `synthesize`, `reduce` or `fit` step.
     pub fn function(&self, name: &str) -> Option<Rf> {
+        if let Some(f) = self.parameter_functions.get(name) {
+            return Some(f.clone());
+        }
         self.steps.iter().find_map(|s| match s.result() {
             Some(StepResult::Synthesis(r)) if r.unknown == name => Some(r.exact.clone()),
             Some(StepResult::Fit(r)) if r.result == name => r.exact.clone(),

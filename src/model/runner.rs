@@ -15,8 +15,9 @@ use crate::model::data::{DataSource, NoData};
 use crate::model::load::{DiagnosticReport, Loaded};
 use std::collections::BTreeMap;
 
-use crate::model::context::{Fail, Run, StepOut};
+use crate::model::context::{univariate, Fail, Rf, Run, StepOut};
 use crate::model::results::*;
+use crate::poly::FunctionData;
 
 /// Runs every step of `loaded` (see the module documentation). Never fails: each step's
 /// failure is in its [`StepRecord`].
@@ -146,7 +147,23 @@ pub fn run_with(loaded: &Loaded, options: &RunOptions, data: &dyn DataSource) ->
             elapsed_ms: started.elapsed().as_secs_f64() * 1e3,
         });
     }
+    // The parameters that are functions of `s` alone, as the steps read them.
+    let parameter_functions: BTreeMap<String, Rf> = model
+        .params
+        .iter()
+        .filter_map(|p| {
+            let name = &p.name.name;
+            let v = loaded.elab.env.get(name)?;
+            let v = run.apply_limits(v).ok()?;
+            univariate(&v).ok().map(|f| (name.clone(), f))
+        })
+        .collect();
     RunReport {
+        parameters: parameter_functions
+            .iter()
+            .map(|(k, f)| (k.clone(), FunctionData::new(f)))
+            .collect(),
+        parameter_functions,
         model: title,
         file: loaded.file.clone(),
         warnings: loaded.warnings.clone(),
