@@ -271,6 +271,46 @@ mod tests {
         assert_eq!(codes(src), ["E022"]);
     }
 
+    /// The statement table of `docs/language.md` (the rows of its "Steps" section) and
+    /// [`STATEMENTS`] list the same statements: each documented row starts with a statement's
+    /// keyword, and each statement has a row.
+    #[test]
+    fn the_language_doc_lists_the_statements_of_the_table() {
+        let doc = include_str!("../../../docs/language.md");
+        let start = doc.find("### Steps").expect("a Steps section");
+        let section = &doc[start..];
+        let end = section[4..].find("\n### ").map_or(section.len(), |k| k + 4);
+        let rows: Vec<&str> = section[..end]
+            .lines()
+            .filter(|l| l.starts_with("| `"))
+            .map(|l| l.trim_start_matches("| `"))
+            .collect();
+        assert!(rows.len() >= STATEMENTS.len(), "{rows:?}");
+        // The longest keyword that starts a row is its statement (`reduce state of` before
+        // `reduce`).
+        let statement_of_row = |row: &str| {
+            STATEMENTS
+                .iter()
+                .filter(|s| row.starts_with(s.keyword))
+                .max_by_key(|s| s.keyword.len())
+                .map(|s| s.keyword)
+        };
+        for row in &rows {
+            assert!(
+                statement_of_row(row).is_some(),
+                "docs/language.md documents a statement the table does not have: {row}"
+            );
+        }
+        for s in &STATEMENTS {
+            assert!(
+                rows.iter().any(|r| statement_of_row(r) == Some(s.keyword)),
+                "docs/language.md has no row for `{}` ({})",
+                s.keyword,
+                s.syntax
+            );
+        }
+    }
+
     #[test]
     fn the_table_covers_every_statement_once() {
         let keywords: Vec<&str> = STATEMENTS.iter().map(|s| s.keyword).collect();
