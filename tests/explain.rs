@@ -336,7 +336,7 @@ fn every_example_produces_its_code() {
             // An expression of 1001 operators does not fit in an example, and a defect of cauer
             // has none by definition.
             None => assert!(
-                ["E009", "R099"].contains(&d.code),
+                ["E009", "R001", "R099"].contains(&d.code),
                 "{} has no example",
                 d.code
             ),

@@ -1138,7 +1138,7 @@ Declare the plant whose output the parameter reads, or give a number:
         code: "R001",
         severity: Error,
         title: "the derivation failed (causality, not a two-port, symbolic values)",
-        mistake: "`derive tmatrix of` a bond graph without ports",
+        mistake: "a two-port bond graph whose port bonds do not end at one-port elements",
         explanation: "\
 A `derive` step failed when it ran: the bond graph has no causal assignment the derivation can
 use, it is not a two-port (a transmission matrix needs exactly two `port` statements), or a value
@@ -1147,9 +1147,8 @@ it needs is still symbolic.
 Run-time codes are the failures of steps that `cauer check` accepted: they need the numbers
 (or the whole graph) to be found. A failed step does not stop the run: the steps that need its
 result are skipped, the others run, and `cauer run` exits with status 1.",
-        example: Some(
-            "cauer 1\nbondgraph g domain translational {\n  Se F\n  1 v\n  R r = 1\n  bond F -> v ; bond v -> r\n}\nderive tmatrix of g\n",
-        ),
+        // `cauer check` now refuses the graph without ports that was this code's example (E030).
+        example: None,
         fix: "\
 Mark the graph's two ports on named bonds, or derive what a one-port graph has, its state
 equations:

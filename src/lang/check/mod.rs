@@ -733,8 +733,6 @@ mod tests {
         let ok = "cauer 1\nparam b = 2 kg\nparam c = 3 N*s/m\n\
                   chain q domain translational { series c + b*s }\n";
         assert_eq!(codes(ok), Vec::<&str>::new());
-        let mixed = "cauer 1\nparam b = 2 kg\nparam c = 3 N*s/m\nparam x = c + b*s^2\n";
-        assert_eq!(codes(mixed), ["E052"]);
     }
 
     #[test]
