@@ -16,10 +16,13 @@
 //! - [`diagnostic`]: [`Diagnostic`] (kind with data, span, hint) and its rendering.
 //! - [`explain`]: the long explanation of every diagnostic code of every layer, with an example
 //!   and the fix (`cauer explain E020`).
+//! - `fmt`: the canonical layout of a file ([`format_source`], behind `cauer fmt`), checked
+//!   against the parse of its own output.
 //!
 //! # Entry points
 //! [`parse_expr`] parses one expression; [`parse`] a whole file into [`Parsed`] (a model and
-//! diagnostics); [`check`] runs the structural checks on a model; [`analyze`] does both.
+//! diagnostics); [`check`] runs the structural checks on a model; [`analyze`] does both;
+//! [`format_source`] lays a file out canonically.
 //!
 //! # Architecture invariant
 //! The parser never panics and never does I/O: every input gives a tree, diagnostics, or both.
@@ -39,6 +42,7 @@ pub mod diagnostic;
 mod domains;
 pub mod explain;
 mod file;
+mod fmt;
 mod parser;
 pub mod units;
 
@@ -46,6 +50,7 @@ pub use ast::{Argument, BinaryOp, Expr, ExprKind, Ident, Path, Span, UnaryOp};
 pub use check::parameter_dimensions;
 pub use diagnostic::{Diagnostic, DiagnosticKind, Severity};
 pub use file::Parsed;
+pub use fmt::{format_source, short_diff, FormatError};
 pub use parser::{MAX_DEPTH, MAX_TREE_DEPTH};
 
 /// Parses `src` as one expression: `+ - * / ^`, unary minus, parentheses, decimal literals,
