@@ -13,6 +13,7 @@ mod common;
 mod draw;
 mod explain;
 mod fit;
+mod fmt;
 mod memory;
 mod passivity;
 mod realize;
@@ -65,6 +66,9 @@ enum Command {
     Draw(draw::DrawArgs),
     /// Explain a diagnostic code (`cauer explain E020`), or list every code.
     Explain(explain::ExplainArgs),
+    /// Lay .bg files out in the canonical layout, in place (--check only reports what would
+    /// change).
+    Fmt(fmt::FmtArgs),
 }
 
 /// The stack of the thread that runs a command. Every recursion over user input is bounded
@@ -126,6 +130,7 @@ fn run_command() -> ExitCode {
         Command::Fit(args) => fit::run(args),
         Command::Draw(args) => draw::run(args),
         Command::Explain(args) => explain::run(args),
+        Command::Fmt(args) => fmt::run(args),
     };
     match result {
         Ok(()) => ExitCode::SUCCESS,
