@@ -10,9 +10,9 @@
 //! - Statements on one line are separated by ` ; `; a `;` with nothing after it is dropped.
 //! - Words are separated by one space. `+`, binary `-`, `=` and `->` have one space on each
 //!   side; `*`, `/` and `^` (in expressions and in units) and a unary `-` have none, as in
-//!   `B1 + Jm*s`, `kg*m^2` and `s^-2`; a comma is followed by one space; parentheses hold no
-//!   space inside, and a call has none before its `(`. Strings and number literals are kept as
-//!   written.
+//!   `B1 + Jm*s`, `kg*m^2` and `s^-2` (two unary signs in a row keep a space: `- -x`); a comma
+//!   is followed by one space; parentheses hold no space inside, and a call has none before its
+//!   `(`. Strings and number literals are kept as written.
 //! - In a run of consecutive lines (no blank line, comment line or block edge between them)
 //!   whose first statements are `param` statements, the names are padded so that their `=`
 //!   (or `->`) line up; in a run whose first statements are elements or junctions of a bond
@@ -538,9 +538,13 @@ fn shape(rule: Rule, text: &str) -> Option<Vec<(Rule, usize, String)>> {
     Some(out)
 }
 
-/// Whether no space goes between the leaves `a` and `b`.
+/// Whether no space goes between the leaves `a` and `b`. Two unary minus signs keep a space
+/// between them (`- -x`), which reads as two signs.
 fn tight(a: &Token<'_>, b: &Token<'_>) -> bool {
     use Rule::*;
+    if a.rule == neg && b.rule == neg {
+        return false;
+    }
     matches!(b.rule, comma | rparen)
         || a.rule == lparen
         || (b.rule == lparen && b.parent == Some(call))
@@ -1146,6 +1150,7 @@ mod tests {
         let cases = [
             ("param a=-b^-2*c/ d", "param a = -b^-2*c/d"),
             ("param a = 2 - -x", "param a = 2 - -x"),
+            ("param a = --x*-(-y)", "param a = - -x*-(-y)"),
             ("param a = f (x,y , z = 3)", "param a = f(x, y, z = 3)"),
             ("param a = ( ( x ) )", "param a = ((x))"),
             ("param a = 2 rad / ( N * m )", "param a = 2 rad/(N*m)"),
@@ -1361,7 +1366,7 @@ mod tests {
     }
 
     proptest! {
-        #![proptest_config(ProptestConfig::with_cases(64))]
+        #![proptest_config(ProptestConfig::with_cases(256))]
 
         /// White space is not part of the layout: every respacing of a file formats to the same
         /// text as the file.
