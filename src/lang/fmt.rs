@@ -56,8 +56,8 @@ pub enum FormatError {
     Syntax(Vec<Diagnostic>),
     /// The formatted text would not parse to the model of the source, or would lose a comment:
     /// a defect of the formatter, reported instead of returning a text that means something
-    /// else. The span is the statement or comment concerned, or empty at the start of the file
-    /// when the difference is in the model as a whole.
+    /// else. The span is the comment or the block's `{` concerned, or empty at the start of the
+    /// file when the difference is in the model as a whole.
     NotPreserved {
         /// Where in the source.
         span: Span,
