@@ -1060,12 +1060,27 @@ mod tests {
         ),
     ];
 
-    /// The examples (`examples/**/*.bg`), which are kept formatted.
-    fn examples() -> impl Iterator<Item = (&'static str, &'static str)> {
-        SOURCES
-            .iter()
-            .copied()
-            .filter(|(name, _)| name.starts_with("examples/"))
+    /// The examples: every `.bg` file in `examples/` and its subdirectories, read when the test
+    /// runs (so that a new example is covered), with its name relative to the repository.
+    fn examples() -> Vec<(String, String)> {
+        let root = std::path::Path::new(env!("CARGO_MANIFEST_DIR"));
+        let mut dirs = vec![root.join("examples")];
+        let mut found = Vec::new();
+        while let Some(dir) = dirs.pop() {
+            for entry in std::fs::read_dir(&dir).expect("examples/ is readable") {
+                let path = entry.expect("a directory entry").path();
+                if path.is_dir() {
+                    dirs.push(path);
+                } else if path.extension().is_some_and(|e| e == "bg") {
+                    let relative = path.strip_prefix(root).unwrap().components();
+                    let parts: Vec<_> = relative.map(|c| c.as_os_str().to_string_lossy()).collect();
+                    let name = parts.join("/");
+                    found.push((name, std::fs::read_to_string(&path).unwrap()));
+                }
+            }
+        }
+        found.sort();
+        found
     }
 
     fn model_of(src: &str) -> String {
@@ -1119,14 +1134,23 @@ mod tests {
 
     #[test]
     fn the_examples_are_formatted() {
-        for (name, src) in examples() {
-            let formatted = format_source(src).unwrap();
-            if formatted != src {
+        let examples = examples();
+        assert!(examples.len() >= 5, "{examples:?}");
+        for (name, src) in &examples {
+            let formatted = format_source(src).unwrap_or_else(|e| panic!("{name}: {e}"));
+            if &formatted != src {
                 panic!(
                     "{name} is not formatted (run `cauer fmt {name}`):\n{}",
                     short_diff(src, &formatted, name, 10).unwrap()
                 );
             }
+        }
+        // The list of the property tests holds every example.
+        for (name, _) in &examples {
+            assert!(
+                SOURCES.iter().any(|(n, _)| n == name),
+                "add {name} to SOURCES"
+            );
         }
     }
 
