@@ -37,7 +37,7 @@
 //!   `rustfmt --check` for the command line's check mode.
 
 use super::ast::Span;
-use super::diagnostic::{render_at, Diagnostic, Severity, Snippet};
+use super::diagnostic::{line_col, snippet, Diagnostic};
 use super::parser::{BgParser, Rule};
 use pest::iterators::Pair;
 use pest::Parser;
@@ -75,20 +75,24 @@ impl FormatError {
                 .iter()
                 .map(|d| d.render(file_name, source))
                 .collect(),
-            FormatError::NotPreserved { span, what } => render_at(
-                &Snippet {
-                    severity: Severity::Error,
-                    code: "F001",
-                    message: &self.to_string(),
-                    label: &format!("formatting changed {what} here"),
-                    span: *span,
-                    hint: Some(
-                        "the file is left as it is; please report this as a defect of `cauer fmt`",
-                    ),
-                },
-                file_name,
-                source,
-            ),
+            // A defect of the formatter, not a mistake in the file: no diagnostic code.
+            FormatError::NotPreserved { span, what } => {
+                let mut out = snippet(
+                    &format!("error: {self}"),
+                    &format!("formatting changed {what} here"),
+                    *span,
+                    file_name,
+                    source,
+                );
+                // The hint lines up under the quoted line, as a diagnostic's does.
+                let line = line_col(source, span.start).0;
+                let pad = " ".repeat(line.to_string().len());
+                out.push_str(&format!(
+                    "{pad} = hint: the file is left as it is; please report this as a defect of \
+                     `cauer fmt`\n"
+                ));
+                out
+            }
         }
     }
 }
@@ -1259,6 +1263,26 @@ mod tests {
         assert_eq!(
             format_source("cauer 1\nparam a =b\n").unwrap(),
             "cauer 1\nparam a = b\n"
+        );
+    }
+
+    #[test]
+    fn a_defect_of_the_formatter_is_located() {
+        let src = "cauer 1\n\n\n\n\n\n\n\n\nparam a = 1  # c\n";
+        let e = FormatError::NotPreserved {
+            span: Span::new(29, 32),
+            what: "a comment",
+        };
+        let rendered = e.render("m.bg", src);
+        assert!(
+            rendered.starts_with(
+                "error: the formatted text would not keep a comment\n  --> m.bg:10:14\n"
+            ),
+            "{rendered}"
+        );
+        assert!(
+            rendered.ends_with("\n   = hint: the file is left as it is; please report this as a defect of `cauer fmt`\n"),
+            "{rendered}"
         );
     }
 
