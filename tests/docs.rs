@@ -311,9 +311,17 @@ fn the_rule_can_fail() {
 }
 
 /// The statements of a `.bg` text without comments and blank lines, trimmed.
+/// The statements of `text`, comments and spaces left out (`cauer fmt` aligns a file's
+/// declarations and spaces operators its own way; a quote of some of them may differ).
 fn statements(text: &str) -> Vec<String> {
     text.lines()
-        .map(|l| l.split('#').next().unwrap().trim().to_string())
+        .map(|l| {
+            l.split('#')
+                .next()
+                .unwrap()
+                .split_whitespace()
+                .collect::<String>()
+        })
         .filter(|l| !l.is_empty())
         .collect()
 }
