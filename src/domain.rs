@@ -427,7 +427,7 @@ pub fn map(network: &Network, domain: &Domain) -> Result<Circuit, DomainError> {
             ElectricalMapping::Impedance => notes.push("electrical impedance Z_e = Z: the canonical topology".into()),
             ElectricalMapping::ForceVoltage => notes.push("electrical impedance Z_e = Z: same topology (force-voltage analogy)".into()),
             ElectricalMapping::Mobility => notes.push("force-current analogy Z_e = 1/Z: the dual network (R = 1/c, L = 1/k, C = b)".into()),
-            ElectricalMapping::Motor { .. } => notes.push("behind a motor gyrator: Z_e = K_T^2/Z, the dual network scaled by K_T^2 (R = K_T^2/c, L = K_T^2/k, C = b/K_T^2); eq. 58 of the report is wrong (errata E6)".into()),
+            ElectricalMapping::Motor { .. } => notes.push("behind a motor gyrator: Z_e = K_T^2/Z, the dual network scaled by K_T^2 (R = K_T^2/c, L = K_T^2/k, C = b/K_T^2)".into()),
         },
     }
     Ok(Circuit {

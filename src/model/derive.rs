@@ -205,9 +205,11 @@ pub fn render_tmatrix(r: &TmatrixReport, latex: bool) -> String {
             r.latex[0][0], r.latex[0][1], r.latex[1][0], r.latex[1][1]
         ));
     } else {
+        // The entries by the names `cauer twoport` gives them (`A B C D`, `z11 ... z22`).
+        let names = r.form.entry_names();
         for (i, row) in r.entries.iter().enumerate() {
             for (j, e) in row.iter().enumerate() {
-                out.push_str(&format!("m{}{} = {e}\n", i + 1, j + 1));
+                out.push_str(&format!("{} = {e}\n", names[i][j]));
             }
         }
     }
@@ -217,9 +219,8 @@ pub fn render_tmatrix(r: &TmatrixReport, latex: bool) -> String {
             for (j, [re, im]) in row.iter().enumerate() {
                 let sign = if *im < 0.0 { "-" } else { "+" };
                 out.push_str(&format!(
-                    "m{}{} = {} {sign} {}j\n",
-                    i + 1,
-                    j + 1,
+                    "{} = {} {sign} {}j\n",
+                    r.form.entry_names()[i][j],
                     format_f64(*re, 6),
                     format_f64(im.abs(), 6)
                 ));

@@ -46,12 +46,13 @@ fn term_json(t: &PfeTerm) -> Value {
 fn verdict_text(v: &TermVerdict) -> String {
     let f = |x: &Rational| format_f64(rational_to_f64(x), 4);
     match v {
-        TermVerdict::Damper { b } => format!("passive: damper b = {}", f(b)),
-        TermVerdict::Inertance { m } => format!("passive: inertance {}", f(m)),
+        // The letters of the realized networks: c a damper, k a spring, b an inerter.
+        TermVerdict::Damper { b } => format!("passive: damper c = {}", f(b)),
+        TermVerdict::Inertance { m } => format!("passive: inerter b = {}", f(m)),
         TermVerdict::Spring { k } => format!("passive: spring k = {}", f(k)),
         TermVerdict::SpringDamperSeries { k, b } => {
             format!(
-                "passive: spring k = {} in series with damper b = {}",
+                "passive: spring k = {} in series with damper c = {}",
                 f(k),
                 f(b)
             )

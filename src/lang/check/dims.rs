@@ -89,12 +89,10 @@ impl<'m> Checker<'m> {
             let p = &model.params[i];
             let dim = if cyclic[i] {
                 Dim::Opaque
-            } else if p.unit.is_none() && mentions_s(&p.value) {
-                // A function of `s` written without a unit is a normalized (dimensionless)
-                // function, such as a textbook impedance `(s^2 + s + 1)/(s^2 + s + 4)`: its sums
-                // mix powers of `s`, so its terms are not dimension-checked.
-                Dim::Opaque
             } else {
+                // One rule with or without a unit: a function of `s` with number coefficients,
+                // such as a textbook impedance `(s^2 + s + 1)/(s^2 + s + 4)`, adapts
+                // (`Dim::Laplace`), and one built from names with units is checked.
                 let value = self.infer(&p.value, Scope::Values);
                 match &p.unit {
                     Some(unit) => match self.unit(unit) {

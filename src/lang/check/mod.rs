@@ -733,6 +733,13 @@ mod tests {
         let ok = "cauer 1\nparam b = 2 kg\nparam c = 3 N*s/m\n\
                   chain q domain translational { series c + b*s }\n";
         assert_eq!(codes(ok), Vec::<&str>::new());
+        // The same rule without a unit: a damper plus an inerter times s^2 does not add up.
+        let mixed = "cauer 1\nparam b = 2 kg\nparam c = 3 N*s/m\nparam x = c + b*s^2\n";
+        assert_eq!(codes(mixed), ["E052"]);
+        // A strut's impedance, written without a unit, is checked and has its dimension.
+        let strut = "cauer 1\nparam k = 5 N/m\nparam c = 4 N*s/m\nparam b = 2 kg\n\
+                     param Z = k/s + 1/(1/c + 1/(b*s))\n";
+        assert_eq!(codes(strut), Vec::<&str>::new());
     }
 
     #[test]

@@ -40,7 +40,7 @@ fn derive_step(
                 derive::render_tmatrix(&r, true)
             );
             Ok(StepOut {
-                summary: format!("transmission matrix of `{}` (symbolic, exact)", target.name),
+                summary: format!("{} of `{}` (symbolic, exact)", r.form.title(), target.name),
                 text,
                 result: StepResult::TransmissionMatrix(Box::new(r)),
             })
