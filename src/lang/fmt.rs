@@ -14,9 +14,10 @@
 //!   is followed by one space; parentheses hold no space inside, and a call has none before its
 //!   `(`. Strings and number literals are kept as written.
 //! - In a run of consecutive lines (no blank line, comment line or block edge between them)
-//!   whose first statements are `param` statements, the names are padded so that their `=`
-//!   (or `->`) line up; in a run whose first statements are elements or junctions of a bond
-//!   graph, the kinds (`Se`, `0`, `I`, `MTF`) are padded so that the names line up.
+//!   whose first statements are `param` statements, the names are padded so that their `=` line
+//!   up (a limit, `param K -> inf`, is left as it is and does not end the run); in a run whose
+//!   first statements are elements or junctions of a bond graph, the kinds (`Se`, `0`, `I`,
+//!   `MTF`) are padded so that the names line up.
 //! - Trailing comments of such a run start in one column, two spaces after the longest line of
 //!   the run that has one; a block's header or `}` keeps its comment two spaces after it. A
 //!   comment on a line of its own is indented with the code around it. The text of a comment is
@@ -460,8 +461,10 @@ fn scan(src: &str) -> Vec<Event<'_>> {
 /// What a formatted statement takes part in when a run of lines is aligned.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 enum Align {
-    /// `param NAME = ...`: the `=` (or `->`) lines up with the neighbours'.
+    /// `param NAME = ...`: the `=` lines up with the neighbours'.
     Param,
+    /// `param NAME -> ...`: a limit, not padded, which does not end a run of `param` lines.
+    Limit,
     /// An element or junction of a bond graph: the name after the kind lines up.
     Element,
     /// Nothing.
@@ -603,6 +606,7 @@ fn format_statement(text: &str, offset: usize, rule: Rule) -> Formatted<'_> {
     let mut out = String::with_capacity(text.len());
     // The number of leaves in the padded head: `param NAME`, or the kind of an element.
     let (align, head_leaves) = match statement_rule {
+        Some(Rule::param_stmt) if tokens.iter().any(|t| t.rule == Rule::arrow) => (Align::Limit, 0),
         Some(Rule::param_stmt) => (Align::Param, 2),
         Some(Rule::element_stmt | Rule::junction_stmt) => (Align::Element, 1),
         _ => (Align::None, 0),
@@ -617,10 +621,10 @@ fn format_statement(text: &str, offset: usize, rule: Rule) -> Formatted<'_> {
             head = out.len();
         }
     }
-    let align = if head > 0 && out[head..].starts_with(' ') {
-        align
-    } else {
-        Align::None
+    let align = match align {
+        Align::Limit => Align::Limit,
+        _ if head > 0 && out[head..].starts_with(' ') => align,
+        _ => Align::None,
     };
     if shape(rule, &out) == shape(rule, text) {
         return Formatted {
@@ -969,33 +973,49 @@ fn comment_of<'a>(line: &Line<'a>) -> Option<&'a str> {
 }
 
 /// The alignment of a run of plain lines of one depth: within it, each stretch of lines whose
-/// first statements align alike gets their heads padded to the widest head of the stretch.
+/// first statements align alike (`param` statements, limits among them, or bond-graph elements)
+/// gets their heads padded to the widest head of the stretch; a limit (`param K -> inf`) keeps
+/// its text.
 fn align_run(lines: &[Line<'_>], code: &mut [String]) {
     let first = |line: &Line<'_>| match line {
         Line::Code { statements, .. } => statements.first().map_or(Align::None, |s| s.align),
         _ => Align::None,
     };
+    // Limits belong to the stretch of the `param` lines around them.
+    let group = |line: &Line<'_>| match first(line) {
+        Align::Limit => Align::Param,
+        other => other,
+    };
     let mut i = 0;
     while i < lines.len() {
-        let kind = first(&lines[i]);
+        let kind = group(&lines[i]);
         let mut end = i + 1;
-        while end < lines.len() && first(&lines[end]) == kind {
+        while end < lines.len() && group(&lines[end]) == kind {
             end += 1;
         }
         if kind != Align::None {
+            let padded = |line: &&Line<'_>| first(line) == kind;
             let heads = |line: &Line<'_>| match line {
                 Line::Code { statements, .. } => {
                     statements[0].text[..statements[0].head].chars().count()
                 }
                 _ => 0,
             };
-            let width = lines[i..end].iter().map(heads).max().unwrap_or(0);
+            let width = lines[i..end]
+                .iter()
+                .filter(padded)
+                .map(heads)
+                .max()
+                .unwrap_or(0);
             for k in i..end {
                 if let Line::Code {
                     depth, statements, ..
                 } = &lines[k]
                 {
-                    code[k] = format!("{}{}", INDENT.repeat(*depth), join(statements, Some(width)));
+                    if padded(&&lines[k]) {
+                        code[k] =
+                            format!("{}{}", INDENT.repeat(*depth), join(statements, Some(width)));
+                    }
                 }
             }
         }
@@ -1231,14 +1251,14 @@ mod tests {
 
     #[test]
     fn runs_are_aligned() {
-        let src = "cauer 1\nparam a = 1 # one\nparam long_name -> inf   # two\nparam b = 2\n\
+        let src = "cauer 1\nparam a = 1 # one\nparam long_name -> inf   # two\nparam bb = 2\n\
                    plant p = hydro.control_surface(rho = 1)  # three\n\n\
                    bondgraph g domain translational {\n Se F # force\n 1 v\n I m = 2\n MTF t = 3 # modulated\n \
                    bond F -> v ; bond v -> m  # bonds\n}\n";
         let want = "cauer 1\n\
-                    param a         = 1                       # one\n\
+                    param a  = 1                              # one\n\
                     param long_name -> inf                    # two\n\
-                    param b         = 2\n\
+                    param bb = 2\n\
                     plant p = hydro.control_surface(rho = 1)  # three\n\n\
                     bondgraph g domain translational {\n  Se  F                      # force\n  1   v\n  \
                     I   m = 2\n  MTF t = 3                  # modulated\n  bond F -> v ; bond v -> m  # bonds\n}\n";
