@@ -203,3 +203,37 @@ fn synthesize_takes_transfer_responses_across_the_ports() {
         "{err}"
     );
 }
+
+#[test]
+fn quiet_runs_keep_the_located_error_of_a_failed_step_on_stderr() {
+    // The chain's unknown comes out as -s - 2 (the flow is taken entering port 2), which no
+    // foster1 network realizes: step 2 fails at run time.
+    let path = bg_file(
+        "quiet_failure.bg",
+        "cauer 1\nchain c domain translational {\n  shunt 1\n  series unknown Z\n}\n\
+         synthesize Z in c such that flow(port2)/flow(port1) = 1/(s + 1)\n\
+         realize Z form foster1 domain translational\n",
+    );
+    let p = path.to_str().unwrap();
+    for args in [vec!["run", "-q", p], vec!["run", p]] {
+        let out = cauer(&args);
+        assert_eq!(out.status.code(), Some(1), "{args:?}");
+        let stderr = String::from_utf8_lossy(&out.stderr);
+        assert!(stderr.contains("error[R007]"), "{args:?}: {stderr}");
+        assert!(
+            stderr.contains("quiet_failure.bg:7:1"),
+            "{args:?}: {stderr}"
+        );
+        // The sign hint travels with the failure.
+        assert!(
+            stderr.contains("flow_out(port2)/flow(port1)"),
+            "{args:?}: {stderr}"
+        );
+        // Quiet drops the progress lines only.
+        assert_eq!(
+            stderr.contains("[1/2]"),
+            !args.contains(&"-q"),
+            "{args:?}: {stderr}"
+        );
+    }
+}

@@ -25,7 +25,7 @@ pub struct RunArgs {
     /// Print the JSON document of all results on stdout instead of the text report.
     #[arg(long)]
     pub json: bool,
-    /// No progress lines on stderr.
+    /// No progress lines on stderr (the located errors of failed steps are still printed there).
     #[arg(long, short)]
     pub quiet: bool,
     /// With --out: also write a PNG beside each SVG (rendered in Rust with embedded fonts).
@@ -55,21 +55,24 @@ pub fn run(args: &RunArgs) -> anyhow::Result<()> {
             .render_pngs(cauer::emit::png::DEFAULT_SCALE)
             .map_err(|e| CliError(format!("error: --png: {e}")))?;
     }
-    if progress {
-        let n = report.steps.len();
-        for s in &report.steps {
-            match &s.outcome {
-                StepOutcome::Done { summary, .. } => {
-                    eprintln!("[{}/{n}] {summary} ({:.1} ms)", s.step, s.elapsed_ms)
-                }
-                StepOutcome::Failed { diagnostic, .. } => {
-                    eprintln!("[{}/{n}] FAILED", s.step);
-                    eprint!("{}", diagnostic.rendered);
-                }
-                StepOutcome::Skipped { reason, .. } => {
-                    eprintln!("[{}/{n}] skipped: {reason}", s.step)
-                }
+    // `--quiet` drops the progress lines, never the diagnostics: a failed step's located
+    // error is on stderr either way, as a compiler prints it.
+    let n = report.steps.len();
+    for s in &report.steps {
+        match &s.outcome {
+            StepOutcome::Done { summary, .. } if progress => {
+                eprintln!("[{}/{n}] {summary} ({:.1} ms)", s.step, s.elapsed_ms)
             }
+            StepOutcome::Failed { diagnostic, .. } => {
+                if progress {
+                    eprintln!("[{}/{n}] FAILED", s.step);
+                }
+                eprint!("{}", diagnostic.rendered);
+            }
+            StepOutcome::Skipped { reason, .. } if progress => {
+                eprintln!("[{}/{n}] skipped: {reason}", s.step)
+            }
+            _ => {}
         }
     }
     if let Some(dir) = &args.out {
