@@ -375,6 +375,29 @@ impl<'m> Checker<'m> {
                 }
                 SectionKind::Transformer(e) | SectionKind::Gyrator(e) => {
                     self.infer(e, Scope::Values);
+                    // A transformer's ratio and a gyrator's modulus are constants (as `cauer
+                    // twoport` refuses `transformer(s)`).
+                    if mentions_s(e) {
+                        let what = if matches!(s.kind, SectionKind::Transformer(_)) {
+                            "the ratio of a `tf` section"
+                        } else {
+                            "the modulus of a `gy` section"
+                        };
+                        self.push(
+                            Diagnostic::new(
+                                DiagnosticKind::InvalidValue {
+                                    what: what.into(),
+                                    found: e.to_string(),
+                                    expected: "a constant (numbers and parameters, without `s`)"
+                                        .into(),
+                                },
+                                e.span,
+                            )
+                            .with_hint(
+                                "a frequency-dependent element is a `series` or `shunt` section",
+                            ),
+                        );
+                    }
                 }
                 SectionKind::SubChain(name) => {
                     if self.model.chain(&name.name).is_none() {

@@ -743,6 +743,14 @@ mod tests {
     }
 
     #[test]
+    fn a_transformer_ratio_is_a_constant() {
+        let bad = "cauer 1\nchain c {\n  series 1\n  tf s\n  gy 2*s\n}\n";
+        assert_eq!(codes(bad), ["E056", "E056"]);
+        let ok = "cauer 1\nparam n = 3\nchain c {\n  series 1\n  tf n\n  gy 2\n}\n";
+        assert_eq!(codes(ok), Vec::<&str>::new());
+    }
+
+    #[test]
     fn the_radian_does_not_decide_compatibility() {
         // A damper written without the radian, and an inertia in kg*m^2, are accepted in the
         // rotational domain (see the module docs of `units`).
