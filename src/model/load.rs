@@ -192,52 +192,9 @@ fn check_parts(file: &str, source: &str) -> (Option<Model>, CheckReport) {
                 };
                 errors += elab.iter().filter(|d| d.is_error()).count();
                 total += elab.len();
-                // A step that needs state equations of a graph with a storage element in
-                // derivative causality cannot run: that is structural, so it is an error of
-                // the check, at the step, not a failure of the run.
-                for step in &model.steps {
-                    let target = match &step.kind {
-                        crate::lang::ast::StepKind::Derive {
-                            derivation: crate::lang::ast::Derivation::StateSpace,
-                            target,
-                            ..
-                        }
-                        | crate::lang::ast::StepKind::Reduce {
-                            state: true,
-                            target,
-                            ..
-                        } => target,
-                        _ => continue,
-                    };
-                    let Some(g) = model.bond_graph(&target.name) else {
-                        continue;
-                    };
-                    let derivative: Vec<String> = elab
-                        .iter()
-                        .filter(|e| {
-                            matches!(&e.kind, crate::bondgraph::elaborate::ElabKind::Causality(m) if m.contains("derivative causality"))
-                                && g.span.start <= e.span.start
-                                && e.span.end <= g.span.end
-                        })
-                        .map(|e| source.get(e.span.start..e.span.end).unwrap_or("").to_string())
-                        .collect();
-                    if derivative.is_empty() {
-                        continue;
-                    }
-                    let d = crate::lang::Diagnostic::new(
-                        crate::lang::DiagnosticKind::WrongItemKind {
-                            name: target.name.clone(),
-                            expected: "a bond graph with state equations".into(),
-                            found: format!(
-                                "a bond graph whose storage element(s) {} are in derivative causality",
-                                derivative.iter().map(|n| format!("`{n}`")).collect::<Vec<_>>().join(", ")
-                            ),
-                        },
-                        target.span,
-                    )
-                    .with_hint(
-                        "state equations need every storage element in integral causality; two inertias joined rigidly (through a 1-junction or a transformer) are one: merge them into one `I` with the inertia reflected through the ratio, or put a compliance (a `C` shaft) between them",
-                    );
+                // The checks of steps that need the elaboration (the statements' own, in
+                // `model::statements`).
+                for d in crate::model::statements::check_elaborated(model, &elab, source) {
                     errors += 1;
                     total += 1;
                     if diagnostics.len() < MAX_DIAGNOSTICS_SHOWN {

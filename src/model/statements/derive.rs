@@ -167,3 +167,57 @@ pub(super) fn check<'m>(cx: &mut Checker<'m>, step: &'m Step, results: &[&'m str
         }
     }
 }
+
+/// A step that needs the state equations of a bond graph (`derive state of`, `reduce state of`)
+/// whose causal assignment leaves a storage element in derivative causality cannot run. That is
+/// structural, so it is an error of the check at the step, not a failure of the run. The
+/// causality is the elaboration's, hence this check runs after it (`check_elaborated`).
+pub(crate) fn check_state_causality(
+    model: &crate::lang::ast::Model,
+    step: &Step,
+    elab: &[crate::bondgraph::elaborate::ElabDiagnostic],
+    source: &str,
+) -> Option<Diagnostic> {
+    let target = match &step.kind {
+        StepKind::Derive {
+            derivation: Derivation::StateSpace,
+            target,
+            ..
+        }
+        | StepKind::Reduce {
+            state: true,
+            target,
+            ..
+        } => target,
+        _ => return None,
+    };
+    let g = model.bond_graph(&target.name)?;
+    let derivative: Vec<String> = elab
+        .iter()
+        .filter(|e| {
+            matches!(&e.kind, crate::bondgraph::elaborate::ElabKind::Causality(m) if m.contains("derivative causality"))
+                && g.span.start <= e.span.start
+                && e.span.end <= g.span.end
+        })
+        .map(|e| format!("`{}`", source.get(e.span.start..e.span.end).unwrap_or("")))
+        .collect();
+    if derivative.is_empty() {
+        return None;
+    }
+    Some(
+        Diagnostic::new(
+            DiagnosticKind::WrongItemKind {
+                name: target.name.clone(),
+                expected: "a bond graph with state equations".into(),
+                found: format!(
+                    "a bond graph whose storage element(s) {} are in derivative causality",
+                    derivative.join(", ")
+                ),
+            },
+            target.span,
+        )
+        .with_hint(
+            "state equations need every storage element in integral causality; two inertias joined rigidly (through a 1-junction or a transformer) are one: merge them into one `I` with the inertia reflected through the ratio, or put a compliance (a `C` shaft) between them",
+        ),
+    )
+}

@@ -230,6 +230,20 @@ pub fn check_model(model: &crate::lang::ast::Model) -> Vec<crate::lang::Diagnost
     checker.finish()
 }
 
+/// The checks of steps that need the elaborated model rather than the syntax tree alone (today:
+/// state equations of a graph in derivative causality, [`derive::check_state_causality`]).
+pub(crate) fn check_elaborated(
+    model: &crate::lang::ast::Model,
+    elab: &[crate::bondgraph::elaborate::ElabDiagnostic],
+    source: &str,
+) -> Vec<crate::lang::Diagnostic> {
+    model
+        .steps
+        .iter()
+        .filter_map(|step| derive::check_state_causality(model, step, elab, source))
+        .collect()
+}
+
 /// Parses and checks `src`, declarations and steps: the parse diagnostics followed by the check
 /// diagnostics, in source order. The model is `None` only when the text is not a cauer file.
 ///
@@ -309,6 +323,27 @@ mod tests {
                 s.syntax
             );
         }
+    }
+
+    #[test]
+    fn state_equations_of_a_graph_in_derivative_causality_are_refused_by_check() {
+        // Two inertias on one 1-junction: one of them is in derivative causality.
+        let graph =
+            "cauer 1\nbondgraph g domain rotational {\n  Se T\n  1 w\n  I a = 1\n  I b = 2\n  \
+                     bond T -> w ; bond w -> a ; bond w -> b\n}\n";
+        let report = crate::model::check("g.bg", &format!("{graph}derive state of g\n"));
+        let errors: Vec<_> = report
+            .diagnostics
+            .iter()
+            .filter(|d| d.severity == "error")
+            .collect();
+        assert_eq!(errors.len(), 1, "{:#?}", report.diagnostics);
+        assert_eq!(errors[0].code, "E030");
+        assert_eq!(errors[0].line, 9);
+        assert!(errors[0].message.contains("derivative causality"));
+        // Its causality may still be derived and drawn.
+        let report = crate::model::check("g.bg", &format!("{graph}derive causality of g\n"));
+        assert_eq!(report.errors, 0, "{:#?}", report.diagnostics);
     }
 
     #[test]
