@@ -69,9 +69,9 @@ fn the_scan_finds_the_codes_of_every_layer() {
     // The scan must see the codes where they are made, or the next test proves nothing.
     let found = codes_in_sources();
     for (code, file) in [
-        ("E001", "src/lang/diagnostic.rs"),
-        ("W047", "src/lang/diagnostic.rs"),
-        ("E056", "src/lang/diagnostic.rs"),
+        ("E001", "src/lang/diagnostic/mod.rs"),
+        ("W047", "src/lang/diagnostic/mod.rs"),
+        ("E056", "src/lang/diagnostic/mod.rs"),
         ("B001", "src/bondgraph/elaborate.rs"),
         ("B008", "src/bondgraph/elaborate.rs"),
         ("P001", "src/model/load.rs"),
