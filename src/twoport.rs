@@ -124,6 +124,25 @@ impl Form {
         }
     }
 
+    /// The form and the row and column (0-based) of an entry name (`z11`, `A`, `h21`).
+    pub fn entry(name: &str) -> Option<(Form, usize, usize)> {
+        Form::ALL.iter().find_map(|&f| {
+            let names = f.entry_names();
+            (0..2)
+                .flat_map(|i| (0..2).map(move |j| (i, j)))
+                .find(|&(i, j)| names[i][j] == name)
+                .map(|(i, j)| (f, i, j))
+        })
+    }
+
+    /// Every entry name of every form, in the order of [`Form::ALL`].
+    pub fn all_entry_names() -> Vec<&'static str> {
+        Form::ALL
+            .iter()
+            .flat_map(|f| f.entry_names().into_iter().flatten())
+            .collect()
+    }
+
     /// The ABCD entry whose vanishing makes this form not exist.
     fn pivot_name(self) -> &'static str {
         match self {

@@ -709,3 +709,43 @@ fn derive_causality_and_plot_bondgraph_print_the_assignment_and_draw_it() {
     );
     assert!(check.diagnostics.iter().any(|d| d.code == "E030"));
 }
+
+/// `z11 of CHAIN` is a function wherever a step takes one: the input impedance of a ladder,
+/// realized, equals the same continued fraction typed by hand; an entry of a chain with an
+/// unknown, an entry name that no form has and a chain that does not exist are errors of check.
+#[test]
+fn entries_of_a_chain_are_functions_of_the_steps() {
+    let chain = "cauer 1\nchain ladder domain electrical {\n  series 1*s\n  shunt 2*s\n  \
+                 series 1*s\n  shunt 1\n}\n";
+    let by_entry = run_source(&format!(
+        "{chain}check passivity z11 of ladder\nrealize z11 of ladder form cauer1 as N\n\
+         expand y22 of ladder\nreduce z22 of ladder to order 1\n"
+    ));
+    assert!(by_entry.succeeded(), "{:#?}", by_entry.steps);
+    let by_hand =
+        run_source("cauer 1\nparam Z = s + 1/(2*s + 1/(s + 1))\nrealize Z form cauer1 as N\n");
+    assert!(by_hand.succeeded(), "{:#?}", by_hand.steps);
+    let network = |r: &model::RunReport, k: usize| {
+        let v = serde_json::to_value(r).unwrap();
+        v["steps"][k]["result"].clone()
+    };
+    let (a, b) = (network(&by_entry, 1), network(&by_hand, 0));
+    assert!(a["elements"].is_array(), "{a:#}");
+    assert_eq!(a["elements"], b["elements"], "{a:#}\n{b:#}");
+    // The default names of results and files carry no spaces.
+    let report = run_source(&format!("{chain}realize z11 of ladder form cauer1\n"));
+    let v = serde_json::to_value(&report).unwrap();
+    assert_eq!(v["steps"][0]["result"]["result"], "z11_of_ladder_network");
+
+    let codes = |src: &str| -> Vec<String> {
+        model::check("t.bg", src)
+            .diagnostics
+            .iter()
+            .map(|d| d.code.clone())
+            .collect()
+    };
+    let unknown = "cauer 1\nchain c domain translational {\n  series unknown Zs\n  shunt 2*s\n}\n";
+    assert_eq!(codes(&format!("{unknown}realize z11 of c\n")), ["E030"]);
+    assert_eq!(codes(&format!("{chain}expand z13 of ladder\n")), ["E056"]);
+    assert_eq!(codes(&format!("{chain}plot bode z11 of nope\n")), ["E022"]);
+}

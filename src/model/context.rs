@@ -128,7 +128,60 @@ impl<'a> Run<'a> {
     /// The unit of a named function's values; `1` when it is not known (a dimensionless ratio,
     /// or a parameter written as pure numbers).
     pub(crate) fn unit(&self, name: &str) -> String {
-        self.units.get(name).cloned().unwrap_or_else(|| "1".into())
+        if let Some(u) = self.units.get(name) {
+            return u.clone();
+        }
+        self.entry_unit(name).unwrap_or_else(|| "1".into())
+    }
+
+    /// The unit of an entry of a chain or bond graph that names its domain (`z11 of ladder` of a
+    /// translational chain is in N s/m): impedance, admittance or dimensionless by the entry.
+    fn entry_unit(&self, name: &str) -> Option<String> {
+        use crate::lang::units::Quantity;
+        use crate::twoport::Form;
+        let (entry, of) = name.split_once(" of ")?;
+        let domain = self.model_domain(of)?;
+        let (form, i, j) = Form::entry(entry)?;
+        let quantity = match (form, i, j) {
+            (Form::Z, _, _) | (Form::Abcd, 0, 1) | (Form::H, 0, 0) | (Form::G, 1, 1) => {
+                Quantity::Impedance
+            }
+            (Form::Y, _, _) | (Form::Abcd, 1, 0) | (Form::H, 1, 1) | (Form::G, 0, 0) => {
+                Quantity::Admittance
+            }
+            _ => return Some("1".into()),
+        };
+        Some(quantity.unit_name(domain).to_string())
+    }
+
+    /// An entry of a chain or two-port bond graph (`z11 of ladder`) as an exact function of
+    /// `s`, with the model's limits applied.
+    fn entry_function(&self, entry: &str, of: &str, span: Span) -> Result<Rf, Fail> {
+        use crate::model::derive::{tmatrix, Target};
+        let Some((form, i, j)) = crate::twoport::Form::entry(entry) else {
+            return Err(Fail::checkable(
+                span,
+                format!("`{entry}` is not an entry of a two-port form"),
+            ));
+        };
+        let m = &self.loaded.model;
+        let target = if m.chain(of).is_some() {
+            Target::Chain(of.to_string())
+        } else {
+            Target::Graph(of.to_string())
+        };
+        let r =
+            tmatrix(m, &self.loaded.elab, Some(target), false, form, None).map_err(|e| Fail {
+                span: Some(span),
+                ..Fail::from(e)
+            })?;
+        let v = &r.matrix.m[2 * i + j];
+        univariate(v).map_err(|why| {
+            Fail::at(
+                span,
+                format!("`{entry} of {of}` is not a function of s alone: {why}"),
+            )
+        })
     }
 
     /// A curve of a named function with its unit.
@@ -150,6 +203,9 @@ impl<'a> Run<'a> {
     pub(crate) fn function(&self, name: &str, span: Span) -> Result<Rf, Fail> {
         if let Some(f) = self.functions.get(name) {
             return Ok(f.clone());
+        }
+        if let Some((entry, of)) = name.split_once(" of ") {
+            return self.entry_function(entry, of, span);
         }
         if let Some(step) = self.missing.get(name) {
             return Err(Fail {

@@ -74,6 +74,39 @@ impl fmt::Display for Ident {
     }
 }
 
+/// An entry of a chain or two-port bond graph named where a step takes a function:
+/// `realize z11 of ladder`, `check passivity A of ladder`. The parser keeps it as the one name
+/// `z11 of ladder` (identifiers hold no spaces, so the two cannot be confused).
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub struct EntryRef<'a> {
+    /// The entry as written (`z11`, `A`, `h21`).
+    pub entry: &'a str,
+    /// The chain or bond graph.
+    pub of: &'a str,
+    /// Where the chain or bond graph's name is.
+    pub of_span: Span,
+    /// Where the entry's name is.
+    pub entry_span: Span,
+}
+
+impl Ident {
+    /// The entry reference this name is (`z11 of ladder`), if it is one.
+    pub fn entry_ref(&self) -> Option<EntryRef<'_>> {
+        let (entry, of) = self.name.split_once(" of ")?;
+        Some(EntryRef {
+            entry,
+            of,
+            entry_span: Span::new(self.span.start, self.span.start + entry.len()),
+            of_span: Span::new(self.span.end.saturating_sub(of.len()), self.span.end),
+        })
+    }
+
+    /// The name as a file-name stem: an entry reference's spaces become `_` (`z11_of_ladder`).
+    pub fn stem(&self) -> String {
+        self.name.replace(' ', "_")
+    }
+}
+
 /// A possibly dotted name: `s`, `Js`, `stern.stiffness`, `hydro.control_surface`.
 #[derive(Clone, Debug, PartialEq, Eq, Hash)]
 pub struct Path {

@@ -334,6 +334,84 @@ impl<'m> Checker<'m> {
             .or_else(|| m.chain(name).map(Item::Chain))
     }
 
+    /// An entry of a chain or two-port bond graph as a function (`z11 of ladder`): the entry
+    /// must be one of a two-port form's names and the item a chain or a bond graph with two
+    /// ports.
+    fn entry_target(&mut self, entry: &crate::lang::ast::EntryRef<'_>) {
+        if crate::twoport::Form::entry(entry.entry).is_none() {
+            let names = crate::twoport::Form::all_entry_names();
+            let hint = match closest(entry.entry, names.iter().copied()) {
+                Some(c) => format!("did you mean `{c}`?"),
+                None => "the entries are A B C D (transmission), z11..z22, y11..y22, h11..h22 and g11..g22".into(),
+            };
+            self.push(
+                Diagnostic::new(
+                    DiagnosticKind::InvalidValue {
+                        what: "a two-port entry".into(),
+                        found: entry.entry.to_string(),
+                        expected: "A, B, C, D, z11..z22, y11..y22, h11..h22 or g11..g22".into(),
+                    },
+                    entry.entry_span,
+                )
+                .with_hint(hint),
+            );
+        }
+        let of = Ident {
+            name: entry.of.to_string(),
+            span: entry.of_span,
+        };
+        let unknown = match self.item(entry.of) {
+            Some(Item::Chain(c)) => first_unknown_section(self.model, c, 0),
+            Some(Item::Graph(g)) => g
+                .elements
+                .iter()
+                .find(|e| matches!(e.kind, ElementKind::Unknown(_)))
+                .map(|e| e.name.name.clone()),
+            None => None,
+        };
+        if let Some(u) = unknown {
+            self.push(
+                Diagnostic::new(
+                    DiagnosticKind::WrongItemKind {
+                        name: of.name.clone(),
+                        expected: "a two-port of known elements".into(),
+                        found: format!("a two-port with the unknown `{u}`"),
+                    },
+                    of.span,
+                )
+                .with_hint(format!(
+                    "an entry with the unknown `{u}` in it is not a function of s; synthesize `{u}` and use the result, or write the chain with known values"
+                )),
+            );
+            return;
+        }
+        match self.item(entry.of) {
+            Some(Item::Chain(_)) => {}
+            Some(Item::Graph(g)) if g.ports.len() == 2 => {}
+            Some(Item::Graph(g)) => {
+                let found = format!("a bond graph with {} port(s)", g.ports.len());
+                self.push(
+                    Diagnostic::new(
+                        DiagnosticKind::WrongItemKind {
+                            name: of.name.clone(),
+                            expected: "a chain or a two-port bond graph".into(),
+                            found,
+                        },
+                        of.span,
+                    )
+                    .with_hint(
+                        "a two-port entry needs two ports: mark them in the graph with \
+                         `port p1 = BOND` and `port p2 = BOND`",
+                    ),
+                );
+            }
+            None => {
+                let names = self.model_names();
+                self.unknown_item(&of, "chain or bond graph", names, None);
+            }
+        }
+    }
+
     pub(crate) fn model_names(&self) -> Vec<&'m str> {
         let m = self.model;
         m.bond_graphs
@@ -438,6 +516,10 @@ impl<'m> Checker<'m> {
 
     /// Checks that a step's target is the result of an earlier step.
     pub(crate) fn result_target(&mut self, target: &Ident, results: &[&'m str]) {
+        if let Some(entry) = target.entry_ref() {
+            self.entry_target(&entry);
+            return;
+        }
         if let Some(&(inputs, graph)) = self.state_models.get(target.name.as_str()) {
             if inputs != 1 && results.contains(&target.name.as_str()) {
                 self.push(
@@ -676,6 +758,22 @@ fn mentions_s(e: &Expr) -> bool {
         ExprKind::Binary { lhs, rhs, .. } => mentions_s(lhs) || mentions_s(rhs),
         ExprKind::Call { args, .. } => args.iter().any(|a| mentions_s(&a.value)),
     }
+}
+
+/// The first unknown section of a chain or of the chains it cascades (a cycle of sub-chains is
+/// the graphs check's error; the depth bound only stops the search).
+fn first_unknown_section(model: &Model, chain: &Chain, depth: usize) -> Option<String> {
+    if depth > 64 {
+        return None;
+    }
+    chain.sections.iter().find_map(|s| match &s.kind {
+        SectionKind::Series(SectionValue::Unknown(u))
+        | SectionKind::Shunt(SectionValue::Unknown(u)) => Some(u.name.clone()),
+        SectionKind::SubChain(name) => model
+            .chain(&name.name)
+            .and_then(|c| first_unknown_section(model, c, depth + 1)),
+        _ => None,
+    })
 }
 
 #[cfg(test)]

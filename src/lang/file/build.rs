@@ -19,7 +19,21 @@ impl Builder<'_> {
         Span::new(s.start() + self.offset, s.end() + self.offset)
     }
 
+    /// A name, or an entry reference `z11 of ladder` kept as the one name `z11 of ladder`
+    /// (single spaces, whatever the source had; see [`Ident::entry_ref`]).
     pub(super) fn ident(&self, pair: Pair<'_, Rule>) -> Ident {
+        if pair.as_rule() == Rule::entry_ref {
+            let span = self.span(&pair);
+            let names: Vec<&str> = pair
+                .into_inner()
+                .filter(|p| p.as_rule() == Rule::ident)
+                .map(|p| p.as_str())
+                .collect();
+            return Ident {
+                name: names.join(" of "),
+                span,
+            };
+        }
         build_ident(pair, self.offset)
     }
 
@@ -242,7 +256,7 @@ impl Builder<'_> {
         let mut rest = Vec::new();
         for p in inner.by_ref() {
             match p.as_rule() {
-                Rule::ident => idents.push(p),
+                Rule::ident | Rule::entry_ref => idents.push(p),
                 Rule::expr => exprs.push(p),
                 _ => rest.push(p),
             }

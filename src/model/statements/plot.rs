@@ -133,7 +133,8 @@ fn plot(
         PlotKind::BondGraph => return Err(Fail::at(span, "a bond graph is drawn above")),
     }
     .map_err(|e| Fail::at(span, e.to_string()))?;
-    let file = format!("{prefix}_{}.svg", names.join("_"));
+    let stems: Vec<String> = targets.iter().map(|t| t.stem()).collect();
+    let file = format!("{prefix}_{}.svg", stems.join("_"));
     run.figure(&file, || Ok(figure));
     Ok(StepOut {
         summary: format!("{} of {list} ({})", what.0, what.1),

@@ -130,7 +130,7 @@ pub(crate) fn result_name(target: &Ident, result: &Option<Ident>) -> String {
     result
         .as_ref()
         .map(|r| r.name.clone())
-        .unwrap_or_else(|| format!("{}_network", target.name))
+        .unwrap_or_else(|| format!("{}_network", target.stem()))
 }
 
 /// Runs the statement (the table's `run`).

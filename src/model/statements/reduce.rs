@@ -162,7 +162,7 @@ pub(crate) fn result_name(target: &Ident, order: u32, result: &Option<Ident>) ->
     result
         .as_ref()
         .map(|r| r.name.clone())
-        .unwrap_or_else(|| format!("{}_r{order}", target.name))
+        .unwrap_or_else(|| format!("{}_r{order}", target.stem()))
 }
 
 /// Runs the statement (the table's `run`).
