@@ -8,8 +8,14 @@
 //! rejects nesting deeper than [`MAX_DEPTH`] (parentheses, chains of `^` or of unary minus), so
 //! that neither pest nor the recursive conversion below can exhaust the stack.
 //!
+//! A syntax error ends the parse of its statement, so the functions here return the whole
+//! [`Diagnostic`] (with its secondary labels) by value rather than boxed: the size of the error
+//! costs nothing on the path that succeeds, hence `clippy::result_large_err` is allowed.
+//!
 //! # References
 //! - V. R. Pratt, "Top down operator precedence", POPL 1973.
+
+#![allow(clippy::result_large_err)]
 
 use super::ast::{Argument, BinaryOp, Expr, ExprKind, Ident, Path, Span, UnaryOp};
 use super::diagnostic::{Diagnostic, DiagnosticKind};

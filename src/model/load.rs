@@ -25,9 +25,57 @@ pub struct DiagnosticReport {
     pub hint: Option<String>,
     /// The rendered text, as a compiler prints it.
     pub rendered: String,
+    /// The other places it points at ("declared here", "first here").
+    #[serde(skip_serializing_if = "Vec::is_empty")]
+    pub labels: Vec<LabelReport>,
+}
+
+/// A secondary place of a diagnostic, located.
+#[derive(Debug, Clone, Serialize)]
+pub struct LabelReport {
+    /// 1-based line.
+    pub line: usize,
+    /// 1-based column (characters).
+    pub column: usize,
+    /// Byte offsets `[start, end)` into the source.
+    pub span: [usize; 2],
+    /// What this place is.
+    pub text: String,
 }
 
 impl DiagnosticReport {
+    /// The report of a checker diagnostic, located with a line index of `source`.
+    pub fn of(
+        d: &crate::lang::diagnostic::Diagnostic,
+        file: &str,
+        source: &str,
+        lines: &LineIndex,
+    ) -> DiagnosticReport {
+        let (line, column) = lines.line_col(source, d.span.start);
+        DiagnosticReport {
+            severity: severity_word(d.is_error()),
+            code: d.code().to_string(),
+            message: d.message(),
+            line,
+            column,
+            hint: d.hint.clone(),
+            rendered: d.render_with(file, source, lines),
+            labels: d
+                .secondary()
+                .into_iter()
+                .map(|l| {
+                    let (line, column) = lines.line_col(source, l.span.start);
+                    LabelReport {
+                        line,
+                        column,
+                        span: [l.span.start, l.span.end],
+                        text: l.text,
+                    }
+                })
+                .collect(),
+        }
+    }
+
     /// Whether this is an error (not a warning).
     pub fn is_error(&self) -> bool {
         self.severity == "error"
@@ -75,6 +123,7 @@ fn elab_report(
         column,
         hint: d.hint.clone(),
         rendered: d.render_with(file, source, lines),
+        labels: Vec::new(),
     }
 }
 
@@ -147,18 +196,7 @@ fn check_parts(file: &str, source: &str) -> (Option<Model>, CheckReport) {
         .diagnostics
         .iter()
         .take(MAX_DIAGNOSTICS_SHOWN)
-        .map(|d| {
-            let (line, column) = lines.line_col(source, d.span.start);
-            DiagnosticReport {
-                severity: severity_word(d.is_error()),
-                code: d.code().to_string(),
-                message: d.message(),
-                line,
-                column,
-                hint: d.hint.clone(),
-                rendered: d.render_with(file, source, &lines),
-            }
-        })
+        .map(|d| DiagnosticReport::of(d, file, source, &lines))
         .collect();
     // When the parser and checker already fill the report, the elaboration (whose diagnostics
     // would all be omitted) is skipped: its cost grows with the file, and its errors are mostly
@@ -198,16 +236,7 @@ fn check_parts(file: &str, source: &str) -> (Option<Model>, CheckReport) {
                     errors += 1;
                     total += 1;
                     if diagnostics.len() < MAX_DIAGNOSTICS_SHOWN {
-                        let (line, column) = lines.line_col(source, d.span.start);
-                        diagnostics.push(DiagnosticReport {
-                            severity: severity_word(true),
-                            code: d.code().to_string(),
-                            message: d.message(),
-                            line,
-                            column,
-                            hint: d.hint.clone(),
-                            rendered: d.render_with(file, source, &lines),
-                        });
+                        diagnostics.push(DiagnosticReport::of(&d, file, source, &lines));
                     }
                 }
                 let room = MAX_DIAGNOSTICS_SHOWN.saturating_sub(diagnostics.len());
@@ -322,6 +351,7 @@ impl PlantError {
             column,
             hint: None,
             rendered,
+            labels: Vec::new(),
         }
     }
 }

@@ -215,6 +215,7 @@ fn step_diagnostic(loaded: &Loaded, span: Span, code: &str, message: &str) -> Di
         column,
         hint: None,
         rendered,
+        labels: Vec::new(),
     }
 }
 

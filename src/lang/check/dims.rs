@@ -695,6 +695,47 @@ impl<'m> Checker<'m> {
         );
     }
 
+    /// The declarations of the parameters a value uses (at most three, in order of use), each
+    /// as a secondary label "`c` is declared here (in N/m)", so that a dimension error at a use
+    /// points at the declaration that set it.
+    pub(crate) fn declared_here(&self, value: &Expr) -> Vec<(Span, String)> {
+        let mut names: Vec<&str> = Vec::new();
+        let mut stack = vec![value];
+        // A bounded walk: the parser bounds the depth, and the count bounds the work.
+        let mut visited = 0usize;
+        while let Some(e) = stack.pop() {
+            visited += 1;
+            if visited > 10_000 || names.len() >= 3 {
+                break;
+            }
+            match &e.kind {
+                ExprKind::Name(path) if path.parts.len() == 1 => {
+                    let n = path.parts[0].name.as_str();
+                    if self.model.param(n).is_some() && !names.contains(&n) {
+                        names.push(n);
+                    }
+                }
+                ExprKind::Unary { operand, .. } => stack.push(operand),
+                ExprKind::Binary { lhs, rhs, .. } => {
+                    stack.push(rhs);
+                    stack.push(lhs);
+                }
+                _ => {}
+            }
+        }
+        names
+            .into_iter()
+            .filter_map(|n| self.model.param(n))
+            .map(|p| {
+                let text = match &p.unit {
+                    Some(u) => format!("`{}` is declared here in {u}", p.name),
+                    None => format!("`{}` is declared here", p.name),
+                };
+                (p.name.span, text)
+            })
+            .collect()
+    }
+
     /// Checks that a value has the dimension of `quantity` in `domain` (when both are known).
     pub(crate) fn expect(
         &mut self,
@@ -737,22 +778,26 @@ impl<'m> Checker<'m> {
         };
         let expected = quantity.dimension(domain);
         if !expected.is_compatible(found) {
-            self.push(
-                Diagnostic::new(
-                    DiagnosticKind::DimensionMismatch {
-                        what: format!("the {} of {what}", quantity.noun()),
-                        expected: expected.to_string(),
-                        found: found.to_string(),
-                    },
-                    span,
-                )
-                .with_hint(format!(
-                    "in the {} domain {} is in {}",
-                    domain.keyword(),
-                    quantity.describe(),
-                    quantity.unit_name(domain)
-                )),
-            );
+            let mut d = Diagnostic::new(
+                DiagnosticKind::DimensionMismatch {
+                    what: format!("the {} of {what}", quantity.noun()),
+                    expected: expected.to_string(),
+                    found: found.to_string(),
+                },
+                span,
+            )
+            .with_hint(format!(
+                "in the {} domain {} is in {}",
+                domain.keyword(),
+                quantity.describe(),
+                quantity.unit_name(domain)
+            ));
+            if unit.is_none() {
+                for (at, text) in self.declared_here(value) {
+                    d = d.with_label(at, text);
+                }
+            }
+            self.push(d);
         }
     }
 }

@@ -69,17 +69,19 @@ impl<'m> Checker<'m> {
                 }
                 if let Dim::Known(d) = self.infer(&arg.value, Scope::Values) {
                     if !d.is_compatible(slot.dimension) {
-                        self.push(
-                            Diagnostic::new(
-                                DiagnosticKind::DimensionMismatch {
-                                    what: format!("the argument `{}` ({})", slot.name, slot.doc),
-                                    expected: slot.dimension.to_string(),
-                                    found: d.to_string(),
-                                },
-                                arg.value.span,
-                            )
-                            .with_hint(format!("`{}` is in {}", slot.name, slot.unit)),
-                        );
+                        let mut diagnostic = Diagnostic::new(
+                            DiagnosticKind::DimensionMismatch {
+                                what: format!("the argument `{}` ({})", slot.name, slot.doc),
+                                expected: slot.dimension.to_string(),
+                                found: d.to_string(),
+                            },
+                            arg.value.span,
+                        )
+                        .with_hint(format!("`{}` is in {}", slot.name, slot.unit));
+                        for (at, text) in self.declared_here(&arg.value) {
+                            diagnostic = diagnostic.with_label(at, text);
+                        }
+                        self.push(diagnostic);
                     }
                 }
             }

@@ -658,21 +658,23 @@ impl<'m> Checker<'m> {
             }
             if let Dim::Known(d) = self.infer(&o.value, Scope::Values) {
                 if !d.is_compatible(option.dimension) {
-                    self.push(
-                        Diagnostic::new(
-                            DiagnosticKind::DimensionMismatch {
-                                what: format!("the option `{name}`"),
-                                expected: option.dimension.to_string(),
-                                found: d.to_string(),
-                            },
-                            o.value.span,
-                        )
-                        .with_hint(if option.unit.is_empty() {
-                            format!("`{name}` is a pure number")
-                        } else {
-                            format!("`{name}` is in {}", option.unit)
-                        }),
-                    );
+                    let mut diagnostic = Diagnostic::new(
+                        DiagnosticKind::DimensionMismatch {
+                            what: format!("the option `{name}`"),
+                            expected: option.dimension.to_string(),
+                            found: d.to_string(),
+                        },
+                        o.value.span,
+                    )
+                    .with_hint(if option.unit.is_empty() {
+                        format!("`{name}` is a pure number")
+                    } else {
+                        format!("`{name}` is in {}", option.unit)
+                    });
+                    for (at, text) in self.declared_here(&o.value) {
+                        diagnostic = diagnostic.with_label(at, text);
+                    }
+                    self.push(diagnostic);
                 }
             }
         }

@@ -371,6 +371,19 @@ pub struct Diagnostic {
     pub span: Span,
     /// How to fix it, when there is something useful to say.
     pub hint: Option<String>,
+    /// Other places the diagnostic points at, each with its own words ("`c` is declared here");
+    /// added with [`Diagnostic::with_label`], read with [`Diagnostic::labels`].
+    labels: Vec<Label>,
+}
+
+/// A secondary place of a diagnostic, underlined with `-` under the primary one (as rustc
+/// draws "declared here").
+#[derive(Clone, Debug, PartialEq, Eq)]
+pub struct Label {
+    /// Where.
+    pub span: Span,
+    /// What this place is, in a few lowercase words.
+    pub text: String,
 }
 
 fn plural(n: usize) -> &'static str {
@@ -397,7 +410,35 @@ impl Diagnostic {
             kind,
             span,
             hint: None,
+            labels: Vec::new(),
         }
+    }
+
+    /// The secondary labels added by [`Diagnostic::with_label`], in order.
+    pub fn labels(&self) -> &[Label] {
+        &self.labels
+    }
+
+    /// The same diagnostic pointing also at `span`, with `text` under it.
+    pub fn with_label(mut self, span: Span, text: impl Into<String>) -> Diagnostic {
+        self.labels.push(Label {
+            span,
+            text: text.into(),
+        });
+        self
+    }
+
+    /// Every secondary place: the labels, and the earlier place of [`Diagnostic::related`]
+    /// ("first here").
+    pub fn secondary(&self) -> Vec<Label> {
+        let mut out = self.labels().to_vec();
+        if let Some(first) = self.related() {
+            out.push(Label {
+                span: first,
+                text: "first here".into(),
+            });
+        }
+        out
     }
 
     /// The same diagnostic with a hint.
@@ -470,7 +511,12 @@ impl Diagnostic {
             UnknownName { name, what, .. } => format!("unknown {what} `{name}`"),
             DuplicateName { name, .. } => format!("`{name}` is declared twice"),
             UnknownItem { name, expected } => {
-                format!("`{name}` is not a {expected} of this model")
+                let article = if expected.starts_with(['a', 'e', 'i', 'o', 'u']) {
+                    "an"
+                } else {
+                    "a"
+                };
+                format!("`{name}` is not {article} {expected} of this model")
             }
             UnknownBuiltin { name } => format!("unknown built-in plant `{name}`"),
             UnknownArgument { function, argument } => {
@@ -636,6 +682,16 @@ impl Diagnostic {
             let (l, c) = lines.line_col(source, first.start);
             out.push_str(&format!("{pad} = note: first at {file_name}:{l}:{c}\n"));
         }
+        for label in self.labels() {
+            out.push_str(&secondary_snippet(
+                &label.text,
+                label.span,
+                file_name,
+                source,
+                lines,
+                pad.len(),
+            ));
+        }
         if let Some(hint) = &self.hint {
             out.push_str(&format!("{pad} = hint: {hint}\n"));
         }
@@ -665,7 +721,10 @@ impl std::error::Error for Diagnostic {}
 mod render;
 mod suggest;
 
-pub use render::{line_col, render_at, render_at_with, snippet, snippet_with, LineIndex, Snippet};
+pub use render::{
+    line_col, render_at, render_at_with, secondary_snippet, snippet, snippet_with, LineIndex,
+    Snippet,
+};
 pub(crate) use suggest::{closest, closest_within};
 
 #[cfg(test)]

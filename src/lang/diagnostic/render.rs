@@ -79,6 +79,45 @@ pub fn snippet_with(
     source: &str,
     lines: &LineIndex,
 ) -> String {
+    let mut out = format!("{header}\n");
+    out.push_str(&quote(label, span, file_name, source, lines, "-->", '^', 0));
+    out
+}
+
+/// A secondary place of a diagnostic, drawn after the primary one as rustc draws it: `:::`
+/// before the location and `-` under the span.
+///
+/// ```text
+///  ::: model.bg:2:7
+///   |
+/// 2 | param c = 2 N/m
+///   |       - `c` is declared here
+/// ```
+///
+/// `gutter` is the width of the primary snippet's line numbers, so that the `|` columns line up.
+pub fn secondary_snippet(
+    label: &str,
+    span: Span,
+    file_name: &str,
+    source: &str,
+    lines: &LineIndex,
+    gutter: usize,
+) -> String {
+    quote(label, span, file_name, source, lines, ":::", '-', gutter)
+}
+
+/// The location line and the quoted source line with `mark` under the span.
+#[allow(clippy::too_many_arguments)]
+fn quote(
+    label: &str,
+    span: Span,
+    file_name: &str,
+    source: &str,
+    lines: &LineIndex,
+    arrow: &str,
+    mark: char,
+    gutter: usize,
+) -> String {
     let start = clamp_to_char_boundary(source, span.start);
     let (line, col) = lines.line_col(source, start);
     let (line_start, line_end) = lines.line_bounds(source, start);
@@ -90,7 +129,7 @@ pub fn snippet_with(
     let cut_right = to < line_end;
     let text = source[from..to].trim_end_matches('\r');
     let width = count_chars(&source[start..end]).max(1);
-    let number = line.to_string();
+    let number = format!("{line:>gutter$}");
     let pad = " ".repeat(number.len());
     // Tabs before the span are kept as tabs so that the carets line up in a terminal.
     let mut lead: String = if cut_left {
@@ -108,11 +147,10 @@ pub fn snippet_with(
         if cut_left { "..." } else { "" },
         if cut_right { "..." } else { "" }
     );
-    let mut out = format!("{header}\n");
-    out.push_str(&format!("{pad}--> {file_name}:{line}:{col}\n"));
+    let mut out = format!("{pad}{arrow} {file_name}:{line}:{col}\n");
     out.push_str(&format!("{pad} |\n"));
     out.push_str(&format!("{number} | {text}\n"));
-    let carets = "^".repeat(width);
+    let carets = mark.to_string().repeat(width);
     if label.is_empty() {
         out.push_str(&format!("{pad} | {lead}{carets}\n"));
     } else {

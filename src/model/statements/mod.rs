@@ -358,4 +358,25 @@ mod tests {
             assert!(s.syntax.starts_with(s.keyword), "{}", s.syntax);
         }
     }
+
+    #[test]
+    fn a_wrong_unit_points_at_the_declaration_that_set_it() {
+        let src = "cauer 1\nparam c = 2 N/m\nbondgraph g domain translational {\n  Se F\n  \
+                   1 j\n  R damper = c\n  bond F -> j ; bond j -> damper\n}\n";
+        let report = crate::model::check("u.bg", src);
+        let errors: Vec<_> = report.diagnostics.iter().filter(|d| d.is_error()).collect();
+        assert_eq!(errors.len(), 1, "{:#?}", report.diagnostics);
+        assert_eq!(errors[0].code, "E051");
+        assert_eq!(errors[0].line, 6);
+        let label = &errors[0].labels[0];
+        assert_eq!((label.line, label.column), (2, 7));
+        assert_eq!(label.text, "`c` is declared here in N/m");
+        assert!(
+            errors[0]
+                .rendered
+                .contains(" ::: u.bg:2:7\n  |\n2 | param c = 2 N/m\n  |       - `c` is declared here in N/m\n"),
+            "{}",
+            errors[0].rendered
+        );
+    }
 }
