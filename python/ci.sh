@@ -1,0 +1,20 @@
+#!/usr/bin/env bash
+# Builds the Python package in a fresh virtual environment and runs its tests (python/tests):
+#   bash python/ci.sh
+# It makes `$CAUER_VENV` (default: python/.venv-ci), installs `./python` (maturin builds the
+# extension in release mode) with pytest and hypothesis, and runs pytest. The tests compare with
+# the `cauer` command's JSON: they use `$CAUER_BIN`, else target/release or target/debug (built
+# by `cargo test`), else build it.
+set -euo pipefail
+cd "$(dirname "$0")/.."
+
+PYTHON="${PYTHON:-python3}"
+VENV="${CAUER_VENV:-python/.venv-ci}"
+if [ ! -x "$VENV/bin/python" ]; then
+  "$PYTHON" -m venv "$VENV"
+fi
+"$VENV/bin/python" -m pip install --quiet --upgrade pip
+"$VENV/bin/python" -m pip install --quiet ./python pytest hypothesis
+# Run from outside the source tree so that `import cauer` is the installed package.
+cd python/tests
+"../../$VENV/bin/python" -m pytest -q -p no:cacheprovider .
