@@ -14,7 +14,12 @@ if [ ! -x "$VENV/bin/python" ]; then
   "$PYTHON" -m venv "$VENV"
 fi
 "$VENV/bin/python" -m pip install --quiet --upgrade pip
-"$VENV/bin/python" -m pip install --quiet ./python pytest hypothesis
+# `CAUER_PY_PROFILE=dev` builds the extension with the dev profile (`.ci/run` does: it reuses the
+# dependencies `cargo test` compiled instead of building them again in release mode).
+if [ -n "${CAUER_PY_PROFILE:-}" ]; then
+  export MATURIN_PEP517_ARGS="--profile ${CAUER_PY_PROFILE}"
+fi
+"$VENV/bin/python" -m pip install --quiet ./python pytest hypothesis "dask[distributed]"
 # Run from outside the source tree so that `import cauer` is the installed package.
 cd python/tests
 "../../$VENV/bin/python" -m pytest -q -p no:cacheprovider .

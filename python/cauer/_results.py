@@ -273,8 +273,15 @@ class Network(Result):
         return self.to_dict()["method"]
 
     @property
+    def verified(self):
+        """Whether the recomputed impedance matched the function (exactly or within tolerance)."""
+        return self.to_dict()["verified"]
+
+    @property
     def verification(self):
-        return self.to_dict()["verification"]
+        """How the network was checked: verified, exact, error, error_measure, tolerance."""
+        d = self.to_dict()
+        return {k: d[k] for k in ("verified", "exact", "error", "error_measure", "tolerance")}
 
     @property
     def function(self):

@@ -8,49 +8,49 @@ use pyo3::exceptions::PyValueError;
 use pyo3::prelude::*;
 
 create_exception!(
-    _cauer,
+    cauer,
     CauerError,
     PyValueError,
     "Base of every cauer error (a ValueError)."
 );
 create_exception!(
-    _cauer,
+    cauer,
     ParseError,
     CauerError,
     "An expression or a model did not parse or check (with line, column, hint, code)."
 );
 create_exception!(
-    _cauer,
+    cauer,
     NotPositiveReal,
     CauerError,
     "The function is not positive real, so no passive network realizes it."
 );
 create_exception!(
-    _cauer,
+    cauer,
     RealizationError,
     CauerError,
     "No network was made (not realizable by the method, or not readable in the domain)."
 );
 create_exception!(
-    _cauer,
+    cauer,
     ReductionError,
     CauerError,
     "The model reduction failed (an unstable system, a bad order, ...)."
 );
 create_exception!(
-    _cauer,
+    cauer,
     FitError,
     CauerError,
     "The rational fit failed (bad data, no convergence)."
 );
 create_exception!(
-    _cauer,
+    cauer,
     ModelError,
     CauerError,
     "A model could not be loaded or a name is not in it."
 );
 create_exception!(
-    _cauer,
+    cauer,
     LimitExceeded,
     CauerError,
     "The input is above one of the limits that bound time and memory (cauer::limits)."

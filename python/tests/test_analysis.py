@@ -79,7 +79,7 @@ def test_realize_elements_are_exact(cli):
     assert "circuitikz" in n.to_tikz()
     assert n._repr_svg_() == n.to_svg()
     assert n.function == RF(text)
-    assert n.verification
+    assert n.verified and n.verification["exact"]
 
 
 def test_realize_domains(cli):
@@ -104,7 +104,7 @@ def test_realize_refuses_non_positive_real():
         cauer.realize("(s^2 + 1)/(s^2 + s + 4)")
     assert e.value.reasons
     with pytest.raises(cauer.RealizationError):
-        cauer.realize("(s+2)/(s+1)", form="foster1")
+        cauer.realize("(s^2+s+1)/(s^2+s+4)", form="foster1")
     with pytest.raises(cauer.CauerError):
         cauer.realize("1/(s+1)", domain="acoustic")
     with pytest.raises(cauer.CauerError):

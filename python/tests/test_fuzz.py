@@ -52,7 +52,7 @@ def test_coefficients(num, den):
 def test_realize(text, form, domain):
     n = attempt(cauer.realize, text, form=form, domain=domain)
     if n is not None:
-        assert n.to_dict()["verification"]
+        assert n.verified
 
 
 @settings(max_examples=60, deadline=None)

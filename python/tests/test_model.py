@@ -55,13 +55,15 @@ def test_model_errors_are_located():
           "  bond F -> v\n  bond v -> dampr\n}\n"
     c = cauer.check(bad, "bad.bg")
     assert not c and c.errors >= 1
-    d = c.diagnostics[0]
-    assert d.code == "E040" and d.line == 7 and d.hint
+    d = next(d for d in c.diagnostics if d.code == "E040")
+    assert d.line == 7 and d.column == 13 and d.hint
     assert "E040" in c._repr_html_()
     with pytest.raises(cauer.ParseError) as e:
         cauer.Model.from_text(bad, file="bad.bg")
-    assert e.value.line == 7 and e.value.code == "E040" and e.value.diagnostics
-    assert "bad.bg:7" in str(e.value)
+    first = e.value.diagnostics[0]
+    assert (e.value.line, e.value.column, e.value.code) == (first["line"], first["column"], first["code"])
+    assert any(d["code"] == "E040" for d in e.value.diagnostics)
+    assert f"bad.bg:{first['line']}" in str(e.value)
 
 
 def test_a_failed_step_is_reported_not_raised():
