@@ -1,8 +1,6 @@
 """The functions of the package: each converts its Python arguments, makes one call into the
 extension (which releases the GIL for long work) and wraps the typed result."""
 
-from fractions import Fraction
-
 from . import _cauer
 from ._cauer import CauerError
 from ._function import RationalFunction, _coefficient, _raw, as_function
@@ -170,8 +168,9 @@ def fit(freqs, values=None, *, unit="hz", parameter=None, order=None, tol=None, 
     ``fit(freqs, values)``: ``freqs`` in Hz (``unit="rad/s"`` for rad/s), ``values`` complex,
     shape ``(N,)`` for a one-port or ``(N, p, p)``. ``fit(network)``: any object with ``f`` (Hz)
     and ``z``, ``y`` or ``s`` arrays (a scikit-rf ``Network``; ``parameter`` chooses, default
-    ``z``). ``order`` fixes the number of poles, else the lowest order reaching ``tol``
-    (default 1e-3) up to ``max_order``. ``passive`` enforces passivity; ``realize`` (a form
+    ``z``); for arrays, ``parameter`` (``z``, ``y``, ``s``) says what they hold (unstated: an
+    immittance, as a CSV file without a header). ``order`` fixes the number of poles, else the
+    lowest order reaching ``tol`` (default 1e-3) up to ``max_order``. ``passive`` enforces passivity; ``realize`` (a form
     name) realizes a passive one-port fit in ``domain``.
     """
     import numpy as np
@@ -185,7 +184,8 @@ def fit(freqs, values=None, *, unit="hz", parameter=None, order=None, tol=None, 
         values = np.asarray(getattr(obj, p))
         unit = "hz"
         parameter = p
-    parameter = parameter or "z"
+    # Not stated (as in a CSV file without a parameter): an immittance for the passivity test.
+    parameter = parameter or "unknown"
     w = np.asarray(freqs, dtype=float).ravel()
     if unit in ("hz", "Hz"):
         w = 2.0 * np.pi * w
@@ -206,7 +206,3 @@ def fit(freqs, values=None, *, unit="hz", parameter=None, order=None, tol=None, 
             bool(passive), realize, domain, analogy, bool(grounded),
         )
     )
-
-
-def _fraction_list(c):
-    return [Fraction(x) for x in c]

@@ -14,13 +14,24 @@ coefficients are big rationals, shown as :class:`fractions.Fraction`. It is made
 numpy, sympy and python-control are imported only when such an object is converted.
 """
 
-from fractions import Fraction
-import json
-
 from . import _cauer
 from ._cauer import CauerError
 
 __all__ = ["RationalFunction", "as_function"]
+
+
+def _fractions():
+    """`fractions.Fraction`, imported on first use (it imports `decimal`, `re`, `numbers`: a
+    third of the time of `import cauer` if done at import)."""
+    global Fraction
+    if Fraction is None:
+        from fractions import Fraction as F
+
+        Fraction = F
+    return Fraction
+
+
+Fraction = None
 
 
 def _coefficient(x):
@@ -29,15 +40,15 @@ def _coefficient(x):
         return "1" if x else "0"
     if isinstance(x, int):
         return str(x)
-    if isinstance(x, Fraction):
-        return f"{x.numerator}/{x.denominator}"
     if isinstance(x, float):
         if x != x or x in (float("inf"), float("-inf")):
             raise CauerError(f"coefficient {x}: only finite numbers have an exact value")
-        f = Fraction(x)
-        return f"{f.numerator}/{f.denominator}"
+        n, d = x.as_integer_ratio()
+        return f"{n}/{d}"
     if isinstance(x, str):
         return x
+    if isinstance(x, _fractions()):
+        return f"{x.numerator}/{x.denominator}"
     module = type(x).__module__ or ""
     if module.startswith("numpy"):
         kind = getattr(getattr(x, "dtype", None), "kind", "")
@@ -132,7 +143,7 @@ def _raw(obj, den=None):
         return obj
     if isinstance(obj, str):
         return _cauer.Function.parse(obj)
-    if isinstance(obj, (int, float, Fraction)) or (
+    if isinstance(obj, (int, float, _fractions())) or (
         (type(obj).__module__ or "").startswith("numpy") and getattr(obj, "ndim", 1) == 0
     ):
         return _cauer.Function.from_strings([_coefficient(obj)], ["1"])
@@ -209,12 +220,14 @@ class RationalFunction:
     @property
     def num(self):
         """The numerator's coefficients, descending, as Fractions."""
-        return tuple(Fraction(c) for c in self._f.num_exact())
+        F = _fractions()
+        return tuple(F(c) for c in self._f.num_exact())
 
     @property
     def den(self):
         """The denominator's coefficients, descending, as Fractions (monic)."""
-        return tuple(Fraction(c) for c in self._f.den_exact())
+        F = _fractions()
+        return tuple(F(c) for c in self._f.den_exact())
 
     def to_numpy(self):
         """``(num, den)`` as float64 numpy arrays, descending."""
@@ -228,8 +241,12 @@ class RationalFunction:
         return (len(self._f.num_exact()) - 1, len(self._f.den_exact()) - 1)
 
     def to_dict(self):
-        """The document of ``cauer tf --json`` (without ``--at``)."""
-        return json.loads(self._f.to_json())
+        """The document of ``cauer tf --json`` (without ``--at``: ``"at"`` is empty)."""
+        import json
+
+        d = json.loads(self._f.to_json())
+        d["at"] = []
+        return d
 
     def poles(self):
         """The poles as complex numbers (with multiplicity)."""
@@ -252,6 +269,7 @@ class RationalFunction:
 
     def __call__(self, s):
         """``F(s)``: exact (a Fraction) at a rational ``s``, complex at a complex ``s``."""
+        Fraction = _fractions()
         if isinstance(s, (int, Fraction)):
             s = Fraction(s)
             n = sum((c * s ** k for k, c in enumerate(reversed(self.num))), Fraction(0))

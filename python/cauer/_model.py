@@ -1,14 +1,12 @@
 """Models in the ``.bg`` language: check, load, run, and the run's report."""
 
-import html
-import json
 import os
 
 from . import _cauer
 from ._function import RationalFunction
-from ._results import Figure, Network, Result
+from ._results import Figure, Network, Result, html, json
 
-__all__ = ["Model", "RunReport", "CheckReport", "Diagnostic", "check"]
+__all__ = ["Model", "RunReport", "CheckReport", "Diagnostic", "TMatrix", "check"]
 
 
 class Diagnostic:
@@ -118,6 +116,11 @@ class Model:
     def warnings(self):
         return [Diagnostic(d) for d in json.loads(self._m.warnings_json())]
 
+    def tmatrix(self, chain=None, graph=None, form="abcd", at=None):
+        """The two-port matrix of a chain or bond graph (``cauer tmatrix --json``); the
+        model's first two-port when neither is named."""
+        return TMatrix(json.loads(self._m.tmatrix(chain, graph, form, at)))
+
     def run(self, figures=False):
         """Runs every step; a step that fails does not stop the others (see ``failures``)."""
         return RunReport(self._m.run(bool(figures)), (self.source, self.file, self._dir, bool(figures)))
@@ -135,6 +138,38 @@ def _load_again(source, file, directory):
 
 def _run_again(source, file, directory, figures):
     return Model.from_text(source, file, directory).run(figures)
+
+
+class TMatrix:
+    """The two-port matrix of a model's chain or bond graph: ``entries`` (text), ``latex``,
+    ``form``, ``to_dict()`` (``cauer tmatrix --json``); displayed as LaTeX in Jupyter."""
+
+    __slots__ = ("_d",)
+
+    def __init__(self, d):
+        self._d = d
+
+    def to_dict(self):
+        return json.loads(json.dumps(self._d))
+
+    @property
+    def form(self):
+        return self._d["form"]
+
+    @property
+    def entries(self):
+        return self._d["entries"]
+
+    def functions(self):
+        """The entries as RationalFunctions (a numeric model: functions of ``s`` alone)."""
+        return [[RationalFunction(e) for e in row] for row in self._d["entries"]]
+
+    def _repr_latex_(self):
+        rows = r" \\ ".join(" & ".join(row) for row in self._d["latex"])
+        return rf"$$\begin{{pmatrix}} {rows} \end{{pmatrix}}$$"
+
+    def __repr__(self):
+        return f"<TMatrix {self._d['target']} ({self.form}): {self.entries}>"
 
 
 class RunReport(Result):

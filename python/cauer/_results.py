@@ -6,12 +6,40 @@ that rendered state (its dict and texts), so a result made in a worker process a
 the parent without the extension recomputing anything.
 """
 
-from fractions import Fraction
-import html
-import json
-
 from . import _cauer
-from ._function import RationalFunction
+from ._function import RationalFunction, _fractions
+
+
+class _Json:
+    """`json.loads`/`json.dumps`, imported on first use (`json.decoder` imports `re`)."""
+
+    @staticmethod
+    def loads(text):
+        import json as j
+
+        return j.loads(text)
+
+    @staticmethod
+    def dumps(obj, **kw):
+        import json as j
+
+        return j.dumps(obj, **kw)
+
+
+json = _Json
+
+
+class _Html:
+    """`html.escape`, imported on first use (the `html` module imports `re`)."""
+
+    @staticmethod
+    def escape(text):
+        import html as h
+
+        return h.escape(text)
+
+
+html = _Html
 
 __all__ = [
     "Result",
@@ -73,7 +101,7 @@ class Result:
 
 
 def _fraction(text):
-    return Fraction(text) if text is not None else None
+    return _fractions()(text) if text is not None else None
 
 
 class PassivityReport(Result):

@@ -318,3 +318,23 @@ pub fn twoport_matrix(z: [[Function; 2]; 2], form: &str) -> PyResult<TwoPortMatr
         m: TwoPort::new(form, [[a.f, b.f], [c.f, d.f]]),
     })
 }
+
+/// The median time in seconds of `repeats` calls of the library's positive-real test on `z`,
+/// timed in Rust (for measuring the binding's overhead: `cauer.passivity` from Python minus
+/// this is what the binding adds).
+#[pyfunction]
+pub fn time_passivity_in_rust(py: Python<'_>, z: &Function, repeats: usize) -> f64 {
+    let z = z.f.clone();
+    let repeats = repeats.clamp(1, 100_000);
+    py.allow_threads(|| {
+        let mut times: Vec<f64> = (0..repeats)
+            .map(|_| {
+                let t = std::time::Instant::now();
+                std::hint::black_box(is_positive_real(std::hint::black_box(&z)));
+                t.elapsed().as_secs_f64()
+            })
+            .collect();
+        times.sort_by(f64::total_cmp);
+        times[times.len() / 2]
+    })
+}

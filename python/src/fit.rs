@@ -102,7 +102,7 @@ fn fit_err(e: impl std::fmt::Display) -> PyErr {
 /// Fits `values` (one complex value per frequency for a one-port, or `ports * ports`
 /// row-major per frequency) at `omega` (rad/s, increasing).
 #[pyfunction]
-#[pyo3(signature = (omega, values, ports = 1, parameter = "z", order = None, tol = None, max_order = 30, passive = false, realize = None, domain = "electrical", analogy = None, grounded = false, max_iterations = 50))]
+#[pyo3(signature = (omega, values, ports = 1, parameter = "unknown", order = None, tol = None, max_order = 30, passive = false, realize = None, domain = "electrical", analogy = None, grounded = false, max_iterations = 50))]
 #[allow(clippy::too_many_arguments)]
 pub fn fit_data(
     py: Python<'_>,
@@ -133,7 +133,14 @@ pub fn fit_data(
         "z" | "Z" => Parameter::Z,
         "y" | "Y" => Parameter::Y,
         "s" | "S" => Parameter::S,
-        p => return Err(fit_err(format!("parameter `{p}`: expected z, y or s"))),
+        "h" | "H" => Parameter::H,
+        "g" | "G" => Parameter::G,
+        "unknown" => Parameter::Unknown,
+        p => {
+            return Err(fit_err(format!(
+                "parameter `{p}`: expected z, y, s, h, g or unknown"
+            )))
+        }
     };
     let data = FrequencyData {
         omega,

@@ -34,6 +34,7 @@ fn _cauer(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_function(wrap_pyfunction!(analysis::passivity, m)?)?;
     m.add_function(wrap_pyfunction!(analysis::passivity_matrix, m)?)?;
     m.add_function(wrap_pyfunction!(analysis::pfe, m)?)?;
+    m.add_function(wrap_pyfunction!(analysis::time_passivity_in_rust, m)?)?;
     m.add_function(wrap_pyfunction!(analysis::twoport, m)?)?;
     m.add_function(wrap_pyfunction!(analysis::twoport_matrix, m)?)?;
     m.add_function(wrap_pyfunction!(network::realize, m)?)?;

@@ -118,6 +118,40 @@ impl Model {
         serde_json::to_string(&self.loaded.warnings).unwrap_or_default()
     }
 
+    /// The document of `cauer tmatrix FILE --json` for `chain` or `graph` (the model's first
+    /// two-port when neither is given), in `form`, optionally at `s = j at`.
+    #[pyo3(signature = (chain = None, graph = None, form = "abcd", at = None))]
+    fn tmatrix(
+        &self,
+        chain: Option<String>,
+        graph: Option<String>,
+        form: &str,
+        at: Option<f64>,
+    ) -> PyResult<String> {
+        let form: cauer::twoport::Form = form
+            .parse()
+            .map_err(|e: cauer::twoport::TwoPortError| PyErr::new::<CauerError, _>(e.to_string()))?;
+        let target = match (chain, graph) {
+            (Some(c), None) => Some(model::derive::Target::Chain(c)),
+            (None, Some(g)) => Some(model::derive::Target::Graph(g)),
+            (None, None) => None,
+            _ => return Err(PyErr::new::<CauerError, _>("give chain or graph, not both")),
+        };
+        if at.is_some_and(|w| !w.is_finite()) {
+            return Err(PyErr::new::<CauerError, _>("at: the frequency must be finite"));
+        }
+        let report = model::derive::tmatrix(
+            &self.loaded.model,
+            &self.loaded.elab,
+            target,
+            false,
+            form,
+            at,
+        )
+        .map_err(|e| PyErr::new::<PyModelError, _>(errors::chain(&e)))?;
+        serde_json::to_string(&report).map_err(|e| PyErr::new::<CauerError, _>(e.to_string()))
+    }
+
     /// Runs every step (the GIL is released); `figures` also makes the SVG/CSV/SPICE files.
     #[pyo3(signature = (figures = false))]
     fn run(&self, py: Python<'_>, figures: bool) -> Report {

@@ -52,7 +52,7 @@ def test_twoport_every_form(cli):
         t = cauer.twoport(*secs, form=form)
         assert t.to_dict() == cli("twoport", *secs, "--form", form)
     t = cauer.twoport(("series", "2*s"), ("shunt", RF("1/(3*s)")))
-    assert t["A"] == RF("2/3*s^2 + 1")
+    assert t["A"] == RF("5/3")  # 1 + Z Y = 1 + (2 s) / (3 s)
     assert t[0, 1] == RF("2*s")
     assert t.reciprocal
     assert t.to_form("z")["z11"] == t.to_form("z")[0, 0]

@@ -22,6 +22,10 @@ def test_flagship_equals_cli(cli, in_root):
     zmech = report.network("Zmech")
     assert zmech is not None and len(zmech) > 0
     assert "Zmech" in report.names()
+    # Each network object renders the document its step returned.
+    for name, net in report.networks().items():
+        step = report.result(name)
+        assert {k: step[k] for k in net.to_dict()} == net.to_dict(), name
     assert report.comparisons
     assert "<table>" in report._repr_html_()
 
@@ -79,3 +83,25 @@ def test_report_and_model_pickle(in_root):
     m2 = pickle.loads(pickle.dumps(m))
     r2 = pickle.loads(pickle.dumps(r))
     assert r2.to_dict() == r.to_dict() and m2.file == m.file
+
+
+def test_tmatrix_equals_cli(cli, in_root):
+    m = cauer.Model.load("examples/submarine_actuator.bg")
+    t = m.tmatrix()
+    assert t.to_dict() == cli("tmatrix", "examples/submarine_actuator.bg")
+    for form in ("abcd", "z"):
+        t = m.tmatrix(chain="plant_chain", form=form)
+        assert t.to_dict() == cli("tmatrix", "examples/submarine_actuator.bg",
+                                  "--chain", "plant_chain", "--form", form)
+    assert t._repr_latex_().startswith("$$")
+    t = m.tmatrix(chain="plant_chain", at=1.0)
+    assert t.to_dict() == cli("tmatrix", "examples/submarine_actuator.bg",
+                              "--chain", "plant_chain", "--at", "1")
+    with pytest.raises(cauer.ModelError):
+        m.tmatrix(chain="nope")
+
+
+@pytest.mark.parametrize("path", EXAMPLES)
+def test_check_equals_cli(cli, in_root, path):
+    text = (ROOT / path).read_text()
+    assert cauer.check(text, path).to_dict() == cli("check", path)
