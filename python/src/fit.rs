@@ -120,7 +120,10 @@ pub fn fit_data(
     grounded: bool,
     max_iterations: usize,
 ) -> PyResult<FitResult> {
-    let per = ports.checked_mul(ports).filter(|&p| p > 0).ok_or_else(|| fit_err("ports must be 1 or more"))?;
+    let per = ports
+        .checked_mul(ports)
+        .filter(|&p| p > 0)
+        .ok_or_else(|| fit_err("ports must be 1 or more"))?;
     if values.len() != omega.len() * per {
         return Err(fit_err(format!(
             "{} values for {} frequencies of a {ports}-port (expected {})",
@@ -171,14 +174,18 @@ pub fn fit_data(
         )),
         None => None,
     };
-    let (fit, realized) = py.allow_threads(|| -> Result<_, String> {
-        let fit = fit::fit(&data, &options).map_err(|e| crate::errors::chain(&e))?;
-        let realized = match &realize {
-            Some((m, d)) => Some(fit::realize_fit(&fit, *m, d).map_err(|e| crate::errors::chain(&e))?),
-            None => None,
-        };
-        Ok((fit, realized))
-    }).map_err(fit_err)?;
+    let (fit, realized) = py
+        .allow_threads(|| -> Result<_, String> {
+            let fit = fit::fit(&data, &options).map_err(|e| crate::errors::chain(&e))?;
+            let realized = match &realize {
+                Some((m, d)) => {
+                    Some(fit::realize_fit(&fit, *m, d).map_err(|e| crate::errors::chain(&e))?)
+                }
+                None => None,
+            };
+            Ok((fit, realized))
+        })
+        .map_err(fit_err)?;
     Ok(FitResult { fit, realized })
 }
 

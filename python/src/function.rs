@@ -52,7 +52,9 @@ pub fn parse(py: Python<'_>, text: &str, origin: &str) -> PyResult<Rf> {
         let (line, column) = line_col(text, e.span.start);
         let rendered = snippet(&format!("error: {msg}"), "here", e.span, origin, text);
         if let EvalErrorKind::TooLarge(_) = &e.kind {
-            return PyErr::new::<LimitExceeded, _>(format!("{msg} (the limit bounds time and memory)"));
+            return PyErr::new::<LimitExceeded, _>(format!(
+                "{msg} (the limit bounds time and memory)"
+            ));
         }
         errors::parse_error(py, msg, line, column, e.hint(), None, rendered)
     })
@@ -148,8 +150,14 @@ impl Function {
     /// From exact coefficient strings (`"3"`, `"2/3"`, `"0.75"`), descending powers.
     #[staticmethod]
     fn from_strings(num: Vec<String>, den: Vec<String>) -> PyResult<Function> {
-        let n = num.iter().map(|t| coefficient(t)).collect::<PyResult<_>>()?;
-        let d = den.iter().map(|t| coefficient(t)).collect::<PyResult<_>>()?;
+        let n = num
+            .iter()
+            .map(|t| coefficient(t))
+            .collect::<PyResult<_>>()?;
+        let d = den
+            .iter()
+            .map(|t| coefficient(t))
+            .collect::<PyResult<_>>()?;
         Ok(Function {
             f: from_parts(n, d)?,
         })
@@ -175,12 +183,22 @@ impl Function {
 
     /// The numerator's coefficients, descending, rounded to `f64`.
     fn num_f64(&self) -> Vec<f64> {
-        self.f.num().descending().iter().map(rational_to_f64).collect()
+        self.f
+            .num()
+            .descending()
+            .iter()
+            .map(rational_to_f64)
+            .collect()
     }
 
     /// The denominator's coefficients, descending, rounded to `f64`.
     fn den_f64(&self) -> Vec<f64> {
-        self.f.den().descending().iter().map(rational_to_f64).collect()
+        self.f
+            .den()
+            .descending()
+            .iter()
+            .map(rational_to_f64)
+            .collect()
     }
 
     /// `F(jw)`; a pole on the axis is an error.

@@ -70,17 +70,32 @@ pub fn check_text(py: Python<'_>, file: &str, source: &str) -> String {
 /// diagnostic (`diagnostics`, the dicts of `check`) and the first one's location.
 #[pyfunction]
 #[pyo3(signature = (file, source, dir = None))]
-pub fn load_text(py: Python<'_>, file: &str, source: &str, dir: Option<PathBuf>) -> PyResult<Model> {
+pub fn load_text(
+    py: Python<'_>,
+    file: &str,
+    source: &str,
+    dir: Option<PathBuf>,
+) -> PyResult<Model> {
     let loaded = py.allow_threads(|| model::load(file, source));
     match loaded {
         Ok(loaded) => Ok(Model { loaded, dir }),
-        Err(cauer::model::ModelError::Invalid { rendered, errors: n, .. }) => {
+        Err(cauer::model::ModelError::Invalid {
+            rendered,
+            errors: n,
+            ..
+        }) => {
             let report = model::check(file, source);
             let first = report.diagnostics.iter().find(|d| d.is_error());
             let diags = serde_json::to_string(&report.diagnostics).unwrap_or_default();
             let diags = errors::json_to_py(py, &diags)?;
             let (line, column, hint, code, message) = match first {
-                Some(d) => (d.line, d.column, d.hint.clone(), Some(d.code.clone()), d.message.clone()),
+                Some(d) => (
+                    d.line,
+                    d.column,
+                    d.hint.clone(),
+                    Some(d.code.clone()),
+                    d.message.clone(),
+                ),
                 None => (1, 1, None, None, "the model has errors".to_string()),
             };
             let err = errors::parse_error(
@@ -128,9 +143,10 @@ impl Model {
         form: &str,
         at: Option<f64>,
     ) -> PyResult<String> {
-        let form: cauer::twoport::Form = form
-            .parse()
-            .map_err(|e: cauer::twoport::TwoPortError| PyErr::new::<CauerError, _>(e.to_string()))?;
+        let form: cauer::twoport::Form =
+            form.parse().map_err(|e: cauer::twoport::TwoPortError| {
+                PyErr::new::<CauerError, _>(e.to_string())
+            })?;
         let target = match (chain, graph) {
             (Some(c), None) => Some(model::derive::Target::Chain(c)),
             (None, Some(g)) => Some(model::derive::Target::Graph(g)),
@@ -138,7 +154,9 @@ impl Model {
             _ => return Err(PyErr::new::<CauerError, _>("give chain or graph, not both")),
         };
         if at.is_some_and(|w| !w.is_finite()) {
-            return Err(PyErr::new::<CauerError, _>("at: the frequency must be finite"));
+            return Err(PyErr::new::<CauerError, _>(
+                "at: the frequency must be finite",
+            ));
         }
         let report = model::derive::tmatrix(
             &self.loaded.model,
@@ -156,9 +174,8 @@ impl Model {
     #[pyo3(signature = (figures = false))]
     fn run(&self, py: Python<'_>, figures: bool) -> Report {
         let data = Directory(self.dir.clone());
-        let report = py.allow_threads(|| {
-            model::run_with(&self.loaded, &RunOptions { figures }, &data)
-        });
+        let report =
+            py.allow_threads(|| model::run_with(&self.loaded, &RunOptions { figures }, &data));
         Report { report }
     }
 }
@@ -216,7 +233,10 @@ impl Report {
 
     /// The names of the networks, in order.
     fn network_names(&self) -> Vec<String> {
-        self.report.realizations().map(|r| r.result.clone()).collect()
+        self.report
+            .realizations()
+            .map(|r| r.result.clone())
+            .collect()
     }
 
     /// The result name of each step that binds one (`synthesize`, `reduce`, `realize`, `fit`):

@@ -156,7 +156,10 @@ pub fn realize_error(py: Python<'_>, z: &Rf, e: RealizeInError) -> PyErr {
         let r = cauer::passivity::is_positive_real(z);
         if !r.positive_real {
             let reasons: Vec<String> = r.reasons.iter().map(|r| r.to_string()).collect();
-            let text = format!("{message} (the function is not positive real: {})", reasons.join("; "));
+            let text = format!(
+                "{message} (the function is not positive real: {})",
+                reasons.join("; ")
+            );
             let reasons = reasons.into_pyobject(py).map(|o| o.into_any().unbind());
             return match reasons {
                 Ok(o) => errors::with_attrs::<NotPositiveReal>(py, text, &[("reasons", o)]),

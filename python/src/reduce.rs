@@ -168,9 +168,9 @@ fn reduction_err(e: ReductionError) -> PyErr {
     let text = match e {
         ReductionError::Unstable { .. }
         | ReductionError::MarginallyStable { .. }
-        | ReductionError::NotStable { .. } => format!(
-            "{e}; hint: stable_part=True reduces the stable part and keeps the rest"
-        ),
+        | ReductionError::NotStable { .. } => {
+            format!("{e}; hint: stable_part=True reduces the stable part and keeps the rest")
+        }
         e => crate::errors::chain(&e),
     };
     PyErr::new::<PyReductionError, _>(text)

@@ -94,9 +94,14 @@ def test_tmatrix_equals_cli(cli, in_root):
         assert t.to_dict() == cli("tmatrix", "examples/submarine_actuator.bg",
                                   "--chain", "plant_chain", "--form", form)
     assert t._repr_latex_().startswith("$$")
-    t = m.tmatrix(chain="plant_chain", at=1.0)
-    assert t.to_dict() == cli("tmatrix", "examples/submarine_actuator.bg",
-                              "--chain", "plant_chain", "--at", "1")
+    # The chain holds the unknown Ya: it has no value at a frequency (the CLI refuses it too).
+    with pytest.raises(cauer.ModelError) as e:
+        m.tmatrix(chain="plant_chain", at=1.0)
+    assert "Ya" in str(e.value)
+    ladder = cauer.Model.from_text("cauer 1\nchain c {\n  series 2*s\n  shunt 1/(3*s)\n}\n")
+    t = ladder.tmatrix(at=1.0)
+    assert t.to_dict()["at"]["w"] == 1.0
+    assert t.functions()[0][0] == cauer.RationalFunction("5/3")
     with pytest.raises(cauer.ModelError):
         m.tmatrix(chain="nope")
 
