@@ -19,7 +19,8 @@ fi
 if [ -n "${CAUER_PY_PROFILE:-}" ]; then
   export MATURIN_PEP517_ARGS="--profile ${CAUER_PY_PROFILE}"
 fi
-"$VENV/bin/python" -m pip install --quiet ./python pytest hypothesis "dask[distributed]"
+"$VENV/bin/python" -m pip install --quiet ./python pytest hypothesis "dask[distributed]" \
+  nbclient nbformat ipykernel
 # Run from outside the source tree so that `import cauer` is the installed package.
 cd python/tests
 "../../$VENV/bin/python" -m pytest -q -p no:cacheprovider .
