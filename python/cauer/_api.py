@@ -129,7 +129,8 @@ def reduce(a, b=None, c=None, d=None, *, order=None, tol=None, gap=None, method=
            stable_part=False, measure=True):
     """Balanced truncation (``method``: ``balanced``, ``match_dc``, ``pr_balanced``).
 
-    ``reduce(A, B, C, D, ...)`` on arrays (MIMO; float64 arrays are read in place, once), or
+    ``reduce(A, B, C, D, ...)`` on arrays (MIMO; each float64 array is read once into the
+    library's matrix, with no other copy), or
     ``reduce(G, ...)`` on a transfer function (anything :class:`RationalFunction` accepts) or
     an object with ``A, B, C, D`` (a python-control ``StateSpace``). The order is ``order``,
     or the smallest whose bound is at most ``tol``, or the first gap of ratio ``gap``, or by

@@ -136,3 +136,13 @@ def test_limits_are_errors_not_hangs():
         RF("s^100000")
     with pytest.raises(cauer.LimitExceeded):
         RF([1] * 5000, [1])
+
+
+def test_exceptions_are_cauer_errors_and_pickle():
+    with pytest.raises(cauer.ParseError) as e:
+        RF("s +* 1")
+    assert isinstance(e.value, cauer.CauerError) and isinstance(e.value, ValueError)
+    assert type(e.value).__module__ == "cauer"
+    again = pickle.loads(pickle.dumps(e.value))
+    assert type(again) is cauer.ParseError and again.column == e.value.column
+    assert str(again) == str(e.value)
