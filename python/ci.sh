@@ -13,6 +13,7 @@ VENV="${CAUER_VENV:-python/.venv-ci}"
 if [ ! -x "$VENV/bin/python" ]; then
   "$PYTHON" -m venv "$VENV"
 fi
+VENV="$(cd "$VENV" && pwd)"
 "$VENV/bin/python" -m pip install --quiet --upgrade pip
 # `CAUER_PY_PROFILE=dev` builds the extension with the dev profile (`.ci/run` does: it reuses the
 # dependencies `cargo test` compiled instead of building them again in release mode).
@@ -20,7 +21,7 @@ if [ -n "${CAUER_PY_PROFILE:-}" ]; then
   export MATURIN_PEP517_ARGS="--profile ${CAUER_PY_PROFILE}"
 fi
 "$VENV/bin/python" -m pip install --quiet ./python pytest hypothesis "dask[distributed]" \
-  nbclient nbformat ipykernel
+  nbclient nbformat ipykernel sympy
 # Run from outside the source tree so that `import cauer` is the installed package.
 cd python/tests
-"../../$VENV/bin/python" -m pytest -q -p no:cacheprovider .
+"$VENV/bin/python" -m pytest -q -p no:cacheprovider .
