@@ -126,7 +126,7 @@ def _array(x, name):
 
 
 def reduce(a, b=None, c=None, d=None, *, order=None, tol=None, gap=None, method="balanced",
-           stable_part=False, measure=True):
+           stable_part=False, measure=True, dense=False, adi_tol=1e-12):
     """Balanced truncation (``method``: ``balanced``, ``match_dc``, ``pr_balanced``).
 
     ``reduce(A, B, C, D, ...)`` on arrays (MIMO; each float64 array is read once into the
@@ -136,6 +136,10 @@ def reduce(a, b=None, c=None, d=None, *, order=None, tol=None, gap=None, method=
     or the smallest whose bound is at most ``tol``, or the first gap of ratio ``gap``, or by
     default the largest gap. ``measure=False`` skips the measured error and the passivity
     verdict (the work SLICOT's AB09AD does, no more).
+
+    A scipy sparse ``A`` takes the low-rank route (ADI to the relative Lyapunov residual
+    ``adi_tol``, balanced truncation, no measured error: ``route: "sparse-lradi"``, as
+    ``cauer reduce --ss`` with a sparse ``A``); ``dense=True`` densifies it instead.
     """
     if b is None and c is None and d is None:
         if all(hasattr(a, k) for k in ("A", "B", "C", "D")) and not isinstance(a, str):
@@ -146,6 +150,22 @@ def reduce(a, b=None, c=None, d=None, *, order=None, tol=None, gap=None, method=
             )
     if b is None or c is None:
         raise CauerError("reduce(A, B, C, D): give B and C (D defaults to zero)")
+    if hasattr(a, "tocoo") and not dense:
+        if method != "balanced" or stable_part:
+            raise CauerError(
+                "a sparse A is reduced by balanced truncation only; give dense=True for the "
+                "other methods"
+            )
+        coo = a.tocoo()
+        if coo.shape[0] != coo.shape[1]:
+            raise CauerError(f"A must be square, got shape {coo.shape}")
+        B, C = _array(b, "B"), _array(c, "C")
+        D = _array(d, "D") if d is not None else __import__("numpy").zeros((C.shape[0], B.shape[1]))
+        text = _cauer.reduce_sparse_json(
+            coo.shape[0], coo.row.tolist(), coo.col.tolist(), coo.data.astype(float).tolist(),
+            B, C, D, order, tol, gap, float(adi_tol), bool(measure),
+        )
+        return Reduction(None, {"json": text})
     A, B, C = _array(a, "A"), _array(b, "B"), _array(c, "C")
     if d is None:
         import numpy as np

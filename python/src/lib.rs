@@ -40,6 +40,7 @@ fn _cauer(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_function(wrap_pyfunction!(network::realize, m)?)?;
     m.add_function(wrap_pyfunction!(reduce::reduce_ss, m)?)?;
     m.add_function(wrap_pyfunction!(reduce::reduce_tf, m)?)?;
+    m.add_function(wrap_pyfunction!(reduce::reduce_sparse_json, m)?)?;
     m.add_function(wrap_pyfunction!(fit::fit_data, m)?)?;
     m.add_function(wrap_pyfunction!(fit::fit_text, m)?)?;
     m.add_function(wrap_pyfunction!(model::check_text, m)?)?;

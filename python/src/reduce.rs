@@ -248,3 +248,63 @@ pub fn reduce_tf(
         route: None,
     })
 }
+
+/// Reduces `(A, B, C, D)` with a sparse `A` given as COO triplets (`rows`, `cols`, `values`,
+/// zero-based, duplicates summed) of order `n` by low-rank ADI and balanced truncation (the
+/// route of `cauer reduce --ss` with a sparse `A`); returns that command's JSON document.
+#[pyfunction]
+#[pyo3(signature = (n, rows, cols, values, b, c, d, order = None, tol = None, gap = None, adi_tol = 1e-12, measure = true))]
+#[allow(clippy::too_many_arguments)]
+pub fn reduce_sparse_json(
+    py: Python<'_>,
+    n: usize,
+    rows: Vec<usize>,
+    cols: Vec<usize>,
+    values: Vec<f64>,
+    b: PyReadonlyArray2<'_, f64>,
+    c: PyReadonlyArray2<'_, f64>,
+    d: PyReadonlyArray2<'_, f64>,
+    order: Option<usize>,
+    tol: Option<f64>,
+    gap: Option<f64>,
+    adi_tol: f64,
+    measure: bool,
+) -> PyResult<String> {
+    use cauer::reduction::lradi::{reduce_sparse, AdiOptions};
+    use cauer::reduction::sparse::{SparseMatrix, SparseStateSpace};
+    if rows.len() != values.len() || cols.len() != values.len() {
+        return Err(PyErr::new::<CauerError, _>(
+            "rows, cols and values must have one length",
+        ));
+    }
+    if !(adi_tol.is_finite() && adi_tol > 0.0) {
+        return Err(PyErr::new::<CauerError, _>(format!(
+            "adi_tol must be a positive number, got {adi_tol}"
+        )));
+    }
+    let opts = options(order, tol, gap, "balanced", false)?;
+    let triplets = rows
+        .into_iter()
+        .zip(cols)
+        .zip(values)
+        .map(|((i, j), v)| (i, j, v))
+        .collect();
+    let a = SparseMatrix::from_triplets(n, triplets).map_err(reduction_err)?;
+    let sys = SparseStateSpace::new(&a, mat("B", &b)?, mat("C", &c)?, mat("D", &d)?)
+        .map_err(reduction_err)?;
+    let adi = AdiOptions {
+        tol: adi_tol,
+        ..AdiOptions::default()
+    };
+    let measure = MeasureOptions {
+        hinf_error: measure,
+        passivity: measure,
+    };
+    let report = py
+        .allow_threads(|| reduce_sparse(&sys, opts.order, &adi, &measure))
+        .map_err(reduction_err)?;
+    let mut v =
+        serde_json::to_value(&report).map_err(|e| PyErr::new::<CauerError, _>(e.to_string()))?;
+    v["route"] = json!("sparse-lradi");
+    Ok(v.to_string())
+}

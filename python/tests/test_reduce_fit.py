@@ -118,3 +118,25 @@ def test_fit_errors():
         cauer.fit([1, 2, 3], [1, 2])
     with pytest.raises(cauer.FitError):
         cauer.fit([3.0, 2.0, 1.0], [1.0, 1.0, 1.0], order=1)
+
+
+def test_sparse_route_equals_cli(cli, tmp_path):
+    sparse = pytest.importorskip("scipy.sparse")
+    n = 60
+    main = -np.linspace(1.0, 30.0, n)
+    a = sparse.diags([main, np.full(n - 1, 0.3), np.full(n - 1, -0.3)], [0, 1, -1], format="csr")
+    rng = np.random.default_rng(5)
+    b, c, d = rng.standard_normal((n, 1)), rng.standard_normal((1, n)), np.zeros((1, 1))
+    r = cauer.reduce(a, b, c, d, order=6)
+    assert r.to_dict()["route"] == "sparse-lradi" and r.A.shape == (6, 6)
+    coo = a.tocoo()
+    f = tmp_path / "sparse.json"
+    f.write_text(json.dumps({
+        "A": {"n": n, "triplets": [[int(i), int(j), float(v)] for i, j, v in zip(coo.row, coo.col, coo.data)]},
+        "B": b.tolist(), "C": c.tolist(), "D": d.tolist(),
+    }))
+    assert r.to_dict() == cli("reduce", "--ss", str(f), "--order", "6")
+    dense = cauer.reduce(a, b, c, d, order=6, dense=True)
+    assert np.allclose(dense.hsv[:6], r.hsv[:6], rtol=1e-6)
+    q = pickle.loads(pickle.dumps(r))
+    assert np.array_equal(q.A, r.A)
