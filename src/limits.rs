@@ -17,6 +17,8 @@
 //! | [`MAX_DECIMAL_EXPONENT`] | the exponent `e` of a literal `1.5e-7` | `number::parse_decimal` |
 //! | [`MAX_SUGGESTION_WORK`] | the characters compared by the "did you mean" searches of one check, made only for the diagnostics shown (the others, and those past the budget, get the plain hint) | `lang::check` |
 //! | [`MAX_REALIZATION_DEGREE`] | the degree of a function given to a realization method | `domain::realize_in` |
+//! | [`MAX_LADDER_ORDER`] | the order of a transfer function realized as a doubly terminated ladder | `realization::darlington` |
+//! | [`MAX_ZERO_ORDERINGS`] | orderings of the finite transmission zeros tried by the ladder extraction | `realization::darlington` |
 //! | [`MAX_TWOPORT_DEGREE`] | the degree of a chain's entries, predicted from its sections before the product | `cauer twoport`, `bondgraph::chain_transmission` |
 //! | [`MAX_FIT_SAMPLES`] | frequency samples of a data file for `fit` | `fit::data` |
 //! | [`MAX_DIAGNOSTICS_SHOWN`] | diagnostics reported for one source, as text or `--json` (the rest are counted: `... and N more`, `"omitted": N`) | `model::check`, `model::render_diagnostics` |
@@ -96,6 +98,14 @@ pub const MAX_SUGGESTION_WORK: usize = 4_000_000;
 /// method; the methods run exact arithmetic on continued fractions and Brune cycles whose cost
 /// grows steeply with it.
 pub const MAX_REALIZATION_DEGREE: usize = 20;
+
+/// The largest order (denominator degree) of a transfer function realized as a doubly
+/// terminated ladder: the spectral factor and the exact extraction grow with it.
+pub const MAX_LADDER_ORDER: usize = 40;
+
+/// The most orderings of the finite transmission zeros that the ladder extraction tries before
+/// it gives up (zero shifting fails for some orders with a negative element).
+pub const MAX_ZERO_ORDERINGS: usize = 720;
 
 /// The largest degree of an entry of a chain of two-port sections, predicted from the sections
 /// (the sum of their degrees) before the product is formed. The exact cascade normalizes every

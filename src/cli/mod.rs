@@ -16,6 +16,7 @@ mod fit;
 mod fmt;
 mod memory;
 mod passivity;
+mod ladder;
 mod realize;
 mod reduce;
 mod run;

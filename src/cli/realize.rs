@@ -108,6 +108,9 @@ pub struct RealizeArgs {
     /// Print one JSON document (the same as `--format json`).
     #[arg(long)]
     pub json: bool,
+    /// The two-port options (`--two-port`, `--source`, `--load`, `--prototype`, ...).
+    #[command(flatten)]
+    pub two_port: super::ladder::TwoPortArgs,
 }
 
 fn coefficients(text: &str, what: &str) -> anyhow::Result<Poly<Rational>> {
@@ -121,7 +124,7 @@ fn coefficients(text: &str, what: &str) -> anyhow::Result<Poly<Rational>> {
     Ok(Poly::from_descending(c))
 }
 
-/// The impedance from the arguments.
+/// The impedance (or, with `--two-port`, the transfer) from the arguments.
 pub fn function_of(args: &RealizeArgs) -> anyhow::Result<RationalFunction<Rational>> {
     match (&args.expr, &args.num, &args.den) {
         (Some(e), None, None) => function_from_text(e, "<EXPR>"),
@@ -202,6 +205,9 @@ impl From<FormatArg> for emit::Format {
 
 /// Runs `cauer realize`.
 pub fn run(args: &RealizeArgs) -> anyhow::Result<()> {
+    if args.two_port.two_port || args.two_port.prototype.is_some() {
+        return super::ladder::run(args);
+    }
     let z = function_of(args)?;
     let domain = domain_of(args)?;
     let format = if args.json {

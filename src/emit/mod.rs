@@ -19,6 +19,7 @@ pub mod bg;
 pub mod bond_graph;
 pub mod dot;
 pub mod json;
+pub mod ladder;
 pub mod png;
 pub mod spice;
 pub mod svg;

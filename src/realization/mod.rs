@@ -55,6 +55,7 @@ pub mod auto;
 pub mod bott_duffin;
 pub mod brune;
 pub mod cauer;
+pub mod darlington;
 pub mod foster;
 pub mod gewertz;
 pub mod ladder;
