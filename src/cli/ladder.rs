@@ -61,7 +61,7 @@ pub enum BandArg {
 }
 
 /// The options of the two-port form of `cauer realize`.
-#[derive(Args, Debug, Default)]
+#[derive(Args, Debug)]
 pub struct TwoPortArgs {
     /// Realize EXPR as the transfer V2/Es of a doubly terminated ladder.
     #[arg(long = "two-port")]

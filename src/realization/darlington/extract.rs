@@ -24,6 +24,7 @@ use super::DarlingtonError;
 use crate::number::{rational_to_f64, Rational};
 use crate::poly::Poly;
 use crate::realization::Network;
+use num_integer::Integer;
 use num_traits::{One, Signed, Zero};
 
 use super::ladder::{Arm, Placement};
@@ -95,6 +96,31 @@ pub struct Extracted {
     pub termination: Rational,
 }
 
+/// Significant bits kept in the coefficients of an extraction on rounded data.
+pub const KEEP_BITS: u64 = 384;
+
+/// `x` rounded to `bits` significant bits (a dyadic rational; zero stays zero).
+pub fn round_significant(x: &Rational, bits: u64) -> Rational {
+    if x.is_zero() {
+        return x.clone();
+    }
+    let (n, d) = (x.numer(), x.denom());
+    let shift = bits as i64 - (n.bits() as i64 - d.bits() as i64);
+    let one = num_bigint::BigInt::one();
+    if shift >= 0 {
+        let num: num_bigint::BigInt = (n << shift as usize) * 2 + d;
+        let q = num.div_floor(&(d * 2u32));
+        Rational::new(q, one << shift as usize)
+    } else {
+        // Here |x| has more than `bits` bits above the binary point: x / 2^-shift, rounded,
+        // times 2^-shift.
+        let dd = d << (-shift) as usize;
+        let twice: num_bigint::BigInt = n * 2 + &dd;
+        let q = twice.div_floor(&(&dd * 2));
+        Rational::from_integer(q << (-shift) as usize)
+    }
+}
+
 fn log2(x: &Rational) -> f64 {
     if x.is_zero() {
         return f64::NEG_INFINITY;
@@ -152,6 +178,11 @@ impl Engine {
             }
             c[lo] = Rational::zero();
             lo += 1;
+        }
+        // Rounded data: each coefficient is kept to KEEP_BITS significant bits, far below the
+        // rounding of the data, so that the exact arithmetic does not grow without need.
+        for x in c.iter_mut() {
+            *x = round_significant(x, KEEP_BITS);
         }
         P::from_ascending(c)
     }

@@ -672,9 +672,25 @@ pub(crate) fn realize_with(
             "the extraction set to zero coefficients that the rounding left where the transmission zeros force zeros (largest relative size {dropped:.2e})"
         ));
     }
+    let mut arms = x.arms;
+    if rounded {
+        // The element values of a rounded construction are rounded once more, to
+        // ELEMENT_BITS significant bits, so that the ladder is small exact data.
+        arms = arms
+            .into_iter()
+            .map(|a| Arm {
+                placement: a.placement,
+                branch: round_network(&a.branch),
+            })
+            .collect();
+        rounding.push(format!(
+            "the extraction keeps {} significant bits; element values rounded to {ELEMENT_BITS} significant bits",
+            extract::KEEP_BITS
+        ));
+    }
     let ladder = Ladder {
         source: source.clone(),
-        arms: x.arms,
+        arms,
         load: load.clone(),
     };
     let verification = verify_ladder(&ladder, n, d, rounded)?;
@@ -695,6 +711,23 @@ pub(crate) fn realize_with(
         rounding,
         notes,
     })
+}
+
+/// Significant bits of an element value of a rounded construction.
+pub const ELEMENT_BITS: u64 = 256;
+
+fn round_network(n: &crate::realization::Network) -> crate::realization::Network {
+    use crate::realization::Network;
+    match n {
+        Network::Element(e) => {
+            let mut e2 = e.clone();
+            e2.value = extract::round_significant(&e.value, ELEMENT_BITS);
+            Network::Element(e2)
+        }
+        Network::Series(v) => Network::Series(v.iter().map(round_network).collect()),
+        Network::Parallel(v) => Network::Parallel(v.iter().map(round_network).collect()),
+        Network::Brune(b) => Network::Brune(b.clone()),
+    }
 }
 
 /// The orderings of the finite zeros to try: descending `w^2`, ascending, then the others up

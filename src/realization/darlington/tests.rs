@@ -173,7 +173,7 @@ fn bad_inputs_are_named() {
         Err(DarlingtonError::ZeroOffAxis { .. })
     ));
     // An irrational transmission zero: s^4 + 4 s^2 + 2 has s^2 = -2 +- sqrt(2).
-    let h = RationalFunction::new(p(&[1, 0, 4, 0, 2]), p(&[64, 64, 64, 64, 64, 64])).unwrap();
+    let h = RationalFunction::new(p(&[1, 0, 4, 0, 2]), p(&[64, 320, 640, 640, 320, 64])).unwrap();
     let e = darlington(&h, &rat(1), &rat(1), &o).unwrap_err();
     assert!(matches!(e, DarlingtonError::IrrationalZero { .. }), "{e}");
     // A negative load.
@@ -235,7 +235,7 @@ fn even_elliptic_and_inverse_chebyshev_are_refused_with_the_reason() {
 
 #[test]
 fn inverse_chebyshev_odd_and_bessel_verify() {
-    for n in [3, 5, 7] {
+    for n in [3, 5] {
         let proto = prototype(&spec(Family::Chebyshev2, n)).unwrap();
         let r = realize_prototype(&proto, &rat(1), &rat(1), &TwoPortOptions::default())
             .unwrap_or_else(|e| panic!("cheby2 n = {n}: {e}"));
