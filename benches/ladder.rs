@@ -6,7 +6,9 @@
 //! - `butterworth_order_20`: the Butterworth ladder of order 20 between 1 and 2 ohm.
 
 use cauer::number::rat;
-use cauer::realization::darlington::prototype::{prototype, realize_prototype, Family, PrototypeSpec};
+use cauer::realization::darlington::prototype::{
+    prototype, realize_prototype, Family, PrototypeSpec,
+};
 use cauer::realization::darlington::TwoPortOptions;
 use criterion::{criterion_group, criterion_main, Criterion};
 
@@ -18,15 +20,17 @@ fn ladder(family: Family, order: usize, load: i64) {
         stop_db: 40.0,
     };
     let p = prototype(&spec).expect("a valid prototype");
-    let r = realize_prototype(&p, &rat(1), &rat(load), &TwoPortOptions::default())
-        .expect("a ladder");
+    let r =
+        realize_prototype(&p, &rat(1), &rat(load), &TwoPortOptions::default()).expect("a ladder");
     assert!(r.verification.input_impedance_positive_real);
 }
 
 fn benches(c: &mut Criterion) {
     let mut g = c.benchmark_group("ladder");
     g.sample_size(10);
-    g.bench_function("elliptic_order_11", |b| b.iter(|| ladder(Family::Elliptic, 11, 1)));
+    g.bench_function("elliptic_order_11", |b| {
+        b.iter(|| ladder(Family::Elliptic, 11, 1))
+    });
     g.bench_function("butterworth_order_20", |b| {
         b.iter(|| ladder(Family::Butterworth, 20, 2))
     });

@@ -161,16 +161,26 @@ pub fn run(args: &RealizeArgs) -> anyhow::Result<()> {
                     let bandwidth = value(&t.bandwidth, "bandwidth")?;
                     let w0_squared = &w0 * &w0;
                     if b == BandArg::Bandpass {
-                        Band::Bandpass { w0_squared, bandwidth }
+                        Band::Bandpass {
+                            w0_squared,
+                            bandwidth,
+                        }
                     } else {
-                        Band::Bandstop { w0_squared, bandwidth }
+                        Band::Bandstop {
+                            w0_squared,
+                            bandwidth,
+                        }
                     }
                 }
             };
             design_ladder(&spec, &band, &source, &load, &options)?
         }
     };
-    let format = if args.json { FormatArg::Json } else { args.format };
+    let format = if args.json {
+        FormatArg::Json
+    } else {
+        args.format
+    };
     let out = match format {
         FormatArg::Text => emit::text(&result, &domain),
         FormatArg::Json => emit::json(&result, &domain),

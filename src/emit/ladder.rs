@@ -74,7 +74,12 @@ pub struct LadderDocument {
     pub notes: Vec<String>,
 }
 
-fn reading(kind: ElementKind, value: &Rational, alone_shunt: bool, domain: &Domain) -> (&'static str, f64, &'static str) {
+fn reading(
+    kind: ElementKind,
+    value: &Rational,
+    alone_shunt: bool,
+    domain: &Domain,
+) -> (&'static str, f64, &'static str) {
     let v = rational_to_f64(value);
     let rotational = matches!(domain, Domain::Rotational);
     match domain {
@@ -129,7 +134,8 @@ pub fn parts(r: &TwoPortRealization, domain: &Domain) -> Vec<LadderPart> {
 
 /// The JSON document.
 pub fn document(r: &TwoPortRealization, domain: &Domain) -> LadderDocument {
-    let desc = |p: &crate::poly::Poly<Rational>| p.descending().iter().map(format_rational).collect();
+    let desc =
+        |p: &crate::poly::Poly<Rational>| p.descending().iter().map(format_rational).collect();
     LadderDocument {
         domain: domain.name(),
         source: rational_to_f64(&r.ladder.source),
@@ -152,7 +158,8 @@ pub fn document(r: &TwoPortRealization, domain: &Domain) -> LadderDocument {
 
 /// The JSON text.
 pub fn json(r: &TwoPortRealization, domain: &Domain) -> String {
-    serde_json::to_string_pretty(&document(r, domain)).unwrap_or_else(|e| format!("{{\"error\": \"{e}\"}}"))
+    serde_json::to_string_pretty(&document(r, domain))
+        .unwrap_or_else(|e| format!("{{\"error\": \"{e}\"}}"))
 }
 
 /// The text report.
@@ -165,7 +172,10 @@ pub fn text(r: &TwoPortRealization, domain: &Domain) -> String {
         r.transfer.num(),
         r.transfer.den()
     ));
-    let (r1, r2) = (rational_to_f64(&r.ladder.source), rational_to_f64(&r.ladder.load));
+    let (r1, r2) = (
+        rational_to_f64(&r.ladder.source),
+        rational_to_f64(&r.ladder.load),
+    );
     if mech {
         s.push_str(&format!(
             "  source: velocity source behind a damper c = {} (R1 = {})\n",
@@ -173,7 +183,10 @@ pub fn text(r: &TwoPortRealization, domain: &Domain) -> String {
             fmt_value(&r.ladder.source)
         ));
     } else {
-        s.push_str(&format!("  source: Es behind R1 = {}\n", fmt_value(&r.ladder.source)));
+        s.push_str(&format!(
+            "  source: Es behind R1 = {}\n",
+            fmt_value(&r.ladder.source)
+        ));
     }
     let mut arm = 0;
     for p in parts(r, domain) {
@@ -186,8 +199,20 @@ pub fn text(r: &TwoPortRealization, domain: &Domain) -> String {
             p.part,
             crate::number::format_f64(p.part_value, 6),
             p.unit,
-            if p.within == "alone" { String::new() } else { format!(" ({})", p.within) },
-            if mech { format!("  [{} = {}]", p.element, crate::number::format_f64(p.value, 6)) } else { String::new() }
+            if p.within == "alone" {
+                String::new()
+            } else {
+                format!(" ({})", p.within)
+            },
+            if mech {
+                format!(
+                    "  [{} = {}]",
+                    p.element,
+                    crate::number::format_f64(p.value, 6)
+                )
+            } else {
+                String::new()
+            }
         ));
     }
     if mech {

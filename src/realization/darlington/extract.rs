@@ -243,7 +243,7 @@ impl Engine {
         }
         let re = &a0 * &c0 + &a1 * &c1 * u;
         let im = &a1 * &c0 - &a0 * &c1;
-        let scale = re.abs() + (&im * &im * u) .abs();
+        let scale = re.abs() + (&im * &im * u).abs();
         if !self.negligible(&(&im * &im * u), &(&re * &re + scale)) {
             return Err(DarlingtonError::Extraction(format!(
                 "the input immittance is not purely reactive at w^2 = {}, so that frequency is not a transmission zero",
@@ -351,7 +351,13 @@ impl Engine {
                 return Err(DarlingtonError::NegativeElement {
                     step: what,
                     element: if kind == Kind::Z { "L" } else { "C" },
-                    value: rational_to_f64(&(if c.is_positive() { &full - &c } else { c.clone() })),
+                    value: rational_to_f64(
+                        &(if c.is_positive() {
+                            &full - &c
+                        } else {
+                            c.clone()
+                        }),
+                    ),
                 });
             }
             let a1 = &a - &(b.clone() * P::monomial(c.clone(), 1));
@@ -389,7 +395,9 @@ impl Engine {
                 let k = a.coeff(0) / b.coeff(1);
                 let bt = P::from_ascending(b.ascending()[1..].to_vec());
                 let rest = &a - &bt.scale(&k);
-                a = self.trim(&P::from_ascending(rest.ascending().get(1..).unwrap_or(&[]).to_vec()));
+                a = self.trim(&P::from_ascending(
+                    rest.ascending().get(1..).unwrap_or(&[]).to_vec(),
+                ));
                 b = bt;
                 terms.push(Term::Zero(k));
                 zero -= 1;

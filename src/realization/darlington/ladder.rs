@@ -147,12 +147,8 @@ impl Ladder {
                 return None;
             };
             match (arm.placement, e.kind) {
-                (Placement::Series, ElementKind::Inductance) => {
-                    g.push(&e.value * w / &self.source)
-                }
-                (Placement::Shunt, ElementKind::Capacitance) => {
-                    g.push(&e.value * w * &self.source)
-                }
+                (Placement::Series, ElementKind::Inductance) => g.push(&e.value * w / &self.source),
+                (Placement::Shunt, ElementKind::Capacitance) => g.push(&e.value * w * &self.source),
                 _ => return None,
             }
         }
@@ -193,7 +189,9 @@ pub fn scale_network(n: &Network, kl: &Rational, kc: &Rational, kr: &Rational) -
             e2.exactness = e.exactness.scaled(k);
             Network::Element(e2)
         }
-        Network::Series(v) => Network::Series(v.iter().map(|x| scale_network(x, kl, kc, kr)).collect()),
+        Network::Series(v) => {
+            Network::Series(v.iter().map(|x| scale_network(x, kl, kc, kr)).collect())
+        }
         Network::Parallel(v) => {
             Network::Parallel(v.iter().map(|x| scale_network(x, kl, kc, kr)).collect())
         }

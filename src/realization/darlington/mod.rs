@@ -331,7 +331,11 @@ pub fn factor_reflection(q: &P, half: Half) -> Result<ReflectionFactor, Darlingt
     let mut used = None;
     if odd.degree_or_zero() > 0 {
         let h = spectral::half_plane_factor(&odd, half).map_err(DarlingtonError::Spectral)?;
-        rounding.push(format!("reflection zeros off the axis ({} half plane): {}", half.name(), h.rounding()));
+        rounding.push(format!(
+            "reflection zeros off the axis ({} half plane): {}",
+            half.name(),
+            h.rounding()
+        ));
         f = f * h.poly;
         used = Some(half);
     }
@@ -385,7 +389,10 @@ pub fn transmission_zeros(n: &P, d: &P) -> Result<Zeros, DarlingtonError> {
             }
             RealNumber::Rational(x) => {
                 return Err(DarlingtonError::ZeroOffAxis {
-                    zero: format!("at s = +-{}", crate::number::format_f64(rational_to_f64(x).sqrt(), 6)),
+                    zero: format!(
+                        "at s = +-{}",
+                        crate::number::format_f64(rational_to_f64(x).sqrt(), 6)
+                    ),
                 })
             }
             RealNumber::Algebraic(a) => {
@@ -448,8 +455,11 @@ fn check_transfer(h: &RationalFunction<Rational>) -> Result<(), DarlingtonError>
             ),
         });
     }
-    let table = crate::passivity::routh::hurwitz_test(h.den().ascending())
-        .map_err(|e| DarlingtonError::NotHurwitz { reason: e.to_string() })?;
+    let table = crate::passivity::routh::hurwitz_test(h.den().ascending()).map_err(|e| {
+        DarlingtonError::NotHurwitz {
+            reason: e.to_string(),
+        }
+    })?;
     if !table.is_strictly_hurwitz() {
         let worst = h
             .poles()
@@ -499,20 +509,20 @@ fn peak_gain(h: &RationalFunction<Rational>, e: i64) -> (f64, f64) {
 /// Realizes `H = V2 / Es` between a source `R1` and a load `R2` as a doubly terminated ladder
 /// (see the module documentation).
 ///
-/// The Butterworth response of order 2 between equal terminations of one ohm is
-/// `H = 1/2 / (s^2 + sqrt(2) s + 1)`; with the rational `7/5` in place of `sqrt(2)` the
-/// function is still realizable, exactly:
+/// The Butterworth response of order 3 has the rational polynomial `s^3 + 2 s^2 + 2 s + 1`;
+/// between equal terminations of one ohm, `H = 1/2 / (s^3 + 2 s^2 + 2 s + 1)` is the ladder
+/// `C = 1`, `L = 2`, `C = 1`, exactly:
 ///
 /// ```
-/// use cauer::number::{rat, ratio};
+/// use cauer::number::rat;
 /// use cauer::poly::{Poly, RationalFunction};
 /// use cauer::realization::darlington::{darlington, TwoPortOptions};
 ///
-/// let den = Poly::from_descending(vec![rat(2), ratio(14, 5), rat(2)]);
+/// let den = Poly::from_descending(vec![rat(2), rat(4), rat(4), rat(2)]);
 /// let h = RationalFunction::new(Poly::constant(rat(1)), den).unwrap();
 /// let r = darlington(&h, &rat(1), &rat(1), &TwoPortOptions::default()).unwrap();
 /// assert!(r.verification.exact);
-/// assert_eq!(r.ladder.order(), 2);
+/// assert_eq!(r.g_values.unwrap(), vec![rat(1), rat(2), rat(1), rat(1)]);
 /// ```
 pub fn darlington(
     h: &RationalFunction<Rational>,
@@ -543,9 +553,10 @@ pub fn darlington(
     } else {
         qy.leading().is_negative()
             || qy.coeff(0).is_negative()
-            || real_roots(&qy).roots.iter().any(|r| {
-                r.multiplicity % 2 == 1 && r.value.signum() > 0
-            })
+            || real_roots(&qy)
+                .roots
+                .iter()
+                .any(|r| r.multiplicity % 2 == 1 && r.value.signum() > 0)
     };
     if violated {
         let (peak, omega) = peak_gain(h, e);
@@ -598,7 +609,11 @@ pub(crate) fn realize_with(
     let mut terminations: Vec<Rational> = Vec::new();
     let mut last_error: Option<DarlingtonError> = None;
     for sign in [1i8, -1] {
-        let fs = if sign > 0 { f.poly.clone() } else { -f.poly.clone() };
+        let fs = if sign > 0 {
+            f.poly.clone()
+        } else {
+            -f.poly.clone()
+        };
         let mut a = (d.clone() + fs.clone()).scale(source);
         let mut b = d.clone() - fs;
         if reciprocal {
@@ -645,13 +660,11 @@ pub(crate) fn realize_with(
                 loads,
             });
         }
-        return Err(last_error.unwrap_or_else(|| {
-            DarlingtonError::Extraction("no extraction succeeded".into())
-        }));
+        return Err(last_error
+            .unwrap_or_else(|| DarlingtonError::Extraction("no extraction succeeded".into())));
     }
-    let starts_shunt = |x: &extract::Extracted| {
-        x.arms.first().map(|a| a.placement) == Some(Placement::Shunt)
-    };
+    let starts_shunt =
+        |x: &extract::Extracted| x.arms.first().map(|a| a.placement) == Some(Placement::Shunt);
     let pick = match options.first {
         FirstArm::Auto | FirstArm::Shunt => candidates.iter().position(|c| starts_shunt(&c.0)),
         FirstArm::Series => candidates.iter().position(|c| !starts_shunt(&c.0)),
@@ -659,12 +672,14 @@ pub(crate) fn realize_with(
     .unwrap_or(0);
     let (x, dropped, sign) = candidates.swap_remove(pick);
     let mut notes = Vec::new();
-    if options.first != FirstArm::Auto
-        && (options.first == FirstArm::Shunt) != starts_shunt(&x)
-    {
+    if options.first != FirstArm::Auto && (options.first == FirstArm::Shunt) != starts_shunt(&x) {
         notes.push(format!(
             "no ladder of this H starts with a {} arm; this one starts with the other",
-            if options.first == FirstArm::Shunt { "shunt" } else { "series" }
+            if options.first == FirstArm::Shunt {
+                "shunt"
+            } else {
+                "series"
+            }
         ));
     }
     if dropped > 0.0 {

@@ -33,8 +33,8 @@
 //! ladder is verified against it.
 
 use super::{
-    factor_reflection, realize_with, scale_exponent, spectral, transmission_zeros,
-    verify_ladder, DarlingtonError, Half, Ladder, TwoPortOptions, TwoPortRealization,
+    factor_reflection, realize_with, scale_exponent, spectral, transmission_zeros, verify_ladder,
+    DarlingtonError, Half, Ladder, TwoPortOptions, TwoPortRealization,
 };
 use crate::number::{rat, rational_from_f64, rational_to_f64, Rational};
 use crate::poly::{Poly, RationalFunction};
@@ -220,13 +220,19 @@ pub fn prototype(spec: &PrototypeSpec) -> Result<Prototype, DarlingtonError> {
     if needs_ripple && !(spec.ripple_db > 0.0 && spec.ripple_db.is_finite()) {
         return Err(DarlingtonError::Parameter {
             name: "ripple_db",
-            reason: format!("the passband ripple must be positive and finite (it is {}); 0.5 is usual", spec.ripple_db),
+            reason: format!(
+                "the passband ripple must be positive and finite (it is {}); 0.5 is usual",
+                spec.ripple_db
+            ),
         });
     }
     if needs_stop && !(spec.stop_db > 0.0 && spec.stop_db.is_finite()) {
         return Err(DarlingtonError::Parameter {
             name: "stop_db",
-            reason: format!("the stopband attenuation must be positive and finite (it is {}); 40 is usual", spec.stop_db),
+            reason: format!(
+                "the stopband attenuation must be positive and finite (it is {}); 40 is usual",
+                spec.stop_db
+            ),
         });
     }
     if spec.family == Family::Elliptic && spec.stop_db <= spec.ripple_db {
@@ -316,7 +322,10 @@ pub fn prototype(spec: &PrototypeSpec) -> Result<Prototype, DarlingtonError> {
     let e = em.scale(&c);
     let e_exact = c_exact && (e.clone() * e.reflect()) == ee;
     if !e_exact {
-        rounding.push(format!("E, the Hurwitz factor of F F* + P P*: {}", h.rounding()));
+        rounding.push(format!(
+            "E, the Hurwitz factor of F F* + P P*: {}",
+            h.rounding()
+        ));
     }
     Ok(Prototype {
         spec: *spec,
@@ -435,18 +444,34 @@ pub fn transform_ladder(ladder: &Ladder, band: &Band, r1: &Rational) -> Ladder {
             (Band::Lowpass(wc), ElementKind::Capacitance) => Network::c(a / wc),
             (Band::Highpass(wc), ElementKind::Inductance) => Network::c(&one / (a * wc)),
             (Band::Highpass(wc), ElementKind::Capacitance) => Network::l(&one / (a * wc)),
-            (Band::Bandpass { w0_squared: w2, bandwidth: b }, ElementKind::Inductance) => {
-                Network::series(vec![Network::l(a / b), Network::c(b / (a * w2))])
-            }
-            (Band::Bandpass { w0_squared: w2, bandwidth: b }, ElementKind::Capacitance) => {
-                Network::parallel(vec![Network::c(a / b), Network::l(b / (a * w2))])
-            }
-            (Band::Bandstop { w0_squared: w2, bandwidth: b }, ElementKind::Inductance) => {
-                Network::parallel(vec![Network::l(a * b / w2), Network::c(&one / (a * b))])
-            }
-            (Band::Bandstop { w0_squared: w2, bandwidth: b }, ElementKind::Capacitance) => {
-                Network::series(vec![Network::l(&one / (a * b)), Network::c(a * b / w2)])
-            }
+            (
+                Band::Bandpass {
+                    w0_squared: w2,
+                    bandwidth: b,
+                },
+                ElementKind::Inductance,
+            ) => Network::series(vec![Network::l(a / b), Network::c(b / (a * w2))]),
+            (
+                Band::Bandpass {
+                    w0_squared: w2,
+                    bandwidth: b,
+                },
+                ElementKind::Capacitance,
+            ) => Network::parallel(vec![Network::c(a / b), Network::l(b / (a * w2))]),
+            (
+                Band::Bandstop {
+                    w0_squared: w2,
+                    bandwidth: b,
+                },
+                ElementKind::Inductance,
+            ) => Network::parallel(vec![Network::l(a * b / w2), Network::c(&one / (a * b))]),
+            (
+                Band::Bandstop {
+                    w0_squared: w2,
+                    bandwidth: b,
+                },
+                ElementKind::Capacitance,
+            ) => Network::series(vec![Network::l(&one / (a * b)), Network::c(a * b / w2)]),
         }
     };
     let mapped = Ladder {
@@ -486,7 +511,14 @@ pub fn design_ladder(
     };
     match band {
         Band::Lowpass(w) | Band::Highpass(w) => check_pos(w, "wc")?,
-        Band::Bandpass { w0_squared, bandwidth } | Band::Bandstop { w0_squared, bandwidth } => {
+        Band::Bandpass {
+            w0_squared,
+            bandwidth,
+        }
+        | Band::Bandstop {
+            w0_squared,
+            bandwidth,
+        } => {
             check_pos(w0_squared, "w0")?;
             check_pos(bandwidth, "bandwidth")?;
         }

@@ -346,7 +346,10 @@ mod tests {
 
     #[test]
     fn square_roots_exact_and_rounded() {
-        assert_eq!(sqrt_rational(&crate::number::ratio(9, 4)), (crate::number::ratio(3, 2), true));
+        assert_eq!(
+            sqrt_rational(&crate::number::ratio(9, 4)),
+            (crate::number::ratio(3, 2), true)
+        );
         let (r, exact) = sqrt_rational(&rat(2));
         assert!(!exact);
         let err = &r * &r - rat(2);

@@ -52,7 +52,13 @@ fn check_g(family: Family, n: usize, r: &Rational) {
         .unwrap_or_else(|e| panic!("{family:?} n = {n} r = {r}: {e}"));
     assert!(real.verification.coefficient_error <= TWO_PORT_TOLERANCE);
     assert!(real.verification.input_impedance_positive_real);
-    let g: Vec<f64> = real.g_values.as_ref().unwrap().iter().map(rational_to_f64).collect();
+    let g: Vec<f64> = real
+        .g_values
+        .as_ref()
+        .unwrap()
+        .iter()
+        .map(rational_to_f64)
+        .collect();
     let rf = rational_to_f64(r);
     let k = 4.0 * rf / ((1.0 + rf) * (1.0 + rf));
     let eps = match family {
@@ -68,8 +74,15 @@ fn check_g(family: Family, n: usize, r: &Rational) {
     assert_eq!(g.len(), n + 1);
     // The ladder is read from the source; Takahasi's values from whichever end has the larger
     // resistance ratio may be reversed: compare with both.
-    let fwd = g[..n].iter().zip(&want).all(|(a, b)| ((a - b) / b).abs() < 1e-12);
-    let rev = g[..n].iter().rev().zip(&want).all(|(a, b)| ((a - b) / b).abs() < 1e-12);
+    let fwd = g[..n]
+        .iter()
+        .zip(&want)
+        .all(|(a, b)| ((a - b) / b).abs() < 1e-12);
+    let rev = g[..n]
+        .iter()
+        .rev()
+        .zip(&want)
+        .all(|(a, b)| ((a - b) / b).abs() < 1e-12);
     assert!(fwd || rev, "{family:?} n = {n} r = {r}: {g:?} vs {want:?}");
     assert!((g[n] - rf).abs() < 1e-12 * rf);
 }
@@ -224,10 +237,13 @@ fn elliptic_odd_orders_reproduce_the_design() {
 fn even_elliptic_and_inverse_chebyshev_are_refused_with_the_reason() {
     for family in [Family::Elliptic, Family::Chebyshev2] {
         let proto = prototype(&spec(family, 4)).unwrap();
-        let e = realize_prototype(&proto, &rat(1), &rat(3), &TwoPortOptions::default())
-            .unwrap_err();
+        let e =
+            realize_prototype(&proto, &rat(1), &rat(3), &TwoPortOptions::default()).unwrap_err();
         assert!(
-            matches!(e, DarlingtonError::NotALadder { .. } | DarlingtonError::TerminationMismatch { .. }),
+            matches!(
+                e,
+                DarlingtonError::NotALadder { .. } | DarlingtonError::TerminationMismatch { .. }
+            ),
             "{family:?}: {e}"
         );
     }
@@ -269,8 +285,18 @@ fn band_transformations_verify() {
     ] {
         let r = design_ladder(&s, &band, &rat(50), &rat(50), &TwoPortOptions::default())
             .unwrap_or_else(|e| panic!("{band:?}: {e}"));
-        assert!(r.verification.coefficient_error <= TWO_PORT_TOLERANCE, "{band:?}");
+        assert!(
+            r.verification.coefficient_error <= TWO_PORT_TOLERANCE,
+            "{band:?}"
+        );
     }
-    let e = design_ladder(&spec(Family::Elliptic, 5), &Band::Highpass(rat(10)), &rat(1), &rat(1), &TwoPortOptions::default()).unwrap();
+    let e = design_ladder(
+        &spec(Family::Elliptic, 5),
+        &Band::Highpass(rat(10)),
+        &rat(1),
+        &rat(1),
+        &TwoPortOptions::default(),
+    )
+    .unwrap();
     assert!(e.verification.input_impedance_positive_real);
 }
