@@ -465,7 +465,7 @@ fn check_transfer(h: &RationalFunction<Rational>) -> Result<(), DarlingtonError>
             .poles()
             .into_iter()
             .max_by(|a, b| a.re.total_cmp(&b.re))
-            .map(|p| crate::number::complex_text(p))
+            .map(crate::number::complex_text)
             .unwrap_or_default();
         return Err(DarlingtonError::NotHurwitz {
             reason: format!("a pole at {worst}"),
@@ -763,7 +763,7 @@ fn orderings(u: &[Rational]) -> Vec<Vec<Rational>> {
     let mut i = 0;
     while i < n && out.len() < crate::limits::MAX_ZERO_ORDERINGS {
         if c[i] < i {
-            if i % 2 == 0 {
+            if i.is_multiple_of(2) {
                 p.swap(0, i);
             } else {
                 p.swap(c[i], i);

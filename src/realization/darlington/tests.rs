@@ -65,7 +65,7 @@ fn check_g(family: Family, n: usize, r: &Rational) {
         Family::Butterworth => None,
         _ => Some((10f64.powf(0.05) - 1.0).sqrt()),
     };
-    let kdc = if family == Family::Chebyshev1 && n % 2 == 0 {
+    let kdc = if family == Family::Chebyshev1 && n.is_multiple_of(2) {
         k * (1.0 + eps.unwrap() * eps.unwrap())
     } else {
         k
