@@ -14,6 +14,7 @@ mod draw;
 mod explain;
 mod fit;
 mod fmt;
+mod ladder;
 mod memory;
 mod passivity;
 mod realize;
