@@ -26,6 +26,7 @@
 //! | [`MAX_POLE_MULTIPLICITY`] | the multiplicity of a pole of an exact function to reduce, from its square-free decomposition | `reduction::exact_stability` |
 //! | [`MAX_POSITIVITY_COST`] | the estimated cost (degree × max(degree, coefficient bits)) of an exact positive-real test | `passivity::check_positivity_cost`: `cauer passivity`, `pfe`, the runner's `check ... positive real` |
 //! | [`MAX_PFE_COST`] | the estimated cost (degree × max(degree, coefficient bits)) of a partial-fraction expansion of a denominator with more than one distinct factor | `synthesis::partial_fractions` |
+//! | [`MAX_MINIMAL_SEARCH_COST`] | the cost of `form minimal`'s search: over the sizes searched, the topologies left by the exact tests times the solver's starts times the elements squared | `realization::minimal::minimal` |
 //! | [`MAX_STEP_HORIZON`] | the time span of a step response in seconds (`plot step Z to T`) | the checker, `figures` |
 
 /// The largest multiplicity of a pole of an exact function given to the numerical reduction: an
@@ -49,6 +50,15 @@ pub const MAX_POSITIVITY_COST: usize = 20_000;
 /// (13,000), 6 s at `k = 70` (25,000). One repeated linear factor, such as `1/(s+1)^1000` or
 /// `(s+1)^1000/(s+2)^1000`, is expanded by a Taylor shift and not limited.
 pub const MAX_PFE_COST: usize = 15_000;
+
+/// The largest cost of the search of `form minimal` (`realization::minimal`): summed over the
+/// sizes searched, the number of topologies left by the exact tests times the starting points of
+/// the numerical solver times the number of elements squared (each solver step evaluates the
+/// network about `2 n` times and solves an `n x n` system). A size whose cost would pass the
+/// limit is not searched (the report says the search was cut short; with nothing found before it
+/// the search is refused). One unit is about 3 microseconds in a release build: a biquadratic
+/// over all networks of up to six elements costs about 250,000.
+pub const MAX_MINIMAL_SEARCH_COST: usize = 2_000_000;
 
 /// The largest number of frequency points of a sweep.
 pub const MAX_FREQUENCY_POINTS: usize = 100_000;

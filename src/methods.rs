@@ -128,6 +128,8 @@ pub enum RealizationMethod {
     BottDuffin,
     /// The simplest method that succeeds.
     Auto,
+    /// The fewest-element series-parallel or bridge network (`realization::minimal`).
+    Minimal,
 }
 
 impl RealizationMethod {
@@ -154,6 +156,7 @@ impl Named for RealizationMethod {
         ("brune", RealizationMethod::Brune),
         ("bott_duffin", RealizationMethod::BottDuffin),
         ("auto", RealizationMethod::Auto),
+        ("minimal", RealizationMethod::Minimal),
     ];
     const ALIASES: &'static [(&'static str, Self)] = &[
         ("bott-duffin", RealizationMethod::BottDuffin),

@@ -58,6 +58,7 @@ pub mod cauer;
 pub mod foster;
 pub mod gewertz;
 pub mod ladder;
+pub mod minimal;
 pub mod network;
 
 pub use network::{BruneSection, Element, ElementKind, Exactness, Network, NetworkError};
@@ -264,6 +265,10 @@ pub fn realize(
         Method::Brune => ladder::expand(z, ladder::Strategy::Brune)?,
         Method::BottDuffin => ladder::expand(z, ladder::Strategy::BottDuffin)?,
         Method::Auto => return auto::auto(z, auto::Preference::Fewest),
+        Method::Minimal => {
+            return minimal::minimal_realization(z, &minimal::MinimalOptions::default())
+                .map(|(r, _)| r)
+        }
     };
     if !network.is_passive() {
         // Every step refuses negative values; this guards the invariant.

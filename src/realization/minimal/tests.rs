@@ -1,0 +1,105 @@
+//! Tests of the minimal search on networks built with known values: the search must find a
+//! network with at most as many elements, verified.
+
+use super::*;
+use crate::number::{rat, ratio, Rational};
+use crate::poly::{Poly, RationalFunction};
+use crate::realization::ElementKind::{Capacitance as C, Inductance as L, Resistance as R};
+
+type Rf = RationalFunction<Rational>;
+
+fn leaf(k: crate::realization::ElementKind) -> Topology {
+    Topology::Leaf(k)
+}
+
+/// The impedance of `t` with the values `v`, in lowest terms.
+fn impedance(t: &Topology, v: &[Rational]) -> Rf {
+    let (n, d) = t.pair(v);
+    RationalFunction::new(n, d).unwrap()
+}
+
+fn search(z: &Rf) -> MinimalReport {
+    minimal(z, &MinimalOptions::default()).unwrap()
+}
+
+fn assert_verified(r: &MinimalReport) {
+    for a in &r.alternatives {
+        assert!(
+            a.check.kind == "exact" || a.check.relative_error <= TOLERANCE,
+            "{a:?}"
+        );
+        assert!(a.values.iter().all(|v| v.value > 0.0), "{a:?}");
+    }
+}
+
+#[test]
+fn three_elements_exactly_with_a_proof() {
+    let p = |c: &[i64]| Poly::from_descending(c.iter().map(|&x| rat(x)).collect());
+    let z = RationalFunction::new(p(&[1, 1, 1]), p(&[1, 0, 1])).unwrap();
+    let r = search(&z);
+    assert_eq!(r.best().elements, 3);
+    assert_eq!(r.best().topology, "R1 + (L1 || C1)");
+    assert_eq!(r.best().check.kind, "exact");
+    assert_eq!(r.minimality.status, "proven");
+    assert!(!r.cut_short);
+}
+
+#[test]
+fn a_four_element_series_parallel_network_is_found() {
+    // R1 + (L1 || (R2 + C1)) with R1 = 1, L1 = 2, R2 = 3, C1 = 1/2.
+    let t = Topology::Series(vec![
+        leaf(R),
+        Topology::Parallel(vec![leaf(L), Topology::Series(vec![leaf(R), leaf(C)])]),
+    ]);
+    let z = impedance(&t, &[rat(1), rat(2), rat(3), ratio(1, 2)]);
+    let r = search(&z);
+    assert!(r.best().elements <= 4, "{:?}", r.best());
+    assert_verified(&r);
+    assert!(r.alternatives.iter().any(|a| a.check.kind == "exact"));
+}
+
+#[test]
+fn a_five_element_bridge_is_found() {
+    // A bridge of R, L, C, R, R arms (Chen et al. 2017 consider such five-element bridges).
+    let t = Topology::Bridge(Box::new([leaf(R), leaf(L), leaf(C), leaf(R), leaf(R)]));
+    let z = impedance(&t, &[rat(1), rat(2), ratio(1, 3), rat(2), rat(1)]);
+    let r = search(&z);
+    assert!(r.best().elements <= 5, "{:?}", r.best());
+    assert_verified(&r);
+}
+
+#[test]
+fn not_positive_real_is_refused_with_the_reason() {
+    let p = |c: &[i64]| Poly::from_descending(c.iter().map(|&x| rat(x)).collect());
+    let z = RationalFunction::new(p(&[1, -1]), p(&[1, 1])).unwrap();
+    let e = minimal(&z, &MinimalOptions::default()).unwrap_err();
+    assert!(matches!(e, MinimalError::NotPositiveReal { .. }), "{e}");
+    assert!(e.to_string().contains("not positive real"), "{e}");
+}
+
+#[test]
+fn a_degree_above_the_size_finds_nothing_by_name() {
+    let p = |c: &[i64]| Poly::from_descending(c.iter().map(|&x| rat(x)).collect());
+    // (s + 1)^3 / (s + 2)^3 has degree 3: no network of two elements.
+    let z = RationalFunction::new(p(&[1, 3, 3, 1]), p(&[1, 6, 12, 8])).unwrap();
+    let opts = MinimalOptions {
+        max_elements: 2,
+        ..MinimalOptions::default()
+    };
+    let e = minimal(&z, &opts).unwrap_err();
+    assert!(matches!(e, MinimalError::NothingFound { .. }), "{e}");
+    assert!(e.to_string().contains("canonical form"), "{e}");
+}
+
+#[test]
+fn the_realization_form_returns_a_verified_network() {
+    let t = Topology::Series(vec![
+        leaf(R),
+        Topology::Parallel(vec![leaf(L), Topology::Series(vec![leaf(R), leaf(C)])]),
+    ]);
+    let z = impedance(&t, &[rat(1), rat(2), rat(3), ratio(1, 2)]);
+    let real = crate::realization::realize(&z, crate::realization::Method::Minimal).unwrap();
+    assert!(real.network.element_count() <= 4);
+    let (n, d) = real.network.impedance_pair().unwrap();
+    assert!(crate::realization::coefficient_error(z.num(), z.den(), &n, &d) <= TOLERANCE);
+}
