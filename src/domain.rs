@@ -1019,3 +1019,25 @@ pub fn realize_in(
     check_circuit_range(&circuit)?;
     Ok((realization, circuit))
 }
+
+/// `form minimal` with options ([`crate::realization::minimal`]): the best series-parallel
+/// alternative read in `domain`, with the whole report of the search.
+pub fn realize_minimal_in(
+    z: &crate::poly::RationalFunction<crate::number::Rational>,
+    options: &crate::realization::minimal::MinimalOptions,
+    domain: &Domain,
+) -> Result<
+    (
+        crate::realization::Realization,
+        Circuit,
+        crate::realization::minimal::MinimalReport,
+    ),
+    RealizeInError,
+> {
+    check_realizable_size(z)?;
+    let (realization, report) = crate::realization::minimal::minimal_realization(z, options)
+        .map_err(RealizeInError::Realization)?;
+    let circuit = map(&realization.network, domain).map_err(RealizeInError::Domain)?;
+    check_circuit_range(&circuit)?;
+    Ok((realization, circuit, report))
+}

@@ -108,6 +108,10 @@ pub struct RealizeArgs {
     /// Print one JSON document (the same as `--format json`).
     #[arg(long)]
     pub json: bool,
+    /// With `--form minimal`: what ranks after the number of elements (inerters, reactive,
+    /// springs, dampers, spread).
+    #[arg(long)]
+    pub prefer: Option<String>,
 }
 
 fn coefficients(text: &str, what: &str) -> anyhow::Result<Poly<Rational>> {
@@ -213,7 +217,48 @@ pub fn run(args: &RealizeArgs) -> anyhow::Result<()> {
     if let Some(w) = &parsed.warning {
         eprintln!("warning: {w}");
     }
+    if parsed.value == Method::Minimal {
+        return run_minimal(args, &z, &domain, format);
+    }
+    if args.prefer.is_some() {
+        bail!("--prefer applies to --form minimal only");
+    }
     let out = render(&z, parsed.value, &domain, format, &args.name)?;
     out!("{out}");
+    Ok(())
+}
+
+/// `--form minimal`: the drawn network as in every form, and the search's alternatives (after
+/// the text, or as the `minimal` member of the JSON document).
+fn run_minimal(
+    args: &RealizeArgs,
+    z: &RationalFunction<Rational>,
+    domain: &Domain,
+    format: FormatArg,
+) -> anyhow::Result<()> {
+    use cauer::realization::minimal::{self, MinimalOptions, Prefer};
+    let mut options = MinimalOptions::default();
+    if let Some(p) = &args.prefer {
+        options.prefer = Prefer::parse(p.trim()).map_err(|e| anyhow!("--prefer: {e}"))?;
+    }
+    let (realization, circuit, report) = cauer::domain::realize_minimal_in(z, &options, domain)?;
+    let doc = emit::Document {
+        name: &args.name,
+        function: z,
+        realization: &realization,
+        circuit: &circuit,
+    };
+    let text = emit::render(&doc, format.into())?;
+    match format {
+        FormatArg::Text => out!("{text}\n{}", minimal::report_text(&report)),
+        FormatArg::Json => {
+            let mut v: serde_json::Value = serde_json::from_str(&text)?;
+            if let Some(o) = v.as_object_mut() {
+                o.insert("minimal".into(), serde_json::to_value(&report)?);
+            }
+            out!("{}\n", serde_json::to_string_pretty(&v)?);
+        }
+        _ => out!("{text}"),
+    }
     Ok(())
 }

@@ -56,10 +56,12 @@
 //!   of Brooklyn (1948); T. H. Hughes, A. Morelli, M. C. Smith, on Ladenheim's catalogue.
 
 pub mod catalogue;
+mod render;
 mod search;
 pub mod solve;
 pub mod topology;
 
+pub use render::report_text;
 pub use search::{minimal, minimal_realization};
 pub use topology::Topology;
 

@@ -549,7 +549,7 @@ pub fn minimal_realization(
     }
     if !verification.is_exact() {
         notes.push(format!(
-            "some element values are irrational (given as their nearest f64): the recomputed impedance matches the input to a relative coefficient error of {:.2e} (bound {:.0e})",
+            "the element values come from the numerical solver (given as f64, no short rational reproduces them): the recomputed impedance matches the input to a relative coefficient error of {:.2e} (bound {:.0e})",
             verification.error(),
             TOLERANCE
         ));

@@ -103,3 +103,43 @@ fn the_realization_form_returns_a_verified_network() {
     let (n, d) = real.network.impedance_pair().unwrap();
     assert!(crate::realization::coefficient_error(z.num(), z.den(), &n, &d) <= TOLERANCE);
 }
+
+/// The flagship's `Zred` (the `f64` coefficients of `cauer run examples/submarine_actuator.bg`,
+/// as stored for the benchmarks), read exactly.
+pub(crate) fn zred() -> Rf {
+    let text = include_str!("../../../benches/data/flagship_zred.txt");
+    let mut lines = text
+        .lines()
+        .filter(|l| !l.starts_with('#') && !l.trim().is_empty());
+    let mut poly = || {
+        Poly::from_descending(
+            lines
+                .next()
+                .unwrap()
+                .split_whitespace()
+                .map(|x| crate::number::rational_from_f64(x.parse().unwrap()).unwrap())
+                .collect(),
+        )
+    };
+    let n = poly();
+    let d = poly();
+    RationalFunction::new(n, d).unwrap()
+}
+
+#[test]
+fn the_flagship_zred() {
+    let t0 = std::time::Instant::now();
+    let sizes: Vec<usize> = catalogue::catalogue().iter().map(Vec::len).collect();
+    eprintln!("catalogue {sizes:?} {:.3} s", t0.elapsed().as_secs_f64());
+    let t0 = std::time::Instant::now();
+    let r = search(&zred());
+    eprintln!("{:.3} s", t0.elapsed().as_secs_f64());
+    for a in &r.alternatives {
+        eprintln!(
+            "{} elements {} inerters {} spread {:.3} {:?} {:?} {:?}",
+            a.topology, a.elements, a.inerters, a.spread, a.values.iter().map(|v| v.value).collect::<Vec<_>>(), a.family, a.check
+        );
+    }
+    eprintln!("{:?}\n{:?}", r.minimality, r.sizes);
+    assert_verified(&r);
+}
