@@ -240,6 +240,7 @@ fn solve_topology(e: &Entry, target: &Target, z: &Rf, starts: usize) -> Vec<Alte
     let mut rng = Rng::new(e.index as u64 * 31 + n as u64);
     let mut found: Vec<Vec<f64>> = Vec::new();
     let mut out = Vec::new();
+    let mut failures = 0;
     for k in 0..starts {
         let u0: Vec<f64> = if k == 0 {
             vec![0.0; n]
@@ -247,6 +248,12 @@ fn solve_topology(e: &Entry, target: &Target, z: &Rf, starts: usize) -> Vec<Alte
             (0..n).map(|_| 2.5 * rng.next()).collect()
         };
         let Some(run) = solve::levenberg_marquardt(t, target, &u0, &free, 150) else {
+            failures += 1;
+            // Half the starts failing with nothing found: the topology rarely has a solution
+            // that the other starts would reach (the search is not a proof either way).
+            if found.is_empty() && failures * 2 >= starts {
+                break;
+            }
             continue;
         };
         let (dim, dir) = solve::family_dimension(t, target, &run.u);

@@ -107,9 +107,14 @@ impl Target {
 /// The residual vector at `u` (log scaled values).
 pub fn residual(t: &Topology, target: &Target, u: &[f64], out: &mut Vec<f64>) -> bool {
     out.clear();
-    let x: Vec<f64> = u.iter().map(|v| v.exp()).collect();
+    let mut buf = [0.0f64; 8];
+    let x: &mut [f64] = if u.len() <= 8 { &mut buf[..u.len()] } else { return false };
+    for (xi, ui) in x.iter_mut().zip(u) {
+        *xi = ui.exp();
+    }
+    let x = &*x;
     for ((p, v), w) in target.points.iter().zip(&target.values).zip(&target.weights) {
-        let z = t.eval(&x, *p);
+        let z = t.eval(x, *p);
         let e = (z - v) * *w;
         if !e.is_finite() {
             return false;
@@ -205,14 +210,22 @@ pub fn levenberg_marquardt(
     let mut cost = norm2(&r);
     let mut mu = 1e-3;
     let mut trial = Vec::new();
+    let mut checkpoint = cost;
     for it in 0..max_iter {
         let worst = r.iter().fold(0.0f64, |m, x| m.max(x.abs()));
         if worst < CONVERGED {
             return Some(Run { u, residual: worst });
         }
-        // A run that is still far off after many steps rarely converges: give up early.
-        if it == 40 && worst > 1e-3 {
+        // A run that is still far off after many steps, or that has stalled, rarely converges:
+        // give up early.
+        if (it == 25 && worst > 1e-2) || (it == 50 && worst > 1e-5) {
             return None;
+        }
+        if it % 10 == 0 {
+            if it > 0 && cost > 1e-16 && cost > 0.98 * checkpoint {
+                return None;
+            }
+            checkpoint = cost;
         }
         let j = jacobian(t, target, &u, free)?;
         let nf = free.len();

@@ -223,8 +223,11 @@ impl Topology {
                 .fold(Complex64::zero(), |acc, x| acc + x.eval_rec(v, s, i).inv())
                 .inv(),
             Topology::Bridge(a) => {
-                let z: Vec<Complex64> = a.iter().map(|x| x.eval_rec(v, s, i)).collect();
-                let (z1, z2, z3, z4, z5) = (z[0], z[1], z[2], z[3], z[4]);
+                let z1 = a[0].eval_rec(v, s, i);
+                let z2 = a[1].eval_rec(v, s, i);
+                let z3 = a[2].eval_rec(v, s, i);
+                let z4 = a[3].eval_rec(v, s, i);
+                let z5 = a[4].eval_rec(v, s, i);
                 let num = z1 * z2 * (z3 + z4) + z3 * z4 * (z1 + z2) + z5 * (z1 + z3) * (z2 + z4);
                 let den = (z1 + z2) * (z3 + z4) + z5 * (z1 + z2 + z3 + z4);
                 num / den
@@ -619,12 +622,12 @@ fn bridge_arms<'a>(
 
 /// The reduced degree of the topology's impedance for generic values: the McMillan degree
 /// `max(deg N, deg D)` after cancelling the gcd, at the fixed values `2, 3, 5, 7, 11, 13`
-/// scaled by `k / (k + 1)` (a cancellation that holds for these values and not generically is
+/// (a cancellation that holds for these values and not generically is
 /// not known for networks of six elements; the search treats the degree only as a bound).
 pub fn generic_degree(t: &Topology) -> usize {
     let primes = [2i64, 3, 5, 7, 11, 13, 17, 19];
     let v: Vec<Rational> = (0..t.size())
-        .map(|k| Rational::new(primes[k % 8].into(), ((k as i64) + 2).into()))
+        .map(|k| Rational::from_integer(primes[k % 8].into()))
         .collect();
     let (n, d) = t.pair(&v);
     let g = n.gcd(&d);
