@@ -125,7 +125,10 @@ fn formula_rec(t: &Topology, names: &[String], i: &mut usize) -> SymRational {
 
 /// The largest size whose impedance formulas the table prints (larger ones are listed with their
 /// properties only: a six-element formula runs to hundreds of terms).
-pub const FORMULA_MAX_ELEMENTS: usize = 3;
+pub const FORMULA_MAX_ELEMENTS: usize = 4;
+
+/// The largest size the table lists one by one (the six-element topologies are counted only).
+pub const TABLE_MAX_ELEMENTS: usize = 5;
 
 /// The catalogue as Markdown (the body of `docs/minimal.md` below its introduction): the counts
 /// by size, then one table per size.
@@ -146,7 +149,7 @@ pub fn markdown() -> String {
         0 => "finite",
         _ => "zero",
     };
-    for (n, list) in cat.iter().enumerate().skip(1) {
+    for (n, list) in cat.iter().enumerate().skip(1).take(TABLE_MAX_ELEMENTS) {
         out.push_str(&format!("\n## {n} element{}\n\n", if n == 1 { "" } else { "s" }));
         let with_formula = n <= FORMULA_MAX_ELEMENTS;
         out.push_str("| # | topology | dual | degree | Z(0) | Z(inf) | L, C, R |");

@@ -67,7 +67,11 @@ impl Target {
         }
         let (lo, hi) = ((lo / 3.0).min(0.3), (hi * 3.0).max(3.0));
         let mut points = Vec::new();
-        let k = 9;
+        // Two real equations a point on the imaginary axis: nine of them and two real points
+        // give 20 equations for at most `2 degree + 1` coefficients (fewer points make the
+        // solver miss ill-conditioned solutions, such as bridges, more often).
+        let degree = num.len().max(den.len()).saturating_sub(1);
+        let k = (degree + 4).max(9);
         for j in 0..k {
             // Slightly irregular frequencies keep the points off poles and zeros at round values.
             let t = (j as f64 + 0.31) / (k as f64 - 0.4);
@@ -127,8 +131,30 @@ pub fn residual(t: &Topology, target: &Target, u: &[f64], out: &mut Vec<f64>) ->
     true
 }
 
-/// The Jacobian by central differences, row-major `m x free.len()`.
-fn jacobian(t: &Topology, target: &Target, u: &[f64], free: &[usize]) -> Option<Vec<Vec<f64>>> {
+/// The Jacobian by central differences (`central`, for ranks) or forward differences from the
+/// residual `r0` at `u` (for the solver's steps), one column a free value.
+fn jacobian(
+    t: &Topology,
+    target: &Target,
+    u: &[f64],
+    free: &[usize],
+    r0: Option<&[f64]>,
+) -> Option<Vec<Vec<f64>>> {
+    if let Some(r0) = r0 {
+        let h = 1e-7;
+        let mut cols = Vec::with_capacity(free.len());
+        let mut up = u.to_vec();
+        let mut rp = Vec::new();
+        for &k in free {
+            up[k] = u[k] + h;
+            if !residual(t, target, &up, &mut rp) {
+                return None;
+            }
+            up[k] = u[k];
+            cols.push(rp.iter().zip(r0).map(|(a, b)| (a - b) / h).collect());
+        }
+        return Some(cols);
+    }
     let h = 1e-5;
     let mut cols = Vec::with_capacity(free.len());
     let mut up = u.to_vec();
@@ -227,7 +253,9 @@ pub fn levenberg_marquardt(
             }
             checkpoint = cost;
         }
-        let j = jacobian(t, target, &u, free)?;
+        // Forward differences far from a solution, central ones near it (where their accuracy
+        // decides the last digits).
+        let j = jacobian(t, target, &u, free, (worst > 1e-6).then_some(&r[..]))?;
         let nf = free.len();
         let mut a = vec![vec![0.0; nf]; nf];
         let mut g = vec![0.0; nf];
@@ -328,7 +356,7 @@ pub fn symmetric_eigen(mut a: Vec<Vec<f64>>) -> (Vec<f64>, Vec<Vec<f64>>) {
 /// (in `u`), from the singular values of the Jacobian (relative threshold `1e-6`).
 pub fn family_dimension(t: &Topology, target: &Target, u: &[f64]) -> (usize, Option<Vec<f64>>) {
     let free: Vec<usize> = (0..u.len()).collect();
-    let Some(j) = jacobian(t, target, u, &free) else {
+    let Some(j) = jacobian(t, target, u, &free, None) else {
         return (0, None);
     };
     let n = u.len();

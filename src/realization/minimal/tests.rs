@@ -143,3 +143,96 @@ fn the_flagship_zred() {
     eprintln!("{:?}\n{:?}", r.minimality, r.sizes);
     assert_verified(&r);
 }
+
+#[test]
+fn the_flagship_has_five_element_realizations_with_one_inerter() {
+    let r = search(&zred());
+    assert_eq!(r.best().elements, 5);
+    assert_eq!(r.best().inerters, 1);
+    // Eq. 54's ladder, b11 + 1/(s/k12 + 1/b12 + 1/(m21 s + b21)), is among them.
+    assert!(
+        r.alternatives
+            .iter()
+            .any(|a| a.topology == "R1 + (R2 || C1 || (R3 + L1))"),
+        "{:?}",
+        r.alternatives.iter().map(|a| &a.topology).collect::<Vec<_>>()
+    );
+    assert!(r.alternatives.iter().all(|a| a.elements == 5));
+    assert!(r.alternatives.iter().any(|a| a.bridge));
+    assert_verified(&r);
+}
+
+#[test]
+fn a_bicubic_five_element_network_is_found() {
+    let t = Topology::Series(vec![
+        leaf(R),
+        Topology::Parallel(vec![
+            leaf(C),
+            Topology::Series(vec![leaf(L), Topology::Parallel(vec![leaf(R), leaf(C)])]),
+        ]),
+    ]);
+    let z = impedance(&t, &[rat(1), ratio(1, 2), rat(2), rat(3), ratio(1, 3)]);
+    assert_eq!(z.den().degree_or_zero().max(z.num().degree_or_zero()), 3);
+    let t0 = std::time::Instant::now();
+    let r = search(&z);
+    eprintln!("bicubic: {:.3} s, {:?}", t0.elapsed().as_secs_f64(), r.sizes);
+    assert!(r.best().elements <= 5, "{:?}", r.best());
+    assert!(r.alternatives.iter().any(|a| a.check.kind == "exact"));
+    assert_verified(&r);
+}
+
+#[test]
+fn every_size_up_to_six_for_the_flagship() {
+    let opts = MinimalOptions {
+        all_sizes: true,
+        ..MinimalOptions::default()
+    };
+    let _ = catalogue::catalogue();
+    let t0 = std::time::Instant::now();
+    let r = minimal(&zred(), &opts).unwrap();
+    eprintln!(
+        "all sizes to 6: {:.3} s, cost {}, {} alternatives, {:?}",
+        t0.elapsed().as_secs_f64(),
+        r.cost,
+        r.alternatives.len(),
+        r.sizes
+    );
+    assert!(!r.cut_short);
+    assert_eq!(r.sizes.len(), 6);
+    assert_eq!(r.best().elements, 5);
+    assert!(r.alternatives.iter().any(|a| a.elements == 6));
+    // Six elements for a function of four independent coefficient ratios: families appear.
+    assert_verified(&r);
+}
+
+#[test]
+fn the_preference_changes_the_order() {
+    let r = minimal(
+        &zred(),
+        &MinimalOptions {
+            prefer: Prefer::Spread,
+            ..MinimalOptions::default()
+        },
+    )
+    .unwrap();
+    let s: Vec<f64> = r.alternatives.iter().map(|a| a.spread).collect();
+    assert!(s.windows(2).all(|w| w[0] <= w[1]), "{s:?}");
+}
+
+/// `docs/minimal.md` is the introduction below plus [`catalogue::markdown`];
+/// `CAUER_BLESS_DOCS=1` rewrites it.
+#[test]
+fn the_catalogue_document_is_current() {
+    let path = concat!(env!("CARGO_MANIFEST_DIR"), "/docs/minimal.md");
+    let text = format!("{}{}", DOC_INTRO, catalogue::markdown());
+    if std::env::var_os("CAUER_BLESS_DOCS").is_some() {
+        std::fs::write(path, &text).unwrap();
+    }
+    let current = std::fs::read_to_string(path).unwrap_or_default();
+    assert!(
+        current == text,
+        "docs/minimal.md is stale: run `CAUER_BLESS_DOCS=1 cargo test --lib realization::minimal`"
+    );
+}
+
+const DOC_INTRO: &str = include_str!("doc_intro.md");
