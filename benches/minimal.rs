@@ -9,7 +9,7 @@
 //!
 //! The catalogue of topologies is built once per process before the measurement.
 
-use cauer::number::{rat, rational_from_f64, ratio, Rational};
+use cauer::number::{rat, ratio, rational_from_f64, Rational};
 use cauer::poly::{Poly, RationalFunction};
 use cauer::realization::minimal::{catalogue, minimal, MinimalOptions, Topology};
 use cauer::realization::ElementKind::{Capacitance, Inductance, Resistance};
@@ -42,7 +42,10 @@ fn bicubic() -> RationalFunction<Rational> {
             Topology::Leaf(Capacitance),
             Topology::Series(vec![
                 Topology::Leaf(Inductance),
-                Topology::Parallel(vec![Topology::Leaf(Resistance), Topology::Leaf(Capacitance)]),
+                Topology::Parallel(vec![
+                    Topology::Leaf(Resistance),
+                    Topology::Leaf(Capacitance),
+                ]),
             ]),
         ]),
     ]);

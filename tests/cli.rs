@@ -237,3 +237,40 @@ fn quiet_runs_keep_the_located_error_of_a_failed_step_on_stderr() {
         );
     }
 }
+
+#[test]
+fn realize_form_minimal_lists_the_alternatives() {
+    let out = cauer(&[
+        "realize",
+        "(s^2+s+1)/(s^2+1)",
+        "--form",
+        "minimal",
+        "--domain",
+        "translational",
+        "--json",
+    ]);
+    assert!(
+        out.status.success(),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    let v: serde_json::Value = serde_json::from_slice(&out.stdout).unwrap();
+    let m = &v["minimal"];
+    assert_eq!(m["alternatives"][0]["topology"], "R1 + (L1 || C1)");
+    assert_eq!(m["alternatives"][0]["inerters"], 1);
+    assert_eq!(m["minimality"]["status"], "proven");
+    let text = cauer(&["realize", "(s^2+s+1)/(s^2+1)", "--form", "minimal"]);
+    let t = String::from_utf8_lossy(&text.stdout);
+    assert!(
+        t.contains("method: minimal") && t.contains("1 alternatives"),
+        "{t}"
+    );
+    let bad = cauer(&["realize", "(s-1)/(s+1)", "--form", "minimal"]);
+    assert!(!bad.status.success());
+    assert!(String::from_utf8_lossy(&bad.stderr).contains("not positive real"));
+    let pref = cauer(&[
+        "realize", "1/(s+1)", "--form", "minimal", "--prefer", "cheap",
+    ]);
+    assert!(!pref.status.success());
+    assert!(String::from_utf8_lossy(&pref.stderr).contains("inerters, reactive"));
+}

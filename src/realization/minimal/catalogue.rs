@@ -97,9 +97,9 @@ fn formula_rec(t: &Topology, names: &[String], i: &mut usize) -> SymRational {
                     .expect("a named capacitance is not zero"),
             }
         }
-        Topology::Series(c) => c
-            .iter()
-            .fold(SymRational::zero(), |acc, x| acc.add(&formula_rec(x, names, i))),
+        Topology::Series(c) => c.iter().fold(SymRational::zero(), |acc, x| {
+            acc.add(&formula_rec(x, names, i))
+        }),
         Topology::Parallel(c) => c
             .iter()
             .fold(SymRational::zero(), |acc, x| {
@@ -135,7 +135,9 @@ pub const TABLE_MAX_ELEMENTS: usize = 5;
 pub fn markdown() -> String {
     let cat = catalogue();
     let mut out = String::new();
-    out.push_str("| elements | topologies | series-parallel | with a bridge |\n|---|---|---|---|\n");
+    out.push_str(
+        "| elements | topologies | series-parallel | with a bridge |\n|---|---|---|---|\n",
+    );
     for (n, list) in cat.iter().enumerate().skip(1) {
         let b = list.iter().filter(|e| e.topology.has_bridge()).count();
         out.push_str(&format!(
@@ -150,7 +152,10 @@ pub fn markdown() -> String {
         _ => "zero",
     };
     for (n, list) in cat.iter().enumerate().skip(1).take(TABLE_MAX_ELEMENTS) {
-        out.push_str(&format!("\n## {n} element{}\n\n", if n == 1 { "" } else { "s" }));
+        out.push_str(&format!(
+            "\n## {n} element{}\n\n",
+            if n == 1 { "" } else { "s" }
+        ));
         let with_formula = n <= FORMULA_MAX_ELEMENTS;
         out.push_str("| # | topology | dual | degree | Z(0) | Z(inf) | L, C, R |");
         if with_formula {
@@ -205,6 +210,9 @@ mod tests {
             ]),
         ]);
         let f = formula(&t).to_plain();
-        assert!(f.contains("L1") && f.contains("C1") && f.contains("R1"), "{f}");
+        assert!(
+            f.contains("L1") && f.contains("C1") && f.contains("R1"),
+            "{f}"
+        );
     }
 }

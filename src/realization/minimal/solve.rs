@@ -112,12 +112,21 @@ impl Target {
 pub fn residual(t: &Topology, target: &Target, u: &[f64], out: &mut Vec<f64>) -> bool {
     out.clear();
     let mut buf = [0.0f64; 8];
-    let x: &mut [f64] = if u.len() <= 8 { &mut buf[..u.len()] } else { return false };
+    let x: &mut [f64] = if u.len() <= 8 {
+        &mut buf[..u.len()]
+    } else {
+        return false;
+    };
     for (xi, ui) in x.iter_mut().zip(u) {
         *xi = ui.exp();
     }
     let x = &*x;
-    for ((p, v), w) in target.points.iter().zip(&target.values).zip(&target.weights) {
+    for ((p, v), w) in target
+        .points
+        .iter()
+        .zip(&target.values)
+        .zip(&target.weights)
+    {
         let z = t.eval(x, *p);
         let e = (z - v) * *w;
         if !e.is_finite() {

@@ -137,7 +137,13 @@ fn the_flagship_zred() {
     for a in &r.alternatives {
         eprintln!(
             "{} elements {} inerters {} spread {:.3} {:?} {:?} {:?}",
-            a.topology, a.elements, a.inerters, a.spread, a.values.iter().map(|v| v.value).collect::<Vec<_>>(), a.family, a.check
+            a.topology,
+            a.elements,
+            a.inerters,
+            a.spread,
+            a.values.iter().map(|v| v.value).collect::<Vec<_>>(),
+            a.family,
+            a.check
         );
     }
     eprintln!("{:?}\n{:?}", r.minimality, r.sizes);
@@ -155,7 +161,10 @@ fn the_flagship_has_five_element_realizations_with_one_inerter() {
             .iter()
             .any(|a| a.topology == "R1 + (R2 || C1 || (R3 + L1))"),
         "{:?}",
-        r.alternatives.iter().map(|a| &a.topology).collect::<Vec<_>>()
+        r.alternatives
+            .iter()
+            .map(|a| &a.topology)
+            .collect::<Vec<_>>()
     );
     assert!(r.alternatives.iter().all(|a| a.elements == 5));
     assert!(r.alternatives.iter().any(|a| a.bridge));
@@ -175,7 +184,11 @@ fn a_bicubic_five_element_network_is_found() {
     assert_eq!(z.den().degree_or_zero().max(z.num().degree_or_zero()), 3);
     let t0 = std::time::Instant::now();
     let r = search(&z);
-    eprintln!("bicubic: {:.3} s, {:?}", t0.elapsed().as_secs_f64(), r.sizes);
+    eprintln!(
+        "bicubic: {:.3} s, {:?}",
+        t0.elapsed().as_secs_f64(),
+        r.sizes
+    );
     assert!(r.best().elements <= 5, "{:?}", r.best());
     assert!(r.alternatives.iter().any(|a| a.check.kind == "exact"));
     assert_verified(&r);

@@ -650,7 +650,10 @@ mod tests {
         // No member list repeats a leaf kind.
         for t in by.iter().flatten() {
             if let Topology::Series(c) | Topology::Parallel(c) = t {
-                let leaves: Vec<_> = c.iter().filter(|x| matches!(x, Topology::Leaf(_))).collect();
+                let leaves: Vec<_> = c
+                    .iter()
+                    .filter(|x| matches!(x, Topology::Leaf(_)))
+                    .collect();
                 let mut d = leaves.clone();
                 d.dedup();
                 assert_eq!(d.len(), leaves.len(), "{t}");
