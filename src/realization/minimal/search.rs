@@ -245,7 +245,7 @@ fn solve_topology(e: &Entry, target: &Target, z: &Rf, starts: usize) -> Vec<Alte
         let u0: Vec<f64> = if k == 0 {
             vec![0.0; n]
         } else {
-            (0..n).map(|_| 2.5 * rng.next()).collect()
+            (0..n).map(|_| 2.5 * rng.uniform()).collect()
         };
         let Some(run) = solve::levenberg_marquardt(t, target, &u0, &free, 150) else {
             failures += 1;

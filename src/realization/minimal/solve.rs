@@ -194,6 +194,7 @@ fn norm2(r: &[f64]) -> f64 {
 }
 
 /// Solves the small dense system `a x = b` by Gaussian elimination with partial pivoting.
+#[allow(clippy::needless_range_loop)] // Index loops read as the elimination's formulas.
 pub fn solve_dense(mut a: Vec<Vec<f64>>, mut b: Vec<f64>) -> Option<Vec<f64>> {
     let n = b.len();
     for c in 0..n {
@@ -313,6 +314,7 @@ pub fn levenberg_marquardt(
 }
 
 /// The eigenvalues and eigenvectors (columns) of a small symmetric matrix, by cyclic Jacobi.
+#[allow(clippy::needless_range_loop)] // Index loops read as the rotation's formulas.
 pub fn symmetric_eigen(mut a: Vec<Vec<f64>>) -> (Vec<f64>, Vec<Vec<f64>>) {
     let n = a.len();
     let mut v = vec![vec![0.0; n]; n];
@@ -391,7 +393,7 @@ impl Rng {
         Rng(seed.wrapping_mul(0x9E37_79B9_7F4A_7C15) | 1)
     }
     /// A number in `[-1, 1)`.
-    pub fn next(&mut self) -> f64 {
+    pub fn uniform(&mut self) -> f64 {
         self.0 ^= self.0 >> 12;
         self.0 ^= self.0 << 25;
         self.0 ^= self.0 >> 27;
@@ -540,7 +542,7 @@ mod tests {
         let mut rng = Rng::new(7);
         let mut found = false;
         for _ in 0..8 {
-            let u0: Vec<f64> = (0..3).map(|_| 2.0 * rng.next()).collect();
+            let u0: Vec<f64> = (0..3).map(|_| 2.0 * rng.uniform()).collect();
             if let Some(run) = levenberg_marquardt(&t, &target, &u0, &[0, 1, 2], 200) {
                 let x: Vec<f64> = run.u.iter().map(|v| v.exp()).collect();
                 let rr = x[0] * target.z0;
