@@ -56,8 +56,9 @@ pub const MAX_PFE_COST: usize = 15_000;
 /// the numerical solver times the number of elements squared (each solver step evaluates the
 /// network about `2 n` times and solves an `n x n` system). A size whose cost would pass the
 /// limit is not searched (the report says the search was cut short; with nothing found before it
-/// the search is refused). One unit is about 3 microseconds in a release build: a biquadratic
-/// over all networks of up to six elements costs about 250,000.
+/// the search is refused). Measured in the test profile (opt-level 1) on a loaded 2-core
+/// machine: the flagship's biquadratic over all networks of up to six elements costs 174,312
+/// units and took 2.2 s (about 12 microseconds a unit); a release build is not yet measured.
 pub const MAX_MINIMAL_SEARCH_COST: usize = 2_000_000;
 
 /// The largest number of frequency points of a sweep.
