@@ -37,6 +37,7 @@ pub mod bondgraph;
 pub mod domain;
 pub mod emit;
 pub mod figures;
+pub mod ide;
 pub mod fit;
 pub mod lang;
 pub mod limits;

@@ -14,6 +14,7 @@ mod draw;
 mod explain;
 mod fit;
 mod fmt;
+mod lsp;
 mod memory;
 mod passivity;
 mod realize;
@@ -69,6 +70,9 @@ enum Command {
     /// Lay .bg files out in the canonical layout, in place (--check only reports what would
     /// change).
     Fmt(fmt::FmtArgs),
+    /// Serve the Language Server Protocol over stdio, for editors (diagnostics, hover,
+    /// definitions, references, completion, outline, formatting, quick fixes).
+    Lsp(lsp::LspArgs),
 }
 
 /// The stack of the thread that runs a command. Every recursion over user input is bounded
@@ -131,6 +135,7 @@ fn run_command() -> ExitCode {
         Command::Draw(args) => draw::run(args),
         Command::Explain(args) => explain::run(args),
         Command::Fmt(args) => fmt::run(args),
+        Command::Lsp(args) => lsp::run(args),
     };
     match result {
         Ok(()) => ExitCode::SUCCESS,

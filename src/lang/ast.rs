@@ -18,7 +18,7 @@
 use std::fmt;
 
 /// A half-open range `start..end` of byte offsets into the source text.
-#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Hash, PartialOrd, Ord)]
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Hash, PartialOrd, Ord, serde::Serialize)]
 pub struct Span {
     /// Offset of the first byte.
     pub start: usize,
@@ -638,6 +638,32 @@ impl ElementKind {
             ElementKind::ModulatedTransformer => "MTF",
             ElementKind::ModulatedGyrator => "MGY",
             ElementKind::Unknown(_) => "unknown",
+        }
+    }
+
+    /// The constitutive law in words and symbols (Karnopp, Margolis and Rosenberg's
+    /// conventions, the power of every bond pointing into a one-port), for an editor's hover.
+    pub fn law(self) -> &'static str {
+        match self {
+            ElementKind::EffortSource => "effort source: e = E (an input when no value is given)",
+            ElementKind::FlowSource => "flow source: f = F (an input when no value is given)",
+            ElementKind::Resistor => "resistor: e = R f",
+            ElementKind::Capacitor => "capacitor (compliance): q = C e with dq/dt = f",
+            ElementKind::Inertia => "inertia (inertance): p = I f with dp/dt = e",
+            ElementKind::Transformer => "transformer of modulus m: e1 = m e2, f2 = m f1",
+            ElementKind::Gyrator => "gyrator of modulus r: e1 = r f2, e2 = r f1",
+            ElementKind::ModulatedTransformer => {
+                "modulated transformer: e1 = m e2, f2 = m f1 with a modulated m"
+            }
+            ElementKind::ModulatedGyrator => {
+                "modulated gyrator: e1 = r f2, e2 = r f1 with a modulated r"
+            }
+            ElementKind::Unknown(Immittance::Impedance) => {
+                "unknown one-port, its impedance Z(s) = e/f to be synthesized"
+            }
+            ElementKind::Unknown(Immittance::Admittance) => {
+                "unknown one-port, its admittance Y(s) = f/e to be synthesized"
+            }
         }
     }
 

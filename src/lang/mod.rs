@@ -53,6 +53,17 @@ pub use file::Parsed;
 pub use fmt::{format_source, short_diff, FormatError};
 pub use parser::{MAX_DEPTH, MAX_TREE_DEPTH};
 
+/// The words that may start a statement, as the parser knows them (an editor completes them).
+pub fn statement_keywords() -> &'static [&'static str] {
+    file::STATEMENT_KEYWORDS
+}
+
+/// How the statement that starts with `keyword` is written (`write \`bond FROM -> TO [as
+/// NAME]\``), as the parser's hint says it; `None` for a word that starts no statement.
+pub fn statement_usage(keyword: &str) -> Option<&'static str> {
+    file::usage(keyword)
+}
+
 /// Parses `src` as one expression: `+ - * / ^`, unary minus, parentheses, decimal literals,
 /// (dotted) names and calls with positional and named arguments.
 ///

@@ -25,6 +25,15 @@ pub struct DiagnosticReport {
     pub hint: Option<String>,
     /// The rendered text, as a compiler prints it.
     pub rendered: String,
+    /// The bytes the diagnostic underlines (for an editor; the JSON has `line` and `column`).
+    #[serde(skip)]
+    pub span: crate::lang::Span,
+    /// The label under the underlined bytes (empty when there is none).
+    #[serde(skip)]
+    pub label: String,
+    /// The earlier place the diagnostic refers to (a duplicate's first declaration), if any.
+    #[serde(skip)]
+    pub related: Option<crate::lang::Span>,
 }
 
 impl DiagnosticReport {
@@ -75,6 +84,9 @@ fn elab_report(
         column,
         hint: d.hint.clone(),
         rendered: d.render_with(file, source, lines),
+        span: d.span,
+        label: String::new(),
+        related: None,
     }
 }
 
@@ -134,7 +146,9 @@ pub fn check(file: &str, source: &str) -> CheckReport {
     check_parts(file, source).1
 }
 
-fn check_parts(file: &str, source: &str) -> (Option<Model>, CheckReport) {
+/// [`check`] that also returns the syntax tree it checked (`None` when the source is no model),
+/// for a front end that answers questions about the source (the editor's `cauer::ide`).
+pub fn check_parts(file: &str, source: &str) -> (Option<Model>, CheckReport) {
     use crate::limits::MAX_DIAGNOSTICS_SHOWN;
     let parsed = crate::model::statements::analyze(source);
     // One line index for every diagnostic: locating each one then costs `O(log n)`, not a scan
@@ -157,6 +171,9 @@ fn check_parts(file: &str, source: &str) -> (Option<Model>, CheckReport) {
                 column,
                 hint: d.hint.clone(),
                 rendered: d.render_with(file, source, &lines),
+                span: d.span,
+                label: d.label(),
+                related: d.related(),
             }
         })
         .collect();
@@ -207,6 +224,9 @@ fn check_parts(file: &str, source: &str) -> (Option<Model>, CheckReport) {
                             column,
                             hint: d.hint.clone(),
                             rendered: d.render_with(file, source, &lines),
+                            span: d.span,
+                            label: d.label(),
+                            related: d.related(),
                         });
                     }
                 }
@@ -322,6 +342,9 @@ impl PlantError {
             column,
             hint: None,
             rendered,
+            span: self.span,
+            label: String::new(),
+            related: None,
         }
     }
 }

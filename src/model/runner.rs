@@ -215,6 +215,9 @@ fn step_diagnostic(loaded: &Loaded, span: Span, code: &str, message: &str) -> Di
         column,
         hint: None,
         rendered,
+        span,
+        label: String::new(),
+        related: None,
     }
 }
 

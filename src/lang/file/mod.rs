@@ -138,7 +138,7 @@ fn split(src: &str) -> (Vec<Piece<'_>>, Vec<Diagnostic>) {
 }
 
 /// The words that may start a statement.
-const STATEMENT_KEYWORDS: &[&str] = &[
+pub(crate) const STATEMENT_KEYWORDS: &[&str] = &[
     "cauer",
     "model",
     "param",
@@ -176,7 +176,7 @@ const STATEMENT_KEYWORDS: &[&str] = &[
 ];
 
 /// How each statement is written, for the hint of a syntax error.
-fn usage(keyword: &str) -> Option<&'static str> {
+pub(crate) fn usage(keyword: &str) -> Option<&'static str> {
     Some(match keyword {
         "cauer" => "the header is `cauer 1`",
         "model" => "write `model NAME \"title\"`",

@@ -25,6 +25,8 @@ pub(crate) mod reduce_state;
 pub(crate) mod simulate;
 pub(crate) mod synthesize;
 
+pub use synthesize::{describe_response, ResponseText};
+
 use crate::lang::ast::{Step, StepKind};
 use crate::lang::check::Checker;
 use crate::model::context::{Fail, Run, StepOut};

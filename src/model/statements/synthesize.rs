@@ -136,8 +136,8 @@ fn flatten(sections: &[SymSection], out: &mut Vec<SymSection>) {
 
 /// Which port a name refers to, as the checker resolves it (`BondGraph::port_of`,
 /// `Chain::port_of`).
-fn port_of(run: &Run<'_>, model: &str, name: &str) -> Option<usize> {
-    match run.loaded.model.bond_graph(model) {
+fn port_of(tree: &Model, model: &str, name: &str) -> Option<usize> {
+    match tree.bond_graph(model) {
         Some(graph) => graph.port_of(name),
         None => Chain::port_of(name),
     }
@@ -159,7 +159,7 @@ pub(crate) struct Response {
 
 /// The canonical-form entry that a response `signal(X) / signal(Y)` names, its name (`H22`) and
 /// the termination it implies (which signal of which port is held at zero).
-fn response_target(run: &Run<'_>, model: &str, lhs: &Expr) -> Result<Response, Fail> {
+fn response_target(tree: &Model, model: &str, lhs: &Expr) -> Result<Response, Fail> {
     let ExprKind::Binary {
         op: BinaryOp::Div,
         lhs: top,
@@ -178,7 +178,7 @@ fn response_target(run: &Run<'_>, model: &str, lhs: &Expr) -> Result<Response, F
             }] = args.as_slice()
             {
                 if let ExprKind::Name(p) = &value.kind {
-                    let port = port_of(run, model, &p.dotted()).ok_or_else(|| {
+                    let port = port_of(tree, model, &p.dotted()).ok_or_else(|| {
                         Fail::checkable(
                             value.span,
                             format!("`{p}` is not on a port of `{model}`: name a port, or an element or junction on a port's bond"),
@@ -238,6 +238,33 @@ fn response_target(run: &Run<'_>, model: &str, lhs: &Expr) -> Result<Response, F
         sign: st * sb,
         termination: condition,
     })
+}
+
+/// What the response `lhs` of a `synthesize` step on `model` names, in words for an editor's
+/// hover: `H21 of the hybrid form, sign -1, effort at port 2 held at zero`; the reason when it
+/// names no entry. It is the runner's own reading ([`response_target`]), so the two agree.
+pub fn describe_response(tree: &Model, model: &str, lhs: &Expr) -> Result<ResponseText, String> {
+    response_target(tree, model, lhs)
+        .map(|r| ResponseText {
+            entry: r.entry,
+            form: r.target.form.title().to_string(),
+            sign: r.sign,
+            termination: r.termination,
+        })
+        .map_err(|f| f.message)
+}
+
+/// The canonical entry a response names, as [`describe_response`] reads it.
+#[derive(Clone, Debug, PartialEq, Eq, serde::Serialize)]
+pub struct ResponseText {
+    /// The entry's name (`H21`).
+    pub entry: String,
+    /// The two-port form's title (`hybrid matrix`).
+    pub form: String,
+    /// `1` or `-1`: the written response is `sign` times the entry.
+    pub sign: i32,
+    /// Which signal of which port is held at zero.
+    pub termination: String,
 }
 
 /// The unit of a response `signal(X)/signal(Y)` in `domain`: an impedance (effort over flow),
@@ -350,7 +377,7 @@ fn synthesize(
         entry: entry_name,
         sign,
         termination: condition,
-    } = response_target(run, model, lhs)?;
+    } = response_target(&run.loaded.model, model, lhs)?;
     // The written response is `sign` times the canonical entry (`flow_out` negates a flow), and
     // so is its natural response.
     let signed = |f: Rf| if sign < 0 { -f } else { f };
