@@ -41,6 +41,8 @@ struct Server {
     documents: HashMap<String, Document>,
     /// The documents whose diagnostics are to be published.
     dirty: Vec<String>,
+    /// `shutdown` was received: only `exit` is expected.
+    shut_down: bool,
 }
 
 /// Runs `cauer lsp` until the client sends `exit` or disconnects.
@@ -68,6 +70,7 @@ pub fn run(_args: &LspArgs) -> anyhow::Result<()> {
         connection,
         documents: HashMap::new(),
         dirty: Vec::new(),
+        shut_down: false,
     };
     let result = server.main_loop();
     drop(server);
@@ -96,14 +99,24 @@ fn capabilities() -> lsp::ServerCapabilities {
 
 impl Server {
     fn main_loop(&mut self) -> anyhow::Result<()> {
-        while let Ok(msg) = self.connection.receiver.recv() {
-            if self.handle(msg)? {
+        // The transport hands over one message at a time (a rendezvous channel); a thread
+        // moves them into an unbounded queue, so that the changes typed during a check are all
+        // there when it ends and only the newest text is checked.
+        let (tx, rx) = std::sync::mpsc::channel();
+        let transport = self.connection.receiver.clone();
+        std::thread::spawn(move || {
+            while let Ok(msg) = transport.recv() {
+                if tx.send(msg).is_err() {
+                    break;
+                }
+            }
+        });
+        while let Ok(msg) = rx.recv() {
+            if self.handle(msg) {
                 return Ok(());
             }
-            // Every message already queued is handled before a check: of several changes, only
-            // the newest text is checked.
-            while let Ok(msg) = self.connection.receiver.try_recv() {
-                if self.handle(msg)? {
+            while let Ok(msg) = rx.try_recv() {
+                if self.handle(msg) {
                     return Ok(());
                 }
             }
@@ -112,28 +125,30 @@ impl Server {
         Ok(())
     }
 
-    /// Handles one message; `true` when the server is to stop.
-    fn handle(&mut self, msg: Message) -> anyhow::Result<bool> {
+    /// Handles one message; `true` when the server is to stop (`exit`).
+    fn handle(&mut self, msg: Message) -> bool {
         match msg {
+            Message::Request(req) if self.shut_down => {
+                let response = Response::new_err(
+                    req.id,
+                    ErrorCode::InvalidRequest as i32,
+                    "the server is shut down".into(),
+                );
+                self.send(response.into());
+            }
+            Message::Request(req) if req.method == "shutdown" => {
+                self.shut_down = true;
+                self.send(Response::new_ok(req.id, ()).into());
+            }
             Message::Request(req) => {
-                match self.connection.handle_shutdown(&req) {
-                    Ok(true) => return Ok(true),
-                    Ok(false) => {}
-                    // No `exit` after `shutdown`: stop anyway.
-                    Err(_) => return Ok(true),
-                }
                 let response = self.request(req);
                 self.send(response.into());
             }
-            Message::Notification(n) => {
-                if n.method == "exit" {
-                    return Ok(true);
-                }
-                self.notification(n);
-            }
+            Message::Notification(n) if n.method == "exit" => return true,
+            Message::Notification(n) => self.notification(n),
             Message::Response(_) => {}
         }
-        Ok(false)
+        false
     }
 
     fn send(&self, msg: Message) {
@@ -162,8 +177,7 @@ impl Server {
                 }
             }
             "textDocument/didClose" => {
-                if let Ok(p) = serde_json::from_value::<lsp::DidCloseTextDocumentParams>(n.params)
-                {
+                if let Ok(p) = serde_json::from_value::<lsp::DidCloseTextDocumentParams>(n.params) {
                     let uri = p.text_document.uri.as_str().to_string();
                     self.documents.remove(&uri);
                     self.dirty.retain(|u| *u != uri);
@@ -240,8 +254,10 @@ impl Server {
                 to_value(a.definition(offset).map(|span| location(a, uri, span)))
             }),
             "textDocument/completion" => self.with_position(req, |a, offset, _| {
-                let items: Vec<lsp::CompletionItem> =
-                    ide::complete(a, offset).into_iter().map(completion).collect();
+                let items: Vec<lsp::CompletionItem> = ide::complete(a, offset)
+                    .into_iter()
+                    .map(completion)
+                    .collect();
                 to_value(items)
             }),
             "textDocument/references" => {

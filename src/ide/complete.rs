@@ -84,7 +84,10 @@ fn keyword_block(word: &str) -> [bool; 3] {
         "chain" => [true, false, true],
         "series" | "shunt" | "tf" | "gy" => [false, false, true],
         "cauer" | "model" | "param" | "plant" | "bondgraph" => [true, false, false],
-        w if STATEMENTS.iter().any(|s| s.keyword.split(' ').next() == Some(w)) => {
+        w if STATEMENTS
+            .iter()
+            .any(|s| s.keyword.split(' ').next() == Some(w)) =>
+        {
             [true, false, false]
         }
         _ => [false, true, false],
@@ -162,10 +165,16 @@ fn after_word(before: &[&str], out: &mut Vec<Completion>) -> bool {
         "form" if first == "realize" => {
             out.extend(RealizationMethod::NAMES.iter().map(|(n, _)| opt(n)))
         }
-        "form" => out.extend(crate::twoport::Form::ALL.iter().map(|f| {
-            item(f.name(), CompletionKind::Option, f.title(), "")
-        })),
-        "domain" => out.extend(crate::lang::ast::Domain::ALL.iter().map(|d| opt(d.keyword()))),
+        "form" => out.extend(
+            crate::twoport::Form::ALL
+                .iter()
+                .map(|f| item(f.name(), CompletionKind::Option, f.title(), "")),
+        ),
+        "domain" => out.extend(
+            crate::lang::ast::Domain::ALL
+                .iter()
+                .map(|d| opt(d.keyword())),
+        ),
         "simulate" => out.extend(
             builtins::SCENARIOS
                 .iter()
@@ -185,7 +194,8 @@ fn after_word(before: &[&str], out: &mut Vec<Completion>) -> bool {
                 let mut syntax = st.syntax.split(' ');
                 if syntax.next() == Some(first) {
                     match syntax.next().filter(|w| {
-                        w.chars().all(|c| c.is_ascii_lowercase() || c == '|' || c == '_')
+                        w.chars()
+                            .all(|c| c.is_ascii_lowercase() || c == '|' || c == '_')
                     }) {
                         Some(next) => {
                             only_words = true;
@@ -279,7 +289,13 @@ mod tests {
     #[test]
     fn statements_by_block_from_the_tables() {
         let top = labels(SRC, "param Z = 1/s\n");
-        for w in ["param", "bondgraph", "realize", "check passivity", "reduce state of"] {
+        for w in [
+            "param",
+            "bondgraph",
+            "realize",
+            "check passivity",
+            "reduce state of",
+        ] {
             assert!(top.contains(&w.to_string()), "{w}: {top:?}");
         }
         assert!(!top.contains(&"bond".to_string()));
@@ -308,6 +324,9 @@ mod tests {
         assert_eq!(derive, ["tmatrix", "state", "causality"]);
         let realize = labels(SRC, "realize ");
         assert!(realize.contains(&"Z".to_string()) && realize.contains(&"kt".to_string()));
-        assert!(!realize.contains(&"N".to_string()), "a later result: {realize:?}");
+        assert!(
+            !realize.contains(&"N".to_string()),
+            "a later result: {realize:?}"
+        );
     }
 }

@@ -174,8 +174,7 @@ fn response_text(a: &Analysis, offset: usize) -> Option<(Span, String)> {
         if !(lhs.span.start <= offset && offset <= lhs.span.end) {
             return None;
         }
-        let text = match crate::model::statements::describe_response(model, &target.name, lhs)
-        {
+        let text = match crate::model::statements::describe_response(model, &target.name, lhs) {
             Ok(r) => format!(
                 "response `{}` of `{}`: the entry **{}** of the {}, sign `{}`{}; {}",
                 a.text(lhs.span),
@@ -216,7 +215,9 @@ fn word_at(src: &str, offset: usize) -> Option<(Span, &str)> {
 fn word_text(a: &Analysis, offset: usize) -> Option<Hover> {
     let (span, word) = word_at(&a.source, offset)?;
     // Keywords count only at the start of a statement; functions and options anywhere.
-    let line_start = a.source[..span.start].rfind(['\n', ';', '{']).map_or(0, |k| k + 1);
+    let line_start = a.source[..span.start]
+        .rfind(['\n', ';', '{'])
+        .map_or(0, |k| k + 1);
     let first = a.source[line_start..span.start].trim().is_empty();
     let markdown = if let Some(st) = crate::model::statements::STATEMENTS
         .iter()
@@ -225,7 +226,9 @@ fn word_text(a: &Analysis, offset: usize) -> Option<Hover> {
     {
         format!("{}\n\n{}", code(st.syntax), st.summary)
     } else if let Some(usage) = crate::lang::statement_usage(word).filter(|_| first) {
-        let law = kind_law(word).map(|l| format!("\n\n{l}")).unwrap_or_default();
+        let law = kind_law(word)
+            .map(|l| format!("\n\n{l}"))
+            .unwrap_or_default();
         format!("`{word}`: {usage}{law}")
     } else if let Some(f) = builtins::function(word) {
         format!("built-in function `{}`\n\n{}", f.name, f.doc)
@@ -298,7 +301,10 @@ mod tests {
         let a = Analysis::new("m.bg", src);
         // On `/`: the response alone; on `ws`: the junction, then the response.
         let text = hover(&a, k + 18).unwrap().markdown;
-        assert!(text.starts_with("response `flow(ws)/effort(Td)` of `surface`"), "{text}");
+        assert!(
+            text.starts_with("response `flow(ws)/effort(Td)` of `surface`"),
+            "{text}"
+        );
         assert!(text.contains("the entry **"), "{text}");
         assert!(text.contains("held at zero"), "{text}");
         let text = hover(&a, k + 15).unwrap().markdown;

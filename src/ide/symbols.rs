@@ -345,8 +345,8 @@ impl Builder {
                         .entry((String::new(), unknown.name.clone()))
                         .or_insert(u);
                 }
-                let in_model = model.bond_graph(&target.name).is_some()
-                    || model.chain(&target.name).is_some();
+                let in_model =
+                    model.bond_graph(&target.name).is_some() || model.chain(&target.name).is_some();
                 let signals = in_model.then_some(target.name.as_str());
                 self.expr(None, lhs, signals);
                 self.expr(None, rhs, None);
@@ -438,9 +438,15 @@ derive state of g
         assert_eq!(index.symbol_at(bond_use).unwrap().kind, SymbolKind::Bond);
         let from = SRC.find("bond v").unwrap() + 5;
         let s = index.symbol_at(from).unwrap();
-        assert_eq!((s.kind, s.scope.as_deref()), (SymbolKind::Junction, Some("g")));
         assert_eq!(
-            index.symbol_at(SRC.find("state of g").unwrap() + 9).unwrap().kind,
+            (s.kind, s.scope.as_deref()),
+            (SymbolKind::Junction, Some("g"))
+        );
+        assert_eq!(
+            index
+                .symbol_at(SRC.find("state of g").unwrap() + 9)
+                .unwrap()
+                .kind,
             SymbolKind::BondGraph
         );
     }

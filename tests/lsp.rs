@@ -1,0 +1,401 @@
+//! `cauer lsp` driven over its stdio with JSON-RPC, as an editor drives it: initialize, open,
+//! change with a typo (the diagnostic of `cauer check` at its place), hover, definition,
+//! references, completion, formatting, code actions, shutdown and exit; and bad input (an
+//! unknown method, a position past the end, parameters of the wrong shape, a notification that
+//! means nothing).
+
+use serde_json::{json, Value};
+use std::io::{BufRead, BufReader, Write};
+use std::process::{Child, ChildStdin, Command, Stdio};
+use std::sync::mpsc::{channel, Receiver};
+use std::time::Duration;
+
+/// A client of one server process.
+pub struct Client {
+    child: Child,
+    stdin: ChildStdin,
+    messages: Receiver<Value>,
+    next_id: i64,
+}
+
+fn read_message(r: &mut impl BufRead) -> Option<Value> {
+    let mut length = None;
+    loop {
+        let mut line = String::new();
+        if r.read_line(&mut line).ok()? == 0 {
+            return None;
+        }
+        let line = line.trim_end();
+        if line.is_empty() {
+            break;
+        }
+        if let Some(v) = line.strip_prefix("Content-Length: ") {
+            length = v.parse::<usize>().ok();
+        }
+    }
+    let mut body = vec![0; length?];
+    r.read_exact(&mut body).ok()?;
+    serde_json::from_slice(&body).ok()
+}
+
+impl Client {
+    /// Starts `cauer lsp` and initializes it.
+    pub fn start() -> Client {
+        let mut child = Command::new(env!("CARGO_BIN_EXE_cauer"))
+            .arg("lsp")
+            .stdin(Stdio::piped())
+            .stdout(Stdio::piped())
+            .stderr(Stdio::null())
+            .spawn()
+            .expect("cauer lsp starts");
+        let stdin = child.stdin.take().unwrap();
+        let mut stdout = BufReader::new(child.stdout.take().unwrap());
+        let (tx, messages) = channel();
+        std::thread::spawn(move || {
+            while let Some(m) = read_message(&mut stdout) {
+                if tx.send(m).is_err() {
+                    break;
+                }
+            }
+        });
+        let mut client = Client {
+            child,
+            stdin,
+            messages,
+            next_id: 1,
+        };
+        let init = client.request("initialize", json!({ "capabilities": {} }));
+        assert!(
+            init["result"]["capabilities"]["hoverProvider"]
+                .as_bool()
+                .unwrap(),
+            "{init}"
+        );
+        client.notify("initialized", json!({}));
+        client
+    }
+
+    /// Sends raw bytes (a framed message or anything else).
+    pub fn send_raw(&mut self, body: &str) {
+        let framed = format!("Content-Length: {}\r\n\r\n{body}", body.len());
+        self.stdin.write_all(framed.as_bytes()).unwrap();
+        self.stdin.flush().unwrap();
+    }
+
+    /// Sends a notification.
+    pub fn notify(&mut self, method: &str, params: Value) {
+        let msg = json!({ "jsonrpc": "2.0", "method": method, "params": params });
+        self.send_raw(&msg.to_string());
+    }
+
+    /// Sends a request and returns its id.
+    pub fn send_request(&mut self, method: &str, params: Value) -> i64 {
+        let id = self.next_id;
+        self.next_id += 1;
+        let msg = json!({ "jsonrpc": "2.0", "id": id, "method": method, "params": params });
+        self.send_raw(&msg.to_string());
+        id
+    }
+
+    /// The next message the server sends, within 20 s.
+    pub fn receive(&mut self) -> Value {
+        self.messages
+            .recv_timeout(Duration::from_secs(20))
+            .expect("the server answers within 20 s")
+    }
+
+    /// Sends a request and waits for its response (notifications in between are dropped).
+    pub fn request(&mut self, method: &str, params: Value) -> Value {
+        let id = self.send_request(method, params);
+        loop {
+            let m = self.receive();
+            if m["id"] == json!(id) {
+                return m;
+            }
+        }
+    }
+
+    /// The next `publishDiagnostics` notification.
+    pub fn diagnostics(&mut self) -> Value {
+        loop {
+            let m = self.receive();
+            if m["method"] == "textDocument/publishDiagnostics" {
+                return m["params"].clone();
+            }
+        }
+    }
+
+    /// Shuts the server down and waits for it to exit; its exit status.
+    pub fn shutdown(mut self) -> std::process::ExitStatus {
+        let r = self.request("shutdown", Value::Null);
+        assert!(r["error"].is_null(), "{r}");
+        self.notify("exit", Value::Null);
+        for _ in 0..200 {
+            if let Some(status) = self.child.try_wait().unwrap() {
+                return status;
+            }
+            std::thread::sleep(Duration::from_millis(50));
+        }
+        let _ = self.child.kill();
+        panic!("the server did not exit");
+    }
+}
+
+const URI: &str = "file:///tmp/strut.bg";
+
+fn source() -> String {
+    std::fs::read_to_string(concat!(
+        env!("CARGO_MANIFEST_DIR"),
+        "/examples/submarine_actuator.bg"
+    ))
+    .unwrap()
+}
+
+fn open(client: &mut Client, text: &str) -> Value {
+    client.notify(
+        "textDocument/didOpen",
+        json!({ "textDocument": { "uri": URI, "languageId": "bg", "version": 1, "text": text } }),
+    );
+    client.diagnostics()
+}
+
+/// The 0-based line and UTF-16 column of the first `needle` (ASCII before it) plus `delta`.
+fn position_of(text: &str, needle: &str, delta: usize) -> Value {
+    let offset = text.find(needle).unwrap() + delta;
+    let line = text[..offset].matches('\n').count();
+    let column = offset - text[..offset].rfind('\n').map_or(0, |k| k + 1);
+    json!({ "line": line, "character": column })
+}
+
+fn at(text: &str, needle: &str, delta: usize) -> Value {
+    json!({ "textDocument": { "uri": URI }, "position": position_of(text, needle, delta) })
+}
+
+#[test]
+fn an_editor_session() {
+    let mut client = Client::start();
+    let text = source();
+    let first = open(&mut client, &text);
+    assert_eq!(first["uri"], URI);
+    assert_eq!(first["diagnostics"], json!([]), "the example is clean");
+
+    // A typo: `B1` becomes `B11` in `R  Rm = B1`.
+    let typo = text.replacen("R  Rm = B1", "R  Rm = B11", 1);
+    client.notify(
+        "textDocument/didChange",
+        json!({ "textDocument": { "uri": URI, "version": 2 }, "contentChanges": [{ "text": typo }] }),
+    );
+    let published = client.diagnostics();
+    assert_eq!(published["version"], 2);
+    let diags = published["diagnostics"].as_array().unwrap();
+    let report = cauer::model::check("strut.bg", &typo);
+    assert_eq!(diags.len(), report.diagnostics.len(), "{diags:?}");
+    let d = &diags[0];
+    assert_eq!(d["code"], report.diagnostics[0].code);
+    let message = d["message"].as_str().unwrap();
+    assert_eq!(
+        message.lines().next().unwrap(),
+        report.diagnostics[0].message
+    );
+    let start = position_of(&typo, "B11", 0);
+    assert_eq!(d["range"]["start"], start, "{d}");
+    assert_eq!(
+        d["range"]["end"]["character"].as_u64().unwrap(),
+        start["character"].as_u64().unwrap() + 3
+    );
+    assert_eq!(
+        (report.diagnostics[0].line, report.diagnostics[0].column),
+        (
+            start["line"].as_u64().unwrap() as usize + 1,
+            start["character"].as_u64().unwrap() as usize + 1
+        ),
+        "the place of `cauer check`"
+    );
+    assert_eq!(d["severity"], 1);
+    assert!(d["codeDescription"]["href"]
+        .as_str()
+        .unwrap()
+        .contains("language.md"));
+
+    // The quick fix of the "did you mean" hint.
+    let range = d["range"].clone();
+    let actions = client.request(
+        "textDocument/codeAction",
+        json!({ "textDocument": { "uri": URI }, "range": range, "context": { "diagnostics": [] } }),
+    );
+    let action = &actions["result"][0];
+    assert_eq!(action["kind"], "quickfix", "{actions}");
+    assert_eq!(action["edit"]["changes"][URI][0]["newText"], "B1");
+
+    // Back to the clean text for the questions.
+    client.notify(
+        "textDocument/didChange",
+        json!({ "textDocument": { "uri": URI, "version": 3 }, "contentChanges": [{ "text": text }] }),
+    );
+    assert_eq!(client.diagnostics()["diagnostics"], json!([]));
+
+    let hover = client.request("textDocument/hover", at(&text, "R  Rm = B1", 8));
+    let value = hover["result"]["contents"]["value"].as_str().unwrap();
+    assert!(value.contains("param B1 = 2e5 N*m*s/rad"), "{value}");
+    assert!(value.contains("value: `200000`"), "{value}");
+    assert!(value.contains("unit: `N*m*s/rad`"), "{value}");
+
+    let def = client.request("textDocument/definition", at(&text, "R  Rm = B1", 8));
+    assert_eq!(def["result"]["uri"], URI);
+    assert_eq!(
+        def["result"]["range"]["start"],
+        position_of(&text, "B1 = 2e5", 0)
+    );
+
+    let refs = client.request(
+        "textDocument/references",
+        json!({ "textDocument": { "uri": URI }, "position": position_of(&text, "B1 = 2e5", 0),
+                "context": { "includeDeclaration": true } }),
+    );
+    assert!(refs["result"].as_array().unwrap().len() >= 2, "{refs}");
+
+    let completion = client.request("textDocument/completion", at(&text, "check passivity", 0));
+    let labels: Vec<&str> = completion["result"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .map(|c| c["label"].as_str().unwrap())
+        .collect();
+    for w in ["synthesize", "realize", "param", "plot"] {
+        assert!(labels.contains(&w), "{w}: {labels:?}");
+    }
+
+    let symbols = client.request(
+        "textDocument/documentSymbol",
+        json!({ "textDocument": { "uri": URI } }),
+    );
+    assert!(symbols["result"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .any(|s| s["name"] == "shaft"));
+
+    // Formatting a clean example changes nothing; a badly spaced line is respaced.
+    let fmt = client.request(
+        "textDocument/formatting",
+        json!({ "textDocument": { "uri": URI }, "options": { "tabSize": 2, "insertSpaces": true } }),
+    );
+    assert_eq!(fmt["result"], json!([]), "{fmt}");
+    let messy = text.replacen("param Js = 20000", "param   Js =    20000", 1);
+    client.notify(
+        "textDocument/didChange",
+        json!({ "textDocument": { "uri": URI, "version": 4 }, "contentChanges": [{ "text": messy }] }),
+    );
+    let fmt = client.request(
+        "textDocument/formatting",
+        json!({ "textDocument": { "uri": URI }, "options": { "tabSize": 2, "insertSpaces": true } }),
+    );
+    let edit = &fmt["result"][0];
+    assert_eq!(
+        edit["newText"].as_str().unwrap(),
+        cauer::lang::format_source(&messy).unwrap()
+    );
+    assert!(client.shutdown().success());
+}
+
+#[test]
+fn bad_input_gets_errors_not_crashes() {
+    let mut client = Client::start();
+    let text = source();
+    open(&mut client, &text);
+    let r = client.request("textDocument/noSuchThing", json!({}));
+    assert_eq!(r["error"]["code"], -32601, "{r}");
+    let r = client.request("textDocument/hover", json!({ "nonsense": true }));
+    assert_eq!(r["error"]["code"], -32602, "{r}");
+    // Positions past the end of a line and of the file.
+    for position in [
+        json!({ "line": 2, "character": 10000 }),
+        json!({ "line": 99999, "character": 3 }),
+    ] {
+        let params = json!({ "textDocument": { "uri": URI }, "position": position });
+        for method in [
+            "textDocument/hover",
+            "textDocument/definition",
+            "textDocument/completion",
+        ] {
+            let r = client.request(method, params.clone());
+            assert!(r["error"].is_null(), "{method}: {r}");
+        }
+    }
+    // A document that is not open, and a notification that means nothing.
+    let r = client.request(
+        "textDocument/hover",
+        json!({ "textDocument": { "uri": "file:///nowhere.bg" }, "position": { "line": 0, "character": 0 } }),
+    );
+    assert_eq!(r["result"], Value::Null);
+    client.notify("textDocument/didChange", json!({ "garbage": 1 }));
+    // Half-typed text: every prefix of a line-by-line typing session.
+    let mut typed = String::new();
+    for (k, line) in text.lines().take(40).enumerate() {
+        typed.push_str(line);
+        typed.push('\n');
+        client.notify(
+            "textDocument/didChange",
+            json!({ "textDocument": { "uri": URI, "version": 10 + k },
+                    "contentChanges": [{ "text": cut(&typed, typed.len() - line.len() / 2 - 1) }] }),
+        );
+    }
+    let r = client.request("textDocument/hover", at(&typed, "param", 0));
+    assert!(r["error"].is_null(), "{r}");
+    // A formatting request on text `cauer fmt` refuses: an error, not a crash.
+    client.notify(
+        "textDocument/didChange",
+        json!({ "textDocument": { "uri": URI, "version": 99 },
+                "contentChanges": [{ "text": "cauer 1\nparam a = (\n" }] }),
+    );
+    let r = client.request(
+        "textDocument/formatting",
+        json!({ "textDocument": { "uri": URI }, "options": { "tabSize": 2, "insertSpaces": true } }),
+    );
+    assert_eq!(r["error"]["code"], -32803, "{r}");
+    assert!(client.shutdown().success());
+}
+
+/// `text` cut at `end`, moved back to a character boundary.
+fn cut(text: &str, mut end: usize) -> &str {
+    while !text.is_char_boundary(end) {
+        end -= 1;
+    }
+    &text[..end]
+}
+
+/// Several changes queued at once: only the newest is checked and published.
+#[test]
+fn queued_changes_publish_the_newest_only() {
+    let mut client = Client::start();
+    // A long model, so that each check takes a while and the changes queue up.
+    let mut text = source();
+    for k in 0..2000 {
+        text.push_str(&format!("param extra{k} = {k} kg\n"));
+    }
+    open(&mut client, &text);
+    // Twenty changes and a request, written in one go.
+    let mut batch = String::new();
+    for k in 0..20 {
+        let body = json!({ "jsonrpc": "2.0", "method": "textDocument/didChange",
+            "params": { "textDocument": { "uri": URI, "version": 100 + k },
+                        "contentChanges": [{ "text": text.replacen("= B1", &format!("= B1x{k}"), 1) }] } });
+        let body = body.to_string();
+        batch.push_str(&format!("Content-Length: {}\r\n\r\n{body}", body.len()));
+    }
+    client.stdin.write_all(batch.as_bytes()).unwrap();
+    client.stdin.flush().unwrap();
+    let mut versions = Vec::new();
+    loop {
+        let d = client.diagnostics();
+        versions.push(d["version"].as_i64().unwrap());
+        if versions.last() == Some(&119) {
+            break;
+        }
+    }
+    assert!(
+        versions.len() < 20,
+        "some checks were skipped: {versions:?}"
+    );
+    assert!(client.shutdown().success());
+}
