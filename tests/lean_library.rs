@@ -1,6 +1,6 @@
 //! A crate that uses cauer as a library, with `default-features = false` as `docs/library.md`
-//! shows, does not build the command line's dependencies (`clap`, and `libc` as a dependency of
-//! cauer). The test writes such a crate in a temporary directory and asks `cargo tree` (which
+//! shows, does not build the command line's dependencies (`clap`, the language server's
+//! `lsp-server` and `lsp-types`, and `libc` as a dependency of cauer). The test writes such a crate in a temporary directory and asks `cargo tree` (which
 //! resolves the dependency graph from the lock file, offline, and compiles nothing) for its
 //! normal dependencies; it also checks that this crate's own default build does have `clap`, so
 //! that the test can fail.
@@ -78,20 +78,24 @@ fn a_library_user_does_not_build_the_command_line() {
     let own = normal_tree(&root, &[]);
     assert!(names_at(&own, 1).contains(&"clap"), "{own}");
     assert!(names_at(&own, 1).contains(&"libc"), "{own}");
+    assert!(names_at(&own, 1).contains(&"lsp-server"), "{own}");
+    assert!(names_at(&own, 1).contains(&"lsp-types"), "{own}");
 
     let probe = Probe::new();
     let tree = normal_tree(&probe.0.join("Cargo.toml"), &[]);
     assert_eq!(names_at(&tree, 1), ["cauer"], "{tree}");
     let direct = names_at(&tree, 2);
     assert!(direct.contains(&"pest"), "{tree}");
-    for cli_only in ["clap", "libc"] {
+    for cli_only in ["clap", "libc", "lsp-server", "lsp-types"] {
         assert!(
             !direct.contains(&cli_only),
             "cauer depends on {cli_only}:\n{tree}"
         );
     }
-    assert!(
-        !tree.lines().any(|l| l.contains("clap")),
-        "clap is in the tree of a library user:\n{tree}"
-    );
+    for cli_only in ["clap", "lsp-server", "lsp-types"] {
+        assert!(
+            !tree.lines().any(|l| l.contains(cli_only)),
+            "{cli_only} is in the tree of a library user:\n{tree}"
+        );
+    }
 }

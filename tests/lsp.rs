@@ -4,142 +4,11 @@
 //! unknown method, a position past the end, parameters of the wrong shape, a notification that
 //! means nothing).
 
+mod lsp_client;
+
+use lsp_client::Client;
 use serde_json::{json, Value};
-use std::io::{BufRead, BufReader, Write};
-use std::process::{Child, ChildStdin, Command, Stdio};
-use std::sync::mpsc::{channel, Receiver};
-use std::time::Duration;
-
-/// A client of one server process.
-pub struct Client {
-    child: Child,
-    stdin: ChildStdin,
-    messages: Receiver<Value>,
-    next_id: i64,
-}
-
-fn read_message(r: &mut impl BufRead) -> Option<Value> {
-    let mut length = None;
-    loop {
-        let mut line = String::new();
-        if r.read_line(&mut line).ok()? == 0 {
-            return None;
-        }
-        let line = line.trim_end();
-        if line.is_empty() {
-            break;
-        }
-        if let Some(v) = line.strip_prefix("Content-Length: ") {
-            length = v.parse::<usize>().ok();
-        }
-    }
-    let mut body = vec![0; length?];
-    r.read_exact(&mut body).ok()?;
-    serde_json::from_slice(&body).ok()
-}
-
-impl Client {
-    /// Starts `cauer lsp` and initializes it.
-    pub fn start() -> Client {
-        let mut child = Command::new(env!("CARGO_BIN_EXE_cauer"))
-            .arg("lsp")
-            .stdin(Stdio::piped())
-            .stdout(Stdio::piped())
-            .stderr(Stdio::null())
-            .spawn()
-            .expect("cauer lsp starts");
-        let stdin = child.stdin.take().unwrap();
-        let mut stdout = BufReader::new(child.stdout.take().unwrap());
-        let (tx, messages) = channel();
-        std::thread::spawn(move || {
-            while let Some(m) = read_message(&mut stdout) {
-                if tx.send(m).is_err() {
-                    break;
-                }
-            }
-        });
-        let mut client = Client {
-            child,
-            stdin,
-            messages,
-            next_id: 1,
-        };
-        let init = client.request("initialize", json!({ "capabilities": {} }));
-        assert!(
-            init["result"]["capabilities"]["hoverProvider"]
-                .as_bool()
-                .unwrap(),
-            "{init}"
-        );
-        client.notify("initialized", json!({}));
-        client
-    }
-
-    /// Sends raw bytes (a framed message or anything else).
-    pub fn send_raw(&mut self, body: &str) {
-        let framed = format!("Content-Length: {}\r\n\r\n{body}", body.len());
-        self.stdin.write_all(framed.as_bytes()).unwrap();
-        self.stdin.flush().unwrap();
-    }
-
-    /// Sends a notification.
-    pub fn notify(&mut self, method: &str, params: Value) {
-        let msg = json!({ "jsonrpc": "2.0", "method": method, "params": params });
-        self.send_raw(&msg.to_string());
-    }
-
-    /// Sends a request and returns its id.
-    pub fn send_request(&mut self, method: &str, params: Value) -> i64 {
-        let id = self.next_id;
-        self.next_id += 1;
-        let msg = json!({ "jsonrpc": "2.0", "id": id, "method": method, "params": params });
-        self.send_raw(&msg.to_string());
-        id
-    }
-
-    /// The next message the server sends, within 20 s.
-    pub fn receive(&mut self) -> Value {
-        self.messages
-            .recv_timeout(Duration::from_secs(20))
-            .expect("the server answers within 20 s")
-    }
-
-    /// Sends a request and waits for its response (notifications in between are dropped).
-    pub fn request(&mut self, method: &str, params: Value) -> Value {
-        let id = self.send_request(method, params);
-        loop {
-            let m = self.receive();
-            if m["id"] == json!(id) {
-                return m;
-            }
-        }
-    }
-
-    /// The next `publishDiagnostics` notification.
-    pub fn diagnostics(&mut self) -> Value {
-        loop {
-            let m = self.receive();
-            if m["method"] == "textDocument/publishDiagnostics" {
-                return m["params"].clone();
-            }
-        }
-    }
-
-    /// Shuts the server down and waits for it to exit; its exit status.
-    pub fn shutdown(mut self) -> std::process::ExitStatus {
-        let r = self.request("shutdown", Value::Null);
-        assert!(r["error"].is_null(), "{r}");
-        self.notify("exit", Value::Null);
-        for _ in 0..200 {
-            if let Some(status) = self.child.try_wait().unwrap() {
-                return status;
-            }
-            std::thread::sleep(Duration::from_millis(50));
-        }
-        let _ = self.child.kill();
-        panic!("the server did not exit");
-    }
-}
+use std::io::Write;
 
 const URI: &str = "file:///tmp/strut.bg";
 
@@ -173,7 +42,7 @@ fn at(text: &str, needle: &str, delta: usize) -> Value {
 
 #[test]
 fn an_editor_session() {
-    let mut client = Client::start();
+    let mut client = Client::start(env!("CARGO_BIN_EXE_cauer"));
     let text = source();
     let first = open(&mut client, &text);
     assert_eq!(first["uri"], URI);
@@ -300,7 +169,7 @@ fn an_editor_session() {
 
 #[test]
 fn bad_input_gets_errors_not_crashes() {
-    let mut client = Client::start();
+    let mut client = Client::start(env!("CARGO_BIN_EXE_cauer"));
     let text = source();
     open(&mut client, &text);
     let r = client.request("textDocument/noSuchThing", json!({}));
@@ -367,7 +236,7 @@ fn cut(text: &str, mut end: usize) -> &str {
 /// Several changes queued at once: only the newest is checked and published.
 #[test]
 fn queued_changes_publish_the_newest_only() {
-    let mut client = Client::start();
+    let mut client = Client::start(env!("CARGO_BIN_EXE_cauer"));
     // A long model, so that each check takes a while and the changes queue up.
     let mut text = source();
     for k in 0..2000 {
