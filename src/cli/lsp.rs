@@ -431,12 +431,12 @@ fn completion(c: ide::Completion) -> lsp::CompletionItem {
         label: c.label,
         kind: Some(kind),
         detail: (!c.detail.is_empty()).then_some(c.detail),
-        documentation: (!c.documentation.is_empty()).then(|| {
-            lsp::Documentation::MarkupContent(lsp::MarkupContent {
+        documentation: (!c.documentation.is_empty()).then_some(lsp::Documentation::MarkupContent(
+            lsp::MarkupContent {
                 kind: lsp::MarkupKind::Markdown,
                 value: c.documentation,
-            })
-        }),
+            },
+        )),
         ..Default::default()
     }
 }
@@ -507,6 +507,8 @@ fn code_actions(a: &Analysis, uri: &lsp::Uri, within: lsp::Range) -> Vec<lsp::Co
                 range: range(a, d.span),
                 new_text: fix.clone(),
             };
+            // The protocol's own type: `Uri` caches its parse in a cell, never changed by hashing.
+            #[allow(clippy::mutable_key_type)]
             let mut changes = HashMap::new();
             changes.insert(uri.clone(), vec![edit]);
             Some(lsp::CodeActionOrCommand::CodeAction(lsp::CodeAction {
