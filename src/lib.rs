@@ -38,6 +38,7 @@ pub mod domain;
 pub mod emit;
 pub mod figures;
 pub mod fit;
+pub mod ide;
 pub mod lang;
 pub mod limits;
 pub mod methods;

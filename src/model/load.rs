@@ -28,6 +28,15 @@ pub struct DiagnosticReport {
     /// The other places it points at ("declared here", "first here").
     #[serde(skip_serializing_if = "Vec::is_empty")]
     pub labels: Vec<LabelReport>,
+    /// The bytes the diagnostic underlines (for an editor; the JSON has `line` and `column`).
+    #[serde(skip)]
+    pub span: crate::lang::Span,
+    /// The label under the underlined bytes (empty when there is none).
+    #[serde(skip)]
+    pub label: String,
+    /// The earlier place the diagnostic refers to (a duplicate's first declaration), if any.
+    #[serde(skip)]
+    pub related: Option<crate::lang::Span>,
 }
 
 /// A secondary place of a diagnostic, located.
@@ -60,6 +69,9 @@ impl DiagnosticReport {
             column,
             hint: d.hint.clone(),
             rendered: d.render_with(file, source, lines),
+            span: d.span,
+            label: d.label(),
+            related: d.related(),
             labels: d
                 .secondary()
                 .into_iter()
@@ -124,6 +136,9 @@ fn elab_report(
         hint: d.hint.clone(),
         rendered: d.render_with(file, source, lines),
         labels: Vec::new(),
+        span: d.span,
+        label: String::new(),
+        related: None,
     }
 }
 
@@ -183,7 +198,9 @@ pub fn check(file: &str, source: &str) -> CheckReport {
     check_parts(file, source).1
 }
 
-fn check_parts(file: &str, source: &str) -> (Option<Model>, CheckReport) {
+/// [`check`] that also returns the syntax tree it checked (`None` when the source is no model),
+/// for a front end that answers questions about the source (the editor's `cauer::ide`).
+pub fn check_parts(file: &str, source: &str) -> (Option<Model>, CheckReport) {
     use crate::limits::MAX_DIAGNOSTICS_SHOWN;
     let parsed = crate::model::statements::analyze(source);
     // One line index for every diagnostic: locating each one then costs `O(log n)`, not a scan
@@ -352,6 +369,9 @@ impl PlantError {
             hint: None,
             rendered,
             labels: Vec::new(),
+            span: self.span,
+            label: String::new(),
+            related: None,
         }
     }
 }

@@ -216,6 +216,9 @@ fn step_diagnostic(loaded: &Loaded, span: Span, code: &str, message: &str) -> Di
         hint: None,
         rendered,
         labels: Vec::new(),
+        span,
+        label: String::new(),
+        related: None,
     }
 }
 
