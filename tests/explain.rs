@@ -45,14 +45,14 @@ fn code_literals(text: &str) -> Vec<String> {
 }
 
 /// Every code literal of the library's and the binary's sources, with the file it is in. The
-/// table itself (`src/lang/explain.rs`, whose tests also name codes that do not exist) is left
+/// table itself (`src/lang/explain/codes.rs`, whose tests also name codes that do not exist) is left
 /// out. A code added anywhere in `src/` without an entry fails
 /// [`every_code_in_the_sources_has_an_entry`].
 fn codes_in_sources() -> Vec<(String, String)> {
     let src = Path::new(ROOT).join("src");
     let mut out = Vec::new();
     for file in rust_files(&src) {
-        if file.ends_with("lang/explain.rs") {
+        if file.to_string_lossy().contains("lang/explain/") {
             continue;
         }
         let text = std::fs::read_to_string(&file).unwrap();
@@ -103,7 +103,7 @@ fn every_code_in_the_sources_has_an_entry() {
         .collect();
     assert!(
         missing.is_empty(),
-        "codes without an entry in src/lang/explain.rs (CODES): {missing:?}"
+        "codes without an entry in src/lang/explain/codes.rs (CODES): {missing:?}"
     );
 }
 
@@ -358,7 +358,7 @@ fn a_fixed_model_gives_no_such_code() {
 }
 
 /// The first and last lines of the generated table in `docs/language.md`.
-const TABLE_BEGIN: &str = "<!-- The table of codes is generated from src/lang/explain.rs: tests/explain.rs checks it, CAUER_BLESS_DOCS=1 rewrites it. -->";
+const TABLE_BEGIN: &str = "<!-- The table of codes is generated from src/lang/explain/codes.rs: tests/explain.rs checks it, CAUER_BLESS_DOCS=1 rewrites it. -->";
 const TABLE_END: &str = "<!-- End of the table of codes. -->";
 
 #[test]
@@ -380,7 +380,7 @@ fn the_table_of_the_language_reference_is_the_librarys() {
         return;
     }
     panic!(
-        "the table of codes in docs/language.md differs from src/lang/explain.rs; run with \
+        "the table of codes in docs/language.md differs from src/lang/explain/codes.rs; run with \
          CAUER_BLESS_DOCS=1 to rewrite it, or paste this between the markers:\n{expected}"
     );
 }
