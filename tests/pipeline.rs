@@ -534,6 +534,18 @@ param Z = 1 + 1/s
     assert!(step["passivity"]["positive_real"].is_boolean(), "{step:#}");
     let text = model::render_text(&report);
     assert!(text.contains("A_Lr (2 x 2)"), "{text}");
+    // Each of the four entries has its own error, relative to its own peak; none exceeds the
+    // whole matrix's error.
+    let entries = step["entry_errors"].as_array().unwrap();
+    assert_eq!(entries.len(), 4, "{step:#}");
+    for e in entries {
+        let err = e["error"].as_f64().unwrap();
+        assert!(err <= measured * (1.0 + 1e-6), "{e:#}");
+        let reference = e["reference"].as_f64().unwrap();
+        assert!((e["relative"].as_f64().unwrap() - err / reference).abs() < 1e-12, "{e:#}");
+    }
+    assert!(text.contains("error by entry"), "{text}");
+    assert!(text.contains("V2 / V1") || text.contains("/ V1:"), "{text}");
     // The target of `reduce state of` is a bond graph: a chain or a function is refused.
     for target in ["ch", "Z", "nothing"] {
         let source = format!("{graph}reduce state of {target} to order 1\n");

@@ -24,7 +24,7 @@ use cauer::reduction::sparse::SparseStateSpace;
 use cauer::reduction::ss_file::{load_model, parse_ss_file, LoadedModel};
 use cauer::reduction::{
     reduce_exact_function, reduce_report, MeasureOptions, OrderChoice, ReduceOptions,
-    ReducedFunction, ReductionError, ReductionMethod, StateSpace,
+    ReducedFunction, ReductionError, ReductionMethod, OrderReason, StateSpace,
 };
 use clap::Args;
 use serde_json::{json, Value};
@@ -167,6 +167,23 @@ fn print_text(v: &Value) -> anyhow::Result<()> {
             String::new()
         }
     );
+    if let Ok(reason) = serde_json::from_value::<OrderReason>(v["order_reason"].clone()) {
+        if reason != OrderReason::Given {
+            outln!("  {reason}");
+        }
+    }
+    if let Some(stable) = v["stable"].as_bool() {
+        outln!(
+            "stable: {}",
+            if stable {
+                "yes (every pole of the reduced model in the open left half plane)"
+            } else if v["kept_states"].as_u64().unwrap_or(0) > 0 {
+                "no (the kept states are on or right of the imaginary axis)"
+            } else {
+                "no (a pole of the reduced model on or right of the imaginary axis)"
+            }
+        );
+    }
     let kind = if v["error_bound_kind"] == "inverse_hinf" {
         "||(G + D')^-1 - (Gr + D')^-1||_inf"
     } else {
@@ -412,6 +429,48 @@ mod tests {
         let f = parse_ss_file(text).unwrap();
         let e = load_model(&f, &no_files).err().unwrap();
         assert!(e.to_string().contains("A has shape"), "{e}");
+    }
+
+    /// A file without `D` has `D = 0`; the order chosen without `--order` says why, the
+    /// reduced model says it is stable, and an error whose peak is at DC is reported at w = 0
+    /// (not at the 1e-8 rad/s where golden section stopped).
+    #[test]
+    fn d_is_optional_and_the_order_stability_and_dc_peak_are_reported() {
+        let text = r#"{"A": [[-1, 0, 0], [0, -2, 0], [0, 0, -50]], "B": [[1], [1], [1]], "C": [[1, 1, 0.01]]}"#;
+        let f = parse_ss_file(text).unwrap();
+        let no_files = |_: &str| -> anyhow::Result<String> { anyhow::bail!("no files") };
+        let LoadedModel::Dense(sys) = load_model(&f, &no_files).unwrap() else {
+            panic!("a dense A")
+        };
+        assert_eq!(sys.D[(0, 0)], 0.0);
+        let v = reduce_state_space_json(&sys, &args(&["--ss", "x.json"])).unwrap();
+        assert_eq!(v["order"], 2);
+        assert_eq!(v["order_reason"]["rule"], "largest_gap");
+        let ratio = v["order_reason"]["ratio"].as_f64().unwrap();
+        let hsv = list_f64(&v["hsv"]);
+        assert!((ratio - hsv[1] / hsv[2]).abs() < 1e-9 * ratio, "{v:#}");
+        assert_eq!(v["stable"], true);
+        assert_eq!(v["reduced_states"], 2);
+        // Every entry of this G - Gr has the sign of its DC value, so the peak is at w = 0.
+        assert_eq!(v["hinf_error"]["omega"].as_f64(), Some(0.0), "{v:#}");
+        let v = reduce_state_space_json(&sys, &args(&["--ss", "x.json", "--order", "1"])).unwrap();
+        assert_eq!(v["order_reason"]["rule"], "given");
+        // The positive-real method's refusal of D = 0 names the alternatives.
+        let e = reduce_state_space_json(
+            &sys,
+            &args(&["--ss", "x.json", "--order", "1", "--method", "pr_balanced"]),
+        )
+        .unwrap_err()
+        .to_string();
+        assert!(e.contains("--method balanced"), "{e}");
+    }
+
+    fn list_f64(v: &Value) -> Vec<f64> {
+        v.as_array()
+            .unwrap()
+            .iter()
+            .map(|x| x.as_f64().unwrap())
+            .collect()
     }
 
     #[test]

@@ -171,6 +171,10 @@ pub struct StateReductionResult {
     /// reduced `A`, `B`, `C`, `D`.
     #[serde(flatten)]
     pub report: crate::reduction::ReductionReport,
+    /// The error of every entry (output `i` to input `j`), absolute and relative to the
+    /// entry's own peak (`reduction::entries`); `None` when the work limit
+    /// `MAX_ENTRY_ERROR_WORK` skipped it or the model has kept unstable states.
+    pub entry_errors: Option<Vec<crate::reduction::entries::EntryError>>,
     /// With one input and one output, the reduced model's transfer function
     /// `C (sI - A)^{-1} B + D` (`f64` coefficients taken exactly), which later steps use under
     /// the result's name; `None` (not written) for a multi-input model.

@@ -291,6 +291,20 @@ fn refine_peak(resp: &ResponseSum, lb: f64, omega: f64, upper: f64, iterations: 
     if !v.is_finite() {
         return plain;
     }
+    // A peak found just above DC (golden section never evaluates the end point 0 of its
+    // bracket) is reported at w = 0 when the value there is the same to 12 digits: the
+    // supremum is attained at DC, and `w = 6.7e-8 rad/s` would send a reader looking for a
+    // resonance that is not there.
+    let (v, omega) = if omega > 0.0 {
+        let v0 = resp.sigma_max_refined(0.0, REFINE_STEPS);
+        if v0.is_finite() && v0 >= v * (1.0 - 1e-12) {
+            (v0.max(v), 0.0)
+        } else {
+            (v, omega)
+        }
+    } else {
+        (v, omega)
+    };
     HinfNorm {
         value: v,
         omega,

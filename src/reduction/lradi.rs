@@ -612,6 +612,10 @@ pub struct SparseReductionReport {
     /// Why passivity was not tested, when it was not.
     #[serde(skip_serializing_if = "Option::is_none")]
     pub passivity_not_tested: Option<String>,
+    /// Why this order (as in the dense report).
+    pub order_reason: super::reduce::OrderReason,
+    /// Whether every pole of the reduced model lies in the open left half plane.
+    pub stable: bool,
 }
 
 /// Reduces a sparse system ([`sparse_balanced_truncation`]) and tests the reduced model's
@@ -639,7 +643,13 @@ pub fn reduce_sparse(
             Err(e) => return Err(e),
         }
     };
+    let order_reason = super::reduce::OrderReason::of(choice, &t.hsv, t.order);
+    let stable = t.reduced.order() == 0
+        || super::schur::real_schur(&t.reduced.A)
+            .is_ok_and(|s| super::lyapunov::check_stable(&s).is_ok());
     Ok(SparseReductionReport {
+        order_reason,
+        stable,
         truncation: t,
         error_bound_kind: "hinf_on_computed_values",
         hinf_error: None,

@@ -63,6 +63,7 @@ pub mod balanced;
 mod decimal;
 pub mod decompose;
 pub mod exact;
+pub mod entries;
 pub mod hinf;
 pub mod lradi;
 pub mod lyapunov;
@@ -86,7 +87,8 @@ pub use exact::{exact_stability, reduce_exact_function, ExactStability};
 pub use hinf::{hinf_norm, HinfNorm};
 pub use positive_real::{check_positive_real, positive_real_truncation, PositiveRealCheck};
 pub use reduce::{
-    reduce, reduce_report, reduce_transfer_function, MeasureOptions, ReduceOptions, ReduceOutcome,
+    reduce, reduce_report, reduce_transfer_function, MeasureOptions, OrderReason, ReduceOptions,
+    ReduceOutcome,
     ReducedFunction, ReductionMethod, ReductionReport,
 };
 pub use state_space::StateSpace;
@@ -300,7 +302,8 @@ impl fmt::Display for ReductionError {
             ),
             Self::FeedthroughNotPositive { min_eigenvalue } => write!(
                 f,
-                "positive-real balancing needs D + D^T > 0, its smallest eigenvalue is {min_eigenvalue:e}"
+                "positive-real balancing needs D + D^T > 0, its smallest eigenvalue is {}; use --method balanced (the reduced model's passivity is then tested and reported), or reduce a model with a feedthrough (an impedance with a series resistance, Z(inf) > 0)",
+                crate::number::format_f64(*min_eigenvalue, 6)
             ),
             Self::SignNoConvergence { iterations } => write!(
                 f,

@@ -83,8 +83,16 @@ pub struct ReductionReport {
     pub minimal_order: usize,
     /// Rank tolerance used for minimality.
     pub rank_tolerance: f64,
-    /// Number of states kept aside (poles with `Re >= -margin`).
+    /// Number of states kept aside unreduced by `--stable-part` (the poles with
+    /// `Re >= -margin`); 0 without it. The reduced model has `order + kept_states` states.
     pub kept_states: usize,
+    /// The number of states of the reduced model, `order + kept_states`.
+    pub reduced_states: usize,
+    /// Why this order: given, or chosen from the Hankel singular values and by which rule.
+    pub order_reason: OrderReason,
+    /// Whether every pole of the reduced model lies in the open left half plane (`f64` test
+    /// on its real Schur form; `false` when unstable or marginal states were kept).
+    pub stable: bool,
     /// Hankel singular values of the (stable part of the) system, descending. Values below the
     /// numerical rank of the Gramian product (all under `eps sigma_1`) may be reported as the
     /// bound they cannot exceed (see `balanced::sorted_svd`).
@@ -109,6 +117,84 @@ pub struct ReductionReport {
     /// The reduced model (including the kept unstable or marginal part).
     #[serde(flatten)]
     pub reduced: StateSpace,
+}
+
+/// Why the reduced order is what it is (the `order_reason` of `cauer reduce --json`).
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, serde::Deserialize)]
+#[serde(tag = "rule", rename_all = "snake_case")]
+pub enum OrderReason {
+    /// The order was given.
+    Given,
+    /// The smallest order whose a priori bound is at most `tolerance`.
+    Tolerance {
+        /// The tolerance asked for.
+        tolerance: f64,
+    },
+    /// The largest ratio `sigma_r / sigma_{r+1}` of consecutive Hankel singular values (the
+    /// default when neither an order nor a tolerance is given).
+    LargestGap {
+        /// That ratio (`null` in JSON when `sigma_{r+1}` is zero).
+        ratio: Option<f64>,
+    },
+    /// The first ratio `sigma_r / sigma_{r+1}` at least `threshold`.
+    FirstGap {
+        /// The threshold asked for.
+        threshold: f64,
+        /// The ratio found there (`null` when none reaches it and the minimal order is kept).
+        ratio: Option<f64>,
+    },
+}
+
+impl OrderReason {
+    /// The reason of `order` chosen by `choice` from the singular values `hsv`.
+    pub fn of(choice: OrderChoice, hsv: &[f64], order: usize) -> Self {
+        let ratio = (order >= 1 && order < hsv.len() && hsv[order] > 0.0)
+            .then(|| hsv[order - 1] / hsv[order])
+            .filter(|r| r.is_finite());
+        match choice {
+            OrderChoice::Fixed(_) => Self::Given,
+            OrderChoice::Tolerance(tolerance) => Self::Tolerance { tolerance },
+            OrderChoice::LargestGap => Self::LargestGap { ratio },
+            OrderChoice::FirstGap(threshold) => Self::FirstGap {
+                threshold,
+                ratio: ratio.filter(|&r| r >= threshold),
+            },
+        }
+    }
+}
+
+impl std::fmt::Display for OrderReason {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        let g = |x: f64| crate::number::format_f64(x, 4);
+        match self {
+            Self::Given => write!(f, "given"),
+            Self::Tolerance { tolerance } => write!(
+                f,
+                "chosen: the smallest order whose error bound is at most {}",
+                g(*tolerance)
+            ),
+            Self::LargestGap { ratio: Some(r) } => write!(
+                f,
+                "chosen: the largest ratio of consecutive Hankel singular values, {}x (give --order, --tol or --gap to choose)",
+                g(*r)
+            ),
+            Self::LargestGap { ratio: None } => write!(
+                f,
+                "chosen: every Hankel singular value past it is zero (give --order, --tol or --gap to choose)"
+            ),
+            Self::FirstGap { threshold, ratio: Some(r) } => write!(
+                f,
+                "chosen: the first ratio of consecutive Hankel singular values at least {}, {}x",
+                g(*threshold),
+                g(*r)
+            ),
+            Self::FirstGap { threshold, ratio: None } => write!(
+                f,
+                "chosen: no ratio of consecutive Hankel singular values reaches {}, so the minimal order",
+                g(*threshold)
+            ),
+        }
+    }
 }
 
 /// What [`reduce`] found (the measured error is always there).
@@ -299,12 +385,17 @@ pub(crate) fn reduce_report_with(
             Err(e) => return Err(e),
         }
     };
+    let stable_reduced = kept_states == 0
+        && (reduced.order() == 0 || real_schur(&reduced.A).is_ok_and(|s| check_stable(&s).is_ok()));
     Ok(ReductionReport {
         method: opts.method,
         order,
         minimal_order,
         rank_tolerance: tol,
         kept_states,
+        reduced_states: reduced.order(),
+        order_reason: OrderReason::of(opts.order, &hsv, order),
+        stable: stable_reduced,
         hsv,
         pr_values,
         error_bound: bound,

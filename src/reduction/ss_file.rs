@@ -96,8 +96,22 @@ pub struct SsFile {
     pub B: Vec<Vec<f64>>,
     /// Output matrix rows.
     pub C: Vec<Vec<f64>>,
-    /// Feedthrough rows.
+    /// Feedthrough rows; a file without `D` (the common `D = 0`) has it empty here, and
+    /// [`load_model`] reads that as the zero matrix of `C`'s rows by `B`'s columns.
+    #[serde(default)]
     pub D: Vec<Vec<f64>>,
+}
+
+impl SsFile {
+    /// The feedthrough rows, zeros of the right shape when the file has no `D`.
+    fn feedthrough(&self) -> std::borrow::Cow<'_, [Vec<f64>]> {
+        if self.D.is_empty() {
+            let inputs = self.B.first().map_or(0, Vec::len);
+            std::borrow::Cow::Owned(vec![vec![0.0; inputs]; self.C.len()])
+        } else {
+            std::borrow::Cow::Borrowed(&self.D)
+        }
+    }
 }
 
 /// A model read from a `--ss` file.
@@ -141,7 +155,10 @@ pub fn load_model(
                 .into());
             }
             return Ok(LoadedModel::Dense(StateSpace::from_rows(
-                rows, &f.B, &f.C, &f.D,
+                rows,
+                &f.B,
+                &f.C,
+                &f.feedthrough(),
             )?));
         }
         AInput::Triplets { n, triplets } => SparseMatrix::from_triplets(*n, triplets.clone())?,
@@ -152,7 +169,7 @@ pub fn load_model(
     };
     let n = sparse.n;
     let b = rows_to_mat("B", &f.B, 0)?;
-    let d = rows_to_mat("D", &f.D, b.ncols())?;
+    let d = rows_to_mat("D", &f.feedthrough(), b.ncols())?;
     let c = rows_to_mat("C", &f.C, n)?;
     Ok(LoadedModel::Sparse(SparseStateSpace::new(
         &sparse, b, c, d,
@@ -166,6 +183,7 @@ struct OtherFields {
     A: serde::de::IgnoredAny,
     B: Vec<Vec<f64>>,
     C: Vec<Vec<f64>>,
+    #[serde(default)]
     D: Vec<Vec<f64>>,
 }
 

@@ -33,15 +33,45 @@ fn reduce_state(
     })?;
     let report = crate::reduction::reduce_report(&ports.system, &opts, &MeasureOptions::default())
         .map_err(reduce_fail)?;
+    let entry_errors = if report.kept_states == 0 {
+        crate::reduction::entries::entry_errors(&ports.system, &report.reduced)
+            .map_err(reduce_fail)?
+    } else {
+        None
+    };
     let method_name = opts.method.description();
     let hinf = report.hinf_error;
     let verdict = match (&report.passivity, &report.passivity_not_tested) {
         (Some(v), _) if v.positive_real => format!("positive real ({})", v.why),
-        (Some(v), _) => format!("NOT positive real ({})", v.why),
+        (Some(v), _) => {
+            // The witness: where G(jw) + G(jw)^H is least, or the pole that is not stable.
+            let witness = if !v.stable {
+                "a pole of the reduced model on or right of the imaginary axis".to_string()
+            } else if v.min_eigenvalue < 0.0 {
+                format!(
+                    "G(jw) + G(jw)^H has the eigenvalue {} at w = {} rad/s",
+                    format_f64(v.min_eigenvalue, 4),
+                    if v.omega.is_finite() {
+                        format_f64(v.omega, 6)
+                    } else {
+                        "inf".to_string()
+                    }
+                )
+            } else {
+                format!(
+                    "D + D^T has the eigenvalue {}",
+                    format_f64(v.feedthrough_min_eigenvalue, 4)
+                )
+            };
+            format!("NOT positive real: {witness} ({})", v.why)
+        }
         (None, Some(why)) => format!("not tested: {why}"),
         (None, None) => "not tested".to_string(),
     };
     let mut text = render_state_reduction(&ports, &report, method_name, result, &verdict);
+    if let Some(errs) = &entry_errors {
+        text.push_str(&render_entry_errors(&ports, errs));
+    }
     let exact = bind_state_function(run, name, &ports, &report.reduced, result)?;
     if let Some(f) = &exact {
         let d = FunctionData::new(f);
@@ -75,6 +105,7 @@ fn reduce_state(
             inputs: ports.inputs,
             outputs: ports.outputs,
             report,
+            entry_errors,
             function: exact.as_ref().map(FunctionData::new),
             exact,
         })),
@@ -168,6 +199,34 @@ fn render_state_reduction(
         }
     }
     text.push_str(&format!("passivity of `{result}`: {verdict}\n"));
+    text
+}
+
+/// The table of per-entry errors: each output against each input, absolute and relative to
+/// the entry's own peak.
+fn render_entry_errors(
+    ports: &derive::PortStateSpace,
+    errs: &[crate::reduction::entries::EntryError],
+) -> String {
+    let mut text = String::from(
+        "error by entry (||G_ij - Gr_ij||_inf, and relative to the entry's own peak ||G_ij||_inf):\n",
+    );
+    for e in errs {
+        let output = ports.outputs.get(e.output).map_or("?", String::as_str);
+        let input = ports.inputs.get(e.input).map_or("?", String::as_str);
+        let relative = match e.relative {
+            Some(r) => format!("{} % of {}", format_f64(100.0 * r, 3), format_f64(e.reference, 4)),
+            None => "the entry is zero".to_string(),
+        };
+        let at = match e.omega {
+            Some(w) => format!("at w = {} rad/s", format_f64(w, 4)),
+            None => "at w = inf".to_string(),
+        };
+        text.push_str(&format!(
+            "  {output} / {input}: {} {at} ({relative})\n",
+            format_f64(e.error, 4)
+        ));
+    }
     text
 }
 
