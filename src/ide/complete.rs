@@ -188,8 +188,11 @@ fn after_word(before: &[&str], out: &mut Vec<Completion>) -> bool {
         _ if before.len() == 1 => {
             // The alternatives after a statement's first word, from its syntax
             // (`derive tmatrix|state|causality ...`, `plot bode|nyquist|...`, `check passivity`).
-            // Only words when every statement of that first word continues with a word.
+            // Only words when every statement of that first word continues with a word; when
+            // some continue with a name (`reduce NAME to ...` beside `reduce state of ...`),
+            // the words are offered with the names.
             let mut only_words = false;
+            let mut names_too = false;
             for st in STATEMENTS.iter() {
                 let mut syntax = st.syntax.split(' ');
                 if syntax.next() == Some(first) {
@@ -203,11 +206,11 @@ fn after_word(before: &[&str], out: &mut Vec<Completion>) -> bool {
                                 out.push(item(alt, CompletionKind::Option, st.syntax, st.summary));
                             }
                         }
-                        None => return false,
+                        None => names_too = true,
                     }
                 }
             }
-            return only_words;
+            return only_words && !names_too;
         }
         _ => return false,
     }
@@ -322,6 +325,12 @@ mod tests {
         assert!(methods.contains(&"balanced".to_string()), "{methods:?}");
         let derive = labels("cauer 1\nderive ", "derive ");
         assert_eq!(derive, ["tmatrix", "state", "causality"]);
+        // `reduce` continues with a name or with the word `state`: both are offered.
+        let reduce = labels(SRC, "reduce ");
+        assert!(
+            reduce.contains(&"state".to_string()) && reduce.contains(&"Z".to_string()),
+            "{reduce:?}"
+        );
         let realize = labels(SRC, "realize ");
         assert!(realize.contains(&"Z".to_string()) && realize.contains(&"kt".to_string()));
         assert!(
