@@ -542,7 +542,10 @@ param Z = 1 + 1/s
         let err = e["error"].as_f64().unwrap();
         assert!(err <= measured * (1.0 + 1e-6), "{e:#}");
         let reference = e["reference"].as_f64().unwrap();
-        assert!((e["relative"].as_f64().unwrap() - err / reference).abs() < 1e-12, "{e:#}");
+        assert!(
+            (e["relative"].as_f64().unwrap() - err / reference).abs() < 1e-12,
+            "{e:#}"
+        );
     }
     assert!(text.contains("error by entry"), "{text}");
     assert!(text.contains("V2 / V1") || text.contains("/ V1:"), "{text}");

@@ -23,8 +23,8 @@ use cauer::reduction::lradi::{reduce_sparse, AdiOptions};
 use cauer::reduction::sparse::SparseStateSpace;
 use cauer::reduction::ss_file::{load_model, parse_ss_file, LoadedModel};
 use cauer::reduction::{
-    reduce_exact_function, reduce_report, MeasureOptions, OrderChoice, ReduceOptions,
-    ReducedFunction, ReductionError, ReductionMethod, OrderReason, StateSpace,
+    reduce_exact_function, reduce_report, MeasureOptions, OrderChoice, OrderReason, ReduceOptions,
+    ReducedFunction, ReductionError, ReductionMethod, StateSpace,
 };
 use clap::Args;
 use serde_json::{json, Value};
@@ -305,7 +305,10 @@ pub fn run(args: &ReduceArgs) -> anyhow::Result<()> {
             let p = dir.join(name);
             std::fs::read_to_string(&p).with_context(|| format!("cannot read {}", p.display()))
         };
-        match load_model(&f, &read)? {
+        let model = load_model(&f, &read)?;
+        // The document and its parse are as large as the model: free them before the work.
+        drop((f, text));
+        match model {
             LoadedModel::Dense(sys) => reduce_state_space_json(&sys, args)?,
             LoadedModel::Sparse(sys) if args.dense => {
                 reduce_state_space_json(&sys.to_dense(), args)?

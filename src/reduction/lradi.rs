@@ -59,6 +59,7 @@ use faer::sparse::linalg::solvers::{Lu, SymbolicLu};
 use faer::sparse::SparseColMat;
 use faer::{c64, Conj, Mat};
 use serde::Serialize;
+use std::rc::Rc;
 
 /// Options of the low-rank ADI iteration.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -229,23 +230,26 @@ impl Shifted {
 fn ritz_values(op: &dyn Fn(&Mat<f64>) -> Mat<f64>, v0: &Mat<f64>, k: usize) -> Vec<c64> {
     let n = v0.nrows();
     let k = k.min(n);
-    let mut basis: Vec<Mat<f64>> = Vec::with_capacity(k + 1);
+    // The basis is one allocation (given back to the system when freed, where `k` separate
+    // vectors of 8 MB would stay in the heap of the process).
+    let mut basis = Mat::<f64>::with_capacity(n, k + 1);
     let nrm = v0.norm_l2();
     if nrm == 0.0 || !nrm.is_finite() {
         return Vec::new();
     }
-    basis.push(v0 * (1.0 / nrm));
+    basis.resize_with(n, 1, |i, _| v0[(i, 0)] / nrm);
     let mut h = Mat::<f64>::zeros(k + 1, k);
     let mut steps = 0;
     for j in 0..k {
-        let mut w = op(&basis[j]);
+        let mut w = op(&basis.get(.., j..j + 1).to_owned());
         // Modified Gram-Schmidt, twice for stability.
         for _ in 0..2 {
-            for (i, q) in basis.iter().enumerate() {
-                let c: f64 = (0..n).map(|r| q[(r, 0)] * w[(r, 0)]).sum();
+            for i in 0..basis.ncols() {
+                let q = basis.col(i);
+                let c: f64 = (0..n).map(|r| q[r] * w[(r, 0)]).sum();
                 h[(i, j)] += c;
                 for r in 0..n {
-                    w[(r, 0)] -= c * q[(r, 0)];
+                    w[(r, 0)] -= c * q[r];
                 }
             }
         }
@@ -255,7 +259,7 @@ fn ritz_values(op: &dyn Fn(&Mat<f64>) -> Mat<f64>, v0: &Mat<f64>, k: usize) -> V
         if nw.is_nan() || nw <= 1e-14 * h.norm_max() || !nw.is_finite() {
             break;
         }
-        basis.push(w * (1.0 / nw));
+        basis.resize_with(n, j + 2, |i, _| w[(i, 0)] / nw);
     }
     let hk = h.get(..steps, ..steps).to_owned();
     hk.eigenvalues().unwrap_or_default()
@@ -326,96 +330,187 @@ fn penzl_shifts(cands: &[c64], count: usize) -> Vec<c64> {
     out
 }
 
-/// One low-rank ADI iteration (for `A` when `transpose` is false, `A^T` otherwise).
-fn lradi(
+/// The state of one low-rank ADI iteration (for `A` when `transpose` is false, `A^T`
+/// otherwise): the residual factor `W`, the columns of `Z` found so far and the relative
+/// residual `||W^T W|| / ||W_0^T W_0||`.
+struct AdiRun {
+    gramian: &'static str,
+    transpose: bool,
+    w: Mat<f64>,
+    /// The columns of `Z`, in chunks of at most [`CHUNK_COLUMNS`] columns each allocated
+    /// once (so that each is one large allocation, given back to the system when freed).
+    chunks: Vec<Mat<f64>>,
+    steps: usize,
+    norm0: f64,
+    res: f64,
+}
+
+impl AdiRun {
+    fn new(w0: Mat<f64>, transpose: bool) -> Self {
+        let norm0 = gram_norm(&w0).max(f64::MIN_POSITIVE);
+        let res = gram_norm(&w0) / norm0;
+        Self {
+            gramian: if transpose {
+                "observability"
+            } else {
+                "controllability"
+            },
+            transpose,
+            w: w0,
+            chunks: Vec::new(),
+            steps: 0,
+            norm0,
+            res,
+        }
+    }
+
+    /// Whether the iteration has converged; an error when it needs another step and has used
+    /// `max_steps`.
+    fn done(&self, opts: &AdiOptions) -> Result<bool, ReductionError> {
+        if self.res <= opts.tol {
+            return Ok(true);
+        }
+        if self.steps >= opts.max_steps || !self.res.is_finite() {
+            return Err(ReductionError::AdiNoConvergence {
+                gramian: self.gramian,
+                steps: self.steps,
+                residual: self.res,
+            });
+        }
+        Ok(false)
+    }
+
+    /// One step with the real shift `p` (`lu` factors `A + p I`).
+    fn real_step(
+        &mut self,
+        shifted: &Shifted,
+        lu: &Lu<usize, f64>,
+        p: f64,
+    ) -> Result<(), ReductionError> {
+        let mut v = self.w.clone();
+        if self.transpose {
+            lu.solve_transpose_in_place_with_conj(Conj::No, v.as_mut());
+        } else {
+            lu.solve_in_place_with_conj(Conj::No, v.as_mut());
+        }
+        shifted.check_growth(c64::new(p, 0.0), v.norm_max(), self.w.norm_max())?;
+        self.w -= &v * (2.0 * p);
+        self.push(&v, (-2.0 * p).sqrt());
+        self.steps += 1;
+        self.res = gram_norm(&self.w) / self.norm0;
+        Ok(())
+    }
+
+    /// The double step with the complex shift `p` and its conjugate (`lu` factors `A + p I`).
+    fn complex_step(
+        &mut self,
+        shifted: &Shifted,
+        lu: &Lu<usize, c64>,
+        p: c64,
+    ) -> Result<(), ReductionError> {
+        let (n, k) = (self.w.nrows(), self.w.ncols());
+        let mut v = Mat::from_fn(n, k, |i, j| c64::new(self.w[(i, j)], 0.0));
+        if self.transpose {
+            lu.solve_transpose_in_place_with_conj(Conj::No, v.as_mut());
+        } else {
+            lu.solve_in_place_with_conj(Conj::No, v.as_mut());
+        }
+        let vr = Mat::from_fn(n, k, |i, j| v[(i, j)].re);
+        let vi = Mat::from_fn(n, k, |i, j| v[(i, j)].im);
+        drop(v);
+        shifted.check_growth(p, vr.norm_max().max(vi.norm_max()), self.w.norm_max())?;
+        let gamma = 2.0 * (-p.re).sqrt();
+        let delta = p.re / p.im;
+        let u = &vr + &vi * delta;
+        self.w += &u * (gamma * gamma);
+        self.push(&u, gamma);
+        self.push(&vi, gamma * (delta * delta + 1.0).sqrt());
+        self.steps += 2;
+        self.res = gram_norm(&self.w) / self.norm0;
+        Ok(())
+    }
+
+    /// Appends the columns of `scale v` to `Z`.
+    fn push(&mut self, v: &Mat<f64>, scale: f64) {
+        let n = v.nrows();
+        for j in 0..v.ncols() {
+            let full = self
+                .chunks
+                .last()
+                .is_none_or(|c| c.ncols() == CHUNK_COLUMNS);
+            if full {
+                self.chunks.push(Mat::with_capacity(n, CHUNK_COLUMNS));
+            }
+            let c = self.chunks.last_mut().expect("a chunk with room");
+            let at = c.ncols();
+            c.resize_with(n, at + 1, |i, _| scale * v[(i, j)]);
+        }
+    }
+
+    /// The factor `Z` and the report. The factor is assembled chunk by chunk into storage
+    /// reserved (not written) up front, each chunk freed once copied: the peak is one factor
+    /// and one chunk, not two factors (10^6 states and 78 columns: 0.6 GB, not 1.2 GB).
+    fn finish(mut self) -> (Mat<f64>, AdiReport) {
+        let n = self.w.nrows();
+        let total: usize = self.chunks.iter().map(|c| c.ncols()).sum();
+        let mut z = Mat::<f64>::with_capacity(n, total);
+        for c in self.chunks.drain(..) {
+            let at = z.ncols();
+            z.resize_with(n, at + c.ncols(), |i, j| c[(i, j - at)]);
+        }
+        let report = AdiReport {
+            gramian: self.gramian,
+            steps: self.steps,
+            residual: self.res,
+            columns: total,
+        };
+        (z, report)
+    }
+}
+
+/// The columns of one allocation of a low-rank factor (16 columns of 10^6 states: 128 MB).
+const CHUNK_COLUMNS: usize = 16;
+
+/// Both low-rank ADI iterations, the controllability Gramian's from `B` and the
+/// observability Gramian's from `C^T`, run in lockstep over the same shifts, so that each
+/// factorization of `A + p I` serves both at once and a factorization the memory budget
+/// could not keep is made again only when the shifts are cycled.
+fn lradi_pair(
     shifted: &Shifted,
-    w0: Mat<f64>,
+    b: Mat<f64>,
+    ct: Mat<f64>,
     shifts: &[c64],
     opts: &AdiOptions,
-    transpose: bool,
-    lus: &mut LuCache,
-) -> Result<(Mat<f64>, AdiReport), ReductionError> {
-    let gramian = if transpose {
-        "observability"
-    } else {
-        "controllability"
-    };
-    let n = w0.nrows();
-    let k = w0.ncols();
-    let norm0 = gram_norm(&w0).max(f64::MIN_POSITIVE);
-    let mut w = w0;
-    let mut cols: Vec<Mat<f64>> = Vec::new();
-    let mut steps = 0;
-    let mut res = gram_norm(&w) / norm0;
+) -> Result<[(Mat<f64>, AdiReport); 2], ReductionError> {
+    let mut runs = [AdiRun::new(b, false), AdiRun::new(ct, true)];
+    let mut lus = LuCache::new(shifted);
     let mut idx = 0;
-    while res > opts.tol {
-        if steps >= opts.max_steps {
-            return Err(ReductionError::AdiNoConvergence {
-                gramian,
-                steps,
-                residual: res,
-            });
+    loop {
+        let mut active = [false; 2];
+        for (a, r) in active.iter_mut().zip(&runs) {
+            *a = !r.done(opts)?;
+        }
+        if active == [false; 2] {
+            break;
         }
         let p = shifts[idx % shifts.len()];
         if p.im == 0.0 {
             let lu = lus.real(shifted, p.re)?;
-            let mut v = w.clone();
-            if transpose {
-                lu.solve_transpose_in_place_with_conj(Conj::No, v.as_mut());
-            } else {
-                lu.solve_in_place_with_conj(Conj::No, v.as_mut());
+            for (r, _) in runs.iter_mut().zip(active).filter(|(_, a)| *a) {
+                r.real_step(shifted, &lu, p.re)?;
             }
-            shifted.check_growth(p, v.norm_max(), w.norm_max())?;
-            w -= &v * (2.0 * p.re);
-            cols.push(&v * (-2.0 * p.re).sqrt());
-            steps += 1;
             idx += 1;
         } else {
             let lu = lus.complex(shifted, p)?;
-            let mut v = Mat::from_fn(n, k, |i, j| c64::new(w[(i, j)], 0.0));
-            if transpose {
-                lu.solve_transpose_in_place_with_conj(Conj::No, v.as_mut());
-            } else {
-                lu.solve_in_place_with_conj(Conj::No, v.as_mut());
+            for (r, _) in runs.iter_mut().zip(active).filter(|(_, a)| *a) {
+                r.complex_step(shifted, &lu, p)?;
             }
-            let vr = Mat::from_fn(n, k, |i, j| v[(i, j)].re);
-            let vi = Mat::from_fn(n, k, |i, j| v[(i, j)].im);
-            shifted.check_growth(p, vr.norm_max().max(vi.norm_max()), w.norm_max())?;
-            let gamma = 2.0 * (-p.re).sqrt();
-            let delta = p.re / p.im;
-            let u = &vr + &vi * delta;
-            w += &u * (gamma * gamma);
-            cols.push(&u * gamma);
-            cols.push(&vi * (gamma * (delta * delta + 1.0).sqrt()));
-            steps += 2;
             // Skip the conjugate, which this double step has used.
             idx += 2;
         }
-        res = gram_norm(&w) / norm0;
-        if !res.is_finite() {
-            return Err(ReductionError::AdiNoConvergence {
-                gramian,
-                steps,
-                residual: res,
-            });
-        }
     }
-    let total: usize = cols.iter().map(|c| c.ncols()).sum();
-    let mut z = Mat::<f64>::zeros(n, total);
-    let mut at = 0;
-    for c in &cols {
-        z.as_mut().get_mut(.., at..at + c.ncols()).copy_from(c);
-        at += c.ncols();
-    }
-    Ok((
-        z,
-        AdiReport {
-            gramian,
-            steps,
-            residual: res,
-            columns: total,
-        },
-    ))
+    let [c, o] = runs;
+    Ok([c.finish(), o.finish()])
 }
 
 /// `||W^T W||_2` (the largest eigenvalue of the small Gram matrix).
@@ -429,31 +524,55 @@ fn gram_norm(w: &Mat<f64>) -> f64 {
         .unwrap_or(f64::NAN)
 }
 
-/// The LU factorizations of `A + p I` met so far (shifts are cycled, and both Gramians use the
-/// same ones).
-#[derive(Default)]
+/// The memory the cache of factorizations of `A + p I` may hold, in bytes. The shifts are
+/// cycled, so every factorization kept saves one when the cycle comes round again; past the
+/// budget they are made again instead (a sparse LU of a banded `A` takes a few tens of
+/// milliseconds at 10^6 states, and 40 of them would hold 2.5 GB).
+pub const LU_CACHE_BYTES: usize = 256 << 20;
+
+/// The LU factorizations of `A + p I` met so far, within [`LU_CACHE_BYTES`].
 struct LuCache {
-    real: Vec<(f64, Lu<usize, f64>)>,
-    complex: Vec<(c64, Lu<usize, c64>)>,
+    real: Vec<(f64, Rc<Lu<usize, f64>>)>,
+    complex: Vec<(c64, Rc<Lu<usize, c64>>)>,
+    /// An estimate of one real factorization's size: 16 bytes (an index and a value) for each
+    /// entry of `L` and `U`, taken as twice the entries of `A + I` each (a complex one twice
+    /// that).
+    real_bytes: usize,
+    used: usize,
 }
 
 impl LuCache {
-    fn real(&mut self, s: &Shifted, p: f64) -> Result<&Lu<usize, f64>, ReductionError> {
-        if let Some(i) = self.real.iter().position(|(q, _)| *q == p) {
-            return Ok(&self.real[i].1);
+    fn new(s: &Shifted) -> Self {
+        Self {
+            real: Vec::new(),
+            complex: Vec::new(),
+            real_bytes: 64 * s.pattern.val().len().max(1),
+            used: 0,
         }
-        let lu = s.real_lu(p)?;
-        self.real.push((p, lu));
-        Ok(&self.real.last().expect("just pushed").1)
     }
 
-    fn complex(&mut self, s: &Shifted, p: c64) -> Result<&Lu<usize, c64>, ReductionError> {
-        if let Some(i) = self.complex.iter().position(|(q, _)| *q == p) {
-            return Ok(&self.complex[i].1);
+    fn real(&mut self, s: &Shifted, p: f64) -> Result<Rc<Lu<usize, f64>>, ReductionError> {
+        if let Some((_, lu)) = self.real.iter().find(|(q, _)| *q == p) {
+            return Ok(lu.clone());
         }
-        let lu = s.complex_lu(p)?;
-        self.complex.push((p, lu));
-        Ok(&self.complex.last().expect("just pushed").1)
+        let lu = Rc::new(s.real_lu(p)?);
+        if self.used + self.real_bytes <= LU_CACHE_BYTES {
+            self.used += self.real_bytes;
+            self.real.push((p, lu.clone()));
+        }
+        Ok(lu)
+    }
+
+    fn complex(&mut self, s: &Shifted, p: c64) -> Result<Rc<Lu<usize, c64>>, ReductionError> {
+        if let Some((_, lu)) = self.complex.iter().find(|(q, _)| *q == p) {
+            return Ok(lu.clone());
+        }
+        let lu = Rc::new(s.complex_lu(p)?);
+        if self.used + 2 * self.real_bytes <= LU_CACHE_BYTES {
+            self.used += 2 * self.real_bytes;
+            self.complex.push((p, lu.clone()));
+        }
+        Ok(lu)
     }
 }
 
@@ -541,15 +660,12 @@ pub fn gramian_factors_lradi(
             residual: 1.0,
         });
     }
-    let mut cache = LuCache::default();
-    let (zc, rc) = lradi(&shifted, sys.B.clone(), &shifts, opts, false, &mut cache)?;
-    let (zo, ro) = lradi(
+    let [(zc, rc), (zo, ro)] = lradi_pair(
         &shifted,
+        sys.B.clone(),
         sys.C.transpose().to_owned(),
         &shifts,
         opts,
-        true,
-        &mut cache,
     )?;
     Ok((zc, zo, shifts, vec![rc, ro]))
 }
@@ -578,6 +694,8 @@ pub fn sparse_balanced_truncation(
     let vr = Mat::from_fn(v.nrows(), r, |i, j| v[(i, idx[j])] / hsv[j].sqrt());
     let tl = &zo * ur;
     let tr = &zc * vr;
+    // The factors are the largest matrices of the reduction: free them before the rest.
+    drop((zo, zc));
     let atr = spmm(&sys.A, &tr);
     let reduced = StateSpace {
         A: tl.transpose() * &atr,
@@ -599,6 +717,8 @@ pub fn sparse_balanced_truncation(
 /// The reduction of a sparse system with the passivity verdict of the reduced model.
 #[derive(Debug, Clone, Serialize)]
 pub struct SparseReductionReport {
+    /// The method (square-root balanced truncation, the only one of the sparse route).
+    pub method: super::reduce::ReductionMethod,
     /// The truncation.
     #[serde(flatten)]
     pub truncation: SparseTruncation,
@@ -648,6 +768,7 @@ pub fn reduce_sparse(
         || super::schur::real_schur(&t.reduced.A)
             .is_ok_and(|s| super::lyapunov::check_stable(&s).is_ok());
     Ok(SparseReductionReport {
+        method: super::reduce::ReductionMethod::Balanced,
         order_reason,
         stable,
         truncation: t,

@@ -62,8 +62,8 @@
 pub mod balanced;
 mod decimal;
 pub mod decompose;
-pub mod exact;
 pub mod entries;
+pub mod exact;
 pub mod hinf;
 pub mod lradi;
 pub mod lyapunov;
@@ -88,8 +88,7 @@ pub use hinf::{hinf_norm, HinfNorm};
 pub use positive_real::{check_positive_real, positive_real_truncation, PositiveRealCheck};
 pub use reduce::{
     reduce, reduce_report, reduce_transfer_function, MeasureOptions, OrderReason, ReduceOptions,
-    ReduceOutcome,
-    ReducedFunction, ReductionMethod, ReductionReport,
+    ReduceOutcome, ReducedFunction, ReductionMethod, ReductionReport,
 };
 pub use state_space::StateSpace;
 

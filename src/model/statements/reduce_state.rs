@@ -215,7 +215,11 @@ fn render_entry_errors(
         let output = ports.outputs.get(e.output).map_or("?", String::as_str);
         let input = ports.inputs.get(e.input).map_or("?", String::as_str);
         let relative = match e.relative {
-            Some(r) => format!("{} % of {}", format_f64(100.0 * r, 3), format_f64(e.reference, 4)),
+            Some(r) => format!(
+                "{} % of {}",
+                format_f64(100.0 * r, 3),
+                format_f64(e.reference, 4)
+            ),
             None => "the entry is zero".to_string(),
         };
         let at = match e.omega {
