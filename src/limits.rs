@@ -8,10 +8,12 @@
 //! | limit | bounds | checked by |
 //! |---|---|---|
 //! | [`crate::lang::MAX_DEPTH`] | nesting of parentheses, `^` chains, unary minus | the parser |
-//! | [`crate::lang::MAX_TREE_DEPTH`] | operator chains such as `1+1+...+1` | the parser |
+//! | [`crate::lang::MAX_TREE_DEPTH`] | the depth of an expression's tree (long runs of `+` and `*` are balanced; a run of `-` or `/` alone such as `1-1-...-1` nests) | the parser |
 //! | [`MAX_EXPONENT`] | the integer `n` of `x^n` | expression evaluation |
 //! | [`MAX_DEGREE`] | the degree of any polynomial built from an expression, after expansion, in `s` or any parameter (so exponents after nesting: `((s^10)^10)^10`) | expression evaluation |
 //! | [`MAX_TERMS`] | the number of terms of a multivariate polynomial, after expansion | expression evaluation |
+//! | [`MAX_COEFFICIENT_BITS`] | the bits of any coefficient built from an expression (estimated before a power or product: `((10^1000)^1000)^1000`) | expression evaluation |
+//! | [`MAX_CHAIN_SECTIONS`] | the sections of a chain after its sub-chains are expanded (counted before the expansion) | the checker, `bondgraph::elaborate` |
 //! | [`MAX_BAND_REJECT_ORDER`] | the order `n` of the band reject of eq. 39 | `synthesis::BandReject`, `plant::BandReject` |
 //! | [`MAX_SIMULATION_STEPS`] | integration steps and output samples of a simulation (its length, whichever option sets it: `--duration`, `--hold`, a surfacing's longest run, over the step or the sample interval) | `sim::maneuver::check_size`, `sim::sea_state::SeaState::check_size` |
 //! | [`MAX_DECIMAL_EXPONENT`] | the exponent `e` of a literal `1.5e-7` | `number::parse_decimal` |
@@ -80,6 +82,25 @@ pub const MAX_DEGREE: usize = 1000;
 
 /// The largest number of terms of a multivariate polynomial built from an expression.
 pub const MAX_TERMS: usize = 20_000;
+
+/// The largest size in bits of a coefficient (numerator or denominator) of any polynomial built
+/// from an expression, about 30,000 decimal digits. It is estimated before the work: a power
+/// `c^n` has `n` times the bits of `c`, a product at most the sum of its factors' bits (plus the
+/// logarithm of the terms summed); results are checked after each operation. Exact work on
+/// such numbers is fast when they are integers (`poly::qarith`), but every later exact stage
+/// (normal forms, positive-real tests) runs gcds whose time grows with the square of the bits:
+/// `((10^1000)^1000)^1000` would have 3.3e9 bits (400 MB, hours of work) and is refused at
+/// once. To go further, raise this constant and rebuild.
+pub const MAX_COEFFICIENT_BITS: u64 = 100_000;
+
+/// The largest number of sections of one chain once its sub-chains (`chain NAME` inside a
+/// chain) are expanded, counted from the chain declarations before any is expanded: sub-chains
+/// that each cascade the previous one twice double the count each time (40 of them would be
+/// 2^40 sections, terabytes). Each expanded section is evaluated and multiplied exactly, and
+/// the product's degree is bounded by [`MAX_TWOPORT_DEGREE`]; this bounds the memory and the
+/// work of the sections themselves (constant ones such as `tf 2` included). To go further,
+/// raise it and rebuild.
+pub const MAX_CHAIN_SECTIONS: u64 = 10_000;
 
 /// The largest order `n` of the band-reject function `BR(s) = [...]^n` (degree `4 n`).
 pub const MAX_BAND_REJECT_ORDER: u32 = 50;

@@ -100,7 +100,7 @@ fn write_temp(name: &str, text: &str) -> std::path::PathBuf {
 
 #[test]
 fn long_operator_chains_are_located_errors_not_stack_overflows() {
-    for op in ["+", "*", "-", "/"] {
+    for op in ["-", "/"] {
         let long = vec!["1"; 20_000].join(op);
         let r = expect(
             &["tf", &long],
@@ -111,13 +111,31 @@ fn long_operator_chains_are_located_errors_not_stack_overflows() {
         // The quoted line is a window, not the whole 40 KB line.
         assert!(r.stderr.len() < 2_000, "{} bytes of stderr", r.stderr.len());
     }
+    // Long sums and products are balanced trees: evaluated, not refused.
+    expect(&["tf", &vec!["1"; 20_000].join("+")], 0, "20000");
+    expect(&["tf", &vec!["1"; 20_000].join("*")], 0, "1");
     let tower = vec!["s"; 500].join("^");
     expect(&["tf", &tower], 1, "nests deeper than 64 levels");
-    // A flat polynomial of 300 terms is an ordinary input.
-    let flat: Vec<String> = (0..300).map(|k| format!("({})*s^{k}", k % 7 + 1)).collect();
-    expect(&["tf", &flat.join("+")], 0, "degree 299");
-    // The same in a `.bg` file, under `check`.
-    let long = vec!["1"; 20_000].join("+");
+    // A written-out polynomial of 20,000 terms (degree 99, signs mixed) is an ordinary input,
+    // on the command line and in a `.bg` file under `check` (the degree is kept low because
+    // `tf` computes the roots, about 20 s at degree 999 in a debug build).
+    let flat: Vec<String> = (0..20_000)
+        .map(|k| {
+            format!(
+                "{}{}*s^{}",
+                if k % 3 == 1 { "-" } else { "" },
+                k % 7 + 1,
+                k % 100
+            )
+        })
+        .collect();
+    let poly = flat.join(" + ");
+    // (A command-line argument has at most 128 KiB: 5,000 terms there.)
+    let r = expect(&["tf", &flat[..5000].join(" + ")], 0, "degree 99");
+    assert!(r.elapsed < Duration::from_secs(20), "{:?}", r.elapsed);
+    let file = write_temp("poly20k.bg", &format!("cauer 1\nparam a = {poly}\n"));
+    expect(&["check", file.to_str().unwrap()], 0, "");
+    let long = vec!["1"; 20_000].join("-");
     let file = write_temp("chain.bg", &format!("cauer 1\nparam a = {long}\n"));
     expect(&["check", file.to_str().unwrap()], 1, "E009");
 }
@@ -837,4 +855,65 @@ proptest! {
             }
         }
     }
+}
+
+/// The hangs and aborts of issue 24, generated: each is refused at once by a named cost limit
+/// or done well within its budget (generous bounds: these are bad-input tests, not speed tests).
+#[test]
+fn issue_24_hangs_are_limits_or_fast() {
+    let check = |name: &str, text: &str, code: i32, needle: &str| {
+        let file = write_temp(name, text);
+        let r = expect(&["check", file.to_str().unwrap()], code, needle);
+        assert!(
+            r.elapsed < Duration::from_secs(25),
+            "{name}: {:?}",
+            r.elapsed
+        );
+    };
+    // Nested powers of constants: estimated in bits before the power is formed.
+    let r = expect(&["tf", "((10^1000)^1000)^1000"], 1, "MAX_COEFFICIENT_BITS");
+    assert!(r.elapsed < Duration::from_secs(5), "{:?}", r.elapsed);
+    check(
+        "powers.bg",
+        "cauer 1\nparam a = 10^1000\nparam b = a^1000\nparam c = b^1000\n",
+        1,
+        "MAX_COEFFICIENT_BITS",
+    );
+    // Chains that double 40 times (2^40 sections): counted before the expansion, one error.
+    let mut text = String::from("cauer 1\nchain c0 {\n  series 1\n  shunt s\n}\n");
+    for i in 1..=40 {
+        text.push_str(&format!(
+            "chain c{i} {{\n  chain c{}\n  chain c{}\n}}\n",
+            i - 1,
+            i - 1
+        ));
+    }
+    text.push_str("derive tmatrix of c40\n");
+    check("doubling.bg", &text, 1, "MAX_CHAIN_SECTIONS");
+    // 50,000 resistors on one junction: linear checks, causality and graph building.
+    let mut text =
+        String::from("cauer 1\nbondgraph g domain electrical {\n  Se u\n  0 j\n  bond u -> j\n");
+    for i in 0..50_000 {
+        text.push_str(&format!("  R r{i} = {}\n  bond j -> r{i}\n", i + 1));
+    }
+    text.push_str("}\n");
+    check("junction.bg", &text, 0, "0 error(s)");
+    // 2,000 parameters each from the two before: big-integer sums without gcds.
+    let mut text = String::from("cauer 1\nparam p0 = 1\nparam p1 = s\n");
+    for k in 2..2000 {
+        text.push_str(&format!("param p{k} = p{} + p{}*s\n", k - 1, k - 2));
+    }
+    check("recurrence.bg", &text, 0, "0 error(s)");
+}
+
+/// A transformer ratio or gyrator modulus must be a constant, also through a parameter.
+#[test]
+fn a_section_ratio_through_a_parameter_of_s_is_refused() {
+    let file = write_temp(
+        "tf_of_s.bg",
+        "cauer 1\nparam r = 2*s\nchain c {\n  series 1\n  tf r\n}\nderive tmatrix of c\n",
+    );
+    let r = expect(&["check", file.to_str().unwrap()], 1, "E056");
+    assert!(r.stderr.contains("tf_of_s.bg:5:6"), "{}", r.stderr);
+    assert!(r.stderr.contains("depends on `s`"), "{}", r.stderr);
 }

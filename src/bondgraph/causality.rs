@@ -109,6 +109,11 @@ struct Assigner<'g> {
     graph: &'g BondGraph,
     at: Vec<Vec<usize>>,
     effort_to: Vec<Option<End>>,
+    /// The bonds on the propagation stack, each pushed once (a junction of 50,000 bonds would
+    /// push its free bonds again at every assignment: quadratic memory).
+    pending: Vec<bool>,
+    /// The junctions whose bonds are all assigned or pending, which propagate no further.
+    settled: Vec<bool>,
 }
 
 impl<'g> Assigner<'g> {
@@ -134,6 +139,7 @@ impl<'g> Assigner<'g> {
         };
         let mut stack = vec![(b, want)];
         while let Some((b, want)) = stack.pop() {
+            self.pending[b] = false;
             match self.effort_to[b] {
                 Some(have) if have == want => continue,
                 Some(_) => continue,
@@ -153,7 +159,11 @@ impl<'g> Assigner<'g> {
         self.effort_to[b].map(|e| e == self.end_of(n, b))
     }
 
-    fn push(&self, n: usize, b: usize, receives: bool, stack: &mut Vec<(usize, End)>) {
+    fn push(&mut self, n: usize, b: usize, receives: bool, stack: &mut Vec<(usize, End)>) {
+        if self.pending[b] || self.effort_to[b].is_some() {
+            return;
+        }
+        self.pending[b] = true;
         let end = self.end_of(n, b);
         let want = if receives {
             end
@@ -166,8 +176,16 @@ impl<'g> Assigner<'g> {
         stack.push((b, want));
     }
 
-    fn propagate(&self, n: usize, stack: &mut Vec<(usize, End)>) {
-        let at = &self.at[n];
+    fn propagate(&mut self, n: usize, stack: &mut Vec<(usize, End)>) {
+        if self.settled[n] {
+            return;
+        }
+        let at = std::mem::take(&mut self.at[n]);
+        self.propagate_at(n, &at, stack);
+        self.at[n] = at;
+    }
+
+    fn propagate_at(&mut self, n: usize, at: &[usize], stack: &mut Vec<(usize, End)>) {
         match &self.graph.nodes[n].kind {
             NodeKind::Zero | NodeKind::One => {
                 // At a 0 exactly one bond brings effort in; at a 1 exactly one bond takes the
@@ -186,6 +204,7 @@ impl<'g> Assigner<'g> {
                     for b in free {
                         self.push(n, b, !special, stack);
                     }
+                    self.settled[n] = true;
                 } else if free.len() == 1 {
                     self.push(n, free[0], special, stack);
                 }
@@ -208,11 +227,13 @@ impl<'g> Assigner<'g> {
 
 /// Assigns causality to every bond of `graph` by SCAP (see the module documentation).
 pub fn assign_causality(graph: &BondGraph) -> Causality {
-    let at: Vec<Vec<usize>> = (0..graph.nodes.len()).map(|n| graph.bonds_at(n)).collect();
+    let at: Vec<Vec<usize>> = graph.adjacency();
     let mut a = Assigner {
         graph,
         at,
         effort_to: vec![None; graph.bonds.len()],
+        pending: vec![false; graph.bonds.len()],
+        settled: vec![false; graph.nodes.len()],
     };
     let mut warnings = Vec::new();
     let one_ports: Vec<(usize, usize)> = graph
@@ -307,10 +328,7 @@ pub fn assign_causality(graph: &BondGraph) -> Causality {
     };
     let mut out = causality.clone();
     for (n, node) in graph.nodes.iter().enumerate() {
-        if node.kind.is_storage()
-            && !graph.bonds_at(n).is_empty()
-            && !causality.is_integral(graph, n)
-        {
+        if node.kind.is_storage() && !a.at[n].is_empty() && !causality.is_integral(graph, n) {
             out.warnings.push(CausalityWarning::DerivativeCausality {
                 element: node.name.clone(),
             });

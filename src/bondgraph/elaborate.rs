@@ -268,7 +268,47 @@ pub fn elaborate(
             out.graphs.push(graph);
         }
     }
+    let mut counted = std::collections::HashMap::new();
     for c in &model.chains {
+        // The expanded size is counted from the declarations (each chain once) before any
+        // chain is expanded: sub-chains that double at each level would reach 2^40 sections.
+        let count = expanded_sections(model, c, &mut counted, &mut Vec::new());
+        if count > crate::limits::MAX_CHAIN_SECTIONS {
+            // One root cause, one error: a chain whose sub-chain is already over the limit is
+            // not reported again.
+            let inherited = c.sections.iter().any(|s| match &s.kind {
+                SectionKind::SubChain(n) => counted
+                    .get(n.name.as_str())
+                    .is_some_and(|&k| k > crate::limits::MAX_CHAIN_SECTIONS),
+                _ => false,
+            });
+            out.chains.push(NamedChain {
+                name: c.name.name.clone(),
+                sections: Vec::new(),
+            });
+            if inherited {
+                continue;
+            }
+            let limit = crate::limits::LimitExceeded::new(
+                format!(
+                    "the sections of chain `{}` once its sub-chains are expanded",
+                    c.name
+                ),
+                count,
+                crate::limits::MAX_CHAIN_SECTIONS,
+                "cauer::limits::MAX_CHAIN_SECTIONS",
+            );
+            diags.push(ElabDiagnostic::new(
+                ElabKind::Eval(limit.to_string()),
+                c.name.span,
+                Some(format!(
+                    "cascade fewer sub-chains, or write the repeated part once; the limit bounds \
+                     time and memory, it is `{}` (raise it and rebuild)",
+                    limit.constant
+                )),
+            ));
+            continue;
+        }
         let mut stack = vec![c.name.name.clone()];
         let sections = elaborate_chain(model, c, &out.env, &mut stack, &mut diags);
         out.chains.push(NamedChain {
@@ -459,6 +499,39 @@ fn elaborate_graph(
         ));
     }
     Some(graph)
+}
+
+/// The number of sections of chain `c` once its sub-chains are expanded (saturating; a sub-chain
+/// that is unknown or on a cycle counts nothing, it is reported elsewhere), each chain counted
+/// once (`memo`).
+fn expanded_sections<'m>(
+    model: &'m ast::Model,
+    c: &'m ast::Chain,
+    memo: &mut std::collections::HashMap<&'m str, u64>,
+    stack: &mut Vec<&'m str>,
+) -> u64 {
+    let name = c.name.name.as_str();
+    if let Some(&n) = memo.get(name) {
+        return n;
+    }
+    if stack.contains(&name) {
+        return 0;
+    }
+    stack.push(name);
+    let mut n: u64 = 0;
+    for s in &c.sections {
+        let k = match &s.kind {
+            SectionKind::SubChain(sub) => match model.chain(&sub.name) {
+                Some(sub) => expanded_sections(model, sub, memo, stack),
+                None => 0,
+            },
+            _ => 1,
+        };
+        n = n.saturating_add(k);
+    }
+    stack.pop();
+    memo.insert(name, n);
+    n
 }
 
 fn elaborate_chain(

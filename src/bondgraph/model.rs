@@ -175,6 +175,9 @@ pub struct BondGraph {
     pub bonds: Vec<Bond>,
     /// The marked ports, in order (port 1 first).
     pub ports: Vec<Port>,
+    /// The index of each node by name, kept by [`BondGraph::add`] so that building a graph of
+    /// 50,000 elements is linear (a node pushed to `nodes` directly is found by a scan).
+    index: std::collections::HashMap<String, usize>,
 }
 
 /// Errors building or using a graph.
@@ -257,6 +260,9 @@ impl BondGraph {
             name: name.to_string(),
             kind,
         });
+        if self.index.len() + 1 == self.nodes.len() {
+            self.index.insert(name.to_string(), self.nodes.len() - 1);
+        }
         Ok(self.nodes.len() - 1)
     }
 
@@ -296,6 +302,13 @@ impl BondGraph {
 
     /// The index of the node named `name`.
     pub fn node_index(&self, name: &str) -> Option<usize> {
+        if self.index.len() == self.nodes.len() {
+            return self
+                .index
+                .get(name)
+                .copied()
+                .filter(|&i| self.nodes[i].name == name);
+        }
         self.nodes.iter().position(|n| n.name == name)
     }
 
@@ -314,6 +327,23 @@ impl BondGraph {
     }
 
     /// The bonds incident to node `n`, in bond order.
+    /// [`BondGraph::bonds_at`] of every node, in one pass over the bonds (linear, where a call
+    /// of `bonds_at` per node is quadratic: 50,000 elements on one junction).
+    pub fn adjacency(&self) -> Vec<Vec<usize>> {
+        let mut adjacency: Vec<Vec<usize>> = vec![Vec::new(); self.nodes.len()];
+        for (k, b) in self.bonds.iter().enumerate() {
+            if let Some(a) = adjacency.get_mut(b.from) {
+                a.push(k);
+            }
+            if b.to != b.from {
+                if let Some(a) = adjacency.get_mut(b.to) {
+                    a.push(k);
+                }
+            }
+        }
+        adjacency
+    }
+
     pub fn bonds_at(&self, n: usize) -> Vec<usize> {
         self.bonds
             .iter()
@@ -339,8 +369,9 @@ impl BondGraph {
     /// more (a junction with a single bond is legal but pointless: it is reported too).
     pub fn validate(&self) -> Vec<ModelError> {
         let mut errors = Vec::new();
+        let mut adjacency = self.adjacency();
         for (i, n) in self.nodes.iter().enumerate() {
-            let at = self.bonds_at(i);
+            let at = std::mem::take(&mut adjacency[i]);
             let found = at.len();
             let kind = n.kind.keyword();
             let node = n.name.clone();

@@ -34,10 +34,13 @@ pub(crate) struct BgParser;
 /// minus signs. These bound the recursion of pest and of the conversion below.
 pub const MAX_DEPTH: usize = 64;
 
-/// The deepest syntax tree accepted for one expression, counting every operator node: a chain
-/// `1+1+...+1` of `n` terms is a tree `n - 1` levels deep. This bounds the recursion of every
-/// pass over the tree (printing, unit checks, evaluation) and is checked while the tree is built,
-/// so that no deeper tree ever exists. A flat polynomial of degree 300 written term by term fits.
+/// The deepest syntax tree accepted for one expression, counting every operator node. Long runs
+/// of `+` and `*` are built as balanced trees (`balanced`), so a written-out polynomial of
+/// 20,000 terms is about 30 levels deep and fits; what nests is a run of `-` or `/` alone
+/// (`1-1-...-1` of `n` terms is `n - 1` levels deep). This bounds the recursion of every pass over
+/// the tree (printing, unit checks, evaluation) and is checked while the tree is built, so that
+/// no deeper tree ever exists. The cost of the evaluation is bounded by the limits on its results
+/// (`cauer::limits::MAX_DEGREE`, `MAX_TERMS`, `MAX_COEFFICIENT_BITS`), not by the operators.
 pub const MAX_TREE_DEPTH: usize = 1000;
 
 fn pratt() -> &'static PrattParser<Rule> {
@@ -131,8 +134,10 @@ fn too_long(span: Span) -> Diagnostic {
         span,
     )
     .with_hint(format!(
-        "split the expression with intermediate parameters; the limit ({MAX_TREE_DEPTH} nested \
-         operators, `cauer::lang::MAX_TREE_DEPTH`) bounds the recursion of every later pass"
+        "a run of `-` or `/` without a `+` or `*` between nests one level an operator: write \
+         `a - (b + c + ...)`, or split the expression with intermediate parameters; the limit \
+         ({MAX_TREE_DEPTH} nested operators, `cauer::lang::MAX_TREE_DEPTH`) bounds the \
+         recursion of every later pass"
     ))
 }
 
@@ -270,6 +275,43 @@ pub(crate) fn build_expr(pair: Pair<'_, Rule>, offset: usize) -> Result<Expr, Di
 }
 
 fn build_expr_depth(pair: Pair<'_, Rule>, offset: usize) -> Built {
+    let items: Vec<Pair<'_, Rule>> = pair.into_inner().collect();
+    // The operands of `+ -` at this level, with the operator before each (none before the
+    // first); the operands of `* /` within each of them likewise. Parentheses are nested pairs,
+    // so this level's sequence is flat.
+    let mut terms = Vec::new();
+    for (op, term) in split_run(items, [Rule::add, Rule::sub]) {
+        let mut factors = Vec::new();
+        for (fop, factor) in split_run(term, [Rule::mul, Rule::div]) {
+            factors.push((fop, build_factor(factor, offset)?));
+        }
+        terms.push((op, balanced(factors, offset)?));
+    }
+    balanced(terms, offset)
+}
+
+/// A run of pairs cut at the operators `ops`: each operand with the operator before it.
+type Run<'i> = Vec<(Option<Pair<'i, Rule>>, Vec<Pair<'i, Rule>>)>;
+
+fn split_run(items: Vec<Pair<'_, Rule>>, ops: [Rule; 2]) -> Run<'_> {
+    let mut runs: Run<'_> = vec![(None, vec![])];
+    for item in items {
+        if ops.contains(&item.as_rule()) {
+            runs.push((Some(item), vec![]));
+        } else if let Some(last) = runs.last_mut() {
+            last.1.push(item);
+        }
+    }
+    runs
+}
+
+/// A run shorter than this is built left-deep, as written (`a + b + c` is `(a + b) + c`); a
+/// longer one is split at its `+` or `*` nearest the middle, recursively (see [`balanced`]).
+const LEFT_DEEP_RUN: usize = 32;
+
+/// One operand of `* /`: unary minus and `^` (which bind tighter), by pest's Pratt parser; their
+/// nesting is bounded by [`MAX_DEPTH`] (checked on the text before).
+fn build_factor(items: Vec<Pair<'_, Rule>>, offset: usize) -> Built {
     pratt()
         .map_primary(|primary| build_primary(primary, offset))
         .map_prefix(|op, operand| {
@@ -292,31 +334,83 @@ fn build_expr_depth(pair: Pair<'_, Rule>, offset: usize) -> Built {
         .map_infix(|lhs, op, rhs| {
             let (lhs, dl) = lhs?;
             let (rhs, dr) = rhs?;
-            let depth = dl.max(dr) + 1;
-            if depth > MAX_TREE_DEPTH {
-                return Err(too_long(span_of(&op, offset)));
-            }
-            let op = match op.as_rule() {
-                Rule::add => BinaryOp::Add,
-                Rule::sub => BinaryOp::Sub,
-                Rule::mul => BinaryOp::Mul,
-                Rule::div => BinaryOp::Div,
-                _ => BinaryOp::Pow,
-            };
-            let span = lhs.span.to(rhs.span);
-            Ok((
-                Expr {
-                    kind: ExprKind::Binary {
-                        op,
-                        lhs: Box::new(lhs),
-                        rhs: Box::new(rhs),
-                    },
-                    span,
-                },
-                depth,
-            ))
+            binary(lhs, dl, &op, rhs, dr, offset)
         })
-        .parse(pair.into_inner())
+        .parse(items.into_iter())
+}
+
+/// The node `lhs op rhs` with its depth, or the diagnostic of a tree deeper than
+/// [`MAX_TREE_DEPTH`].
+fn binary(lhs: Expr, dl: usize, op: &Pair<'_, Rule>, rhs: Expr, dr: usize, offset: usize) -> Built {
+    let depth = dl.max(dr) + 1;
+    if depth > MAX_TREE_DEPTH {
+        return Err(too_long(span_of(op, offset)));
+    }
+    let op = match op.as_rule() {
+        Rule::add => BinaryOp::Add,
+        Rule::sub => BinaryOp::Sub,
+        Rule::mul => BinaryOp::Mul,
+        Rule::div => BinaryOp::Div,
+        _ => BinaryOp::Pow,
+    };
+    let span = lhs.span.to(rhs.span);
+    Ok((
+        Expr {
+            kind: ExprKind::Binary {
+                op,
+                lhs: Box::new(lhs),
+                rhs: Box::new(rhs),
+            },
+            span,
+        },
+        depth,
+    ))
+}
+
+/// Joins a run of operands of one precedence level (`+ -` or `* /`; the operator before each,
+/// none before the first). A short run is left-deep, as written. A long one is split at its
+/// `+` (or `*`) nearest the middle: `a - b + c - d` is `(a - b) + (c - d)`, exactly the same value,
+/// with every node still a piece of the source text; so a written-out polynomial of 20,000 terms
+/// is a tree about 30 levels deep, and every later pass (unit checks, evaluation, printing)
+/// recurses that deep rather than 20,000 levels. A run of `-` (or `/`) alone has no such
+/// split and nests as written, within [`MAX_TREE_DEPTH`].
+fn balanced(run: Vec<(Option<Pair<'_, Rule>>, (Expr, usize))>, offset: usize) -> Built {
+    let at = |i: usize| run[i].0.as_ref().map(|p| p.as_rule());
+    let split = if run.len() < LEFT_DEEP_RUN {
+        None
+    } else {
+        let mid = run.len() / 2;
+        (1..run.len())
+            .filter(|&i| matches!(at(i), Some(Rule::add | Rule::mul)))
+            .min_by_key(|&i| i.abs_diff(mid))
+    };
+    match split {
+        Some(k) => {
+            let mut run = run;
+            let mut right = run.split_off(k);
+            let op = right[0].0.take().expect("a split is at an operator");
+            let (lhs, dl) = balanced(run, offset)?;
+            let (rhs, dr) = balanced(right, offset)?;
+            binary(lhs, dl, &op, rhs, dr, offset)
+        }
+        None => {
+            let mut items = run.into_iter();
+            let Some((_, (mut acc, mut depth))) = items.next() else {
+                return Ok((
+                    Expr {
+                        kind: ExprKind::Number(String::new()),
+                        span: Span::new(offset, offset),
+                    },
+                    0,
+                ));
+            };
+            for (op, (rhs, dr)) in items {
+                let Some(op) = op else { continue };
+                (acc, depth) = binary(acc, depth, &op, rhs, dr, offset)?;
+            }
+            Ok((acc, depth))
+        }
+    }
 }
 
 fn build_primary(pair: Pair<'_, Rule>, offset: usize) -> Built {
@@ -569,7 +663,7 @@ mod tests {
 
     #[test]
     fn long_chains_are_an_error_not_a_crash() {
-        for op in ["+", "-", "*", "/"] {
+        for op in ["-", "/"] {
             let long = vec!["1"; 20_000].join(op);
             assert_eq!(
                 show(&long),
@@ -577,22 +671,51 @@ mod tests {
                 "{op}"
             );
         }
-        let long = vec!["s"; 1002].join("+");
+        let long = vec!["s"; 1002].join("-");
         let d = &parse_expr(&long).unwrap_err()[0];
-        // The operator that crossed the limit is the 1001st `+`, at byte 2 * 1001 - 1.
+        // The operator that crossed the limit is the 1001st `-`, at byte 2 * 1001 - 1.
         assert_eq!(d.span, Span::new(2001, 2002));
         // 1000 operators are accepted.
-        let ok = vec!["s"; 1001].join("+");
+        let ok = vec!["s"; 1001].join("-");
         assert!(parse_expr(&ok).is_ok());
         // Depth adds up through parentheses and calls.
-        let inner = vec!["1"; 600].join("*");
+        let inner = vec!["1"; 600].join("/");
         let nested = format!("({inner}) + ({inner})*f({inner}) + 2");
         assert!(parse_expr(&nested).is_ok());
-        let nested = format!("({inner}) * {inner}");
+        let nested = format!("({inner}) / {inner}");
         assert_eq!(
             show(&nested),
             "error: expression chains more than 1000 operators"
         );
+    }
+
+    #[test]
+    fn long_sums_and_products_are_balanced() {
+        // Short runs are built as written.
+        assert_eq!(show("a+b-c+d"), "(+ (- (+ a b) c) d)");
+        // A written-out polynomial of 20,000 terms, signs mixed, is a shallow tree.
+        let terms: Vec<String> = (0..20_000).map(|k| format!("{k}*s^{}", k % 7)).collect();
+        let mut text = terms[0].clone();
+        for (k, t) in terms.iter().enumerate().skip(1) {
+            text.push_str(if k % 3 == 0 { " - " } else { " + " });
+            text.push_str(t);
+        }
+        let e = parse_expr(&text).expect("parses");
+        fn depth(e: &Expr) -> usize {
+            match &e.kind {
+                ExprKind::Binary { lhs, rhs, .. } => 1 + depth(lhs).max(depth(rhs)),
+                ExprKind::Unary { operand, .. } => 1 + depth(operand),
+                _ => 0,
+            }
+        }
+        assert!(depth(&e) < 80, "depth {}", depth(&e));
+        assert_eq!(e.span, Span::new(0, text.len()));
+        // The printed tree parses to the same tree.
+        let again = parse_expr(&e.to_string()).expect("parses");
+        assert_eq!(sexp(&again), sexp(&e));
+        // Products likewise; `-` alone still nests.
+        assert!(parse_expr(&vec!["s"; 20_000].join("*")).is_ok());
+        assert!(parse_expr(&vec!["s"; 20_000].join("+")).is_ok());
     }
 
     #[test]

@@ -22,6 +22,7 @@
 
 pub mod algebraic;
 mod polynomial;
+pub mod qarith;
 mod rational_function;
 pub mod realroot;
 mod roots;

@@ -239,6 +239,19 @@ impl<T: Scalar> Poly<T> {
 
     /// `p^n`.
     pub fn pow(&self, n: u32) -> Self {
+        // A power of a monomial `c s^k` is `c^n s^(k n)`: no dense products (`s^999`).
+        let mut nonzero = self.coeffs.iter().enumerate().filter(|(_, c)| !c.is_zero());
+        if let (Some((k, c)), None) = (nonzero.next(), nonzero.next()) {
+            if n > 0 {
+                let c = Poly::constant(c.clone()).pow_dense(n).coeff(0);
+                return Self::monomial(c, k * n as usize);
+            }
+        }
+        self.pow_dense(n)
+    }
+
+    /// `p^n` by repeated squaring.
+    fn pow_dense(&self, n: u32) -> Self {
         let mut result = Self::one();
         let mut base = self.clone();
         let mut n = n;
@@ -423,9 +436,40 @@ impl Poly<Rational> {
     }
 }
 
+/// The sum (or difference, `sign < 0`) of two exact polynomials through the integer fast paths
+/// of [`super::qarith`] (no gcd for integer coefficients), or `None` when `T` is not
+/// [`Rational`].
+fn add_exact<T: Scalar>(a: &Poly<T>, b: &Poly<T>, subtract: bool) -> Option<Poly<T>> {
+    if !T::EXACT {
+        return None;
+    }
+    let a = (a as &dyn std::any::Any).downcast_ref::<Poly<Rational>>()?;
+    let b = (b as &dyn std::any::Any).downcast_ref::<Poly<Rational>>()?;
+    let n = a.coeffs.len().max(b.coeffs.len());
+    let zero = <Rational as Zero>::zero();
+    let coeffs = (0..n)
+        .map(|k| {
+            let (x, y) = (
+                a.coeffs.get(k).unwrap_or(&zero),
+                b.coeffs.get(k).unwrap_or(&zero),
+            );
+            if subtract {
+                super::qarith::sub(x, y)
+            } else {
+                super::qarith::add(x, y)
+            }
+        })
+        .collect();
+    let boxed: Box<dyn std::any::Any> = Box::new(Poly::from_ascending(coeffs));
+    boxed.downcast::<Poly<T>>().ok().map(|p| *p)
+}
+
 impl<T: Scalar> Add for &Poly<T> {
     type Output = Poly<T>;
     fn add(self, rhs: &Poly<T>) -> Poly<T> {
+        if let Some(p) = add_exact(self, rhs, false) {
+            return p;
+        }
         let n = self.coeffs.len().max(rhs.coeffs.len());
         let coeffs = (0..n).map(|k| self.coeff(k) + rhs.coeff(k)).collect();
         Poly::from_ascending(coeffs)
@@ -435,6 +479,9 @@ impl<T: Scalar> Add for &Poly<T> {
 impl<T: Scalar> Sub for &Poly<T> {
     type Output = Poly<T>;
     fn sub(self, rhs: &Poly<T>) -> Poly<T> {
+        if let Some(p) = add_exact(self, rhs, true) {
+            return p;
+        }
         let n = self.coeffs.len().max(rhs.coeffs.len());
         let coeffs = (0..n).map(|k| self.coeff(k) - rhs.coeff(k)).collect();
         Poly::from_ascending(coeffs)

@@ -78,6 +78,9 @@ impl<T: Scalar> RationalFunction<T> {
             (num, den)
         };
         let lead = den.leading();
+        if lead == T::one() {
+            return RationalFunction { num, den };
+        }
         RationalFunction {
             num: num.scale(&(T::one() / lead.clone())),
             den: den.monic(),

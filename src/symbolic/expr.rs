@@ -8,7 +8,7 @@
 
 use super::{SymRational, SymbolicError, S};
 use crate::lang::ast::{BinaryOp, Expr, ExprKind, Span, UnaryOp};
-use crate::limits::{LimitExceeded, MAX_DEGREE, MAX_EXPONENT, MAX_TERMS};
+use crate::limits::{LimitExceeded, MAX_COEFFICIENT_BITS, MAX_DEGREE, MAX_EXPONENT, MAX_TERMS};
 use crate::number::{parse_decimal, Rational};
 use crate::poly::RationalFunction;
 use num_traits::{One, ToPrimitive};
@@ -154,6 +154,8 @@ pub fn eval_expr(expr: &Expr, env: &Env) -> Result<SymRational, EvalError> {
                     // The operands are within the limits, so is the work on them; what is
                     // checked is the size of the result and of the products it is made of.
                     check_product(&a, &b).map_err(|l| err(EvalErrorKind::TooLarge(l)))?;
+                    check_bits(bits_of_operation(&a, &b, *op))
+                        .map_err(|l| err(EvalErrorKind::TooLarge(l)))?;
                     let r = match op {
                         BinaryOp::Add => a.add(&b),
                         BinaryOp::Sub => a.sub(&b),
@@ -245,8 +247,46 @@ fn terms(f: &SymRational) -> usize {
     f.num().len().max(f.den().len())
 }
 
-/// Refuses a result above [`MAX_DEGREE`] or [`MAX_TERMS`].
+/// The largest coefficient size of `f` in bits.
+fn bits(f: &SymRational) -> u64 {
+    f.num()
+        .max_coefficient_bits()
+        .max(f.den().max_coefficient_bits())
+}
+
+/// The bits of `ceil(log2(t))` for `t` terms: what a sum of `t` products adds to their size.
+fn log2_terms(t: usize) -> u64 {
+    u64::from(usize::BITS - t.max(1).leading_zeros())
+}
+
+/// An upper bound of the coefficient bits of `a op b` (for `+ - * /`), before it is formed: a
+/// sum over one denominator adds one bit; otherwise the coefficients are sums of products of
+/// the operands' coefficients (numerators and denominators cross-multiplied).
+fn bits_of_operation(a: &SymRational, b: &SymRational, op: BinaryOp) -> u64 {
+    let (ba, bb) = (bits(a), bits(b));
+    let same_den = a.den() == b.den();
+    match op {
+        BinaryOp::Add | BinaryOp::Sub if same_den => ba.max(bb) + 1,
+        _ => ba + bb + log2_terms(terms(a).min(terms(b))),
+    }
+}
+
+/// Refuses a coefficient size (measured or estimated) above [`MAX_COEFFICIENT_BITS`].
+fn check_bits(b: u64) -> Result<(), LimitExceeded> {
+    if b > MAX_COEFFICIENT_BITS {
+        return Err(LimitExceeded::new(
+            "the size of a coefficient in bits",
+            b,
+            MAX_COEFFICIENT_BITS,
+            "cauer::limits::MAX_COEFFICIENT_BITS",
+        ));
+    }
+    Ok(())
+}
+
+/// Refuses a result above [`MAX_DEGREE`], [`MAX_TERMS`] or [`MAX_COEFFICIENT_BITS`].
 fn check_size(f: &SymRational) -> Result<(), LimitExceeded> {
+    check_bits(bits(f))?;
     let (d, v) = max_degree(f);
     if d > MAX_DEGREE {
         return Err(LimitExceeded::new(
@@ -316,6 +356,11 @@ fn check_power(f: &SymRational, n: u64) -> Result<(), LimitExceeded> {
             .product::<f64>();
         binomial.min(dense)
     };
+    // A coefficient of `p^n` is a sum of at most `t^n` products of `n` coefficients of `p`.
+    let bits_of_power = |p: &crate::symbolic::MultiPoly| {
+        n.saturating_mul(p.max_coefficient_bits().saturating_add(log2_terms(p.len())))
+    };
+    check_bits(bits_of_power(f.num()).max(bits_of_power(f.den())))?;
     let size = estimate(f.num()).max(estimate(f.den()));
     if size > MAX_TERMS as f64 {
         return Err(LimitExceeded::new(
@@ -384,11 +429,22 @@ pub fn eval_in_s(expr: &Expr) -> Result<RationalFunction<Rational>, EvalError> {
                 if d > MAX_DEGREE {
                     return Err(too_large(d));
                 }
+                let b = n
+                    .unsigned_abs()
+                    .saturating_mul(bits_in_s(&a).saturating_add(log2_terms(degree(&a) + 1)));
+                check_bits(b).map_err(|l| err(EvalErrorKind::TooLarge(l)))?;
                 return a
                     .pow(n as i32)
                     .map_err(|_| err(EvalErrorKind::DivisionByZero));
             }
             let b = eval_in_s(rhs)?;
+            let estimate = match op {
+                BinaryOp::Add | BinaryOp::Sub if a.den() == b.den() => {
+                    bits_in_s(&a).max(bits_in_s(&b)) + 1
+                }
+                _ => bits_in_s(&a) + bits_in_s(&b) + log2_terms(degree(&a).min(degree(&b)) + 1),
+            };
+            check_bits(estimate).map_err(|l| err(EvalErrorKind::TooLarge(l)))?;
             let r = match op {
                 BinaryOp::Add => &a + &b,
                 BinaryOp::Sub => &a - &b,
@@ -405,6 +461,17 @@ pub fn eval_in_s(expr: &Expr) -> Result<RationalFunction<Rational>, EvalError> {
             Ok(r)
         }
     }
+}
+
+/// The largest coefficient size of `f` in bits.
+fn bits_in_s(f: &RationalFunction<Rational>) -> u64 {
+    f.num()
+        .ascending()
+        .iter()
+        .chain(f.den().ascending())
+        .map(crate::poly::qarith::bits)
+        .max()
+        .unwrap_or(0)
 }
 
 #[cfg(test)]

@@ -167,6 +167,9 @@ impl SymRational {
             }
         };
         let lc = den.leading_coefficient();
+        if lc.is_one() {
+            return SymRational { num, den };
+        }
         let inv = Rational::one() / lc;
         SymRational {
             num: num.scale(&inv),

@@ -31,6 +31,7 @@
 //!   the division algorithm).
 
 use crate::number::Rational;
+use crate::poly::qarith;
 use crate::poly::Poly;
 use num_bigint::BigInt;
 use num_traits::{One, Signed, Zero};
@@ -435,6 +436,22 @@ impl MultiPoly {
         if let Some(c) = self.as_constant() {
             return other.scale(&c);
         }
+        // A product with one term (`p*s`, `p*K^2`) shifts the exponents and scales: one pass.
+        for (p, t) in [(self, other), (other, self)] {
+            if let Some((k, c)) = t.terms.iter().next().filter(|_| t.terms.len() == 1) {
+                if p.vars == t.vars {
+                    let terms = p
+                        .terms
+                        .iter()
+                        .map(|(kp, cp)| {
+                            let key = kp.iter().zip(k).map(|(x, y)| x + y).collect();
+                            (key, qarith::mul(cp, c))
+                        })
+                        .collect();
+                    return MultiPoly::from_parts(p.vars.clone(), terms);
+                }
+            }
+        }
         if let Some((var, a, b)) = univariate_pair(self, other) {
             return from_univariate(&(&a * &b), &var);
         }
@@ -473,7 +490,11 @@ impl MultiPoly {
         }
         MultiPoly {
             vars: self.vars.clone(),
-            terms: self.terms.iter().map(|(m, d)| (m.clone(), d * c)).collect(),
+            terms: self
+                .terms
+                .iter()
+                .map(|(m, d)| (m.clone(), qarith::mul(d, c)))
+                .collect(),
         }
     }
 
@@ -488,19 +509,20 @@ impl MultiPoly {
             return MultiPoly::one();
         }
         if let Some(c) = self.as_constant() {
-            return MultiPoly::constant(num_traits::pow(c, n as usize));
+            return MultiPoly::constant(qarith::pow(&c, n));
         }
-        if self.vars.len() == 1 {
-            return from_univariate(&to_univariate(self, &self.vars[0]).pow(n), &self.vars[0]);
-        }
+        // A power of one term (`s^999`) multiplies its exponents: no dense product.
         if let Some((k, c)) = self.terms.iter().next().filter(|_| self.terms.len() == 1) {
             let key = k.iter().map(|e| e * n).collect();
             let mut terms = BTreeMap::new();
-            terms.insert(key, num_traits::pow(c.clone(), n as usize));
+            terms.insert(key, qarith::pow(c, n));
             return MultiPoly {
                 vars: self.vars.clone(),
                 terms,
             };
+        }
+        if self.vars.len() == 1 {
+            return from_univariate(&to_univariate(self, &self.vars[0]).pow(n), &self.vars[0]);
         }
         let mut out = MultiPoly::one();
         let mut base = self.clone();
@@ -661,6 +683,11 @@ impl MultiPoly {
         Some(sum)
     }
 
+    /// The largest bit size of a coefficient (numerator or denominator; 0 for zero).
+    pub fn max_coefficient_bits(&self) -> u64 {
+        self.terms.values().map(qarith::bits).max().unwrap_or(0)
+    }
+
     /// Whether the coefficient of the leading term is negative.
     pub fn leading_is_negative(&self) -> bool {
         self.leading_coefficient().is_negative()
@@ -677,7 +704,7 @@ fn add_term(terms: &mut BTreeMap<Vec<u32>, Rational>, key: Vec<u32>, c: Rational
             v.insert(c);
         }
         std::collections::btree_map::Entry::Occupied(mut o) => {
-            *o.get_mut() += c;
+            qarith::add_assign(o.get_mut(), c);
             if o.get().is_zero() {
                 o.remove();
             }

@@ -222,13 +222,20 @@ impl<'m> Checker<'m> {
             }
         }
 
-        // Bond counts.
-        let count = |name: &str| {
-            g.bonds
-                .iter()
-                .filter(|b| b.from.name == name || b.to.name == name)
-                .count()
-        };
+        // Bond counts (all bonds, and those pointing into the node), in one pass over the
+        // bonds: a junction with 50,000 elements is linear, not quadratic.
+        let mut counts: std::collections::HashMap<&str, (usize, usize)> =
+            std::collections::HashMap::new();
+        for b in &g.bonds {
+            if b.from.name != b.to.name {
+                counts.entry(b.from.name.as_str()).or_default().0 += 1;
+            }
+            let to = counts.entry(b.to.name.as_str()).or_default();
+            to.0 += 1;
+            to.1 += 1;
+        }
+        let count = |name: &str| counts.get(name).map_or(0, |c| c.0);
+        let inward_count = |name: &str| counts.get(name).map_or(0, |c| c.1);
         for e in &g.elements {
             let n = count(&e.name.name);
             let kind = e.kind.keyword().to_string();
@@ -256,7 +263,7 @@ impl<'m> Checker<'m> {
                         .with_hint("a transformer or gyrator has one bond in and one bond out"),
                     );
                 } else {
-                    let inward = g.bonds_of(&e.name.name).filter(|(_, into)| *into).count();
+                    let inward = inward_count(&e.name.name);
                     if inward != 1 {
                         self.push(
                             Diagnostic::new(
@@ -379,7 +386,7 @@ impl<'m> Checker<'m> {
                     self.infer(e, Scope::Values);
                     // A transformer's ratio and a gyrator's modulus are constants (as `cauer
                     // twoport` refuses `transformer(s)`).
-                    if mentions_s(e) {
+                    if depends_on_s(e, &self.s_params) {
                         let what = if matches!(s.kind, SectionKind::Transformer(_)) {
                             "the ratio of a `tf` section"
                         } else {
@@ -395,9 +402,14 @@ impl<'m> Checker<'m> {
                                 },
                                 e.span,
                             )
-                            .with_hint(
-                                "a frequency-dependent element is a `series` or `shunt` section",
-                            ),
+                            .with_hint(if mentions_s(e) {
+                                "a frequency-dependent element is a `series` or `shunt` section"
+                                    .to_string()
+                            } else {
+                                "a parameter it names depends on `s`; a frequency-dependent \
+                                 element is a `series` or `shunt` section"
+                                    .to_string()
+                            }),
                         );
                     }
                 }

@@ -191,6 +191,9 @@ pub(crate) struct Checker<'m> {
     /// Root causes already reported, so that one cause gives one error (a graph without ports
     /// is reported at its first signal, not at every one).
     reported: HashSet<String>,
+    /// The parameters whose value depends on `s`, directly or through other parameters
+    /// (`param r = 2*s`), for the sections that need a constant (`tf r`).
+    pub(crate) s_params: HashSet<&'m str>,
 }
 
 pub(crate) fn hint_for(suggestion: &Option<String>) -> Option<String> {
@@ -208,6 +211,7 @@ impl<'m> Checker<'m> {
             param_set: model.params.iter().map(|p| p.name.name.as_str()).collect(),
             state_models: HashMap::new(),
             reported: HashSet::new(),
+            s_params: s_parameters(model),
         }
     }
 
@@ -361,7 +365,7 @@ impl<'m> Checker<'m> {
             span: entry.of_span,
         };
         let unknown = match self.item(entry.of) {
-            Some(Item::Chain(c)) => first_unknown_section(self.model, c, 0),
+            Some(Item::Chain(c)) => first_unknown_section(self.model, c, 0, &mut HashSet::new()),
             Some(Item::Graph(g)) => g
                 .elements
                 .iter()
@@ -751,6 +755,36 @@ fn integer_literal(expr: &Expr) -> Option<i32> {
     }
 }
 
+/// The parameters whose value depends on `s` (`param r = 2*s`, `param q = r + 1`), in one pass
+/// in declaration order (a parameter names only those before it) and a second one for the rest.
+fn s_parameters(model: &Model) -> HashSet<&str> {
+    let mut set: HashSet<&str> = HashSet::new();
+    for _ in 0..2 {
+        for p in &model.params {
+            if p.binding == crate::lang::ast::Binding::Equals && depends_on_s(&p.value, &set) {
+                set.insert(p.name.name.as_str());
+            }
+        }
+    }
+    set
+}
+
+/// Whether an expression mentions `s`, or a parameter of `s_params` (which depend on `s`).
+pub(crate) fn depends_on_s(e: &Expr, s_params: &HashSet<&str>) -> bool {
+    match &e.kind {
+        ExprKind::Number(_) => false,
+        ExprKind::Name(p) => {
+            let name = p.dotted();
+            name == "s" || s_params.contains(name.as_str())
+        }
+        ExprKind::Unary { operand, .. } => depends_on_s(operand, s_params),
+        ExprKind::Binary { lhs, rhs, .. } => {
+            depends_on_s(lhs, s_params) || depends_on_s(rhs, s_params)
+        }
+        ExprKind::Call { args, .. } => args.iter().any(|a| depends_on_s(&a.value, s_params)),
+    }
+}
+
 /// Whether an expression mentions the Laplace variable `s`.
 fn mentions_s(e: &Expr) -> bool {
     match &e.kind {
@@ -763,9 +797,15 @@ fn mentions_s(e: &Expr) -> bool {
 }
 
 /// The first unknown section of a chain or of the chains it cascades (a cycle of sub-chains is
-/// the graphs check's error; the depth bound only stops the search).
-fn first_unknown_section(model: &Model, chain: &Chain, depth: usize) -> Option<String> {
-    if depth > 64 {
+/// the graphs check's error). Each chain is searched once (`seen`), so sub-chains that cascade
+/// each other twice over are linear, not exponential; the depth bound only stops the search.
+fn first_unknown_section<'m>(
+    model: &'m Model,
+    chain: &'m Chain,
+    depth: usize,
+    seen: &mut HashSet<&'m str>,
+) -> Option<String> {
+    if depth > 64 || !seen.insert(chain.name.name.as_str()) {
         return None;
     }
     chain.sections.iter().find_map(|s| match &s.kind {
@@ -773,7 +813,7 @@ fn first_unknown_section(model: &Model, chain: &Chain, depth: usize) -> Option<S
         | SectionKind::Shunt(SectionValue::Unknown(u)) => Some(u.name.clone()),
         SectionKind::SubChain(name) => model
             .chain(&name.name)
-            .and_then(|c| first_unknown_section(model, c, depth + 1)),
+            .and_then(|c| first_unknown_section(model, c, depth + 1, seen)),
         _ => None,
     })
 }

@@ -153,18 +153,20 @@ Move the statement into the block it belongs to:
         code: "E009",
         severity: Error,
         title: "expression chains too many operators",
-        mistake: "`1+1+...+1` of 1001 terms",
+        mistake: "`1-1-...-1` of 1001 terms",
         explanation: "\
-An expression's syntax tree would be more than 1000 operators deep (`lang::MAX_TREE_DEPTH`):
-a chain `1+1+...+1` of 1001 terms, or a long product. Such a chain is not nested in the
-text (E002 counts parentheses), but its tree is, because `+ - * /` associate to the left.
+An expression's syntax tree would be more than 1000 operators deep (`lang::MAX_TREE_DEPTH`).
+Long sums and products are built as balanced trees (`a - b + c - d` is `(a - b) + (c - d)`), so
+a written-out polynomial of 20,000 terms is about 30 levels deep and fine; what nests is a run
+of `-` (or of `/`) with no `+` (or `*`) between: `1-1-...-1` of 1001 terms is 1000 levels deep,
+because `-` associates to the left.
 
 Like E002, the limit keeps the recursive layers above the parser (evaluation, printing) far
 from the end of the stack. An example does not fit here: it needs a line of 2001 characters.",
         example: None,
         fix: "\
-Split the expression into parameters of fewer operators each, or write it in closed form
-(`1001` rather than `1+1+...+1`, `s^1000` rather than `s*s*...*s`):
+Group the subtracted terms, write the chain in closed form (`-999` rather than `1-1-...-1`), or
+split it into parameters:
 
     param half1 = 1 + 2 + 3
     param half2 = 4 + 5 + 6
