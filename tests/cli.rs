@@ -274,3 +274,69 @@ fn realize_form_minimal_lists_the_alternatives() {
     assert!(!pref.status.success());
     assert!(String::from_utf8_lossy(&pref.stderr).contains("inerters, reactive"));
 }
+
+/// Long result names give file names shortened with a stable hash (at most 100 bytes, one stem
+/// for a figure's SVG and CSV, the names `report.md` links), and a file that cannot be written is
+/// reported while the others, `report.md` and `results.json` first, are written.
+#[test]
+fn long_names_are_shortened_and_a_failed_write_loses_nothing_else() {
+    let long = format!("Z{}", "x".repeat(220));
+    let file = bg_file(
+        "long_names.bg",
+        &format!(
+            "cauer 1\nparam {long} = (s + 1)/(s + 2)\nplot bode {long}\n\
+             realize {long} form foster1 domain electrical as R{long}\n"
+        ),
+    );
+    let out_dir = file.with_file_name("long_names_out");
+    let _ = std::fs::remove_dir_all(&out_dir);
+    let run = |dir: &std::path::Path| {
+        cauer(&[
+            "run",
+            file.to_str().unwrap(),
+            "--out",
+            dir.to_str().unwrap(),
+            "-q",
+        ])
+    };
+    let out = run(&out_dir);
+    assert!(
+        out.status.success(),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    let mut names: Vec<String> = std::fs::read_dir(&out_dir)
+        .unwrap()
+        .map(|e| e.unwrap().file_name().to_string_lossy().into_owned())
+        .collect();
+    names.sort();
+    assert!(names.iter().all(|n| n.len() <= 100), "{names:?}");
+    let svg = names
+        .iter()
+        .find(|n| n.starts_with("bode_") && n.ends_with(".svg"))
+        .expect("the Bode plot");
+    assert!(names.contains(&svg.replace(".svg", ".csv")), "{names:?}");
+    let report = std::fs::read_to_string(out_dir.join("report.md")).unwrap();
+    assert!(report.contains(svg.as_str()), "report.md links {svg}");
+    // The same names in a second run; a folder where `report.html` goes makes that one write fail.
+    let second = file.with_file_name("long_names_out2");
+    let _ = std::fs::remove_dir_all(&second);
+    std::fs::create_dir_all(second.join("report.html")).unwrap();
+    let out = run(&second);
+    let stderr = String::from_utf8_lossy(&out.stderr);
+    assert_eq!(out.status.code(), Some(1), "{stderr}");
+    assert!(
+        stderr.contains("report.html exists and is not a regular file"),
+        "{stderr}"
+    );
+    assert!(
+        stderr.contains("1 file(s) could not be written"),
+        "{stderr}"
+    );
+    for name in names.iter().filter(|n| *n != "report.html") {
+        assert!(
+            second.join(name).is_file(),
+            "{name} was not written: {stderr}"
+        );
+    }
+}

@@ -75,24 +75,48 @@ pub fn run(args: &RunArgs) -> anyhow::Result<()> {
             _ => {}
         }
     }
+    let mut write_failures = 0;
     if let Some(dir) = &args.out {
-        let mut files: Vec<(String, Vec<u8>)> = report
-            .files
-            .iter()
-            .map(|f| (f.name.clone(), f.bytes().to_vec()))
-            .collect();
-        files.push(("report.md".into(), model::render_markdown(&report).into()));
-        files.push((
-            "report.html".into(),
-            model::render_html(&report, &report.files).into(),
-        ));
-        files.push((
-            "results.json".into(),
-            (serde_json::to_string_pretty(&report)? + "\n").into(),
-        ));
-        let written = write_outputs(dir, &files)?;
-        if progress {
-            eprintln!("wrote {written} file(s) to {}", dir.display());
+        // `report.md` and `results.json` first: they are always written, and a file that
+        // cannot be written is reported and the others written all the same.
+        let mut files: Vec<(String, Vec<u8>)> = vec![
+            ("report.md".into(), model::render_markdown(&report).into()),
+            (
+                "results.json".into(),
+                (serde_json::to_string_pretty(&report)? + "\n").into(),
+            ),
+            (
+                "report.html".into(),
+                model::render_html(&report, &report.files).into(),
+            ),
+        ];
+        files.extend(
+            report
+                .files
+                .iter()
+                .map(|f| (f.name.clone(), f.bytes().to_vec())),
+        );
+        std::fs::create_dir_all(dir)
+            .map_err(|e| CliError(format!("error: cannot create {}: {e}", dir.display())))?;
+        let mut written = 0;
+        for (name, contents) in &files {
+            // The names are the run's own (shortened past `MAX_FILE_NAME_BYTES`), each a plain
+            // file name; `write_outputs` refuses anything else.
+            match write_outputs(dir, std::slice::from_ref(&(name.clone(), contents))) {
+                Ok(n) => written += n,
+                Err(e) => {
+                    write_failures += 1;
+                    let e = e.to_string();
+                    eprintln!("{}", e.trim_end_matches(" (no file was written)"));
+                }
+            }
+        }
+        if progress || write_failures > 0 {
+            eprintln!(
+                "wrote {written} of {} file(s) to {}",
+                files.len(),
+                dir.display()
+            );
         }
     }
     if args.json {
@@ -104,6 +128,12 @@ pub fn run(args: &RunArgs) -> anyhow::Result<()> {
         eprintln!("done in {:.1} ms", started.elapsed().as_secs_f64() * 1e3);
     }
     let failed = report.failures().count();
+    if write_failures > 0 && failed == 0 {
+        return Err(CliError(format!(
+            "{file}: {write_failures} file(s) could not be written"
+        ))
+        .into());
+    }
     if failed > 0 {
         return Err(CliError(format!(
             "{file}: {failed} of {} step(s) did not run",

@@ -284,6 +284,7 @@ impl<'a> Run<'a> {
     }
 
     pub(crate) fn file(&mut self, name: String, render: impl FnOnce() -> String) -> String {
+        let name = crate::model::results::short_file_name(&name);
         if self.options.figures {
             let contents = render();
             self.files.push(OutputFile::text(name.clone(), contents));

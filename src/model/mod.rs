@@ -61,9 +61,9 @@ pub use load::{
 };
 pub use report::{render_html, render_markdown};
 pub use results::{
-    Comparison, ComparisonRow, FitResult, OutputFile, PassivityResult, PlotResult,
+    short_file_name, Comparison, ComparisonRow, FitResult, OutputFile, PassivityResult, PlotResult,
     RealizationResult, ReductionResult, RunOptions, RunReport, SeaStateResult, SimulationResult,
-    SplitResult, StepOutcome, StepRecord, StepResult, SynthesisResult,
+    SplitResult, StepOutcome, StepRecord, StepResult, SynthesisResult, MAX_FILE_NAME_BYTES,
 };
 pub use runner::{run, run_with};
 pub use statements::analyze;

@@ -42,11 +42,53 @@ pub struct OutputFile {
     pub binary: Option<Vec<u8>>,
 }
 
+/// The longest file name a run produces, in bytes: a longer one (a long result name) is
+/// shortened by [`short_file_name`].
+pub const MAX_FILE_NAME_BYTES: usize = 100;
+
+/// `name` itself when it has at most [`MAX_FILE_NAME_BYTES`] bytes; otherwise its first bytes
+/// (cut at a character boundary), a `-`, 16 hexadecimal digits of a stable hash of the whole
+/// name's stem (64-bit FNV-1a, the same on every platform and run) and its extension, so that
+/// two long names that share a beginning stay distinct, a name is the same in every run, and
+/// the `.svg` and `.csv` of one figure share their stem.
+///
+/// ```
+/// use cauer::model::short_file_name;
+/// assert_eq!(short_file_name("bode_Z.svg"), "bode_Z.svg");
+/// let long = format!("bode_{}.svg", "x".repeat(300));
+/// let short = short_file_name(&long);
+/// assert!(short.len() <= 100 && short.ends_with(".svg"));
+/// assert_eq!(short, short_file_name(&long));
+/// ```
+pub fn short_file_name(name: &str) -> String {
+    if name.len() <= MAX_FILE_NAME_BYTES {
+        return name.to_string();
+    }
+    let ext = match name.rfind('.') {
+        Some(i) if name.len() - i <= 8 => &name[i..],
+        _ => "",
+    };
+    // The hash of the stem, so that the files of one figure (`.svg`, `.csv`, `.png`) keep one
+    // stem.
+    let hash = name[..name.len() - ext.len()]
+        .bytes()
+        .fold(0xcbf2_9ce4_8422_2325u64, |h, b| {
+            (h ^ u64::from(b)).wrapping_mul(0x0100_0000_01b3)
+        });
+    let room = MAX_FILE_NAME_BYTES - ext.len() - 17;
+    let mut cut = room.min(name.len() - ext.len());
+    while !name.is_char_boundary(cut) {
+        cut -= 1;
+    }
+    format!("{}-{hash:016x}{ext}", &name[..cut])
+}
+
 impl OutputFile {
-    /// A text file.
+    /// A text file (a name longer than [`MAX_FILE_NAME_BYTES`] is shortened with
+    /// [`short_file_name`]).
     pub fn text(name: String, contents: String) -> Self {
         OutputFile {
-            name,
+            name: short_file_name(&name),
             contents,
             binary: None,
         }
