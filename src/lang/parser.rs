@@ -367,6 +367,9 @@ fn binary(lhs: Expr, dl: usize, op: &Pair<'_, Rule>, rhs: Expr, dr: usize, offse
     ))
 }
 
+/// Built operands of one precedence level, each with the operator before it.
+type Operands<'i> = Vec<(Option<Pair<'i, Rule>>, (Expr, usize))>;
+
 /// Joins a run of operands of one precedence level (`+ -` or `* /`; the operator before each,
 /// none before the first). A short run is left-deep, as written. A long one is split at its
 /// `+` (or `*`) nearest the middle: `a - b + c - d` is `(a - b) + (c - d)`, exactly the same value,
@@ -374,7 +377,7 @@ fn binary(lhs: Expr, dl: usize, op: &Pair<'_, Rule>, rhs: Expr, dr: usize, offse
 /// is a tree about 30 levels deep, and every later pass (unit checks, evaluation, printing)
 /// recurses that deep rather than 20,000 levels. A run of `-` (or `/`) alone has no such
 /// split and nests as written, within [`MAX_TREE_DEPTH`].
-fn balanced(run: Vec<(Option<Pair<'_, Rule>>, (Expr, usize))>, offset: usize) -> Built {
+fn balanced(run: Operands<'_>, offset: usize) -> Built {
     let at = |i: usize| run[i].0.as_ref().map(|p| p.as_rule());
     let split = if run.len() < LEFT_DEEP_RUN {
         None
