@@ -56,4 +56,3 @@ fn substitution_and_evaluation() {
     env.insert("y".to_string(), rat(2));
     assert_eq!(q.eval(&env), Some(rat(11)));
 }
-
