@@ -142,10 +142,22 @@ pub struct TwoPortPassivityReport {
     pub residue_matrices: Vec<ResidueMatrix>,
 }
 
+/// The least common multiple of two integer polynomials with positive leading coefficients, in
+/// `Z[s]`: the lcm of the primitive parts times the lcm of the contents, so that both `a` and `b`
+/// divide it exactly (an entry's denominator need not be primitive: `500 (809 s + 500)` comes from
+/// the decimal values of a ladder, and the lcm of primitive parts alone is not divisible by it).
 fn lcm(a: &[BigInt], b: &[BigInt]) -> Vec<BigInt> {
-    let g = realroot::gcd(a, b);
-    let q = realroot::exact_division(a, &g).expect("gcd divides");
-    realroot::primitive_part(&realroot::multiply(&q, b))
+    let ca = realroot::content(a);
+    let cb = realroot::content(b);
+    let c = num_integer::Integer::lcm(&ca, &cb);
+    let pa = realroot::primitive_part(a);
+    let pb = realroot::primitive_part(b);
+    let g = realroot::gcd(&pa, &pb);
+    let q = realroot::exact_division(&pa, &g).expect("the gcd of primitive parts divides them");
+    realroot::multiply(&q, &pb)
+        .into_iter()
+        .map(|x| x * &c)
+        .collect()
 }
 
 /// Decides exactly whether the 2x2 impedance matrix `z` (rows of entries) is positive real.
@@ -218,7 +230,12 @@ pub fn is_positive_real_matrix(
     }
     let nums: Vec<Vec<BigInt>> = parts
         .iter()
-        .map(|(n, d)| realroot::multiply(n, &realroot::exact_division(&dcommon, d).expect("lcm")))
+        .map(|(n, d)| {
+            // Every denominator divides the content-aware lcm (Gauss's lemma).
+            let cofactor =
+                realroot::exact_division(&dcommon, d).expect("each denominator divides the lcm");
+            realroot::multiply(n, &cofactor)
+        })
         .collect();
 
     // Residue matrices (only meaningful when every axis pole is simple).
@@ -486,5 +503,65 @@ mod tests {
             .reasons
             .iter()
             .any(|e| matches!(e, TwoPortFailure::Entry { row: 1, col: 2, .. })));
+    }
+
+    /// The z-matrix of a ladder of decimal element values `series(L1 s)`, `shunt(C s)`,
+    /// `shunt(1/R)` (and optionally a second series inductor), built by the exact cascade.
+    fn ladder_z(
+        l1: &Rational,
+        c: &Rational,
+        r: &Rational,
+        l2: Option<&Rational>,
+    ) -> [[RationalFunction<Rational>; 2]; 2] {
+        use crate::twoport::{Form, TwoPort};
+        let s = RationalFunction::s();
+        let mut sections = vec![
+            TwoPort::series(RationalFunction::constant(l1.clone()) * s.clone()),
+            TwoPort::shunt(RationalFunction::constant(c.clone()) * s.clone()),
+            TwoPort::shunt(RationalFunction::constant(
+                Rational::from_integer(1.into()) / r,
+            )),
+        ];
+        if let Some(l2) = l2 {
+            sections.push(TwoPort::series(RationalFunction::constant(l2.clone()) * s));
+        }
+        let chain = TwoPort::chain(sections.iter()).unwrap();
+        chain.to_form(Form::Z).unwrap().entries().clone()
+    }
+
+    #[test]
+    fn decimal_ladder_of_the_issue_is_positive_real() {
+        // `cauer twoport "series(0.618*s)" "shunt(1.618*s)" "shunt(1)" --form z`: the entries have
+        // denominators with a content (`404500 s + 250000`), which the lcm must keep.
+        let d = |x: &str| crate::number::parse_decimal(x).unwrap();
+        let z = ladder_z(&d("0.618"), &d("1.618"), &d("1"), None);
+        let r = is_positive_real_matrix(&z).unwrap();
+        assert!(r.positive_real, "{:?}", r.reasons);
+        let deg = realroot::degree(&r.common_denominator).unwrap();
+        assert_eq!(deg, 1);
+        // The same ladder with a negative resistor is not positive real.
+        let z = ladder_z(&d("0.618"), &d("1.618"), &d("-1"), None);
+        let r = is_positive_real_matrix(&z).unwrap();
+        assert!(!r.positive_real);
+    }
+
+    proptest::proptest! {
+        #![proptest_config(proptest::prelude::ProptestConfig::with_cases(48))]
+        /// Ladders with decimal element values (three decimals, like a filter table) are positive
+        /// real, exactly, and the test never panics.
+        #[test]
+        fn decimal_ladders_are_positive_real(
+            l1 in 1i64..100_000,
+            c in 1i64..100_000,
+            r in 1i64..100_000,
+            l2 in proptest::option::of(1i64..100_000),
+            scale in 0u32..4,
+        ) {
+            let q = |n: i64| crate::number::ratio(n, 10i64.pow(scale + 1));
+            let l2 = l2.map(q);
+            let z = ladder_z(&q(l1), &q(c), &q(r), l2.as_ref());
+            let rep = is_positive_real_matrix(&z).unwrap();
+            proptest::prop_assert!(rep.positive_real, "{:?}", rep.reasons);
+        }
     }
 }
