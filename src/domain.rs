@@ -880,14 +880,16 @@ pub enum RealizeInError {
     Realization(crate::realization::RealizationError),
     /// The network has no reading in the domain.
     Domain(DomainError),
-    /// The function's degree is above [`crate::limits::MAX_REALIZATION_DEGREE`].
+    /// The estimated cost of the method is above [`crate::limits::MAX_REALIZATION_COST`].
     TooLarge(crate::limits::LimitExceeded),
     /// A coefficient of the function or a value of the network is beyond the range of `f64`
     /// (its magnitude above about 1.8e308 or below about 2.2e-308), so that it would be printed
     /// as `inf` or `0`.
     OutOfRange {
-        /// What, with its exact value: `element R1 = 1e400 Ohm`.
+        /// What, with its value abbreviated for a person: `element R1 = ~1.0e400`.
         what: String,
+        /// The exact value, in full (`num/den` or an integer).
+        exact: String,
     },
 }
 
@@ -897,7 +899,7 @@ impl fmt::Display for RealizeInError {
             RealizeInError::Realization(_) => write!(f, "the realization failed"),
             RealizeInError::Domain(_) => write!(f, "mapping the network into the domain failed"),
             RealizeInError::TooLarge(l) => write!(f, "{l}"),
-            RealizeInError::OutOfRange { what } => write!(
+            RealizeInError::OutOfRange { what, .. } => write!(
                 f,
                 "{what} is beyond the range of f64 (1e-308 to 1e308 in magnitude): rescale the \
                  function (another unit, or a per-unit value)"
@@ -916,29 +918,23 @@ fn in_f64_range(x: &crate::number::Rational) -> bool {
     v.is_finite() && v != 0.0 && v.abs() >= f64::MIN_POSITIVE
 }
 
-/// Refuses a function above the degree limit or with a coefficient beyond `f64` (see
-/// [`RealizeInError`]).
+/// Refuses a function whose realization by `method` would cost more than the limit, or with a
+/// coefficient beyond `f64` (see [`RealizeInError`]).
 fn check_realizable_size(
     z: &crate::poly::RationalFunction<crate::number::Rational>,
+    method: crate::realization::Method,
 ) -> Result<(), RealizeInError> {
-    use crate::limits::{LimitExceeded, MAX_REALIZATION_DEGREE};
-    let degree = z.num().degree_or_zero().max(z.den().degree_or_zero());
-    if degree > MAX_REALIZATION_DEGREE {
-        return Err(RealizeInError::TooLarge(LimitExceeded::new(
-            "the degree of the function to realize",
-            degree,
-            MAX_REALIZATION_DEGREE,
-            "cauer::limits::MAX_REALIZATION_DEGREE",
-        )));
-    }
+    crate::realization::cost::check_realization_cost(z, method)
+        .map_err(RealizeInError::TooLarge)?;
     for (which, p) in [("numerator", z.num()), ("denominator", z.den())] {
         for (k, c) in p.ascending().iter().enumerate() {
             if !in_f64_range(c) {
                 return Err(RealizeInError::OutOfRange {
                     what: format!(
                         "the coefficient of s^{k} in the {which}, {}",
-                        crate::number::format_rational(c)
+                        crate::number::abbreviate(c)
                     ),
+                    exact: crate::number::format_rational(c),
                 });
             }
         }
@@ -955,8 +951,9 @@ fn check_circuit_range(circuit: &Circuit) -> Result<(), RealizeInError> {
                 what: format!(
                     "element {} = {}",
                     p.name,
-                    crate::number::format_rational(&p.value)
+                    crate::number::abbreviate(&p.value)
                 ),
+                exact: crate::number::format_rational(&p.value),
             });
         }
     }
@@ -967,8 +964,9 @@ fn check_circuit_range(circuit: &Circuit) -> Result<(), RealizeInError> {
                     "the coupling of {} and {} (M = {})",
                     c.primary,
                     c.secondary,
-                    crate::number::format_rational(&c.mutual)
+                    crate::number::abbreviate(&c.mutual)
                 ),
+                exact: crate::number::format_rational(&c.mutual),
             });
         }
     }
@@ -997,7 +995,7 @@ pub fn realize_in(
     domain: &Domain,
 ) -> Result<(crate::realization::Realization, Circuit), RealizeInError> {
     use crate::realization::{self, auto, Method};
-    check_realizable_size(z)?;
+    check_realizable_size(z, method)?;
     let plain_electrical = matches!(
         domain,
         Domain::Electrical {
@@ -1034,7 +1032,7 @@ pub fn realize_minimal_in(
     ),
     RealizeInError,
 > {
-    check_realizable_size(z)?;
+    check_realizable_size(z, crate::realization::Method::Minimal)?;
     let (realization, report) = crate::realization::minimal::minimal_realization(z, options)
         .map_err(RealizeInError::Realization)?;
     let circuit = map(&realization.network, domain).map_err(RealizeInError::Domain)?;

@@ -16,7 +16,7 @@
 //! | [`MAX_SIMULATION_STEPS`] | integration steps and output samples of a simulation (its length, whichever option sets it: `--duration`, `--hold`, a surfacing's longest run, over the step or the sample interval) | `sim::maneuver::check_size`, `sim::sea_state::SeaState::check_size` |
 //! | [`MAX_DECIMAL_EXPONENT`] | the exponent `e` of a literal `1.5e-7` | `number::parse_decimal` |
 //! | [`MAX_SUGGESTION_WORK`] | the characters compared by the "did you mean" searches of one check, made only for the diagnostics shown (the others, and those past the budget, get the plain hint) | `lang::check` |
-//! | [`MAX_REALIZATION_DEGREE`] | the degree of a function given to a realization method | `domain::realize_in` |
+//! | [`MAX_REALIZATION_COST`] | the estimated cost of a realization method on a function (degree squared times the larger of degree and coefficient bits; Brune times 4, Bott-Duffin times `2^(n/2)`) | `realization::realize`, `realization::auto`, `domain::realize_in` |
 //! | [`MAX_LADDER_ORDER`] | the order of a transfer function realized as a doubly terminated ladder | `realization::darlington` |
 //! | [`MAX_ZERO_ORDERINGS`] | orderings of the finite transmission zeros tried by the ladder extraction | `realization::darlington` |
 //! | [`MAX_TWOPORT_DEGREE`] | the degree of a chain's entries, predicted from its sections before the product | `cauer twoport`, `bondgraph::chain_transmission` |
@@ -105,10 +105,14 @@ pub const MAX_DECIMAL_EXPONENT: i64 = 4000;
 /// stop (the plain hint) once this budget is spent: about 0.1 s of work.
 pub const MAX_SUGGESTION_WORK: usize = 4_000_000;
 
-/// The largest degree (of numerator or denominator) of a function given to a realization
-/// method; the methods run exact arithmetic on continued fractions and Brune cycles whose cost
-/// grows steeply with it.
-pub const MAX_REALIZATION_DEGREE: usize = 20;
+/// The largest estimated cost of a realization (`realization::cost::realization_cost`): with
+/// `n` the degree and `b` the bit size of the largest coefficient scaled to coprime integers,
+/// `n^2 max(n, b)` for Foster, Cauer and the ladder, four times that for Brune, and `2^(n/2)`
+/// times that for Bott-Duffin (each of its cycles leaves two functions to realize). A method
+/// over it is refused before any work (`auto` skips it and says so); lower the degree, round
+/// the coefficients, or for Bott-Duffin use Brune. An LC impedance of degree 60 with 400-bit
+/// coefficients costs 1.44e6; Bott-Duffin of degree 8 with 20-bit coefficients 2.0e4.
+pub const MAX_REALIZATION_COST: usize = 4_000_000;
 
 /// The largest order (denominator degree) of a transfer function realized as a doubly
 /// terminated ladder: the spectral factor and the exact extraction grow with it.

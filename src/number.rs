@@ -394,6 +394,53 @@ pub fn complex_text(z: num_complex::Complex64) -> String {
     )
 }
 
+/// An exact value as a person reads it in a message: the exact rational when it is short (up
+/// to 24 characters), otherwise its value to six digits (`1.5e-7`), and beyond the range of `f64`
+/// two digits marked as rounded (`~5.0e-801`, `~2.0e400`), computed from the integers' leading
+/// digits and lengths, never as `inf` or `0`. Machine output keeps the exact value beside it.
+pub fn abbreviate(r: &Rational) -> String {
+    let exact = format_rational(r);
+    if exact.len() <= 24 {
+        return exact;
+    }
+    let x = rational_to_f64(r);
+    if x.is_finite() && x != 0.0 && x.abs() >= f64::MIN_POSITIVE {
+        return format_f64(x, 6);
+    }
+    // |r| = (n / 10^(ln - 17)) / (d / 10^(ld - 17)) * 10^(ln - ld), with the leading 17 digits.
+    let n = r.numer().abs().to_string();
+    let d = r.denom().to_string();
+    let lead = |t: &str| -> f64 { t[..t.len().min(17)].parse::<f64>().unwrap_or(1.0) };
+    let scale = |t: &str| -> i64 { t.len().min(17) as i64 - 1 };
+    let mut m =
+        (lead(&n) / 10f64.powi(scale(&n) as i32)) / (lead(&d) / 10f64.powi(scale(&d) as i32));
+    let mut e = (n.len() as i64) - (d.len() as i64);
+    while m >= 10.0 {
+        m /= 10.0;
+        e += 1;
+    }
+    while m < 1.0 {
+        m *= 10.0;
+        e -= 1;
+    }
+    let sign = if r.is_negative() { "-" } else { "" };
+    format!("~{sign}{m:.1}e{e}")
+}
+
+/// A value in a message as six significant digits (`-2.6e-14`), like [`format_f64`], but
+/// abbreviated from the exact integers when it is beyond the range of `f64` (`~-5.0e-801`),
+/// never `0` or `inf`.
+pub fn abbreviate_f64_or_exact(r: &Rational) -> String {
+    let x = rational_to_f64(r);
+    if (x == 0.0 && !Zero::is_zero(r))
+        || !x.is_finite()
+        || (x != 0.0 && x.abs() < f64::MIN_POSITIVE)
+    {
+        return abbreviate(r);
+    }
+    format_f64(x, 6)
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -428,5 +475,16 @@ mod tests {
         assert_eq!(format_f64(1.702e6, 4), "1.702e6");
         assert_eq!(format_f64(0.7527, 4), "0.7527");
         assert_eq!(format_f64(-3.0, 4), "-3");
+    }
+
+    #[test]
+    fn abbreviate_keeps_short_values_and_rounds_huge_ones() {
+        assert_eq!(abbreviate(&ratio(-3, 5)), "-3/5");
+        let big = parse_decimal("2e400").unwrap();
+        assert_eq!(abbreviate(&big), "~2.0e400");
+        let tiny = parse_decimal("-5e-801").unwrap();
+        assert_eq!(abbreviate(&tiny), "~-5.0e-801");
+        let mid = Rational::new(BigInt::from(10).pow(30) + 1u32, BigInt::from(3));
+        assert_eq!(abbreviate(&mid), "3.33333e29");
     }
 }

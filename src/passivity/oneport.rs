@@ -208,15 +208,15 @@ impl std::fmt::Display for FailureReason {
                 "the residue at the pole {} is negative ({})",
                 pole.point,
                 match &pole.residue {
-                    Some(r) => r.to_string(),
+                    Some(r) => crate::number::abbreviate(r),
                     None => crate::number::format_f64(pole.residue_estimate, 6),
                 }
             ),
             FailureReason::NegativeRealPart { omega, value } => write!(
                 f,
                 "re z(jw) = {} < 0 at w = {} rad/s",
-                crate::number::format_f64(crate::number::rational_to_f64(value), 6),
-                omega
+                crate::number::abbreviate_f64_or_exact(value),
+                crate::number::abbreviate(omega)
             ),
         }
     }

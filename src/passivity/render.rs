@@ -274,18 +274,51 @@ pub fn report_text(z: &Rf, r: &PositiveRealReport) -> String {
     out
 }
 
+/// One two-port reason: its kind, its message and its typed fields (exact values as strings with
+/// an `f64` estimate beside them).
+fn twoport_reason_json(e: &TwoPortFailure) -> Value {
+    let mut v = json!({
+        "kind": match e {
+            TwoPortFailure::Entry { .. } => "entry",
+            TwoPortFailure::ResidueNotHermitian { .. } => "residue_not_hermitian",
+            TwoPortFailure::ResidueNotSemidefinite { .. } => "residue_not_semidefinite",
+            TwoPortFailure::HermitianPartNegative { .. } => "hermitian_part_negative",
+        },
+        "message": e.to_string(),
+    });
+    match e {
+        TwoPortFailure::Entry { row, col, reason } => {
+            v["row"] = json!(row);
+            v["col"] = json!(col);
+            v["reason"] = reason_json(reason);
+        }
+        TwoPortFailure::ResidueNotHermitian { point }
+        | TwoPortFailure::ResidueNotSemidefinite { point } => {
+            v["point"] = point_json(point);
+        }
+        TwoPortFailure::HermitianPartNegative {
+            quantity,
+            omega,
+            value,
+        } => {
+            v["quantity"] = json!(match quantity {
+                super::twoport::HermitianQuantity::FirstDiagonal => "re_z11",
+                super::twoport::HermitianQuantity::SecondDiagonal => "re_z22",
+                super::twoport::HermitianQuantity::Determinant => "det_h",
+            });
+            v["omega"] = json!(omega.to_string());
+            v["omega_estimate"] = json!(rational_to_f64(omega));
+            v["value"] = json!(value.to_string());
+            v["value_estimate"] = json!(rational_to_f64(value));
+        }
+    }
+    v
+}
+
 fn twoport_json(r: &TwoPortPassivityReport) -> Value {
     json!({
         "positive_real": r.positive_real,
-        "reasons": r.reasons.iter().map(|e| json!({
-            "kind": match e {
-                TwoPortFailure::Entry { .. } => "entry",
-                TwoPortFailure::ResidueNotHermitian { .. } => "residue_not_hermitian",
-                TwoPortFailure::ResidueNotSemidefinite { .. } => "residue_not_semidefinite",
-                TwoPortFailure::HermitianPartNegative { .. } => "hermitian_part_negative",
-            },
-            "message": e.to_string(),
-        })).collect::<Vec<_>>(),
+        "reasons": r.reasons.iter().map(twoport_reason_json).collect::<Vec<_>>(),
         "common_denominator_ascending": ints(&r.common_denominator),
         "diagonal": [real_part_json(&r.diagonal[0]), real_part_json(&r.diagonal[1])],
         "determinant": real_part_json(&r.determinant),
@@ -300,6 +333,18 @@ fn twoport_json(r: &TwoPortPassivityReport) -> Value {
 impl Serialize for PositiveRealReport {
     fn serialize<S: Serializer>(&self, serializer: S) -> Result<S::Ok, S::Error> {
         report_json(self).serialize(serializer)
+    }
+}
+
+impl Serialize for FailureReason {
+    fn serialize<S: Serializer>(&self, serializer: S) -> Result<S::Ok, S::Error> {
+        reason_json(self).serialize(serializer)
+    }
+}
+
+impl Serialize for TwoPortFailure {
+    fn serialize<S: Serializer>(&self, serializer: S) -> Result<S::Ok, S::Error> {
+        twoport_reason_json(self).serialize(serializer)
     }
 }
 

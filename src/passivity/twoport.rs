@@ -102,13 +102,14 @@ impl std::fmt::Display for TwoPortFailure {
                 value,
             } => write!(
                 f,
-                "{} = {} < 0 at w = {omega} rad/s",
+                "{} = {} < 0 at w = {} rad/s",
                 match quantity {
                     HermitianQuantity::FirstDiagonal => "re z11(jw)",
                     HermitianQuantity::SecondDiagonal => "re z22(jw)",
                     HermitianQuantity::Determinant => "det h(w)",
                 },
-                crate::number::format_f64(crate::number::rational_to_f64(value), 6)
+                crate::number::abbreviate_f64_or_exact(value),
+                crate::number::abbreviate(omega)
             ),
         }
     }

@@ -96,10 +96,10 @@ fn impedance_form(
         Some(x) => {
             engine.exact = false;
             engine.notes.push(format!(
-                "bott_duffin: k = {:.17e} is irrational, rounded to f64",
+                "bott_duffin: k = {:.17e} is irrational, rounded to 110 bits",
                 x.to_f64()
             ));
-            x.rounded()
+            super::round_real(x)
         }
         None => {
             return Err(RealizationError::NotRealizable {
@@ -191,5 +191,23 @@ mod tests {
         let r = realize(&z, Method::BottDuffin).unwrap();
         assert!(r.verification.is_exact());
         assert_eq!(r.network.element_count(), 8, "{}", r.network);
+    }
+
+    #[test]
+    fn bott_duffin_degree_six_touching_zero_at_w2_4() {
+        // Z = N/D with D = (s+1)(s+2)(s^2+s+1)(s^2+2s+3) and N chosen so that
+        // Re Z(jw) = (u - 4)^2 (u^2 + 1)(u^2 + u + 2) / |D(jw)|^2, u = w^2: positive real, a
+        // rational touch at w^2 = 4, and an irrational k. The rounded remainders must not be
+        // reported as "not positive real".
+        let z = rfi(
+            &[5643, 18298, 53358, 102438, 130967, 88878, 30096],
+            &[5643, 33858, 95931, 163647, 169290, 107217, 33858],
+        );
+        assert!(crate::passivity::is_positive_real(&z).positive_real);
+        let r = realize(&z, Method::BottDuffin).unwrap();
+        assert!(r.verification.error() <= super::super::APPROXIMATE_TOLERANCE);
+        assert_eq!(r.network.brune_sections(), 0);
+        // Brune realizes the same function.
+        assert!(realize(&z, Method::Brune).is_ok());
     }
 }

@@ -128,4 +128,17 @@ mod tests {
         assert!(b.is_physical());
         assert_eq!(r.network.brune_sections(), 1);
     }
+
+    #[test]
+    fn brune_realizes_three_touches_at_irrational_frequencies() {
+        // Re Z(jw) = (u^3 - 10 u^2 + 17 u - 4)^2 / |D(jw)|^2 with u = w^2: three touches at
+        // irrational u. The cycles run on roundings; a remainder's real part a rounding below zero
+        // is not a verdict ("Re Z(jw) = -2.6e-14 < 0" before).
+        let z = rfi(&[1, 3, 7, 12, 11, 9, 1], &[1, 3, 22, 12, 41, 9, 16]);
+        assert!(crate::passivity::is_positive_real(&z).positive_real);
+        let r = realize(&z, Method::Brune).unwrap();
+        assert!(!r.verification.is_exact());
+        assert!(r.verification.error() <= super::super::APPROXIMATE_TOLERANCE);
+        assert!(r.network.brune_sections() >= 1, "{}", r.network);
+    }
 }

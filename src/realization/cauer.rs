@@ -22,7 +22,7 @@
 //! - M. E. Van Valkenburg, "Introduction to Modern Network Synthesis" (1960), ch. 5-6.
 
 use super::{
-    build_ladder, cst, inv, over_s, pole_at_infinity, pole_at_zero, require_positive, times_s,
+    build_ladder, cst, inv, pole_at_infinity, pole_at_zero, require_positive, times_s,
     value_at_infinity, value_at_zero, Method, Network, RealizationError, Rf,
 };
 use crate::number::Rational;
@@ -103,7 +103,7 @@ pub fn cauer(z: &Rf, form: CauerForm) -> Result<(Network, bool, Vec<String>), Re
                     } else {
                         Network::l(&one / &a)
                     });
-                    w = w - over_s(&a);
+                    w = super::minus_pole_at_zero(&w, &a)?;
                 } else {
                     let c = value_at_zero(&w).expect("no pole at zero");
                     let smaller = value_at_infinity(&w).map(|ci| c <= ci).unwrap_or(true);

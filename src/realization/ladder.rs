@@ -28,7 +28,7 @@
 //! - M. E. Van Valkenburg, "Introduction to Modern Network Synthesis" (1960), ch. 9.
 
 use super::{
-    build_ladder, cst, deg, even_in_x, inv, mod_s2_plus, negate_variable, over_s, pole_at_infinity,
+    build_ladder, cst, deg, even_in_x, inv, mod_s2_plus, negate_variable, pole_at_infinity,
     pole_at_zero, remove_jw_pole, require_positive, round_rational, round_rf, times_s,
     value_at_infinity, value_at_zero, Method, Network, RealizationError, Rf, P,
 };
@@ -36,6 +36,10 @@ use crate::number::Rational;
 use crate::poly::algebraic::{real_roots, RealNumber};
 use num_complex::Complex64;
 use num_traits::{One, Signed, Zero};
+
+/// The relative size below which a negative real part of a rounded remainder is rounding noise
+/// (the roundings are to `f64`, relative `1.1e-16` each, and accumulate over a few cycles).
+const ROUNDING_NOISE: f64 = 1e-9;
 
 /// What the engine does at a minimum of the real part at a finite frequency.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
@@ -72,7 +76,20 @@ pub fn expand(
         depth: 0,
         cycles: 0,
     };
-    let net = engine.realize_z(z.clone())?;
+    let net = match engine.realize_z(z.clone()) {
+        Ok(net) => net,
+        // A verdict reached on rounded data is not a verdict on the function.
+        Err(RealizationError::NotPositiveReal { reason, .. }) if !engine.exact => {
+            return Err(engine.rounding_failure(reason))
+        }
+        Err(e) => return Err(e),
+    };
+    // A rounded expansion's values are given as their nearest f64 and marked rounded.
+    let net = if engine.exact {
+        net
+    } else {
+        net.rounded_to_f64()
+    };
     if strategy != Strategy::Ladder && engine.cycles == 0 {
         engine.notes.push(format!(
             "{}: no minimum function arose; the result is a plain ladder",
@@ -165,7 +182,7 @@ impl Engine {
                     } else {
                         Network::l(&one / &a)
                     });
-                    w = w - over_s(&a);
+                    w = super::minus_pole_at_zero(&w, &a)?;
                 }
             }
             // 3. Poles on the imaginary axis.
@@ -174,7 +191,7 @@ impl Engine {
                 if !rational {
                     self.exact = false;
                     self.notes.push(format!(
-                        "{method}: poles on the imaginary axis at irrational frequencies, rounded to f64"
+                        "{method}: poles on the imaginary axis at irrational frequencies, rounded to 110 bits"
                     ));
                 }
                 for u in poles {
@@ -227,7 +244,18 @@ impl Engine {
                         }
                     }
                     Strategy::Brune | Strategy::BottDuffin => match self.minimum_real_part(&w)? {
-                        Minimum::Endpoint(c) => {
+                        Minimum::Endpoint(mut c) => {
+                            if c.is_negative() && !self.exact {
+                                let size = crate::number::rational_to_f64(&c).abs();
+                                let scale = self.end_scale(&w);
+                                if size > ROUNDING_NOISE * scale {
+                                    return Err(self.rounding_failure(format!(
+                                        "the rounded remainder's real part reaches {} at zero or infinity",
+                                        crate::number::format_f64(-size, 6)
+                                    )));
+                                }
+                                c = Rational::zero();
+                            }
                             if c.is_negative() {
                                 return Err(RealizationError::NotPositiveReal {
                                     method,
@@ -330,30 +358,55 @@ impl Engine {
         let Some((u, vf)) = best else {
             return Ok(Minimum::Endpoint(end));
         };
-        let sign = u.sign_of(&a) * u.sign_of(&b);
+        let mut sign = u.sign_of(&a) * u.sign_of(&b);
         if sign < 0 {
-            return Err(RealizationError::NotPositiveReal {
-                method: self.method,
-                reason: format!(
-                    "Re Z(jw) = {} < 0 at w^2 = {}",
+            if self.exact {
+                // Decided exactly on exact data: the function itself is not positive real.
+                return Err(RealizationError::NotPositiveReal {
+                    method: self.method,
+                    reason: format!(
+                        "Re Z(jw) = {} < 0 at w^2 = {}",
+                        crate::number::format_f64(vf, 6),
+                        crate::number::format_f64(u.to_f64(), 6)
+                    ),
+                });
+            }
+            // On rounded data a minimum that should touch zero comes out a rounding error below
+            // it: taken as the touch (the final verification bounds the error), larger is a
+            // failure of the rounded expansion, never a verdict on the function.
+            let scale = self.real_part_scale(w, &u, &end);
+            if vf.abs() > ROUNDING_NOISE * scale {
+                return Err(self.rounding_failure(format!(
+                    "the real part of the rounded remainder is {} < 0 at w^2 = {}",
                     crate::number::format_f64(vf, 6),
                     crate::number::format_f64(u.to_f64(), 6)
-                ),
-            });
+                )));
+            }
+            self.notes.push(format!(
+                "{}: the rounded remainder's real part is {} at w^2 = {} (rounding noise, taken as zero)",
+                self.method,
+                crate::number::format_f64(vf, 3),
+                crate::number::format_f64(u.to_f64(), 6)
+            ));
+            sign = 0;
         }
         match &u {
             RealNumber::Rational(u) => Ok(Minimum::Interior {
                 u: u.clone(),
-                r: a.eval(u) / b.eval(u),
+                r: if sign == 0 {
+                    Rational::zero()
+                } else {
+                    a.eval(u) / b.eval(u)
+                },
             }),
             RealNumber::Algebraic(_) => {
                 self.exact = false;
                 self.notes.push(format!(
-                    "{}: the minimum of the real part lies at the irrational w^2 = {:.17e}, rounded to f64",
+                    "{}: the minimum of the real part lies at the irrational w^2 = {:.17e}, rounded to 110 bits",
                     self.method,
                     u.to_f64()
                 ));
-                let ur = u.rounded();
+                let ur = super::round_real(&u);
                 Ok(Minimum::Interior {
                     r: if sign == 0 {
                         Rational::zero()
@@ -363,6 +416,41 @@ impl Engine {
                     u: ur,
                 })
             }
+        }
+    }
+
+    /// The size against which a negative real part of a rounded remainder is judged: the larger
+    /// of `|W(j w)|` at `u = w^2` and the end value.
+    fn real_part_scale(&self, w: &Rf, u: &RealNumber, end: &Rational) -> f64 {
+        let wf = u.to_f64().max(0.0).sqrt();
+        let at = w.map_f64().eval_complex(Complex64::new(0.0, wf)).norm();
+        let e = crate::number::rational_to_f64(end).abs();
+        let m = at.max(e);
+        if m.is_finite() {
+            m
+        } else {
+            0.0
+        }
+    }
+
+    /// The size of `W` at its ends (`|W(0)|`, `|W(inf)|`, whichever is finite and larger).
+    fn end_scale(&self, w: &Rf) -> f64 {
+        [value_at_zero(w), value_at_infinity(w)]
+            .into_iter()
+            .flatten()
+            .map(|c| crate::number::rational_to_f64(&c).abs())
+            .filter(|x| x.is_finite())
+            .fold(0.0, f64::max)
+    }
+
+    /// The error of an expansion that ran on roundings and lost positive realness to them: it
+    /// names the rounding, never the function, as the cause.
+    fn rounding_failure(&self, what: String) -> RealizationError {
+        RealizationError::NotRealizable {
+            method: self.method,
+            reason: format!(
+                "{what}, after rounding an irrational step (the rounding error, not the function: test it with `cauer passivity`)"
+            ),
         }
     }
 
@@ -475,7 +563,7 @@ fn imaginary_axis_poles(w: &Rf, method: Method) -> Result<(Vec<Rational>, bool),
                 if !matches!(r.value, RealNumber::Rational(_)) {
                     all = false;
                 }
-                out.push(r.value.neg().rounded());
+                out.push(super::round_real(&r.value.neg()));
             }
             0 => {}
             _ => {

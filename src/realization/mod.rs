@@ -55,6 +55,7 @@ pub mod auto;
 pub mod bott_duffin;
 pub mod brune;
 pub mod cauer;
+pub mod cost;
 pub mod darlington;
 pub mod foster;
 pub mod gewertz;
@@ -167,6 +168,9 @@ pub enum RealizationError {
     },
     /// A polynomial operation failed.
     Poly(String),
+    /// The method's estimated cost is above [`crate::limits::MAX_REALIZATION_COST`]
+    /// ([`cost::realization_cost`]), refused before the work.
+    TooCostly(crate::limits::LimitExceeded),
 }
 
 impl fmt::Display for RealizationError {
@@ -207,6 +211,7 @@ impl fmt::Display for RealizationError {
                 Ok(())
             }
             RealizationError::Poly(e) => write!(f, "polynomial arithmetic failed: {e}"),
+            RealizationError::TooCostly(l) => write!(f, "{l}"),
         }
     }
 }
@@ -257,6 +262,7 @@ pub fn realize(
     if z.is_zero() {
         return Err(RealizationError::ZeroFunction);
     }
+    cost::check_realization_cost(z, method).map_err(RealizationError::TooCostly)?;
     let (network, exact, mut notes) = match method {
         Method::Foster1 => foster::foster(z, foster::FosterForm::First)?,
         Method::Foster2 => foster::foster(z, foster::FosterForm::Second)?,
@@ -606,18 +612,38 @@ pub(crate) fn divide_out(
     })
 }
 
-/// Rounds every coefficient to the nearest `f64` (as an exact rational), to keep the numbers of
-/// an approximate computation small.
+/// The relative precision, in bits, of the roundings inside an expansion that needed an
+/// irrational number: each value is rounded to a dyadic rational with this many significant
+/// bits (about 33 decimal digits), which keeps the numbers of the recursion small while its
+/// errors stay far below the verification's [`APPROXIMATE_TOLERANCE`]; the element values of
+/// the result are then rounded once more, to their nearest `f64` ([`Network::rounded_to_f64`]).
+pub const ROUNDING_BITS: u64 = 110;
+
+/// Rounds every coefficient to [`ROUNDING_BITS`] significant bits (as an exact rational), to
+/// keep the numbers of an approximate computation small.
 pub(crate) fn round_poly(p: &P) -> P {
-    P::from_ascending(
-        p.ascending()
-            .iter()
-            .map(|c| {
-                rational_from_f64(crate::number::rational_to_f64(c))
-                    .unwrap_or_else(|_| Rational::zero())
-            })
-            .collect(),
-    )
+    P::from_ascending(p.ascending().iter().map(round_rational).collect())
+}
+
+/// The dyadic rational nearest to `x` with [`ROUNDING_BITS`] significant bits.
+fn round_dyadic(x: &Rational) -> Rational {
+    use num_bigint::BigInt;
+    if x.is_zero() {
+        return Rational::zero();
+    }
+    // 2^(e - 1) <= |x| < 2^(e + 1) with e = bits(num) - bits(den).
+    let e = x.numer().bits() as i64 - x.denom().bits() as i64;
+    let shift = ROUNDING_BITS as i64 - e;
+    let two = BigInt::from(2);
+    let scale = |k: i64| -> Rational {
+        if k >= 0 {
+            Rational::from_integer(num_traits::pow(two.clone(), k as usize))
+        } else {
+            Rational::new(BigInt::from(1), num_traits::pow(two.clone(), (-k) as usize))
+        }
+    };
+    let scaled = x * scale(shift);
+    scaled.round() * scale(-shift)
 }
 
 /// Rounds a rational function's coefficients (see [`round_poly`]).
@@ -625,9 +651,51 @@ pub(crate) fn round_rf(f: &Rf) -> Result<Rf, RealizationError> {
     rf(round_poly(f.num()), round_poly(f.den()))
 }
 
-/// Rounds a rational to the nearest `f64` value.
+/// Rounds a rational to [`ROUNDING_BITS`] significant bits.
 pub(crate) fn round_rational(x: &Rational) -> Rational {
+    round_dyadic(x)
+}
+
+/// Rounds a rational to the nearest `f64` value (the element values of a rounded expansion).
+pub(crate) fn round_to_f64(x: &Rational) -> Rational {
     rational_from_f64(crate::number::rational_to_f64(x)).unwrap_or_else(|_| Rational::zero())
+}
+
+/// A real number to [`ROUNDING_BITS`] significant bits: itself when rational, else the
+/// midpoint of an isolating interval refined below the rounding's precision.
+pub(crate) fn round_real(x: &crate::poly::algebraic::RealNumber) -> Rational {
+    use crate::poly::algebraic::RealNumber;
+    match x {
+        RealNumber::Rational(r) => r.clone(),
+        RealNumber::Algebraic(a) => {
+            let mut a = a.clone();
+            let size = a.lo().abs().max(a.hi().abs());
+            let width = size
+                / Rational::from_integer(num_traits::pow(
+                    num_bigint::BigInt::from(2),
+                    ROUNDING_BITS as usize + 4,
+                ));
+            a.refine_to(&width);
+            round_dyadic(&((a.lo() + a.hi()) / Rational::from_integer(2.into())))
+        }
+    }
+}
+
+/// `W - a/s` for `W = N / (s D1)` with `a = N(0) / D1(0)`: `((N - a D1) / s) / D1`, formed
+/// without the gcd that would have to find the factor `s` (the slow case of the exact gcd).
+pub(crate) fn minus_pole_at_zero(w: &Rf, a: &Rational) -> Result<Rf, RealizationError> {
+    let d = w.den().ascending();
+    if d.is_empty() || !d[0].is_zero() {
+        return Ok(w.clone() - over_s(a));
+    }
+    let d1 = P::from_ascending(d[1..].to_vec());
+    let n = w.num().clone() - d1.scale(a);
+    let c = n.ascending();
+    if c.first().is_some_and(|c0| !c0.is_zero()) {
+        return Ok(w.clone() - over_s(a));
+    }
+    let n1 = P::from_ascending(c.get(1..).map(|x| x.to_vec()).unwrap_or_default());
+    rf(n1, d1)
 }
 
 /// The even part of `p` as a polynomial in `x = s^2`.

@@ -555,6 +555,46 @@ impl Network {
         }
     }
 
+    /// The network with every value rounded to its nearest `f64` and marked
+    /// [`Exactness::Rounded`] (the values of an expansion that ran on roundings). A Brune
+    /// section keeps its coupling perfect: `L3` is recomputed from the rounded `L1` and `L2` by
+    /// the closure relation `L3 = -L1 L2 / (L1 + L2)`.
+    pub fn rounded_to_f64(&self) -> Network {
+        let r = super::round_to_f64;
+        match self {
+            Network::Element(e) => Network::Element(Element {
+                kind: e.kind,
+                value: r(&e.value),
+                exactness: match e.exactness {
+                    Exactness::Exact => Exactness::Rounded,
+                    ref x => x.clone(),
+                },
+            }),
+            Network::Series(p) => Network::Series(p.iter().map(|x| x.rounded_to_f64()).collect()),
+            Network::Parallel(p) => {
+                Network::Parallel(p.iter().map(|x| x.rounded_to_f64()).collect())
+            }
+            Network::Brune(b) => {
+                let l1 = r(&b.l1);
+                let l2 = r(&b.l2);
+                let sum = &l1 + &l2;
+                let l3 = if num_traits::Zero::is_zero(&sum) {
+                    b.l3.clone()
+                } else {
+                    -(&l1 * &l2) / sum
+                };
+                Network::Brune(Box::new(BruneSection {
+                    l1,
+                    l2,
+                    l3,
+                    c2: r(&b.c2),
+                    load: b.load.rounded_to_f64(),
+                    rounded: true,
+                }))
+            }
+        }
+    }
+
     /// The dual network: series and parallel swapped, `R -> 1/R`, `L -> C`, `C -> L` with the same
     /// values, so that `Z_dual = 1 / Z` (with a unit reference resistance). Brune sections have no
     /// series-parallel dual and are returned as `None`.

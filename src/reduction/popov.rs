@@ -108,9 +108,10 @@ pub struct PassivityVerdict {
     /// Where `min_eigenvalue` was met (`null` for infinity).
     #[serde(serialize_with = "finite_or_null")]
     pub omega: f64,
-    /// The failure reasons of the exact test, when it ran and failed.
+    /// The failure reasons of the exact test, when it ran and failed: typed, serialized as in
+    /// `cauer passivity --json` (`kind`, `message` and the exact values).
     #[serde(skip_serializing_if = "Vec::is_empty")]
-    pub exact_reasons: Vec<String>,
+    pub exact_reasons: Vec<crate::passivity::FailureReason>,
 }
 
 /// The smallest eigenvalue of `G + G^H`.
@@ -179,7 +180,7 @@ fn exact_verdict(sys: &StateSpace) -> Result<Option<PassivityVerdict>, Reduction
         bands: Vec::new(),
         min_eigenvalue: 2.0 * sys.D[(0, 0)],
         omega: f64::INFINITY,
-        exact_reasons: report.reasons.iter().map(|r| format!("{r:?}")).collect(),
+        exact_reasons: report.reasons.clone(),
     }))
 }
 
