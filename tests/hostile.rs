@@ -505,13 +505,25 @@ fn realizations_refuse_values_beyond_f64() {
         0,
         "verified: exact",
     );
-    // The degree is limited before any method runs.
+    // The cost (degree and coefficient bits) is limited before any method runs.
     let r = expect(
-        &["realize", "(s+1)^21/(s+2)^21"],
+        &["realize", "(s+1)^200/(s+2)^200"],
         1,
-        "cauer::limits::MAX_REALIZATION_DEGREE",
+        "cauer::limits::MAX_REALIZATION_COST",
     );
     insta::assert_snapshot!("realize_degree_limit", r.stderr);
+    // An LC impedance of degree 24 (once refused by a fixed degree limit of 20) realizes exactly.
+    let num: Vec<String> = (0..12).map(|k| format!("(s^2+{})", 2 * k + 1)).collect();
+    let den: Vec<String> = (1..12).map(|k| format!("(s^2+{})", 2 * k)).collect();
+    let lc = format!("{}/(s*{})", num.join("*"), den.join("*"));
+    expect(&["realize", &lc, "--form", "cauer1"], 0, "verified: exact");
+    expect(&["realize", &lc, "--form", "foster2"], 0, "verified: exact");
+    // Bott-Duffin doubles its work with each cycle: of degree 24 it is refused by its cost.
+    expect(
+        &["realize", &lc, "--form", "bott_duffin"],
+        1,
+        "cauer::limits::MAX_REALIZATION_COST",
+    );
 }
 
 #[test]
