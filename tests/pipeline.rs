@@ -749,3 +749,17 @@ fn entries_of_a_chain_are_functions_of_the_steps() {
     assert_eq!(codes(&format!("{chain}expand z13 of ladder\n")), ["E056"]);
     assert_eq!(codes(&format!("{chain}plot bode z11 of nope\n")), ["E022"]);
 }
+
+#[test]
+fn a_limit_in_the_desired_response_is_taken_of_the_whole_expression() {
+    // With `param K -> inf`, `(K*s + 1)/(K + 1)` tends to `s` (leading terms in K); K alone
+    // diverges, so a term-by-term limit refused it.
+    let source = "cauer 1\nmodel t\nparam K -> inf\nchain c domain electrical {\n  series 1\n  shunt unknown Y\n}\n\
+         synthesize Y in c such that effort(port1)/flow(port1) = 1 + (K*s + 1)/(K + 1)\n";
+    let check = model::check("t.bg", source);
+    assert_eq!(check.errors, 0, "{:#?}", check.diagnostics);
+    let report = run_source(source);
+    assert!(report.succeeded(), "{:#?}", report.steps);
+    let text = format!("{:?}", report.steps);
+    assert!(!text.contains("diverges"), "{text}");
+}

@@ -29,7 +29,76 @@ pub(crate) fn eval_response(
     e: &Expr,
     natural: &Result<Rf, String>,
 ) -> Result<Rf, Fail> {
-    let recurse = |x: &Expr| eval_response(run, x, natural);
+    // With limits (`param K -> inf`), a response built only of numbers, `s`, parameters and
+    // `+ - * / ^` is formed symbolically and the limits are taken of the whole, by its leading
+    // terms, as in chains: `(K*s + 1)/(K + 1)` is `s` (each `K` alone would diverge).
+    if !run.loaded.elab.limits.is_empty() {
+        if let Some(v) = symbolic_response(run, e, 0) {
+            let v = run.apply_limits(&v)?;
+            if let Ok(f) = super::context::univariate(&v) {
+                return Ok(f);
+            }
+        }
+    }
+    eval_response_terms(run, e, natural)
+}
+
+/// The desired response as a symbolic expression in `s` and the parameters, when it uses
+/// nothing else (`None` otherwise, or past a nesting depth or an exponent the term-by-term
+/// evaluation refuses with its own message).
+fn symbolic_response(
+    run: &Run<'_>,
+    e: &Expr,
+    depth: usize,
+) -> Option<crate::symbolic::SymRational> {
+    use crate::symbolic::SymRational;
+    if depth > 200 {
+        return None;
+    }
+    let rec = |x: &Expr| symbolic_response(run, x, depth + 1);
+    Some(match &e.kind {
+        ExprKind::Number(t) => SymRational::constant(parse_decimal(t).ok()?),
+        ExprKind::Name(p) => {
+            let name = p.dotted();
+            if name == "s" {
+                SymRational::s()
+            } else {
+                run.loaded.elab.env.get(name.as_str())?.clone()
+            }
+        }
+        ExprKind::Unary {
+            op: UnaryOp::Neg,
+            operand,
+        } => rec(operand)?.neg(),
+        ExprKind::Binary { op, lhs, rhs } => {
+            let a = rec(lhs)?;
+            let b = rec(rhs)?;
+            match op {
+                BinaryOp::Add => a.add(&b),
+                BinaryOp::Sub => a.sub(&b),
+                BinaryOp::Mul => a.mul(&b),
+                BinaryOp::Div => a.div(&b).ok()?,
+                BinaryOp::Pow => {
+                    let k = b.as_constant()?;
+                    if !k.is_integer() {
+                        return None;
+                    }
+                    let k: i64 = k.to_integer().try_into().ok()?;
+                    if k.abs() > MAX_EXPONENT {
+                        return None;
+                    }
+                    a.pow(k).ok()?
+                }
+            }
+        }
+        _ => return None,
+    })
+}
+
+/// The term-by-term evaluation of a desired response (each name's value, limits applied to it
+/// alone).
+fn eval_response_terms(run: &Run<'_>, e: &Expr, natural: &Result<Rf, String>) -> Result<Rf, Fail> {
+    let recurse = |x: &Expr| eval_response_terms(run, x, natural);
     Ok(match &e.kind {
         ExprKind::Number(t) => RationalFunction::constant(
             parse_decimal(t).map_err(|err| Fail::at(e.span, err.to_string()))?,

@@ -22,8 +22,8 @@
 //! - M. E. Van Valkenburg, "Introduction to Modern Network Synthesis" (1960), ch. 5-6.
 
 use super::{
-    build_ladder, cst, inv, pole_at_infinity, require_positive, times_s, value_at_infinity,
-    value_at_zero, Method, Network, RealizationError, Rf,
+    build_ladder, cst, inv, pole_at_infinity, pole_at_zero, require_positive, times_s,
+    value_at_infinity, value_at_zero, Method, Network, RealizationError, Rf,
 };
 use crate::number::Rational;
 use num_traits::{One, Zero};
@@ -43,48 +43,6 @@ pub fn cauer(z: &Rf, form: CauerForm) -> Result<(Network, bool, Vec<String>), Re
         CauerForm::First => Method::Cauer1,
         CauerForm::Second => Method::Cauer2,
     };
-    // The second form of Z(s) is the first form of Z(1/p) with every L p read as a capacitor
-    // 1/(C s), C = 1/L, and every C p as an inductor L = 1/C: the same exact steps, run where
-    // the normalization of the continued fraction (monic in the leading power) keeps the numbers
-    // small (expanding at s = 0 directly took 6 s at degree 60, at infinity 0.3 s).
-    let at = match form {
-        CauerForm::First => "infinity",
-        CauerForm::Second => "zero",
-    };
-    let w0 = match form {
-        CauerForm::First => z.clone(),
-        CauerForm::Second => reciprocal_variable(z)?,
-    };
-    let (net, exact, notes) = first_form(&w0, method, at)?;
-    Ok(match form {
-        CauerForm::First => (net, exact, notes),
-        CauerForm::Second => (net.frequency_inverted(), exact, notes),
-    })
-}
-
-/// `Z(1/p)` as a rational function of `p`: the coefficient lists reversed, and the difference of
-/// the degrees restored as a power of `p`.
-fn reciprocal_variable(z: &Rf) -> Result<Rf, RealizationError> {
-    let n = z.num().degree_or_zero();
-    let d = z.den().degree_or_zero();
-    let rev = |p: &super::P, pad: usize| {
-        let mut c: Vec<Rational> = vec![Rational::zero(); pad];
-        c.extend(p.ascending().iter().rev().cloned());
-        super::P::from_ascending(c)
-    };
-    super::rf(
-        rev(z.num(), d.saturating_sub(n)),
-        rev(z.den(), n.saturating_sub(d)),
-    )
-}
-
-/// Cauer's first form of `z` (`at` names the point of expansion in the messages: `infinity`,
-/// or `zero` when `z` is `Z(1/p)` of the second form).
-fn first_form(
-    z: &Rf,
-    method: Method,
-    at: &str,
-) -> Result<(Network, bool, Vec<String>), RealizationError> {
     let mut w = z.clone();
     let mut is_z = true;
     let mut arms: Vec<(bool, Vec<Network>)> = Vec::new();
@@ -100,14 +58,14 @@ fn first_form(
         }
         let arm = if is_z { "Z" } else { "Y" };
         let mut part = None;
-        {
-            {
+        match form {
+            CauerForm::First => {
                 if let Some(a) = pole_at_infinity(&w, method)? {
                     require_positive(
                         &a,
                         method,
-                        format!("removing the pole at {at} of {arm} (step {step})"),
-                        if is_z == (at == "infinity") { "L" } else { "C" },
+                        format!("removing the pole at infinity of {arm} (step {step})"),
+                        if is_z { "L" } else { "C" },
                     )?;
                     part = Some(if is_z {
                         Network::l(a.clone())
@@ -124,10 +82,36 @@ fn first_form(
                         require_positive(
                             &c,
                             method,
-                            format!(
-                                "removing the constant {arm}({}) (step {step})",
-                                if at == "zero" { "0" } else { "inf" }
-                            ),
+                            format!("removing the constant {arm}(inf) (step {step})"),
+                            "R",
+                        )?;
+                        part = Some(Network::r(if is_z { c.clone() } else { &one / &c }));
+                        w = w - cst(c);
+                    }
+                }
+            }
+            CauerForm::Second => {
+                if let Some(a) = pole_at_zero(&w, method)? {
+                    require_positive(
+                        &a,
+                        method,
+                        format!("removing the pole at zero of {arm} (step {step})"),
+                        if is_z { "C" } else { "L" },
+                    )?;
+                    part = Some(if is_z {
+                        Network::c(&one / &a)
+                    } else {
+                        Network::l(&one / &a)
+                    });
+                    w = super::minus_pole_at_zero(&w, &a)?;
+                } else {
+                    let c = value_at_zero(&w).expect("no pole at zero");
+                    let smaller = value_at_infinity(&w).map(|ci| c <= ci).unwrap_or(true);
+                    if !c.is_zero() && smaller {
+                        require_positive(
+                            &c,
+                            method,
+                            format!("removing the constant {arm}(0) (step {step})"),
                             "R",
                         )?;
                         part = Some(Network::r(if is_z { c.clone() } else { &one / &c }));
@@ -144,7 +128,14 @@ fn first_form(
         if !removed && arms.len() >= 2 && arms[arms.len() - 2].1.is_empty() {
             return Err(RealizationError::NotRealizable {
                 method,
-                reason: format!("step {step}: nothing to remove at {}", at),
+                reason: format!(
+                    "step {step}: nothing to remove at {}",
+                    if form == CauerForm::First {
+                        "infinity"
+                    } else {
+                        "zero"
+                    }
+                ),
             });
         }
         w = inv(&w)?;

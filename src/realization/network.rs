@@ -555,41 +555,6 @@ impl Network {
         }
     }
 
-    /// The network read at `1/s`: every inductor `L` becomes a capacitor `1/L` and every
-    /// capacitor `C` an inductor `1/C` (an impedance `L p` at `p = 1/s` is `1/((1/L) s)`), the
-    /// resistors stay; so that `Z_new(s) = Z_old(1/s)`. Only for networks without Brune sections
-    /// (a Brune section is kept as it is; Cauer's forms never build one).
-    pub fn frequency_inverted(&self) -> Network {
-        let one = Rational::from_integer(1.into());
-        match self {
-            Network::Element(e) => {
-                let kind = match e.kind {
-                    ElementKind::Resistance => return self.clone(),
-                    ElementKind::Inductance => ElementKind::Capacitance,
-                    ElementKind::Capacitance => ElementKind::Inductance,
-                };
-                let value = &one / &e.value;
-                let exactness = e.exactness.reciprocal_scaled(&one);
-                let value = match &exactness {
-                    Exactness::Algebraic(a) => RealNumber::Algebraic((**a).clone()).rounded(),
-                    _ => value,
-                };
-                Network::Element(Element {
-                    kind,
-                    value,
-                    exactness,
-                })
-            }
-            Network::Series(p) => {
-                Network::Series(p.iter().map(|x| x.frequency_inverted()).collect())
-            }
-            Network::Parallel(p) => {
-                Network::Parallel(p.iter().map(|x| x.frequency_inverted()).collect())
-            }
-            Network::Brune(_) => self.clone(),
-        }
-    }
-
     /// The network with every value rounded to its nearest `f64` and marked
     /// [`Exactness::Rounded`] (the values of an expansion that ran on roundings). A Brune
     /// section keeps its coupling perfect: `L3` is recomputed from the rounded `L1` and `L2` by
