@@ -139,6 +139,14 @@ mod tests {
         let r = realize(&z, Method::Brune).unwrap();
         assert!(!r.verification.is_exact());
         assert!(r.verification.error() <= super::super::APPROXIMATE_TOLERANCE);
-        assert!(r.network.brune_sections() >= 1, "{}", r.network);
+        assert_eq!(r.network.brune_sections(), 3, "{}", r.network);
+        // No resistor of rounding noise (1e-33) between the sections.
+        for e in r.network.elements() {
+            assert!(
+                crate::number::rational_to_f64(&e.value) > 1e-9,
+                "{}",
+                r.network
+            );
+        }
     }
 }

@@ -389,6 +389,12 @@ impl Engine {
                 crate::number::format_f64(u.to_f64(), 6)
             ));
             sign = 0;
+        } else if sign > 0 && !self.exact {
+            // Likewise a minimum a rounding above zero is the touch, not a resistor of 1e-33.
+            let scale = self.real_part_scale(w, &u, &end);
+            if vf.abs() <= ROUNDING_NOISE * scale {
+                sign = 0;
+            }
         }
         match &u {
             RealNumber::Rational(u) => Ok(Minimum::Interior {
