@@ -358,3 +358,33 @@ impl Serialize for TwoPortPassivityReport {
 pub fn poly_in_x_text(p: &[BigInt]) -> String {
     poly_x_text(p)
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::number::rat;
+    use crate::poly::Poly;
+
+    #[test]
+    fn reasons_serialize_typed_with_exact_values() {
+        // Z = (s - 1)/(s + 1): Re Z(jw) < 0 below 1 rad/s.
+        let p = |c: &[i64]| Poly::from_descending(c.iter().map(|&x| rat(x)).collect());
+        let z = RationalFunction::new(p(&[1, -1]), p(&[1, 1])).unwrap();
+        let report = crate::passivity::is_positive_real(&z);
+        let v = serde_json::to_value(&report.reasons).unwrap();
+        let r = &v[0];
+        assert_eq!(r["kind"], "negative_real_part");
+        assert!(r["value"].as_str().unwrap().starts_with('-'), "{r}");
+        assert!(r["message"].as_str().unwrap().contains("< 0"), "{r}");
+        // No Rust Debug text anywhere.
+        assert!(!v.to_string().contains("Ratio"), "{v}");
+        // A two-port reason carries its quantity and exact values.
+        let one = RationalFunction::constant(rat(1));
+        let two = RationalFunction::constant(rat(2));
+        let m = [[one.clone(), two.clone()], [two, one]];
+        let t = crate::passivity::is_positive_real_matrix(&m).unwrap();
+        let v = serde_json::to_value(&t.reasons).unwrap();
+        assert_eq!(v[0]["kind"], "hermitian_part_negative");
+        assert_eq!(v[0]["quantity"], "det_h");
+    }
+}
