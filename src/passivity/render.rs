@@ -274,18 +274,51 @@ pub fn report_text(z: &Rf, r: &PositiveRealReport) -> String {
     out
 }
 
+/// One two-port reason: its kind, its message and its typed fields (exact values as strings with
+/// an `f64` estimate beside them).
+fn twoport_reason_json(e: &TwoPortFailure) -> Value {
+    let mut v = json!({
+        "kind": match e {
+            TwoPortFailure::Entry { .. } => "entry",
+            TwoPortFailure::ResidueNotHermitian { .. } => "residue_not_hermitian",
+            TwoPortFailure::ResidueNotSemidefinite { .. } => "residue_not_semidefinite",
+            TwoPortFailure::HermitianPartNegative { .. } => "hermitian_part_negative",
+        },
+        "message": e.to_string(),
+    });
+    match e {
+        TwoPortFailure::Entry { row, col, reason } => {
+            v["row"] = json!(row);
+            v["col"] = json!(col);
+            v["reason"] = reason_json(reason);
+        }
+        TwoPortFailure::ResidueNotHermitian { point }
+        | TwoPortFailure::ResidueNotSemidefinite { point } => {
+            v["point"] = point_json(point);
+        }
+        TwoPortFailure::HermitianPartNegative {
+            quantity,
+            omega,
+            value,
+        } => {
+            v["quantity"] = json!(match quantity {
+                super::twoport::HermitianQuantity::FirstDiagonal => "re_z11",
+                super::twoport::HermitianQuantity::SecondDiagonal => "re_z22",
+                super::twoport::HermitianQuantity::Determinant => "det_h",
+            });
+            v["omega"] = json!(omega.to_string());
+            v["omega_estimate"] = json!(rational_to_f64(omega));
+            v["value"] = json!(value.to_string());
+            v["value_estimate"] = json!(rational_to_f64(value));
+        }
+    }
+    v
+}
+
 fn twoport_json(r: &TwoPortPassivityReport) -> Value {
     json!({
         "positive_real": r.positive_real,
-        "reasons": r.reasons.iter().map(|e| json!({
-            "kind": match e {
-                TwoPortFailure::Entry { .. } => "entry",
-                TwoPortFailure::ResidueNotHermitian { .. } => "residue_not_hermitian",
-                TwoPortFailure::ResidueNotSemidefinite { .. } => "residue_not_semidefinite",
-                TwoPortFailure::HermitianPartNegative { .. } => "hermitian_part_negative",
-            },
-            "message": e.to_string(),
-        })).collect::<Vec<_>>(),
+        "reasons": r.reasons.iter().map(twoport_reason_json).collect::<Vec<_>>(),
         "common_denominator_ascending": ints(&r.common_denominator),
         "diagonal": [real_part_json(&r.diagonal[0]), real_part_json(&r.diagonal[1])],
         "determinant": real_part_json(&r.determinant),
@@ -303,6 +336,18 @@ impl Serialize for PositiveRealReport {
     }
 }
 
+impl Serialize for FailureReason {
+    fn serialize<S: Serializer>(&self, serializer: S) -> Result<S::Ok, S::Error> {
+        reason_json(self).serialize(serializer)
+    }
+}
+
+impl Serialize for TwoPortFailure {
+    fn serialize<S: Serializer>(&self, serializer: S) -> Result<S::Ok, S::Error> {
+        twoport_reason_json(self).serialize(serializer)
+    }
+}
+
 impl Serialize for TwoPortPassivityReport {
     fn serialize<S: Serializer>(&self, serializer: S) -> Result<S::Ok, S::Error> {
         twoport_json(self).serialize(serializer)
@@ -312,4 +357,34 @@ impl Serialize for TwoPortPassivityReport {
 /// The text of a two-port verdict's Hermitian-part polynomials, `P(x)` in `x = w^2`.
 pub fn poly_in_x_text(p: &[BigInt]) -> String {
     poly_x_text(p)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::number::rat;
+    use crate::poly::Poly;
+
+    #[test]
+    fn reasons_serialize_typed_with_exact_values() {
+        // Z = (s - 1)/(s + 1): Re Z(jw) < 0 below 1 rad/s.
+        let p = |c: &[i64]| Poly::from_descending(c.iter().map(|&x| rat(x)).collect());
+        let z = RationalFunction::new(p(&[1, -1]), p(&[1, 1])).unwrap();
+        let report = crate::passivity::is_positive_real(&z);
+        let v = serde_json::to_value(&report.reasons).unwrap();
+        let r = &v[0];
+        assert_eq!(r["kind"], "negative_real_part");
+        assert!(r["value"].as_str().unwrap().starts_with('-'), "{r}");
+        assert!(r["message"].as_str().unwrap().contains("< 0"), "{r}");
+        // No Rust Debug text anywhere.
+        assert!(!v.to_string().contains("Ratio"), "{v}");
+        // A two-port reason carries its quantity and exact values.
+        let one = RationalFunction::constant(rat(1));
+        let two = RationalFunction::constant(rat(2));
+        let m = [[one.clone(), two.clone()], [two, one]];
+        let t = crate::passivity::is_positive_real_matrix(&m).unwrap();
+        let v = serde_json::to_value(&t.reasons).unwrap();
+        assert_eq!(v[0]["kind"], "hermitian_part_negative");
+        assert_eq!(v[0]["quantity"], "det_h");
+    }
 }
