@@ -126,7 +126,7 @@ impl Domain {
     pub fn port_relation(&self) -> String {
         match self {
             Domain::Translational { .. } => "Z = F / v (force-velocity impedance analogy)".into(),
-            Domain::Rotational => "Z = T / w (torque over angular velocity)".into(),
+            Domain::Rotational => "Z = T / ω (torque over angular velocity)".into(),
             Domain::Electrical { mapping } => match mapping {
                 ElectricalMapping::Impedance => "Z_e = Z (an electrical impedance)".into(),
                 ElectricalMapping::ForceVoltage => "Z_e = Z (force-voltage analogy)".into(),

@@ -1,9 +1,9 @@
 //! Graphviz DOT: an undirected graph whose vertices are the circuit's nodes (`p`, `n` and the
-//! internal ones) and whose edges are its parts, labelled with name, value and unit; couplings are
+//! internal ones) and whose edges are its parts, labelled with name, value and unit (engineering notation, [`super::value`]); couplings are
 //! dashed edges between invisible midpoints.
 
 use super::{netlist, node_name, Document};
-use crate::number::fmt_value;
+use super::value::value_text;
 
 /// The DOT graph.
 pub fn emit(doc: &Document<'_>) -> String {
@@ -25,23 +25,22 @@ pub fn emit(doc: &Document<'_>) -> String {
     }
     for b in &branches {
         out.push_str(&format!(
-            "  \"{}\" -- \"{}\" [label=\"{} {}\\n{} {}\"];\n",
+            "  \"{}\" -- \"{}\" [label=\"{} {}\\n{}\"];\n",
             node_name(b.a),
             node_name(b.b),
             b.part.kind.noun(),
             b.part.name,
-            fmt_value(&b.part.value),
-            b.part.kind.unit()
+            value_text(&b.part.value, b.part.kind.unit(), 6)
         ));
     }
     for k in &c.couplings {
         out.push_str(&format!(
-            "  \"{}~{}\" [shape=box, style=dashed, label=\"{} ~ {}\\nM = {} H, k = 1\"];\n",
+            "  \"{}~{}\" [shape=box, style=dashed, label=\"{} ~ {}\\nM = {}, k = 1\"];\n",
             k.primary,
             k.secondary,
             k.primary,
             k.secondary,
-            fmt_value(&k.mutual)
+            value_text(&k.mutual, "H", 6)
         ));
     }
     out.push_str("}\n");

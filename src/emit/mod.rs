@@ -25,6 +25,7 @@ pub mod spice;
 pub mod svg;
 pub mod text;
 pub mod tikz;
+pub mod value;
 
 use crate::domain::{Circuit, Node, Part};
 use crate::number::{format_f64, rational_to_f64, Rational};

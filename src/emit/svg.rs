@@ -1,451 +1,345 @@
-//! SVG schematics in the style of the report's figures 20 and 21.
+//! SVG schematics in the standard forms of the textbooks.
 //!
-//! The network is drawn between its two port terminals `p` (left) and `n` (right). A chain
-//! ([`Node::Series`]) is laid out horizontally, members of a parallel connection
-//! ([`Node::Parallel`]) are stacked between two vertical bars. Each part is drawn with its own
-//! symbol, its name above and its value with unit below:
+//! - Electrical networks are drawn as IEEE 315 / IEC 60617 draw them: a ladder over a return
+//!   rail, the port on the left (`p` on the upper rail, `n` on the return rail), series arms on
+//!   the upper rail and shunt arms between the rails ([`layout::columns`]). Resistors are
+//!   zigzags, inductors four turns, capacitors two plates; coupled coils carry polarity dots and
+//!   a note with `M` and `k = 1`. Behind a motor (figure 21 of the report) the winding's network
+//!   is this ladder and the motor is a two-port gyrator `GY` with its modulus `K_T`, between the
+//!   shaft port (`T`, `ω`) and the winding port (`e`, `i`).
+//! - Mechanical networks are drawn between their two terminals as Smith's inerter papers draw
+//!   them (M. C. Smith, "Synthesis of mechanical networks: the inerter", IEEE TAC 47, 2002): a
+//!   chain left to right, the members of a parallel connection stacked between two bars.
+//!   Translational parts: spring (zigzag), damper (dashpot), inerter (Smith's flywheel in a
+//!   housing), mass (a block on the inertial frame). Rotational parts have rotary symbols: the
+//!   torsion spring a helix on the shaft, the rotary damper a viscous coupling (two discs with
+//!   the fluid between them), the rotary inerter a flywheel disc.
 //!
-//! - spring and torsion spring: a zigzag; damper and rotary damper: a dashpot (an open cylinder
-//!   and a piston);
-//! - inerter: after Smith's symbol, a flywheel (the filled block) on a plunger inside a closed
-//!   housing; rotary inerter: a flywheel disc on a shaft;
-//! - mass: a block whose right terminal is the inertial frame (hatched);
-//! - resistor: a zigzag of smaller pitch; inductor: four turns; capacitor: two plates.
-//!
-//! Coupled inductors carry polarity dots and a dashed bracket labelled with `M` and `k = 1`.
-//! Values are printed at 4 significant digits. The layout is computed in two passes (sizes, then
-//! positions), so that the SVG is a pure function of the circuit.
+//! Junction dots sit exactly where three or more wires meet (T-junctions), never on a plain
+//! corner ([`canvas::Canvas::junction_dots`]). Values are in engineering notation with SI
+//! prefixes and unit symbols ([`crate::emit::value`]); names carry their index as a subscript.
+//! The title and the subtitle (the port relation and the verification) fit the canvas: the
+//! canvas is as wide as they are, and a long subtitle is wrapped. [`schematic`] returns the
+//! geometry (labels, wires, symbol boxes) with the SVG, for the collision tests; the SVG is a
+//! pure function of the circuit.
+
+pub mod canvas;
+pub mod layout;
 
 use super::Document;
-use crate::domain::{Domain, Dot, Frame, Node, Part, PartKind};
-use crate::number::{format_f64, rational_to_f64};
-use std::collections::BTreeMap;
+use crate::domain::{Domain, ElectricalMapping, Frame};
+use crate::emit::value::value_text;
+pub use canvas::Area;
+use canvas::{text_width, Canvas};
+use layout::{columns, hdraw, hsize, vdraw, vsize, Column};
 use std::fmt::Write;
 
-const PART_H: f64 = 64.0;
-const SYMBOL_W: f64 = 60.0;
-const BUS: f64 = 16.0;
-const GAP: f64 = 10.0;
-const MARGIN: f64 = 40.0;
-const TOP: f64 = 56.0;
-const GY_W: f64 = 120.0;
+const MARGIN: f64 = 24.0;
+const TOP: f64 = 64.0;
+const TITLE_SIZE: f64 = 14.0;
 
-fn value_label(p: &Part) -> String {
-    format!(
-        "{} {}",
-        format_f64(rational_to_f64(&p.value), 4),
-        p.kind.unit()
-    )
+/// A drawn schematic with its geometry.
+#[derive(Debug, Clone)]
+pub struct Schematic {
+    /// The SVG document.
+    pub svg: String,
+    /// Canvas width in px.
+    pub width: f64,
+    /// Canvas height in px.
+    pub height: f64,
+    /// Every text's box (title and subtitle included).
+    pub labels: Vec<Area>,
+    /// Every wire and every line inside a symbol, as `(x1, y1, x2, y2)`.
+    pub lines: Vec<(f64, f64, f64, f64)>,
+    /// The bounding box of every symbol.
+    pub symbols: Vec<Area>,
 }
 
-fn part_width(p: &Part) -> f64 {
-    let chars = p.name.len().max(value_label(p).len()) as f64;
-    (chars * 6.6 + 16.0).max(SYMBOL_W + 30.0)
-}
-
-/// Width and height of a node.
-fn size(n: &Node) -> (f64, f64) {
-    match n {
-        Node::Part(p) => (part_width(p), PART_H),
-        Node::Series(c) if c.is_empty() => (40.0, PART_H),
-        Node::Series(c) => c
-            .iter()
-            .map(size)
-            .fold((0.0, 0.0), |(w, h), (a, b)| (w + a, f64::max(h, b))),
-        Node::Parallel(c) if c.is_empty() => (40.0, PART_H),
-        Node::Parallel(c) => {
-            let w = c.iter().map(|x| size(x).0).fold(0.0, f64::max);
-            let h: f64 = c.iter().map(|x| size(x).1).sum::<f64>() + GAP * (c.len() as f64 - 1.0);
-            (w + 2.0 * BUS, h)
-        }
-    }
-}
-
-struct Canvas {
-    body: String,
-    centers: BTreeMap<String, (f64, f64)>,
-    grounded: bool,
-}
-
-impl Canvas {
-    fn line(&mut self, x1: f64, y1: f64, x2: f64, y2: f64) {
-        let _ = writeln!(
-            self.body,
-            r#"<line x1="{x1:.1}" y1="{y1:.1}" x2="{x2:.1}" y2="{y2:.1}"/>"#
-        );
-    }
-
-    fn text(&mut self, x: f64, y: f64, s: &str, class: &str) {
-        let _ = writeln!(
-            self.body,
-            r#"<text x="{x:.1}" y="{y:.1}" class="{class}" text-anchor="middle">{}</text>"#,
-            escape(s)
-        );
-    }
-
-    fn dot(&mut self, x: f64, y: f64, r: f64) {
-        let _ = writeln!(
-            self.body,
-            r#"<circle cx="{x:.1}" cy="{y:.1}" r="{r:.1}" class="fill"/>"#
-        );
-    }
-
-    /// Draws `n` with its top-left corner at `(x, y)`; its terminals are at mid-height.
-    fn draw(&mut self, n: &Node, x: f64, y: f64) {
-        let (w, h) = size(n);
-        let ym = y + h / 2.0;
-        match n {
-            Node::Part(p) => self.part(p, x, w, ym),
-            Node::Series(c) if c.is_empty() => self.line(x, ym, x + w, ym),
-            Node::Parallel(c) if c.is_empty() => {
-                self.line(x, ym, x + 12.0, ym);
-                self.line(x + w - 12.0, ym, x + w, ym);
-            }
-            Node::Series(c) => {
-                let mut cx = x;
-                for k in c {
-                    let (kw, kh) = size(k);
-                    self.draw(k, cx, ym - kh / 2.0);
-                    cx += kw;
-                }
-            }
-            Node::Parallel(c) => {
-                let inner = w - 2.0 * BUS;
-                let left = x + BUS;
-                let right = x + BUS + inner;
-                self.line(x, ym, left, ym);
-                self.line(right, ym, x + w, ym);
-                let mut cy = y;
-                let mut mids = Vec::new();
-                for k in c {
-                    let (kw, kh) = size(k);
-                    self.draw(k, left, cy);
-                    let km = cy + kh / 2.0;
-                    if kw < inner {
-                        self.line(left + kw, km, right, km);
-                    }
-                    mids.push(km);
-                    cy += kh + GAP;
-                }
-                let top = mids.first().copied().unwrap_or(ym).min(ym);
-                let bottom = mids.last().copied().unwrap_or(ym).max(ym);
-                self.line(left, top, left, bottom);
-                self.line(right, top, right, bottom);
-                for m in mids {
-                    self.dot(left, m, 2.2);
-                    self.dot(right, m, 2.2);
-                }
-            }
-        }
-    }
-
-    fn part(&mut self, p: &Part, x: f64, w: f64, y: f64) {
-        let cx = x + w / 2.0;
-        let x0 = cx - SYMBOL_W / 2.0;
-        let x1 = cx + SYMBOL_W / 2.0;
-        self.line(x, y, x0, y);
-        if p.kind != PartKind::Mass {
-            self.line(x1, y, x + w, y);
-        }
-        self.centers.insert(p.name.clone(), (cx, y));
-        let _ = writeln!(self.body, "<g class=\"{}\">", p.kind.json_kind());
-        match p.kind {
-            PartKind::Spring | PartKind::TorsionSpring => self.zigzag(x0, x1, y, 10.0, 8),
-            PartKind::Resistor => self.zigzag(x0, x1, y, 6.0, 6),
-            PartKind::Damper | PartKind::RotaryDamper => {
-                // The cylinder, open to the left, fixed to the right terminal.
-                let _ = writeln!(
-                    self.body,
-                    r#"<polyline points="{:.1},{:.1} {:.1},{:.1} {:.1},{:.1} {:.1},{:.1}" class="open"/>"#,
-                    x0 + 14.0,
-                    y - 11.0,
-                    x1 - 10.0,
-                    y - 11.0,
-                    x1 - 10.0,
-                    y + 11.0,
-                    x0 + 14.0,
-                    y + 11.0
-                );
-                self.line(x1 - 10.0, y, x1, y);
-                // The piston on its rod.
-                self.line(x0, y, x0 + 34.0, y);
-                self.line(x0 + 34.0, y - 8.0, x0 + 34.0, y + 8.0);
-            }
-            PartKind::Inerter => {
-                // Smith's symbol: a flywheel on a plunger in a closed housing.
-                let _ = writeln!(
-                    self.body,
-                    r#"<rect x="{:.1}" y="{:.1}" width="{:.1}" height="22" class="open"/>"#,
-                    x0 + 14.0,
-                    y - 11.0,
-                    SYMBOL_W - 22.0
-                );
-                self.line(x1 - 8.0, y, x1, y);
-                self.line(x0, y, x0 + 28.0, y);
-                let _ = writeln!(
-                    self.body,
-                    r#"<rect x="{:.1}" y="{:.1}" width="8" height="16" class="fill"/>"#,
-                    x0 + 28.0,
-                    y - 8.0
-                );
-            }
-            PartKind::RotaryInerter => {
-                self.line(x0, y, x1, y);
-                let _ = writeln!(
-                    self.body,
-                    r#"<ellipse cx="{cx:.1}" cy="{y:.1}" rx="7" ry="17" class="disc"/>"#
-                );
-            }
-            PartKind::Mass => {
-                let _ = writeln!(
-                    self.body,
-                    r#"<rect x="{:.1}" y="{:.1}" width="{:.1}" height="30" class="disc"/>"#,
-                    x0 + 8.0,
-                    y - 15.0,
-                    SYMBOL_W - 16.0
-                );
-                self.text(cx, y + 4.0, "m", "sym");
-                self.line(x0, y, x0 + 8.0, y);
-                // The right face rests on the inertial frame.
-                let gx = x1 - 8.0;
-                let _ = writeln!(
-                    self.body,
-                    r#"<line x1="{:.1}" y1="{y:.1}" x2="{:.1}" y2="{y:.1}" class="dashed"/>"#,
-                    gx,
-                    x + w
-                );
-                self.ground(x + w, y);
-            }
-            PartKind::Inductor => {
-                let mut d = format!("M {:.1} {y:.1} L {:.1} {y:.1}", x0, x0 + 6.0);
-                for _ in 0..4 {
-                    d.push_str(" a 6 6 0 0 1 12 0");
-                }
-                d.push_str(&format!(" L {x1:.1} {y:.1}"));
-                let _ = writeln!(self.body, r#"<path d="{d}" class="open"/>"#);
-                if let Some(dot) = p.dot {
-                    let dx = match dot {
-                        Dot::Left => x0 + 4.0,
-                        Dot::Right => x1 - 4.0,
-                    };
-                    self.dot(dx, y - 10.0, 2.6);
-                }
-            }
-            PartKind::Capacitor => {
-                self.line(x0, y, cx - 4.0, y);
-                self.line(cx + 4.0, y, x1, y);
-                let _ = writeln!(
-                    self.body,
-                    r#"<line x1="{a:.1}" y1="{t:.1}" x2="{a:.1}" y2="{b:.1}" class="plate"/><line x1="{c:.1}" y1="{t:.1}" x2="{c:.1}" y2="{b:.1}" class="plate"/>"#,
-                    a = cx - 4.0,
-                    c = cx + 4.0,
-                    t = y - 13.0,
-                    b = y + 13.0
-                );
-            }
-        }
-        let _ = writeln!(self.body, "</g>");
-        let _ = self.grounded;
-        self.text(cx, y - 19.0, &p.name, "name");
-        self.text(cx, y + 30.0, &value_label(p), "value");
-    }
-
-    fn zigzag(&mut self, x0: f64, x1: f64, y: f64, amp: f64, teeth: usize) {
-        let start = x0 + 5.0;
-        let end = x1 - 5.0;
-        let step = (end - start) / teeth as f64;
-        let mut pts = format!("{x0:.1},{y:.1} {start:.1},{y:.1}");
-        for k in 0..teeth {
-            let sx = start + step * (k as f64 + 0.5);
-            let sy = if k % 2 == 0 { y - amp } else { y + amp };
-            let _ = write!(pts, " {sx:.1},{sy:.1}");
-        }
-        let _ = write!(pts, " {end:.1},{y:.1} {x1:.1},{y:.1}");
-        let _ = writeln!(self.body, r#"<polyline points="{pts}" class="open"/>"#);
-    }
-
-    fn ground(&mut self, x: f64, y: f64) {
-        self.line(x, y - 12.0, x, y + 12.0);
-        for k in 0..5 {
-            let yy = y - 12.0 + 6.0 * k as f64;
-            let _ = writeln!(
-                self.body,
-                r#"<line x1="{x:.1}" y1="{yy:.1}" x2="{:.1}" y2="{:.1}" class="thin"/>"#,
-                x + 6.0,
-                yy + 6.0
-            );
-        }
+/// The name of a realization method as the literature writes it.
+pub fn method_title(m: crate::realization::Method) -> &'static str {
+    use crate::realization::Method as M;
+    match m {
+        M::Foster1 => "Foster I",
+        M::Foster2 => "Foster II",
+        M::Cauer1 => "Cauer I",
+        M::Cauer2 => "Cauer II",
+        M::Ladder => "ladder",
+        M::Brune => "Brune",
+        M::BottDuffin => "Bott-Duffin",
+        M::Auto => "automatic",
+        M::Minimal => "minimal",
     }
 }
 
-fn escape(s: &str) -> String {
-    s.replace('&', "&amp;")
-        .replace('<', "&lt;")
-        .replace('>', "&gt;")
+/// The title of a drawing: the network's name, its form and its domain, without repeating the
+/// form when the name is the form's (`brune` realized by Brune's method).
+pub fn title(doc: &Document<'_>) -> String {
+    let method = method_title(doc.realization.method);
+    let domain = doc.circuit.domain.name();
+    let plain = |s: &str| s.to_lowercase().replace(['_', '-', ' '], "");
+    if plain(doc.name) == plain(method) || plain(doc.name) == plain(doc.realization.method.name())
+    {
+        format!("{method} realization, {domain} domain")
+    } else {
+        format!("{}: {method} realization, {domain} domain", doc.name)
+    }
 }
 
 /// The SVG schematic.
 pub fn emit(doc: &Document<'_>) -> String {
+    schematic(doc).svg
+}
+
+/// The schematic and its geometry.
+pub fn schematic(doc: &Document<'_>) -> Schematic {
     let c = doc.circuit;
-    let (w, h) = size(&c.root);
-    let subtitle = format!(
+    let mut cv = Canvas::default();
+    let motor = match &c.domain {
+        Domain::Electrical {
+            mapping: ElectricalMapping::Motor { kt },
+        } => Some(kt.clone()),
+        _ => None,
+    };
+    let (right, bottom) = match &c.domain {
+        Domain::Electrical { .. } => electrical(&mut cv, &c.root, motor.as_ref()),
+        _ => mechanical(
+            &mut cv,
+            &c.root,
+            matches!(
+                c.domain,
+                Domain::Translational {
+                    frame: Frame::Grounded
+                }
+            ),
+        ),
+    };
+    let mut y = bottom + 16.0;
+    for k in &c.couplings {
+        let note = format!(
+            "{} and {} coupled (k = 1, dots mark the polarity): M = {}",
+            k.primary,
+            k.secondary,
+            value_text(&k.mutual, "H", layout::SIG)
+        );
+        cv.text(MARGIN, y, &note, "value", "start");
+        y += 16.0;
+    }
+    cv.junction_dots();
+    // The title and the subtitle, wrapped at "; " when wider than the drawing.
+    let title = title(doc);
+    let sub = format!(
         "{}; verified: {}",
         c.domain.port_relation(),
         short_verification(doc)
     );
-    let natural = w;
-    let w = w.max(subtitle.len() as f64 * 6.4 - 2.0 * MARGIN + 20.0);
-    let motor = matches!(
-        c.domain,
-        Domain::Electrical {
-            mapping: crate::domain::ElectricalMapping::Motor { .. }
-        }
-    );
-    let w = if motor { w + GY_W } else { w };
-    let x_root = MARGIN + (w - natural) / 2.0 + if motor { GY_W / 2.0 } else { 0.0 };
-    let width = w + 2.0 * MARGIN;
-    let extra = if c.couplings.is_empty() { 0.0 } else { 40.0 };
-    // Behind a motor, the winding's return rail and the motor's labels need room below.
-    let motor_extra = if motor { 64.0 } else { 0.0 };
-    let height = h + TOP + 30.0 + extra + motor_extra;
-    let grounded = matches!(
-        c.domain,
-        Domain::Translational {
-            frame: Frame::Grounded
-        }
-    );
-    let mut cv = Canvas {
-        body: String::new(),
-        centers: BTreeMap::new(),
-        grounded,
-    };
-    let y0 = TOP;
-    let ym = y0 + h / 2.0;
-    cv.draw(&c.root, x_root, y0);
-    let xn = x_root + natural + 16.0;
-    if let Domain::Electrical {
-        mapping: crate::domain::ElectricalMapping::Motor { kt },
-    } = &c.domain
-    {
-        // Figure 21: the motor is a two-port gyrator. Its shaft port (T, w) is on the left; its
-        // winding port (e, i) on the right, with the network between the winding's terminals p
-        // (upper rail) and n (the return rail below the network).
-        let y_ret = y0 + h + 18.0;
-        let bx = MARGIN + 34.0;
-        let bw = 50.0;
-        let _ = writeln!(
-            cv.body,
-            r#"<rect x="{bx:.1}" y="{:.1}" width="{bw:.1}" height="{:.1}" class="open"/>"#,
-            ym - 10.0,
-            y_ret - ym + 20.0
-        );
-        cv.text(bx + bw / 2.0, (ym + y_ret) / 2.0 + 5.0, "GY", "sym");
-        cv.text(
-            bx + bw / 2.0,
-            y_ret + 28.0,
-            &format!("motor K_T = {} N m/A", format_f64(rational_to_f64(kt), 4)),
-            "value",
-        );
-        cv.text(bx + bw / 2.0, y_ret + 42.0, "T = K_T i, e = K_T w", "value");
-        // Shaft terminals.
-        let sx = 14.0;
-        cv.line(sx, ym, bx, ym);
-        cv.line(sx, y_ret, bx, y_ret);
-        let _ = writeln!(
-            cv.body,
-            r#"<circle cx="{sx:.1}" cy="{ym:.1}" r="4" class="terminal"/><circle cx="{sx:.1}" cy="{y_ret:.1}" r="4" class="terminal"/>"#
-        );
-        cv.text(sx + 16.0, ym - 10.0, "shaft", "name");
-        cv.text(sx + 16.0, (ym + y_ret) / 2.0 + 4.0, "T, w", "value");
-        // Winding terminals and the network.
-        let px = bx + bw + 14.0;
-        cv.line(bx + bw, ym, x_root, ym);
-        cv.line(x_root + natural, ym, xn, ym);
-        cv.line(xn, ym, xn, y_ret);
-        cv.line(bx + bw, y_ret, xn, y_ret);
-        cv.dot(xn, ym, 2.2);
-        let _ = writeln!(
-            cv.body,
-            r#"<circle cx="{px:.1}" cy="{ym:.1}" r="3.5" class="terminal"/><circle cx="{px:.1}" cy="{y_ret:.1}" r="3.5" class="terminal"/>"#
-        );
-        cv.text(px, ym - 10.0, "p", "name");
-        cv.text(px, y_ret + 16.0, "n", "name");
-        cv.text((px + xn) / 2.0, y_ret - 6.0, "winding (e, i)", "value");
+    let content = cv
+        .labels
+        .iter()
+        .map(|l| l.bbox.x1)
+        .fold(right, f64::max)
+        + MARGIN;
+    let title_w = crate::plot::text_width(&title, TITLE_SIZE, true) + 2.0 * MARGIN;
+    let sub_lines: Vec<String> = if text_width(&sub, 11.0) + 2.0 * MARGIN > content.max(title_w) {
+        sub.split("; ").map(str::to_string).collect()
     } else {
-        cv.line(14.0, ym, x_root, ym);
-        let _ = writeln!(
-            cv.body,
-            r#"<circle cx="14" cy="{ym:.1}" r="4" class="terminal"/>"#
+        vec![sub]
+    };
+    let sub_w = sub_lines
+        .iter()
+        .map(|s| text_width(s, 11.0))
+        .fold(0.0, f64::max)
+        + 2.0 * MARGIN;
+    let width = content.max(title_w).max(sub_w).ceil();
+    let shift = ((width - content) / 2.0).max(0.0);
+    let extra_sub = 14.0 * (sub_lines.len() as f64 - 1.0);
+    let height = (y - 16.0 + MARGIN / 2.0 + extra_sub).ceil();
+    // Move the drawing right (centred) and down (under a wrapped subtitle).
+    let (dx, dy) = (shift, extra_sub);
+    let mut heading = Canvas::default();
+    heading.text(width / 2.0, 22.0, &title, "title", "middle");
+    for (i, s) in sub_lines.iter().enumerate() {
+        let yy = 40.0 + 14.0 * i as f64;
+        heading.text_sized(
+            width / 2.0,
+            yy,
+            s,
+            "port",
+            "middle",
+            11.0,
+            &canvas::escape(s),
         );
-        cv.text(14.0, ym - 10.0, "p", "name");
-        // The right port terminal.
-        cv.line(x_root + natural, ym, width - 14.0, ym);
-        let _ = writeln!(
-            cv.body,
-            r#"<circle cx="{:.1}" cy="{ym:.1}" r="4" class="terminal"/>"#,
-            width - 14.0
-        );
-        cv.text(width - 14.0, ym - 10.0, "n", "name");
     }
-    if grounded {
-        cv.text(width - 30.0, ym + 20.0, "frame", "value");
-    }
-    // Couplings: a dashed bracket below the two coupled inductors.
-    for k in &c.couplings {
-        if let (Some(&(ax, ay)), Some(&(bx, by))) =
-            (cv.centers.get(&k.primary), cv.centers.get(&k.secondary))
-        {
-            let bottom = ay.max(by) + 46.0;
-            let _ = writeln!(
-                cv.body,
-                r#"<polyline points="{ax:.1},{:.1} {ax:.1},{bottom:.1} {bx:.1},{bottom:.1} {bx:.1},{:.1}" class="dashed"/>"#,
-                ay + 36.0,
-                by + 36.0
-            );
-            cv.text(
-                (ax + bx) / 2.0,
-                bottom + 15.0,
-                &format!(
-                    "{} ~ {}: M = {} H, k = 1",
-                    k.primary,
-                    k.secondary,
-                    format_f64(rational_to_f64(&k.mutual), 4)
-                ),
-                "value",
-            );
-        }
-    }
-    let title = format!(
-        "{} — {}, {} domain",
-        doc.name,
-        doc.realization.method,
-        c.domain.name()
-    );
     let mut out = String::new();
     let _ = writeln!(
         out,
         r#"<svg xmlns="http://www.w3.org/2000/svg" width="{width:.0}" height="{height:.0}" viewBox="0 0 {width:.0} {height:.0}">"#
     );
-    out.push_str("<style>line,polyline,path,rect,ellipse{stroke:#000;stroke-width:1.5;fill:none} .fill{fill:#000;stroke:none} .disc{fill:#ccc} .plate{stroke-width:3} .thin{stroke-width:1} .dashed{stroke-dasharray:4 3} .terminal{fill:#fff;stroke:#000;stroke-width:1.5} text{font-family:Helvetica,Arial,sans-serif;fill:#000} .name{font-size:12px;font-style:italic} .value{font-size:11px} .sym{font-size:13px} .title{font-size:14px;font-weight:bold} .port{font-size:11px}</style>\n");
+    out.push_str("<style>line,polyline,path,rect,ellipse{stroke:#000;stroke-width:1.5;fill:none;stroke-linejoin:round;stroke-linecap:round} .fill{fill:#000;stroke:none} .disc{fill:#ccc} .plate{stroke-width:3} .thin{stroke-width:1} .dashed{stroke-dasharray:4 3} .terminal{fill:#fff;stroke:#000;stroke-width:1.5} text{font-family:'DejaVu Sans',Helvetica,Arial,sans-serif;fill:#000} .name{font-size:12px;font-style:italic} .value{font-size:12px} .sym{font-size:13px} .title{font-size:14px;font-weight:bold} .port{font-size:11px}</style>\n");
     let _ = writeln!(
         out,
         r##"<rect x="0" y="0" width="{width:.0}" height="{height:.0}" style="fill:#fff;stroke:none"/>"##
     );
-    let _ = writeln!(
-        out,
-        r#"<text x="{:.1}" y="20" class="title" text-anchor="middle">{}</text>"#,
-        width / 2.0,
-        escape(&title)
-    );
-    let _ = writeln!(
-        out,
-        r#"<text x="{:.1}" y="38" class="port" text-anchor="middle">{}</text>"#,
-        width / 2.0,
-        escape(&subtitle)
-    );
+    out.push_str(&heading.body);
+    let _ = writeln!(out, r#"<g transform="translate({dx:.1},{dy:.1})">"#);
+    out.push_str(&cv.wires_svg());
     out.push_str(&cv.body);
-    out.push_str("</svg>\n");
-    out
+    out.push_str("</g>\n</svg>\n");
+    let moved = |b: &Area| Area {
+        x0: b.x0 + dx,
+        x1: b.x1 + dx,
+        y0: b.y0 + dy,
+        y1: b.y1 + dy,
+        text: b.text.clone(),
+    };
+    let mut labels: Vec<Area> = heading.labels.iter().map(|l| l.bbox.clone()).collect();
+    labels.extend(cv.labels.iter().map(|l| moved(&l.bbox)));
+    let lines = cv
+        .wires
+        .iter()
+        .chain(&cv.strokes)
+        .map(|w| (w.a.0 + dx, w.a.1 + dy, w.b.0 + dx, w.b.1 + dy))
+        .collect();
+    Schematic {
+        svg: out,
+        width,
+        height,
+        labels,
+        lines,
+        symbols: cv.symbols.iter().map(moved).collect(),
+    }
+}
+
+/// A mechanical network between its two terminals; returns the right and bottom extents.
+fn mechanical(cv: &mut Canvas, root: &crate::domain::Node, grounded: bool) -> (f64, f64) {
+    let (w, h) = hsize(root);
+    let ym = TOP + 8.0 + h / 2.0;
+    let xp = MARGIN;
+    let x0 = xp + 20.0;
+    cv.terminal(xp, ym);
+    cv.text(xp, ym - 10.0, "p", "name", "middle");
+    cv.wire((xp + 3.5, ym), (x0, ym));
+    hdraw(cv, root, x0, ym - h / 2.0);
+    let xn = x0 + w + 20.0;
+    cv.wire((x0 + w, ym), (xn - 3.5, ym));
+    cv.terminal(xn, ym);
+    cv.text(xn, ym - 10.0, "n", "name", "middle");
+    let mut bottom = ym + h / 2.0;
+    if grounded {
+        cv.text(xn, ym + 28.0, "frame", "value", "middle");
+        bottom = bottom.max(ym + 30.0);
+    }
+    (xn + 14.0, bottom)
+}
+
+/// An electrical network as a ladder over its return rail, behind the motor's gyrator when
+/// there is one; returns the right and bottom extents.
+fn electrical(
+    cv: &mut Canvas,
+    root: &crate::domain::Node,
+    kt: Option<&crate::number::Rational>,
+) -> (f64, f64) {
+    let cols = columns(root);
+    // The rails: the upper one below the tallest series arm, the gap as tall as the tallest
+    // shunt arm and deeper than any series arm reaches.
+    let mut above: f64 = 24.0;
+    let mut gap: f64 = layout::PART_V;
+    for col in &cols {
+        match col {
+            Column::Series(n) => {
+                let h = hsize(n).1 / 2.0;
+                above = above.max(h);
+                gap = gap.max(h + 24.0);
+            }
+            Column::Shunt(n) => gap = gap.max(vsize(n).1),
+            Column::Close => {}
+        }
+    }
+    let yt = TOP + above;
+    let yb = yt + gap;
+    let mut xp = MARGIN;
+    let mut bottom = yb + 24.0;
+    if let Some(kt) = kt {
+        xp = gyrator(cv, kt, yt, yb);
+        bottom = yb + 46.0;
+    }
+    cv.terminal(xp, yt);
+    cv.terminal(xp, yb);
+    cv.text(xp, yt - 10.0, "p", "name", "middle");
+    cv.text(xp, yb + 18.0, "n", "name", "middle");
+    let mut x = xp + 24.0;
+    let mut top = (xp + 3.5, yt);
+    let mut rail = vec![xp + 3.5];
+    for col in &cols {
+        match col {
+            Column::Series(n) => {
+                let (w, h) = hsize(n);
+                cv.wire(top, (x, yt));
+                hdraw(cv, n, x, yt - h / 2.0);
+                x += w;
+                top = (x, yt);
+            }
+            Column::Shunt(n) => {
+                let (w, _, a) = vsize(n);
+                let ax = x + a.max(12.0);
+                cv.wire(top, (ax, yt));
+                vdraw(cv, n, ax, yt, yb);
+                rail.push(ax);
+                top = (ax, yt);
+                x = ax - a + w + 12.0;
+            }
+            Column::Close => {
+                let ax = x + 12.0;
+                cv.wire(top, (ax, yt));
+                cv.wire((ax, yt), (ax, yb));
+                rail.push(ax);
+                top = (ax, yt);
+                x = ax + 12.0;
+            }
+        }
+    }
+    if rail.len() == 1 {
+        // A chain with no arm to the rail (not produced by `columns`): close it.
+        cv.wire(top, (x + 12.0, yt));
+        cv.wire((x + 12.0, yt), (x + 12.0, yb));
+        rail.push(x + 12.0);
+    }
+    for w in rail.windows(2) {
+        cv.wire((w[0], yb), (w[1], yb));
+    }
+    let reach = cv
+        .labels
+        .iter()
+        .map(|l| l.bbox.x1)
+        .chain(cv.symbols.iter().map(|s| s.x1))
+        .fold(x, f64::max);
+    (reach, bottom)
+}
+
+/// The motor: a two-port gyrator with its modulus between the shaft port and the winding
+/// port; returns the abscissa of the winding terminals.
+fn gyrator(cv: &mut Canvas, kt: &crate::number::Rational, yt: f64, yb: f64) -> f64 {
+    let xs = MARGIN;
+    let bx = xs + 56.0;
+    let bw = 56.0;
+    cv.terminal(xs, yt);
+    cv.terminal(xs, yb);
+    cv.wire((xs + 3.5, yt), (bx, yt));
+    cv.wire((xs + 3.5, yb), (bx, yb));
+    cv.rect(bx, yt - 14.0, bw, yb - yt + 28.0);
+    cv.text(bx + bw / 2.0, (yt + yb) / 2.0 - 2.0, "GY", "sym", "middle");
+    cv.text(bx + bw / 2.0, (yt + yb) / 2.0 + 14.0, "K_T", "value", "middle");
+    cv.text(xs + 26.0, yt - 12.0, "shaft", "value", "middle");
+    cv.text(xs + 26.0, (yt + yb) / 2.0 + 4.0, "T, ω", "value", "middle");
+    let xp = bx + bw + 40.0;
+    cv.wire((bx + bw, yt), (xp - 3.5, yt));
+    cv.wire((bx + bw, yb), (xp - 3.5, yb));
+    cv.text((bx + bw + xp) / 2.0, (yt + yb) / 2.0 + 4.0, "e, i", "value", "middle");
+    let modulus = format!(
+        "motor: K_T = {}; T = K_T i, e = K_T ω",
+        value_text(kt, "N m/A", layout::SIG)
+    );
+    cv.text(xs - 4.0, yb + 40.0, &modulus, "value", "start");
+    xp
 }
 
 fn short_verification(doc: &Document<'_>) -> String {

@@ -1,8 +1,10 @@
 //! Plain text: a header (function, method, domain, port relation, verification) and the circuit
-//! as an indented tree with each part's name, value and unit, then couplings and notes.
+//! as an indented tree with each part's name, value and unit (in engineering notation,
+//! [`super::value`]), then couplings and notes.
 
 use super::{function_text, verification_text, Document};
 use crate::domain::Node;
+use super::value::value_text;
 use crate::number::fmt_value;
 
 /// The text report of a realized circuit.
@@ -25,10 +27,10 @@ pub fn emit(doc: &Document<'_>) -> String {
         out.push_str("couplings:\n");
         for k in &c.couplings {
             out.push_str(&format!(
-                "  {} ~ {}: M = {} H, k = 1, ideal transformer 1:{}\n",
+                "  {} ~ {}: M = {}, k = 1, ideal transformer 1:{}\n",
                 k.primary,
                 k.secondary,
-                fmt_value(&k.mutual),
+                value_text(&k.mutual, "H", 6),
                 fmt_value(&k.turns_ratio)
             ));
         }
@@ -58,11 +60,10 @@ fn tree(n: &Node, depth: usize, out: &mut String) {
                 crate::realization::Exactness::Rounded => " (from f64 roundings)",
             };
             out.push_str(&format!(
-                "{pad}{} {} = {} {}{dot}{how}\n",
+                "{pad}{} {} = {}{dot}{how}\n",
                 p.kind.noun(),
                 p.name,
-                fmt_value(&p.value),
-                p.kind.unit()
+                value_text(&p.value, p.kind.unit(), 6)
             ));
         }
         Node::Series(c) if c.is_empty() => out.push_str(&format!("{pad}short circuit\n")),

@@ -1,8 +1,11 @@
 //! TikZ schematics for papers: a standalone LaTeX document drawing the network with circuitikz.
 //!
-//! The layout is that of the SVG schematic ([`super::svg`]): a chain ([`Node::Series`]) runs left
-//! to right, members of a parallel connection ([`Node::Parallel`]) are stacked between two vertical
-//! bars, the port terminals `p` and `n` are at the ends. Resistors, inductors and capacitors are
+//! The layout is that of the SVG schematic ([`super::svg`]): an electrical network is a ladder
+//! over its return rail with the port on the left (the columns of [`super::svg::layout::columns`]:
+//! series arms on the upper rail, shunt arms drawn vertically between the rails, junction dots at
+//! the T-junctions only); a mechanical network runs between its two terminals, a chain
+//! ([`Node::Series`]) left to right, members of a parallel connection ([`Node::Parallel`]) stacked
+//! between two vertical bars. Values are in engineering notation ([`super::value::value_tex`]). Resistors, inductors and capacitors are
 //! circuitikz's `R`, `L`, `C`; dampers, springs, inerters and masses are circuitikz's mechanical
 //! bipoles `damper`, `spring`, `inerter` and `mass` (circuitikz 1.2 and later), which serve the
 //! rotational parts too. Each part is labelled with its name above and its value with unit below.
@@ -13,9 +16,11 @@
 //! - M. Redaelli, S. Lindner et al., *CircuiTikZ manual*, version 1.6 (bipoles, mechanical parts).
 
 use super::bond_graph::tex_escape;
+use super::svg::canvas::{junctions, Wire};
+use super::svg::layout::{columns, Column, SIG};
+use super::value::value_tex;
 use super::Document;
 use crate::domain::{Domain, ElectricalMapping, Node, Part, PartKind};
-use crate::number::{format_f64, rational_to_f64};
 use std::fmt::Write as _;
 
 const PART_W: f64 = 2.6;
@@ -38,16 +43,6 @@ fn size(n: &Node) -> (f64, f64) {
     }
 }
 
-/// A unit in LaTeX text mode (`kg m^2` -> `kg\,m\textsuperscript{2}`, `Ohm` -> `$\Omega$`).
-fn unit_tex(unit: &str) -> String {
-    if unit == "Ohm" {
-        return "$\\Omega$".into();
-    }
-    tex_escape(unit)
-        .replace("\\^{}2", "\\textsuperscript{2}")
-        .replace(' ', "\\,")
-}
-
 fn bipole(p: &Part) -> &'static str {
     match p.kind {
         PartKind::Resistor => "R",
@@ -60,67 +55,145 @@ fn bipole(p: &Part) -> &'static str {
     }
 }
 
-fn draw(out: &mut String, n: &Node, x: f64, top: f64) {
+/// The label of a part: its name with its index as a subscript.
+fn name_tex(p: &Part) -> String {
+    let cut = p.name.trim_end_matches(|c: char| c.is_ascii_digit()).len();
+    if cut == 0 || cut == p.name.len() {
+        tex_escape(&p.name)
+    } else {
+        let (a, b) = p.name.split_at(cut);
+        format!("${}_{{{}}}$", tex_escape(a), b)
+    }
+}
+
+fn part_tex(p: &Part) -> (String, String) {
+    (name_tex(p), value_tex(&p.value, p.kind.unit(), SIG))
+}
+
+/// The wires drawn so far (for the junction dots) and the TikZ text.
+struct Tex {
+    out: String,
+    wires: Vec<Wire>,
+}
+
+impl Tex {
+    fn line(&mut self, a: (f64, f64), b: (f64, f64)) {
+        let _ = writeln!(
+            self.out,
+            "\\draw ({:.2},{:.2}) -- ({:.2},{:.2});",
+            a.0, a.1, b.0, b.1
+        );
+        self.wires.push(Wire { a, b });
+    }
+
+    fn bipole(&mut self, p: &Part, a: (f64, f64), b: (f64, f64)) {
+        let (name, value) = part_tex(p);
+        let _ = writeln!(
+            self.out,
+            "\\draw ({:.2},{:.2}) to[{}, l={{{}}}, a={{{}}}] ({:.2},{:.2});",
+            a.0,
+            a.1,
+            bipole(p),
+            name,
+            value,
+            b.0,
+            b.1
+        );
+        self.wires.push(Wire { a, b });
+    }
+}
+
+const PART_V: f64 = 2.2;
+const V_W: f64 = 2.6;
+
+fn vsize(n: &Node) -> (f64, f64) {
+    match n {
+        Node::Part(_) => (V_W, PART_V),
+        Node::Series(c) | Node::Parallel(c) if c.is_empty() => (1.0, 1.0),
+        Node::Series(c) => c
+            .iter()
+            .map(vsize)
+            .fold((0.0, 0.0), |(w, h), (a, b)| (f64::max(w, a), h + b)),
+        Node::Parallel(c) => {
+            let h = c.iter().map(|x| vsize(x).1).fold(0.0, f64::max);
+            (c.iter().map(|x| vsize(x).0).sum(), h + 2.0 * BUS)
+        }
+    }
+}
+
+/// Draws `n` downwards on the axis `x` from `y0` to `y1 < y0`.
+fn vdraw(t: &mut Tex, n: &Node, x: f64, y0: f64, y1: f64) {
+    match n {
+        Node::Part(p) => {
+            let pad = ((y0 - y1) - PART_V).max(0.0) / 2.0;
+            if pad > 0.0 {
+                t.line((x, y0), (x, y0 - pad));
+                t.line((x, y1 + pad), (x, y1));
+            }
+            t.bipole(p, (x, y0 - pad), (x, y1 + pad));
+        }
+        Node::Series(c) | Node::Parallel(c) if c.is_empty() => t.line((x, y0), (x, y1)),
+        Node::Series(c) => {
+            let natural: f64 = c.iter().map(|k| vsize(k).1).sum();
+            let extra = ((y0 - y1) - natural).max(0.0) / c.len() as f64;
+            let mut y = y0;
+            for k in c {
+                let h = vsize(k).1 + extra;
+                vdraw(t, k, x, y, y - h);
+                y -= h;
+            }
+        }
+        Node::Parallel(c) => {
+            let (top, bottom) = (y0 - BUS, y1 + BUS);
+            t.line((x, y0), (x, top));
+            t.line((x, bottom), (x, y1));
+            let mut kx = x;
+            let mut last = x;
+            for k in c {
+                vdraw(t, k, kx, top, bottom);
+                last = kx;
+                kx += vsize(k).0;
+            }
+            t.line((x, top), (last, top));
+            t.line((x, bottom), (last, bottom));
+        }
+    }
+}
+
+fn draw(t: &mut Tex, n: &Node, x: f64, top: f64) {
     let (w, h) = size(n);
     // TikZ's y grows upwards: the node spans top .. top - h.
     let ym = top - h / 2.0;
     match n {
-        Node::Part(p) => {
-            let value = format!(
-                "{}~{}",
-                format_f64(rational_to_f64(&p.value), 4),
-                unit_tex(p.kind.unit())
-            );
-            let _ = writeln!(
-                out,
-                "\\draw ({:.2},{ym:.2}) to[{}, l={{{}}}, a={{{}}}] ({:.2},{ym:.2});",
-                x,
-                bipole(p),
-                tex_escape(&p.name),
-                value,
-                x + w
-            );
-        }
-        Node::Series(c) | Node::Parallel(c) if c.is_empty() => {
-            let _ = writeln!(out, "\\draw ({x:.2},{ym:.2}) -- ({:.2},{ym:.2});", x + w);
-        }
+        Node::Part(p) => t.bipole(p, (x, ym), (x + w, ym)),
+        Node::Series(c) | Node::Parallel(c) if c.is_empty() => t.line((x, ym), (x + w, ym)),
         Node::Series(c) => {
             let mut cx = x;
             for k in c {
                 let (kw, kh) = size(k);
-                draw(out, k, cx, ym + kh / 2.0);
+                draw(t, k, cx, ym + kh / 2.0);
                 cx += kw;
             }
         }
         Node::Parallel(c) => {
             let (left, right) = (x + BUS, x + w - BUS);
-            let _ = writeln!(
-                out,
-                "\\draw ({x:.2},{ym:.2}) -- ({left:.2},{ym:.2}) ({right:.2},{ym:.2}) -- ({:.2},{ym:.2});",
-                x + w
-            );
+            t.line((x, ym), (left, ym));
+            t.line((right, ym), (x + w, ym));
             let mut cy = top;
-            let mut mids = Vec::new();
+            let (mut hi, mut lo) = (ym, ym);
             for k in c {
                 let (kw, kh) = size(k);
-                draw(out, k, left, cy);
+                draw(t, k, left, cy);
                 let km = cy - kh / 2.0;
                 if kw < right - left {
-                    let _ = writeln!(
-                        out,
-                        "\\draw ({:.2},{km:.2}) -- ({right:.2},{km:.2});",
-                        left + kw
-                    );
+                    t.line((left + kw, km), (right, km));
                 }
-                mids.push(km);
+                hi = hi.max(km);
+                lo = lo.min(km);
                 cy -= kh;
             }
-            let hi = mids.first().copied().unwrap_or(ym).max(ym);
-            let lo = mids.last().copied().unwrap_or(ym).min(ym);
-            let _ = writeln!(
-                out,
-                "\\draw ({left:.2},{hi:.2}) -- ({left:.2},{lo:.2}) ({right:.2},{hi:.2}) -- ({right:.2},{lo:.2});"
-            );
+            t.line((left, hi), (left, lo));
+            t.line((right, hi), (right, lo));
         }
     }
 }
@@ -128,65 +201,113 @@ fn draw(out: &mut String, n: &Node, x: f64, top: f64) {
 /// The schematic as a standalone LaTeX document.
 pub fn emit(doc: &Document<'_>) -> String {
     let c = doc.circuit;
-    let (w, h) = size(&c.root);
-    let mut body = String::new();
-    let ym = -h / 2.0;
+    let mut t = Tex {
+        out: String::new(),
+        wires: Vec::new(),
+    };
     let motor = match &c.domain {
         Domain::Electrical {
             mapping: ElectricalMapping::Motor { kt },
         } => Some(kt.clone()),
         _ => None,
     };
-    let x0 = if motor.is_some() { 3.6 } else { 0.8 };
-    draw(&mut body, &c.root, x0, 0.0);
-    let xe = x0 + w;
-    match motor {
-        Some(kt) => {
+    let mut bottom;
+    if let Domain::Electrical { .. } = c.domain {
+        // A ladder over the return rail: the upper rail at y = 0.
+        let cols = columns(&c.root);
+        let mut gap: f64 = PART_V;
+        for col in &cols {
+            match col {
+                Column::Series(n) => gap = gap.max(size(n).1 / 2.0 + 0.8),
+                Column::Shunt(n) => gap = gap.max(vsize(n).1),
+                Column::Close => {}
+            }
+        }
+        let yb = -gap;
+        bottom = yb;
+        let xp = if let Some(kt) = &motor {
             // The gyrator: shaft port on the left, winding port (p, n) on the right.
-            let yr = -h - 0.6;
             let _ = writeln!(
-                body,
-                "\\draw (1.2,{:.2}) rectangle (2.4,{:.2}); \\node at (1.8,{:.2}) {{GY}};",
-                ym + 0.3,
-                yr - 0.3,
-                (ym + yr) / 2.0
+                t.out,
+                "\\draw (1.2,0.4) rectangle (2.4,{:.2}); \\node at (1.8,{:.2}) {{GY}};\n\\node[below right] at (0,{:.2}) {{\\small motor: $K_T = $ {}; $T = K_T i$, $e = K_T \\omega$}};",
+                yb - 0.4,
+                yb / 2.0,
+                yb - 0.5,
+                value_tex(kt, "N m/A", SIG)
             );
             let _ = writeln!(
-                body,
-                "\\node[below] at (1.8,{:.2}) {{\\small motor $K_T = {}$~N\\,m/A}};",
-                yr - 0.35,
-                format_f64(rational_to_f64(&kt), 4)
+                t.out,
+                "\\draw (0,0) node[ocirc]{{}} node[above]{{shaft}} -- (1.2,0);\n\\draw (0,{yb:.2}) node[ocirc]{{}} -- (1.2,{yb:.2});\n\\node at (0.5,{:.2}) {{\\small $T,\\omega$}};\n\\draw (2.4,0) -- (3.2,0); \\draw (2.4,{yb:.2}) -- (3.2,{yb:.2});",
+                yb / 2.0
             );
-            let _ = writeln!(
-                body,
-                "\\draw (0,{ym:.2}) node[ocirc]{{}} node[above]{{shaft}} -- (1.2,{ym:.2});\n\\draw (0,{yr:.2}) node[ocirc]{{}} -- (1.2,{yr:.2});\n\\node at (0.5,{:.2}) {{\\small $T,\\omega$}};",
-                (ym + yr) / 2.0
-            );
-            let _ = writeln!(
-                body,
-                "\\draw (2.4,{ym:.2}) -- (3.0,{ym:.2}) node[ocirc]{{}} node[above]{{p}} -- ({x0:.2},{ym:.2});\n\\draw (2.4,{yr:.2}) -- (3.0,{yr:.2}) node[ocirc]{{}} node[below]{{n}} -- ({:.2},{yr:.2}) -- ({:.2},{ym:.2}) -- ({xe:.2},{ym:.2});",
-                xe + 0.5,
-                xe + 0.5
-            );
+            bottom = yb - 1.2;
+            3.2
+        } else {
+            0.0
+        };
+        let _ = writeln!(
+            t.out,
+            "\\draw ({xp:.2},0) node[ocirc]{{}} node[above]{{p}}; \\draw ({xp:.2},{yb:.2}) node[ocirc]{{}} node[below]{{n}};"
+        );
+        let mut x = xp + 0.6;
+        let mut top = (xp, 0.0);
+        let mut rail = vec![xp];
+        for col in &cols {
+            match col {
+                Column::Series(n) => {
+                    let (w, h) = size(n);
+                    t.line(top, (x, 0.0));
+                    draw(&mut t, n, x, h / 2.0);
+                    x += w;
+                    top = (x, 0.0);
+                }
+                Column::Shunt(n) => {
+                    let ax = x + 0.3;
+                    t.line(top, (ax, 0.0));
+                    vdraw(&mut t, n, ax, 0.0, yb);
+                    rail.push(ax);
+                    top = (ax, 0.0);
+                    x = ax + vsize(n).0;
+                }
+                Column::Close => {
+                    let ax = x + 0.3;
+                    t.line(top, (ax, 0.0));
+                    t.line((ax, 0.0), (ax, yb));
+                    rail.push(ax);
+                    top = (ax, 0.0);
+                    x = ax + 0.3;
+                }
+            }
         }
-        None => {
-            let _ = writeln!(
-                body,
-                "\\draw (0,{ym:.2}) node[ocirc]{{}} node[above]{{p}} -- ({x0:.2},{ym:.2});\n\\draw ({xe:.2},{ym:.2}) -- ({:.2},{ym:.2}) node[ocirc]{{}} node[above]{{n}};",
-                xe + 0.8
-            );
+        for w in rail.windows(2) {
+            t.line((w[0], yb), (w[1], yb));
         }
+    } else {
+        let (w, h) = size(&c.root);
+        let ym = -h / 2.0;
+        draw(&mut t, &c.root, 0.8, 0.0);
+        let xe = 0.8 + w;
+        let _ = writeln!(
+            t.out,
+            "\\draw (0,{ym:.2}) node[ocirc]{{}} node[above]{{p}} -- (0.8,{ym:.2});\n\\draw ({xe:.2},{ym:.2}) -- ({:.2},{ym:.2}) node[ocirc]{{}} node[above]{{n}};",
+            xe + 0.8
+        );
+        bottom = -h;
+    }
+    for (x, y) in junctions(&t.wires) {
+        let _ = writeln!(t.out, "\\fill ({x:.2},{y:.2}) circle (1.5pt);");
     }
     for k in &c.couplings {
+        bottom -= 0.5;
         let _ = writeln!(
-            body,
-            "\\node[below right] at (0,{:.2}) {{\\small {} and {} coupled: $M = {}$~H, $k = 1$}};",
-            -h - 1.6,
+            t.out,
+            "\\node[below right] at (0,{bottom:.2}) {{\\small {} and {} coupled ($k = 1$, dots mark the polarity): $M = $ {}}};",
             tex_escape(&k.primary),
             tex_escape(&k.secondary),
-            format_f64(rational_to_f64(&k.mutual), 4)
+            value_tex(&k.mutual, "H", SIG)
         );
     }
+    let title = super::svg::title(doc);
     let mut out = String::new();
     let _ = writeln!(
         out,
@@ -199,12 +320,10 @@ pub fn emit(doc: &Document<'_>) -> String {
     out.push_str("\\documentclass[border=6pt]{standalone}\n\\usepackage[american]{circuitikz}\n\\begin{document}\n\\begin{circuitikz}[font=\\sffamily]\n");
     let _ = writeln!(
         out,
-        "\\node[above right] at (0,1.2) {{\\bfseries {} --- {}, {} domain}};",
-        tex_escape(doc.name),
-        doc.realization.method,
-        c.domain.name()
+        "\\node[above right] at (0,1.2) {{\\bfseries {}}};",
+        tex_escape(&title)
     );
-    out.push_str(&body);
+    out.push_str(&t.out);
     out.push_str("\\end{circuitikz}\n\\end{document}\n");
     out
 }
