@@ -211,7 +211,19 @@ fn the_bond_graphs_of_the_flagship_are_drawn_without_collisions() {
         // Figure 23: four states, the momenta of Is and Im and the displacements of Ch and Ck.
         if name == "shaft" {
             for state in ["p_Im", "p_Is", "q_Ck", "q_Ch"] {
-                assert!(svg.contains(&format!("state {state}")), "{state}");
+                let note = format!("state {state}");
+                assert!(
+                    d.nodes.iter().any(|n| n.note.as_deref() == Some(note.as_str())),
+                    "{state}"
+                );
+                // Drawn with the element's name as a subscript.
+                let (v, sub) = state.split_once('_').unwrap();
+                assert!(
+                    svg.contains(&format!(
+                        "state {v}<tspan baseline-shift=\"sub\" font-size=\"75%\">{sub}</tspan>"
+                    )),
+                    "{state}"
+                );
             }
         }
         save(&format!("bondgraph_{name}"), &svg);
@@ -264,4 +276,251 @@ fn the_flagship_bode_plot_renders_to_a_png() {
     assert!(near([0x1f, 0x77, 0xb4]) > 500, "the blue curve");
     assert!(near([0xd6, 0x27, 0x28]) > 500, "the red curve");
     assert!(colours.len() > 20, "{} colours", colours.len());
+}
+
+/// Checks a schematic: every text and symbol inside the canvas, no text over another text, no
+/// text crossed by a wire or a symbol's line, no text on a symbol. Saves it with `CAUER_GALLERY`.
+fn schematic_check(name: &str, s: &cauer::emit::svg::Schematic) {
+    use cauer::emit::svg::Area;
+    let inside = |a: &Area| {
+        a.x0 >= -0.5 && a.y0 >= -0.5 && a.x1 <= s.width + 0.5 && a.y1 <= s.height + 0.5
+    };
+    let shrink = |a: &Area| Area {
+        x0: a.x0 + 1.0,
+        y0: a.y0 + 1.0,
+        x1: a.x1 - 1.0,
+        y1: a.y1 - 1.0,
+        text: a.text.clone(),
+    };
+    for (i, a) in s.labels.iter().enumerate() {
+        assert!(inside(a), "{name}: {a:?} leaves the {}x{} canvas", s.width, s.height);
+        for b in &s.labels[i + 1..] {
+            assert!(!a.overlaps(b), "{name}: the text {a:?} overlaps {b:?}");
+        }
+        let inner = shrink(a);
+        for &(x1, y1, x2, y2) in &s.lines {
+            assert!(
+                !inner.crossed_by((x1, y1), (x2, y2)),
+                "{name}: the text {a:?} is crossed by the line ({x1}, {y1})-({x2}, {y2})"
+            );
+        }
+        for b in &s.symbols {
+            assert!(!inner.overlaps(b), "{name}: the text {a:?} lies on the symbol {b:?}");
+        }
+    }
+    for b in &s.symbols {
+        assert!(inside(b), "{name}: the symbol {b:?} leaves the canvas");
+    }
+    assert!(!s.svg.contains("NaN") && !s.svg.contains("inf"), "{name}");
+    save(&format!("schematic_{name}"), &s.svg);
+}
+
+/// Draws a realized network with the library's schematic writer and checks it.
+fn schematic_of(
+    name: &str,
+    z: &Rf,
+    realization: &cauer::realization::Realization,
+    circuit: &cauer::domain::Circuit,
+) -> cauer::emit::svg::Schematic {
+    let doc = cauer::emit::Document {
+        name,
+        function: z,
+        realization,
+        circuit,
+    };
+    let s = cauer::emit::svg::schematic(&doc);
+    schematic_check(name, &s);
+    s
+}
+
+/// Every schematic that the examples (`examples/*.bg`) draw, run through the library.
+#[test]
+fn schematic_drawings_of_every_example_are_free_of_collisions() {
+    use cauer::model::{StepOutcome, StepResult};
+    let mut drawn = 0;
+    let mut files: Vec<_> = std::fs::read_dir("examples")
+        .unwrap()
+        .map(|e| e.unwrap().path())
+        .filter(|p| p.extension().is_some_and(|e| e == "bg"))
+        .collect();
+    files.sort();
+    for path in files {
+        let source = std::fs::read_to_string(&path).unwrap();
+        let loaded = cauer::model::load(&path.display().to_string(), &source).unwrap();
+        let report = cauer::model::run(&loaded, &cauer::model::RunOptions { figures: false });
+        for step in &report.steps {
+            if let StepOutcome::Done {
+                result: StepResult::Realization(r),
+                ..
+            } = &step.outcome
+            {
+                let z = r.realization.network.impedance().unwrap();
+                let s = schematic_of(&r.result, &z, &r.realization, &r.circuit);
+                // Junction dots sit at T-junctions only: a ladder has one fewer on each rail
+                // than it has shunt arms, never one at a corner.
+                assert!(s.svg.contains("class=\"terminal\""), "{}", r.result);
+                drawn += 1;
+            }
+        }
+    }
+    assert!(drawn >= 10, "{drawn} schematics");
+}
+
+/// The forms of the textbooks in every domain, with values of every size: Foster and Cauer
+/// forms of reactances of degree 2 to 8, Brune and Bott-Duffin networks, the motor, the
+/// grounded mass and the mobility analogy.
+#[test]
+fn schematic_forms_and_domains_are_free_of_collisions() {
+    use cauer::domain::{realize_in, Domain, ElectricalMapping, Frame};
+    use cauer::realization::Method;
+    let domains = [
+        Domain::Electrical {
+            mapping: ElectricalMapping::Impedance,
+        },
+        Domain::Electrical {
+            mapping: ElectricalMapping::Mobility,
+        },
+        Domain::Electrical {
+            mapping: ElectricalMapping::Motor { kt: rat(100) },
+        },
+        Domain::Translational {
+            frame: Frame::Floating,
+        },
+        Domain::Translational {
+            frame: Frame::Grounded,
+        },
+        Domain::Rotational,
+    ];
+    // Reactances (s^2+1)(s^2+3).../(s (s^2+2)(s^2+4)...), scaled to large and small values.
+    let mut functions = Vec::new();
+    for n in 1..=4i64 {
+        let mut num = Poly::from_descending(vec![rat(1)]);
+        let mut den = Poly::from_descending(vec![rat(1), rat(0)]);
+        for k in 0..n {
+            num = &num * &Poly::from_descending(vec![rat(1), rat(0), rat(2 * k + 1)]);
+            if k + 1 < n {
+                den = &den * &Poly::from_descending(vec![rat(1), rat(0), rat(2 * k + 2)]);
+            }
+        }
+        let scale = parse_decimal(["1", "2315e-6", "1.7e5", "3e-5"][n as usize - 1]).unwrap();
+        let num = Poly::from_descending(num.descending().iter().map(|c| c * &scale).collect());
+        functions.push((format!("reactance{n}"), RationalFunction::new(num, den).unwrap()));
+    }
+    functions.push(("brune".into(), rf(&["1", "1", "1"], &["1", "1", "4"])));
+    functions.push((
+        "strut".into(),
+        rf(&["1000000", "12500000", "200000000"], &["250", "4000", "0"]),
+    ));
+    for (name, z) in &functions {
+        for m in [
+            Method::Foster1,
+            Method::Foster2,
+            Method::Cauer1,
+            Method::Cauer2,
+            Method::Ladder,
+            Method::Brune,
+            Method::BottDuffin,
+        ] {
+            for d in &domains {
+                if let Ok((r, c)) = realize_in(z, m, d) {
+                    schematic_of(&format!("{name}_{}_{}", m.name(), d.name()), z, &r, &c);
+                }
+            }
+        }
+    }
+}
+
+/// Values in the drawings are in engineering notation with unit symbols: the strut's force-voltage
+/// network has 20 µF, 250 H and 4 kΩ, the motor's network 2.315 mΩ, and no value is written with
+/// an exponent.
+#[test]
+fn schematic_values_are_in_engineering_notation() {
+    use cauer::domain::{realize_in, Domain, ElectricalMapping};
+    use cauer::realization::Method;
+    let strut = rf(&["1000000", "12500000", "200000000"], &["250", "4000", "0"]);
+    let (r, c) = realize_in(
+        &strut,
+        Method::Auto,
+        &Domain::Electrical {
+            mapping: ElectricalMapping::ForceVoltage,
+        },
+    )
+    .unwrap();
+    let s = schematic_of("strut_fv", &strut, &r, &c);
+    for v in ["20 µF", "250 H", "4 kΩ"] {
+        assert!(s.svg.contains(v), "{v} in {}", s.svg);
+    }
+    assert!(!s.svg.contains("e-5"), "{}", s.svg);
+}
+
+/// Every bond graph of the examples and of the test models: drawn without collisions, left to
+/// right from the sources, with the moduli of `TF` and `GY`, state variables with subscripts,
+/// and a graph of several domains titled with all of them.
+#[test]
+fn schematic_bond_graphs_of_every_model_are_free_of_collisions() {
+    use cauer::bondgraph::causality::assign_causality;
+    use cauer::bondgraph::model::NodeKind;
+    use cauer::emit::bond_graph;
+    let mut files: Vec<_> = ["examples", "tests/data/ok"]
+        .iter()
+        .flat_map(|d| std::fs::read_dir(d).unwrap())
+        .map(|e| e.unwrap().path())
+        .filter(|p| p.extension().is_some_and(|e| e == "bg"))
+        .collect();
+    files.sort();
+    let mut drawn = 0;
+    for path in files {
+        let source = std::fs::read_to_string(&path).unwrap();
+        let Ok(loaded) = cauer::model::load(&path.display().to_string(), &source) else {
+            continue;
+        };
+        for g in &loaded.elab.graphs {
+            let ast = loaded
+                .model
+                .bond_graphs
+                .iter()
+                .find(|a| a.name.name == g.name)
+                .unwrap();
+            let domains = bond_graph::node_domains(ast);
+            let c = assign_causality(g);
+            let d = bond_graph::layout_in_domains(g, &c, &domains);
+            let name = format!("bondgraph_{}", g.name);
+            check_boxes(&name, &bond_graph::text_boxes(&d), d.width, d.height);
+            let svg = bond_graph::svg(&d);
+            save(&name, &svg);
+            // Left to right: the sources lie left of the graph's middle.
+            let xs: Vec<f64> = d.nodes.iter().map(|n| n.x).collect();
+            let mid = (xs.iter().cloned().fold(f64::INFINITY, f64::min)
+                + xs.iter().cloned().fold(0.0, f64::max))
+                / 2.0;
+            let sources: Vec<f64> = d
+                .nodes
+                .iter()
+                .filter(|n| matches!(g.nodes[n.node].kind, NodeKind::Se | NodeKind::Sf))
+                .map(|n| n.x)
+                .collect();
+            if !sources.is_empty() {
+                let first = sources.iter().cloned().fold(f64::INFINITY, f64::min);
+                assert!(first <= mid, "{name}: the first source at x = {first}, the middle {mid}");
+            }
+            for n in &d.nodes {
+                if matches!(g.nodes[n.node].kind, NodeKind::Tf(_) | NodeKind::Gy(_)) {
+                    assert!(
+                        n.note.as_deref().is_some_and(|s| s.starts_with("m = ")),
+                        "{name}: {n:?} shows no modulus"
+                    );
+                }
+            }
+            if svg.contains("state p_") || svg.contains("state q_") {
+                panic!("{name}: a state variable without its subscript");
+            }
+            let kinds: std::collections::BTreeSet<&String> = domains.values().collect();
+            if kinds.len() > 1 {
+                assert!(d.title.contains("parts"), "{name}: {}", d.title);
+                assert!(!d.title.contains("domain)"), "{name}: {}", d.title);
+            }
+            drawn += 1;
+        }
+    }
+    assert!(drawn >= 7, "{drawn} bond graphs");
 }

@@ -79,12 +79,20 @@ pub fn run(args: &DrawArgs) -> anyhow::Result<()> {
             .ok_or_else(|| anyhow!("{file} has no bond graph"))?,
     };
     let causality = assign_causality(graph);
+    let domains = loaded
+        .model
+        .bond_graphs
+        .iter()
+        .find(|g| g.name.name == graph.name)
+        .map(bond_graph::node_domains)
+        .unwrap_or_default();
+    let layout = || bond_graph::layout_in_domains(graph, &causality, &domains);
     let text = if args.json {
         serde_json::to_string_pretty(&bond_graph::causal_assignment(graph, &causality))? + "\n"
     } else {
         match args.format {
-            DrawFormat::Svg => bond_graph::svg(&bond_graph::layout(graph, &causality)),
-            DrawFormat::Tikz => bond_graph::tikz(&bond_graph::layout(graph, &causality)),
+            DrawFormat::Svg => bond_graph::svg(&layout()),
+            DrawFormat::Tikz => bond_graph::tikz(&layout()),
             DrawFormat::Text => {
                 bond_graph::causality_text(&bond_graph::causal_assignment(graph, &causality))
             }

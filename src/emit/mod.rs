@@ -3,9 +3,13 @@
 //!
 //! Every emitter takes a [`Document`]: the realized function, the [`Realization`] (method,
 //! verification, notes) and the [`Circuit`] it became in a domain. Each returns a `String`; the CLI
-//! writes it. Numbers are printed at fixed precision so that snapshots are stable: 6 significant
-//! digits in text, JSON and DOT ([`crate::number::fmt_value`]), 4 in schematic labels, 10 in SPICE
-//! netlists (so that a simulation reproduces the exact network to better than `1e-9`).
+//! writes it. Element values for people (text, DOT, SVG and TikZ schematics, bond-graph moduli)
+//! are in engineering notation with SI prefixes and unit symbols, exact where short, from one
+//! formatter ([`value`]: `20 µF`, `2.315 mΩ`, `2/3 F`, `7.015×10⁶ kg`; at most 6 significant
+//! digits in text and DOT, 4 in drawings, where a value must be rounded); JSON carries plain
+//! numbers at full precision and exact strings; SPICE netlists write 10 digits in exponent form
+//! (`1.702000000e5`, so that a simulation reproduces the exact network to better than `1e-9`,
+//! and no SPICE suffix, where `m` is milli and `meg` mega, can be misread).
 //!
 //! [`netlist`] flattens a circuit tree into two-terminal branches between numbered nodes: the
 //! port terminals are `p` (node 0) and `n` (node 1); a chain ([`Node::Series`]) creates internal

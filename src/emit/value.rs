@@ -200,6 +200,12 @@ pub fn engineering(v: &Rational, unit: &str, sig: usize) -> Engineering {
         decade.div_euclid(3).clamp(-4, 4)
     };
     let mut index = (k + 4) as usize;
+    // A short fraction one submultiple up (2/3 mF for 2/3000 F).
+    if k < 0 {
+        if let Some(f) = short_fraction(&(v / pow10(3 * (k + 1)))) {
+            return plain(f, index + 1);
+        }
+    }
     let mut number = digits(v, 3 * k, sig);
     // Rounding may carry the scaled value to 1000 (999.96 at 4 digits): the next prefix.
     if number.trim_start_matches('-').starts_with("1000") && index + 1 < PREFIXES.len() {
@@ -356,7 +362,8 @@ mod tests {
         assert_eq!(f64_text(0.1, "H", 4), "0.1 H");
         assert_eq!(f64_text(0.01, "H", 4), "10 mH");
         assert_eq!(f64_text(std::f64::consts::PI, "H", 4), "3.142 H");
-        assert_eq!(f64_text(999.96, "F", 4), "999.96 F");
+        assert_eq!(f64_text(999.96, "F", 6), "999.96 F");
+        assert_eq!(f64_text(999.96, "F", 4), "1 kF");
         assert_eq!(f64_text(999.9649, "F", 4), "1 kF");
     }
 

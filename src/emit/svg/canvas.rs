@@ -241,19 +241,13 @@ impl Canvas {
         });
     }
 
-    /// A rectangle outline, recorded as a symbol.
+    /// A rectangle outline (a two-port's box: its text is inside it, its edges are lines that
+    /// no other text may cross).
     pub fn rect(&mut self, x: f64, y: f64, w: f64, h: f64) {
         self.stroke(
             &[(x, y), (x + w, y), (x + w, y + h), (x, y + h), (x, y)],
             "open",
         );
-        self.symbols.push(Area {
-            x0: x,
-            y0: y,
-            x1: x + w,
-            y1: y + h,
-            text: "box".into(),
-        });
     }
 
     /// Draws the symbol of `p` with its first terminal at `(x, y)` along `axis`, and records its

@@ -84,7 +84,15 @@ pub(super) fn causality_step(
     let assignment = bond_graph::causal_assignment(graph, &causality);
     let text = bond_graph::causality_text(&assignment);
     if run.options.figures {
-        let drawing = bond_graph::layout(graph, &causality);
+        let domains = run
+            .loaded
+            .model
+            .bond_graphs
+            .iter()
+            .find(|g| g.name.name == target.name)
+            .map(bond_graph::node_domains)
+            .unwrap_or_default();
+        let drawing = bond_graph::layout_in_domains(graph, &causality, &domains);
         let stem = format!("{prefix}_{}", target.name);
         run.file(format!("{stem}.svg"), || bond_graph::svg(&drawing));
         run.file(format!("{stem}.tex"), || bond_graph::tikz(&drawing));

@@ -24,21 +24,20 @@
 //!   Control of Mechatronic Systems*, 5th ed., Wiley 2012, ch. 3-5 (notation, causal strokes).
 //! - P. J. Gawthrop, L. P. S. Smith, *Metamodelling: Bond Graphs and Dynamic Systems*, 1996.
 
-use crate::bondgraph::causality::{Causality, CausalityWarning, End};
+use crate::bondgraph::causality::{Causality, End};
 use crate::bondgraph::model::{BondGraph, NodeKind};
-use crate::plot::{text_width, TextBox, TextRole};
+use crate::plot::text_width;
 use serde::Serialize;
-use std::collections::{BTreeSet, VecDeque};
-use std::fmt::Write as _;
+use std::collections::{BTreeMap, VecDeque};
 
 /// Horizontal distance between a junction and its leaves' row, and between rows.
 const LEAF_DY: f64 = 78.0;
 /// Gap between neighbouring labels.
 const LABEL_GAP: f64 = 34.0;
 /// The label font size in pixels.
-const LABEL_SIZE: f64 = 14.0;
+pub(super) const LABEL_SIZE: f64 = 14.0;
 /// The annotation font size (bond numbers, state variables).
-const NOTE_SIZE: f64 = 11.0;
+pub(super) const NOTE_SIZE: f64 = 11.0;
 /// Canvas margin.
 const MARGIN: f64 = 30.0;
 
@@ -127,8 +126,20 @@ fn node_note(graph: &BondGraph, c: &Causality, n: usize) -> Option<String> {
                 "derivative".into()
             })
         }
+        NodeKind::Tf(m) | NodeKind::Gy(m) => Some(modulus_text(m)),
         _ => None,
     }
+}
+
+/// The modulus of a transformer or gyrator as drawn beside it: `r = 0.05` (exact, in
+/// engineering notation without unit: the graph does not carry the transducer's units), or the
+/// symbolic expression.
+fn modulus_text(m: &crate::symbolic::SymRational) -> String {
+    let v = match m.as_constant() {
+        Some(c) => crate::emit::value::value_text(&c, "", 4),
+        None => m.to_string(),
+    };
+    format!("m = {}", v.trim_end())
 }
 
 fn is_backbone(kind: &NodeKind) -> bool {
@@ -233,6 +244,14 @@ impl Placer<'_> {
         let mut x = x0;
         for (i, &n) in path.iter().enumerate() {
             let mut leaves = self.leaves(n);
+            // Sources first, so that the first leaf of the spine's start (drawn on its left) is
+            // a source when there is one, and the last one's (on the right) is not.
+            leaves.sort_by_key(|&v| {
+                !matches!(self.graph.nodes[v].kind, NodeKind::Se | NodeKind::Sf)
+            });
+            if i + 1 == path.len() && i > 0 {
+                leaves.reverse();
+            }
             // Backbone branches that leave the spine here.
             let branches: Vec<usize> = self.adj[n]
                 .iter()
@@ -308,6 +327,26 @@ impl Placer<'_> {
     }
 }
 
+/// The number of bonds from node `n` to the nearest source (`Se`, `Sf`), `usize::MAX` when no
+/// source is connected to it.
+fn source_distance(graph: &BondGraph, adj: &[Vec<usize>], n: usize) -> usize {
+    let mut dist = vec![usize::MAX; adj.len()];
+    let mut q = VecDeque::from([n]);
+    dist[n] = 0;
+    while let Some(u) = q.pop_front() {
+        if matches!(graph.nodes[u].kind, NodeKind::Se | NodeKind::Sf) {
+            return dist[u];
+        }
+        for &v in &adj[u] {
+            if dist[v] == usize::MAX {
+                dist[v] = dist[u] + 1;
+                q.push_back(v);
+            }
+        }
+    }
+    usize::MAX
+}
+
 /// Clips the segment from the centre of box `a` towards `b` to the edge of box `a` (with a gap).
 fn edge_point(a: &PlacedNode, toward: (f64, f64)) -> (f64, f64) {
     let (dx, dy) = (toward.0 - a.x, toward.1 - a.y);
@@ -319,8 +358,41 @@ fn edge_point(a: &PlacedNode, toward: (f64, f64)) -> (f64, f64) {
     (a.x + t * dx, a.y + t * dy)
 }
 
-/// Lays the graph out (see the module docs).
+/// The energy domain of every element and junction of a graph as its source declares it (its
+/// own `domain` clause, else the graph's), by node name; transducers (`TF`, `GY`) have none.
+pub fn node_domains(g: &crate::lang::ast::BondGraph) -> BTreeMap<String, String> {
+    use crate::lang::ast::ElementKind as K;
+    let mut out = BTreeMap::new();
+    for e in &g.elements {
+        let transducer = matches!(
+            e.kind,
+            K::Transformer | K::Gyrator | K::ModulatedTransformer | K::ModulatedGyrator
+        );
+        if let (false, Some(d)) = (transducer, g.domain_of(e)) {
+            out.insert(e.name.name.clone(), d.keyword().to_string());
+        }
+    }
+    for j in &g.junctions {
+        if let Some(d) = j.domain.or(g.domain) {
+            out.insert(j.name.name.clone(), d.domain.keyword().to_string());
+        }
+    }
+    out
+}
+
+/// Lays the graph out (see the module docs); the title names the graph's domain.
 pub fn layout(graph: &BondGraph, causality: &Causality) -> Drawing {
+    layout_in_domains(graph, causality, &BTreeMap::new())
+}
+
+/// Lays the graph out with the domain of each node (from [`node_domains`]): a graph whose nodes
+/// lie in more than one domain is titled with all of them, and the footer names the nodes of
+/// each.
+pub fn layout_in_domains(
+    graph: &BondGraph,
+    causality: &Causality,
+    domains: &BTreeMap<String, String>,
+) -> Drawing {
     let n = graph.nodes.len();
     let mut p = Placer {
         graph,
@@ -338,7 +410,12 @@ pub fn layout(graph: &BondGraph, causality: &Causality) -> Drawing {
         (0..n).find(|&k| is_backbone(&graph.nodes[k].kind) && p.placed[k].is_none())
     {
         let allowed = |u: usize| is_backbone(&graph.nodes[u].kind) && p.placed[u].is_none();
-        let path = spine(&p.adj, start, false, &allowed);
+        let mut path = spine(&p.adj, start, false, &allowed);
+        // Left to right from the sources: the spine starts at its end nearer a source.
+        let near = |k: usize| source_distance(graph, &p.adj, path[k]);
+        if path.len() > 1 && near(path.len() - 1) < near(0) {
+            path.reverse();
+        }
         let before: Vec<bool> = p.placed.iter().map(|q| q.is_some()).collect();
         let end = p.spine_at(&path, 0.0, y, true);
         x_end = x_end.max(end);
@@ -380,7 +457,23 @@ pub fn layout(graph: &BondGraph, causality: &Causality) -> Drawing {
         })
         .collect();
     // Shift onto the canvas.
-    let title = format!("bond graph `{}` ({} domain)", graph.name, graph.domain);
+    let mut parts: BTreeMap<&str, Vec<&str>> = BTreeMap::new();
+    for node in &graph.nodes {
+        if let Some(d) = domains.get(&node.name) {
+            parts.entry(d.as_str()).or_default().push(node.name.as_str());
+        }
+    }
+    let title = if parts.len() > 1 {
+        let names: Vec<&str> = parts.keys().copied().collect();
+        format!(
+            "bond graph `{}` ({} and {} parts)",
+            graph.name,
+            names[..names.len() - 1].join(", "),
+            names[names.len() - 1]
+        )
+    } else {
+        format!("bond graph `{}` ({} domain)", graph.name, graph.domain)
+    };
     let min_x = nodes
         .iter()
         .map(|q| q.x - p.label_w(q.node) / 2.0)
@@ -486,6 +579,11 @@ pub fn layout(graph: &BondGraph, causality: &Causality) -> Drawing {
     }
     let mut bonds = Vec::new();
     let mut footer = Vec::new();
+    if parts.len() > 1 {
+        for (d, names) in &parts {
+            footer.push(format!("{d}: {}", names.join(", ")));
+        }
+    }
     for (b, bond) in graph.bonds.iter().enumerate() {
         if bond.from >= n || bond.to >= n {
             continue;
@@ -653,7 +751,7 @@ fn segment_distance(a: Segment, b: Segment) -> f64 {
 /// The half-length of every bond's causal stroke: [`STROKE_HALF`], except where two strokes at
 /// one node would meet (two bonds leaving a junction at a small angle, whose strokes crossed in a
 /// caret): both are shortened together, down to [`STROKE_HALF_MIN`], until they are 2 px apart.
-fn stroke_half_lengths(d: &Drawing) -> Vec<f64> {
+pub(super) fn stroke_half_lengths(d: &Drawing) -> Vec<f64> {
     let mut half = vec![STROKE_HALF; d.bonds.len()];
     for i in 0..d.bonds.len() {
         for j in i + 1..d.bonds.len() {
@@ -671,7 +769,7 @@ fn stroke_half_lengths(d: &Drawing) -> Vec<f64> {
 
 /// The half-arrow barb at the head of a bond and the causal stroke (of half-length `half`), as
 /// line segments.
-fn marks(b: &PlacedBond, half: f64) -> (Segment, Segment) {
+pub(super) fn marks(b: &PlacedBond, half: f64) -> (Segment, Segment) {
     let (x0, y0) = b.from;
     let (x1, y1) = b.to;
     let len = ((x1 - x0).powi(2) + (y1 - y0).powi(2)).sqrt().max(1e-9);
@@ -692,539 +790,10 @@ fn marks(b: &PlacedBond, half: f64) -> (Segment, Segment) {
     (barb, stroke)
 }
 
-/// The boxes of every text of the drawing (node labels, notes, bond labels, the title).
-pub fn text_boxes(d: &Drawing) -> Vec<TextBox> {
-    let mut out = Vec::new();
-    let tb = |text: &str, cx: f64, baseline: f64, size: f64, role: TextRole| {
-        let w = text_width(text, size, false);
-        TextBox {
-            text: text.into(),
-            role,
-            x0: cx - w / 2.0,
-            y0: baseline - 0.8 * size,
-            x1: cx + w / 2.0,
-            y1: baseline + 0.25 * size,
-        }
-    };
-    out.push(tb(&d.title, d.width / 2.0, 24.0, 15.0, TextRole::Title));
-    for n in &d.nodes {
-        out.push(tb(
-            &n.label,
-            n.x,
-            n.y + 0.36 * LABEL_SIZE,
-            LABEL_SIZE,
-            TextRole::PointLabel,
-        ));
-        if let Some(note) = &n.note {
-            out.push(tb(
-                note,
-                n.note_at.0,
-                n.note_at.1,
-                NOTE_SIZE,
-                TextRole::PointLabel,
-            ));
-        }
-    }
-    for (line, (x, y)) in &d.footer {
-        let w = text_width(line, NOTE_SIZE, false);
-        out.push(tb(line, x + w / 2.0, *y, NOTE_SIZE, TextRole::LineLabel));
-    }
-    for b in &d.bonds {
-        out.push(tb(
-            &b.label,
-            b.label_at.0,
-            b.label_at.1 + 0.36 * NOTE_SIZE,
-            NOTE_SIZE,
-            TextRole::LineLabel,
-        ));
-    }
-    out
-}
-
-fn escape(s: &str) -> String {
-    s.replace('&', "&amp;")
-        .replace('<', "&lt;")
-        .replace('>', "&gt;")
-}
-
-/// The drawing as an SVG document.
-pub fn svg(d: &Drawing) -> String {
-    let mut out = String::new();
-    let _ = writeln!(
-        out,
-        r#"<svg xmlns="http://www.w3.org/2000/svg" width="{w:.0}" height="{h:.0}" viewBox="0 0 {w:.0} {h:.0}" font-family="DejaVu Sans, Helvetica, Arial, sans-serif">"#,
-        w = d.width,
-        h = d.height
-    );
-    out.push_str("<style>line{stroke:#000;stroke-width:1.4} .stroke{stroke:#c00;stroke-width:2.4} .label{font-size:14px} .junction{font-size:14px;font-weight:bold} .note{font-size:11px;fill:#1f5fa8;font-style:italic} .bond{font-size:11px;fill:#555} .warn{fill:#c00} .title{font-size:15px;font-weight:bold}</style>\n");
-    let _ = writeln!(
-        out,
-        r##"<rect x="0" y="0" width="{:.0}" height="{:.0}" fill="#fff"/>"##,
-        d.width, d.height
-    );
-    let _ = writeln!(
-        out,
-        r#"<text x="{:.1}" y="24" class="title" text-anchor="middle">{}</text>"#,
-        d.width / 2.0,
-        escape(&d.title)
-    );
-    let halves = stroke_half_lengths(d);
-    for (b, &half) in d.bonds.iter().zip(&halves) {
-        let (barb, stroke) = marks(b, half);
-        let _ = writeln!(
-            out,
-            r#"<line x1="{:.1}" y1="{:.1}" x2="{:.1}" y2="{:.1}"/><line x1="{:.1}" y1="{:.1}" x2="{:.1}" y2="{:.1}"/><line class="stroke" x1="{:.1}" y1="{:.1}" x2="{:.1}" y2="{:.1}"/>"#,
-            b.from.0,
-            b.from.1,
-            b.to.0,
-            b.to.1,
-            barb.0,
-            barb.1,
-            barb.2,
-            barb.3,
-            stroke.0,
-            stroke.1,
-            stroke.2,
-            stroke.3
-        );
-        let _ = writeln!(
-            out,
-            r#"<text x="{:.1}" y="{:.1}" class="bond" text-anchor="middle">{}</text>"#,
-            b.label_at.0,
-            b.label_at.1 + 0.36 * NOTE_SIZE,
-            escape(&b.label)
-        );
-    }
-    for (line, (x, y)) in &d.footer {
-        let _ = writeln!(
-            out,
-            r#"<text x="{x:.1}" y="{y:.1}" class="bond">{}</text>"#,
-            escape(line)
-        );
-    }
-    for n in &d.nodes {
-        let class = if n.label == "0" || n.label == "1" {
-            "junction"
-        } else {
-            "label"
-        };
-        let _ = writeln!(
-            out,
-            r#"<text x="{:.1}" y="{:.1}" class="{class}" text-anchor="middle">{}</text>"#,
-            n.x,
-            n.y + 0.36 * LABEL_SIZE,
-            escape(&n.label)
-        );
-        if let Some(note) = &n.note {
-            let warn = if note == "derivative" { " warn" } else { "" };
-            let _ = writeln!(
-                out,
-                r#"<text x="{:.1}" y="{:.1}" class="note{warn}" text-anchor="middle">{}</text>"#,
-                n.note_at.0,
-                n.note_at.1,
-                escape(note)
-            );
-        }
-    }
-    out.push_str("</svg>\n");
-    out
-}
-
-/// Escapes text for LaTeX.
-pub fn tex_escape(s: &str) -> String {
-    let mut out = String::new();
-    for c in s.chars() {
-        match c {
-            '_' | '%' | '&' | '#' | '$' | '{' | '}' => {
-                out.push('\\');
-                out.push(c);
-            }
-            '^' => out.push_str("\\^{}"),
-            '~' => out.push_str("\\~{}"),
-            '\\' => out.push_str("\\textbackslash{}"),
-            c => out.push(c),
-        }
-    }
-    out
-}
-
-/// The drawing as a standalone LaTeX document with one TikZ picture (the SVG's geometry, 1 px =
-/// 0.35 mm, `y` upwards).
-pub fn tikz(d: &Drawing) -> String {
-    let mut out = String::new();
-    out.push_str("% bond graph drawn by cauer; compile with pdflatex\n");
-    out.push_str("\\documentclass[tikz,border=4pt]{standalone}\n\\usetikzlibrary{arrows.meta}\n\\begin{document}\n");
-    out.push_str("\\begin{tikzpicture}[x=0.35mm,y=-0.35mm,font=\\sffamily]\n");
-    out.push_str("\\tikzset{bond/.style={line width=0.5pt},causal/.style={red!75!black,line width=0.9pt},note/.style={font=\\sffamily\\scriptsize\\itshape,blue!60!black},bondlabel/.style={font=\\sffamily\\scriptsize,gray}}\n");
-    let _ = writeln!(
-        out,
-        "\\node[font=\\sffamily\\bfseries] at ({:.1},{:.1}) {{{}}};",
-        d.width / 2.0,
-        20.0,
-        tex_escape(&d.title)
-    );
-    let halves = stroke_half_lengths(d);
-    for (b, &half) in d.bonds.iter().zip(&halves) {
-        let (barb, stroke) = marks(b, half);
-        let _ = writeln!(
-            out,
-            "\\draw[bond] ({:.1},{:.1}) -- ({:.1},{:.1}) -- ({:.1},{:.1});",
-            b.from.0, b.from.1, b.to.0, b.to.1, barb.2, barb.3
-        );
-        let _ = writeln!(
-            out,
-            "\\draw[causal] ({:.1},{:.1}) -- ({:.1},{:.1});",
-            stroke.0, stroke.1, stroke.2, stroke.3
-        );
-        let _ = writeln!(
-            out,
-            "\\node[bondlabel] at ({:.1},{:.1}) {{{}}};",
-            b.label_at.0,
-            b.label_at.1,
-            tex_escape(&b.label)
-        );
-    }
-    for n in &d.nodes {
-        let bold = if n.label == "0" || n.label == "1" {
-            "\\bfseries "
-        } else {
-            ""
-        };
-        let _ = writeln!(
-            out,
-            "\\node at ({:.1},{:.1}) {{{bold}{}}};",
-            n.x,
-            n.y,
-            tex_escape(&n.label)
-        );
-        if let Some(note) = &n.note {
-            let _ = writeln!(
-                out,
-                "\\node[note] at ({:.1},{:.1}) {{{}}};",
-                n.note_at.0,
-                n.note_at.1 - 0.36 * NOTE_SIZE,
-                tex_escape(note)
-            );
-        }
-    }
-    for (line, (x, y)) in &d.footer {
-        let _ = writeln!(
-            out,
-            "\\node[bondlabel,anchor=base west] at ({x:.1},{y:.1}) {{{}}};",
-            tex_escape(line)
-        );
-    }
-    out.push_str("\\end{tikzpicture}\n\\end{document}\n");
-    out
-}
-
-/// One bond of a causal assignment.
-#[derive(Debug, Clone, PartialEq, Serialize)]
-pub struct CausalBond {
-    /// The bond number (1-based, as drawn).
-    pub number: usize,
-    /// The bond's name, if any.
-    pub name: Option<String>,
-    /// The tail node.
-    pub from: String,
-    /// The head node.
-    pub to: String,
-    /// The node that receives the effort (where the causal stroke is).
-    pub effort_to: String,
-    /// The node that receives the flow.
-    pub flow_to: String,
-}
-
-/// The causality of one storage element.
-#[derive(Debug, Clone, PartialEq, Serialize)]
-pub struct StorageCausality {
-    /// The element.
-    pub element: String,
-    /// `I` or `C`.
-    pub kind: &'static str,
-    /// Whether it is in integral causality.
-    pub integral: bool,
-    /// Its state variable when integral (`p_Im`, `q_Ck`).
-    pub state: Option<String>,
-}
-
-/// The causal assignment of a graph, as `derive causality` reports it.
-#[derive(Debug, Clone, PartialEq, Serialize)]
-pub struct CausalAssignment {
-    /// The graph.
-    pub graph: String,
-    /// Every bond.
-    pub bonds: Vec<CausalBond>,
-    /// Every storage element.
-    pub storage: Vec<StorageCausality>,
-    /// The warnings of the assignment (derivative causality, algebraic loops, conflicts).
-    pub warnings: Vec<CausalityWarning>,
-}
-
-/// The causal assignment as data.
-pub fn causal_assignment(graph: &BondGraph, c: &Causality) -> CausalAssignment {
-    let name = |k: usize| {
-        graph
-            .nodes
-            .get(k)
-            .map(|n| n.name.clone())
-            .unwrap_or_default()
-    };
-    let bonds = graph
-        .bonds
-        .iter()
-        .enumerate()
-        .map(|(b, bond)| {
-            let (e, f) = match c.effort_to.get(b).copied().unwrap_or(End::To) {
-                End::To => (bond.to, bond.from),
-                End::From => (bond.from, bond.to),
-            };
-            CausalBond {
-                number: b + 1,
-                name: bond.name.clone(),
-                from: name(bond.from),
-                to: name(bond.to),
-                effort_to: name(e),
-                flow_to: name(f),
-            }
-        })
-        .collect();
-    let storage = graph
-        .nodes
-        .iter()
-        .enumerate()
-        .filter(|(_, n)| n.kind.is_storage())
-        .map(|(k, n)| {
-            let integral = c.is_integral(graph, k);
-            let (kind, var) = if matches!(n.kind, NodeKind::I(_)) {
-                ("I", "p")
-            } else {
-                ("C", "q")
-            };
-            StorageCausality {
-                element: n.name.clone(),
-                kind,
-                integral,
-                state: integral.then(|| format!("{var}_{}", n.name)),
-            }
-        })
-        .collect();
-    CausalAssignment {
-        graph: graph.name.clone(),
-        bonds,
-        storage,
-        warnings: c.warnings.clone(),
-    }
-}
-
-/// The causal assignment as text: a table of bonds (which end receives the effort: the causal
-/// stroke), the storage elements with their causality and state variables, and the warnings.
-pub fn causality_text(a: &CausalAssignment) -> String {
-    let mut out = format!(
-        "causal assignment of bond graph `{}` (SCAP; the stroke is at the end that receives the effort)\n",
-        a.graph
-    );
-    let rows: Vec<[String; 4]> = a
-        .bonds
-        .iter()
-        .map(|b| {
-            let bond = match &b.name {
-                Some(n) => format!("{} ({n})", b.number),
-                None => b.number.to_string(),
-            };
-            [
-                bond,
-                format!("{} -> {}", b.from, b.to),
-                b.effort_to.clone(),
-                b.flow_to.clone(),
-            ]
-        })
-        .collect();
-    let head = ["bond", "power", "effort into", "flow into"];
-    let mut widths = head.map(|h| h.len());
-    for r in &rows {
-        for (w, c) in widths.iter_mut().zip(r) {
-            *w = (*w).max(c.chars().count());
-        }
-    }
-    let line = |cells: [&str; 4]| -> String {
-        let mut s = String::from(" ");
-        for (c, w) in cells.iter().zip(widths) {
-            let _ = write!(s, " {c:<w$}");
-        }
-        s.trim_end().to_string() + "\n"
-    };
-    out.push_str(&line(head));
-    for r in &rows {
-        out.push_str(&line([&r[0], &r[1], &r[2], &r[3]]));
-    }
-    if !a.storage.is_empty() {
-        out.push_str("storage elements:\n");
-        for s in &a.storage {
-            match &s.state {
-                Some(v) => {
-                    let _ = writeln!(
-                        out,
-                        "  {} ({}): integral causality, state {v}",
-                        s.element, s.kind
-                    );
-                }
-                None => {
-                    let _ = writeln!(
-                        out,
-                        "  {} ({}): derivative causality, not a state",
-                        s.element, s.kind
-                    );
-                }
-            }
-        }
-    }
-    let states: BTreeSet<&str> = a
-        .storage
-        .iter()
-        .filter_map(|s| s.state.as_deref())
-        .collect();
-    let _ = writeln!(out, "{} state variable(s)", states.len());
-    for w in &a.warnings {
-        let _ = writeln!(out, "warning: {w}");
-    }
-    out
-}
-
+mod causal;
+mod draw;
 #[cfg(test)]
-mod tests {
-    use super::*;
-    use crate::bondgraph::causality::assign_causality;
-    use crate::bondgraph::model::{BondGraph, Domain, NodeKind};
-    use crate::symbolic::SymRational;
+mod tests;
 
-    fn one() -> SymRational {
-        SymRational::constant(crate::number::rat(1))
-    }
-
-    /// A ladder of `n` cells: Se -> 1 (R, I) -> 0 (C) -> 1 (R, I) -> ...
-    pub(crate) fn ladder(n: usize) -> BondGraph {
-        let mut g = BondGraph::new("ladder", Domain::Translational);
-        g.add("u", NodeKind::Se).unwrap();
-        let mut prev = "u".to_string();
-        for k in 0..n {
-            let (j, kind) = if k % 2 == 0 {
-                (format!("j{k}"), NodeKind::One)
-            } else {
-                (format!("j{k}"), NodeKind::Zero)
-            };
-            g.add(&j, kind.clone()).unwrap();
-            g.bond(&prev, &j).unwrap();
-            if kind == NodeKind::One {
-                g.add(&format!("R{k}"), NodeKind::R(one())).unwrap();
-                g.add(&format!("I{k}"), NodeKind::I(one())).unwrap();
-                g.bond(&j, &format!("R{k}")).unwrap();
-                g.bond(&j, &format!("I{k}")).unwrap();
-            } else {
-                g.add(&format!("C{k}"), NodeKind::C(one())).unwrap();
-                g.bond(&j, &format!("C{k}")).unwrap();
-            }
-            prev = j;
-        }
-        g
-    }
-
-    fn assert_clean(d: &Drawing) {
-        let boxes = text_boxes(d);
-        for (i, a) in boxes.iter().enumerate() {
-            assert!(
-                a.x0 >= 0.0 && a.y0 >= 0.0 && a.x1 <= d.width && a.y1 <= d.height,
-                "{a:?} leaves the {}x{} canvas",
-                d.width,
-                d.height
-            );
-            for b in &boxes[i + 1..] {
-                assert!(!a.overlaps(b), "{a:?} overlaps {b:?}");
-            }
-        }
-    }
-
-    #[test]
-    fn a_thirty_element_graph_is_drawn_without_collisions() {
-        let g = ladder(12);
-        assert!(g.nodes.len() >= 30, "{}", g.nodes.len());
-        let c = assign_causality(&g);
-        let d = layout(&g, &c);
-        assert_clean(&d);
-        let svg = svg(&d);
-        assert_eq!(svg.matches("class=\"stroke\"").count(), g.bonds.len());
-        assert!(svg.contains("state p_I0") && svg.contains("state q_C1"));
-        let tikz = tikz(&d);
-        assert!(tikz.contains("\\documentclass[tikz") && tikz.contains("state p\\_I0"));
-    }
-
-    /// Two bonds that leave a junction at a small angle: their causal strokes are shortened so
-    /// that they do not meet (on the flagship they crossed in a caret at the top of the
-    /// 1-junction).
-    #[test]
-    fn causal_strokes_at_one_junction_do_not_meet() {
-        let mut g = BondGraph::new("star", Domain::Rotational);
-        g.add("u", NodeKind::Se).unwrap();
-        g.add("j", NodeKind::One).unwrap();
-        g.bond("u", "j").unwrap();
-        for k in 0..5 {
-            g.add(&format!("R{k}"), NodeKind::R(one())).unwrap();
-            g.bond("j", &format!("R{k}")).unwrap();
-        }
-        g.add("I", NodeKind::I(one())).unwrap();
-        g.bond("j", "I").unwrap();
-        let d = layout(&g, &assign_causality(&g));
-        let halves = stroke_half_lengths(&d);
-        let full = vec![STROKE_HALF; d.bonds.len()];
-        let mut met_before = 0;
-        for i in 0..d.bonds.len() {
-            for j in i + 1..d.bonds.len() {
-                let (a, b) = (
-                    marks(&d.bonds[i], halves[i]).1,
-                    marks(&d.bonds[j], halves[j]).1,
-                );
-                assert!(
-                    segment_distance(a, b) >= 2.0 || halves[i].min(halves[j]) <= STROKE_HALF_MIN,
-                    "strokes of bonds {i} and {j} meet"
-                );
-                let (a, b) = (marks(&d.bonds[i], full[i]).1, marks(&d.bonds[j], full[j]).1);
-                if segment_distance(a, b) < 2.0 {
-                    met_before += 1;
-                }
-            }
-        }
-        assert!(
-            met_before > 0,
-            "no two full-length strokes met: the test means nothing"
-        );
-        assert!(halves.iter().all(|&h| h >= STROKE_HALF_MIN));
-    }
-
-    #[test]
-    fn segment_distance_is_zero_for_crossing_segments() {
-        assert_eq!(
-            segment_distance((0.0, 0.0, 2.0, 2.0), (0.0, 2.0, 2.0, 0.0)),
-            0.0
-        );
-        assert!((segment_distance((0.0, 0.0, 1.0, 0.0), (0.0, 3.0, 1.0, 3.0)) - 3.0).abs() < 1e-12);
-        assert!((segment_distance((0.0, 0.0, 1.0, 0.0), (2.0, 0.0, 3.0, 0.0)) - 1.0).abs() < 1e-12);
-    }
-
-    #[test]
-    fn causality_text_lists_strokes_and_states() {
-        let g = ladder(2);
-        let c = assign_causality(&g);
-        let a = causal_assignment(&g, &c);
-        let text = causality_text(&a);
-        // The source imposes the effort on the first junction.
-        assert_eq!(a.bonds[0].effort_to, "j0");
-        assert!(
-            text.contains("I0 (I): integral causality, state p_I0"),
-            "{text}"
-        );
-        assert!(
-            text.contains("C1 (C): integral causality, state q_C1"),
-            "{text}"
-        );
-    }
-}
+pub use causal::{causal_assignment, causality_text, CausalAssignment, CausalBond, StorageCausality};
+pub use draw::{svg, tex_escape, text_boxes, tikz};
