@@ -213,7 +213,9 @@ fn the_bond_graphs_of_the_flagship_are_drawn_without_collisions() {
             for state in ["p_Im", "p_Is", "q_Ck", "q_Ch"] {
                 let note = format!("state {state}");
                 assert!(
-                    d.nodes.iter().any(|n| n.note.as_deref() == Some(note.as_str())),
+                    d.nodes
+                        .iter()
+                        .any(|n| n.note.as_deref() == Some(note.as_str())),
                     "{state}"
                 );
                 // Drawn with the element's name as a subscript.
@@ -282,9 +284,8 @@ fn the_flagship_bode_plot_renders_to_a_png() {
 /// text crossed by a wire or a symbol's line, no text on a symbol. Saves it with `CAUER_GALLERY`.
 fn schematic_check(name: &str, s: &cauer::emit::svg::Schematic) {
     use cauer::emit::svg::Area;
-    let inside = |a: &Area| {
-        a.x0 >= -0.5 && a.y0 >= -0.5 && a.x1 <= s.width + 0.5 && a.y1 <= s.height + 0.5
-    };
+    let inside =
+        |a: &Area| a.x0 >= -0.5 && a.y0 >= -0.5 && a.x1 <= s.width + 0.5 && a.y1 <= s.height + 0.5;
     let shrink = |a: &Area| Area {
         x0: a.x0 + 1.0,
         y0: a.y0 + 1.0,
@@ -293,7 +294,12 @@ fn schematic_check(name: &str, s: &cauer::emit::svg::Schematic) {
         text: a.text.clone(),
     };
     for (i, a) in s.labels.iter().enumerate() {
-        assert!(inside(a), "{name}: {a:?} leaves the {}x{} canvas", s.width, s.height);
+        assert!(
+            inside(a),
+            "{name}: {a:?} leaves the {}x{} canvas",
+            s.width,
+            s.height
+        );
         for b in &s.labels[i + 1..] {
             assert!(!a.overlaps(b), "{name}: the text {a:?} overlaps {b:?}");
         }
@@ -305,7 +311,10 @@ fn schematic_check(name: &str, s: &cauer::emit::svg::Schematic) {
             );
         }
         for b in &s.symbols {
-            assert!(!inner.overlaps(b), "{name}: the text {a:?} lies on the symbol {b:?}");
+            assert!(
+                !inner.overlaps(b),
+                "{name}: the text {a:?} lies on the symbol {b:?}"
+            );
         }
     }
     for b in &s.symbols {
@@ -404,7 +413,10 @@ fn schematic_forms_and_domains_are_free_of_collisions() {
         }
         let scale = parse_decimal(["1", "2315e-6", "1.7e5", "3e-5"][n as usize - 1]).unwrap();
         let num = Poly::from_descending(num.descending().iter().map(|c| c * &scale).collect());
-        functions.push((format!("reactance{n}"), RationalFunction::new(num, den).unwrap()));
+        functions.push((
+            format!("reactance{n}"),
+            RationalFunction::new(num, den).unwrap(),
+        ));
     }
     functions.push(("brune".into(), rf(&["1", "1", "1"], &["1", "1", "4"])));
     functions.push((
@@ -501,12 +513,17 @@ fn schematic_bond_graphs_of_every_model_are_free_of_collisions() {
                 .collect();
             if !sources.is_empty() {
                 let first = sources.iter().cloned().fold(f64::INFINITY, f64::min);
-                assert!(first <= mid, "{name}: the first source at x = {first}, the middle {mid}");
+                assert!(
+                    first <= mid,
+                    "{name}: the first source at x = {first}, the middle {mid}"
+                );
             }
             for n in &d.nodes {
                 if matches!(g.nodes[n.node].kind, NodeKind::Tf(_) | NodeKind::Gy(_)) {
                     assert!(
-                        n.note.as_deref().is_some_and(|s| s.starts_with("m = ")),
+                        n.note
+                            .as_deref()
+                            .is_some_and(|s| s.starts_with("n = ") || s.starts_with("r = ")),
                         "{name}: {n:?} shows no modulus"
                     );
                 }

@@ -2,8 +2,8 @@
 //! internal ones) and whose edges are its parts, labelled with name, value and unit (engineering notation, [`super::value`]); couplings are
 //! dashed edges between invisible midpoints.
 
-use super::{netlist, node_name, Document};
 use super::value::value_text;
+use super::{netlist, node_name, Document};
 
 /// The DOT graph.
 pub fn emit(doc: &Document<'_>) -> String {

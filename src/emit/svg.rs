@@ -77,8 +77,7 @@ pub fn title(doc: &Document<'_>) -> String {
     let method = method_title(doc.realization.method);
     let domain = doc.circuit.domain.name();
     let plain = |s: &str| s.to_lowercase().replace(['_', '-', ' '], "");
-    if plain(doc.name) == plain(method) || plain(doc.name) == plain(doc.realization.method.name())
-    {
+    if plain(doc.name) == plain(method) || plain(doc.name) == plain(doc.realization.method.name()) {
         format!("{method} realization, {domain} domain")
     } else {
         format!("{}: {method} realization, {domain} domain", doc.name)
@@ -132,12 +131,7 @@ pub fn schematic(doc: &Document<'_>) -> Schematic {
         c.domain.port_relation(),
         short_verification(doc)
     );
-    let content = cv
-        .labels
-        .iter()
-        .map(|l| l.bbox.x1)
-        .fold(right, f64::max)
-        + MARGIN;
+    let content = cv.labels.iter().map(|l| l.bbox.x1).fold(right, f64::max) + MARGIN;
     let title_w = crate::plot::text_width(&title, TITLE_SIZE, true) + 2.0 * MARGIN;
     let sub_lines: Vec<String> = if text_width(&sub, 11.0) + 2.0 * MARGIN > content.max(title_w) {
         sub.split("; ").map(str::to_string).collect()
@@ -159,15 +153,7 @@ pub fn schematic(doc: &Document<'_>) -> Schematic {
     heading.text(width / 2.0, 22.0, &title, "title", "middle");
     for (i, s) in sub_lines.iter().enumerate() {
         let yy = 40.0 + 14.0 * i as f64;
-        heading.text_sized(
-            width / 2.0,
-            yy,
-            s,
-            "port",
-            "middle",
-            11.0,
-            &canvas::escape(s),
-        );
+        heading.text_sized(width / 2.0, yy, s, "port", "middle", 11.0, &canvas::rich(s));
     }
     let mut out = String::new();
     let _ = writeln!(
@@ -327,18 +313,42 @@ fn gyrator(cv: &mut Canvas, kt: &crate::number::Rational, yt: f64, yb: f64) -> f
     cv.wire((xs + 3.5, yb), (bx, yb));
     cv.rect(bx, yt - 14.0, bw, yb - yt + 28.0);
     cv.text(bx + bw / 2.0, (yt + yb) / 2.0 - 2.0, "GY", "sym", "middle");
-    cv.text(bx + bw / 2.0, (yt + yb) / 2.0 + 14.0, "K_T", "value", "middle");
+    let (my, kt_markup) = ((yt + yb) / 2.0 + 14.0, canvas::rich("K_T"));
+    cv.text_sized(
+        bx + bw / 2.0,
+        my,
+        "K_T",
+        "value",
+        "middle",
+        12.0,
+        &kt_markup,
+    );
     cv.text(xs + 26.0, yt - 12.0, "shaft", "value", "middle");
     cv.text(xs + 26.0, (yt + yb) / 2.0 + 4.0, "T, ω", "value", "middle");
     let xp = bx + bw + 40.0;
     cv.wire((bx + bw, yt), (xp - 3.5, yt));
     cv.wire((bx + bw, yb), (xp - 3.5, yb));
-    cv.text((bx + bw + xp) / 2.0, (yt + yb) / 2.0 + 4.0, "e, i", "value", "middle");
+    cv.text(
+        (bx + bw + xp) / 2.0,
+        (yt + yb) / 2.0 + 4.0,
+        "e, i",
+        "value",
+        "middle",
+    );
     let modulus = format!(
         "motor: K_T = {}; T = K_T i, e = K_T ω",
         value_text(kt, "N m/A", layout::SIG)
     );
-    cv.text(xs - 4.0, yb + 40.0, &modulus, "value", "start");
+    let markup = canvas::rich(&modulus);
+    cv.text_sized(
+        xs - 4.0,
+        yb + 40.0,
+        &modulus,
+        "value",
+        "start",
+        12.0,
+        &markup,
+    );
     xp
 }
 

@@ -2,9 +2,9 @@
 //! as an indented tree with each part's name, value and unit (in engineering notation,
 //! [`super::value`]), then couplings and notes.
 
+use super::value::value_text;
 use super::{function_text, verification_text, Document};
 use crate::domain::Node;
-use super::value::value_text;
 use crate::number::fmt_value;
 
 /// The text report of a realized circuit.

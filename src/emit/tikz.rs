@@ -78,6 +78,9 @@ struct Tex {
 
 impl Tex {
     fn line(&mut self, a: (f64, f64), b: (f64, f64)) {
+        if (a.0 - b.0).abs() + (a.1 - b.1).abs() < 1e-9 {
+            return;
+        }
         let _ = writeln!(
             self.out,
             "\\draw ({:.2},{:.2}) -- ({:.2},{:.2});",

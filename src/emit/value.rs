@@ -151,7 +151,8 @@ pub fn superscript(e: i32) -> String {
         .collect()
 }
 
-/// Whether a unit takes no SI prefix (its base already carries one: the kilogram).
+/// Whether a unit takes no SI prefix (its base already carries one: the kilogram). A number
+/// without unit takes none either (`0.05`, `2×10⁶`).
 fn is_mass(symbol: &str) -> bool {
     symbol.starts_with("kg")
 }
@@ -179,7 +180,7 @@ pub fn engineering(v: &Rational, unit: &str, sig: usize) -> Engineering {
         return plain(format!("{x:e}"), NONE);
     }
     let decade = x.abs().log10().floor() as i32;
-    if is_mass(&unit) {
+    if is_mass(&unit) || unit.is_empty() {
         if (-3..4).contains(&decade) {
             return plain(digits(v, 0, sig), NONE);
         }
@@ -384,6 +385,8 @@ mod tests {
         assert_eq!(t("250", "kg"), "250 kg");
         assert_eq!(t("3200", "kg m^2"), "3200 kg m²");
         assert_eq!(t("0.0001", "kg"), "1×10⁻⁴ kg");
+        assert_eq!(t("0.05", ""), "0.05");
+        assert_eq!(t("2e6", ""), "2×10⁶");
         assert_eq!(
             engineering(&parse_decimal("7.015e6").unwrap(), "kg", 4).tex(),
             "$7.015\\times10^{6}$~kg"

@@ -178,4 +178,3 @@ pub fn causality_text(a: &CausalAssignment) -> String {
     }
     out
 }
-

@@ -250,4 +250,3 @@ pub fn tikz(d: &Drawing) -> String {
     out.push_str("\\end{tikzpicture}\n\\end{document}\n");
     out
 }
-

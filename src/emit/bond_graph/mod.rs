@@ -6,13 +6,17 @@
 //! causal stroke: a short bar across the bond at the end that *receives the effort* (Karnopp,
 //! Margolis and Rosenberg's convention: the effort is imposed on the element at the stroke). Each
 //! storage element in integral causality is annotated with its state variable (`p_Im` for an
-//! inertance, `q_Ck` for a compliance, the names of `crate::bondgraph::state`); one in derivative
-//! causality is marked `derivative`.
+//! inertance, `q_Ck` for a compliance, the names of `crate::bondgraph::state`, drawn with the
+//! element's name as a subscript); one in derivative causality is marked `derivative`. A `TF`
+//! carries its modulus `n` (`e1 = n e2`), a `GY` its modulus `r` (`e1 = r f2`). A graph whose
+//! nodes lie in several energy domains ([`node_domains`], from the source's `domain` clauses) is
+//! titled with all of them and its footer lists the nodes of each.
 //!
 //! # Layout
 //! The *backbone* is the subgraph of junctions and two-ports; one-ports are its leaves. The
 //! longest path of the backbone (found by two breadth-first searches) is drawn as a horizontal
-//! spine; each spine node gets a column wide enough for its leaves, which alternate above and
+//! spine, left to right from the sources (the end nearer a source, or nearer port 1's source or
+//! the first source declared, on the left; a spine end's sources are its outer leaves); each spine node gets a column wide enough for its leaves, which alternate above and
 //! below it (the first leaf of a spine end goes beside it, on the outer side). A backbone branch
 //! leaving the spine is laid out the same way, recursively, as a spine of its own one row lower,
 //! starting under its parent, whose leaves then all go above. Bonds that close a loop of the
@@ -126,20 +130,20 @@ fn node_note(graph: &BondGraph, c: &Causality, n: usize) -> Option<String> {
                 "derivative".into()
             })
         }
-        NodeKind::Tf(m) | NodeKind::Gy(m) => Some(modulus_text(m)),
+        NodeKind::Tf(m) => Some(modulus_text("n", m)),
+        NodeKind::Gy(r) => Some(modulus_text("r", r)),
         _ => None,
     }
 }
 
-/// The modulus of a transformer or gyrator as drawn beside it: `r = 0.05` (exact, in
-/// engineering notation without unit: the graph does not carry the transducer's units), or the
-/// symbolic expression.
-fn modulus_text(m: &crate::symbolic::SymRational) -> String {
+/// The modulus of a transformer (`n`) or gyrator (`r`) as drawn beside it: `r = 0.05` (exact,
+/// without unit: the graph does not carry the transducer's units), or the symbolic expression.
+fn modulus_text(symbol: &str, m: &crate::symbolic::SymRational) -> String {
     let v = match m.as_constant() {
         Some(c) => crate::emit::value::value_text(&c, "", 4),
         None => m.to_string(),
     };
-    format!("m = {}", v.trim_end())
+    format!("{symbol} = {}", v.trim_end())
 }
 
 fn is_backbone(kind: &NodeKind) -> bool {
@@ -246,9 +250,8 @@ impl Placer<'_> {
             let mut leaves = self.leaves(n);
             // Sources first, so that the first leaf of the spine's start (drawn on its left) is
             // a source when there is one, and the last one's (on the right) is not.
-            leaves.sort_by_key(|&v| {
-                !matches!(self.graph.nodes[v].kind, NodeKind::Se | NodeKind::Sf)
-            });
+            leaves
+                .sort_by_key(|&v| !matches!(self.graph.nodes[v].kind, NodeKind::Se | NodeKind::Sf));
             if i + 1 == path.len() && i > 0 {
                 leaves.reverse();
             }
@@ -327,15 +330,25 @@ impl Placer<'_> {
     }
 }
 
-/// The number of bonds from node `n` to the nearest source (`Se`, `Sf`), `usize::MAX` when no
-/// source is connected to it.
-fn source_distance(graph: &BondGraph, adj: &[Vec<usize>], n: usize) -> usize {
+/// The number of bonds from node `n` to the nearest source (`Se`, `Sf`) and a rank of the
+/// sources at that distance (`0` for the source on port 1's bond, else `1 +` its index:
+/// `(usize::MAX, usize::MAX)` when no source is connected), so that of two spine ends equally
+/// near a source, the one nearer port 1, else nearer the first source declared (the system's
+/// input, by the custom of a `.bg` file), is drawn on the left.
+fn source_distance(graph: &BondGraph, adj: &[Vec<usize>], n: usize) -> (usize, usize) {
     let mut dist = vec![usize::MAX; adj.len()];
     let mut q = VecDeque::from([n]);
     dist[n] = 0;
+    let mut best = (usize::MAX, usize::MAX);
     while let Some(u) = q.pop_front() {
+        if dist[u] > best.0 {
+            break;
+        }
         if matches!(graph.nodes[u].kind, NodeKind::Se | NodeKind::Sf) {
-            return dist[u];
+            // The source of port 1 ranks first among equally near ones.
+            let port1 = graph.ports.first().and_then(|p| graph.bonds.get(p.bond));
+            let first = port1.is_some_and(|b| b.from == u || b.to == u);
+            best = best.min((dist[u], if first { 0 } else { 1 + u }));
         }
         for &v in &adj[u] {
             if dist[v] == usize::MAX {
@@ -344,7 +357,7 @@ fn source_distance(graph: &BondGraph, adj: &[Vec<usize>], n: usize) -> usize {
             }
         }
     }
-    usize::MAX
+    best
 }
 
 /// Clips the segment from the centre of box `a` towards `b` to the edge of box `a` (with a gap).
@@ -460,7 +473,10 @@ pub fn layout_in_domains(
     let mut parts: BTreeMap<&str, Vec<&str>> = BTreeMap::new();
     for node in &graph.nodes {
         if let Some(d) = domains.get(&node.name) {
-            parts.entry(d.as_str()).or_default().push(node.name.as_str());
+            parts
+                .entry(d.as_str())
+                .or_default()
+                .push(node.name.as_str());
         }
     }
     let title = if parts.len() > 1 {
@@ -795,5 +811,7 @@ mod draw;
 #[cfg(test)]
 mod tests;
 
-pub use causal::{causal_assignment, causality_text, CausalAssignment, CausalBond, StorageCausality};
+pub use causal::{
+    causal_assignment, causality_text, CausalAssignment, CausalBond, StorageCausality,
+};
 pub use draw::{svg, tex_escape, text_boxes, tikz};

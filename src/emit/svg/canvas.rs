@@ -149,6 +149,17 @@ pub fn subscripted(name: &str) -> String {
     )
 }
 
+/// Text with the crate's plain notations typeset: `K_T` and `Z_e` with subscripts, `^2` as a
+/// superscript (the text is measured in its plain form, which is wider).
+pub fn rich(s: &str) -> String {
+    let sub =
+        |a: &str, b: &str| format!(r#"{a}<tspan baseline-shift="sub" font-size="75%">{b}</tspan>"#);
+    escape(s)
+        .replace("K_T", &sub("K", "T"))
+        .replace("Z_e", &sub("Z", "e"))
+        .replace("^2", "²")
+}
+
 /// XML escapes.
 pub fn escape(s: &str) -> String {
     s.replace('&', "&amp;")
@@ -296,7 +307,10 @@ impl Canvas {
                 let pts: Vec<(f64, f64)> = (0..=n)
                     .map(|k| {
                         let t = pi / 2.0 + 2.0 * pi * turns * k as f64 / n as f64;
-                        f.at(10.0 + b * (t - pi / 2.0) - a * (t.sin() - 1.0), -r * t.cos())
+                        f.at(
+                            10.0 + b * (t - pi / 2.0) - a * (t.sin() - 1.0),
+                            -r * t.cos(),
+                        )
                     })
                     .collect();
                 self.stroke(&pts, "open");
@@ -474,8 +488,7 @@ impl Canvas {
 /// counts twice), never a plain corner or a straight joint.
 pub fn junctions(wires: &[Wire]) -> Vec<(f64, f64)> {
     let key = |p: (f64, f64)| ((p.0 * 10.0).round() as i64, (p.1 * 10.0).round() as i64);
-    let mut ends: std::collections::BTreeMap<(i64, i64), ((f64, f64), usize)> =
-        Default::default();
+    let mut ends: std::collections::BTreeMap<(i64, i64), ((f64, f64), usize)> = Default::default();
     for w in wires {
         for p in [w.a, w.b] {
             ends.entry(key(p)).or_insert((p, 0)).1 += 1;
