@@ -73,6 +73,158 @@ fn twoport_series_element_has_no_z_matrix() {
     assert!(err.contains("Z matrix does not exist"), "{err}");
 }
 
+/// `--form s` and `--form t` of the L section `series(2s) shunt(1/(3s))` at w = 1 against
+/// scikit-rf 1.x (`a2s(A, 50)`, `s2t`), and the exact S11 of a series resistor equal to z0.
+#[test]
+fn twoport_scattering_forms_match_scikit_rf() {
+    let close = |v: &serde_json::Value, re: f64, im: f64| {
+        let (a, b) = (v[0].as_f64().unwrap(), v[1].as_f64().unwrap());
+        assert!(
+            (a - re).abs() < 1e-8 && (b - im).abs() < 1e-8,
+            "{v} vs {re} {im}"
+        );
+    };
+    let l = [
+        "twoport",
+        "series(2*s)",
+        "shunt(1/(3*s))",
+        "--at",
+        "1",
+        "--json",
+    ];
+    let v = json(&cauer(&[&l[..], &["--form", "s"]].concat()));
+    assert_eq!(v["z0"], serde_json::json!([50.0, 50.0]));
+    let m = &v["at"][0]["matrix"];
+    close(&m[0][0], -0.9733431, 0.19620579);
+    close(&m[0][1], 0.01880867, 0.11727207);
+    close(&m[1][1], -0.98588221, 0.11802441);
+    let v = json(&cauer(&[&l[..], &["--form", "t"]].concat()));
+    let m = &v["at"][0]["matrix"];
+    close(&m[0][0], 1.33333333, 8.31333333);
+    close(&m[0][1], 0.33333333, 8.35333333);
+    close(&m[1][0], 0.33333333, -8.35333333);
+    close(&m[1][1], 1.33333333, -8.31333333);
+    // Unequal reference impedances (50 and 75 ohms).
+    let v = json(&cauer(
+        &[&l[..], &["--form", "s", "--z0", "50", "--z0", "75"]].concat(),
+    ));
+    let m = &v["at"][0]["matrix"];
+    close(&m[0][0], -0.97559518, 0.19689836);
+    close(&m[1][0], 0.01349578, 0.09624417);
+    close(&m[1][1], -0.99212407, 0.07902381);
+    // Exact in s: a series resistor of z0 has S11 = 1/3 and S21 = 2/3.
+    let out = cauer(&["twoport", "series(50)", "--form", "s"]);
+    let text = String::from_utf8_lossy(&out.stdout);
+    assert!(
+        text.contains("S11 = 1/3") && text.contains("S21 = 2/3"),
+        "{text}"
+    );
+    assert!(text.contains("50 ohms"), "{text}");
+    // pytc2's normalized S: a series inductor s with z0 = 1 has S11 = s/(s + 2).
+    let out = cauer(&["twoport", "series(s)", "--form", "s", "--z0", "1"]);
+    let text = String::from_utf8_lossy(&out.stdout);
+    assert!(text.contains("S11 = (s)/(s + 2)"), "{text}");
+}
+
+/// `--matrix FORM ...`: a given (non-reciprocal) matrix converted exactly, against scikit-rf's
+/// `z2a` and `z2s`; a form that does not exist names its condition.
+#[test]
+fn twoport_converts_a_given_matrix() {
+    let v = json(&cauer(&[
+        "twoport", "--matrix", "z", "1", "2", "3", "4", "--form", "abcd", "--json",
+    ]));
+    assert_eq!(v["entries"]["A"]["num_exact"], serde_json::json!(["1/3"]));
+    assert_eq!(v["entries"]["B"]["num_exact"], serde_json::json!(["-2/3"]));
+    assert_eq!(v["reciprocal"], false);
+    let out = cauer(&[
+        "twoport", "--matrix", "z", "1", "2", "3", "4", "--form", "s",
+    ]);
+    let text = String::from_utf8_lossy(&out.stdout);
+    // S = (Z - 50)(Z + 50)^-1: S11 = -2652/2748, S12 = 200/2748, S21 = 300/2748.
+    assert!(text.contains("S11 = -221/229"), "{text}");
+    assert!(text.contains("S12 = 50/687"), "{text}");
+    assert!(text.contains("S21 = 25/229"), "{text}");
+    let out = cauer(&[
+        "twoport", "--matrix", "z", "1", "2", "0", "4", "--form", "a",
+    ]);
+    assert_eq!(out.status.code(), Some(1));
+    let err = String::from_utf8_lossy(&out.stderr);
+    assert!(
+        err.contains("ABCD matrix does not exist") && err.contains("`z21`"),
+        "{err}"
+    );
+    // The same matrix has a Y matrix, [[1, -1/2], [0, 1/4]], and it comes back to Z.
+    let out = cauer(&[
+        "twoport", "--matrix", "y", "1", "-1/2", "0", "1/4", "--form", "z",
+    ]);
+    let text = String::from_utf8_lossy(&out.stdout);
+    assert!(
+        text.contains("z12 = 2") && text.contains("z21 = 0"),
+        "{text}"
+    );
+}
+
+/// Element values as names: the entries in R1, C1.
+#[test]
+fn twoport_symbolic_element_values() {
+    let out = cauer(&["twoport", "series(R1)", "shunt(C1*s)", "--form", "z"]);
+    let text = String::from_utf8_lossy(&out.stdout);
+    assert!(
+        out.status.success(),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    // z11 = R1 + 1/(C1 s), z21 = 1/(C1 s).
+    assert!(text.contains("z21 = 1/(C1*s)"), "{text}");
+    let v = json(&cauer(&[
+        "twoport",
+        "series(R1)",
+        "--form",
+        "s",
+        "--z0",
+        "1",
+        "--json",
+    ]));
+    assert_eq!(v["symbolic"], true);
+    let s11 = v["entries"]["S11"]["text"].as_str().unwrap();
+    assert!(s11.contains("R1") && s11.contains("2"), "{s11}");
+    let out = cauer(&["twoport", "series(R1)", "--at", "1"]);
+    assert_eq!(out.status.code(), Some(1));
+    assert!(String::from_utf8_lossy(&out.stderr).contains("R1"));
+}
+
+/// A pole at one frequency is reported there; the other entries and frequencies keep values.
+#[test]
+fn twoport_pole_at_one_frequency_keeps_the_rest() {
+    let v = json(&cauer(&[
+        "twoport",
+        "series(1/(s^2+1))",
+        "--at",
+        "1",
+        "--at",
+        "2",
+        "--json",
+    ]));
+    let first = &v["at"][0];
+    assert_eq!(first["entries"]["B"]["pole"], true);
+    assert_eq!(first["pole"], true);
+    assert_eq!(first["entries"]["A"]["value"][0].as_f64(), Some(1.0));
+    let second = &v["at"][1];
+    assert_eq!(second["pole"], false);
+    assert!((second["entries"]["B"]["value"][0].as_f64().unwrap() + 1.0 / 3.0).abs() < 1e-15);
+    let v = json(&cauer(&[
+        "tf",
+        "1/(s^2+1)",
+        "--at",
+        "1",
+        "--at",
+        "2",
+        "--json",
+    ]));
+    assert_eq!(v["at"][0]["pole"], true);
+    assert!((v["at"][1]["value"][0].as_f64().unwrap() + 1.0 / 3.0).abs() < 1e-15);
+}
+
 #[test]
 fn usage_errors_exit_with_two() {
     let out = cauer(&["no-such-command"]);

@@ -574,3 +574,159 @@ fn a_non_passive_fit_above_degree_40_gets_its_band_and_is_enforced_and_recertifi
     assert!(e.passive && e.added_error > 0.0, "{e:?}");
     assert!(z(band.omega_worst) >= 0.0);
 }
+
+/// Writes a data file into the test's own temporary folder.
+fn data_file(name: &str, text: &str) -> std::path::PathBuf {
+    let dir = std::path::Path::new(env!("CARGO_TARGET_TMPDIR")).join("fit_data");
+    std::fs::create_dir_all(&dir).unwrap();
+    let path = dir.join(name);
+    std::fs::write(&path, text).unwrap();
+    path
+}
+
+fn json_of(out: &Output) -> serde_json::Value {
+    assert!(
+        out.status.success(),
+        "stderr: {}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    serde_json::from_slice(&out.stdout).expect("one JSON document")
+}
+
+/// A Touchstone file with a 0 Hz sample (allowed by the format): accepted, and the fit's value
+/// at w = 0 is reported against the sample. Z(s) = 2 + 10/(s + 5), so Z(0) = 4.
+#[test]
+fn a_dc_sample_is_fitted_and_reported() {
+    let mut text = String::from("# Hz Z RI R 1\n");
+    for f in [0.0, 0.05, 0.1, 0.2, 0.5, 1.0, 2.0, 5.0, 10.0] {
+        let s = num_complex::Complex64::new(0.0, 2.0 * std::f64::consts::PI * f);
+        let z = 2.0 + 10.0 / (s + 5.0);
+        text.push_str(&format!("{f} {:e} {:e}\n", z.re, z.im));
+    }
+    let path = data_file("dc.z1p", &text);
+    let v = json_of(&cauer(&[
+        "fit",
+        path.to_str().unwrap(),
+        "--order",
+        "1",
+        "--json",
+    ]));
+    let dc = &v["dc"];
+    assert!(
+        (dc["data"][0][0].as_f64().unwrap() - 4.0).abs() < 1e-12,
+        "{dc}"
+    );
+    assert!(
+        (dc["model"][0][0].as_f64().unwrap() - 4.0).abs() < 1e-8,
+        "{dc}"
+    );
+    assert!(dc["relative_error"].as_f64().unwrap() < 1e-8, "{dc}");
+    let out = cauer(&["fit", path.to_str().unwrap(), "--order", "1"]);
+    let text = String::from_utf8_lossy(&out.stdout);
+    assert!(text.contains("at w = 0 (the DC sample)"), "{text}");
+    // A zero frequency after the first is still an error at its line.
+    let path = data_file("dc2.z1p", "# Hz Z RI R 1\n0 1 0\n0 1 0\n1 1 0\n");
+    let out = cauer(&["fit", path.to_str().unwrap(), "--order", "1"]);
+    assert_eq!(out.status.code(), Some(1));
+    assert!(String::from_utf8_lossy(&out.stderr).contains("line 3"));
+}
+
+/// S-parameter data with one non-passive sample (|S21| = 1.318 at 4 GHz): the data's passivity
+/// is reported before the fit, in GHz; `--parameter y` converts the Touchstone values.
+#[test]
+fn scattering_data_passivity_and_conversion() {
+    let mut text =
+        String::from("! a matched 50 ohm series resistor, one bad sample\n# GHz S RI R 50\n");
+    for f in 1..=8 {
+        let (s11, s21) = if f == 4 {
+            (0.0, 1.318)
+        } else {
+            (1.0 / 3.0, 2.0 / 3.0)
+        };
+        text.push_str(&format!("{f} {s11:e} 0 {s21:e} 0 {s21:e} 0 {s11:e} 0\n"));
+    }
+    let path = data_file("bad.s2p", &text);
+    let out = cauer(&["fit", path.to_str().unwrap(), "--order", "1"]);
+    let stdout = String::from_utf8_lossy(&out.stdout);
+    assert!(
+        stdout.contains("data: NOT passive at 1 of 8 samples") && stdout.contains("1.318 at 4 GHz"),
+        "{stdout}{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    let v = json_of(&cauer(&[
+        "fit",
+        path.to_str().unwrap(),
+        "--order",
+        "1",
+        "--json",
+    ]));
+    let d = &v["data_passivity"];
+    assert_eq!(d["passive"], false);
+    assert!((d["min_eigenvalue"].as_f64().unwrap() - (1.0 - 1.318f64.powi(2))).abs() < 1e-12);
+    assert_eq!(v["entry_errors"].as_array().unwrap().len(), 4);
+    // The passive samples as Y: a series 50 ohm has Y = [[1, -1], [-1, 1]] / 50.
+    let good: String = text
+        .lines()
+        .filter(|l| !l.starts_with("4 "))
+        .map(|l| format!("{l}\n"))
+        .collect();
+    let path = data_file("good.s2p", &good);
+    let dir = std::path::Path::new(env!("CARGO_TARGET_TMPDIR")).join("fit_data_y");
+    std::fs::create_dir_all(&dir).unwrap();
+    let v = json_of(&cauer(&[
+        "fit",
+        path.to_str().unwrap(),
+        "--order",
+        "1",
+        "--parameter",
+        "y",
+        "--json",
+        "--out",
+        dir.to_str().unwrap(),
+    ]));
+    assert_eq!(v["parameter"], "y");
+    let csv = std::fs::read_to_string(dir.join("fit.csv")).unwrap();
+    let row: Vec<f64> = csv
+        .lines()
+        .nth(1)
+        .unwrap()
+        .split(',')
+        .map(|x| x.parse().unwrap())
+        .collect();
+    // w, then re, im, fit_re, fit_im for each entry.
+    for (k, want) in [0.02, -0.02, -0.02, 0.02].into_iter().enumerate() {
+        assert!((row[1 + 4 * k] - want).abs() < 1e-15, "{row:?}");
+    }
+    // S to Z does not exist for a series element: I - S is singular.
+    let out = cauer(&[
+        "fit",
+        path.to_str().unwrap(),
+        "--order",
+        "1",
+        "--parameter",
+        "z",
+    ]);
+    assert_eq!(out.status.code(), Some(1));
+    assert!(String::from_utf8_lossy(&out.stderr).contains("I - S"));
+}
+
+/// A tolerance no order meets: the trials are shown and `--tol` / `--order` suggested.
+#[test]
+fn a_failed_tolerance_search_shows_its_trials() {
+    let path = data_file("strut.csv", CSV);
+    let out = cauer(&[
+        "fit",
+        path.to_str().unwrap(),
+        "--tol",
+        "1e-9",
+        "--max-order",
+        "3",
+    ]);
+    assert_eq!(out.status.code(), Some(1));
+    let err = String::from_utf8_lossy(&out.stderr);
+    assert!(
+        err.contains("orders tried") && err.contains("1: ") && err.contains("3: "),
+        "{err}"
+    );
+    assert!(err.contains("--tol") && err.contains("--order"), "{err}");
+}

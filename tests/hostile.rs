@@ -156,8 +156,14 @@ fn sizes_are_limited_before_the_work() {
 
 #[test]
 fn no_wrong_number_is_printed_as_right() {
-    expect(&["tf", "1/s", "--at", "0"], 1, "is a pole");
-    expect(&["tf", "1/(s^2+4)", "--at", "2"], 1, "is a pole");
+    // A pole is reported as a pole, and the other frequencies keep their values.
+    expect(&["tf", "1/s", "--at", "0"], 0, "F(j0) = pole");
+    let r = expect(
+        &["tf", "1/(s^2+4)", "--at", "2", "--at", "1"],
+        0,
+        "F(j2) = pole",
+    );
+    assert!(r.stdout.contains("F(j1) = 0.333333"), "{}", r.stdout);
     expect(
         &["tf", "(s+1)/(s+2)", "--at", "nan"],
         1,
@@ -168,7 +174,13 @@ fn no_wrong_number_is_printed_as_right() {
         1,
         "must be a finite number",
     );
-    expect(&["tf", "1e300*s^3", "--at", "1e10"], 1, "beyond the range");
+    // A value beyond f64 is reported at its frequency (no number printed), the others kept.
+    let r = expect(
+        &["tf", "1e300*s^3", "--at", "1e10", "--at", "1"],
+        0,
+        "beyond the range",
+    );
+    assert!(r.stdout.contains("F(j1) = "), "{}", r.stdout);
     let r = expect(
         &["tf", "(s+1)/(s+2)", "--at", "1e200", "--json"],
         0,
@@ -516,8 +528,12 @@ fn realizations_refuse_values_beyond_f64() {
 
 #[test]
 fn twoport_values_are_exact_or_refused() {
-    let r = expect(&["twoport", "series(1/s)", "--at", "0"], 1, "is a pole");
-    insta::assert_snapshot!("twoport_at_pole", r.stderr);
+    let r = expect(
+        &["twoport", "series(1/s)", "--at", "0", "--at", "1"],
+        0,
+        "B = pole",
+    );
+    insta::assert_snapshot!("twoport_at_pole", r.stdout);
     expect(
         &["twoport", "series(s)", "--at", "nan"],
         1,

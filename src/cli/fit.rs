@@ -225,16 +225,84 @@ pub fn run(args: &FitArgs) -> anyhow::Result<()> {
         }),
     };
     let mut data = fit::read_data(&name, &text, csv).map_err(|e| anyhow!("{name}: {e}"))?;
+    let touchstone = fit::touchstone_extension(&name).is_some();
     if let Some(p) = args.parameter {
-        data.parameter = match p {
+        let to = match p {
             ParameterArg::Z => Parameter::Z,
             ParameterArg::Y => Parameter::Y,
             ParameterArg::S => Parameter::S,
         };
+        // A Touchstone file says what its values are: --parameter converts them (S <-> Z/Y
+        // with the file's reference resistance). A CSV file does not: --parameter names them.
+        data = if touchstone {
+            fit::scattering::convert_data(&data, to).map_err(|e| anyhow!("{name}: {e}"))?
+        } else {
+            fit::FrequencyData {
+                parameter: to,
+                ..data
+            }
+        };
+    }
+    // Frequencies are reported in the file's unit (Touchstone's option line; a CSV in Hz when
+    // --freq-unit hz says so), rad/s otherwise.
+    let unit = if touchstone {
+        fit::scattering::touchstone_unit(&text).unwrap_or(("GHz", 2.0 * std::f64::consts::PI * 1e9))
+    } else if args.freq_unit == Some(FreqUnitArg::Hz) {
+        ("Hz", 2.0 * std::f64::consts::PI)
+    } else {
+        ("rad/s", 1.0)
+    };
+    let in_unit = |w: f64| format!("{} {}", format_f64(w / unit.1, 6), unit.0);
+    // The data's own passivity, before the fit: a fit is not to be blamed for the data.
+    let data_passivity = fit::scattering::data_passivity(&data);
+    let data_line = data_passivity_text(&data_passivity, &in_unit);
+    if !args.json {
+        outln!("{data_line}");
     }
     let opts = options(args)?;
     let result = fit::fit(&data, &opts).map_err(|e| anyhow!("{name}: {e}"))?;
     let mut doc = serde_json::to_value(&result)?;
+    doc["data_passivity"] = serde_json::to_value(&data_passivity)?;
+    // The band of the data, and each violation of the model flagged when it lies outside it.
+    let positive: Vec<f64> = data.omega.iter().copied().filter(|w| *w > 0.0).collect();
+    let (lo, hi) = (
+        positive.first().copied().unwrap_or(0.0),
+        positive.last().copied().unwrap_or(0.0),
+    );
+    doc["data_band"] = json!({ "omega_lo": lo, "omega_hi": hi, "unit": unit.0,
+                               "per_unit": unit.1 });
+    let outside = |w: f64| w < lo * (1.0 - 1e-12) || w > hi * (1.0 + 1e-12);
+    let mut extrapolation_lines = Vec::new();
+    for key in ["passivity", "passivity_before"] {
+        let Some(assessment) = (match key {
+            "passivity" => Some(&result.passivity),
+            _ => result.passivity_before.as_ref(),
+        }) else {
+            continue;
+        };
+        for (i, v) in assessment.violations.iter().enumerate() {
+            let flag = outside(v.omega_worst);
+            doc[key]["violations"][i]["extrapolation"] = json!(flag);
+            if key == "passivity" {
+                extrapolation_lines.push(format!(
+                    "  violation {}: worst {} at {}{}",
+                    i + 1,
+                    format_f64(v.worst, 4),
+                    in_unit(v.omega_worst),
+                    if flag {
+                        format!(
+                            " -- outside the data band {}..{}: extrapolation, not a misfit of \
+                             the data",
+                            in_unit(lo),
+                            in_unit(hi)
+                        )
+                    } else {
+                        String::new()
+                    }
+                ));
+            }
+        }
+    }
     let mut realized_text = None;
     if let Some(form) = &args.realize {
         let parsed = cauer::realization::Method::parse(form.trim())
@@ -269,6 +337,9 @@ pub fn run(args: &FitArgs) -> anyhow::Result<()> {
         return super::common::print_json(&doc);
     }
     out!("{}", fit::render_text(&result));
+    for line in extrapolation_lines {
+        outln!("{line}");
+    }
     if let Some(t) = realized_text {
         outln!("network:");
         out!("{t}");
@@ -281,6 +352,41 @@ pub fn run(args: &FitArgs) -> anyhow::Result<()> {
         }
     }
     Ok(())
+}
+
+/// The data's own passivity in one line, frequencies in the file's unit.
+fn data_passivity_text(
+    d: &fit::scattering::DataPassivity,
+    in_unit: &dyn Fn(f64) -> String,
+) -> String {
+    let scattering = d.parameter == Parameter::S;
+    if d.passive {
+        return format!(
+            "data: passive at every sample ({} at most {} at {})",
+            d.measure,
+            format_f64(d.worst_value, 6),
+            in_unit(d.worst_omega)
+        );
+    }
+    let what = if scattering {
+        format!(
+            "the largest singular value of S is {} at {} (smallest eigenvalue of I - S^H S = {})",
+            format_f64(d.worst_value, 6),
+            in_unit(d.worst_omega),
+            format_f64(d.min_eigenvalue, 4)
+        )
+    } else {
+        format!(
+            "the smallest eigenvalue of the Hermitian part is {} at {}",
+            format_f64(d.min_eigenvalue, 4),
+            in_unit(d.worst_omega)
+        )
+    };
+    format!(
+        "data: NOT passive at {} of {} samples: {what}; a passive fit cannot match these samples",
+        d.violating_samples,
+        d.values.len()
+    )
 }
 
 fn fmt(v: &Value) -> String {

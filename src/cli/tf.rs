@@ -3,7 +3,7 @@
 use super::common::outln;
 use super::common::{complex_json, complex_text, function_from_text, print_json};
 use cauer::number::{format_f64, Rational};
-use cauer::poly::{Limit, RationalFunction};
+use cauer::poly::{AxisValueError, Limit, RationalFunction};
 use clap::Args;
 use num_complex::Complex64;
 use serde_json::{json, Value};
@@ -40,25 +40,23 @@ pub fn run(args: &TfArgs) -> anyhow::Result<()> {
         anyhow::bail!("--at {w}: the frequency must be a finite number of rad/s");
     }
     let f = function_from_text(&args.expr, "<EXPR>")?;
-    let values: Vec<(f64, num_complex::Complex64)> = args
-        .at
-        .iter()
-        .map(|&w| {
-            f.value_on_axis(w)
-                .map(|z| (w, z))
-                .map_err(|e| anyhow::anyhow!("--at {w}: {e}"))
-        })
-        .collect::<anyhow::Result<_>>()?;
+    // Each frequency on its own: a pole is reported as a pole and the other values are kept.
+    let values: Vec<(f64, Result<Complex64, AxisValueError>)> =
+        args.at.iter().map(|&w| (w, f.value_on_axis(w))).collect();
     if args.json {
         let mut doc = function_json(&f);
         doc["at"] = json!(values
             .iter()
-            .map(|(w, z)| json!({
-                "w": w,
-                "value": complex_json(*z),
-                "magnitude": z.norm(),
-                "phase_deg": z.arg().to_degrees(),
-            }))
+            .map(|(w, z)| match z {
+                Ok(z) => json!({
+                    "w": w,
+                    "value": complex_json(*z),
+                    "magnitude": z.norm(),
+                    "phase_deg": z.arg().to_degrees(),
+                }),
+                Err(AxisValueError::Pole { .. }) => json!({ "w": w, "pole": true }),
+                Err(e) => json!({ "w": w, "error": e.to_string() }),
+            })
             .collect::<Vec<_>>());
         return print_json(&doc);
     }
@@ -108,13 +106,17 @@ pub fn run(args: &TfArgs) -> anyhow::Result<()> {
     outln!("poles: {}", list(f.poles_with_multiplicity()));
     outln!("zeros: {}", list(f.zeros_with_multiplicity()));
     for (w, z) in values {
-        outln!(
-            "F(j{}) = {}  |F| = {}  phase = {} deg",
-            format_f64(w, 6),
-            complex_text(z),
-            format_f64(z.norm(), 6),
-            format_f64(z.arg().to_degrees(), 4)
-        );
+        match z {
+            Ok(z) => outln!(
+                "F(j{}) = {}  |F| = {}  phase = {} deg",
+                format_f64(w, 6),
+                complex_text(z),
+                format_f64(z.norm(), 6),
+                format_f64(z.arg().to_degrees(), 4)
+            ),
+            Err(AxisValueError::Pole { .. }) => outln!("F(j{}) = pole", format_f64(w, 6)),
+            Err(e) => outln!("F(j{}): no value ({e})", format_f64(w, 6)),
+        }
     }
     Ok(())
 }

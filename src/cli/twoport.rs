@@ -1,30 +1,61 @@
-//! `cauer twoport SECTION...`: the matrix of a chain of sections in any canonical form.
+//! `cauer twoport SECTION...` and `cauer twoport --matrix FORM E11 E12 E21 E22`: the matrix of a
+//! chain of sections, or of a given matrix, in any form (`abcd`, `z`, `y`, `h`, `g`, and the
+//! scattering forms `s` and `t` with reference impedances `--z0`).
+//!
+//! Element values may be names (`series(R1)`, `shunt(C1*s)`): the entries are then exact
+//! expressions in `s` and those names ([`cauer::symbolic::SymRational`]). Values at `--at`
+//! frequencies are reported point by point and entry by entry: a pole is reported as a pole
+//! (`"pole": true`), never as the loss of the other values.
 
 use super::common::outln;
 use super::common::{complex_json, complex_text, function_from_text, print_json, CliError};
 use super::tf::function_json;
 use cauer::lang::{self, ExprKind};
-use cauer::number::{format_f64, Rational};
-use cauer::poly::Limit;
+use cauer::number::{format_f64, parse_decimal, Rational};
+use cauer::poly::{AxisValueError, RationalFunction};
+use cauer::symbolic::{Env, EvalErrorKind, SymRational};
+use cauer::twoport::forms::{
+    convert, Converted, Field, MatrixForm, ReferenceImpedance, DEFAULT_Z0,
+};
 use cauer::twoport::{Form, TwoPort};
 use clap::Args;
-use serde_json::json;
+use num_complex::Complex64;
+use serde_json::{json, Value};
 
 /// Arguments of `cauer twoport`.
 #[derive(Args, Debug)]
 #[command(
     after_help = "Sections, from port 1 to port 2: series(Z) shunt(Y) transformer(N) gyrator(R).\n\
+Element values may be names: cauer twoport \"series(R1)\" \"shunt(C1*s)\" --form z\n\
 Example: cauer twoport \"series(2*s)\" \"shunt(1/(3*s))\" --form z --at 1\n\
+A given matrix: cauer twoport --matrix z 1 2 3 4 --form abcd\n\
 Conventions: ABCD maps (V2, I2) to (V1, I1) with I2 leaving port 2; Z, Y, H, G take both port\n\
-currents entering their ports."
+currents entering their ports; S uses power waves a = (V + z0 I)/(2 sqrt z0) with a real z0 per\n\
+port (default 50 ohms); T is scikit-rf's s2t, (b1, a1) = T (a2, b2)."
 )]
 pub struct TwoportArgs {
     /// The sections in order from port 1 to port 2.
-    #[arg(required = true, value_name = "SECTION")]
+    #[arg(
+        value_name = "SECTION",
+        required_unless_present = "matrix",
+        conflicts_with = "matrix"
+    )]
     pub sections: Vec<String>,
-    /// The canonical form to print.
-    #[arg(long, value_parser = super::common::form_parser(), default_value = "abcd")]
-    pub form: Form,
+    /// A given matrix instead of sections: its form and four entries row by row.
+    #[arg(
+        long,
+        num_args = 5,
+        value_names = ["FORM", "E11", "E12", "E21", "E22"],
+        allow_hyphen_values = true
+    )]
+    pub matrix: Option<Vec<String>>,
+    /// The form to print: abcd (or a), z, y, h, g, s (scattering), t (scattering transfer).
+    #[arg(long, value_parser = form_parser(), default_value = "abcd")]
+    pub form: MatrixForm,
+    /// The reference impedance (ohms, real and positive) of the S and T forms: once for both
+    /// ports, twice for port 1 and port 2. Default 50.
+    #[arg(long = "z0", value_name = "R", allow_negative_numbers = true)]
+    pub z0: Vec<String>,
     /// Evaluate at s = jW (rad/s) instead of printing symbolically in s; repeatable.
     #[arg(long = "at", value_name = "W", allow_negative_numbers = true)]
     pub at: Vec<f64>,
@@ -33,8 +64,87 @@ pub struct TwoportArgs {
     pub json: bool,
 }
 
-/// Reads one section such as `series(2*s)`.
-fn section(text: &str, index: usize) -> anyhow::Result<TwoPort<Rational>> {
+/// The command-line values of `--form` and of the form of `--matrix`.
+fn form_parser() -> impl clap::builder::TypedValueParser<Value = MatrixForm> {
+    use clap::builder::{PossibleValue, PossibleValuesParser, TypedValueParser};
+    let mut values: Vec<PossibleValue> = MatrixForm::ALL
+        .iter()
+        .map(|f| PossibleValue::new(f.name()).help(f.title()))
+        .collect();
+    values.push(PossibleValue::new("a").hide(true));
+    PossibleValuesParser::new(values).try_map(|name| name.parse::<MatrixForm>())
+}
+
+/// A value read from the command line: exact in `s`, or symbolic in `s` and named values.
+enum Value2 {
+    Exact(RationalFunction<Rational>),
+    Symbolic(SymRational),
+}
+
+/// Reads `text` as an exact function of `s`, or, when it names other values, symbolically.
+fn value_from_text(text: &str, origin: &str) -> anyhow::Result<Value2> {
+    let expr = lang::parse_expr(text)
+        .map_err(|d| CliError(d.iter().map(|d| d.render(origin, text)).collect::<String>()))?;
+    let exact = match cauer::symbolic::eval_in_s(&expr) {
+        Ok(f) => return Ok(Value2::Exact(f)),
+        Err(e) => e,
+    };
+    if !matches!(exact.kind, EvalErrorKind::UnknownName { .. }) {
+        // The exact reader renders the error with its location.
+        return function_from_text(text, origin).map(Value2::Exact);
+    }
+    // Every unknown name becomes a symbol; the loop ends because each round binds one more of
+    // the finitely many names of the text.
+    let mut env = Env::new();
+    loop {
+        match cauer::symbolic::eval_expr(&expr, &env) {
+            Ok(v) => return Ok(Value2::Symbolic(v)),
+            Err(e) => match &e.kind {
+                EvalErrorKind::UnknownName { name } if !env.contains(name) => {
+                    if name == "inf" || name == "j" {
+                        return function_from_text(text, origin).map(Value2::Exact);
+                    }
+                    env.symbol(name);
+                }
+                _ => {
+                    let msg = e.to_string();
+                    return Err(CliError(lang::diagnostic::snippet(
+                        &format!("error: {msg}"),
+                        "here",
+                        e.span,
+                        origin,
+                        text,
+                    ))
+                    .into());
+                }
+            },
+        }
+    }
+}
+
+impl Value2 {
+    fn symbolic(&self) -> SymRational {
+        match self {
+            Value2::Symbolic(v) => v.clone(),
+            Value2::Exact(f) => sym_from_rf(f),
+        }
+    }
+}
+
+/// An exact function of `s` as a symbolic expression.
+fn sym_from_rf(f: &RationalFunction<Rational>) -> SymRational {
+    let poly = |c: Vec<Rational>| {
+        c.into_iter().rev().fold(SymRational::zero(), |acc, x| {
+            acc.mul(&SymRational::s()).add(&SymRational::constant(x))
+        })
+    };
+    poly(f.num().descending())
+        .div(&poly(f.den().descending()))
+        .unwrap_or_else(|_| SymRational::zero())
+}
+
+/// The ABCD matrix of one section such as `series(2*s)` or `shunt(C1*s)`.
+fn section(text: &str, index: usize) -> anyhow::Result<[[Value2; 2]; 2]> {
     let origin = format!("<section {}>", index + 1);
     let expr = lang::parse_expr(text).map_err(|d| {
         CliError(
@@ -56,88 +166,344 @@ fn section(text: &str, index: usize) -> anyhow::Result<TwoPort<Rational>> {
         return Err(usage().into());
     };
     let inner = &text[arg.value.span.start..arg.value.span.end];
-    let value = function_from_text(inner, &origin)?;
-    let constant = |what: &str| -> anyhow::Result<Rational> {
-        match (value.is_polynomial(), value.at_zero()) {
-            (true, Limit::Finite(v)) if value.num().degree_or_zero() == 0 => Ok(v),
-            _ => Err(CliError(format!(
-                "error: the {what} of section {} must be a constant, not `{value}`",
-                index + 1
-            ))
-            .into()),
+    let value = value_from_text(inner, &origin)?;
+    let not_constant = |what: &str, shown: String| -> anyhow::Error {
+        CliError(format!(
+            "error: the {what} of section {} must be a constant, not `{shown}`",
+            index + 1
+        ))
+        .into()
+    };
+    let exact = |r: Rational| Value2::Exact(RationalFunction::constant(r));
+    let zero = || exact(Rational::from_integer(0.into()));
+    let one = || exact(Rational::from_integer(1.into()));
+    // A transformer ratio or gyrator modulus: a non-zero constant (or a name without `s`).
+    let constant = |what: &str| -> anyhow::Result<(Value2, Value2)> {
+        match &value {
+            Value2::Exact(f) => {
+                let c = (f.is_polynomial() && f.num().degree_or_zero() == 0)
+                    .then(|| f.num().descending().pop())
+                    .flatten()
+                    .ok_or_else(|| not_constant(what, f.to_string()))?;
+                let t = match what {
+                    "ratio" => TwoPort::transformer(c)?,
+                    _ => TwoPort::gyrator(c)?,
+                };
+                let e = |i: usize, j: usize| Value2::Exact(t.entry(i, j).clone());
+                Ok(if what == "ratio" {
+                    (e(0, 0), e(1, 1))
+                } else {
+                    (e(0, 1), e(1, 0))
+                })
+            }
+            Value2::Symbolic(v) => {
+                if v.variables().contains(cauer::symbolic::S) {
+                    return Err(not_constant(what, v.to_plain()));
+                }
+                let inv = v
+                    .inv()
+                    .map_err(|_| CliError(format!("error: the {what} must be non-zero")))?;
+                Ok((Value2::Symbolic(v.clone()), Value2::Symbolic(inv)))
+            }
         }
     };
     Ok(match callee.dotted().as_str() {
-        "series" => TwoPort::series(value),
-        "shunt" => TwoPort::shunt(value),
-        "transformer" => TwoPort::transformer(constant("ratio")?)?,
-        "gyrator" => TwoPort::gyrator(constant("modulus")?)?,
+        "series" => [[one(), value], [zero(), one()]],
+        "shunt" => [[one(), zero()], [value, one()]],
+        "transformer" => {
+            let (n, inv) = constant("ratio")?;
+            [[n, zero()], [zero(), inv]]
+        }
+        "gyrator" => {
+            let (r, inv) = constant("modulus")?;
+            [[zero(), r], [inv, zero()]]
+        }
         _ => return Err(usage().into()),
     })
 }
 
+/// The reference impedances from `--z0` (none: 50 ohms; one: both ports; two: port 1, port 2).
+fn reference(args: &TwoportArgs) -> anyhow::Result<ReferenceImpedance> {
+    let parse = |t: &String| -> anyhow::Result<Rational> {
+        parse_decimal(t).map_err(|e| {
+            anyhow::anyhow!("--z0 {t}: {e}; the reference impedance is a real number of ohms")
+        })
+    };
+    Ok(match args.z0.as_slice() {
+        [] => ReferenceImpedance::default(),
+        [z] => ReferenceImpedance::equal(parse(z)?)?,
+        [z1, z2] => ReferenceImpedance::new(parse(z1)?, parse(z2)?)?,
+        more => anyhow::bail!(
+            "--z0 is given {} times: give it once (both ports) or twice (port 1, port 2)",
+            more.len()
+        ),
+    })
+}
+
+/// The degree measure of the cost limit: the sum over sections of the largest degree of an
+/// entry (total degree in `s` and the names for symbolic entries).
+fn degree(v: &Value2) -> usize {
+    match v {
+        Value2::Exact(e) => e.num().degree_or_zero().max(e.den().degree_or_zero()),
+        Value2::Symbolic(x) => {
+            let d = |p: &cauer::symbolic::MultiPoly| {
+                p.terms().map(|(m, _)| m.total_degree()).max().unwrap_or(0) as usize
+            };
+            d(x.num()).max(d(x.den()))
+        }
+    }
+}
+
 /// Runs `cauer twoport`.
 pub fn run(args: &TwoportArgs) -> anyhow::Result<()> {
-    let sections = args
-        .sections
-        .iter()
-        .enumerate()
-        .map(|(i, t)| section(t, i))
-        .collect::<anyhow::Result<Vec<_>>>()?;
-    // The degree of the entries is at most the sum of the sections' degrees: refuse a chain
-    // above the limit before the product.
-    let degree: usize = sections
-        .iter()
-        .map(|t| {
-            (0..2)
-                .flat_map(|i| (0..2).map(move |j| (i, j)))
-                .map(|(i, j)| {
-                    let e = t.entry(i, j);
-                    e.num().degree_or_zero().max(e.den().degree_or_zero())
-                })
-                .max()
-                .unwrap_or(0)
-        })
-        .sum();
-    if degree > cauer::limits::MAX_TWOPORT_DEGREE {
-        anyhow::bail!(
-            "{}",
-            cauer::limits::LimitExceeded::new(
-                "the degree of the chain's entries",
-                degree,
-                cauer::limits::MAX_TWOPORT_DEGREE,
-                "cauer::limits::MAX_TWOPORT_DEGREE",
-            )
-        );
-    }
     if let Some(w) = args.at.iter().find(|w| !w.is_finite()) {
         anyhow::bail!("--at {w}: the frequency must be a finite number of rad/s");
     }
-    let form = args.form;
-    let m = TwoPort::chain(&sections)?.to_form(form)?;
-    // The values at s = jW, exactly per entry (a pole is an error, never `NaN` or `inf`).
-    let mut values = Vec::new();
-    for &w in &args.at {
-        let mut v = [[num_complex::Complex64::new(0.0, 0.0); 2]; 2];
-        for (i, j, name) in entry_names(form) {
-            v[i][j] = m
-                .entry(i, j)
-                .value_on_axis(w)
-                .map_err(|e| anyhow::anyhow!("--at {w}: entry {name}: {e}"))?;
+    let z0 = reference(args)?;
+    // The input matrix, in its form.
+    let (from, given, count) = match &args.matrix {
+        Some(m) => {
+            let form: MatrixForm = m[0].parse()?;
+            let names = form.entry_names();
+            let mut e = Vec::new();
+            for (k, text) in m[1..].iter().enumerate() {
+                let name = names[k / 2][k % 2];
+                e.push(value_from_text(text, &format!("<{name}>"))?);
+            }
+            let mut it = e.into_iter();
+            let mut next = || it.next().expect("four entries");
+            let entries = [[next(), next()], [next(), next()]];
+            (form, entries, None)
         }
-        values.push(v);
+        None => {
+            let sections = args
+                .sections
+                .iter()
+                .enumerate()
+                .map(|(i, t)| section(t, i))
+                .collect::<anyhow::Result<Vec<_>>>()?;
+            // The degree of the entries is at most the sum of the sections' degrees: refuse a
+            // chain above the limit before the product.
+            let total: usize = sections
+                .iter()
+                .map(|m| m.iter().flatten().map(degree).max().unwrap_or(0))
+                .sum();
+            if total > cauer::limits::MAX_TWOPORT_DEGREE {
+                anyhow::bail!(
+                    "{}",
+                    cauer::limits::LimitExceeded::new(
+                        "the degree of the chain's entries",
+                        total,
+                        cauer::limits::MAX_TWOPORT_DEGREE,
+                        "cauer::limits::MAX_TWOPORT_DEGREE",
+                    )
+                );
+            }
+            let n = sections.len();
+            (MatrixForm::Abcd, chain(sections), Some(n))
+        }
+    };
+    let symbolic = given
+        .iter()
+        .flatten()
+        .any(|v| matches!(v, Value2::Symbolic(_)));
+    if symbolic {
+        let m: [[SymRational; 2]; 2] =
+            std::array::from_fn(|i| std::array::from_fn(|j| given[i][j].symbolic()));
+        if !args.at.is_empty() {
+            let names: std::collections::BTreeSet<String> = m
+                .iter()
+                .flatten()
+                .flat_map(|e| e.variables())
+                .filter(|v| v != cauer::symbolic::S)
+                .collect();
+            anyhow::bail!(
+                "--at needs numbers, and the entries depend on {}: give their values",
+                names.into_iter().collect::<Vec<_>>().join(", ")
+            );
+        }
+        let out = convert(&m, from, args.form, &z0)?;
+        return render_symbolic(args, &out, count);
     }
-    let names = entry_names(form);
+    let m: [[RationalFunction<Rational>; 2]; 2] = std::array::from_fn(|i| {
+        std::array::from_fn(|j| match &given[i][j] {
+            Value2::Exact(f) => f.clone(),
+            Value2::Symbolic(_) => unreachable!("checked above"),
+        })
+    });
+    let out = convert(&m, from, args.form, &z0)?;
+    let (reciprocal, symmetric) = reciprocity(&m, from, &z0);
+    render_exact(args, &out, count, reciprocal, symmetric)
+}
+
+/// The ABCD product of the sections, port 1 first, over exact functions while every value is
+/// exact and symbolically otherwise.
+fn chain(sections: Vec<[[Value2; 2]; 2]>) -> [[Value2; 2]; 2] {
+    let symbolic = sections
+        .iter()
+        .flatten()
+        .flatten()
+        .any(|v| matches!(v, Value2::Symbolic(_)));
+    if symbolic {
+        let acc = product(
+            sections
+                .iter()
+                .map(|m| std::array::from_fn(|i| std::array::from_fn(|j| m[i][j].symbolic()))),
+        );
+        acc.map(|row| row.map(Value2::Symbolic))
+    } else {
+        let acc = product(sections.into_iter().map(|m| {
+            m.map(|row| {
+                row.map(|v| match v {
+                    Value2::Exact(f) => f,
+                    Value2::Symbolic(_) => unreachable!("checked above"),
+                })
+            })
+        }));
+        acc.map(|row| row.map(Value2::Exact))
+    }
+}
+
+/// The product of 2x2 matrices over a field, in order.
+fn product<F: Field>(ms: impl Iterator<Item = [[F; 2]; 2]>) -> [[F; 2]; 2] {
+    let one = F::from_rational(&Rational::from_integer(1.into()));
+    let zero = F::from_rational(&Rational::from_integer(0.into()));
+    let mut acc = [[one.clone(), zero.clone()], [zero, one]];
+    for m in ms {
+        acc = std::array::from_fn(|i| {
+            std::array::from_fn(|j| acc[i][0].times(&m[0][j]).plus(&acc[i][1].times(&m[1][j])))
+        });
+    }
+    acc
+}
+
+/// Reciprocity and symmetry of an exact matrix, decided in the first canonical form that
+/// exists (ABCD: `AD - BC = 1`; Z or Y: `m12 = m21`); `None` when no such form exists.
+fn reciprocity(
+    m: &[[RationalFunction<Rational>; 2]; 2],
+    from: MatrixForm,
+    z0: &ReferenceImpedance,
+) -> (Option<bool>, Option<bool>) {
+    for form in [Form::Abcd, Form::Z, Form::Y] {
+        let Ok(x) = convert(m, from, form.into(), z0) else {
+            continue;
+        };
+        let e: [[RationalFunction<Rational>; 2]; 2] =
+            std::array::from_fn(|i| std::array::from_fn(|j| x.m[i][j].value.clone()));
+        let tp = TwoPort::new(form, e);
+        let reciprocal = match form {
+            Form::Abcd => tp.is_reciprocal().ok(),
+            _ => Some(tp.entry(0, 1) == tp.entry(1, 0)),
+        };
+        let symmetric = reciprocal.map(|r| r && tp.entry(0, 0) == tp.entry(1, 1));
+        return (reciprocal, symmetric);
+    }
+    (None, None)
+}
+
+fn entry_names(form: MatrixForm) -> [(usize, usize, &'static str); 4] {
+    let [[n11, n12], [n21, n22]] = form.entry_names();
+    [(0, 0, n11), (0, 1, n12), (1, 0, n21), (1, 1, n22)]
+}
+
+/// The heading: `S matrix (z01 = 50, z02 = 50 ohms) of 2 section(s):`.
+fn heading(form: MatrixForm, z0: &Option<ReferenceImpedance>, count: Option<usize>) -> String {
+    let mut h = format!("{} matrix", form.name().to_uppercase());
+    if let (true, Some(z)) = (form.is_wave(), z0) {
+        h.push_str(&format!(" (z01 = {}, z02 = {} ohms)", z.z0[0], z.z0[1]));
+    }
+    match count {
+        Some(n) => h.push_str(&format!(" of {n} section(s):")),
+        None => h.push(':'),
+    }
+    h
+}
+
+/// The reference impedances in JSON, when the form is a wave form.
+fn z0_json(doc: &mut Value, out_form: MatrixForm, z0: &Option<ReferenceImpedance>) {
+    if let (true, Some(z)) = (out_form.is_wave(), z0) {
+        doc["z0"] = json!(z
+            .z0
+            .iter()
+            .map(cauer::number::rational_to_f64)
+            .collect::<Vec<_>>());
+        doc["z0_exact"] = json!(z.z0.iter().map(|x| x.to_string()).collect::<Vec<_>>());
+    }
+}
+
+fn render_symbolic(
+    args: &TwoportArgs,
+    out: &Converted<SymRational>,
+    count: Option<usize>,
+) -> anyhow::Result<()> {
+    let names = entry_names(out.form);
+    if args.json {
+        let mut doc = json!({ "form": out.form.name(), "symbolic": true });
+        z0_json(&mut doc, out.form, &out.z0);
+        let mut entries = serde_json::Map::new();
+        for (i, j, name) in names {
+            let e = &out.m[i][j];
+            let mut v = json!({ "text": e.to_string(), "latex": e.value.to_latex() });
+            if let Some(q) = &e.sqrt {
+                v["sqrt_factor"] = json!(q.to_string());
+            }
+            entries.insert(name.to_string(), v);
+        }
+        doc["entries"] = entries.into();
+        return print_json(&doc);
+    }
+    outln!("{}", heading(out.form, &out.z0, count));
+    for (i, j, name) in names {
+        outln!("  {name} = {}", out.m[i][j]);
+    }
+    Ok(())
+}
+
+/// One value at one frequency: a number, a pole, or a value beyond `f64`.
+fn point_json(v: &Result<Complex64, AxisValueError>) -> Value {
+    match v {
+        Ok(z) => json!({ "value": complex_json(*z), "magnitude": z.norm(),
+                         "phase_deg": z.arg().to_degrees() }),
+        Err(AxisValueError::Pole { .. }) => json!({ "pole": true }),
+        Err(e) => json!({ "error": e.to_string() }),
+    }
+}
+
+fn point_text(v: &Result<Complex64, AxisValueError>) -> String {
+    match v {
+        Ok(z) => complex_text(*z),
+        Err(AxisValueError::Pole { .. }) => "pole".to_string(),
+        Err(e) => format!("no value ({e})"),
+    }
+}
+
+fn render_exact(
+    args: &TwoportArgs,
+    out: &Converted<RationalFunction<Rational>>,
+    count: Option<usize>,
+    reciprocal: Option<bool>,
+    symmetric: Option<bool>,
+) -> anyhow::Result<()> {
+    let names = entry_names(out.form);
+    // The values at s = jW, exactly per entry; a pole is that entry's report, not an error.
+    let values: Vec<_> = args.at.iter().map(|&w| out.values_on_axis(w)).collect();
     if args.json {
         let mut doc = json!({
-            "form": form.name(),
-            "reciprocal": m.is_reciprocal()?,
-            "symmetric": m.is_symmetric()?,
+            "form": out.form.name(),
+            "reciprocal": reciprocal,
+            "symmetric": symmetric,
         });
+        z0_json(&mut doc, out.form, &out.z0);
         if args.at.is_empty() {
             let mut entries = serde_json::Map::new();
             for (i, j, name) in names {
-                entries.insert(name.to_string(), function_json(m.entry(i, j)));
+                let e = &out.m[i][j];
+                let mut v = function_json(&e.value);
+                if let Some(q) = &e.sqrt {
+                    v["sqrt_factor"] = json!(q.to_string());
+                    v["text"] = json!(e.to_string());
+                }
+                entries.insert(name.to_string(), v);
             }
             doc["entries"] = entries.into();
         } else {
@@ -146,10 +512,25 @@ pub fn run(args: &TwoportArgs) -> anyhow::Result<()> {
                 .iter()
                 .zip(&values)
                 .map(|(&w, v)| {
+                    let cell = |i: usize, j: usize| match &v[i][j] {
+                        Ok(z) => complex_json(*z),
+                        Err(_) => Value::Null,
+                    };
+                    let mut entries = serde_json::Map::new();
+                    for (i, j, name) in names {
+                        entries.insert(name.to_string(), point_json(&v[i][j]));
+                    }
+                    let poles: Vec<&str> = names
+                        .iter()
+                        .filter(|&&(i, j, _)| matches!(v[i][j], Err(AxisValueError::Pole { .. })))
+                        .map(|&(_, _, n)| n)
+                        .collect();
                     json!({
                         "w": w,
-                        "matrix": [[complex_json(v[0][0]), complex_json(v[0][1])],
-                                   [complex_json(v[1][0]), complex_json(v[1][1])]],
+                        "matrix": [[cell(0, 0), cell(0, 1)], [cell(1, 0), cell(1, 1)]],
+                        "entries": entries,
+                        "pole": !poles.is_empty(),
+                        "poles": poles,
                     })
                 })
                 .collect::<Vec<_>>()
@@ -157,32 +538,27 @@ pub fn run(args: &TwoportArgs) -> anyhow::Result<()> {
         }
         return print_json(&doc);
     }
-    outln!(
-        "{} matrix of {} section(s):",
-        form.name().to_uppercase(),
-        sections.len()
-    );
+    outln!("{}", heading(out.form, &out.z0, count));
     if args.at.is_empty() {
         for (i, j, name) in names {
-            outln!("  {name} = {}", m.entry(i, j));
+            outln!("  {name} = {}", out.m[i][j]);
         }
     } else {
         for (&w, v) in args.at.iter().zip(&values) {
             outln!("  at s = j{}:", format_f64(w, 6));
             for (i, j, name) in names {
-                outln!("    {name} = {}", complex_text(v[i][j]));
+                outln!("    {name} = {}", point_text(&v[i][j]));
             }
         }
     }
+    let yes_no = |b: Option<bool>| b.map_or("undecided".to_string(), |b| b.to_string());
     outln!(
         "reciprocal: {}, symmetric: {}",
-        m.is_reciprocal()?,
-        m.is_symmetric()?
+        yes_no(reciprocal),
+        yes_no(symmetric)
     );
+    if out.form.is_wave() && args.z0.is_empty() {
+        outln!("reference impedance: {DEFAULT_Z0} ohms at both ports (the default; --z0 R)");
+    }
     Ok(())
-}
-
-fn entry_names(form: Form) -> [(usize, usize, &'static str); 4] {
-    let [[n11, n12], [n21, n22]] = form.entry_names();
-    [(0, 0, n11), (0, 1, n12), (1, 0, n21), (1, 1, n22)]
 }

@@ -63,7 +63,8 @@ impl Parameter {
 /// A sampled frequency response of a `ports x ports` system.
 #[derive(Debug, Clone, PartialEq)]
 pub struct FrequencyData {
-    /// The frequencies in rad/s, positive and strictly increasing.
+    /// The frequencies in rad/s, strictly increasing; the first may be 0 (a DC sample), the
+    /// others are positive.
     pub omega: Vec<f64>,
     /// The number of ports.
     pub ports: usize,
@@ -113,7 +114,7 @@ pub enum DataError {
         /// The token.
         found: String,
     },
-    /// A frequency is zero or negative.
+    /// A frequency is negative, or zero after the first sample.
     NonPositiveFrequency {
         /// Where.
         at: Location,
@@ -181,7 +182,10 @@ impl fmt::Display for DataError {
                 write!(f, "{at}: `{found}` is not a finite number")
             }
             DataError::NonPositiveFrequency { at, value } => {
-                write!(f, "{at}: the frequency {value} is not positive")
+                write!(
+                    f,
+                    "{at}: the frequency {value} is not positive (only the first sample may be at 0)"
+                )
             }
             DataError::NonIncreasingFrequency {
                 at,
@@ -333,9 +337,10 @@ fn number(tok: &Token<'_>, line: usize) -> Result<f64, DataError> {
     Ok(x)
 }
 
-/// Checks a new frequency against the previous one.
+/// Checks a new frequency against the previous one. The first frequency may be 0 (a DC sample,
+/// which Touchstone allows); every other must be positive and larger than the one before.
 fn check_frequency(x: f64, previous: Option<f64>, at: Location) -> Result<(), DataError> {
-    if x <= 0.0 {
+    if x < 0.0 || (x == 0.0 && previous.is_some()) {
         return Err(DataError::NonPositiveFrequency { at, value: x });
     }
     if let Some(p) = previous {
@@ -963,8 +968,8 @@ impl FrequencyData {
     }
 
     /// Checks data built by hand (its fields are public) as a file is checked: at least one port,
-    /// one row of `ports^2` finite values a frequency, frequencies positive, finite and
-    /// increasing, one finite non-negative weight a frequency. The sample index stands for the
+    /// one row of `ports^2` finite values a frequency, frequencies finite and increasing (the
+    /// first may be 0, the others positive), one finite non-negative weight a frequency. The sample index stands for the
     /// line (`line k` is sample `k`, 1-based).
     pub fn validate(&self) -> Result<(), DataError> {
         let shape = |what: String| Err(DataError::Shape { what });
@@ -1085,7 +1090,12 @@ mod tests {
                 ..
             }
         ));
-        let e = parse_csv("w,re,im\n0,2,3\n", CsvOverrides::default()).unwrap_err();
+        let e = parse_csv("w,re,im\n-1,2,3\n", CsvOverrides::default()).unwrap_err();
+        assert!(matches!(e, DataError::NonPositiveFrequency { .. }));
+        // A DC sample is accepted first, and only first.
+        let d = parse_csv("w,re,im\n0,2,0\n1,2,3\n", CsvOverrides::default()).unwrap();
+        assert_eq!(d.omega[0], 0.0);
+        let e = parse_csv("w,re,im\n0,2,0\n0,2,3\n", CsvOverrides::default()).unwrap_err();
         assert!(matches!(e, DataError::NonPositiveFrequency { .. }));
         let e = parse_csv("w,re,im\n1,NaN,3\n", CsvOverrides::default()).unwrap_err();
         assert!(matches!(

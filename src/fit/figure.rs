@@ -49,8 +49,15 @@ pub fn csv(fit: &Fit) -> String {
 
 /// Magnitude, phase and relative error of the data (points) against the fit (lines), stacked.
 pub fn figure(fit: &Fit) -> Figure {
-    let m = fitted_values(fit);
-    let w = fit.omega.clone();
+    // The axes are logarithmic: a DC sample (w = 0) is left out of the figure (it is in the CSV
+    // and in the fit's report).
+    let keep: Vec<usize> = (0..fit.omega.len())
+        .filter(|&k| fit.omega[k] > 0.0)
+        .collect();
+    let all = fitted_values(fit);
+    let m: Vec<Vec<Complex64>> = keep.iter().map(|&k| all[k].clone()).collect();
+    let rows: Vec<&Vec<Complex64>> = keep.iter().map(|&k| &fit.data[k]).collect();
+    let w: Vec<f64> = keep.iter().map(|&k| fit.omega[k]).collect();
     let p = fit.model.ports;
     let mut mag = Plot::new("Magnitude: data and fit")
         .x_axis(Axis::log("frequency", "rad/s"))
@@ -67,7 +74,7 @@ pub fn figure(fit: &Fit) -> Figure {
         } else {
             format!(" {}", suffix(i, p))
         };
-        let data: Vec<Complex64> = fit.data.iter().map(|row| row[i]).collect();
+        let data: Vec<Complex64> = rows.iter().map(|row| row[i]).collect();
         let model: Vec<Complex64> = m.iter().map(|row| row[i]).collect();
         mag = mag
             .series(Series::scatter(

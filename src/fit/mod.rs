@@ -28,10 +28,12 @@
 //! - B. Gustavsen, IEEE Trans. Power Delivery 21 (2006) (relaxed vector fitting).
 //! - B. Gustavsen and A. Semlyen, IEEE Trans. Power Systems 16 (2001) (residue perturbation).
 
+pub mod bounded_real;
 pub mod data;
 pub mod figure;
 mod lsq;
 pub mod passive;
+pub mod scattering;
 pub mod vf;
 
 pub use data::{
@@ -144,6 +146,8 @@ pub enum FitError {
         rms_error: f64,
         /// The target, in tolerance mode.
         tolerance: Option<f64>,
+        /// Every order tried with its error (tolerance mode).
+        trials: Vec<OrderTrial>,
     },
     /// A numerical step failed (an eigenvalue problem, non-finite coefficients).
     Numerical(String),
@@ -189,12 +193,35 @@ impl fmt::Display for FitError {
                 order,
                 rms_error,
                 tolerance,
+                trials,
             } => match tolerance {
-                Some(t) => write!(
-                    f,
-                    "no order up to {order} reaches the tolerance {t:e}: the best relative rms \
-                     error is {rms_error:.3e} ({iterations} iterations at order {order})"
-                ),
+                Some(t) => {
+                    write!(
+                        f,
+                        "no order up to {order} reaches the tolerance {t:e}: the best relative \
+                         rms error is {rms_error:.3e} ({iterations} iterations at order {order})"
+                    )?;
+                    if !trials.is_empty() {
+                        write!(f, "\n  orders tried (order: relative rms error):")?;
+                        for chunk in trials.chunks(6) {
+                            let row: Vec<String> = chunk
+                                .iter()
+                                .map(|t| format!("{}: {:.3e}", t.order, t.rms_error))
+                                .collect();
+                            write!(f, "\n    {}", row.join(", "))?;
+                        }
+                    }
+                    write!(
+                        f,
+                        "\n  help: accept a larger error with --tol {:.0e}, or fix the order with \
+                         --order N (the best order above, {})",
+                        (rms_error * 2.0).max(*t),
+                        trials
+                            .iter()
+                            .min_by(|a, b| a.rms_error.total_cmp(&b.rms_error))
+                            .map_or(*order, |t| t.order)
+                    )
+                }
                 None => write!(
                     f,
                     "the poles did not settle after {iterations} iterations at order {order} \
@@ -276,6 +303,76 @@ pub struct Fit {
     pub omega: Vec<f64>,
     /// The data.
     pub data: Vec<Vec<Complex64>>,
+    /// Each entry's relative rms error (row-major), see [`entry_errors`].
+    pub entry_errors: Vec<f64>,
+    /// The fit's value at a DC sample (w = 0) against the sample, when the data has one.
+    pub dc: Option<DcCheck>,
+}
+
+/// The fitted model at `w = 0` against a DC sample.
+#[derive(Debug, Clone, PartialEq)]
+pub struct DcCheck {
+    /// The sample, row-major.
+    pub data: Vec<Complex64>,
+    /// The model's value at `s = 0`, row-major.
+    pub model: Vec<Complex64>,
+    /// `||model - data|| / ||data||` (the absolute difference when the sample is zero).
+    pub relative_error: f64,
+}
+
+impl Serialize for DcCheck {
+    fn serialize<S: Serializer>(&self, s: S) -> Result<S::Ok, S::Error> {
+        let mut st = s.serialize_struct("DcCheck", 3)?;
+        st.serialize_field("data", &self.data.iter().map(pair).collect::<Vec<_>>())?;
+        st.serialize_field("model", &self.model.iter().map(pair).collect::<Vec<_>>())?;
+        st.serialize_field("relative_error", &self.relative_error)?;
+        st.end()
+    }
+}
+
+/// Each entry's relative rms error, row-major:
+/// $e_{ij} = \sqrt{\sum_k |\hat H_{ij}(j w_k) - H_{ij}(j w_k)|^2 / \sum_k |H_{ij}(j w_k)|^2}$,
+/// the rms of the entry's error over the rms of the entry's data (the absolute rms error when the
+/// entry's data is zero). The overall `rms_error` of a [`Fit`] is the rms over frequencies of
+/// the pointwise relative error $\|\hat H(j w_k) - H(j w_k)\|_F / \|H(j w_k)\|_F$, so a
+/// small entry (a transmission `S12` next to a large `S11`) can hide in it: these show it.
+pub fn entry_errors(model: &PoleResidue, omega: &[f64], h: &[Vec<Complex64>]) -> Vec<f64> {
+    let n = h.first().map_or(0, Vec::len);
+    let mut err = vec![0.0; n];
+    let mut norm = vec![0.0; n];
+    for (w, row) in omega.iter().zip(h) {
+        let m = model.eval(Complex64::new(0.0, *w));
+        for (i, (a, b)) in m.iter().zip(row).enumerate() {
+            err[i] += (a - b).norm_sqr();
+            norm[i] += b.norm_sqr();
+        }
+    }
+    err.iter()
+        .zip(&norm)
+        .map(|(e, d)| {
+            if *d > 0.0 {
+                (e / d).sqrt()
+            } else {
+                (e / omega.len().max(1) as f64).sqrt()
+            }
+        })
+        .collect()
+}
+
+/// The DC check of a fit whose first sample is at `w = 0`.
+fn dc_check(model: &PoleResidue, omega: &[f64], h: &[Vec<Complex64>]) -> Option<DcCheck> {
+    if omega.first() != Some(&0.0) {
+        return None;
+    }
+    let data = h[0].clone();
+    let m = model.eval(Complex64::new(0.0, 0.0));
+    let d: f64 = m.iter().zip(&data).map(|(a, b)| (a - b).norm_sqr()).sum();
+    let n: f64 = data.iter().map(|z| z.norm_sqr()).sum();
+    Some(DcCheck {
+        relative_error: if n > 0.0 { (d / n).sqrt() } else { d.sqrt() },
+        data,
+        model: m,
+    })
 }
 
 fn pair(z: &Complex64) -> [f64; 2] {
@@ -322,7 +419,7 @@ impl Coefficients {
 
 impl Serialize for Fit {
     fn serialize<S: Serializer>(&self, s: S) -> Result<S::Ok, S::Error> {
-        let mut st = s.serialize_struct("Fit", 16)?;
+        let mut st = s.serialize_struct("Fit", 18)?;
         st.serialize_field("order", &self.model.order())?;
         st.serialize_field("ports", &self.model.ports)?;
         st.serialize_field("parameter", &self.parameter)?;
@@ -343,6 +440,8 @@ impl Serialize for Fit {
         st.serialize_field("passivity", &self.passivity)?;
         st.serialize_field("passivity_before", &self.passivity_before)?;
         st.serialize_field("enforcement", &self.enforcement)?;
+        st.serialize_field("entry_errors", &self.entry_errors)?;
+        st.serialize_field("dc", &self.dc)?;
         st.end()
     }
 }
@@ -516,6 +615,7 @@ pub fn fit(data: &FrequencyData, options: &FitOptions) -> Result<Fit, FitError> 
                         order: top,
                         rms_error: rms,
                         tolerance: Some(tol),
+                        trials,
                     });
                 }
             }
@@ -552,7 +652,6 @@ pub fn fit(data: &FrequencyData, options: &FitOptions) -> Result<Fit, FitError> 
     let (rms_error, max_error, rms_abs_error) = errors(&model, &data.omega, &data.values);
     let function = (model.ports == 1).then(|| model.entry_function(0));
     Ok(Fit {
-        model,
         function,
         parameter: data.parameter,
         rms_error,
@@ -566,6 +665,9 @@ pub fn fit(data: &FrequencyData, options: &FitOptions) -> Result<Fit, FitError> 
         passivity,
         passivity_before,
         enforcement,
+        entry_errors: entry_errors(&model, &data.omega, &data.values),
+        dc: dc_check(&model, &data.omega, &data.values),
+        model,
         omega: data.omega.clone(),
         data: data.values.clone(),
     })
@@ -677,6 +779,39 @@ pub fn render_text(r: &Fit) -> String {
         format_f64(r.rms_error, 4),
         format_f64(r.max_error, 4)
     );
+    if r.model.ports > 1 {
+        let p = r.model.ports;
+        let name = match r.parameter {
+            Parameter::S => "S",
+            Parameter::Y => "Y",
+            Parameter::Z => "Z",
+            Parameter::H => "H",
+            Parameter::G => "G",
+            Parameter::Unknown => "H",
+        };
+        let row: Vec<String> = r
+            .entry_errors
+            .iter()
+            .enumerate()
+            .map(|(i, e)| format!("{name}{}{} {}", i / p + 1, i % p + 1, format_f64(*e, 3)))
+            .collect();
+        let _ = writeln!(out, "relative rms error per entry: {}", row.join(", "));
+    }
+    if let Some(dc) = &r.dc {
+        let text = |v: &[Complex64]| {
+            v.iter()
+                .map(|z| crate::number::complex_text(*z))
+                .collect::<Vec<_>>()
+                .join(", ")
+        };
+        let _ = writeln!(
+            out,
+            "at w = 0 (the DC sample): fit {} against the sample {} (relative error {})",
+            text(&dc.model),
+            text(&dc.data),
+            format_f64(dc.relative_error, 3)
+        );
+    }
     let _ = writeln!(out, "poles:");
     for p in &r.model.poles {
         let _ = writeln!(out, "  {}", crate::number::complex_text(*p));

@@ -233,7 +233,8 @@ fn passivity_matrix(
 /// The frequency grid of the sampled test: three decades beyond the data each side, dense, with
 /// the poles' frequencies and their neighbours added.
 pub(crate) fn test_grid(model: &PoleResidue, omega: &[f64]) -> Vec<f64> {
-    let lo = omega.first().copied().unwrap_or(1.0) / 1e3;
+    // The lowest positive frequency (a DC sample at 0 is in `omega` and is added below).
+    let lo = omega.iter().copied().find(|w| *w > 0.0).unwrap_or(1.0) / 1e3;
     let hi = omega.last().copied().unwrap_or(1.0) * 1e3;
     let mut g = crate::poly::logspace(lo, hi, 3000);
     g.extend_from_slice(omega);
@@ -450,6 +451,11 @@ pub fn assess(model: &PoleResidue, parameter: Parameter, omega: &[f64]) -> Asses
         model.ports == 1 && parameter.is_immittance() && model.order() <= EXACT_MAX_DEGREE;
     if !small_one_port {
         if let Some(a) = hamiltonian_check(model, parameter) {
+            return a;
+        }
+    }
+    if parameter == Parameter::S {
+        if let Some(a) = super::bounded_real::bounded_real_check(model) {
             return a;
         }
     }

@@ -630,9 +630,12 @@ pub fn vector_fit(
             unknowns: need,
         });
     }
-    let lo = omega[0];
+    // A DC sample (w = 0) does not set the band: the scale and the starting poles come from the
+    // positive frequencies.
     let hi = omega[k - 1];
-    let w0 = (lo * hi).sqrt();
+    let lo = omega.iter().copied().find(|w| *w > 0.0).unwrap_or(hi);
+    let w0 = if lo > 0.0 { (lo * hi).sqrt() } else { 1.0 };
+    let (lo, hi) = if lo > 0.0 { (lo, hi) } else { (0.1, 10.0) };
     let s: Vec<Complex64> = omega.iter().map(|w| Complex64::new(0.0, w / w0)).collect();
     let start = match start {
         StartingPoles::Given(p) => StartingPoles::Given(p.iter().map(|a| a / w0).collect()),

@@ -28,7 +28,7 @@ mod roots;
 mod summary;
 
 pub use polynomial::Poly;
-pub use rational_function::{logspace, FrequencyResponse, Limit, RationalFunction};
+pub use rational_function::{logspace, AxisValueError, FrequencyResponse, Limit, RationalFunction};
 pub use roots::{polish_root, roots};
 pub use summary::{FunctionData, LimitData};
 
