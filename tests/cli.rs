@@ -193,6 +193,45 @@ fn twoport_symbolic_element_values() {
     assert!(String::from_utf8_lossy(&out.stderr).contains("R1"));
 }
 
+/// Named reference impedances, as pytc2's `SparZ_s(Zexc, Z01, Z02)`: S11 =
+/// (Zexc - Z01 + Z02)/(Z01 + Z02 + Zexc), S21 = 2 Z02 sqrt(Z01/Z02)/(Z01 + Z02 + Zexc).
+#[test]
+fn twoport_named_reference_impedances() {
+    let out = cauer(&[
+        "twoport",
+        "series(Zexc)",
+        "--form",
+        "s",
+        "--z0",
+        "Z01",
+        "--z0",
+        "Z02",
+    ]);
+    let text = String::from_utf8_lossy(&out.stdout);
+    assert!(
+        out.status.success(),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    assert!(text.contains("sqrt(Z01/Z02)"), "{text}");
+    let out = cauer(&[
+        "twoport",
+        "series(Zexc)",
+        "--form",
+        "s",
+        "--z0",
+        "Z0",
+        "--json",
+    ]);
+    let v = json(&out);
+    let s11 = v["entries"]["S11"]["text"].as_str().unwrap();
+    assert!(s11.contains("Zexc") && s11.contains("Z0"), "{s11}");
+    assert_eq!(v["z0_exact"], serde_json::json!(["Z0", "Z0"]));
+    let out = cauer(&["twoport", "series(1)", "--form", "s", "--z0", "-5"]);
+    assert_eq!(out.status.code(), Some(1));
+    assert!(String::from_utf8_lossy(&out.stderr).contains("positive"));
+}
+
 /// A pole at one frequency is reported there; the other entries and frequencies keep values.
 #[test]
 fn twoport_pole_at_one_frequency_keeps_the_rest() {

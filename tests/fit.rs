@@ -166,7 +166,9 @@ fn a_two_port_shares_its_poles() {
     assert_eq!(f.parameter, fit::Parameter::S);
     // scikit-rf reaches 1.27e-6 (absolute rms) on this case at this order.
     assert!(f.rms_abs_error < 1.27e-6, "{}", f.rms_abs_error);
-    assert_eq!(f.passivity.test, "sampled");
+    // The bounded-real Hamiltonian test decides an S model (||D|| < 1 here), and it is passive.
+    assert_eq!(f.passivity.test, "hamiltonian");
+    assert!(f.passivity.positive_real, "{:?}", f.passivity.reasons);
     assert!(f.function.is_none());
     let e = fit::realize_fit(
         &f,

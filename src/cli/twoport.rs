@@ -11,11 +11,11 @@ use super::common::outln;
 use super::common::{complex_json, complex_text, function_from_text, print_json, CliError};
 use super::tf::function_json;
 use cauer::lang::{self, ExprKind};
-use cauer::number::{format_f64, parse_decimal, Rational};
+use cauer::number::{format_f64, Rational};
 use cauer::poly::{AxisValueError, RationalFunction};
 use cauer::symbolic::{Env, EvalErrorKind, SymRational};
 use cauer::twoport::forms::{
-    convert, Converted, Field, MatrixForm, ReferenceImpedance, DEFAULT_Z0,
+    convert, convert_with, Converted, Field, MatrixForm, ReferenceImpedance, DEFAULT_Z0,
 };
 use cauer::twoport::{Form, TwoPort};
 use clap::Args;
@@ -126,21 +126,9 @@ impl Value2 {
     fn symbolic(&self) -> SymRational {
         match self {
             Value2::Symbolic(v) => v.clone(),
-            Value2::Exact(f) => sym_from_rf(f),
+            Value2::Exact(f) => f.to_symbolic(),
         }
     }
-}
-
-/// An exact function of `s` as a symbolic expression.
-fn sym_from_rf(f: &RationalFunction<Rational>) -> SymRational {
-    let poly = |c: Vec<Rational>| {
-        c.into_iter().rev().fold(SymRational::zero(), |acc, x| {
-            acc.mul(&SymRational::s()).add(&SymRational::constant(x))
-        })
-    };
-    poly(f.num().descending())
-        .div(&poly(f.den().descending()))
-        .unwrap_or_else(|_| SymRational::zero())
 }
 
 /// The ABCD matrix of one section such as `series(2*s)` or `shunt(C1*s)`.
@@ -222,22 +210,55 @@ fn section(text: &str, index: usize) -> anyhow::Result<[[Value2; 2]; 2]> {
     })
 }
 
-/// The reference impedances from `--z0` (none: 50 ohms; one: both ports; two: port 1, port 2).
-fn reference(args: &TwoportArgs) -> anyhow::Result<ReferenceImpedance> {
-    let parse = |t: &String| -> anyhow::Result<Rational> {
-        parse_decimal(t).map_err(|e| {
-            anyhow::anyhow!("--z0 {t}: {e}; the reference impedance is a real number of ohms")
-        })
+/// The reference impedances from `--z0` (none: 50 ohms; one: both ports; two: port 1, port 2):
+/// positive numbers, or names (`--z0 Z0`, symbolic as pytc2's `Z01`).
+enum Reference {
+    Exact(ReferenceImpedance),
+    Symbolic([SymRational; 2]),
+}
+
+fn reference(args: &TwoportArgs) -> anyhow::Result<Reference> {
+    let read = |t: &String| -> anyhow::Result<Value2> {
+        let v = value_from_text(t, "<z0>")?;
+        let bad = |shown: String| {
+            anyhow::anyhow!(
+                "--z0 {t}: the reference impedance is a positive number of ohms (or a name), not \
+                 `{shown}`"
+            )
+        };
+        match &v {
+            Value2::Exact(f) if f.as_rational().is_none() => Err(bad(f.to_string())),
+            Value2::Symbolic(x) if x.variables().contains(cauer::symbolic::S) => {
+                Err(bad(x.to_plain()))
+            }
+            _ => Ok(v),
+        }
     };
-    Ok(match args.z0.as_slice() {
-        [] => ReferenceImpedance::default(),
-        [z] => ReferenceImpedance::equal(parse(z)?)?,
-        [z1, z2] => ReferenceImpedance::new(parse(z1)?, parse(z2)?)?,
+    let (z1, z2) = match args.z0.as_slice() {
+        [] => return Ok(Reference::Exact(ReferenceImpedance::default())),
+        [z] => (read(z)?, read(z)?),
+        [z1, z2] => (read(z1)?, read(z2)?),
         more => anyhow::bail!(
             "--z0 is given {} times: give it once (both ports) or twice (port 1, port 2)",
             more.len()
         ),
+    };
+    Ok(match (&z1, &z2) {
+        (Value2::Exact(a), Value2::Exact(b)) => {
+            let num = |f: &RationalFunction<Rational>| f.as_rational().unwrap_or_default();
+            Reference::Exact(ReferenceImpedance::new(num(a), num(b))?)
+        }
+        _ => Reference::Symbolic([z1.symbolic(), z2.symbolic()]),
     })
+}
+
+impl Reference {
+    fn symbolic(&self) -> [SymRational; 2] {
+        match self {
+            Reference::Symbolic(z) => z.clone(),
+            Reference::Exact(r) => r.z0.clone().map(SymRational::constant),
+        }
+    }
 }
 
 /// The degree measure of the cost limit: the sum over sections of the largest degree of an
@@ -303,10 +324,11 @@ pub fn run(args: &TwoportArgs) -> anyhow::Result<()> {
             (MatrixForm::Abcd, chain(sections), Some(n))
         }
     };
-    let symbolic = given
-        .iter()
-        .flatten()
-        .any(|v| matches!(v, Value2::Symbolic(_)));
+    let symbolic = matches!(z0, Reference::Symbolic(_))
+        || given
+            .iter()
+            .flatten()
+            .any(|v| matches!(v, Value2::Symbolic(_)));
     if symbolic {
         let m: [[SymRational; 2]; 2] =
             std::array::from_fn(|i| std::array::from_fn(|j| given[i][j].symbolic()));
@@ -322,7 +344,7 @@ pub fn run(args: &TwoportArgs) -> anyhow::Result<()> {
                 names.into_iter().collect::<Vec<_>>().join(", ")
             );
         }
-        let out = convert(&m, from, args.form, &z0)?;
+        let out = convert_with(&m, from, args.form, &z0.symbolic())?;
         return render_symbolic(args, &out, count);
     }
     let m: [[RationalFunction<Rational>; 2]; 2] = std::array::from_fn(|i| {
@@ -331,6 +353,9 @@ pub fn run(args: &TwoportArgs) -> anyhow::Result<()> {
             Value2::Symbolic(_) => unreachable!("checked above"),
         })
     });
+    let Reference::Exact(z0) = z0 else {
+        unreachable!("a symbolic reference impedance takes the symbolic route above")
+    };
     let out = convert(&m, from, args.form, &z0)?;
     let (reciprocal, symmetric) = reciprocity(&m, from, &z0);
     render_exact(args, &out, count, reciprocal, symmetric)
@@ -407,10 +432,10 @@ fn entry_names(form: MatrixForm) -> [(usize, usize, &'static str); 4] {
 }
 
 /// The heading: `S matrix (z01 = 50, z02 = 50 ohms) of 2 section(s):`.
-fn heading(form: MatrixForm, z0: &Option<ReferenceImpedance>, count: Option<usize>) -> String {
+fn heading<F: Field>(form: MatrixForm, z0: &Option<[F; 2]>, count: Option<usize>) -> String {
     let mut h = format!("{} matrix", form.name().to_uppercase());
     if let (true, Some(z)) = (form.is_wave(), z0) {
-        h.push_str(&format!(" (z01 = {}, z02 = {} ohms)", z.z0[0], z.z0[1]));
+        h.push_str(&format!(" (z01 = {}, z02 = {} ohms)", z[0], z[1]));
     }
     match count {
         Some(n) => h.push_str(&format!(" of {n} section(s):")),
@@ -420,14 +445,14 @@ fn heading(form: MatrixForm, z0: &Option<ReferenceImpedance>, count: Option<usiz
 }
 
 /// The reference impedances in JSON, when the form is a wave form.
-fn z0_json(doc: &mut Value, out_form: MatrixForm, z0: &Option<ReferenceImpedance>) {
+fn z0_json<F: Field>(doc: &mut Value, out_form: MatrixForm, z0: &Option<[F; 2]>) {
     if let (true, Some(z)) = (out_form.is_wave(), z0) {
-        doc["z0"] = json!(z
-            .z0
+        let numbers: Option<Vec<f64>> = z
             .iter()
-            .map(cauer::number::rational_to_f64)
-            .collect::<Vec<_>>());
-        doc["z0_exact"] = json!(z.z0.iter().map(|x| x.to_string()).collect::<Vec<_>>());
+            .map(|x| x.as_rational().map(|q| cauer::number::rational_to_f64(&q)))
+            .collect();
+        doc["z0"] = json!(numbers);
+        doc["z0_exact"] = json!(z.iter().map(|x| x.to_string()).collect::<Vec<_>>());
     }
 }
 

@@ -231,8 +231,10 @@ impl fmt::Display for FitError {
             FitError::Numerical(e) => write!(f, "numerical failure: {e}"),
             FitError::EnforcementUnsupported(p) => write!(
                 f,
-                "passivity enforcement of {p:?} parameters is not implemented yet (immittance \
-                 parameters only)"
+                "passivity enforcement of {p:?} parameters is not implemented (immittance \
+                 parameters only): convert the data to Y or Z first (`cauer fit FILE --parameter \
+                 y --passive` for a Touchstone file); the fit's bounded-real verdict and the \
+                 data's own passivity are reported without --passive"
             ),
             FitError::NotOnePort { ports } => write!(
                 f,

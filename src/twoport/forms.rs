@@ -303,6 +303,10 @@ pub trait Field: Clone + PartialEq + fmt::Display {
     fn over(&self, o: &Self) -> Option<Self>;
     /// Whether the value is identically zero.
     fn is_zero_value(&self) -> bool;
+    /// The value as a rational constant, if it is one.
+    fn as_rational(&self) -> Option<Rational>;
+    /// The value as a symbolic expression.
+    fn to_symbolic(&self) -> SymRational;
 }
 
 impl Field for RationalFunction<Rational> {
@@ -323,6 +327,22 @@ impl Field for RationalFunction<Rational> {
     }
     fn is_zero_value(&self) -> bool {
         self.is_zero()
+    }
+    fn as_rational(&self) -> Option<Rational> {
+        (self.is_polynomial() && self.num().degree_or_zero() == 0)
+            .then(|| self.num().descending().pop())
+            .flatten()
+            .or_else(|| self.is_zero().then(Rational::zero))
+    }
+    fn to_symbolic(&self) -> SymRational {
+        let poly = |c: Vec<Rational>| {
+            c.into_iter().fold(SymRational::zero(), |acc, x| {
+                acc.mul(&SymRational::s()).add(&SymRational::constant(x))
+            })
+        };
+        poly(self.num().descending())
+            .div(&poly(self.den().descending()))
+            .unwrap_or_else(|_| SymRational::zero())
     }
 }
 
@@ -345,6 +365,12 @@ impl Field for SymRational {
     fn is_zero_value(&self) -> bool {
         self.is_zero()
     }
+    fn as_rational(&self) -> Option<Rational> {
+        self.as_constant()
+    }
+    fn to_symbolic(&self) -> SymRational {
+        self.clone()
+    }
 }
 
 /// One entry of a converted matrix: `value * sqrt(sqrt)` when `sqrt` is given (an irrational
@@ -353,8 +379,9 @@ impl Field for SymRational {
 pub struct Entry<F> {
     /// The exact part.
     pub value: F,
-    /// The radicand `q` of a factor `sqrt(q)` that is not rational.
-    pub sqrt: Option<Rational>,
+    /// The radicand `q` of a factor `sqrt(q)` that is not rational (a ratio of the reference
+    /// impedances: a constant, or an expression when they are named).
+    pub sqrt: Option<F>,
 }
 
 impl<F: Field> fmt::Display for Entry<F> {
@@ -372,8 +399,8 @@ impl<F: Field> fmt::Display for Entry<F> {
 pub struct Converted<F> {
     /// The form of the matrix.
     pub form: MatrixForm,
-    /// The reference impedances (wave forms only).
-    pub z0: Option<ReferenceImpedance>,
+    /// The reference impedances `z01`, `z02` (when a wave form is involved).
+    pub z0: Option<[F; 2]>,
     /// The entries, row by row.
     pub m: [[Entry<F>; 2]; 2],
 }
@@ -390,19 +417,19 @@ pub fn rational_sqrt(q: &Rational) -> Option<Rational> {
     Some(Rational::new(root(q.numer())?, root(q.denom())?))
 }
 
-/// A 2x4 matrix of rational constants acting on `(e1, f1, e2, f2)`.
-type Rows = [[Rational; 4]; 2];
+/// A 2x4 matrix acting on `(e1, f1, e2, f2)`, over the field of the entries.
+type Rows<F> = [[F; 4]; 2];
 
 /// The `out` and `in` rows of a form (module docs); the wave forms use the scaled waves.
-fn relation_rows(form: MatrixForm, z0: &ReferenceImpedance) -> (Rows, Rows) {
-    let r = |c: [i64; 4]| c.map(|x| Rational::from_integer(BigInt::from(x)));
-    let [z1, z2] = &z0.z0;
-    let zero = Rational::zero;
-    let one = Rational::one;
-    let a1 = [one(), z1.clone(), zero(), zero()];
-    let b1 = [one(), -z1.clone(), zero(), zero()];
-    let a2 = [zero(), zero(), one(), z2.clone()];
-    let b2 = [zero(), zero(), one(), -z2.clone()];
+fn relation_rows<F: Field>(form: MatrixForm, z0: &[F; 2]) -> (Rows<F>, Rows<F>) {
+    let k = |x: i64| F::from_rational(&Rational::from_integer(BigInt::from(x)));
+    let r = |c: [i64; 4]| c.map(k);
+    let [z1, z2] = z0;
+    let neg = |z: &F| k(0).minus(z);
+    let a1 = [k(1), z1.clone(), k(0), k(0)];
+    let b1 = [k(1), neg(z1), k(0), k(0)];
+    let a2 = [k(0), k(0), k(1), z2.clone()];
+    let b2 = [k(0), k(0), k(1), neg(z2)];
     let (e1, f1, e2, f2) = (
         r([1, 0, 0, 0]),
         r([0, 1, 0, 0]),
@@ -420,37 +447,41 @@ fn relation_rows(form: MatrixForm, z0: &ReferenceImpedance) -> (Rows, Rows) {
     }
 }
 
-/// The scale `q` with `true entry (i, j) = scaled entry * sqrt(q)` (module docs).
-fn wave_ratio(form: MatrixForm, z0: &ReferenceImpedance, i: usize, j: usize) -> Rational {
-    let z = &z0.z0;
-    match form {
-        MatrixForm::S => &z[j] / &z[i],
-        MatrixForm::T => &z[1] / &z[0],
-        _ => Rational::one(),
-    }
+/// The scale `q` with `true entry (i, j) = scaled entry * sqrt(q)` (module docs); `None` when
+/// it is 1.
+fn wave_ratio<F: Field>(form: MatrixForm, z: &[F; 2], i: usize, j: usize) -> Option<F> {
+    let q = match form {
+        MatrixForm::S if i != j => z[j].over(&z[i])?,
+        MatrixForm::T => z[1].over(&z[0])?,
+        _ => return None,
+    };
+    let one = F::from_rational(&Rational::one());
+    (!q.minus(&one).is_zero_value()).then_some(q)
 }
 
 /// `P = [O_from - M I_from; I_to]` over the field of `M`.
-fn stacked<F: Field>(m: &[[F; 2]; 2], from: (&Rows, &Rows), to_in: &Rows) -> [[F; 4]; 4] {
+#[allow(clippy::needless_range_loop)]
+fn stacked<F: Field>(m: &[[F; 2]; 2], from: (&Rows<F>, &Rows<F>), to_in: &Rows<F>) -> [[F; 4]; 4] {
     let (out, inp) = from;
     let mut p: [[F; 4]; 4] =
         std::array::from_fn(|_| std::array::from_fn(|_| F::from_rational(&Rational::zero())));
     for i in 0..2 {
         for c in 0..4 {
-            let mut x = F::from_rational(&out[i][c]);
+            let mut x = out[i][c].clone();
             for (k, row) in inp.iter().enumerate() {
-                if !row[c].is_zero() {
-                    x = x.minus(&m[i][k].times(&F::from_rational(&row[c])));
+                if !row[c].is_zero_value() {
+                    x = x.minus(&m[i][k].times(&row[c]));
                 }
             }
             p[i][c] = x;
-            p[2 + i][c] = F::from_rational(&to_in[i][c]);
+            p[2 + i][c] = to_in[i][c].clone();
         }
     }
     p
 }
 
 /// Solves `P X = [0; I]` (X is 4x2) by exact Gaussian elimination; `None` if `P` is singular.
+#[allow(clippy::needless_range_loop)]
 fn solve<F: Field>(mut p: [[F; 4]; 4]) -> Option<[[F; 2]; 4]> {
     let zero = F::from_rational(&Rational::zero());
     let one = F::from_rational(&Rational::one());
@@ -492,7 +523,7 @@ fn solve<F: Field>(mut p: [[F; 4]; 4]) -> Option<[[F; 2]; 4]> {
 
 /// The determinant of `P` for a generic matrix of form `from` (entries named as the form names
 /// them): the condition for the form `to` to exist, as text.
-fn existence_condition(from: MatrixForm, to: MatrixForm, z0: &ReferenceImpedance) -> String {
+fn existence_condition(from: MatrixForm, to: MatrixForm, z0: &[SymRational; 2]) -> String {
     let names = from.entry_names();
     let m: [[SymRational; 2]; 2] =
         std::array::from_fn(|i| std::array::from_fn(|j| SymRational::var(names[i][j])));
@@ -570,19 +601,35 @@ pub fn convert<F: Field>(
     to: MatrixForm,
     z0: &ReferenceImpedance,
 ) -> Result<Converted<F>, ConversionError> {
+    let z = [F::from_rational(&z0.z0[0]), F::from_rational(&z0.z0[1])];
+    convert_with(m, from, to, &z)
+}
+
+/// [`convert`] with reference impedances in the field of the entries: numbers, or named values
+/// (`Z01`, with symbolic entries; pytc2's symbolic `Z01`, `Z02`). Their positivity is the
+/// caller's to check ([`ReferenceImpedance::new`] does for numbers).
+pub fn convert_with<F: Field>(
+    m: &[[F; 2]; 2],
+    from: MatrixForm,
+    to: MatrixForm,
+    z0: &[F; 2],
+) -> Result<Converted<F>, ConversionError> {
+    let irrational = || ConversionError::IrrationalScale {
+        z01: z0[0].to_string(),
+        z02: z0[1].to_string(),
+    };
     // The given true wave matrix to its scaled form: divide by sqrt(q), which must be rational.
     let mut scaled = m.clone();
     if from.is_wave() {
         for (i, row) in scaled.iter_mut().enumerate() {
             for (j, x) in row.iter_mut().enumerate() {
-                let q = wave_ratio(from, z0, i, j);
-                if q.is_one() {
+                let Some(q) = wave_ratio(from, z0, i, j) else {
                     continue;
-                }
-                let root = rational_sqrt(&q).ok_or_else(|| ConversionError::IrrationalScale {
-                    z01: z0.z0[0].to_string(),
-                    z02: z0.z0[1].to_string(),
-                })?;
+                };
+                let root = q
+                    .as_rational()
+                    .and_then(|q| rational_sqrt(&q))
+                    .ok_or_else(irrational)?;
                 *x = x.times(&F::from_rational(&(Rational::one() / root)));
             }
         }
@@ -596,14 +643,14 @@ pub fn convert<F: Field>(
         let x = solve(p).ok_or_else(|| ConversionError::DoesNotExist {
             from,
             to,
-            condition: existence_condition(from, to, z0),
+            condition: existence_condition(from, to, &z0.clone().map(|z| z.to_symbolic())),
         })?;
         std::array::from_fn(|i| {
             std::array::from_fn(|j| {
                 let mut acc = F::from_rational(&Rational::zero());
                 for (k, coef) in o_to[i].iter().enumerate() {
-                    if !coef.is_zero() {
-                        acc = acc.plus(&x[k][j].times(&F::from_rational(coef)));
+                    if !coef.is_zero_value() {
+                        acc = acc.plus(&x[k][j].times(coef));
                     }
                 }
                 acc
@@ -613,11 +660,11 @@ pub fn convert<F: Field>(
     let m = std::array::from_fn(|i| {
         std::array::from_fn(|j| {
             let value = result[i][j].clone();
-            let q = wave_ratio(to, z0, i, j);
-            if q.is_one() || value.is_zero_value() {
-                return Entry { value, sqrt: None };
-            }
-            match rational_sqrt(&q) {
+            let q = match wave_ratio(to, z0, i, j) {
+                Some(q) if !value.is_zero_value() => q,
+                _ => return Entry { value, sqrt: None },
+            };
+            match q.as_rational().and_then(|q| rational_sqrt(&q)) {
                 Some(root) => Entry {
                     value: value.times(&F::from_rational(&root)),
                     sqrt: None,
@@ -647,9 +694,9 @@ impl Converted<RationalFunction<Rational>> {
             std::array::from_fn(|j| {
                 let e = &self.m[i][j];
                 let v = e.value.value_on_axis(w)?;
-                Ok(match &e.sqrt {
+                Ok(match e.sqrt.as_ref().and_then(Field::as_rational) {
                     None => v,
-                    Some(q) => v * crate::number::rational_to_f64(q).sqrt(),
+                    Some(q) => v * crate::number::rational_to_f64(&q).sqrt(),
                 })
             })
         })
@@ -784,7 +831,7 @@ mod tests {
             s.m[1][0],
             Entry {
                 value: c(ratio(6, 5)),
-                sqrt: Some(ratio(2, 3))
+                sqrt: Some(c(ratio(2, 3)))
             }
         );
         let v = s.values_on_axis(1.0);
@@ -820,6 +867,48 @@ mod tests {
             .div(&SymRational::var("R1").add(&SymRational::int(2)))
             .unwrap();
         assert_eq!(s.m[0][0].value, expect);
+    }
+
+    /// pytc2's `SparZ_s(Zexc, Z01, Z02)`: S11 = (Zexc - Z01 + Z02)/(Z01 + Z02 + Zexc) and
+    /// S21 = 2 Z02 sqrt(Z01/Z02)/(Z01 + Z02 + Zexc); with Z01 = Z02, S11 = Zexc/(2 Z01 + Zexc).
+    #[test]
+    fn named_reference_impedances_as_pytc2() {
+        let v = SymRational::var;
+        let one = SymRational::one();
+        let m = [[one.clone(), v("Zexc")], [SymRational::zero(), one]];
+        let z = [v("Z01"), v("Z02")];
+        let s = convert_with(&m, MatrixForm::Abcd, MatrixForm::S, &z).unwrap();
+        let den = v("Z01").add(&v("Z02")).add(&v("Zexc"));
+        let s11 = v("Zexc").sub(&v("Z01")).add(&v("Z02")).div(&den).unwrap();
+        assert_eq!(
+            s.m[0][0],
+            Entry {
+                value: s11,
+                sqrt: None
+            }
+        );
+        let s21 = v("Z02").scale(&rat(2)).div(&den).unwrap();
+        let q = v("Z01").div(&v("Z02")).unwrap();
+        assert_eq!(
+            s.m[1][0],
+            Entry {
+                value: s21,
+                sqrt: Some(q)
+            }
+        );
+        let z = [v("Z01"), v("Z01")];
+        let s = convert_with(&m, MatrixForm::Abcd, MatrixForm::S, &z).unwrap();
+        let s11 = v("Zexc")
+            .div(&v("Z01").scale(&rat(2)).add(&v("Zexc")))
+            .unwrap();
+        assert_eq!(
+            s.m[0][0],
+            Entry {
+                value: s11,
+                sqrt: None
+            }
+        );
+        assert!(s.m[1][0].sqrt.is_none());
     }
 
     fn arb_rf() -> impl Strategy<Value = Rf> {
