@@ -264,10 +264,10 @@ pub fn run(args: &FitArgs) -> anyhow::Result<()> {
     let mut doc = serde_json::to_value(&result)?;
     doc["data_passivity"] = serde_json::to_value(&data_passivity)?;
     // The band of the data, and each violation of the model flagged when it lies outside it.
-    let positive: Vec<f64> = data.omega.iter().copied().filter(|w| *w > 0.0).collect();
+    // The band of the data starts at its first frequency (0 with a DC sample).
     let (lo, hi) = (
-        positive.first().copied().unwrap_or(0.0),
-        positive.last().copied().unwrap_or(0.0),
+        data.omega.first().copied().unwrap_or(0.0),
+        data.omega.last().copied().unwrap_or(0.0),
     );
     doc["data_band"] = json!({ "omega_lo": lo, "omega_hi": hi, "unit": unit.0,
                                "per_unit": unit.1 });

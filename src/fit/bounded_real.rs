@@ -183,4 +183,19 @@ mod tests {
         // ||D|| >= 1: the test does not apply.
         assert!(bounded_real_check(&one_port(-1.0, 0.5, 1.0)).is_none());
     }
+
+    #[test]
+    fn a_lossless_all_pass_is_passive_to_round_off() {
+        // S(s) = (s - 1)/(s + 1) = 1 - 2/(s + 1): |S(jw)| = 1 at every w, ||D|| = 1, so the
+        // sampled test decides, and round-off of 1 - |S|^2 is not a violation.
+        let model = one_port(-1.0, -2.0, 1.0);
+        assert!(bounded_real_check(&model).is_none());
+        let omega = crate::poly::logspace(0.01, 100.0, 200);
+        let a = crate::fit::assess(&model, crate::fit::Parameter::S, &omega);
+        assert_eq!(a.test, "sampled");
+        assert!(a.positive_real, "{:?}", a.reasons);
+        // 1.01 times it is not passive.
+        let loud = one_port(-1.0, -2.02, 1.01);
+        assert!(!crate::fit::assess(&loud, crate::fit::Parameter::S, &omega).positive_real);
+    }
 }

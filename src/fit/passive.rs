@@ -270,13 +270,20 @@ pub fn sampled_check(model: &PoleResidue, parameter: Parameter, omega: &[f64]) -
         p,
     )
     .0;
+    // For S the matrix `I - S^H S` has the scale 1: values above `-1e-12` are round-off of a
+    // lossless (or nearly lossless) model, not violations. Immittances keep the strict sign.
+    let tol = if parameter == Parameter::S {
+        1e-12
+    } else {
+        0.0
+    };
     let mut violations = Vec::new();
     let mut k = 0;
     while k < grid.len() {
-        if vals[k] < 0.0 {
+        if vals[k] < -tol {
             let start = k;
             let mut worst = k;
-            while k < grid.len() && vals[k] < 0.0 {
+            while k < grid.len() && vals[k] < -tol {
                 if vals[k] < vals[worst] {
                     worst = k;
                 }
@@ -308,12 +315,12 @@ pub fn sampled_check(model: &PoleResidue, parameter: Parameter, omega: &[f64]) -
             )
         })
         .collect();
-    if at_inf < 0.0 {
+    if at_inf < -tol {
         reasons.push(format!(
             "the smallest eigenvalue at infinity is {at_inf:.3e}"
         ));
     }
-    if at_zero < 0.0 && at_zero.is_finite() {
+    if at_zero < -tol && at_zero.is_finite() {
         reasons.push(format!("the smallest eigenvalue at w = 0 is {at_zero:.3e}"));
     }
     if model.poles.iter().any(|a| a.re >= 0.0) {
