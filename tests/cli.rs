@@ -176,6 +176,10 @@ fn twoport_symbolic_element_values() {
     );
     // z11 = R1 + 1/(C1 s), z21 = 1/(C1 s).
     assert!(text.contains("z21 = 1/(C1*s)"), "{text}");
+    assert!(
+        text.contains("reciprocal: true, symmetric: false"),
+        "{text}"
+    );
     let v = json(&cauer(&[
         "twoport",
         "series(R1)",

@@ -17,7 +17,7 @@ use cauer::symbolic::{Env, EvalErrorKind, SymRational};
 use cauer::twoport::forms::{
     convert, convert_with, Converted, Field, MatrixForm, ReferenceImpedance, DEFAULT_Z0,
 };
-use cauer::twoport::{Form, TwoPort};
+use cauer::twoport::TwoPort;
 use clap::Args;
 use num_complex::Complex64;
 use serde_json::{json, Value};
@@ -344,8 +344,10 @@ pub fn run(args: &TwoportArgs) -> anyhow::Result<()> {
                 names.into_iter().collect::<Vec<_>>().join(", ")
             );
         }
-        let out = convert_with(&m, from, args.form, &z0.symbolic())?;
-        return render_symbolic(args, &out, count);
+        let z = z0.symbolic();
+        let out = convert_with(&m, from, args.form, &z)?;
+        let (reciprocal, symmetric) = reciprocity(&m, from, &z);
+        return render_symbolic(args, &out, count, reciprocal, symmetric);
     }
     let m: [[RationalFunction<Rational>; 2]; 2] = std::array::from_fn(|i| {
         std::array::from_fn(|j| match &given[i][j] {
@@ -357,7 +359,8 @@ pub fn run(args: &TwoportArgs) -> anyhow::Result<()> {
         unreachable!("a symbolic reference impedance takes the symbolic route above")
     };
     let out = convert(&m, from, args.form, &z0)?;
-    let (reciprocal, symmetric) = reciprocity(&m, from, &z0);
+    let z = z0.z0.clone().map(RationalFunction::constant);
+    let (reciprocal, symmetric) = reciprocity(&m, from, &z);
     render_exact(args, &out, count, reciprocal, symmetric)
 }
 
@@ -402,26 +405,31 @@ fn product<F: Field>(ms: impl Iterator<Item = [[F; 2]; 2]>) -> [[F; 2]; 2] {
     acc
 }
 
-/// Reciprocity and symmetry of an exact matrix, decided in the first canonical form that
-/// exists (ABCD: `AD - BC = 1`; Z or Y: `m12 = m21`); `None` when no such form exists.
-fn reciprocity(
-    m: &[[RationalFunction<Rational>; 2]; 2],
+/// Reciprocity and symmetry, decided in the first canonical form that exists (ABCD:
+/// `AD - BC = 1`; Z or Y: `m12 = m21`; symmetric when also `m11 = m22`), exactly over the field
+/// of the entries; `None` when no such form exists.
+fn reciprocity<F: Field>(
+    m: &[[F; 2]; 2],
     from: MatrixForm,
-    z0: &ReferenceImpedance,
+    z0: &[F; 2],
 ) -> (Option<bool>, Option<bool>) {
-    for form in [Form::Abcd, Form::Z, Form::Y] {
-        let Ok(x) = convert(m, from, form.into(), z0) else {
+    for form in [MatrixForm::Abcd, MatrixForm::Z, MatrixForm::Y] {
+        let Ok(x) = convert_with(m, from, form, z0) else {
             continue;
         };
-        let e: [[RationalFunction<Rational>; 2]; 2] =
-            std::array::from_fn(|i| std::array::from_fn(|j| x.m[i][j].value.clone()));
-        let tp = TwoPort::new(form, e);
+        let e = |i: usize, j: usize| &x.m[i][j].value;
         let reciprocal = match form {
-            Form::Abcd => tp.is_reciprocal().ok(),
-            _ => Some(tp.entry(0, 1) == tp.entry(1, 0)),
+            MatrixForm::Abcd => {
+                let one = F::from_rational(&Rational::from_integer(1.into()));
+                e(0, 0)
+                    .times(e(1, 1))
+                    .minus(&e(0, 1).times(e(1, 0)))
+                    .minus(&one)
+                    .is_zero_value()
+            }
+            _ => e(0, 1) == e(1, 0),
         };
-        let symmetric = reciprocal.map(|r| r && tp.entry(0, 0) == tp.entry(1, 1));
-        return (reciprocal, symmetric);
+        return (Some(reciprocal), Some(reciprocal && e(0, 0) == e(1, 1)));
     }
     (None, None)
 }
@@ -460,10 +468,17 @@ fn render_symbolic(
     args: &TwoportArgs,
     out: &Converted<SymRational>,
     count: Option<usize>,
+    reciprocal: Option<bool>,
+    symmetric: Option<bool>,
 ) -> anyhow::Result<()> {
     let names = entry_names(out.form);
     if args.json {
-        let mut doc = json!({ "form": out.form.name(), "symbolic": true });
+        let mut doc = json!({
+            "form": out.form.name(),
+            "symbolic": true,
+            "reciprocal": reciprocal,
+            "symmetric": symmetric,
+        });
         z0_json(&mut doc, out.form, &out.z0);
         let mut entries = serde_json::Map::new();
         for (i, j, name) in names {
@@ -481,7 +496,16 @@ fn render_symbolic(
     for (i, j, name) in names {
         outln!("  {name} = {}", out.m[i][j]);
     }
+    outln!(
+        "reciprocal: {}, symmetric: {}",
+        yes_no(reciprocal),
+        yes_no(symmetric)
+    );
     Ok(())
+}
+
+fn yes_no(b: Option<bool>) -> String {
+    b.map_or("undecided".to_string(), |b| b.to_string())
 }
 
 /// One value at one frequency: a number, a pole, or a value beyond `f64`.
@@ -576,7 +600,6 @@ fn render_exact(
             }
         }
     }
-    let yes_no = |b: Option<bool>| b.map_or("undecided".to_string(), |b| b.to_string());
     outln!(
         "reciprocal: {}, symmetric: {}",
         yes_no(reciprocal),
