@@ -28,16 +28,21 @@
 //! - B. Gustavsen, IEEE Trans. Power Delivery 21 (2006) (relaxed vector fitting).
 //! - B. Gustavsen and A. Semlyen, IEEE Trans. Power Systems 16 (2001) (residue perturbation).
 
+pub mod bounded_real;
 pub mod data;
+mod errors;
 pub mod figure;
 mod lsq;
 pub mod passive;
+pub mod scattering;
 pub mod vf;
 
 pub use data::{
     parse_csv, parse_touchstone, touchstone_extension, CsvOverrides, DataError, FrequencyData,
     FrequencyUnit, Location, PairFormat, Parameter,
 };
+use errors::dc_check;
+pub use errors::{entry_errors, DcCheck};
 pub use passive::{assess, Assessment, Enforcement, Violation};
 pub use vf::{Asymptote, PoleResidue, StartingPoles, Weighting};
 
@@ -144,6 +149,8 @@ pub enum FitError {
         rms_error: f64,
         /// The target, in tolerance mode.
         tolerance: Option<f64>,
+        /// Every order tried with its error (tolerance mode).
+        trials: Vec<OrderTrial>,
     },
     /// A numerical step failed (an eigenvalue problem, non-finite coefficients).
     Numerical(String),
@@ -189,12 +196,35 @@ impl fmt::Display for FitError {
                 order,
                 rms_error,
                 tolerance,
+                trials,
             } => match tolerance {
-                Some(t) => write!(
-                    f,
-                    "no order up to {order} reaches the tolerance {t:e}: the best relative rms \
-                     error is {rms_error:.3e} ({iterations} iterations at order {order})"
-                ),
+                Some(t) => {
+                    write!(
+                        f,
+                        "no order up to {order} reaches the tolerance {t:e}: the best relative \
+                         rms error is {rms_error:.3e} ({iterations} iterations at order {order})"
+                    )?;
+                    if !trials.is_empty() {
+                        write!(f, "\n  orders tried (order: relative rms error):")?;
+                        for chunk in trials.chunks(6) {
+                            let row: Vec<String> = chunk
+                                .iter()
+                                .map(|t| format!("{}: {:.3e}", t.order, t.rms_error))
+                                .collect();
+                            write!(f, "\n    {}", row.join(", "))?;
+                        }
+                    }
+                    write!(
+                        f,
+                        "\n  help: accept a larger error with --tol {:.0e}, or fix the order with \
+                         --order N (the best order above, {})",
+                        (rms_error * 2.0).max(*t),
+                        trials
+                            .iter()
+                            .min_by(|a, b| a.rms_error.total_cmp(&b.rms_error))
+                            .map_or(*order, |t| t.order)
+                    )
+                }
                 None => write!(
                     f,
                     "the poles did not settle after {iterations} iterations at order {order} \
@@ -204,8 +234,10 @@ impl fmt::Display for FitError {
             FitError::Numerical(e) => write!(f, "numerical failure: {e}"),
             FitError::EnforcementUnsupported(p) => write!(
                 f,
-                "passivity enforcement of {p:?} parameters is not implemented yet (immittance \
-                 parameters only)"
+                "passivity enforcement of {p:?} parameters is not implemented (immittance \
+                 parameters only): convert the data to Y or Z first (`cauer fit FILE --parameter \
+                 y --passive` for a Touchstone file); the fit's bounded-real verdict and the \
+                 data's own passivity are reported without --passive"
             ),
             FitError::NotOnePort { ports } => write!(
                 f,
@@ -276,6 +308,10 @@ pub struct Fit {
     pub omega: Vec<f64>,
     /// The data.
     pub data: Vec<Vec<Complex64>>,
+    /// Each entry's relative rms error (row-major), see [`entry_errors`].
+    pub entry_errors: Vec<f64>,
+    /// The fit's value at a DC sample (w = 0) against the sample, when the data has one.
+    pub dc: Option<DcCheck>,
 }
 
 fn pair(z: &Complex64) -> [f64; 2] {
@@ -322,7 +358,7 @@ impl Coefficients {
 
 impl Serialize for Fit {
     fn serialize<S: Serializer>(&self, s: S) -> Result<S::Ok, S::Error> {
-        let mut st = s.serialize_struct("Fit", 16)?;
+        let mut st = s.serialize_struct("Fit", 18)?;
         st.serialize_field("order", &self.model.order())?;
         st.serialize_field("ports", &self.model.ports)?;
         st.serialize_field("parameter", &self.parameter)?;
@@ -343,6 +379,8 @@ impl Serialize for Fit {
         st.serialize_field("passivity", &self.passivity)?;
         st.serialize_field("passivity_before", &self.passivity_before)?;
         st.serialize_field("enforcement", &self.enforcement)?;
+        st.serialize_field("entry_errors", &self.entry_errors)?;
+        st.serialize_field("dc", &self.dc)?;
         st.end()
     }
 }
@@ -516,6 +554,7 @@ pub fn fit(data: &FrequencyData, options: &FitOptions) -> Result<Fit, FitError> 
                         order: top,
                         rms_error: rms,
                         tolerance: Some(tol),
+                        trials,
                     });
                 }
             }
@@ -552,7 +591,6 @@ pub fn fit(data: &FrequencyData, options: &FitOptions) -> Result<Fit, FitError> 
     let (rms_error, max_error, rms_abs_error) = errors(&model, &data.omega, &data.values);
     let function = (model.ports == 1).then(|| model.entry_function(0));
     Ok(Fit {
-        model,
         function,
         parameter: data.parameter,
         rms_error,
@@ -566,6 +604,9 @@ pub fn fit(data: &FrequencyData, options: &FitOptions) -> Result<Fit, FitError> 
         passivity,
         passivity_before,
         enforcement,
+        entry_errors: entry_errors(&model, &data.omega, &data.values),
+        dc: dc_check(&model, &data.omega, &data.values),
+        model,
         omega: data.omega.clone(),
         data: data.values.clone(),
     })
@@ -677,6 +718,39 @@ pub fn render_text(r: &Fit) -> String {
         format_f64(r.rms_error, 4),
         format_f64(r.max_error, 4)
     );
+    if r.model.ports > 1 {
+        let p = r.model.ports;
+        let name = match r.parameter {
+            Parameter::S => "S",
+            Parameter::Y => "Y",
+            Parameter::Z => "Z",
+            Parameter::H => "H",
+            Parameter::G => "G",
+            Parameter::Unknown => "H",
+        };
+        let row: Vec<String> = r
+            .entry_errors
+            .iter()
+            .enumerate()
+            .map(|(i, e)| format!("{name}{}{} {}", i / p + 1, i % p + 1, format_f64(*e, 3)))
+            .collect();
+        let _ = writeln!(out, "relative rms error per entry: {}", row.join(", "));
+    }
+    if let Some(dc) = &r.dc {
+        let text = |v: &[Complex64]| {
+            v.iter()
+                .map(|z| crate::number::complex_text(*z))
+                .collect::<Vec<_>>()
+                .join(", ")
+        };
+        let _ = writeln!(
+            out,
+            "at w = 0 (the DC sample): fit {} against the sample {} (relative error {})",
+            text(&dc.model),
+            text(&dc.data),
+            format_f64(dc.relative_error, 3)
+        );
+    }
     let _ = writeln!(out, "poles:");
     for p in &r.model.poles {
         let _ = writeln!(out, "  {}", crate::number::complex_text(*p));

@@ -233,7 +233,8 @@ fn passivity_matrix(
 /// The frequency grid of the sampled test: three decades beyond the data each side, dense, with
 /// the poles' frequencies and their neighbours added.
 pub(crate) fn test_grid(model: &PoleResidue, omega: &[f64]) -> Vec<f64> {
-    let lo = omega.first().copied().unwrap_or(1.0) / 1e3;
+    // The lowest positive frequency (a DC sample at 0 is in `omega` and is added below).
+    let lo = omega.iter().copied().find(|w| *w > 0.0).unwrap_or(1.0) / 1e3;
     let hi = omega.last().copied().unwrap_or(1.0) * 1e3;
     let mut g = crate::poly::logspace(lo, hi, 3000);
     g.extend_from_slice(omega);
@@ -269,13 +270,20 @@ pub fn sampled_check(model: &PoleResidue, parameter: Parameter, omega: &[f64]) -
         p,
     )
     .0;
+    // For S the matrix `I - S^H S` has the scale 1: values above `-1e-12` are round-off of a
+    // lossless (or nearly lossless) model, not violations. Immittances keep the strict sign.
+    let tol = if parameter == Parameter::S {
+        1e-12
+    } else {
+        0.0
+    };
     let mut violations = Vec::new();
     let mut k = 0;
     while k < grid.len() {
-        if vals[k] < 0.0 {
+        if vals[k] < -tol {
             let start = k;
             let mut worst = k;
-            while k < grid.len() && vals[k] < 0.0 {
+            while k < grid.len() && vals[k] < -tol {
                 if vals[k] < vals[worst] {
                     worst = k;
                 }
@@ -307,12 +315,12 @@ pub fn sampled_check(model: &PoleResidue, parameter: Parameter, omega: &[f64]) -
             )
         })
         .collect();
-    if at_inf < 0.0 {
+    if at_inf < -tol {
         reasons.push(format!(
             "the smallest eigenvalue at infinity is {at_inf:.3e}"
         ));
     }
-    if at_zero < 0.0 && at_zero.is_finite() {
+    if at_zero < -tol && at_zero.is_finite() {
         reasons.push(format!("the smallest eigenvalue at w = 0 is {at_zero:.3e}"));
     }
     if model.poles.iter().any(|a| a.re >= 0.0) {
@@ -450,6 +458,11 @@ pub fn assess(model: &PoleResidue, parameter: Parameter, omega: &[f64]) -> Asses
         model.ports == 1 && parameter.is_immittance() && model.order() <= EXACT_MAX_DEGREE;
     if !small_one_port {
         if let Some(a) = hamiltonian_check(model, parameter) {
+            return a;
+        }
+    }
+    if parameter == Parameter::S {
+        if let Some(a) = super::bounded_real::bounded_real_check(model) {
             return a;
         }
     }
