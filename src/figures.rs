@@ -197,11 +197,21 @@ fn root_magnitudes(curves: &[Curve]) -> Vec<f64> {
         .collect()
 }
 
-/// The frequencies of a sweep (see the module docs).
+/// The frequencies of a sweep (see the module docs): the logarithmic grid, and the points that
+/// follow the function near its poles and zeros close to the imaginary axis.
 pub fn frequency_grid(
     curves: &[Curve],
     options: &FrequencyOptions,
 ) -> Result<Vec<f64>, FigureError> {
+    Ok(sweep(curves, options)?.0)
+}
+
+/// The sweep and, for each of its points, whether it is a point of the logarithmic grid (`true`)
+/// or one placed at a pole or zero (`false`).
+fn sweep(
+    curves: &[Curve],
+    options: &FrequencyOptions,
+) -> Result<(Vec<f64>, Vec<bool>), FigureError> {
     if !(2..=MAX_POINTS).contains(&options.points) {
         return Err(FigureError::BadPoints {
             points: options.points,
@@ -216,7 +226,52 @@ pub fn frequency_grid(
         }
         FrequencyRange::Auto => auto_range(curves),
     };
-    Ok(logspace(from, to, options.points))
+    let mut points: Vec<(f64, bool)> = logspace(from, to, options.points)
+        .into_iter()
+        .map(|w| (w, true))
+        .collect();
+    for c in curves {
+        let mut roots = c.function.poles();
+        roots.extend(c.function.zeros());
+        for r in distinct_roots(&roots) {
+            points.extend(
+                resonance_points(r.0)
+                    .into_iter()
+                    .filter(|w| (from..=to).contains(w))
+                    .map(|w| (w, false)),
+            );
+        }
+    }
+    points.sort_by(|a, b| a.0.total_cmp(&b.0));
+    points.dedup_by(|a, b| a.0 <= b.0 * (1.0 + 1e-12));
+    Ok(points.into_iter().unzip())
+}
+
+/// The largest number of points placed at one pole or zero.
+const POINTS_PER_ROOT: usize = 45;
+
+/// The frequencies placed at a pole or zero `r = -a + jw0` near the imaginary axis (`|a| <= w0`,
+/// damping ratio up to 0.7), where a logarithmic grid would step over its peak or notch: `w0`
+/// itself (unless `a = 0`, where the value is infinite or zero), and `w0 +- d 2^k` for
+/// `d = max(|a|, 1e-7 w0)` and `d 2^k < w0 / 4`, so that the magnitude is drawn up to
+/// `|F(j w0)|` (within about `1/(1 + 1/4^k)`), or to `1e7` times the neighbourhood's level for a
+/// root on the axis.
+fn resonance_points(r: Complex64) -> Vec<f64> {
+    let (a, w0) = (r.re.abs(), r.im.abs());
+    if !(w0 > 0.0 && w0.is_finite() && a <= w0) {
+        return Vec::new();
+    }
+    let mut out = Vec::new();
+    if a > 1e-12 * w0 {
+        out.push(w0);
+    }
+    let mut d = a.max(1e-7 * w0);
+    while d < 0.25 * w0 && out.len() + 2 <= POINTS_PER_ROOT {
+        out.push(w0 - d);
+        out.push(w0 + d);
+        d *= 2.0;
+    }
+    out
 }
 
 /// The automatic range: a decade beyond the extreme pole and zero magnitudes, in whole decades.
@@ -265,7 +320,7 @@ pub fn bode_figure(
     if curves.is_empty() {
         return Err(FigureError::NoCurves);
     }
-    let ws = frequency_grid(curves, options)?;
+    let (ws, base) = sweep(curves, options)?;
     let groups = by_unit(curves);
     let freq = || Axis::log("frequency", "rad/s");
     let mut panels = Vec::new();
@@ -275,12 +330,19 @@ pub fn bode_figure(
         .collect();
     for (g, (unit, members)) in groups.iter().enumerate() {
         let name = if g == 0 { title } else { "" };
+        let magnitudes: Vec<Vec<f64>> = members
+            .iter()
+            .map(|&k| responses[k].iter().map(|z| z.norm()).collect())
+            .collect();
+        let mut axis = value_axis(Axis::log, "magnitude", unit);
+        if let Some((lo, hi)) = magnitude_range(&magnitudes, &base) {
+            axis = axis.range(lo, hi);
+        }
         let mut mag = Plot::new(name)
             .size(760.0, 340.0)
             .x_axis(freq())
-            .y_axis(value_axis(Axis::log, "magnitude", unit));
-        for &k in members {
-            let m: Vec<f64> = responses[k].iter().map(|z| z.norm()).collect();
+            .y_axis(axis);
+        for (&k, m) in members.iter().zip(magnitudes) {
             mag = mag.series(
                 Series::line(&curves[k].name, ws.clone(), m)
                     .dash(DASHES[k % DASHES.len()])
@@ -295,7 +357,7 @@ pub fn bode_figure(
     let mut phase = Plot::new("")
         .size(760.0, 260.0)
         .x_axis(freq())
-        .y_axis(Axis::linear("phase", "deg"));
+        .y_axis(Axis::linear("phase", "deg").step(45.0));
     if groups.len() == 1 {
         phase = phase.legend(LegendPosition::Hidden);
     }
@@ -312,6 +374,36 @@ pub fn bode_figure(
     }
     panels.push(phase);
     Ok(Figure::stack(panels))
+}
+
+/// The range of a magnitude panel when a resonance or notch would otherwise stretch it: at most
+/// three decades above the larger of the logarithmic grid's largest value and 100 times its
+/// median, and as far below the smaller of its smallest value and a hundredth of its median, in
+/// whole decades. `None` (the range of the data) when every value lies within those bounds. A
+/// curve beyond them is clipped at the frame and marked there (see [`crate::plot`]).
+fn magnitude_range(magnitudes: &[Vec<f64>], base: &[bool]) -> Option<(f64, f64)> {
+    let drawable = |v: &f64| v.is_finite() && *v > 0.0;
+    let mut grid: Vec<f64> = magnitudes
+        .iter()
+        .flat_map(|m| m.iter().zip(base).filter(|(_, b)| **b).map(|(v, _)| *v))
+        .filter(drawable)
+        .collect();
+    if grid.is_empty() {
+        return None;
+    }
+    grid.sort_by(f64::total_cmp);
+    let median = grid[grid.len() / 2];
+    let cap = 1e3 * grid[grid.len() - 1].max(100.0 * median);
+    let floor = 1e-3 * grid[0].min(median / 100.0);
+    let all = || magnitudes.iter().flatten().filter(|v| drawable(v));
+    let hi = all().cloned().fold(0.0, f64::max);
+    let lo = all().cloned().fold(f64::INFINITY, f64::min);
+    if hi <= cap && lo >= floor {
+        return None;
+    }
+    let decade_up = |v: f64| 10f64.powf(v.log10().ceil().clamp(-300.0, 300.0));
+    let decade_down = |v: f64| 10f64.powf(v.log10().floor().clamp(-300.0, 300.0));
+    Some((decade_down(lo.max(floor)), decade_up(hi.min(cap))))
 }
 
 /// The phase of a sweep in degrees, continuous along it: a jump of more than 180 degrees between

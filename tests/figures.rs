@@ -2,7 +2,8 @@
 //! for collisions: no two text boxes overlap, no text leaves the canvas, every axis names a unit.
 //! The bond graphs of the examples are drawn and checked the same way.
 //!
-//! With `CAUER_GALLERY=DIR` in the environment the SVGs are also written to `DIR` (to look at).
+//! With `CAUER_GALLERY=DIR` in the environment the SVGs are also written to `DIR` (to look at),
+//! and with the cargo feature `png` a PNG rendering of each beside it.
 
 use cauer::figures::{
     bode_figure, flagship_figures, nyquist_figure, pole_zero_figure, step_figure, Curve,
@@ -19,6 +20,13 @@ fn save(name: &str, svg: &str) {
         let dir = std::path::PathBuf::from(dir);
         std::fs::create_dir_all(&dir).unwrap();
         std::fs::write(dir.join(format!("{name}.svg")), svg).unwrap();
+        // With the cargo feature `png`, a PNG beside it (to open in an image viewer).
+        #[cfg(feature = "png")]
+        std::fs::write(
+            dir.join(format!("{name}.png")),
+            cauer::emit::png::svg_to_png(svg, 1.0).unwrap(),
+        )
+        .unwrap();
     }
 }
 
@@ -264,4 +272,94 @@ fn the_flagship_bode_plot_renders_to_a_png() {
     assert!(near([0x1f, 0x77, 0xb4]) > 500, "the blue curve");
     assert!(near([0xd6, 0x27, 0x28]) > 500, "the red curve");
     assert!(colours.len() > 20, "{} colours", colours.len());
+}
+
+/// A Foster reactance of degree `n`: `k0/s` (odd `n`) plus `n/2` terms `2 k_i s/(s^2 + w_i^2)`
+/// with `w_i^2 = 2 4^i / 3` (incommensurate resonances sqrt(2/3) 2^i) and `k_i = (i + 1)/7`.
+fn foster_reactance(n: usize) -> (Rf, Vec<f64>) {
+    let s =
+        || RationalFunction::new(Poly::from_descending(vec![rat(1), rat(0)]), Poly::one()).unwrap();
+    let mut z: Option<Rf> = None;
+    let mut poles = Vec::new();
+    let add = |z: Option<Rf>, t: Rf| {
+        Some(match z {
+            Some(z) => &z + &t,
+            None => t,
+        })
+    };
+    if n % 2 == 1 {
+        z = add(z, s().inv().unwrap().scale(&(rat(3) / rat(5))));
+    }
+    for i in 0..n / 2 {
+        let w2 = rat(2) * rat(4i64.pow(i as u32)) / rat(3);
+        let k = rat(i as i64 + 1) / rat(7);
+        let term = RationalFunction::new(
+            Poly::from_descending(vec![rat(2) * k, rat(0)]),
+            Poly::from_descending(vec![rat(1), rat(0), w2.clone()]),
+        )
+        .unwrap();
+        poles.push(cauer::number::rational_to_f64(&w2).sqrt());
+        z = add(z, term);
+    }
+    (z.unwrap(), poles)
+}
+
+/// Issue 28: a reactance's Bode magnitude reaches at least 100 times its median, within the
+/// plot's range, at each of its poles inside the plot, and falls to a hundredth of it at each
+/// zero (a fixed logarithmic sweep drew the pole at sqrt(2) rad/s as a 15 Ohm bump).
+#[test]
+fn a_reactance_is_drawn_to_its_poles_and_zeros() {
+    for n in 4..=12 {
+        let (z, poles) = foster_reactance(n);
+        let zeros: Vec<f64> = z
+            .zeros()
+            .iter()
+            .filter(|r| r.im > 0.0)
+            .map(|r| r.im)
+            .collect();
+        let curve = Curve::new("Z", z, "Ohm");
+        let fig = bode_figure(
+            "Foster reactance",
+            &[curve],
+            None,
+            &FrequencyOptions::default(),
+        )
+        .unwrap();
+        check(&format!("foster_{n}"), &fig);
+        let mag = &fig.plots[0];
+        let (xs, ys) = (&mag.series[0].xs, &mag.series[0].ys);
+        let mut sorted: Vec<f64> = ys.iter().copied().filter(|v| v.is_finite()).collect();
+        sorted.sort_by(f64::total_cmp);
+        let median = sorted[sorted.len() / 2];
+        let (lo, hi) = mag.y.range.unwrap_or((0.0, f64::INFINITY));
+        let (w_lo, w_hi) = (xs[0], xs[xs.len() - 1]);
+        let near = |w: f64| {
+            xs.iter()
+                .zip(ys)
+                .filter(move |(x, _)| (w / 1.05..=w * 1.05).contains(*x))
+                .map(|(_, y)| *y)
+        };
+        for &w in poles.iter().filter(|w| (w_lo..=w_hi).contains(*w)) {
+            let peak = near(w).fold(0.0, f64::max).min(hi);
+            assert!(
+                peak >= 100.0 * median,
+                "degree {n}: the pole at {w} rad/s is drawn to {peak}, median {median}"
+            );
+        }
+        assert_eq!(zeros.len(), (n - 1) / 2, "degree {n}: {zeros:?}");
+        for &w in zeros.iter().filter(|w| (w_lo..=w_hi).contains(*w)) {
+            let dip = near(w).fold(f64::INFINITY, f64::min).max(lo);
+            assert!(
+                dip <= median / 100.0,
+                "degree {n}: the zero at {w} rad/s is drawn to {dip}, median {median}"
+            );
+        }
+        // The phase of a reactance is +-90 degrees: its ticks are multiples of 45.
+        let phase = fig.plots.last().unwrap();
+        assert_eq!(phase.y.step, Some(45.0));
+        // One curve: no legend, and an SVG without backticks.
+        let svg = fig.to_svg();
+        assert!(!svg.contains('`'));
+        assert!(!svg.contains(">Z</text>"), "a legend for a single curve");
+    }
 }

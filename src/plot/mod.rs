@@ -81,6 +81,10 @@ pub struct Axis {
     pub scale: Scale,
     /// A fixed range `(lo, hi)`; `None` takes it from the data.
     pub range: Option<(f64, f64)>,
+    /// A tick step for a linear axis (45 for a phase in degrees): the ticks fall on its
+    /// multiples (or on those of 2, 4, 8, ... times it when that keeps at most ten ticks), and
+    /// a range taken from the data grows to them.
+    pub step: Option<f64>,
 }
 
 impl Axis {
@@ -91,6 +95,7 @@ impl Axis {
             unit: unit.to_string(),
             scale: Scale::Linear,
             range: None,
+            step: None,
         }
     }
 
@@ -101,6 +106,7 @@ impl Axis {
             unit: unit.to_string(),
             scale: Scale::Log10,
             range: None,
+            step: None,
         }
     }
 
@@ -108,6 +114,12 @@ impl Axis {
     /// linear axis only if it is not given, so a given range is used as is).
     pub fn range(mut self, lo: f64, hi: f64) -> Self {
         self.range = Some((lo.min(hi), lo.max(hi)));
+        self
+    }
+
+    /// Puts the ticks of a linear axis on multiples of `step` (see [`Axis::step`]).
+    pub fn step(mut self, step: f64) -> Self {
+        self.step = (step.is_finite() && step > 0.0).then_some(step);
         self
     }
 
@@ -487,7 +499,8 @@ impl Plot {
         let (w, h) = (self.width, self.height);
         let mut texts: Vec<Text> = Vec::new();
         // Title, wrapped to the canvas width.
-        let title_lines = wrap(&self.title, TITLE_SIZE, true, w - 16.0);
+        // Backticks (Markdown code spans in a caption) are not shown.
+        let title_lines = wrap(&self.title.replace('`', ""), TITLE_SIZE, true, w - 16.0);
         for (k, line) in title_lines.iter().enumerate() {
             texts.push(Text::new(
                 w / 2.0,
@@ -508,7 +521,8 @@ impl Plot {
         let entries: Vec<usize> = (0..self.series.len())
             .filter(|&k| !self.series[k].name.is_empty())
             .collect();
-        let show_legend = !entries.is_empty() && self.legend != LegendPosition::Hidden;
+        // A single curve needs no legend: the title or the axis names it.
+        let show_legend = entries.len() >= 2 && self.legend != LegendPosition::Hidden;
         let legend_w = 46.0
             + entries
                 .iter()
@@ -908,6 +922,27 @@ impl Plot {
             }
         }
         out.push_str("</g>\n");
+        // A line beyond the top or bottom of the frame (a resonance higher than the range) is
+        // clipped there and marked with a triangle pointing out of the frame.
+        for (s, (colour, _)) in self.series.iter().zip(&styles) {
+            for (x, up) in clip_marks(frame, s) {
+                let (y0, y1) = if up {
+                    (t + 1.0, t + 9.0)
+                } else {
+                    (b - 1.0, b - 9.0)
+                };
+                let _ = writeln!(
+                    out,
+                    "<path class=\"clip-mark\" d=\"M{} {} L{} {} L{} {} Z\" fill=\"{colour}\" stroke=\"black\" stroke-width=\"0.5\"/>",
+                    num(x),
+                    num(y0),
+                    num(x + 5.0),
+                    num(y1),
+                    num(x - 5.0),
+                    num(y1)
+                );
+            }
+        }
         // Frame.
         let _ = writeln!(
             out,
@@ -1260,6 +1295,14 @@ fn data_pixels(plot: &Plot, frame: &Frame) -> (Vec<(f64, f64)>, Vec<Rect>) {
     // The number of sampled points is bounded (pixel coordinates are clamped).
     let budget = 400_000usize;
     for s in &plot.series {
+        for (x, up) in clip_marks(frame, s) {
+            let y = if up {
+                frame.top + 5.0
+            } else {
+                frame.bottom - 5.0
+            };
+            markers.push(Rect::new(x - 6.0, y - 6.0, x + 6.0, y + 6.0));
+        }
         let mut prev: Option<(f64, f64)> = None;
         for (x, y) in s.points() {
             let p = match (frame.px(x), frame.py(y)) {
@@ -1601,6 +1644,53 @@ impl<'a> Frame<'a> {
         let (a, b) = (self.yaxis.t(self.y.lo), self.yaxis.t(self.y.hi));
         Some(self.bottom - (self.yaxis.t(v) - a) / (b - a) * (self.bottom - self.top))
     }
+}
+
+/// Where a line series leaves the frame through its top (`true`) or bottom (`false`): one mark a
+/// run of points beyond it, at the pixel column of the run's farthest point, when that column is
+/// inside the frame.
+fn clip_marks(frame: &Frame, s: &Series) -> Vec<(f64, bool)> {
+    let mut marks = Vec::new();
+    if s.kind != SeriesKind::Line {
+        return marks;
+    }
+    // The current run: its side and its farthest point (column, excess in pixels).
+    let mut run: Option<(bool, f64, f64)> = None;
+    let mut flush = |run: &mut Option<(bool, f64, f64)>| {
+        if let Some((up, x, _)) = run.take() {
+            if (frame.left..=frame.right).contains(&x) {
+                marks.push((x, up));
+            }
+        }
+    };
+    for (x, y) in s.points() {
+        let (Some(px), Some(py)) = (frame.px(x), frame.py(y)) else {
+            flush(&mut run);
+            continue;
+        };
+        let side = if py < frame.top - 0.5 {
+            Some((true, frame.top - py))
+        } else if py > frame.bottom + 0.5 {
+            Some((false, py - frame.bottom))
+        } else {
+            None
+        };
+        match (side, &mut run) {
+            (Some((up, excess)), Some((run_up, rx, rexcess))) if up == *run_up => {
+                if excess > *rexcess {
+                    *rx = px;
+                    *rexcess = excess;
+                }
+            }
+            (Some((up, excess)), _) => {
+                flush(&mut run);
+                run = Some((up, px, excess));
+            }
+            (None, _) => flush(&mut run),
+        }
+    }
+    flush(&mut run);
+    marks
 }
 
 /// Writes a line series as one polyline per unbroken run of drawable points.

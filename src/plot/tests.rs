@@ -115,7 +115,7 @@ fn log_ticks_label_two_and_five_on_short_axes() {
 fn one_notation_per_axis() {
     let r = log_ticks(100.0, 1e6, false);
     let labelled: Vec<String> = r.ticks.iter().filter_map(|t| t.label.clone()).collect();
-    assert_eq!(labelled, vec!["1e2", "1e3", "1e4", "1e5", "1e6"]);
+    assert_eq!(labelled, vec!["100", "1k", "10k", "100k", "1M"]);
 }
 
 #[test]
@@ -155,10 +155,17 @@ fn extreme_log_ranges_cost_bounded_ticks() {
 }
 
 #[test]
-fn exponent_labels_for_large_values() {
-    assert_eq!(format_tick(1e6, 1e6, true), "1e6");
-    assert_eq!(format_tick(2.5e7, 5e6, true), "2.5e7");
-    assert_eq!(format_tick(-3e-6, 1e-6, true), "-3e-6");
+fn engineering_labels_for_large_and_small_values() {
+    assert_eq!(format_tick(1e6, 1e6, true), "1M");
+    assert_eq!(format_tick(2.5e7, 5e6, true), "25M");
+    assert_eq!(format_tick(2.5e6, 5e5, true), "2.5M");
+    assert_eq!(format_tick(5e4, 1e4, true), "50k");
+    assert_eq!(format_tick(1e-3, 1e-3, true), "1m");
+    assert_eq!(format_tick(1e-5, 1e-5, true), "10\u{b5}");
+    assert_eq!(format_tick(-3e-6, 1e-6, true), "-3\u{b5}");
+    assert_eq!(format_tick(999.9e3, 0.1e3, true), "999.9k");
+    assert_eq!(format_tick(999.96e3, 1e3, true), "1M");
+    assert_eq!(format_tick(1e30, 1e30, true), "1e30");
     assert_eq!(format_tick(-0.0, 0.2, false), "0");
     assert_eq!(format_tick(1000.0, 1000.0, false), "1000");
 }
@@ -212,14 +219,19 @@ fn legends_avoid_data_and_go_outside_when_no_corner_is_free() {
 
 #[test]
 fn long_titles_wrap_and_labels_stay_on_the_canvas() {
-    let plot = Plot::new("a very long title that cannot possibly fit on one line of a small plot at fifteen pixels")
-        .size(320.0, 240.0)
-        .x_axis(Axis::log("specific energy", "Wh/kg"))
-        .y_axis(Axis::log("specific power", "W/kg"))
-        .series(
-            Series::scatter("tech", vec![5.0, 150.0, 140.0], vec![5000.0, 300.0, 320.0])
-                .labels(&["electrolytic capacitor", "lithium-ion cell", "lithium polymer"]),
-        );
+    let plot = Plot::new(
+        "a very long title that cannot possibly fit on one line of a small plot at fifteen pixels",
+    )
+    .size(320.0, 240.0)
+    .x_axis(Axis::log("specific energy", "Wh/kg"))
+    .y_axis(Axis::log("specific power", "W/kg"))
+    .series(
+        Series::scatter("tech", vec![5.0, 150.0, 140.0], vec![5000.0, 300.0, 320.0]).labels(&[
+            "electrolytic capacitor",
+            "lithium-ion cell",
+            "lithium polymer",
+        ]),
+    );
     assert_clean(&Figure::stack(vec![plot]));
 }
 
@@ -322,8 +334,8 @@ fn scatter_draws_labelled_markers() {
     let svg = plot.to_svg();
     assert_eq!(
         svg.matches("<circle").count(),
-        2 + 1,
-        "two points and one legend marker"
+        2,
+        "two points and no legend for a single series"
     );
     assert!(svg.contains(">EDLC</text>") && svg.contains(">Li-ion</text>"));
 }
@@ -424,4 +436,18 @@ fn tiny_plot_snapshot() {
             vec![0.0, -3.0, -20.0],
         ));
     insta::assert_snapshot!(plot.to_svg());
+}
+
+#[test]
+fn a_phase_axis_ticks_at_multiples_of_45_degrees() {
+    // A reactance's phase is exactly +-90 degrees: ticks every 45 and the curve off the frame.
+    let r = stepped_ticks(-90.0, 90.0, 45.0, false);
+    let labels: Vec<String> = r.ticks.iter().filter_map(|t| t.label.clone()).collect();
+    assert_eq!(labels, ["-135", "-90", "-45", "0", "45", "90", "135"]);
+    let r = stepped_ticks(-12.0, 80.0, 45.0, false);
+    assert_eq!((r.lo, r.hi), (-45.0, 90.0));
+    // A phase falling through three turns gets ticks at multiples of 180.
+    let r = stepped_ticks(-1000.0, 0.0, 45.0, false);
+    assert!(r.ticks.iter().all(|t| t.value % 180.0 == 0.0), "{r:?}");
+    assert!(r.ticks.len() <= 10);
 }

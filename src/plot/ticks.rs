@@ -22,7 +22,12 @@ pub(super) struct Resolved {
 /// Resolves an axis range and its ticks from the drawable data values. `pad` leaves a little room
 /// beyond the data on a linear axis (for ordinates), except at a bound that is exactly zero;
 /// `widen` lets a linear axis grow to whole tick steps (see [`linear_ticks`]).
-pub(super) fn resolve(axis: &Axis, values: impl Iterator<Item = f64>, pad: bool, widen: bool) -> Resolved {
+pub(super) fn resolve(
+    axis: &Axis,
+    values: impl Iterator<Item = f64>,
+    pad: bool,
+    widen: bool,
+) -> Resolved {
     let (mut lo, mut hi) = (f64::INFINITY, f64::NEG_INFINITY);
     for v in values {
         lo = lo.min(v);
@@ -43,7 +48,10 @@ pub(super) fn resolve(axis: &Axis, values: impl Iterator<Item = f64>, pad: bool,
                 }
                 _ => (0.0, 1.0, true),
             };
-            linear_ticks(lo, hi, widen)
+            match axis.step {
+                Some(step) => stepped_ticks(lo, hi, step, axis.range.is_some()),
+                None => linear_ticks(lo, hi, widen),
+            }
         }
         Scale::Log10 => {
             let (lo, hi, fixed) = match axis.range {
@@ -82,6 +90,50 @@ pub(super) fn nice(x: f64, round: bool) -> f64 {
         10.0
     };
     n * 10f64.powf(e)
+}
+
+/// Ticks of a linear axis on multiples of `step`, or of `2^k step` when more than ten ticks
+/// would fall in the range. Unless `fixed`, the range grows outwards to whole steps, and by one
+/// more step at an end the data reach within 2% of the span (a phase of exactly -90 degrees is
+/// not drawn on the frame).
+pub(super) fn stepped_ticks(lo: f64, hi: f64, step: f64, fixed: bool) -> Resolved {
+    let (lo, hi) = (lo.min(hi), lo.max(hi));
+    if !(lo.is_finite() && hi.is_finite()) || hi - lo > 1e6 * step {
+        return linear_ticks(lo, hi, !fixed);
+    }
+    let mut step = step;
+    while (hi - lo) / step > 9.0 {
+        step *= 2.0;
+    }
+    let (mut a, mut b) = (lo, hi);
+    if !fixed {
+        let span = (hi - lo).max(step);
+        a = (lo / step).floor() * step;
+        b = (hi / step).ceil() * step;
+        if lo - a < 0.02 * span {
+            a -= step;
+        }
+        if b - hi < 0.02 * span {
+            b += step;
+        }
+    }
+    let first = (a / step - 1e-9).ceil() as i64;
+    let last = (b / step + 1e-9).floor() as i64;
+    let ticks = (first..=last)
+        .map(|k| {
+            let v = k as f64 * step;
+            Tick {
+                value: v,
+                major: true,
+                label: Some(format_tick(v, step, use_exponent(&[a, b]))),
+            }
+        })
+        .collect();
+    Resolved {
+        lo: a,
+        hi: b,
+        ticks,
+    }
 }
 
 /// The largest magnitude a linear axis shows (beyond it spans overflow).
@@ -267,18 +319,59 @@ pub(super) fn format_tick(v: f64, step: f64, exponent: bool) -> String {
         return "0".to_string();
     }
     if exponent {
-        let mag = v.abs();
-        let mut e = mag.log10().floor() as i32;
-        let mut m = v / 10f64.powi(e);
-        if (m.abs() * 100.0).round() >= 1000.0 {
-            e += 1;
-            m /= 10.0;
-        }
-        let text = format!("{:.2}", m);
-        let text = text.trim_end_matches('0').trim_end_matches('.');
-        return format!("{text}e{e}");
+        return engineering(v, step);
     }
     let decimals = (-(step.abs().log10().floor())).max(0.0) as usize;
+    trimmed(v, decimals)
+}
+
+/// The SI prefixes of engineering notation, by their power of ten.
+const PREFIXES: [(i32, &str); 17] = [
+    (-24, "y"),
+    (-21, "z"),
+    (-18, "a"),
+    (-15, "f"),
+    (-12, "p"),
+    (-9, "n"),
+    (-6, "\u{b5}"),
+    (-3, "m"),
+    (0, ""),
+    (3, "k"),
+    (6, "M"),
+    (9, "G"),
+    (12, "T"),
+    (15, "P"),
+    (18, "E"),
+    (21, "Z"),
+    (24, "Y"),
+];
+
+/// A tick value in engineering notation: a mantissa in `[1, 1000)` with as many decimals as the
+/// tick spacing `step` needs and an SI prefix (`50k`, `1m`, `10µ`, `2.5M`); beyond the prefixes
+/// (`1e-24 .. 1e27`) the exponent form `1e30`.
+pub(super) fn engineering(v: f64, step: f64) -> String {
+    let mut e3 = ((v.abs().log10() / 3.0).floor() * 3.0) as i32;
+    let scale = |e: i32| 10f64.powi(e);
+    let decimals = |e: i32| -> usize {
+        (-((step.abs() / scale(e)).log10().floor())).clamp(0.0, 10.0) as usize
+    };
+    let mut text = trimmed(v / scale(e3), decimals(e3));
+    // A mantissa that rounds up to 1000 moves to the next prefix.
+    if text.parse::<f64>().is_ok_and(|m| m.abs() >= 1000.0) {
+        e3 += 3;
+        text = trimmed(v / scale(e3), decimals(e3));
+    }
+    match PREFIXES.iter().find(|(e, _)| *e == e3) {
+        Some((_, prefix)) => format!("{text}{prefix}"),
+        None => {
+            let e = v.abs().log10().floor() as i32;
+            format!("{}e{e}", trimmed(v / scale(e), 2))
+        }
+    }
+}
+
+/// `v` with at most `decimals` decimals, without trailing zeros and without a negative zero.
+fn trimmed(v: f64, decimals: usize) -> String {
     let text = format!("{:.*}", decimals.min(10), v);
     let text = if text.contains('.') {
         text.trim_end_matches('0').trim_end_matches('.').to_string()
@@ -290,4 +383,3 @@ pub(super) fn format_tick(v: f64, step: f64, exponent: bool) -> String {
     }
     text
 }
-
