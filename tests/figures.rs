@@ -172,7 +172,31 @@ fn every_simulation_plot_is_free_of_collisions() {
         Scenario::EmergencySurfacing(EmergencySurfacing::default()),
     ] {
         let r = maneuver::run(&sc, &ManeuverConfig::default(), &mut |_| {}).unwrap();
-        check(r.name, &figures::maneuver_plots(&r));
+        let fig = figures::maneuver_plots(&r);
+        check(r.name, &fig);
+        // One time axis for the stacked panels, labelled once at the bottom.
+        let times = fig
+            .text_boxes()
+            .iter()
+            .filter(|b| b.text == "time (s)")
+            .count();
+        assert_eq!(times, 1, "{}", r.name);
+        assert!(fig
+            .plots
+            .iter()
+            .all(|p| p.series.iter().any(|s| s.ys.iter().any(|v| *v != 0.0))));
+        assert!(fig
+            .plots
+            .iter()
+            .any(|p| p.y.label == "depth" && p.y.reversed));
+        // CSV headers: a unit in each, no word twice ("pitch pitch (deg)").
+        for column in fig.to_csv().lines().next().unwrap().split(',') {
+            assert!(column.ends_with(')'), "{column}");
+            let words: Vec<&str> = column.split_whitespace().collect();
+            for (i, w) in words.iter().enumerate() {
+                assert!(!words[i + 1..].contains(w), "{}: `{column}`", r.name);
+            }
+        }
         let storage = requirements::storage_requirement(&[r.energy_j]);
         let sizing = requirements::ragone_selection(storage, r.peak_power_w, 100.0);
         check(

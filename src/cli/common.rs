@@ -243,14 +243,28 @@ impl DataSource for ModelDirectory {
     }
 }
 
+/// Creates the output folder `dir` of `--out` (and its parents) if needed, with an error that
+/// names it.
+pub fn create_out_dir(dir: &Path) -> anyhow::Result<()> {
+    std::fs::create_dir_all(dir)
+        .map_err(|e| CliError(format!("error: cannot create {}: {e}", dir.display())).into())
+}
+
+/// Says which files a command wrote: one line `wrote PATH` a file on stderr (stdout stays the
+/// command's report or JSON document). Every command that writes files calls it.
+pub fn announce_written<P: AsRef<Path>>(paths: &[P]) {
+    for p in paths {
+        eprintln!("wrote {}", p.as_ref().display());
+    }
+}
+
 /// Writes `files` (name, contents) into `dir`, which is created if needed. Each file is written
 /// to a temporary name in `dir` and renamed into place, so that a reader never sees half a file;
 /// a name that is not a plain file name, or a path in `dir` that is a symbolic link or not a
 /// regular file, is refused, so nothing is written outside `dir`. On failure the error says
 /// which files were already written. Returns how many were written.
 pub fn write_outputs<C: AsRef<[u8]>>(dir: &Path, files: &[(String, C)]) -> anyhow::Result<usize> {
-    std::fs::create_dir_all(dir)
-        .map_err(|e| CliError(format!("error: cannot create {}: {e}", dir.display())))?;
+    create_out_dir(dir)?;
     let mut written: Vec<&str> = Vec::new();
     let fail = |written: &[&str], why: String| -> anyhow::Error {
         let done = if written.is_empty() {

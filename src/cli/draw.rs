@@ -35,7 +35,7 @@ pub struct DrawArgs {
     /// The output format.
     #[arg(long, value_enum, default_value = "svg")]
     pub format: DrawFormat,
-    /// Write to this file instead of stdout.
+    /// Write to this file instead of stdout (its folder is created if needed).
     #[arg(long, value_name = "FILE")]
     pub out: Option<PathBuf>,
     /// Print the causal assignment as one JSON document.
@@ -90,12 +90,19 @@ pub fn run(args: &DrawArgs) -> anyhow::Result<()> {
             }
         }
     };
+    if let Some(dir) = args.out.as_deref().and_then(|p| p.parent()) {
+        if !dir.as_os_str().is_empty() {
+            super::common::create_out_dir(dir)?;
+        }
+    }
     match &args.out {
         Some(path) if args.png => {
-            super::common::write_svg(path, &text, true)?;
+            let written = super::common::write_svg(path, &text, true)?;
+            super::common::announce_written(&written);
         }
         Some(path) => {
-            super::common::write_file(path, text.as_bytes()).map_err(|e| anyhow::anyhow!(e))?
+            super::common::write_file(path, text.as_bytes()).map_err(|e| anyhow::anyhow!(e))?;
+            super::common::announce_written(&[path]);
         }
         None => super::common::print_text(&text)?,
     }

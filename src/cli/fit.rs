@@ -144,7 +144,7 @@ pub struct FitArgs {
     /// Print one JSON document.
     #[arg(long)]
     pub json: bool,
-    /// Write fit.svg and fit.csv into this directory.
+    /// Write fit.svg and fit.csv into this directory (created if needed).
     #[arg(long)]
     pub out: Option<PathBuf>,
     /// With --out: also write fit.png beside fit.svg (rendered in Rust with embedded fonts).
@@ -260,10 +260,14 @@ pub fn run(args: &FitArgs) -> anyhow::Result<()> {
         realized_text = Some(cauer::emit::text::emit(&emitted));
     }
     if let Some(dir) = &args.out {
+        super::common::create_out_dir(dir)?;
         let svg = fit::figure::figure(&result).to_svg();
-        super::common::write_svg(&dir.join("fit.svg"), &svg, args.png)?;
-        super::common::write_file(&dir.join("fit.csv"), fit::figure::csv(&result).as_bytes())
+        let mut written = super::common::write_svg(&dir.join("fit.svg"), &svg, args.png)?;
+        let csv = dir.join("fit.csv");
+        super::common::write_file(&csv, fit::figure::csv(&result).as_bytes())
             .map_err(|e| anyhow::anyhow!(e))?;
+        written.push(csv);
+        super::common::announce_written(&written);
     }
     if args.json {
         return super::common::print_json(&doc);

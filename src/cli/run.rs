@@ -90,9 +90,10 @@ pub fn run(args: &RunArgs) -> anyhow::Result<()> {
             "results.json".into(),
             (serde_json::to_string_pretty(&report)? + "\n").into(),
         ));
-        let written = write_outputs(dir, &files)?;
+        write_outputs(dir, &files)?;
         if progress {
-            eprintln!("wrote {written} file(s) to {}", dir.display());
+            let paths: Vec<PathBuf> = files.iter().map(|(name, _)| dir.join(name)).collect();
+            super::common::announce_written(&paths);
         }
     }
     if args.json {

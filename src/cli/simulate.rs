@@ -5,8 +5,8 @@
 //! only when stderr is a terminal.
 
 use super::common::outln;
-use anyhow::Context as _;
 use cauer::plant::{BandReject, PiersonMoskowitz, TransferFunction};
+use cauer::plot::Figure;
 use cauer::sim::figures;
 use cauer::sim::maneuver::{
     self, EmergencySurfacing, FullSweep, HingeLift, ManeuverConfig, ManeuverResult, Scenario,
@@ -196,8 +196,7 @@ pub fn run(args: &SimulateArgs) -> anyhow::Result<()> {
     check_positive("sample-interval", args.sample_interval)?;
     check_positive("mass-budget", args.mass_budget)?;
     if let Some(dir) = &args.out {
-        std::fs::create_dir_all(dir)
-            .with_context(|| format!("cannot create output directory {}", dir.display()))?;
+        super::common::create_out_dir(dir)?;
     }
     match args.scenario {
         ScenarioName::FullSweep | ScenarioName::EmergencySurfacing => run_maneuver(args),
@@ -205,8 +204,21 @@ pub fn run(args: &SimulateArgs) -> anyhow::Result<()> {
     }
 }
 
-fn write_svg(dir: &Path, name: &str, svg: &str, png: bool) -> anyhow::Result<Vec<PathBuf>> {
-    super::common::write_svg(&dir.join(name), svg, png)
+/// Writes a figure as `STEM.svg` (with `STEM.png` when asked) and the numbers behind it as
+/// `STEM.csv` (units in every column header); returns the paths written.
+fn write_figure(
+    dir: &Path,
+    stem: &str,
+    figure: &Figure,
+    png: bool,
+) -> anyhow::Result<Vec<PathBuf>> {
+    let mut written =
+        super::common::write_svg(&dir.join(format!("{stem}.svg")), &figure.to_svg(), png)?;
+    let csv = dir.join(format!("{stem}.csv"));
+    super::common::write_file(&csv, figure.to_csv().as_bytes())
+        .map_err(|why| super::common::CliError(format!("error: {why}")))?;
+    written.push(csv);
+    Ok(written)
 }
 
 fn run_maneuver(args: &SimulateArgs) -> anyhow::Result<()> {
@@ -257,25 +269,26 @@ fn run_maneuver(args: &SimulateArgs) -> anyhow::Result<()> {
     let sizing = requirements::ragone_selection(storage, result.peak_power_w, args.mass_budget);
     let mut files = Vec::new();
     if let Some(dir) = &args.out {
-        files.extend(write_svg(
+        files.extend(write_figure(
             dir,
-            &format!("{}.svg", result.name),
-            &figures::maneuver_figure(&result),
+            result.name,
+            &figures::maneuver_plots(&result),
             args.png,
         )?);
-        files.extend(write_svg(
+        files.extend(write_figure(
             dir,
-            &format!("{}-ragone.svg", result.name),
-            &figures::ragone_figure(storage, result.peak_power_w, args.mass_budget, &sizing),
+            &format!("{}-ragone", result.name),
+            &figures::ragone_plots(storage, result.peak_power_w, args.mass_budget, &sizing),
             args.png,
         )?);
+        super::common::announce_written(&files);
     }
     if args.json {
         let mut doc = maneuver_json(args, &result, &table2, storage, &sizing, &files);
         doc["wall_time_s"] = json!(wall);
         outln!("{}", serde_json::to_string(&doc)?);
     } else {
-        print_maneuver(args, &result, &table2, storage, &sizing, &files)?;
+        print_maneuver(args, &result, &table2, storage, &sizing)?;
         outln!(
             "  {:.1} s simulated in {:.2} ms of wall time ({:.0} times real time)",
             result.duration_s,
@@ -338,7 +351,6 @@ fn print_maneuver(
     table2: &[Comparison],
     storage: f64,
     sizing: &[requirements::Sizing],
-    files: &[PathBuf],
 ) -> anyhow::Result<()> {
     outln!(
         "{} at {} m/s, hinge lift {:?}: {:.1} s simulated in {} steps ({} rejected)",
@@ -402,9 +414,6 @@ fn print_maneuver(
             if s.feasible { "" } else { "  (over budget)" }
         );
     }
-    for f in files {
-        outln!("  wrote {}", f.display());
-    }
     Ok(())
 }
 
@@ -463,18 +472,19 @@ fn run_sea_state(args: &SimulateArgs) -> anyhow::Result<()> {
     }
     let mut files = Vec::new();
     if let Some(dir) = &args.out {
-        files.extend(write_svg(
+        files.extend(write_figure(
             dir,
-            "sea-state.svg",
-            &figures::sea_state_figure(&results),
+            "sea-state",
+            &figures::sea_state_plots(&results),
             args.png,
         )?);
-        files.extend(write_svg(
+        files.extend(write_figure(
             dir,
-            "sea-state-response.svg",
-            &figures::response_figure(&plant, &designs, &sea),
+            "sea-state-response",
+            &figures::response_plots(&plant, &designs, &sea),
             args.png,
         )?);
+        super::common::announce_written(&files);
     }
     if args.json {
         let energy: serde_json::Map<String, Value> = results
@@ -522,9 +532,6 @@ fn run_sea_state(args: &SimulateArgs) -> anyhow::Result<()> {
                 r.rms_angle_rad.to_degrees(),
                 r.max_angle_rad.to_degrees()
             );
-        }
-        for f in &files {
-            outln!("  wrote {}", f.display());
         }
     }
     Ok(())

@@ -85,6 +85,8 @@ pub struct Axis {
     /// multiples (or on those of 2, 4, 8, ... times it when that keeps at most ten ticks), and
     /// a range taken from the data grows to them.
     pub step: Option<f64>,
+    /// Values grow downwards (a vertical axis of depth); used for the y axis.
+    pub reversed: bool,
 }
 
 impl Axis {
@@ -96,6 +98,7 @@ impl Axis {
             scale: Scale::Linear,
             range: None,
             step: None,
+            reversed: false,
         }
     }
 
@@ -107,6 +110,7 @@ impl Axis {
             scale: Scale::Log10,
             range: None,
             step: None,
+            reversed: false,
         }
     }
 
@@ -114,6 +118,12 @@ impl Axis {
     /// linear axis only if it is not given, so a given range is used as is).
     pub fn range(mut self, lo: f64, hi: f64) -> Self {
         self.range = Some((lo.min(hi), lo.max(hi)));
+        self
+    }
+
+    /// Draws larger values lower down (for a y axis: depth below the surface).
+    pub fn reversed(mut self) -> Self {
+        self.reversed = true;
         self
     }
 
@@ -372,6 +382,9 @@ pub struct Plot {
     pub width: f64,
     /// Height in pixels.
     pub height: f64,
+    /// Whether the x tick labels and the x axis title are drawn (not on the upper panels of a
+    /// figure whose panels share their time axis, see [`Figure::shared_x`]).
+    pub x_labels: bool,
 }
 
 impl Plot {
@@ -387,6 +400,7 @@ impl Plot {
             legend: LegendPosition::TopRight,
             width: DEFAULT_WIDTH,
             height: DEFAULT_HEIGHT,
+            x_labels: true,
         }
     }
 
@@ -550,11 +564,12 @@ impl Plot {
             right_margin += legend_w + 14.0;
         }
         let right_margin = right_margin.max(min_right);
-        let frame = Frame::new(self, xr, yr, left, w - right_margin, top, h - 52.0);
+        let bottom = if self.x_labels { h - 52.0 } else { h - 8.0 };
+        let frame = Frame::new(self, xr, yr, left, w - right_margin, top, bottom);
         let (l, t, r, b) = (frame.left, frame.top, frame.right, frame.bottom);
         // Tick labels, thinned so that neighbours keep a gap.
         let mut last_x = f64::NEG_INFINITY;
-        for tick in &frame.x.ticks {
+        for tick in frame.x.ticks.iter().filter(|_| self.x_labels) {
             let (Some(label), Some(x)) = (&tick.label, frame.px(tick.value)) else {
                 continue;
             };
@@ -573,7 +588,7 @@ impl Plot {
             last_x = bx.x1;
             texts.push(text);
         }
-        let mut last_y = f64::INFINITY;
+        let mut y_labels: Vec<Rect> = Vec::new();
         for tick in &frame.y.ticks {
             let (Some(label), Some(y)) = (&tick.label, frame.py(tick.value)) else {
                 continue;
@@ -586,22 +601,25 @@ impl Plot {
                 label,
                 TextRole::TickLabel,
             );
-            let bx = text.bbox();
-            if bx.y1 > last_y - 2.0 || bx.y0 < 0.0 {
+            // Neighbours keep a gap of 2 pixels (in either order: an axis may be reversed).
+            let bx = text.bbox().rect();
+            if y_labels.iter().any(|p| p.overlaps(&bx.grow(1.0))) || bx.y0 < 0.0 {
                 continue;
             }
-            last_y = bx.y0;
+            y_labels.push(bx);
             texts.push(text);
         }
         // Axis titles.
-        texts.push(Text::new(
-            (l + r) / 2.0,
-            b + 40.0,
-            Anchor::Middle,
-            AXIS_SIZE,
-            &self.x.title(),
-            TextRole::AxisTitle,
-        ));
+        if self.x_labels {
+            texts.push(Text::new(
+                (l + r) / 2.0,
+                b + 40.0,
+                Anchor::Middle,
+                AXIS_SIZE,
+                &self.x.title(),
+                TextRole::AxisTitle,
+            ));
+        }
         let mut yt = Text::new(
             18.0,
             (t + b) / 2.0,
@@ -1390,6 +1408,25 @@ impl Figure {
         Figure { plots }
     }
 
+    /// Stacks panels that share their x axis (a time axis): the x tick labels and the axis
+    /// title are drawn once, under the bottom panel, and the upper panels lose the 44 pixels
+    /// those took.
+    pub fn shared_x(plots: Vec<Plot>) -> Self {
+        let n = plots.len();
+        let plots = plots
+            .into_iter()
+            .enumerate()
+            .map(|(k, mut p)| {
+                if k + 1 < n {
+                    p.x_labels = false;
+                    p.height = (p.height - 44.0).max(120.0);
+                }
+                p
+            })
+            .collect();
+        Figure { plots }
+    }
+
     /// Renders the figure as one SVG document.
     pub fn to_svg(&self) -> String {
         self.render_document().0
@@ -1461,11 +1498,7 @@ impl Figure {
             .map(|(_, s0)| all.iter().all(|(_, s)| s.xs == s0.xs))
             .unwrap_or(false);
         let named = |axis: &Axis, s: &Series| -> String {
-            let name = if s.name.is_empty() {
-                axis.label.clone()
-            } else {
-                format!("{} {}", axis.label, s.name)
-            };
+            let name = column_name(&axis.label, &s.name);
             let axis = Axis {
                 label: name,
                 ..axis.clone()
@@ -1487,6 +1520,22 @@ impl Figure {
             }
         }
         csv_table(&columns)
+    }
+}
+
+/// The name of a CSV column from an axis quantity and a series name, without a repeated word:
+/// the quantity alone for an unnamed series or one named as the quantity ("pitch"), the series
+/// name alone when it already holds the quantity's words ("energy drawn" on an axis "energy"),
+/// else both ("magnitude Za").
+fn column_name(quantity: &str, series: &str) -> String {
+    let words = |t: &str| -> Vec<String> { t.split_whitespace().map(str::to_lowercase).collect() };
+    let (q, n) = (words(quantity), words(series));
+    if n.is_empty() || n.iter().all(|w| q.contains(w)) {
+        quantity.to_string()
+    } else if q.iter().all(|w| n.contains(w)) {
+        series.to_string()
+    } else {
+        format!("{quantity} {series}")
     }
 }
 
@@ -1642,7 +1691,12 @@ impl<'a> Frame<'a> {
             return None;
         }
         let (a, b) = (self.yaxis.t(self.y.lo), self.yaxis.t(self.y.hi));
-        Some(self.bottom - (self.yaxis.t(v) - a) / (b - a) * (self.bottom - self.top))
+        let f = (self.yaxis.t(v) - a) / (b - a);
+        Some(if self.yaxis.reversed {
+            self.top + f * (self.bottom - self.top)
+        } else {
+            self.bottom - f * (self.bottom - self.top)
+        })
     }
 }
 

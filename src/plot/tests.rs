@@ -451,3 +451,49 @@ fn a_phase_axis_ticks_at_multiples_of_45_degrees() {
     assert!(r.ticks.iter().all(|t| t.value % 180.0 == 0.0), "{r:?}");
     assert!(r.ticks.len() <= 10);
 }
+
+#[test]
+fn csv_columns_repeat_no_word() {
+    assert_eq!(column_name("pitch", "pitch"), "pitch");
+    assert_eq!(column_name("energy", "energy drawn"), "energy drawn");
+    assert_eq!(column_name("magnitude", "Za"), "magnitude Za");
+    assert_eq!(column_name("deflection", ""), "deflection");
+    let t = vec![0.0, 1.0];
+    let fig = Figure::shared_x(vec![
+        Plot::new("a")
+            .x_axis(Axis::linear("time", "s"))
+            .y_axis(Axis::linear("pitch", "deg"))
+            .series(Series::line("pitch", t.clone(), vec![0.0, 1.0])),
+        Plot::new("b")
+            .x_axis(Axis::linear("time", "s"))
+            .y_axis(Axis::linear("depth", "m").reversed())
+            .series(Series::line("depth", t.clone(), vec![10.0, 20.0])),
+    ]);
+    let csv = fig.to_csv();
+    assert_eq!(
+        csv.lines().next().unwrap(),
+        "time (s),pitch (deg),depth (m)"
+    );
+    // One time axis title, under the bottom panel.
+    let titles = fig
+        .text_boxes()
+        .into_iter()
+        .filter(|b| b.text == "time (s)")
+        .count();
+    assert_eq!(titles, 1);
+    // Depth grows downwards: 20 m is drawn below 10 m.
+    let svg = fig.to_svg();
+    let line = svg
+        .lines()
+        .filter(|l| l.starts_with("<polyline"))
+        .nth(1)
+        .unwrap();
+    let ys: Vec<f64> = line
+        .split('"')
+        .nth(1)
+        .unwrap()
+        .split(' ')
+        .map(|p| p.split(',').nth(1).unwrap().parse().unwrap())
+        .collect();
+    assert!(ys[1] > ys[0], "{line}");
+}

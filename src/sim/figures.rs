@@ -16,7 +16,9 @@ use num_complex::Complex64;
 const DEG: f64 = 180.0 / std::f64::consts::PI;
 
 /// Time histories of a maneuver: planes, pitch, surge, depth, torque, power and energy, one
-/// panel per quantity (render with [`Figure::to_svg`], export with [`Figure::to_csv`]).
+/// panel per quantity over one shared time axis, labelled once under the bottom panel (render
+/// with [`Figure::to_svg`], export with [`Figure::to_csv`]). Depth is drawn downwards. A quantity
+/// that stays exactly zero through the maneuver gets no panel; the top panel's title names it.
 pub fn maneuver_plots(r: &ManeuverResult) -> Figure {
     let t: Vec<f64> = r.samples.iter().map(|s| s.t).collect();
     let col = |f: &dyn Fn(&super::maneuver::Sample) -> f64| -> Vec<f64> {
@@ -24,55 +26,64 @@ pub fn maneuver_plots(r: &ManeuverResult) -> Figure {
     };
     let time = || Axis::linear("time", "s");
     let h = 250.0;
-    let planes = Plot::new(&format!("{}: stern planes", r.name))
-        .size(760.0, h)
-        .x_axis(time())
-        .y_axis(Axis::linear("deflection", "deg"))
+    let panel =
+        |title: &str, axis: Axis| Plot::new(title).size(760.0, h).x_axis(time()).y_axis(axis);
+    let planes = panel("stern planes", Axis::linear("deflection", "deg"))
         .series(Series::line("command", t.clone(), col(&|s| s.command * DEG)).dash(Dash::Dashed))
         .series(Series::line("angle", t.clone(), col(&|s| s.stern * DEG)).dash(Dash::Solid));
     // One panel per unit: pitch (deg) and surge (m/s) apart, so that neither is a flat line.
-    let pitch = Plot::new("pitch angle")
-        .size(760.0, h)
-        .x_axis(time())
-        .y_axis(Axis::linear("pitch", "deg"))
-        .series(Series::line("pitch", t.clone(), col(&|s| s.pitch * DEG)));
-    let surge = Plot::new("surge speed")
-        .size(760.0, h)
-        .x_axis(time())
-        .y_axis(Axis::linear("surge", "m/s"))
-        .series(Series::line("surge", t.clone(), col(&|s| s.surge)));
-    let depth = Plot::new("depth")
-        .size(760.0, h)
-        .x_axis(time())
-        .y_axis(Axis::linear("depth", "m"))
+    let pitch = panel("pitch angle", Axis::linear("pitch", "deg")).series(Series::line(
+        "pitch",
+        t.clone(),
+        col(&|s| s.pitch * DEG),
+    ));
+    let surge = panel("surge speed", Axis::linear("surge", "m/s")).series(Series::line(
+        "surge",
+        t.clone(),
+        col(&|s| s.surge),
+    ));
+    let depth = panel("depth (downwards)", Axis::linear("depth", "m").reversed())
         .series(Series::line("depth", t.clone(), col(&|s| s.depth)));
-    let torque = Plot::new("actuator torque")
-        .size(760.0, h)
-        .x_axis(time())
-        .y_axis(Axis::linear("torque", "kN m"))
-        .series(Series::line("torque", t.clone(), col(&|s| s.torque / 1e3)));
-    let power = Plot::new(&format!(
-        "actuator power (peak {:.1} kW)",
-        r.peak_power_w / 1e3
-    ))
-    .size(760.0, h)
-    .x_axis(time())
-    .y_axis(Axis::linear("power", "kW"))
+    let torque = panel("actuator torque", Axis::linear("torque", "kN m")).series(Series::line(
+        "torque",
+        t.clone(),
+        col(&|s| s.torque / 1e3),
+    ));
+    let power = panel(
+        &format!("actuator power (peak {:.1} kW)", r.peak_power_w / 1e3),
+        Axis::linear("power", "kW"),
+    )
     .series(Series::line("power", t.clone(), col(&|s| s.power / 1e3)));
-    let energy = Plot::new(&format!(
-        "actuator energy ({:.1} kJ drawn)",
-        r.energy_j / 1e3
-    ))
-    .size(760.0, h)
-    .x_axis(time())
-    .y_axis(Axis::linear("energy", "kJ"))
+    let energy = panel(
+        &format!("actuator energy ({:.1} kJ drawn)", r.energy_j / 1e3),
+        Axis::linear("energy", "kJ"),
+    )
     .series(Series::line(
         "energy drawn",
         t.clone(),
         col(&|s| s.energy / 1e3),
     ))
     .series(Series::line("net energy", t, col(&|s| s.net_energy / 1e3)));
-    Figure::stack(vec![planes, pitch, surge, depth, torque, power, energy])
+    let (mut kept, zero): (Vec<Plot>, Vec<Plot>) =
+        [planes, pitch, surge, depth, torque, power, energy]
+            .into_iter()
+            .partition(|p| p.series.iter().any(|s| s.ys.iter().any(|v| *v != 0.0)));
+    let mut title = format!(
+        "{}: {}",
+        r.name,
+        kept.first().map_or("", |p| p.title.as_str())
+    );
+    if !zero.is_empty() {
+        let names: Vec<&str> = zero.iter().map(|p| p.y.label.as_str()).collect();
+        title.push_str(&format!(
+            " ({} zero throughout, not drawn)",
+            names.join(" and ")
+        ));
+    }
+    if let Some(first) = kept.first_mut() {
+        first.title = title;
+    }
+    Figure::shared_x(kept)
 }
 
 /// The Ragone chart (figure 13) with the requirement at the mass budget marked.
@@ -202,7 +213,7 @@ pub fn sea_state_plots(results: &[DesignResult]) -> Figure {
             );
         }
     }
-    Figure::stack(panels)
+    Figure::shared_x(panels)
 }
 
 /// Colours of the designs, in order.
