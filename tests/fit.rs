@@ -324,7 +324,7 @@ fn the_fit_statement_fits_certifies_and_realizes() {
         .find(|f| f.name == "fit_Zs.csv")
         .unwrap()
         .contents;
-    assert!(csv.starts_with("w,re,im,fit_re,fit_im\n"));
+    assert!(csv.starts_with("w (rad/s),re ("), "{csv:.80}");
     assert_eq!(csv.lines().count(), 101);
 }
 

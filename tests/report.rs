@@ -154,14 +154,21 @@ fn report_html_is_self_contained_and_renders_in_a_headless_browser() {
     std::fs::create_dir_all(&dir).unwrap();
     let page = dir.join("report.html");
     std::fs::write(&page, &html).unwrap();
-    // The DOM after layout: every image decoded with its natural size.
+    // The DOM after layout: every image decoded with its natural size, and no error on the
+    // console. A test copy of the page records, from before anything else runs, every
+    // `console.error`, uncaught error and failed resource load (the `error` event in the
+    // capture phase), and writes them with the images' state into the DOM, which
+    // `--dump-dom` prints.
+    let hook = "<script>window.__errors = []; const __ce = console.error; console.error = (...a) => { window.__errors.push('console: ' + a.join(' ')); __ce(...a); }; window.addEventListener('error', e => { window.__errors.push(e.message ? 'error: ' + e.message : 'failed to load: ' + ((e.target && (e.target.src || e.target.href)) || '?').slice(0, 80)); }, true);</script>";
     let script = "Array.from(document.images).map(i => i.complete && i.naturalWidth > 0).join(',')";
     let probe = dir.join("probe.html");
+    let head = html.find("<head>").expect("report.html has a head") + "<head>".len();
+    let hooked = format!("{}{hook}{}", &html[..head], &html[head..]);
     std::fs::write(
         &probe,
-        html.replace(
+        hooked.replace(
             "</body>",
-            &format!("<pre id=\"probe\"></pre><script>window.onload = () => {{ document.getElementById('probe').textContent = 'IMAGES:' + {script}; }};</script></body>"),
+            &format!("<pre id=\"probe\"></pre><script>window.onload = () => {{ document.getElementById('probe').textContent = 'IMAGES:' + {script} + ' ERRORS:' + window.__errors.length + ':' + window.__errors.join(' | ') + ' END'; }};</script></body>"),
         ),
     )
     .unwrap();
@@ -187,6 +194,14 @@ fn report_html_is_self_contained_and_renders_in_a_headless_browser() {
                 String::from_utf8_lossy(&out.stderr)
             )
         });
+    let (images, errors) = images
+        .split_once(" ERRORS:")
+        .expect("the probe's error list");
+    let errors = errors.split(" END").next().unwrap_or(errors);
+    assert!(
+        errors.starts_with("0:"),
+        "console errors or failed loads in report.html: {errors}"
+    );
     let flags: Vec<&str> = images.trim().split(',').collect();
     assert_eq!(flags.len(), svgs, "{images}");
     assert!(

@@ -144,6 +144,10 @@ pub struct FitArgs {
     /// Print one JSON document.
     #[arg(long)]
     pub json: bool,
+    /// The unit of the data, for the figure's axis and the CSV headers (`N s/m`; default `Ohm`
+    /// for impedance data, `S` for admittance data, else `1`).
+    #[arg(long, requires = "out")]
+    pub unit: Option<String>,
     /// Write fit.svg and fit.csv into this directory (created if needed).
     #[arg(long)]
     pub out: Option<PathBuf>,
@@ -261,10 +265,14 @@ pub fn run(args: &FitArgs) -> anyhow::Result<()> {
     }
     if let Some(dir) = &args.out {
         super::common::create_out_dir(dir)?;
-        let svg = fit::figure::figure(&result).to_svg();
+        let unit = args
+            .unit
+            .clone()
+            .unwrap_or_else(|| fit::figure::default_unit(result.parameter).to_string());
+        let svg = fit::figure::figure_in(&result, &unit).to_svg();
         let mut written = super::common::write_svg(&dir.join("fit.svg"), &svg, args.png)?;
         let csv = dir.join("fit.csv");
-        super::common::write_file(&csv, fit::figure::csv(&result).as_bytes())
+        super::common::write_file(&csv, fit::figure::csv_in(&result, &unit).as_bytes())
             .map_err(|e| anyhow::anyhow!(e))?;
         written.push(csv);
         super::common::announce_written(&written);

@@ -2,11 +2,15 @@
 //! frequency in rad/s) and the CSV of both at full precision. Shared by `cauer fit --out` and
 //! the `fit` step of `cauer run --out`.
 //!
+//! Units: frequencies in rad/s, the data and the fit in the data's unit (`N s/m` for a
+//! mechanical impedance; [`default_unit`] when the caller knows none), phases in degrees, the
+//! relative error dimensionless.
+//!
 //! The relative error at `w_k` is `|H_fit(j w_k) - H(j w_k)| / |H(j w_k)|`, entry by entry; the
 //! phase is in degrees, in `(-180, 180]`.
 
-use super::Fit;
-use crate::plot::{Axis, Figure, Plot, Series};
+use super::{Fit, Parameter};
+use crate::plot::{Axis, Figure, Marker, Plot, Series};
 use num_complex::Complex64;
 use std::fmt::Write as _;
 
@@ -27,14 +31,33 @@ fn suffix(i: usize, p: usize) -> String {
     }
 }
 
-/// The CSV of the data and the fit: `w` (rad/s), then for each entry `re,im` of the data and
-/// `fit_re,fit_im` of the model; every float in its shortest round-trip form.
+/// The unit of the data when the caller knows no better: ohm for an impedance, siemens for an
+/// admittance, `1` for scattering and hybrid parameters and for data of unstated kind.
+pub fn default_unit(parameter: Parameter) -> &'static str {
+    match parameter {
+        Parameter::Z => "Ohm",
+        Parameter::Y => "S",
+        _ => "1",
+    }
+}
+
+/// [`csv_in`] in the [`default_unit`] of the data.
 pub fn csv(fit: &Fit) -> String {
+    csv_in(fit, default_unit(fit.parameter))
+}
+
+/// The CSV of the data and the fit: `w (rad/s)`, then for each entry `re,im` of the data and
+/// `fit_re,fit_im` of the model, each with `unit` in its header (`re (N s/m)`); every float in
+/// its shortest round-trip form.
+pub fn csv_in(fit: &Fit, unit: &str) -> String {
     let p = fit.model.ports;
-    let mut out = String::from("w");
+    let mut out = String::from("w (rad/s)");
     for i in 0..p * p {
         let s = suffix(i, p);
-        let _ = write!(out, ",re{s},im{s},fit_re{s},fit_im{s}");
+        let _ = write!(
+            out,
+            ",re{s} ({unit}),im{s} ({unit}),fit_re{s} ({unit}),fit_im{s} ({unit})"
+        );
     }
     out.push('\n');
     for (k, m) in fitted_values(fit).iter().enumerate() {
@@ -47,20 +70,46 @@ pub fn csv(fit: &Fit) -> String {
     out
 }
 
-/// Magnitude, phase and relative error of the data (points) against the fit (lines), stacked.
+/// [`figure_in`] in the [`default_unit`] of the data.
 pub fn figure(fit: &Fit) -> Figure {
+    figure_in(fit, default_unit(fit.parameter))
+}
+
+/// Magnitude (in `unit`, the data's), phase and relative error of the data (points) against the
+/// fit (lines), stacked. The data's markers are thinned to at most 60 along the
+/// frequency axis, so that they neither overlap nor hide the fit; the abscissa reaches a little
+/// past the first and last, so that no marker is cut by the frame.
+pub fn figure_in(fit: &Fit, unit: &str) -> Figure {
     let m = fitted_values(fit);
     let w = fit.omega.clone();
     let p = fit.model.ports;
+    let (w_lo, w_hi) = (
+        w.first().copied().unwrap_or(1.0),
+        w.last().copied().unwrap_or(10.0),
+    );
+    // Half a marker's worth of room at both ends (a twentieth of the decades spanned, at least
+    // 2 %).
+    let pad = 10f64.powf(((w_hi / w_lo).log10() / 40.0).max(0.01));
+    let freq = || Axis::log("frequency", "rad/s").range(w_lo / pad, w_hi * pad);
+    let keep = (w.len() / 60).max(1);
+    let thin = |v: &[f64]| -> Vec<f64> { v.iter().step_by(keep).copied().collect() };
+    let scatter = |name: &str, ys: Vec<f64>| {
+        Series::scatter(name, thin(&w), thin(&ys))
+            .marker(Marker::Circle)
+            .colour("#1f77b4")
+    };
     let mut mag = Plot::new("Magnitude: data and fit")
-        .x_axis(Axis::log("frequency", "rad/s"))
-        .y_axis(Axis::log("|H|", ""));
+        .x_axis(freq())
+        .y_axis(Axis::log(
+            "magnitude",
+            if unit.is_empty() { "1" } else { unit },
+        ));
     let mut phase = Plot::new("Phase")
-        .x_axis(Axis::log("frequency", "rad/s"))
+        .x_axis(freq())
         .y_axis(Axis::linear("phase", "deg"));
     let mut err = Plot::new("Relative error |H_fit - H| / |H|")
-        .x_axis(Axis::log("frequency", "rad/s"))
-        .y_axis(Axis::log("error", ""));
+        .x_axis(freq())
+        .y_axis(Axis::log("relative error", "1"));
     for i in 0..p * p {
         let tag = if p == 1 {
             String::new()
@@ -70,9 +119,8 @@ pub fn figure(fit: &Fit) -> Figure {
         let data: Vec<Complex64> = fit.data.iter().map(|row| row[i]).collect();
         let model: Vec<Complex64> = m.iter().map(|row| row[i]).collect();
         mag = mag
-            .series(Series::scatter(
+            .series(scatter(
                 &format!("data{tag}"),
-                w.clone(),
                 data.iter().map(|z| z.norm()).collect(),
             ))
             .series(Series::line(
@@ -81,9 +129,8 @@ pub fn figure(fit: &Fit) -> Figure {
                 model.iter().map(|z| z.norm()).collect(),
             ));
         phase = phase
-            .series(Series::scatter(
+            .series(scatter(
                 &format!("data{tag}"),
-                w.clone(),
                 data.iter().map(|z| z.arg().to_degrees()).collect(),
             ))
             .series(Series::line(
@@ -126,7 +173,13 @@ mod tests {
         )
         .unwrap();
         let text = csv(&r);
-        assert!(text.starts_with("w,re,im,fit_re,fit_im\n1.0,"), "{text}");
+        assert!(
+            text.starts_with("w (rad/s),re (1),im (1),fit_re (1),fit_im (1)\n1.0,"),
+            "{text}"
+        );
+        assert!(csv_in(&r, "N s/m").starts_with("w (rad/s),re (N s/m),"));
+        let fig = figure_in(&r, "N s/m");
+        assert_eq!(fig.plots[0].y.title(), "magnitude (N s/m)");
         // Every value reads back to the same float.
         let row: Vec<f64> = text
             .lines()

@@ -111,10 +111,16 @@ pub(super) fn fit_step(
         run.from_float.insert(result.to_string(), true);
     }
     let figure_name = format!("fit_{result}.svg");
+    // The figure and its CSV in the unit of the result (N s/m for a mechanical impedance), else
+    // in the data's default unit.
+    let unit = match run.unit(result) {
+        u if u == "1" => fit::figure::default_unit(fitted.parameter).to_string(),
+        u => u,
+    };
     run.figure(&figure_name, || {
         Ok(crate::model::figures::Rendered {
-            svg: fit::figure::figure(&fitted).to_svg(),
-            csv: fit::figure::csv(&fitted),
+            svg: fit::figure::figure_in(&fitted, &unit).to_svg(),
+            csv: fit::figure::csv_in(&fitted, &unit),
         })
     });
     let p = &fitted.passivity;
