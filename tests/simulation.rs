@@ -144,6 +144,19 @@ fn out_writes_svg_plots() {
     let (code, stdout, stderr) = cauer(&["simulate", "full-sweep", "--out", dir.to_str().unwrap()]);
     assert_eq!(code, 0, "{stderr}");
     assert!(stdout.contains("full sweep peak power"), "{stdout}");
+    // Every figure has its CSV (units in every header), and every file written is named.
+    for name in ["full-sweep.csv", "full-sweep-ragone.csv"] {
+        let csv = std::fs::read_to_string(dir.join(name)).unwrap();
+        let header = csv.lines().next().unwrap();
+        assert!(
+            header.split(',').all(|c| c.ends_with(')')),
+            "{name}: {header}"
+        );
+        assert!(
+            stderr.contains(&format!("wrote {}", dir.join(name).display())),
+            "{stderr}"
+        );
+    }
     for name in ["full-sweep.svg", "full-sweep-ragone.svg"] {
         let svg = std::fs::read_to_string(dir.join(name)).unwrap();
         assert!(
