@@ -118,9 +118,15 @@ pub fn ragone_plots(energy_j: f64, power_w: f64, mass_budget_kg: f64, sizing: &[
         }
     };
     let (e_lo, p_lo) = (below(e_req, 0.01), below(p_req, 1.0));
-    let es = vec![e_lo, 1000.0];
+    // The P/E line starts where it enters the frame (no clip mark at the frame's bottom).
+    let e_start = if ratio.is_finite() && ratio > 0.0 {
+        e_lo.max(p_lo / ratio).min(1000.0)
+    } else {
+        e_lo
+    };
+    let es = vec![e_start, 1000.0];
     let plot = Plot::new(&format!(
-        "Ragone chart: {:.0} kJ at {:.1} kW within {:.0} kg",
+        "Ragone chart: store {:.0} kJ (5 times the maneuver's energy, section 4.1) and deliver {:.1} kW within {:.0} kg",
         energy_j / 1e3,
         power_w / 1e3,
         mass_budget_kg
