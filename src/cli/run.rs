@@ -96,14 +96,13 @@ pub fn run(args: &RunArgs) -> anyhow::Result<()> {
                 .iter()
                 .map(|f| (f.name.clone(), f.bytes().to_vec())),
         );
-        std::fs::create_dir_all(dir)
-            .map_err(|e| CliError(format!("error: cannot create {}: {e}", dir.display())))?;
-        let mut written = 0;
+        super::common::create_out_dir(dir)?;
+        let mut written: Vec<PathBuf> = Vec::new();
         for (name, contents) in &files {
             // The names are the run's own (shortened past `MAX_FILE_NAME_BYTES`), each a plain
             // file name; `write_outputs` refuses anything else.
             match write_outputs(dir, std::slice::from_ref(&(name.clone(), contents))) {
-                Ok(n) => written += n,
+                Ok(_) => written.push(dir.join(name)),
                 Err(e) => {
                     write_failures += 1;
                     let e = e.to_string();
@@ -111,9 +110,13 @@ pub fn run(args: &RunArgs) -> anyhow::Result<()> {
                 }
             }
         }
-        if progress || write_failures > 0 {
+        if progress {
+            super::common::announce_written(&written);
+        }
+        if write_failures > 0 {
             eprintln!(
-                "wrote {written} of {} file(s) to {}",
+                "wrote {} of {} file(s) to {}",
+                written.len(),
                 files.len(),
                 dir.display()
             );

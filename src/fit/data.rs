@@ -464,7 +464,7 @@ fn parse_csv_text(text: &str, overrides: CsvOverrides) -> Result<FrequencyData, 
         data_lines = &lines[..];
     } else {
         ncols = header_tokens.len();
-        let first = header_tokens[0].text.trim().to_ascii_lowercase();
+        let first = without_unit(header_tokens[0].text.trim()).to_ascii_lowercase();
         let header_unit = match first.as_str() {
             "f" | "freq" | "frequency" | "f_hz" | "hz" | "freq_hz" => Some(FrequencyUnit::Hz),
             "w" | "omega" | "w_rad_s" | "rad/s" | "omega_rad_s" => {
@@ -489,7 +489,7 @@ fn parse_csv_text(text: &str, overrides: CsvOverrides) -> Result<FrequencyData, 
                 line: header_line,
                 column: tok.column,
             };
-            let name = tok.text.trim();
+            let name = without_unit(tok.text.trim());
             if name.eq_ignore_ascii_case("weight") || name.eq_ignore_ascii_case("w_weight") {
                 if pending.is_some() {
                     return Err(DataError::Syntax {
@@ -1038,6 +1038,19 @@ impl FrequencyData {
     /// Whether there are no samples.
     pub fn is_empty(&self) -> bool {
         self.omega.is_empty()
+    }
+}
+
+/// A column name without the unit written after it in parentheses (`w (rad/s)`, `re (N s/m)`,
+/// as `fit.csv` and most spreadsheets write them): the name decides the column, and the unit
+/// of the frequency column is the name's (`w` rad/s, `f` Hz).
+fn without_unit(name: &str) -> &str {
+    match name
+        .strip_suffix(')')
+        .and_then(|n| n.rfind('(').map(|k| n[..k].trim_end()))
+    {
+        Some(bare) if !bare.is_empty() => bare,
+        _ => name,
     }
 }
 

@@ -46,7 +46,10 @@
 //! - W3C, *Scalable Vector Graphics (SVG) 1.1*, 2011 (the elements used: `svg`, `g`, `rect`,
 //!   `line`, `polyline`, `circle`, `path`, `text`, `clipPath`).
 
+mod ticks;
+
 use std::fmt::Write as _;
+use ticks::{resolve, Resolved};
 
 /// The colours given to series in order (a colour-blind-aware ten-colour palette).
 const PALETTE: [&str; 10] = [
@@ -78,6 +81,12 @@ pub struct Axis {
     pub scale: Scale,
     /// A fixed range `(lo, hi)`; `None` takes it from the data.
     pub range: Option<(f64, f64)>,
+    /// A tick step for a linear axis (45 for a phase in degrees): the ticks fall on its
+    /// multiples (or on those of 2, 4, 8, ... times it when that keeps at most ten ticks), and
+    /// a range taken from the data grows to them.
+    pub step: Option<f64>,
+    /// Values grow downwards (a vertical axis of depth); used for the y axis.
+    pub reversed: bool,
 }
 
 impl Axis {
@@ -88,6 +97,8 @@ impl Axis {
             unit: unit.to_string(),
             scale: Scale::Linear,
             range: None,
+            step: None,
+            reversed: false,
         }
     }
 
@@ -98,6 +109,8 @@ impl Axis {
             unit: unit.to_string(),
             scale: Scale::Log10,
             range: None,
+            step: None,
+            reversed: false,
         }
     }
 
@@ -105,6 +118,18 @@ impl Axis {
     /// linear axis only if it is not given, so a given range is used as is).
     pub fn range(mut self, lo: f64, hi: f64) -> Self {
         self.range = Some((lo.min(hi), lo.max(hi)));
+        self
+    }
+
+    /// Draws larger values lower down (for a y axis: depth below the surface).
+    pub fn reversed(mut self) -> Self {
+        self.reversed = true;
+        self
+    }
+
+    /// Puts the ticks of a linear axis on multiples of `step` (see [`Axis::step`]).
+    pub fn step(mut self, step: f64) -> Self {
+        self.step = (step.is_finite() && step > 0.0).then_some(step);
         self
     }
 
@@ -357,6 +382,9 @@ pub struct Plot {
     pub width: f64,
     /// Height in pixels.
     pub height: f64,
+    /// Whether the x tick labels and the x axis title are drawn (not on the upper panels of a
+    /// figure whose panels share their time axis, see [`Figure::shared_x`]).
+    pub x_labels: bool,
 }
 
 impl Plot {
@@ -372,6 +400,7 @@ impl Plot {
             legend: LegendPosition::TopRight,
             width: DEFAULT_WIDTH,
             height: DEFAULT_HEIGHT,
+            x_labels: true,
         }
     }
 
@@ -484,7 +513,8 @@ impl Plot {
         let (w, h) = (self.width, self.height);
         let mut texts: Vec<Text> = Vec::new();
         // Title, wrapped to the canvas width.
-        let title_lines = wrap(&self.title, TITLE_SIZE, true, w - 16.0);
+        // Backticks (Markdown code spans in a caption) are not shown.
+        let title_lines = wrap(&self.title.replace('`', ""), TITLE_SIZE, true, w - 16.0);
         for (k, line) in title_lines.iter().enumerate() {
             texts.push(Text::new(
                 w / 2.0,
@@ -505,7 +535,8 @@ impl Plot {
         let entries: Vec<usize> = (0..self.series.len())
             .filter(|&k| !self.series[k].name.is_empty())
             .collect();
-        let show_legend = !entries.is_empty() && self.legend != LegendPosition::Hidden;
+        // A single curve needs no legend: the title or the axis names it.
+        let show_legend = entries.len() >= 2 && self.legend != LegendPosition::Hidden;
         let legend_w = 46.0
             + entries
                 .iter()
@@ -533,11 +564,12 @@ impl Plot {
             right_margin += legend_w + 14.0;
         }
         let right_margin = right_margin.max(min_right);
-        let frame = Frame::new(self, xr, yr, left, w - right_margin, top, h - 52.0);
+        let bottom = if self.x_labels { h - 52.0 } else { h - 8.0 };
+        let frame = Frame::new(self, xr, yr, left, w - right_margin, top, bottom);
         let (l, t, r, b) = (frame.left, frame.top, frame.right, frame.bottom);
         // Tick labels, thinned so that neighbours keep a gap.
         let mut last_x = f64::NEG_INFINITY;
-        for tick in &frame.x.ticks {
+        for tick in frame.x.ticks.iter().filter(|_| self.x_labels) {
             let (Some(label), Some(x)) = (&tick.label, frame.px(tick.value)) else {
                 continue;
             };
@@ -556,7 +588,7 @@ impl Plot {
             last_x = bx.x1;
             texts.push(text);
         }
-        let mut last_y = f64::INFINITY;
+        let mut y_labels: Vec<Rect> = Vec::new();
         for tick in &frame.y.ticks {
             let (Some(label), Some(y)) = (&tick.label, frame.py(tick.value)) else {
                 continue;
@@ -569,22 +601,25 @@ impl Plot {
                 label,
                 TextRole::TickLabel,
             );
-            let bx = text.bbox();
-            if bx.y1 > last_y - 2.0 || bx.y0 < 0.0 {
+            // Neighbours keep a gap of 2 pixels (in either order: an axis may be reversed).
+            let bx = text.bbox().rect();
+            if y_labels.iter().any(|p| p.overlaps(&bx.grow(1.0))) || bx.y0 < 0.0 {
                 continue;
             }
-            last_y = bx.y0;
+            y_labels.push(bx);
             texts.push(text);
         }
         // Axis titles.
-        texts.push(Text::new(
-            (l + r) / 2.0,
-            b + 40.0,
-            Anchor::Middle,
-            AXIS_SIZE,
-            &self.x.title(),
-            TextRole::AxisTitle,
-        ));
+        if self.x_labels {
+            texts.push(Text::new(
+                (l + r) / 2.0,
+                b + 40.0,
+                Anchor::Middle,
+                AXIS_SIZE,
+                &self.x.title(),
+                TextRole::AxisTitle,
+            ));
+        }
         let mut yt = Text::new(
             18.0,
             (t + b) / 2.0,
@@ -905,6 +940,27 @@ impl Plot {
             }
         }
         out.push_str("</g>\n");
+        // A line beyond the top or bottom of the frame (a resonance higher than the range) is
+        // clipped there and marked with a triangle pointing out of the frame.
+        for (s, (colour, _)) in self.series.iter().zip(&styles) {
+            for (x, up) in clip_marks(frame, s) {
+                let (y0, y1) = if up {
+                    (t + 1.0, t + 9.0)
+                } else {
+                    (b - 1.0, b - 9.0)
+                };
+                let _ = writeln!(
+                    out,
+                    "<path class=\"clip-mark\" d=\"M{} {} L{} {} L{} {} Z\" fill=\"{colour}\" stroke=\"black\" stroke-width=\"0.5\"/>",
+                    num(x),
+                    num(y0),
+                    num(x + 5.0),
+                    num(y1),
+                    num(x - 5.0),
+                    num(y1)
+                );
+            }
+        }
         // Frame.
         let _ = writeln!(
             out,
@@ -1257,6 +1313,14 @@ fn data_pixels(plot: &Plot, frame: &Frame) -> (Vec<(f64, f64)>, Vec<Rect>) {
     // The number of sampled points is bounded (pixel coordinates are clamped).
     let budget = 400_000usize;
     for s in &plot.series {
+        for (x, up) in clip_marks(frame, s) {
+            let y = if up {
+                frame.top + 5.0
+            } else {
+                frame.bottom - 5.0
+            };
+            markers.push(Rect::new(x - 6.0, y - 6.0, x + 6.0, y + 6.0));
+        }
         let mut prev: Option<(f64, f64)> = None;
         for (x, y) in s.points() {
             let p = match (frame.px(x), frame.py(y)) {
@@ -1344,6 +1408,25 @@ impl Figure {
         Figure { plots }
     }
 
+    /// Stacks panels that share their x axis (a time axis): the x tick labels and the axis
+    /// title are drawn once, under the bottom panel, and the upper panels lose the 44 pixels
+    /// those took.
+    pub fn shared_x(plots: Vec<Plot>) -> Self {
+        let n = plots.len();
+        let plots = plots
+            .into_iter()
+            .enumerate()
+            .map(|(k, mut p)| {
+                if k + 1 < n {
+                    p.x_labels = false;
+                    p.height = (p.height - 44.0).max(120.0);
+                }
+                p
+            })
+            .collect();
+        Figure { plots }
+    }
+
     /// Renders the figure as one SVG document.
     pub fn to_svg(&self) -> String {
         self.render_document().0
@@ -1415,11 +1498,7 @@ impl Figure {
             .map(|(_, s0)| all.iter().all(|(_, s)| s.xs == s0.xs))
             .unwrap_or(false);
         let named = |axis: &Axis, s: &Series| -> String {
-            let name = if s.name.is_empty() {
-                axis.label.clone()
-            } else {
-                format!("{} {}", axis.label, s.name)
-            };
+            let name = column_name(&axis.label, &s.name);
             let axis = Axis {
                 label: name,
                 ..axis.clone()
@@ -1441,6 +1520,22 @@ impl Figure {
             }
         }
         csv_table(&columns)
+    }
+}
+
+/// The name of a CSV column from an axis quantity and a series name, without a repeated word:
+/// the quantity alone for an unnamed series or one named as the quantity ("pitch"), the series
+/// name alone when it already holds the quantity's words ("energy drawn" on an axis "energy"),
+/// else both ("magnitude Za").
+fn column_name(quantity: &str, series: &str) -> String {
+    let words = |t: &str| -> Vec<String> { t.split_whitespace().map(str::to_lowercase).collect() };
+    let (q, n) = (words(quantity), words(series));
+    if n.is_empty() || n.iter().all(|w| q.contains(w)) {
+        quantity.to_string()
+    } else if q.iter().all(|w| n.contains(w)) {
+        series.to_string()
+    } else {
+        format!("{quantity} {series}")
     }
 }
 
@@ -1482,22 +1577,6 @@ fn csv_field(s: &str) -> String {
     } else {
         s.to_string()
     }
-}
-
-/// A tick on an axis.
-#[derive(Debug, Clone, PartialEq)]
-struct Tick {
-    value: f64,
-    major: bool,
-    label: Option<String>,
-}
-
-/// An axis with its resolved range and ticks.
-#[derive(Debug, Clone)]
-struct Resolved {
-    lo: f64,
-    hi: f64,
-    ticks: Vec<Tick>,
 }
 
 /// The pixel geometry of a plot.
@@ -1612,8 +1691,60 @@ impl<'a> Frame<'a> {
             return None;
         }
         let (a, b) = (self.yaxis.t(self.y.lo), self.yaxis.t(self.y.hi));
-        Some(self.bottom - (self.yaxis.t(v) - a) / (b - a) * (self.bottom - self.top))
+        let f = (self.yaxis.t(v) - a) / (b - a);
+        Some(if self.yaxis.reversed {
+            self.top + f * (self.bottom - self.top)
+        } else {
+            self.bottom - f * (self.bottom - self.top)
+        })
     }
+}
+
+/// Where a line series leaves the frame through its top (`true`) or bottom (`false`): one mark a
+/// run of points beyond it, at the pixel column of the run's farthest point, when that column is
+/// inside the frame.
+fn clip_marks(frame: &Frame, s: &Series) -> Vec<(f64, bool)> {
+    let mut marks = Vec::new();
+    if s.kind != SeriesKind::Line {
+        return marks;
+    }
+    // The current run: its side and its farthest point (column, excess in pixels).
+    let mut run: Option<(bool, f64, f64)> = None;
+    let mut flush = |run: &mut Option<(bool, f64, f64)>| {
+        if let Some((up, x, _)) = run.take() {
+            if (frame.left..=frame.right).contains(&x) {
+                marks.push((x, up));
+            }
+        }
+    };
+    for (x, y) in s.points() {
+        let (Some(px), Some(py)) = (frame.px(x), frame.py(y)) else {
+            flush(&mut run);
+            continue;
+        };
+        let side = if py < frame.top - 0.5 {
+            Some((true, frame.top - py))
+        } else if py > frame.bottom + 0.5 {
+            Some((false, py - frame.bottom))
+        } else {
+            None
+        };
+        match (side, &mut run) {
+            (Some((up, excess)), Some((run_up, rx, rexcess))) if up == *run_up => {
+                if excess > *rexcess {
+                    *rx = px;
+                    *rexcess = excess;
+                }
+            }
+            (Some((up, excess)), _) => {
+                flush(&mut run);
+                run = Some((up, px, excess));
+            }
+            (None, _) => flush(&mut run),
+        }
+    }
+    flush(&mut run);
+    marks
 }
 
 /// Writes a line series as one polyline per unbroken run of drawable points.
@@ -1736,278 +1867,6 @@ fn svg_open(out: &mut String, width: f64, height: f64) {
     );
 }
 
-/// Resolves an axis range and its ticks from the drawable data values. `pad` leaves a little room
-/// beyond the data on a linear axis (for ordinates), except at a bound that is exactly zero;
-/// `widen` lets a linear axis grow to whole tick steps (see [`linear_ticks`]).
-fn resolve(axis: &Axis, values: impl Iterator<Item = f64>, pad: bool, widen: bool) -> Resolved {
-    let (mut lo, mut hi) = (f64::INFINITY, f64::NEG_INFINITY);
-    for v in values {
-        lo = lo.min(v);
-        hi = hi.max(v);
-    }
-    match axis.scale {
-        Scale::Linear => {
-            let (lo, hi, widen) = match axis.range {
-                Some((a, b)) if a.is_finite() && b.is_finite() => (a, b, false),
-                _ if lo.is_finite() => {
-                    let p = if pad { 0.03 * (hi - lo) } else { 0.0 };
-                    let p = if p.is_finite() { p } else { 0.0 };
-                    (
-                        if lo == 0.0 { lo } else { lo - p },
-                        if hi == 0.0 { hi } else { hi + p },
-                        widen,
-                    )
-                }
-                _ => (0.0, 1.0, true),
-            };
-            linear_ticks(lo, hi, widen)
-        }
-        Scale::Log10 => {
-            let (lo, hi, fixed) = match axis.range {
-                Some((a, b)) if a > 0.0 && b.is_finite() && b > 0.0 => (a, b, true),
-                // An abscissa that must not widen (an independent variable) ends at its data,
-                // as a linear one does; otherwise the range grows to whole decades or steps.
-                _ if lo.is_finite() => (lo, hi, !widen),
-                _ => (1.0, 10.0, false),
-            };
-            log_ticks(lo, hi, fixed)
-        }
-    }
-}
-
-/// The nice number nearest to `x` (Heckbert): 1, 2, 5 or 10 times a power of ten.
-fn nice(x: f64, round: bool) -> f64 {
-    let e = x.log10().floor();
-    let f = x / 10f64.powf(e);
-    let n = if round {
-        if f < 1.5 {
-            1.0
-        } else if f < 3.0 {
-            2.0
-        } else if f < 7.0 {
-            5.0
-        } else {
-            10.0
-        }
-    } else if f <= 1.0 {
-        1.0
-    } else if f <= 2.0 {
-        2.0
-    } else if f <= 5.0 {
-        5.0
-    } else {
-        10.0
-    };
-    n * 10f64.powf(e)
-}
-
-/// The largest magnitude a linear axis shows (beyond it spans overflow).
-const LINEAR_LIMIT: f64 = 1e300;
-
-/// Ticks of a linear axis. The step is a nice number (1, 2 or 5 times a power of ten) giving 4 to
-/// 10 ticks; with `widen`, the range is widened to whole steps when that adds at most 8% of the
-/// span, and otherwise kept at the data with the ticks inside it (an axis fits its data).
-fn linear_ticks(lo: f64, hi: f64, widen: bool) -> Resolved {
-    let clamp = |v: f64| {
-        if v.is_nan() {
-            0.0
-        } else {
-            v.clamp(-LINEAR_LIMIT, LINEAR_LIMIT)
-        }
-    };
-    let (mut lo, mut hi) = (clamp(lo.min(hi)), clamp(lo.max(hi)));
-    if hi - lo <= 1e-12 * lo.abs().max(hi.abs()) || hi - lo < 1e-300 {
-        let pad = if lo == 0.0 { 1.0 } else { 0.1 * lo.abs() };
-        lo -= pad;
-        hi += pad;
-    }
-    let span = hi - lo;
-    let base = 10f64.powf((span / 10.0).log10().floor());
-    let mut best: Option<(f64, f64, f64, f64)> = None;
-    for mult in [1.0, 2.0, 5.0, 10.0, 20.0, 50.0, 100.0] {
-        let step = mult * base;
-        let (a, b) = ((lo / step).floor(), (hi / step).ceil());
-        let n = b - a;
-        if !(4.0..=10.0).contains(&n) {
-            continue;
-        }
-        let waste = (n * step - span) / (n * step);
-        let score = waste + 0.02 * (n - 6.0).abs();
-        if best.is_none_or(|(s, ..)| score < s) {
-            best = Some((score, step, a * step, b * step));
-        }
-    }
-    let (step, wlo, whi) = match best {
-        Some((_, step, a, b)) => (step, a, b),
-        None => {
-            let step = nice(nice(span, false) / 5.0, true);
-            (step, (lo / step).floor() * step, (hi / step).ceil() * step)
-        }
-    };
-    if widen && (whi - wlo - span) <= 0.08 * (whi - wlo) {
-        lo = wlo;
-        hi = whi;
-    }
-    let first = (lo / step - 1e-9).ceil();
-    let last = (hi / step + 1e-9).floor();
-    let count = last - first;
-    let values: Vec<f64> = if count.is_finite() && (0.0..=40.0).contains(&count) {
-        (0..=count as i64)
-            .map(|k| (first + k as f64) * step)
-            .collect()
-    } else {
-        vec![lo, hi]
-    };
-    let exponent = use_exponent(&values);
-    let ticks = values
-        .into_iter()
-        .map(|v| Tick {
-            value: v,
-            major: true,
-            label: Some(format_tick(v, step, exponent)),
-        })
-        .collect();
-    Resolved { lo, hi, ticks }
-}
-
-/// The decades a logarithmic axis can show: the normal `f64` range.
-const LOG_LIMIT: f64 = 307.0;
-
-/// Ticks of a logarithmic axis, computed on the exponents (`log10` of the values), clamped to
-/// `10^-307 .. 10^307` so that the work is bounded for any input. Unless `fixed`, each end is
-/// moved outwards to the nearest 1, 2 or 5 times a power of ten, or to a whole decade when that
-/// adds at most 10% of the span. Decades are labelled (every n-th when there are more than eight),
-/// 2 and 5 too on axes of at most two decades; minor ticks at 2..9 only up to twelve decades.
-fn log_ticks(lo: f64, hi: f64, fixed: bool) -> Resolved {
-    let clamp = |e: f64| {
-        if e.is_nan() {
-            0.0
-        } else {
-            e.clamp(-LOG_LIMIT, LOG_LIMIT)
-        }
-    };
-    let (mut a, mut b) = (clamp(lo.log10()), clamp(hi.log10()));
-    if a > b {
-        std::mem::swap(&mut a, &mut b);
-    }
-    if b - a < 1e-9 {
-        a = clamp(a - 0.5);
-        b = clamp(b + 0.5);
-    }
-    if !fixed {
-        let (da, db) = (a.floor(), b.ceil());
-        let outward = |e: f64, down: bool| -> f64 {
-            let d = e.floor();
-            let steps = [0.0, 2f64.log10(), 5f64.log10(), 1.0];
-            if down {
-                steps
-                    .iter()
-                    .rev()
-                    .map(|s| d + s)
-                    .find(|&v| v <= e + 1e-9)
-                    .unwrap_or(d)
-            } else {
-                steps
-                    .iter()
-                    .map(|s| d + s)
-                    .find(|&v| v >= e - 1e-9)
-                    .unwrap_or(d + 1.0)
-            }
-        };
-        let (na, nb) = (outward(a, true), outward(b, false));
-        if (db - da) - (nb - na) <= 0.1 * (db - da) {
-            a = da;
-            b = db;
-        } else {
-            a = na;
-            b = nb;
-        }
-        a = clamp(a);
-        b = clamp(b);
-    }
-    let decades = b - a;
-    let every = ((decades / 8.0).ceil() as i64).max(1);
-    let minor = decades <= 12.0;
-    // Beyond 60 decades only the labelled decades get a tick (at most about 10).
-    let sparse = decades > 60.0;
-    let inner_decades = (b.floor() - a.ceil()) as i64 + 1;
-    let label_25 = decades <= 2.0 || inner_decades < 2;
-    let mut values: Vec<(f64, bool, bool)> = Vec::new();
-    let (e0, e1) = (a.floor() as i64, b.ceil() as i64);
-    for e in e0..=e1 {
-        for m in 1..10u32 {
-            if m > 1 && !minor {
-                break;
-            }
-            let t = e as f64 + (m as f64).log10();
-            if t < a - 1e-9 || t > b + 1e-9 {
-                continue;
-            }
-            let major = m == 1;
-            let labelled = (major && e.rem_euclid(every) == 0) || (label_25 && (m == 2 || m == 5));
-            if sparse && !labelled {
-                continue;
-            }
-            values.push((10f64.powf(t), major, labelled));
-        }
-    }
-    let labelled: Vec<f64> = values.iter().filter(|v| v.2).map(|v| v.0).collect();
-    let exponent = use_exponent(&labelled);
-    let ticks = values
-        .into_iter()
-        .map(|(v, major, labelled)| Tick {
-            value: v,
-            major,
-            label: labelled.then(|| format_tick(v, v, exponent)),
-        })
-        .collect();
-    Resolved {
-        lo: 10f64.powf(a),
-        hi: 10f64.powf(b),
-        ticks,
-    }
-}
-
-/// Whether an axis labels its ticks in exponent form: when any nonzero label lies outside
-/// `1e-3 ..= 1e4` (one notation per axis).
-fn use_exponent(values: &[f64]) -> bool {
-    values
-        .iter()
-        .filter(|v| **v != 0.0)
-        .any(|v| !(1e-3..=1e4).contains(&v.abs()))
-}
-
-/// Formats a tick value given the tick spacing (to choose the number of decimals), in plain
-/// decimals or exponent form (`2.5e7`).
-fn format_tick(v: f64, step: f64, exponent: bool) -> String {
-    if v == 0.0 || v.abs() < step.abs() * 1e-9 {
-        return "0".to_string();
-    }
-    if exponent {
-        let mag = v.abs();
-        let mut e = mag.log10().floor() as i32;
-        let mut m = v / 10f64.powi(e);
-        if (m.abs() * 100.0).round() >= 1000.0 {
-            e += 1;
-            m /= 10.0;
-        }
-        let text = format!("{:.2}", m);
-        let text = text.trim_end_matches('0').trim_end_matches('.');
-        return format!("{text}e{e}");
-    }
-    let decimals = (-(step.abs().log10().floor())).max(0.0) as usize;
-    let text = format!("{:.*}", decimals.min(10), v);
-    let text = if text.contains('.') {
-        text.trim_end_matches('0').trim_end_matches('.').to_string()
-    } else {
-        text
-    };
-    if text.starts_with('-') && text[1..].chars().all(|c| c == '0' || c == '.') {
-        return text[1..].to_string();
-    }
-    text
-}
-
 /// Formats a pixel coordinate with at most two decimals, without trailing zeros.
 fn num(v: f64) -> String {
     let v = if v.is_finite() { v } else { 0.0 };
@@ -2037,429 +1896,4 @@ pub fn escape(text: &str) -> String {
 }
 
 #[cfg(test)]
-mod tests {
-    use super::*;
-
-    /// Checks that every opened tag is closed, in order (a tiny well-formedness test).
-    fn balanced(svg: &str) -> bool {
-        let mut stack: Vec<String> = Vec::new();
-        let mut rest = svg;
-        while let Some(start) = rest.find('<') {
-            let Some(end) = rest[start..].find('>') else {
-                return false;
-            };
-            let tag = &rest[start + 1..start + end];
-            rest = &rest[start + end + 1..];
-            if let Some(name) = tag.strip_prefix('/') {
-                if stack.pop().as_deref() != Some(name.trim()) {
-                    return false;
-                }
-            } else if !tag.ends_with('/') {
-                let name = tag.split_whitespace().next().unwrap_or("").to_string();
-                stack.push(name);
-            }
-        }
-        stack.is_empty()
-    }
-
-    #[test]
-    fn nice_numbers_follow_heckbert() {
-        assert_eq!(nice(0.9, true), 1.0);
-        assert_eq!(nice(2.4, true), 2.0);
-        assert_eq!(nice(4.0, true), 5.0);
-        assert_eq!(nice(8.0, true), 10.0);
-        assert_eq!(nice(13.0, false), 20.0);
-    }
-
-    #[test]
-    fn linear_ticks_widen_to_whole_steps() {
-        let r = linear_ticks(0.13, 9.7, true);
-        assert_eq!((r.lo, r.hi), (0.0, 10.0));
-        let values: Vec<f64> = r.ticks.iter().map(|t| t.value).collect();
-        assert_eq!(values, vec![0.0, 2.0, 4.0, 6.0, 8.0, 10.0]);
-        let labels: Vec<String> = r.ticks.iter().map(|t| t.label.clone().unwrap()).collect();
-        assert_eq!(labels, vec!["0", "2", "4", "6", "8", "10"]);
-    }
-
-    #[test]
-    fn linear_axes_fit_the_data() {
-        // A 61 s history ends at 61 s, with ticks every 10 s inside.
-        let r = linear_ticks(0.0, 61.0, true);
-        assert_eq!((r.lo, r.hi), (0.0, 61.0));
-        let values: Vec<f64> = r.ticks.iter().map(|t| t.value).collect();
-        assert_eq!(values, vec![0.0, 10.0, 20.0, 30.0, 40.0, 50.0, 60.0]);
-    }
-
-    #[test]
-    fn linear_ticks_of_negative_small_ranges() {
-        let r = linear_ticks(-0.61, 0.35, true);
-        assert!(r.lo <= -0.61 && r.hi >= 0.35);
-        let labels: Vec<String> = r.ticks.iter().map(|t| t.label.clone().unwrap()).collect();
-        assert!(labels.contains(&"0".to_string()), "{labels:?}");
-        assert!(labels.contains(&"-0.2".to_string()), "{labels:?}");
-    }
-
-    #[test]
-    fn degenerate_range_is_padded() {
-        let r = linear_ticks(5.0, 5.0, true);
-        assert!(r.lo < 5.0 && r.hi > 5.0);
-    }
-
-    #[test]
-    fn a_log_sweep_abscissa_ends_at_its_data() {
-        // A sweep from 1e-2 to 10^1.5 rad/s (the sea-state response): the frequency axis ends at
-        // 31.6, not at the next decade; the magnitude axis may still widen.
-        let w: Vec<f64> = (0..50)
-            .map(|k| 10f64.powf(-2.0 + 3.5 * k as f64 / 49.0))
-            .collect();
-        let plot = Plot::new("sweep")
-            .x_axis(Axis::log("frequency", "rad/s"))
-            .y_axis(Axis::log("magnitude", "1"))
-            .series(Series::line(
-                "H",
-                w.clone(),
-                w.iter().map(|x| 1.0 / (1.0 + x)).collect(),
-            ));
-        let (x, _) = resolve_axes(&plot);
-        assert!((x.lo - 0.01).abs() < 1e-12, "{}", x.lo);
-        assert!((x.hi - 10f64.powf(1.5)).abs() < 1e-9, "{}", x.hi);
-    }
-
-    #[test]
-    fn log_ticks_mark_decades_and_fit_the_data() {
-        let r = log_ticks(0.001, 100.0, false);
-        assert_eq!((r.lo, r.hi), (0.001, 100.0));
-        let labelled: Vec<String> = r.ticks.iter().filter_map(|t| t.label.clone()).collect();
-        assert_eq!(labelled, vec!["0.001", "0.01", "0.1", "1", "10", "100"]);
-        // Nine ticks per decade (1..9) and the closing decade.
-        assert_eq!(r.ticks.len(), 5 * 9 + 1);
-        // Data from 0.02 to 20 rad/s is not widened to 0.01..100 (figure 12).
-        let r = log_ticks(0.02, 20.0, false);
-        assert!(
-            (r.lo - 0.02).abs() < 1e-12 && (r.hi - 20.0).abs() < 1e-9,
-            "{r:?}"
-        );
-    }
-
-    #[test]
-    fn log_ticks_label_two_and_five_on_short_axes() {
-        let r = log_ticks(0.18, 1.25, false);
-        let labelled: Vec<String> = r.ticks.iter().filter_map(|t| t.label.clone()).collect();
-        assert_eq!(labelled, vec!["0.1", "0.2", "0.5", "1", "2"]);
-    }
-
-    #[test]
-    fn one_notation_per_axis() {
-        let r = log_ticks(100.0, 1e6, false);
-        let labelled: Vec<String> = r.ticks.iter().filter_map(|t| t.label.clone()).collect();
-        assert_eq!(labelled, vec!["1e2", "1e3", "1e4", "1e5", "1e6"]);
-    }
-
-    #[test]
-    fn extreme_log_ranges_cost_bounded_ticks() {
-        // `plot bode` of 1e308*s and of 1e-300/s^20 (issue: runaway tick loops).
-        for (lo, hi) in [
-            (1e305, f64::MAX),
-            (f64::MIN_POSITIVE, 1e-280),
-            (5e-324, 1e-300),
-            (5e-324, f64::MAX),
-        ] {
-            let r = log_ticks(lo, hi, false);
-            assert!(
-                r.ticks.len() < 400,
-                "{lo:e}..{hi:e}: {} ticks",
-                r.ticks.len()
-            );
-            assert!(r.lo > 0.0 && r.hi.is_finite() && r.lo < r.hi);
-        }
-        let r = linear_ticks(-f64::MAX, f64::MAX, true);
-        assert!(r.ticks.len() <= 41 && r.lo.is_finite() && r.hi.is_finite());
-        let svg = Plot::new("t")
-            .x_axis(Axis::log("x", "u"))
-            .y_axis(Axis::log("y", "u"))
-            .series(Series::line(
-                "s",
-                vec![1e-3, 1.0, 1e2],
-                vec![1e305, 1e308, f64::MAX],
-            ))
-            .series(Series::line(
-                "z",
-                vec![1e-3, 1.0, 1e2],
-                vec![1e-240, 1e-300, 5e-324],
-            ))
-            .to_svg();
-        assert!(svg.len() < 200_000);
-    }
-
-    #[test]
-    fn exponent_labels_for_large_values() {
-        assert_eq!(format_tick(1e6, 1e6, true), "1e6");
-        assert_eq!(format_tick(2.5e7, 5e6, true), "2.5e7");
-        assert_eq!(format_tick(-3e-6, 1e-6, true), "-3e-6");
-        assert_eq!(format_tick(-0.0, 0.2, false), "0");
-        assert_eq!(format_tick(1000.0, 1000.0, false), "1000");
-    }
-
-    /// No two text boxes overlap and none leaves the canvas.
-    fn assert_clean(figure: &Figure) {
-        let (w, h) = figure.size();
-        let boxes = figure.text_boxes();
-        for (i, a) in boxes.iter().enumerate() {
-            assert!(
-                a.x0 >= -0.5 && a.y0 >= -0.5 && a.x1 <= w + 0.5 && a.y1 <= h + 0.5,
-                "{a:?} leaves the {w}x{h} canvas"
-            );
-            for b in &boxes[i + 1..] {
-                assert!(!a.overlaps(b), "{a:?} overlaps {b:?}");
-            }
-        }
-    }
-
-    #[test]
-    fn legends_avoid_data_and_go_outside_when_no_corner_is_free() {
-        // Data through every corner: the legend must go outside.
-        let xs: Vec<f64> = (0..=100).map(|k| k as f64 / 100.0).collect();
-        let plot = Plot::new("x")
-            .x_axis(Axis::linear("time", "s"))
-            .y_axis(Axis::linear("v", "m/s"))
-            .series(Series::line("rising", xs.clone(), xs.clone()))
-            .series(Series::line(
-                "falling",
-                xs.clone(),
-                xs.iter().map(|x| 1.0 - x).collect(),
-            ))
-            .series(Series::line("high", xs.clone(), vec![0.9; 101]))
-            .series(Series::line("middle", xs.clone(), vec![0.5; 101]))
-            .series(Series::line("low", xs.clone(), vec![0.1; 101]));
-        let layout = plot.laid_out(0.0, 0.0);
-        let lg = layout.legend.as_ref().unwrap();
-        assert!(lg.x0 > layout.frame.right, "{lg:?}");
-        assert_clean(&Figure::stack(vec![plot]));
-        // Data in the upper right only: the preferred corner is skipped.
-        let plot = Plot::new("y")
-            .series(Series::line("a", vec![0.8, 1.0], vec![0.8, 1.0]))
-            .series(Series::line("b", vec![0.0, 0.01], vec![0.0, 0.0]));
-        let layout = plot.laid_out(0.0, 0.0);
-        let lg = layout.legend.as_ref().unwrap();
-        assert!(
-            lg.x0 < (layout.frame.left + layout.frame.right) / 2.0,
-            "{lg:?}"
-        );
-    }
-
-    #[test]
-    fn long_titles_wrap_and_labels_stay_on_the_canvas() {
-        let plot = Plot::new("a very long title that cannot possibly fit on one line of a small plot at fifteen pixels")
-            .size(320.0, 240.0)
-            .x_axis(Axis::log("specific energy", "Wh/kg"))
-            .y_axis(Axis::log("specific power", "W/kg"))
-            .series(
-                Series::scatter("tech", vec![5.0, 150.0, 140.0], vec![5000.0, 300.0, 320.0])
-                    .labels(&["electrolytic capacitor", "lithium-ion cell", "lithium polymer"]),
-            );
-        assert_clean(&Figure::stack(vec![plot]));
-    }
-
-    #[test]
-    fn csv_has_units_in_the_header_and_full_precision() {
-        let fig = Figure::stack(vec![
-            Plot::new("m")
-                .x_axis(Axis::log("frequency", "rad/s"))
-                .y_axis(Axis::log("magnitude", "N m s/rad"))
-                .series(Series::line(
-                    "Za",
-                    vec![0.1, 1.0],
-                    vec![1.0 / 3.0, f64::NAN],
-                )),
-            Plot::new("p")
-                .x_axis(Axis::log("frequency", "rad/s"))
-                .y_axis(Axis::linear("phase", "deg"))
-                .series(Series::line("Za", vec![0.1, 1.0], vec![-45.0, 2.5])),
-        ]);
-        let csv = fig.to_csv();
-        assert_eq!(
-            csv,
-            "frequency (rad/s),magnitude Za (N m s/rad),phase Za (deg)
-0.1,0.3333333333333333,-45.0
-1.0,,2.5
-"
-        );
-        // Different abscissae: a pair of columns per series.
-        let plot = Plot::new("t")
-            .x_axis(Axis::linear("time", "s"))
-            .y_axis(Axis::linear("depth", "m"))
-            .series(Series::line("a", vec![0.0, 1.0, 2.0], vec![1.0, 2.0, 3.0]))
-            .series(Series::line("b", vec![0.0, 0.5], vec![4.0, 5.0]));
-        assert_eq!(
-            plot.to_csv(),
-            "time a (s),depth a (m),time b (s),depth b (m)
-0.0,1.0,0.0,4.0
-1.0,2.0,0.5,5.0
-2.0,3.0,,
-"
-        );
-    }
-
-    #[test]
-    fn text_is_escaped() {
-        let svg = Plot::new("a < b & \"c\"").to_svg();
-        assert!(svg.contains("a &lt; b &amp; &quot;c&quot;"));
-        assert!(balanced(&svg));
-    }
-
-    #[test]
-    fn points_off_a_log_axis_break_the_line() {
-        let plot = Plot::new("t")
-            .x_axis(Axis::log("x", ""))
-            .series(Series::line(
-                "s",
-                vec![1.0, 2.0, 0.0, 4.0, 5.0],
-                vec![1.0, 2.0, 3.0, 4.0, 5.0],
-            ));
-        let svg = plot.to_svg();
-        assert_eq!(svg.matches("<polyline").count(), 2);
-        assert!(balanced(&svg));
-    }
-
-    #[test]
-    fn series_get_distinct_colours_and_dashes() {
-        let xs = vec![0.0, 1.0];
-        let plot = Plot::new("t")
-            .series(Series::line("a", xs.clone(), vec![0.0, 1.0]))
-            .series(Series::line("b", xs.clone(), vec![1.0, 0.0]))
-            .series(Series::line("c", xs, vec![0.5, 0.5]));
-        let svg = plot.to_svg();
-        for colour in &PALETTE[..3] {
-            assert!(svg.contains(colour));
-        }
-        assert!(svg.contains("stroke-dasharray=\"8 4\""));
-        assert!(svg.contains("stroke-dasharray=\"8 3 2 3\""));
-    }
-
-    #[test]
-    fn figure_stacks_plots_with_unique_clip_ids() {
-        let a = Plot::new("magnitude").size(600.0, 300.0);
-        let b = Plot::new("phase").size(600.0, 200.0);
-        let svg = Figure::stack(vec![a, b]).to_svg();
-        assert!(svg.contains("height=\"500\""));
-        assert!(svg.contains("id=\"p0-area\"") && svg.contains("id=\"p1-area\""));
-        assert!(svg.contains("translate(0 300)"));
-        assert!(balanced(&svg));
-    }
-
-    #[test]
-    fn scatter_draws_labelled_markers() {
-        let plot = Plot::new("Ragone")
-            .x_axis(Axis::log("specific energy", "Wh/kg"))
-            .y_axis(Axis::log("specific power", "W/kg"))
-            .series(
-                Series::scatter("tech", vec![5.0, 150.0], vec![5000.0, 300.0])
-                    .labels(&["EDLC", "Li-ion"]),
-            );
-        let svg = plot.to_svg();
-        assert_eq!(
-            svg.matches("<circle").count(),
-            2 + 1,
-            "two points and one legend marker"
-        );
-        assert!(svg.contains(">EDLC</text>") && svg.contains(">Li-ion</text>"));
-    }
-
-    fn value() -> impl proptest::strategy::Strategy<Value = f64> {
-        use proptest::prelude::*;
-        prop_oneof![
-            8 => -1e6f64..1e6,
-            1 => Just(0.0),
-            1 => Just(f64::NAN),
-            1 => Just(f64::INFINITY),
-            1 => 1e-300f64..1e-290,
-        ]
-    }
-
-    proptest::proptest! {
-        #![proptest_config(proptest::prelude::ProptestConfig::with_cases(48))]
-
-        /// Any data, on any axes, gives a well-formed document with finite coordinates.
-        #[test]
-        fn any_data_gives_well_formed_svg(
-            xs in proptest::collection::vec(value(), 0..12),
-            ys in proptest::collection::vec(value(), 0..12),
-            logx in proptest::bool::ANY,
-            logy in proptest::bool::ANY,
-            scatter in proptest::bool::ANY,
-        ) {
-            let axis = |log: bool| if log { Axis::log("a", "u") } else { Axis::linear("a", "u") };
-            let series = if scatter {
-                Series::scatter("s", xs.clone(), ys.clone())
-            } else {
-                Series::line("s", xs.clone(), ys.clone())
-            };
-            let svg = Plot::new("p")
-                .x_axis(axis(logx))
-                .y_axis(axis(logy))
-                .series(series)
-                .band(0.5, 2.0, "b")
-                .to_svg();
-            proptest::prop_assert!(balanced(&svg));
-            proptest::prop_assert!(!svg.contains("NaN") && !svg.contains("inf"));
-        }
-    }
-
-    /// A band label keeps clear of a curve that crosses its preferred place (the bottom of the
-    /// band), as the sea-state spectrum's foot crossed "sea-state band".
-    #[test]
-    fn a_band_label_keeps_clear_of_the_curves() {
-        // A curve near the bottom of the plot across the whole band.
-        let xs: Vec<f64> = (0..200).map(|k| 0.1 * 1.02f64.powi(k)).collect();
-        let ys: Vec<f64> = xs.iter().map(|_| 0.02).collect();
-        let plot = Plot::new("band over a low curve")
-            .x_axis(Axis::log("frequency", "rad/s"))
-            .y_axis(Axis::linear("spectrum", "m^2 s"))
-            .band(0.3, 1.2, "sea-state band")
-            .series(Series::line("S", xs, ys))
-            .series(Series::line("T", vec![0.1, 5.0], vec![0.0, 1.0]));
-        let label = plot
-            .text_boxes()
-            .into_iter()
-            .find(|t| t.role == TextRole::BandLabel)
-            .expect("the band has a label");
-        let (l, r) = plot.natural_margins();
-        let layout = plot.laid_out(l, r);
-        let (points, _) = data_pixels(&plot, &layout.frame);
-        assert!(!points.is_empty());
-        let hits = points
-            .iter()
-            .filter(|&&(x, y)| label.rect().contains(x, y))
-            .count();
-        assert_eq!(hits, 0, "the label {label:?} lies on {hits} curve pixels");
-        // The preferred place, at the bottom of the band, is on the curve: the test means it.
-        let f = &layout.frame;
-        let (x0, x1) = (f.px_clamped(0.3).unwrap(), f.px_clamped(1.2).unwrap());
-        let bottom = Text::new(
-            (x0 + x1) / 2.0,
-            f.bottom - 7.0,
-            Anchor::Middle,
-            BAND_SIZE,
-            "sea-state band",
-            TextRole::BandLabel,
-        );
-        let r = bottom.bbox().rect();
-        assert!(points.iter().any(|&(x, y)| r.contains(x, y)));
-    }
-
-    #[test]
-    fn tiny_plot_snapshot() {
-        let plot = Plot::new("tiny")
-            .size(300.0, 200.0)
-            .x_axis(Axis::log("frequency", "rad/s"))
-            .y_axis(Axis::linear("gain", "dB"))
-            .band(0.18, 1.25, "sea")
-            .hline(-3.0, "-3 dB")
-            .series(Series::line(
-                "H",
-                vec![0.1, 1.0, 10.0],
-                vec![0.0, -3.0, -20.0],
-            ));
-        insta::assert_snapshot!(plot.to_svg());
-    }
-}
+mod tests;
