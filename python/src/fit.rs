@@ -14,6 +14,10 @@ use serde_json::json;
 pub struct FitResult {
     fit: Fit,
     realized: Option<fit::FitRealization>,
+    /// The data fitted (for the data's own passivity in the document).
+    data: FrequencyData,
+    /// The band of the data, in the unit frequencies are reported in.
+    band: fit::scattering::DataBand,
 }
 
 #[pymethods]
@@ -64,8 +68,7 @@ impl FitResult {
 
     /// The document of `cauer fit --json`.
     fn to_json(&self) -> PyResult<String> {
-        let mut doc = serde_json::to_value(&self.fit)
-            .map_err(|e| PyErr::new::<CauerError, _>(e.to_string()))?;
+        let mut doc = fit::scattering::fit_document(&self.fit, &self.data, &self.band);
         if let Some(r) = &self.realized {
             let emitted = cauer::emit::Document {
                 name: "Z",
@@ -186,7 +189,13 @@ pub fn fit_data(
             Ok((fit, realized))
         })
         .map_err(fit_err)?;
-    Ok(FitResult { fit, realized })
+    let band = fit::scattering::DataBand::of(&data, "rad/s", 1.0);
+    Ok(FitResult {
+        fit,
+        realized,
+        data,
+        band,
+    })
 }
 
 /// Fits the text of a data file (`.csv`, `.s1p`, `.s2p`; the name chooses the format).
@@ -214,11 +223,21 @@ pub fn fit_text(
         enforce_passivity: passive,
         ..FitOptions::default()
     };
-    let fit = py
-        .allow_threads(|| fit::fit_contents(name, contents, &options))
+    let (fit, data) = py
+        .allow_threads(|| -> Result<_, fit::FitError> {
+            let data = fit::read_data(name, contents, fit::CsvOverrides::default())?;
+            Ok((fit::fit(&data, &options)?, data))
+        })
         .map_err(|e| fit_err(format!("{name}: {}", crate::errors::chain(&e))))?;
+    // A Touchstone file's frequencies are reported in its own unit, as the command does.
+    let (unit, per_unit) = fit::touchstone_extension(name)
+        .and_then(|_| fit::scattering::touchstone_unit(contents))
+        .unwrap_or(("rad/s", 1.0));
+    let band = fit::scattering::DataBand::of(&data, unit, per_unit);
     Ok(FitResult {
         fit,
         realized: None,
+        data,
+        band,
     })
 }

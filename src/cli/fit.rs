@@ -265,17 +265,12 @@ pub fn run(args: &FitArgs) -> anyhow::Result<()> {
     }
     let opts = options(args)?;
     let result = fit::fit(&data, &opts).map_err(|e| anyhow!("{name}: {e}"))?;
-    let mut doc = serde_json::to_value(&result)?;
-    doc["data_passivity"] = serde_json::to_value(&data_passivity)?;
-    // The band of the data, and each violation of the model flagged when it lies outside it.
-    // The band of the data starts at its first frequency (0 with a DC sample).
-    let (lo, hi) = (
-        data.omega.first().copied().unwrap_or(0.0),
-        data.omega.last().copied().unwrap_or(0.0),
-    );
-    doc["data_band"] = json!({ "omega_lo": lo, "omega_hi": hi, "unit": unit.0,
-                               "per_unit": unit.1 });
-    let outside = |w: f64| w < lo * (1.0 - 1e-12) || w > hi * (1.0 + 1e-12);
+    // The band of the data (from its first frequency, 0 with a DC sample), and each violation
+    // of the model flagged when it lies outside it.
+    let band = fit::scattering::DataBand::of(&data, unit.0, unit.1);
+    let mut doc = fit::scattering::fit_document(&result, &data, &band);
+    let (lo, hi) = (band.omega_lo, band.omega_hi);
+    let outside = |w: f64| band.outside(w);
     let mut extrapolation_lines = Vec::new();
     for key in ["passivity", "passivity_before"] {
         let Some(assessment) = (match key {
@@ -286,7 +281,6 @@ pub fn run(args: &FitArgs) -> anyhow::Result<()> {
         };
         for (i, v) in assessment.violations.iter().enumerate() {
             let flag = outside(v.omega_worst);
-            doc[key]["violations"][i]["extrapolation"] = json!(flag);
             if key == "passivity" {
                 extrapolation_lines.push(format!(
                     "  violation {}: worst {} at {}{}",

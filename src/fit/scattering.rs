@@ -192,6 +192,64 @@ pub fn touchstone_unit(text: &str) -> Option<(&'static str, f64)> {
     Some(unit.unwrap_or(("GHz", two_pi * 1e9)))
 }
 
+/// The band of the data, with the unit its frequencies are reported in (the file's: GHz for a
+/// Touchstone file in GHz, rad/s for a CSV in rad/s); `per_unit` is rad/s per unit.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct DataBand {
+    /// The lowest sample, rad/s (0 with a DC sample).
+    pub omega_lo: f64,
+    /// The highest sample, rad/s.
+    pub omega_hi: f64,
+    /// The unit frequencies are reported in.
+    pub unit: String,
+    /// rad/s per `unit`.
+    pub per_unit: f64,
+}
+
+impl DataBand {
+    /// The band of `data`, reported in `unit` (`per_unit` rad/s each).
+    pub fn of(data: &FrequencyData, unit: &str, per_unit: f64) -> Self {
+        Self {
+            omega_lo: data.omega.first().copied().unwrap_or(0.0),
+            omega_hi: data.omega.last().copied().unwrap_or(0.0),
+            unit: unit.to_string(),
+            per_unit,
+        }
+    }
+
+    /// Whether `omega` (rad/s) lies outside the band (a model's value there is extrapolated).
+    pub fn outside(&self, omega: f64) -> bool {
+        omega < self.omega_lo * (1.0 - 1e-12) || omega > self.omega_hi * (1.0 + 1e-12)
+    }
+}
+
+/// The document of `cauer fit --json` (and of the Python `FitResult.to_dict`): the fit, the
+/// data's own passivity (`data_passivity`), the band of the data (`data_band`), and each
+/// passivity violation of the model (before and after enforcement) flagged `extrapolation`
+/// when its worst frequency lies outside the band.
+pub fn fit_document(
+    result: &super::Fit,
+    data: &FrequencyData,
+    band: &DataBand,
+) -> serde_json::Value {
+    let mut doc = serde_json::to_value(result).unwrap_or(serde_json::Value::Null);
+    doc["data_passivity"] = serde_json::to_value(data_passivity(data)).unwrap_or_default();
+    doc["data_band"] = serde_json::to_value(band).unwrap_or_default();
+    for (key, assessment) in [
+        ("passivity", Some(&result.passivity)),
+        ("passivity_before", result.passivity_before.as_ref()),
+    ] {
+        let Some(assessment) = assessment else {
+            continue;
+        };
+        for (i, v) in assessment.violations.iter().enumerate() {
+            doc[key]["violations"][i]["extrapolation"] =
+                serde_json::json!(band.outside(v.omega_worst));
+        }
+    }
+    doc
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;

@@ -482,13 +482,13 @@ pub fn layout_in_domains(
     let title = if parts.len() > 1 {
         let names: Vec<&str> = parts.keys().copied().collect();
         format!(
-            "bond graph `{}` ({} and {} parts)",
+            "bond graph {} ({} and {} parts)",
             graph.name,
             names[..names.len() - 1].join(", "),
             names[names.len() - 1]
         )
     } else {
-        format!("bond graph `{}` ({} domain)", graph.name, graph.domain)
+        format!("bond graph {} ({} domain)", graph.name, graph.domain)
     };
     let min_x = nodes
         .iter()
