@@ -40,6 +40,7 @@
 //! - L. P. Huelsman, *Circuits, Matrices and Linear Vector Spaces*, McGraw-Hill, 1963.
 //! - Report, appendix B, figures 27-28; eq. 41-42 (the flagship chain).
 
+pub mod chain;
 pub mod forms;
 
 use crate::number::Scalar;

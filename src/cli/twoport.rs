@@ -14,6 +14,7 @@ use cauer::lang::{self, ExprKind};
 use cauer::number::{format_f64, Rational};
 use cauer::poly::{AxisValueError, RationalFunction};
 use cauer::symbolic::{Env, EvalErrorKind, SymRational};
+use cauer::twoport::chain::{chain_product as product, reciprocity};
 use cauer::twoport::forms::{
     convert, convert_with, Converted, Field, MatrixForm, ReferenceImpedance, DEFAULT_Z0,
 };
@@ -390,48 +391,6 @@ fn chain(sections: Vec<[[Value2; 2]; 2]>) -> [[Value2; 2]; 2] {
         }));
         acc.map(|row| row.map(Value2::Exact))
     }
-}
-
-/// The product of 2x2 matrices over a field, in order.
-fn product<F: Field>(ms: impl Iterator<Item = [[F; 2]; 2]>) -> [[F; 2]; 2] {
-    let one = F::from_rational(&Rational::from_integer(1.into()));
-    let zero = F::from_rational(&Rational::from_integer(0.into()));
-    let mut acc = [[one.clone(), zero.clone()], [zero, one]];
-    for m in ms {
-        acc = std::array::from_fn(|i| {
-            std::array::from_fn(|j| acc[i][0].times(&m[0][j]).plus(&acc[i][1].times(&m[1][j])))
-        });
-    }
-    acc
-}
-
-/// Reciprocity and symmetry, decided in the first canonical form that exists (ABCD:
-/// `AD - BC = 1`; Z or Y: `m12 = m21`; symmetric when also `m11 = m22`), exactly over the field
-/// of the entries; `None` when no such form exists.
-fn reciprocity<F: Field>(
-    m: &[[F; 2]; 2],
-    from: MatrixForm,
-    z0: &[F; 2],
-) -> (Option<bool>, Option<bool>) {
-    for form in [MatrixForm::Abcd, MatrixForm::Z, MatrixForm::Y] {
-        let Ok(x) = convert_with(m, from, form, z0) else {
-            continue;
-        };
-        let e = |i: usize, j: usize| &x.m[i][j].value;
-        let reciprocal = match form {
-            MatrixForm::Abcd => {
-                let one = F::from_rational(&Rational::from_integer(1.into()));
-                e(0, 0)
-                    .times(e(1, 1))
-                    .minus(&e(0, 1).times(e(1, 0)))
-                    .minus(&one)
-                    .is_zero_value()
-            }
-            _ => e(0, 1) == e(1, 0),
-        };
-        return (Some(reciprocal), Some(reciprocal && e(0, 0) == e(1, 1)));
-    }
-    (None, None)
 }
 
 fn entry_names(form: MatrixForm) -> [(usize, usize, &'static str); 4] {
