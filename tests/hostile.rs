@@ -597,11 +597,15 @@ fn twoport_values_are_exact_or_refused() {
         "pole_chain.bg",
         "cauer 1\nparam C = 1 F\nparam G = 1 S\nchain c domain electrical {\n series 1/(C*s)\n shunt G\n}\n",
     );
-    expect(
-        &["tmatrix", file.to_str().unwrap(), "--at", "0"],
-        1,
-        "is a pole",
+    // A pole of one entry at one frequency is that entry's value: the other entries and
+    // frequencies are kept (B = 1/(C s) has its pole at w = 0; A, C and D do not).
+    let r = expect(
+        &["tmatrix", file.to_str().unwrap(), "--at", "0", "--at", "1"],
+        0,
+        "B = pole",
     );
+    assert!(r.stdout.contains("at s = j1:"), "{}", r.stdout);
+    assert!(r.stdout.contains("D = 1 + 0j"), "{}", r.stdout);
     expect(
         &["tmatrix", file.to_str().unwrap(), "--at", "nan"],
         1,

@@ -778,3 +778,40 @@ fn a_limit_in_the_desired_response_is_taken_of_the_whole_expression() {
     let text = format!("{:?}", report.steps);
     assert!(!text.contains("diverges"), "{text}");
 }
+
+#[test]
+fn a_realized_network_is_a_function_of_the_later_steps() {
+    // `cauer check` accepts the name of a realized network wherever a function goes (the
+    // guarantee test found `plot bode Z X_foster2` failing at run time): its function is the
+    // target's impedance, which the realization was verified against.
+    let report = run_source(
+        "cauer 1\nparam X = (s^2 + 1)*(s^2 + 3)/(s*(s^2 + 2))\n\
+         realize X form foster2 domain electrical as Xf\nplot bode X Xf\n\
+         check passivity Xf\nexpand Xf\n",
+    );
+    assert!(report.succeeded(), "{:#?}", report.steps);
+    let x = report.function("X").expect("X is a function");
+    assert_eq!(report.function("Xf"), Some(x));
+}
+
+#[test]
+fn a_shunt_unknown_is_realized_as_the_element_it_is_the_admittance_of() {
+    // The quarter car of docs/language.md: the strut is a `shunt` of the translational chain,
+    // so the solved unknown is its admittance; `realize` makes the strut from 1/Ys, which is
+    // the spring and damper the target transmissibility was made with (c = 1000, k = 15000).
+    let report = run_source(
+        "cauer 1\nparam ms = 250 kg\nparam mu = 35 kg\nparam kt = 150000 N/m\n\
+         param k = 15000 N/m\nparam c = 1000 N*s/m\n\
+         param T = (c*kt*s + k*kt)/(ms*mu*s^4 + c*(ms + mu)*s^3 + (k*(ms + mu) + kt*ms)*s^2 + c*kt*s + k*kt)\n\
+         chain car domain translational {\n  shunt s/kt\n  series mu*s\n  shunt unknown Ys\n  series ms*s\n}\n\
+         synthesize Ys in car such that flow_out(port2)/flow(port1) = T\n\
+         realize Ys form foster1 domain translational as strut\n",
+    );
+    assert!(report.succeeded(), "{:#?}", report.steps);
+    let strut = report.function("strut").expect("the strut is a function");
+    let expected: cauer::poly::RationalFunction<cauer::number::Rational> =
+        cauer::symbolic::eval_in_s(&cauer::lang::parse_expr("1000 + 15000/s").unwrap()).unwrap();
+    assert_eq!(strut, expected);
+    let text = model::render_text(&report);
+    assert!(text.contains("`Ys` is an admittance"), "{text}");
+}

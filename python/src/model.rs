@@ -153,7 +153,8 @@ impl Model {
             (None, None) => None,
             _ => return Err(PyErr::new::<CauerError, _>("give chain or graph, not both")),
         };
-        if at.is_some_and(|w| !w.is_finite()) {
+        let at: Vec<f64> = at.into_iter().collect();
+        if at.iter().any(|w| !w.is_finite()) {
             return Err(PyErr::new::<CauerError, _>(
                 "at: the frequency must be finite",
             ));
@@ -164,7 +165,7 @@ impl Model {
             target,
             false,
             form,
-            at,
+            &at,
         )
         .map_err(|e| PyErr::new::<PyModelError, _>(errors::chain(&e)))?;
         serde_json::to_string(&report).map_err(|e| PyErr::new::<CauerError, _>(e.to_string()))

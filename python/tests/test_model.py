@@ -100,7 +100,7 @@ def test_tmatrix_equals_cli(cli, in_root):
     assert "Ya" in str(e.value)
     ladder = cauer.Model.from_text("cauer 1\nchain c {\n  series 2*s\n  shunt 1/(3*s)\n}\n")
     t = ladder.tmatrix(at=1.0)
-    assert t.to_dict()["at"]["w"] == 1.0
+    assert t.to_dict()["at"][0]["w"] == 1.0
     assert t.functions()[0][0] == cauer.RationalFunction("5/3")
     with pytest.raises(cauer.ModelError):
         m.tmatrix(chain="nope")

@@ -49,9 +49,10 @@ pub struct TmatrixArgs {
     /// The two-port form (Z, Y, H, G: both flows entering; ABCD: f2 leaving port 2).
     #[arg(long, value_parser = super::common::form_parser(), default_value = "abcd")]
     pub form: TwoPortForm,
-    /// Also evaluate the matrix at s = jW (rad/s); needs numeric parameters.
+    /// Also evaluate the matrix at s = jW (rad/s), repeatable; needs numeric parameters. An
+    /// entry with a pole there is reported as `pole`; the other entries keep their values.
     #[arg(long, value_name = "W")]
-    pub at: Option<f64>,
+    pub at: Vec<f64>,
     /// Print one JSON document instead of text.
     #[arg(long)]
     pub json: bool,
@@ -130,7 +131,7 @@ pub fn run_tmatrix(args: &TmatrixArgs) -> anyhow::Result<()> {
         target,
         args.symbolic,
         args.form,
-        args.at,
+        &args.at,
     )?;
     for w in &loaded.warnings {
         eprint!("{}", w.rendered);

@@ -5,6 +5,7 @@
 use super::common::{function_from_text, print_json, CliError, ExitWith};
 use super::common::{out, outln};
 use super::tf::function_json;
+use cauer::lang::section::SectionKind;
 use cauer::number::{format_f64, rational_to_f64, Rational};
 use cauer::passivity::render::{poly_in_x_text, report_text};
 use cauer::passivity::{is_positive_real, is_positive_real_f64, is_positive_real_matrix};
@@ -58,9 +59,10 @@ pub struct PfeArgs {
 #[derive(Args, Debug)]
 #[command(
     after_help = "Without sections: the report's flagship (errata R5 parameters), Za = Zp (1/BR - 1).\n\
-With sections: series(Z) shunt(Y) transformer(N) gyrator(R) from port 1 to port 2, exactly one of\n\
+With sections from port 1 to port 2 in the words of a chain block (series Z, shunt Y, tf N, gy R;\n\
+series(Z), transformer(N), gyrator(R) also work), exactly one of\n\
 them series(X) or shunt(X), the unknown; --form and --entry name the entry that must equal --desired.\n\
-Example: cauer synthesize \"series(X)\" \"shunt(1/(s+1))\" --form z --entry 11 --desired \"s^2+s+2\""
+Example: cauer synthesize \"series(X)\" \"shunt 1/(s+1)\" --form z --entry 11 --desired \"s^2+s+2\""
 )]
 pub struct SynthesizeArgs {
     /// The sections, port 1 first; none for the flagship.
@@ -196,42 +198,36 @@ pub fn run_pfe(args: &PfeArgs) -> anyhow::Result<()> {
     Ok(())
 }
 
+/// One section of `cauer synthesize`, in the words of a chain block (`cauer::lang::section`):
+/// `series 2*s`, `shunt 1`, `tf 2`, `gy 3`, and the unknown as `series(X)`, `shunt(X)` or
+/// `series unknown Z`.
 fn parse_section(text: &str, index: usize) -> anyhow::Result<Section> {
-    let compact: String = text.chars().filter(|c| !c.is_whitespace()).collect();
-    match compact.as_str() {
-        "series(X)" => return Ok(Section::Unknown(UnknownKind::SeriesImpedance)),
-        "shunt(X)" => return Ok(Section::Unknown(UnknownKind::ShuntAdmittance)),
-        _ => {}
+    let parsed = cauer::lang::section::parse_section(text)
+        .map_err(|e| CliError(format!("error: section {}: {e}", index + 1)))?;
+    if parsed.unknown {
+        return Ok(Section::Unknown(match parsed.kind {
+            SectionKind::Shunt => UnknownKind::ShuntAdmittance,
+            _ => UnknownKind::SeriesImpedance,
+        }));
     }
-    let usage = || {
-        CliError(format!(
-            "error: section {} `{text}` must be series(Z), shunt(Y), transformer(N), gyrator(R), series(X) or shunt(X)",
-            index + 1
-        ))
-    };
-    let (open, close) = match (text.find('('), text.rfind(')')) {
-        (Some(o), Some(c)) if o < c => (o, c),
-        _ => return Err(usage().into()),
-    };
-    let name = text[..open].trim();
-    let value = function_from_text(&text[open + 1..close], &format!("<section {}>", index + 1))?;
+    let value = function_from_text(&parsed.value, &format!("<section {}>", index + 1))?;
     let constant = || -> anyhow::Result<Rational> {
         if value.is_polynomial() && value.num().degree_or_zero() == 0 {
             Ok(value.num().coeff(0))
         } else {
             Err(CliError(format!(
-                "error: the parameter of section {} must be a constant",
+                "error: the {} of section {} must be a constant, not `{value}`",
+                parsed.kind.value_name(),
                 index + 1
             ))
             .into())
         }
     };
-    Ok(Section::Known(match name {
-        "series" => TwoPort::series(value.clone()),
-        "shunt" => TwoPort::shunt(value.clone()),
-        "transformer" => TwoPort::transformer(constant()?)?,
-        "gyrator" => TwoPort::gyrator(constant()?)?,
-        _ => return Err(usage().into()),
+    Ok(Section::Known(match parsed.kind {
+        SectionKind::Series => TwoPort::series(value.clone()),
+        SectionKind::Shunt => TwoPort::shunt(value.clone()),
+        SectionKind::Transformer => TwoPort::transformer(constant()?)?,
+        SectionKind::Gyrator => TwoPort::gyrator(constant()?)?,
     }))
 }
 

@@ -2,7 +2,8 @@
 //! chain of sections, or of a given matrix, in any form (`abcd`, `z`, `y`, `h`, `g`, and the
 //! scattering forms `s` and `t` with reference impedances `--z0`).
 //!
-//! Element values may be names (`series(R1)`, `shunt(C1*s)`): the entries are then exact
+//! Sections are written in the words of a chain block (`series 2*s`, `shunt 1`, `tf 2`, `gy 3`;
+//! `cauer::lang::section`). Element values may be names (`series R1`, `shunt C1*s`): the entries are then exact
 //! expressions in `s` and those names ([`cauer::symbolic::SymRational`]). Values at `--at`
 //! frequencies are reported point by point and entry by entry: a pole is reported as a pole
 //! (`"pole": true`), never as the loss of the other values.
@@ -10,7 +11,8 @@
 use super::common::outln;
 use super::common::{complex_json, complex_text, function_from_text, print_json, CliError};
 use super::tf::function_json;
-use cauer::lang::{self, ExprKind};
+use cauer::lang;
+use cauer::lang::section::{parse_section, SectionKind};
 use cauer::number::{format_f64, Rational};
 use cauer::poly::{AxisValueError, RationalFunction};
 use cauer::symbolic::{Env, EvalErrorKind, SymRational};
@@ -26,9 +28,10 @@ use serde_json::{json, Value};
 /// Arguments of `cauer twoport`.
 #[derive(Args, Debug)]
 #[command(
-    after_help = "Sections, from port 1 to port 2: series(Z) shunt(Y) transformer(N) gyrator(R).\n\
-Element values may be names: cauer twoport \"series(R1)\" \"shunt(C1*s)\" --form z\n\
-Example: cauer twoport \"series(2*s)\" \"shunt(1/(3*s))\" --form z --at 1\n\
+    after_help = "Sections, from port 1 to port 2, in the words of a chain block: series Z, shunt Y,\n\
+tf N (transformer N:1), gy R (gyrator); series(Z), transformer(N) and gyrator(R) also work.\n\
+Element values may be names: cauer twoport \"series R1\" \"shunt C1*s\" --form z\n\
+Example: cauer twoport \"series 2*s\" \"shunt 1/(3*s)\" \"tf 2\" --form z --at 1\n\
 A given matrix: cauer twoport --matrix z 1 2 3 4 --form abcd\n\
 Conventions: ABCD maps (V2, I2) to (V1, I1) with I2 leaving port 2; Z, Y, H, G take both port\n\
 currents entering their ports; S uses power waves a = (V + z0 I)/(2 sqrt z0) with a real z0 per\n\
@@ -132,30 +135,22 @@ impl Value2 {
     }
 }
 
-/// The ABCD matrix of one section such as `series(2*s)` or `shunt(C1*s)`.
+/// The ABCD matrix of one section such as `series 2*s`, `shunt C1*s` or `tf 2` (the words of a
+/// chain block, `cauer::lang::section`).
 fn section(text: &str, index: usize) -> anyhow::Result<[[Value2; 2]; 2]> {
     let origin = format!("<section {}>", index + 1);
-    let expr = lang::parse_expr(text).map_err(|d| {
-        CliError(
-            d.iter()
-                .map(|d| d.render(&origin, text))
-                .collect::<String>(),
-        )
-    })?;
-    let usage = || {
-        CliError(format!(
-            "error: section {} `{text}` must be series(Z), shunt(Y), transformer(N) or gyrator(R)",
-            index + 1
+    let parsed =
+        parse_section(text).map_err(|e| CliError(format!("error: section {}: {e}", index + 1)))?;
+    if parsed.unknown {
+        return Err(CliError(format!(
+            "error: section {} `{}` is an unknown: `cauer twoport` takes known sections only \
+             (solve for an unknown with `cauer synthesize`)",
+            index + 1,
+            text.trim()
         ))
-    };
-    let ExprKind::Call { callee, args } = &expr.kind else {
-        return Err(usage().into());
-    };
-    let [arg] = args.as_slice() else {
-        return Err(usage().into());
-    };
-    let inner = &text[arg.value.span.start..arg.value.span.end];
-    let value = value_from_text(inner, &origin)?;
+        .into());
+    }
+    let value = value_from_text(&parsed.value, &origin)?;
     let not_constant = |what: &str, shown: String| -> anyhow::Error {
         CliError(format!(
             "error: the {what} of section {} must be a constant, not `{shown}`",
@@ -196,18 +191,17 @@ fn section(text: &str, index: usize) -> anyhow::Result<[[Value2; 2]; 2]> {
             }
         }
     };
-    Ok(match callee.dotted().as_str() {
-        "series" => [[one(), value], [zero(), one()]],
-        "shunt" => [[one(), zero()], [value, one()]],
-        "transformer" => {
+    Ok(match parsed.kind {
+        SectionKind::Series => [[one(), value], [zero(), one()]],
+        SectionKind::Shunt => [[one(), zero()], [value, one()]],
+        SectionKind::Transformer => {
             let (n, inv) = constant("ratio")?;
             [[n, zero()], [zero(), inv]]
         }
-        "gyrator" => {
+        SectionKind::Gyrator => {
             let (r, inv) = constant("modulus")?;
             [[zero(), r], [inv, zero()]]
         }
-        _ => return Err(usage().into()),
     })
 }
 

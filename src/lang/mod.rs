@@ -10,6 +10,8 @@
 //! - `file`: whole files, cut into statements and blocks, each statement parsed alone so that an
 //!   error in one does not hide the others.
 //! - `check`: names, bonds, ports, bond counts, dimensions, step order, on the tree alone.
+//! - [`section`]: one chain section written as one piece of text (`series 2*s`, `tf 2`), as the
+//!   command line takes it, in the words of a chain block.
 //! - [`units`]: unit expressions as dimension vectors over (kg, m, s, A, rad), and the dimension
 //!   of each element in each energy domain.
 //! - [`builtins`]: the signatures of built-in plants and of the functions of step expressions.
@@ -44,6 +46,7 @@ pub mod explain;
 mod file;
 mod fmt;
 mod parser;
+pub mod section;
 pub mod units;
 
 pub use ast::{Argument, BinaryOp, Expr, ExprKind, Ident, Path, Span, UnaryOp};

@@ -134,6 +134,22 @@ impl<'a> Run<'a> {
         self.entry_unit(name).unwrap_or_else(|| "1".into())
     }
 
+    /// The domain in whose admittance unit a named function is (a chain's `shunt unknown Y`, a
+    /// `y11 of ladder`, a parameter in S or m/(N*s)), when it is one: such a function is the
+    /// admittance of the element, whose network `realize` makes from the impedance `1/Y`.
+    pub(crate) fn admittance_domain(&self, name: &str) -> Option<crate::lang::ast::Domain> {
+        use crate::lang::ast::Domain;
+        use crate::lang::units::Quantity;
+        let u = self.unit(name);
+        [
+            Domain::Translational,
+            Domain::Rotational,
+            Domain::Electrical,
+        ]
+        .into_iter()
+        .find(|&d| Quantity::Admittance.unit_name(d) == u)
+    }
+
     /// The unit of an entry of a chain or bond graph that names its domain (`z11 of ladder` of a
     /// translational chain is in N s/m): impedance, admittance or dimensionless by the entry.
     fn entry_unit(&self, name: &str) -> Option<String> {
@@ -171,7 +187,7 @@ impl<'a> Run<'a> {
             Target::Graph(of.to_string())
         };
         let r =
-            tmatrix(m, &self.loaded.elab, Some(target), false, form, None).map_err(|e| Fail {
+            tmatrix(m, &self.loaded.elab, Some(target), false, form, &[]).map_err(|e| Fail {
                 span: Some(span),
                 ..Fail::from(e)
             })?;

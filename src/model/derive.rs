@@ -43,20 +43,25 @@ pub struct TmatrixReport {
     pub entries: [[String; 2]; 2],
     /// The same entries in LaTeX.
     pub latex: [[String; 2]; 2],
-    /// The entries at `s = jW` as `[re, im]`, when asked for.
-    pub at: Option<FrequencyPoint>,
+    /// The entries at each `s = jW` asked for, point by point.
+    pub at: Vec<FrequencyPoint>,
     /// The exact matrix.
     #[serde(skip)]
     pub matrix: SymMatrix2,
 }
 
-/// A matrix evaluated at one frequency.
+/// A matrix evaluated at one frequency, exactly per entry: an entry with a pole there is
+/// reported as a pole (`null`, named in `poles`) and the other entries keep their values.
 #[derive(Debug, Clone, Serialize)]
 pub struct FrequencyPoint {
     /// The frequency in rad/s.
     pub w: f64,
-    /// The entries as `[re, im]`.
-    pub entries: [[[f64; 2]; 2]; 2],
+    /// The entries as `[re, im]`; `None` (JSON `null`) where the entry has a pole.
+    pub entries: [[Option<[f64; 2]>; 2]; 2],
+    /// Whether some entry has a pole at this frequency.
+    pub pole: bool,
+    /// The names of the entries with a pole here (`z11`, `B`).
+    pub poles: Vec<String>,
 }
 
 fn default_target(model: &Model, elab: &Elaborated, derivation: Derivation) -> Option<Target> {
@@ -100,14 +105,15 @@ fn entries(m: &SymMatrix2, f: impl Fn(&SymRational) -> String) -> [[String; 2]; 
 }
 
 /// The two-port matrix of a chain or two-port bond graph in `form`, with the model's limits
-/// (`param K -> inf`) applied; `at` also evaluates it at `s = jW`.
+/// (`param K -> inf`) applied; `at` also evaluates it at each `s = jW` (a pole of an entry is
+/// reported as that entry's value, not as an error).
 pub fn tmatrix(
     model: &Model,
     elab: &Elaborated,
     target: Option<Target>,
     symbolic: bool,
     form: TwoPortForm,
-    at: Option<f64>,
+    at: &[f64],
 ) -> Result<TmatrixReport, ModelError> {
     let target = target
         .or_else(|| default_target(model, elab, Derivation::TransmissionMatrix))
@@ -147,30 +153,39 @@ pub fn tmatrix(
     let m = apply_limits(&m, &elab.limits)
         .map_err(|e| ModelError::compute("applying the limits", e))?;
     let m = convert(&m, form).map_err(|e| ModelError::compute(format!("the {form:?} form"), e))?;
-    let at = match at {
-        None => None,
-        Some(w) => {
-            // Exactly per entry, at the rational value of `w`: a pole on the axis, a frequency
-            // that is not finite and a value beyond `f64` are errors, never `NaN` or `inf`.
-            let mut e = [[[0.0; 2]; 2]; 2];
-            for (k, x) in m.m.iter().enumerate() {
-                let context = || format!("evaluating at s = j{w}");
-                let (n, d) = x
-                    .to_univariate(crate::symbolic::S)
-                    .map_err(|err| ModelError::compute(context(), err))?;
-                let f = crate::poly::RationalFunction::new(
-                    crate::poly::Poly::from_ascending(n),
-                    crate::poly::Poly::from_ascending(d),
-                )
+    let names = form.entry_names();
+    let mut points = Vec::with_capacity(at.len());
+    for &w in at {
+        // Exactly per entry, at the rational value of `w`: a pole on the axis is that entry's
+        // value; a frequency that is not finite and a value beyond `f64` are errors, never
+        // `NaN` or `inf`.
+        let context = || format!("evaluating at s = j{w}");
+        let mut e = [[None; 2]; 2];
+        let mut poles = Vec::new();
+        for (k, x) in m.m.iter().enumerate() {
+            let (n, d) = x
+                .to_univariate(crate::symbolic::S)
                 .map_err(|err| ModelError::compute(context(), err))?;
-                let z = f
-                    .value_on_axis(w)
-                    .map_err(|err| ModelError::compute(context(), err))?;
-                e[k / 2][k % 2] = [z.re, z.im];
+            let f = crate::poly::RationalFunction::new(
+                crate::poly::Poly::from_ascending(n),
+                crate::poly::Poly::from_ascending(d),
+            )
+            .map_err(|err| ModelError::compute(context(), err))?;
+            match f.value_on_axis(w) {
+                Ok(z) => e[k / 2][k % 2] = Some([z.re, z.im]),
+                Err(crate::poly::AxisValueError::Pole { .. }) => {
+                    poles.push(names[k / 2][k % 2].to_string())
+                }
+                Err(err) => return Err(ModelError::compute(context(), err)),
             }
-            Some(FrequencyPoint { w, entries: e })
         }
-    };
+        points.push(FrequencyPoint {
+            w,
+            entries: e,
+            pole: !poles.is_empty(),
+            poles,
+        });
+    }
     Ok(TmatrixReport {
         target: name,
         source,
@@ -179,7 +194,7 @@ pub fn tmatrix(
         limits: limit_text(&elab.limits),
         entries: entries(&m, |x| x.to_plain()),
         latex: entries(&m, |x| x.to_latex()),
-        at,
+        at: points,
         matrix: m,
     })
 }
@@ -213,17 +228,22 @@ pub fn render_tmatrix(r: &TmatrixReport, latex: bool) -> String {
             }
         }
     }
-    if let Some(p) = &r.at {
+    for p in &r.at {
         out.push_str(&format!("at s = j{}:\n", format_f64(p.w, 6)));
         for (i, row) in p.entries.iter().enumerate() {
-            for (j, [re, im]) in row.iter().enumerate() {
-                let sign = if *im < 0.0 { "-" } else { "+" };
-                out.push_str(&format!(
-                    "{} = {} {sign} {}j\n",
-                    r.form.entry_names()[i][j],
-                    format_f64(*re, 6),
-                    format_f64(im.abs(), 6)
-                ));
+            for (j, v) in row.iter().enumerate() {
+                let name = r.form.entry_names()[i][j];
+                match v {
+                    Some([re, im]) => {
+                        let sign = if *im < 0.0 { "-" } else { "+" };
+                        out.push_str(&format!(
+                            "{name} = {} {sign} {}j\n",
+                            format_f64(*re, 6),
+                            format_f64(im.abs(), 6)
+                        ));
+                    }
+                    None => out.push_str(&format!("{name} = pole\n")),
+                }
             }
         }
     }

@@ -528,7 +528,7 @@ impl RunReport {
     }
 
     /// The exact function named `name`: a parameter that is a function of `s`, or the result of
-    /// a `synthesize`, `reduce` or `fit` step.
+    /// a `synthesize`, `reduce`, `fit` or `realize` step (a realized network's impedance).
     pub fn function(&self, name: &str) -> Option<Rf> {
         if let Some(f) = self.parameter_functions.get(name) {
             return Some(f.clone());
@@ -537,6 +537,10 @@ impl RunReport {
             Some(StepResult::Synthesis(r)) if r.unknown == name => Some(r.exact.clone()),
             Some(StepResult::Fit(r)) if r.result == name => r.exact.clone(),
             Some(StepResult::StateReduction(r)) if r.result == name => r.exact.clone(),
+            // A realized network's impedance is its target's (verified by the step).
+            Some(StepResult::Realization(r)) if r.result == name && r.target != name => {
+                self.function(&r.target)
+            }
             Some(StepResult::Reduction(r)) if r.result == name => {
                 let f = RationalFunction::new(
                     Poly::from_descending(r.num.clone()),

@@ -168,6 +168,17 @@ fn term(c: &Rational, m: &Monomial, pm: &Monomial, e: i64, style: Style) -> Stri
     let (cn, cd) = (a.numer().clone(), a.denom().clone());
     let sign = if negative { "-" } else { "" };
     match style {
+        // A fraction in front of names is written as the exact polynomials write it,
+        // `(8529/5000)*L*s^6` (as `(8529/5000)*s^5` in `Poly`'s form), so that one coefficient
+        // reads the same whether the function is symbolic or exact.
+        Style::Plain if !numer.is_empty() && !cd.is_one() => {
+            let top = format!("({cn}/{cd})*{}", factors_plain(&numer));
+            match denom.len() {
+                0 => format!("{sign}{top}"),
+                1 => format!("{sign}{top}/{}", factors_plain(&denom)),
+                _ => format!("{sign}{top}/({})", factors_plain(&denom)),
+            }
+        }
         Style::Plain => {
             let mut top = String::new();
             let unit = cn.is_one();
@@ -340,5 +351,20 @@ mod tests {
             .div(&v("K").mul(&v("R")))
             .unwrap();
         assert_eq!(plain(&g), "1/(K*R) + (a + b)*s/R");
+    }
+
+    #[test]
+    fn fractions_before_names_read_as_in_exact_polynomials() {
+        // `Poly` prints (8529/5000)*s^5; a symbolic term with the same coefficient reads alike.
+        let s = SymRational::s();
+        let c = SymRational::constant(Rational::new(8529.into(), 5000.into()));
+        let t = c.mul(&v("L")).mul(&s);
+        assert_eq!(plain(&t), "(8529/5000)*L*s");
+        assert_eq!(plain(&t.div(&v("R")).unwrap()), "(8529/5000)*L*s/R");
+        let neg = t.neg();
+        assert_eq!(plain(&neg), "-(8529/5000)*L*s");
+        // A constant over names keeps its fraction in one piece.
+        let k = c.div(&v("R")).unwrap();
+        assert_eq!(plain(&k), "8529/(5000*R)");
     }
 }

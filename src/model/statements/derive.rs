@@ -32,7 +32,7 @@ fn derive_step(
             // The symbolic matrix keeps the parameter names (eq. 41-42 as printed).
             let env = crate::model::plant_env(&loaded.model)?;
             let (sym_elab, _) = elaborate(&loaded.model, ParameterMode::Symbolic, env);
-            let r = derive::tmatrix(&loaded.model, &sym_elab, Some(which), true, form, None)
+            let r = derive::tmatrix(&loaded.model, &sym_elab, Some(which), true, form, &[])
                 .map_err(located)?;
             let text = format!(
                 "{}\nLaTeX:\n{}",

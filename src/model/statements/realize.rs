@@ -14,22 +14,33 @@ use crate::lang::diagnostic::{Diagnostic, DiagnosticKind};
 use crate::model::context::{Fail, Rf, Run, StepOut};
 use crate::model::results::*;
 
+/// The function a `realize` step makes a network of: an impedance as it is, or an admittance
+/// (a function in a domain's admittance unit) as the impedance `1/Y` of the same element.
+struct Target<'a> {
+    name: &'a str,
+    z: Rf,
+    /// The impedance unit, when the function's unit is known.
+    unit: Option<String>,
+    /// The domain of the admittance the function was, with the note that says so.
+    from_admittance: Option<String>,
+}
+
 fn realize(
     run: &mut Run<'_>,
-    name: &str,
-    z: &Rf,
+    target: &Target<'_>,
     form: Option<Method>,
     domain: Option<crate::lang::ast::Domain>,
     options: &[Argument],
     result: &str,
 ) -> Result<StepOut, Fail> {
+    let (name, z) = (target.name, &target.z);
     let method = form.unwrap_or(Method::Auto);
     let mut kt = None;
     let mut grounded = false;
     let mut mobility = false;
     // A function in a mechanical impedance unit, or an explicit `analogy = force_voltage`, is
     // read by the force-voltage analogy; an electrical function is an impedance as it is.
-    let mut force_voltage = run.units.get(name).is_some_and(|u| {
+    let mut force_voltage = target.unit.as_ref().is_some_and(|u| {
         [
             crate::lang::ast::Domain::Translational,
             crate::lang::ast::Domain::Rotational,
@@ -93,13 +104,23 @@ fn realize(
             Quantity::Impedance.unit_name(d).to_string(),
         );
     }
+    // The realized network is a one-port whose (verified) impedance is the target's: later
+    // steps may use its name wherever a function is expected (`plot bode Z Z_foster2`), as
+    // `cauer check` allows.
+    run.functions.insert(result.to_string(), z.clone());
+    if let Some(unit) = target.unit.clone().or_else(|| run.units.get(name).cloned()) {
+        run.units.insert(result.to_string(), unit);
+    }
     let doc = crate::emit::Document {
         name: result,
         function: z,
         realization: &realization,
         circuit: &circuit,
     };
-    let text = crate::emit::text::emit(&doc);
+    let mut text = crate::emit::text::emit(&doc);
+    if let Some(note) = &target.from_admittance {
+        text = format!("{note}\n{text}");
+    }
     let network = crate::emit::json::emit(&doc);
     let dname = domain.name();
     run.file(format!("{result}_{dname}.svg"), || {
@@ -145,13 +166,45 @@ pub(super) fn run(run: &mut Run<'_>, step: &Step) -> Result<StepOut, Fail> {
     else {
         return Err(Fail::wrong_statement(step));
     };
-    let z = run.function(&target.name, target.span)?;
+    let f = run.function(&target.name, target.span)?;
     let result = result_name(target, result);
     let hint = run.hints.get(&target.name).cloned();
+    // An admittance (a chain's `shunt unknown Y`, `y11 of ladder`, a value in S) is realized as
+    // the element it is the admittance of: the network of the impedance 1/Y.
+    let what = match run.admittance_domain(&target.name) {
+        Some(d) => {
+            let z = f.inv().map_err(|_| {
+                Fail::at(
+                    target.span,
+                    format!(
+                        "`{}` is an admittance that is zero: it has no network",
+                        target.name
+                    ),
+                )
+            })?;
+            let note = format!(
+                "`{}` is an admittance ({}): the network is the element whose impedance is 1/{} = {z}",
+                target.name,
+                Quantity::Admittance.unit_name(d),
+                target.name
+            );
+            Target {
+                name: &target.name,
+                z,
+                unit: Some(Quantity::Impedance.unit_name(d).to_string()),
+                from_admittance: Some(note),
+            }
+        }
+        None => Target {
+            name: &target.name,
+            z: f,
+            unit: run.units.get(&target.name).cloned(),
+            from_admittance: None,
+        },
+    };
     realize(
         run,
-        &target.name,
-        &z,
+        &what,
         *form,
         domain.map(|d| d.domain),
         options,
