@@ -250,6 +250,10 @@ pub struct RealizationResult {
     /// The network read in its domain.
     #[serde(skip)]
     pub circuit: Circuit,
+    /// The impedance the network was made from and verified against, exactly: the target, or
+    /// `1/Y` when the target is an admittance `Y`.
+    #[serde(skip)]
+    pub impedance: Rf,
 }
 
 /// The result of `plot`.
@@ -538,9 +542,7 @@ impl RunReport {
             Some(StepResult::Fit(r)) if r.result == name => r.exact.clone(),
             Some(StepResult::StateReduction(r)) if r.result == name => r.exact.clone(),
             // A realized network's impedance is its target's (verified by the step).
-            Some(StepResult::Realization(r)) if r.result == name && r.target != name => {
-                self.function(&r.target)
-            }
+            Some(StepResult::Realization(r)) if r.result == name => Some(r.impedance.clone()),
             Some(StepResult::Reduction(r)) if r.result == name => {
                 let f = RationalFunction::new(
                     Poly::from_descending(r.num.clone()),

@@ -60,7 +60,7 @@ pub fn cauer(z: &Rf, form: CauerForm) -> Result<(Network, bool, Vec<String>), Re
         let mut part = None;
         match form {
             CauerForm::First => {
-                if let Some(a) = pole_at_infinity(&w, method)? {
+                if let Some(a) = pole_at_infinity(&w, method).map_err(|e| midway(e, step, form))? {
                     require_positive(
                         &a,
                         method,
@@ -91,7 +91,7 @@ pub fn cauer(z: &Rf, form: CauerForm) -> Result<(Network, bool, Vec<String>), Re
                 }
             }
             CauerForm::Second => {
-                if let Some(a) = pole_at_zero(&w, method)? {
+                if let Some(a) = pole_at_zero(&w, method).map_err(|e| midway(e, step, form))? {
                     require_positive(
                         &a,
                         method,
@@ -144,10 +144,36 @@ pub fn cauer(z: &Rf, form: CauerForm) -> Result<(Network, bool, Vec<String>), Re
     Ok((build_ladder(arms, None), true, Vec::new()))
 }
 
+/// A remainder that is not positive real after the first step means the form does not apply
+/// to this (positive-real) function, not that the function is not positive real: a Cauer form
+/// realizes LC, RC and RL functions. A Butterworth input impedance,
+/// `(2s^3 + 2s^2 + 2s + 1)/(2s^2 + 2s + 1)`, leaves `2s^3/(2s^2 + 2s + 1)` after its constant at
+/// zero, whose reciprocal has a triple pole there.
+fn midway(e: RealizationError, step: usize, form: CauerForm) -> RealizationError {
+    let method = match form {
+        CauerForm::First => Method::Cauer1,
+        CauerForm::Second => Method::Cauer2,
+    };
+    match e {
+        RealizationError::NotPositiveReal { reason, .. } if step > 1 => {
+            RealizationError::NotRealizable {
+                method,
+                reason: format!(
+                    "step {step}: the remainder has {reason}, so Cauer's {} form does not apply \
+                     (it realizes LC, RC and RL functions; for this one use `ladder`, `brune` or \
+                     `bott_duffin`)",
+                    if form == CauerForm::First { "first" } else { "second" }
+                ),
+            }
+        }
+        e => e,
+    }
+}
+
 #[cfg(test)]
 mod tests {
     use super::super::testutil::rfi;
-    use super::super::{realize, Method};
+    use super::super::{realize, Method, RealizationError};
 
     #[test]
     fn lc_cauer_forms() {
@@ -158,6 +184,20 @@ mod tests {
         assert_eq!(r.network.to_string(), "L(1) + (C(1/2) || (L(4) + C(1/6)))");
         let r2 = realize(&z, Method::Cauer2).unwrap();
         assert!(r2.verification.is_exact());
+    }
+
+    #[test]
+    fn a_form_that_does_not_apply_is_not_called_not_positive_real() {
+        // The Butterworth input impedance is positive real; Cauer II stops at step 2.
+        let z = rfi(&[2, 2, 2, 1], &[2, 2, 1]);
+        let e = realize(&z, Method::Cauer2).unwrap_err();
+        assert!(
+            matches!(e, RealizationError::NotRealizable { .. }),
+            "{e:?}"
+        );
+        assert!(e.to_string().contains("does not apply"), "{e}");
+        // The first form realizes it (L 1, C 2, L 1, R 1).
+        assert!(realize(&z, Method::Cauer1).is_ok());
     }
 
     #[test]

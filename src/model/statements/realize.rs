@@ -142,6 +142,7 @@ fn realize(
             network,
             realization,
             circuit,
+            impedance: z.clone(),
         })),
     })
 }
