@@ -268,3 +268,61 @@ fn queued_changes_publish_the_newest_only() {
     );
     assert!(client.shutdown().success());
 }
+
+/// The flagship edited 400 times (a typo made and undone, a parameter changed): the server's
+/// memory stays bounded (no analysis, text or diagnostic kept from an old text). The full run,
+/// 10,000 edits and the 50 MB goal, is `cargo bench --bench lsp` (`lsp_memory_after_edits`).
+#[test]
+fn memory_stays_bounded_over_many_edits() {
+    let mut client = Client::start(env!("CARGO_BIN_EXE_cauer"));
+    let text = source();
+    open(&mut client, &text);
+    let mut make = |k: i64| lsp_client::flagship_edit(&text, k);
+    client.edit_many(URI, 2, 100, &mut make);
+    let warm = client.rss_kib();
+    client.edit_many(URI, 102, 300, &mut make);
+    let after = client.rss_kib();
+    assert!(
+        after < warm + 8 * 1024 && after < 50 * 1024,
+        "the server grew from {warm} KiB to {after} KiB over 300 edits"
+    );
+    assert!(client.shutdown().success());
+}
+
+/// The sign hint of a `synthesize` step as a quick fix: the unknown solved from the response as
+/// written is not positive real, with the flow taken leaving port 2 it is, and the code action
+/// writes that relation.
+#[test]
+fn the_sign_hint_is_a_code_action() {
+    let mut client = Client::start(env!("CARGO_BIN_EXE_cauer"));
+    let text = "cauer 1\nchain c domain translational {\n  shunt 1\n  series unknown Z\n}\n\
+                synthesize Z in c such that flow(port2)/flow(port1) = 1/(s + 1)\n";
+    assert_eq!(open(&mut client, text)["diagnostics"], json!([]));
+    let line =
+        json!({ "start": { "line": 5, "character": 3 }, "end": { "line": 5, "character": 3 } });
+    let actions = client.request(
+        "textDocument/codeAction",
+        json!({ "textDocument": { "uri": URI }, "range": line, "context": { "diagnostics": [] } }),
+    );
+    let action = &actions["result"][0];
+    assert_eq!(action["kind"], "quickfix", "{actions}");
+    let edit = &action["edit"]["changes"][URI][0];
+    assert_eq!(edit["newText"], "flow_out(port2)/flow(port1) = 1/(s + 1)");
+    assert_eq!(
+        edit["range"],
+        json!({ "start": { "line": 5, "character": 28 }, "end": { "line": 5, "character": 63 } })
+    );
+    // With the relation written so, no action is offered.
+    let fixed = text.replace("flow(port2)", "flow_out(port2)");
+    client.notify(
+        "textDocument/didChange",
+        json!({ "textDocument": { "uri": URI, "version": 2 }, "contentChanges": [{ "text": fixed }] }),
+    );
+    client.diagnostics();
+    let actions = client.request(
+        "textDocument/codeAction",
+        json!({ "textDocument": { "uri": URI }, "range": line, "context": { "diagnostics": [] } }),
+    );
+    assert_eq!(actions["result"], json!([]), "{actions}");
+    assert!(client.shutdown().success());
+}

@@ -2,9 +2,12 @@
 //!
 //! A thin layer over [`cauer::ide`]: it keeps the open documents (full-document sync), converts
 //! positions (UTF-16 columns, the protocol's default) with [`cauer::ide::Lines`], and turns the
-//! library's typed answers into protocol types. Diagnostics are published after every change;
-//! when several changes are queued, only the newest text of each document is checked (the queue
-//! is drained first), so a slow model never queues keystrokes. A request that cannot be
+//! library's typed answers into protocol types. Diagnostics are published after every change.
+//! The checks run on a worker thread, so the server keeps reading while one runs: a newer text
+//! of a document cancels the check of an older one (asked between the check's phases, see
+//! [`cauer::ide::Analysis::new_unless`]), and of the changes queued meanwhile only the newest is
+//! checked, so a slow model never queues keystrokes. A request on a document whose check is
+//! under way waits for it (its answer must be about the text the client has). A request that cannot be
 //! answered gets an error response (an unknown method `MethodNotFound`, bad parameters
 //! `InvalidParams`, a file `cauer fmt` refuses `RequestFailed`); a notification that cannot be
 //! read is ignored; a client that disconnects ends the server.
@@ -16,6 +19,8 @@ use lsp_server::{Connection, ErrorCode, Message, Notification, Request, Response
 use lsp_types as lsp;
 use serde_json::Value;
 use std::collections::HashMap;
+use std::sync::mpsc::{channel, Receiver, Sender};
+use std::sync::{Arc, Mutex};
 
 /// `cauer lsp`.
 #[derive(clap::Args, Debug, Clone)]
@@ -32,15 +37,41 @@ const EXPLAIN_URL: &str = "https://github.com/cauer-dev/cauer/blob/main/docs/lan
 struct Document {
     text: String,
     version: i32,
-    /// The analysis of `text`, `None` when the text changed since.
+    /// The number of the newest text given to the worker (counted over every document).
+    generation: u64,
+    /// The analysis of `text`, `None` while its check is under way.
     analysis: Option<Analysis>,
+    /// The requests that wait for the analysis of `text`.
+    waiting: Vec<Request>,
 }
+
+/// What the main loop reacts to: a message of the client, or a check the worker finished.
+enum Event {
+    Client(Message),
+    Checked {
+        uri: String,
+        generation: u64,
+        analysis: Analysis,
+    },
+}
+
+/// A text to check on the worker thread.
+struct Job {
+    uri: String,
+    text: String,
+    generation: u64,
+}
+
+/// The newest generation of each document, which the worker reads to cancel an outdated check.
+type Latest = Arc<Mutex<HashMap<String, u64>>>;
 
 struct Server {
     connection: Connection,
     documents: HashMap<String, Document>,
-    /// The documents whose diagnostics are to be published.
-    dirty: Vec<String>,
+    /// The worker's queue of texts to check.
+    jobs: Sender<Job>,
+    latest: Latest,
+    generation: u64,
     /// `shutdown` was received: only `exit` is expected.
     shut_down: bool,
 }
@@ -66,13 +97,33 @@ pub fn run(_args: &LspArgs) -> anyhow::Result<()> {
             return Err(anyhow::anyhow!("language server: {e}"));
         }
     }
+    // The transport hands over one message at a time (a rendezvous channel); a thread moves
+    // them into the unbounded queue of events, which the worker also writes its checks to.
+    let (events, rx) = channel();
+    let transport = connection.receiver.clone();
+    let client_events = events.clone();
+    std::thread::spawn(move || {
+        while let Ok(msg) = transport.recv() {
+            if client_events.send(Event::Client(msg)).is_err() {
+                break;
+            }
+        }
+    });
+    let latest = Latest::default();
+    let (jobs, queue) = channel();
+    {
+        let latest = latest.clone();
+        std::thread::spawn(move || worker(queue, events, latest));
+    }
     let mut server = Server {
         connection,
         documents: HashMap::new(),
-        dirty: Vec::new(),
+        jobs,
+        latest,
+        generation: 0,
         shut_down: false,
     };
-    let result = server.main_loop();
+    let result = server.main_loop(rx);
     drop(server);
     let _ = io_threads.join();
     result
@@ -97,32 +148,91 @@ fn capabilities() -> lsp::ServerCapabilities {
     }
 }
 
+/// Checks the texts of `queue` until the server drops its end: of the jobs queued, the newest
+/// of each document, each abandoned as soon as a newer text of its document arrives.
+fn worker(queue: Receiver<Job>, events: Sender<Event>, latest: Latest) {
+    let mut pending: Vec<Job> = Vec::new();
+    loop {
+        if pending.is_empty() {
+            match queue.recv() {
+                Ok(job) => pending.push(job),
+                Err(_) => return,
+            }
+        }
+        while let Ok(job) = queue.try_recv() {
+            pending.retain(|j| j.uri != job.uri);
+            pending.push(job);
+        }
+        let job = pending.remove(0);
+        let current = || {
+            latest
+                .lock()
+                .map(|l| l.get(&job.uri) == Some(&job.generation))
+                .unwrap_or(false)
+        };
+        if !current() {
+            continue;
+        }
+        let analysis = Analysis::new_unless(&file_name(&job.uri), &job.text, &|| !current());
+        if let Some(analysis) = analysis {
+            let event = Event::Checked {
+                uri: job.uri,
+                generation: job.generation,
+                analysis,
+            };
+            if events.send(event).is_err() {
+                return;
+            }
+        }
+    }
+}
+
+/// The document a request is about (`params.textDocument.uri`, in every request answered here).
+fn request_uri(req: &Request) -> Option<String> {
+    req.params
+        .get("textDocument")?
+        .get("uri")?
+        .as_str()
+        .map(str::to_string)
+}
+
 impl Server {
-    fn main_loop(&mut self) -> anyhow::Result<()> {
-        // The transport hands over one message at a time (a rendezvous channel); a thread
-        // moves them into an unbounded queue, so that the changes typed during a check are all
-        // there when it ends and only the newest text is checked.
-        let (tx, rx) = std::sync::mpsc::channel();
-        let transport = self.connection.receiver.clone();
-        std::thread::spawn(move || {
-            while let Ok(msg) = transport.recv() {
-                if tx.send(msg).is_err() {
-                    break;
+    fn main_loop(&mut self, events: Receiver<Event>) -> anyhow::Result<()> {
+        while let Ok(event) = events.recv() {
+            match event {
+                Event::Client(msg) => {
+                    if self.handle(msg) {
+                        return Ok(());
+                    }
                 }
+                Event::Checked {
+                    uri,
+                    generation,
+                    analysis,
+                } => self.checked(uri, generation, analysis),
             }
-        });
-        while let Ok(msg) = rx.recv() {
-            if self.handle(msg) {
-                return Ok(());
-            }
-            while let Ok(msg) = rx.try_recv() {
-                if self.handle(msg) {
-                    return Ok(());
-                }
-            }
-            self.publish_dirty();
         }
         Ok(())
+    }
+
+    /// A check has ended: when its text is still the document's, its diagnostics are published
+    /// and the requests that waited for it answered.
+    fn checked(&mut self, uri: String, generation: u64, analysis: Analysis) {
+        let Some(doc) = self.documents.get_mut(&uri) else {
+            return;
+        };
+        if doc.generation != generation {
+            return;
+        }
+        let published = diagnostics(&uri, &analysis);
+        let version = doc.version;
+        doc.analysis = Some(analysis);
+        let waiting = std::mem::take(&mut doc.waiting);
+        self.publish(&uri, published, Some(version));
+        for req in waiting {
+            let response = self.request(req);
+            self.send(response.into());
+        }
     }
 
     /// Handles one message; `true` when the server is to stop (`exit`).
@@ -141,6 +251,13 @@ impl Server {
                 self.send(Response::new_ok(req.id, ()).into());
             }
             Message::Request(req) => {
+                // A request on a document whose check is under way waits for it.
+                if let Some(doc) = request_uri(&req).and_then(|u| self.documents.get_mut(&u)) {
+                    if doc.analysis.is_none() {
+                        doc.waiting.push(req);
+                        return false;
+                    }
+                }
                 let response = self.request(req);
                 self.send(response.into());
             }
@@ -179,8 +296,16 @@ impl Server {
             "textDocument/didClose" => {
                 if let Ok(p) = serde_json::from_value::<lsp::DidCloseTextDocumentParams>(n.params) {
                     let uri = p.text_document.uri.as_str().to_string();
-                    self.documents.remove(&uri);
-                    self.dirty.retain(|u| *u != uri);
+                    if let Ok(mut latest) = self.latest.lock() {
+                        latest.remove(&uri);
+                    }
+                    // The requests that waited for its check get empty answers.
+                    if let Some(doc) = self.documents.remove(&uri) {
+                        for req in doc.waiting {
+                            let response = self.request(req);
+                            self.send(response.into());
+                        }
+                    }
                     self.publish(&uri, Vec::new(), None);
                 }
             }
@@ -190,37 +315,42 @@ impl Server {
     }
 
     fn set_text(&mut self, uri: String, text: String, version: i32) {
+        self.generation += 1;
+        let generation = self.generation;
+        if let Ok(mut latest) = self.latest.lock() {
+            latest.insert(uri.clone(), generation);
+        }
+        let waiting = self
+            .documents
+            .remove(&uri)
+            .map(|d| d.waiting)
+            .unwrap_or_default();
+        let job = Job {
+            uri: uri.clone(),
+            text: text.clone(),
+            generation,
+        };
         self.documents.insert(
-            uri.clone(),
+            uri,
             Document {
                 text,
                 version,
+                generation,
                 analysis: None,
+                waiting,
             },
         );
-        if !self.dirty.contains(&uri) {
-            self.dirty.push(uri);
-        }
+        // A worker that ended (it cannot, but for a panic) leaves the document unchecked.
+        let _ = self.jobs.send(job);
     }
 
-    /// The analysis of a document, made now if its text changed.
+    /// The analysis of a document, made now if its check has not ended.
     fn analysis(&mut self, uri: &str) -> Option<&Analysis> {
         let doc = self.documents.get_mut(uri)?;
         if doc.analysis.is_none() {
             doc.analysis = Some(Analysis::new(&file_name(uri), &doc.text));
         }
         doc.analysis.as_ref()
-    }
-
-    fn publish_dirty(&mut self) {
-        for uri in std::mem::take(&mut self.dirty) {
-            let Some(a) = self.analysis(&uri) else {
-                continue;
-            };
-            let diagnostics = diagnostics(&uri, a);
-            let version = self.documents.get(&uri).map(|d| d.version);
-            self.publish(&uri, diagnostics, version);
-        }
     }
 
     fn publish(&self, uri: &str, diagnostics: Vec<lsp::Diagnostic>, version: Option<i32>) {
@@ -503,6 +633,39 @@ fn formatting(a: &Analysis) -> Result<Value, (ErrorCode, String)> {
 fn code_actions(a: &Analysis, uri: &lsp::Uri, within: lsp::Range) -> Vec<lsp::CodeActionOrCommand> {
     let from = offset(a, within.start);
     let to = offset(a, within.end);
+    let mut actions = fix_actions(a, uri, from, to);
+    // The sign hint of a `synthesize` step on the range: the relation to write instead.
+    if let Some(fix) = ide::sign_fix(a, from, to) {
+        #[allow(clippy::mutable_key_type)]
+        let mut changes = HashMap::new();
+        changes.insert(
+            uri.clone(),
+            vec![lsp::TextEdit {
+                range: range(a, fix.span),
+                new_text: fix.replacement.clone(),
+            }],
+        );
+        actions.push(lsp::CodeActionOrCommand::CodeAction(lsp::CodeAction {
+            title: format!("write `{}` (the response negated)", fix.replacement),
+            kind: Some(lsp::CodeActionKind::QUICKFIX),
+            edit: Some(lsp::WorkspaceEdit {
+                changes: Some(changes),
+                ..Default::default()
+            }),
+            is_preferred: Some(true),
+            ..Default::default()
+        }));
+    }
+    actions
+}
+
+/// The quick fixes of the diagnostics on `from..=to` ("did you mean" hints).
+fn fix_actions(
+    a: &Analysis,
+    uri: &lsp::Uri,
+    from: usize,
+    to: usize,
+) -> Vec<lsp::CodeActionOrCommand> {
     a.diagnostics()
         .into_iter()
         .filter(|d| d.span.start <= to && from <= d.span.end)

@@ -15,12 +15,14 @@
 //! columns. No function here panics on any text, half-typed or not.
 
 mod complete;
+mod fixes;
 mod hover;
 mod outline;
 pub mod position;
 pub mod symbols;
 
 pub use complete::{complete, Completion, CompletionKind};
+pub use fixes::{sign_fix, RunFix};
 pub use hover::{hover, Hover};
 pub use outline::{outline, OutlineItem};
 pub use position::{Lines, Position};
@@ -47,6 +49,9 @@ pub struct Analysis {
     pub index: SymbolIndex,
     /// The exact parameter values, computed when first asked.
     values: OnceLock<Option<crate::symbolic::Env>>,
+    /// The sign fixes of the `synthesize` steps asked about, by step index (each needs a run,
+    /// made once per text: an editor asks for code actions at every move of the cursor).
+    sign_fixes: std::sync::Mutex<std::collections::BTreeMap<usize, Option<RunFix>>>,
 }
 
 /// A diagnostic as an editor shows it: the check's message at its span, with the related
@@ -71,16 +76,36 @@ pub struct EditorDiagnostic {
 impl Analysis {
     /// Checks `source` (named `file` in rendered messages) and indexes its names.
     pub fn new(file: &str, source: &str) -> Analysis {
-        let (model, report) = crate::model::check_parts(file, source);
+        // Never cancelled, so never `None`.
+        Analysis::new_unless(file, source, &|| false).unwrap_or_else(|| Analysis {
+            source: source.to_string(),
+            lines: Lines::new(source),
+            model: None,
+            report: CheckReport::default(),
+            index: SymbolIndex::default(),
+            values: OnceLock::new(),
+            sign_fixes: Default::default(),
+        })
+    }
+
+    /// [`Analysis::new`] that gives up (`None`) as soon as `cancelled()` says so, asked between
+    /// the phases of the check ([`crate::model::check_parts_unless`]) and before the index: the
+    /// language server's "a newer text of this document has arrived".
+    pub fn new_unless(file: &str, source: &str, cancelled: &dyn Fn() -> bool) -> Option<Analysis> {
+        let (model, report) = crate::model::check_parts_unless(file, source, cancelled)?;
+        if cancelled() {
+            return None;
+        }
         let index = model.as_ref().map(SymbolIndex::new).unwrap_or_default();
-        Analysis {
+        Some(Analysis {
             source: source.to_string(),
             lines: Lines::new(source),
             model,
             report,
             index,
             values: OnceLock::new(),
-        }
+            sign_fixes: Default::default(),
+        })
     }
 
     /// The diagnostics of the check, for the editor.

@@ -275,7 +275,14 @@ pub(crate) fn build_expr(pair: Pair<'_, Rule>, offset: usize) -> Result<Expr, Di
 }
 
 fn build_expr_depth(pair: Pair<'_, Rule>, offset: usize) -> Built {
-    let items: Vec<Pair<'_, Rule>> = pair.into_inner().collect();
+    let mut items: Vec<Pair<'_, Rule>> = pair.into_inner().collect();
+    // A lone primary (a number, a name, a call, a parenthesized expression: most values in a
+    // model) is built directly; the runs below would make the same node.
+    if items.len() == 1 && items[0].as_rule() != Rule::neg {
+        if let Some(primary) = items.pop() {
+            return build_primary(primary, offset);
+        }
+    }
     // The operands of `+ -` at this level, with the operator before each (none before the
     // first); the operands of `* /` within each of them likewise. Parentheses are nested pairs,
     // so this level's sequence is flat.

@@ -95,7 +95,7 @@ impl DiagnosticReport {
 }
 
 /// Everything [`check`] found in a source.
-#[derive(Debug, Clone, Serialize)]
+#[derive(Debug, Clone, Default, Serialize)]
 pub struct CheckReport {
     /// The file name as given.
     pub file: String,
@@ -201,8 +201,23 @@ pub fn check(file: &str, source: &str) -> CheckReport {
 /// [`check`] that also returns the syntax tree it checked (`None` when the source is no model),
 /// for a front end that answers questions about the source (the editor's `cauer::ide`).
 pub fn check_parts(file: &str, source: &str) -> (Option<Model>, CheckReport) {
+    // Never cancelled, so never `None`.
+    check_parts_unless(file, source, &|| false).unwrap_or_default()
+}
+
+/// [`check_parts`] that gives up (`None`) as soon as `cancelled()` says so, asked between its
+/// phases (parse and checks, elaboration, the checks of the elaborated model): an editor calls it
+/// with "a newer text has arrived", so that the check of an old text does not delay the new one.
+pub fn check_parts_unless(
+    file: &str,
+    source: &str,
+    cancelled: &dyn Fn() -> bool,
+) -> Option<(Option<Model>, CheckReport)> {
     use crate::limits::MAX_DIAGNOSTICS_SHOWN;
     let parsed = crate::model::statements::analyze(source);
+    if cancelled() {
+        return None;
+    }
     // One line index for every diagnostic: locating each one then costs `O(log n)`, not a scan
     // of the file (20,000 dangling bonds were quadratic).
     let lines = LineIndex::new(source);
@@ -223,6 +238,9 @@ pub fn check_parts(file: &str, source: &str) -> (Option<Model>, CheckReport) {
         match plant_env(model) {
             Ok(env) => {
                 let (_, elab) = elaborate(model, ParameterMode::Numeric, env);
+                if cancelled() {
+                    return None;
+                }
                 // One root cause, one error: an elaboration error where the parser or the
                 // checker already reported one (an unknown name is `E020` there and `B001`
                 // here) is left out, and so is every one of a model whose declarations did not
@@ -273,7 +291,7 @@ pub fn check_parts(file: &str, source: &str) -> (Option<Model>, CheckReport) {
         }
     }
     let omitted = total - diagnostics.len();
-    (
+    Some((
         parsed.model,
         CheckReport {
             file: file.to_string(),
@@ -282,7 +300,7 @@ pub fn check_parts(file: &str, source: &str) -> (Option<Model>, CheckReport) {
             errors,
             warnings: total - errors,
         },
-    )
+    ))
 }
 
 /// [`load_with`] in [`ParameterMode::Numeric`]: every parameter takes its exact value.

@@ -56,8 +56,8 @@ mod text;
 pub use crate::poly::FunctionData;
 pub use data::{DataSource, DataSourceError, NoData};
 pub use load::{
-    check, check_parts, load, load_with, plant_env, render_diagnostics, CheckReport,
-    DiagnosticReport, Loaded,
+    check, check_parts, check_parts_unless, load, load_with, plant_env, render_diagnostics,
+    CheckReport, DiagnosticReport, Loaded,
 };
 pub use report::{render_html, render_markdown};
 pub use results::{

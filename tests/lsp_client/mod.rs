@@ -125,6 +125,46 @@ impl Client {
         }
     }
 
+    /// The server's resident memory (`VmRSS` of `/proc/PID/status`), in KiB (Linux).
+    pub fn rss_kib(&self) -> u64 {
+        let status = std::fs::read_to_string(format!("/proc/{}/status", self.child.id()))
+            .expect("the server's /proc status");
+        let line = status
+            .lines()
+            .find(|l| l.starts_with("VmRSS:"))
+            .expect("a VmRSS line");
+        line.split_whitespace()
+            .nth(1)
+            .and_then(|v| v.parse().ok())
+            .expect("VmRSS in kB")
+    }
+
+    /// Sends `edits` full-text changes of the document `uri` (versions `first..first + edits`),
+    /// each the text `make(k)`, waiting for the diagnostics of each before the next (so that
+    /// every text is checked).
+    pub fn edit_many(
+        &mut self,
+        uri: &str,
+        first: i64,
+        edits: i64,
+        make: &mut dyn FnMut(i64) -> String,
+    ) {
+        for k in 0..edits {
+            let version = first + k;
+            self.notify(
+                "textDocument/didChange",
+                json!({ "textDocument": { "uri": uri, "version": version },
+                        "contentChanges": [{ "text": make(k) }] }),
+            );
+            loop {
+                let d = self.diagnostics();
+                if d["version"] == json!(version) {
+                    break;
+                }
+            }
+        }
+    }
+
     /// Shuts the server down and waits for it to exit; its exit status.
     pub fn shutdown(mut self) -> std::process::ExitStatus {
         let r = self.request("shutdown", Value::Null);
@@ -139,4 +179,15 @@ impl Client {
         let _ = self.child.kill();
         panic!("the server did not exit");
     }
+}
+
+/// The `k`-th edit of the flagship in the memory runs: a typo in a parameter's use every other
+/// edit, and a comment that changes every time.
+pub fn flagship_edit(text: &str, k: i64) -> String {
+    let typed = if k % 2 == 1 {
+        text.replacen("= B1", "= B1x", 1)
+    } else {
+        text.to_string()
+    };
+    format!("{typed}# edit {k}\n")
 }

@@ -209,6 +209,31 @@ pub(crate) fn usage(keyword: &str) -> Option<&'static str> {
     })
 }
 
+/// The grammar rule that parses a whole statement starting with the keyword `word`: the one rule
+/// of its kind for the declarations and sections (most of a large file's lines), so that pest does
+/// not try the alternatives of `statement` in order; `statement_input` for the steps. The
+/// diagnostics are the same either way: every other alternative fails on its first keyword,
+/// before the place of the error.
+fn statement_rule(word: &str) -> Rule {
+    match word {
+        "cauer" => Rule::header_input,
+        "model" => Rule::model_input,
+        "param" => Rule::param_input,
+        "plant" => Rule::plant_input,
+        "bond" => Rule::bond_input,
+        "port" => Rule::port_input,
+        "unknown" => Rule::unknown_input,
+        "Se" | "Sf" | "R" | "C" | "I" | "TF" | "GY" | "MTF" | "MGY" => Rule::element_input,
+        "0" | "1" => Rule::junction_input,
+        "series" => Rule::series_input,
+        "shunt" => Rule::shunt_input,
+        "tf" => Rule::tf_input,
+        "gy" => Rule::gy_input,
+        "chain" => Rule::subchain_input,
+        _ => Rule::statement_input,
+    }
+}
+
 /// The first word of a statement: a run of letters, digits and `_`.
 fn first_word(text: &str) -> &str {
     let end = text
@@ -388,7 +413,7 @@ fn parse_statement(
         );
         return None;
     }
-    match BgParser::parse(Rule::statement_input, text) {
+    match BgParser::parse(statement_rule(word), text) {
         Ok(mut pairs) => {
             let pair = pairs.next()?;
             let mut builder = Builder {

@@ -84,3 +84,80 @@ fn every_bad_statement_is_reported() {
     assert_eq!(codes, ["E001", "E001", "E007"]);
     assert_eq!(parsed.model.unwrap().params.len(), 1);
 }
+
+/// The rule a statement's first word dispatches to reports the same syntax error, at the same
+/// place, with the same expected items, as the ordered choice over every statement.
+#[test]
+fn dispatch_on_the_first_word_keeps_the_diagnostics_of_the_ordered_choice() {
+    let cases = [
+        "cauer",
+        "cauer x",
+        "model",
+        "model m 3",
+        "param",
+        "param a",
+        "param a = ",
+        "param a = 2 *",
+        "param a = 2 kg m",
+        "param a -> ",
+        "param a = (1",
+        "param a = f(x,",
+        "plant",
+        "plant p = ",
+        "plant p = f(",
+        "bond",
+        "bond a",
+        "bond a -> ",
+        "bond a -> b as",
+        "port",
+        "port p = ",
+        "unknown",
+        "unknown Z imp domain",
+        "Se",
+        "Sf v = ",
+        "R",
+        "R r =",
+        "R r = 2 kg domain",
+        "C c stiffness",
+        "I i = 1 +",
+        "TF t = ",
+        "GY g",
+        "MTF m =",
+        "MGY m = )",
+        "0",
+        "1",
+        "1 j domain",
+        "0 2",
+        "series",
+        "series 1 +",
+        "series unknown",
+        "shunt",
+        "shunt 1/(",
+        "tf",
+        "tf 2 3",
+        "gy",
+        "gy (",
+        "chain",
+        "chain c d",
+        "param 2 = 3",
+        "bond 1 -> 2",
+        "R r = 2 N*s/",
+        "R r = 2 N*(s",
+        "param a = 1 kg^",
+    ];
+    for text in cases {
+        let word = first_word(text);
+        let rule = statement_rule(word);
+        assert_ne!(rule, Rule::statement_input, "{text}");
+        let ordered = BgParser::parse(Rule::statement_input, text).map(|_| ());
+        let dispatched = BgParser::parse(rule, text).map(|_| ());
+        match (ordered, dispatched) {
+            (Err(a), Err(b)) => assert_eq!(
+                statement_syntax(&a, text, 0, word),
+                statement_syntax(&b, text, 0, word),
+                "{text}"
+            ),
+            (a, b) => assert_eq!(a.is_ok(), b.is_ok(), "{text}"),
+        }
+    }
+}
