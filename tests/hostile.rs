@@ -796,11 +796,13 @@ fn simulation_lengths_are_limited_before_the_work() {
 }
 
 /// The example models, whose lines the `.bg` pipeline fuzz mutates.
-const EXAMPLES: [&str; 4] = [
+const EXAMPLES: [&str; 6] = [
     include_str!("../examples/submarine_actuator.bg"),
     include_str!("../examples/brune_biquadratic.bg"),
     include_str!("../examples/butterworth_filter.bg"),
     include_str!("../examples/suspension_strut.bg"),
+    include_str!("../examples/elliptic_filter.bg"),
+    include_str!("../examples/vibration_isolator.bg"),
 ];
 
 /// Tokens of the language and hostile values, spliced into lines of an example.

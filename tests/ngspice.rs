@@ -300,3 +300,84 @@ fn run_writes_a_netlist_for_every_realized_network_that_ngspice_simulates() {
     }
     assert!(checked >= 10, "only {checked} networks checked");
 }
+
+/// Runs the AC sweep of a ladder netlist of `cauer::emit::ladder::spice` (its `.ac` line moved
+/// into a control block) and returns `(f [Hz], v(out))` pairs.
+fn ladder_response(netlist: &str, tag: &str) -> Vec<(f64, Complex64)> {
+    let dir = std::env::temp_dir().join(format!("cauer-ngspice-{}-{tag}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    let out = dir.join("ac.txt");
+    let ac = netlist
+        .lines()
+        .find(|l| l.starts_with(".ac "))
+        .unwrap_or_else(|| panic!("no .ac line:\n{netlist}"))
+        .trim_start_matches('.');
+    let body: String = netlist
+        .lines()
+        .filter(|l| !l.starts_with(".ac ") && *l != ".end")
+        .map(|l| format!("{l}\n"))
+        .collect();
+    let deck = format!(
+        "{body}.control\nset noaskquit\nset wr_singlescale\n{ac}\nwrdata {} v(out)\nquit\n.endc\n.end\n",
+        out.display()
+    );
+    let cir = dir.join("deck.cir");
+    std::fs::write(&cir, deck).unwrap();
+    let run = Command::new("ngspice").arg("-b").arg(&cir).output().unwrap();
+    assert!(
+        run.status.success(),
+        "ngspice failed:\n{}\n{}",
+        String::from_utf8_lossy(&run.stdout),
+        String::from_utf8_lossy(&run.stderr)
+    );
+    let data = std::fs::read_to_string(&out).unwrap();
+    let _ = std::fs::remove_dir_all(&dir);
+    let v: Vec<(f64, Complex64)> = data
+        .lines()
+        .filter_map(|line| {
+            let cols: Vec<f64> = line
+                .split_whitespace()
+                .filter_map(|t| t.parse().ok())
+                .collect();
+            (cols.len() >= 3).then(|| (cols[0], Complex64::new(cols[1], cols[2])))
+        })
+        .collect();
+    assert!(v.len() >= 40, "only {} frequencies read:\n{data}", v.len());
+    v
+}
+
+#[test]
+fn two_port_ladders_of_the_elliptic_example_in_ngspice() {
+    if !ready("two_port_ladders_of_the_elliptic_example_in_ngspice") {
+        return;
+    }
+    // `examples/elliptic_filter.bg` realizes an elliptic and a Butterworth low-pass of order 5
+    // between 50 Ohm terminations; the netlists `cauer run --out` writes, simulated by ngspice,
+    // give v(out) = H(jw), the transfer from the source's EMF to the load.
+    let path = "examples/elliptic_filter.bg";
+    let source = std::fs::read_to_string(path).unwrap();
+    let loaded = cauer::model::load(path, &source).unwrap();
+    let report = cauer::model::run(&loaded, &cauer::model::RunOptions { figures: true });
+    let mut checked = 0;
+    for l in report.ladders() {
+        let file = format!("{}.cir", l.result);
+        let netlist = &report
+            .files
+            .iter()
+            .find(|f| f.name == file)
+            .unwrap_or_else(|| panic!("no {file}"))
+            .contents;
+        assert_eq!(l.realization.ladder.order(), 5, "{netlist}");
+        let h = l.realization.transfer.map_f64();
+        let mut worst = 0.0f64;
+        for (f, v) in ladder_response(netlist, &l.result) {
+            let want = h.eval_complex(Complex64::new(0.0, 2.0 * std::f64::consts::PI * f));
+            // |H| <= 1/2 here: the difference of the magnitudes, absolute.
+            worst = worst.max((v.norm() - want.norm()).abs());
+        }
+        assert!(worst < 1e-6, "{}: max ||v(out)| - |H|| = {worst:.2e}\n{netlist}", l.result);
+        eprintln!("{}: max ||v(out)| - |H(jw)|| = {worst:.2e}", l.result);
+        checked += 1;
+    }
+    assert_eq!(checked, 2);
+}

@@ -57,6 +57,8 @@ fn every_figure_has_a_csv_with_units_in_its_header_and_results_json_names_it() {
         "suspension_strut",
         "butterworth_filter",
         "brune_biquadratic",
+        "elliptic_filter",
+        "vibration_isolator",
     ] {
         let r = run_example(name);
         let json = serde_json::to_value(&r).unwrap();
@@ -108,6 +110,8 @@ fn no_figure_axis_of_the_examples_is_labelled_one() {
         "suspension_strut",
         "butterworth_filter",
         "brune_biquadratic",
+        "elliptic_filter",
+        "vibration_isolator",
     ] {
         let r = run_example(name);
         for f in r.files.iter().filter(|f| f.name.ends_with(".svg")) {

@@ -28,6 +28,12 @@ fn networks_of(file: &str) {
             insta::assert_snapshot!(format!("{}_text", r.result), emit::render(&doc, Format::Text).unwrap());
             insta::assert_json_snapshot!(format!("{}_json", r.result), r.network);
         }
+        // The doubly terminated ladders (`realize H two_port ...`): the text report and the
+        // JSON document of each, as `cauer realize --two-port` prints them.
+        for l in report.ladders() {
+            insta::assert_snapshot!(format!("{}_ladder_text", l.result), l.text());
+            insta::assert_json_snapshot!(format!("{}_ladder_json", l.result), l.ladder);
+        }
     });
 }
 
@@ -37,6 +43,8 @@ const EXAMPLES: &[&str] = &[
     "suspension_strut",
     "butterworth_filter",
     "brune_biquadratic",
+    "elliptic_filter",
+    "vibration_isolator",
 ];
 
 #[test]
@@ -60,6 +68,16 @@ fn butterworth_filter() {
 #[test]
 fn brune_biquadratic() {
     networks_of("examples/brune_biquadratic.bg");
+}
+
+#[test]
+fn elliptic_filter() {
+    networks_of("examples/elliptic_filter.bg");
+}
+
+#[test]
+fn vibration_isolator() {
+    networks_of("examples/vibration_isolator.bg");
 }
 
 #[test]

@@ -24,6 +24,7 @@ pub mod bond_graph;
 pub mod dot;
 pub mod json;
 pub mod ladder;
+pub mod ladder_svg;
 pub mod png;
 pub mod spice;
 pub mod svg;

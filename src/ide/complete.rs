@@ -139,8 +139,15 @@ fn keywords(block: &Block, out: &mut Vec<Completion>) {
         Block::Chain(_) => 2,
     };
     for st in STATEMENTS.iter().filter(|_| col == 0) {
+        // A keyword with the user's word inside (`realize FUNCTION two_port`) completes as its
+        // first word.
+        let label = if st.syntax.starts_with(st.keyword) {
+            st.keyword
+        } else {
+            st.keyword.split(' ').next().unwrap_or(st.keyword)
+        };
         out.push(item(
-            st.keyword,
+            label,
             CompletionKind::Keyword,
             st.syntax,
             st.summary,
@@ -250,7 +257,16 @@ fn names(a: &Analysis, block: &Block, before: &[&str], offset: usize, out: &mut 
             out.push(item(f.name, CompletionKind::Function, "", f.doc));
         }
     }
+    if first == "realize" && before.len() == 2 {
+        out.push(item(
+            "two_port",
+            CompletionKind::Keyword,
+            "realize FUNCTION two_port source = R1 load = R2",
+            "the function is the transfer V2/Es of a doubly terminated ladder",
+        ));
+    }
     let options: &[builtins::StepOption] = match first {
+        "realize" if before.contains(&"two_port") => builtins::TWO_PORT_OPTIONS,
         "realize" => builtins::REALIZE_OPTIONS,
         "reduce" => builtins::REDUCE_OPTIONS,
         _ => &[],

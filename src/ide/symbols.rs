@@ -362,6 +362,12 @@ impl Builder {
                 options,
                 result,
                 ..
+            }
+            | StepKind::RealizeTwoPort {
+                target,
+                options,
+                result,
+                ..
             } => {
                 self.use_name(None, target);
                 for a in options {

@@ -125,6 +125,16 @@ pub enum Builtin {
     Gain,
     /// `leadlag(tz, tp)`: `(tz s + 1)/(tp s + 1)`.
     LeadLag,
+    /// `butterworth(n, wc)`: the Butterworth low-pass of order `n`, edge `wc`.
+    Butterworth,
+    /// `chebyshev1(n, ripple_db, wc)`: the Chebyshev (type I) low-pass.
+    Chebyshev1,
+    /// `chebyshev2(n, stop_db, wc)`: the inverse Chebyshev (type II) low-pass.
+    Chebyshev2,
+    /// `elliptic(n, ripple_db, stop_db, wc)`: the elliptic (Cauer) low-pass.
+    Elliptic,
+    /// `bessel(n, wc)`: the Bessel (Thomson) low-pass.
+    Bessel,
 }
 
 /// The signature of a function usable in step expressions.
@@ -139,6 +149,10 @@ pub struct BuiltinFunction {
     /// Whether the bare name, without arguments, is also accepted (`natural` alone means the
     /// natural response of the model being synthesized).
     pub bare: bool,
+    /// Whether it is a value of its own, usable in a parameter's value as well as in a
+    /// desired response (`param H = butterworth(n = 5, wc = 1000)`): a function of `s` made of
+    /// its constant arguments alone.
+    pub value: bool,
     /// What it means.
     pub doc: &'static str,
 }
@@ -150,6 +164,7 @@ pub const FUNCTIONS: &[BuiltinFunction] = &[
         name: "flow",
         params: Params::Item,
         bare: false,
+        value: false,
         doc: "the flow entering the model at the port of a junction, element or bond (the canonical direction of Z, Y, H and G)",
     },
     BuiltinFunction {
@@ -157,6 +172,7 @@ pub const FUNCTIONS: &[BuiltinFunction] = &[
         name: "flow_out",
         params: Params::Item,
         bare: false,
+        value: false,
         doc: "the flow leaving the model at the port of a junction, element or bond, -flow(X): a load's velocity or current, a body's velocity in a transmissibility",
     },
     BuiltinFunction {
@@ -164,6 +180,7 @@ pub const FUNCTIONS: &[BuiltinFunction] = &[
         name: "effort",
         params: Params::Item,
         bare: false,
+        value: false,
         doc: "the effort at the port of a junction, element or bond",
     },
     BuiltinFunction {
@@ -171,6 +188,7 @@ pub const FUNCTIONS: &[BuiltinFunction] = &[
         name: "natural",
         params: Params::Item,
         bare: true,
+        value: false,
         doc: "the natural response of a model, with its unknown element removed (Za = 0)",
     },
     BuiltinFunction {
@@ -178,6 +196,7 @@ pub const FUNCTIONS: &[BuiltinFunction] = &[
         name: "bandreject",
         params: Params::Named(&["tau1", "tau2", "alpha", "n"]),
         bare: false,
+        value: false,
         doc: "the band-reject filter of eq. 39, \
               [(s/(alpha tau1) + 1)(s/(tau2/alpha) + 1) / ((s/tau1 + 1)(s/tau2 + 1))]^n",
     },
@@ -186,6 +205,7 @@ pub const FUNCTIONS: &[BuiltinFunction] = &[
         name: "gain",
         params: Params::Named(&["k"]),
         bare: false,
+        value: false,
         doc: "a constant gain k",
     },
     BuiltinFunction {
@@ -193,7 +213,48 @@ pub const FUNCTIONS: &[BuiltinFunction] = &[
         name: "leadlag",
         params: Params::Named(&["tz", "tp"]),
         bare: false,
+        value: false,
         doc: "the lead-lag filter (tz s + 1)/(tp s + 1)",
+    },
+    BuiltinFunction {
+        id: Builtin::Butterworth,
+        name: "butterworth",
+        params: Params::Named(&["n", "wc"]),
+        bare: false,
+        value: true,
+        doc: "the Butterworth low-pass of order n with its -3 dB edge at wc rad/s, peak gain 1",
+    },
+    BuiltinFunction {
+        id: Builtin::Chebyshev1,
+        name: "chebyshev1",
+        params: Params::Named(&["n", "ripple_db", "wc"]),
+        bare: false,
+        value: true,
+        doc: "the Chebyshev (type I) low-pass of order n: ripple_db dB of equal ripple up to the edge wc rad/s, peak gain 1",
+    },
+    BuiltinFunction {
+        id: Builtin::Chebyshev2,
+        name: "chebyshev2",
+        params: Params::Named(&["n", "stop_db", "wc"]),
+        bare: false,
+        value: true,
+        doc: "the inverse Chebyshev (type II) low-pass of order n: at least stop_db dB of attenuation from the stopband edge wc rad/s, peak gain 1",
+    },
+    BuiltinFunction {
+        id: Builtin::Elliptic,
+        name: "elliptic",
+        params: Params::Named(&["n", "ripple_db", "stop_db", "wc"]),
+        bare: false,
+        value: true,
+        doc: "the elliptic (Cauer) low-pass of order n: ripple_db dB of passband ripple up to wc rad/s and stop_db dB of stopband attenuation, peak gain 1",
+    },
+    BuiltinFunction {
+        id: Builtin::Bessel,
+        name: "bessel",
+        params: Params::Named(&["n", "wc"]),
+        bare: false,
+        value: true,
+        doc: "the Bessel (Thomson) low-pass of order n, maximally flat delay 1/wc at DC, gain 1 at DC",
     },
 ];
 
@@ -215,6 +276,16 @@ pub enum StepOptionId {
     /// `stable_part = 1` (reduce): reduce the stable part only and keep the poles on or right
     /// of the imaginary axis as they are.
     StablePart,
+    /// `source = R1` (realize two_port): the source's resistance (a damper in a mechanical
+    /// domain).
+    Source,
+    /// `load = R2` (realize two_port): the load's resistance (a damper in a mechanical domain).
+    Load,
+    /// `reflection = left | right` (realize two_port): the half plane of the reflection zeros
+    /// off the axis.
+    Reflection,
+    /// `first = auto | series | shunt` (realize two_port): the arm at the source.
+    First,
 }
 
 /// A named option of a step: a quantity of a dimension, a flag (`= 1`), or one of a few words.
@@ -279,6 +350,77 @@ pub const REDUCE_OPTIONS: &[StepOption] = &[StepOption {
     words: &[],
     doc: "1 to reduce the stable part only and keep the poles on or right of the imaginary axis",
 }];
+
+/// The words of the `reflection` option of `realize two_port`.
+pub const REFLECTION_WORDS: &[&str] = &["left", "right"];
+/// The words of the `first` option of `realize two_port`.
+pub const FIRST_ARM_WORDS: &[&str] = &["auto", "series", "shunt"];
+
+/// The options of `realize two_port` whose dimension is the same in every domain.
+const TWO_PORT_WORD_OPTIONS: [StepOption; 2] = [
+    StepOption {
+        id: StepOptionId::Reflection,
+        name: "reflection",
+        dimension: Dimension::new(0, 0, 0, 0, 0),
+        unit: "",
+        words: REFLECTION_WORDS,
+        doc: "the half plane of the reflection zeros off the jw axis: left (minimum phase, the default) or right",
+    },
+    StepOption {
+        id: StepOptionId::First,
+        name: "first",
+        dimension: Dimension::new(0, 0, 0, 0, 0),
+        unit: "",
+        words: FIRST_ARM_WORDS,
+        doc: "the arm at the source: auto (a shunt arm when possible, the default), series or shunt",
+    },
+];
+
+/// The terminations of `realize two_port` in a domain: resistances (`Ohm`) in the electrical
+/// domain, dampers (`N*s/m`, `N*m*s/rad`) in the mechanical ones, which the mobility analogy
+/// reads as the resistances `R = 1/c`.
+const fn two_port_table(dimension: Dimension, unit: &'static str) -> [StepOption; 4] {
+    [
+        StepOption {
+            id: StepOptionId::Source,
+            name: "source",
+            dimension,
+            unit,
+            words: &[],
+            doc: "the source's internal resistance R1 (a damper c1 = 1/R1 in a mechanical domain), required",
+        },
+        StepOption {
+            id: StepOptionId::Load,
+            name: "load",
+            dimension,
+            unit,
+            words: &[],
+            doc: "the load resistance R2 (a damper c2 = 1/R2 in a mechanical domain), required",
+        },
+        TWO_PORT_WORD_OPTIONS[0],
+        TWO_PORT_WORD_OPTIONS[1],
+    ]
+}
+
+/// The named options of `realize two_port` in the electrical domain (the default).
+pub const TWO_PORT_OPTIONS: &[StepOption] =
+    &two_port_table(Dimension::new(1, 2, -3, -2, 0), "Ohm");
+/// The named options of `realize two_port` in the translational domain.
+const TWO_PORT_OPTIONS_TRANSLATIONAL: &[StepOption] =
+    &two_port_table(Dimension::new(1, 0, -1, 0, 0), "N*s/m");
+/// The named options of `realize two_port` in the rotational domain.
+const TWO_PORT_OPTIONS_ROTATIONAL: &[StepOption] =
+    &two_port_table(Dimension::new(1, 2, -1, 0, -1), "N*m*s/rad");
+
+/// The named options of `realize two_port` in `domain` (the terminations in its resistance
+/// unit). The checker and the runner both read these tables.
+pub fn two_port_options(domain: super::ast::Domain) -> &'static [StepOption] {
+    match domain {
+        super::ast::Domain::Translational => TWO_PORT_OPTIONS_TRANSLATIONAL,
+        super::ast::Domain::Rotational => TWO_PORT_OPTIONS_ROTATIONAL,
+        _ => TWO_PORT_OPTIONS,
+    }
+}
 
 /// The `realize` option named `name`.
 pub fn realize_option(name: &str) -> Option<&'static StepOption> {

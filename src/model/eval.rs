@@ -192,6 +192,30 @@ fn eval_response_terms(run: &Run<'_>, e: &Expr, natural: &Result<Rf, String>) ->
                     .function()
                     .map_err(|err| Fail::at(e.span, err.to_string()))?
                 }
+                Builtin::Butterworth
+                | Builtin::Chebyshev1
+                | Builtin::Chebyshev2
+                | Builtin::Elliptic
+                | Builtin::Bessel => {
+                    let mut values = Vec::with_capacity(args.len());
+                    for a in args {
+                        let v = recurse(&a.value)?;
+                        let k = match v.at_zero() {
+                            Limit::Finite(k)
+                                if v.is_polynomial() && v.num().degree_or_zero() == 0 =>
+                            {
+                                k
+                            }
+                            _ => return Err(Fail::at(a.span, "the argument must be a constant")),
+                        };
+                        values.push((a.name.as_ref().map(|n| n.name.clone()), k));
+                    }
+                    match super::prototypes::call(&name, &values) {
+                        Some(Ok(f)) => f,
+                        Some(Err(why)) => return Err(Fail::at(e.span, why)),
+                        None => return Err(Fail::checkable(callee.span, "not a prototype")),
+                    }
+                }
                 Builtin::Gain => synthesis::gain(named("k", 0)?),
                 Builtin::LeadLag => synthesis::lead_lag(&named("tz", 0)?, &named("tp", 1)?)
                     .map_err(|err| Fail::at(e.span, err.to_string()))?,

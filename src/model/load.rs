@@ -388,7 +388,8 @@ impl std::error::Error for PlantError {}
 /// rationals (the `f64` the plant model computes, taken exactly). An argument that is not a
 /// number, or that the plant model refuses (a zero speed), is an error located at it.
 pub fn plant_env(model: &Model) -> Result<Env, PlantError> {
-    let mut env = Env::new();
+    // The parameters may call the filter prototypes (`param H = butterworth(n = 5, wc = 1)`).
+    let mut env = Env::new().with_calls(super::prototypes::call);
     for plant in &model.plants {
         let mut args: Vec<(String, f64)> = Vec::new();
         for arg in &plant.args {

@@ -47,6 +47,7 @@ pub mod derive;
 mod eval;
 pub mod figures;
 mod load;
+mod prototypes;
 pub mod report;
 mod results;
 mod runner;

@@ -252,6 +252,36 @@ pub struct RealizationResult {
     pub circuit: Circuit,
 }
 
+/// The result of `realize two_port`: a doubly terminated ladder.
+#[derive(Clone, Debug, Serialize)]
+pub struct TwoPortResult {
+    /// The transfer function realized.
+    pub target: String,
+    /// The ladder's name.
+    pub result: String,
+    /// The prototype the transfer was made from (`elliptic of order 5`), when the parameter is
+    /// a constant times a prototype call.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub prototype: Option<String>,
+    /// The ladder document (parts, transfer, zeros, verification, roundings), as
+    /// `cauer realize --two-port --json`.
+    #[serde(flatten)]
+    pub ladder: crate::emit::ladder::LadderDocument,
+    /// The realization, for Rust users.
+    #[serde(skip)]
+    pub realization: crate::realization::darlington::TwoPortRealization,
+    /// The domain it is read in.
+    #[serde(skip)]
+    pub reading: crate::domain::Domain,
+}
+
+impl TwoPortResult {
+    /// The text report of the ladder, as `cauer realize --two-port` prints it.
+    pub fn text(&self) -> String {
+        crate::emit::ladder::text(&self.realization, &self.reading)
+    }
+}
+
 /// The result of `plot`.
 #[derive(Clone, Debug, Serialize)]
 pub struct PlotResult {
@@ -350,6 +380,8 @@ pub enum StepResult {
     StateReduction(Box<StateReductionResult>),
     /// `realize`.
     Realization(Box<RealizationResult>),
+    /// `realize two_port`.
+    TwoPort(Box<TwoPortResult>),
     /// `plot`.
     Plot(Box<PlotResult>),
     /// `simulate` of a maneuver.
@@ -523,6 +555,14 @@ impl RunReport {
     pub fn realizations(&self) -> impl Iterator<Item = &RealizationResult> {
         self.steps.iter().filter_map(|s| match s.result() {
             Some(StepResult::Realization(r)) => Some(r.as_ref()),
+            _ => None,
+        })
+    }
+
+    /// Every doubly terminated ladder (`realize ... two_port`), in order.
+    pub fn ladders(&self) -> impl Iterator<Item = &TwoPortResult> {
+        self.steps.iter().filter_map(|s| match s.result() {
+            Some(StepResult::TwoPort(r)) => Some(r.as_ref()),
             _ => None,
         })
     }

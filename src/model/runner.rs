@@ -187,6 +187,9 @@ fn made_by(step: &Step) -> Vec<String> {
         StepKind::Realize { target, result, .. } => {
             vec![statements::realize::result_name(target, result)]
         }
+        StepKind::RealizeTwoPort { target, result, .. } => {
+            vec![statements::realize_two_port::result_name(target, result)]
+        }
         StepKind::Fit { name, result, .. } => vec![result.as_ref().unwrap_or(name).name.clone()],
         _ => Vec::new(),
     }

@@ -3,8 +3,10 @@
 //! [`eval_expr`] walks a [`crate::lang::Expr`]: number literals become exact rationals through
 //! [`crate::number::parse_decimal`] (`0.1` is `1/10`), names are looked up in an [`Env`] (the
 //! Laplace variable `s` is always itself), and `+ - * / ^` and unary minus are the field
-//! operations; `^` needs an integer exponent (after evaluation, so `s^(1+1)` is fine). Calls and
-//! `inf` are not values here and are errors carrying the span of the offending node.
+//! operations; `^` needs an integer exponent (after evaluation, so `s^(1+1)` is fine). `inf` is
+//! not a value here, and neither is a call unless the environment carries the functions of the
+//! layer above ([`Env::with_calls`]: the filter prototypes of `lang::builtins`, evaluated by the
+//! model layer); either is an error carrying the span of the offending node.
 
 use super::{SymRational, SymbolicError, S};
 use crate::lang::ast::{BinaryOp, Expr, ExprKind, Span, UnaryOp};
@@ -20,7 +22,15 @@ use std::fmt;
 #[derive(Debug, Clone, Default)]
 pub struct Env {
     bindings: BTreeMap<String, SymRational>,
+    calls: Option<CallFn>,
 }
+
+/// The functions a layer above gives the evaluator (see [`Env::with_calls`]): called with the
+/// callee's name and the constant values of its arguments (each with its name when it was
+/// passed by name); `None` when the name is not one of its functions, else the function of `s`
+/// or why it has none.
+pub type CallFn =
+    fn(&str, &[(Option<String>, Rational)]) -> Option<Result<RationalFunction<Rational>, String>>;
 
 impl Env {
     /// An environment that knows only `s`.
@@ -47,6 +57,13 @@ impl Env {
     pub fn contains(&self, name: &str) -> bool {
         self.bindings.contains_key(name)
     }
+
+    /// The environment with the functions `calls` (a call whose arguments are constants is
+    /// evaluated by it).
+    pub fn with_calls(mut self, calls: CallFn) -> Self {
+        self.calls = Some(calls);
+        self
+    }
 }
 
 /// Why an expression has no value.
@@ -62,6 +79,8 @@ pub enum EvalErrorKind {
     DivisionByZero,
     /// A call, which has no value in an element or section expression.
     Call { callee: String },
+    /// A call of a function of the environment that refused its arguments.
+    CallFailed { callee: String, reason: String },
     /// `inf`, which is only a limit (`param K -> inf`), not a value.
     Infinity,
     /// The result would exceed a resource limit (degree or size after expansion).
@@ -88,7 +107,7 @@ impl EvalError {
                 Some("powers must be integers, such as `s^2` or `K^-1`".to_string())
             }
             EvalErrorKind::Call { .. } => {
-                Some("calls are only allowed in `synthesize` and `plant` statements".to_string())
+                Some("calls are only allowed in `synthesize` and `plant` statements, and the filter prototypes (`butterworth(...)`, ...) in parameters".to_string())
             }
             EvalErrorKind::Infinity => {
                 Some("take a parameter to a limit with `param K -> inf`".to_string())
@@ -112,6 +131,7 @@ impl fmt::Display for EvalError {
             EvalErrorKind::Call { callee } => {
                 write!(f, "`{callee}(...)` has no value in this expression")
             }
+            EvalErrorKind::CallFailed { callee, reason } => write!(f, "`{callee}(...)`: {reason}"),
             EvalErrorKind::Infinity => write!(f, "`inf` is not a value"),
             EvalErrorKind::TooLarge(l) => write!(f, "{l}"),
         }
@@ -179,9 +199,60 @@ pub fn eval_expr(expr: &Expr, env: &Env) -> Result<SymRational, EvalError> {
                 }
             }
         }
-        ExprKind::Call { callee, .. } => Err(err(EvalErrorKind::Call {
-            callee: callee.dotted(),
+        ExprKind::Call { callee, args } => eval_call(&callee.dotted(), args, expr.span, env),
+    }
+}
+
+/// A call of a function of the environment ([`Env::with_calls`]): the arguments must be
+/// constants.
+fn eval_call(
+    callee: &str,
+    args: &[crate::lang::ast::Argument],
+    span: Span,
+    env: &Env,
+) -> Result<SymRational, EvalError> {
+    let err = |kind| EvalError { kind, span };
+    let Some(calls) = env.calls else {
+        return Err(err(EvalErrorKind::Call {
+            callee: callee.to_string(),
+        }));
+    };
+    let mut values = Vec::with_capacity(args.len());
+    for a in args {
+        let v = eval_expr(&a.value, env)?;
+        let Some(c) = v.as_constant() else {
+            return Err(EvalError {
+                kind: EvalErrorKind::CallFailed {
+                    callee: callee.to_string(),
+                    reason: "its arguments must be constants".into(),
+                },
+                span: a.span,
+            });
+        };
+        values.push((a.name.as_ref().map(|n| n.name.clone()), c));
+    }
+    match calls(callee, &values) {
+        None => Err(err(EvalErrorKind::Call {
+            callee: callee.to_string(),
         })),
+        Some(Err(reason)) => Err(err(EvalErrorKind::CallFailed {
+            callee: callee.to_string(),
+            reason,
+        })),
+        Some(Ok(f)) => {
+            let poly = |p: &crate::poly::Poly<Rational>| {
+                let mut acc = super::MultiPoly::zero();
+                for (k, c) in p.ascending().iter().enumerate() {
+                    if !num_traits::Zero::is_zero(c) {
+                        let m = super::mpoly::Monomial::var(S, k as u32);
+                        acc = acc.add(&super::MultiPoly::term(c.clone(), m));
+                    }
+                }
+                acc
+            };
+            SymRational::new(poly(f.num()), poly(f.den()))
+                .map_err(|_| err(EvalErrorKind::DivisionByZero))
+        }
     }
 }
 

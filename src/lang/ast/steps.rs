@@ -132,6 +132,21 @@ pub enum StepKind {
         /// The name given to the network.
         result: Option<Ident>,
     },
+    /// `realize NAME two_port source = R1 load = R2 [domain D] [as RESULT]`: a transfer
+    /// function `V2/Es` realized as a doubly terminated LC ladder
+    /// ([`crate::realization::darlington`]).
+    RealizeTwoPort {
+        /// The transfer function to realize.
+        target: Ident,
+        /// The domain of the ladder's elements (electrical, or mechanical by the mobility
+        /// analogy).
+        domain: Option<DomainRef>,
+        /// The named options: `source`, `load` and the others of
+        /// [`crate::lang::builtins::TWO_PORT_OPTIONS`].
+        options: Vec<Argument>,
+        /// The name given to the ladder.
+        result: Option<Ident>,
+    },
     /// `plot bode|nyquist|step|poles|bondgraph NAME... [from X] [to Y] [points N]`.
     Plot {
         /// The kind of plot.
@@ -219,6 +234,7 @@ impl StepKind {
             StepKind::Expand { .. } => "expand",
             StepKind::Reduce { .. } => "reduce",
             StepKind::Realize { .. } => "realize",
+            StepKind::RealizeTwoPort { .. } => "realize two_port",
             StepKind::Plot { .. } => "plot",
             StepKind::Simulate { .. } => "simulate",
             StepKind::Compare { .. } => "compare",
@@ -232,7 +248,9 @@ impl StepKind {
     pub fn result(&self) -> Option<&Ident> {
         match self {
             StepKind::Synthesize { unknown, .. } => Some(unknown),
-            StepKind::Reduce { result, .. } | StepKind::Realize { result, .. } => result.as_ref(),
+            StepKind::Reduce { result, .. }
+            | StepKind::Realize { result, .. }
+            | StepKind::RealizeTwoPort { result, .. } => result.as_ref(),
             StepKind::Fit { name, result, .. } => Some(result.as_ref().unwrap_or(name)),
             _ => None,
         }

@@ -281,6 +281,12 @@ impl<'m> Checker<'m> {
             }
             ExprKind::Call { callee, args } => {
                 match scope {
+                    // A filter prototype is a value of its own (`param H = butterworth(...)`).
+                    Scope::Values
+                        if builtins::function(&callee.dotted()).is_some_and(|f| f.value) =>
+                    {
+                        self.response_call(callee, args, None, expr.span)
+                    }
                     Scope::Values => {
                         let name = callee.dotted();
                         let suggestion = None;
@@ -294,7 +300,7 @@ impl<'m> Checker<'m> {
                                 callee.span,
                             )
                             .with_hint(
-                                "values are built from numbers, parameters, `s` and `+ - * / ^`",
+                                "values are built from numbers, parameters, `s`, `+ - * / ^` and the filter prototypes (`butterworth(n = 5, wc = 1000)`, `chebyshev1`, `chebyshev2`, `elliptic`, `bessel`)",
                             ),
                         );
                     }

@@ -311,9 +311,9 @@ impl<'m> Checker<'m> {
             .chain(m.bond_graphs.iter().map(|g| &g.name))
             .chain(m.chains.iter().map(|c| &c.name))
             .chain(m.steps.iter().filter_map(|s| match &s.kind {
-                StepKind::Reduce { result, .. } | StepKind::Realize { result, .. } => {
-                    result.as_ref()
-                }
+                StepKind::Reduce { result, .. }
+                | StepKind::Realize { result, .. }
+                | StepKind::RealizeTwoPort { result, .. } => result.as_ref(),
                 _ => None,
             }))
             // A fit names its data set and, with `as`, its function too.
@@ -602,10 +602,10 @@ impl<'m> Checker<'m> {
                     .iter()
                     .map(|o| format!("`{} = ...` ({})", o.name, o.doc))
                     .collect();
-                let fixed = if keyword == "realize" {
-                    "`form`, `domain`, "
-                } else {
-                    "`method`, "
+                let fixed = match keyword {
+                    "realize" => "`form`, `domain`, ",
+                    "realize two_port" => "`domain`, ",
+                    _ => "`method`, ",
                 };
                 self.push(
                     Diagnostic::new(
@@ -682,6 +682,26 @@ impl<'m> Checker<'m> {
                 }
             }
         }
+    }
+}
+
+impl Checker<'_> {
+    /// The value of an expression that is a numeric literal (possibly negated) or a parameter
+    /// standing for one, following up to 16 parameters (`param R = 50`, `source = R`).
+    pub(crate) fn literal_value(&self, expr: &Expr) -> Option<Rational> {
+        let mut value = expr;
+        for _ in 0..16 {
+            match &value.kind {
+                ExprKind::Name(p) => match self.model.param(&p.dotted()) {
+                    Some(param) if param.binding == crate::lang::ast::Binding::Equals => {
+                        value = &param.value
+                    }
+                    _ => return None,
+                },
+                _ => break,
+            }
+        }
+        rational_literal(value)
     }
 }
 
@@ -781,7 +801,9 @@ pub(crate) fn depends_on_s(e: &Expr, s_params: &HashSet<&str>) -> bool {
         ExprKind::Binary { lhs, rhs, .. } => {
             depends_on_s(lhs, s_params) || depends_on_s(rhs, s_params)
         }
-        ExprKind::Call { args, .. } => args.iter().any(|a| depends_on_s(&a.value, s_params)),
+        ExprKind::Call { callee, args } => {
+            is_value_call(callee) || args.iter().any(|a| depends_on_s(&a.value, s_params))
+        }
     }
 }
 
@@ -792,8 +814,15 @@ fn mentions_s(e: &Expr) -> bool {
         ExprKind::Name(p) => p.dotted() == "s",
         ExprKind::Unary { operand, .. } => mentions_s(operand),
         ExprKind::Binary { lhs, rhs, .. } => mentions_s(lhs) || mentions_s(rhs),
-        ExprKind::Call { args, .. } => args.iter().any(|a| mentions_s(&a.value)),
+        ExprKind::Call { callee, args } => {
+            is_value_call(callee) || args.iter().any(|a| mentions_s(&a.value))
+        }
     }
+}
+
+/// Whether `callee` is a built-in function of `s` of its own (a filter prototype).
+fn is_value_call(callee: &crate::lang::ast::Path) -> bool {
+    crate::lang::builtins::function(&callee.dotted()).is_some_and(|f| f.value)
 }
 
 /// The first unknown section of a chain or of the chains it cascades (a cycle of sub-chains is

@@ -1105,6 +1105,90 @@ Name a data file beside the model, as in `examples/fit_strut/strut.bg`:
     fit strut from \"strut.csv\" tol 0.02 passive as Zs",
     },
     CodeDoc {
+        code: "R012",
+        severity: Error,
+        title: "the transfer function has no doubly terminated ladder (not proper, a zero that cannot be placed, a negative element)",
+        mistake: "`realize two_port` of an improper transfer function",
+        explanation: "\
+A `realize H two_port` step could not build the ladder: `H = V2/Es` must be proper and nonzero
+(a lossless ladder's transfer is bounded), its finite transmission zeros need a zero at `s = 0` or
+at infinity to shift from, and no extraction step may need a negative element. The message says
+which; the causes with codes of their own are R013 to R016.",
+        example: Some("cauer 1\nparam H = s^2/(s + 1)\nrealize H two_port source = 1 load = 1\n"),
+        fix: "\
+Give a proper transfer function with its transmission zeros on the jw axis:
+
+    param H = 0.5/(s^3 + 2*s^2 + 2*s + 1)
+    realize H two_port source = 1 load = 1",
+    },
+    CodeDoc {
+        code: "R013",
+        severity: Error,
+        title: "the gain of the transfer function is above what the terminations allow",
+        mistake: "`realize two_port` of `1/(s + 1)` between equal terminations",
+        explanation: "\
+A lossless ladder delivers at most the available power of the source, `|Es|^2 / (4 R1)`, to the
+load, so `|H(jw)| <= sqrt(R2 / (4 R1))` at every frequency (one half between equal
+terminations). The message gives the peak of `|H|`, where it is, the bound, the factor that
+would scale `H` under it, and the smallest load that would allow it.",
+        example: Some("cauer 1\nparam H = 1/(s + 1)\nrealize H two_port source = 1 load = 1\n"),
+        fix: "\
+Scale `H` (a prototype's peak gain is 1: multiply it by `sqrt(R2/(4 R1))`), or raise the load:
+
+    param H = 0.5/(s + 1)
+    realize H two_port source = 1 load = 1",
+    },
+    CodeDoc {
+        code: "R014",
+        severity: Error,
+        title: "a transmission zero is off the imaginary axis (or irrational)",
+        mistake: "`realize two_port` of a transfer with a zero at `s = -1`",
+        explanation: "\
+The transmission zeros of a ladder (the zeros of `H`) lie on the jw axis: at `s = 0`, at
+infinity, or at `s = +-j w_k`, each made by a resonator. A zero in the open half planes needs a
+lattice or an all-pass section, which a ladder is not; a zero on the axis at an irrational
+`w^2` cannot be given exactly (write its `s^2 + w^2` factor with a rational `w^2`).",
+        example: Some("cauer 1\nparam H = 0.1*(s + 1)/(s + 2)^2\nrealize H two_port source = 1 load = 1\n"),
+        fix: "\
+Keep the zeros on the axis (a notch at `w = 2` here):
+
+    param H = 0.1*(s^2 + 4)/(s + 2)^2
+    realize H two_port source = 1 load = 1",
+    },
+    CodeDoc {
+        code: "R015",
+        severity: Error,
+        title: "the denominator of the transfer function is not strictly Hurwitz",
+        mistake: "`realize two_port` of a transfer with poles in the right half plane",
+        explanation: "\
+The poles of a passive ladder's transfer are its natural frequencies, in the open left half
+plane: the denominator of `H` must be strictly Hurwitz (Routh's test, exact). The message names
+the pole furthest to the right.",
+        example: Some("cauer 1\nparam H = 0.1/(s^2 - s + 1)\nrealize H two_port source = 1 load = 1\n"),
+        fix: "\
+Mirror the poles into the left half plane (the magnitude on the axis is the same):
+
+    param H = 0.1/(s^2 + s + 1)
+    realize H two_port source = 1 load = 1",
+    },
+    CodeDoc {
+        code: "R016",
+        severity: Error,
+        title: "the terminations do not suit the transfer function (an even-order Chebyshev or elliptic response between equal terminations)",
+        mistake: "an even-order Chebyshev ladder between equal terminations",
+        explanation: "\
+A ladder whose transmission zeros are all at infinity is transparent at `w = 0` (its inductors
+short, its capacitors open), so `H(0) = R2 / (R1 + R2)`. An even-order Chebyshev or elliptic
+response has `|H(0)|` below its peak, which only unequal terminations give: the message names
+the loads that would work.",
+        example: Some("cauer 1\nparam H = 0.5*chebyshev1(n = 4, ripple_db = 0.5, wc = 1)\nrealize H two_port source = 1 load = 1\n"),
+        fix: "\
+Use a load the message names, or an odd order:
+
+    param H = 0.5*chebyshev1(n = 5, ripple_db = 0.5, wc = 1)
+    realize H two_port source = 1 load = 1",
+    },
+    CodeDoc {
         code: "R020",
         severity: Error,
         title: "a cost limit of `cauer::limits` was reached",

@@ -570,6 +570,33 @@ impl Builder<'_> {
                     result: idents.next().map(|p| self.ident(p)),
                 }
             }
+            Rule::realize_two_port_stmt => {
+                let target = self.ident(idents.next()?);
+                let mut domain = None;
+                let mut options = Vec::new();
+                let mut ok = true;
+                for option in rest.iter().filter(|p| p.as_rule() == Rule::two_port_option) {
+                    for p in option.clone().into_inner() {
+                        match p.as_rule() {
+                            Rule::domain_clause => {
+                                domain = self.domain(p);
+                                ok &= domain.is_some();
+                            }
+                            Rule::named_arg => options.push(self.named_arg(p)),
+                            _ => {}
+                        }
+                    }
+                }
+                if !ok {
+                    return None;
+                }
+                StepKind::RealizeTwoPort {
+                    target,
+                    domain,
+                    options,
+                    result: idents.next().map(|p| self.ident(p)),
+                }
+            }
             Rule::plot_stmt => {
                 let kind = self.option(
                     words.into_iter().next()?,

@@ -200,7 +200,7 @@ pub(crate) fn usage(keyword: &str) -> Option<&'static str> {
         "reduce" => {
             "write `reduce [state of] NAME to order N [method balanced|pr_balanced|match_dc] [as RESULT]`"
         }
-        "realize" => "write `realize NAME [form F] [domain D] [option = value] [as RESULT]`",
+        "realize" => "write `realize NAME [form F] [domain D] [option = value] [as RESULT]`, or `realize NAME two_port source = R1 load = R2 [domain D] [as RESULT]` for a ladder between two terminations",
         "plot" => "write `plot bode|nyquist|step|poles NAME...`",
         "simulate" => "write `simulate SCENARIO`",
         "compare" => "write `compare NAME with report.KEY`, as in `compare Za with report.eq44`",
@@ -289,7 +289,7 @@ fn describe(rule: &Rule) -> String {
         domain_clause | kw_domain => "`domain`".into(),
         section_value => "an expression".into(),
         scenario => "a scenario name".into(),
-        realize_option => "an option".into(),
+        realize_option | two_port_option => "an option".into(),
         kw_cauer => "`cauer`".into(),
         kw_model => "`model`".into(),
         kw_param => "`param`".into(),
@@ -321,6 +321,7 @@ fn describe(rule: &Rule) -> String {
         kw_method => "`method`".into(),
         kw_state => "`state`".into(),
         kw_realize => "`realize`".into(),
+        kw_two_port => "`two_port`".into(),
         kw_plot => "`plot`".into(),
         kw_simulate => "`simulate`".into(),
         kw_compare => "`compare`".into(),

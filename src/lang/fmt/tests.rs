@@ -22,6 +22,14 @@ const SOURCES: &[(&str, &str)] = &[
         include_str!("../../../examples/suspension_strut.bg"),
     ),
     (
+        "examples/elliptic_filter.bg",
+        include_str!("../../../examples/elliptic_filter.bg"),
+    ),
+    (
+        "examples/vibration_isolator.bg",
+        include_str!("../../../examples/vibration_isolator.bg"),
+    ),
+    (
         "examples/fit_strut/strut.bg",
         include_str!("../../../examples/fit_strut/strut.bg"),
     ),

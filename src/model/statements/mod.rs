@@ -20,6 +20,7 @@ mod options;
 pub(crate) mod passivity;
 pub(crate) mod plot;
 pub(crate) mod realize;
+pub(crate) mod realize_two_port;
 pub(crate) mod reduce;
 pub(crate) mod reduce_state;
 pub(crate) mod simulate;
@@ -35,7 +36,8 @@ use serde::Serialize;
 /// One statement of the step section.
 #[derive(Serialize)]
 pub struct Statement {
-    /// The words that start it, as written (`reduce state of`).
+    /// The words that make it, in order, as written (`reduce state of`; `realize two_port`,
+    /// whose function stands between its two words).
     pub keyword: &'static str,
     /// Its syntax, with the user's parts in capitals and optional parts in brackets.
     pub syntax: &'static str,
@@ -79,7 +81,7 @@ pub struct RunCode {
 /// The run-time codes. A statement's own failures carry its [`Statement::run_code`]; a cost
 /// limit anywhere is `R020`; `R099` marks a failure the checker should have reported (a defect of
 /// cauer: the property test over mutated models asserts it never happens).
-pub static RUN_CODES: [RunCode; 13] = [
+pub static RUN_CODES: [RunCode; 18] = [
     RunCode { code: "R001", cause: "the derivation failed (causality, not a two-port, symbolic values)" },
     RunCode { code: "R002", cause: "the synthesis has no solution (the unknown is not determined by the response)" },
     RunCode { code: "R003", cause: "the positive-real test could not be made" },
@@ -91,12 +93,17 @@ pub static RUN_CODES: [RunCode; 13] = [
     RunCode { code: "R009", cause: "the simulation failed" },
     RunCode { code: "R010", cause: "the comparison with the report could not be made" },
     RunCode { code: "R011", cause: "the data could not be read or fitted" },
+    RunCode { code: "R012", cause: "the transfer function has no doubly terminated ladder (not proper, a zero that cannot be placed, a negative element)" },
+    RunCode { code: "R013", cause: "the gain of the transfer function is above what the terminations allow" },
+    RunCode { code: "R014", cause: "a transmission zero is off the imaginary axis (or irrational)" },
+    RunCode { code: "R015", cause: "the denominator of the transfer function is not strictly Hurwitz" },
+    RunCode { code: "R016", cause: "the terminations do not suit the transfer function (an even-order Chebyshev or elliptic response between equal terminations)" },
     RunCode { code: "R020", cause: "a cost limit of `cauer::limits` was reached" },
     RunCode { code: "R099", cause: "a failure `cauer check` should have reported (a defect of cauer)" },
 ];
 
 /// Every statement, in the order the language documentation lists them.
-pub static STATEMENTS: [Statement; 11] = [
+pub static STATEMENTS: [Statement; 12] = [
     Statement {
         keyword: "derive",
         syntax: "derive tmatrix|state|causality of MODEL [form abcd|z|y|h|g]",
@@ -161,6 +168,15 @@ pub static STATEMENTS: [Statement; 11] = [
         run: realize::run,
     },
     Statement {
+        keyword: "realize two_port",
+        syntax: "realize FUNCTION two_port source = R1 load = R2 [domain DOMAIN] [OPTION = VALUE ...] [as NAME]",
+        summary: "a doubly terminated LC ladder between a source resistance and a load (or a mechanical isolator between two dampers) whose transfer V2/Es is the function, verified by recomputing it",
+        arithmetic: Arithmetic::Exact,
+        run_code: "R012",
+        check: realize_two_port::check,
+        run: realize_two_port::run,
+    },
+    Statement {
         keyword: "plot",
         syntax: "plot bode|nyquist|step|poles|bondgraph NAME... [from X] [to Y] [points N]",
         summary: "a figure of functions (Bode, Nyquist, step response, poles and zeros) or the drawing of a bond graph",
@@ -208,10 +224,11 @@ pub fn statement_of(kind: &StepKind) -> &'static Statement {
         StepKind::Reduce { state: false, .. } => 4,
         StepKind::Reduce { state: true, .. } => 5,
         StepKind::Realize { .. } => 6,
-        StepKind::Plot { .. } => 7,
-        StepKind::Simulate { .. } => 8,
-        StepKind::Compare { .. } => 9,
-        StepKind::Fit { .. } => 10,
+        StepKind::RealizeTwoPort { .. } => 7,
+        StepKind::Plot { .. } => 8,
+        StepKind::Simulate { .. } => 9,
+        StepKind::Compare { .. } => 10,
+        StepKind::Fit { .. } => 11,
     };
     &STATEMENTS[index]
 }
@@ -271,9 +288,36 @@ pub fn analyze(src: &str) -> crate::lang::Parsed {
     parsed
 }
 
+/// Whether the words of `keyword` are those of `text` in order, the first at its start, with
+/// at most one word of the user's between them (`realize FUNCTION two_port`).
+pub(crate) fn keyword_fits(keyword: &str, text: &str) -> bool {
+    let text: Vec<&str> = text
+        .split(|c: char| c.is_whitespace() || c == '`')
+        .filter(|w| !w.is_empty())
+        .collect();
+    let mut at = 0;
+    for (i, word) in keyword.split(' ').enumerate() {
+        let window = if i == 0 { 1 } else { 2 };
+        match text.iter().skip(at).take(window).position(|w| *w == word) {
+            Some(k) => at += k + 1,
+            None => return false,
+        }
+    }
+    true
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn keywords_fit_their_statements() {
+        assert!(keyword_fits("realize two_port", "realize H two_port source = 1"));
+        assert!(!keyword_fits("realize two_port", "realize H form ladder"));
+        assert!(keyword_fits("reduce state of", "reduce state of g to order 2"));
+        assert!(!keyword_fits("reduce state of", "reduce Z to order 2"));
+        assert!(keyword_fits("realize", "`realize NAME [form F]`"));
+    }
 
     fn codes(src: &str) -> Vec<&'static str> {
         analyze(src).diagnostics.iter().map(|d| d.code()).collect()
@@ -302,12 +346,12 @@ mod tests {
             .map(|l| l.trim_start_matches("| `"))
             .collect();
         assert!(rows.len() >= STATEMENTS.len(), "{rows:?}");
-        // The longest keyword that starts a row is its statement (`reduce state of` before
-        // `reduce`).
+        // The longest keyword whose words start the row, in order, is its statement (`reduce
+        // state of` before `reduce`, `realize two_port` before `realize`).
         let statement_of_row = |row: &str| {
             STATEMENTS
                 .iter()
-                .filter(|s| row.starts_with(s.keyword))
+                .filter(|s| keyword_fits(s.keyword, row))
                 .max_by_key(|s| s.keyword.len())
                 .map(|s| s.keyword)
         };
@@ -355,9 +399,9 @@ mod tests {
         unique.sort();
         unique.dedup();
         assert_eq!(unique.len(), keywords.len(), "{keywords:?}");
-        // Each entry's syntax starts with its keyword.
+        // Each entry's syntax has its keyword's words, in order, from its first word.
         for s in &STATEMENTS {
-            assert!(s.syntax.starts_with(s.keyword), "{}", s.syntax);
+            assert!(keyword_fits(s.keyword, s.syntax), "{}", s.syntax);
         }
     }
 

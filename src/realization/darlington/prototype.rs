@@ -337,9 +337,24 @@ pub fn prototype(spec: &PrototypeSpec) -> Result<Prototype, DarlingtonError> {
     })
 }
 
-/// The ladder of a normalized prototype between `R1` and `R2` (band edge `w = 1`).
+/// The ladder of a normalized prototype between `R1` and `R2` (band edge `w = 1`), with the
+/// gain at which the ladder is transparent at `w = 0` (`H(0) = R2 / (R1 + R2)`).
 pub fn realize_prototype(
     proto: &Prototype,
+    source: &Rational,
+    load: &Rational,
+    options: &TwoPortOptions,
+) -> Result<TwoPortRealization, DarlingtonError> {
+    realize_prototype_with_gain(proto, None, source, load, options)
+}
+
+/// The ladder of `H = K t(s)` for the normalized prototype `t = P / E` (peak 1) and a gain
+/// `K` (`None`: the gain at which the ladder is transparent at `w = 0`). The reflection is
+/// `q = F F* + (1 - 4 (R1/R2) K^2) P P*` from the prototype's exact `F F*` (`E E* = F F* + P P*`),
+/// so a rounded `E` does not move the reflection zeros off the axis.
+pub fn realize_prototype_with_gain(
+    proto: &Prototype,
+    gain: Option<&Rational>,
     source: &Rational,
     load: &Rational,
     options: &TwoPortOptions,
@@ -348,14 +363,37 @@ pub fn realize_prototype(
     let sum = source + load;
     let scale_h = load / &sum;
     if proto.spec.family == Family::Bessel {
-        let h = Rf::new(P::constant(proto.e.coeff(0) * &scale_h), proto.e.clone())
+        let k = gain.cloned().unwrap_or(scale_h);
+        let h = Rf::new(P::constant(proto.e.coeff(0) * &k), proto.e.clone())
             .expect("theta_n is not zero");
         return super::darlington(&h, source, load, options);
     }
     let p0 = proto.p.coeff(0);
     let pp0 = &p0 * &p0;
     let t0 = &pp0 / (proto.ff.coeff(0) + &pp0);
-    let k = Rational::from_integer(4.into()) * source * load / (&sum * &sum);
+    let four = Rational::from_integer(4.into());
+    if let Some(g) = gain {
+        // |H| peaks at K (where F = 0); the terminations allow sqrt(R2 / (4 R1)).
+        let kp = &four * source / load * g * g;
+        if kp > Rational::one() {
+            let peak = rational_to_f64(&g.abs());
+            let r1 = rational_to_f64(source);
+            return Err(DarlingtonError::GainTooHigh {
+                peak,
+                omega: 1.0,
+                max: (rational_to_f64(load) / (4.0 * r1)).sqrt(),
+                min_load: 4.0 * r1 * peak * peak,
+            });
+        }
+        let q = &proto.ff + &(proto.p.clone() * proto.p.clone()).scale(&(Rational::one() - &kp));
+        let h = Rf::new(proto.p.scale(g), proto.e.clone()).expect("E is not zero");
+        let zeros = transmission_zeros(h.num(), h.den())?;
+        let lead = proto.e.leading();
+        let q = q.scale(&(Rational::one() / (&lead * &lead)));
+        let f = factor_reflection(&q, options.reflection_zeros.unwrap_or(Half::Left))?;
+        return realize_with(&h, f, zeros, source, load, options, proto.rounding.clone());
+    }
+    let k = &four * source * load / (&sum * &sum);
     let kp = &k / &t0;
     if kp > Rational::one() {
         // 4 r / (1 + r)^2 = t0^2 for r = R2 / R1.
@@ -498,6 +536,18 @@ pub fn design_ladder(
     load: &Rational,
     options: &TwoPortOptions,
 ) -> Result<TwoPortRealization, DarlingtonError> {
+    design_ladder_with_gain(spec, band, None, source, load, options)
+}
+
+/// [`design_ladder`] of `K t(s)` for a given gain `K` ([`realize_prototype_with_gain`]).
+pub fn design_ladder_with_gain(
+    spec: &PrototypeSpec,
+    band: &Band,
+    gain: Option<&Rational>,
+    source: &Rational,
+    load: &Rational,
+    options: &TwoPortOptions,
+) -> Result<TwoPortRealization, DarlingtonError> {
     super::check_terminations(source, load)?;
     let check_pos = |x: &Rational, name: &'static str| {
         if x.is_positive() {
@@ -524,7 +574,7 @@ pub fn design_ladder(
         }
     }
     let proto = prototype(spec)?;
-    let normalized = realize_prototype(&proto, &rat(1), &(load / source), options)?;
+    let normalized = realize_prototype_with_gain(&proto, gain, &rat(1), &(load / source), options)?;
     let (a, b) = band_substitution(band);
     let h = substitute(&normalized.transfer, &a, &b);
     let ladder = transform_ladder(&normalized.ladder, band, source);
