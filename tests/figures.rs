@@ -379,6 +379,7 @@ fn schematic_of(
 fn schematic_drawings_of_every_example_are_free_of_collisions() {
     use cauer::model::{StepOutcome, StepResult};
     let mut drawn = 0;
+    let mut ladders = 0;
     let mut files: Vec<_> = std::fs::read_dir("examples")
         .unwrap()
         .map(|e| e.unwrap().path())
@@ -402,9 +403,22 @@ fn schematic_drawings_of_every_example_are_free_of_collisions() {
                 assert!(s.svg.contains("class=\"terminal\""), "{}", r.result);
                 drawn += 1;
             }
+            // The doubly terminated ladders (`realize H two_port ...`): the source with its
+            // EMF on the left, the arms over the return rail, the load on the right.
+            if let StepOutcome::Done {
+                result: StepResult::TwoPort(r),
+                ..
+            } = &step.outcome
+            {
+                let s = cauer::emit::ladder_svg::schematic(&r.realization, &r.reading, &r.result);
+                schematic_check(&format!("ladder_{}", r.result), &s);
+                assert!(s.svg.contains("<circle"), "{}", r.result);
+                ladders += 1;
+            }
         }
     }
     assert!(drawn >= 10, "{drawn} schematics");
+    assert!(ladders >= 3, "{ladders} ladders");
 }
 
 /// The forms of the textbooks in every domain, with values of every size: Foster and Cauer

@@ -77,7 +77,7 @@ fn node_of(
         Network::Element(e) => Node::Part(part_of(
             e.kind,
             &e.value,
-            e.exactness,
+            e.exactness.clone(),
             alone_shunt,
             domain,
             counters,
@@ -482,7 +482,8 @@ mod tests {
                 assert!(a.x1 <= sc.width && a.y1 <= sc.height, "{a:?} outside");
             }
             let tex = tikz(&r, &domain, "elliptic5");
-            assert!(tex.contains("\\begin{tikzpicture}") && tex.contains("R_{2}") || tex.contains("c_{2}"));
+            assert!(tex.contains("\\begin{tikzpicture}"), "{tex}");
+            assert!(tex.contains("R_{2}") || tex.contains("c_{2}"), "{tex}");
         }
     }
 }

@@ -64,7 +64,8 @@ pub use report::{render_html, render_markdown};
 pub use results::{
     short_file_name, Comparison, ComparisonRow, FitResult, OutputFile, PassivityResult, PlotResult,
     RealizationResult, ReductionResult, RunOptions, RunReport, SeaStateResult, SimulationResult,
-    SplitResult, StepOutcome, StepRecord, StepResult, SynthesisResult, MAX_FILE_NAME_BYTES,
+    SplitResult, StepOutcome, StepRecord, StepResult, SynthesisResult, TwoPortResult,
+    MAX_FILE_NAME_BYTES,
 };
 pub use runner::{run, run_with};
 pub use statements::analyze;

@@ -163,9 +163,9 @@ pub(crate) fn prototype_of(
             op: BinaryOp::Mul,
             lhs,
             rhs,
-        } => match (read(lhs), read(rhs)) {
-            (Some(c), None) => Some((constant(rhs)?, c)),
-            (None, Some(c)) => Some((constant(lhs)?, c)),
+        } => match (read(lhs.as_ref()), read(rhs.as_ref())) {
+            (Some(c), None) => Some((constant(rhs.as_ref())?, c)),
+            (None, Some(c)) => Some((constant(lhs.as_ref())?, c)),
             _ => None,
         },
         ExprKind::Binary {
@@ -173,11 +173,11 @@ pub(crate) fn prototype_of(
             lhs,
             rhs,
         } => {
-            let k = constant(rhs)?;
+            let k = constant(rhs.as_ref())?;
             if num_traits::Zero::is_zero(&k) {
                 return None;
             }
-            Some((Rational::from_integer(1.into()) / k, read(lhs)?))
+            Some((Rational::from_integer(1.into()) / k, read(lhs.as_ref())?))
         }
         _ => None,
     }

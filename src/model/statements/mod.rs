@@ -290,7 +290,8 @@ pub fn analyze(src: &str) -> crate::lang::Parsed {
 
 /// Whether the words of `keyword` are those of `text` in order, the first at its start, with
 /// at most one word of the user's between them (`realize FUNCTION two_port`).
-pub(crate) fn keyword_fits(keyword: &str, text: &str) -> bool {
+#[cfg(test)]
+fn keyword_fits(keyword: &str, text: &str) -> bool {
     let text: Vec<&str> = text
         .split(|c: char| c.is_whitespace() || c == '`')
         .filter(|w| !w.is_empty())

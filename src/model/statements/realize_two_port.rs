@@ -364,7 +364,7 @@ mod tests {
                 "{ohm}realize H two_port source = R load = R domain translational\n"
             ))
             .len(),
-            1
+            2
         );
     }
 

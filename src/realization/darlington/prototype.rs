@@ -359,6 +359,30 @@ pub fn realize_prototype_with_gain(
     load: &Rational,
     options: &TwoPortOptions,
 ) -> Result<TwoPortRealization, DarlingtonError> {
+    let spec = proto.spec;
+    match realize_gain(proto, gain, source, load, options) {
+        Err(e @ (DarlingtonError::NegativeElement { .. } | DarlingtonError::Extraction(_)))
+            if spec.family == Family::Chebyshev2 && spec.order >= 7 =>
+        {
+            Err(DarlingtonError::NotALadder {
+                reason: format!(
+                    "the inverse Chebyshev response of order {} has no ladder by zero shifting from the source end, in any order of its {} finite zeros ({e}): the zeros crowd near the stopband edge, and the classical remedy, extraction from both ends toward the middle, is not implemented; orders 3 and 5 work, and an elliptic response of the same order has a steeper edge",
+                    spec.order,
+                    (spec.order - 1) / 2
+                ),
+            })
+        }
+        other => other,
+    }
+}
+
+fn realize_gain(
+    proto: &Prototype,
+    gain: Option<&Rational>,
+    source: &Rational,
+    load: &Rational,
+    options: &TwoPortOptions,
+) -> Result<TwoPortRealization, DarlingtonError> {
     super::check_terminations(source, load)?;
     let sum = source + load;
     let scale_h = load / &sum;
@@ -384,6 +408,33 @@ pub fn realize_prototype_with_gain(
                 max: (rational_to_f64(load) / (4.0 * r1)).sqrt(),
                 min_load: 4.0 * r1 * peak * peak,
             });
+        }
+        // A ladder whose transmission zeros are all at infinity is transparent at w = 0:
+        // H(0) = R2 / (R1 + R2), whatever the response.
+        if proto.p.degree_or_zero() == 0 {
+            let h0 = rational_to_f64(&(g * &p0 / proto.e.coeff(0)));
+            let want = rational_to_f64(&scale_h);
+            if (h0 - want).abs() > 1e-12 * want {
+                let implied = &four * source * load / (&sum * &sum) / &t0;
+                if implied > Rational::one() {
+                    // The terminations cannot give this response at any gain.
+                    return realize_gain(proto, None, source, load, options);
+                }
+                let r1 = rational_to_f64(source);
+                let mut loads = Vec::new();
+                if h0 > 0.0 && h0 < 1.0 {
+                    loads.push(r1 * h0 / (1.0 - h0));
+                }
+                return Err(DarlingtonError::TerminationMismatch {
+                    reason: format!(
+                        "a ladder whose transmission zeros are all at infinity is transparent at w = 0, so H(0) must be R2/(R1 + R2) = {}; this H has H(0) = {} (scale H by {})",
+                        crate::number::format_f64(want, 9),
+                        crate::number::format_f64(h0, 9),
+                        crate::number::format_f64(want / h0, 9)
+                    ),
+                    loads,
+                });
+            }
         }
         let q = &proto.ff + &(proto.p.clone() * proto.p.clone()).scale(&(Rational::one() - &kp));
         let h = Rf::new(proto.p.scale(g), proto.e.clone()).expect("E is not zero");

@@ -269,6 +269,20 @@ fn inverse_chebyshev_odd_and_bessel_verify() {
 }
 
 #[test]
+fn inverse_chebyshev_of_order_seven_and_nine_is_made_or_refused_with_the_reason() {
+    for n in [7, 9] {
+        let proto = prototype(&spec(Family::Chebyshev2, n)).unwrap();
+        match realize_prototype(&proto, &rat(1), &rat(1), &TwoPortOptions::default()) {
+            Ok(r) => assert!(r.verification.input_impedance_positive_real, "n = {n}"),
+            Err(DarlingtonError::NotALadder { reason }) => {
+                assert!(reason.contains("both ends"), "n = {n}: {reason}")
+            }
+            Err(e) => panic!("n = {n}: {e}"),
+        }
+    }
+}
+
+#[test]
 fn band_transformations_verify() {
     let s = spec(Family::Chebyshev1, 3);
     for band in [
