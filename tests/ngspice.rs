@@ -323,7 +323,11 @@ fn ladder_response(netlist: &str, tag: &str) -> Vec<(f64, Complex64)> {
     );
     let cir = dir.join("deck.cir");
     std::fs::write(&cir, deck).unwrap();
-    let run = Command::new("ngspice").arg("-b").arg(&cir).output().unwrap();
+    let run = Command::new("ngspice")
+        .arg("-b")
+        .arg(&cir)
+        .output()
+        .unwrap();
     assert!(
         run.status.success(),
         "ngspice failed:\n{}\n{}",
@@ -375,7 +379,11 @@ fn two_port_ladders_of_the_elliptic_example_in_ngspice() {
             // |H| <= 1/2 here: the difference of the magnitudes, absolute.
             worst = worst.max((v.norm() - want.norm()).abs());
         }
-        assert!(worst < 1e-6, "{}: max ||v(out)| - |H|| = {worst:.2e}\n{netlist}", l.result);
+        assert!(
+            worst < 1e-6,
+            "{}: max ||v(out)| - |H|| = {worst:.2e}\n{netlist}",
+            l.result
+        );
         eprintln!("{}: max ||v(out)| - |H(jw)|| = {worst:.2e}", l.result);
         checked += 1;
     }

@@ -97,7 +97,10 @@ fn node_of(
 }
 
 /// The terminations and arms of a ladder as parts in `domain`: `(R1, arms, R2)`.
-pub fn ladder_parts(r: &TwoPortRealization, domain: &Domain) -> (Part, Vec<(Placement, Node)>, Part) {
+pub fn ladder_parts(
+    r: &TwoPortRealization,
+    domain: &Domain,
+) -> (Part, Vec<(Placement, Node)>, Part) {
     let mut counters = BTreeMap::new();
     let l = &r.ladder;
     let source = part_of(
@@ -113,7 +116,10 @@ pub fn ladder_parts(r: &TwoPortRealization, domain: &Domain) -> (Part, Vec<(Plac
         .iter()
         .map(|a| {
             let alone = a.placement == Placement::Shunt && matches!(a.branch, Network::Element(_));
-            (a.placement, node_of(&a.branch, alone, domain, &mut counters))
+            (
+                a.placement,
+                node_of(&a.branch, alone, domain, &mut counters),
+            )
         })
         .collect();
     let load = part_of(
@@ -162,7 +168,10 @@ pub fn schematic(r: &TwoPortRealization, domain: &Domain, name: &str) -> Schemat
     let mut above: f64 = 24.0;
     let mut gap: f64 = layout::PART_V;
     let r1_node = Node::Part(r1);
-    for (placement, n) in arms.iter().map(|(p, n)| (*p, n)).chain([(Placement::Series, &r1_node)])
+    for (placement, n) in arms
+        .iter()
+        .map(|(p, n)| (*p, n))
+        .chain([(Placement::Series, &r1_node)])
     {
         match placement {
             Placement::Series => {
@@ -198,7 +207,15 @@ pub fn schematic(r: &TwoPortRealization, domain: &Domain, name: &str) -> Schemat
     } else {
         ("E_s", super::svg::canvas::rich("E_s"))
     };
-    cv.text_sized(xs - SOURCE_R - 4.0, cy + 4.0, emf, "name", "end", 12.0, &markup);
+    cv.text_sized(
+        xs - SOURCE_R - 4.0,
+        cy + 4.0,
+        emf,
+        "name",
+        "end",
+        12.0,
+        &markup,
+    );
     // R1 on the upper rail, then the arms.
     let mut x = xs;
     let (w, h) = hsize(&r1_node);
@@ -252,7 +269,13 @@ pub fn schematic(r: &TwoPortRealization, domain: &Domain, name: &str) -> Schemat
     }
     let mut bottom = yb + 16.0;
     if mech {
-        cv.text((xs + ax) / 2.0, yb + 18.0, "frame (return rail, v = 0)", "value", "middle");
+        cv.text(
+            (xs + ax) / 2.0,
+            yb + 18.0,
+            "frame (return rail, v = 0)",
+            "value",
+            "middle",
+        );
         bottom = yb + 26.0;
     }
     cv.junction_dots();
@@ -262,7 +285,13 @@ pub fn schematic(r: &TwoPortRealization, domain: &Domain, name: &str) -> Schemat
         .map(|l| l.bbox.x1)
         .chain(cv.symbols.iter().map(|s| s.x1))
         .fold(xo + 40.0, f64::max);
-    finish(cv, &title(name, domain), &subtitle(r, domain), right, bottom)
+    finish(
+        cv,
+        &title(name, domain),
+        &subtitle(r, domain),
+        right,
+        bottom,
+    )
 }
 
 /// The heading, the frame of the SVG document and the geometry.
@@ -408,13 +437,13 @@ pub fn tikz(r: &TwoPortRealization, domain: &Domain, name: &str) -> String {
 /// The parts of an arm as TikZ text: one per line, `||` for parallel members.
 fn node_text(n: &Node) -> String {
     match n {
-        Node::Part(p) => format!(
-            "${}$ {}",
-            tex_name(&p.name),
-            tex(&layout::value_label(p))
-        ),
+        Node::Part(p) => format!("${}$ {}", tex_name(&p.name), tex(&layout::value_label(p))),
         Node::Series(c) => c.iter().map(node_text).collect::<Vec<_>>().join("\\\\ + "),
-        Node::Parallel(c) => c.iter().map(node_text).collect::<Vec<_>>().join("\\\\ $\\parallel$ "),
+        Node::Parallel(c) => c
+            .iter()
+            .map(node_text)
+            .collect::<Vec<_>>()
+            .join("\\\\ $\\parallel$ "),
     }
 }
 
@@ -455,8 +484,14 @@ mod tests {
             ripple_db: 0.5,
             stop_db: 40.0,
         };
-        design_ladder(&spec, &Band::Lowpass(rat(1000)), &rat(50), &rat(50), &TwoPortOptions::default())
-            .unwrap()
+        design_ladder(
+            &spec,
+            &Band::Lowpass(rat(1000)),
+            &rat(50),
+            &rat(50),
+            &TwoPortOptions::default(),
+        )
+        .unwrap()
     }
 
     #[test]

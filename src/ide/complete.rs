@@ -146,12 +146,7 @@ fn keywords(block: &Block, out: &mut Vec<Completion>) {
         } else {
             st.keyword.split(' ').next().unwrap_or(st.keyword)
         };
-        out.push(item(
-            label,
-            CompletionKind::Keyword,
-            st.syntax,
-            st.summary,
-        ));
+        out.push(item(label, CompletionKind::Keyword, st.syntax, st.summary));
     }
     for &w in crate::lang::statement_keywords() {
         if keyword_block(w)[col] {

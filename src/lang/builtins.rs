@@ -403,8 +403,7 @@ const fn two_port_table(dimension: Dimension, unit: &'static str) -> [StepOption
 }
 
 /// The named options of `realize two_port` in the electrical domain (the default).
-pub const TWO_PORT_OPTIONS: &[StepOption] =
-    &two_port_table(Dimension::new(1, 2, -3, -2, 0), "Ohm");
+pub const TWO_PORT_OPTIONS: &[StepOption] = &two_port_table(Dimension::new(1, 2, -3, -2, 0), "Ohm");
 /// The named options of `realize two_port` in the translational domain.
 const TWO_PORT_OPTIONS_TRANSLATIONAL: &[StepOption] =
     &two_port_table(Dimension::new(1, 0, -1, 0, 0), "N*s/m");

@@ -64,7 +64,10 @@ pub(crate) fn read_call(
     };
     Some((|| {
         let get = |key: &str| -> Result<Rational, String> {
-            let pos = expected.iter().position(|e| *e == key).unwrap_or(usize::MAX);
+            let pos = expected
+                .iter()
+                .position(|e| *e == key)
+                .unwrap_or(usize::MAX);
             args.iter()
                 .find(|(n, _)| n.as_deref() == Some(key))
                 .or_else(|| args.get(pos).filter(|(n, _)| n.is_none()))
@@ -118,10 +121,7 @@ pub(crate) fn transfer(call: &PrototypeCall) -> Result<Rf, String> {
 }
 
 /// The evaluator's hook for calls ([`crate::symbolic::CallFn`]): the prototypes.
-pub(crate) fn call(
-    name: &str,
-    args: &[(Option<String>, Rational)],
-) -> Option<Result<Rf, String>> {
+pub(crate) fn call(name: &str, args: &[(Option<String>, Rational)]) -> Option<Result<Rf, String>> {
     Some(read_call(name, args)?.and_then(|c| transfer(&c)))
 }
 
@@ -200,7 +200,13 @@ mod tests {
         let g = h.map_f64().eval_jw(2.0).norm();
         assert!((g - 0.5f64.sqrt()).abs() < 1e-12, "{g}");
         assert!(call("flow", &args).is_none());
-        let bad = [(Some("n".to_string()), rat(0)), (Some("wc".to_string()), rat(1))];
-        assert!(call("butterworth", &bad).unwrap().unwrap_err().contains("order"));
+        let bad = [
+            (Some("n".to_string()), rat(0)),
+            (Some("wc".to_string()), rat(1)),
+        ];
+        assert!(call("butterworth", &bad)
+            .unwrap()
+            .unwrap_err()
+            .contains("order"));
     }
 }

@@ -313,9 +313,15 @@ mod tests {
 
     #[test]
     fn keywords_fit_their_statements() {
-        assert!(keyword_fits("realize two_port", "realize H two_port source = 1"));
+        assert!(keyword_fits(
+            "realize two_port",
+            "realize H two_port source = 1"
+        ));
         assert!(!keyword_fits("realize two_port", "realize H form ladder"));
-        assert!(keyword_fits("reduce state of", "reduce state of g to order 2"));
+        assert!(keyword_fits(
+            "reduce state of",
+            "reduce state of g to order 2"
+        ));
         assert!(!keyword_fits("reduce state of", "reduce Z to order 2"));
         assert!(keyword_fits("realize", "`realize NAME [form F]`"));
     }

@@ -347,16 +347,25 @@ mod tests {
     fn the_checker_wants_both_terminations_positive() {
         let h = "cauer 1\nparam H = 0.5/(s + 1)\n";
         assert!(codes(&format!("{h}realize H two_port source = 1 load = 1\n")).is_empty());
-        assert_eq!(codes(&format!("{h}realize H two_port source = 1\n")).len(), 1);
+        assert_eq!(
+            codes(&format!("{h}realize H two_port source = 1\n")).len(),
+            1
+        );
         assert_eq!(
             codes(&format!("{h}realize H two_port source = 1 load = -2\n")).len(),
             1
         );
         assert_eq!(
-            codes(&format!("{h}realize H two_port source = 1 load = 1 kt = 2\n")).len(),
+            codes(&format!(
+                "{h}realize H two_port source = 1 load = 1 kt = 2\n"
+            ))
+            .len(),
             1
         );
-        assert_eq!(codes(&format!("{h}realize G two_port source = 1 load = 1\n")).len(), 1);
+        assert_eq!(
+            codes(&format!("{h}realize G two_port source = 1 load = 1\n")).len(),
+            1
+        );
         let ohm = "cauer 1\nparam H = 0.5/(s + 1)\nparam R = 50 Ohm\n";
         assert!(codes(&format!("{ohm}realize H two_port source = R load = R\n")).is_empty());
         assert_eq!(
@@ -386,10 +395,13 @@ mod tests {
         let text = serde_json::to_string(&cheb.steps[0]).unwrap();
         assert!(text.contains("R016"), "{text}");
         assert!(text.contains("would work"), "{text}");
-        let rhp = run("cauer 1\nparam H = 0.1/(s^2 - s + 1)\nrealize H two_port source = 1 load = 1\n");
+        let rhp =
+            run("cauer 1\nparam H = 0.1/(s^2 - s + 1)\nrealize H two_port source = 1 load = 1\n");
         let text = serde_json::to_string(&rhp.steps[0]).unwrap();
         assert!(text.contains("R015"), "{text}");
-        let off = run("cauer 1\nparam H = 0.1*(s + 1)/(s + 2)^2\nrealize H two_port source = 1 load = 1\n");
+        let off = run(
+            "cauer 1\nparam H = 0.1*(s + 1)/(s + 2)^2\nrealize H two_port source = 1 load = 1\n",
+        );
         let text = serde_json::to_string(&off.steps[0]).unwrap();
         assert!(text.contains("R014"), "{text}");
     }
