@@ -371,7 +371,7 @@ fn two_port_ladders_of_the_elliptic_example_in_ngspice() {
             .find(|f| f.name == file)
             .unwrap_or_else(|| panic!("no {file}"))
             .contents;
-        assert_eq!(l.realization.ladder.order(), 5, "{netlist}");
+        assert_eq!(l.realization.ladder.arms.len(), 5, "{netlist}");
         let h = l.realization.transfer.map_f64();
         let mut worst = 0.0f64;
         for (f, v) in ladder_response(netlist, &l.result) {

@@ -200,8 +200,13 @@ pub fn schematic(r: &TwoPortRealization, domain: &Domain, name: &str) -> Schemat
         y1: cy + SOURCE_R,
         text: "source".into(),
     });
-    cv.text(xs, cy - 2.0, "+", "sym", "middle");
-    cv.text(xs, cy + 10.0, "−", "sym", "middle");
+    // The polarity marks are part of the source's symbol (inside its box), not labels.
+    let _ = writeln!(
+        cv.body,
+        r#"<text x="{xs:.1}" y="{:.1}" class="sym" text-anchor="middle">+</text><text x="{xs:.1}" y="{:.1}" class="sym" text-anchor="middle">−</text>"#,
+        cy - 2.0,
+        cy + 10.0
+    );
     let (emf, markup) = if mech {
         ("v_s", super::svg::canvas::rich("v_s"))
     } else {
