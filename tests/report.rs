@@ -74,7 +74,11 @@ fn every_figure_has_a_csv_with_units_in_its_header_and_results_json_names_it() {
                 // Schematics and bond-graph drawings are no plots of numbers.
                 let is_schematic = matches!(
                     s.result(),
-                    Some(StepResult::Realization(_) | StepResult::Causality(_))
+                    Some(
+                        StepResult::Realization(_)
+                            | StepResult::TwoPort(_)
+                            | StepResult::Causality(_)
+                    )
                 );
                 let csv = svg.replace(".svg", ".csv");
                 if is_schematic {
