@@ -57,6 +57,8 @@ fn every_figure_has_a_csv_with_units_in_its_header_and_results_json_names_it() {
         "suspension_strut",
         "butterworth_filter",
         "brune_biquadratic",
+        "elliptic_filter",
+        "vibration_isolator",
     ] {
         let r = run_example(name);
         let json = serde_json::to_value(&r).unwrap();
@@ -72,7 +74,11 @@ fn every_figure_has_a_csv_with_units_in_its_header_and_results_json_names_it() {
                 // Schematics and bond-graph drawings are no plots of numbers.
                 let is_schematic = matches!(
                     s.result(),
-                    Some(StepResult::Realization(_) | StepResult::Causality(_))
+                    Some(
+                        StepResult::Realization(_)
+                            | StepResult::TwoPort(_)
+                            | StepResult::Causality(_)
+                    )
                 );
                 let csv = svg.replace(".svg", ".csv");
                 if is_schematic {
@@ -108,6 +114,8 @@ fn no_figure_axis_of_the_examples_is_labelled_one() {
         "suspension_strut",
         "butterworth_filter",
         "brune_biquadratic",
+        "elliptic_filter",
+        "vibration_isolator",
     ] {
         let r = run_example(name);
         for f in r.files.iter().filter(|f| f.name.ends_with(".svg")) {
