@@ -31,6 +31,7 @@
 //! | [`MAX_POSITIVITY_COST`] | the estimated cost (degree × max(degree, coefficient bits)) of an exact positive-real test | `passivity::check_positivity_cost`: `cauer passivity`, `pfe`, the runner's `check ... positive real` |
 //! | [`MAX_PFE_COST`] | the estimated cost (degree × max(degree, coefficient bits)) of a partial-fraction expansion of a denominator with more than one distinct factor | `synthesis::partial_fractions` |
 //! | [`MAX_MINIMAL_SEARCH_COST`] | the cost of `form minimal`'s search: over the sizes searched, the topologies left by the exact tests times the solver's starts times the elements squared | `realization::minimal::minimal` |
+//! | [`MAX_MINIMAL_PROOF_TERMS`] | the terms held at once by the exact elimination that proves a smaller topology of `form minimal` cannot realize the function | `realization::minimal::proof` |
 //! | [`MAX_STEP_HORIZON`] | the time span of a step response in seconds (`plot step Z to T`) | the checker, `figures` |
 
 /// The largest multiplicity of a pole of an exact function given to the numerical reduction: an
@@ -64,6 +65,12 @@ pub const MAX_PFE_COST: usize = 15_000;
 /// machine: the flagship's biquadratic over all networks of up to six elements costs 174,312
 /// units and took 2.2 s (about 12 microseconds a unit); a release build is not yet measured.
 pub const MAX_MINIMAL_SEARCH_COST: usize = 2_000_000;
+
+/// The largest number of terms the exact proof of `form minimal` holds at once while it
+/// eliminates the element values from one topology's coefficient equations
+/// (`realization::minimal::proof`): past it that topology is left "not proven" (the search's
+/// result does not change, only its minimality statement).
+pub const MAX_MINIMAL_PROOF_TERMS: usize = 20_000;
 
 /// The largest number of frequency points of a sweep.
 pub const MAX_FREQUENCY_POINTS: usize = 100_000;

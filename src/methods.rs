@@ -109,6 +109,11 @@ impl fmt::Display for UnknownName {
 
 impl std::error::Error for UnknownName {}
 
+/// The names of what `form minimal` ranks by after the number of elements
+/// (`realization::minimal::Prefer`), in one table: the `.bg` option `prefer = WORD`, the command
+/// line's `--prefer WORD` and the JSON read and write these names.
+pub const PREFER_NAMES: [&str; 5] = ["inerters", "reactive", "springs", "dampers", "spread"];
+
 /// A realization method (`crate::realization` runs them).
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
 pub enum RealizationMethod {

@@ -58,8 +58,15 @@ fn every_realize_option_and_scenario_of_the_table_runs() {
                 "realize Z form foster1 domain electrical analogy = force_current as N"
             }
             StepOptionId::StablePart => "reduce Z to order 1 stable_part = 1 as N",
+            StepOptionId::Prefer => "realize Z form minimal prefer = spread as N",
         };
-        let source = format!("cauer 1\nparam Z = 3 + 1/s + 1/(s+1) + 1/(s+9)\n{step}\n");
+        // The minimal search gets a biquadratic of three elements (R + (L || C)).
+        let z = if o.id == StepOptionId::Prefer {
+            "(s^2 + s + 1)/(s^2 + 1)"
+        } else {
+            "3 + 1/s + 1/(s+1) + 1/(s+9)"
+        };
+        let source = format!("cauer 1\nparam Z = {z}\n{step}\n");
         assert_eq!(model::check("t.bg", &source).errors, 0, "{}", o.name);
         let report = run_source(&source);
         assert!(report.succeeded(), "{}: {:#?}", o.name, report.steps);
@@ -82,6 +89,14 @@ fn the_checker_refuses_what_the_runner_cannot_do() {
         ("cauer 1\nsimulate full-swep\n", "E020"),
         (
             "cauer 1\nparam Z = 1 + 1/s\nrealize Z analogy = force_curent\n",
+            "E026",
+        ),
+        (
+            "cauer 1\nparam Z = 1 + 1/s\nrealize Z form minimal prefer = inerter\n",
+            "E026",
+        ),
+        (
+            "cauer 1\nparam Z = 1 + 1/s\nrealize Z form ladder prefer = spread\n",
             "E026",
         ),
         (

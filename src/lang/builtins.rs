@@ -212,6 +212,9 @@ pub enum StepOptionId {
     /// `analogy = force_voltage | force_current` (realize): how a mechanical impedance reads as
     /// an electrical one when no motor constant is given.
     Analogy,
+    /// `prefer = inerters | reactive | springs | dampers | spread` (realize, `form minimal`):
+    /// what ranks the networks after the number of elements.
+    Prefer,
     /// `stable_part = 1` (reduce): reduce the stable part only and keep the poles on or right
     /// of the imaginary axis as they are.
     StablePart,
@@ -267,6 +270,16 @@ pub const REALIZE_OPTIONS: &[StepOption] = &[
         words: ANALOGY_WORDS,
         doc: "electrical reading without a motor constant: force_voltage (Z_e = Z, the default) \
               or force_current (Z_e = 1/Z, the dual network)",
+    },
+    StepOption {
+        id: StepOptionId::Prefer,
+        name: "prefer",
+        dimension: Dimension::new(0, 0, 0, 0, 0),
+        unit: "",
+        words: &crate::methods::PREFER_NAMES,
+        doc: "form minimal: what ranks the networks after the number of elements: inerters (the \
+              default), reactive (inerters and springs), springs, dampers, or spread (the ratio \
+              of largest to smallest value of each kind)",
     },
 ];
 

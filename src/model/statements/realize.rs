@@ -27,6 +27,7 @@ fn realize(
     let mut kt = None;
     let mut grounded = false;
     let mut mobility = false;
+    let mut prefer = None;
     // A function in a mechanical impedance unit, or an explicit `analogy = force_voltage`, is
     // read by the force-voltage analogy; an electrical function is an impedance as it is.
     let mut force_voltage = run.units.get(name).is_some_and(|u| {
@@ -46,6 +47,9 @@ fn realize(
             (StepOptionId::Analogy, OptionValue::Word(w)) => {
                 mobility = w == "force_current";
                 force_voltage |= w == "force_voltage";
+            }
+            (StepOptionId::Prefer, OptionValue::Word(w)) => {
+                prefer = crate::realization::minimal::Prefer::parse(&w).ok()
             }
             _ => {}
         }
@@ -76,7 +80,19 @@ fn realize(
             ))
         }
     };
-    let (realization, circuit) = domain::realize_in(z, method, &domain)?;
+    // `form minimal` also gives its search's report: every alternative and the minimality
+    // statement follow the drawn network in the step's text.
+    let (realization, circuit, search) = if method == Method::Minimal {
+        let options = crate::realization::minimal::MinimalOptions {
+            prefer: prefer.unwrap_or_default(),
+            ..Default::default()
+        };
+        let (r, c, report) = domain::realize_minimal_in(z, &options, &domain)?;
+        (r, c, Some(report))
+    } else {
+        let (r, c) = domain::realize_in(z, method, &domain)?;
+        (r, c, None)
+    };
     // A function without a unit of its own is an impedance in the domain it is realized in (a
     // motor's electrical network realizes a rotational impedance).
     if !run.units.contains_key(name) {
@@ -99,7 +115,11 @@ fn realize(
         realization: &realization,
         circuit: &circuit,
     };
-    let text = crate::emit::text::emit(&doc);
+    let mut text = crate::emit::text::emit(&doc);
+    if let Some(report) = &search {
+        text.push('\n');
+        text.push_str(&crate::realization::minimal::report_text(report));
+    }
     let network = crate::emit::json::emit(&doc);
     let dname = domain.name();
     run.file(format!("{result}_{dname}.svg"), || {
@@ -169,12 +189,39 @@ pub(super) fn check<'m>(cx: &mut Checker<'m>, step: &'m Step, results: &[&'m str
         target,
         options,
         domain,
+        form,
         ..
     } = &step.kind
     {
         cx.result_target(target, results);
         cx.step_options("realize", builtins::REALIZE_OPTIONS, options);
         check_domain_options(cx, domain.as_ref(), options);
+        check_form_options(cx, *form, options);
+    }
+}
+
+/// `prefer` ranks the networks of `form minimal` and means nothing to another form: it is
+/// refused there rather than ignored.
+fn check_form_options(cx: &mut Checker<'_>, form: Option<Method>, options: &[Argument]) {
+    if form == Some(Method::Minimal) {
+        return;
+    }
+    for o in options {
+        if o.name.as_ref().is_some_and(|n| n.name == "prefer") {
+            cx.push(
+                Diagnostic::new(
+                    DiagnosticKind::InvalidValue {
+                        what: "the option `prefer`".into(),
+                        found: format!("with form {}", form.unwrap_or(Method::Auto)),
+                        expected: "form minimal".into(),
+                    },
+                    o.span,
+                )
+                .with_hint(
+                    "`prefer` ranks the networks of `form minimal` after their number of elements: add `form minimal`, or leave the option out",
+                ),
+            );
+        }
     }
 }
 

@@ -39,8 +39,11 @@
 //!
 //! **Ranking** ([`Prefer`]): fewest elements, then fewest inerters (or the count the preference
 //! names), then the smallest spread. **Minimality** is "proven" when every topology of the
-//! searched class with fewer elements than the best is excluded by the exact tests above, and
-//! "not proven" when some smaller topology was only rejected by the numerical solver. The search
+//! searched class with fewer elements than the best is excluded by the exact tests above or
+//! its coefficient equations are proven to have no positive solution by exact elimination over
+//! the rationals ([`proof`]: resultants down to a nonzero constant, a polynomial of one sign, or
+//! a polynomial in one value without a positive root), and "not proven" when some smaller
+//! topology was only rejected by the numerical solver. The search
 //! runs size by size and stops after the first size with a realization (unless
 //! [`MinimalOptions::all_sizes`]); its cost (starts times elements squared, summed over the
 //! topologies to solve) is bounded by [`crate::limits::MAX_MINIMAL_SEARCH_COST`]: a size whose cost
@@ -56,6 +59,7 @@
 //!   of Brooklyn (1948); T. H. Hughes, A. Morelli, M. C. Smith, on Ladenheim's catalogue.
 
 pub mod catalogue;
+pub mod proof;
 mod render;
 mod search;
 pub mod solve;
@@ -65,6 +69,7 @@ pub use render::report_text;
 pub use search::{minimal, minimal_realization};
 pub use topology::Topology;
 
+use crate::methods::PREFER_NAMES;
 use crate::realization::{Network, APPROXIMATE_TOLERANCE};
 use serde::Serialize;
 use std::fmt;
@@ -88,13 +93,13 @@ pub enum Prefer {
 }
 
 impl Prefer {
-    /// Every preference with its name.
+    /// Every preference with its name (the names of [`crate::methods::PREFER_NAMES`]).
     pub const NAMES: [(&'static str, Prefer); 5] = [
-        ("inerters", Prefer::Inerters),
-        ("reactive", Prefer::Reactive),
-        ("springs", Prefer::Springs),
-        ("dampers", Prefer::Dampers),
-        ("spread", Prefer::Spread),
+        (PREFER_NAMES[0], Prefer::Inerters),
+        (PREFER_NAMES[1], Prefer::Reactive),
+        (PREFER_NAMES[2], Prefer::Springs),
+        (PREFER_NAMES[3], Prefer::Dampers),
+        (PREFER_NAMES[4], Prefer::Spread),
     ];
 
     /// Reads a name of [`Prefer::NAMES`].
@@ -225,6 +230,25 @@ pub struct Minimality {
     pub status: &'static str,
     /// The statement in words, with the class searched.
     pub statement: String,
+    /// The topologies with fewer elements than the best excluded by the exact tests (degree,
+    /// behaviour at `s = 0` and `s = inf`, coefficient pattern).
+    pub excluded_by_tests: usize,
+    /// The smaller topologies that pass those tests and whose coefficient equations exact
+    /// elimination proves to have no positive solution, each with its certificate.
+    pub refuted: Vec<Refutation>,
+    /// The smaller topologies rejected by the numerical solver only (no exact proof).
+    pub unrefuted: Vec<String>,
+}
+
+/// A smaller topology proven unable to realize the function ([`proof`]).
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct Refutation {
+    /// The topology with numbered elements.
+    pub topology: String,
+    /// Its number of elements.
+    pub elements: usize,
+    /// Why its coefficient equations have no positive solution.
+    pub certificate: proof::Certificate,
 }
 
 /// The topologies of one size: how many there are, how many the exact tests excluded, how many

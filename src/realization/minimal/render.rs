@@ -74,6 +74,17 @@ pub fn report_text(r: &MinimalReport) -> String {
         out.push('\n');
     }
     out.push_str(&format!("minimality: {}\n", r.minimality.statement));
+    for p in &r.minimality.refuted {
+        out.push_str(&format!(
+            "  impossible: {} ({} elements): {}\n",
+            p.topology,
+            p.elements,
+            p.certificate.describe()
+        ));
+    }
+    for t in &r.minimality.unrefuted {
+        out.push_str(&format!("  not proven impossible: {t}\n"));
+    }
     if r.cut_short {
         out.push_str("the search was cut short by `cauer::limits::MAX_MINIMAL_SEARCH_COST`\n");
     }

@@ -2,12 +2,13 @@
 //! module's documentation).
 
 use super::catalogue::{catalogue, Entry};
+use super::proof;
 use super::solve::{self, Rng, Target};
 use super::{
     Alternative, Check, Family, MinimalError, MinimalOptions, MinimalReport, Minimality, Prefer,
-    SizeSummary, Value, MAX_ELEMENTS, TOLERANCE,
+    Refutation, SizeSummary, Value, MAX_ELEMENTS, TOLERANCE,
 };
-use crate::limits::{LimitExceeded, MAX_MINIMAL_SEARCH_COST};
+use crate::limits::{LimitExceeded, MAX_MINIMAL_PROOF_TERMS, MAX_MINIMAL_SEARCH_COST};
 use crate::number::{format_rational, rational_from_f64, rational_to_f64, Rational};
 use crate::poly::{Poly, RationalFunction};
 use crate::realization::{
@@ -111,7 +112,10 @@ pub fn minimal(z: &Rf, opts: &MinimalOptions) -> Result<MinimalReport, MinimalEr
     let mut sizes = Vec::new();
     let mut cost = 0usize;
     let mut cut_short = false;
-    let mut numeric_rejections_below = 0usize;
+    // The topologies that passed the exact tests at sizes where nothing was found: the
+    // candidates of the exact proof of minimality.
+    let mut rejected: Vec<&Entry> = Vec::new();
+    let mut excluded_by_tests = 0usize;
     let mut solved_any_size = false;
     for (n, list) in catalogue()
         .iter()
@@ -168,7 +172,8 @@ pub fn minimal(z: &Rf, opts: &MinimalOptions) -> Result<MinimalReport, MinimalEr
             break;
         }
         if alternatives.len() == before {
-            numeric_rejections_below += survivors.len();
+            rejected.extend(survivors.iter().copied());
+            excluded_by_tests += pool.len() - survivors.len();
         }
     }
     if alternatives.is_empty() {
@@ -185,21 +190,7 @@ pub fn minimal(z: &Rf, opts: &MinimalOptions) -> Result<MinimalReport, MinimalEr
     } else {
         "series-parallel networks of dampers, springs and inerters (R, L, C)"
     };
-    let minimality = if numeric_rejections_below == 0 {
-        Minimality {
-            status: "proven",
-            statement: format!(
-                "no network with fewer than {best} elements realizes this function among the {class}: every smaller topology is excluded exactly (degree, behaviour at s = 0 and s = inf, coefficient pattern)"
-            ),
-        }
-    } else {
-        Minimality {
-            status: "not proven",
-            statement: format!(
-                "not proven: {numeric_rejections_below} topologies with fewer than {best} elements ({class}) pass the exact tests and were rejected by the numerical solver only"
-            ),
-        }
-    };
+    let minimality = minimality(z, best, class, excluded_by_tests, &rejected);
     let best_series_parallel = alternatives.iter().position(|a| a.network.is_some());
     Ok(MinimalReport {
         degree: sh.degree,
@@ -213,6 +204,62 @@ pub fn minimal(z: &Rf, opts: &MinimalOptions) -> Result<MinimalReport, MinimalEr
         cost,
         cut_short,
     })
+}
+
+/// What is known about minimality: the smaller topologies excluded by the exact tests, those
+/// whose coefficient equations exact elimination proves to have no positive solution
+/// ([`proof`]), and the others (rejected by the numerical solver only).
+fn minimality(
+    z: &Rf,
+    best: usize,
+    class: &str,
+    excluded_by_tests: usize,
+    rejected: &[&Entry],
+) -> Minimality {
+    let mut refuted = Vec::new();
+    let mut unrefuted = Vec::new();
+    for e in rejected {
+        match proof::prove_excluded(&e.topology, z, MAX_MINIMAL_PROOF_TERMS) {
+            Some(certificate) => refuted.push(Refutation {
+                topology: e.topology.label(),
+                elements: e.topology.size(),
+                certificate,
+            }),
+            None => unrefuted.push(e.topology.label()),
+        }
+    }
+    let (status, statement) = if unrefuted.is_empty() {
+        let how = if refuted.is_empty() {
+            "every smaller topology is excluded exactly (degree, behaviour at s = 0 and s = inf, coefficient pattern)".to_string()
+        } else {
+            format!(
+                "{excluded_by_tests} smaller topologies are excluded by degree, behaviour at s = 0 and s = inf or coefficient pattern, and the coefficient equations of the other {} have no positive solution (exact elimination over the rationals)",
+                refuted.len()
+            )
+        };
+        (
+            "proven",
+            format!(
+                "no network with fewer than {best} elements realizes this function among the {class}: {how}"
+            ),
+        )
+    } else {
+        (
+            "not proven",
+            format!(
+                "not proven: {} topologies with fewer than {best} elements ({class}) pass the exact tests, have no positive solution found by the numerical solver and no exact proof ({} others are proven impossible by exact elimination)",
+                unrefuted.len(),
+                refuted.len()
+            ),
+        )
+    };
+    Minimality {
+        status,
+        statement,
+        excluded_by_tests,
+        refuted,
+        unrefuted,
+    }
 }
 
 /// Sorts the alternatives best first.

@@ -249,3 +249,43 @@ fn the_catalogue_document_is_current() {
 }
 
 const DOC_INTRO: &str = include_str!("doc_intro.md");
+
+/// The flagship's `Zred` has no realization with fewer than five elements: the four-element
+/// topologies that pass the exact tests are refuted by exact elimination (the numerical solver
+/// alone could only say "not proven").
+#[test]
+fn fewer_than_five_elements_are_proven_impossible_for_zred() {
+    let r = search(&zred());
+    assert_eq!(r.best().elements, 5);
+    let m = &r.minimality;
+    assert_eq!(m.status, "proven", "{}\n{:?}", m.statement, m.unrefuted);
+    assert!(m.unrefuted.is_empty());
+    assert!(!m.refuted.is_empty(), "{m:?}");
+    assert!(m.refuted.iter().all(|p| p.elements < 5));
+    assert!(
+        m.statement
+            .starts_with("no network with fewer than 5 elements realizes this function"),
+        "{}",
+        m.statement
+    );
+    let text = report_text(&r);
+    assert!(text.contains("impossible: "), "{text}");
+}
+
+/// A three-element function is proven minimal at three, and a four-element one whose smaller
+/// candidates pass the exact tests gets its proof from the elimination.
+#[test]
+fn small_functions_are_proven_minimal() {
+    let p = |c: &[i64]| Poly::from_descending(c.iter().map(|&x| rat(x)).collect());
+    let z = RationalFunction::new(p(&[2, 3, 1]), p(&[2, 1])).unwrap();
+    // (2 s^2 + 3 s + 1) / (2 s + 1) = s + 1: two elements, a proof at two.
+    let r = search(&z);
+    assert_eq!(r.best().elements, 2);
+    assert_eq!(r.minimality.status, "proven");
+    // R1 + (L1 || C1): three elements, proven.
+    let z = RationalFunction::new(p(&[1, 1, 1]), p(&[1, 0, 1])).unwrap();
+    let r = search(&z);
+    assert_eq!(r.best().elements, 3);
+    assert_eq!(r.minimality.status, "proven");
+    assert!(r.minimality.unrefuted.is_empty());
+}

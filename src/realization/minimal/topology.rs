@@ -370,21 +370,36 @@ fn kind_index(k: ElementKind) -> usize {
 /// The bridge's impedance pair from its arms' pairs (module documentation), every product
 /// multiplied through by `d1 d2 d3 d4 d5`.
 pub(crate) fn bridge_pair(p: &[Pair<Rational>]) -> Pair<Rational> {
+    bridge_pair_with(
+        p,
+        |a, b| a.clone() * b.clone(),
+        |a, b| a.clone() + b.clone(),
+    )
+}
+
+/// [`bridge_pair`] over any ring of polynomials, given its product `m` and sum `a`.
+pub(crate) fn bridge_pair_with<P>(
+    p: &[(P, P)],
+    m: impl Fn(&P, &P) -> P,
+    a: impl Fn(&P, &P) -> P,
+) -> (P, P) {
     let (n1, d1) = (&p[0].0, &p[0].1);
     let (n2, d2) = (&p[1].0, &p[1].1);
     let (n3, d3) = (&p[2].0, &p[2].1);
     let (n4, d4) = (&p[3].0, &p[3].1);
     let (n5, d5) = (&p[4].0, &p[4].1);
-    let m = |a: &Poly<Rational>, b: &Poly<Rational>| a.clone() * b.clone();
-    let s12 = m(n1, d2) + m(n2, d1);
-    let s34 = m(n3, d4) + m(n4, d3);
-    let s13 = m(n1, d3) + m(n3, d1);
-    let s24 = m(n2, d4) + m(n4, d2);
-    let num = m(&m(&m(n1, n2), &s34), d5) + m(&m(&m(n3, n4), &s12), d5) + m(&m(n5, &s13), &s24);
+    let s12 = a(&m(n1, d2), &m(n2, d1));
+    let s34 = a(&m(n3, d4), &m(n4, d3));
+    let s13 = a(&m(n1, d3), &m(n3, d1));
+    let s24 = a(&m(n2, d4), &m(n4, d2));
+    let num = a(
+        &a(&m(&m(&m(n1, n2), &s34), d5), &m(&m(&m(n3, n4), &s12), d5)),
+        &m(&m(n5, &s13), &s24),
+    );
     let d34 = m(d3, d4);
     let d12 = m(d1, d2);
-    let sum4 = m(&s12, &d34) + m(&s34, &d12);
-    let den = m(&m(&s12, &s34), d5) + m(n5, &sum4);
+    let sum4 = a(&m(&s12, &d34), &m(&s34, &d12));
+    let den = a(&m(&m(&s12, &s34), d5), &m(n5, &sum4));
     (num, den)
 }
 
