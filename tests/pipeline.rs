@@ -97,7 +97,7 @@ fn the_checker_refuses_what_the_runner_cannot_do() {
         ),
         (
             "cauer 1\nparam Z = 1 + 1/s\nrealize Z form ladder prefer = spread\n",
-            "E026",
+            "E056",
         ),
         (
             "cauer 1\nparam Z = 1 + 1/s\nreduce Z to order 1 stable = 1\n",

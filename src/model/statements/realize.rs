@@ -211,9 +211,9 @@ fn check_form_options(cx: &mut Checker<'_>, form: Option<Method>, options: &[Arg
             cx.push(
                 Diagnostic::new(
                     DiagnosticKind::InvalidValue {
-                        what: "the option `prefer`".into(),
-                        found: format!("with form {}", form.unwrap_or(Method::Auto)),
-                        expected: "form minimal".into(),
+                        what: "the form of a `realize` with `prefer`".into(),
+                        found: form.unwrap_or(Method::Auto).to_string(),
+                        expected: "minimal".into(),
                     },
                     o.span,
                 )
