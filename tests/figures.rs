@@ -47,6 +47,7 @@ fn check(name: &str, fig: &Figure) {
     let (w, h) = fig.size();
     let (svg, boxes) = fig.render_document();
     check_boxes(name, &boxes, w, h);
+    plot_geometry_check(name, fig);
     for p in &fig.plots {
         for axis in [&p.x, &p.y] {
             assert!(
@@ -63,6 +64,14 @@ fn check(name: &str, fig: &Figure) {
         "{name}: {csv:.200}"
     );
     save(name, &svg);
+}
+
+/// Checks a plot figure's geometry (`cauer::plot::Geometry::collisions`): no text crossed by a
+/// curve, a reference line or a leader line, none under a marker or a clip mark, none across a
+/// frame's edge, no legend box over a curve or a marker.
+fn plot_geometry_check(name: &str, fig: &Figure) {
+    let found = fig.geometry().collisions();
+    assert!(found.is_empty(), "{name}:\n{}", found.join("\n"));
 }
 
 fn rf(num: &[&str], den: &[&str]) -> Rf {
@@ -662,4 +671,70 @@ fn a_reactance_is_drawn_to_its_poles_and_zeros() {
         assert!(!svg.contains('`'));
         assert!(!svg.contains(">Z</text>"), "a legend for a single curve");
     }
+}
+
+/// The fit figure of `examples/fit_strut` (the data against the fit, magnitude in N s/m, phase
+/// and relative error) passes the plot checks: text off the curves and the markers.
+#[test]
+fn plot_the_fit_figure_of_the_strut_is_free_of_collisions() {
+    use cauer::fit::{self, CsvOverrides, FitOptions, OrderChoice};
+    let text = std::fs::read_to_string("examples/fit_strut/strut.csv").unwrap();
+    let data = fit::read_data("strut.csv", &text, CsvOverrides::default()).unwrap();
+    let options = FitOptions {
+        order: OrderChoice::Tolerance {
+            tol: 0.02,
+            max_order: 12,
+        },
+        ..FitOptions::default()
+    };
+    let result = fit::fit(&data, &options).unwrap();
+    let fig = fit::figure::figure_in(&result, "N s/m");
+    check("fit_strut", &fig);
+    // Every panel names its quantity and unit.
+    let titles: Vec<String> = fig.plots.iter().map(|p| p.y.title()).collect();
+    assert_eq!(titles[0], "magnitude (N s/m)", "{titles:?}");
+}
+
+/// The geometry test itself fails on a label crossed by a curve, a label under a marker and a
+/// label across the frame's edge (so that a clean figure means something).
+#[test]
+fn plot_geometry_collisions_are_found() {
+    use cauer::plot::{Geometry, PixelBox, Segment, SegmentKind, TextBox, TextRole};
+    let text = |x0: f64, y0: f64| TextBox {
+        text: "label".into(),
+        role: TextRole::PointLabel,
+        x0,
+        y0,
+        x1: x0 + 30.0,
+        y1: y0 + 12.0,
+    };
+    let base = Geometry {
+        size: (200.0, 200.0),
+        frames: vec![PixelBox::new(20.0, 20.0, 180.0, 180.0)],
+        ..Geometry::default()
+    };
+    let clean = Geometry {
+        texts: vec![text(50.0, 50.0)],
+        ..base.clone()
+    };
+    assert!(clean.collisions().is_empty());
+    let crossed = Geometry {
+        segments: vec![Segment {
+            a: (40.0, 40.0),
+            b: (100.0, 70.0),
+            kind: SegmentKind::Curve,
+        }],
+        ..clean.clone()
+    };
+    assert_eq!(crossed.collisions().len(), 1, "{:?}", crossed.collisions());
+    let covered = Geometry {
+        markers: vec![PixelBox::new(75.0, 58.0, 85.0, 68.0)],
+        ..clean.clone()
+    };
+    assert_eq!(covered.collisions().len(), 1);
+    let straddling = Geometry {
+        texts: vec![text(165.0, 50.0)],
+        ..base
+    };
+    assert_eq!(straddling.collisions().len(), 1);
 }

@@ -7,8 +7,10 @@
 //! ([`Node::Series`]) left to right, members of a parallel connection ([`Node::Parallel`]) stacked
 //! between two vertical bars. Values are in engineering notation ([`super::value::value_tex`]). Resistors, inductors and capacitors are
 //! circuitikz's `R`, `L`, `C`; dampers, springs, inerters and masses are circuitikz's mechanical
-//! bipoles `damper`, `spring`, `inerter` and `mass` (circuitikz 1.2 and later), which serve the
-//! rotational parts too. Each part is labelled with its name above and its value with unit below.
+//! bipoles `damper`, `spring`, `inerter` and `mass` (circuitikz 1.2 and later); the rotational
+//! parts are drawn with the rotary symbols of the SVG schematic (a helix on the shaft for the
+//! torsion spring, a viscous coupling for the rotary damper, a flywheel disc for the rotary
+//! inerter) as plain TikZ paths. Each part is labelled with its name above and its value with unit below.
 //! Behind a motor the gyrator is a two-port box between the shaft and the winding (figure 21).
 //! Units: 1 = 1 cm. Compile with `pdflatex`.
 //!
@@ -90,6 +92,13 @@ impl Tex {
     }
 
     fn bipole(&mut self, p: &Part, a: (f64, f64), b: (f64, f64)) {
+        if matches!(
+            p.kind,
+            PartKind::RotaryDamper | PartKind::TorsionSpring | PartKind::RotaryInerter
+        ) {
+            self.rotary(p, a, b);
+            return;
+        }
         let (name, value) = part_tex(p);
         let _ = writeln!(
             self.out,
@@ -102,6 +111,125 @@ impl Tex {
             b.0,
             b.1
         );
+        self.wires.push(Wire { a, b });
+    }
+}
+
+impl Tex {
+    /// A rotational part between `a` and `b`, drawn as the SVG schematic draws it
+    /// ([`super::svg`]): the torsion spring a helix on the shaft, the rotary damper a viscous
+    /// coupling (two discs with the fluid between them, in a housing on the second shaft), the
+    /// rotary inerter a flywheel disc. The symbol is 1.2 cm long, centred on the segment, with
+    /// leads to the ends; its name is above it (left of a vertical one), its value below (right).
+    fn rotary(&mut self, p: &Part, a: (f64, f64), b: (f64, f64)) {
+        let (dx, dy) = (b.0 - a.0, b.1 - a.1);
+        let len = dx.hypot(dy).max(1e-9);
+        let (ex, ey) = (dx / len, dy / len);
+        // Across the axis: up for a part drawn left to right, right for one drawn downwards.
+        let (nx, ny) = if ey.abs() > ex.abs() {
+            (1.0, 0.0)
+        } else {
+            (0.0, 1.0)
+        };
+        // One SVG pixel of the symbol is 0.02 cm; the symbol spans u = 0 .. 60.
+        let sc = 0.02;
+        let start = (len - 60.0 * sc).max(0.0) / 2.0;
+        let at = |u: f64, v: f64| {
+            let w = start + u * sc;
+            (a.0 + ex * w + nx * v * sc, a.1 + ey * w + ny * v * sc)
+        };
+        let path = |pts: &[(f64, f64)]| -> String {
+            pts.iter()
+                .map(|(x, y)| format!("({x:.3},{y:.3})"))
+                .collect::<Vec<_>>()
+                .join(" -- ")
+        };
+        let mut body = String::new();
+        let lead = |body: &mut String, from: (f64, f64), to: (f64, f64)| {
+            let _ = writeln!(body, "\\draw {};", path(&[from, to]));
+        };
+        match p.kind {
+            PartKind::TorsionSpring => {
+                lead(&mut body, a, at(10.0, 0.0));
+                lead(&mut body, at(50.0, 0.0), b);
+                let pi = std::f64::consts::PI;
+                let (turns, r, amp, n) = (5.0, 9.0, 4.0, 100);
+                let step = 40.0 / (2.0 * pi * turns);
+                let pts: Vec<(f64, f64)> = (0..=n)
+                    .map(|k| {
+                        let t = pi / 2.0 + 2.0 * pi * turns * k as f64 / n as f64;
+                        at(
+                            10.0 + step * (t - pi / 2.0) - amp * (t.sin() - 1.0),
+                            -r * t.cos(),
+                        )
+                    })
+                    .collect();
+                let _ = writeln!(body, "\\draw[line join=round] {};", path(&pts));
+            }
+            PartKind::RotaryDamper => {
+                lead(&mut body, a, at(25.0, 0.0));
+                lead(&mut body, at(35.0, 0.0), b);
+                let _ = writeln!(
+                    body,
+                    "\\fill[gray!30] {} -- cycle;",
+                    path(&[
+                        at(25.0, -12.0),
+                        at(35.0, -12.0),
+                        at(35.0, 12.0),
+                        at(25.0, 12.0)
+                    ])
+                );
+                for u in [25.0, 35.0] {
+                    let _ = writeln!(
+                        body,
+                        "\\draw[line width=1.2pt] {};",
+                        path(&[at(u, -12.0), at(u, 12.0)])
+                    );
+                }
+                let _ = writeln!(
+                    body,
+                    "\\draw {};",
+                    path(&[
+                        at(46.0, 0.0),
+                        at(46.0, -15.0),
+                        at(14.0, -15.0),
+                        at(14.0, 15.0),
+                        at(46.0, 15.0),
+                        at(46.0, 0.0)
+                    ])
+                );
+            }
+            _ => {
+                // The rotary inerter: a flywheel disc on its shaft.
+                lead(&mut body, a, b);
+                let c = at(30.0, 0.0);
+                // The disc seen edge-on: narrow along the shaft, tall across it.
+                let (along, across) = (7.0 * sc, 15.0 * sc);
+                let (rx, ry) = if ey.abs() > ex.abs() {
+                    (across, along)
+                } else {
+                    (along, across)
+                };
+                let _ = writeln!(
+                    body,
+                    "\\filldraw[fill=gray!30] ({:.3},{:.3}) ellipse ({rx:.3} and {ry:.3});",
+                    c.0, c.1
+                );
+            }
+        }
+        let (name, value) = part_tex(p);
+        let vertical = ey.abs() > ex.abs();
+        let (name_at, value_at, name_anchor, value_anchor) = if vertical {
+            (at(30.0, -18.0), at(30.0, 18.0), "left", "right")
+        } else {
+            (at(30.0, 18.0), at(30.0, -18.0), "above", "below")
+        };
+        let _ = writeln!(
+            body,
+            "\\node[{name_anchor}] at ({:.3},{:.3}) {{{name}}};\n\\node[{value_anchor}] at ({:.3},{:.3}) {{{value}}};",
+            name_at.0, name_at.1, value_at.0, value_at.1
+        );
+        self.out.push_str(&body);
         self.wires.push(Wire { a, b });
     }
 }
@@ -329,4 +457,161 @@ pub fn emit(doc: &Document<'_>) -> String {
     out.push_str(&t.out);
     out.push_str("\\end{circuitikz}\n\\end{document}\n");
     out
+}
+
+#[cfg(test)]
+mod tests {
+    use super::super::{realize_and_render, Format};
+    use crate::domain::{Domain, ElectricalMapping, Frame};
+    use crate::number::{parse_decimal, rat};
+    use crate::poly::{Poly, RationalFunction};
+    use crate::realization::Method;
+
+    /// Whether a TeX text is balanced: braces, brackets and parentheses nest (outside math
+    /// mode's `$`, which pair up), every `\begin{X}` has its `\end{X}` in order, and every
+    /// drawing command (`\draw`, `\fill`, `\filldraw`, `\node`) ends with `;` before the next.
+    fn balanced(tex: &str) -> Result<(), String> {
+        let mut stack: Vec<char> = Vec::new();
+        let mut dollars = 0;
+        let mut chars = tex.chars().peekable();
+        while let Some(c) = chars.next() {
+            match c {
+                '\\' => {
+                    // An escaped character (`\{`, `\_`, `\%`) is not a delimiter.
+                    if chars.peek().is_some_and(|n| !n.is_alphabetic()) {
+                        chars.next();
+                    }
+                }
+                '%' => {
+                    for n in chars.by_ref() {
+                        if n == '\n' {
+                            break;
+                        }
+                    }
+                }
+                '$' => dollars += 1,
+                '{' | '[' | '(' => stack.push(c),
+                '}' | ']' | ')' => {
+                    let open = match c {
+                        '}' => '{',
+                        ']' => '[',
+                        _ => '(',
+                    };
+                    if stack.pop() != Some(open) {
+                        return Err(format!("unbalanced `{c}`"));
+                    }
+                }
+                _ => {}
+            }
+        }
+        if !stack.is_empty() {
+            return Err(format!("unclosed {stack:?}"));
+        }
+        if dollars % 2 != 0 {
+            return Err("an odd number of `$`".into());
+        }
+        let mut envs: Vec<&str> = Vec::new();
+        for (k, _) in tex.match_indices("\\begin{") {
+            let name = &tex[k + 7..];
+            envs.push(&name[..name.find('}').unwrap_or(0)]);
+        }
+        let ends: Vec<&str> = tex
+            .match_indices("\\end{")
+            .map(|(k, _)| {
+                let name = &tex[k + 5..];
+                &name[..name.find('}').unwrap_or(0)]
+            })
+            .collect();
+        envs.reverse();
+        if envs != ends {
+            return Err(format!("environments {envs:?} end as {ends:?}"));
+        }
+        // Every drawing command ends with `;` before the next begins.
+        let body = &tex[tex.find("\\begin{circuitikz}").unwrap_or(0)..];
+        let commands = ["\\draw", "\\fill", "\\filldraw", "\\node"];
+        let mut open = false;
+        let mut i = 0;
+        while i < body.len() {
+            let rest = &body[i..];
+            if commands.iter().any(|c| {
+                rest.starts_with(c)
+                    && !rest[c.len()..].starts_with(|n: char| n.is_ascii_alphabetic())
+            }) && !body[..i].ends_with('\\')
+            {
+                if open {
+                    return Err(format!("a command before `;`: {:.60}", rest));
+                }
+                open = true;
+            } else if rest.starts_with(';') {
+                open = false;
+            }
+            i += rest.chars().next().map_or(1, char::len_utf8);
+        }
+        if open {
+            return Err("the last command has no `;`".into());
+        }
+        Ok(())
+    }
+
+    #[test]
+    fn the_checker_finds_unbalanced_tex() {
+        assert!(balanced("\\begin{a}\\draw (0,0) -- (1,1);\\end{a}").is_ok());
+        assert!(balanced("\\begin{a}\\draw (0,0 -- (1,1);\\end{a}").is_err());
+        assert!(balanced("\\begin{a}\\draw (0,0) -- (1,1)\\node {x};\\end{a}").is_err());
+        assert!(balanced("\\begin{a}\\end{b}").is_err());
+        assert!(balanced("$x").is_err());
+    }
+
+    /// Without pdflatex on the machine (`tests/tikz.rs` compiles the documents when it is
+    /// there), every network of the flagship in every domain, and every form, is balanced TeX;
+    /// the rotational parts are drawn with their rotary symbols, not circuitikz's linear ones.
+    #[test]
+    fn every_form_in_every_domain_is_balanced_tex() {
+        let d = |s: &str| parse_decimal(s).unwrap();
+        let zred = RationalFunction::new(
+            Poly::from_descending(vec![d("1.702e5"), d("2.192e6"), d("6.498e5")]),
+            Poly::from_descending(vec![d("1"), d("0.7527"), d("0.4306")]),
+        )
+        .unwrap();
+        let domains = [
+            Domain::Translational {
+                frame: Frame::Floating,
+            },
+            Domain::Translational {
+                frame: Frame::Grounded,
+            },
+            Domain::Rotational,
+            Domain::Electrical {
+                mapping: ElectricalMapping::Impedance,
+            },
+            Domain::Electrical {
+                mapping: ElectricalMapping::Motor { kt: rat(100) },
+            },
+        ];
+        let mut drawn = 0;
+        for method in [
+            Method::Auto,
+            Method::Foster1,
+            Method::Foster2,
+            Method::Cauer1,
+            Method::Cauer2,
+            Method::Ladder,
+        ] {
+            for domain in &domains {
+                let Ok(tex) = realize_and_render(&zred, method, domain, Format::Tikz, "Z") else {
+                    continue;
+                };
+                if let Err(why) = balanced(&tex) {
+                    panic!("{method} in {}: {why}\n{tex}", domain.name());
+                }
+                if matches!(domain, Domain::Rotational) {
+                    for linear in ["to[damper", "to[spring", "to[inerter"] {
+                        assert!(!tex.contains(linear), "{method}: {linear}\n{tex}");
+                    }
+                }
+                drawn += 1;
+            }
+        }
+        assert!(drawn >= 5, "{drawn} documents");
+    }
 }

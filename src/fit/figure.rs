@@ -4,7 +4,8 @@
 //!
 //! Units: frequencies in rad/s, the data and the fit in the data's unit (`N s/m` for a
 //! mechanical impedance; [`default_unit`] when the caller knows none), phases in degrees, the
-//! relative error dimensionless.
+//! relative error in percent in the figure (a plain ratio in the CSV's own columns: the CSV
+//! holds the data and the fit, not the error).
 //!
 //! The relative error at `w_k` is `|H_fit(j w_k) - H(j w_k)| / |H(j w_k)|`, entry by entry; the
 //! phase is in degrees, in `(-180, 180]`.
@@ -76,9 +77,12 @@ pub fn figure(fit: &Fit) -> Figure {
 }
 
 /// Magnitude (in `unit`, the data's), phase and relative error of the data (points) against the
-/// fit (lines), stacked. The data's markers are thinned to at most 60 along the
-/// frequency axis, so that they neither overlap nor hide the fit; the abscissa reaches a little
-/// past the first and last, so that no marker is cut by the frame.
+/// fit (lines), stacked over one frequency axis (labelled once, under the bottom panel). The
+/// data's markers are thinned to at most 40 along the frequency axis, so that they neither
+/// overlap nor hide the fit; the abscissa reaches a little past the first and last, so that no
+/// marker is cut by the frame. The phase is ticked every 15 degrees or a multiple of it, and the
+/// relative error is in percent (an engineering prefix on a dimensionless error would read as a
+/// unit: `20m` is not 20 metres).
 pub fn figure_in(fit: &Fit, unit: &str) -> Figure {
     // The axes are logarithmic: a DC sample (w = 0) is left out of the figure (it is in the CSV
     // and in the fit's report).
@@ -98,7 +102,9 @@ pub fn figure_in(fit: &Fit, unit: &str) -> Figure {
     // 2 %).
     let pad = 10f64.powf(((w_hi / w_lo).log10() / 40.0).max(0.01));
     let freq = || Axis::log("frequency", "rad/s").range(w_lo / pad, w_hi * pad);
-    let keep = (w.len() / 60).max(1);
+    // At most 40 markers across the axis (about one per 16 pixels), so that none overlaps
+    // its neighbour and the fit shows between them.
+    let keep = w.len().div_ceil(40).max(1);
     let thin = |v: &[f64]| -> Vec<f64> { v.iter().step_by(keep).copied().collect() };
     let scatter = |name: &str, ys: Vec<f64>| {
         Series::scatter(name, thin(&w), thin(&ys))
@@ -113,10 +119,10 @@ pub fn figure_in(fit: &Fit, unit: &str) -> Figure {
         ));
     let mut phase = Plot::new("Phase")
         .x_axis(freq())
-        .y_axis(Axis::linear("phase", "deg"));
+        .y_axis(Axis::linear("phase", "deg").step(15.0));
     let mut err = Plot::new("Relative error |H_fit - H| / |H|")
         .x_axis(freq())
-        .y_axis(Axis::log("relative error", "1"));
+        .y_axis(Axis::log("relative error", "%"));
     for i in 0..p * p {
         let tag = if p == 1 {
             String::new()
@@ -150,11 +156,11 @@ pub fn figure_in(fit: &Fit, unit: &str) -> Figure {
             w.clone(),
             data.iter()
                 .zip(&model)
-                .map(|(d, f)| (d - f).norm() / d.norm().max(f64::MIN_POSITIVE))
+                .map(|(d, f)| 100.0 * (d - f).norm() / d.norm().max(f64::MIN_POSITIVE))
                 .collect(),
         ));
     }
-    Figure::stack(vec![mag, phase, err])
+    Figure::shared_x(vec![mag, phase, err])
 }
 
 #[cfg(test)]

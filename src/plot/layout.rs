@@ -286,6 +286,73 @@ pub(super) fn place(
         .unwrap_or_else(|| make(&candidates[0]))
 }
 
+/// Places the label of the marker at `at`: at the first of the `near` candidates that lies
+/// inside `within`, clear of the texts placed so far, of every marker and of the drawn lines;
+/// else at the nearest free place on rings of growing radius around the marker, joined to it by
+/// a leader line (returned, from the marker's edge to the label's box) that crosses no text and
+/// no other marker; else wherever [`place`] puts it, without a leader.
+pub(super) fn place_point_label(
+    at: (f64, f64),
+    near: &[(f64, f64, Anchor)],
+    content: &str,
+    within: &Rect,
+    placed: &[Rect],
+    markers: &[Rect],
+    points: &[(f64, f64)],
+) -> (Text, Option<((f64, f64), (f64, f64))>) {
+    let size = BAND_SIZE;
+    let role = TextRole::PointLabel;
+    let free = |r: &Rect| {
+        within.contains_rect(r)
+            && !placed.iter().any(|p| p.overlaps(&r.grow(1.0)))
+            && !markers.iter().any(|m| m.overlaps(r))
+            && !points.iter().any(|&(x, y)| r.grow(2.0).contains(x, y))
+    };
+    for &(x, y, a) in near {
+        let t = Text::new(x, y, a, size, content, role);
+        if free(&t.bbox().rect()) {
+            return (t, None);
+        }
+    }
+    let (px, py) = at;
+    let mut radius = 30.0;
+    while radius <= 240.0 {
+        for k in 0..24 {
+            let angle = std::f64::consts::TAU * k as f64 / 24.0;
+            let (cx, cy) = (px + radius * angle.cos(), py - radius * angle.sin());
+            // The label centred at (cx, cy): its baseline a third of the size below.
+            let t = Text::new(cx, cy + 0.3 * size, Anchor::Middle, size, content, role);
+            let r = t.bbox().rect();
+            if !free(&r) {
+                continue;
+            }
+            // The leader: from the marker's edge to the nearest point of the label's box, two
+            // pixels short of it.
+            let (qx, qy) = (px.clamp(r.x0, r.x1), py.clamp(r.y0, r.y1));
+            let len = (qx - px).hypot(qy - py);
+            if len < 12.0 {
+                continue;
+            }
+            let (ux, uy) = ((qx - px) / len, (qy - py) / len);
+            let a = (px + 7.0 * ux, py + 7.0 * uy);
+            let b = (qx - 2.0 * ux, qy - 2.0 * uy);
+            let crosses = |o: &Rect| {
+                let o = super::PixelBox::new(o.x0, o.y0, o.x1, o.y1);
+                o.meets_segment(a, b)
+            };
+            if placed.iter().any(crosses)
+                || markers.iter().filter(|m| !m.contains(px, py)).any(crosses)
+            {
+                continue;
+            }
+            return (t, Some((a, b)));
+        }
+        radius += 16.0;
+    }
+    let t = place(near, content, size, role, within, placed, markers, points);
+    (t, None)
+}
+
 /// The legend's place and entries.
 #[derive(Debug, Clone)]
 pub(super) struct LegendBox {
@@ -301,6 +368,8 @@ pub(super) struct Layout<'a> {
     pub(super) frame: Frame<'a>,
     pub(super) texts: Vec<Text>,
     pub(super) legend: Option<LegendBox>,
+    /// Leader lines from markers to their labels, in pixels.
+    pub(super) leaders: Vec<((f64, f64), (f64, f64))>,
     /// Whether the legend found a free corner (false: lay out again with it outside).
     pub(super) legend_fits: bool,
 }

@@ -34,11 +34,15 @@
 //! Text is measured ([`text_width`], DejaVu Sans advance widths) and the margins grow to hold it:
 //! the left margin holds the widest y tick label and the axis title, the right one half of the last
 //! x tick label, the top one the title (wrapped to the canvas width). Tick labels that would touch
-//! their neighbour are left out. Band, reference-line and point labels take the first of a few
-//! candidate positions that is free of other text (and of markers, for point labels). The legend
+//! their neighbour are left out. Band, reference-line and point labels take the first of their
+//! candidate positions (beside the marker, then along the line or up the band) that lies inside
+//! the frame, free of other text and markers and clear of the curves. A point label that finds
+//! no such place beside its marker goes to the nearest free place on rings of growing radius
+//! around it, joined to it by a leader line that crosses no text and no other marker. The legend
 //! takes the preferred corner if neither data nor text is under it, else the first free corner,
-//! else it goes outside the axes on the right. [`Plot::text_boxes`] returns the box of every text,
-//! so that a test can check that none overlap and none leave the canvas. The plots of a
+//! else it goes outside the axes on the right. [`Plot::text_boxes`] returns the box of every text
+//! and [`Figure::geometry`] everything drawn ([`Geometry`]), so that a test can check that no
+//! text overlaps another, crosses a line or a marker, or leaves the canvas. The plots of a
 //! [`Figure`] share their left and right margins, so that their axes line up.
 //!
 //! # References
@@ -46,10 +50,14 @@
 //! - W3C, *Scalable Vector Graphics (SVG) 1.1*, 2011 (the elements used: `svg`, `g`, `rect`,
 //!   `line`, `polyline`, `circle`, `path`, `text`, `clipPath`).
 
+mod arrange;
+mod draw;
+mod geometry;
 mod layout;
 mod render;
 mod ticks;
 
+pub use geometry::{clip_segment, Geometry, PixelBox, Segment, SegmentKind};
 pub use layout::*;
 use render::*;
 use std::fmt::Write as _;
@@ -484,6 +492,11 @@ impl Plot {
         Figure::stack(vec![self.clone()]).render_document()
     }
 
+    /// The geometry of the rendered plot (see [`Geometry`]).
+    pub fn geometry(&self) -> Geometry {
+        Figure::stack(vec![self.clone()]).geometry()
+    }
+
     /// The plot's series as CSV (see [`Figure::to_csv`]).
     pub fn to_csv(&self) -> String {
         Figure::stack(vec![self.clone()]).to_csv()
@@ -509,508 +522,6 @@ impl Plot {
         } else {
             self.layout(min_left, min_right, true)
         }
-    }
-
-    /// One layout pass (see the module docs, "Layout").
-    fn layout(&self, min_left: f64, min_right: f64, legend_outside: bool) -> Layout<'_> {
-        let (xr, yr) = resolve_axes(self);
-        let (w, h) = (self.width, self.height);
-        let mut texts: Vec<Text> = Vec::new();
-        // Title, wrapped to the canvas width.
-        // Backticks (Markdown code spans in a caption) are not shown.
-        let title_lines = wrap(&self.title.replace('`', ""), TITLE_SIZE, true, w - 16.0);
-        for (k, line) in title_lines.iter().enumerate() {
-            texts.push(Text::new(
-                w / 2.0,
-                20.0 + 19.0 * k as f64,
-                Anchor::Middle,
-                TITLE_SIZE,
-                line,
-                TextRole::Title,
-            ));
-            texts.last_mut().expect("just pushed").bold = true;
-        }
-        let top = if title_lines.is_empty() {
-            16.0
-        } else {
-            22.0 + 19.0 * title_lines.len() as f64
-        };
-        // The legend's size, when it has entries.
-        let entries: Vec<usize> = (0..self.series.len())
-            .filter(|&k| !self.series[k].name.is_empty())
-            .collect();
-        // A single curve needs no legend: the title or the axis names it.
-        let show_legend = entries.len() >= 2 && self.legend != LegendPosition::Hidden;
-        let legend_w = 46.0
-            + entries
-                .iter()
-                .map(|&k| text_width(&self.series[k].name, LABEL_SIZE, false))
-                .fold(0.0, f64::max);
-        let legend_h = 8.0 + 17.0 * entries.len() as f64;
-        let outside = show_legend && (legend_outside || self.legend == LegendPosition::Outside);
-        // Margins from the measured tick labels.
-        let wy = yr
-            .ticks
-            .iter()
-            .filter_map(|t| t.label.as_ref())
-            .map(|s| text_width(s, TICK_SIZE, false))
-            .fold(0.0, f64::max);
-        let left = (34.0 + wy).max(min_left).max(40.0);
-        let last_half = xr
-            .ticks
-            .iter()
-            .filter_map(|t| t.label.as_ref())
-            .next_back()
-            .map(|s| text_width(s, TICK_SIZE, false) / 2.0)
-            .unwrap_or(0.0);
-        let mut right_margin = (last_half + 6.0).max(16.0);
-        if outside {
-            right_margin += legend_w + 14.0;
-        }
-        let right_margin = right_margin.max(min_right);
-        let bottom = if self.x_labels { h - 52.0 } else { h - 8.0 };
-        let frame = Frame::new(self, xr, yr, left, w - right_margin, top, bottom);
-        let (l, t, r, b) = (frame.left, frame.top, frame.right, frame.bottom);
-        // Tick labels, thinned so that neighbours keep a gap.
-        let mut last_x = f64::NEG_INFINITY;
-        for tick in frame.x.ticks.iter().filter(|_| self.x_labels) {
-            let (Some(label), Some(x)) = (&tick.label, frame.px(tick.value)) else {
-                continue;
-            };
-            let text = Text::new(
-                x,
-                b + 19.0,
-                Anchor::Middle,
-                TICK_SIZE,
-                label,
-                TextRole::TickLabel,
-            );
-            let bx = text.bbox();
-            if bx.x0 < last_x + 6.0 || bx.x0 < 0.0 || bx.x1 > w {
-                continue;
-            }
-            last_x = bx.x1;
-            texts.push(text);
-        }
-        let mut y_labels: Vec<Rect> = Vec::new();
-        for tick in &frame.y.ticks {
-            let (Some(label), Some(y)) = (&tick.label, frame.py(tick.value)) else {
-                continue;
-            };
-            let text = Text::new(
-                l - 9.0,
-                y + 4.0,
-                Anchor::End,
-                TICK_SIZE,
-                label,
-                TextRole::TickLabel,
-            );
-            // Neighbours keep a gap of 2 pixels (in either order: an axis may be reversed).
-            let bx = text.bbox().rect();
-            if y_labels.iter().any(|p| p.overlaps(&bx.grow(1.0))) || bx.y0 < 0.0 {
-                continue;
-            }
-            y_labels.push(bx);
-            texts.push(text);
-        }
-        // Axis titles.
-        if self.x_labels {
-            texts.push(Text::new(
-                (l + r) / 2.0,
-                b + 40.0,
-                Anchor::Middle,
-                AXIS_SIZE,
-                &self.x.title(),
-                TextRole::AxisTitle,
-            ));
-        }
-        let mut yt = Text::new(
-            18.0,
-            (t + b) / 2.0,
-            Anchor::Middle,
-            AXIS_SIZE,
-            &self.y.title(),
-            TextRole::AxisTitle,
-        );
-        yt.rotate = true;
-        texts.push(yt);
-        // Obstacles: the drawn data, in pixels.
-        let (points, markers) = data_pixels(self, &frame);
-        let area = Rect::new(l, t, r, b);
-        let canvas = Rect::new(0.0, 0.0, w, h);
-        // Band labels, then reference-line labels, then point labels: each at the first of its
-        // candidate positions that is free (band and line labels also clear of the curves).
-        let mut placed: Vec<Rect> = texts.iter().map(|x| x.bbox().rect()).collect();
-        for band in &self.bands {
-            if band.label.is_empty() {
-                continue;
-            }
-            let (Some(x0), Some(x1)) = (frame.px_clamped(band.lo), frame.px_clamped(band.hi))
-            else {
-                continue;
-            };
-            if x1 - x0 <= 0.0 {
-                continue;
-            }
-            let cx = (x0 + x1) / 2.0;
-            // Inside the band first (centred, then at its edges, bottom before top), then
-            // beside it.
-            let candidates = [
-                (cx, b - 7.0, Anchor::Middle),
-                (cx, t + 14.0, Anchor::Middle),
-                (x0 + 4.0, b - 7.0, Anchor::Start),
-                (x0 + 4.0, t + 14.0, Anchor::Start),
-                (x1 - 4.0, b - 7.0, Anchor::End),
-                (x1 - 4.0, t + 14.0, Anchor::End),
-                (x1 + 4.0, b - 7.0, Anchor::Start),
-                (x0 - 4.0, b - 7.0, Anchor::End),
-            ];
-            let text = place(
-                &candidates,
-                &band.label,
-                BAND_SIZE,
-                TextRole::BandLabel,
-                &area,
-                &placed,
-                &[],
-                &points,
-            );
-            placed.push(text.bbox().rect());
-            texts.push(text.colour("#2a5d8f"));
-        }
-        for line in &self.lines {
-            if line.label.is_empty() {
-                continue;
-            }
-            let candidates: Vec<(f64, f64, Anchor)> = match line.orientation {
-                Orientation::Horizontal => {
-                    let Some(y) = frame.py(line.value).filter(|y| (t..=b).contains(y)) else {
-                        continue;
-                    };
-                    vec![
-                        (r - 4.0, y - 4.0, Anchor::End),
-                        (l + 4.0, y - 4.0, Anchor::Start),
-                        (r - 4.0, y + 13.0, Anchor::End),
-                        (l + 4.0, y + 13.0, Anchor::Start),
-                        ((l + r) / 2.0, y - 4.0, Anchor::Middle),
-                    ]
-                }
-                Orientation::Vertical => {
-                    let Some(x) = frame.px(line.value).filter(|x| (l..=r).contains(x)) else {
-                        continue;
-                    };
-                    vec![
-                        (x + 4.0, b - 6.0, Anchor::Start),
-                        (x + 4.0, t + 14.0, Anchor::Start),
-                        (x - 4.0, b - 6.0, Anchor::End),
-                        (x - 4.0, t + 14.0, Anchor::End),
-                        (x + 4.0, (t + b) / 2.0, Anchor::Start),
-                    ]
-                }
-            };
-            let text = place(
-                &candidates,
-                &line.label,
-                BAND_SIZE,
-                TextRole::LineLabel,
-                &area,
-                &placed,
-                &[],
-                &points,
-            );
-            placed.push(text.bbox().rect());
-            texts.push(text.colour("#444"));
-        }
-        for (k, s) in self.series.iter().enumerate() {
-            if s.kind != SeriesKind::Scatter {
-                continue;
-            }
-            for (i, (x, y)) in s.points().enumerate() {
-                let Some(label) = s.labels.get(i).filter(|l| !l.is_empty()) else {
-                    continue;
-                };
-                let (Some(px), Some(py)) = (frame.px(x), frame.py(y)) else {
-                    continue;
-                };
-                if !area.contains(px, py) {
-                    continue;
-                }
-                let mut candidates = Vec::new();
-                for dy in [-6.0, 14.0, -20.0, 28.0, -34.0, 42.0] {
-                    candidates.push((px + 7.0, py + dy, Anchor::Start));
-                    candidates.push((px - 7.0, py + dy, Anchor::End));
-                }
-                candidates.push((px, py - 9.0, Anchor::Middle));
-                candidates.push((px, py + 18.0, Anchor::Middle));
-                let others: Vec<Rect> = markers
-                    .iter()
-                    .filter(|m| !m.contains(px, py))
-                    .copied()
-                    .collect();
-                let text = place(
-                    &candidates,
-                    label,
-                    BAND_SIZE,
-                    TextRole::PointLabel,
-                    &canvas,
-                    &placed,
-                    &others,
-                    &points,
-                );
-                let _ = k;
-                placed.push(text.bbox().rect());
-                texts.push(text);
-            }
-        }
-        // The legend: the preferred corner first, then the others, where no data and no text is.
-        let mut legend = None;
-        let mut legend_fits = true;
-        if show_legend {
-            let inset = 8.0;
-            let at = |p: LegendPosition| -> (f64, f64) {
-                match p {
-                    LegendPosition::TopLeft => (l + inset, t + inset),
-                    LegendPosition::BottomRight => (r - legend_w - inset, b - legend_h - inset),
-                    LegendPosition::BottomLeft => (l + inset, b - legend_h - inset),
-                    LegendPosition::TopCenter => ((l + r - legend_w) / 2.0, t + inset),
-                    LegendPosition::BottomCenter => {
-                        ((l + r - legend_w) / 2.0, b - legend_h - inset)
-                    }
-                    _ => (r - legend_w - inset, t + inset),
-                }
-            };
-            let origin = if outside {
-                Some((r + 14.0, t))
-            } else {
-                let mut order = vec![self.legend];
-                order.extend([
-                    LegendPosition::TopRight,
-                    LegendPosition::TopLeft,
-                    LegendPosition::BottomRight,
-                    LegendPosition::BottomLeft,
-                    LegendPosition::TopCenter,
-                    LegendPosition::BottomCenter,
-                ]);
-                order.into_iter().map(at).find(|&(x0, y0)| {
-                    let rect = Rect::new(x0, y0, x0 + legend_w, y0 + legend_h);
-                    let padded = rect.grow(3.0);
-                    area.contains_rect(&rect)
-                        && !points.iter().any(|&(x, y)| padded.contains(x, y))
-                        && !markers.iter().any(|m| m.overlaps(&padded))
-                        && !placed.iter().any(|p| p.overlaps(&padded))
-                })
-            };
-            match origin {
-                Some((x0, y0)) => {
-                    for (row, &k) in entries.iter().enumerate() {
-                        texts.push(Text::new(
-                            x0 + 38.0,
-                            y0 + 16.5 + 17.0 * row as f64,
-                            Anchor::Start,
-                            LABEL_SIZE,
-                            &self.series[k].name,
-                            TextRole::Legend,
-                        ));
-                    }
-                    legend = Some(LegendBox {
-                        x0,
-                        y0,
-                        w: legend_w,
-                        h: legend_h,
-                        entries,
-                    });
-                }
-                None => legend_fits = false,
-            }
-        }
-        Layout {
-            frame,
-            texts,
-            legend,
-            legend_fits,
-        }
-    }
-
-    /// Writes the plot's elements, shifted down by `dy`, using `id` to make clip-path ids unique.
-    fn render(
-        &self,
-        layout: &Layout,
-        out: &mut String,
-        boxes: &mut Vec<TextBox>,
-        id: &str,
-        dy: f64,
-    ) {
-        let frame = &layout.frame;
-        let (l, t, r, b) = (frame.left, frame.top, frame.right, frame.bottom);
-        let _ = writeln!(out, "<g transform=\"translate(0 {})\">", num(dy));
-        let _ = writeln!(
-            out,
-            "<rect x=\"0\" y=\"0\" width=\"{}\" height=\"{}\" fill=\"white\"/>",
-            num(self.width),
-            num(self.height)
-        );
-        let _ = writeln!(
-            out,
-            "<clipPath id=\"{id}-area\"><rect x=\"{}\" y=\"{}\" width=\"{}\" height=\"{}\"/></clipPath>",
-            num(l),
-            num(t),
-            num(r - l),
-            num(b - t)
-        );
-        // Bands, under everything else.
-        for band in &self.bands {
-            let (Some(x0), Some(x1)) = (frame.px_clamped(band.lo), frame.px_clamped(band.hi))
-            else {
-                continue;
-            };
-            if x1 - x0 <= 0.0 {
-                continue;
-            }
-            let _ = writeln!(
-                out,
-                "<rect x=\"{}\" y=\"{}\" width=\"{}\" height=\"{}\" fill=\"#4a90d9\" fill-opacity=\"0.13\"/>",
-                num(x0),
-                num(t),
-                num(x1 - x0),
-                num(b - t)
-            );
-        }
-        // Grid and ticks: a grid line across the frame and a tick mark outside it, for the
-        // x ticks below the frame and the y ticks left of it.
-        let grid = |out: &mut String,
-                    major: bool,
-                    (x1, y1, x2, y2): (f64, f64, f64, f64),
-                    mark: (f64, f64, f64, f64)| {
-            let (colour, _) = tick_style(major);
-            let _ = writeln!(
-                out,
-                "<line x1=\"{}\" y1=\"{}\" x2=\"{}\" y2=\"{}\" stroke=\"{colour}\" stroke-width=\"1\"/>\n<line x1=\"{}\" y1=\"{}\" x2=\"{}\" y2=\"{}\" stroke=\"black\" stroke-width=\"1\"/>",
-                num(x1),
-                num(y1),
-                num(x2),
-                num(y2),
-                num(mark.0),
-                num(mark.1),
-                num(mark.2),
-                num(mark.3)
-            );
-        };
-        for tick in &frame.x.ticks {
-            if let Some(x) = frame
-                .px(tick.value)
-                .filter(|x| (l - 0.5..=r + 0.5).contains(x))
-            {
-                let len = tick_style(tick.major).1;
-                grid(out, tick.major, (x, t, x, b), (x, b, x, b + len));
-            }
-        }
-        for tick in &frame.y.ticks {
-            if let Some(y) = frame
-                .py(tick.value)
-                .filter(|y| (t - 0.5..=b + 0.5).contains(y))
-            {
-                let len = tick_style(tick.major).1;
-                grid(out, tick.major, (l, y, r, y), (l - len, y, l, y));
-            }
-        }
-        // Reference lines.
-        for line in &self.lines {
-            let coords = match line.orientation {
-                Orientation::Horizontal => frame.py(line.value).map(|y| (l, y, r, y)),
-                Orientation::Vertical => frame.px(line.value).map(|x| (x, t, x, b)),
-            };
-            let Some((x1, y1, x2, y2)) = coords else {
-                continue;
-            };
-            if !(t - 0.5..=b + 0.5).contains(&y1) || !(l - 0.5..=r + 0.5).contains(&x1) {
-                continue;
-            }
-            let _ = writeln!(
-                out,
-                "<line x1=\"{}\" y1=\"{}\" x2=\"{}\" y2=\"{}\" stroke=\"#444\" stroke-width=\"1.2\" stroke-dasharray=\"5 3\"/>",
-                num(x1),
-                num(y1),
-                num(x2),
-                num(y2)
-            );
-        }
-        // Series, clipped to the plotting area.
-        let _ = writeln!(out, "<g clip-path=\"url(#{id}-area)\">");
-        let styles = series_styles(self);
-        for (s, (colour, style)) in self.series.iter().zip(&styles) {
-            match style {
-                Style::Line(dash) => render_line(out, frame, s, colour, *dash),
-                Style::Marker(marker) => render_scatter(out, frame, s, colour, *marker),
-            }
-        }
-        out.push_str("</g>\n");
-        // A line beyond the top or bottom of the frame (a resonance higher than the range) is
-        // clipped there and marked with a triangle pointing out of the frame.
-        for (s, (colour, _)) in self.series.iter().zip(&styles) {
-            for (x, up) in clip_marks(frame, s) {
-                let (y0, y1) = if up {
-                    (t + 1.0, t + 9.0)
-                } else {
-                    (b - 1.0, b - 9.0)
-                };
-                let _ = writeln!(
-                    out,
-                    "<path class=\"clip-mark\" d=\"M{} {} L{} {} L{} {} Z\" fill=\"{colour}\" stroke=\"black\" stroke-width=\"0.5\"/>",
-                    num(x),
-                    num(y0),
-                    num(x + 5.0),
-                    num(y1),
-                    num(x - 5.0),
-                    num(y1)
-                );
-            }
-        }
-        // Frame.
-        let _ = writeln!(
-            out,
-            "<rect x=\"{}\" y=\"{}\" width=\"{}\" height=\"{}\" fill=\"none\" stroke=\"black\" stroke-width=\"1\"/>",
-            num(l),
-            num(t),
-            num(r - l),
-            num(b - t)
-        );
-        if let Some(lg) = &layout.legend {
-            let _ = writeln!(
-                out,
-                "<rect x=\"{}\" y=\"{}\" width=\"{}\" height=\"{}\" fill=\"white\" fill-opacity=\"0.88\" stroke=\"#999\" stroke-width=\"0.8\"/>",
-                num(lg.x0),
-                num(lg.y0),
-                num(lg.w),
-                num(lg.h)
-            );
-            for (row, &k) in lg.entries.iter().enumerate() {
-                let y = lg.y0 + 12.5 + 17.0 * row as f64;
-                let (colour, style) = &styles[k];
-                match style {
-                    Style::Line(dash) => {
-                        let _ = writeln!(
-                            out,
-                            "<line x1=\"{}\" y1=\"{y}\" x2=\"{}\" y2=\"{y}\" stroke=\"{colour}\" stroke-width=\"{}\"{}/>",
-                            num(lg.x0 + 6.0),
-                            num(lg.x0 + 32.0),
-                            num(self.series[k].width),
-                            dash_attr(*dash),
-                            y = num(y)
-                        );
-                    }
-                    Style::Marker(marker) => marker_svg(out, *marker, lg.x0 + 19.0, y, colour),
-                }
-            }
-        }
-        // Every text last, so that nothing is drawn over it.
-        for text in &layout.texts {
-            text.write(out);
-            let mut bx = text.bbox();
-            bx.y0 += dy;
-            bx.y1 += dy;
-            boxes.push(bx);
-        }
-        out.push_str("</g>\n");
     }
 }
 
@@ -1071,6 +582,18 @@ impl Figure {
     /// Renders the figure: the SVG document and the box of every text in it. The plots share
     /// their left and right margins (the largest any of them needs), so that their axes line up.
     pub fn render_document(&self) -> (String, Vec<TextBox>) {
+        let (svg, geo) = self.render_geometry();
+        (svg, geo.texts)
+    }
+
+    /// The geometry of the rendered figure (texts, frames, lines, markers, legends; see
+    /// [`Geometry`]), for collision tests.
+    pub fn geometry(&self) -> Geometry {
+        self.render_geometry().1
+    }
+
+    /// Renders the figure: the SVG document and its [`Geometry`].
+    pub fn render_geometry(&self) -> (String, Geometry) {
         let (width, height) = self.size();
         let plots: Vec<Plot> = self
             .plots
@@ -1088,16 +611,19 @@ impl Figure {
             right = right.max(r);
         }
         let mut out = String::new();
-        let mut boxes = Vec::new();
+        let mut geo = Geometry {
+            size: (width, height),
+            ..Geometry::default()
+        };
         svg_open(&mut out, width, height);
         let mut dy = 0.0;
         for (k, p) in plots.iter().enumerate() {
             let layout = p.laid_out(left, right);
-            p.render(&layout, &mut out, &mut boxes, &format!("p{k}"), dy);
+            p.render(&layout, &mut out, &mut geo, &format!("p{k}"), dy);
             dy += p.height;
         }
         out.push_str("</svg>\n");
-        (out, boxes)
+        (out, geo)
     }
 
     /// The series of every plot as CSV, floats at full precision (shortest round-trip form), an

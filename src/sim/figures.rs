@@ -163,7 +163,9 @@ pub fn ragone_plots(energy_j: f64, power_w: f64, mass_budget_kg: f64, sizing: &[
 }
 
 /// Surface-angle and motor-power histories of the sea-state designs: one panel per design for
-/// each quantity, on shared ranges, so that designs whose traces overlap can be told apart.
+/// each quantity, on shared ranges, so that designs whose traces overlap can be told apart. A
+/// design whose trace is zero throughout (a design without a motor draws no power) gets no
+/// panel; the quantity's first panel names it.
 pub fn sea_state_plots(results: &[DesignResult]) -> Figure {
     let range = |f: &dyn Fn(&DesignResult) -> Vec<f64>| -> (f64, f64) {
         let (mut lo, mut hi) = (0.0f64, 0.0f64);
@@ -200,9 +202,23 @@ pub fn sea_state_plots(results: &[DesignResult]) -> Figure {
     let mut panels = Vec::new();
     for (heading, quantity, unit, values) in quantities {
         let (lo, hi) = range(values);
-        for (k, r) in results.iter().enumerate() {
-            let title = if k == 0 {
-                format!("{heading}: {}", r.name)
+        // Three or four ticks a panel (a 190-pixel panel has no room for more).
+        let step = tick_step((hi - lo) / 3.0);
+        // A design whose trace is zero throughout (no motor: no power) gets no panel; the
+        // quantity's first panel names it.
+        let (kept, zero): (Vec<(usize, &DesignResult)>, Vec<(usize, &DesignResult)>) = results
+            .iter()
+            .enumerate()
+            .partition(|(_, r)| values(r).iter().any(|v| *v != 0.0));
+        let note = if zero.is_empty() {
+            String::new()
+        } else {
+            let names: Vec<&str> = zero.iter().map(|(_, r)| r.name.as_str()).collect();
+            format!(" ({} zero throughout, not drawn)", names.join(" and "))
+        };
+        for (n, &(k, r)) in kept.iter().enumerate() {
+            let title = if n == 0 {
+                format!("{heading}{note}: {}", r.name)
             } else {
                 r.name.clone()
             };
@@ -210,7 +226,7 @@ pub fn sea_state_plots(results: &[DesignResult]) -> Figure {
                 Plot::new(&title)
                     .size(760.0, 190.0)
                     .x_axis(Axis::linear("time", "s"))
-                    .y_axis(Axis::linear(quantity, unit).range(lo, hi))
+                    .y_axis(Axis::linear(quantity, unit).range(lo, hi).step(step))
                     .legend(LegendPosition::Hidden)
                     .series(
                         Series::line(&r.name, r.trace.t.clone(), values(r))
@@ -220,6 +236,19 @@ pub fn sea_state_plots(results: &[DesignResult]) -> Figure {
         }
     }
     Figure::shared_x(panels)
+}
+
+/// The 1, 2 or 5 times a power of ten nearest above `span` (a tick step).
+fn tick_step(span: f64) -> f64 {
+    if !(span.is_finite() && span > 0.0) {
+        return 1.0;
+    }
+    let p = 10f64.powf(span.log10().floor());
+    [1.0, 2.0, 5.0, 10.0]
+        .into_iter()
+        .map(|m| m * p)
+        .find(|&v| v >= span * 0.999)
+        .unwrap_or(10.0 * p)
 }
 
 /// Colours of the designs, in order.
