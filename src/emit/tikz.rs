@@ -202,18 +202,16 @@ impl Tex {
             _ => {
                 // The rotary inerter: a flywheel disc on its shaft.
                 lead(&mut body, a, b);
-                let c = at(30.0, 0.0);
                 // The disc seen edge-on: narrow along the shaft, tall across it.
-                let (along, across) = (7.0 * sc, 15.0 * sc);
-                let (rx, ry) = if ey.abs() > ex.abs() {
-                    (across, along)
-                } else {
-                    (along, across)
-                };
                 let _ = writeln!(
                     body,
-                    "\\filldraw[fill=gray!30] ({:.3},{:.3}) ellipse ({rx:.3} and {ry:.3});",
-                    c.0, c.1
+                    "\\filldraw[fill=gray!30] {} -- cycle;",
+                    path(&[
+                        at(26.0, -15.0),
+                        at(34.0, -15.0),
+                        at(34.0, 15.0),
+                        at(26.0, 15.0)
+                    ])
                 );
             }
         }
@@ -476,11 +474,9 @@ mod tests {
         let mut chars = tex.chars().peekable();
         while let Some(c) = chars.next() {
             match c {
-                '\\' => {
-                    // An escaped character (`\{`, `\_`, `\%`) is not a delimiter.
-                    if chars.peek().is_some_and(|n| !n.is_alphabetic()) {
-                        chars.next();
-                    }
+                // An escaped character (`\{`, `\_`, `\%`) is not a delimiter.
+                '\\' if chars.peek().is_some_and(|n| !n.is_alphabetic()) => {
+                    chars.next();
                 }
                 '%' => {
                     for n in chars.by_ref() {

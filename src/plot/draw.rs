@@ -207,7 +207,7 @@ impl Plot {
         let area = PixelBox::new(l, t, r, b);
         let shift = |(x, y): (f64, f64)| (x, y + dy);
         geo.frames.push(PixelBox::new(l, t + dy, r, b + dy));
-        let mut segment = |geo: &mut Geometry, a, b, kind| {
+        let segment = |geo: &mut Geometry, a, b, kind| {
             if let Some((a, b)) = clip_segment(a, b, &area) {
                 geo.segments.push(Segment {
                     a: shift(a),

@@ -286,6 +286,9 @@ pub(super) fn place(
         .unwrap_or_else(|| make(&candidates[0]))
 }
 
+/// A leader line from a marker's edge to its label's box, in pixels.
+pub(super) type Leader = ((f64, f64), (f64, f64));
+
 /// Places the label of the marker at `at`: at the first of the `near` candidates that lies
 /// inside `within`, clear of the texts placed so far, of every marker and of the drawn lines;
 /// else at the nearest free place on rings of growing radius around the marker, joined to it by
@@ -299,7 +302,7 @@ pub(super) fn place_point_label(
     placed: &[Rect],
     markers: &[Rect],
     points: &[(f64, f64)],
-) -> (Text, Option<((f64, f64), (f64, f64))>) {
+) -> (Text, Option<Leader>) {
     let size = BAND_SIZE;
     let role = TextRole::PointLabel;
     let free = |r: &Rect| {

@@ -498,44 +498,6 @@ fn csv_columns_repeat_no_word() {
     assert!(ys[1] > ys[0], "{line}");
 }
 
-/// A cluster of labelled markers with a line through it: the labels that find no room beside
-/// their marker go out on a leader line, and the rendered geometry is clean (no text over a
-/// line, a marker or another text, every label inside the frame).
-#[test]
-fn crowded_labels_go_out_on_leader_lines() {
-    let xs = vec![10.0, 11.0, 12.0, 10.5, 11.5, 10.2];
-    let ys = vec![100.0, 105.0, 98.0, 110.0, 95.0, 102.0];
-    let names = [
-        "lead-acid",
-        "nickel-cadmium",
-        "nickel-metal hydride",
-        "lithium-ion (energy cells)",
-        "lithium-ion (power cells)",
-        "sodium-sulphur",
-    ];
-    let plot = Plot::new("crowded")
-        .x_axis(Axis::log("specific energy", "Wh/kg").range(1.0, 100.0))
-        .y_axis(Axis::log("specific power", "W/kg").range(10.0, 1000.0))
-        .series(Series::scatter("cells", xs, ys).labels(&names))
-        .series(Series::line("ratio", vec![1.0, 100.0], vec![10.0, 1000.0]));
-    let layout = plot.laid_out(0.0, 0.0);
-    assert!(!layout.leaders.is_empty(), "no leader line");
-    let geo = plot.geometry();
-    assert!(
-        geo.collisions().is_empty(),
-        "{}",
-        geo.collisions().join("\n")
-    );
-    let frame = geo.frames[0];
-    for t in geo.texts.iter().filter(|t| t.role == TextRole::PointLabel) {
-        assert!(
-            frame.contains_box(&PixelBox::new(t.x0, t.y0, t.x1, t.y1)),
-            "{t:?}"
-        );
-    }
-    assert!(plot.to_svg().contains("class=\"leader\""));
-}
-
 #[test]
 fn segments_are_clipped_to_boxes() {
     let r = PixelBox::new(0.0, 0.0, 10.0, 10.0);

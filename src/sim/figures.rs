@@ -206,7 +206,7 @@ pub fn sea_state_plots(results: &[DesignResult]) -> Figure {
         let step = tick_step((hi - lo) / 3.0);
         // A design whose trace is zero throughout (no motor: no power) gets no panel; the
         // quantity's first panel names it.
-        let (kept, zero): (Vec<(usize, &DesignResult)>, Vec<(usize, &DesignResult)>) = results
+        let (kept, zero): (Vec<_>, Vec<_>) = results
             .iter()
             .enumerate()
             .partition(|(_, r)| values(r).iter().any(|v| *v != 0.0));
