@@ -497,3 +497,13 @@ fn csv_columns_repeat_no_word() {
         .collect();
     assert!(ys[1] > ys[0], "{line}");
 }
+
+#[test]
+fn segments_are_clipped_to_boxes() {
+    let r = PixelBox::new(0.0, 0.0, 10.0, 10.0);
+    assert!(r.meets_segment((-5.0, 5.0), (15.0, 5.0)));
+    assert!(!r.meets_segment((-5.0, 15.0), (15.0, 12.0)));
+    assert!(!r.meets_segment((11.0, -5.0), (30.0, 5.0)));
+    let ((x0, _), (x1, _)) = clip_segment((-5.0, 5.0), (15.0, 5.0), &r).unwrap();
+    assert_eq!((x0, x1), (0.0, 10.0));
+}
