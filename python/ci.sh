@@ -20,8 +20,10 @@ VENV="$(cd "$VENV" && pwd)"
 if [ -n "${CAUER_PY_PROFILE:-}" ]; then
   export MATURIN_PEP517_ARGS="--profile ${CAUER_PY_PROFILE}"
 fi
+# python-control (which brings scipy) so that the `to_control()` and scipy sparse tests and the
+# python-control lines of docs/python.md run rather than skip; it is never a dependency of cauer.
 "$VENV/bin/python" -m pip install --quiet ./python pytest hypothesis "dask[distributed]" \
-  nbclient nbformat ipykernel sympy
+  nbclient nbformat ipykernel sympy control
 # Run from outside the source tree so that `import cauer` is the installed package.
 cd python/tests
 "$VENV/bin/python" -m pytest -q -p no:cacheprovider .

@@ -17,7 +17,14 @@ Each system is reduced to r = n/4. It prints the medians (wall and CPU time) of
   (measured error and passivity verdict) against `ab09ad + ab13dd`.
 
 AB09AD overwrites its arrays, so each of its calls gets copies made outside the timed region;
-cauer reads the arrays in place.
+cauer reads the arrays in place. The load average is printed before each size (the machine is
+shared: compare the CPU ratios when it is loaded).
+
+The two tools reduce to slightly different `Gr` (the tail HSVs at n = 800, r = 200 are 1e-12 of
+sigma_1, below the rounding of either computation), so their measured errors are errors of two
+different error systems. Each is therefore checked against a reference on its own `G - Gr`:
+`sigma_max(G(jw) - Gr(jw))` at the tool's peak frequency with extended-precision refinement
+(`refined_sigma` of `benches/reduce_vs_slycot.py`); `REFERENCE=0` skips that check.
 """
 
 import importlib.util
@@ -71,6 +78,7 @@ def main(sizes):
     print("| --- | --- | --- | --- | --- | --- | --- | --- | --- |")
     for n in sizes:
         a, b, c, d = system(n)
+        load = "load average %.2f %.2f %.2f" % os.getloadavg()
         r = n // 4
         repeats = 15 if n <= 400 else 5
         m, p = b.shape[1], c.shape[0]
@@ -94,17 +102,29 @@ def main(sizes):
         e = np.eye(ne)
         t_h, c_h, (gpeak, fpeak) = timed(
             lambda: slycot.ab13dd("C", "I", "N", "D", ne, m, p, ae, e, be, ce, de, 1e-10),
-            max(3, repeats // 3),
+            hinf_repeats,
         )
-        t_cm, c_cm, full = timed(lambda: cauer.reduce(a, b, c, d, order=r), max(3, repeats // 3))
+        hinf_repeats = 1 if n >= 800 else max(3, repeats // 3)
+        t_cm, c_cm, full = timed(lambda: cauer.reduce(a, b, c, d, order=r), hinf_repeats)
         hsv_diff = float(np.max(np.abs(red.hsv[: len(hsv)] - hsv) / hsv[0]))
         err_diff = abs(full.hinf_error - gpeak[0]) / gpeak[0] if hasattr(gpeak, "__len__") else abs(full.hinf_error - gpeak) / gpeak
         print(
             f"| {n} | {r} | {t_ab:.1f} | {t_c:.1f} | {t_c / t_ab:.2f} | {t_ab + t_h:.1f} | {t_cm:.1f} | "
             f"{t_cm / (t_ab + t_h):.2f} | {c_c / c_ab:.2f} |"
         )
-        print(f"  (n = {n}: HSVs agree to {hsv_diff:.1e} of sigma_1; measured error vs AB13DD {err_diff:.1e})",
-              file=sys.stderr)
+        print(f"  (n = {n}, {load}: HSVs agree to {hsv_diff:.1e} of sigma_1; cauer's measured error "
+              f"{full.hinf_error:.6e} of its Gr, AB13DD {float(np.ravel(gpeak)[0]):.6e} of AB09AD's Gr: "
+              f"{err_diff:.1e} apart; CPU ms: ab09ad {c_ab:.1f}, cauer {c_c:.1f}, ab13dd {c_h:.1f}, "
+              f"cauer measured {c_cm:.1f})", file=sys.stderr)
+        if os.environ.get("REFERENCE", "1") != "0":
+            ref = bench_module().refined_sigma
+            w_c = full.to_dict()["hinf_error"]["omega"]
+            w_s = float(np.ravel(fpeak)[0])
+            rc = ref(a, b, c, d, full.A, full.B, full.C, full.D, w_c if w_c is not None else 1e300)
+            rs = ref(a, b, c, d, ar[:nr, :nr], br[:nr, :], cr[:, :nr], d, w_s)
+            print(f"  (n = {n}: reference at cauer's peak w = {w_c}: {rc:.6e}, cauer off by "
+                  f"{abs(full.hinf_error - rc) / rc:.1e}; at AB13DD's peak w = {w_s}: {rs:.6e}, "
+                  f"AB13DD off by {abs(float(np.ravel(gpeak)[0]) - rs) / rs:.1e})", file=sys.stderr)
 
 
 if __name__ == "__main__":
