@@ -81,6 +81,7 @@ def main(sizes):
         load = "load average %.2f %.2f %.2f" % os.getloadavg()
         r = n // 4
         repeats = 15 if n <= 400 else 5
+        hinf_repeats = 1 if n >= 800 else max(3, repeats // 3)
         m, p = b.shape[1], c.shape[0]
 
         def prep():
@@ -104,7 +105,6 @@ def main(sizes):
             lambda: slycot.ab13dd("C", "I", "N", "D", ne, m, p, ae, e, be, ce, de, 1e-10),
             hinf_repeats,
         )
-        hinf_repeats = 1 if n >= 800 else max(3, repeats // 3)
         t_cm, c_cm, full = timed(lambda: cauer.reduce(a, b, c, d, order=r), hinf_repeats)
         hsv_diff = float(np.max(np.abs(red.hsv[: len(hsv)] - hsv) / hsv[0]))
         err_diff = abs(full.hinf_error - gpeak[0]) / gpeak[0] if hasattr(gpeak, "__len__") else abs(full.hinf_error - gpeak) / gpeak

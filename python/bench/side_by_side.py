@@ -26,6 +26,7 @@ at the start of each section (the machine is shared; the CPU time swings less th
 
 import math
 import os
+import signal
 import statistics
 import sys
 import time
@@ -115,6 +116,14 @@ REALIZE_CASES = [
 FORMS = [("foster1", "fosterI"), ("foster2", "fosterII"), ("cauer1", "cauerI"), ("cauer2", "cauerII")]
 
 
+class Timeout(Exception):
+    pass
+
+
+def _timeout(signum, frame):
+    raise Timeout("no result within 120 s")
+
+
 def bench_realize():
     t0 = time.perf_counter()
     import lcapy
@@ -134,12 +143,17 @@ def bench_realize():
             except cauer.CauerError as e:
                 tw = tc = float("nan")
                 elems = f"error: {e}"[:70]
+            # Lcapy (sympy) can run for minutes on a form it cannot build: 120 s at most.
+            signal.signal(signal.SIGALRM, _timeout)
+            signal.alarm(120)
             try:
                 lw, lc, ln = timed(lambda: expr.network(theirs), 3)
                 lnet = str(ln)
             except Exception as e:
                 lw = lc = float("nan")
                 lnet = f"error: {type(e).__name__}: {e}"[:70]
+            finally:
+                signal.alarm(0)
             print(f"| {label} | {ours} | {ms(tw)} ms | {ms(tc)} ms | {elems} | {ms(lw)} ms | "
                   f"{ms(lc)} ms | {lnet} | {tw / lw:.2g} |")
     del s
