@@ -244,7 +244,7 @@ fn cauer_tmatrix_and_cauer_twoport_print_the_same_matrix_in_every_form() {
         for i in 0..2 {
             for j in 0..2 {
                 for part in 0..2 {
-                    let a = tm["at"]["entries"][i][j][part].as_f64().unwrap();
+                    let a = tm["at"][0]["entries"][i][j][part].as_f64().unwrap();
                     let b = tp["at"][0]["matrix"][i][j][part].as_f64().unwrap();
                     assert!(
                         (a - b).abs() <= 1e-12 * (1.0 + a.abs()),

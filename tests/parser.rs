@@ -167,6 +167,29 @@ fn summary(model: &Model) -> String {
                     result.as_ref().map(|r| &r.name)
                 )
             }
+            StepKind::RealizeTwoPort {
+                target,
+                domain,
+                options,
+                result,
+            } => {
+                let options: Vec<String> = options
+                    .iter()
+                    .map(|o| {
+                        format!(
+                            "{} = {}",
+                            o.name.as_ref().map(|n| n.name.as_str()).unwrap_or("?"),
+                            o.value
+                        )
+                    })
+                    .collect();
+                format!(
+                    "{target} two_port domain {:?} options [{}] as {:?}",
+                    domain.map(|d| d.domain),
+                    options.join(", "),
+                    result.as_ref().map(|r| &r.name)
+                )
+            }
             StepKind::Plot {
                 kind,
                 targets,

@@ -34,6 +34,28 @@ fn every_function_of_the_table_is_accepted_by_check_and_evaluated_by_run() {
             }
             Builtin::Gain => "1 + gain(k = 2)/s".to_string(),
             Builtin::LeadLag => "1 + leadlag(tz = 1, tp = 2)".to_string(),
+            // The filter prototypes are values of parameters, realized as two-port ladders.
+            Builtin::Butterworth
+            | Builtin::Chebyshev1
+            | Builtin::Chebyshev2
+            | Builtin::Elliptic
+            | Builtin::Bessel => {
+                let call = match f.id {
+                    Builtin::Butterworth => "butterworth(n = 3, wc = 1)",
+                    Builtin::Chebyshev1 => "chebyshev1(n = 3, ripple_db = 0.5, wc = 1)",
+                    Builtin::Chebyshev2 => "chebyshev2(n = 3, stop_db = 40, wc = 1)",
+                    Builtin::Elliptic => "elliptic(n = 3, ripple_db = 0.5, stop_db = 40, wc = 1)",
+                    _ => "bessel(n = 3, wc = 1)",
+                };
+                let source = format!(
+                    "cauer 1\nparam H = 0.5*{call}\nrealize H two_port source = 1 load = 1\n"
+                );
+                let check = model::check("t.bg", &source);
+                assert_eq!(check.errors, 0, "{}: {:#?}", f.name, check.diagnostics);
+                let report = run_source(&source);
+                assert!(report.succeeded(), "{}: {:#?}", f.name, report.steps);
+                continue;
+            }
         };
         let source = synthesis_model(&desired);
         let check = model::check("t.bg", &source);
@@ -48,6 +70,7 @@ fn every_realize_option_and_scenario_of_the_table_runs() {
     for o in builtins::REALIZE_OPTIONS
         .iter()
         .chain(builtins::REDUCE_OPTIONS)
+        .chain(builtins::TWO_PORT_OPTIONS)
     {
         let step = match o.id {
             StepOptionId::Kt => "realize Z domain electrical kt = 2 as N",
@@ -59,6 +82,13 @@ fn every_realize_option_and_scenario_of_the_table_runs() {
             }
             StepOptionId::StablePart => "reduce Z to order 1 stable_part = 1 as N",
             StepOptionId::Prefer => "realize Z form minimal prefer = spread as N",
+            StepOptionId::Source | StepOptionId::Load => {
+                "realize H two_port source = 1 load = 1 as N"
+            }
+            StepOptionId::Reflection => {
+                "realize H two_port source = 1 load = 1 reflection = right as N"
+            }
+            StepOptionId::First => "realize H two_port source = 1 load = 1 first = auto as N",
         };
         // The minimal search gets a biquadratic of three elements (R + (L || C)).
         let z = if o.id == StepOptionId::Prefer {
@@ -66,7 +96,8 @@ fn every_realize_option_and_scenario_of_the_table_runs() {
         } else {
             "3 + 1/s + 1/(s+1) + 1/(s+9)"
         };
-        let source = format!("cauer 1\nparam Z = {z}\n{step}\n");
+        let source =
+            format!("cauer 1\nparam Z = {z}\nparam H = 0.5*butterworth(n = 3, wc = 1)\n{step}\n");
         assert_eq!(model::check("t.bg", &source).errors, 0, "{}", o.name);
         let report = run_source(&source);
         assert!(report.succeeded(), "{}: {:#?}", o.name, report.steps);

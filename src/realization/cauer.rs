@@ -162,7 +162,11 @@ fn midway(e: RealizationError, step: usize, form: CauerForm) -> RealizationError
                     "step {step}: the remainder has {reason}, so Cauer's {} form does not apply \
                      (it realizes LC, RC and RL functions; for this one use `ladder`, `brune` or \
                      `bott_duffin`)",
-                    if form == CauerForm::First { "first" } else { "second" }
+                    if form == CauerForm::First {
+                        "first"
+                    } else {
+                        "second"
+                    }
                 ),
             }
         }
@@ -191,10 +195,7 @@ mod tests {
         // The Butterworth input impedance is positive real; Cauer II stops at step 2.
         let z = rfi(&[2, 2, 2, 1], &[2, 2, 1]);
         let e = realize(&z, Method::Cauer2).unwrap_err();
-        assert!(
-            matches!(e, RealizationError::NotRealizable { .. }),
-            "{e:?}"
-        );
+        assert!(matches!(e, RealizationError::NotRealizable { .. }), "{e:?}");
         assert!(e.to_string().contains("does not apply"), "{e}");
         // The first form realizes it (L 1, C 2, L 1, R 1).
         assert!(realize(&z, Method::Cauer1).is_ok());
