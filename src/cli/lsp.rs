@@ -51,7 +51,7 @@ enum Event {
     Checked {
         uri: String,
         generation: u64,
-        analysis: Analysis,
+        analysis: Box<Analysis>,
     },
 }
 
@@ -178,7 +178,7 @@ fn worker(queue: Receiver<Job>, events: Sender<Event>, latest: Latest) {
             let event = Event::Checked {
                 uri: job.uri,
                 generation: job.generation,
-                analysis,
+                analysis: Box::new(analysis),
             };
             if events.send(event).is_err() {
                 return;
@@ -209,7 +209,7 @@ impl Server {
                     uri,
                     generation,
                     analysis,
-                } => self.checked(uri, generation, analysis),
+                } => self.checked(uri, generation, *analysis),
             }
         }
         Ok(())
