@@ -150,20 +150,11 @@ fn summary(model: &Model) -> String {
                 options,
                 result,
             } => {
-                let options: Vec<String> = options
-                    .iter()
-                    .map(|o| {
-                        format!(
-                            "{} = {}",
-                            o.name.as_ref().map(|n| n.name.as_str()).unwrap_or("?"),
-                            o.value
-                        )
-                    })
-                    .collect();
+                let options = options_text(options);
                 format!(
                     "{target} form {form:?} domain {:?} options [{}] as {:?}",
                     domain.map(|d| d.domain),
-                    options.join(", "),
+                    options,
                     result.as_ref().map(|r| &r.name)
                 )
             }
@@ -173,20 +164,11 @@ fn summary(model: &Model) -> String {
                 options,
                 result,
             } => {
-                let options: Vec<String> = options
-                    .iter()
-                    .map(|o| {
-                        format!(
-                            "{} = {}",
-                            o.name.as_ref().map(|n| n.name.as_str()).unwrap_or("?"),
-                            o.value
-                        )
-                    })
-                    .collect();
+                let options = options_text(options);
                 format!(
                     "{target} two_port domain {:?} options [{}] as {:?}",
                     domain.map(|d| d.domain),
-                    options.join(", "),
+                    options,
                     result.as_ref().map(|r| &r.name)
                 )
             }
@@ -504,4 +486,19 @@ proptest! {
             let _ = d.render("fuzz.bg", &text);
         }
     }
+}
+
+/// The named options of a step as `name = value, ...`.
+fn options_text(options: &[cauer::lang::Argument]) -> String {
+    options
+        .iter()
+        .map(|o| {
+            format!(
+                "{} = {}",
+                o.name.as_ref().map(|n| n.name.as_str()).unwrap_or("?"),
+                o.value
+            )
+        })
+        .collect::<Vec<_>>()
+        .join(", ")
 }
