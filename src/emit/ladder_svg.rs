@@ -208,9 +208,9 @@ pub fn schematic(r: &TwoPortRealization, domain: &Domain, name: &str) -> Schemat
         cy + 10.0
     );
     let (emf, markup) = if mech {
-        ("v_s", super::svg::canvas::rich("v_s"))
+        ("v_s", super::svg::canvas::subscripted("v_s"))
     } else {
-        ("E_s", super::svg::canvas::rich("E_s"))
+        ("E_s", super::svg::canvas::subscripted("E_s"))
     };
     cv.text_sized(
         xs - SOURCE_R - 4.0,
@@ -264,9 +264,9 @@ pub fn schematic(r: &TwoPortRealization, domain: &Domain, name: &str) -> Schemat
     cv.terminal(xo, yb);
     cv.text(xo, yt - 10.0, "+", "sym", "middle");
     let (out, markup) = if mech {
-        ("v_2", super::svg::canvas::rich("v_2"))
+        ("v_2", super::svg::canvas::subscripted("v_2"))
     } else {
-        ("V_2", super::svg::canvas::rich("V_2"))
+        ("V_2", super::svg::canvas::subscripted("V_2"))
     };
     cv.text_sized(xo + 10.0, cy + 4.0, out, "name", "start", 12.0, &markup);
     for w in rail.windows(2) {
