@@ -636,25 +636,14 @@ fn code_actions(a: &Analysis, uri: &lsp::Uri, within: lsp::Range) -> Vec<lsp::Co
     let mut actions = fix_actions(a, uri, from, to);
     // The sign hint of a `synthesize` step on the range: the relation to write instead.
     if let Some(fix) = ide::sign_fix(a, from, to) {
-        #[allow(clippy::mutable_key_type)]
-        let mut changes = HashMap::new();
-        changes.insert(
-            uri.clone(),
-            vec![lsp::TextEdit {
+        actions.push(quickfix(
+            uri,
+            lsp::TextEdit {
                 range: range(a, fix.span),
                 new_text: fix.replacement.clone(),
-            }],
-        );
-        actions.push(lsp::CodeActionOrCommand::CodeAction(lsp::CodeAction {
-            title: format!("write `{}` (the response negated)", fix.replacement),
-            kind: Some(lsp::CodeActionKind::QUICKFIX),
-            edit: Some(lsp::WorkspaceEdit {
-                changes: Some(changes),
-                ..Default::default()
-            }),
-            is_preferred: Some(true),
-            ..Default::default()
-        }));
+            },
+            format!("write `{}` (the response negated)", fix.replacement),
+        ));
     }
     actions
 }
@@ -675,20 +664,29 @@ fn fix_actions(
                 range: range(a, d.span),
                 new_text: fix.clone(),
             };
-            // The protocol's own type: `Uri` caches its parse in a cell, never changed by hashing.
-            #[allow(clippy::mutable_key_type)]
-            let mut changes = HashMap::new();
-            changes.insert(uri.clone(), vec![edit]);
-            Some(lsp::CodeActionOrCommand::CodeAction(lsp::CodeAction {
-                title: format!("replace with `{fix}` ({})", d.code),
-                kind: Some(lsp::CodeActionKind::QUICKFIX),
-                edit: Some(lsp::WorkspaceEdit {
-                    changes: Some(changes),
-                    ..Default::default()
-                }),
-                is_preferred: Some(true),
-                ..Default::default()
-            }))
+            Some(quickfix(
+                uri,
+                edit,
+                format!("replace with `{fix}` ({})", d.code),
+            ))
         })
         .collect()
+}
+
+/// A preferred quick fix that makes one edit in the document `uri`.
+fn quickfix(uri: &lsp::Uri, edit: lsp::TextEdit, title: String) -> lsp::CodeActionOrCommand {
+    // The protocol's own type: `Uri` caches its parse in a cell, never changed by hashing.
+    #[allow(clippy::mutable_key_type)]
+    let mut changes = HashMap::new();
+    changes.insert(uri.clone(), vec![edit]);
+    lsp::CodeActionOrCommand::CodeAction(lsp::CodeAction {
+        title,
+        kind: Some(lsp::CodeActionKind::QUICKFIX),
+        edit: Some(lsp::WorkspaceEdit {
+            changes: Some(changes),
+            ..Default::default()
+        }),
+        is_preferred: Some(true),
+        ..Default::default()
+    })
 }

@@ -318,21 +318,7 @@ fn finish(cv: Canvas, title: &str, sub: &str, right: f64, bottom: f64) -> Schema
         11.0,
         &super::svg::canvas::rich(sub),
     );
-    let mut out = String::new();
-    let _ = writeln!(
-        out,
-        r#"<svg xmlns="http://www.w3.org/2000/svg" width="{width:.0}" height="{height:.0}" viewBox="0 0 {width:.0} {height:.0}">"#
-    );
-    out.push_str("<style>line,polyline,path,rect,ellipse,circle{stroke:#000;stroke-width:1.5;fill:none;stroke-linejoin:round;stroke-linecap:round} .fill{fill:#000;stroke:none} .disc{fill:#ccc} .plate{stroke-width:3} .thin{stroke-width:1} .dashed{stroke-dasharray:4 3} .terminal{fill:#fff;stroke:#000;stroke-width:1.5} text{font-family:'DejaVu Sans',Helvetica,Arial,sans-serif;fill:#000;stroke:none} .name{font-size:12px;font-style:italic} .value{font-size:12px} .sym{font-size:13px} .title{font-size:14px;font-weight:bold} .port{font-size:11px}</style>\n");
-    let _ = writeln!(
-        out,
-        r##"<rect x="0" y="0" width="{width:.0}" height="{height:.0}" style="fill:#fff;stroke:none"/>"##
-    );
-    out.push_str(&heading.body);
-    let _ = writeln!(out, r#"<g transform="translate({dx:.1},0)">"#);
-    out.push_str(&cv.wires_svg());
-    out.push_str(&cv.body);
-    out.push_str("</g>\n</svg>\n");
+    let out = super::svg::document(width, height, &heading, &cv, (dx, 0.0), LADDER_STYLE);
     let moved = |b: &Area| Area {
         x0: b.x0 + dx,
         x1: b.x1 + dx,
@@ -474,6 +460,9 @@ fn tex(s: &str) -> String {
         .replace('µ', "$\\mu$")
         .replace('Ω', "$\\Omega$")
 }
+
+/// The style sheet of the ladder drawings (the schematics' with circles, for the source).
+const LADDER_STYLE: &str = "<style>line,polyline,path,rect,ellipse,circle{stroke:#000;stroke-width:1.5;fill:none;stroke-linejoin:round;stroke-linecap:round} .fill{fill:#000;stroke:none} .disc{fill:#ccc} .plate{stroke-width:3} .thin{stroke-width:1} .dashed{stroke-dasharray:4 3} .terminal{fill:#fff;stroke:#000;stroke-width:1.5} text{font-family:'DejaVu Sans',Helvetica,Arial,sans-serif;fill:#000;stroke:none} .name{font-size:12px;font-style:italic} .value{font-size:12px} .sym{font-size:13px} .title{font-size:14px;font-weight:bold} .port{font-size:11px}</style>\n";
 
 #[cfg(test)]
 mod tests {

@@ -155,21 +155,7 @@ pub fn schematic(doc: &Document<'_>) -> Schematic {
         let yy = 40.0 + 14.0 * i as f64;
         heading.text_sized(width / 2.0, yy, s, "port", "middle", 11.0, &canvas::rich(s));
     }
-    let mut out = String::new();
-    let _ = writeln!(
-        out,
-        r#"<svg xmlns="http://www.w3.org/2000/svg" width="{width:.0}" height="{height:.0}" viewBox="0 0 {width:.0} {height:.0}">"#
-    );
-    out.push_str("<style>line,polyline,path,rect,ellipse{stroke:#000;stroke-width:1.5;fill:none;stroke-linejoin:round;stroke-linecap:round} .fill{fill:#000;stroke:none} .disc{fill:#ccc} .plate{stroke-width:3} .thin{stroke-width:1} .dashed{stroke-dasharray:4 3} .terminal{fill:#fff;stroke:#000;stroke-width:1.5} text{font-family:'DejaVu Sans',Helvetica,Arial,sans-serif;fill:#000} .name{font-size:12px;font-style:italic} .value{font-size:12px} .sym{font-size:13px} .title{font-size:14px;font-weight:bold} .port{font-size:11px}</style>\n");
-    let _ = writeln!(
-        out,
-        r##"<rect x="0" y="0" width="{width:.0}" height="{height:.0}" style="fill:#fff;stroke:none"/>"##
-    );
-    out.push_str(&heading.body);
-    let _ = writeln!(out, r#"<g transform="translate({dx:.1},{dy:.1})">"#);
-    out.push_str(&cv.wires_svg());
-    out.push_str(&cv.body);
-    out.push_str("</g>\n</svg>\n");
+    let out = document(width, height, &heading, &cv, (dx, dy), SCHEMATIC_STYLE);
     let moved = |b: &Area| Area {
         x0: b.x0 + dx,
         x1: b.x1 + dx,
@@ -359,4 +345,39 @@ fn short_verification(doc: &Document<'_>) -> String {
             format!("rel. error {relative_error:.1e}")
         }
     }
+}
+
+/// The style sheet of the schematics.
+const SCHEMATIC_STYLE: &str = "<style>line,polyline,path,rect,ellipse{stroke:#000;stroke-width:1.5;fill:none;stroke-linejoin:round;stroke-linecap:round} .fill{fill:#000;stroke:none} .disc{fill:#ccc} .plate{stroke-width:3} .thin{stroke-width:1} .dashed{stroke-dasharray:4 3} .terminal{fill:#fff;stroke:#000;stroke-width:1.5} text{font-family:'DejaVu Sans',Helvetica,Arial,sans-serif;fill:#000} .name{font-size:12px;font-style:italic} .value{font-size:12px} .sym{font-size:13px} .title{font-size:14px;font-weight:bold} .port{font-size:11px}</style>\n";
+
+/// An SVG document of `width` x `height`: a white page, the `heading` in place and the drawing
+/// `cv` moved by `shift`, styled by `style` (one `<style>` element).
+pub(crate) fn document(
+    width: f64,
+    height: f64,
+    heading: &Canvas,
+    cv: &Canvas,
+    shift: (f64, f64),
+    style: &str,
+) -> String {
+    let mut out = String::new();
+    let _ = writeln!(
+        out,
+        r#"<svg xmlns="http://www.w3.org/2000/svg" width="{width:.0}" height="{height:.0}" viewBox="0 0 {width:.0} {height:.0}">"#
+    );
+    out.push_str(style);
+    let _ = writeln!(
+        out,
+        r##"<rect x="0" y="0" width="{width:.0}" height="{height:.0}" style="fill:#fff;stroke:none"/>"##
+    );
+    out.push_str(&heading.body);
+    let _ = writeln!(
+        out,
+        r#"<g transform="translate({:.1},{:.1})">"#,
+        shift.0, shift.1
+    );
+    out.push_str(&cv.wires_svg());
+    out.push_str(&cv.body);
+    out.push_str("</g>\n</svg>\n");
+    out
 }
